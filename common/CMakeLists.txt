@@ -7,3 +7,9 @@ target_link_libraries(vbrl_common PUBLIC vbrl_wire Eigen3::Eigen
   ${OpenCV_LIBS} spdlog::spdlog Threads::Threads)
 target_include_directories(vbrl_common PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(vbrl_common PUBLIC VBRL_DDS_CONFIG="${VBRL_DDS_CONFIG}")
+
+# The loopback-only configuration, compiled in so a binary works from any directory.
+file(READ ${VBRL_DDS_CONFIG} VBRL_DDS_CONFIG_XML)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/dds_default_config.h.in
+  ${CMAKE_CURRENT_BINARY_DIR}/dds_default_config.h @ONLY)
+target_include_directories(vbrl_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR})

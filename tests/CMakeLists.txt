@@ -11,3 +11,8 @@ foreach(src ${VBRL_TESTS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
 endforeach()
+# Tests that start the real processes need them built first.
+foreach(src ${VBRL_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_dependencies(${name} qserver qctl sim_agent learning_curve)
+endforeach()

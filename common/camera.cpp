@@ -1,0 +1,55 @@
+// camera.cpp: pinhole model and camera placement; the derivation is in camera.h.
+#include "camera.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace vbrl {
+
+double focal_length_px(const CameraConfig& config) {
+  const double half_fov_rad = 0.5 * config.hfov_deg * std::numbers::pi / 180.0;
+  return 0.5 * config.image_width_px / std::tan(half_fov_rad);
+}
+
+// The heading h turns the forward axis to (cos h, sin h, 0); the image's right is the heading
+// turned clockwise by 90 deg, (sin h, -cos h, 0); image down is field -z.
+CameraView::CameraView(const CameraConfig& config, const RobotPose& robot)
+    : config_(config), focal_px_(focal_length_px(config)) {
+  const double h_rad = robot.heading_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(h_rad);
+  const double s = std::sin(h_rad);
+  forward_ = {c, s, 0.0};
+  right_ = {s, -c, 0.0};
+  down_ = {0.0, 0.0, -1.0};
+  centre_ = {robot.x + config.forward_offset * c, robot.y + config.forward_offset * s,
+             config.height};
+}
+
+Eigen::Vector3d CameraView::to_camera(const Eigen::Vector3d& field_point) const {
+  const Eigen::Vector3d d = field_point - centre_;
+  return {right_.dot(d), down_.dot(d), forward_.dot(d)};
+}
+
+namespace {
+
+// u = W/2 + f X / Z, v = H/2 + f Y / Z (camera.h).
+Eigen::Vector2d pinhole(const CameraConfig& config, double f, const Eigen::Vector3d& p) {
+  assert(p.z() > 0.0);
+  return {0.5 * config.image_width_px + f * p.x() / p.z(),
+          0.5 * config.image_height_px + f * p.y() / p.z()};
+}
+
+}  // namespace
+
+Eigen::Vector2d CameraView::project_in_front(const Eigen::Vector3d& camera_point) const {
+  return pinhole(config_, focal_px_, camera_point);
+}
+
+std::optional<Eigen::Vector2d> camera_to_pixel(const CameraConfig& config,
+                                               const Eigen::Vector3d& camera_point) {
+  if (camera_point.z() <= kNearPlaneDepth) return std::nullopt;
+  return pinhole(config, focal_length_px(config), camera_point);
+}
+
+}  // namespace vbrl

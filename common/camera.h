@@ -1,0 +1,75 @@
+// camera.h: the robot's camera as a pinhole model: where it sits on the robot and how a point
+// of the field frame lands on the image. Used by scene_projection (hence by the renderer and
+// by the geometric fast path), by the discretiser (image size) and by the tests.
+//
+// Frames. Field frame: see field.h. Camera frame: origin at the optical centre, x to the
+// right of the image, y down, z forward along the optical axis, which is horizontal (no tilt)
+// and points along the robot heading. Image: u to the right, v down, in pixels; pixel (i, j)
+// covers [i, i+1) x [j, j+1), so the image is the rectangle [0, W] x [0, H] and the principal
+// point (W/2, H/2) is the corner shared by the four central pixels.
+//
+// Pinhole projection. A camera-frame point (X, Y, Z) with Z > 0 lies on the ray through the
+// image point at distance f (focal length, pixels) along the axis; by similar triangles
+//   u = W/2 + f X / Z,   v = H/2 + f Y / Z.
+// The horizontal visual angle hfov spans the whole width: the ray at hfov/2 to the right
+// (X/Z = tan(hfov/2)) lands on the right edge u = W, hence f = (W/2) / tan(hfov/2). For the
+// defaults f = 160 / tan(18 deg) = 492.4 px and the vertical visual angle is
+// 2 atan(120 / 492.4) = 27.4 deg. Because the axis is horizontal, the horizon is the row
+// v = H/2 and vertical lines of the field (goal posts) stay vertical in the image.
+#pragma once
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "pose.h"
+
+namespace vbrl {
+
+// Only points at least this deep in front of the optical centre are projected (camera-frame
+// z, field units); polygons are clipped against this plane before projection.
+inline constexpr double kNearPlaneDepth = 0.05;
+
+// The camera's intrinsics and its mounting on the robot. The defaults are the values run.
+struct CameraConfig {
+  int image_width_px = 320;   // W; 320 x 240 keeps the frame cheap to render and segment
+  int image_height_px = 240;  // H; 4:3 like the paper's video camera
+  double hfov_deg = 36.0;     // horizontal visual angle, degrees (paper, section 5.1)
+  // Optical centre above the ground, field units: half the crossbar height (10), so the goal
+  // is seen centred on the horizon; the ground is visible from 5 / tan(13.7 deg) = 20.5
+  // ahead of the camera on, the ball's top (z = 6) at every distance.
+  double height = 5.0;
+  // Optical centre ahead of the robot centre along the heading, on the robot's centre line,
+  // field units: 2 behind the front bumper (the robot is 20 long), so the body is out of view.
+  double forward_offset = 8.0;
+};
+
+double focal_length_px(const CameraConfig& config);  // f = (W/2) / tan(hfov/2), pixels
+
+// The camera placed on a robot at one pose: the rigid transform field frame -> camera frame.
+class CameraView {
+ public:
+  CameraView(const CameraConfig& config, const RobotPose& robot);
+
+  // Camera-frame coordinates (field units) of a field-frame point (field units).
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& field_point) const;
+  // Image point (pixels) of a camera-frame point already known to be in front of the near
+  // plane (Z > kNearPlaneDepth); the hot path of scene_projection.
+  Eigen::Vector2d project_in_front(const Eigen::Vector3d& camera_point) const;
+  const CameraConfig& config() const { return config_; }
+  const Eigen::Vector3d& centre() const { return centre_; }  // optical centre, field frame
+
+ private:
+  CameraConfig config_;
+  double focal_px_;          // f, pixels
+  Eigen::Vector3d centre_;   // optical centre, field frame
+  Eigen::Vector3d right_;    // camera x axis in the field frame
+  Eigen::Vector3d down_;     // camera y axis
+  Eigen::Vector3d forward_;  // camera z axis (the heading)
+};
+
+// Image point (pixels) of a camera-frame point; nullopt unless Z > kNearPlaneDepth.
+std::optional<Eigen::Vector2d> camera_to_pixel(const CameraConfig& config,
+                                               const Eigen::Vector3d& camera_point);
+
+}  // namespace vbrl

@@ -1,0 +1,217 @@
+// dds.h: small RAII wrappers over the Cyclone DDS C API (there is no C++ binding package on
+// Debian 12). Every entity is deleted with its owner; every call is checked on the next line
+// and a failure throws DdsError naming the call and dds_strretcode. Used by qserver,
+// sim_agent, real_agent, qctl and the end-to-end tests.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vbrl.h"
+
+namespace vbrl::dds {
+
+struct DdsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws DdsError("what: <retcode text>") when rc is negative; returns rc otherwise.
+dds_return_t check(dds_return_t rc, const char* what);
+
+// Owns one dds_entity_t (participant, topic, reader, writer, waitset, condition).
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle) : handle_(handle) {}
+  ~Entity() { reset(); }
+  Entity(Entity&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
+  Entity& operator=(Entity&& other) noexcept {
+    if (this != &other) {
+      reset();
+      handle_ = std::exchange(other.handle_, 0);
+    }
+    return *this;
+  }
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  dds_entity_t get() const { return handle_; }
+
+ private:
+  void reset();
+  dds_entity_t handle_ = 0;
+};
+
+// A domain participant. When CYCLONEDDS_URI is unset the domain is created with vbrl's
+// loopback-only configuration (deploy/cyclonedds-loopback.xml), so nothing leaves the host.
+class Participant {
+ public:
+  explicit Participant(dds_domainid_t domain);
+  dds_entity_t get() const { return participant_.get(); }
+  bool uses_default_config() const { return default_config_; }
+
+ private:
+  Entity domain_;
+  Entity participant_;
+  bool default_config_ = false;
+};
+
+// Maps a generated C type to its topic descriptor.
+template <typename T> struct TypeTraits;
+#define VBRL_DDS_TYPE(T) \
+  template <> struct TypeTraits<T> { static const dds_topic_descriptor_t* descriptor() { return &T##_desc; } }
+VBRL_DDS_TYPE(vbrl_msg_StateReport);
+VBRL_DDS_TYPE(vbrl_msg_ActionCommand);
+VBRL_DDS_TYPE(vbrl_msg_MissionRequest);
+VBRL_DDS_TYPE(vbrl_msg_Mission);
+VBRL_DDS_TYPE(vbrl_msg_ControlRequest);
+VBRL_DDS_TYPE(vbrl_msg_ControlReply);
+VBRL_DDS_TYPE(vbrl_msg_ServerStatus);
+#undef VBRL_DDS_TYPE
+
+// Owns a dds_qos_t.
+class Qos {
+ public:
+  Qos() : qos_(dds_create_qos()) {}
+  ~Qos() {
+    if (qos_) dds_delete_qos(qos_);
+  }
+  Qos(Qos&& other) noexcept : qos_(std::exchange(other.qos_, nullptr)) {}
+  Qos(const Qos&) = delete;
+  Qos& operator=(const Qos&) = delete;
+  dds_qos_t* get() const { return qos_; }
+  Qos& reliable() { dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1)); return *this; }
+  Qos& keep_last(int depth) { dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth); return *this; }
+  Qos& transient_local() { dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL); return *this; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+template <typename T>
+Entity make_topic(const Participant& p, const char* name, const Qos& qos) {
+  const dds_entity_t t = dds_create_topic(p.get(), TypeTraits<T>::descriptor(), name, qos.get(), nullptr);
+  check(t, (std::string("dds_create_topic ") + name).c_str());
+  return Entity(t);
+}
+
+template <typename T>
+class Writer {
+ public:
+  Writer(const Participant& p, const char* topic_name, const Qos& qos)
+      : topic_(make_topic<T>(p, topic_name, qos)),
+        writer_(check(dds_create_writer(p.get(), topic_.get(), qos.get(), nullptr), "dds_create_writer")) {}
+  void write(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
+  // Readers currently matched (used to wait for discovery before the first write).
+  std::uint32_t matched() const {
+    dds_publication_matched_status_t st{};
+    check(dds_get_publication_matched_status(writer_.get(), &st), "dds_get_publication_matched_status");
+    return st.current_count;
+  }
+  dds_entity_t get() const { return writer_.get(); }
+
+ private:
+  Entity topic_;
+  Entity writer_;
+};
+
+// A reader whose samples are taken in batches with loans (no copies for fixed-size types).
+// With a handler it also installs a data-available listener, which runs the handler on
+// Cyclone's receive thread: the lowest-latency way to react (no waitset wake-up).
+template <typename T>
+class Reader {
+ public:
+  using Handler = std::function<void(const T&)>;
+
+  Reader(const Participant& p, const char* topic_name, const Qos& qos, Handler on_sample = {})
+      : topic_(make_topic<T>(p, topic_name, qos)), handler_(std::move(on_sample)) {
+    dds_listener_t* listener = nullptr;
+    if (handler_) {
+      listener = dds_create_listener(this);
+      dds_lset_data_available(listener, &Reader::on_data_available);
+    }
+    reader_ = Entity(check(dds_create_reader(p.get(), topic_.get(), qos.get(), listener), "dds_create_reader"));
+    if (listener) dds_delete_listener(listener);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // Takes every available valid sample and calls f on each; returns the number taken.
+  template <typename F>
+  int take_each(F&& f) {
+    int total = 0;
+    for (;;) {
+      void* samples[kBatch] = {nullptr};
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
+      check(n, "dds_take");
+      for (int i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          f(*static_cast<const T*>(samples[i]));
+          ++total;
+        }
+      }
+      if (n > 0) dds_return_loan(reader_.get(), samples, n);
+      if (n < kBatch) return total;
+    }
+  }
+  std::uint32_t matched() const {
+    dds_subscription_matched_status_t st{};
+    check(dds_get_subscription_matched_status(reader_.get(), &st), "dds_get_subscription_matched_status");
+    return st.current_count;
+  }
+  dds_entity_t get() const { return reader_.get(); }
+
+ private:
+  static constexpr int kBatch = 64;
+  static void on_data_available(dds_entity_t, void* arg) {
+    auto* self = static_cast<Reader*>(arg);
+    self->take_each(self->handler_);
+  }
+  Entity topic_;
+  Handler handler_;
+  Entity reader_;
+};
+
+// A waitset over readers (data available) and a guard condition that wakes it for shutdown.
+class WaitSet {
+ public:
+  explicit WaitSet(const Participant& p);
+  void attach_reader(dds_entity_t reader);
+  // Blocks until data is available on an attached reader, wake() is called, or timeout.
+  void wait(std::chrono::milliseconds timeout);
+  void wake();
+
+ private:
+  Entity waitset_;
+  Entity guard_;
+  std::vector<Entity> conditions_;
+};
+
+// Bounded-string helpers for the IDL's string<63> / string<255> fields.
+template <std::size_t N>
+void copy_string(char (&dst)[N], const std::string& src) {
+  const std::size_t n = std::min(src.size(), N - 1);
+  src.copy(dst, n);
+  dst[n] = '\0';
+}
+
+// Polls matched() until it reaches want or the timeout passes; true when matched.
+template <typename E>
+bool wait_for_match(const E& endpoint, std::uint32_t want, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (endpoint.matched() < want) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  return true;
+}
+
+}  // namespace vbrl::dds

@@ -1,0 +1,72 @@
+// discretiser.h: image features (pixels) -> the paper's discrete state (state_space.h), with
+// the memory of the side where a lost object was last seen. Used by sim_agent and real_agent
+// after either vision mode, and by the agreement test.
+//
+// Thresholds are fractions of the image size, so they hold at any resolution; the field-unit
+// meaning below is for the default camera (camera.h: W = 320, H = 240, f = 492.4 px).
+//
+// Position (ball and goal): the centroid's third of the width, L / C / R.
+//
+// Ball size: equivalent diameter D = 2 sqrt(area / pi). A ball of radius r = 3 at depth z
+// spans D = 2 f r / z = 2954 / z px, so
+//   Near when D > 0.35 W = 112 px:   z < 26.4 (within about 20 of the front bumper),
+//   Far  when D < 0.12 W = 38.4 px:  z > 77,
+//   Medium between.
+// Goal size: mean height h = area / (max_x - min_x). The goal (10 high) at depth z spans
+// h = 10 f / z = 4924 / z px, so
+//   Near when h > 0.5 H = 120 px:    z < 41,
+//   Far  when h < 0.2 H = 48 px:     z > 103,
+//   Medium between.
+// Goal orientation: compare the mean heights of the leftmost and rightmost fifths of the goal
+// blob. The nearer post looks taller, so
+//   Lo when left_height > right_height (1 + tau): the left post (x = 75) is nearer, the robot
+//      stands on the left of the goal's centre line (x < 100 seen from the field);
+//   Ro when right_height > left_height (1 + tau): the robot stands on the right (x > 100);
+//   Fo otherwise.
+// The fifths sit about 20 from the goal's centre, so at distance D from it and theta off its
+// normal they differ in depth by about 40 sin(theta) and their height ratio is about
+// 1 + 40 sin(theta) / D: tau = 0.12 turns to Lo / Ro at theta = 10 deg from 60 away,
+// 17 deg from 100 away.
+//
+// Lost sides: when an object is not visible its sub-state is lost-L if it was last seen with
+// centroid_x < W/2, else lost-R. An object never seen since reset() is lost-L (an arbitrary
+// but fixed choice, so the first state of an episode is reproducible).
+#pragma once
+
+#include "camera.h"
+#include "image_features.h"
+#include "state_space.h"
+
+namespace vbrl {
+
+// The discretiser's thresholds; the defaults are the values run (derivations above).
+struct DiscretiserConfig {
+  double ball_near_diameter_frac = 0.35;  // of W: Near above
+  double ball_far_diameter_frac = 0.12;   // of W: Far below
+  double goal_near_height_frac = 0.5;     // of H: Near above
+  double goal_far_height_frac = 0.2;      // of H: Far below
+  double orientation_tau = 0.12;          // relative height difference of the end fifths
+};
+
+class Discretiser {
+ public:
+  Discretiser(const DiscretiserConfig& config, const CameraConfig& camera);
+
+  State discretise(const ImageFeatures& features);  // updates the lost-side memory
+  void reset();                                     // forget where objects were last seen
+
+ private:
+  ImagePos position(const BlobFeatures& blob) const;
+  ImageSize ball_size(const BlobFeatures& ball) const;
+  ImageSize goal_size(const BlobFeatures& goal) const;
+  GoalOrient goal_orientation(const BlobFeatures& goal) const;
+  LostSide side_of(const BlobFeatures& blob) const;
+
+  DiscretiserConfig config_;
+  double width_px_;
+  double height_px_;
+  LostSide ball_last_side_ = LostSide::kLeft;
+  LostSide goal_last_side_ = LostSide::kLeft;
+};
+
+}  // namespace vbrl

@@ -1,0 +1,159 @@
+// polygon2d.cpp: convex polygon clipping and integrals (formulas beside each function).
+#include "polygon2d.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vbrl {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// Twice the signed area, by the shoelace formula sum(x_i y_{i+1} - x_{i+1} y_i).
+double twice_signed_area(const ConvexPolygon& poly) {
+  double sum = 0.0;
+  for (int i = 0, n = poly.size(); i < n; ++i) sum += cross(poly[i], poly[(i + 1) % n]);
+  return sum;
+}
+
+}  // namespace
+
+ConvexPolygon ConvexPolygon::rectangle(double x_min, double y_min, double x_max, double y_max) {
+  ConvexPolygon r;
+  r.push({x_min, y_min});
+  r.push({x_max, y_min});
+  r.push({x_max, y_max});
+  r.push({x_min, y_max});
+  return r;
+}
+
+// Walk the edges prev -> cur with signed distances d = normal . p - offset (inside: d <= 0);
+// an edge that crosses the line contributes its crossing point prev + t (cur - prev) with
+// t = d_prev / (d_prev - d_cur), an inside vertex contributes itself.
+ConvexPolygon clip_half_plane(const ConvexPolygon& poly, const Eigen::Vector2d& normal,
+                              double offset) {
+  ConvexPolygon out;
+  const int n = poly.size();
+  if (n == 0) return out;
+  double d_prev = normal.dot(poly[n - 1]) - offset;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& prev = poly[(i + n - 1) % n];
+    const Eigen::Vector2d& cur = poly[i];
+    const double d_cur = normal.dot(cur) - offset;
+    if ((d_prev <= 0.0) != (d_cur <= 0.0)) out.push(prev + (d_prev / (d_prev - d_cur)) * (cur - prev));
+    if (d_cur <= 0.0) out.push(cur);
+    d_prev = d_cur;
+  }
+  return out;
+}
+
+ConvexPolygon clip_to_strip(const ConvexPolygon& poly, double x_min, double x_max) {
+  return clip_half_plane(clip_half_plane(poly, {-1.0, 0.0}, -x_min), {1.0, 0.0}, x_max);
+}
+
+ConvexPolygon clip_to_rectangle(const ConvexPolygon& poly, double x_min, double y_min,
+                                double x_max, double y_max) {
+  const ConvexPolygon strip = clip_to_strip(poly, x_min, x_max);
+  return clip_half_plane(clip_half_plane(strip, {0.0, -1.0}, -y_min), {0.0, 1.0}, y_max);
+}
+
+// For an edge a -> b the interior of a polygon with positive signed area lies to its left,
+// cross(b - a, p - a) >= 0, i.e. n . p <= n . a with n = (e_y, -e_x), e = b - a. A clipper
+// with negative signed area has its interior to the right: flip n.
+ConvexPolygon intersect(const ConvexPolygon& subject, const ConvexPolygon& clipper) {
+  if (subject.empty() || clipper.empty()) return {};
+  const double orientation = twice_signed_area(clipper) >= 0.0 ? 1.0 : -1.0;
+  ConvexPolygon out = subject;
+  for (int i = 0, n = clipper.size(); i < n && !out.empty(); ++i) {
+    const Eigen::Vector2d& a = clipper[i];
+    const Eigen::Vector2d e = clipper[(i + 1) % n] - a;
+    const Eigen::Vector2d normal = orientation * Eigen::Vector2d(e.y(), -e.x());
+    out = clip_half_plane(out, normal, normal.dot(a));
+  }
+  return out;
+}
+
+// Green's theorem over the boundary, one triangle (origin, p_i, p_{i+1}) per edge with
+// c_i = cross(p_i, p_{i+1}): area = sum c_i / 2, integral of x = sum (x_i + x_{i+1}) c_i / 6,
+// integral of y likewise; dividing by the sign of the area makes it orientation independent.
+AreaMoments area_moments(const ConvexPolygon& poly) {
+  AreaMoments m;
+  for (int i = 0, n = poly.size(); i < n; ++i) {
+    const Eigen::Vector2d& p = poly[i];
+    const Eigen::Vector2d& q = poly[(i + 1) % n];
+    const double c = cross(p, q);
+    m.area += c / 2.0;
+    m.first_x += (p.x() + q.x()) * c / 6.0;
+    m.first_y += (p.y() + q.y()) * c / 6.0;
+  }
+  if (m.area < 0.0) m = AreaMoments{} - m;
+  return m;
+}
+
+double area(const ConvexPolygon& poly) { return std::abs(twice_signed_area(poly)) / 2.0; }
+
+double signed_area(const ConvexPolygon& poly) { return twice_signed_area(poly) / 2.0; }
+
+Eigen::Vector2d centroid(const ConvexPolygon& poly) {
+  const AreaMoments m = area_moments(poly);
+  assert(m.area > 0.0);
+  return m.centroid();
+}
+
+double area_in_strip(const ConvexPolygon& poly, double x_min, double x_max) {
+  return area(clip_to_strip(poly, x_min, x_max));
+}
+
+double min_x(const ConvexPolygon& poly) {
+  assert(poly.size() > 0);
+  double x = poly[0].x();
+  for (int i = 1; i < poly.size(); ++i) x = std::min(x, poly[i].x());
+  return x;
+}
+
+double max_x(const ConvexPolygon& poly) {
+  assert(poly.size() > 0);
+  double x = poly[0].x();
+  for (int i = 1; i < poly.size(); ++i) x = std::max(x, poly[i].x());
+  return x;
+}
+
+// Inside a convex polygon means on the interior side of every edge (see intersect()).
+bool contains(const ConvexPolygon& poly, const Eigen::Vector2d& p, double tolerance) {
+  if (poly.empty()) return false;
+  const double orientation = twice_signed_area(poly) >= 0.0 ? 1.0 : -1.0;
+  for (int i = 0, n = poly.size(); i < n; ++i) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d e = poly[(i + 1) % n] - a;
+    if (orientation * cross(e, p - a) < -tolerance * e.norm()) return false;
+  }
+  return true;
+}
+
+// Every edge spanning x contributes its crossing height (a vertical edge both end points);
+// the slice of a convex polygon is the range of those heights.
+std::optional<VerticalSlice> vertical_slice(const ConvexPolygon& poly, double x) {
+  bool hit = false;
+  VerticalSlice s{0.0, 0.0};
+  auto include = [&](double y) {
+    s = hit ? VerticalSlice{std::min(s.y_low, y), std::max(s.y_high, y)} : VerticalSlice{y, y};
+    hit = true;
+  };
+  for (int i = 0, n = poly.size(); i < n; ++i) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[(i + 1) % n];
+    if ((a.x() - x) * (b.x() - x) > 0.0) continue;
+    if (a.x() == b.x()) {
+      include(a.y());
+      include(b.y());
+    } else {
+      include(a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()));
+    }
+  }
+  if (!hit || poly.empty()) return std::nullopt;
+  return s;
+}
+
+}  // namespace vbrl

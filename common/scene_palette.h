@@ -1,0 +1,17 @@
+// scene_palette.h: the colours the camera renderer paints (BGR, 8 bit per channel) and the
+// noise model reuses for occluders. They are chosen for the blob detector's colour rule
+// (blob_detector.h: a colour is "red" when R exceeds both G and B by a margin, "blue" when B
+// exceeds both R and G): red and blue have a margin of 180 and 140, far above the rule's 60
+// even under the renderer noise's sigma of a few levels; sky grey and field green have none.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace vbrl::palette {
+
+inline const cv::Scalar kSky{170, 170, 170};    // grey wall / sky above the horizon
+inline const cv::Scalar kField{50, 150, 60};    // green carpet below the horizon
+inline const cv::Scalar kGoal{200, 60, 20};     // blue: B - max(G, R) = 140
+inline const cv::Scalar kBall{30, 30, 210};     // red:  R - max(G, B) = 180
+
+}  // namespace vbrl::palette

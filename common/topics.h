@@ -1,0 +1,46 @@
+// topics.h: the vbrl topic names and the QoS of each, with the reason for every policy.
+// This is the wire contract (docs/PROTOCOL.md repeats it for outside clients): any DDS
+// program that uses these names, the types in idl/vbrl.idl and compatible QoS can play
+// agent, server or qctl.
+#pragma once
+
+#include "dds.h"
+
+namespace vbrl::topics {
+
+inline constexpr const char* kState = "vbrl/state";                       // agent -> server
+inline constexpr const char* kAction = "vbrl/action";                     // server -> agent
+inline constexpr const char* kMissionRequest = "vbrl/mission_request";    // agent -> server
+inline constexpr const char* kMission = "vbrl/mission";                   // server -> agent
+inline constexpr const char* kControlRequest = "vbrl/control_request";    // client -> server
+inline constexpr const char* kControlReply = "vbrl/control_reply";        // server -> client
+inline constexpr const char* kStatus = "vbrl/status";                     // server -> all
+
+// Control loop (state, action, mission and their requests): reliable, because a lost
+// report or action stalls that robot until its resend timer fires; volatile, because a
+// late joiner has no use for old steps; keep-last 8 per agent instance, because an agent
+// has at most one step in flight but a terminal report, a resend and the next episode's
+// first report may queue behind each other while the server is busy.
+inline dds::Qos control_loop_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(8);
+  return q;
+}
+
+// Control requests / replies: reliable (a request must not vanish) and keep-last 16 per
+// client, so a burst of requests from one client is answered in order.
+inline dds::Qos control_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(16);
+  return q;
+}
+
+// Status: reliable, transient-local, keep-last 1: a monitor that joins late gets the latest
+// status at once, and only the latest matters.
+inline dds::Qos status_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(1).transient_local();
+  return q;
+}
+
+}  // namespace vbrl::topics

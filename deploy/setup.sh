@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# deploy/setup.sh: installs vbrl's Debian 12 packages if any is missing, then configures and
+# builds (Release) into build/. Safe to run again: it only does what is not done yet.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libopencv-dev
+  libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+if ! cmake --build build -j"$(nproc)" >build/build.log 2>&1; then
+  tail -n 60 build/build.log >&2
+  echo "setup: build failed (full log: build/build.log)" >&2
+  exit 1
+fi
+echo "setup: built build/bin/{qserver,sim_agent,qctl,learning_curve}"

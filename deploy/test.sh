@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# deploy/test.sh: set up if needed, then run every test (ctest: unit tests, vision agreement,
+# determinism, and the end-to-end tests that start real qserver/sim_agent processes, each on
+# its own DDS domain with the loopback-only configuration).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+deploy/setup.sh
+unset CYCLONEDDS_URI  # tests use the loopback-only default configuration
+ctest --test-dir build --output-on-failure -j2 "$@"

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# deploy/train.sh: vbrl's main job. Sets up if needed, then qserver and several simulated
+# robots learn to shoot from scratch with LEM (a progress line every few seconds), then the
+# greedy policy is evaluated on 500 seeded starts at each SPEC difficulty d = 0, 0.3, 0.6, 1
+# and a learning-curve PNG is written. Everything of the run lands in runs/train-<time>/.
+#
+# Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
+# VBRL_PROCS x VBRL_ROBOTS simulated robots (default 2 x 4), VBRL_EPISODES (learning
+# episodes per process, default 3000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
+# (geometric or render, default geometric for learning; evaluation uses the same).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS=0
+deploy/setup.sh
+
+domain=${VBRL_DOMAIN:-42}
+seed=${VBRL_SEED:-1}
+procs=${VBRL_PROCS:-2}
+robots=${VBRL_ROBOTS:-4}
+episodes=${VBRL_EPISODES:-3000}
+eval_episodes=${VBRL_EVAL_EPISODES:-500}
+vision=${VBRL_VISION:-geometric}
+run=runs/train-$(date +%Y%m%d-%H%M%S)
+mkdir -p "$run"
+unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
+
+echo "vbrl: training $((procs * robots)) simulated robots ($procs processes x $robots), $((procs * episodes)) learning episodes, vision $vision, seed $seed, DDS domain $domain"
+build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
+server_pid=$!
+trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
+train_start=$SECONDS
+agents=()
+for i in $(seq 1 "$procs"); do
+  build/bin/sim_agent --domain "$domain" --count "$robots" --episodes "$episodes" --seed "$((seed * 100 + i))" \
+    --vision "$vision" --json >"$run/train-agent-$i.json" &
+  agents+=($!)
+done
+for pid in "${agents[@]}"; do wait "$pid"; done
+train_s=$((SECONDS - train_start))
+echo "vbrl: training finished in ${train_s} s"
+
+results=()
+for d in 0 0.3 0.6 1; do
+  line=$(build/bin/sim_agent --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 \
+    --seed 2026 --vision "$vision" --json | tail -n 1)
+  echo "$line" >"$run/eval-d$d.json"
+  rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")
+  results+=("$(printf 'd = %-4s greedy success %5.1f%%  (%s starts, seed 2026)' "$d" "$(awk -v r="$rate" 'BEGIN{print 100*r}')" "$eval_episodes")")
+done
+
+kill -INT "$server_pid"
+wait "$server_pid" || true
+trap - EXIT
+build/bin/learning_curve --store "$run/vbrl.sqlite" --out "$run/learning_curve.png" --title "vbrl LEM, seed $seed" >/dev/null
+
+echo
+echo "vbrl results ($run)"
+for r in "${results[@]}"; do echo "  $r"; done
+echo "  learning curve: $run/learning_curve.png"
+echo "  store (table, curriculum, episode log): $run/vbrl.sqlite"
+echo "  wall time: training ${train_s} s, whole job ${SECONDS} s"

@@ -1,0 +1,24 @@
+// geometric_camera.h: the fast vision mode. The image features the blob detector would find
+// in the rendered frame, computed analytically from the same clipped polygons
+// (scene_projection.h) without drawing a pixel. Used by sim_agent --vision geometric for
+// training, and by the agreement test against render + detect.
+//
+// Ball: the features of its silhouette polygon B. Goal: the goal polygon G minus the part the
+// ball hides, G n B (the ball is nearer for every ball on the field). Areas, first moments
+// and end-strip areas are additive, so the visible goal's are G's minus those of G n B. Its
+// horizontal extent is that of G \ B: G's, unless the ball covers a whole end column of G,
+// in which case the extent starts where G's columns stop being covered (found by
+// bisection). This matches the detector, which takes the goal as the union of all its blue
+// pieces (the ball may cut it in two). About 2 microseconds per call, no allocation.
+#pragma once
+
+#include "camera.h"
+#include "image_features.h"
+#include "pose.h"
+
+namespace vbrl {
+
+ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
+                                 double ball_x, double ball_y);
+
+}  // namespace vbrl

@@ -1,0 +1,59 @@
+// sim_agent: K simulated robots learning (or being evaluated) against a running qserver.
+// Learning starts come from the server's curriculum; with --eval the server answers
+// greedy actions, learns nothing, and starts are drawn from --seed at --difficulty.
+// With --json the last line of stdout is one JSON object (episodes, goals, success_rate,
+// mean_primitives, misdetection_ratio, ...).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "sim_fleet.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void request_stop(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  vbrl::FleetOptions o;
+  std::string vision = "geometric";
+  bool json = false;
+  CLI::App app{"sim_agent: simulated vbrl robots (Asada et al. shooting task) driven by qserver over DDS"};
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--count", o.count, "robots in this process")->check(CLI::Range(1, 4096));
+  app.add_option("--episodes", o.episodes, "episodes to run, in total over all robots")->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "seed of evaluation starts and vision noise");
+  app.add_option("--vision", vision, "render (OpenCV image + colour segmentation) or geometric (analytic projection)")
+      ->check(CLI::IsMember({"render", "geometric"}));
+  app.add_option("--noise", o.robot.noise, "per-frame probability of a vision disturbance")->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--eval", o.eval, "evaluate the greedy policy: no learning, seeded starts at --difficulty");
+  app.add_option("--difficulty", o.difficulty, "SPEC start difficulty d of evaluation starts")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--repeat-cap", o.robot.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
+  app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default sim-<host>-<pid>)");
+  app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(CLI::PositiveNumber);
+  app.add_flag("--json", json, "print the summary as one JSON object on the last line");
+  CLI11_PARSE(app, argc, argv);
+  o.robot.vision = vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    const vbrl::FleetSummary s = vbrl::run_fleet(o, g_stop);
+    const nlohmann::json j = s.to_json(o);
+    if (json) {
+      std::cout << j.dump() << std::endl;
+    } else {
+      std::cout << "episodes " << s.episodes << " goals " << s.goals << " success " << j["success_rate"].get<double>() * 100.0
+                << "% mean primitives " << j["mean_primitives"].get<double>() << " misdetection "
+                << j["misdetection_ratio"].get<double>() * 100.0 << "% wall " << s.wall_s << " s ("
+                << j["exchanges_per_s"].get<double>() << " exchanges/s)" << std::endl;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("sim_agent: {}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,265 @@
+// learner.cpp: validation, the per-agent step protocol, equation (3), episode bookkeeping.
+#include "learner.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+namespace vbrl {
+namespace {
+
+constexpr std::uint64_t kMissionStream = 0x9e3779b97f4a7c15ull;  // separates the two RNG streams
+
+std::string rng_to_string(const std::mt19937_64& rng) {
+  std::ostringstream out;
+  out << rng;
+  return out.str();
+}
+void rng_from_string(std::mt19937_64& rng, const std::string& s) {
+  std::istringstream in(s);
+  in >> rng;
+  if (!in) throw std::runtime_error("bad RNG state in store");
+}
+
+}  // namespace
+
+nlohmann::json to_json(const LearnerConfig& c) {
+  return {{"alpha", c.alpha},
+          {"gamma", c.gamma},
+          {"seed", c.seed},
+          {"epsilon_start", c.exploration.start},
+          {"epsilon_floor", c.exploration.floor},
+          {"epsilon_decay_episodes", c.exploration.decay_episodes},
+          {"curriculum", curriculum_name(c.curriculum.kind)},
+          {"stages", c.curriculum.stages},
+          {"stage_window", c.curriculum.window},
+          {"advance_success", c.curriculum.advance_success}};
+}
+
+Learner::Learner(const LearnerConfig& config)
+    : config_(config),
+      curriculum_(config.curriculum),
+      explore_rng_(config.seed),
+      mission_rng_(config.seed ^ kMissionStream) {
+  if (!(config.alpha > 0.0 && config.alpha <= 1.0)) throw std::invalid_argument("alpha must be in (0, 1]");
+  if (!(config.gamma >= 0.0 && config.gamma < 1.0)) throw std::invalid_argument("gamma must be in [0, 1)");
+}
+
+double Learner::epsilon() const { return exploration_rate(config_.exploration, curriculum_.episodes_at_stage()); }
+
+std::string Learner::validate(const StateMsg& m) const {
+  if (m.agent_id.empty()) return "empty agent_id";
+  if (!valid_state_index(m.state)) return "state out of range";
+  if (!std::isfinite(m.reward)) return "non-finite reward";
+  if (m.reward < 0.0 || m.reward > 1.0) return "reward out of range";
+  if (m.mode != 0 && m.mode != 1) return "unknown mode";
+  if (m.terminated && m.truncated) return "both terminated and truncated";
+  if (m.seq == 0 && (m.terminated || m.truncated || m.reward != 0.0)) return "episode start with an outcome";
+  return {};
+}
+
+Answer Learner::reject(const std::string& why) {
+  ++rejected_[why];
+  return {std::nullopt, why};
+}
+
+Answer Learner::on_state(const StateMsg& m) {
+  if (std::string why = validate(m); !why.empty()) return reject(why);
+  auto [it, fresh] = agents_.try_emplace(m.agent_id);
+  AgentRecord& rec = it->second;
+  if (m.seq == 0) return begin_episode(rec, m);
+  if (fresh || m.episode != rec.episode || !rec.in_episode) {
+    // An agent mid-episode the server has no record of (the server restarted, or the
+    // report is from a finished episode): nothing to update, answer so the robot goes on.
+    if (m.terminated || m.truncated) return reject("unknown agent or episode");
+    ++rejected_["unknown agent or episode"];
+    rec.episode = m.episode;
+    rec.seq = m.seq;
+    rec.eval = m.mode == 1;
+    rec.in_episode = true;
+    rec.episode_stage = -1;
+    Answer a = act(rec, int(m.state));
+    a.rejected = "unknown agent or episode";
+    return a;
+  }
+  if (m.seq == rec.seq) {  // a resend: the action was lost or late; answer it again
+    ++duplicates_;
+    return {rec.last_action, {}};
+  }
+  if (m.seq != rec.seq + 1 || !rec.last_action) return reject("out-of-order seq");
+  if ((m.mode == 1) != rec.eval) return reject("mode changed within an episode");
+  rec.seq = m.seq;
+  rec.primitives += m.primitives;
+  if (!rec.eval) learn(rec, m);
+  if (m.terminated || m.truncated) {
+    finish(rec, m);
+    return {};
+  }
+  return act(rec, int(m.state));
+}
+
+Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
+  if (rec.in_episode && rec.episode == m.episode && rec.seq == 0) {
+    ++duplicates_;
+    return {rec.last_action, {}};
+  }
+  if (rec.in_episode) ++abandoned_;
+  rec.episode = m.episode;
+  rec.seq = 0;
+  rec.eval = m.mode == 1;
+  rec.in_episode = true;
+  rec.actions = rec.primitives = 0;
+  const bool has_mission = !rec.eval && rec.mission && rec.mission->episode == m.episode;
+  rec.episode_stage = has_mission ? rec.mission->stage : -1;
+  rec.episode_difficulty = has_mission ? rec.mission->difficulty : -1.0;
+  return act(rec, int(m.state));
+}
+
+Answer Learner::act(AgentRecord& rec, int state) {
+  const int a = choose_action(state, rec.eval);
+  rec.last_state = state;
+  rec.last_action = a;
+  ++rec.actions;
+  return {a, {}};
+}
+
+// One update of equation (3) for the step in flight. A capped action (the state never
+// changed within the repetition cap) is the transition s -> s with reward 0; a truncated
+// episode bootstraps from Q(s', .) because the task did not end, only the clock did.
+void Learner::learn(AgentRecord& rec, const StateMsg& m) {
+  const Transition t{*rec.last_state, *rec.last_action, m.reward, int(m.state), m.terminated};
+  table_.update(t, config_.alpha, config_.gamma);
+  ++updates_;
+}
+
+void Learner::finish(AgentRecord& rec, const StateMsg& m) {
+  const bool goal = m.terminated && m.reward > 0.0;
+  EpisodeRecord r;
+  r.agent_id = m.agent_id;
+  r.episode = m.episode;
+  r.eval = rec.eval;
+  r.stage = rec.episode_stage;
+  r.difficulty = rec.episode_difficulty;
+  r.goal = goal;
+  r.truncated = m.truncated;
+  r.actions = rec.actions;
+  r.primitives = rec.primitives;
+  r.epsilon = rec.eval ? 0.0 : epsilon();
+  r.wall_s = wall_s_;
+  finished_.push_back(r);
+  if (rec.eval) {
+    ++eval_episodes_;
+    eval_goals_ += goal;
+  } else {
+    ++learn_episodes_;
+    learn_goals_ += goal;
+    if (rec.episode_stage >= 0) curriculum_.record(rec.episode_stage, goal);
+  }
+  rec.in_episode = false;
+  rec.last_action.reset();
+  rec.last_state.reset();
+}
+
+int Learner::choose_action(int state, bool eval) {
+  if (eval) return greedy_deterministic(state);
+  if (std::uniform_real_distribution<double>(0.0, 1.0)(explore_rng_) < epsilon()) {
+    return std::uniform_int_distribution<int>(0, kNumActions - 1)(explore_rng_);
+  }
+  return table_.greedy(state, explore_rng_);
+}
+
+int Learner::greedy_deterministic(int state) const {
+  const double best = table_.max_value(state);
+  int ties[kNumActions];
+  int n = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    if (table_.value(state, a) == best) ties[n++] = a;
+  }
+  // A fixed rotation per state: deterministic, and an untrained state does not always "FF".
+  return ties[(state * 7) % n];
+}
+
+std::optional<MissionAnswer> Learner::on_mission_request(const std::string& agent_id, std::uint32_t episode, std::string* why) {
+  if (agent_id.empty()) {
+    ++rejected_["empty agent_id"];
+    if (why) *why = "empty agent_id";
+    return std::nullopt;
+  }
+  AgentRecord& rec = agents_[agent_id];
+  MissionGrant grant{episode, curriculum_.stage(), curriculum_.difficulty()};
+  if (rec.mission && rec.mission->episode == episode) grant = *rec.mission;  // a resend
+  rec.mission = grant;
+  return MissionAnswer{grant.stage, grant.difficulty, sample_start(grant.difficulty, mission_rng_)};
+}
+
+void Learner::replace_table(const QValues& q) {
+  if (!q.allFinite()) throw std::invalid_argument("table has a non-finite value");
+  table_.replace(q);
+}
+
+Checkpoint Learner::checkpoint() const {
+  Checkpoint c;
+  c.q = table_.values();
+  c.curriculum = curriculum_.to_json();
+  c.counters = {{"learn_episodes", learn_episodes_},
+                {"learn_goals", learn_goals_},
+                {"updates", updates_},
+                {"wall_s", wall_s_},
+                {"explore_rng", rng_to_string(explore_rng_)},
+                {"mission_rng", rng_to_string(mission_rng_)}};
+  c.config = to_json(config_);
+  return c;
+}
+
+void Learner::restore(const Checkpoint& c) {
+  replace_table(c.q);
+  curriculum_.restore(c.curriculum);
+  try {
+    learn_episodes_ = c.counters.at("learn_episodes").get<std::uint64_t>();
+    learn_goals_ = c.counters.at("learn_goals").get<std::uint64_t>();
+    updates_ = c.counters.at("updates").get<std::uint64_t>();
+    wall_offset_s_ = wall_s_ = c.counters.at("wall_s").get<double>();
+    rng_from_string(explore_rng_, c.counters.at("explore_rng").get<std::string>());
+    rng_from_string(mission_rng_, c.counters.at("mission_rng").get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("bad counters document in store: ") + e.what());
+  }
+}
+
+std::vector<EpisodeRecord> Learner::drain_finished() {
+  std::vector<EpisodeRecord> out;
+  out.swap(finished_);
+  return out;
+}
+
+std::uint64_t Learner::rejected_total() const {
+  std::uint64_t n = 0;
+  for (const auto& [why, count] : rejected_) n += count;
+  return n;
+}
+
+nlohmann::json Learner::status() const {
+  return {{"learn_episodes", learn_episodes_},
+          {"learn_goals", learn_goals_},
+          {"learn_success_rate", learn_episodes_ ? double(learn_goals_) / double(learn_episodes_) : 0.0},
+          {"eval_episodes", eval_episodes_},
+          {"eval_goals", eval_goals_},
+          {"updates", updates_},
+          {"stage", curriculum_.stage()},
+          {"stage_count", curriculum_.stage_count()},
+          {"stage_difficulty", curriculum_.difficulty()},
+          {"stage_success", curriculum_.window_success()},
+          {"episodes_at_stage", curriculum_.episodes_at_stage()},
+          {"epsilon", epsilon()},
+          {"agents", agents_.size()},
+          {"duplicates", duplicates_},
+          {"abandoned_episodes", abandoned_},
+          {"rejected", rejected_},
+          {"rejected_total", rejected_total()},
+          {"table_hash", table_.hash()},
+          {"wall_s", wall_s_},
+          {"config", to_json(config_)}};
+}
+
+}  // namespace vbrl

@@ -1,0 +1,122 @@
+// learner.h: the server's learning loop, independent of DDS so it can be tested directly.
+// It owns the Q table, exploration, the curriculum and every agent's record; qserver feeds
+// it the agents' messages (under one mutex) and sends back what it answers.
+//
+// One step, in the order the paper's algorithm lists it (section 2):
+//   1. s  <- the state the agent reported last time (its record)
+//   2. a  <- epsilon-greedy in Q(s, .)          (answered in the previous call)
+//   3. s', r <- this report (after the agent repeated a until the state changed)
+//   4. Q(s, a) updated by equation (3)           (QTable::update)
+//   5. the greedy policy follows from Q           (QTable::greedy)
+// Evaluation episodes (mode EVAL) are answered greedily and change nothing learned.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "agent_record.h"
+#include "curriculum.h"
+#include "episode_record.h"
+#include "exploration.h"
+#include "q_table.h"
+#include "start_sampler.h"
+#include "store.h"
+
+namespace vbrl {
+
+struct LearnerConfig {
+  double alpha = 0.25;  // learning rate of equation (3); the paper leaves it open
+  double gamma = 0.8;   // discount, the paper's value
+  std::uint64_t seed = 1;
+  ExplorationConfig exploration;
+  CurriculumConfig curriculum;
+};
+nlohmann::json to_json(const LearnerConfig& c);
+
+// One StateReport, decoded from the wire (see idl/vbrl.idl).
+struct StateMsg {
+  std::string agent_id;
+  std::uint32_t episode = 0;
+  std::uint32_t seq = 0;
+  long long state = 0;
+  double reward = 0;
+  bool terminated = false;
+  bool truncated = false;
+  bool capped = false;
+  std::uint32_t primitives = 0;
+  int mode = 0;  // 0 learn, 1 eval
+};
+
+struct Answer {
+  std::optional<int> action;  // send this action (absent: nothing to send)
+  std::string rejected;       // why the message was rejected, empty if accepted
+};
+
+struct MissionAnswer {
+  int stage;
+  double difficulty;
+  StartConfig start;
+};
+
+class Learner {
+ public:
+  explicit Learner(const LearnerConfig& config);
+
+  Answer on_state(const StateMsg& msg);
+  std::optional<MissionAnswer> on_mission_request(const std::string& agent_id, std::uint32_t episode, std::string* why);
+
+  // Greedy action for qctl/eval: deterministic, ties broken by a fixed per-state rule.
+  int greedy_deterministic(int state) const;
+  double epsilon() const;
+  const QTable& table() const { return table_; }
+  const Curriculum& curriculum() const { return curriculum_; }
+  const LearnerConfig& config() const { return config_; }
+
+  // Replaces the table (qctl load); refuses a table with a non-finite value.
+  void replace_table(const QValues& q);
+  Checkpoint checkpoint() const;
+  void restore(const Checkpoint& c);  // throws std::runtime_error on a bad document
+
+  std::vector<EpisodeRecord> drain_finished();  // episodes ended since the last drain
+  nlohmann::json status() const;
+  void set_wall_clock(double seconds_since_store_created) { wall_s_ = seconds_since_store_created; }
+  double wall_offset() const { return wall_offset_s_; }
+  std::uint64_t learn_episodes() const { return learn_episodes_; }
+  std::uint64_t learn_goals() const { return learn_goals_; }
+  std::uint64_t eval_episodes() const { return eval_episodes_; }
+  std::uint64_t eval_goals() const { return eval_goals_; }
+  std::uint64_t updates() const { return updates_; }
+  std::uint64_t rejected_total() const;
+  std::size_t agent_count() const { return agents_.size(); }
+
+ private:
+  std::string validate(const StateMsg& m) const;
+  Answer reject(const std::string& why);
+  Answer begin_episode(AgentRecord& rec, const StateMsg& m);
+  Answer act(AgentRecord& rec, int state);
+  void learn(AgentRecord& rec, const StateMsg& m);
+  void finish(AgentRecord& rec, const StateMsg& m);
+  int choose_action(int state, bool eval);
+
+  LearnerConfig config_;
+  QTable table_;
+  Curriculum curriculum_;
+  std::mt19937_64 explore_rng_;
+  std::mt19937_64 mission_rng_;
+  std::unordered_map<std::string, AgentRecord> agents_;
+  std::vector<EpisodeRecord> finished_;
+  std::map<std::string, std::uint64_t> rejected_;  // reason -> count
+  std::uint64_t learn_episodes_ = 0, learn_goals_ = 0;
+  std::uint64_t eval_episodes_ = 0, eval_goals_ = 0;
+  std::uint64_t updates_ = 0, duplicates_ = 0, abandoned_ = 0;
+  double wall_s_ = 0;         // seconds since the store was created, set by the server
+  double wall_offset_s_ = 0;  // wall_s at the last restore
+};
+
+}  // namespace vbrl

@@ -1,0 +1,41 @@
+// q_table.cpp: equation (3), greedy selection with random tie-breaking, table hash.
+#include "q_table.h"
+
+#include <cassert>
+#include <cstring>
+
+namespace vbrl {
+
+double QTable::update(const Transition& t, double alpha, double gamma) {
+  assert(valid_state_index(t.state) && valid_action_index(t.action));
+  assert(t.terminal || valid_state_index(t.next_state));
+  const double bootstrap = t.terminal ? 0.0 : max_value(t.next_state);
+  double& q = values_(t.state, t.action);
+  const double td_error = t.reward + gamma * bootstrap - q;
+  // Q(s,a) <- (1 - alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a'))
+  q = (1.0 - alpha) * q + alpha * (t.reward + gamma * bootstrap);
+  return td_error;
+}
+
+int QTable::greedy(int state, std::mt19937_64& rng) const {
+  assert(valid_state_index(state));
+  const double best = max_value(state);
+  int ties[kNumActions];
+  int n = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    if (values_(state, a) == best) ties[n++] = a;
+  }
+  if (n == 1) return ties[0];
+  return ties[std::uniform_int_distribution<int>(0, n - 1)(rng)];
+}
+
+std::uint64_t QTable::hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values_.data());
+  for (std::size_t i = 0; i < sizeof(double) * values_.size(); ++i) {
+    h = (h ^ bytes[i]) * 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace vbrl

@@ -1,0 +1,52 @@
+// q_table.h: the action-value function Q(s, a) over the paper's 319 states x 9 actions, and
+// the one-step Q-learning update of equation (3). Owned by the server's Learner; the store
+// persists it, qctl reads it.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+
+#include "action_space.h"
+#include "state_space.h"
+
+namespace vbrl {
+
+// Row s holds Q(s, .) for the 9 actions (row-major so a state's values are contiguous).
+using QValues = Eigen::Matrix<double, kNumStates, kNumActions, Eigen::RowMajor>;
+
+struct Transition {
+  int state;        // s, 0..318
+  int action;       // a, 0..8
+  double reward;    // r, finite
+  int next_state;   // s', 0..318 (ignored when terminal)
+  bool terminal;    // the episode ended in s': no bootstrap from Q(s', .)
+};
+
+class QTable {
+ public:
+  QTable() { values_.setZero(); }  // the paper: "usually 0"
+  explicit QTable(const QValues& values) : values_(values) {}
+
+  // Equation (3): Q(s,a) <- (1 - alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a')).
+  // At a terminal s' the bootstrap term is 0 (no return follows the end of an episode).
+  // Returns the TD error r + gamma max Q(s') - Q(s,a) before the update.
+  double update(const Transition& t, double alpha, double gamma);
+
+  // Greedy action; ties broken uniformly at random with rng so an all-zero row is not
+  // always "FF" (an untrained table would otherwise drive every robot straight ahead).
+  int greedy(int state, std::mt19937_64& rng) const;
+  double max_value(int state) const { return values_.row(state).maxCoeff(); }
+  double value(int state, int action) const { return values_(state, action); }
+
+  const QValues& values() const { return values_; }
+  void replace(const QValues& values) { values_ = values; }
+
+  // FNV-1a over the raw bytes of every value: equal hashes mean bit-identical tables.
+  std::uint64_t hash() const;
+
+ private:
+  QValues values_;
+};
+
+}  // namespace vbrl

@@ -1,0 +1,155 @@
+// qctl: asks a running qserver over DDS (topics vbrl/control_request and
+// vbrl/control_reply, correlated by client_id + request_id).
+//   qctl status                       counters, curriculum stage, exploration rate
+//   qctl policy --state "ball(C,F) goal(C,F,Fo)"   Q values and the greedy action
+//   qctl table                        every state's Q values and greedy action
+//   qctl save [--path FILE]           checkpoint to the server's store (or to FILE)
+//   qctl load FILE                    replace the server's table by FILE's
+// --json prints the reply as one JSON object instead of text.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+#include "action_space.h"
+#include "dds.h"
+#include "state_space.h"
+#include "topics.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Reply {
+  bool ok = false;
+  std::string error;
+  std::vector<double> q;
+  nlohmann::json json;
+};
+
+Reply ask(int domain, std::uint8_t kind, int state, const std::string& path, std::chrono::milliseconds timeout) {
+  vbrl::dds::Participant participant(domain);
+  vbrl::dds::Writer<vbrl_msg_ControlRequest> writer(participant, vbrl::topics::kControlRequest, vbrl::topics::control_qos());
+  vbrl::dds::Reader<vbrl_msg_ControlReply> reader(participant, vbrl::topics::kControlReply, vbrl::topics::control_qos());
+  // Both directions must be matched, or the request or its reply is lost to discovery.
+  if (!vbrl::dds::wait_for_match(writer, 1, timeout) || !vbrl::dds::wait_for_match(reader, 1, timeout)) {
+    throw std::runtime_error("no qserver answered on DDS domain " + std::to_string(domain) + " within " +
+                             std::to_string(timeout.count()) + " ms");
+  }
+  vbrl_msg_ControlRequest req{};
+  const std::string client = "qctl-" + std::to_string(::getpid());
+  vbrl::dds::copy_string(req.client_id, client);
+  req.request_id = std::random_device{}();
+  req.kind = kind;
+  req.state = static_cast<std::int16_t>(state);
+  vbrl::dds::copy_string(req.path, path);
+  writer.write(req);
+
+  vbrl::dds::WaitSet waitset(participant);
+  waitset.attach_reader(reader.get());
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::optional<Reply> reply;
+  while (!reply && std::chrono::steady_clock::now() < deadline) {
+    waitset.wait(100ms);
+    reader.take_each([&](const vbrl_msg_ControlReply& r) {
+      if (r.request_id != req.request_id || client != r.client_id) return;
+      Reply out;
+      out.ok = r.ok;
+      out.error = r.error;
+      out.q.assign(r.q._buffer, r.q._buffer + r.q._length);
+      out.json = nlohmann::json::parse(r.json ? r.json : "{}", nullptr, false);
+      reply = std::move(out);
+    });
+  }
+  if (!reply) throw std::runtime_error("qserver did not reply within " + std::to_string(timeout.count()) + " ms");
+  if (!reply->ok) throw std::runtime_error("qserver refused: " + reply->error);
+  return *reply;
+}
+
+void print_row(int state, const double* q, int greedy) {
+  std::cout << std::left << std::setw(30) << vbrl::state_label(state) << std::right << std::fixed << std::setprecision(4);
+  for (int a = 0; a < vbrl::kNumActions; ++a) std::cout << ' ' << std::setw(7) << q[a];
+  std::cout << "  -> " << vbrl::action_label(greedy) << '\n';
+}
+
+int argmax(const double* q) { return int(std::max_element(q, q + vbrl::kNumActions) - q); }
+
+void print_header() {
+  std::cout << std::left << std::setw(30) << "state" << std::right;
+  for (int a = 0; a < vbrl::kNumActions; ++a) std::cout << ' ' << std::setw(7) << vbrl::action_label(a);
+  std::cout << "  greedy\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int domain = 0;
+  bool json = false;
+  int timeout_ms = 5000;
+  std::string state_label, save_path, load_path;
+  CLI::App app{"qctl: ask a running vbrl qserver over DDS"};
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_flag("--json", json, "print the reply as JSON");
+  app.add_option("--timeout-ms", timeout_ms, "how long to wait for the server")->check(CLI::PositiveNumber);
+  app.require_subcommand(1);
+  app.fallthrough();  // --json, --domain, --timeout-ms also after the subcommand
+  auto* status = app.add_subcommand("status", "counters, curriculum stage, exploration rate");
+  auto* policy = app.add_subcommand("policy", "Q values and greedy action of one state");
+  policy->add_option("--state", state_label, "state label, e.g. \"ball(C,F) goal(C,F,Fo)\", or an index 0..318")->required();
+  auto* table = app.add_subcommand("table", "all 319 states' Q values and greedy actions");
+  auto* save = app.add_subcommand("save", "checkpoint the table and curriculum");
+  save->add_option("--path", save_path, "another SQLite file to save into (default: the server's store)");
+  auto* load = app.add_subcommand("load", "replace the server's table by another store's");
+  load->add_option("file", load_path, "SQLite store to read the table from")->required();
+  CLI11_PARSE(app, argc, argv);
+  const std::chrono::milliseconds timeout(timeout_ms);
+
+  try {
+    if (*status) {
+      const Reply r = ask(domain, vbrl_msg_REQ_STATUS, 0, {}, timeout);
+      std::cout << (json ? r.json.dump() : r.json.dump(2)) << '\n';
+    } else if (*policy) {
+      std::optional<int> s = vbrl::parse_state_label(state_label);
+      if (!s && !state_label.empty() && std::all_of(state_label.begin(), state_label.end(), ::isdigit)) s = std::stoi(state_label);
+      if (!s || !vbrl::valid_state_index(*s)) throw std::invalid_argument("unknown state '" + state_label + "' (labels look like \"ball(C,F) goal(C,F,Fo)\")");
+      const Reply r = ask(domain, vbrl_msg_REQ_POLICY, *s, {}, timeout);
+      if (json) {
+        nlohmann::json out = r.json;
+        for (int a = 0; a < vbrl::kNumActions; ++a) out["q"][vbrl::action_label(a)] = r.q.at(a);
+        std::cout << out.dump() << '\n';
+      } else {
+        print_header();
+        print_row(*s, r.q.data(), *vbrl::parse_action_label(r.json.at("greedy").get<std::string>()));
+      }
+    } else if (*table) {
+      const Reply r = ask(domain, vbrl_msg_REQ_TABLE, 0, {}, timeout);
+      if (r.q.size() != std::size_t(vbrl::kNumStates * vbrl::kNumActions)) throw std::runtime_error("table reply has the wrong size");
+      if (json) {
+        nlohmann::json out = {{"table_hash", r.json.value("table_hash", 0ull)}, {"states", nlohmann::json::array()}};
+        for (int s = 0; s < vbrl::kNumStates; ++s) {
+          const double* q = &r.q[s * vbrl::kNumActions];
+          out["states"].push_back({{"state", s}, {"label", vbrl::state_label(s)}, {"q", std::vector<double>(q, q + vbrl::kNumActions)},
+                                   {"greedy", vbrl::action_label(argmax(q))}});
+        }
+        std::cout << out.dump() << '\n';
+      } else {
+        print_header();
+        for (int s = 0; s < vbrl::kNumStates; ++s) print_row(s, &r.q[s * vbrl::kNumActions], argmax(&r.q[s * vbrl::kNumActions]));
+      }
+    } else if (*save) {
+      const Reply r = ask(domain, vbrl_msg_REQ_SAVE, 0, save_path, timeout);
+      std::cout << (json ? r.json.dump() : "saved to " + r.json.value("saved", std::string())) << '\n';
+    } else if (*load) {
+      const Reply r = ask(domain, vbrl_msg_REQ_LOAD, 0, load_path, timeout);
+      std::cout << (json ? r.json.dump() : "loaded " + load_path) << '\n';
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "qctl: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

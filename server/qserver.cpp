@@ -1,0 +1,58 @@
+// qserver: the central Q-learning server. Owns the Q table and the curriculum, answers
+// every agent's state with an action over DDS, and keeps everything in a SQLite store; it
+// resumes from the store when restarted. Runs until SIGINT or SIGTERM, then checkpoints.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <ctime>
+
+#include "server_node.h"
+
+int main(int argc, char** argv) {
+  vbrl::ServerOptions options;
+  vbrl::LearnerConfig config;
+  std::string curriculum = "lem";
+  CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
+  app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
+  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--gamma", config.gamma, "discount factor of equation (3)")->check(CLI::Range(0.0, 0.9999999));
+  app.add_option("--alpha", config.alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
+      ->check(CLI::IsMember({"lem", "uniform"}));
+  app.add_option("--seed", config.seed, "seed of exploration and mission draws");
+  app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
+  app.add_option("--stage-window", config.curriculum.window, "episodes judged before a stage can advance")->check(CLI::PositiveNumber);
+  app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  config.curriculum.kind = curriculum == "lem" ? vbrl::CurriculumKind::kLem : vbrl::CurriculumKind::kUniform;
+
+  // Block the stop signals before DDS starts its threads, then wait for them here: no
+  // handler runs, so nothing async-signal-unsafe can happen.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  try {
+    vbrl::ServerNode node(options, config);
+    const timespec period{static_cast<time_t>(options.progress_period_s),
+                          static_cast<long>((options.progress_period_s - static_cast<time_t>(options.progress_period_s)) * 1e9)};
+    for (;;) {
+      const int sig = sigtimedwait(&stop_signals, nullptr, &period);
+      const bool stop = sig == SIGINT || sig == SIGTERM;
+      node.tick(stop);
+      spdlog::info("{}", node.progress_line());
+      if (stop) {
+        spdlog::info("signal {}: checkpoint saved, stopping", sig);
+        return 0;
+      }
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("qserver: {}", e.what());
+    return 1;
+  }
+}

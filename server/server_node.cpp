@@ -1,0 +1,211 @@
+// server_node.cpp: DDS listeners -> Learner -> DDS writers, and the periodic tick.
+#include "server_node.h"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstring>
+
+namespace vbrl {
+namespace {
+
+// A bounded IDL string from the wire is not trusted to be NUL-terminated.
+template <std::size_t N>
+std::string from_wire(const char (&s)[N]) {
+  return std::string(s, strnlen(s, N));
+}
+
+bool is_power_of_two(std::uint64_t n) { return n && !(n & (n - 1)); }
+
+}  // namespace
+
+ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config)
+    : options_(options),
+      learner_(config),
+      store_(options.store_path),
+      server_id_(fmt::format("qserver-{}", ::getpid())),
+      started_(std::chrono::steady_clock::now()),
+      last_checkpoint_(started_),
+      participant_(options.domain),
+      action_writer_(participant_, topics::kAction, topics::control_loop_qos()),
+      mission_writer_(participant_, topics::kMission, topics::control_loop_qos()),
+      reply_writer_(participant_, topics::kControlReply, topics::control_qos()),
+      status_writer_(participant_, topics::kStatus, topics::status_qos()) {
+  if (auto saved = store_.load_checkpoint()) {
+    learner_.restore(*saved);
+    spdlog::info("resumed from {}: {} learning episodes, stage {}/{}, table hash {:016x}", store_.path(),
+                 learner_.learn_episodes(), learner_.curriculum().stage() + 1, learner_.curriculum().stage_count(),
+                 learner_.table().hash());
+  } else {
+    spdlog::info("new store {}", store_.path());
+  }
+  spdlog::info("config {}", to_json(config).dump());
+  state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
+      participant_, topics::kState, topics::control_loop_qos(), [this](const auto& m) { on_state(m); });
+  mission_reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
+      participant_, topics::kMissionRequest, topics::control_loop_qos(), [this](const auto& m) { on_mission_request(m); });
+  control_reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
+      participant_, topics::kControlRequest, topics::control_qos(), [this](const auto& m) { on_control(m); });
+  spdlog::info("listening on DDS domain {} ({})", options.domain,
+               participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI");
+}
+
+ServerNode::~ServerNode() {
+  // Stop the listeners before the learner and store go away.
+  control_reader_.reset();
+  mission_reader_.reset();
+  state_reader_.reset();
+}
+
+void ServerNode::on_state(const vbrl_msg_StateReport& m) {
+  StateMsg s{from_wire(m.agent_id), m.episode, m.seq, m.state, m.reward, m.terminated, m.truncated,
+             m.capped, m.primitives, m.mode};
+  std::lock_guard lock(mutex_);
+  const Answer a = learner_.on_state(s);
+  if (!a.rejected.empty()) {
+    const std::uint64_t n = learner_.rejected_total();
+    if (is_power_of_two(n)) spdlog::warn("rejected report from '{}' ep {} seq {}: {} ({} rejected so far)", s.agent_id, s.episode, s.seq, a.rejected, n);
+  }
+  if (!a.action) return;
+  vbrl_msg_ActionCommand cmd{};
+  std::memcpy(cmd.agent_id, m.agent_id, sizeof cmd.agent_id);
+  cmd.agent_id[sizeof cmd.agent_id - 1] = '\0';
+  cmd.episode = m.episode;
+  cmd.seq = m.seq;
+  cmd.action = static_cast<std::uint8_t>(*a.action);
+  action_writer_.write(cmd);
+}
+
+void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
+  std::lock_guard lock(mutex_);
+  std::string why;
+  const auto mission = learner_.on_mission_request(from_wire(m.agent_id), m.episode, &why);
+  if (!mission) {
+    spdlog::warn("rejected mission request: {}", why);
+    return;
+  }
+  vbrl_msg_Mission out{};
+  std::memcpy(out.agent_id, m.agent_id, sizeof out.agent_id);
+  out.agent_id[sizeof out.agent_id - 1] = '\0';
+  out.episode = m.episode;
+  out.stage = static_cast<std::uint16_t>(mission->stage);
+  out.difficulty = mission->difficulty;
+  out.robot_x = mission->start.robot.x;
+  out.robot_y = mission->start.robot.y;
+  out.robot_heading_deg = mission->start.robot.heading_deg;
+  out.ball_x = mission->start.ball_x;
+  out.ball_y = mission->start.ball_y;
+  mission_writer_.write(out);
+}
+
+void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q,
+                       const std::string& json) {
+  vbrl_msg_ControlReply r{};
+  std::memcpy(r.client_id, m.client_id, sizeof r.client_id);
+  r.client_id[sizeof r.client_id - 1] = '\0';
+  r.request_id = m.request_id;
+  r.ok = ok;
+  dds::copy_string(r.error, error);
+  r.q._buffer = q.data();
+  r.q._length = r.q._maximum = static_cast<std::uint32_t>(q.size());
+  r.q._release = false;
+  r.json = const_cast<char*>(json.c_str());
+  reply_writer_.write(r);
+}
+
+void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
+  std::lock_guard lock(mutex_);
+  const QValues& q = learner_.table().values();
+  try {
+    switch (m.kind) {
+      case vbrl_msg_REQ_STATUS:
+        reply(m, true, {}, {}, learner_.status().dump());
+        return;
+      case vbrl_msg_REQ_POLICY: {
+        if (!valid_state_index(m.state)) throw std::invalid_argument("state " + std::to_string(m.state) + " out of range [0, 319)");
+        std::vector<double> row(q.row(m.state).data(), q.row(m.state).data() + kNumActions);
+        const int greedy = learner_.greedy_deterministic(m.state);
+        reply(m, true, {}, row, nlohmann::json{{"state", m.state}, {"label", state_label(m.state)}, {"greedy", action_label(greedy)}}.dump());
+        return;
+      }
+      case vbrl_msg_REQ_TABLE:
+        reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()), nlohmann::json{{"table_hash", learner_.table().hash()}}.dump());
+        return;
+      case vbrl_msg_REQ_SAVE: {
+        const std::string path = from_wire(m.path);
+        if (path.empty()) {
+          save_checkpoint_locked();
+        } else {
+          Store(path).save_checkpoint(learner_.checkpoint());
+        }
+        reply(m, true, {}, {}, nlohmann::json{{"saved", path.empty() ? store_.path() : path}}.dump());
+        return;
+      }
+      case vbrl_msg_REQ_LOAD: {
+        const std::string path = from_wire(m.path);
+        if (path.empty()) throw std::invalid_argument("load needs a store path");
+        learner_.replace_table(read_checkpoint_file(path).q);
+        spdlog::info("table replaced from {} (hash {:016x})", path, learner_.table().hash());
+        reply(m, true, {}, {}, nlohmann::json{{"loaded", path}, {"table_hash", learner_.table().hash()}}.dump());
+        return;
+      }
+      default:
+        throw std::invalid_argument("unknown request kind " + std::to_string(m.kind));
+    }
+  } catch (const std::exception& e) {
+    ++bad_wire_;
+    spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), e.what());
+    reply(m, false, e.what(), {}, "{}");
+  }
+}
+
+void ServerNode::save_checkpoint_locked() {
+  store_.save_checkpoint(learner_.checkpoint());
+  last_checkpoint_ = std::chrono::steady_clock::now();
+}
+
+void ServerNode::publish_status_locked() {
+  vbrl_msg_ServerStatus st{};
+  dds::copy_string(st.server_id, server_id_);
+  st.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  st.learn_episodes = learner_.learn_episodes();
+  st.learn_goals = learner_.learn_goals();
+  st.eval_episodes = learner_.eval_episodes();
+  st.eval_goals = learner_.eval_goals();
+  st.updates = learner_.updates();
+  st.stage = static_cast<std::uint16_t>(learner_.curriculum().stage());
+  st.stage_count = static_cast<std::uint16_t>(learner_.curriculum().stage_count());
+  st.stage_difficulty = learner_.curriculum().difficulty();
+  st.stage_success = learner_.curriculum().window_success();
+  st.epsilon = learner_.epsilon();
+  st.agents = static_cast<std::uint32_t>(learner_.agent_count());
+  st.rejected = learner_.rejected_total() + bad_wire_;
+  status_writer_.write(st);
+}
+
+void ServerNode::tick(bool final) {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
+  const auto finished = learner_.drain_finished();
+  if (!finished.empty()) store_.append_episodes(finished);
+  publish_status_locked();
+  if (final || std::chrono::duration<double>(now - last_checkpoint_).count() >= options_.checkpoint_period_s) {
+    save_checkpoint_locked();
+  }
+}
+
+std::string ServerNode::progress_line() {
+  std::lock_guard lock(mutex_);
+  const auto& c = learner_.curriculum();
+  const std::uint64_t eps = learner_.learn_episodes(), goals = learner_.learn_goals();
+  return fmt::format(
+      "learning episodes {} goals {} success {:.1f}% | stage {}/{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
+      "eval episodes {} goals {} | agents {} updates {} rejected {}",
+      eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage() + 1, c.stage_count(), c.difficulty(),
+      100.0 * c.window_success(), learner_.epsilon(), learner_.eval_episodes(), learner_.eval_goals(),
+      learner_.agent_count(), learner_.updates(), learner_.rejected_total() + bad_wire_);
+}
+
+}  // namespace vbrl

@@ -1,0 +1,66 @@
+// server_node.h: qserver's DDS side. It owns the participant, one reader and writer per
+// topic of common/topics.h, the Learner and the Store, and wires them together: listeners
+// (on Cyclone's receive thread) hand each message to the Learner under one mutex and write
+// the answer; the main thread calls tick() every progress period to publish status, log
+// progress, append finished episodes and checkpoint the table.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "dds.h"
+#include "learner.h"
+#include "store.h"
+#include "topics.h"
+
+namespace vbrl {
+
+struct ServerOptions {
+  int domain = 0;
+  std::string store_path = "vbrl.sqlite";
+  double progress_period_s = 5.0;     // progress line and status sample
+  double checkpoint_period_s = 10.0;  // table + curriculum to the store
+};
+
+class ServerNode {
+ public:
+  ServerNode(const ServerOptions& options, const LearnerConfig& config);
+  ~ServerNode();
+
+  // Periodic work on the caller's thread: episodes to the store, status, progress line,
+  // and a checkpoint when due (always when final is true).
+  void tick(bool final);
+  std::string progress_line();
+
+ private:
+  void on_state(const vbrl_msg_StateReport& m);
+  void on_mission_request(const vbrl_msg_MissionRequest& m);
+  void on_control(const vbrl_msg_ControlRequest& m);
+  void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
+  void save_checkpoint_locked();
+  void publish_status_locked();
+
+  ServerOptions options_;
+  std::mutex mutex_;  // guards learner_, store_ and the counters below
+  Learner learner_;
+  Store store_;
+  std::string server_id_;
+  std::chrono::steady_clock::time_point started_;
+  std::chrono::steady_clock::time_point last_checkpoint_;
+  std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
+
+  dds::Participant participant_;
+  dds::Writer<vbrl_msg_ActionCommand> action_writer_;
+  dds::Writer<vbrl_msg_Mission> mission_writer_;
+  dds::Writer<vbrl_msg_ControlReply> reply_writer_;
+  dds::Writer<vbrl_msg_ServerStatus> status_writer_;
+  // Readers last: their listeners may fire as soon as they exist, and use everything above.
+  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;
+  std::unique_ptr<dds::Reader<vbrl_msg_MissionRequest>> mission_reader_;
+  std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> control_reader_;
+};
+
+}  // namespace vbrl

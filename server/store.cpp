@@ -1,0 +1,462 @@
+// store.cpp: the SQLite store behind store.h, written against the SQLite C API. Three small
+// RAII classes own the connection, the prepared statements and the transactions; every failed
+// call throws StoreError naming the file, what was being done, and sqlite3_errmsg.
+#include "store.h"
+
+#include <sqlite3.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "action_space.h"
+#include "state_space.h"
+
+namespace vbrl {
+namespace {
+
+constexpr int kBusyTimeout_ms = 5000;  // a second process (qctl, learning_curve) may hold a lock
+constexpr int kNumQRows = kNumStates * kNumActions;
+constexpr const char* kSchemaVersionKey = "schema_version";
+
+const char* const kCreateSchemaSql = R"sql(
+  CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);
+  CREATE TABLE IF NOT EXISTS q_values(state INTEGER, action INTEGER, value REAL,
+                                      PRIMARY KEY(state, action));
+  CREATE TABLE IF NOT EXISTS episodes(id INTEGER PRIMARY KEY AUTOINCREMENT, agent_id TEXT,
+                                      episode INTEGER, eval INTEGER, stage INTEGER,
+                                      difficulty REAL, goal INTEGER, truncated INTEGER,
+                                      actions INTEGER, primitives INTEGER, epsilon REAL,
+                                      wall_s REAL);
+)sql";
+
+struct TableSchema {
+  const char* name;
+  std::vector<std::string> columns;
+};
+
+// What load and append rely on; checked on open so a damaged file fails early and clearly.
+const std::vector<TableSchema>& required_tables() {
+  static const std::vector<TableSchema> tables = {
+      {"meta", {"key", "value"}},
+      {"q_values", {"state", "action", "value"}},
+      {"episodes",
+       {"id", "agent_id", "episode", "eval", "stage", "difficulty", "goal", "truncated",
+        "actions", "primitives", "epsilon", "wall_s"}},
+  };
+  return tables;
+}
+
+std::string store_message(const std::string& path, const std::string& what) {
+  return "store " + path + ": " + what;
+}
+
+std::string sqlite_message(sqlite3* db, const std::string& path, const std::string& what) {
+  return store_message(path, what + ": " + sqlite3_errmsg(db));
+}
+
+// One prepared statement. Bind by 1-based index, step until it returns false, reset to reuse.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& path, const char* sql) : db_(db), path_(path) {
+    if (sqlite3_prepare_v2(db_, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      sqlite3_finalize(stmt_);
+      throw StoreError(sqlite_message(db_, path_, std::string("cannot prepare \"") + sql + "\""));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind_int(int index, std::int64_t value) {
+    return check_bind(sqlite3_bind_int64(stmt_, index, value));
+  }
+  Statement& bind_real(int index, double value) {
+    return check_bind(sqlite3_bind_double(stmt_, index, value));
+  }
+  Statement& bind_text(int index, const std::string& value) {
+    return check_bind(sqlite3_bind_text(stmt_, index, value.data(),
+                                        static_cast<int>(value.size()), SQLITE_TRANSIENT));
+  }
+
+  // True when a row is ready to read, false when the statement has run to completion.
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw StoreError(sqlite_message(db_, path_, "cannot run \"" + sql() + "\""));
+  }
+  void reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+
+  int type(int column) const { return sqlite3_column_type(stmt_, column); }
+  std::int64_t int64(int column) const { return sqlite3_column_int64(stmt_, column); }
+  double real(int column) const { return sqlite3_column_double(stmt_, column); }
+  std::string text(int column) const {
+    const auto* chars = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, column));
+    return chars ? std::string(chars, sqlite3_column_bytes(stmt_, column)) : std::string();
+  }
+
+ private:
+  std::string sql() const { return sqlite3_sql(stmt_); }
+  Statement& check_bind(int rc) {
+    if (rc != SQLITE_OK) {
+      throw StoreError(sqlite_message(db_, path_, "cannot bind a parameter of \"" + sql() + "\""));
+    }
+    return *this;
+  }
+
+  sqlite3* db_;
+  const std::string& path_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+// One open database file.
+class Connection {
+ public:
+  Connection(const std::string& path, Store::Mode mode) : path_(path) {
+    const int flags = mode == Store::Mode::kReadOnly
+                          ? SQLITE_OPEN_READONLY
+                          : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+      const std::string message = sqlite_message(db_, path_, "cannot open");
+      sqlite3_close_v2(db_);
+      throw StoreError(message);
+    }
+    sqlite3_extended_result_codes(db_, 1);
+    sqlite3_busy_timeout(db_, kBusyTimeout_ms);
+  }
+  ~Connection() { sqlite3_close_v2(db_); }
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
+
+  const std::string& path() const { return path_; }
+  Statement prepare(const char* sql) const { return Statement(db_, path_, sql); }
+  void exec(const char* sql, const std::string& what) const {
+    if (sqlite3_exec(db_, sql, nullptr, nullptr, nullptr) != SQLITE_OK) {
+      throw StoreError(sqlite_message(db_, path_, what));
+    }
+  }
+
+ private:
+  std::string path_;
+  sqlite3* db_ = nullptr;
+};
+
+// BEGIN in the constructor, ROLLBACK in the destructor unless commit() ran: all or nothing.
+// Writers take the write lock up front (IMMEDIATE) so a busy store fails before any work.
+class Transaction {
+ public:
+  enum class Kind { kRead, kWrite };
+  Transaction(const Connection& db, Kind kind) : db_(db) {
+    db_.exec(kind == Kind::kWrite ? "BEGIN IMMEDIATE" : "BEGIN", "cannot begin a transaction");
+  }
+  ~Transaction() {
+    if (open_) rollback();
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+
+  void commit() {
+    db_.exec("COMMIT", "cannot commit");
+    open_ = false;
+  }
+
+ private:
+  void rollback() noexcept {
+    try {
+      db_.exec("ROLLBACK", "cannot roll back");
+    } catch (const StoreError& e) {
+      spdlog::error("{}", e.what());  // a destructor must not throw; SQLite rolls back on close
+    }
+  }
+
+  const Connection& db_;
+  bool open_ = true;
+};
+
+// The first read of the file: it fails on a file that is not SQLite, before any write.
+std::int64_t object_count(const Connection& db) {
+  try {
+    Statement count = db.prepare("SELECT count(*) FROM sqlite_master");
+    count.step();
+    return count.int64(0);
+  } catch (const StoreError& e) {
+    throw StoreError(store_message(db.path(), "cannot be read as a SQLite database (" +
+                                                  std::string(e.what()) + ")"));
+  }
+}
+
+void create_schema(const Connection& db) {
+  Transaction tx(db, Transaction::Kind::kWrite);
+  db.exec(kCreateSchemaSql, "cannot create the schema");
+  db.prepare("INSERT OR IGNORE INTO meta(key, value) VALUES (?1, ?2)")
+      .bind_text(1, kSchemaVersionKey)
+      .bind_text(2, std::to_string(kStoreSchemaVersion))
+      .step();
+  tx.commit();
+}
+
+std::set<std::string> table_columns(const Connection& db, const char* table) {
+  Statement info = db.prepare("SELECT name FROM pragma_table_info(?1)");
+  info.bind_text(1, table);
+  std::set<std::string> columns;
+  while (info.step()) columns.insert(info.text(0));
+  return columns;
+}
+
+void check_table(const Connection& db, const TableSchema& table) {
+  const std::set<std::string> columns = table_columns(db, table.name);
+  if (columns.empty()) {
+    throw StoreError(store_message(db.path(), std::string("missing table '") + table.name + "'"));
+  }
+  for (const std::string& column : table.columns) {
+    if (!columns.contains(column)) {
+      throw StoreError(store_message(
+          db.path(), std::string("table '") + table.name + "' has no column '" + column + "'"));
+    }
+  }
+}
+
+std::optional<std::string> meta_value(const Connection& db, const std::string& key) {
+  Statement select = db.prepare("SELECT value FROM meta WHERE key = ?1");
+  select.bind_text(1, key);
+  if (!select.step()) return std::nullopt;
+  return select.text(0);
+}
+
+void check_schema_version(const Connection& db) {
+  const std::optional<std::string> version = meta_value(db, kSchemaVersionKey);
+  if (!version) throw StoreError(store_message(db.path(), "meta has no schema_version"));
+  if (*version != std::to_string(kStoreSchemaVersion)) {
+    throw StoreError(store_message(db.path(), "schema version '" + *version +
+                                                  "', this build reads only version " +
+                                                  std::to_string(kStoreSchemaVersion)));
+  }
+}
+
+// meta first: without it the file is someone else's database, not a damaged store.
+void check_schema(const Connection& db) {
+  if (table_columns(db, "meta").empty()) {
+    throw StoreError(store_message(db.path(), "not a vbrl store (no 'meta' table)"));
+  }
+  check_schema_version(db);
+  for (const TableSchema& table : required_tables()) check_table(db, table);
+}
+
+// WAL lets learning_curve and qctl read while the server writes; NORMAL is durable across a
+// process crash (a power cut may lose the last commits, never corrupt the file).
+void configure_for_writing(const Connection& db) {
+  Statement wal = db.prepare("PRAGMA journal_mode=WAL");
+  wal.step();
+  if (wal.text(0) != "wal") {
+    spdlog::warn("store {}: journal mode is '{}', not WAL; readers may block the server",
+                 db.path(), wal.text(0));
+  }
+  db.exec("PRAGMA synchronous=NORMAL", "cannot set synchronous=NORMAL");
+}
+
+std::string q_entry(int state, int action) {
+  return "Q(" + state_label(state) + ", " + action_label(action) + ")";
+}
+
+void require_finite(const QValues& q, const std::string& path) {
+  for (int s = 0; s < kNumStates; ++s) {
+    for (int a = 0; a < kNumActions; ++a) {
+      if (!std::isfinite(q(s, a))) {
+        throw StoreError(store_message(path, "refusing to save a table with " + q_entry(s, a) +
+                                                 " = " + std::to_string(q(s, a))));
+      }
+    }
+  }
+}
+
+// One row of q_values, checked: integer state and action in range and a finite number.
+// SQLite stores a NaN as NULL, which fails the number check.
+void read_q_row(const Statement& row, const std::string& path, QValues& q) {
+  if (row.type(0) != SQLITE_INTEGER || row.type(1) != SQLITE_INTEGER) {
+    throw StoreError(store_message(path, "q_values has a row whose state or action is not an "
+                                         "integer: '" + row.text(0) + "', '" + row.text(1) + "'"));
+  }
+  const std::int64_t state64 = row.int64(0);
+  const std::int64_t action64 = row.int64(1);
+  if (!valid_state_index(state64) || !valid_action_index(action64)) {
+    throw StoreError(store_message(path, "q_values has a row for state " +
+                                             std::to_string(state64) + " action " +
+                                             std::to_string(action64) + ", out of range"));
+  }
+  const int state = static_cast<int>(state64);
+  const int action = static_cast<int>(action64);
+  const int type = row.type(2);
+  if (type != SQLITE_FLOAT && type != SQLITE_INTEGER) {
+    throw StoreError(store_message(path, q_entry(state, action) + " is not a number"));
+  }
+  q(state, action) = row.real(2);
+  if (!std::isfinite(q(state, action))) {
+    throw StoreError(store_message(path, q_entry(state, action) + " is not finite"));
+  }
+}
+
+QValues read_q_values(const Connection& db) {
+  QValues q;
+  std::int64_t rows = 0;
+  Statement select = db.prepare("SELECT state, action, value FROM q_values");
+  while (select.step()) {
+    read_q_row(select, db.path(), q);
+    ++rows;
+  }
+  // (state, action) is the primary key, so with every row an in-range integer pair the count
+  // alone tells whether every entry of the table is there.
+  if (rows != kNumQRows) {
+    throw StoreError(store_message(db.path(), "q_values has " + std::to_string(rows) + " of " +
+                                                  std::to_string(kNumQRows) + " rows"));
+  }
+  return q;
+}
+
+nlohmann::json read_json_meta(const Connection& db, const std::string& key) {
+  const std::optional<std::string> text = meta_value(db, key);
+  if (!text) throw StoreError(store_message(db.path(), "checkpoint lacks meta '" + key + "'"));
+  try {
+    return nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw StoreError(store_message(db.path(), "meta '" + key + "' is not JSON: " + e.what()));
+  }
+}
+
+void write_json_meta(const Connection& db, const std::string& key, const nlohmann::json& doc) {
+  const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  db.prepare("INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)")
+      .bind_text(1, key)
+      .bind_text(2, text)
+      .step();
+}
+
+// A store that never saw save_checkpoint has neither table rows nor checkpoint documents;
+// anything in between is a damaged checkpoint, reported by the readers.
+bool has_checkpoint(const Connection& db) {
+  Statement any = db.prepare(
+      "SELECT EXISTS(SELECT 1 FROM q_values) OR "
+      "EXISTS(SELECT 1 FROM meta WHERE key IN ('curriculum', 'counters', 'config'))");
+  any.step();
+  return any.int64(0) != 0;
+}
+
+void bind_episode(Statement& insert, const EpisodeRecord& r) {
+  insert.bind_text(1, r.agent_id)
+      .bind_int(2, r.episode)
+      .bind_int(3, r.eval)
+      .bind_int(4, r.stage)
+      .bind_real(5, r.difficulty)
+      .bind_int(6, r.goal)
+      .bind_int(7, r.truncated)
+      .bind_int(8, r.actions)
+      .bind_int(9, r.primitives)
+      .bind_real(10, r.epsilon)
+      .bind_real(11, r.wall_s);
+}
+
+EpisodeRecord read_episode(const Statement& row) {
+  EpisodeRecord r;
+  r.agent_id = row.text(0);
+  r.episode = static_cast<std::uint32_t>(row.int64(1));
+  r.eval = row.int64(2) != 0;
+  r.stage = static_cast<int>(row.int64(3));
+  r.difficulty = row.real(4);
+  r.goal = row.int64(5) != 0;
+  r.truncated = row.int64(6) != 0;
+  r.actions = static_cast<std::uint32_t>(row.int64(7));
+  r.primitives = static_cast<std::uint32_t>(row.int64(8));
+  r.epsilon = row.real(9);
+  r.wall_s = row.real(10);
+  return r;
+}
+
+}  // namespace
+
+// The header's name for the connection, which keeps sqlite3.h out of store.h.
+class Store::Database : public Connection {
+ public:
+  using Connection::Connection;
+};
+
+Store::Store(const std::string& path, Mode mode)
+    : path_(path), db_(std::make_unique<Database>(path, mode)) {
+  if (mode == Mode::kReadWrite && object_count(*db_) == 0) create_schema(*db_);
+  check_schema(*db_);
+  if (mode == Mode::kReadWrite) configure_for_writing(*db_);
+}
+
+Store::~Store() = default;
+
+std::optional<Checkpoint> Store::load_checkpoint() const {
+  Transaction snapshot(*db_, Transaction::Kind::kRead);  // table and documents from one commit
+  if (!has_checkpoint(*db_)) return std::nullopt;
+  Checkpoint checkpoint;
+  checkpoint.q = read_q_values(*db_);
+  checkpoint.curriculum = read_json_meta(*db_, "curriculum");
+  checkpoint.counters = read_json_meta(*db_, "counters");
+  checkpoint.config = read_json_meta(*db_, "config");
+  snapshot.commit();
+  return checkpoint;
+}
+
+void Store::save_checkpoint(const Checkpoint& checkpoint) {
+  require_finite(checkpoint.q, path_);
+  Transaction tx(*db_, Transaction::Kind::kWrite);
+  Statement insert =
+      db_->prepare("INSERT OR REPLACE INTO q_values(state, action, value) VALUES (?1, ?2, ?3)");
+  for (int s = 0; s < kNumStates; ++s) {
+    for (int a = 0; a < kNumActions; ++a) {
+      insert.bind_int(1, s).bind_int(2, a).bind_real(3, checkpoint.q(s, a)).step();
+      insert.reset();
+    }
+  }
+  write_json_meta(*db_, "curriculum", checkpoint.curriculum);
+  write_json_meta(*db_, "counters", checkpoint.counters);
+  write_json_meta(*db_, "config", checkpoint.config);
+  tx.commit();
+}
+
+void Store::append_episodes(const std::vector<EpisodeRecord>& records) {
+  Transaction tx(*db_, Transaction::Kind::kWrite);
+  Statement insert = db_->prepare(
+      "INSERT INTO episodes(agent_id, episode, eval, stage, difficulty, goal, truncated, "
+      "actions, primitives, epsilon, wall_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
+      "?11)");
+  for (const EpisodeRecord& record : records) {
+    bind_episode(insert, record);
+    insert.step();
+    insert.reset();
+  }
+  tx.commit();
+}
+
+std::vector<EpisodeRecord> Store::episodes(bool eval) const {
+  Statement select = db_->prepare(
+      "SELECT agent_id, episode, eval, stage, difficulty, goal, truncated, actions, "
+      "primitives, epsilon, wall_s FROM episodes WHERE eval = ?1 ORDER BY id");
+  select.bind_int(1, eval);
+  std::vector<EpisodeRecord> records;
+  while (select.step()) records.push_back(read_episode(select));
+  return records;
+}
+
+std::int64_t Store::episode_count(bool eval) const {
+  Statement count = db_->prepare("SELECT count(*) FROM episodes WHERE eval = ?1");
+  count.bind_int(1, eval);
+  count.step();
+  return count.int64(0);
+}
+
+Checkpoint read_checkpoint_file(const std::string& path) {
+  const Store store(path, Store::Mode::kReadOnly);
+  std::optional<Checkpoint> checkpoint = store.load_checkpoint();
+  if (!checkpoint) throw StoreError(store_message(path, "holds no checkpoint"));
+  return std::move(*checkpoint);
+}
+
+}  // namespace vbrl

@@ -1,0 +1,86 @@
+// store.h: the server's persistent state in one SQLite file: the Q table, the curriculum,
+// counters and config (opaque JSON documents), and the episode log. qserver saves checkpoints
+// and appends episodes so a restart resumes where it left off; qctl load reads another store's
+// checkpoint; learning_curve reads the episode log.
+//
+// Schema (version kStoreSchemaVersion, kept in meta as key "schema_version"):
+//   meta(key TEXT PRIMARY KEY, value TEXT)      schema_version, curriculum, counters, config
+//   q_values(state, action, value REAL)          one row per (s, a), 319 x 9 = 2871 rows
+//   episodes(id AUTOINCREMENT, agent_id, ...)    one row per EpisodeRecord, in arrival order
+// The tables are plain so a user can read them with the sqlite3 command-line tool.
+//
+// A file that is not SQLite, not a vbrl store, or of another schema version is never written:
+// opening it throws StoreError. Caveat of SQLite's REAL affinity: a Q value of -0.0 is stored as
+// the integer 0 and comes back as +0.0 (equal as a value; every other double is bit-identical).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "episode_record.h"
+#include "q_table.h"
+
+namespace vbrl {
+
+inline constexpr int kStoreSchemaVersion = 1;
+
+// The outside world went wrong: unreadable, foreign, damaged or newer file, or a failed write.
+// The message names the file and what is wrong.
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Everything the server needs to resume learning. The JSON documents are the server's own;
+// the store keeps them verbatim as meta rows.
+struct Checkpoint {
+  QValues q;
+  nlohmann::json curriculum;
+  nlohmann::json counters;
+  nlohmann::json config;
+};
+
+class Store {
+ public:
+  enum class Mode {
+    kReadWrite,  // creates the file if missing; WAL journal, synchronous=NORMAL
+    kReadOnly,   // the file must exist and be a vbrl store; nothing is ever written
+  };
+
+  explicit Store(const std::string& path, Mode mode = Mode::kReadWrite);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  // nullopt for a store that never saw a checkpoint. Throws StoreError when a checkpoint is
+  // there but incomplete or damaged (missing rows, non-finite values, unparsable JSON).
+  std::optional<Checkpoint> load_checkpoint() const;
+
+  // Replaces the checkpoint in one transaction: all of it or none. A table with a non-finite
+  // value is refused (StoreError) before anything is written.
+  void save_checkpoint(const Checkpoint& checkpoint);
+
+  // Appends in one transaction, in the given order.
+  void append_episodes(const std::vector<EpisodeRecord>& records);
+
+  std::vector<EpisodeRecord> episodes(bool eval) const;  // in arrival order
+  std::int64_t episode_count(bool eval) const;
+
+ private:
+  class Database;  // RAII sqlite3 connection, defined in store.cpp
+  std::string path_;
+  std::unique_ptr<Database> db_;
+};
+
+// The checkpoint of another store, opened read-only (qctl load FILE). Throws StoreError when the
+// file cannot be read, is not a vbrl store, or holds no checkpoint.
+Checkpoint read_checkpoint_file(const std::string& path);
+
+}  // namespace vbrl

@@ -1,0 +1,74 @@
+// test_curriculum.cpp: LEM advances on measured success, one stage at a time, and resumes.
+#include <gtest/gtest.h>
+
+#include "curriculum.h"
+
+namespace vbrl {
+
+CurriculumConfig small_lem() {
+  CurriculumConfig c;
+  c.stages = {0.0, 0.5, 1.0};
+  c.window = 10;
+  c.advance_success = 0.6;
+  return c;
+}
+
+TEST(Curriculum, AdvancesOnlyWhenTheWindowSucceeds) {
+  Curriculum c(small_lem());
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(c.record(0, i % 2 == 0));  // 50% < 60%
+  EXPECT_EQ(c.stage(), 0);
+  bool advanced = false;
+  for (int i = 0; i < 10 && !advanced; ++i) advanced = c.record(0, true);
+  EXPECT_TRUE(advanced);
+  EXPECT_EQ(c.stage(), 1);
+  EXPECT_DOUBLE_EQ(c.difficulty(), 0.5);
+}
+
+TEST(Curriculum, NeverSkipsAStage) {
+  Curriculum c(small_lem());
+  int last = 0;
+  for (int i = 0; i < 100; ++i) {
+    c.record(c.stage(), true);
+    EXPECT_LE(c.stage() - last, 1);
+    last = c.stage();
+  }
+  EXPECT_EQ(c.stage(), 2);  // the last stage is kept
+}
+
+TEST(Curriculum, IgnoresResultsOfMissionsFromAnEarlierStage) {
+  Curriculum c(small_lem());
+  for (int i = 0; i < 10; ++i) c.record(0, true);
+  ASSERT_EQ(c.stage(), 1);
+  for (int i = 0; i < 30; ++i) EXPECT_FALSE(c.record(0, true));
+  EXPECT_EQ(c.stage(), 1);
+  EXPECT_EQ(c.episodes_at_stage(), 0);
+}
+
+TEST(Curriculum, UniformIsAlwaysAnywhere) {
+  CurriculumConfig cfg = small_lem();
+  cfg.kind = CurriculumKind::kUniform;
+  Curriculum c(cfg);
+  for (int i = 0; i < 50; ++i) c.record(0, true);
+  EXPECT_EQ(c.stage(), 0);
+  EXPECT_DOUBLE_EQ(c.difficulty(), 1.0);
+}
+
+TEST(Curriculum, RestoresItsStageAndWindow) {
+  Curriculum a(small_lem());
+  for (int i = 0; i < 10; ++i) a.record(0, true);
+  for (int i = 0; i < 4; ++i) a.record(1, i < 3);
+  Curriculum b(small_lem());
+  b.restore(a.to_json());
+  EXPECT_EQ(b.stage(), 1);
+  EXPECT_EQ(b.episodes_at_stage(), 4);
+  EXPECT_DOUBLE_EQ(b.window_success(), 0.75);
+  nlohmann::json bad = a.to_json();
+  bad["stage"] = 7;
+  EXPECT_THROW(b.restore(bad), std::runtime_error);
+  CurriculumConfig other = small_lem();
+  other.kind = CurriculumKind::kUniform;
+  Curriculum u(other);
+  EXPECT_THROW(u.restore(a.to_json()), std::runtime_error);
+}
+
+}  // namespace vbrl

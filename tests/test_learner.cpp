@@ -1,0 +1,131 @@
+// test_learner.cpp: the server's step protocol: updates, evaluation, bad input, resends.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "learner.h"
+
+namespace vbrl {
+
+StateMsg report(std::uint32_t episode, std::uint32_t seq, int state, double reward = 0, bool terminated = false) {
+  StateMsg m;
+  m.agent_id = "robot-a";
+  m.episode = episode;
+  m.seq = seq;
+  m.state = state;
+  m.reward = reward;
+  m.terminated = terminated;
+  m.primitives = 5;
+  return m;
+}
+
+TEST(Learner, AGoalUpdatesTheStepThatScoredIt) {
+  LearnerConfig cfg;
+  cfg.alpha = 0.5;
+  Learner l(cfg);
+  ASSERT_TRUE(l.on_mission_request("robot-a", 1, nullptr));
+  const Answer first = l.on_state(report(1, 0, 100));
+  ASSERT_TRUE(first.action);
+  const Answer last = l.on_state(report(1, 1, 101, 1.0, true));
+  EXPECT_FALSE(last.action);
+  EXPECT_DOUBLE_EQ(l.table().value(100, *first.action), 0.5);  // 0.5 * (1 + 0)
+  EXPECT_EQ(l.learn_episodes(), 1u);
+  EXPECT_EQ(l.learn_goals(), 1u);
+  const auto eps = l.drain_finished();
+  ASSERT_EQ(eps.size(), 1u);
+  EXPECT_TRUE(eps[0].goal);
+  EXPECT_EQ(eps[0].stage, 0);
+  EXPECT_EQ(eps[0].primitives, 5u);
+}
+
+TEST(Learner, EvaluationLearnsNothing) {
+  Learner l(LearnerConfig{});
+  const std::uint64_t before = l.table().hash();
+  StateMsg m = report(1, 0, 100);
+  m.mode = 1;
+  ASSERT_TRUE(l.on_state(m).action);
+  m = report(1, 1, 5, 1.0, true);
+  m.mode = 1;
+  l.on_state(m);
+  EXPECT_EQ(l.table().hash(), before);
+  EXPECT_EQ(l.eval_episodes(), 1u);
+  EXPECT_EQ(l.learn_episodes(), 0u);
+}
+
+TEST(Learner, BadReportsAreRejectedCountedAndLeaveTheTableAlone) {
+  Learner l(LearnerConfig{});
+  l.on_state(report(1, 0, 10));
+  const std::uint64_t before = l.table().hash();
+  EXPECT_EQ(l.on_state(report(1, 1, 319)).rejected, "state out of range");
+  EXPECT_EQ(l.on_state(report(1, 1, -4)).rejected, "state out of range");
+  EXPECT_EQ(l.on_state(report(1, 1, 10, std::numeric_limits<double>::quiet_NaN())).rejected, "non-finite reward");
+  EXPECT_EQ(l.on_state(report(1, 1, 10, 7.0)).rejected, "reward out of range");
+  StateMsg both = report(1, 1, 10, 0.0, true);
+  both.truncated = true;
+  EXPECT_EQ(l.on_state(both).rejected, "both terminated and truncated");
+  EXPECT_EQ(l.on_state(report(1, 5, 10)).rejected, "out-of-order seq");
+  StateMsg nobody = report(1, 0, 10);
+  nobody.agent_id.clear();
+  EXPECT_EQ(l.on_state(nobody).rejected, "empty agent_id");
+  EXPECT_EQ(l.rejected_total(), 7u);
+  EXPECT_EQ(l.table().hash(), before);
+  EXPECT_TRUE(l.on_state(report(1, 1, 11)).action);  // the agent carries on afterwards
+}
+
+TEST(Learner, AnUnknownAgentMidEpisodeIsCountedAndStillAnswered) {
+  Learner l(LearnerConfig{});
+  const Answer a = l.on_state(report(3, 17, 20));
+  EXPECT_TRUE(a.action);
+  EXPECT_EQ(a.rejected, "unknown agent or episode");
+  EXPECT_EQ(l.rejected_total(), 1u);
+  EXPECT_EQ(l.updates(), 0u);
+  EXPECT_TRUE(l.on_state(report(3, 18, 21)).action);
+  EXPECT_EQ(l.updates(), 1u);
+}
+
+TEST(Learner, AResentReportGetsTheSameActionAndNoSecondUpdate) {
+  Learner l(LearnerConfig{});
+  const int a0 = *l.on_state(report(1, 0, 30)).action;
+  EXPECT_EQ(*l.on_state(report(1, 0, 30)).action, a0);
+  const int a1 = *l.on_state(report(1, 1, 31)).action;
+  EXPECT_EQ(l.updates(), 1u);
+  EXPECT_EQ(*l.on_state(report(1, 1, 31)).action, a1);
+  EXPECT_EQ(l.updates(), 1u);
+}
+
+TEST(Learner, SameSeedSameTable) {
+  auto run = [] {
+    LearnerConfig cfg;
+    cfg.seed = 9;
+    Learner l(cfg);
+    std::mt19937_64 world(1);
+    for (std::uint32_t ep = 1; ep <= 50; ++ep) {
+      l.on_mission_request("robot-a", ep, nullptr);
+      l.on_state(report(ep, 0, int(world() % 319)));
+      for (std::uint32_t s = 1; s <= 20; ++s) l.on_state(report(ep, s, int(world() % 319), s == 20 ? 1.0 : 0.0, s == 20));
+    }
+    return l.table().hash();
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(Learner, CheckpointRestoresTableCurriculumAndCounters) {
+  Learner a(LearnerConfig{});
+  for (std::uint32_t ep = 1; ep <= 70; ++ep) {
+    a.on_mission_request("robot-a", ep, nullptr);
+    a.on_state(report(ep, 0, 40));
+    a.on_state(report(ep, 1, 41, 1.0, true));
+  }
+  ASSERT_EQ(a.curriculum().stage(), 1);
+  Learner b(LearnerConfig{});
+  b.restore(a.checkpoint());
+  EXPECT_EQ(b.table().hash(), a.table().hash());
+  EXPECT_EQ(b.curriculum().stage(), 1);
+  EXPECT_EQ(b.learn_episodes(), 70u);
+  Checkpoint bad = a.checkpoint();
+  bad.q(3, 3) = std::nan("");
+  EXPECT_THROW(b.restore(bad), std::invalid_argument);
+}
+
+}  // namespace vbrl
