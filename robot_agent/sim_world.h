@@ -16,7 +16,7 @@ namespace vbrl {
 struct PhysicsConfig {
   // Speed of one wheel at "forward" (field units / s). 30 gives 1 field unit per primitive
   // straight ahead (a field crossing takes about 7 s) and, spinning in place on the 16-wide
-  // track, 2 * 30 / 16 = 3.75 rad/s = 7.2 degrees per primitive, so a spin crosses one third
+  // track, 2 * 30 / 16 = 3.75 rad/s = 0.125 rad = 7.16 degrees per primitive, so a spin crosses one third
   // of the 36-degree image (12 degrees) in about two primitives.
   double wheel_speed = 30.0;
   // Ball-robot restitution e: the normal speed of the ball relative to the robot after a

@@ -71,6 +71,30 @@ std::vector<int> differences(const State& a, const State& b) {
   return d;
 }
 
+// Features are compared for blobs of at least this area, pixels^2: a thinner sliver of goal
+// around the ball breaks into pieces the detector drops (below kMinBlobAreaPx2 each).
+constexpr double kCheckedAreaPx2 = 100.0;
+
+// Worst feature differences between the modes over frames where both see the object.
+struct FeatureError {
+  double worst_area_over_bound = 0.0;  // |area difference| / (extent + mean height)
+  double worst_centroid_px = 0.0;      // largest centroid difference, either axis, pixels
+  void print(const char* name) const {
+    std::printf("%s: worst area error %.2f of its bound, worst centroid error %.3f px\n", name,
+                worst_area_over_bound, worst_centroid_px);
+  }
+};
+
+void check_features(const BlobFeatures& detected, const BlobFeatures& geometric, FeatureError& e) {
+  if (!detected.visible || !geometric.visible || geometric.area_px2 < kCheckedAreaPx2) return;
+  const double extent = geometric.max_x_px - geometric.min_x_px;
+  const double area_error = std::abs(detected.area_px2 - geometric.area_px2);
+  e.worst_area_over_bound = std::max(e.worst_area_over_bound, area_error / (extent + geometric.area_px2 / extent));
+  e.worst_centroid_px = std::max({e.worst_centroid_px,
+                                  std::abs(detected.centroid_x_px - geometric.centroid_x_px),
+                                  std::abs(detected.centroid_y_px - geometric.centroid_y_px)});
+}
+
 TEST(VisionAgreement, RenderAndGeometricGiveTheSameState) {
   const CameraConfig camera;
   CameraRenderer renderer(camera);
@@ -80,7 +104,7 @@ TEST(VisionAgreement, RenderAndGeometricGiveTheSameState) {
   constexpr int kFrames = 4000;
   int agree = 0, both_visible = 0, ball_seen = 0, goal_seen = 0;
   std::map<int, int> disagreements;
-  double worst_ball_area = 0, worst_goal_area = 0, worst_ball_cx = 0, worst_goal_cx = 0;
+  struct { FeatureError ball, goal; } feature_error;
   for (int i = 0; i < kFrames; ++i) {
     const Scene s = i % 2 == 0 ? uniform_scene(rng) : near_goal_scene(rng);
     const ImageFeatures detected = detector.detect(renderer.render(s.robot, s.ball_x, s.ball_y));
@@ -100,22 +124,24 @@ TEST(VisionAgreement, RenderAndGeometricGiveTheSameState) {
     ball_seen += geometric.ball.visible;
     goal_seen += geometric.goal.visible;
     both_visible += geometric.ball.visible && geometric.goal.visible;
-    if (detected.ball.visible && geometric.ball.visible && geometric.ball.area_px2 > 50) {
-      worst_ball_area = std::max(worst_ball_area, std::abs(detected.ball.area_px2 / geometric.ball.area_px2 - 1));
-      worst_ball_cx = std::max(worst_ball_cx, std::abs(detected.ball.centroid_x_px - geometric.ball.centroid_x_px));
-    }
-    if (detected.goal.visible && geometric.goal.visible && geometric.goal.area_px2 > 50) {
-      worst_goal_area = std::max(worst_goal_area, std::abs(detected.goal.area_px2 / geometric.goal.area_px2 - 1));
-      worst_goal_cx = std::max(worst_goal_cx, std::abs(detected.goal.centroid_x_px - geometric.goal.centroid_x_px));
-    }
+    check_features(detected.ball, geometric.ball, feature_error.ball);
+    check_features(detected.goal, geometric.goal, feature_error.goal);
   }
   const double ratio = double(agree) / kFrames;
   std::printf("agreement %d / %d = %.4f (ball seen %d, goal seen %d, both %d)\n", agree, kFrames,
               ratio, ball_seen, goal_seen, both_visible);
   for (auto [d, n] : disagreements) std::printf("  %s: %d\n", kSubNames[d], n);
-  std::printf("worst rel area ball %.4f goal %.4f, worst centroid x ball %.3f goal %.3f px\n",
-              worst_ball_area, worst_goal_area, worst_ball_cx, worst_goal_cx);
+  feature_error.ball.print("ball");
+  feature_error.goal.print("goal");
   EXPECT_GE(ratio, 0.99);
+  // Pixel quantisation moves each boundary point by at most half a pixel: the area by at
+  // most half the perimeter, about (extent + mean height) pixels; the centroid by about a
+  // pixel (a goal whose column heights all round the same way), two where the ball cuts
+  // slivers off the goal.
+  EXPECT_LE(feature_error.ball.worst_area_over_bound, 1.0);
+  EXPECT_LE(feature_error.goal.worst_area_over_bound, 1.0);
+  EXPECT_LE(feature_error.ball.worst_centroid_px, 1.0);
+  EXPECT_LE(feature_error.goal.worst_centroid_px, 2.0);
 }
 
 }  // namespace

@@ -1,0 +1,162 @@
+// test_end_to_end.cpp: real qserver, sim_agent and qctl processes over Cyclone DDS, each
+// test on its own domain id with the loopback-only default configuration.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "dds.h"
+#include "process.h"
+#include "topics.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+std::vector<std::string> server_args(int domain, const fs::path& store, int seed = 1) {
+  return {bin("qserver"), "--domain", std::to_string(domain), "--store", store.string(), "--seed", std::to_string(seed), "--progress", "1"};
+}
+
+nlohmann::json agent(int domain, const fs::path& dir, const std::string& name, std::vector<std::string> extra) {
+  std::vector<std::string> args = {bin("sim_agent"), "--domain", std::to_string(domain), "--json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const fs::path out = dir / (name + ".out");
+  const int rc = run(args, out, 400s);
+  EXPECT_EQ(rc, 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+nlohmann::json status(int domain, const fs::path& dir) {
+  const fs::path out = dir / "status.out";
+  EXPECT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}, out, 30s), 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+TEST(EndToEnd, LearnsToShootFromScratchOverDds) {
+  const int domain = 101;
+  const fs::path dir = temp_dir("learn");
+  Process server(server_args(domain, dir / "vbrl.sqlite"), dir / "qserver.out");
+  const nlohmann::json learn = agent(domain, dir, "learn", {"--count", "4", "--episodes", "1500"});
+  EXPECT_EQ(learn["episodes"], 1500);
+  const nlohmann::json eval = agent(domain, dir, "eval", {"--eval", "--difficulty", "0", "--count", "8", "--episodes", "500", "--seed", "2026"});
+  std::cout << "greedy success at d = 0 after 1500 learning episodes: " << eval["success_rate"] << "\n";
+  EXPECT_EQ(eval["episodes"], 500);
+  EXPECT_GE(eval["success_rate"].get<double>(), 0.70);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(EndToEnd, RestartedServerResumesTableAndCurriculum) {
+  const int domain = 102;
+  const fs::path dir = temp_dir("resume");
+  const fs::path store = dir / "vbrl.sqlite";
+  nlohmann::json before;
+  {
+    Process server(server_args(domain, store), dir / "qserver1.out");
+    agent(domain, dir, "learn", {"--count", "2", "--episodes", "400"});
+    before = status(domain, dir);
+    ASSERT_EQ(server.stop(), 0) << server.output();
+  }
+  Process server(server_args(domain, store), dir / "qserver2.out");
+  const nlohmann::json after = status(domain, dir);
+  EXPECT_EQ(after["table_hash"], before["table_hash"]);
+  EXPECT_EQ(after["stage"], before["stage"]);
+  EXPECT_EQ(after["learn_episodes"], 400);
+  EXPECT_GT(before["stage"].get<int>(), 0) << "400 episodes should pass the first LEM stage";
+  EXPECT_EQ(server.stop(), 0);
+}
+
+TEST(EndToEnd, FixedSeedGivesABitIdenticalTable) {
+  const int domain = 103;
+  auto train = [&](int seed, const std::string& name) {
+    const fs::path dir = temp_dir("determinism-" + name);
+    Process server(server_args(domain, dir / "vbrl.sqlite", seed), dir / "qserver.out");
+    agent(domain, dir, "learn", {"--count", "1", "--episodes", "150", "--seed", "3"});
+    const auto hash = status(domain, dir)["table_hash"].get<std::uint64_t>();
+    EXPECT_EQ(server.stop(), 0);
+    return hash;
+  };
+  const std::uint64_t first = train(7, "a");
+  EXPECT_EQ(train(7, "b"), first);
+  EXPECT_NE(train(8, "c"), first);  // the hash does tell tables apart
+}
+
+TEST(EndToEnd, MalformedMessagesAreCountedAndNeverTouchTheTable) {
+  const int domain = 104;
+  const fs::path dir = temp_dir("malformed");
+  Process server(server_args(domain, dir / "vbrl.sqlite"), dir / "qserver.out");
+  agent(domain, dir, "learn", {"--count", "1", "--episodes", "30"});
+  const nlohmann::json before = status(domain, dir);
+
+  dds::Participant p(domain);
+  dds::Writer<vbrl_msg_StateReport> w(p, topics::kState, topics::control_loop_qos());
+  ASSERT_TRUE(dds::wait_for_match(w, 1, 10s));
+  auto send = [&](const char* id, std::uint32_t seq, int state, double reward) {
+    vbrl_msg_StateReport m{};
+    dds::copy_string(m.agent_id, id);
+    m.episode = 1;
+    m.seq = seq;
+    m.state = static_cast<std::int16_t>(state);
+    m.reward = reward;
+    w.write(m);
+  };
+  send("intruder", 0, 999, 0.0);                         // state out of range
+  send("intruder", 0, -3, 0.0);                          // negative state
+  send("intruder", 0, 10, std::nan(""));                 // NaN reward
+  send("intruder", 0, 10, 1e300);                        // reward out of range
+  send("stranger", 9, 10, 0.0);                          // unknown agent mid-episode
+  send(std::string(63, 'x').c_str(), 0, 5000, 0.0);     // longest id, state out of range
+  // An id with no NUL at all breaks the type's bound: Cyclone itself drops such a sample
+  // on receipt, so it is not counted here, but it must not hurt the server either.
+  vbrl_msg_StateReport unterminated{};
+  std::memset(unterminated.agent_id, 'x', sizeof unterminated.agent_id);
+  w.write(unterminated);
+  std::this_thread::sleep_for(500ms);
+
+  const nlohmann::json after = status(domain, dir);
+  EXPECT_GE(after["rejected_total"].get<int>() - before["rejected_total"].get<int>(), 6);
+  EXPECT_EQ(after["table_hash"], before["table_hash"]);
+  EXPECT_EQ(after["learn_episodes"], before["learn_episodes"]);
+  const fs::path bad_policy = dir / "bad_policy.out";
+  EXPECT_NE(run({bin("qctl"), "--domain", std::to_string(domain), "policy", "--state", "ball(Q,Q)"}, bad_policy, 30s), 0);
+  EXPECT_NE(read_file(bad_policy).find("unknown state"), std::string::npos);
+  EXPECT_NE(run({bin("qctl"), "--domain", std::to_string(domain), "load", (dir / "missing.sqlite").string()}, dir / "bad_load.out", 30s), 0);
+  EXPECT_EQ(status(domain, dir)["table_hash"], before["table_hash"]);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(EndToEnd, CorruptStoreIsRefusedAndLeftAsItWas) {
+  const fs::path dir = temp_dir("corrupt");
+  const fs::path store = dir / "vbrl.sqlite";
+  {
+    std::ofstream out(store, std::ios::binary);
+    out << "this is not a sqlite database, but someone's learned table might be in it";
+  }
+  const std::string bytes = read_file(store);
+  Process server(server_args(105, store), dir / "qserver.out");
+  EXPECT_EQ(server.wait(30s), 1);
+  EXPECT_NE(server.output().find(store.string()), std::string::npos) << server.output();
+  EXPECT_EQ(read_file(store), bytes);
+}
+
+TEST(EndToEnd, QctlShowsPolicyTableAndSavesALoadableStore) {
+  const int domain = 106;
+  const fs::path dir = temp_dir("qctl");
+  Process server(server_args(domain, dir / "vbrl.sqlite"), dir / "qserver.out");
+  agent(domain, dir, "learn", {"--count", "2", "--episodes", "200"});
+  const fs::path policy = dir / "policy.out";
+  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "policy", "--state", "ball(C,N) goal(C,N,Fo)", "--json"}, policy, 30s), 0);
+  const auto p = nlohmann::json::parse(last_line(policy));
+  EXPECT_EQ(p["label"], "ball(C,N) goal(C,N,Fo)");
+  EXPECT_EQ(p["q"].size(), 9u);
+  const fs::path table = dir / "table.out";
+  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "table", "--json"}, table, 30s), 0);
+  EXPECT_EQ(nlohmann::json::parse(last_line(table))["states"].size(), 319u);
+  const fs::path copy = dir / "copy.sqlite";
+  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "save", "--path", copy.string()}, dir / "save.out", 30s), 0);
+  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "load", copy.string()}, dir / "load.out", 30s), 0);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+}  // namespace
+}  // namespace vbrl::test

@@ -1,0 +1,66 @@
+// test_sim_robot.cpp: an action repeats its primitive until the state changes, with a cap.
+#include <gtest/gtest.h>
+
+#include "sim_robot.h"
+
+namespace vbrl {
+
+TEST(SimRobot, ActionRepeatsUntilTheStateChanges) {
+  SimRobot robot(SimRobotConfig{});
+  StartConfig s;
+  s.robot = {100, 100, 90};
+  s.ball_x = 100;
+  s.ball_y = 140;
+  const int first = robot.begin_episode(s, 1);
+  const ActionResult r = robot.execute(*parse_action_label("FB"));  // spin right
+  EXPECT_NE(r.state, first);
+  EXPECT_GE(r.primitives, 1u);
+  EXPECT_FALSE(r.capped);
+  EXPECT_EQ(robot.world().primitives(), int(r.primitives));
+}
+
+TEST(SimRobot, StopStopHitsTheCapAndReportsTheSameState) {
+  SimRobotConfig cfg;
+  cfg.repeat_cap = 30;
+  SimRobot robot(cfg);
+  StartConfig s;
+  s.robot = {100, 100, 90};
+  s.ball_x = 100;
+  s.ball_y = 140;
+  const int first = robot.begin_episode(s, 1);
+  const ActionResult r = robot.execute(*parse_action_label("SS"));
+  EXPECT_TRUE(r.capped);
+  EXPECT_EQ(r.primitives, 30u);
+  EXPECT_EQ(r.state, first);
+  EXPECT_FALSE(r.terminated || r.truncated);
+}
+
+TEST(SimRobot, DrivingTheBallInScoresWithRewardOne) {
+  SimRobot robot(SimRobotConfig{});
+  StartConfig s;
+  s.robot = {100, 155, 90};
+  s.ball_x = 100;
+  s.ball_y = 178;
+  robot.begin_episode(s, 1);
+  ActionResult r;
+  for (int i = 0; i < 100 && !r.terminated; ++i) r = robot.execute(*parse_action_label("FF"));
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.outcome, Outcome::kGoal);
+  EXPECT_EQ(r.reward, 1.0);
+}
+
+TEST(SimRobot, RenderModeCountsNoMisdetectionsOnAPlainScene) {
+  SimRobotConfig cfg;
+  cfg.vision = VisionMode::kRender;
+  SimRobot robot(cfg);
+  StartConfig s;
+  s.robot = {100, 120, 90};
+  s.ball_x = 100;
+  s.ball_y = 150;
+  robot.begin_episode(s, 1);
+  for (int i = 0; i < 5; ++i) robot.execute(*parse_action_label("FS"));
+  EXPECT_GT(robot.stats().frames, 5u);
+  EXPECT_LE(double(robot.stats().misdetected) / double(robot.stats().frames), 0.05);
+}
+
+}  // namespace vbrl

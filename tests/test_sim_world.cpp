@@ -1,0 +1,91 @@
+// test_sim_world.cpp: PWS kinematics, ball contact and friction, end rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "field.h"
+#include "sim_world.h"
+
+namespace vbrl {
+
+StartConfig at(double rx, double ry, double heading, double bx, double by) {
+  StartConfig s;
+  s.robot = {rx, ry, heading};
+  s.ball_x = bx;
+  s.ball_y = by;
+  return s;
+}
+
+constexpr WheelCommand kFF{MotorCommand::kForward, MotorCommand::kForward};
+constexpr WheelCommand kFB{MotorCommand::kForward, MotorCommand::kBack};
+constexpr WheelCommand kSS{MotorCommand::kStop, MotorCommand::kStop};
+
+TEST(SimWorld, ForwardMovesOneUnitPerPrimitive) {
+  SimWorld w;
+  w.reset(at(50, 50, 90, 150, 20));
+  for (int i = 0; i < 30; ++i) w.step(kFF);
+  EXPECT_NEAR(w.robot().x, 50.0, 1e-9);
+  EXPECT_NEAR(w.robot().y, 80.0, 1e-9);  // 30 field units / s for 1 s
+}
+
+TEST(SimWorld, SpinInPlaceTurnsClockwiseAtAnEighthRadianPerPrimitive) {
+  SimWorld w;
+  w.reset(at(50, 50, 90, 150, 20));
+  w.step(kFB);  // left forward, right back: turns right
+  EXPECT_NEAR(w.robot().heading_deg, 90.0 - 0.125 * 180.0 / M_PI, 1e-9);  // 3.75 rad/s x 1/30 s
+  EXPECT_NEAR(w.robot().x, 50.0, 1e-9);
+  EXPECT_NEAR(w.robot().y, 50.0, 1e-9);
+}
+
+TEST(SimWorld, PushedBallRunsAheadAndFrictionStopsIt) {
+  SimWorld w;
+  w.reset(at(100, 50, 90, 100, 64));  // ball 1 unit in front of the bumper (y = 60 + 3)
+  for (int i = 0; i < 5; ++i) w.step(kFF);
+  const double after_push = w.ball_y();
+  EXPECT_GT(after_push, 64.0);
+  for (int i = 0; i < 300; ++i) w.step(kSS);
+  const double rest = w.ball_y();
+  for (int i = 0; i < 30; ++i) w.step(kSS);
+  EXPECT_NEAR(w.ball_y(), rest, 1e-3);  // at rest after 10 s of friction
+  EXPECT_GT(rest, after_push + 10.0);   // and it rolled well ahead of the robot
+  EXPECT_NEAR(w.ball_x(), 100.0, 1e-9);
+}
+
+TEST(SimWorld, BallIntoTheMouthIsAGoal) {
+  SimWorld w;
+  w.reset(at(100, 160, 90, 100, 180));
+  Outcome o = Outcome::kRunning;
+  for (int i = 0; i < 200 && o == Outcome::kRunning; ++i) o = w.step(kFF);
+  EXPECT_EQ(o, Outcome::kGoal);
+}
+
+TEST(SimWorld, BallOverTheLineBesideThePostsIsOut) {
+  SimWorld w;
+  w.reset(at(40, 160, 90, 40, 180));
+  Outcome o = Outcome::kRunning;
+  for (int i = 0; i < 200 && o == Outcome::kRunning; ++i) o = w.step(kFF);
+  EXPECT_EQ(o, Outcome::kBallOut);
+}
+
+TEST(SimWorld, RobotLeavingTheFieldEndsTheEpisode) {
+  SimWorld w;
+  w.reset(at(100, 20, 270, 100, 100));
+  Outcome o = Outcome::kRunning;
+  for (int i = 0; i < 100 && o == Outcome::kRunning; ++i) o = w.step(kFF);
+  EXPECT_EQ(o, Outcome::kRobotOut);
+}
+
+TEST(SimWorld, SixtySecondsTruncate) {
+  SimWorld w;
+  w.reset(at(100, 100, 90, 20, 20));
+  Outcome o = Outcome::kRunning;
+  int n = 0;
+  while (o == Outcome::kRunning) {
+    o = w.step(kSS);
+    ++n;
+  }
+  EXPECT_EQ(o, Outcome::kTruncated);
+  EXPECT_EQ(n, field::kEpisodePrimitiveLimit);
+}
+
+}  // namespace vbrl
