@@ -9,11 +9,6 @@
 namespace vbrl {
 namespace {
 
-// The dominant-channel test of the colour rule, 255 or 0.
-inline uchar dominant(int main, int other1, int other2, int min_level, int min_margin) {
-  return (main >= min_level && main - std::max(other1, other2) >= min_margin) ? 255 : 0;
-}
-
 // Length of [x, x + 1) n [a, b].
 double overlap(double x, double a, double b) {
   return std::max(0.0, std::min(x + 1.0, b) - std::max(x, a));
@@ -33,20 +28,22 @@ double strip_area(const std::vector<double>& sums, int x0, double a, double b) {
 
 BlobDetector::BlobDetector(const BlobDetectorConfig& config) : config_(config) {}
 
+// The rule on whole planes with OpenCV's vectorised primitives (a per-pixel loop over the
+// interleaved BGR bytes does not vectorise and costs four times as much). Subtraction
+// saturates at 0, which is below any margin, so R - max(G, B) >= margin is exact.
+void BlobDetector::dominant_mask(const cv::Mat& main, const cv::Mat& other1,
+                                 const cv::Mat& other2, cv::Mat& mask) {
+  cv::max(other1, other2, others_max_);
+  cv::subtract(main, others_max_, margin_);
+  cv::compare(margin_, config_.min_margin, mask, cv::CMP_GE);
+  cv::compare(main, config_.min_level, bright_, cv::CMP_GE);
+  cv::bitwise_and(mask, bright_, mask);
+}
+
 void BlobDetector::classify(const cv::Mat& bgr) {
-  red_mask_.create(bgr.size(), CV_8UC1);
-  blue_mask_.create(bgr.size(), CV_8UC1);
-  const int level = config_.min_level;
-  const int margin = config_.min_margin;
-  for (int v = 0; v < bgr.rows; ++v) {
-    const uchar* p = bgr.ptr<uchar>(v);
-    uchar* red = red_mask_.ptr<uchar>(v);
-    uchar* blue = blue_mask_.ptr<uchar>(v);
-    for (int u = 0; u < bgr.cols; ++u, p += 3) {
-      red[u] = dominant(p[2], p[1], p[0], level, margin);
-      blue[u] = dominant(p[0], p[1], p[2], level, margin);
-    }
-  }
+  cv::split(bgr, planes_);
+  dominant_mask(planes_[2], planes_[1], planes_[0], red_mask_);
+  dominant_mask(planes_[0], planes_[1], planes_[2], blue_mask_);
 }
 
 // Pixels of one component: its outer contour filled, masked by the colour (holes stay out).

@@ -2,7 +2,7 @@
 // features. The real vision pipeline: sim_agent --vision render runs it on rendered frames,
 // real_agent on camera frames; the agreement test holds it against geometric_camera.
 //
-// Colour rule (one pass, integer, per pixel with channels B, G, R in 0..255):
+// Colour rule (integer, per pixel with channels B, G, R in 0..255):
 //   red  when R >= min_level and R - max(G, B) >= min_margin,
 //   blue when B >= min_level and B - max(G, R) >= min_margin.
 // It asks for a bright, clearly dominant channel, so grey (no dominant channel), green,
@@ -42,6 +42,9 @@ class BlobDetector {
   enum class Selection { kLargest, kAllLargeEnough };
 
   void classify(const cv::Mat& bgr);
+  // mask = 255 where main >= min_level and main - max(other1, other2) >= min_margin.
+  void dominant_mask(const cv::Mat& main, const cv::Mat& other1, const cv::Mat& other2,
+                     cv::Mat& mask);
   BlobFeatures find_blob(const cv::Mat& mask, Selection selection);
   int blob_pixel_count(const cv::Mat& mask, int contour, const cv::Rect& box);
   // Features of the chosen pixels blob (255), a bounding-box view whose top-left corner is
@@ -49,6 +52,10 @@ class BlobDetector {
   BlobFeatures measure(const cv::Mat& blob, const cv::Point& origin);
 
   BlobDetectorConfig config_;
+  cv::Mat planes_[3];     // B, G, R
+  cv::Mat others_max_;    // scratch planes of the colour rule
+  cv::Mat margin_;
+  cv::Mat bright_;
   cv::Mat red_mask_;   // 255 where the colour rule says red
   cv::Mat blue_mask_;  // 255 where it says blue
   cv::Mat blob_mask_;  // the chosen blob(s), valid inside their bounding box

@@ -2,8 +2,10 @@
 #include "vision_noise.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -46,10 +48,30 @@ void dropped_rows(cv::Mat& img, std::mt19937_64& rng) {
   img.rowRange(y, y + h).setTo(cv::Scalar::all(0));
 }
 
+// Gaussian samples (sigma kPixelNoiseSigma, rounded to grey levels), drawn once from a fixed
+// seed: drawing 3 W H fresh normals per frame would cost a millisecond.
+const std::vector<int>& gaussian_table() {
+  static const std::vector<int> table = [] {
+    std::mt19937_64 g(0x5eed);
+    std::normal_distribution<double> normal(0.0, kPixelNoiseSigma);
+    std::vector<int> t(1 << 16);
+    for (int& v : t) v = int(std::lround(normal(g)));
+    return t;
+  }();
+  return table;
+}
+
+// Each row adds a window of the table starting at a random offset, so rows and frames get
+// different noise while the caller's rng alone decides which.
 void pixel_noise(cv::Mat& img, std::mt19937_64& rng) {
-  cv::Mat noise(img.size(), CV_16SC3);
-  cv::RNG(rng()).fill(noise, cv::RNG::NORMAL, 0.0, kPixelNoiseSigma);
-  cv::add(img, noise, img, cv::noArray(), CV_8UC3);  // saturating
+  const std::vector<int>& table = gaussian_table();
+  const int row_bytes = img.cols * img.channels();
+  assert(row_bytes < int(table.size()));
+  for (int v = 0; v < img.rows; ++v) {
+    const int* noise = table.data() + pick(rng, int(table.size()) - row_bytes);
+    uchar* p = img.ptr<uchar>(v);
+    for (int k = 0; k < row_bytes; ++k) p[k] = cv::saturate_cast<uchar>(p[k] + noise[k]);
+  }
 }
 
 void shift_centroid(BlobFeatures& b, double width_px, std::mt19937_64& rng) {

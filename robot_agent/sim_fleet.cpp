@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <unordered_map>
 #include <vector>
 
@@ -71,6 +72,7 @@ class Fleet {
       slots_.push_back(Slot{fmt::format("{}-{}", prefix, k), SimRobot(o.robot)});
     }
     for (std::size_t i = 0; i < slots_.size(); ++i) by_id_[slots_[i].id] = i;
+    if (!o.trace_path.empty()) open_trace();
   }
 
   FleetSummary run(const std::atomic<bool>& stop) {
@@ -100,6 +102,20 @@ class Fleet {
     if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
   }
 
+  // One CSV row per primitive of every robot: what the Table-1 logs and path pictures read.
+  void open_trace() {
+    trace_.open(o_.trace_path);
+    if (!trace_) throw std::runtime_error("cannot write trace file " + o_.trace_path);
+    trace_ << "run_episode,agent,primitive,action,state,true_state,misdetected,robot_x,robot_y,robot_heading_deg,ball_x,ball_y\n";
+    for (Slot& s : slots_) {
+      s.robot.set_tracer([this, &s](const PrimitiveTrace& t) {
+        trace_ << episode_index_[s.id] << ',' << s.id << ',' << t.primitive << ',' << action_label(t.action) << ",\""
+               << state_label(t.state) << "\",\"" << state_label(t.true_state) << "\"," << (t.state != t.true_state) << ','
+               << t.robot.x << ',' << t.robot.y << ',' << t.robot.heading_deg << ',' << t.ball_x << ',' << t.ball_y << '\n';
+      });
+    }
+  }
+
   void start_next(Slot& s) {
     if (started_ >= o_.episodes) {
       if (!s.done) --active_;
@@ -110,6 +126,7 @@ class Fleet {
     if (s.episode == 0) ++active_;
     const long long index = started_++;
     ++s.episode;
+    episode_index_[s.id] = index;
     if (o_.eval) {
       begin(s, starts_[std::size_t(index)], index);
       return;
@@ -117,7 +134,6 @@ class Fleet {
     s.request = {};
     dds::copy_string(s.request.agent_id, s.id);
     s.request.episode = s.episode;
-    episode_index_[s.id] = index;
     send_mission_request(s);
   }
 
@@ -214,6 +230,7 @@ class Fleet {
   std::vector<Slot> slots_;
   std::unordered_map<std::string, std::size_t> by_id_;
   std::unordered_map<std::string, long long> episode_index_;
+  std::ofstream trace_;
   long long started_ = 0;
   int active_ = 0;
   FleetSummary sum_;

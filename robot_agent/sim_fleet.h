@@ -24,6 +24,7 @@ struct FleetOptions {
   double resend_after_s = 2.0;   // an unanswered report or mission request is sent again
   double connect_timeout_s = 20.0;
   std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>
+  std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none
   SimRobotConfig robot;
 };
 

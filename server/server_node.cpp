@@ -34,8 +34,8 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
       status_writer_(participant_, topics::kStatus, topics::status_qos()) {
   if (auto saved = store_.load_checkpoint()) {
     learner_.restore(*saved);
-    spdlog::info("resumed from {}: {} learning episodes, stage {}/{}, table hash {:016x}", store_.path(),
-                 learner_.learn_episodes(), learner_.curriculum().stage() + 1, learner_.curriculum().stage_count(),
+    spdlog::info("resumed from {}: {} learning episodes, stage {} of 0..{}, table hash {:016x}", store_.path(),
+                 learner_.learn_episodes(), learner_.curriculum().stage(), learner_.curriculum().stage_count() - 1,
                  learner_.table().hash());
   } else {
     spdlog::info("new store {}", store_.path());
@@ -201,9 +201,9 @@ std::string ServerNode::progress_line() {
   const auto& c = learner_.curriculum();
   const std::uint64_t eps = learner_.learn_episodes(), goals = learner_.learn_goals();
   return fmt::format(
-      "learning episodes {} goals {} success {:.1f}% | stage {}/{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
+      "learning episodes {} goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
       "eval episodes {} goals {} | agents {} updates {} rejected {}",
-      eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage() + 1, c.stage_count(), c.difficulty(),
+      eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage(), c.stage_count() - 1, c.difficulty(),
       100.0 * c.window_success(), learner_.epsilon(), learner_.eval_episodes(), learner_.eval_goals(),
       learner_.agent_count(), learner_.updates(), learner_.rejected_total() + bad_wire_);
 }

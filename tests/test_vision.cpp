@@ -1,0 +1,253 @@
+// test_vision.cpp: rendered frames of known poses through the blob detector and the
+// discretiser give the expected state labels; the discretiser's lost-side memory; the
+// ball silhouette; the noise mechanism (vision_noise.h).
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "blob_detector.h"
+#include "camera.h"
+#include "camera_renderer.h"
+#include "discretiser.h"
+#include "field.h"
+#include "geometric_camera.h"
+#include "scene_projection.h"
+#include "state_space.h"
+#include "vision_noise.h"
+
+namespace vbrl {
+namespace {
+
+const CameraConfig kCamera;
+
+std::string label(const State& s) { return state_label(state_index(s)); }
+
+// render -> detect -> discretise, from a fresh discretiser.
+std::string seen_label(const RobotPose& robot, double ball_x, double ball_y) {
+  CameraRenderer renderer(kCamera);
+  BlobDetector detector;
+  Discretiser discretiser({}, kCamera);
+  return label(discretiser.discretise(detector.detect(renderer.render(robot, ball_x, ball_y))));
+}
+
+// Depths below are from the camera, 8 ahead of the robot centre; sizes from discretiser.h:
+// ball diameter 2954 / z px (Near > 112, Far < 38.4), goal height 4924 / z px (Near > 120,
+// Far < 48), less what the ball hides.
+TEST(Vision, BallAtTheBumperGoalBehindIt) {
+  // Ball 12 ahead (diameter about 200 px, cut by the image bottom); goal 42 ahead, 117 px
+  // high unoccluded, but the ball hides half of it: Medium.
+  EXPECT_EQ(seen_label({100.0, 150.0, 90.0}, 100.0, 170.0), "ball(C,N) goal(C,M,Fo)");
+}
+
+TEST(Vision, BallMediumGoalFar) {
+  // Ball 52 ahead: 57 px. Goal 132 ahead: 37 px high, 187 px wide, centred.
+  EXPECT_EQ(seen_label({100.0, 60.0, 90.0}, 100.0, 120.0), "ball(C,M) goal(C,F,Fo)");
+}
+
+TEST(Vision, BallOutOfViewIsLostLeftWhenNeverSeen) {
+  // Ball 20 to the right at depth 12: 59 deg off the axis, outside the 18 deg half-angle.
+  // Goal 92 ahead: 53.5 px high.
+  EXPECT_EQ(seen_label({100.0, 100.0, 90.0}, 120.0, 120.0), "ball(lost-L) goal(C,M,Fo)");
+}
+
+TEST(Vision, TurningRightMovesTheGoalLeft) {
+  EXPECT_EQ(seen_label({100.0, 60.0, 70.0}, 100.0, 120.0), "ball(lost-L) goal(L,F,Fo)");
+}
+
+TEST(Vision, RobotLeftOfTheGoalSeesItLeftOriented) {
+  // From (30, 120), looking 50 deg, the left post (x = 75) is 88 away and the right post
+  // (x = 125) 124: the left end looks 30% taller.
+  EXPECT_EQ(seen_label({30.0, 120.0, 50.0}, 150.0, 20.0), "ball(lost-L) goal(C,M,Lo)");
+  // The mirror image: right of the goal, right-oriented.
+  EXPECT_EQ(seen_label({170.0, 120.0, 130.0}, 50.0, 20.0), "ball(lost-L) goal(C,M,Ro)");
+}
+
+TEST(Vision, DetectorMeasuresAKnownBlob) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(170, 170, 170));
+  image(cv::Rect(100, 50, 40, 20)).setTo(cv::Scalar(30, 30, 210));  // red 40 x 20 at (100, 50)
+  image(cv::Rect(10, 200, 2, 2)).setTo(cv::Scalar(30, 30, 210));     // a 4 px red speck
+  image(cv::Rect(200, 100, 30, 10)).setTo(cv::Scalar(200, 60, 20));  // blue piece 30 x 10
+  image(cv::Rect(250, 100, 20, 30)).setTo(cv::Scalar(200, 60, 20));  // blue piece 20 x 30
+  const ImageFeatures f = BlobDetector().detect(image);
+  ASSERT_TRUE(f.ball.visible);
+  EXPECT_DOUBLE_EQ(f.ball.area_px2, 800.0);  // the largest red blob, not the speck
+  EXPECT_DOUBLE_EQ(f.ball.centroid_x_px, 120.0);
+  EXPECT_DOUBLE_EQ(f.ball.centroid_y_px, 60.0);
+  EXPECT_DOUBLE_EQ(f.ball.min_x_px, 100.0);
+  EXPECT_DOUBLE_EQ(f.ball.max_x_px, 140.0);
+  EXPECT_DOUBLE_EQ(f.ball.left_height_px, 20.0);
+  ASSERT_TRUE(f.goal.visible);  // both blue pieces: 300 + 600 px^2 spanning [200, 270]
+  EXPECT_DOUBLE_EQ(f.goal.area_px2, 900.0);
+  EXPECT_DOUBLE_EQ(f.goal.min_x_px, 200.0);
+  EXPECT_DOUBLE_EQ(f.goal.max_x_px, 270.0);
+  EXPECT_NEAR(f.goal.centroid_x_px, (300.0 * 215.0 + 600.0 * 260.0) / 900.0, 1e-9);
+  // End fifths are 14 px wide: the left one is all the 10 px high piece, the right one the
+  // 30 px high piece.
+  EXPECT_DOUBLE_EQ(f.goal.left_height_px, 10.0);
+  EXPECT_DOUBLE_EQ(f.goal.right_height_px, 30.0);
+}
+
+TEST(Vision, DetectorKeepsHoles) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(50, 150, 60));
+  image(cv::Rect(100, 100, 60, 30)).setTo(cv::Scalar(200, 60, 20));  // goal
+  image(cv::Rect(120, 110, 10, 10)).setTo(cv::Scalar(30, 30, 210));  // ball inside it
+  const ImageFeatures f = BlobDetector().detect(image);
+  EXPECT_DOUBLE_EQ(f.goal.area_px2, 1800.0 - 100.0);
+  EXPECT_DOUBLE_EQ(f.ball.area_px2, 100.0);
+}
+
+BlobFeatures seen_at(double centroid_x_px) {
+  BlobFeatures b;
+  b.visible = true;
+  b.area_px2 = 2000.0;
+  b.centroid_x_px = centroid_x_px;
+  b.min_x_px = centroid_x_px - 30.0;
+  b.max_x_px = centroid_x_px + 30.0;
+  b.left_height_px = b.right_height_px = 2000.0 / 60.0;
+  return b;
+}
+
+TEST(Discretiser, LostSideIsWhereTheObjectWasLastSeen) {
+  Discretiser d({}, kCamera);
+  ImageFeatures f;
+  EXPECT_EQ(label(d.discretise(f)), "ball(lost-L) goal(lost-L)");  // never seen
+  f.ball = seen_at(300.0);
+  f.goal = seen_at(20.0);
+  EXPECT_EQ(label(d.discretise(f)), "ball(R,M) goal(L,F,Fo)");
+  EXPECT_EQ(label(d.discretise(ImageFeatures{})), "ball(lost-R) goal(lost-L)");
+  f.ball = seen_at(159.0);  // left of the centre line, though in the centre third
+  f.goal = seen_at(161.0);
+  d.discretise(f);
+  EXPECT_EQ(label(d.discretise(ImageFeatures{})), "ball(lost-L) goal(lost-R)");
+  EXPECT_EQ(label(d.discretise(ImageFeatures{})), "ball(lost-L) goal(lost-R)");  // remembered
+  d.reset();
+  EXPECT_EQ(label(d.discretise(ImageFeatures{})), "ball(lost-L) goal(lost-L)");
+}
+
+TEST(Discretiser, SizeAndOrientationThresholds) {
+  Discretiser d({}, kCamera);
+  ImageFeatures f;
+  f.ball = seen_at(160.0);
+  const double near_area = std::numbers::pi * 57.0 * 57.0;  // diameter 114 > 112
+  f.ball.area_px2 = near_area;
+  f.goal = seen_at(160.0);
+  f.goal.area_px2 = 60.0 * 121.0;  // mean height 121 > 120
+  f.goal.left_height_px = 113.0;
+  f.goal.right_height_px = 100.0;  // 13% taller on the left
+  EXPECT_EQ(label(d.discretise(f)), "ball(C,N) goal(C,N,Lo)");
+  f.ball.area_px2 = std::numbers::pi * 19.0 * 19.0;  // diameter 38 < 38.4
+  f.goal.area_px2 = 60.0 * 47.0;
+  f.goal.left_height_px = 111.0;  // 11%: front
+  EXPECT_EQ(label(d.discretise(f)), "ball(C,F) goal(C,F,Fo)");
+  f.goal.left_height_px = 80.0;
+  f.goal.right_height_px = 90.0;  // 12.5% taller on the right
+  EXPECT_EQ(label(d.discretise(f)), "ball(C,F) goal(C,F,Ro)");
+}
+
+TEST(SceneProjection, BallOnTheAxisIsACircleOfTheTangentCone) {
+  CameraConfig camera;
+  camera.height = field::kBallRadius;  // optical axis through the ball centre
+  const RobotPose robot{100.0, 50.0, 90.0};
+  const double d = 40.0;                // ball centre to camera
+  const ConvexPolygon ball = project_ball(CameraView(camera, robot), 100.0, 58.0 + d);
+  // Cone half-angle asin(r / d): image radius f tan(asin(r / d)) = f r / sqrt(d^2 - r^2).
+  const double r = field::kBallRadius;
+  const double radius_px = focal_length_px(camera) * r / std::sqrt(d * d - r * r);
+  const double n = kBallSilhouetteVertices;
+  EXPECT_NEAR(area(ball), 0.5 * n * radius_px * radius_px * std::sin(2.0 * std::numbers::pi / n), 1e-6);
+  EXPECT_NEAR(centroid(ball).x(), 160.0, 1e-9);
+  EXPECT_NEAR(centroid(ball).y(), 120.0, 1e-9);
+}
+
+TEST(SceneProjection, CameraInsideTheBallSeesOnlyBall) {
+  const RobotPose robot{100.0, 50.0, 90.0};  // camera at (100, 58, 5)
+  const ImageFeatures f = geometric_features(kCamera, robot, 100.0, 58.5);
+  EXPECT_DOUBLE_EQ(f.ball.area_px2, 320.0 * 240.0);
+  EXPECT_FALSE(f.goal.visible);
+}
+
+// Poses like the agreement test's near-goal ones: ball and goal often both in view.
+struct Scene {
+  RobotPose robot;
+  double ball_x, ball_y;
+};
+
+Scene random_scene(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(40.0, 160.0), y(20.0, 180.0), turn(-25.0, 25.0);
+  const double bx = x(rng), by = y(rng);
+  const double rx = x(rng), ry = by - 20.0 - 0.3 * y(rng);
+  const double towards_goal = std::atan2(field::kGoalLineY - ry, field::kGoalCentreX - rx);
+  return {{rx, ry, towards_goal * 180.0 / std::numbers::pi + turn(rng)}, bx, by};
+}
+
+// Fraction of frames whose state with noise p differs from the noise-free one.
+double render_error_ratio(double p, int frames) {
+  CameraRenderer renderer(kCamera);
+  BlobDetector detector;
+  Discretiser clean({}, kCamera), noisy({}, kCamera);
+  std::mt19937_64 scene_rng(7), noise_rng(8);
+  cv::Mat frame;
+  int errors = 0;
+  for (int i = 0; i < frames; ++i) {
+    const Scene s = random_scene(scene_rng);
+    renderer.render(s.robot, s.ball_x, s.ball_y).copyTo(frame);
+    clean.reset();
+    noisy.reset();
+    const State truth = clean.discretise(detector.detect(frame));
+    add_image_noise(frame, p, noise_rng);
+    errors += noisy.discretise(detector.detect(frame)) != truth;
+  }
+  return double(errors) / frames;
+}
+
+double geometric_error_ratio(double p, int frames) {
+  Discretiser clean({}, kCamera), noisy({}, kCamera);
+  std::mt19937_64 scene_rng(7), noise_rng(8);
+  int errors = 0;
+  for (int i = 0; i < frames; ++i) {
+    const Scene s = random_scene(scene_rng);
+    ImageFeatures f = geometric_features(kCamera, s.robot, s.ball_x, s.ball_y);
+    clean.reset();
+    noisy.reset();
+    const State truth = clean.discretise(f);
+    perturb_features(f, kCamera, p, noise_rng);
+    errors += noisy.discretise(f) != truth;
+  }
+  return double(errors) / frames;
+}
+
+TEST(VisionNoise, MisdetectsSomeFramesAtP015AndNoneAtP0) {
+  const double render_ratio = render_error_ratio(0.15, 1000);
+  const double geometric_ratio = geometric_error_ratio(0.15, 4000);
+  std::printf("state error ratio at P = 0.15: render %.3f, geometric %.3f\n", render_ratio,
+              geometric_ratio);
+  EXPECT_GT(render_ratio, 0.02);
+  EXPECT_LT(render_ratio, 0.5);
+  EXPECT_GT(geometric_ratio, 0.02);
+  EXPECT_LT(geometric_ratio, 0.5);
+  EXPECT_EQ(render_error_ratio(0.0, 300), 0.0);
+  EXPECT_EQ(geometric_error_ratio(0.0, 1000), 0.0);
+}
+
+TEST(VisionNoise, PixelNoiseAloneChangesNoState) {
+  // P tiny: disturbances (almost) never happen, but the Gaussian pixel noise is always on.
+  EXPECT_EQ(render_error_ratio(1e-9, 300), 0.0);
+}
+
+TEST(VisionNoise, SameSeedSameNoise) {
+  CameraRenderer renderer(kCamera);
+  cv::Mat a = renderer.render({100.0, 100.0, 90.0}, 100.0, 140.0).clone();
+  cv::Mat b = a.clone();
+  std::mt19937_64 rng_a(42), rng_b(42);
+  for (int i = 0; i < 20; ++i) {
+    add_image_noise(a, 0.5, rng_a);
+    add_image_noise(b, 0.5, rng_b);
+  }
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+}  // namespace
+}  // namespace vbrl
