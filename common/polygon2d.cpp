@@ -42,7 +42,9 @@ ConvexPolygon clip_half_plane(const ConvexPolygon& poly, const Eigen::Vector2d& 
     const Eigen::Vector2d& prev = poly[(i + n - 1) % n];
     const Eigen::Vector2d& cur = poly[i];
     const double d_cur = normal.dot(cur) - offset;
-    if ((d_prev <= 0.0) != (d_cur <= 0.0)) out.push(prev + (d_prev / (d_prev - d_cur)) * (cur - prev));
+    if ((d_prev <= 0.0) != (d_cur <= 0.0)) {
+      out.push(prev + (d_prev / (d_prev - d_cur)) * (cur - prev));
+    }
     if (d_cur <= 0.0) out.push(cur);
     d_prev = d_cur;
   }

@@ -5,8 +5,9 @@
 //
 // Storage is a fixed array, so the geometric fast path never allocates. Clipping a convex
 // polygon against one half-plane adds at most one vertex, so the largest polygon in use (ball
-// silhouette of 48 + 1 near-plane + 4 image edges, intersected with a goal of at most 9
-// edges) stays below kMaxPolygonVertices. Vertex order may be either orientation.
+// silhouette of n + 1 near-plane + 4 image edges, intersected with a goal of at most 9
+// edges) stays below kMaxPolygonVertices even for a 48-gon silhouette. Vertices may run
+// either way round.
 #pragma once
 
 #include <array>

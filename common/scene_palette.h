@@ -1,8 +1,8 @@
 // scene_palette.h: the colours the camera renderer paints (BGR, 8 bit per channel) and the
 // noise model reuses for occluders. They are chosen for the blob detector's colour rule
 // (blob_detector.h: a colour is "red" when R exceeds both G and B by a margin, "blue" when B
-// exceeds both R and G): red and blue have a margin of 180 and 140, far above the rule's 60
-// even under the renderer noise's sigma of a few levels; sky grey and field green have none.
+// exceeds both R and G): red and blue have margins of 180 and 140, far above the rule's 60
+// even under vision_noise's pixel noise (sigma 4 levels); sky grey and field green have none.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -2,8 +2,10 @@
 #include "scene_projection.h"
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -72,7 +74,9 @@ ConvexPolygon project_ball(const CameraView& view, double ball_x, double ball_y)
   const Eigen::Vector3d c = view.to_camera({ball_x, ball_y, r});
   const double d = c.norm();
   const CameraConfig& config = view.config();
-  if (d <= r) return ConvexPolygon::rectangle(0.0, 0.0, config.image_width_px, config.image_height_px);
+  if (d <= r) {
+    return ConvexPolygon::rectangle(0.0, 0.0, config.image_width_px, config.image_height_px);
+  }
   const Eigen::Vector3d dir = c / d;
   const Eigen::Vector3d circle_centre = c - (r * r / d) * dir;
   const double circle_radius = r * std::sqrt(d * d - r * r) / d;

@@ -5,13 +5,17 @@
 // The scene is flat colours (scene_palette.h): grey above the horizon (row H/2, the optical
 // axis is horizontal), green field below, the blue goal, then the red ball over it. The
 // field's white lines are not drawn: they are neither red nor blue, the detector ignores
-// them. Shapes are the polygons of scene_projection.h filled with cv::fillConvexPoly in
-// 8-connected, non-anti-aliased mode, so every pixel keeps a pure palette colour, and with
-// 8 fractional bits (shift) for sub-pixel vertices. OpenCV puts pixel centres at integer
-// coordinates while camera.h puts them at i + 0.5: vertices are shifted by -0.5 px.
+// them.
+//
+// Shapes are the polygons of scene_projection.h, filled by point sampling: a pixel takes the
+// shape's colour when its centre lies inside (camera.h: pixel (i, j) covers [i, i+1) x
+// [j, j+1), centre (i + 0.5, j + 0.5)). No anti-aliasing, so every pixel keeps a pure palette
+// colour, and the pixel count of a shape is an unbiased estimate of its area, which is what
+// lets render + detect agree with the geometric mode. cv::fillConvexPoly (LINE_8, with
+// sub-pixel shift) was measured not to be: it also paints the polygon's outline, adding about
+// half a pixel along every edge (a 30 x 20 rectangle fills 651 pixels), and cost 1% of state
+// agreement (98.2% against 99.3%). The scanline fill is about as fast (20 us a frame).
 #pragma once
-
-#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -34,7 +38,6 @@ class CameraRenderer {
 
   CameraConfig config_;
   cv::Mat image_;
-  std::vector<cv::Point> vertices_;  // fixed-point vertices, reused between frames
 };
 
 }  // namespace vbrl

@@ -1,8 +1,6 @@
 // geometric_camera.cpp: blob features as integrals over the clipped scene polygons.
 #include "geometric_camera.h"
 
-#include <algorithm>
-
 #include "polygon2d.h"
 #include "scene_projection.h"
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace vbrl {
 
@@ -12,6 +13,13 @@ struct MissionGrant {
   std::uint32_t episode = 0;  // agent episode the mission was granted for
   int stage = 0;              // curriculum stage it was drawn at
   double difficulty = 0;      // SPEC difficulty d of that stage
+};
+
+// An earlier step of the episode still owed credit by Watkins' Q(lambda).
+struct TraceEntry {
+  int state;
+  int action;
+  double eligibility;  // (gamma lambda)^k for a step k actions ago
 };
 
 struct AgentRecord {
@@ -26,6 +34,8 @@ struct AgentRecord {
   double episode_difficulty = -1;   // d of this episode's start, -1 unknown
   std::uint32_t actions = 0;        // actions answered in this episode
   std::uint32_t primitives = 0;     // primitives the agent reported in this episode
+  bool explored = false;            // last_action was an exploratory (non-greedy) choice
+  std::vector<TraceEntry> trace;    // earlier steps owed credit (lambda > 0 only)
 };
 
 }  // namespace vbrl

@@ -13,8 +13,8 @@ Curriculum::Curriculum(const CurriculumConfig& config) : config_(config) {
   if (config_.window < 1) throw std::invalid_argument("curriculum window must be >= 1");
 }
 
-double Curriculum::difficulty() const {
-  return config_.kind == CurriculumKind::kLem ? config_.stages[stage_] : 1.0;
+double Curriculum::stage_difficulty(int stage) const {
+  return config_.kind == CurriculumKind::kLem ? config_.stages.at(std::size_t(stage)) : 1.0;
 }
 
 double Curriculum::window_success() const {

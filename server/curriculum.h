@@ -30,7 +30,8 @@ class Curriculum {
 
   int stage() const { return stage_; }
   int stage_count() const { return int(config_.kind == CurriculumKind::kLem ? config_.stages.size() : 1); }
-  double difficulty() const;  // d of the current stage (1 for uniform)
+  double difficulty() const { return stage_difficulty(stage_); }  // d of the current stage
+  double stage_difficulty(int stage) const;  // d of any stage (1 for uniform)
   long long episodes_at_stage() const { return episodes_at_stage_; }
   double window_success() const;  // success over the recent window at this stage, 0 if none
 

@@ -27,6 +27,8 @@ void rng_from_string(std::mt19937_64& rng, const std::string& s) {
 nlohmann::json to_json(const LearnerConfig& c) {
   return {{"alpha", c.alpha},
           {"gamma", c.gamma},
+          {"lambda", c.lambda},
+          {"replay", c.replay},
           {"seed", c.seed},
           {"epsilon_start", c.exploration.start},
           {"epsilon_floor", c.exploration.floor},
@@ -44,6 +46,8 @@ Learner::Learner(const LearnerConfig& config)
       mission_rng_(config.seed ^ kMissionStream) {
   if (!(config.alpha > 0.0 && config.alpha <= 1.0)) throw std::invalid_argument("alpha must be in (0, 1]");
   if (!(config.gamma >= 0.0 && config.gamma < 1.0)) throw std::invalid_argument("gamma must be in [0, 1)");
+  if (!(config.lambda >= 0.0 && config.lambda <= 1.0)) throw std::invalid_argument("lambda must be in [0, 1]");
+  if (!(config.replay >= 0.0 && config.replay <= 1.0)) throw std::invalid_argument("replay must be in [0, 1]");
 }
 
 double Learner::epsilon() const { return exploration_rate(config_.exploration, curriculum_.episodes_at_stage()); }
@@ -117,7 +121,8 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
 }
 
 Answer Learner::act(AgentRecord& rec, int state) {
-  const int a = choose_action(state, rec.eval);
+  const int a = choose_action(state, rec.eval, &rec.explored);
+  if (rec.explored) rec.trace.clear();  // Watkins: a non-greedy step ends the credit chain
   rec.last_state = state;
   rec.last_action = a;
   ++rec.actions;
@@ -129,8 +134,21 @@ Answer Learner::act(AgentRecord& rec, int state) {
 // episode bootstraps from Q(s', .) because the task did not end, only the clock did.
 void Learner::learn(AgentRecord& rec, const StateMsg& m) {
   const Transition t{*rec.last_state, *rec.last_action, m.reward, int(m.state), m.terminated};
-  table_.update(t, config_.alpha, config_.gamma);
+  const double td_error = table_.update(t, config_.alpha, config_.gamma);
   ++updates_;
+  if (config_.lambda > 0.0) credit_trace(rec, t.state, t.action, td_error);
+}
+
+// Watkins' Q(lambda) with replacing traces: the pair just updated had eligibility 1 (that
+// is equation 3 itself); every earlier pair of the episode gets alpha * delta * e and its
+// e decays by gamma lambda per step. Entries below 1e-3 are dropped.
+void Learner::credit_trace(AgentRecord& rec, int state, int action, double td_error) {
+  std::erase_if(rec.trace, [&](const TraceEntry& e) { return e.state == state && e.action == action; });
+  for (TraceEntry& e : rec.trace) table_.credit(e.state, e.action, config_.alpha * td_error * e.eligibility);
+  const double decay = config_.gamma * config_.lambda;
+  for (TraceEntry& e : rec.trace) e.eligibility *= decay;
+  std::erase_if(rec.trace, [](const TraceEntry& e) { return e.eligibility < 1e-3; });
+  rec.trace.push_back({state, action, decay});
 }
 
 void Learner::finish(AgentRecord& rec, const StateMsg& m) {
@@ -159,12 +177,16 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
   rec.in_episode = false;
   rec.last_action.reset();
   rec.last_state.reset();
+  rec.trace.clear();
 }
 
-int Learner::choose_action(int state, bool eval) {
+int Learner::choose_action(int state, bool eval, bool* explored) {
+  *explored = false;
   if (eval) return greedy_deterministic(state);
   if (std::uniform_real_distribution<double>(0.0, 1.0)(explore_rng_) < epsilon()) {
-    return std::uniform_int_distribution<int>(0, kNumActions - 1)(explore_rng_);
+    const int a = std::uniform_int_distribution<int>(0, kNumActions - 1)(explore_rng_);
+    *explored = table_.value(state, a) != table_.max_value(state);
+    return a;
   }
   return table_.greedy(state, explore_rng_);
 }
@@ -187,10 +209,19 @@ std::optional<MissionAnswer> Learner::on_mission_request(const std::string& agen
     return std::nullopt;
   }
   AgentRecord& rec = agents_[agent_id];
-  MissionGrant grant{episode, curriculum_.stage(), curriculum_.difficulty()};
+  const int stage = mission_stage();
+  MissionGrant grant{episode, stage, curriculum_.stage_difficulty(stage)};
   if (rec.mission && rec.mission->episode == episode) grant = *rec.mission;  // a resend
   rec.mission = grant;
   return MissionAnswer{grant.stage, grant.difficulty, sample_start(grant.difficulty, mission_rng_)};
+}
+
+// The current stage, or with probability `replay` a uniformly drawn earlier one.
+int Learner::mission_stage() {
+  const int current = curriculum_.stage();
+  if (config_.replay <= 0.0 || current == 0) return current;
+  if (std::uniform_real_distribution<double>(0.0, 1.0)(mission_rng_) >= config_.replay) return current;
+  return std::uniform_int_distribution<int>(0, current - 1)(mission_rng_);
 }
 
 void Learner::replace_table(const QValues& q) {

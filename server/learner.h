@@ -33,6 +33,13 @@ namespace vbrl {
 struct LearnerConfig {
   double alpha = 0.25;  // learning rate of equation (3); the paper leaves it open
   double gamma = 0.8;   // discount, the paper's value
+  // Watkins' Q(lambda): 0 is the paper's one-step Q-learning. With lambda > 0 each TD error
+  // also credits the episode's earlier steps by (gamma lambda)^k, until an exploratory
+  // action cuts the trace.
+  double lambda = 0.0;
+  // Probability that a learning mission is drawn at a random earlier curriculum stage
+  // instead of the current one, so easy skills keep being practised (0: the paper's LEM).
+  double replay = 0.0;
   std::uint64_t seed = 1;
   ExplorationConfig exploration;
   CurriculumConfig curriculum;
@@ -102,7 +109,9 @@ class Learner {
   Answer act(AgentRecord& rec, int state);
   void learn(AgentRecord& rec, const StateMsg& m);
   void finish(AgentRecord& rec, const StateMsg& m);
-  int choose_action(int state, bool eval);
+  int choose_action(int state, bool eval, bool* explored);
+  void credit_trace(AgentRecord& rec, int state, int action, double td_error);
+  int mission_stage();
 
   LearnerConfig config_;
   QTable table_;

@@ -36,6 +36,9 @@ class QTable {
   // Greedy action; ties broken uniformly at random with rng so an all-zero row is not
   // always "FF" (an untrained table would otherwise drive every robot straight ahead).
   int greedy(int state, std::mt19937_64& rng) const;
+  // Eligibility-trace credit for an earlier pair (Watkins' Q(lambda)):
+  // Q(s,a) <- Q(s,a) + alpha * td_error * eligibility.
+  void credit(int state, int action, double alpha_td_eligibility) { values_(state, action) += alpha_td_eligibility; }
   double max_value(int state) const { return values_.row(state).maxCoeff(); }
   double value(int state, int action) const { return values_(state, action); }
 

@@ -16,3 +16,7 @@ foreach(src ${VBRL_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_dependencies(${name} qserver qctl sim_agent learning_curve)
 endforeach()
+
+# Server and agents on two "hosts" (network namespaces joined by veth), as README describes.
+add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
+set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -44,10 +44,11 @@ TEST(Camera, PointAtHalfTheVisualAngleLandsOnTheImageEdge) {
   const CameraConfig c;
   const double d = 100.0;  // ahead of the camera
   // Facing +y, the image's right is +x: 18 deg to the right is x offset d tan(18 deg).
-  const Eigen::Vector2d right = pixel_of(c, kFacingGoal, {100.0 + d * std::tan(18.0 * kDeg), 58.0 + d, 5.0});
+  const double side = d * std::tan(18.0 * kDeg);
+  const Eigen::Vector2d right = pixel_of(c, kFacingGoal, {100.0 + side, 58.0 + d, 5.0});
   EXPECT_NEAR(right.x(), 320.0, 1e-9);
   EXPECT_NEAR(right.y(), 120.0, 1e-9);
-  const Eigen::Vector2d left = pixel_of(c, kFacingGoal, {100.0 - d * std::tan(18.0 * kDeg), 58.0 + d, 5.0});
+  const Eigen::Vector2d left = pixel_of(c, kFacingGoal, {100.0 - side, 58.0 + d, 5.0});
   EXPECT_NEAR(left.x(), 0.0, 1e-9);
 }
 

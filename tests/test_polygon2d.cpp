@@ -49,8 +49,8 @@ TEST(Polygon2d, HalfPlaneClipCutsTheTriangle) {
 TEST(Polygon2d, RectangleClip) {
   const ConvexPolygon square = ConvexPolygon::rectangle(-1.0, -1.0, 1.0, 1.0);
   EXPECT_NEAR(area(clip_to_rectangle(square, 0.0, 0.0, 5.0, 5.0)), 1.0, 1e-12);
-  // The triangle in [1, 4] x [0, 1]: the part of x + 2y <= 6 there, area 3 - (1/2)(1)(0.5)... :
-  // at x in [1, 4] the height is min(1, (6 - x) / 2) = 1 throughout, so the area is 3.
+  // The triangle is x + 2y <= 6 in the first quadrant; over x in [1, 4] its height
+  // (6 - x) / 2 >= 1, so the rectangle [1, 4] x [0, 1] lies inside it: area 3.
   EXPECT_NEAR(area(clip_to_rectangle(triangle(), 1.0, 0.0, 4.0, 1.0)), 3.0, 1e-12);
   EXPECT_TRUE(clip_to_rectangle(triangle(), 7.0, 0.0, 9.0, 1.0).empty());
 }
@@ -66,8 +66,8 @@ TEST(Polygon2d, IntersectionOfTwoSquares) {
 }
 
 TEST(Polygon2d, DiamondInsideASquare) {
-  // The diamond |x| + |y| <= 1 (area 2) clipped by the square [-0.5, 0.5]^2: the square
-  // minus nothing, area 1 (the diamond contains the square's corners? |0.5| + |0.5| = 1: yes).
+  // The diamond |x| + |y| <= 1 (area 2) contains the square [-0.5, 0.5]^2 (its corners
+  // touch the diamond's edges): the intersection is the square, area 1.
   ConvexPolygon diamond;
   diamond.push({1.0, 0.0});
   diamond.push({0.0, 1.0});

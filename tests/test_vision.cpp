@@ -157,7 +157,8 @@ TEST(SceneProjection, BallOnTheAxisIsACircleOfTheTangentCone) {
   const double r = field::kBallRadius;
   const double radius_px = focal_length_px(camera) * r / std::sqrt(d * d - r * r);
   const double n = kBallSilhouetteVertices;
-  EXPECT_NEAR(area(ball), 0.5 * n * radius_px * radius_px * std::sin(2.0 * std::numbers::pi / n), 1e-6);
+  const double inscribed = 0.5 * n * radius_px * radius_px * std::sin(2.0 * std::numbers::pi / n);
+  EXPECT_NEAR(area(ball), inscribed, 1e-6);
   EXPECT_NEAR(centroid(ball).x(), 160.0, 1e-9);
   EXPECT_NEAR(centroid(ball).y(), 120.0, 1e-9);
 }

@@ -1,0 +1,160 @@
+// scale_client: K evaluation agents in one process against a running qserver, each keeping
+// one StateReport in flight (an answer is followed at once by that agent's next report), so
+// the K loops are pipelined the way sim_agent --count K runs them, minus the simulation.
+// It counts the exchanges answered inside a fixed wall-clock window shared by every client
+// process of one measurement (--start-at, Unix milliseconds), so deploy/bench.sh can add
+// up several processes. Prints one summary line:
+//   agents=K exchanges=N window_s=S exchanges_per_s=R mean_rtt_us=T
+#include <CLI/CLI.hpp>
+#include <spdlog/fmt/fmt.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "dds.h"
+#include "protocol_agent.h"
+#include "topics.h"
+
+namespace vbrl::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct ScaleOptions {
+  int domain = 150;
+  int agents = 1;                   // K agents in this process
+  double seconds = 5.0;             // measurement window
+  long long start_at_ms = 0;        // window start, Unix ms; 0 = one second after matching
+  int actions_per_episode = 100;
+  std::string id_prefix;            // agent ids "<prefix>-<k>"; default bench-scale-<pid>
+  double connect_timeout_s = 20.0;
+};
+
+struct Slot {
+  explicit Slot(ProtocolAgent a) : agent(std::move(a)) {}
+  ProtocolAgent agent;
+  Clock::time_point sent_at;
+};
+
+class ScaleClient {
+ public:
+  explicit ScaleClient(const ScaleOptions& o)
+      : o_(o),
+        prefix_((o.id_prefix.empty() ? fmt::format("bench-scale-{}", ::getpid()) : o.id_prefix) + "-"),
+        participant_(o.domain),
+        state_writer_(participant_, topics::kState, topics::control_loop_qos()) {
+    for (int k = 0; k < o.agents; ++k) slots_.emplace_back(ProtocolAgent(prefix_ + std::to_string(k), o.actions_per_episode, 1000 + k));
+    action_reader_ = std::make_unique<dds::Reader<vbrl_msg_ActionCommand>>(
+        participant_, topics::kAction, topics::control_loop_qos(), [this](const vbrl_msg_ActionCommand& a) { on_action(a); });
+  }
+
+  void run() {
+    const auto timeout = std::chrono::milliseconds(long(o_.connect_timeout_s * 1000));
+    if (!dds::wait_for_match(state_writer_, 1, timeout) || !dds::wait_for_match(*action_reader_, 1, timeout)) {
+      throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
+    }
+    set_window();
+    {
+      std::lock_guard lock(mutex_);
+      for (Slot& s : slots_) write(s, s.agent.first());
+    }
+    std::this_thread::sleep_until(window_end_ + std::chrono::milliseconds(200));
+    std::lock_guard lock(mutex_);
+    const double window_s = std::chrono::duration<double>(window_end_ - window_begin_).count();
+    std::cout << fmt::format("agents={} exchanges={} window_s={:.3f} exchanges_per_s={:.1f} mean_rtt_us={:.1f}", o_.agents,
+                             exchanges_, window_s, double(exchanges_) / window_s,
+                             exchanges_ ? rtt_sum_us_ / double(exchanges_) : 0.0)
+              << std::endl;
+  }
+
+ private:
+  // The window in this process's steady clock; the agents warm up until it opens.
+  void set_window() {
+    const auto now = Clock::now();
+    if (o_.start_at_ms == 0) {
+      window_begin_ = now + std::chrono::seconds(1);
+    } else {
+      const long long now_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                   std::chrono::system_clock::now().time_since_epoch()).count();
+      if (now_ms >= o_.start_at_ms) throw std::runtime_error("matched the server only after the window opened; start earlier");
+      window_begin_ = now + std::chrono::milliseconds(o_.start_at_ms - now_ms);
+    }
+    window_end_ = window_begin_ + std::chrono::milliseconds(long(o_.seconds * 1000));
+  }
+
+  void write(Slot& s, const vbrl_msg_StateReport& r) {
+    s.sent_at = Clock::now();
+    state_writer_.write(r);
+  }
+
+  // Index k of "<prefix>-<k>", or -1 for another process's agent (every client reads every
+  // agent's actions: the action topic is not partitioned per client).
+  int slot_of(const char* agent_id) const {
+    const std::string_view id(agent_id, strnlen(agent_id, sizeof(vbrl_msg_ActionCommand{}.agent_id)));
+    if (!id.starts_with(prefix_)) return -1;
+    int k = -1;
+    const auto [end, ec] = std::from_chars(id.data() + prefix_.size(), id.data() + id.size(), k);
+    if (ec != std::errc() || end != id.data() + id.size() || k < 0 || k >= int(slots_.size())) return -1;
+    return k;
+  }
+
+  // On Cyclone's receive thread: count the answer if inside the window, then go on.
+  void on_action(const vbrl_msg_ActionCommand& a) {
+    const auto received = Clock::now();
+    const int k = slot_of(a.agent_id);
+    if (k < 0) return;
+    std::lock_guard lock(mutex_);
+    Slot& s = slots_[std::size_t(k)];
+    if (!s.agent.answers(a)) return;
+    if (received >= window_end_) return;  // this agent's loop stops here
+    if (received >= window_begin_) {
+      ++exchanges_;
+      rtt_sum_us_ += std::chrono::duration<double, std::micro>(received - s.sent_at).count();
+    }
+    s.agent.advance([&](const vbrl_msg_StateReport& r) { write(s, r); });
+  }
+
+  ScaleOptions o_;
+  std::string prefix_;  // "<prefix>-"
+  std::mutex mutex_;    // guards the slots and counters against the listener
+  std::vector<Slot> slots_;
+  Clock::time_point window_begin_, window_end_;
+  long long exchanges_ = 0;
+  double rtt_sum_us_ = 0.0;
+  dds::Participant participant_;
+  dds::Writer<vbrl_msg_StateReport> state_writer_;
+  std::unique_ptr<dds::Reader<vbrl_msg_ActionCommand>> action_reader_;  // last: its listener uses the above
+};
+
+}  // namespace
+}  // namespace vbrl::bench
+
+int main(int argc, char** argv) {
+  vbrl::bench::ScaleOptions o;
+  CLI::App app{"scale_client: K pipelined eval agents against a running qserver, exchanges counted in a fixed window"};
+  app.add_option("--domain", o.domain, "DDS domain id of the qserver")->check(CLI::Range(0, 232));
+  app.add_option("--agents", o.agents, "agents in this process, one report in flight each")->check(CLI::Range(1, 4096));
+  app.add_option("--seconds", o.seconds, "length of the measurement window")->check(CLI::PositiveNumber);
+  app.add_option("--start-at", o.start_at_ms, "window start, Unix milliseconds (same for every client of one point)");
+  app.add_option("--actions-per-episode", o.actions_per_episode, "actions before the episode ends and the next opens")
+      ->check(CLI::Range(1, 1800));
+  app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default bench-scale-<pid>)");
+  app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    vbrl::bench::ScaleClient client(o);
+    client.run();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scale_client: %s\n", e.what());
+    return 1;
+  }
+}

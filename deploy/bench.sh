@@ -1,0 +1,223 @@
+#!/usr/bin/env bash
+# deploy/bench.sh: vbrl's benchmarks in one command. Builds what it needs, then measures and
+# prints one named figure per row, and writes the rows to build/bench.json as
+# [{"name": ..., "value": ..., "unit": ..., "note": ...}, ...]:
+#   vision.*    render / detect microseconds per frame at three image sizes, against a
+#               straightforward OpenCV pipeline; geometric_features() per call (bench_vision)
+#   sim.*       simulated action primitives per second, geometric and render (bench_sim)
+#   loop.*      one eval agent's state -> action round trip against a real qserver
+#               (loop_latency), and Cyclone's own `ddsperf ping`/`pong` on the same config
+#   scale.*     exchanges per second and the server's memory with 1 .. 256 pipelined agents
+#               in several client processes (scale_client)
+#   learning.*  training episodes and wall time until greedy success at d = 0 reaches 80%,
+#               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
+# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, default
+# 150 .. 159) with the loopback-only configuration, and is stopped on exit. Takes ~5 minutes.
+# Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
+# default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+SECONDS=0
+domain0=${VBRL_BENCH_DOMAIN:-150}
+scale_s=${VBRL_BENCH_SCALE_S:-5}
+learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
+# vbrl binaries fall back to deploy/cyclonedds-loopback.xml when this is unset; ddsperf is
+# given that file explicitly. Nothing leaves the host.
+unset CYCLONEDDS_URI
+loopback_uri="file://$root/deploy/cyclonedds-loopback.xml"
+
+# ---- build -------------------------------------------------------------------------------
+targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client)
+if [[ ! -x build/bin/qserver ]]; then
+  deploy/setup.sh
+else
+  cmake -S . -B build >/dev/null  # picks up bench/ if the build tree predates it
+  if ! cmake --build build -j"$(nproc)" --target "${targets[@]}" >build/bench-build.log 2>&1; then
+    tail -n 40 build/bench-build.log >&2
+    echo "bench: build failed (full log: build/bench-build.log)" >&2
+    exit 1
+  fi
+fi
+for t in "${targets[@]}"; do
+  [[ -x build/bin/$t ]] || { echo "bench: build/bin/$t missing (is libbenchmark-dev installed?)" >&2; exit 1; }
+done
+bin=$root/build/bin
+
+# ---- bookkeeping: temp dir, started processes, rows ----------------------------------------
+work=$(mktemp -d -t vbrl-bench.XXXXXX)
+cleanup() {  # stops this script's own background jobs that still run (qserver checkpoints on SIGINT)
+  local live
+  live=$(jobs -p)
+  for pid in $live; do kill -INT "$pid" 2>/dev/null || true; done
+  for pid in $live; do wait "$pid" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+rows=$work/rows.tsv
+: >"$rows"
+row() {  # name value unit note
+  printf '%s\t%s\t%s\t%s\n' "$1" "$2" "$3" "$4" >>"$rows"
+}
+now_s() { date +%s.%N; }
+calc() { awk "BEGIN { printf \"%.6g\", $1 }"; }
+json_field() {  # field json-line: a number from sim_agent's --json line
+  sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"
+}
+
+# start_server DOMAIN NAME: a qserver on a fresh store; sets server_pid once it listens.
+start_server() {
+  local domain=$1 name=$2
+  "$bin/qserver" --domain "$domain" --store "$work/$name.sqlite" --progress 5 >"$work/$name.log" 2>&1 &
+  server_pid=$!
+  for _ in $(seq 100); do
+    grep -q "listening on DDS domain" "$work/$name.log" && return 0
+    kill -0 "$server_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  cat "$work/$name.log" >&2
+  echo "bench: qserver on domain $domain did not start" >&2
+  exit 1
+}
+stop_server() {
+  kill -INT "$server_pid" 2>/dev/null || true
+  wait "$server_pid" 2>/dev/null || true
+}
+status_kb() {  # field pid: VmRSS / VmHWM of a live process, kB
+  awk -v f="$1:" '$1 == f { print $2 }' "/proc/$2/status"
+}
+
+# ---- 1. vision, 2. simulator -----------------------------------------------------------------
+echo "bench: vision (render, detect, straightforward OpenCV, geometric)"
+"$bin/bench_vision" --benchmark_min_time=0.5 --rows "$rows" >"$work/vision.txt" 2>&1 || { cat "$work/vision.txt" >&2; exit 1; }
+echo "bench: simulator (primitives per second)"
+"$bin/bench_sim" --benchmark_min_time=2 --rows "$rows" >"$work/sim.txt" 2>&1 || { cat "$work/sim.txt" >&2; exit 1; }
+
+# ---- 3. control-loop latency, against ddsperf ---------------------------------------------------
+echo "bench: control loop round trip (loop_latency vs ddsperf ping/pong)"
+start_server "$domain0" loop
+"$bin/loop_latency" --domain "$domain0" --samples 20000 --warmup 2000 --rows "$rows" >"$work/loop.txt" 2>&1 ||
+  { cat "$work/loop.txt" >&2; exit 1; }
+stop_server
+
+# ddsperf ping without a rate sends the next ping as soon as the pong is in (one in flight,
+# like loop_latency); it prints one line per second with mean, 50%, 90%, 99% of that second.
+ping_domain=$((domain0 + 1))
+CYCLONEDDS_URI=$loopback_uri ddsperf -D 12 -i "$ping_domain" pong >"$work/pong.txt" 2>&1 &
+pong_pid=$!
+CYCLONEDDS_URI=$loopback_uri ddsperf -D 10 -i "$ping_domain" ping >"$work/ping.txt" 2>&1 ||
+  { cat "$work/ping.txt" >&2; exit 1; }
+kill -INT "$pong_pid" 2>/dev/null || true
+wait "$pong_pid" 2>/dev/null || true
+# ddsperf prints (t_received - t_sent) / 2, a one-way estimate (ddsperf.c update_roundtrip);
+# doubled here into the round trip loop_latency measures. Per-second lines after the first
+# (discovery, warm-up): median of the per-second medians and 99th percentiles, count-weighted
+# mean of the means.
+read -r dp_p50 dp_p99 dp_mean dp_n < <(awk '
+  / size [0-9]+ mean / {
+    if (++line == 1) next
+    for (i = 1; i <= NF; i++) {
+      if ($i == "mean") mean = $(i + 1); if ($i == "50%") p50 = $(i + 1)
+      if ($i == "99%") p99 = $(i + 1); if ($i == "cnt") cnt = $(i + 1)
+    }
+    gsub("us", "", mean); gsub("us", "", p50); gsub("us", "", p99)
+    n++; m50[n] = 2 * p50; m99[n] = 2 * p99; sum += 2 * mean * cnt; total += cnt
+  }
+  function median(a, n,   i, j, t) {
+    for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
+    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+  }
+  END { if (n == 0) exit 1; printf "%.3f %.3f %.3f %d\n", median(m50, n), median(m99, n), sum / total, total }' "$work/ping.txt") ||
+  { echo "bench: no round trips in ddsperf ping output:" >&2; cat "$work/ping.txt" >&2; exit 1; }
+ddsperf_note="ddsperf -D 10 ping / pong, same loopback config, KS 12 B, listener; 2 x its printed one-way figure; median of per-second values, $dp_n round trips"
+row loop.ddsperf_rtt_p50_us "$dp_p50" us "$ddsperf_note"
+row loop.ddsperf_rtt_p99_us "$dp_p99" us "same run"
+row loop.ddsperf_rtt_mean_us "$dp_mean" us "same run"
+vbrl_p50=$(awk -F'\t' '$1 == "loop.vbrl_rtt_p50_us" { print $2 }' "$rows")
+row loop.vbrl_over_ddsperf_p50 "$(calc "$vbrl_p50 / $dp_p50")" ratio "target <= 1.5"
+
+# ---- 4. scale: agents x processes ------------------------------------------------------------
+# points "processes x agents per process"; each on a fresh server and its own domain.
+points=("1 1" "1 4" "2 8" "4 16" "4 64")
+rss_first="" agents_first=""
+for i in "${!points[@]}"; do
+  read -r procs per_proc <<<"${points[$i]}"
+  n=$((procs * per_proc))
+  domain=$((domain0 + 2 + i))
+  echo "bench: scale $n agents ($procs processes x $per_proc), ${scale_s} s"
+  start_server "$domain" "scale-$n"
+  sleep 0.5
+  rss_idle=$(status_kb VmRSS "$server_pid")
+  start_at=$(($(date +%s%3N) + 3000))
+  clients=()
+  for p in $(seq 1 "$procs"); do
+    "$bin/scale_client" --domain "$domain" --agents "$per_proc" --seconds "$scale_s" --start-at "$start_at" \
+      --id-prefix "bench-$n-$p" >"$work/scale-$n-$p.txt" 2>&1 &
+    clients+=($!)
+  done
+  for pid in "${clients[@]}"; do
+    wait "$pid" || { cat "$work"/scale-"$n"-*.txt >&2; exit 1; }
+  done
+  rss=$(status_kb VmRSS "$server_pid")
+  hwm=$(status_kb VmHWM "$server_pid")
+  stop_server
+  read -r rate mean_rtt < <(cat "$work"/scale-"$n"-*.txt | awk '
+    /^agents=/ {
+      for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
+      ex += v["exchanges"]; w = v["window_s"]; rtt += v["mean_rtt_us"] * v["exchanges"]
+    }
+    END { printf "%.0f %.1f\n", ex / w, ex ? rtt / ex : 0 }')
+  row "scale.exchanges_per_s_${n}_agents" "$rate" exchanges/s \
+    "$procs scale_client x $per_proc eval agents, 1 report in flight each, ${scale_s} s window; mean rtt $mean_rtt us"
+  row "scale.server_rss_kb_${n}_agents" "$rss" kB "qserver VmRSS after the window; VmHWM $hwm kB; idle before clients $rss_idle kB"
+  if [[ -z $rss_first ]]; then rss_first=$rss agents_first=$n; fi
+  rss_last=$rss agents_last=$n
+done
+row scale.server_rss_delta_kb_per_agent "$(calc "($rss_last - $rss_first) / ($agents_last - $agents_first)")" kB/agent \
+  "(VmRSS at $agents_last agents - at $agents_first) / $((agents_last - agents_first)), fresh server per point"
+
+# ---- 5. learning: episodes and wall time to 80% greedy success at d = 0 ---------------------------
+echo "bench: learning until greedy success at d = 0 reaches 80% (limit ${learn_max_s} s of training)"
+learn_domain=$((domain0 + 9))
+start_server "$learn_domain" learn
+train_s=0 episodes=0 chunk=0 success0=0
+agent=("$bin/sim_agent" --domain "$learn_domain" --json)
+while :; do
+  chunk=$((chunk + 1))
+  t0=$(now_s)
+  line=$("${agent[@]}" --count 4 --episodes 250 --seed "$((1000 + chunk))" | tail -n 1)
+  train_s=$(calc "$train_s + $(now_s) - $t0")
+  episodes=$((episodes + $(json_field episodes "$line")))
+  line=$("${agent[@]}" --eval --difficulty 0 --episodes 200 --count 8 --seed 2026 | tail -n 1)
+  success0=$(json_field success_rate "$line")
+  echo "bench:   $episodes episodes, ${train_s%.*} s: greedy success at d = 0 $(calc "100 * $success0")%"
+  if awk -v s="$success0" 'BEGIN { exit !(s >= 0.8) }'; then reached=yes; break; fi
+  if awk -v t="$train_s" -v m="$learn_max_s" 'BEGIN { exit !(t >= m) }'; then reached=no; break; fi
+done
+how="qserver LEM defaults, chunks of sim_agent --count 4 --episodes 250 (geometric), eval after each chunk"
+[[ $reached == yes ]] || how="NOT REACHED within ${learn_max_s} s; $how"
+row learning.episodes_to_80pct_d0 "$episodes" episodes "$how"
+row learning.train_wall_s "$train_s" s "sum of the training chunks' process wall time (start-up included, evaluations excluded)"
+row learning.success_d0 "$success0" rate "greedy, 200 starts, seed 2026, after the last chunk"
+for d in 0.3 0.6 1; do
+  echo "bench:   evaluating at d = $d (500 starts)"
+  line=$("${agent[@]}" --eval --difficulty "$d" --episodes 500 --count 8 --seed 2026 | tail -n 1)
+  row "learning.success_d$d" "$(json_field success_rate "$line")" rate "greedy, 500 starts, seed 2026, same table"
+done
+stop_server
+
+# ---- table and build/bench.json ------------------------------------------------------------------
+echo
+printf '%-52s %14s  %-13s %s\n' figure value unit note
+while IFS=$'\t' read -r name value unit note; do
+  printf '%-52s %14s  %-13s %s\n' "$name" "$value" "$unit" "$note"
+done <"$rows"
+awk -F'\t' '
+  function str(s) { gsub(/\\/, "\\\\", s); gsub(/"/, "\\\"", s); return "\"" s "\"" }
+  BEGIN { print "[" }
+  { printf "%s  {\"name\": %s, \"value\": %s, \"unit\": %s, \"note\": %s}", (NR > 1 ? ",\n" : ""), str($1), $2 + 0, str($3), str($4) }
+  END { print "\n]" }' "$rows" >build/bench.json
+echo
+echo "bench: wrote build/bench.json ($(wc -l <"$rows") figures) in ${SECONDS} s"
