@@ -21,7 +21,7 @@ struct FleetOptions {
   std::uint64_t seed = 1;        // evaluation starts and vision noise
   bool eval = false;             // greedy, no learning, starts from the seed at `difficulty`
   double difficulty = 1.0;       // SPEC d of evaluation starts
-  double resend_after_s = 2.0;   // an unanswered report or mission request is sent again
+  double resend_after_s = 1.0;   // an unanswered report or mission request is sent again
   double connect_timeout_s = 20.0;
   std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>
   std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none

@@ -47,14 +47,20 @@ Reply ask(int domain, std::uint8_t kind, int state, const std::string& path, std
   req.kind = kind;
   req.state = static_cast<std::int16_t>(state);
   vbrl::dds::copy_string(req.path, path);
-  writer.write(req);
-
   vbrl::dds::WaitSet waitset(participant);
   waitset.attach_reader(reader.get());
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::optional<Reply> reply;
+  // Our reader matching the server's writer does not mean the server's writer has matched
+  // our reader yet (discovery is not symmetric in time): a reply written before that is
+  // lost, so the request is repeated until a reply comes. Every request kind is idempotent.
+  auto next_send = std::chrono::steady_clock::now();
   while (!reply && std::chrono::steady_clock::now() < deadline) {
-    waitset.wait(100ms);
+    if (std::chrono::steady_clock::now() >= next_send) {
+      writer.write(req);
+      next_send += 300ms;
+    }
+    waitset.wait(50ms);
     reader.take_each([&](const vbrl_msg_ControlReply& r) {
       if (r.request_id != req.request_id || client != r.client_id) return;
       Reply out;
