@@ -44,10 +44,10 @@ void WaitSet::attach_reader(dds_entity_t reader) {
 void WaitSet::wait(std::chrono::milliseconds timeout) {
   check(dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(timeout.count())), "dds_waitset_wait");
   bool triggered = false;
-  dds_read_guardcondition(guard_.get(), &triggered);
-  if (triggered) dds_set_guardcondition(guard_.get(), false);
+  check(dds_read_guardcondition(guard_.get(), &triggered), "dds_read_guardcondition");
+  if (triggered) check(dds_set_guardcondition(guard_.get(), false), "dds_set_guardcondition");
 }
 
-void WaitSet::wake() { dds_set_guardcondition(guard_.get(), true); }
+void WaitSet::wake() { check(dds_set_guardcondition(guard_.get(), true), "dds_set_guardcondition"); }
 
 }  // namespace vbrl::dds

@@ -170,7 +170,7 @@ class Reader {
   dds_entity_t get() const { return reader_.get(); }
 
  private:
-  static constexpr int kBatch = 64;
+  static constexpr int kBatch = 16;  // Cyclone clears a whole loan of this many samples per take
   static void on_data_available(dds_entity_t, void* arg) {
     auto* self = static_cast<Reader*>(arg);
     self->take_each(self->handler_);

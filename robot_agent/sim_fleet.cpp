@@ -22,6 +22,7 @@ using namespace std::chrono_literals;
 enum class Waiting { kNothing, kMission, kAction };
 
 struct Slot {
+  Slot(std::string agent_id, const SimRobotConfig& config) : id(std::move(agent_id)), robot(config) {}
   std::string id;
   SimRobot robot;
   std::uint32_t episode = 0;
@@ -69,7 +70,7 @@ class Fleet {
     const std::string prefix = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     slots_.reserve(std::size_t(o.count));
     for (int k = 0; k < o.count; ++k) {
-      slots_.push_back(Slot{fmt::format("{}-{}", prefix, k), SimRobot(o.robot)});
+      slots_.emplace_back(fmt::format("{}-{}", prefix, k), o.robot);
     }
     for (std::size_t i = 0; i < slots_.size(); ++i) by_id_[slots_[i].id] = i;
     if (!o.trace_path.empty()) open_trace();

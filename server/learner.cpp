@@ -1,6 +1,7 @@
 // learner.cpp: validation, the per-agent step protocol, equation (3), episode bookkeeping.
 #include "learner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -28,6 +29,8 @@ nlohmann::json to_json(const LearnerConfig& c) {
   return {{"alpha", c.alpha},
           {"gamma", c.gamma},
           {"lambda", c.lambda},
+          {"alpha_visits", c.alpha_visits},
+          {"alpha_floor", c.alpha_floor},
           {"replay", c.replay},
           {"seed", c.seed},
           {"epsilon_start", c.exploration.start},
@@ -44,6 +47,7 @@ Learner::Learner(const LearnerConfig& config)
       curriculum_(config.curriculum),
       explore_rng_(config.seed),
       mission_rng_(config.seed ^ kMissionStream) {
+  visits_.setZero();
   if (!(config.alpha > 0.0 && config.alpha <= 1.0)) throw std::invalid_argument("alpha must be in (0, 1]");
   if (!(config.gamma >= 0.0 && config.gamma < 1.0)) throw std::invalid_argument("gamma must be in [0, 1)");
   if (!(config.lambda >= 0.0 && config.lambda <= 1.0)) throw std::invalid_argument("lambda must be in [0, 1]");
@@ -134,9 +138,16 @@ Answer Learner::act(AgentRecord& rec, int state) {
 // episode bootstraps from Q(s', .) because the task did not end, only the clock did.
 void Learner::learn(AgentRecord& rec, const StateMsg& m) {
   const Transition t{*rec.last_state, *rec.last_action, m.reward, int(m.state), m.terminated};
-  const double td_error = table_.update(t, config_.alpha, config_.gamma);
+  const double alpha = learning_rate(t.state, t.action);
+  const double td_error = table_.update(t, alpha, config_.gamma);
+  ++visits_(t.state, t.action);
   ++updates_;
   if (config_.lambda > 0.0) credit_trace(rec, t.state, t.action, td_error);
+}
+
+double Learner::learning_rate(int state, int action) const {
+  if (config_.alpha_visits <= 0.0) return config_.alpha;
+  return std::max(config_.alpha_floor, config_.alpha / (1.0 + visits_(state, action) / config_.alpha_visits));
 }
 
 // Watkins' Q(lambda) with replacing traces: the pair just updated had eligibility 1 (that
@@ -174,10 +185,16 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
     learn_goals_ += goal;
     if (rec.episode_stage >= 0) curriculum_.record(rec.episode_stage, goal);
   }
-  rec.in_episode = false;
-  rec.last_action.reset();
-  rec.last_state.reset();
-  rec.trace.clear();
+  // The record has served its episode; dropping it keeps the server's memory flat however
+  // many agents come and go. A mission already granted for the agent's next episode (the
+  // two topics are read independently, so it can arrive first) keeps the record alive.
+  if (rec.mission && rec.mission->episode > m.episode) {
+    const MissionGrant next = *rec.mission;
+    rec = AgentRecord();
+    rec.mission = next;
+    return;
+  }
+  agents_.erase(m.agent_id);
 }
 
 int Learner::choose_action(int state, bool eval, bool* explored) {
@@ -238,7 +255,8 @@ Checkpoint Learner::checkpoint() const {
                 {"updates", updates_},
                 {"wall_s", wall_s_},
                 {"explore_rng", rng_to_string(explore_rng_)},
-                {"mission_rng", rng_to_string(mission_rng_)}};
+                {"mission_rng", rng_to_string(mission_rng_)},
+                {"visits", std::vector<std::uint32_t>(visits_.data(), visits_.data() + visits_.size())}};
   c.config = to_json(config_);
   return c;
 }
@@ -253,6 +271,9 @@ void Learner::restore(const Checkpoint& c) {
     wall_offset_s_ = wall_s_ = c.counters.at("wall_s").get<double>();
     rng_from_string(explore_rng_, c.counters.at("explore_rng").get<std::string>());
     rng_from_string(mission_rng_, c.counters.at("mission_rng").get<std::string>());
+    const auto visits = c.counters.at("visits").get<std::vector<std::uint32_t>>();
+    if (visits.size() != std::size_t(visits_.size())) throw std::runtime_error("bad visit counts in store");
+    std::copy(visits.begin(), visits.end(), visits_.data());
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("bad counters document in store: ") + e.what());
   }

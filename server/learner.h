@@ -37,6 +37,12 @@ struct LearnerConfig {
   // also credits the episode's earlier steps by (gamma lambda)^k, until an exploratory
   // action cuts the trace.
   double lambda = 0.0;
+  // Visit-count learning rate: alpha_n(s,a) = max(alpha_floor, alpha / (1 + n(s,a) / alpha_visits))
+  // after n earlier updates of (s, a). 0 keeps alpha constant, as in equation (3). With it
+  // the table settles to an average over all experience, so what was learned on easy
+  // missions is not worn away by the harder ones that follow.
+  double alpha_visits = 0.0;
+  double alpha_floor = 0.02;
   // Probability that a learning mission is drawn at a random earlier curriculum stage
   // instead of the current one, so easy skills keep being practised (0: the paper's LEM).
   double replay = 0.0;
@@ -111,10 +117,12 @@ class Learner {
   void finish(AgentRecord& rec, const StateMsg& m);
   int choose_action(int state, bool eval, bool* explored);
   void credit_trace(AgentRecord& rec, int state, int action, double td_error);
+  double learning_rate(int state, int action) const;
   int mission_stage();
 
   LearnerConfig config_;
   QTable table_;
+  Eigen::Matrix<std::uint32_t, kNumStates, kNumActions, Eigen::RowMajor> visits_;  // updates of each (s, a)
   Curriculum curriculum_;
   std::mt19937_64 explore_rng_;
   std::mt19937_64 mission_rng_;

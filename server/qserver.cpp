@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--gamma", config.gamma, "discount factor of equation (3)")->check(CLI::Range(0.0, 0.9999999));
   app.add_option("--alpha", config.alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")->check(CLI::NonNegativeNumber);
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay; 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
