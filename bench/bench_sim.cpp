@@ -47,7 +47,8 @@ void write_rows(const KeepingReporter& runs, const RowFile& rows) {
   const char* how = "SimRobot::execute, random actions, restarts at d = 1, one thread";
   rows.add("sim.geometric_primitives_per_s", runs.counter("sim_robot_geometric/0/real_time", "primitives_per_s"), "primitives/s", how);
   rows.add("sim.render_primitives_per_s", runs.counter("sim_robot_render/1/real_time", "primitives_per_s"), "primitives/s",
-           std::string(how) + ", 320x240 render + detect per primitive");
+           std::string(how) + ", 320x240 render + detect (and the geometric ground truth) per primitive; from d = 1 the "
+                              "ball or goal is often out of view, so frames cost less than vision.* ones");
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client)
 if [[ ! -x build/bin/qserver ]]; then
   deploy/setup.sh
 else
-  cmake -S . -B build >/dev/null  # picks up bench/ if the build tree predates it
+  # Configure again: picks up bench/ if the build tree predates it.
+  cmake -S . -B build >/dev/null || { echo "bench: cmake configure failed" >&2; exit 1; }
   if ! cmake --build build -j"$(nproc)" --target "${targets[@]}" >build/bench-build.log 2>&1; then
     tail -n 40 build/bench-build.log >&2
     echo "bench: build failed (full log: build/bench-build.log)" >&2
@@ -139,13 +140,18 @@ vbrl_p50=$(awk -F'\t' '$1 == "loop.vbrl_rtt_p50_us" { print $2 }' "$rows")
 row loop.vbrl_over_ddsperf_p50 "$(calc "$vbrl_p50 / $dp_p50")" ratio "target <= 1.5"
 
 # ---- 4. scale: agents x processes ------------------------------------------------------------
-# points "processes x agents per process"; each on a fresh server and its own domain.
-points=("1 1" "1 4" "2 8" "4 16" "4 64")
+# points "processes x agents per process", each on a fresh server and its own domain; the
+# last one repeats 64 agents in one process: every client process reads every agent's
+# actions (vbrl/action is one topic, not partitioned), so the server sends each action once
+# per client process, and that point shows what the fan-out costs.
+points=("1 1" "1 4" "2 8" "4 16" "4 64" "1 64")
 rss_first="" agents_first=""
 for i in "${!points[@]}"; do
   read -r procs per_proc <<<"${points[$i]}"
   n=$((procs * per_proc))
   domain=$((domain0 + 2 + i))
+  label="${n}_agents"
+  ((i == ${#points[@]} - 1)) && label="${n}_agents_in_1_process"
   echo "bench: scale $n agents ($procs processes x $per_proc), ${scale_s} s"
   start_server "$domain" "scale-$n"
   sleep 0.5
@@ -169,9 +175,10 @@ for i in "${!points[@]}"; do
       ex += v["exchanges"]; w = v["window_s"]; rtt += v["mean_rtt_us"] * v["exchanges"]
     }
     END { printf "%.0f %.1f\n", ex / w, ex ? rtt / ex : 0 }')
-  row "scale.exchanges_per_s_${n}_agents" "$rate" exchanges/s \
+  row "scale.exchanges_per_s_$label" "$rate" exchanges/s \
     "$procs scale_client x $per_proc eval agents, 1 report in flight each, ${scale_s} s window; mean rtt $mean_rtt us"
-  row "scale.server_rss_kb_${n}_agents" "$rss" kB "qserver VmRSS after the window; VmHWM $hwm kB; idle before clients $rss_idle kB"
+  row "scale.server_rss_kb_$label" "$rss" kB "qserver VmRSS after the window; VmHWM $hwm kB; idle before clients $rss_idle kB"
+  ((i == ${#points[@]} - 1)) && continue
   if [[ -z $rss_first ]]; then rss_first=$rss agents_first=$n; fi
   rss_last=$rss agents_last=$n
 done
@@ -184,6 +191,8 @@ learn_domain=$((domain0 + 9))
 start_server "$learn_domain" learn
 train_s=0 episodes=0 chunk=0 success0=0
 agent=("$bin/sim_agent" --domain "$learn_domain" --json)
+line=$("${agent[@]}" --eval --difficulty 0 --episodes 200 --count 8 --seed 2026 | tail -n 1)
+row learning.success_d0_untrained "$(json_field success_rate "$line")" rate "greedy on the fresh all-zero table, 200 starts, seed 2026: the baseline"
 while :; do
   chunk=$((chunk + 1))
   t0=$(now_s)
@@ -196,7 +205,7 @@ while :; do
   if awk -v s="$success0" 'BEGIN { exit !(s >= 0.8) }'; then reached=yes; break; fi
   if awk -v t="$train_s" -v m="$learn_max_s" 'BEGIN { exit !(t >= m) }'; then reached=no; break; fi
 done
-how="qserver LEM defaults, chunks of sim_agent --count 4 --episodes 250 (geometric), eval after each chunk"
+how="qserver LEM defaults, chunks of sim_agent --count 4 --episodes 250 (geometric), eval after each chunk: a multiple of 250, an upper bound"
 [[ $reached == yes ]] || how="NOT REACHED within ${learn_max_s} s; $how"
 row learning.episodes_to_80pct_d0 "$episodes" episodes "$how"
 row learning.train_wall_s "$train_s" s "sum of the training chunks' process wall time (start-up included, evaluations excluded)"
