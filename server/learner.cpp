@@ -104,7 +104,11 @@ Answer Learner::on_state(const StateMsg& m) {
     finish(rec, m);
     return {};
   }
-  return act(rec, int(m.state));
+  // Deadlock rule: an action that ran into the repetition cap without changing the state
+  // is not answered again at once (stop-stop, or a spin that finds nothing, would repeat
+  // forever under a greedy policy); the best other action is taken instead.
+  const bool stalled = m.capped && int(m.state) == *rec.last_state;
+  return act(rec, int(m.state), stalled ? *rec.last_action : -1);
 }
 
 Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
@@ -124,8 +128,8 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
   return act(rec, int(m.state));
 }
 
-Answer Learner::act(AgentRecord& rec, int state) {
-  const int a = choose_action(state, rec.eval, &rec.explored);
+Answer Learner::act(AgentRecord& rec, int state, int excluded) {
+  const int a = choose_action(state, rec.eval, excluded, &rec.explored);
   if (rec.explored) rec.trace.clear();  // Watkins: a non-greedy step ends the credit chain
   rec.last_state = state;
   rec.last_action = a;
@@ -197,24 +201,20 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
   agents_.erase(m.agent_id);
 }
 
-int Learner::choose_action(int state, bool eval, bool* explored) {
+int Learner::choose_action(int state, bool eval, int excluded, bool* explored) {
   *explored = false;
-  if (eval) return greedy_deterministic(state);
+  if (eval) return greedy_deterministic(state, excluded);
   if (std::uniform_real_distribution<double>(0.0, 1.0)(explore_rng_) < epsilon()) {
     const int a = std::uniform_int_distribution<int>(0, kNumActions - 1)(explore_rng_);
     *explored = table_.value(state, a) != table_.max_value(state);
     return a;
   }
-  return table_.greedy(state, explore_rng_);
+  return table_.greedy(state, explore_rng_, excluded);
 }
 
-int Learner::greedy_deterministic(int state) const {
-  const double best = table_.max_value(state);
+int Learner::greedy_deterministic(int state, int excluded) const {
   int ties[kNumActions];
-  int n = 0;
-  for (int a = 0; a < kNumActions; ++a) {
-    if (table_.value(state, a) == best) ties[n++] = a;
-  }
+  const int n = table_.best_actions(state, excluded, ties);
   // A fixed rotation per state: deterministic, and an untrained state does not always "FF".
   return ties[(state * 7) % n];
 }

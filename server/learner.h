@@ -84,8 +84,9 @@ class Learner {
   Answer on_state(const StateMsg& msg);
   std::optional<MissionAnswer> on_mission_request(const std::string& agent_id, std::uint32_t episode, std::string* why);
 
-  // Greedy action for qctl/eval: deterministic, ties broken by a fixed per-state rule.
-  int greedy_deterministic(int state) const;
+  // Greedy action for qctl/eval: deterministic, ties broken by a fixed per-state rule;
+  // `excluded` (-1: none) is left out.
+  int greedy_deterministic(int state, int excluded = -1) const;
   double epsilon() const;
   const QTable& table() const { return table_; }
   const Curriculum& curriculum() const { return curriculum_; }
@@ -112,10 +113,10 @@ class Learner {
   std::string validate(const StateMsg& m) const;
   Answer reject(const std::string& why);
   Answer begin_episode(AgentRecord& rec, const StateMsg& m);
-  Answer act(AgentRecord& rec, int state);
+  Answer act(AgentRecord& rec, int state, int excluded = -1);
   void learn(AgentRecord& rec, const StateMsg& m);
   void finish(AgentRecord& rec, const StateMsg& m);
-  int choose_action(int state, bool eval, bool* explored);
+  int choose_action(int state, bool eval, int excluded, bool* explored);
   void credit_trace(AgentRecord& rec, int state, int action, double td_error);
   double learning_rate(int state, int action) const;
   int mission_stage();

@@ -3,6 +3,7 @@
 
 #include <cassert>
 #include <cstring>
+#include <limits>
 
 namespace vbrl {
 
@@ -17,14 +18,25 @@ double QTable::update(const Transition& t, double alpha, double gamma) {
   return td_error;
 }
 
-int QTable::greedy(int state, std::mt19937_64& rng) const {
+int QTable::best_actions(int state, int excluded, int (&ties)[kNumActions]) const {
   assert(valid_state_index(state));
-  const double best = max_value(state);
-  int ties[kNumActions];
+  double best = -std::numeric_limits<double>::infinity();
   int n = 0;
   for (int a = 0; a < kNumActions; ++a) {
-    if (values_(state, a) == best) ties[n++] = a;
+    if (a == excluded) continue;
+    const double q = values_(state, a);
+    if (q > best) {
+      best = q;
+      n = 0;
+    }
+    if (q == best) ties[n++] = a;
   }
+  return n;
+}
+
+int QTable::greedy(int state, std::mt19937_64& rng, int excluded) const {
+  int ties[kNumActions];
+  const int n = best_actions(state, excluded, ties);
   if (n == 1) return ties[0];
   return ties[std::uniform_int_distribution<int>(0, n - 1)(rng)];
 }

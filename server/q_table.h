@@ -33,9 +33,12 @@ class QTable {
   // Returns the TD error r + gamma max Q(s') - Q(s,a) before the update.
   double update(const Transition& t, double alpha, double gamma);
 
+  // The actions of highest value in `state`, leaving out `excluded` (-1: none); returns
+  // how many were written to ties (at least 1).
+  int best_actions(int state, int excluded, int (&ties)[kNumActions]) const;
   // Greedy action; ties broken uniformly at random with rng so an all-zero row is not
   // always "FF" (an untrained table would otherwise drive every robot straight ahead).
-  int greedy(int state, std::mt19937_64& rng) const;
+  int greedy(int state, std::mt19937_64& rng, int excluded = -1) const;
   // Eligibility-trace credit for an earlier pair (Watkins' Q(lambda)):
   // Q(s,a) <- Q(s,a) + alpha * td_error * eligibility.
   void credit(int state, int action, double alpha_td_eligibility) { values_(state, action) += alpha_td_eligibility; }
