@@ -9,10 +9,23 @@
 
 #include "server_node.h"
 
+namespace {
+
+// The named configurations the reproduction reports side by side. A preset sets only the
+// options the command line did not give.
+void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerConfig& config) {
+  const bool beyond = preset == "beyond";
+  if (app.count("--alpha-visits") == 0) config.alpha_visits = beyond ? 100.0 : 0.0;
+  if (app.count("--replay") == 0) config.replay = beyond ? 0.25 : 0.0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   vbrl::ServerOptions options;
   vbrl::LearnerConfig config;
   std::string curriculum = "lem";
+  std::string preset = "beyond";
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
@@ -24,6 +37,10 @@ int main(int argc, char** argv) {
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
       ->check(CLI::IsMember({"lem", "uniform"}));
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
+  app.add_option("--preset", preset,
+                 "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
+                 "alpha and easy missions replayed (the default). Explicit options override the preset.")
+      ->check(CLI::IsMember({"paper", "beyond"}));
   app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
@@ -31,6 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
+  apply_preset(preset, app, config);
   config.curriculum.kind = curriculum == "lem" ? vbrl::CurriculumKind::kLem : vbrl::CurriculumKind::kUniform;
 
   // Block the stop signals before DDS starts its threads, then wait for them here: no
