@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# deploy/setup.sh: installs vbrl's Debian 12 packages if any is missing, then configures and
-# builds (Release) into build/. Safe to run again: it only does what is not done yet.
+# deploy/setup.sh [TARGET...]: installs vbrl's Debian 12 packages if any is missing, then
+# configures and builds (Release) into build/: the given targets, or everything (binaries,
+# tests, benchmarks, report tools). Safe to run again: it only does what is not done yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,9 +20,12 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-if ! cmake --build build -j"$(nproc)" >build/build.log 2>&1; then
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+if ! cmake --build build -j"$(nproc)" "${targets[@]}" >build/build.log 2>&1; then
   tail -n 60 build/build.log >&2
   echo "setup: build failed (full log: build/build.log)" >&2
   exit 1
 fi
-echo "setup: built build/bin/{qserver,sim_agent,qctl,learning_curve}"
+echo "setup: built ${*:-everything} in build/"
+

@@ -6,18 +6,18 @@
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 2 x 4), VBRL_EPISODES (learning
-# episodes per process, default 3000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
+# episodes per process, default 1500), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
 # (geometric or render, default geometric for learning; evaluation uses the same).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
-deploy/setup.sh
+deploy/setup.sh qserver sim_agent qctl learning_curve
 
 domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}
 procs=${VBRL_PROCS:-2}
 robots=${VBRL_ROBOTS:-4}
-episodes=${VBRL_EPISODES:-3000}
+episodes=${VBRL_EPISODES:-1500}
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 run=runs/train-$(date +%Y%m%d-%H%M%S)
@@ -47,6 +47,13 @@ for d in 0 0.3 0.6 1; do
   rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")
   results+=("$(printf 'd = %-4s greedy success %5.1f%%  (%s starts, seed 2026)' "$d" "$(awk -v r="$rate" 'BEGIN{print 100*r}')" "$eval_episodes")")
 done
+
+# The same table through the real vision pipeline (OpenCV image + colour segmentation).
+line=$(build/bin/sim_agent --domain "$domain" --eval --difficulty 0 --episodes "$eval_episodes" --count 8 \
+  --seed 2026 --vision render --json | tail -n 1)
+echo "$line" >"$run/eval-render-d0.json"
+rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")
+results+=("$(printf 'd = 0    greedy success %5.1f%%  (%s starts, render mode: drawn images, colour segmentation)' "$(awk -v r="$rate" 'BEGIN{print 100*r}')" "$eval_episodes")")
 
 kill -INT "$server_pid"
 wait "$server_pid" || true

@@ -1,0 +1,553 @@
+#!/usr/bin/env bash
+# deploy/reproduce.sh [--quick]: re-runs the paper's experiments through the real qserver and
+# sim_agent processes over DDS (loopback only) and writes docs/RESULTS.md and docs/figures/*.png
+# from what it measured. Every success rate is the SPEC evaluation protocol: the greedy policy
+# (sim_agent --eval), seeded starts (--seed 2026) at d = 0, 0.3, 0.6 and 1.
+#   1. LEM against uniform random starts: greedy success against learning episodes and wall time
+#   2. discount factor (Fig. 4): accumulated goals against learning episodes, gamma 0.6/0.8/0.999
+#   3. behaviours (Fig. 5): top-down paths of greedy episodes, gamma 0.999 against 0.6
+#   4. noisy vision (Table 1): misdetection ratio and greedy success against the noise level,
+#      and a Table-1-like log of one successful noisy episode
+#   5. learning speed: episodes and wall time to 80% greedy success at d = 0
+#   6. presets side by side (qserver --preset, when it has one)
+# --quick: fewer seeds, episodes and starts (about 5 minutes instead of about 25).
+#
+# Knobs (environment): PRESETS (default "paper beyond"; used when qserver --help lists
+# --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
+# SEEDS, VBRL_DOMAIN_BASE (first DDS domain id, default 160; one id per server, 160..199).
+# Stores, traces, agent logs and the raw CSVs land in runs/reproduce-<time>/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS=0
+
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
+mode=full
+case "${1:-}" in
+  "") ;;
+  --quick) mode=quick ;;
+  -h | --help) usage; exit 0 ;;
+  *) echo "reproduce: unknown argument '$1' (expected --quick or nothing)" >&2; exit 2 ;;
+esac
+
+# ---- configuration: everything below is written into RESULTS.md -------------------------------
+D_LIST="0 0.3 0.6 1"
+ROBOTS=4            # simulated robots per sim_agent process (learning and evaluation)
+EVAL_SEED=2026      # SPEC evaluation starts
+GAMMAS="0.6 0.8 0.999"
+if [[ $mode == full ]]; then
+  SEEDS=${SEEDS:-"1 2 3"}
+  CHECKPOINTS="250 500 1000 2000 3000"       # learning episodes at which exp. 1 evaluates
+  EVAL_N=100                                 # evaluation starts per d at intermediate checkpoints
+  FINAL_EVAL_N=200                           # ... and at the last one (the tables' numbers)
+  GAMMA_EPISODES=3000
+  BEHAVIOUR_D=0.3 BEHAVIOUR_N=100            # starts traced for the path pictures
+  NOISE_LEVELS="0 0.1 0.2 0.3 0.4 0.5"
+  NOISE_N=200 NOISE_N_D03=50                 # render mode is ~20x slower than geometric
+  SPEED_CHUNK=250 SPEED_MAX=5000             # exp. 5: evaluate every SPEED_CHUNK episodes
+else
+  SEEDS=${SEEDS:-"1 2"}
+  CHECKPOINTS="250 500 1000"
+  EVAL_N=100
+  FINAL_EVAL_N=100
+  GAMMA_EPISODES=1500
+  BEHAVIOUR_D=0.3 BEHAVIOUR_N=60
+  NOISE_LEVELS="0 0.2 0.5"
+  NOISE_N=100 NOISE_N_D03=20
+  SPEED_CHUNK=250 SPEED_MAX=2000
+fi
+PRESETS=${PRESETS:-"paper beyond"}
+domain_base=${VBRL_DOMAIN_BASE:-160}
+
+run=runs/reproduce-$(date +%Y%m%d-%H%M%S)
+figures=$run/figures  # copied to docs/figures/ with RESULTS.md at the end, so the two always match
+mkdir -p "$run" "$figures"
+unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
+log() { printf '[reproduce %4ds] %s\n' "$SECONDS" "$*"; }
+
+# ---- build ---------------------------------------------------------------------------------
+[[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
+cmake -S . -B build >"$run/build.log" 2>&1
+if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log \
+  >>"$run/build.log" 2>&1; then
+  tail -n 40 "$run/build.log" >&2
+  echo "reproduce: build failed (log: $run/build.log)" >&2
+  exit 1
+fi
+# A private copy of the binaries: others may rebuild build/bin while this runs.
+mkdir -p "$run/bin"
+for tool in qserver sim_agent plot_series store_curve draw_paths table1_log; do cp build/bin/$tool "$run/bin/"; done
+bin=$run/bin
+build_s=$SECONDS
+log "built in ${build_s} s"
+
+if "$bin/qserver" --help | grep -q -- '--preset'; then
+  have_presets=1
+  read -r -a presets <<<"$PRESETS"
+else
+  have_presets=0
+  presets=(default)
+fi
+read -r -a uniform_presets <<<"${UNIFORM_PRESETS:-${presets[0]}}"
+read -r -a seeds <<<"$SEEDS"
+
+# ---- processes: one qserver at a time, each on its own domain; agents waited for ---------------
+server_pid="" agent_pid="" domain=""
+next_domain=$domain_base
+cleanup() {
+  [[ -n $agent_pid ]] && kill -TERM "$agent_pid" 2>/dev/null && wait "$agent_pid" 2>/dev/null
+  [[ -n $server_pid ]] && kill -TERM "$server_pid" 2>/dev/null && wait "$server_pid" 2>/dev/null
+  return 0
+}
+trap cleanup EXIT
+trap 'echo "reproduce: interrupted" >&2; exit 130' INT TERM
+
+# start_server STORE LOG [qserver options...]; stop_server sends SIGTERM, which qserver treats
+# like SIGINT (checkpoint, then exit), and waits for it.
+start_server() {
+  local store=$1 server_log=$2
+  shift 2
+  domain=$next_domain
+  next_domain=$((next_domain >= 199 ? 160 : next_domain + 1))
+  "$bin/qserver" --store "$store" --domain "$domain" --progress 30 "$@" >"$server_log" 2>&1 &
+  server_pid=$!
+}
+stop_server() {
+  kill -TERM "$server_pid"
+  wait "$server_pid" || true
+  server_pid=""
+}
+# run_agent OUT [sim_agent options...]: runs on the current server's domain, output to OUT.
+run_agent() {
+  local out=$1
+  shift
+  "$bin/sim_agent" --domain "$domain" --count "$ROBOTS" --json "$@" >"$out" 2>&1 &
+  agent_pid=$!
+  if ! wait "$agent_pid"; then
+    agent_pid=""
+    tail -n 5 "$out" >&2
+    echo "reproduce: sim_agent failed (log: $out)" >&2
+    exit 1
+  fi
+  agent_pid=""
+}
+# evaluate D N OUT [sim_agent options...]: greedy evaluation; OUT gets the JSON summary line.
+evaluate() {
+  local d=$1 n=$2 out=$3
+  shift 3
+  run_agent "$out.log" --eval --difficulty "$d" --episodes "$n" --seed "$EVAL_SEED" "$@"
+  tail -n 1 "$out.log" >"$out"
+}
+json_num() { sed -nE "s/.*\"$1\":([-0-9.eE+]+).*/\1/p" "$2"; }
+now() { date +%s.%N; }
+add() { awk -v a="$1" -v b="$2" -v c="$3" 'BEGIN { printf "%.3f", a + c - b }'; }  # a + (c - b)
+preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
+series_name() {  # preset curriculum
+  if [[ $2 == uniform ]]; then echo "$1 uniform starts"; elif [[ $1 == paper || $1 == default ]]; then
+    echo "$1 LEM"; else echo "$1"; fi
+}
+
+# ---- 1 and 6. greedy success against learning, per preset and curriculum -----------------------
+exp1_csv=$run/exp1.csv
+echo "preset,curriculum,seed,episodes,train_s,d,success" >"$exp1_csv"
+exp1_run() {  # preset curriculum seed
+  local preset=$1 curriculum=$2 seed=$3 name=$1-$2-s$3 trained=0 train_s=0 t0 t1
+  local dir=$run/exp1/$name
+  mkdir -p "$dir"
+  local args=(--seed "$seed")
+  read -r -a extra <<<"$(preset_args "$preset")"
+  args+=("${extra[@]}")
+  [[ $curriculum == uniform ]] && args+=(--curriculum uniform)
+  start_server "$dir/store.sqlite" "$dir/qserver.log" "${args[@]}"
+  for target in $CHECKPOINTS; do
+    local n=$EVAL_N
+    [[ $target == "${CHECKPOINTS##* }" ]] && n=$FINAL_EVAL_N
+    t0=$(now)
+    run_agent "$dir/train-$target.json" --episodes "$((target - trained))" --seed "$((seed * 100000 + target))"
+    t1=$(now)
+    train_s=$(add "$train_s" "$t0" "$t1")
+    trained=$target
+    for d in $D_LIST; do
+      evaluate "$d" "$n" "$dir/eval-$target-d$d.json"
+      echo "$preset,$curriculum,$seed,$trained,$train_s,$d,$(json_num success_rate "$dir/eval-$target-d$d.json")" >>"$exp1_csv"
+    done
+    log "exp 1: $name: $trained episodes, training $train_s s, d=0 success $(json_num success_rate "$dir/eval-$target-d0.json")"
+  done
+  stop_server
+}
+for preset in "${presets[@]}"; do
+  curricula=(lem)
+  for p in "${uniform_presets[@]}"; do [[ $p == "$preset" ]] && curricula+=(uniform); done
+  for curriculum in "${curricula[@]}"; do
+    for seed in "${seeds[@]}"; do exp1_run "$preset" "$curriculum" "$seed"; done
+  done
+done
+reference_store=$run/exp1/${presets[0]}-lem-s${seeds[0]}/store.sqlite  # policy trained without noise
+
+for axis in episodes train_s; do
+  plot_csv=$run/exp1-$axis.csv
+  echo "x,series,seed,y,panel" >"$plot_csv"
+  awk -F, -v axis="$axis" 'NR > 1 {
+      name = ($2 == "uniform") ? $1 " uniform starts" : (($1 == "paper" || $1 == "default") ? $1 " LEM" : $1)
+      print (axis == "episodes" ? $4 : $5) "," name "," $3 "," $7 "," $6 }' "$exp1_csv" >>"$plot_csv"
+done
+"$bin/plot_series" --csv "$run/exp1-episodes.csv" --out "$figures/exp1_success_vs_episodes.png" \
+  --title "Greedy success against learning episodes (SPEC evaluation; $EVAL_N seeded starts per point, $FINAL_EVAL_N at the last)" \
+  --xlabel "learning episodes" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
+  --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
+"$bin/plot_series" --csv "$run/exp1-train_s.csv" --out "$figures/exp1_success_vs_walltime.png" \
+  --title "Greedy success against training wall time (evaluation time excluded)" \
+  --xlabel "training wall time, s" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
+  --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
+
+read -r -a ref_args <<<"$(preset_args "${presets[0]}")"  # experiments 2-4 use the first preset
+
+# ---- 2. discount factor: accumulated goals against learning episodes ----------------------------
+exp2_csv=$run/exp2.csv
+echo "x,series,seed,y" >"$exp2_csv"
+exp2_summary=$run/exp2-summary.csv
+echo "gamma,seed,episodes,goals,train_s" >"$exp2_summary"
+for gamma in $GAMMAS; do
+  for seed in "${seeds[@]}"; do
+    dir=$run/exp2/gamma$gamma-s$seed
+    mkdir -p "$dir"
+    start_server "$dir/store.sqlite" "$dir/qserver.log" --gamma "$gamma" --seed "$seed" "${ref_args[@]}"
+    t0=$(now)
+    run_agent "$dir/train.json" --episodes "$GAMMA_EPISODES" --seed "$((seed * 100000 + 7))"
+    t1=$(now)
+    stop_server
+    "$bin/store_curve" --store "$dir/store.sqlite" --series "gamma $gamma" --seed "$seed" --every 20 >"$dir/goals.csv"
+    cat "$dir/goals.csv" >>"$exp2_csv"
+    goals=$(tail -n 1 "$dir/goals.csv" | cut -d, -f4)
+    echo "$gamma,$seed,$(tail -n 1 "$dir/goals.csv" | cut -d, -f1),$goals,$(add 0 "$t0" "$t1")" >>"$exp2_summary"
+    log "exp 2: gamma $gamma seed $seed: $goals goals in $GAMMA_EPISODES learning episodes"
+  done
+done
+"$bin/plot_series" --csv "$exp2_csv" --out "$figures/exp2_goals_vs_gamma.png" \
+  --title "Accumulated goals during LEM learning against the discount factor (paper Fig. 4)" \
+  --xlabel "learning episodes" --ylabel "accumulated goals" >/dev/null
+
+# ---- 3. behaviours: paths of greedy episodes, gamma 0.999 against 0.6 ---------------------------
+for gamma in 0.999 0.6; do
+  dir=$run/exp2/gamma$gamma-s${seeds[0]}
+  start_server "$dir/store.sqlite" "$dir/qserver-trace.log" --gamma "$gamma" --seed "${seeds[0]}" "${ref_args[@]}"
+  evaluate "$BEHAVIOUR_D" "$BEHAVIOUR_N" "$run/exp3-gamma$gamma.json" --trace "$run/exp3-gamma$gamma-trace.csv"
+  stop_server
+  "$bin/draw_paths" --trace "$run/exp3-gamma$gamma-trace.csv" --list >"$run/exp3-gamma$gamma-episodes.csv"
+done
+# The same starts for both: episodes both policies score from a start with the ball out of view.
+common=$(awk -F, 'FNR > 1 && $5 == 1 && $6 == 1 { n[$1]++ } END { for (k in n) if (n[k] == 2) print k }' \
+  "$run/exp3-gamma0.999-episodes.csv" "$run/exp3-gamma0.6-episodes.csv" | sort -n | head -n 3 | paste -sd, -)
+for gamma in 0.999 0.6; do
+  pick=(--pick 3)
+  [[ -n $common ]] && pick=(--episodes "$common")
+  chosen=$("$bin/draw_paths" --trace "$run/exp3-gamma$gamma-trace.csv" "${pick[@]}" \
+    --out "$figures/exp3_paths_gamma$gamma.png" \
+    --title "Greedy policy after $GAMMA_EPISODES LEM episodes, gamma $gamma, seed ${seeds[0]}: starts at d = $BEHAVIOUR_D (seed $EVAL_SEED)")
+  echo "${chosen#episodes }" >"$run/exp3-gamma$gamma-chosen.txt"
+done
+
+# ---- 4. noisy vision: misdetection ratio and greedy success in render mode ----------------------
+exp4_csv=$run/exp4.csv
+echo "noise,d,episodes,success,misdetection_ratio,frames" >"$exp4_csv"
+start_server "$reference_store" "$run/exp4-qserver.log" --seed "${seeds[0]}" "${ref_args[@]}"
+for p in $NOISE_LEVELS; do
+  for d in 0 0.3; do
+    n=$NOISE_N
+    [[ $d == 0.3 ]] && n=$NOISE_N_D03
+    out=$run/exp4-noise$p-d$d.json
+    evaluate "$d" "$n" "$out" --vision render --noise "$p"
+    echo "$p,$d,$n,$(json_num success_rate "$out"),$(json_num misdetection_ratio "$out"),$(json_num frames "$out")" >>"$exp4_csv"
+  done
+  log "exp 4: noise $p: d=0 success $(json_num success_rate "$run/exp4-noise$p-d0.json"), misdetection $(json_num misdetection_ratio "$run/exp4-noise$p-d0.json")"
+done
+# The level whose measured ratio at d = 0 is nearest the paper's 15%, traced for the Table-1 log.
+table1_noise=$(awk -F, 'NR > 1 && $2 == 0 { e = $5 - 0.15; e = e < 0 ? -e : e; if (best == "" || e < best) { best = e; p = $1 } }
+  END { print p }' "$exp4_csv")
+evaluate 0 40 "$run/exp4-table1.json" --vision render --noise "$table1_noise" --trace "$run/exp4-table1-trace.csv"
+stop_server
+if ! "$bin/table1_log" --trace "$run/exp4-table1-trace.csv" --max-rows 60 >"$run/exp4-table1.md" 2>"$run/exp4-table1.err"; then
+  "$bin/table1_log" --trace "$run/exp4-table1-trace.csv" --max-rows 400 >"$run/exp4-table1.md" 2>>"$run/exp4-table1.err" ||
+    echo "(no successful episode among the 40 traced starts: $(cat "$run/exp4-table1.err"))" >"$run/exp4-table1.md"
+fi
+
+# ---- 5. learning speed: to 80% greedy success at d = 0, default configuration ------------------
+exp5_csv=$run/exp5.csv
+echo "seed,reached,episodes,train_s,d0,d0.3,d0.6,d1" >"$exp5_csv"
+for seed in "${seeds[@]}"; do
+  dir=$run/exp5/s$seed
+  mkdir -p "$dir"
+  start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "$seed"
+  trained=0 train_s=0 reached=0 rate=0
+  while ((trained < SPEED_MAX)); do
+    t0=$(now)
+    run_agent "$dir/train-$trained.json" --episodes "$SPEED_CHUNK" --seed "$((seed * 100000 + trained))"
+    t1=$(now)
+    train_s=$(add "$train_s" "$t0" "$t1")
+    trained=$((trained + SPEED_CHUNK))
+    evaluate 0 "$EVAL_N" "$dir/eval-$trained-d0.json"
+    rate=$(json_num success_rate "$dir/eval-$trained-d0.json")
+    if awk -v r="$rate" 'BEGIN { exit !(r >= 0.8) }'; then reached=1; break; fi
+  done
+  row="$seed,$reached,$trained,$train_s,$rate"
+  for d in 0.3 0.6 1; do
+    evaluate "$d" "$FINAL_EVAL_N" "$dir/eval-final-d$d.json"
+    row+=",$(json_num success_rate "$dir/eval-final-d$d.json")"
+  done
+  stop_server
+  echo "$row" >>"$exp5_csv"
+  log "exp 5: seed $seed: $( ((reached)) && echo "80% at d = 0 after $trained episodes, $train_s s" || echo "80% not reached in $trained episodes")"
+done
+
+# ---- RESULTS.md -----------------------------------------------------------------------------
+pct() { awk -v r="$1" 'BEGIN { printf "%.1f%%", 100 * r }'; }
+pct2() { awk -v r="$1" 'BEGIN { printf "%.2f%%", 100 * r }'; }  # misdetection ratios
+# stats: "mean (min-max)" of the numbers on stdin (one a line); FMT=pct (default: as
+# percentages), sec (one decimal) or int.
+stats() {
+  awk -v fmt="${FMT:-pct}" 'NF { v = $1 + 0; s += v; n++; if (n == 1 || v < lo) lo = v; if (n == 1 || v > hi) hi = v }
+    END { if (!n) { print "n/a"; exit } f = fmt == "pct" ? 100 : 1; v = fmt == "int" ? "%.0f" : "%.1f"; u = fmt == "pct" ? "%%" : ""
+          if (n == 1) printf v u, f * s / n; else printf v u " (" v "-" v ")", f * s / n, f * lo, f * hi }'
+}
+# first_reach CSV-of-exp1 preset curriculum threshold: per seed and for the mean curve, the first
+# checkpoint with greedy success at d = 0 >= threshold.
+first_reach() {  # (plain POSIX awk: Debian's default awk is mawk)
+  awk -F, -v p="$1" -v c="$2" -v t="$3" -v checkpoints="$CHECKPOINTS" -v seed_list="${seeds[*]}" '
+    NR > 1 && $1 == p && $2 == c && $6 == 0 {
+      if (!($3 in hit) && $7 >= t) hit[$3] = $4; sum[$4] += $7; cnt[$4]++ }
+    END {
+      mean = "not reached"
+      n = split(checkpoints, order, " ")
+      for (i = 1; i <= n; i++) { e = order[i]; if (cnt[e] && sum[e] / cnt[e] >= t) { mean = e " episodes"; break } }
+      m = split(seed_list, ss, " "); line = ""
+      for (i = 1; i <= m; i++) line = line (i > 1 ? ", " : "") "seed " ss[i] ": " ((ss[i] in hit) ? hit[ss[i]] : "not reached")
+      printf "mean curve: %s; %s", mean, line }' "$exp1_csv"
+}
+final_col() {  # preset curriculum d -> one success per seed at the last checkpoint
+  local last=${CHECKPOINTS##* }
+  awk -F, -v p="$1" -v c="$2" -v d="$3" -v e="$last" 'NR > 1 && $1 == p && $2 == c && $6 == d && $4 == e { print $7 }' "$exp1_csv"
+}
+final_time() {
+  local last=${CHECKPOINTS##* }
+  awk -F, -v p="$1" -v c="$2" -v e="$last" 'NR > 1 && $1 == p && $2 == c && $6 == 0 && $4 == e { print $5 }' "$exp1_csv"
+}
+
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+git diff --quiet HEAD 2>/dev/null || commit+=" (with uncommitted changes)"
+command=deploy/reproduce.sh
+[[ $mode == quick ]] && command+=" --quick"
+last_checkpoint=${CHECKPOINTS##* }
+results=docs/RESULTS.md
+mkdir -p docs/figures
+rm -f docs/figures/*.png
+cp "$figures"/*.png docs/figures/
+{
+  echo "# vbrl results: a reproduction of Asada et al.'s experiments"
+  echo
+  echo "Written by \`$command\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $commit, in ${SECONDS} s (build ${build_s} s) on"
+  echo "$(nproc) cores ($(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1)). Every number below was measured by"
+  echo "that run; regenerate this file and \`docs/figures/\` with \`$command\` (\`--quick\`: fewer seeds,"
+  echo "episodes and starts, about 5 minutes). Raw data (stores, traces, CSVs, logs): \`$run/\`."
+  echo
+  echo "## Summary (numbers from the sections below)"
+  echo
+  lem_series=$(series_name "${presets[0]}" lem)
+  summary_row() {  # preset curriculum -> "d = 0 a, d = 0.3 b, d = 0.6 c, d = 1 e"
+    local out="" d
+    for d in $D_LIST; do out+="${out:+, }d = $d $(final_col "$1" "$2" "$d" | stats)"; done
+    echo "$out"
+  }
+  echo "- Final greedy success after $last_checkpoint learning episodes, mean (min-max) over seeds ${seeds[*]}:"
+  for preset in "${presets[@]}"; do
+    for curriculum in lem uniform; do
+      [[ -d $run/exp1/$preset-$curriculum-s${seeds[0]} ]] || continue
+      echo "  $(series_name "$preset" "$curriculum"): $(summary_row "$preset" "$curriculum")."
+    done
+  done
+  echo "- $lem_series reaches 80% greedy success at d = 0 after: $(first_reach "${presets[0]}" lem 0.8)"
+  [[ -d $run/exp1/${presets[0]}-uniform-s${seeds[0]} ]] &&
+    echo "  (uniform starts: $(first_reach "${presets[0]}" uniform 0.8))."
+  echo "- Discount factor: see section 2 for whether gamma 0.999 scores fewer goals than 0.6 and 0.8."
+  echo "- Noisy vision: misdetection ratio at d = 0 from $(pct2 "$(json_num misdetection_ratio "$run/exp4-noise${NOISE_LEVELS%% *}-d0.json")")" \
+    "(P = ${NOISE_LEVELS%% *}) to $(pct2 "$(json_num misdetection_ratio "$run/exp4-noise${NOISE_LEVELS##* }-d0.json")") (P = ${NOISE_LEVELS##* });" \
+    "greedy success at d = 0 from $(pct "$(json_num success_rate "$run/exp4-noise${NOISE_LEVELS%% *}-d0.json")")" \
+    "to $(pct "$(json_num success_rate "$run/exp4-noise${NOISE_LEVELS##* }-d0.json")")."
+  echo "- Learning speed (default configuration): 80% at d = 0 in $(awk -F, 'NR > 1 { s += $2; n++ } END { printf "%d of %d", s, n }' "$exp5_csv") seeds," \
+    "after $(awk -F, 'NR > 1 && $2 { print $3 }' "$exp5_csv" | FMT=int stats) learning episodes and" \
+    "$(awk -F, 'NR > 1 && $2 { print $4 }' "$exp5_csv" | FMT=sec stats) s of training (mean (min-max) over the seeds that reached it)."
+  echo
+  echo "## How it was measured"
+  echo
+  echo "- Mode: **$mode**. Seeds (qserver \`--seed\`): ${seeds[*]}. Learning with $ROBOTS simulated robots in one"
+  echo "  \`sim_agent\` process (geometric vision), one \`qserver\` at a time on a loopback-only DDS domain ($domain_base..)."
+  echo "- Success rate: SPEC protocol, greedy (\`sim_agent --eval\`), starts drawn with \`--seed $EVAL_SEED\` at"
+  echo "  \`--difficulty\` d, goals / episodes. $EVAL_N starts per d at intermediate checkpoints, $FINAL_EVAL_N at the last checkpoint"
+  echo "  of experiment 1 and for the final numbers of experiment 5, unless a table says otherwise."
+  echo "- Wall time: training only (the learning \`sim_agent\` runs), evaluation excluded; the server keeps"
+  echo "  running (and learning) between chunks. Measured on a machine shared with other jobs, so take"
+  echo "  times as indicative."
+  if ((have_presets)); then
+    echo "- Presets compared (\`qserver --preset\`): ${presets[*]}; uniform-start curves for: ${uniform_presets[*]}."
+  else
+    echo "- \`qserver --help\` lists no \`--preset\` in this build: only the default configuration was run"
+    echo "  (PRESETS=\"$PRESETS\" was not used); its configuration, as logged, is listed below."
+  fi
+  echo "- Server configuration of each experiment-1 series, as qserver logged it at start-up (seed ${seeds[0]}):"
+  echo
+  for preset in "${presets[@]}"; do
+    for curriculum in lem uniform; do
+      f=$run/exp1/$preset-$curriculum-s${seeds[0]}/qserver.log
+      [[ -f $f ]] && echo "  - $(series_name "$preset" "$curriculum"): \`$(grep -o 'config {.*}' "$f" | head -n 1 | cut -c8-)\`"
+    done
+  done
+  echo
+  echo "## 1. Learning from easy missions against uniform random starts"
+  echo
+  echo "Greedy success after $CHECKPOINTS learning episodes (evaluated at each of d = ${D_LIST// /, })."
+  echo "Line: mean over seeds ${seeds[*]}; band: min-max over them; dashed: 50% and 80%."
+  echo
+  echo "![greedy success against learning episodes](figures/exp1_success_vs_episodes.png)"
+  echo
+  echo "![greedy success against training wall time](figures/exp1_success_vs_walltime.png)"
+  echo
+  echo "Learning episodes until the greedy success at d = 0 first reaches a threshold (first checkpoint at"
+  echo "or above it; checkpoints at $CHECKPOINTS episodes):"
+  echo
+  echo "| series | 50% at d = 0 | 80% at d = 0 |"
+  echo "|---|---|---|"
+  for preset in "${presets[@]}"; do
+    for curriculum in lem uniform; do
+      [[ -d $run/exp1/$preset-$curriculum-s${seeds[0]} ]] || continue
+      echo "| $(series_name "$preset" "$curriculum") | $(first_reach "$preset" "$curriculum" 0.5) | $(first_reach "$preset" "$curriculum" 0.8) |"
+    done
+  done
+  echo
+  echo "Greedy success at every checkpoint, mean (min-max) over the seeds:"
+  echo
+  echo "| series | episodes | training s | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
+  echo "|---|---:|---:|---:|---:|---:|---:|"
+  for preset in "${presets[@]}"; do
+    for curriculum in lem uniform; do
+      [[ -d $run/exp1/$preset-$curriculum-s${seeds[0]} ]] || continue
+      for e in $CHECKPOINTS; do
+        row="| $(series_name "$preset" "$curriculum") | $e | $(awk -F, -v p="$preset" -v c="$curriculum" -v e="$e" \
+          'NR > 1 && $1 == p && $2 == c && $4 == e && $6 == 0 { print $5 }' "$exp1_csv" | FMT=sec stats) |"
+        for d in $D_LIST; do
+          row+=" $(awk -F, -v p="$preset" -v c="$curriculum" -v e="$e" -v d="$d" \
+            'NR > 1 && $1 == p && $2 == c && $4 == e && $6 == d { print $7 }' "$exp1_csv" | stats) |"
+        done
+        echo "$row"
+      done
+    done
+  done
+  echo
+  echo "## 2. Discount factor (paper Fig. 4)"
+  echo
+  echo "Accumulated goals in the learning episodes (the store's episode log, learning rows), configuration"
+  echo "${presets[0]} (LEM) with \`--gamma\` set; $GAMMA_EPISODES learning episodes per run, seeds ${seeds[*]}."
+  echo
+  echo "![accumulated goals against learning episodes for three discount factors](figures/exp2_goals_vs_gamma.png)"
+  echo
+  echo "| gamma | goals in $GAMMA_EPISODES learning episodes, mean (min-max) | per seed | training s, mean |"
+  echo "|---|---:|---|---:|"
+  for gamma in $GAMMAS; do
+    echo "| $gamma | $(awk -F, -v g="$gamma" 'NR > 1 && $1 == g { print $4 }' "$exp2_summary" | FMT=int stats) |" \
+      "$(awk -F, -v g="$gamma" 'NR > 1 && $1 == g { printf "%s%s: %s", (n++ ? ", " : ""), $2, $4 }' "$exp2_summary") |" \
+      "$(awk -F, -v g="$gamma" 'NR > 1 && $1 == g { s += $5; n++ } END { printf "%.1f", s / n }' "$exp2_summary") |"
+  done
+  echo
+  mean_goals() { awk -F, -v g="$1" 'NR > 1 && $1 == g { s += $4; n++ } END { print s / n }' "$exp2_summary"; }
+  g06=$(mean_goals 0.6) g08=$(mean_goals 0.8) g0999=$(mean_goals 0.999)
+  if awk -v a="$g0999" -v b="$g06" -v c="$g08" 'BEGIN { exit !(a < b && a < c) }'; then
+    verdict="**holds**: gamma 0.999 scored fewer goals on average than both 0.6 and 0.8"
+  else
+    verdict="**does not hold**: gamma 0.999 did not score fewer goals on average than both 0.6 and 0.8"
+  fi
+  min_others() { awk -F, 'NR > 1 && $1 != "0.999" { if (m == "" || $4 < m) m = $4 } END { print m }' "$exp2_summary"; }
+  max_0999=$(awk -F, 'NR > 1 && $1 == "0.999" { if (m == "" || $4 > m) m = $4 } END { print m }' "$exp2_summary")
+  if awk -v a="$max_0999" -v b="$(min_others)" 'BEGIN { exit !(a < b) }'; then
+    spread="and every 0.999 seed scored fewer than every 0.6 and 0.8 seed"
+  else
+    spread="but the seed ranges overlap (best 0.999 seed $max_0999 goals, worst 0.6/0.8 seed $(min_others))"
+  fi
+  echo "The paper's ordering (0.999 scores fewer than 0.6 and 0.8) $verdict ($(printf '%.0f' "$g0999") against"
+  echo "$(printf '%.0f' "$g06") and $(printf '%.0f' "$g08") goals), $spread."
+  echo
+  echo "## 3. Behaviours (paper Fig. 5)"
+  echo
+  echo "Greedy episodes of the policies of experiment 2 (seed ${seeds[0]}, after $GAMMA_EPISODES LEM episodes), from"
+  echo "$BEHAVIOUR_N seeded starts at d = $BEHAVIOUR_D traced with \`sim_agent --eval --trace\`. Shown: $(
+    [[ -n $common ]] && echo "the same starts for both discount factors, chosen as the first starts both policies score from with the ball out of view in the first frame (finding, then dribbling and shooting)" ||
+      echo "for each policy, its first episodes that start with the ball out of view and end in a goal (then other goals, then any; no start was scored by both)")."
+  echo "Robot path dark blue while the ball is in view and orange while it is lost; grey outlines every 0.5 s."
+  echo
+  for gamma in 0.999 0.6; do
+    echo "- gamma $gamma: greedy success at d = $BEHAVIOUR_D over the $BEHAVIOUR_N traced starts" \
+      "$(pct "$(json_num success_rate "$run/exp3-gamma$gamma.json")"); episodes drawn: $(cat "$run/exp3-gamma$gamma-chosen.txt");" \
+      "$(awk -F, 'NR > 1 && $5 == 1 && $6 == 1' "$run/exp3-gamma$gamma-episodes.csv" | wc -l) goals from a lost-ball start," \
+      "mean length of the goal episodes $(awk -F, 'NR > 1 && $5 == 1 { s += $4; n++ } END { printf (n ? "%.1f s" : "n/a"), (n ? s / n : 0) }' "$run/exp3-gamma$gamma-episodes.csv")."
+  done
+  echo
+  echo "![paths, gamma 0.999](figures/exp3_paths_gamma0.999.png)"
+  echo
+  echo "![paths, gamma 0.6](figures/exp3_paths_gamma0.6.png)"
+  echo
+  echo "## 4. Noisy vision (paper Table 1)"
+  echo
+  echo "The policy of experiment 1 (${presets[0]} LEM, seed ${seeds[0]}, $last_checkpoint episodes, trained without noise and with"
+  echo "geometric vision), evaluated greedily in render mode (\`--vision render --noise P\`: the camera image is"
+  echo "drawn and segmented). Misdetection ratio: frames whose state differs from the noise-free geometric"
+  echo "state, over all frames of the evaluation (sim_agent's \`misdetection_ratio\`)."
+  echo
+  echo "| noise P | misdetection ratio, d = 0 | greedy success, d = 0 ($NOISE_N starts) | misdetection ratio, d = 0.3 | greedy success, d = 0.3 ($NOISE_N_D03 starts) |"
+  echo "|---:|---:|---:|---:|---:|"
+  for p in $NOISE_LEVELS; do
+    a=$run/exp4-noise$p-d0.json b=$run/exp4-noise$p-d0.3.json
+    echo "| $p | $(pct2 "$(json_num misdetection_ratio "$a")") | $(pct "$(json_num success_rate "$a")") | $(pct2 "$(json_num misdetection_ratio "$b")") | $(pct "$(json_num success_rate "$b")") |"
+  done
+  echo
+  if [[ " $NOISE_LEVELS " == *" 0 "* ]]; then
+    echo "At P = 0 the render pipeline's state differs from the geometric one in" \
+      "$(pct2 "$(json_num misdetection_ratio "$run/exp4-noise0-d0.json")") of the frames at d = 0 and" \
+      "$(pct2 "$(json_num misdetection_ratio "$run/exp4-noise0-d0.3.json")") at d = 0.3 (SPEC asks for agreement in at least 99% of frames)."
+    echo
+  fi
+  echo "One successful episode at P = $table1_noise (the level whose measured ratio at d = 0 is nearest the paper's"
+  echo "15%), from 40 traced starts at d = 0. Row t: the state the camera gave after primitive t and the"
+  echo "motor command (L, R) of primitive t + 1; state step counts changes of the seen state; * marks a"
+  echo "sub-state that differs from the noise-free one, errors counts them."
+  echo
+  cat "$run/exp4-table1.md"
+  echo
+  echo "## 5. Learning speed (default configuration)"
+  echo
+  echo "\`qserver\` with its defaults (no \`--preset\`), $ROBOTS robots; greedy success at d = 0 ($EVAL_N starts) after every"
+  echo "$SPEED_CHUNK learning episodes, stopping at the first evaluation at or above 80% (at most $SPEED_MAX"
+  echo "episodes); then the same policy at d = 0.3, 0.6 and 1 ($FINAL_EVAL_N starts each; the d = 0 column is the"
+  echo "stopping evaluation). Configuration as logged: \`$(grep -o 'config {.*}' "$run/exp5/s${seeds[0]}/qserver.log" | head -n 1 | cut -c8-)\`"
+  echo
+  echo "| seed | 80% at d = 0 reached | learning episodes | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|"
+  awk -F, 'NR > 1 { printf "| %s | %s | %s | %.1f | %.1f%% | %.1f%% | %.1f%% | %.1f%% |\n", $1, ($2 ? "yes" : "no"), $3, $4, 100*$5, 100*$6, 100*$7, 100*$8 }' "$exp5_csv"
+  echo "| mean (min-max) | $(awk -F, 'NR > 1 { s += $2; n++ } END { printf "%d of %d", s, n }' "$exp5_csv") |" \
+    "$(awk -F, 'NR > 1 { print $3 }' "$exp5_csv" | FMT=int stats) | $(awk -F, 'NR > 1 { print $4 }' "$exp5_csv" | FMT=sec stats) |" \
+    "$(for c in 5 6 7 8; do printf '%s | ' "$(awk -F, -v c="$c" 'NR > 1 { print $c }' "$exp5_csv" | stats)"; done)"
+  echo
+  echo "## 6. Presets side by side"
+  echo
+  ((have_presets)) || echo "No \`--preset\` in this qserver: only the default configuration is shown."
+  ((have_presets)) || echo
+  echo "Final greedy success after $last_checkpoint learning episodes (experiment 1), mean (min-max) over seeds ${seeds[*]}:"
+  echo
+  echo "| series | d = 0 | d = 0.3 | d = 0.6 | d = 1 | training wall time, s |"
+  echo "|---|---:|---:|---:|---:|---:|"
+  for preset in "${presets[@]}"; do
+    for curriculum in lem uniform; do
+      [[ -d $run/exp1/$preset-$curriculum-s${seeds[0]} ]] || continue
+      row="| $(series_name "$preset" "$curriculum") |"
+      for d in $D_LIST; do row+=" $(final_col "$preset" "$curriculum" "$d" | stats) |"; done
+      echo "$row $(final_time "$preset" "$curriculum" | FMT=sec stats) |"
+    done
+  done
+} >"$results"
+
+log "done in ${SECONDS} s: $results, docs/figures/"
