@@ -271,9 +271,12 @@ void Learner::restore(const Checkpoint& c) {
     wall_offset_s_ = wall_s_ = c.counters.at("wall_s").get<double>();
     rng_from_string(explore_rng_, c.counters.at("explore_rng").get<std::string>());
     rng_from_string(mission_rng_, c.counters.at("mission_rng").get<std::string>());
-    const auto visits = c.counters.at("visits").get<std::vector<std::uint32_t>>();
-    if (visits.size() != std::size_t(visits_.size())) throw std::runtime_error("bad visit counts in store");
-    std::copy(visits.begin(), visits.end(), visits_.data());
+    visits_.setZero();  // a store written before visit counts existed starts them at 0
+    if (c.counters.contains("visits")) {
+      const auto visits = c.counters.at("visits").get<std::vector<std::uint32_t>>();
+      if (visits.size() != std::size_t(visits_.size())) throw std::runtime_error("bad visit counts in store");
+      std::copy(visits.begin(), visits.end(), visits_.data());
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("bad counters document in store: ") + e.what());
   }

@@ -94,6 +94,35 @@ TEST(Learner, AResentReportGetsTheSameActionAndNoSecondUpdate) {
   EXPECT_EQ(l.updates(), 1u);
 }
 
+TEST(Learner, ACappedActionIsNotAnsweredAgainInTheSameState) {
+  for (int mode : {0, 1}) {
+    Learner l(LearnerConfig{});
+    StateMsg start = report(1, 0, 50);
+    start.mode = mode;
+    const int first = *l.on_state(start).action;
+    StateMsg stalled = report(1, 1, 50);  // same state, the action ran into the cap
+    stalled.capped = true;
+    stalled.mode = mode;
+    EXPECT_NE(*l.on_state(stalled).action, first) << "mode " << mode;
+  }
+}
+
+TEST(Learner, VisitCountLearningRateShrinksWithVisits) {
+  LearnerConfig cfg;
+  cfg.alpha = 0.5;
+  cfg.alpha_visits = 1.0;  // alpha_n = 0.5 / (1 + n)
+  cfg.exploration.start = cfg.exploration.floor = 0.0;
+  Learner l(cfg);
+  for (std::uint32_t ep = 1; ep <= 2; ++ep) {
+    l.on_mission_request("robot-a", ep, nullptr);
+    l.on_state(report(ep, 0, 7));
+    l.on_state(report(ep, 1, 8, 1.0, true));
+  }
+  const int a = l.greedy_deterministic(7);
+  // First goal: 0 + 0.5 (1 - 0) = 0.5; second: 0.5 + 0.25 (1 - 0.5) = 0.625.
+  EXPECT_DOUBLE_EQ(l.table().value(7, a), 0.625);
+}
+
 TEST(Learner, SameSeedSameTable) {
   auto run = [] {
     LearnerConfig cfg;
