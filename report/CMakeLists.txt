@@ -1,0 +1,14 @@
+# report/: the tools deploy/reproduce.sh uses to turn real qserver / sim_agent runs into the
+# figures and tables of docs/RESULTS.md.
+#   plot_series  CSV (x, series, seed, y[, panel]) -> line plot, mean line and min-max band
+#   store_curve  qserver store -> CSV of accumulated goals per learning episode
+#   draw_paths   sim_agent --trace CSV -> top-down picture of chosen episodes
+#   table1_log   sim_agent --trace CSV -> markdown table like Table 1 of the paper
+add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
+target_include_directories(vbrl_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vbrl_report PUBLIC vbrl_server)
+
+foreach(tool plot_series store_curve draw_paths table1_log)
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
+endforeach()
