@@ -4,11 +4,12 @@
 #   store_curve  qserver store -> CSV of accumulated goals per learning episode
 #   draw_paths   sim_agent --trace CSV -> top-down picture of chosen episodes
 #   table1_log   sim_agent --trace CSV -> markdown table like Table 1 of the paper
+#   learning_curve  qserver store -> PNG of the moving success rate and curriculum stage
 add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
 target_include_directories(vbrl_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vbrl_report PUBLIC vbrl_server)
 
-foreach(tool plot_series store_curve draw_paths table1_log)
+foreach(tool plot_series store_curve draw_paths table1_log learning_curve)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()

@@ -1,7 +1,5 @@
-# vbrl_server: Q table, exploration, curriculum, agent bookkeeping, SQLite store; qserver, qctl
-# and the learning-curve plotter.
-set(VBRL_SERVER_MAINS ${CMAKE_CURRENT_SOURCE_DIR}/qserver.cpp ${CMAKE_CURRENT_SOURCE_DIR}/qctl.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/learning_curve.cpp)
+# vbrl_server: Q table, exploration, curriculum, agent bookkeeping, SQLite store; qserver, qctl.
+set(VBRL_SERVER_MAINS ${CMAKE_CURRENT_SOURCE_DIR}/qserver.cpp ${CMAKE_CURRENT_SOURCE_DIR}/qctl.cpp)
 file(GLOB VBRL_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM VBRL_SERVER_SOURCES ${VBRL_SERVER_MAINS})
 add_library(vbrl_server STATIC ${VBRL_SERVER_SOURCES})

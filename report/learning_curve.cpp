@@ -16,10 +16,17 @@
 #include <vector>
 
 #include "episode_record.h"
+#include "plot_canvas.h"
 #include "store.h"
 
 namespace vbrl {
 namespace {
+
+using report::format_tick;
+using report::kBlack;
+using report::kFont;
+using report::kGrid;
+using report::nice_step;
 
 struct CurveOptions {
   std::string store_path;
@@ -31,11 +38,8 @@ struct CurveOptions {
 constexpr int kWidth_px = 1000;
 constexpr int kHeight_px = 600;
 const cv::Rect kPlotArea_px(90, 70, 820, 450);  // left, top, width, height of the axes box
-const cv::Scalar kBlack(0, 0, 0);
-const cv::Scalar kGrid(225, 225, 225);
 const cv::Scalar kRateColour(180, 90, 20);    // BGR: blue
 const cv::Scalar kStageColour(0, 140, 255);   // BGR: orange
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 // rate[k] = goals / episodes over episodes max(0, k - window + 1) .. k (fewer at the start).
 std::vector<double> moving_success_rate(const std::vector<EpisodeRecord>& episodes, int window) {
@@ -48,22 +52,6 @@ std::vector<double> moving_success_rate(const std::vector<EpisodeRecord>& episod
     rate[k] = goals_in_window / in_window;
   }
   return rate;
-}
-
-// A tick spacing of 1, 2 or 5 times a power of ten giving at most max_ticks intervals.
-double nice_step(double range, int max_ticks) {
-  const double raw = std::max(range, 1e-9) / max_ticks;
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double multiple : {1.0, 2.0, 5.0}) {
-    if (multiple * decade >= raw) return multiple * decade;
-  }
-  return 10.0 * decade;
-}
-
-std::string format_tick(double value, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
 }
 
 // The canvas and the three data-to-pixel maps: episode number, success rate, stage.
@@ -85,13 +73,8 @@ struct Plot {
   }
 };
 
-void put_text(Plot& plot, const std::string& text, cv::Point anchor_px, double align_x,
-              double scale = 0.45) {
-  int baseline = 0;
-  const cv::Size size = cv::getTextSize(text, kFont, scale, 1, &baseline);
-  const cv::Point origin(anchor_px.x - static_cast<int>(align_x * size.width),
-                         anchor_px.y + size.height / 2);
-  cv::putText(plot.image, text, origin, kFont, scale, kBlack, 1, cv::LINE_AA);
+void put_text(Plot& plot, const std::string& text, cv::Point anchor_px, double align_x, double scale = 0.45) {
+  report::put_text(plot.image, text, anchor_px, align_x, scale);
 }
 
 void draw_x_axis(Plot& plot) {
@@ -139,14 +122,18 @@ void draw_rate(Plot& plot, const std::vector<double>& rate) {
   cv::polylines(plot.image, points, false, kRateColour, 2, cv::LINE_AA);
 }
 
+// The curriculum's stage is the highest mission stage seen so far: it never goes back, and
+// missions replayed from earlier stages (qserver --replay) do not lower it.
 void draw_stages(Plot& plot, const std::vector<EpisodeRecord>& episodes) {
-  std::vector<cv::Point> points{{plot.x_px(0), plot.stage_px(episodes.front().stage)}};
+  int stage = episodes.front().stage;
+  std::vector<cv::Point> points{{plot.x_px(0), plot.stage_px(stage)}};
   for (std::size_t k = 1; k < episodes.size(); ++k) {
-    if (episodes[k].stage == episodes[k - 1].stage) continue;
-    points.emplace_back(plot.x_px(static_cast<double>(k)), plot.stage_px(episodes[k - 1].stage));
-    points.emplace_back(plot.x_px(static_cast<double>(k)), plot.stage_px(episodes[k].stage));
+    if (episodes[k].stage <= stage) continue;
+    points.emplace_back(plot.x_px(static_cast<double>(k)), plot.stage_px(stage));
+    stage = episodes[k].stage;
+    points.emplace_back(plot.x_px(static_cast<double>(k)), plot.stage_px(stage));
   }
-  points.emplace_back(plot.x_px(plot.episodes), plot.stage_px(episodes.back().stage));
+  points.emplace_back(plot.x_px(plot.episodes), plot.stage_px(stage));
   cv::polylines(plot.image, points, false, kStageColour, 2, cv::LINE_8);
 }
 
