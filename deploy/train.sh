@@ -58,7 +58,7 @@ results+=("$(printf 'd = 0    greedy success %5.1f%%  (%s starts, render mode: d
 kill -INT "$server_pid"
 wait "$server_pid" || true
 trap - EXIT
-build/bin/learning_curve --store "$run/vbrl.sqlite" --out "$run/learning_curve.png" --title "vbrl LEM, seed $seed" >/dev/null
+build/bin/learning_curve --store "$run/vbrl.sqlite" --out "$run/learning_curve.png" --title "vbrl, LEM (preset beyond), seed $seed" >/dev/null
 
 echo
 echo "vbrl results ($run)"

@@ -1,4 +1,4 @@
-// test_learning_curve.cpp: the learning_curve executable (server/learning_curve.cpp), run as a
+// test_learning_curve.cpp: the learning_curve executable (report/learning_curve.cpp), run as a
 // user would: it draws a non-blank PNG of the requested size from a store, and fails with a
 // nonzero exit, writing nothing, for a missing, damaged or learning-free store.
 #include <gtest/gtest.h>
