@@ -66,4 +66,20 @@ class KeepingReporter : public benchmark::ConsoleReporter {
   std::map<std::string, Run> runs_;
 };
 
+// Runs every registered Google Benchmark, then hands the kept runs to the program's
+// write_rows for the rows file; returns main's exit status.
+using WriteRows = void (*)(const KeepingReporter& runs, const RowFile& rows);
+inline int run_and_write_rows(const char* program, const std::string& rows_path, WriteRows write_rows) {
+  KeepingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  try {
+    write_rows(reporter, RowFile(rows_path));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace vbrl::bench

@@ -198,14 +198,5 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   cv::setNumThreads(0);  // OpenCV runs every call on the calling thread: one thread per frame
   vbrl::bench::register_all();
-  vbrl::bench::KeepingReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  try {
-    vbrl::bench::write_rows(reporter, vbrl::bench::RowFile(rows_path));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_vision: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return vbrl::bench::run_and_write_rows("bench_vision", rows_path, vbrl::bench::write_rows);
 }
