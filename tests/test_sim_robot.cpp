@@ -5,12 +5,17 @@
 
 namespace vbrl {
 
+StartConfig at(double rx, double ry, double heading, double bx, double by) {
+  StartConfig s;
+  s.robot = {rx, ry, heading};
+  s.ball_x = bx;
+  s.ball_y = by;
+  return s;
+}
+
 TEST(SimRobot, ActionRepeatsUntilTheStateChanges) {
   SimRobot robot(SimRobotConfig{});
-  StartConfig s;
-  s.robot = {100, 100, 90};
-  s.ball_x = 100;
-  s.ball_y = 140;
+  const StartConfig s = at(100, 100, 90, 100, 140);
   const int first = robot.begin_episode(s, 1);
   const ActionResult r = robot.execute(*parse_action_label("FB"));  // spin right
   EXPECT_NE(r.state, first);
@@ -23,10 +28,7 @@ TEST(SimRobot, StopStopHitsTheCapAndReportsTheSameState) {
   SimRobotConfig cfg;
   cfg.repeat_cap = 30;
   SimRobot robot(cfg);
-  StartConfig s;
-  s.robot = {100, 100, 90};
-  s.ball_x = 100;
-  s.ball_y = 140;
+  const StartConfig s = at(100, 100, 90, 100, 140);
   const int first = robot.begin_episode(s, 1);
   const ActionResult r = robot.execute(*parse_action_label("SS"));
   EXPECT_TRUE(r.capped);
@@ -37,10 +39,7 @@ TEST(SimRobot, StopStopHitsTheCapAndReportsTheSameState) {
 
 TEST(SimRobot, DrivingTheBallInScoresWithRewardOne) {
   SimRobot robot(SimRobotConfig{});
-  StartConfig s;
-  s.robot = {100, 155, 90};
-  s.ball_x = 100;
-  s.ball_y = 178;
+  const StartConfig s = at(100, 155, 90, 100, 178);
   robot.begin_episode(s, 1);
   ActionResult r;
   for (int i = 0; i < 100 && !r.terminated; ++i) r = robot.execute(*parse_action_label("FF"));
@@ -53,10 +52,7 @@ TEST(SimRobot, RenderModeCountsNoMisdetectionsOnAPlainScene) {
   SimRobotConfig cfg;
   cfg.vision = VisionMode::kRender;
   SimRobot robot(cfg);
-  StartConfig s;
-  s.robot = {100, 120, 90};
-  s.ball_x = 100;
-  s.ball_y = 150;
+  const StartConfig s = at(100, 120, 90, 100, 150);
   robot.begin_episode(s, 1);
   for (int i = 0; i < 5; ++i) robot.execute(*parse_action_label("FS"));
   EXPECT_GT(robot.stats().frames, 5u);
