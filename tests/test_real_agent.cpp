@@ -4,6 +4,7 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <nlohmann/json.hpp>
@@ -39,10 +40,14 @@ class UdpListener {
     sockaddr_in addr{};
     addr.sin_family = AF_INET;
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-    socklen_t len = sizeof addr;
-    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-    port_ = ntohs(addr.sin_port);
+    // Not an ephemeral port: Cyclone DDS peers keep sending RTPS to the
+    // ephemeral port of a participant that exited (until its lease ends),
+    // and the kernel may hand that very port to us. Ports below 7400 are
+    // neither ephemeral nor any DDS domain's well-known port.
+    for (int port = 5000 + ::getpid() % 2000; port < 7400 && port_ == 0; ++port) {
+      addr.sin_port = htons(static_cast<uint16_t>(port));
+      if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0) port_ = port;
+    }
     timeval tv{0, 100000};
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
     thread_ = std::thread([this] {
@@ -81,6 +86,7 @@ TEST(RealAgent, DrivesMotorsFromAVideoCameraThroughTheServer) {
   write_video(dir / "camera.avi");
   Process server({bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string()}, dir / "qserver.out");
   UdpListener motors;
+  ASSERT_NE(motors.port(), 0) << "no free UDP port in 5000-7399 on loopback";
   const fs::path out = dir / "real_agent.out";
   const int rc = run({bin("real_agent"), "--domain", std::to_string(domain), "--camera", (dir / "camera.avi").string(), "--motors",
                       "udp://127.0.0.1:" + std::to_string(motors.port()), "--fps", "200", "--json"},
