@@ -11,6 +11,7 @@
 #include <string>
 
 #include "dds.h"
+#include "state_layout.h"
 #include "state_space.h"
 
 namespace vbrl::bench {
@@ -21,6 +22,7 @@ class ProtocolAgent {
       : actions_per_episode_(actions_per_episode), rng_(seed) {
     dds::copy_string(report_.agent_id, agent_id);
     report_.mode = vbrl_msg_MODE_EVAL;
+    report_.state_layout = StateLayout::paper().code();
   }
 
   // The report that opens the first episode.
@@ -58,7 +60,7 @@ class ProtocolAgent {
     report_.primitives = 0;
     return report_;
   }
-  std::int16_t draw_state() { return static_cast<std::int16_t>(std::uniform_int_distribution<int>(0, kNumStates - 1)(rng_)); }
+  int draw_state() { return std::uniform_int_distribution<int>(0, kNumStates - 1)(rng_); }
 
   int actions_per_episode_;
   std::mt19937_64 rng_;

@@ -7,11 +7,15 @@
 namespace vbrl {
 namespace {
 
-ImageSize size_class(double measure, double near_above, double far_below) {
-  if (measure > near_above) return ImageSize::kNear;
-  if (measure < far_below) return ImageSize::kFar;
-  return ImageSize::kMedium;
+// 0 Near, 1 Medium, 2 Far (state_space.h's ImageSize order).
+int size_class(double measure, double near_above, double far_below) {
+  if (measure > near_above) return int(ImageSize::kNear);
+  if (measure < far_below) return int(ImageSize::kFar);
+  return int(ImageSize::kMedium);
 }
+
+constexpr int kTouching = 3;                  // BinnedState::ball_size T
+constexpr int kStrongLeft = 3, kStrongRight = 4;  // BinnedState::goal_orient Lo+, Ro+
 
 }  // namespace
 
@@ -23,51 +27,82 @@ void Discretiser::reset() {
   goal_last_side_ = LostSide::kLeft;
 }
 
-ImagePos Discretiser::position(const BlobFeatures& blob) const {
-  if (blob.centroid_x_px < width_px_ / 3.0) return ImagePos::kLeft;
-  if (blob.centroid_x_px > 2.0 * width_px_ / 3.0) return ImagePos::kRight;
-  return ImagePos::kCentre;
+// The bin of the centroid among `bins` equal slices of the width; the centre bin is closed
+// on both sides (boundaries left of the centre count as right of them, those right of it as
+// left), so thirds read L when x < W/3, R when x > 2W/3.
+int Discretiser::position(const BlobFeatures& blob, int bins) const {
+  int pos = 0;
+  for (int k = 1; k < bins; ++k) {
+    const double boundary_px = k * width_px_ / bins;
+    const bool left_of_centre = 2 * k < bins;
+    pos += left_of_centre ? blob.centroid_x_px >= boundary_px : blob.centroid_x_px > boundary_px;
+  }
+  return pos;
 }
 
-ImageSize Discretiser::ball_size(const BlobFeatures& ball) const {
+int Discretiser::ball_size(const BlobFeatures& ball, bool touching) const {
   const double diameter_px = 2.0 * std::sqrt(ball.area_px2 / std::numbers::pi);
+  if (touching && diameter_px > config_.ball_touch_diameter_frac * width_px_) return kTouching;
   return size_class(diameter_px, config_.ball_near_diameter_frac * width_px_,
                     config_.ball_far_diameter_frac * width_px_);
 }
 
-ImageSize Discretiser::goal_size(const BlobFeatures& goal) const {
+int Discretiser::goal_size(const BlobFeatures& goal) const {
   const double extent_px = goal.max_x_px - goal.min_x_px;
   const double mean_height_px = extent_px > 0.0 ? goal.area_px2 / extent_px : 0.0;
   return size_class(mean_height_px, config_.goal_near_height_frac * height_px_,
                     config_.goal_far_height_frac * height_px_);
 }
 
-GoalOrient Discretiser::goal_orientation(const BlobFeatures& goal) const {
+int Discretiser::goal_orientation(const BlobFeatures& goal, int bins) const {
+  const double left = goal.left_height_px, right = goal.right_height_px;
+  const double strong = 1.0 + config_.orientation_tau_strong;
+  if (bins == 5 && left > right * strong) return kStrongLeft;
+  if (bins == 5 && right > left * strong) return kStrongRight;
   const double factor = 1.0 + config_.orientation_tau;
-  if (goal.left_height_px > goal.right_height_px * factor) return GoalOrient::kLeft;
-  if (goal.right_height_px > goal.left_height_px * factor) return GoalOrient::kRight;
-  return GoalOrient::kFront;
+  if (left > right * factor) return int(GoalOrient::kLeft);
+  if (right > left * factor) return int(GoalOrient::kRight);
+  return int(GoalOrient::kFront);
+}
+
+// 0 left of the goal's mouth, 1 in it, 2 right of it (mouth = extent less the end fifths).
+int Discretiser::relative(const BlobFeatures& ball, const BlobFeatures& goal) const {
+  const double post_px = kEndStripFraction * (goal.max_x_px - goal.min_x_px);
+  if (ball.centroid_x_px < goal.min_x_px + post_px) return 0;
+  if (ball.centroid_x_px > goal.max_x_px - post_px) return 2;
+  return 1;
 }
 
 LostSide Discretiser::side_of(const BlobFeatures& blob) const {
   return blob.centroid_x_px < width_px_ / 2.0 ? LostSide::kLeft : LostSide::kRight;
 }
 
-State Discretiser::discretise(const ImageFeatures& f) {
-  State s;
+BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) {
+  BinnedState s;
+  s.ball_visible = f.ball.visible;
   if (f.ball.visible) {
-    s.ball = {true, position(f.ball), ball_size(f.ball), LostSide::kLeft};
+    s.ball_pos = position(f.ball, layout.positions);
+    s.ball_size = ball_size(f.ball, layout.touching);
     ball_last_side_ = side_of(f.ball);
-  } else {
-    s.ball.lost = ball_last_side_;
   }
+  s.ball_lost = int(ball_last_side_);
+  s.goal_visible = f.goal.visible;
   if (f.goal.visible) {
-    s.goal = {true, position(f.goal), goal_size(f.goal), goal_orientation(f.goal), LostSide::kLeft};
+    s.goal_pos = position(f.goal, layout.positions);
+    s.goal_size = goal_size(f.goal);
+    s.goal_orient = goal_orientation(f.goal, layout.orientations);
     goal_last_side_ = side_of(f.goal);
-  } else {
-    s.goal.lost = goal_last_side_;
   }
+  s.goal_lost = int(goal_last_side_);
+  if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
+  if (s.ball_visible) s.ball_lost = 0;  // meaningful only when lost; keep BinnedState canonical
+  if (s.goal_visible) s.goal_lost = 0;
   return s;
+}
+
+State Discretiser::discretise(const ImageFeatures& f) {
+  const BinnedState b = bin(f, StateLayout::paper());
+  return state_from_index(StateLayout::paper().index(b));
 }
 
 }  // namespace vbrl

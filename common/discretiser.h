@@ -28,6 +28,15 @@
 // 1 + 40 sin(theta) / D: tau = 0.12 turns to Lo / Ro at theta = 10 deg from 60 away,
 // 17 deg from 100 away.
 //
+// Richer layouts (state_layout.h, issue 3's "richer states" track) cut the same features
+// finer, with the same thresholds where the paper's bins exist:
+//   positions P = 5: fifths of the width (the centre bin closed, as with thirds);
+//   touching: ball diameter D > 0.6 W = 192 px, z < 15.4, within about 7 of the bumper;
+//   orientations O = 5: Lo+ / Ro+ when the end fifths' heights differ by more than
+//      tau_strong = 0.35 (about 30 deg off the goal's normal from 60 away);
+//   relative: the ball's centroid left of, inside or right of the goal's mouth, the goal
+//      blob's extent less its end fifths (the posts' side of it).
+//
 // Lost sides: when an object is not visible its sub-state is lost-L if it was last seen with
 // centroid_x < W/2, else lost-R. An object never seen since reset() is lost-L (an arbitrary
 // but fixed choice, so the first state of an episode is reproducible).
@@ -35,6 +44,7 @@
 
 #include "camera.h"
 #include "image_features.h"
+#include "state_layout.h"
 #include "state_space.h"
 
 namespace vbrl {
@@ -46,20 +56,28 @@ struct DiscretiserConfig {
   double goal_near_height_frac = 0.5;     // of H: Near above
   double goal_far_height_frac = 0.2;      // of H: Far below
   double orientation_tau = 0.12;          // relative height difference of the end fifths
+  double ball_touch_diameter_frac = 0.6;  // of W: T above (layouts with `touching`)
+  double orientation_tau_strong = 0.35;   // Lo+ / Ro+ above (layouts with 5 orientations)
+  StateLayout layout = StateLayout::paper();  // the bins index() cuts the view into
 };
 
 class Discretiser {
  public:
   Discretiser(const DiscretiserConfig& config, const CameraConfig& camera);
 
-  State discretise(const ImageFeatures& features);  // updates the lost-side memory
-  void reset();                                     // forget where objects were last seen
+  // The state index in config.layout; updates the lost-side memory.
+  int index(const ImageFeatures& features) { return config_.layout.index(bin(features, config_.layout)); }
+  // The paper's 319-state view of the same features; updates the lost-side memory.
+  State discretise(const ImageFeatures& features);
+  BinnedState bin(const ImageFeatures& features, const StateLayout& layout);
+  void reset();  // forget where objects were last seen
 
  private:
-  ImagePos position(const BlobFeatures& blob) const;
-  ImageSize ball_size(const BlobFeatures& ball) const;
-  ImageSize goal_size(const BlobFeatures& goal) const;
-  GoalOrient goal_orientation(const BlobFeatures& goal) const;
+  int position(const BlobFeatures& blob, int bins) const;
+  int ball_size(const BlobFeatures& ball, bool touching) const;
+  int goal_size(const BlobFeatures& goal) const;
+  int goal_orientation(const BlobFeatures& goal, int bins) const;
+  int relative(const BlobFeatures& ball, const BlobFeatures& goal) const;
   LostSide side_of(const BlobFeatures& blob) const;
 
   DiscretiserConfig config_;

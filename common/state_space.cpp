@@ -1,73 +1,58 @@
-// state_space.cpp: index <-> sub-state <-> label for the 319 states.
+// state_space.cpp: the 319 states as the paper layout of state_layout.h (same index, label).
 #include "state_space.h"
 
 #include <cassert>
 
+#include "state_layout.h"
+
 namespace vbrl {
 namespace {
 
-constexpr const char* kPosLetter[] = {"L", "C", "R"};
-constexpr const char* kSizeLetter[] = {"N", "M", "F"};
-constexpr const char* kOrientLabel[] = {"Fo", "Lo", "Ro"};
-constexpr int kLostLeftBall = 9;
-constexpr int kLostLeftGoal = 27;
+constexpr StateLayout kPaper = StateLayout::paper();
 
-std::string ball_label(const BallSub& b) {
-  if (!b.visible) return b.lost == LostSide::kLeft ? "ball(lost-L)" : "ball(lost-R)";
-  return std::string("ball(") + kPosLetter[int(b.pos)] + "," + kSizeLetter[int(b.size)] + ")";
-}
-
-std::string goal_label(const GoalSub& g) {
-  if (!g.visible) return g.lost == LostSide::kLeft ? "goal(lost-L)" : "goal(lost-R)";
-  return std::string("goal(") + kPosLetter[int(g.pos)] + "," + kSizeLetter[int(g.size)] + "," +
-         kOrientLabel[int(g.orient)] + ")";
+BinnedState binned(const State& s) {
+  BinnedState b;
+  b.ball_visible = s.ball.visible;
+  b.ball_pos = int(s.ball.pos);
+  b.ball_size = int(s.ball.size);
+  b.ball_lost = int(s.ball.lost);
+  b.goal_visible = s.goal.visible;
+  b.goal_pos = int(s.goal.pos);
+  b.goal_size = int(s.goal.size);
+  b.goal_orient = int(s.goal.orient);
+  b.goal_lost = int(s.goal.lost);
+  return b;
 }
 
 }  // namespace
 
-int ball_index(const BallSub& b) {
-  if (!b.visible) return kLostLeftBall + int(b.lost);
-  return int(b.pos) * 3 + int(b.size);
-}
+int ball_index(const BallSub& b) { return state_index({b, GoalSub{}}) / kGoalSubStates; }
 
-int goal_index(const GoalSub& g) {
-  if (!g.visible) return kLostLeftGoal + int(g.lost);
-  return int(g.pos) * 9 + int(g.size) * 3 + int(g.orient);
-}
+int goal_index(const GoalSub& g) { return state_index({BallSub{}, g}) % kGoalSubStates; }
 
-int state_index(const State& s) { return ball_index(s.ball) * kGoalSubStates + goal_index(s.goal); }
+int state_index(const State& s) { return kPaper.index(binned(s)); }
 
 bool valid_state_index(long long index) { return index >= 0 && index < kNumStates; }
 
 State state_from_index(int index) {
   assert(valid_state_index(index));
+  const BinnedState b = kPaper.state(index);
   State s;
-  const int bi = index / kGoalSubStates;
-  const int gi = index % kGoalSubStates;
-  if (bi >= kLostLeftBall) {
-    s.ball.lost = LostSide(bi - kLostLeftBall);
+  if (b.ball_visible) {
+    s.ball = {true, ImagePos(b.ball_pos), ImageSize(b.ball_size), LostSide::kLeft};
   } else {
-    s.ball = {true, ImagePos(bi / 3), ImageSize(bi % 3), LostSide::kLeft};
+    s.ball.lost = LostSide(b.ball_lost);
   }
-  if (gi >= kLostLeftGoal) {
-    s.goal.lost = LostSide(gi - kLostLeftGoal);
+  if (b.goal_visible) {
+    s.goal = {true, ImagePos(b.goal_pos), ImageSize(b.goal_size), GoalOrient(b.goal_orient), LostSide::kLeft};
   } else {
-    s.goal = {true, ImagePos(gi / 9), ImageSize((gi / 3) % 3), GoalOrient(gi % 3), LostSide::kLeft};
+    s.goal.lost = LostSide(b.goal_lost);
   }
   return s;
 }
 
-std::string state_label(int index) {
-  const State s = state_from_index(index);
-  return ball_label(s.ball) + " " + goal_label(s.goal);
-}
+std::string state_label(int index) { return kPaper.label(index); }
 
-std::optional<int> parse_state_label(std::string_view label) {
-  // 319 labels: a linear scan is simple and far from any hot path (qctl, logs).
-  for (int i = 0; i < kNumStates; ++i) {
-    if (state_label(i) == label) return i;
-  }
-  return std::nullopt;
-}
+std::optional<int> parse_state_label(std::string_view label) { return kPaper.parse_label(label); }
 
 }  // namespace vbrl

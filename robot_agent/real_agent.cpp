@@ -20,6 +20,7 @@
 #include "blob_detector.h"
 #include "dds.h"
 #include "discretiser.h"
+#include "server_layout.h"
 #include "field.h"
 #include "frame_source.h"
 #include "motor_sink.h"
@@ -40,6 +41,7 @@ struct Options {
   int repeat_cap = 30;        // primitives, as in the simulator
   double hfov_deg = 36.0;     // the real camera's horizontal visual angle
   double action_timeout_s = 0.5;  // motors stop if no action arrives within this
+  std::string states = "auto";    // state layout: auto (the server's), paper, rich or a spec
 };
 
 struct Summary {
@@ -58,6 +60,8 @@ class RealAgent {
         action_reader_(participant_, vbrl::topics::kAction, vbrl::topics::control_loop_qos()),
         waitset_(participant_) {
     waitset_.attach_reader(action_reader_.get());
+    discretiser_config_.layout = vbrl::resolve_state_layout(o.states, participant_, 20s);
+    report_.state_layout = discretiser_config_.layout.code();
     vbrl::dds::copy_string(report_.agent_id, o.agent_id);
     report_.episode = 1;
     report_.mode = vbrl_msg_MODE_EVAL;
@@ -71,7 +75,7 @@ class RealAgent {
     }
     const auto began = Clock::now();
     if (!grab()) throw vbrl::CameraError("camera " + camera_.name() + " gave no first frame");
-    report_.state = static_cast<std::int16_t>(state_);
+    report_.state = state_;
     for (;;) {
       const std::optional<int> action = ask();
       if (!action) break;
@@ -80,7 +84,7 @@ class RealAgent {
     motors_.stop();
     report_.seq += 1;
     report_.truncated = true;  // a real run ends by time, camera or operator, never by a sensed goal
-    report_.state = static_cast<std::int16_t>(state_);
+    report_.state = state_;
     state_writer_.write(report_);
     return sum_;
   }
@@ -135,7 +139,7 @@ class RealAgent {
     }
     if (Clock::now() - began > std::chrono::duration<double>(o_.duration_s)) return false;
     report_.seq += 1;
-    report_.state = static_cast<std::int16_t>(state_);
+    report_.state = state_;
     report_.primitives = primitives;
     report_.capped = state_ == before;
     return true;
@@ -160,9 +164,9 @@ class RealAgent {
       camera_config_.image_width_px = frame_.cols;
       camera_config_.image_height_px = frame_.rows;
       camera_config_.hfov_deg = o_.hfov_deg;
-      discretiser_ = std::make_unique<vbrl::Discretiser>(vbrl::DiscretiserConfig{}, camera_config_);
+      discretiser_ = std::make_unique<vbrl::Discretiser>(discretiser_config_, camera_config_);
     }
-    state_ = vbrl::state_index(discretiser_->discretise(detector_.detect(frame_)));
+    state_ = discretiser_->index(detector_.detect(frame_));
     return true;
   }
 
@@ -175,6 +179,7 @@ class RealAgent {
   vbrl::dds::WaitSet waitset_;
   vbrl::BlobDetector detector_;
   vbrl::CameraConfig camera_config_;
+  vbrl::DiscretiserConfig discretiser_config_;
   std::unique_ptr<vbrl::Discretiser> discretiser_;
   vbrl_msg_StateReport report_{};
   cv::Mat frame_;
@@ -201,6 +206,7 @@ int main(int argc, char** argv) {
   app.add_option("--fps", o.fps, "frame rate to replay a video file at (default: the file's)")->check(CLI::NonNegativeNumber);
   app.add_option("--hfov", o.hfov_deg, "the camera's horizontal visual angle, degrees")->check(CLI::Range(5.0, 170.0));
   app.add_option("--repeat-cap", o.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
+  app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_flag("--json", json, "print a JSON summary as the last line");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, request_stop);

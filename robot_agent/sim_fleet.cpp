@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dds.h"
+#include "server_layout.h"
 #include "topics.h"
 
 namespace vbrl {
@@ -67,6 +68,7 @@ class Fleet {
         waitset_(participant_) {
     waitset_.attach_reader(action_reader_.get());
     waitset_.attach_reader(mission_reader_.get());
+    o_.robot.discretiser.layout = resolve_state_layout(o_.states, participant_, connect_timeout());
     const std::string prefix = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     slots_.reserve(std::size_t(o.count));
     for (int k = 0; k < o.count; ++k) {
@@ -87,6 +89,7 @@ class Fleet {
       resend_overdue();
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
+    sum_.states = layout().name();
     for (const Slot& s : slots_) {
       sum_.vision.frames += s.robot.stats().frames;
       sum_.vision.misdetected += s.robot.stats().misdetected;
@@ -96,8 +99,10 @@ class Fleet {
 
  private:
   // Wait until qserver's readers and writers have matched ours, so nothing is lost.
+  std::chrono::milliseconds connect_timeout() const { return std::chrono::milliseconds(long(o_.connect_timeout_s * 1000)); }
+
   void connect() {
-    const auto timeout = std::chrono::milliseconds(long(o_.connect_timeout_s * 1000));
+    const auto timeout = connect_timeout();
     const bool ok = dds::wait_for_match(state_writer_, 1, timeout) && dds::wait_for_match(action_reader_, 1, timeout) &&
                     (o_.eval || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
     if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
@@ -111,11 +116,13 @@ class Fleet {
     for (Slot& s : slots_) {
       s.robot.set_tracer([this, &s](const PrimitiveTrace& t) {
         trace_ << episode_index_[s.id] << ',' << s.id << ',' << t.primitive << ',' << action_label(t.action) << ",\""
-               << state_label(t.state) << "\",\"" << state_label(t.true_state) << "\"," << (t.state != t.true_state) << ','
+               << layout().label(t.state) << "\",\"" << layout().label(t.true_state) << "\"," << (t.state != t.true_state) << ','
                << t.robot.x << ',' << t.robot.y << ',' << t.robot.heading_deg << ',' << t.ball_x << ',' << t.ball_y << '\n';
       });
     }
   }
+
+  const StateLayout& layout() const { return o_.robot.discretiser.layout; }
 
   void start_next(Slot& s) {
     if (started_ >= o_.episodes) {
@@ -149,7 +156,8 @@ class Fleet {
     dds::copy_string(s.report.agent_id, s.id);
     s.report.episode = s.episode;
     s.report.seq = 0;
-    s.report.state = static_cast<std::int16_t>(s.robot.begin_episode(start, noise_seed(o_.seed, index)));
+    s.report.state = s.robot.begin_episode(start, noise_seed(o_.seed, index));
+    s.report.state_layout = layout().code();
     s.report.mode = o_.eval ? vbrl_msg_MODE_EVAL : vbrl_msg_MODE_LEARN;
     send_report(s);
   }
@@ -185,7 +193,7 @@ class Fleet {
     sum_.primitives += r.primitives;
     sum_.capped += r.capped;
     s->report.seq += 1;
-    s->report.state = static_cast<std::int16_t>(r.state);
+    s->report.state = r.state;
     s->report.reward = r.reward;
     s->report.terminated = r.terminated;
     s->report.truncated = r.truncated;
@@ -259,6 +267,7 @@ nlohmann::json FleetSummary::to_json(const FleetOptions& o) const {
           {"mode", o.eval ? "eval" : "learn"},
           {"difficulty", o.eval ? nlohmann::json(o.difficulty) : nlohmann::json("curriculum")},
           {"vision", vision_mode_name(o.robot.vision)},
+          {"states", states},
           {"noise", o.robot.noise},
           {"agents", o.count},
           {"seed", o.seed}};

@@ -25,6 +25,7 @@ struct FleetOptions {
   double connect_timeout_s = 20.0;
   std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>
   std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none
+  std::string states = "auto";   // state layout: auto (the server's), paper, rich or a spec
   SimRobotConfig robot;
 };
 
@@ -35,6 +36,7 @@ struct FleetSummary {
   long long resends = 0;
   VisionStats vision;
   double wall_s = 0;
+  std::string states;            // the state layout the robots discretised in
   nlohmann::json to_json(const FleetOptions& o) const;
 };
 

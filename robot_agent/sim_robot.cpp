@@ -30,7 +30,7 @@ int SimRobot::begin_episode(const StartConfig& start, std::uint64_t noise_seed) 
 int SimRobot::observe() {
   const RobotPose& pose = world_.robot();
   const ImageFeatures exact = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
-  true_state_ = state_index(truth_discretiser_.discretise(exact));
+  true_state_ = truth_discretiser_.index(exact);
   int seen = true_state_;
   if (config_.vision == VisionMode::kRender) {
     const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y());
@@ -38,11 +38,11 @@ int SimRobot::observe() {
       frame.copyTo(noisy_frame_);
       add_image_noise(noisy_frame_, config_.noise, noise_rng_);
     }
-    seen = state_index(discretiser_.discretise(detector_.detect(config_.noise > 0 ? noisy_frame_ : frame)));
+    seen = discretiser_.index(detector_.detect(config_.noise > 0 ? noisy_frame_ : frame));
   } else if (config_.noise > 0) {
     ImageFeatures noisy = exact;
     perturb_features(noisy, config_.camera, config_.noise, noise_rng_);
-    seen = state_index(discretiser_.discretise(noisy));
+    seen = discretiser_.index(noisy);
   }
   ++stats_.frames;
   stats_.misdetected += seen != true_state_;

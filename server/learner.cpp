@@ -33,6 +33,9 @@ nlohmann::json to_json(const LearnerConfig& c) {
           {"alpha_floor", c.alpha_floor},
           {"replay", c.replay},
           {"seed", c.seed},
+          {"states", c.states.name()},
+          {"state_count", c.states.count()},
+          {"state_layout_code", c.states.code()},
           {"epsilon_start", c.exploration.start},
           {"epsilon_floor", c.exploration.floor},
           {"epsilon_decay_episodes", c.exploration.decay_episodes},
@@ -44,10 +47,11 @@ nlohmann::json to_json(const LearnerConfig& c) {
 
 Learner::Learner(const LearnerConfig& config)
     : config_(config),
+      table_(config.states.count()),
       curriculum_(config.curriculum),
       explore_rng_(config.seed),
       mission_rng_(config.seed ^ kMissionStream) {
-  visits_.setZero();
+  visits_.setZero(config.states.count(), kNumActions);
   if (!(config.alpha > 0.0 && config.alpha <= 1.0)) throw std::invalid_argument("alpha must be in (0, 1]");
   if (!(config.gamma >= 0.0 && config.gamma < 1.0)) throw std::invalid_argument("gamma must be in [0, 1)");
   if (!(config.lambda >= 0.0 && config.lambda <= 1.0)) throw std::invalid_argument("lambda must be in [0, 1]");
@@ -58,7 +62,8 @@ double Learner::epsilon() const { return exploration_rate(config_.exploration, c
 
 std::string Learner::validate(const StateMsg& m) const {
   if (m.agent_id.empty()) return "empty agent_id";
-  if (!valid_state_index(m.state)) return "state out of range";
+  if (m.layout != config_.states.code()) return "state layout mismatch";
+  if (!config_.states.valid(m.state)) return "state out of range";
   if (!std::isfinite(m.reward)) return "non-finite reward";
   if (m.reward < 0.0 || m.reward > 1.0) return "reward out of range";
   if (m.mode != 0 && m.mode != 1) return "unknown mode";
@@ -242,6 +247,10 @@ int Learner::mission_stage() {
 }
 
 void Learner::replace_table(const QValues& q) {
+  if (q.rows() != table_.states()) {
+    throw std::invalid_argument("table has " + std::to_string(q.rows()) + " states, the server's layout '" +
+                                config_.states.name() + "' has " + std::to_string(table_.states()));
+  }
   if (!q.allFinite()) throw std::invalid_argument("table has a non-finite value");
   table_.replace(q);
 }
@@ -249,6 +258,7 @@ void Learner::replace_table(const QValues& q) {
 Checkpoint Learner::checkpoint() const {
   Checkpoint c;
   c.q = table_.values();
+  c.states = config_.states;
   c.curriculum = curriculum_.to_json();
   c.counters = {{"learn_episodes", learn_episodes_},
                 {"learn_goals", learn_goals_},
@@ -262,6 +272,11 @@ Checkpoint Learner::checkpoint() const {
 }
 
 void Learner::restore(const Checkpoint& c) {
+  if (!(c.states == config_.states)) {
+    throw std::runtime_error("store holds a table in state layout '" + c.states.name() + "' (" +
+                             std::to_string(c.states.count()) + " states), the server is configured for '" +
+                             config_.states.name() + "' (" + std::to_string(config_.states.count()) + ")");
+  }
   replace_table(c.q);
   curriculum_.restore(c.curriculum);
   try {
@@ -271,7 +286,7 @@ void Learner::restore(const Checkpoint& c) {
     wall_offset_s_ = wall_s_ = c.counters.at("wall_s").get<double>();
     rng_from_string(explore_rng_, c.counters.at("explore_rng").get<std::string>());
     rng_from_string(mission_rng_, c.counters.at("mission_rng").get<std::string>());
-    visits_.setZero();  // a store written before visit counts existed starts them at 0
+    visits_.setZero(table_.states(), kNumActions);  // a store written before visit counts existed starts them at 0
     if (c.counters.contains("visits")) {
       const auto visits = c.counters.at("visits").get<std::vector<std::uint32_t>>();
       if (visits.size() != std::size_t(visits_.size())) throw std::runtime_error("bad visit counts in store");

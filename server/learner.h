@@ -26,6 +26,7 @@
 #include "exploration.h"
 #include "q_table.h"
 #include "start_sampler.h"
+#include "state_layout.h"
 #include "store.h"
 
 namespace vbrl {
@@ -47,6 +48,9 @@ struct LearnerConfig {
   // instead of the current one, so easy skills keep being practised (0: the paper's LEM).
   double replay = 0.0;
   std::uint64_t seed = 1;
+  // The states the agents report in (the table has one row per state); agents must
+  // discretise with the same layout, reports in another are rejected.
+  StateLayout states = StateLayout::paper();
   ExplorationConfig exploration;
   CurriculumConfig curriculum;
 };
@@ -64,6 +68,7 @@ struct StateMsg {
   bool capped = false;
   std::uint32_t primitives = 0;
   int mode = 0;  // 0 learn, 1 eval
+  std::uint32_t layout = StateLayout::paper().code();  // StateLayout::code() the agent discretised in
 };
 
 struct Answer {
@@ -123,7 +128,7 @@ class Learner {
 
   LearnerConfig config_;
   QTable table_;
-  Eigen::Matrix<std::uint32_t, kNumStates, kNumActions, Eigen::RowMajor> visits_;  // updates of each (s, a)
+  Eigen::Matrix<std::uint32_t, Eigen::Dynamic, kNumActions, Eigen::RowMajor> visits_;  // updates of each (s, a)
   Curriculum curriculum_;
   std::mt19937_64 explore_rng_;
   std::mt19937_64 mission_rng_;

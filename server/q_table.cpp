@@ -8,8 +8,8 @@
 namespace vbrl {
 
 double QTable::update(const Transition& t, double alpha, double gamma) {
-  assert(valid_state_index(t.state) && valid_action_index(t.action));
-  assert(t.terminal || valid_state_index(t.next_state));
+  assert(valid_state(t.state) && valid_action_index(t.action));
+  assert(t.terminal || valid_state(t.next_state));
   const double bootstrap = t.terminal ? 0.0 : max_value(t.next_state);
   double& q = values_(t.state, t.action);
   const double td_error = t.reward + gamma * bootstrap - q;
@@ -19,7 +19,7 @@ double QTable::update(const Transition& t, double alpha, double gamma) {
 }
 
 int QTable::best_actions(int state, int excluded, int (&ties)[kNumActions]) const {
-  assert(valid_state_index(state));
+  assert(valid_state(state));
   double best = -std::numeric_limits<double>::infinity();
   int n = 0;
   for (int a = 0; a < kNumActions; ++a) {

@@ -1,4 +1,5 @@
-// q_table.h: the action-value function Q(s, a) over the paper's 319 states x 9 actions, and
+// q_table.h: the action-value function Q(s, a) over the states of a layout (the paper's 319,
+// or a richer one, state_layout.h) x 9 actions, and
 // the one-step Q-learning update of equation (3). Owned by the server's Learner; the store
 // persists it, qctl reads it.
 #pragma once
@@ -12,20 +13,21 @@
 
 namespace vbrl {
 
-// Row s holds Q(s, .) for the 9 actions (row-major so a state's values are contiguous).
-using QValues = Eigen::Matrix<double, kNumStates, kNumActions, Eigen::RowMajor>;
+// Row s holds Q(s, .) for the 9 actions (row-major so a state's values are contiguous); one
+// row per state index of the layout.
+using QValues = Eigen::Matrix<double, Eigen::Dynamic, kNumActions, Eigen::RowMajor>;
 
 struct Transition {
-  int state;        // s, 0..318
+  int state;        // s, a row of the table
   int action;       // a, 0..8
   double reward;    // r, finite
-  int next_state;   // s', 0..318 (ignored when terminal)
+  int next_state;   // s', a row (ignored when terminal)
   bool terminal;    // the episode ended in s': no bootstrap from Q(s', .)
 };
 
 class QTable {
  public:
-  QTable() { values_.setZero(); }  // the paper: "usually 0"
+  explicit QTable(int states = kNumStates) { values_.setZero(states, kNumActions); }  // the paper: "usually 0"
   explicit QTable(const QValues& values) : values_(values) {}
 
   // Equation (3): Q(s,a) <- (1 - alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a')).
@@ -46,6 +48,8 @@ class QTable {
   double value(int state, int action) const { return values_(state, action); }
 
   const QValues& values() const { return values_; }
+  int states() const { return int(values_.rows()); }
+  bool valid_state(long long s) const { return s >= 0 && s < values_.rows(); }
   void replace(const QValues& values) { values_ = values; }
 
   // FNV-1a over the raw bytes of every value: equal hashes mean bit-identical tables.

@@ -17,6 +17,7 @@
 
 #include "action_space.h"
 #include "dds.h"
+#include "state_layout.h"
 #include "state_space.h"
 #include "topics.h"
 
@@ -31,7 +32,8 @@ struct Reply {
   nlohmann::json json;
 };
 
-Reply ask(int domain, std::uint8_t kind, int state, const std::string& path, std::chrono::milliseconds timeout) {
+// `text` is the REQ_POLICY state label (or index) or the REQ_SAVE / REQ_LOAD path.
+Reply ask(int domain, std::uint8_t kind, const std::string& text, std::chrono::milliseconds timeout) {
   vbrl::dds::Participant participant(domain);
   vbrl::dds::Writer<vbrl_msg_ControlRequest> writer(participant, vbrl::topics::kControlRequest, vbrl::topics::control_qos());
   vbrl::dds::Reader<vbrl_msg_ControlReply> reader(participant, vbrl::topics::kControlReply, vbrl::topics::control_qos());
@@ -45,8 +47,13 @@ Reply ask(int domain, std::uint8_t kind, int state, const std::string& path, std
   vbrl::dds::copy_string(req.client_id, client);
   req.request_id = std::random_device{}();
   req.kind = kind;
-  req.state = static_cast<std::int16_t>(state);
-  vbrl::dds::copy_string(req.path, path);
+  if (kind == vbrl_msg_REQ_POLICY) {
+    const bool index = !text.empty() && std::all_of(text.begin(), text.end(), ::isdigit) && text.size() < 9;
+    req.state = index ? std::stoi(text) : -1;
+    if (!index) vbrl::dds::copy_string(req.state_label, text);  // the server reads it in its own layout
+  } else {
+    vbrl::dds::copy_string(req.path, text);
+  }
   vbrl::dds::WaitSet waitset(participant);
   waitset.attach_reader(reader.get());
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -76,8 +83,8 @@ Reply ask(int domain, std::uint8_t kind, int state, const std::string& path, std
   return *reply;
 }
 
-void print_row(int state, const double* q, int greedy) {
-  std::cout << std::left << std::setw(30) << vbrl::state_label(state) << std::right << std::fixed << std::setprecision(4);
+void print_row(const std::string& label, const double* q, int greedy) {
+  std::cout << std::left << std::setw(40) << label << std::right << std::fixed << std::setprecision(4);
   for (int a = 0; a < vbrl::kNumActions; ++a) std::cout << ' ' << std::setw(7) << q[a];
   std::cout << "  -> " << vbrl::action_label(greedy) << '\n';
 }
@@ -85,7 +92,7 @@ void print_row(int state, const double* q, int greedy) {
 int argmax(const double* q) { return int(std::max_element(q, q + vbrl::kNumActions) - q); }
 
 void print_header() {
-  std::cout << std::left << std::setw(30) << "state" << std::right;
+  std::cout << std::left << std::setw(40) << "state" << std::right;
   for (int a = 0; a < vbrl::kNumActions; ++a) std::cout << ' ' << std::setw(7) << vbrl::action_label(a);
   std::cout << "  greedy\n";
 }
@@ -105,8 +112,8 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --json, --domain, --timeout-ms also after the subcommand
   auto* status = app.add_subcommand("status", "counters, curriculum stage, exploration rate");
   auto* policy = app.add_subcommand("policy", "Q values and greedy action of one state");
-  policy->add_option("--state", state_label, "state label, e.g. \"ball(C,F) goal(C,F,Fo)\", or an index 0..318")->required();
-  auto* table = app.add_subcommand("table", "all 319 states' Q values and greedy actions");
+  policy->add_option("--state", state_label, "state label in the server's layout, e.g. \"ball(C,F) goal(C,F,Fo)\", or an index")->required();
+  auto* table = app.add_subcommand("table", "every state's Q values and greedy action (319 in the paper's layout)");
   auto* save = app.add_subcommand("save", "checkpoint the table and curriculum");
   save->add_option("--path", save_path, "another SQLite file to save into (default: the server's store)");
   auto* load = app.add_subcommand("load", "replace the server's table by another store's");
@@ -116,41 +123,41 @@ int main(int argc, char** argv) {
 
   try {
     if (*status) {
-      const Reply r = ask(domain, vbrl_msg_REQ_STATUS, 0, {}, timeout);
+      const Reply r = ask(domain, vbrl_msg_REQ_STATUS, {}, timeout);
       std::cout << (json ? r.json.dump() : r.json.dump(2)) << '\n';
     } else if (*policy) {
-      std::optional<int> s = vbrl::parse_state_label(state_label);
-      if (!s && !state_label.empty() && std::all_of(state_label.begin(), state_label.end(), ::isdigit)) s = std::stoi(state_label);
-      if (!s || !vbrl::valid_state_index(*s)) throw std::invalid_argument("unknown state '" + state_label + "' (labels look like \"ball(C,F) goal(C,F,Fo)\")");
-      const Reply r = ask(domain, vbrl_msg_REQ_POLICY, *s, {}, timeout);
+      const Reply r = ask(domain, vbrl_msg_REQ_POLICY, state_label, timeout);
       if (json) {
         nlohmann::json out = r.json;
         for (int a = 0; a < vbrl::kNumActions; ++a) out["q"][vbrl::action_label(a)] = r.q.at(a);
         std::cout << out.dump() << '\n';
       } else {
         print_header();
-        print_row(*s, r.q.data(), *vbrl::parse_action_label(r.json.at("greedy").get<std::string>()));
+        print_row(r.json.at("label").get<std::string>(), r.q.data(), *vbrl::parse_action_label(r.json.at("greedy").get<std::string>()));
       }
     } else if (*table) {
-      const Reply r = ask(domain, vbrl_msg_REQ_TABLE, 0, {}, timeout);
-      if (r.q.size() != std::size_t(vbrl::kNumStates * vbrl::kNumActions)) throw std::runtime_error("table reply has the wrong size");
-      if (json) {
-        nlohmann::json out = {{"table_hash", r.json.value("table_hash", 0ull)}, {"states", nlohmann::json::array()}};
-        for (int s = 0; s < vbrl::kNumStates; ++s) {
-          const double* q = &r.q[s * vbrl::kNumActions];
-          out["states"].push_back({{"state", s}, {"label", vbrl::state_label(s)}, {"q", std::vector<double>(q, q + vbrl::kNumActions)},
-                                   {"greedy", vbrl::action_label(argmax(q))}});
+      const Reply r = ask(domain, vbrl_msg_REQ_TABLE, {}, timeout);
+      const auto layout = vbrl::StateLayout::from_code(r.json.value("state_layout", 0u));
+      if (!layout) throw std::runtime_error("table reply names no known state layout: " + r.json.dump());
+      if (r.q.size() != std::size_t(layout->count() * vbrl::kNumActions)) throw std::runtime_error("table reply has the wrong size");
+      nlohmann::json out = {{"table_hash", r.json.value("table_hash", 0ull)}, {"layout", layout->name()}, {"states", nlohmann::json::array()}};
+      if (!json) print_header();
+      for (int s = 0; s < layout->count(); ++s) {
+        if (!layout->valid(s)) continue;
+        const double* q = &r.q[std::size_t(s) * vbrl::kNumActions];
+        if (!json) {
+          print_row(layout->label(s), q, argmax(q));
+          continue;
         }
-        std::cout << out.dump() << '\n';
-      } else {
-        print_header();
-        for (int s = 0; s < vbrl::kNumStates; ++s) print_row(s, &r.q[s * vbrl::kNumActions], argmax(&r.q[s * vbrl::kNumActions]));
+        out["states"].push_back({{"state", s}, {"label", layout->label(s)}, {"q", std::vector<double>(q, q + vbrl::kNumActions)},
+                                 {"greedy", vbrl::action_label(argmax(q))}});
       }
+      if (json) std::cout << out.dump() << '\n';
     } else if (*save) {
-      const Reply r = ask(domain, vbrl_msg_REQ_SAVE, 0, save_path, timeout);
+      const Reply r = ask(domain, vbrl_msg_REQ_SAVE, save_path, timeout);
       std::cout << (json ? r.json.dump() : "saved to " + r.json.value("saved", std::string())) << '\n';
     } else if (*load) {
-      const Reply r = ask(domain, vbrl_msg_REQ_LOAD, 0, load_path, timeout);
+      const Reply r = ask(domain, vbrl_msg_REQ_LOAD, load_path, timeout);
       std::cout << (json ? r.json.dump() : "loaded " + load_path) << '\n';
     }
   } catch (const std::exception& e) {

@@ -13,10 +13,15 @@ namespace {
 
 // The named configurations the reproduction reports side by side. A preset sets only the
 // options the command line did not give.
-void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerConfig& config) {
-  const bool beyond = preset == "beyond";
+//   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM;
+//   beyond: the same 319 states, visit-count alpha and easy missions replayed;
+//   rich:   beyond's learning on the richer camera states (state_layout.h "rich").
+void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerConfig& config,
+                  std::string& states) {
+  const bool beyond = preset != "paper";
   if (app.count("--alpha-visits") == 0) config.alpha_visits = beyond ? 100.0 : 0.0;
   if (app.count("--replay") == 0) config.replay = beyond ? 0.25 : 0.0;
+  if (app.count("--states") == 0) states = preset == "rich" ? "rich" : "paper";
 }
 
 }  // namespace
@@ -26,6 +31,7 @@ int main(int argc, char** argv) {
   vbrl::LearnerConfig config;
   std::string curriculum = "lem";
   std::string preset = "beyond";
+  std::string states = "paper";
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
@@ -39,8 +45,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
-                 "alpha and easy missions replayed (the default). Explicit options override the preset.")
-      ->check(CLI::IsMember({"paper", "beyond"}));
+                 "alpha and easy missions replayed (the default); rich: beyond on the richer camera states. "
+                 "Explicit options override the preset.")
+      ->check(CLI::IsMember({"paper", "beyond", "rich"}));
+  app.add_option("--states", states,
+                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1");
   app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
@@ -48,7 +57,13 @@ int main(int argc, char** argv) {
   app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  apply_preset(preset, app, config);
+  apply_preset(preset, app, config, states);
+  try {
+    config.states = vbrl::StateLayout::parse(states);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("qserver: --states: {}", e.what());
+    return 2;
+  }
   config.curriculum.kind = curriculum == "lem" ? vbrl::CurriculumKind::kLem : vbrl::CurriculumKind::kUniform;
 
   // Block the stop signals before DDS starts its threads, then wait for them here: no

@@ -47,6 +47,8 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
       participant_, topics::kMissionRequest, topics::control_loop_qos(), [this](const auto& m) { on_mission_request(m); });
   control_reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
       participant_, topics::kControlRequest, topics::control_qos(), [this](const auto& m) { on_control(m); });
+  publish_status_locked();  // agents asking for the state layout need not wait for a tick
+  spdlog::info("state layout '{}', {} states", config.states.name(), config.states.count());
   spdlog::info("listening on DDS domain {} ({})", options.domain,
                participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI");
 }
@@ -60,7 +62,7 @@ ServerNode::~ServerNode() {
 
 void ServerNode::on_state(const vbrl_msg_StateReport& m) {
   StateMsg s{from_wire(m.agent_id), m.episode, m.seq, m.state, m.reward, m.terminated, m.truncated,
-             m.capped, m.primitives, m.mode};
+             m.capped, m.primitives, m.mode, m.state_layout};
   std::lock_guard lock(mutex_);
   const Answer a = learner_.on_state(s);
   if (!a.rejected.empty()) {
@@ -117,20 +119,23 @@ void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::str
 void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
   std::lock_guard lock(mutex_);
   const QValues& q = learner_.table().values();
+  const StateLayout& layout = learner_.config().states;
   try {
     switch (m.kind) {
       case vbrl_msg_REQ_STATUS:
         reply(m, true, {}, {}, learner_.status().dump());
         return;
       case vbrl_msg_REQ_POLICY: {
-        if (!valid_state_index(m.state)) throw std::invalid_argument("state " + std::to_string(m.state) + " out of range [0, 319)");
-        std::vector<double> row(q.row(m.state).data(), q.row(m.state).data() + kNumActions);
-        const int greedy = learner_.greedy_deterministic(m.state);
-        reply(m, true, {}, row, nlohmann::json{{"state", m.state}, {"label", state_label(m.state)}, {"greedy", action_label(greedy)}}.dump());
+        const int state = policy_state(m);
+        std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
+        const int greedy = learner_.greedy_deterministic(state);
+        reply(m, true, {}, row, nlohmann::json{{"state", state}, {"label", layout.label(state)}, {"greedy", action_label(greedy)}}.dump());
         return;
       }
       case vbrl_msg_REQ_TABLE:
-        reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()), nlohmann::json{{"table_hash", learner_.table().hash()}}.dump());
+        reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()),
+              nlohmann::json{{"table_hash", learner_.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
+                             {"state_count", layout.count()}}.dump());
         return;
       case vbrl_msg_REQ_SAVE: {
         const std::string path = from_wire(m.path);
@@ -145,7 +150,12 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
       case vbrl_msg_REQ_LOAD: {
         const std::string path = from_wire(m.path);
         if (path.empty()) throw std::invalid_argument("load needs a store path");
-        learner_.replace_table(read_checkpoint_file(path).q);
+        const Checkpoint loaded = read_checkpoint_file(path);
+        if (!(loaded.states == layout)) {
+          throw std::invalid_argument(path + " holds a table in layout '" + loaded.states.name() + "', the server's is '" +
+                                      layout.name() + "'");
+        }
+        learner_.replace_table(loaded.q);
         spdlog::info("table replaced from {} (hash {:016x})", path, learner_.table().hash());
         reply(m, true, {}, {}, nlohmann::json{{"loaded", path}, {"table_hash", learner_.table().hash()}}.dump());
         return;
@@ -158,6 +168,22 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
     spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), e.what());
     reply(m, false, e.what(), {}, "{}");
   }
+}
+
+// The state a policy request names: its label in the server's layout, else its index.
+int ServerNode::policy_state(const vbrl_msg_ControlRequest& m) const {
+  const StateLayout& layout = learner_.config().states;
+  const std::string label = from_wire(m.state_label);
+  if (!label.empty()) {
+    const std::optional<int> s = layout.parse_label(label);
+    if (!s) throw std::invalid_argument("unknown state '" + label + "' in layout '" + layout.name() + "'");
+    return *s;
+  }
+  if (!layout.valid(m.state)) {
+    throw std::invalid_argument("unknown state " + std::to_string(m.state) + " in layout '" + layout.name() + "' (" +
+                                std::to_string(layout.count()) + " indices)");
+  }
+  return m.state;
 }
 
 void ServerNode::save_checkpoint_locked() {
@@ -181,6 +207,8 @@ void ServerNode::publish_status_locked() {
   st.epsilon = learner_.epsilon();
   st.agents = static_cast<std::uint32_t>(learner_.agent_count());
   st.rejected = learner_.rejected_total() + bad_wire_;
+  st.state_layout = learner_.config().states.code();
+  st.state_count = static_cast<std::uint32_t>(learner_.config().states.count());
   status_writer_.write(st);
 }
 

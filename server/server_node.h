@@ -41,6 +41,7 @@ class ServerNode {
   void on_control(const vbrl_msg_ControlRequest& m);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
   void save_checkpoint_locked();
+  int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
 
   ServerOptions options_;

@@ -17,7 +17,6 @@ namespace vbrl {
 namespace {
 
 constexpr int kBusyTimeout_ms = 5000;  // a second process (qctl, learning_curve) may hold a lock
-constexpr int kNumQRows = kNumStates * kNumActions;
 constexpr const char* kSchemaVersionKey = "schema_version";
 
 const char* const kCreateSchemaSql = R"sql(
@@ -259,15 +258,22 @@ void configure_for_writing(const Connection& db) {
   db.exec("PRAGMA synchronous=NORMAL", "cannot set synchronous=NORMAL");
 }
 
-std::string q_entry(int state, int action) {
-  return "Q(" + state_label(state) + ", " + action_label(action) + ")";
+std::string q_entry(const StateLayout& layout, int state, int action) {
+  const std::string name = layout.valid(state) ? layout.label(state) : "state " + std::to_string(state);
+  return "Q(" + name + ", " + action_label(action) + ")";
 }
 
-void require_finite(const QValues& q, const std::string& path) {
-  for (int s = 0; s < kNumStates; ++s) {
+void require_finite(const Checkpoint& c, const std::string& path) {
+  const QValues& q = c.q;
+  if (q.rows() != c.states.count()) {
+    throw StoreError(store_message(path, "refusing to save a table of " + std::to_string(q.rows()) +
+                                             " states in layout '" + c.states.name() + "' of " +
+                                             std::to_string(c.states.count())));
+  }
+  for (int s = 0; s < q.rows(); ++s) {
     for (int a = 0; a < kNumActions; ++a) {
       if (!std::isfinite(q(s, a))) {
-        throw StoreError(store_message(path, "refusing to save a table with " + q_entry(s, a) +
+        throw StoreError(store_message(path, "refusing to save a table with " + q_entry(c.states, s, a) +
                                                  " = " + std::to_string(q(s, a))));
       }
     }
@@ -276,14 +282,14 @@ void require_finite(const QValues& q, const std::string& path) {
 
 // One row of q_values, checked: integer state and action in range and a finite number.
 // SQLite stores a NaN as NULL, which fails the number check.
-void read_q_row(const Statement& row, const std::string& path, QValues& q) {
+void read_q_row(const Statement& row, const std::string& path, const StateLayout& layout, QValues& q) {
   if (row.type(0) != SQLITE_INTEGER || row.type(1) != SQLITE_INTEGER) {
     throw StoreError(store_message(path, "q_values has a row whose state or action is not an "
                                          "integer: '" + row.text(0) + "', '" + row.text(1) + "'"));
   }
   const std::int64_t state64 = row.int64(0);
   const std::int64_t action64 = row.int64(1);
-  if (!valid_state_index(state64) || !valid_action_index(action64)) {
+  if (!(state64 >= 0 && state64 < q.rows()) || !valid_action_index(action64)) {
     throw StoreError(store_message(path, "q_values has a row for state " +
                                              std::to_string(state64) + " action " +
                                              std::to_string(action64) + ", out of range"));
@@ -292,27 +298,29 @@ void read_q_row(const Statement& row, const std::string& path, QValues& q) {
   const int action = static_cast<int>(action64);
   const int type = row.type(2);
   if (type != SQLITE_FLOAT && type != SQLITE_INTEGER) {
-    throw StoreError(store_message(path, q_entry(state, action) + " is not a number"));
+    throw StoreError(store_message(path, q_entry(layout, state, action) + " is not a number"));
   }
   q(state, action) = row.real(2);
   if (!std::isfinite(q(state, action))) {
-    throw StoreError(store_message(path, q_entry(state, action) + " is not finite"));
+    throw StoreError(store_message(path, q_entry(layout, state, action) + " is not finite"));
   }
 }
 
-QValues read_q_values(const Connection& db) {
-  QValues q;
+QValues read_q_values(const Connection& db, const StateLayout& layout) {
+  QValues q = QValues::Zero(layout.count(), kNumActions);
+  const std::int64_t expected = std::int64_t(layout.count()) * kNumActions;
   std::int64_t rows = 0;
   Statement select = db.prepare("SELECT state, action, value FROM q_values");
   while (select.step()) {
-    read_q_row(select, db.path(), q);
+    read_q_row(select, db.path(), layout, q);
     ++rows;
   }
   // (state, action) is the primary key, so with every row an in-range integer pair the count
   // alone tells whether every entry of the table is there.
-  if (rows != kNumQRows) {
+  if (rows != expected) {
     throw StoreError(store_message(db.path(), "q_values has " + std::to_string(rows) + " of " +
-                                                  std::to_string(kNumQRows) + " rows"));
+                                                  std::to_string(expected) + " rows (layout '" +
+                                                  layout.name() + "')"));
   }
   return q;
 }
@@ -333,6 +341,17 @@ void write_json_meta(const Connection& db, const std::string& key, const nlohman
       .bind_text(1, key)
       .bind_text(2, text)
       .step();
+}
+
+// The layout the table was saved in; stores written before layouts existed hold the paper's.
+StateLayout read_layout(const Connection& db) {
+  if (!meta_value(db, "state_layout")) return StateLayout::paper();
+  const nlohmann::json doc = read_json_meta(db, "state_layout");
+  const std::optional<StateLayout> layout =
+      doc.contains("code") && doc["code"].is_number_unsigned() ? StateLayout::from_code(doc["code"].get<std::uint32_t>())
+                                                                : std::nullopt;
+  if (!layout) throw StoreError(store_message(db.path(), "meta 'state_layout' names no layout: " + doc.dump()));
+  return *layout;
 }
 
 // A store that never saw save_checkpoint has neither table rows nor checkpoint documents;
@@ -396,7 +415,8 @@ std::optional<Checkpoint> Store::load_checkpoint() const {
   Transaction snapshot(*db_, Transaction::Kind::kRead);  // table and documents from one commit
   if (!has_checkpoint(*db_)) return std::nullopt;
   Checkpoint checkpoint;
-  checkpoint.q = read_q_values(*db_);
+  checkpoint.states = read_layout(*db_);
+  checkpoint.q = read_q_values(*db_, checkpoint.states);
   checkpoint.curriculum = read_json_meta(*db_, "curriculum");
   checkpoint.counters = read_json_meta(*db_, "counters");
   checkpoint.config = read_json_meta(*db_, "config");
@@ -405,16 +425,18 @@ std::optional<Checkpoint> Store::load_checkpoint() const {
 }
 
 void Store::save_checkpoint(const Checkpoint& checkpoint) {
-  require_finite(checkpoint.q, path_);
+  require_finite(checkpoint, path_);
   Transaction tx(*db_, Transaction::Kind::kWrite);
+  db_->prepare("DELETE FROM q_values").step();  // a table of another layout leaves no rows behind
   Statement insert =
       db_->prepare("INSERT OR REPLACE INTO q_values(state, action, value) VALUES (?1, ?2, ?3)");
-  for (int s = 0; s < kNumStates; ++s) {
+  for (int s = 0; s < checkpoint.q.rows(); ++s) {
     for (int a = 0; a < kNumActions; ++a) {
       insert.bind_int(1, s).bind_int(2, a).bind_real(3, checkpoint.q(s, a)).step();
       insert.reset();
     }
   }
+  write_json_meta(*db_, "state_layout", {{"code", checkpoint.states.code()}, {"name", checkpoint.states.name()}});
   write_json_meta(*db_, "curriculum", checkpoint.curriculum);
   write_json_meta(*db_, "counters", checkpoint.counters);
   write_json_meta(*db_, "config", checkpoint.config);

@@ -24,6 +24,7 @@
 
 #include "episode_record.h"
 #include "q_table.h"
+#include "state_layout.h"
 
 namespace vbrl {
 
@@ -39,7 +40,8 @@ class StoreError : public std::runtime_error {
 // Everything the server needs to resume learning. The JSON documents are the server's own;
 // the store keeps them verbatim as meta rows.
 struct Checkpoint {
-  QValues q;
+  QValues q = QValues::Zero(kNumStates, kNumActions);  // one row per state of `states`
+  StateLayout states = StateLayout::paper();   // meta 'state_layout'; absent = paper (older stores)
   nlohmann::json curriculum;
   nlohmann::json counters;
   nlohmann::json config;

@@ -6,6 +6,7 @@
 
 #include "dds.h"
 #include "process.h"
+#include "state_layout.h"
 #include "topics.h"
 
 namespace vbrl::test {
@@ -91,13 +92,15 @@ TEST(EndToEnd, MalformedMessagesAreCountedAndNeverTouchTheTable) {
   dds::Participant p(domain);
   dds::Writer<vbrl_msg_StateReport> w(p, topics::kState, topics::control_loop_qos());
   ASSERT_TRUE(dds::wait_for_match(w, 1, 10s));
-  auto send = [&](const char* id, std::uint32_t seq, int state, double reward) {
+  auto send = [&](const char* id, std::uint32_t seq, int state, double reward,
+                  std::uint32_t layout = StateLayout::paper().code()) {
     vbrl_msg_StateReport m{};
     dds::copy_string(m.agent_id, id);
     m.episode = 1;
     m.seq = seq;
-    m.state = static_cast<std::int16_t>(state);
+    m.state = state;
     m.reward = reward;
+    m.state_layout = layout;
     w.write(m);
   };
   send("intruder", 0, 999, 0.0);                         // state out of range
@@ -106,6 +109,7 @@ TEST(EndToEnd, MalformedMessagesAreCountedAndNeverTouchTheTable) {
   send("intruder", 0, 10, 1e300);                        // reward out of range
   send("stranger", 9, 10, 0.0);                          // unknown agent mid-episode
   send(std::string(63, 'x').c_str(), 0, 5000, 0.0);     // longest id, state out of range
+  send("rich-robot", 0, 10, 0.0, StateLayout::rich().code());  // discretised in another layout
   // An id with no NUL at all breaks the type's bound: Cyclone itself drops such a sample
   // on receipt, so it is not counted here, but it must not hurt the server either.
   vbrl_msg_StateReport unterminated{};
@@ -114,7 +118,8 @@ TEST(EndToEnd, MalformedMessagesAreCountedAndNeverTouchTheTable) {
   std::this_thread::sleep_for(500ms);
 
   const nlohmann::json after = status(domain, dir);
-  EXPECT_GE(after["rejected_total"].get<int>() - before["rejected_total"].get<int>(), 6);
+  EXPECT_GE(after["rejected_total"].get<int>() - before["rejected_total"].get<int>(), 7);
+  EXPECT_GE(after["rejected"]["state layout mismatch"].get<int>(), 1) << after.dump();
   EXPECT_EQ(after["table_hash"], before["table_hash"]);
   EXPECT_EQ(after["learn_episodes"], before["learn_episodes"]);
   const fs::path bad_policy = dir / "bad_policy.out";

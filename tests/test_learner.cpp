@@ -157,4 +157,28 @@ TEST(Learner, CheckpointRestoresTableCurriculumAndCounters) {
   EXPECT_THROW(b.restore(bad), std::invalid_argument);
 }
 
+TEST(Learner, RichLayoutTableHasARowPerStateAndRefusesOtherLayouts) {
+  LearnerConfig cfg;
+  cfg.states = StateLayout::rich();
+  Learner l(cfg);
+  EXPECT_EQ(l.table().states(), StateLayout::rich().count());
+  const int top = StateLayout::rich().count() - 3;  // ball(lost-R) goal(lost-R): rel 0
+  StateMsg m = report(1, 0, top);
+  m.layout = StateLayout::rich().code();
+  m.mode = 1;
+  EXPECT_TRUE(l.on_state(m).action);
+  StateMsg paper = report(1, 0, 10);  // discretised in the paper's layout
+  EXPECT_EQ(l.on_state(paper).rejected, "state layout mismatch");
+  StateMsg gap = report(2, 0, top - 2);  // ball(lost-R) goal(lost-L) rel(R): names no state
+  gap.agent_id = "robot-b";
+  gap.layout = StateLayout::rich().code();
+  EXPECT_EQ(l.on_state(gap).rejected, "state out of range");
+  Learner paper_learner(LearnerConfig{});
+  EXPECT_THROW(paper_learner.restore(l.checkpoint()), std::runtime_error);  // the store's layout differs
+  EXPECT_THROW(paper_learner.replace_table(l.table().values()), std::invalid_argument);
+  Learner again(cfg);
+  again.restore(l.checkpoint());
+  EXPECT_EQ(again.table().hash(), l.table().hash());
+}
+
 }  // namespace vbrl

@@ -6,7 +6,7 @@
 namespace vbrl {
 
 TEST(QTable, UpdateMatchesEquationThreeByHand) {
-  QValues v = QValues::Zero();
+  QValues v = QValues::Zero(kNumStates, kNumActions);
   v(7, 3) = 0.5;  // max over s' = 7 is 0.5
   v(7, 1) = 0.2;
   v(2, 0) = 0.1;  // Q(s, a) before
@@ -18,7 +18,7 @@ TEST(QTable, UpdateMatchesEquationThreeByHand) {
 }
 
 TEST(QTable, TerminalTransitionDoesNotBootstrap) {
-  QValues v = QValues::Zero();
+  QValues v = QValues::Zero(kNumStates, kNumActions);
   v(7, 3) = 0.9;
   QTable q(v);
   // Goal: Q <- (1 - 0.5) 0 + 0.5 (1 + 0) = 0.5, whatever Q(s', .) holds.
@@ -30,7 +30,7 @@ TEST(QTable, TerminalTransitionDoesNotBootstrap) {
 }
 
 TEST(QTable, GreedyPicksTheMaximumAndSpreadsTies) {
-  QValues v = QValues::Zero();
+  QValues v = QValues::Zero(kNumStates, kNumActions);
   v(10, 5) = 1.0;
   QTable q(v);
   std::mt19937_64 rng(3);
@@ -43,7 +43,7 @@ TEST(QTable, GreedyPicksTheMaximumAndSpreadsTies) {
 TEST(QTable, HashSeesEveryBit) {
   QTable a, b;
   EXPECT_EQ(a.hash(), b.hash());
-  QValues v = QValues::Zero();
+  QValues v = QValues::Zero(kNumStates, kNumActions);
   v(318, 8) = 1e-300;
   b.replace(v);
   EXPECT_NE(a.hash(), b.hash());

@@ -129,6 +129,23 @@ TEST_F(StoreTest, CheckpointRoundTripIsBitIdentical) {
   expect_same_checkpoint(saved, *loaded);
 }
 
+TEST_F(StoreTest, RichLayoutTableRoundTripsWithItsLayout) {
+  Checkpoint saved = distinctive_checkpoint();
+  saved.states = StateLayout::rich();
+  saved.q = QValues::Zero(saved.states.count(), kNumActions);
+  for (int s = 0; s < saved.q.rows(); ++s) saved.q(s, s % kNumActions) = std::sin(double(s));
+  Store store(file("rich.sqlite"));
+  store.save_checkpoint(distinctive_checkpoint());  // a paper table first: its rows must go
+  store.save_checkpoint(saved);
+  const std::optional<Checkpoint> loaded = Store(file("rich.sqlite")).load_checkpoint();
+  ASSERT_TRUE(loaded);
+  EXPECT_EQ(loaded->states, StateLayout::rich());
+  expect_same_checkpoint(saved, *loaded);
+  Checkpoint wrong = saved;
+  wrong.states = StateLayout::paper();  // 5082 rows claimed to be the paper's 319
+  EXPECT_THROW(store.save_checkpoint(wrong), StoreError);
+}
+
 TEST_F(StoreTest, ReopenResumesTheLastCheckpoint) {
   Checkpoint last = distinctive_checkpoint();
   {

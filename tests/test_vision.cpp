@@ -147,6 +147,45 @@ TEST(Discretiser, SizeAndOrientationThresholds) {
   EXPECT_EQ(label(d.discretise(f)), "ball(C,F) goal(C,F,Ro)");
 }
 
+TEST(Discretiser, RichLayoutCutsTheSameFeaturesFiner) {
+  DiscretiserConfig config;
+  config.layout = StateLayout::rich();
+  Discretiser d(config, kCamera);
+  const StateLayout& rich = config.layout;
+  ImageFeatures f;
+  f.ball = seen_at(300.0);  // the right fifth (x > 256)
+  f.ball.area_px2 = std::numbers::pi * 100.0 * 100.0;  // diameter 200 > 0.6 W = 192: touching
+  f.goal = seen_at(20.0);   // the left fifth; mean height 20 px: Far
+  f.goal.min_x_px = 0.0;
+  f.goal.max_x_px = 100.0;  // mouth 20..80: the ball at 300 is right of it
+  f.goal.left_height_px = 140.0;
+  f.goal.right_height_px = 100.0;  // 40% taller on the left: strongly left
+  EXPECT_EQ(rich.label(d.index(f)), "ball(RR,T) goal(LL,F,Lo+) rel(R)");
+  f.ball.centroid_x_px = 50.0;      // inside the mouth, the left fifth (x < 64)
+  f.ball.area_px2 = std::numbers::pi * 57.0 * 57.0;  // diameter 114: Near, not touching
+  f.goal.left_height_px = 120.0;    // 20%: Lo
+  EXPECT_EQ(rich.label(d.index(f)), "ball(LL,N) goal(LL,F,Lo) rel(in)");
+  f.ball.centroid_x_px = 10.0;      // left of the mouth
+  f.goal.centroid_x_px = 130.0;     // the middle fifth (64..128 is L, 128..192 is C)
+  EXPECT_EQ(rich.label(d.index(f)), "ball(LL,N) goal(C,F,Lo) rel(L)");
+  EXPECT_EQ(rich.label(d.index(ImageFeatures{})), "ball(lost-L) goal(lost-L)");  // both last seen left
+  f.goal.centroid_x_px = 200.0;
+  d.index(f);
+  EXPECT_EQ(rich.label(d.index(ImageFeatures{})), "ball(lost-L) goal(lost-R)");
+}
+
+TEST(Discretiser, PaperLayoutIndexIsThePaperState) {
+  Discretiser d({}, kCamera);
+  Discretiser same({}, kCamera);
+  ImageFeatures f;
+  f.ball = seen_at(213.34);  // just right of 2W/3: R
+  f.goal = seen_at(106.66);  // just left of W/3: L
+  EXPECT_EQ(d.index(f), state_index(same.discretise(f)));
+  EXPECT_EQ(state_label(d.index(f)), "ball(R,M) goal(L,F,Fo)");
+  f.ball = seen_at(320.0 * 2.0 / 3.0);  // on the boundary: the centre third is closed
+  EXPECT_EQ(state_label(d.index(f)), "ball(C,M) goal(L,F,Fo)");
+}
+
 TEST(SceneProjection, BallOnTheAxisIsACircleOfTheTangentCone) {
   CameraConfig camera;
   camera.height = field::kBallRadius;  // optical axis through the ball centre

@@ -1,0 +1,75 @@
+// state_layout.h: how finely the camera's view is cut into discrete states: the bins of the
+// ball and goal sub-states, the state count, the index <-> label map and the wire code that
+// server, agents and stores compare. The paper's 319 states (state_space.h) are the layout
+// "paper"; "rich" is the beyond-the-paper track of issue 3, still from the image alone.
+//
+// Sub-states, with P image positions, O goal orientations:
+//   ball: seen at one of P positions x sizes (N, M, F and, with `touching`, T), or lost-L/R
+//         B = P * (3 + touching) + 2
+//   goal: seen at one of P positions x 3 sizes x O orientations, or lost-L/R
+//         G = P * 3 * O + 2
+//   rel:  with `relative`, when both are seen, where the ball's centroid is against the
+//         goal's mouth in the image: left of it, in it, right of it (R = 3, else R = 1)
+// Index = (ball_index * G + goal_index) * R + rel, rel = 0 unless both are seen.
+// For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
+// 11 x 29 = 319, the same index and label as state_space.h. With relative, indices whose
+// rel is not 0 while an object is lost name no state (valid() is false, never reported).
+//
+// Labels: positions L, C, R (P = 3) or LL, L, C, R, RR (P = 5); sizes N, M, F, T;
+// orientations Fo, Lo, Ro (O = 3) and strongly turned Lo+, Ro+ (O = 5); rel(L), rel(in),
+// rel(R). For example "ball(C,T) goal(C,F,Fo) rel(in)".
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace vbrl {
+
+// The discretised view in bin numbers (see the label table above for their meaning).
+struct BinnedState {
+  bool ball_visible = false;
+  int ball_pos = 0;     // 0..P-1, left to right
+  int ball_size = 0;    // 0 N, 1 M, 2 F, 3 T (touching)
+  int ball_lost = 0;    // 0 lost-L, 1 lost-R (when not visible)
+  bool goal_visible = false;
+  int goal_pos = 0;     // 0..P-1
+  int goal_size = 0;    // 0 N, 1 M, 2 F
+  int goal_orient = 0;  // 0 Fo, 1 Lo, 2 Ro, 3 Lo+, 4 Ro+
+  int goal_lost = 0;
+  int rel = 0;          // 0 ball left of the goal's mouth, 1 in it, 2 right of it
+  bool operator==(const BinnedState&) const = default;
+};
+
+struct StateLayout {
+  int positions = 3;     // image position bins, 3 or 5
+  int orientations = 3;  // goal orientation bins, 3 or 5
+  bool touching = false; // a fourth ball size T: the ball at the bumper
+  bool relative = false; // the ball's image position against the goal's mouth
+
+  static constexpr StateLayout paper() { return {}; }
+  static constexpr StateLayout rich() { return {5, 5, true, true}; }
+  // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0" (keys optional,
+  // starting from paper); throws std::invalid_argument naming the bad part.
+  static StateLayout parse(std::string_view spec);
+  // positions | orientations << 4 | touching << 8 | relative << 9; 0 is never a layout.
+  std::uint32_t code() const;
+  static std::optional<StateLayout> from_code(std::uint32_t code);
+  std::string name() const;  // "paper", "rich" or the key=value spec
+
+  int ball_states() const { return positions * (3 + int(touching)) + 2; }
+  int goal_states() const { return positions * 3 * orientations + 2; }
+  int rel_states() const { return relative ? 3 : 1; }
+  int count() const { return ball_states() * goal_states() * rel_states(); }  // table rows
+
+  int index(const BinnedState& s) const;
+  bool valid(long long index) const;         // names a state of this layout
+  BinnedState state(int index) const;        // index must be valid
+  std::string label(int index) const;        // index must be valid
+  std::optional<int> parse_label(std::string_view text) const;
+
+  bool operator==(const StateLayout&) const = default;
+};
+
+}  // namespace vbrl

@@ -1,0 +1,73 @@
+// test_state_layout.cpp: layouts of the camera's view (state_layout.h): the paper layout is
+// the 319 states of state_space.h, richer layouts round-trip, specs and codes are checked.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "state_layout.h"
+#include "state_space.h"
+
+namespace vbrl {
+
+TEST(StateLayout, PaperLayoutIsThe319StatesWithTheSameIndicesAndLabels) {
+  const StateLayout paper = StateLayout::paper();
+  ASSERT_EQ(paper.count(), kNumStates);
+  for (int i = 0; i < kNumStates; ++i) {
+    ASSERT_TRUE(paper.valid(i));
+    ASSERT_EQ(paper.label(i), state_label(i));
+  }
+  EXPECT_FALSE(paper.valid(319));
+  EXPECT_EQ(paper.name(), "paper");
+}
+
+TEST(StateLayout, RichLayoutRoundTripsEveryStateAndLabel) {
+  const StateLayout rich = StateLayout::rich();
+  // ball 5 x 4 + 2 = 22, goal 5 x 3 x 5 + 2 = 77, rel 3
+  EXPECT_EQ(rich.count(), 22 * 77 * 3);
+  std::set<std::string> labels;
+  int valid = 0;
+  for (int i = 0; i < rich.count(); ++i) {
+    if (!rich.valid(i)) continue;
+    ++valid;
+    const std::string label = rich.label(i);
+    labels.insert(label);
+    ASSERT_EQ(rich.index(rich.state(i)), i) << label;
+  }
+  EXPECT_EQ(valid, 20 * 75 * 3 + 20 * 2 + 2 * 75 + 2 * 2);  // rel only when both are seen
+  EXPECT_EQ(labels.size(), std::size_t(valid));
+  const std::optional<int> s = rich.parse_label("ball(RR,T) goal(LL,N,Ro+) rel(in)");
+  ASSERT_TRUE(s);
+  const BinnedState b = rich.state(*s);
+  EXPECT_EQ(b.ball_pos, 4);
+  EXPECT_EQ(b.ball_size, 3);
+  EXPECT_EQ(b.goal_pos, 0);
+  EXPECT_EQ(b.goal_orient, 4);
+  EXPECT_EQ(b.rel, 1);
+  EXPECT_TRUE(rich.parse_label("ball(lost-R) goal(C,M,Fo)"));
+  EXPECT_FALSE(rich.parse_label("ball(lost-R) goal(C,M,Fo) rel(in)"));  // no rel without the ball
+  EXPECT_EQ(rich.label(1), "ball(LL,N) goal(LL,N,Fo) rel(in)");
+  EXPECT_FALSE(rich.valid((20 * 77 + 0) * 3 + 1));  // ball(lost-L) goal(LL,N,Fo) with a rel
+  EXPECT_FALSE(rich.valid(rich.count()));
+}
+
+TEST(StateLayout, SpecsParseAndCodesRoundTrip) {
+  EXPECT_EQ(StateLayout::parse("rich"), StateLayout::rich());
+  EXPECT_EQ(StateLayout::parse("paper"), StateLayout::paper());
+  const StateLayout l = StateLayout::parse("positions=5,relative=1");
+  EXPECT_EQ(l.positions, 5);
+  EXPECT_EQ(l.orientations, 3);
+  EXPECT_FALSE(l.touching);
+  EXPECT_TRUE(l.relative);
+  EXPECT_EQ(StateLayout::parse(l.name()), l);
+  for (const StateLayout& x : {StateLayout::paper(), StateLayout::rich(), l}) {
+    EXPECT_EQ(StateLayout::from_code(x.code()), x);
+  }
+  EXPECT_EQ(StateLayout::paper().code(), 51u);  // the wire value idl/vbrl.idl documents
+  EXPECT_FALSE(StateLayout::from_code(0));
+  EXPECT_FALSE(StateLayout::from_code(4 | 3 << 4));
+  EXPECT_THROW(StateLayout::parse("positions=4"), std::invalid_argument);
+  EXPECT_THROW(StateLayout::parse("colour=1"), std::invalid_argument);
+  EXPECT_THROW(StateLayout::parse("touching"), std::invalid_argument);
+}
+
+}  // namespace vbrl
