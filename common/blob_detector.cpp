@@ -1,13 +1,28 @@
-// blob_detector.cpp: colour rule, blob choice, pixel moments (see the header).
+// blob_detector.cpp: colour rule, runs and their blobs, blob choice, pixel moments (see the
+// header).
 #include "blob_detector.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
+#include <cstring>
 
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 
 namespace vbrl {
 namespace {
+
+static_assert(std::endian::native == std::endian::little, "append_row reads masks as words");
+
+// The colour rule for one pixel: 255 when main >= level and main - max(other1, other2) >=
+// margin, else 0. The subtraction saturates at 0, which no margin above 0 passes, as the
+// vector form below does.
+std::uint8_t dominant(std::uint8_t main, std::uint8_t other1, std::uint8_t other2,
+                      std::uint8_t level, std::uint8_t margin) {
+  const std::uint8_t others = std::max(other1, other2);
+  const std::uint8_t excess = main > others ? std::uint8_t(main - others) : std::uint8_t(0);
+  return main >= level && excess >= margin ? 255 : 0;
+}
 
 // Length of [x, x + 1) n [a, b].
 double overlap(double x, double a, double b) {
@@ -26,105 +41,192 @@ double strip_area(const std::vector<double>& sums, int x0, double a, double b) {
 
 }  // namespace
 
-BlobDetector::BlobDetector(const BlobDetectorConfig& config) : config_(config) {}
+BlobDetector::BlobDetector(const BlobDetectorConfig& config)
+    : config_(config),
+      rule_can_hold_(config.min_level <= 255 && config.min_margin <= 255),
+      min_level_(std::uint8_t(std::clamp(config.min_level, 0, 255))),
+      min_margin_(std::uint8_t(std::clamp(config.min_margin, 0, 255))) {}
 
-// The rule on whole planes with OpenCV's vectorised primitives (a per-pixel loop over the
-// interleaved BGR bytes does not vectorise and costs four times as much). Subtraction
-// saturates at 0, which is below any margin, so R - max(G, B) >= margin is exact.
-void BlobDetector::dominant_mask(const cv::Mat& main, const cv::Mat& other1,
-                                 const cv::Mat& other2, cv::Mat& mask) {
-  cv::max(other1, other2, others_max_);
-  cv::subtract(main, others_max_, margin_);
-  cv::compare(margin_, config_.min_margin, mask, cv::CMP_GE);
-  cv::compare(main, config_.min_level, bright_, cv::CMP_GE);
-  cv::bitwise_and(mask, bright_, mask);
+// Sixteen pixels at a time with OpenCV's portable vector types: the compiler does not
+// vectorise the plain loop over interleaved BGR bytes at the x86-64 baseline (SSE2 has no
+// byte shuffle). On u8 lanes "-" saturates at 0, like dominant()'s excess.
+void BlobDetector::classify_row(const std::uint8_t* bgr, int width) {
+  std::uint8_t* red = red_row_.data();
+  std::uint8_t* blue = blue_row_.data();
+  int x = 0;
+#if CV_SIMD128
+  const cv::v_uint8x16 level = cv::v_setall_u8(min_level_);
+  const cv::v_uint8x16 margin = cv::v_setall_u8(min_margin_);
+  for (; x + 16 <= width; x += 16) {
+    cv::v_uint8x16 b, g, r;
+    cv::v_load_deinterleave(bgr + 3 * x, b, g, r);
+    cv::v_store(red + x, (r >= level) & ((r - cv::v_max(g, b)) >= margin));
+    cv::v_store(blue + x, (b >= level) & ((b - cv::v_max(g, r)) >= margin));
+  }
+#endif
+  for (; x < width; ++x) {
+    const std::uint8_t b = bgr[3 * x], g = bgr[3 * x + 1], r = bgr[3 * x + 2];
+    red[x] = dominant(r, g, b, min_level_, min_margin_);
+    blue[x] = dominant(b, g, r, min_level_, min_margin_);
+  }
 }
 
-void BlobDetector::classify(const cv::Mat& bgr) {
-  cv::split(bgr, planes_);
-  dominant_mask(planes_[2], planes_[1], planes_[0], red_mask_);
-  dominant_mask(planes_[0], planes_[1], planes_[2], blue_mask_);
+void BlobDetector::ColourRuns::clear() {
+  runs.clear();
+  row_begin.clear();
 }
 
-// Pixels of one component: its outer contour filled, masked by the colour (holes stay out).
-int BlobDetector::blob_pixel_count(const cv::Mat& mask, int contour, const cv::Rect& box) {
-  blob_mask_(box).setTo(0);
-  cv::drawContours(blob_mask_, contours_, contour, 255, cv::FILLED);
-  cv::Mat blob = blob_mask_(box);
-  cv::bitwise_and(blob, mask(box), blob);
-  return cv::countNonZero(blob);
+// Eight mask bytes at a time: a word all 0 outside a run or all 255 inside one changes
+// nothing; otherwise the lowest set byte of the word (or of its complement, inside a run)
+// past the current position is where the next run starts (ends).
+void BlobDetector::ColourRuns::append_row(const std::uint8_t* mask, int width, int y) {
+  row_begin.push_back(int(runs.size()));
+  bool inside = false;
+  int start = 0;
+  for (int x = 0; x < width; x += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, mask + x, sizeof word);
+    for (int byte = 0; byte < 8;) {
+      const std::uint64_t rest = (inside ? ~word : word) >> (8 * byte);
+      if (rest == 0) break;
+      byte += std::countr_zero(rest) / 8;
+      if (inside) {
+        runs.push_back({y, start, x + byte});
+      } else {
+        start = x + byte;
+      }
+      inside = !inside;
+    }
+  }
+  if (inside) runs.push_back({y, start, width});
 }
 
-BlobFeatures BlobDetector::find_blob(const cv::Mat& mask, Selection selection) {
-  cv::findContours(mask, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  blob_mask_.create(mask.size(), CV_8UC1);
+// Union-find whose root is always the smallest run index of its set: the blob's first run.
+int BlobDetector::ColourRuns::root(int run) {
+  while (blob[run] != run) run = blob[run] = blob[blob[run]];
+  return run;
+}
+
+void BlobDetector::ColourRuns::join(int a, int b) {
+  a = root(a);
+  b = root(b);
+  if (a < b) {
+    blob[b] = a;
+  } else if (b < a) {
+    blob[a] = b;
+  }
+}
+
+// A run of row y touches a run of row y - 1 when their columns overlap or meet diagonally:
+// previous.x_begin <= run.x_end and previous.x_end >= run.x_begin. Both rows are sorted, so
+// one sweep over the previous row serves the whole row.
+void BlobDetector::ColourRuns::label() {
+  const int n = int(runs.size());
+  const int rows = int(row_begin.size());
+  row_begin.push_back(n);  // the end of the last row
+  blob.resize(n);
+  for (int k = 0; k < n; ++k) blob[k] = k;
+  for (int y = 1; y < rows; ++y) {
+    int first = row_begin[y - 1];
+    const int previous_end = row_begin[y];
+    for (int k = row_begin[y]; k < row_begin[y + 1]; ++k) {
+      while (first < previous_end && runs[first].x_end < runs[k].x_begin) ++first;
+      for (int j = first; j < previous_end && runs[j].x_begin <= runs[k].x_end; ++j) join(j, k);
+    }
+  }
+  // Roots precede their members, so one forward pass points every run at its root.
+  pixels.assign(n, 0);
+  for (int k = 0; k < n; ++k) {
+    blob[k] = blob[blob[k]];
+    pixels[blob[k]] += runs[k].x_end - runs[k].x_begin;
+  }
+}
+
+BlobFeatures BlobDetector::find_blob(const ColourRuns& colour, Selection selection,
+                                     int image_width, int image_height) {
   chosen_.clear();
   int best_count = 0;
-  cv::Rect box;
-  for (int k = 0; k < int(contours_.size()); ++k) {
-    const cv::Rect r = cv::boundingRect(contours_[k]);
-    if (r.area() < config_.min_blob_area_px2) continue;
-    const int count = blob_pixel_count(mask, k, r);
+  for (int k = 0; k < int(colour.runs.size()); ++k) {
+    if (colour.blob[k] != k) continue;  // not a blob's first run
+    const int count = colour.pixels[k];
     if (count < config_.min_blob_area_px2) continue;
     if (selection == Selection::kAllLargeEnough) {
       chosen_.push_back(k);
-      box = chosen_.size() == 1 ? r : (box | r);
-    } else if (count > best_count) {
+    } else if (count >= best_count) {
       best_count = count;
       chosen_.assign(1, k);
-      box = r;
     }
   }
   if (chosen_.empty()) return {};
-  blob_mask_(box).setTo(0);
-  for (int k : chosen_) cv::drawContours(blob_mask_, contours_, k, 255, cv::FILLED);
-  cv::Mat blob = blob_mask_(box);
-  cv::bitwise_and(blob, mask(box), blob);
-  return measure(blob, box.tl());
+  return measure(colour, image_width, image_height);
 }
 
-// Column and row pixel counts of the blob give everything: area = sum of the column counts,
-// centroid_x = sum (x + 0.5) count_x / area (likewise y from the rows), the extent from the
-// first and last non-empty column, the end-strip areas from the columns they cover.
-BlobFeatures BlobDetector::measure(const cv::Mat& blob, const cv::Point& origin) {
-  cv::reduce(blob, column_reduce_, 0, cv::REDUCE_SUM, CV_32S);
-  cv::reduce(blob, row_reduce_, 1, cv::REDUCE_SUM, CV_32S);
-  column_counts_.assign(blob.cols, 0.0);
+// Column and row pixel counts of the chosen runs give everything: area = sum of the column
+// counts, centroid_x = sum (x + 0.5) count_x / area (likewise y from the rows), the extent
+// from the first and last non-empty column, the end-strip areas from the columns they cover.
+// Column counts are the running sum of +1 where a chosen run starts, -1 where one ends.
+BlobFeatures BlobDetector::measure(const ColourRuns& colour, int image_width,
+                                   int image_height) {
+  is_chosen_.assign(colour.runs.size(), 0);
+  for (int k : chosen_) is_chosen_[k] = 1;
+  column_steps_.assign(image_width + 1, 0);
+  row_counts_.assign(image_height, 0);
+  int x0 = image_width, x1 = 0, y0 = image_height, y1 = 0;  // the box [x0, x1) x [y0, y1)
+  for (int k = 0; k < int(colour.runs.size()); ++k) {
+    if (!is_chosen_[colour.blob[k]]) continue;
+    const Run& run = colour.runs[k];
+    ++column_steps_[run.x_begin];
+    --column_steps_[run.x_end];
+    row_counts_[run.y] += run.x_end - run.x_begin;
+    x0 = std::min(x0, run.x_begin);
+    x1 = std::max(x1, run.x_end);
+    y0 = std::min(y0, run.y);
+    y1 = std::max(y1, run.y + 1);
+  }
+  column_counts_.assign(x1 - x0, 0.0);
   double area = 0.0, first_x = 0.0, first_y = 0.0;
-  int first_column = blob.cols, last_column = -1;
-  for (int i = 0; i < blob.cols; ++i) {
-    const double n = column_reduce_.at<int>(0, i) / 255.0;
+  for (int i = 0, count = 0; i < x1 - x0; ++i) {
+    count += column_steps_[x0 + i];
+    const double n = count;
     column_counts_[i] = n;
     area += n;
-    first_x += (origin.x + i + 0.5) * n;
-    if (n > 0.0) {
-      first_column = std::min(first_column, i);
-      last_column = i;
-    }
+    first_x += (x0 + i + 0.5) * n;
   }
-  for (int j = 0; j < blob.rows; ++j) {
-    first_y += (origin.y + j + 0.5) * row_reduce_.at<int>(j, 0) / 255.0;
-  }
+  for (int y = y0; y < y1; ++y) first_y += (y + 0.5) * row_counts_[y];
   BlobFeatures f;
   if (area < config_.min_blob_area_px2) return f;
   f.visible = true;
   f.area_px2 = area;
   f.centroid_x_px = first_x / area;
   f.centroid_y_px = first_y / area;
-  f.min_x_px = origin.x + first_column;
-  f.max_x_px = origin.x + last_column + 1;
+  f.min_x_px = x0;
+  f.max_x_px = x1;
   const double strip = kEndStripFraction * (f.max_x_px - f.min_x_px);
-  f.left_height_px = strip_area(column_counts_, origin.x, f.min_x_px, f.min_x_px + strip) / strip;
-  f.right_height_px = strip_area(column_counts_, origin.x, f.max_x_px - strip, f.max_x_px) / strip;
+  f.left_height_px = strip_area(column_counts_, x0, f.min_x_px, f.min_x_px + strip) / strip;
+  f.right_height_px = strip_area(column_counts_, x0, f.max_x_px - strip, f.max_x_px) / strip;
   return f;
 }
 
 ImageFeatures BlobDetector::detect(const cv::Mat& bgr) {
   assert(bgr.type() == CV_8UC3);
-  classify(bgr);
+  const std::size_t padded_width = (std::size_t(bgr.cols) + 7) / 8 * 8;
+  for (std::vector<std::uint8_t>* row : {&red_row_, &blue_row_}) {
+    row->resize(padded_width);
+    std::fill(row->begin() + bgr.cols, row->end(), 0);  // classify_row writes only < cols
+    if (!rule_can_hold_) std::fill(row->begin(), row->end(), 0);
+  }
+  red_.clear();
+  blue_.clear();
+  for (int y = 0; y < bgr.rows; ++y) {
+    if (rule_can_hold_) classify_row(bgr.ptr<std::uint8_t>(y), bgr.cols);
+    red_.append_row(red_row_.data(), bgr.cols, y);
+    blue_.append_row(blue_row_.data(), bgr.cols, y);
+  }
+  red_.label();
+  blue_.label();
   ImageFeatures f;
-  f.ball = find_blob(red_mask_, Selection::kLargest);
-  f.goal = find_blob(blue_mask_, Selection::kAllLargeEnough);
+  f.ball = find_blob(red_, Selection::kLargest, bgr.cols, bgr.rows);
+  f.goal = find_blob(blue_, Selection::kAllLargeEnough, bgr.cols, bgr.rows);
   return f;
 }
 

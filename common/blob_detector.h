@@ -10,14 +10,22 @@
 // (scene_palette.h) passes it with margins 180 and 140. For a real camera, raise min_margin
 // under coloured light, lower min_level in a dim room.
 //
-// Blobs: the 8-connected components of each colour mask (outer contours from
-// cv::findContours, filled back and masked so holes stay holes). The ball is the largest red
-// blob. The goal is the union of all blue blobs of at least min_blob_area_px2: the ball in
+// Blobs: the 8-connected components of each colour mask; holes stay holes. The ball is the
+// largest red blob (of equal ones, the one whose first pixel comes last in row-major order).
+// The goal is the union of all blue blobs of at least min_blob_area_px2: the ball in
 // front of the goal can cut it in two, and both pieces are the goal; smaller blue specks
 // are sensor noise. Features (image_features.h) are pixel moments of the chosen pixels,
 // each pixel counted at its centre (i + 0.5, j + 0.5) and covering [i, i+1) x [j, j+1).
+//
+// How, in one pass over the frame and one thread (bench_vision: about a fifth of a
+// straightforward HSV + connected-components pipeline): each row is classified into two
+// byte masks (16 pixels at a time), the masks become runs of consecutive set pixels, runs
+// touching across adjacent rows (8-connectivity: columns overlap or meet diagonally) are
+// joined by union-find, and the moments come from the runs of the chosen blobs. No full
+// size mask or label image is stored.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -41,29 +49,47 @@ class BlobDetector {
  private:
   enum class Selection { kLargest, kAllLargeEnough };
 
-  void classify(const cv::Mat& bgr);
-  // mask = 255 where main >= min_level and main - max(other1, other2) >= min_margin.
-  void dominant_mask(const cv::Mat& main, const cv::Mat& other1, const cv::Mat& other2,
-                     cv::Mat& mask);
-  BlobFeatures find_blob(const cv::Mat& mask, Selection selection);
-  int blob_pixel_count(const cv::Mat& mask, int contour, const cv::Rect& box);
-  // Features of the chosen pixels blob (255), a bounding-box view whose top-left corner is
-  // the image pixel origin.
-  BlobFeatures measure(const cv::Mat& blob, const cv::Point& origin);
+  struct Run {
+    int y, x_begin, x_end;  // pixels [x_begin, x_end) of row y
+  };
+
+  // The runs of one colour mask in row-major order, and their blobs.
+  struct ColourRuns {
+    std::vector<Run> runs;
+    std::vector<int> row_begin;  // runs of row y: [row_begin[y], row_begin[y + 1])
+    std::vector<int> blob;       // per run: the index of its blob's first run
+    std::vector<int> pixels;     // per run that starts a blob: the blob's pixel count
+
+    void clear();
+    // Appends the runs of row y's mask (bytes 0 or 255, zero-padded to a multiple of 8).
+    void append_row(const std::uint8_t* mask, int width, int y);
+    // Joins touching runs of adjacent rows into blobs: fills blob and pixels.
+    void label();
+
+   private:
+    int root(int run);
+    void join(int a, int b);
+  };
+
+  // The colour rule on one row of interleaved BGR pixels, into red_row_ and blue_row_.
+  void classify_row(const std::uint8_t* bgr, int width);
+  BlobFeatures find_blob(const ColourRuns& colour, Selection selection, int image_width,
+                         int image_height);
+  // Features of the pixels of the blobs chosen_.
+  BlobFeatures measure(const ColourRuns& colour, int image_width, int image_height);
 
   BlobDetectorConfig config_;
-  cv::Mat planes_[3];     // B, G, R
-  cv::Mat others_max_;    // scratch planes of the colour rule
-  cv::Mat margin_;
-  cv::Mat bright_;
-  cv::Mat red_mask_;   // 255 where the colour rule says red
-  cv::Mat blue_mask_;  // 255 where it says blue
-  cv::Mat blob_mask_;  // the chosen blob(s), valid inside their bounding box
-  cv::Mat column_reduce_;               // 1 x w, 255 x pixel count per column
-  cv::Mat row_reduce_;                  // h x 1, 255 x pixel count per row
-  std::vector<double> column_counts_;   // pixel count per column
-  std::vector<std::vector<cv::Point>> contours_;
-  std::vector<int> chosen_;
+  bool rule_can_hold_;        // min_level and min_margin both <= 255
+  std::uint8_t min_level_;    // the config's, clamped to 0..255
+  std::uint8_t min_margin_;
+  std::vector<std::uint8_t> red_row_;   // 255 where the colour rule says red, this row
+  std::vector<std::uint8_t> blue_row_;  // 255 where it says blue; both padded with zeros
+  ColourRuns red_, blue_;
+  std::vector<int> chosen_;             // first runs of the chosen blob(s)
+  std::vector<char> is_chosen_;         // per run, for the first run of a chosen blob
+  std::vector<int> column_steps_;       // per image column: chosen runs starting - ending
+  std::vector<double> column_counts_;   // pixel count per column of the chosen pixels' box
+  std::vector<int> row_counts_;         // pixel count per image row of the chosen pixels
 };
 
 }  // namespace vbrl
