@@ -5,14 +5,11 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
-#include <cstring>
 
 #include <opencv2/core/hal/intrin.hpp>
 
 namespace vbrl {
 namespace {
-
-static_assert(std::endian::native == std::endian::little, "append_row reads masks as words");
 
 // The colour rule for one pixel: 255 when main >= level and main - max(other1, other2) >=
 // margin, else 0. The subtraction saturates at 0, which no margin above 0 passes, as the
@@ -49,25 +46,30 @@ BlobDetector::BlobDetector(const BlobDetectorConfig& config)
 
 // Sixteen pixels at a time with OpenCV's portable vector types: the compiler does not
 // vectorise the plain loop over interleaved BGR bytes at the x86-64 baseline (SSE2 has no
-// byte shuffle). On u8 lanes "-" saturates at 0, like dominant()'s excess.
+// byte shuffle). On u8 lanes "-" saturates at 0, like dominant()'s excess; v_signmask packs
+// the sixteen 0 / 255 results into sixteen bits.
 void BlobDetector::classify_row(const std::uint8_t* bgr, int width) {
-  std::uint8_t* red = red_row_.data();
-  std::uint8_t* blue = blue_row_.data();
+  std::fill(red_row_.begin(), red_row_.end(), 0);
+  std::fill(blue_row_.begin(), blue_row_.end(), 0);
+  std::uint64_t* red = red_row_.data();
+  std::uint64_t* blue = blue_row_.data();
   int x = 0;
 #if CV_SIMD128
   const cv::v_uint8x16 level = cv::v_setall_u8(min_level_);
   const cv::v_uint8x16 margin = cv::v_setall_u8(min_margin_);
-  for (; x + 16 <= width; x += 16) {
+  for (; x + 16 <= width; x += 16) {  // x % 16 == 0: the 16 bits stay in one word
     cv::v_uint8x16 b, g, r;
     cv::v_load_deinterleave(bgr + 3 * x, b, g, r);
-    cv::v_store(red + x, (r >= level) & ((r - cv::v_max(g, b)) >= margin));
-    cv::v_store(blue + x, (b >= level) & ((b - cv::v_max(g, r)) >= margin));
+    const cv::v_uint8x16 is_red = (r >= level) & ((r - cv::v_max(g, b)) >= margin);
+    const cv::v_uint8x16 is_blue = (b >= level) & ((b - cv::v_max(g, r)) >= margin);
+    red[x / 64] |= std::uint64_t(cv::v_signmask(is_red)) << (x % 64);
+    blue[x / 64] |= std::uint64_t(cv::v_signmask(is_blue)) << (x % 64);
   }
 #endif
   for (; x < width; ++x) {
     const std::uint8_t b = bgr[3 * x], g = bgr[3 * x + 1], r = bgr[3 * x + 2];
-    red[x] = dominant(r, g, b, min_level_, min_margin_);
-    blue[x] = dominant(b, g, r, min_level_, min_margin_);
+    red[x / 64] |= std::uint64_t(dominant(r, g, b, min_level_, min_margin_) & 1) << (x % 64);
+    blue[x / 64] |= std::uint64_t(dominant(b, g, r, min_level_, min_margin_) & 1) << (x % 64);
   }
 }
 
@@ -76,24 +78,22 @@ void BlobDetector::ColourRuns::clear() {
   row_begin.clear();
 }
 
-// Eight mask bytes at a time: a word all 0 outside a run or all 255 inside one changes
-// nothing; otherwise the lowest set byte of the word (or of its complement, inside a run)
-// past the current position is where the next run starts (ends).
-void BlobDetector::ColourRuns::append_row(const std::uint8_t* mask, int width, int y) {
+// A word at a time: from the current bit, the lowest set bit of the word (or of its
+// complement, inside a run) is where the next run starts (ends); a word all 0 outside a
+// run or all 1 inside one takes one step.
+void BlobDetector::ColourRuns::append_row(const std::uint64_t* mask, int width, int y) {
   row_begin.push_back(int(runs.size()));
   bool inside = false;
   int start = 0;
-  for (int x = 0; x < width; x += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, mask + x, sizeof word);
-    for (int byte = 0; byte < 8;) {
-      const std::uint64_t rest = (inside ? ~word : word) >> (8 * byte);
+  for (int word = 0; word * 64 < width; ++word) {
+    for (int bit = 0; bit < 64;) {
+      const std::uint64_t rest = (inside ? ~mask[word] : mask[word]) >> bit;
       if (rest == 0) break;
-      byte += std::countr_zero(rest) / 8;
+      bit += std::countr_zero(rest);
       if (inside) {
-        runs.push_back({y, start, x + byte});
+        runs.push_back({y, start, 64 * word + bit});
       } else {
-        start = x + byte;
+        start = 64 * word + bit;
       }
       inside = !inside;
     }
@@ -209,12 +209,9 @@ BlobFeatures BlobDetector::measure(const ColourRuns& colour, int image_width,
 
 ImageFeatures BlobDetector::detect(const cv::Mat& bgr) {
   assert(bgr.type() == CV_8UC3);
-  const std::size_t padded_width = (std::size_t(bgr.cols) + 7) / 8 * 8;
-  for (std::vector<std::uint8_t>* row : {&red_row_, &blue_row_}) {
-    row->resize(padded_width);
-    std::fill(row->begin() + bgr.cols, row->end(), 0);  // classify_row writes only < cols
-    if (!rule_can_hold_) std::fill(row->begin(), row->end(), 0);
-  }
+  const std::size_t words = (std::size_t(bgr.cols) + 63) / 64;
+  red_row_.assign(words, 0);  // all 0 unless classify_row runs
+  blue_row_.assign(words, 0);
   red_.clear();
   blue_.clear();
   for (int y = 0; y < bgr.rows; ++y) {

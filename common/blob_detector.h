@@ -17,12 +17,11 @@
 // are sensor noise. Features (image_features.h) are pixel moments of the chosen pixels,
 // each pixel counted at its centre (i + 0.5, j + 0.5) and covering [i, i+1) x [j, j+1).
 //
-// How, in one pass over the frame and one thread (bench_vision: about a fifth of a
-// straightforward HSV + connected-components pipeline): each row is classified into two
-// byte masks (16 pixels at a time), the masks become runs of consecutive set pixels, runs
-// touching across adjacent rows (8-connectivity: columns overlap or meet diagonally) are
-// joined by union-find, and the moments come from the runs of the chosen blobs. No full
-// size mask or label image is stored.
+// How, in one pass over the frame and one thread: each row is classified into two bit
+// masks (16 pixels at a time), the masks become runs of consecutive set pixels (64 pixels
+// per step), runs touching across adjacent rows (8-connectivity: columns overlap or meet
+// diagonally) are joined by union-find, and the moments come from the runs of the chosen
+// blobs. No full-size mask or label image is stored.
 #pragma once
 
 #include <cstdint>
@@ -61,8 +60,8 @@ class BlobDetector {
     std::vector<int> pixels;     // per run that starts a blob: the blob's pixel count
 
     void clear();
-    // Appends the runs of row y's mask (bytes 0 or 255, zero-padded to a multiple of 8).
-    void append_row(const std::uint8_t* mask, int width, int y);
+    // Appends the runs of row y's mask (bit x % 64 of mask[x / 64]: pixel x; 0 past width).
+    void append_row(const std::uint64_t* mask, int width, int y);
     // Joins touching runs of adjacent rows into blobs: fills blob and pixels.
     void label();
 
@@ -82,8 +81,8 @@ class BlobDetector {
   bool rule_can_hold_;        // min_level and min_margin both <= 255
   std::uint8_t min_level_;    // the config's, clamped to 0..255
   std::uint8_t min_margin_;
-  std::vector<std::uint8_t> red_row_;   // 255 where the colour rule says red, this row
-  std::vector<std::uint8_t> blue_row_;  // 255 where it says blue; both padded with zeros
+  std::vector<std::uint64_t> red_row_;   // bit x % 64 of word x / 64: pixel x is red
+  std::vector<std::uint64_t> blue_row_;  // likewise blue; bits past the row width are 0
   ColourRuns red_, blue_;
   std::vector<int> chosen_;             // first runs of the chosen blob(s)
   std::vector<char> is_chosen_;         // per run, for the first run of a chosen blob
