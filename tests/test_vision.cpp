@@ -1,12 +1,15 @@
 // test_vision.cpp: rendered frames of known poses through the blob detector and the
 // discretiser give the expected state labels; the discretiser's lost-side memory; the
-// ball silhouette; the noise mechanism (vision_noise.h).
+// ball silhouette; the noise mechanism (vision_noise.h); the blob detector against
+// OpenCV's connected components.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "blob_detector.h"
 #include "camera.h"
@@ -97,6 +100,82 @@ TEST(Vision, DetectorKeepsHoles) {
   const ImageFeatures f = BlobDetector().detect(image);
   EXPECT_DOUBLE_EQ(f.goal.area_px2, 1800.0 - 100.0);
   EXPECT_DOUBLE_EQ(f.ball.area_px2, 100.0);
+}
+
+TEST(Vision, DetectorCountsAnIslandInAHoleAsItsOwnBlob) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(170, 170, 170));
+  cv::circle(image, {100, 100}, 40, cv::Scalar(30, 30, 210), 6);  // red ring
+  image(cv::Rect(96, 96, 8, 8)).setTo(cv::Scalar(30, 30, 210));  // red square in its hole
+  cv::Mat ring_only = image.clone();
+  ring_only(cv::Rect(96, 96, 8, 8)).setTo(cv::Scalar(170, 170, 170));
+  BlobDetector detector;
+  const double ring_area = detector.detect(ring_only).ball.area_px2;
+  EXPECT_GT(ring_area, 64.0);
+  EXPECT_DOUBLE_EQ(detector.detect(image).ball.area_px2, ring_area);  // the largest: the ring
+}
+
+// The detector against 8-connected components from OpenCV with the colour rule written out,
+// on random scenes of rectangles and discs under pixel noise, with one detector for frames
+// of several sizes (its buffers are reused).
+TEST(Vision, DetectorAgreesWithConnectedComponents) {
+  const cv::Scalar colours[] = {{170, 170, 170}, {50, 150, 60}, {200, 60, 20}, {30, 30, 210}};
+  std::mt19937_64 rng(11);
+  BlobDetector detector;
+  for (int frame = 0; frame < 200; ++frame) {
+    cv::Mat image(40 + int(rng() % 200), 20 + int(rng() % 300), CV_8UC3, colours[rng() % 2]);
+    for (int k = 0, n = 1 + int(rng() % 10); k < n; ++k) {
+      const cv::Scalar& colour = colours[rng() % 4];
+      const cv::Point p(int(rng() % image.cols), int(rng() % image.rows));
+      if (rng() % 2) {
+        cv::circle(image, p, 1 + int(rng() % 30), colour, cv::FILLED);
+      } else {
+        cv::rectangle(image, cv::Rect(p.x, p.y, 1 + int(rng() % 60), 1 + int(rng() % 40)), colour, cv::FILLED);
+      }
+    }
+    cv::Mat noise(image.size(), CV_16SC3);
+    cv::randn(noise, 0.0, 30.0);
+    cv::add(image, noise, image, cv::noArray(), CV_8UC3);
+    cv::Mat red(image.size(), CV_8UC1), blue(image.size(), CV_8UC1);
+    for (int y = 0; y < image.rows; ++y) {
+      for (int x = 0; x < image.cols; ++x) {
+        const cv::Vec3b& p = image.at<cv::Vec3b>(y, x);
+        const int b = p[0], g = p[1], r = p[2];
+        red.at<uchar>(y, x) = r >= 100 && r - std::max(g, b) >= 60 ? 255 : 0;
+        blue.at<uchar>(y, x) = b >= 100 && b - std::max(g, r) >= 60 ? 255 : 0;
+      }
+    }
+    cv::Mat labels, stats, centroids;
+    int ball_area = 0, goal_area = 0;
+    double ball_x = 0, ball_y = 0, goal_x = 0, goal_min_x = image.cols, goal_max_x = 0;
+    for (int l = 1, n = cv::connectedComponentsWithStats(red, labels, stats, centroids, 8); l < n; ++l) {
+      const int area = stats.at<int>(l, cv::CC_STAT_AREA);
+      if (area < kMinBlobAreaPx2 || area < ball_area) continue;
+      ball_area = area;  // of equal ones the last, whose first pixel comes last
+      ball_x = centroids.at<double>(l, 0) + 0.5;
+      ball_y = centroids.at<double>(l, 1) + 0.5;
+    }
+    for (int l = 1, n = cv::connectedComponentsWithStats(blue, labels, stats, centroids, 8); l < n; ++l) {
+      const int area = stats.at<int>(l, cv::CC_STAT_AREA);
+      if (area < kMinBlobAreaPx2) continue;
+      goal_area += area;
+      goal_x += area * (centroids.at<double>(l, 0) + 0.5);
+      goal_min_x = std::min<double>(goal_min_x, stats.at<int>(l, cv::CC_STAT_LEFT));
+      goal_max_x = std::max<double>(goal_max_x, stats.at<int>(l, cv::CC_STAT_LEFT) + stats.at<int>(l, cv::CC_STAT_WIDTH));
+    }
+    const ImageFeatures f = detector.detect(image);
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    ASSERT_EQ(f.ball.area_px2, ball_area);
+    ASSERT_EQ(f.goal.area_px2, goal_area);
+    if (ball_area > 0) {
+      EXPECT_NEAR(f.ball.centroid_x_px, ball_x, 1e-9);
+      EXPECT_NEAR(f.ball.centroid_y_px, ball_y, 1e-9);
+    }
+    if (goal_area > 0) {
+      EXPECT_NEAR(f.goal.centroid_x_px, goal_x / goal_area, 1e-9);
+      EXPECT_EQ(f.goal.min_x_px, goal_min_x);
+      EXPECT_EQ(f.goal.max_x_px, goal_max_x);
+    }
+  }
 }
 
 BlobFeatures seen_at(double centroid_x_px) {
