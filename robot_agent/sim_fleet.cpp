@@ -72,7 +72,7 @@ class Fleet {
     const std::string prefix = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     slots_.reserve(std::size_t(o.count));
     for (int k = 0; k < o.count; ++k) {
-      slots_.emplace_back(fmt::format("{}-{}", prefix, k), o.robot);
+      slots_.emplace_back(fmt::format("{}-{}", prefix, k), o_.robot);
     }
     for (std::size_t i = 0; i < slots_.size(); ++i) by_id_[slots_[i].id] = i;
     if (!o.trace_path.empty()) open_trace();

@@ -34,17 +34,49 @@ nlohmann::json status(int domain, const fs::path& dir) {
   return nlohmann::json::parse(last_line(out), nullptr, false);
 }
 
+// One robot, so the table does not depend on how reports from several robots interleave
+// (that depends on timing, and so on the machine's load): the figure is the same every run.
 TEST(EndToEnd, LearnsToShootFromScratchOverDds) {
   const int domain = 101;
   const fs::path dir = temp_dir("learn");
   Process server(server_args(domain, dir / "vbrl.sqlite"), dir / "qserver.out");
-  const nlohmann::json learn = agent(domain, dir, "learn", {"--count", "4", "--episodes", "1500"});
+  const nlohmann::json learn = agent(domain, dir, "learn", {"--count", "1", "--episodes", "1500", "--seed", "1"});
   EXPECT_EQ(learn["episodes"], 1500);
   const nlohmann::json eval = agent(domain, dir, "eval", {"--eval", "--difficulty", "0", "--count", "8", "--episodes", "500", "--seed", "2026"});
   std::cout << "greedy success at d = 0 after 1500 learning episodes: " << eval["success_rate"] << "\n";
   EXPECT_EQ(eval["episodes"], 500);
   EXPECT_GE(eval["success_rate"].get<double>(), 0.70);
   EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(EndToEnd, RichLayoutLearnsAndItsStoreIsRefusedByAPaperServer) {
+  const int domain = 109;
+  const fs::path dir = temp_dir("rich");
+  const fs::path store = dir / "vbrl.sqlite";
+  {
+    std::vector<std::string> args = server_args(domain, store);
+    args.insert(args.end(), {"--preset", "rich"});
+    Process server(args, dir / "qserver1.out");
+    const nlohmann::json learn = agent(domain, dir, "learn", {"--count", "2", "--episodes", "300"});  // --states auto
+    EXPECT_EQ(learn["states"], "rich");
+    const nlohmann::json st = status(domain, dir);
+    EXPECT_EQ(st["learn_episodes"], 300);
+    EXPECT_EQ(st["rejected_total"], 0) << st.dump();  // every report in the server's layout
+    EXPECT_EQ(st["config"]["states"], "rich");
+    const fs::path policy = dir / "policy.out";
+    EXPECT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "policy", "--json", "--state", "ball(C,T) goal(C,F,Fo) rel(in)"}, policy, 30s), 0)
+        << read_file(policy);
+    EXPECT_EQ(nlohmann::json::parse(last_line(policy), nullptr, false)["label"], "ball(C,T) goal(C,F,Fo) rel(in)");
+    const fs::path table = dir / "table.out";
+    EXPECT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "table", "--json"}, table, 30s), 0) << read_file(table);
+    const nlohmann::json t = nlohmann::json::parse(last_line(table), nullptr, false);
+    EXPECT_EQ(t["layout"], "rich");
+    EXPECT_EQ(t["states"].size(), 4694u);
+    ASSERT_EQ(server.stop(), 0) << server.output();
+  }
+  Process paper(server_args(domain, store), dir / "qserver2.out");  // default preset: the paper's 319 states
+  EXPECT_EQ(paper.wait(30s), 1);
+  EXPECT_NE(paper.output().find("state layout 'rich'"), std::string::npos) << paper.output();
 }
 
 TEST(EndToEnd, RestartedServerResumesTableAndCurriculum) {
