@@ -10,9 +10,11 @@
 #      and a Table-1-like log of one successful noisy episode
 #   5. learning speed: episodes and wall time to 80% greedy success at d = 0
 #   6. presets side by side (qserver --preset, when it has one)
+#   7. the two beyond-the-paper tracks (presets beyond and rich) trained for longer, within the
+#      issue's 2-minute training budget, against the targets
 # --quick: fewer seeds, episodes and starts (about 5 minutes instead of about 25).
 #
-# Knobs (environment): PRESETS (default "paper beyond"; used when qserver --help lists
+# Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
 # --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
 # SEEDS, VBRL_DOMAIN_BASE (first DDS domain id, default 160; one id per server, 160..199).
 # Stores, traces, agent logs and the raw CSVs land in runs/reproduce-<time>/.
@@ -44,6 +46,7 @@ if [[ $mode == full ]]; then
   NOISE_LEVELS="0 0.1 0.2 0.3 0.4 0.5"
   NOISE_N=200 NOISE_N_D03=50                 # render mode is ~20x slower than geometric
   SPEED_CHUNK=250 SPEED_MAX=5000             # exp. 5: evaluate every SPEED_CHUNK episodes
+  BUDGET_CHECKPOINTS="5000 10000 15000"      # exp. 7: learning episodes, about 2 min of training
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -54,8 +57,10 @@ else
   NOISE_LEVELS="0 0.2 0.5"
   NOISE_N=100 NOISE_N_D03=20
   SPEED_CHUNK=250 SPEED_MAX=2000
+  BUDGET_CHECKPOINTS="3000 6000"
 fi
-PRESETS=${PRESETS:-"paper beyond"}
+BUDGET_PRESETS="beyond rich"
+PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
 run=runs/reproduce-$(date +%Y%m%d-%H%M%S)
@@ -297,6 +302,32 @@ for seed in "${seeds[@]}"; do
   echo "$row" >>"$exp5_csv"
   log "exp 5: seed $seed: $( ((reached)) && echo "80% at d = 0 after $trained episodes, $train_s s" || echo "80% not reached in $trained episodes")"
 done
+
+# ---- 7. the beyond-the-paper tracks with a longer training budget --------------------------------
+exp7_csv=$run/exp7.csv
+echo "preset,seed,episodes,train_s,d,success,goals,ball_out,robot_out,truncated" >"$exp7_csv"
+if ((have_presets)); then
+  for preset in $BUDGET_PRESETS; do
+    dir=$run/exp7/$preset
+    mkdir -p "$dir"
+    start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset "$preset"
+    trained=0 train_s=0
+    for target in $BUDGET_CHECKPOINTS; do
+      t0=$(now)
+      run_agent "$dir/train-$target.json" --episodes "$((target - trained))" --seed "$((seeds[0] * 100000 + target))"
+      t1=$(now)
+      train_s=$(add "$train_s" "$t0" "$t1")
+      trained=$target
+      for d in $D_LIST; do
+        f=$dir/eval-$target-d$d.json
+        evaluate "$d" "$FINAL_EVAL_N" "$f"
+        echo "$preset,${seeds[0]},$trained,$train_s,$d,$(json_num success_rate "$f"),$(json_num goals "$f"),$(json_num ball_out "$f"),$(json_num robot_out "$f"),$(json_num truncated "$f")" >>"$exp7_csv"
+      done
+      log "exp 7: $preset: $trained episodes, training $train_s s, d=1 success $(json_num success_rate "$dir/eval-$target-d1.json")"
+    done
+    stop_server
+  done
+fi
 
 # ---- RESULTS.md -----------------------------------------------------------------------------
 pct() { awk -v r="$1" 'BEGIN { printf "%.1f%%", 100 * r }'; }
@@ -548,6 +579,26 @@ cp "$figures"/*.png docs/figures/
       echo "$row $(final_time "$preset" "$curriculum" | FMT=sec stats) |"
     done
   done
+  echo
+  echo "## 7. Beyond the paper: the two tracks with a longer training budget"
+  echo
+  if ((have_presets)); then
+    echo "Presets $BUDGET_PRESETS, seed ${seeds[0]}, trained to $BUDGET_CHECKPOINTS learning episodes on one server each;"
+    echo "greedy success ($FINAL_EVAL_N starts per d) after each. Targets (issue 3): same 319 states (\`beyond\`):"
+    echo "95% at d = 0, 70% at d = 0.3, 30% at d = 1; richer states (\`rich\`): 70% at d = 1; each within 2 minutes"
+    echo "of training wall time. The outcome columns count the d = 1 evaluation's episodes that ended with the"
+    echo "ball out, the robot out, or the 60 s limit."
+    echo
+    echo "| preset | learning episodes | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 | d = 1: ball out / robot out / 60 s |"
+    echo "|---|---:|---:|---:|---:|---:|---:|---|"
+    awk -F, 'NR > 1 { key = $1 "," $3; if (!(key in t)) { order[++n] = key; t[key] = $4 }
+                      s[key, $5] = $6; if ($5 == 1) out[key] = $8 " / " $9 " / " $10 }
+      END { for (i = 1; i <= n; i++) { k = order[i]; split(k, kk, ",")
+              printf "| %s | %s | %.1f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %s |\n", kk[1], kk[2], t[k],
+                100 * s[k, 0], 100 * s[k, 0.3], 100 * s[k, 0.6], 100 * s[k, 1], out[k] } }' "$exp7_csv"
+  else
+    echo "No \`--preset\` in this qserver: nothing to compare."
+  fi
 } >"$results"
 
 log "done in ${SECONDS} s: $results, docs/figures/"
