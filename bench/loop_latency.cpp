@@ -42,18 +42,20 @@ class LatencyClient {
   explicit LatencyClient(const LatencyOptions& o)
       : o_(o),
         agent_id_(fmt::format("bench-latency-{}", ::getpid())),
-        agent_(agent_id_, o.actions_per_episode, 1),
+        partition_(topics::process_reply_partition()),
+        agent_(agent_id_, o.actions_per_episode, 1, partition_),
         participant_(o.domain),
         state_writer_(participant_, topics::kState, topics::control_loop_qos()),
         action_reader_(participant_, topics::kAction, topics::control_loop_qos(),
-                       [this](const vbrl_msg_ActionCommand& a) { on_action(a); }) {
+                       [this](const vbrl_msg_ActionCommand& a) { on_action(a); }, partition_) {
     rtts_us_.reserve(std::size_t(o.samples));
   }
 
   // Round-trip times of the timed exchanges, microseconds, in the order they happened.
   std::vector<double> run() {
     const auto timeout = std::chrono::milliseconds(long(o_.connect_timeout_s * 1000));
-    if (!dds::wait_for_match(state_writer_, 1, timeout) || !dds::wait_for_match(action_reader_, 1, timeout)) {
+    // The server opens the reply partition on the first report: only the report side can be waited for.
+    if (!dds::wait_for_match(state_writer_, 1, timeout)) {
       throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
     }
     std::unique_lock lock(mutex_);
@@ -88,6 +90,7 @@ class LatencyClient {
 
   LatencyOptions o_;
   std::string agent_id_;
+  std::string partition_;  // reply partition of this process
   std::mutex mutex_;  // guards everything below against the listener
   std::condition_variable finished_;
   ProtocolAgent agent_;

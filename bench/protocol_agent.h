@@ -17,9 +17,12 @@ namespace vbrl::bench {
 
 class ProtocolAgent {
  public:
-  ProtocolAgent(const std::string& agent_id, int actions_per_episode, std::uint64_t seed)
+  // reply_partition: where the server is to publish this agent's actions (the process's
+  // own partition, topics::process_reply_partition(); "" = the default partition).
+  ProtocolAgent(const std::string& agent_id, int actions_per_episode, std::uint64_t seed, const std::string& reply_partition = {})
       : actions_per_episode_(actions_per_episode), rng_(seed) {
     dds::copy_string(report_.agent_id, agent_id);
+    dds::copy_string(report_.reply_partition, reply_partition);
     report_.mode = vbrl_msg_MODE_EVAL;
   }
 

@@ -49,16 +49,20 @@ class ScaleClient {
   explicit ScaleClient(const ScaleOptions& o)
       : o_(o),
         prefix_((o.id_prefix.empty() ? fmt::format("bench-scale-{}", ::getpid()) : o.id_prefix) + "-"),
+        partition_(topics::process_reply_partition()),
         participant_(o.domain),
         state_writer_(participant_, topics::kState, topics::control_loop_qos()) {
-    for (int k = 0; k < o.agents; ++k) slots_.emplace_back(ProtocolAgent(prefix_ + std::to_string(k), o.actions_per_episode, 1000 + k));
+    for (int k = 0; k < o.agents; ++k) slots_.emplace_back(ProtocolAgent(prefix_ + std::to_string(k), o.actions_per_episode, 1000 + k, partition_));
     action_reader_ = std::make_unique<dds::Reader<vbrl_msg_ActionCommand>>(
-        participant_, topics::kAction, topics::control_loop_qos(), [this](const vbrl_msg_ActionCommand& a) { on_action(a); });
+        participant_, topics::kAction, topics::control_loop_qos(), [this](const vbrl_msg_ActionCommand& a) { on_action(a); },
+        partition_);
   }
 
   void run() {
     const auto timeout = std::chrono::milliseconds(long(o_.connect_timeout_s * 1000));
-    if (!dds::wait_for_match(state_writer_, 1, timeout) || !dds::wait_for_match(*action_reader_, 1, timeout)) {
+    // The server opens this process's reply partition on its first report, so only the
+    // report side can be waited for here.
+    if (!dds::wait_for_match(state_writer_, 1, timeout)) {
       throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
     }
     set_window();
@@ -95,8 +99,8 @@ class ScaleClient {
     state_writer_.write(r);
   }
 
-  // Index k of "<prefix>-<k>", or -1 for another process's agent (every client reads every
-  // agent's actions: the action topic is not partitioned per client).
+  // Index k of "<prefix>-<k>", or -1 for an id that is not ours (none should arrive: the
+  // actions come in this process's own reply partition).
   int slot_of(const char* agent_id) const {
     const std::string_view id(agent_id, strnlen(agent_id, sizeof(vbrl_msg_ActionCommand{}.agent_id)));
     if (!id.starts_with(prefix_)) return -1;
@@ -124,6 +128,7 @@ class ScaleClient {
 
   ScaleOptions o_;
   std::string prefix_;  // "<prefix>-"
+  std::string partition_;  // reply partition of this process
   std::mutex mutex_;    // guards the slots and counters against the listener
   std::vector<Slot> slots_;
   Clock::time_point window_begin_, window_end_;

@@ -29,6 +29,20 @@ Participant::Participant(dds_domainid_t domain) {
   participant_ = Entity(check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant"));
 }
 
+Entity make_publisher(const Participant& p, const std::string& partition) {
+  if (partition.empty()) return Entity();
+  Qos q;
+  q.partition(partition);
+  return Entity(check(dds_create_publisher(p.get(), q.get(), nullptr), "dds_create_publisher"));
+}
+
+Entity make_subscriber(const Participant& p, const std::string& partition) {
+  if (partition.empty()) return Entity();
+  Qos q;
+  q.partition(partition);
+  return Entity(check(dds_create_subscriber(p.get(), q.get(), nullptr), "dds_create_subscriber"));
+}
+
 WaitSet::WaitSet(const Participant& p)
     : waitset_(check(dds_create_waitset(p.get()), "dds_create_waitset")),
       guard_(check(dds_create_guardcondition(p.get()), "dds_create_guardcondition")) {

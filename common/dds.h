@@ -90,6 +90,7 @@ class Qos {
   Qos& reliable() { dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1)); return *this; }
   Qos& keep_last(int depth) { dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth); return *this; }
   Qos& transient_local() { dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL); return *this; }
+  Qos& partition(const std::string& name) { dds_qset_partition1(qos_, name.c_str()); return *this; }
 
  private:
   dds_qos_t* qos_;
@@ -102,13 +103,25 @@ Entity make_topic(const Participant& p, const char* name, const Qos& qos) {
   return Entity(t);
 }
 
+// A publisher (partition non-empty) or a subscriber in one DDS partition; 0 (the
+// participant's implicit one, the default partition "") when partition is empty.
+Entity make_publisher(const Participant& p, const std::string& partition);
+Entity make_subscriber(const Participant& p, const std::string& partition);
+
 template <typename T>
 class Writer {
  public:
-  Writer(const Participant& p, const char* topic_name, const Qos& qos)
+  // partition: the DDS partition to publish in; empty = the default partition.
+  Writer(const Participant& p, const char* topic_name, const Qos& qos, const std::string& partition = {})
       : topic_(make_topic<T>(p, topic_name, qos)),
-        writer_(check(dds_create_writer(p.get(), topic_.get(), qos.get(), nullptr), "dds_create_writer")) {}
+        publisher_(make_publisher(p, partition)),
+        writer_(check(dds_create_writer(publisher_.get() ? publisher_.get() : p.get(), topic_.get(), qos.get(), nullptr),
+                      "dds_create_writer")) {}
   void write(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
+  // Sends what write() queued when the domain batches writes (Internal/WriteBatch in the
+  // loopback config, see deploy/cyclonedds-loopback.xml): with batching on, a write is only
+  // on the wire after the next flush. Cheap when nothing is queued.
+  void flush() const { dds_write_flush(writer_.get()); }
   // Readers currently matched (used to wait for discovery before the first write).
   std::uint32_t matched() const {
     dds_publication_matched_status_t st{};
@@ -119,6 +132,7 @@ class Writer {
 
  private:
   Entity topic_;
+  Entity publisher_;
   Entity writer_;
 };
 
@@ -130,14 +144,17 @@ class Reader {
  public:
   using Handler = std::function<void(const T&)>;
 
-  Reader(const Participant& p, const char* topic_name, const Qos& qos, Handler on_sample = {})
-      : topic_(make_topic<T>(p, topic_name, qos)), handler_(std::move(on_sample)) {
+  // partition: the DDS partition to subscribe in; empty = the default partition.
+  Reader(const Participant& p, const char* topic_name, const Qos& qos, Handler on_sample = {},
+         const std::string& partition = {})
+      : topic_(make_topic<T>(p, topic_name, qos)), subscriber_(make_subscriber(p, partition)), handler_(std::move(on_sample)) {
     dds_listener_t* listener = nullptr;
     if (handler_) {
       listener = dds_create_listener(this);
       dds_lset_data_available(listener, &Reader::on_data_available);
     }
-    reader_ = Entity(check(dds_create_reader(p.get(), topic_.get(), qos.get(), listener), "dds_create_reader"));
+    reader_ = Entity(check(dds_create_reader(subscriber_.get() ? subscriber_.get() : p.get(), topic_.get(), qos.get(), listener),
+                           "dds_create_reader"));
     if (listener) dds_delete_listener(listener);
   }
   Reader(const Reader&) = delete;
@@ -176,6 +193,7 @@ class Reader {
     self->take_each(self->handler_);
   }
   Entity topic_;
+  Entity subscriber_;
   Handler handler_;
   Entity reader_;
 };

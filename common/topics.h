@@ -4,12 +4,18 @@
 // agent, server or qctl.
 #pragma once
 
+#include <unistd.h>
+
+#include <string>
+#include <string_view>
+
 #include "dds.h"
 
 namespace vbrl::topics {
 
 inline constexpr const char* kState = "vbrl/state";                       // agent -> server
-inline constexpr const char* kAction = "vbrl/action";                     // server -> agent
+inline constexpr const char* kAction = "vbrl/action";                     // server -> agent,
+                                                                          // in the report's reply partition
 inline constexpr const char* kMissionRequest = "vbrl/mission_request";    // agent -> server
 inline constexpr const char* kMission = "vbrl/mission";                   // server -> agent
 inline constexpr const char* kControlRequest = "vbrl/control_request";    // client -> server
@@ -25,6 +31,32 @@ inline dds::Qos control_loop_qos() {
   dds::Qos q;
   q.reliable().keep_last(8);
   return q;
+}
+
+// Reply partitions. An ActionCommand is published only in the DDS partition named by the
+// StateReport.reply_partition it answers, and every agent process subscribes to vbrl/action
+// in its own partition, so each process receives its own agents' actions and nothing else:
+// on one topic every client process would read every action and the server would send each
+// action once per client process (that fan-out cost 4x the sendmsg calls with 4 processes).
+// An empty reply_partition means the default partition "". The server keeps one publisher +
+// writer per partition, created on the first report that names it, at most
+// kMaxReplyPartitions at a time (qserver --max-reply-partitions); a writer nobody reads any
+// more is dropped. The name must not contain the partition wildcards * ? [ ] \.
+inline constexpr int kMaxReplyPartitions = 256;
+// The partition of this process: "vbrl-<host>-<pid>", within the IDL's string<63>.
+inline std::string process_reply_partition() {
+  char host[64] = {0};
+  gethostname(host, sizeof host - 1);
+  std::string h(host);
+  if (h.size() > 40) h.resize(40);
+  for (char& c : h) {
+    if (c == '*' || c == '?' || c == '[' || c == ']' || c == '\\') c = '_';
+  }
+  return "vbrl-" + h + "-" + std::to_string(::getpid());
+}
+// True when name can be a reply partition (no wildcard characters).
+inline bool valid_reply_partition(std::string_view name) {
+  return name.find_first_of("*?[]\\") == std::string_view::npos;
 }
 
 // Control requests / replies: reliable (a request must not vanish) and keep-last 16 per

@@ -15,6 +15,8 @@
 # 150 .. 159) with the loopback-only configuration, and is stopped on exit. Takes ~5 minutes.
 # Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
 # default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning]` runs only the named
+# sections (default: all five); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -22,6 +24,13 @@ SECONDS=0
 domain0=${VBRL_BENCH_DOMAIN:-150}
 scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
+all_sections=(vision sim loop scale learning)
+sections=("$@")
+((${#sections[@]})) || sections=("${all_sections[@]}")
+for s in "${sections[@]}"; do
+  [[ " ${all_sections[*]} " == *" $s "* ]] || { echo "bench: unknown section '$s' (sections: ${all_sections[*]})" >&2; exit 2; }
+done
+want() { [[ " ${sections[*]} " == *" $1 "* ]]; }
 # vbrl binaries fall back to deploy/cyclonedds-loopback.xml when this is unset; ddsperf is
 # given that file explicitly. Nothing leaves the host.
 unset CYCLONEDDS_URI
@@ -91,12 +100,17 @@ status_kb() {  # field pid: VmRSS / VmHWM of a live process, kB
 }
 
 # ---- 1. vision, 2. simulator -----------------------------------------------------------------
+if want vision; then
 echo "bench: vision (render, detect, straightforward OpenCV, geometric)"
 "$bin/bench_vision" --benchmark_min_time=0.5 --rows "$rows" >"$work/vision.txt" 2>&1 || { cat "$work/vision.txt" >&2; exit 1; }
+fi
+if want sim; then
 echo "bench: simulator (primitives per second)"
 "$bin/bench_sim" --benchmark_min_time=2 --rows "$rows" >"$work/sim.txt" 2>&1 || { cat "$work/sim.txt" >&2; exit 1; }
+fi
 
 # ---- 3. control-loop latency, against ddsperf ---------------------------------------------------
+if want loop; then
 echo "bench: control loop round trip (loop_latency vs ddsperf ping/pong)"
 start_server "$domain0" loop
 "$bin/loop_latency" --domain "$domain0" --samples 20000 --warmup 2000 --rows "$rows" >"$work/loop.txt" 2>&1 ||
@@ -138,12 +152,16 @@ row loop.ddsperf_rtt_p99_us "$dp_p99" us "same run"
 row loop.ddsperf_rtt_mean_us "$dp_mean" us "same run"
 vbrl_p50=$(awk -F'\t' '$1 == "loop.vbrl_rtt_p50_us" { print $2 }' "$rows")
 row loop.vbrl_over_ddsperf_p50 "$(calc "$vbrl_p50 / $dp_p50")" ratio "target <= 1.5"
+fi
 
 # ---- 4. scale: agents x processes ------------------------------------------------------------
+if want scale; then
 # points "processes x agents per process", each on a fresh server and its own domain; the
-# last one repeats 64 agents in one process: every client process reads every agent's
-# actions (vbrl/action is one topic, not partitioned), so the server sends each action once
-# per client process, and that point shows what the fan-out costs.
+# last one repeats 64 agents in one process. Each client process has its own reply partition
+# (docs/PROTOCOL.md), so the server sends each action once, to the process that owns the
+# agent, whatever the number of processes; before reply partitions every process read every
+# action and the 4-process points paid a 4x fan-out (4 sendmsg per answer). The last point
+# shows what remains of the difference between one process and several.
 points=("1 1" "1 4" "2 8" "4 16" "4 64" "1 64")
 rss_first="" agents_first=""
 for i in "${!points[@]}"; do
@@ -184,8 +202,10 @@ for i in "${!points[@]}"; do
 done
 row scale.server_rss_delta_kb_per_agent "$(calc "($rss_last - $rss_first) / ($agents_last - $agents_first)")" kB/agent \
   "(VmRSS at $agents_last agents - at $agents_first) / $((agents_last - agents_first)), fresh server per point"
+fi
 
 # ---- 5. learning: episodes and wall time to 80% greedy success at d = 0 ---------------------------
+if want learning; then
 echo "bench: learning until greedy success at d = 0 reaches 80% (limit ${learn_max_s} s of training)"
 learn_domain=$((domain0 + 9))
 start_server "$learn_domain" learn
@@ -216,6 +236,7 @@ for d in 0.3 0.6 1; do
   row "learning.success_d$d" "$(json_field success_rate "$line")" rate "greedy, 500 starts, seed 2026, same table"
 done
 stop_server
+fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------
 echo

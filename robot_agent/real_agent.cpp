@@ -55,10 +55,12 @@ class RealAgent {
         motors_(o.motors),
         participant_(o.domain),
         state_writer_(participant_, vbrl::topics::kState, vbrl::topics::control_loop_qos()),
-        action_reader_(participant_, vbrl::topics::kAction, vbrl::topics::control_loop_qos()),
+        action_reader_(participant_, vbrl::topics::kAction, vbrl::topics::control_loop_qos(), {},
+                       vbrl::topics::process_reply_partition()),
         waitset_(participant_) {
     waitset_.attach_reader(action_reader_.get());
     vbrl::dds::copy_string(report_.agent_id, o.agent_id);
+    vbrl::dds::copy_string(report_.reply_partition, vbrl::topics::process_reply_partition());
     report_.episode = 1;
     report_.mode = vbrl_msg_MODE_EVAL;
     const double source_fps = camera_.fps() > 0 ? camera_.fps() : 30.0;
@@ -66,7 +68,8 @@ class RealAgent {
   }
 
   Summary run() {
-    if (!vbrl::dds::wait_for_match(state_writer_, 1, 20s) || !vbrl::dds::wait_for_match(action_reader_, 1, 20s)) {
+    // Only the report side: the server opens this process's reply partition on the first report.
+    if (!vbrl::dds::wait_for_match(state_writer_, 1, 20s)) {
       throw std::runtime_error("no qserver found on DDS domain " + std::to_string(o_.domain));
     }
     const auto began = Clock::now();

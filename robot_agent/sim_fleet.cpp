@@ -59,10 +59,11 @@ class Fleet {
   Fleet(const FleetOptions& o)
       : o_(o),
         starts_(evaluation_starts(o)),
+        partition_(topics::process_reply_partition()),
         participant_(o.domain),
         state_writer_(participant_, topics::kState, topics::control_loop_qos()),
         mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
-        action_reader_(participant_, topics::kAction, topics::control_loop_qos()),
+        action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
         mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
         waitset_(participant_) {
     waitset_.attach_reader(action_reader_.get());
@@ -95,10 +96,12 @@ class Fleet {
   }
 
  private:
-  // Wait until qserver's readers and writers have matched ours, so nothing is lost.
+  // Wait until qserver's readers and writers have matched ours, so nothing is lost. The
+  // action reader is not waited for: the server opens this process's reply partition on
+  // its first report.
   void connect() {
     const auto timeout = std::chrono::milliseconds(long(o_.connect_timeout_s * 1000));
-    const bool ok = dds::wait_for_match(state_writer_, 1, timeout) && dds::wait_for_match(action_reader_, 1, timeout) &&
+    const bool ok = dds::wait_for_match(state_writer_, 1, timeout) &&
                     (o_.eval || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
     if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
   }
@@ -147,6 +150,7 @@ class Fleet {
   void begin(Slot& s, const StartConfig& start, long long index) {
     s.report = {};
     dds::copy_string(s.report.agent_id, s.id);
+    dds::copy_string(s.report.reply_partition, partition_);
     s.report.episode = s.episode;
     s.report.seq = 0;
     s.report.state = static_cast<std::int16_t>(s.robot.begin_episode(start, noise_seed(o_.seed, index)));
@@ -222,6 +226,7 @@ class Fleet {
 
   FleetOptions o_;
   std::vector<StartConfig> starts_;
+  std::string partition_;  // this process's reply partition: the server answers our reports there
   dds::Participant participant_;
   dds::Writer<vbrl_msg_StateReport> state_writer_;
   dds::Writer<vbrl_msg_MissionRequest> mission_writer_;

@@ -107,6 +107,8 @@ class Learner {
   std::uint64_t eval_goals() const { return eval_goals_; }
   std::uint64_t updates() const { return updates_; }
   std::uint64_t rejected_total() const;
+  // Counts a report the server refused before it reached on_state (qctl status: rejected).
+  void note_rejected(const std::string& why) { ++rejected_[why]; }
   std::size_t agent_count() const { return agents_.size(); }
 
  private:

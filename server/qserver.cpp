@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
   app.add_option("--stage-window", config.curriculum.window, "episodes judged before a stage can advance")->check(CLI::PositiveNumber);
   app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--max-reply-partitions", options.max_reply_partitions,
+                 "most reply partitions (agent processes) answered at once; one action writer each")
+      ->check(CLI::Range(1, 4096));
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   apply_preset(preset, app, config);

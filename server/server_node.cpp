@@ -59,9 +59,21 @@ ServerNode::~ServerNode() {
 }
 
 void ServerNode::on_state(const vbrl_msg_StateReport& m) {
+  std::lock_guard lock(mutex_);
+  // Route first: a report whose answer cannot be delivered must not change the table.
+  const char* why = nullptr;
+  dds::Writer<vbrl_msg_ActionCommand>* writer =
+      action_writer_for(std::string_view(m.reply_partition, strnlen(m.reply_partition, sizeof m.reply_partition)), &why);
+  if (!writer) {
+    learner_.note_rejected(why);
+    if (is_power_of_two(++route_refused_)) {
+      spdlog::warn("refused report from '{}' ep {} seq {}: {} ({} refused so far)", from_wire(m.agent_id), m.episode, m.seq, why,
+                   route_refused_);
+    }
+    return;
+  }
   StateMsg s{from_wire(m.agent_id), m.episode, m.seq, m.state, m.reward, m.terminated, m.truncated,
              m.capped, m.primitives, m.mode};
-  std::lock_guard lock(mutex_);
   const Answer a = learner_.on_state(s);
   if (!a.rejected.empty()) {
     const std::uint64_t n = learner_.rejected_total();
@@ -74,7 +86,42 @@ void ServerNode::on_state(const vbrl_msg_StateReport& m) {
   cmd.episode = m.episode;
   cmd.seq = m.seq;
   cmd.action = static_cast<std::uint8_t>(*a.action);
-  action_writer_.write(cmd);
+  writer->write(cmd);
+}
+
+dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_view partition, const char** why) {
+  if (partition.empty()) return &action_writer_;
+  const auto now = std::chrono::steady_clock::now();
+  if (const auto it = routes_.find(partition); it != routes_.end()) {
+    it->second.last_used = now;
+    return it->second.writer.get();
+  }
+  if (partition.size() >= sizeof(vbrl_msg_StateReport{}.reply_partition) || !topics::valid_reply_partition(partition)) {
+    *why = "bad reply partition";
+    return nullptr;
+  }
+  if (routes_.size() >= std::size_t(options_.max_reply_partitions)) prune_routes_locked(1.0);
+  if (routes_.size() >= std::size_t(options_.max_reply_partitions)) {
+    *why = "reply partition limit reached";
+    if (is_power_of_two(route_refused_ + 1)) {
+      spdlog::error("reply partition limit reached: {} partitions have live readers, '{}' refused (qserver --max-reply-partitions)",
+                    routes_.size(), partition);
+    }
+    return nullptr;
+  }
+  const std::string name(partition);
+  auto writer = std::make_unique<dds::Writer<vbrl_msg_ActionCommand>>(participant_, topics::kAction, topics::control_loop_qos(), name);
+  auto* w = writer.get();
+  routes_.emplace(name, ReplyRoute{std::move(writer), now});
+  spdlog::debug("reply partition '{}' opened ({} open)", name, routes_.size());
+  return w;
+}
+
+void ServerNode::prune_routes_locked(double idle_s) {
+  const auto now = std::chrono::steady_clock::now();
+  std::erase_if(routes_, [&](const auto& kv) {
+    return kv.second.writer->matched() == 0 && std::chrono::duration<double>(now - kv.second.last_used).count() >= idle_s;
+  });
 }
 
 void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
@@ -188,6 +235,7 @@ void ServerNode::tick(bool final) {
   std::lock_guard lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
+  prune_routes_locked(10.0);
   const auto finished = learner_.drain_finished();
   if (!finished.empty()) store_.append_episodes(finished);
   publish_status_locked();
@@ -202,10 +250,10 @@ std::string ServerNode::progress_line() {
   const std::uint64_t eps = learner_.learn_episodes(), goals = learner_.learn_goals();
   return fmt::format(
       "learning episodes {} goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
-      "eval episodes {} goals {} | agents {} updates {} rejected {}",
+      "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {}",
       eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage(), c.stage_count() - 1, c.difficulty(),
       100.0 * c.window_success(), learner_.epsilon(), learner_.eval_episodes(), learner_.eval_goals(),
-      learner_.agent_count(), learner_.updates(), learner_.rejected_total() + bad_wire_);
+      learner_.agent_count(), routes_.size(), learner_.updates(), learner_.rejected_total() + bad_wire_);
 }
 
 }  // namespace vbrl

@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 
 #include "dds.h"
 #include "learner.h"
@@ -23,6 +25,7 @@ struct ServerOptions {
   std::string store_path = "vbrl.sqlite";
   double progress_period_s = 5.0;     // progress line and status sample
   double checkpoint_period_s = 10.0;  // table + curriculum to the store
+  int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
 };
 
 class ServerNode {
@@ -42,6 +45,20 @@ class ServerNode {
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
   void save_checkpoint_locked();
   void publish_status_locked();
+  // The action writer of a reply partition ("" = the default one), created on first use;
+  // nullptr (and *why set) when the name is invalid or the partition limit is reached.
+  dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, const char** why);
+  // Drops reply-partition writers no reader has matched for idle_s (their process is gone).
+  void prune_routes_locked(double idle_s);
+
+  struct StringHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  struct ReplyRoute {
+    std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>> writer;
+    std::chrono::steady_clock::time_point last_used;
+  };
 
   ServerOptions options_;
   std::mutex mutex_;  // guards learner_, store_ and the counters below
@@ -51,9 +68,11 @@ class ServerNode {
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_checkpoint_;
   std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
+  std::uint64_t route_refused_ = 0;  // reports refused: bad reply partition or too many
 
   dds::Participant participant_;
-  dds::Writer<vbrl_msg_ActionCommand> action_writer_;
+  dds::Writer<vbrl_msg_ActionCommand> action_writer_;  // default partition (empty reply_partition)
+  std::unordered_map<std::string, ReplyRoute, StringHash, std::equal_to<>> routes_;  // reply partition -> writer
   dds::Writer<vbrl_msg_Mission> mission_writer_;
   dds::Writer<vbrl_msg_ControlReply> reply_writer_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;

@@ -4,6 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include "dds.h"
 #include "process.h"
 #include "topics.h"
@@ -122,6 +127,66 @@ TEST(EndToEnd, MalformedMessagesAreCountedAndNeverTouchTheTable) {
   EXPECT_NE(read_file(bad_policy).find("unknown state"), std::string::npos);
   EXPECT_NE(run({bin("qctl"), "--domain", std::to_string(domain), "load", (dir / "missing.sqlite").string()}, dir / "bad_load.out", 30s), 0);
   EXPECT_EQ(status(domain, dir)["table_hash"], before["table_hash"]);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Each agent process names a reply partition in its reports; the server answers in that
+// partition only, so a reader in another partition (or in the default one) sees nothing of
+// it. --max-reply-partitions bounds the writers; a report past the bound is refused,
+// counted, and not learned from.
+TEST(EndToEnd, ActionsGoOnlyToTheReportsReplyPartition) {
+  const int domain = 109;
+  const fs::path dir = temp_dir("partitions");
+  auto args = server_args(domain, dir / "vbrl.sqlite");
+  args.insert(args.end(), {"--max-reply-partitions", "1"});
+  Process server(args, dir / "qserver.out");
+
+  dds::Participant p(domain);
+  std::mutex mutex;
+  std::vector<std::string> got_a, got_b, got_default;
+  auto collect = [&](std::vector<std::string>& into) {
+    return [&mutex, &into](const vbrl_msg_ActionCommand& a) {
+      std::lock_guard lock(mutex);
+      into.emplace_back(a.agent_id);
+    };
+  };
+  dds::Reader<vbrl_msg_ActionCommand> in_a(p, topics::kAction, topics::control_loop_qos(), collect(got_a), "test-part-a");
+  dds::Reader<vbrl_msg_ActionCommand> in_b(p, topics::kAction, topics::control_loop_qos(), collect(got_b), "test-part-b");
+  dds::Reader<vbrl_msg_ActionCommand> in_default(p, topics::kAction, topics::control_loop_qos(), collect(got_default));
+  dds::Writer<vbrl_msg_StateReport> w(p, topics::kState, topics::control_loop_qos());
+  ASSERT_TRUE(dds::wait_for_match(w, 1, 10s));
+  auto send = [&](const char* id, const char* partition) {
+    vbrl_msg_StateReport m{};
+    dds::copy_string(m.agent_id, id);
+    dds::copy_string(m.reply_partition, partition);
+    m.episode = 1;
+    m.state = 10;
+    m.mode = vbrl_msg_MODE_EVAL;
+    w.write(m);
+  };
+  auto count = [&](const std::vector<std::string>& v) {
+    std::lock_guard lock(mutex);
+    return v.size();
+  };
+  send("agent-a", "test-part-a");
+  // The partition's writer is created on this first report; its reader may match a little later.
+  for (int i = 0; i < 100 && count(got_a) == 0; ++i) std::this_thread::sleep_for(50ms);
+  send("agent-d", "");           // the default partition still works
+  send("agent-b", "test-part-b");  // a second partition: over the limit of 1
+  send("agent-w", "test-*");       // a wildcard is no partition name
+  for (int i = 0; i < 100 && count(got_default) == 0; ++i) std::this_thread::sleep_for(50ms);
+  std::this_thread::sleep_for(300ms);
+
+  {
+    std::lock_guard lock(mutex);
+    EXPECT_EQ(got_a, std::vector<std::string>{"agent-a"});
+    EXPECT_EQ(got_default, std::vector<std::string>{"agent-d"});
+    EXPECT_TRUE(got_b.empty());
+  }
+  const nlohmann::json st = status(domain, dir);
+  EXPECT_EQ(st["rejected"]["reply partition limit reached"], 1) << st.dump();
+  EXPECT_EQ(st["rejected"]["bad reply partition"], 1) << st.dump();
+  EXPECT_EQ(st["agents"], 2) << st.dump();  // agent-b and agent-w never reached the learner
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
