@@ -117,10 +117,17 @@ class Writer {
         publisher_(make_publisher(p, partition)),
         writer_(check(dds_create_writer(publisher_.get() ? publisher_.get() : p.get(), topic_.get(), qos.get(), nullptr),
                       "dds_create_writer")) {}
-  void write(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
-  // Sends what write() queued when the domain batches writes (Internal/WriteBatch in the
-  // loopback config, see deploy/cyclonedds-loopback.xml): with batching on, a write is only
-  // on the wire after the next flush. Cheap when nothing is queued.
+  // Writes and sends at once, whether or not the domain batches writes.
+  void write(const T& sample) const {
+    write_batched(sample);
+    flush();
+  }
+  // Writes without sending when the domain batches writes (Internal/WriteBatch, on in the
+  // loopback config deploy/cyclonedds-loopback.xml): the sample is only on the wire after
+  // the next flush(), together with every other one written since, in as few packets as
+  // fit. Without batching this is write(). A caller that writes a burst (one per sample
+  // taken) uses this and flushes once at the end of the burst.
+  void write_batched(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
   void flush() const { dds_write_flush(writer_.get()); }
   // Readers currently matched (used to wait for discovery before the first write).
   std::uint32_t matched() const {

@@ -17,5 +17,11 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- Writes are queued per writer until dds_write_flush: vbrl's Writer::write flushes
+           at once, write_batched + flush sends a burst (qserver's answers to one agent
+           process, a fleet's reports) in one packet instead of one sendmsg per sample. -->
+      <WriteBatch>true</WriteBatch>
+    </Internal>
   </Domain>
 </CycloneDDS>

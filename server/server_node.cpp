@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace vbrl {
@@ -41,8 +42,10 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
     spdlog::info("new store {}", store_.path());
   }
   spdlog::info("config {}", to_json(config).dump());
-  state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
-      participant_, topics::kState, topics::control_loop_qos(), [this](const auto& m) { on_state(m); });
+  state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(participant_, topics::kState, topics::control_loop_qos());
+  state_waitset_ = std::make_unique<dds::WaitSet>(participant_);
+  state_waitset_->attach_reader(state_reader_->get());
+  state_thread_ = std::thread([this] { state_loop(); });
   mission_reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
       participant_, topics::kMissionRequest, topics::control_loop_qos(), [this](const auto& m) { on_mission_request(m); });
   control_reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
@@ -52,14 +55,34 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
 }
 
 ServerNode::~ServerNode() {
-  // Stop the listeners before the learner and store go away.
+  // Stop the state thread and the listeners before the learner and store go away.
+  stopping_ = true;
+  state_waitset_->wake();
+  state_thread_.join();
   control_reader_.reset();
   mission_reader_.reset();
   state_reader_.reset();
 }
 
-void ServerNode::on_state(const vbrl_msg_StateReport& m) {
-  std::lock_guard lock(mutex_);
+void ServerNode::state_loop() {
+  while (!stopping_) {
+    state_waitset_->wait(std::chrono::milliseconds(200));
+    std::lock_guard lock(mutex_);
+    drain_states_locked();
+  }
+}
+
+void ServerNode::drain_states_locked() {
+  try {
+    state_reader_->take_each([this](const vbrl_msg_StateReport& m) { on_state_locked(m); });
+  } catch (const std::exception& e) {
+    spdlog::error("state reports: {}", e.what());
+  }
+  for (const auto* w : unflushed_) w->flush();
+  unflushed_.clear();
+}
+
+void ServerNode::on_state_locked(const vbrl_msg_StateReport& m) {
   // Route first: a report whose answer cannot be delivered must not change the table.
   const char* why = nullptr;
   dds::Writer<vbrl_msg_ActionCommand>* writer =
@@ -86,7 +109,8 @@ void ServerNode::on_state(const vbrl_msg_StateReport& m) {
   cmd.episode = m.episode;
   cmd.seq = m.seq;
   cmd.action = static_cast<std::uint8_t>(*a.action);
-  writer->write(cmd);
+  writer->write_batched(cmd);
+  if (std::find(unflushed_.begin(), unflushed_.end(), writer) == unflushed_.end()) unflushed_.push_back(writer);
 }
 
 dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_view partition, const char** why) {
@@ -126,6 +150,10 @@ void ServerNode::prune_routes_locked(double idle_s) {
 
 void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
   std::lock_guard lock(mutex_);
+  // An agent sends its terminal report before the next mission request, and Cyclone stores
+  // them in that order; answer any report still waiting for the state thread first, so the
+  // mission is drawn from the curriculum that report updated (as when both were listeners).
+  drain_states_locked();
   std::string why;
   const auto mission = learner_.on_mission_request(from_wire(m.agent_id), m.episode, &why);
   if (!mission) {
@@ -163,6 +191,7 @@ void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::str
 
 void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
   std::lock_guard lock(mutex_);
+  drain_states_locked();  // a request sees every report that arrived before it
   const QValues& q = learner_.table().values();
   try {
     switch (m.kind) {

@@ -1,17 +1,24 @@
 // server_node.h: qserver's DDS side. It owns the participant, one reader and writer per
-// topic of common/topics.h, the Learner and the Store, and wires them together: listeners
-// (on Cyclone's receive thread) hand each message to the Learner under one mutex and write
-// the answer; the main thread calls tick() every progress period to publish status, log
-// progress, append finished episodes and checkpoint the table.
+// topic of common/topics.h (and one action writer per reply partition), the Learner and
+// the Store, and wires them together. State reports, the hot path, are taken by a thread of
+// their own in bursts (everything that arrived while the last burst was answered): each
+// goes to the Learner under one mutex and its action is written batched; at the end of the
+// burst every writer written to is flushed once, so the answers to one agent process leave
+// in as few packets as fit. Mission and control requests are handled by listeners (on
+// Cyclone's receive thread). The main thread calls tick() every progress period to publish
+// status, log progress, append finished episodes and checkpoint the table.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <unordered_map>
+#include <vector>
 
 #include "dds.h"
 #include "learner.h"
@@ -39,7 +46,9 @@ class ServerNode {
   std::string progress_line();
 
  private:
-  void on_state(const vbrl_msg_StateReport& m);
+  void state_loop();  // the state thread: wait, take a burst, answer it, flush
+  void on_state_locked(const vbrl_msg_StateReport& m);
+  void drain_states_locked();  // takes and answers every state report waiting, then flushes
   void on_mission_request(const vbrl_msg_MissionRequest& m);
   void on_control(const vbrl_msg_ControlRequest& m);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
@@ -59,6 +68,7 @@ class ServerNode {
     std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>> writer;
     std::chrono::steady_clock::time_point last_used;
   };
+  std::vector<const dds::Writer<vbrl_msg_ActionCommand>*> unflushed_;  // written in this burst
 
   ServerOptions options_;
   std::mutex mutex_;  // guards learner_, store_ and the counters below
@@ -77,7 +87,10 @@ class ServerNode {
   dds::Writer<vbrl_msg_ControlReply> reply_writer_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;
   // Readers last: their listeners may fire as soon as they exist, and use everything above.
-  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;
+  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;  // no listener: state_thread_ takes
+  std::unique_ptr<dds::WaitSet> state_waitset_;
+  std::atomic<bool> stopping_{false};
+  std::thread state_thread_;
   std::unique_ptr<dds::Reader<vbrl_msg_MissionRequest>> mission_reader_;
   std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> control_reader_;
 };
