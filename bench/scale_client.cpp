@@ -1,6 +1,8 @@
 // scale_client: K evaluation agents in one process against a running qserver, each keeping
 // one StateReport in flight (an answer is followed at once by that agent's next report), so
 // the K loops are pipelined the way sim_agent --count K runs them, minus the simulation.
+// Like sim_agent it takes every action that has arrived in one burst and flushes the
+// reports written for them once (write batching, see common/dds.h Writer::write_batched).
 // It counts the exchanges answered inside a fixed wall-clock window shared by every client
 // process of one measurement (--start-at, Unix milliseconds), so deploy/bench.sh can add
 // up several processes. Prints one summary line:
@@ -14,9 +16,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "dds.h"
@@ -51,11 +51,11 @@ class ScaleClient {
         prefix_((o.id_prefix.empty() ? fmt::format("bench-scale-{}", ::getpid()) : o.id_prefix) + "-"),
         partition_(topics::process_reply_partition()),
         participant_(o.domain),
-        state_writer_(participant_, topics::kState, topics::control_loop_qos()) {
+        state_writer_(participant_, topics::kState, topics::control_loop_qos()),
+        action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
+        waitset_(participant_) {
     for (int k = 0; k < o.agents; ++k) slots_.emplace_back(ProtocolAgent(prefix_ + std::to_string(k), o.actions_per_episode, 1000 + k, partition_));
-    action_reader_ = std::make_unique<dds::Reader<vbrl_msg_ActionCommand>>(
-        participant_, topics::kAction, topics::control_loop_qos(), [this](const vbrl_msg_ActionCommand& a) { on_action(a); },
-        partition_);
+    waitset_.attach_reader(action_reader_.get());
   }
 
   void run() {
@@ -66,12 +66,14 @@ class ScaleClient {
       throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
     }
     set_window();
-    {
-      std::lock_guard lock(mutex_);
-      for (Slot& s : slots_) write(s, s.agent.first());
+    for (Slot& s : slots_) write(s, s.agent.first());
+    state_writer_.flush();
+    const auto stop_at = window_end_ + std::chrono::milliseconds(200);
+    while (Clock::now() < stop_at) {
+      waitset_.wait(std::chrono::milliseconds(20));
+      action_reader_.take_each([this](const vbrl_msg_ActionCommand& a) { on_action(a); });
+      state_writer_.flush();
     }
-    std::this_thread::sleep_until(window_end_ + std::chrono::milliseconds(200));
-    std::lock_guard lock(mutex_);
     const double window_s = std::chrono::duration<double>(window_end_ - window_begin_).count();
     std::cout << fmt::format("agents={} exchanges={} window_s={:.3f} exchanges_per_s={:.1f} mean_rtt_us={:.1f}", o_.agents,
                              exchanges_, window_s, double(exchanges_) / window_s,
@@ -96,7 +98,7 @@ class ScaleClient {
 
   void write(Slot& s, const vbrl_msg_StateReport& r) {
     s.sent_at = Clock::now();
-    state_writer_.write(r);
+    state_writer_.write_batched(r);
   }
 
   // Index k of "<prefix>-<k>", or -1 for an id that is not ours (none should arrive: the
@@ -110,12 +112,12 @@ class ScaleClient {
     return k;
   }
 
-  // On Cyclone's receive thread: count the answer if inside the window, then go on.
+  // One action of a burst: count the answer if inside the window, then go on (the report
+  // is flushed with the rest of the burst's).
   void on_action(const vbrl_msg_ActionCommand& a) {
     const auto received = Clock::now();
     const int k = slot_of(a.agent_id);
     if (k < 0) return;
-    std::lock_guard lock(mutex_);
     Slot& s = slots_[std::size_t(k)];
     if (!s.agent.answers(a)) return;
     if (received >= window_end_) return;  // this agent's loop stops here
@@ -129,14 +131,14 @@ class ScaleClient {
   ScaleOptions o_;
   std::string prefix_;  // "<prefix>-"
   std::string partition_;  // reply partition of this process
-  std::mutex mutex_;    // guards the slots and counters against the listener
   std::vector<Slot> slots_;
   Clock::time_point window_begin_, window_end_;
   long long exchanges_ = 0;
   double rtt_sum_us_ = 0.0;
   dds::Participant participant_;
   dds::Writer<vbrl_msg_StateReport> state_writer_;
-  std::unique_ptr<dds::Reader<vbrl_msg_ActionCommand>> action_reader_;  // last: its listener uses the above
+  dds::Reader<vbrl_msg_ActionCommand> action_reader_;
+  dds::WaitSet waitset_;
 };
 
 }  // namespace

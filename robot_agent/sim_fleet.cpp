@@ -81,11 +81,15 @@ class Fleet {
     connect();
     const auto began = Clock::now();
     for (Slot& s : slots_) start_next(s);
+    flush();
+    // Each pass answers everything that arrived while the last one ran; the reports and
+    // requests it writes are batched and leave together at the flush.
     while (active_ > 0 && !stop) {
       waitset_.wait(50ms);
       mission_reader_.take_each([&](const vbrl_msg_Mission& m) { on_mission(m); });
       action_reader_.take_each([&](const vbrl_msg_ActionCommand& a) { on_action(a); });
       resend_overdue();
+      flush();
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
     for (const Slot& s : slots_) {
@@ -141,8 +145,13 @@ class Fleet {
     send_mission_request(s);
   }
 
+  void flush() {
+    state_writer_.flush();
+    mission_writer_.flush();
+  }
+
   void send_mission_request(Slot& s) {
-    mission_writer_.write(s.request);
+    mission_writer_.write_batched(s.request);
     s.waiting = Waiting::kMission;
     s.sent_at = Clock::now();
   }
@@ -159,7 +168,7 @@ class Fleet {
   }
 
   void send_report(Slot& s) {
-    state_writer_.write(s.report);
+    state_writer_.write_batched(s.report);
     s.waiting = Waiting::kAction;
     s.sent_at = Clock::now();
   }
@@ -195,7 +204,7 @@ class Fleet {
     s->report.truncated = r.truncated;
     s->report.capped = r.capped;
     s->report.primitives = r.primitives;
-    state_writer_.write(s->report);
+    state_writer_.write_batched(s->report);
     if (!(r.terminated || r.truncated)) {
       s->waiting = Waiting::kAction;
       s->sent_at = Clock::now();
