@@ -60,10 +60,11 @@ class Fleet {
   Fleet(const FleetOptions& o)
       : o_(o),
         starts_(evaluation_starts(o)),
+        partition_(topics::process_reply_partition()),
         participant_(o.domain),
         state_writer_(participant_, topics::kState, topics::control_loop_qos()),
         mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
-        action_reader_(participant_, topics::kAction, topics::control_loop_qos()),
+        action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
         mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
         waitset_(participant_) {
     waitset_.attach_reader(action_reader_.get());
@@ -82,11 +83,15 @@ class Fleet {
     connect();
     const auto began = Clock::now();
     for (Slot& s : slots_) start_next(s);
+    flush();
+    // Each pass answers everything that arrived while the last one ran; the reports and
+    // requests it writes are batched and leave together at the flush.
     while (active_ > 0 && !stop) {
       waitset_.wait(50ms);
       mission_reader_.take_each([&](const vbrl_msg_Mission& m) { on_mission(m); });
       action_reader_.take_each([&](const vbrl_msg_ActionCommand& a) { on_action(a); });
       resend_overdue();
+      flush();
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
     sum_.states = layout().name();
@@ -98,12 +103,14 @@ class Fleet {
   }
 
  private:
-  // Wait until qserver's readers and writers have matched ours, so nothing is lost.
+  // Wait until qserver's readers and writers have matched ours, so nothing is lost. The
+  // action reader is not waited for: the server opens this process's reply partition on
+  // its first report.
   std::chrono::milliseconds connect_timeout() const { return std::chrono::milliseconds(long(o_.connect_timeout_s * 1000)); }
 
   void connect() {
     const auto timeout = connect_timeout();
-    const bool ok = dds::wait_for_match(state_writer_, 1, timeout) && dds::wait_for_match(action_reader_, 1, timeout) &&
+    const bool ok = dds::wait_for_match(state_writer_, 1, timeout) &&
                     (o_.eval || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
     if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
   }
@@ -145,8 +152,13 @@ class Fleet {
     send_mission_request(s);
   }
 
+  void flush() {
+    state_writer_.flush();
+    mission_writer_.flush();
+  }
+
   void send_mission_request(Slot& s) {
-    mission_writer_.write(s.request);
+    mission_writer_.write_batched(s.request);
     s.waiting = Waiting::kMission;
     s.sent_at = Clock::now();
   }
@@ -154,6 +166,7 @@ class Fleet {
   void begin(Slot& s, const StartConfig& start, long long index) {
     s.report = {};
     dds::copy_string(s.report.agent_id, s.id);
+    dds::copy_string(s.report.reply_partition, partition_);
     s.report.episode = s.episode;
     s.report.seq = 0;
     s.report.state = s.robot.begin_episode(start, noise_seed(o_.seed, index));
@@ -163,7 +176,7 @@ class Fleet {
   }
 
   void send_report(Slot& s) {
-    state_writer_.write(s.report);
+    state_writer_.write_batched(s.report);
     s.waiting = Waiting::kAction;
     s.sent_at = Clock::now();
   }
@@ -199,7 +212,7 @@ class Fleet {
     s->report.truncated = r.truncated;
     s->report.capped = r.capped;
     s->report.primitives = r.primitives;
-    state_writer_.write(s->report);
+    state_writer_.write_batched(s->report);
     if (!(r.terminated || r.truncated)) {
       s->waiting = Waiting::kAction;
       s->sent_at = Clock::now();
@@ -230,6 +243,7 @@ class Fleet {
 
   FleetOptions o_;
   std::vector<StartConfig> starts_;
+  std::string partition_;  // this process's reply partition: the server answers our reports there
   dds::Participant participant_;
   dds::Writer<vbrl_msg_StateReport> state_writer_;
   dds::Writer<vbrl_msg_MissionRequest> mission_writer_;

@@ -1,15 +1,24 @@
 // server_node.h: qserver's DDS side. It owns the participant, one reader and writer per
-// topic of common/topics.h, the Learner and the Store, and wires them together: listeners
-// (on Cyclone's receive thread) hand each message to the Learner under one mutex and write
-// the answer; the main thread calls tick() every progress period to publish status, log
-// progress, append finished episodes and checkpoint the table.
+// topic of common/topics.h (and one action writer per reply partition), the Learner and
+// the Store, and wires them together. State reports, the hot path, are taken by a thread of
+// their own in bursts (everything that arrived while the last burst was answered): each
+// goes to the Learner under one mutex and its action is written batched; at the end of the
+// burst every writer written to is flushed once, so the answers to one agent process leave
+// in as few packets as fit. Mission and control requests are handled by listeners (on
+// Cyclone's receive thread). The main thread calls tick() every progress period to publish
+// status, log progress, append finished episodes and checkpoint the table.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
+#include <thread>
+#include <unordered_map>
+#include <vector>
 
 #include "dds.h"
 #include "learner.h"
@@ -23,6 +32,7 @@ struct ServerOptions {
   std::string store_path = "vbrl.sqlite";
   double progress_period_s = 5.0;     // progress line and status sample
   double checkpoint_period_s = 10.0;  // table + curriculum to the store
+  int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
 };
 
 class ServerNode {
@@ -36,13 +46,30 @@ class ServerNode {
   std::string progress_line();
 
  private:
-  void on_state(const vbrl_msg_StateReport& m);
+  void state_loop();  // the state thread: wait, take a burst, answer it, flush
+  void on_state_locked(const vbrl_msg_StateReport& m);
+  void drain_states_locked();  // takes and answers every state report waiting, then flushes
   void on_mission_request(const vbrl_msg_MissionRequest& m);
   void on_control(const vbrl_msg_ControlRequest& m);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
   void save_checkpoint_locked();
   int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
+  // The action writer of a reply partition ("" = the default one), created on first use;
+  // nullptr (and *why set) when the name is invalid or the partition limit is reached.
+  dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, const char** why);
+  // Drops reply-partition writers no reader has matched for idle_s (their process is gone).
+  void prune_routes_locked(double idle_s);
+
+  struct StringHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  struct ReplyRoute {
+    std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>> writer;
+    std::chrono::steady_clock::time_point last_used;
+  };
+  std::vector<const dds::Writer<vbrl_msg_ActionCommand>*> unflushed_;  // written in this burst
 
   ServerOptions options_;
   std::mutex mutex_;  // guards learner_, store_ and the counters below
@@ -52,14 +79,19 @@ class ServerNode {
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_checkpoint_;
   std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
+  std::uint64_t route_refused_ = 0;  // reports refused: bad reply partition or too many
 
   dds::Participant participant_;
-  dds::Writer<vbrl_msg_ActionCommand> action_writer_;
+  dds::Writer<vbrl_msg_ActionCommand> action_writer_;  // default partition (empty reply_partition)
+  std::unordered_map<std::string, ReplyRoute, StringHash, std::equal_to<>> routes_;  // reply partition -> writer
   dds::Writer<vbrl_msg_Mission> mission_writer_;
   dds::Writer<vbrl_msg_ControlReply> reply_writer_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;
   // Readers last: their listeners may fire as soon as they exist, and use everything above.
-  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;
+  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;  // no listener: state_thread_ takes
+  std::unique_ptr<dds::WaitSet> state_waitset_;
+  std::atomic<bool> stopping_{false};
+  std::thread state_thread_;
   std::unique_ptr<dds::Reader<vbrl_msg_MissionRequest>> mission_reader_;
   std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> control_reader_;
 };
