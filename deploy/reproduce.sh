@@ -142,6 +142,16 @@ evaluate() {
   run_agent "$out.log" --eval --difficulty "$d" --episodes "$n" --seed "$EVAL_SEED" "$@"
   tail -n 1 "$out.log" >"$out"
 }
+# train_to DIR TARGET SEED: learn on the current server from `trained` up to TARGET episodes;
+# adds the training wall time to `train_s` (the caller's variables, dynamically scoped).
+train_to() {
+  local dir=$1 target=$2 seed=$3 t0 t1
+  t0=$(now)
+  run_agent "$dir/train-$target.json" --episodes "$((target - trained))" --seed "$((seed * 100000 + target))"
+  t1=$(now)
+  train_s=$(add "$train_s" "$t0" "$t1")
+  trained=$target
+}
 json_num() { sed -nE "s/.*\"$1\":([-0-9.eE+]+).*/\1/p" "$2"; }
 now() { date +%s.%N; }
 add() { awk -v a="$1" -v b="$2" -v c="$3" 'BEGIN { printf "%.3f", a + c - b }'; }  # a + (c - b)
@@ -155,7 +165,7 @@ series_name() {  # preset curriculum
 exp1_csv=$run/exp1.csv
 echo "preset,curriculum,seed,episodes,train_s,d,success" >"$exp1_csv"
 exp1_run() {  # preset curriculum seed
-  local preset=$1 curriculum=$2 seed=$3 name=$1-$2-s$3 trained=0 train_s=0 t0 t1
+  local preset=$1 curriculum=$2 seed=$3 name=$1-$2-s$3 trained=0 train_s=0
   local dir=$run/exp1/$name
   mkdir -p "$dir"
   local args=(--seed "$seed")
@@ -166,11 +176,7 @@ exp1_run() {  # preset curriculum seed
   for target in $CHECKPOINTS; do
     local n=$EVAL_N
     [[ $target == "${CHECKPOINTS##* }" ]] && n=$FINAL_EVAL_N
-    t0=$(now)
-    run_agent "$dir/train-$target.json" --episodes "$((target - trained))" --seed "$((seed * 100000 + target))"
-    t1=$(now)
-    train_s=$(add "$train_s" "$t0" "$t1")
-    trained=$target
+    train_to "$dir" "$target" "$seed"
     for d in $D_LIST; do
       evaluate "$d" "$n" "$dir/eval-$target-d$d.json"
       echo "$preset,$curriculum,$seed,$trained,$train_s,$d,$(json_num success_rate "$dir/eval-$target-d$d.json")" >>"$exp1_csv"
@@ -313,11 +319,7 @@ if ((have_presets)); then
     start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset "$preset"
     trained=0 train_s=0
     for target in $BUDGET_CHECKPOINTS; do
-      t0=$(now)
-      run_agent "$dir/train-$target.json" --episodes "$((target - trained))" --seed "$((seeds[0] * 100000 + target))"
-      t1=$(now)
-      train_s=$(add "$train_s" "$t0" "$t1")
-      trained=$target
+      train_to "$dir" "$target" "${seeds[0]}"
       for d in $D_LIST; do
         f=$dir/eval-$target-d$d.json
         evaluate "$d" "$FINAL_EVAL_N" "$f"
