@@ -21,5 +21,10 @@
         <Peer address="@AGENT_ADDRESS@"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- As in cyclonedds-loopback.xml: qserver's answers to one agent process, and a
+           fleet's reports, go out as one packet per burst instead of one per sample. -->
+      <WriteBatch>true</WriteBatch>
+    </Internal>
   </Domain>
 </CycloneDDS>

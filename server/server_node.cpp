@@ -50,7 +50,10 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
       participant_, topics::kMissionRequest, topics::control_loop_qos(), [this](const auto& m) { on_mission_request(m); });
   control_reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
       participant_, topics::kControlRequest, topics::control_qos(), [this](const auto& m) { on_control(m); });
-  publish_status_locked();  // agents asking for the state layout need not wait for a tick
+  {
+    std::lock_guard lock(mutex_);  // the state thread runs already
+    publish_status_locked();  // agents asking for the state layout need not wait for a tick
+  }
   spdlog::info("state layout '{}', {} states", config.states.name(), config.states.count());
   spdlog::info("listening on DDS domain {} ({})", options.domain,
                participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI");
@@ -145,9 +148,16 @@ dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_v
 
 void ServerNode::prune_routes_locked(double idle_s) {
   const auto now = std::chrono::steady_clock::now();
-  std::erase_if(routes_, [&](const auto& kv) {
-    return kv.second.writer->matched() == 0 && std::chrono::duration<double>(now - kv.second.last_used).count() >= idle_s;
-  });
+  for (auto it = routes_.begin(); it != routes_.end();) {
+    ReplyRoute& route = it->second;
+    const bool idle = route.writer->matched() == 0 && std::chrono::duration<double>(now - route.last_used).count() >= idle_s;
+    if (!idle) {
+      ++it;
+      continue;
+    }
+    retired_routes_.push_back(std::move(route.writer));
+    it = routes_.erase(it);
+  }
 }
 
 void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
@@ -289,10 +299,13 @@ void ServerNode::publish_status_locked() {
 }
 
 void ServerNode::tick(bool final) {
+  // Declared before the lock, so destroyed after the unlock: see prune_routes_locked.
+  std::vector<std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> retired;
   std::lock_guard lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
   prune_routes_locked(10.0);
+  retired.swap(retired_routes_);
   const auto finished = learner_.drain_finished();
   if (!finished.empty()) store_.append_episodes(finished);
   publish_status_locked();

@@ -58,7 +58,9 @@ class ServerNode {
   // The action writer of a reply partition ("" = the default one), created on first use;
   // nullptr (and *why set) when the name is invalid or the partition limit is reached.
   dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, const char** why);
-  // Drops reply-partition writers no reader has matched for idle_s (their process is gone).
+  // Retires reply-partition writers no reader has matched for idle_s (their process is gone):
+  // they move to retired_routes_, which tick() deletes after releasing mutex_. dds_delete
+  // waits for listeners in progress, and a listener may be waiting for mutex_.
   void prune_routes_locked(double idle_s);
 
   struct StringHash {
@@ -84,6 +86,7 @@ class ServerNode {
   dds::Participant participant_;
   dds::Writer<vbrl_msg_ActionCommand> action_writer_;  // default partition (empty reply_partition)
   std::unordered_map<std::string, ReplyRoute, StringHash, std::equal_to<>> routes_;  // reply partition -> writer
+  std::vector<std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> retired_routes_;  // to delete, unlocked
   dds::Writer<vbrl_msg_Mission> mission_writer_;
   dds::Writer<vbrl_msg_ControlReply> reply_writer_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;

@@ -228,6 +228,27 @@ TEST(EndToEnd, ActionsGoOnlyToTheReportsReplyPartition) {
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// An agent process that exits leaves its reply partition's writer unmatched; the server
+// deletes it 10 s later, while other agents keep asking for missions. (The deletion once ran
+// under the lock the mission listener waits for, and dds_delete waits for that listener:
+// the server froze.) The second agent must finish and the server must still answer.
+TEST(EndToEnd, AgentsKeepBeingServedWhileAGoneProcessesWriterIsDeleted) {
+  const int domain = 111;
+  const fs::path dir = temp_dir("prune");
+  Process server(server_args(domain, dir / "vbrl.sqlite"), dir / "qserver.out");
+  agent(domain, dir, "gone", {"--count", "1", "--episodes", "20"});
+  const auto began = std::chrono::steady_clock::now();
+  long long episodes = 0;
+  while (std::chrono::steady_clock::now() - began < 14s) {  // across the 10 s pruning point
+    const nlohmann::json learn = agent(domain, dir, "busy", {"--count", "4", "--episodes", "200", "--connect-timeout", "30"});
+    ASSERT_EQ(learn["episodes"], 200) << learn.dump();
+    episodes += 200;
+  }
+  const nlohmann::json st = status(domain, dir);
+  EXPECT_EQ(st["learn_episodes"].get<long long>(), 20 + episodes) << st.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
 TEST(EndToEnd, CorruptStoreIsRefusedAndLeftAsItWas) {
   const fs::path dir = temp_dir("corrupt");
   const fs::path store = dir / "vbrl.sqlite";
