@@ -229,23 +229,27 @@ TEST(EndToEnd, ActionsGoOnlyToTheReportsReplyPartition) {
 }
 
 // An agent process that exits leaves its reply partition's writer unmatched; the server
-// deletes it 10 s later, while other agents keep asking for missions. (The deletion once ran
-// under the lock the mission listener waits for, and dds_delete waits for that listener:
-// the server froze.) The second agent must finish and the server must still answer.
-TEST(EndToEnd, AgentsKeepBeingServedWhileAGoneProcessesWriterIsDeleted) {
+// deletes it 10 s later, while other agents keep asking for missions. The deletion once ran
+// under the lock the mission listener waits for, and dds_delete waited on Cyclone's receive
+// thread, which sat in that listener: the server froze (seen under deploy/reproduce.sh, gdb
+// showed the two stacks). Many short-lived processes give many deletions while a busy fleet
+// keeps the mission listener running; the server must keep answering. The freeze needs a
+// mission to arrive during the deletion, so this does not catch it every time (it did not in
+// two runs against the old code); it guards the path.
+TEST(EndToEnd, AgentsKeepBeingServedWhileGoneProcessesWritersAreDeleted) {
   const int domain = 111;
   const fs::path dir = temp_dir("prune");
   Process server(server_args(domain, dir / "vbrl.sqlite"), dir / "qserver.out");
-  agent(domain, dir, "gone", {"--count", "1", "--episodes", "20"});
-  const auto began = std::chrono::steady_clock::now();
-  long long episodes = 0;
-  while (std::chrono::steady_clock::now() - began < 14s) {  // across the 10 s pruning point
-    const nlohmann::json learn = agent(domain, dir, "busy", {"--count", "4", "--episodes", "200", "--connect-timeout", "30"});
-    ASSERT_EQ(learn["episodes"], 200) << learn.dump();
-    episodes += 200;
+  const fs::path busy_out = dir / "busy.out";
+  Process busy({bin("sim_agent"), "--domain", std::to_string(domain), "--count", "16", "--episodes", "200000", "--json"}, busy_out);
+  int gone = 0;
+  for (const auto began = std::chrono::steady_clock::now(); std::chrono::steady_clock::now() - began < 8s; ++gone) {
+    agent(domain, dir, "gone", {"--count", "1", "--episodes", "1"});
   }
+  std::this_thread::sleep_for(12s);  // every gone process's writer passes its 10 s
   const nlohmann::json st = status(domain, dir);
-  EXPECT_EQ(st["learn_episodes"].get<long long>(), 20 + episodes) << st.dump();
+  EXPECT_GE(st["learn_episodes"].get<long long>(), gone) << st.dump();
+  EXPECT_EQ(busy.stop(), 0) << read_file(busy_out);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
