@@ -155,14 +155,16 @@ class Reader {
   Reader(const Participant& p, const char* topic_name, const Qos& qos, Handler on_sample = {},
          const std::string& partition = {})
       : topic_(make_topic<T>(p, topic_name, qos)), subscriber_(make_subscriber(p, partition)), handler_(std::move(on_sample)) {
-    dds_listener_t* listener = nullptr;
-    if (handler_) {
-      listener = dds_create_listener(this);
-      dds_lset_data_available(listener, &Reader::on_data_available);
-    }
-    reader_ = Entity(check(dds_create_reader(subscriber_.get() ? subscriber_.get() : p.get(), topic_.get(), qos.get(), listener),
-                           "dds_create_reader"));
-    if (listener) dds_delete_listener(listener);
+    create(p, qos, handler_ ? &Reader::on_data_available : nullptr);
+  }
+  // With OnAvailable, the listener calls fn once per data-available event and fn takes the
+  // samples itself (take_each), so it can act once on the whole burst (flush, say).
+  struct OnAvailable {
+    std::function<void()> fn;
+  };
+  Reader(const Participant& p, const char* topic_name, const Qos& qos, OnAvailable on_available)
+      : topic_(make_topic<T>(p, topic_name, qos)), subscriber_(make_subscriber(p, {})), on_available_(std::move(on_available.fn)) {
+    create(p, qos, &Reader::on_burst_available);
   }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
@@ -195,13 +197,25 @@ class Reader {
 
  private:
   static constexpr int kBatch = 16;  // Cyclone clears a whole loan of this many samples per take
+  void create(const Participant& p, const Qos& qos, void (*callback)(dds_entity_t, void*)) {
+    dds_listener_t* listener = nullptr;
+    if (callback) {
+      listener = dds_create_listener(this);
+      dds_lset_data_available(listener, callback);
+    }
+    reader_ = Entity(check(dds_create_reader(subscriber_.get() ? subscriber_.get() : p.get(), topic_.get(), qos.get(), listener),
+                           "dds_create_reader"));
+    if (listener) dds_delete_listener(listener);
+  }
   static void on_data_available(dds_entity_t, void* arg) {
     auto* self = static_cast<Reader*>(arg);
     self->take_each(self->handler_);
   }
+  static void on_burst_available(dds_entity_t, void* arg) { static_cast<Reader*>(arg)->on_available_(); }
   Entity topic_;
   Entity subscriber_;
   Handler handler_;
+  std::function<void()> on_available_;
   Entity reader_;
 };
 

@@ -42,10 +42,10 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
     spdlog::info("new store {}", store_.path());
   }
   spdlog::info("config {}", to_json(config).dump());
-  state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(participant_, topics::kState, topics::control_loop_qos());
-  state_waitset_ = std::make_unique<dds::WaitSet>(participant_);
-  state_waitset_->attach_reader(state_reader_->get());
   state_thread_ = std::thread([this] { state_loop(); });
+  state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
+      participant_, topics::kState, topics::control_loop_qos(),
+      dds::Reader<vbrl_msg_StateReport>::OnAvailable{[this] { on_states_available(); }});
   mission_reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
       participant_, topics::kMissionRequest, topics::control_loop_qos(), [this](const auto& m) { on_mission_request(m); });
   control_reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
@@ -60,18 +60,41 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
 }
 
 ServerNode::~ServerNode() {
-  // Stop the state thread and the listeners before the learner and store go away.
-  stopping_ = true;
-  state_waitset_->wake();
+  // Stop the listeners and the state thread before the learner and store go away.
+  state_reader_.reset();
+  {
+    std::lock_guard lock(burst_mutex_);
+    stopping_ = true;
+  }
+  burst_cv_.notify_one();
   state_thread_.join();
   control_reader_.reset();
   mission_reader_.reset();
-  state_reader_.reset();
+}
+
+void ServerNode::on_states_available() {
+  if (answer_inline_) {
+    std::lock_guard lock(mutex_);
+    drain_states_locked();
+    return;
+  }
+  bool wake = false;
+  {
+    std::lock_guard lock(burst_mutex_);
+    wake = !burst_pending_;  // a burst already pending will take this sample too
+    burst_pending_ = true;
+  }
+  if (wake) burst_cv_.notify_one();
 }
 
 void ServerNode::state_loop() {
-  while (!stopping_) {
-    state_waitset_->wait(std::chrono::milliseconds(200));
+  for (;;) {
+    {
+      std::unique_lock wait(burst_mutex_);
+      burst_cv_.wait(wait, [this] { return burst_pending_ || stopping_; });
+      if (stopping_) return;
+      burst_pending_ = false;
+    }
     std::lock_guard lock(mutex_);
     drain_states_locked();
   }
@@ -85,6 +108,7 @@ void ServerNode::drain_states_locked() {
   }
   for (const auto* w : unflushed_) w->flush();
   unflushed_.clear();
+  answer_inline_ = learner_.agent_count() <= kInlineAgents;
 }
 
 void ServerNode::on_state_locked(const vbrl_msg_StateReport& m) {

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <condition_variable>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -46,7 +47,15 @@ class ServerNode {
   std::string progress_line();
 
  private:
-  void state_loop();  // the state thread: wait, take a burst, answer it, flush
+  // State reports are answered where the latency is lowest while few agents run, and where
+  // the throughput is highest when many do: with at most kInlineAgents agents the reader's
+  // listener answers them on Cyclone's receive thread (one thread hop less: loop latency as
+  // ddsperf's); with more, the listener only wakes the state thread, which takes the burst,
+  // answers it and flushes once per reply partition while the receive thread keeps reading
+  // the network (bench.sh: about 3 times the exchanges per second at 64 agents).
+  static constexpr std::size_t kInlineAgents = 4;
+  void on_states_available();  // the state reader's listener
+  void state_loop();           // the state thread: wait for a burst, answer it, flush
   void on_state_locked(const vbrl_msg_StateReport& m);
   void drain_states_locked();  // takes and answers every state report waiting, then flushes
   void on_mission_request(const vbrl_msg_MissionRequest& m);
@@ -91,10 +100,13 @@ class ServerNode {
   dds::Writer<vbrl_msg_ControlReply> reply_writer_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;
   // Readers last: their listeners may fire as soon as they exist, and use everything above.
-  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;  // no listener: state_thread_ takes
-  std::unique_ptr<dds::WaitSet> state_waitset_;
-  std::atomic<bool> stopping_{false};
+  std::atomic<bool> answer_inline_{true};  // agent count <= kInlineAgents, updated per burst
+  std::mutex burst_mutex_;                 // guards burst_pending_ and stopping_ for burst_cv_
+  std::condition_variable burst_cv_;
+  bool burst_pending_ = false;
+  bool stopping_ = false;
   std::thread state_thread_;
+  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;
   std::unique_ptr<dds::Reader<vbrl_msg_MissionRequest>> mission_reader_;
   std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> control_reader_;
 };
