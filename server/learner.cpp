@@ -271,13 +271,20 @@ Checkpoint Learner::checkpoint() const {
   return c;
 }
 
-void Learner::restore(const Checkpoint& c) {
-  if (!(c.states == config_.states)) {
-    throw std::runtime_error("store holds a table in state layout '" + c.states.name() + "' (" +
-                             std::to_string(c.states.count()) + " states), the server is configured for '" +
-                             config_.states.name() + "' (" + std::to_string(config_.states.count()) + ")");
-  }
+void Learner::require_layout(const StateLayout& stored) const {
+  if (stored == config_.states) return;
+  throw std::runtime_error("store holds a table in state layout '" + stored.name() + "' (" + std::to_string(stored.count()) +
+                           " states), the server is configured for '" + config_.states.name() + "' (" +
+                           std::to_string(config_.states.count()) + ")");
+}
+
+void Learner::replace_table(const Checkpoint& c) {
+  require_layout(c.states);
   replace_table(c.q);
+}
+
+void Learner::restore(const Checkpoint& c) {
+  replace_table(c);
   curriculum_.restore(c.curriculum);
   try {
     learn_episodes_ = c.counters.at("learn_episodes").get<std::uint64_t>();

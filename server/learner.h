@@ -97,8 +97,10 @@ class Learner {
   const Curriculum& curriculum() const { return curriculum_; }
   const LearnerConfig& config() const { return config_; }
 
-  // Replaces the table (qctl load); refuses a table with a non-finite value.
+  // Replaces the table (qctl load); refuses a table with a non-finite value, or one of
+  // another state layout (std::runtime_error naming both layouts).
   void replace_table(const QValues& q);
+  void replace_table(const Checkpoint& c);
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);  // throws std::runtime_error on a bad document
 
@@ -118,6 +120,7 @@ class Learner {
 
  private:
   std::string validate(const StateMsg& m) const;
+  void require_layout(const StateLayout& stored) const;
   Answer reject(const std::string& why);
   Answer begin_episode(AgentRecord& rec, const StateMsg& m);
   Answer act(AgentRecord& rec, int state, int excluded = -1);

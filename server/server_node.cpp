@@ -260,12 +260,7 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
       case vbrl_msg_REQ_LOAD: {
         const std::string path = from_wire(m.path);
         if (path.empty()) throw std::invalid_argument("load needs a store path");
-        const Checkpoint loaded = read_checkpoint_file(path);
-        if (!(loaded.states == layout)) {
-          throw std::invalid_argument(path + " holds a table in layout '" + loaded.states.name() + "', the server's is '" +
-                                      layout.name() + "'");
-        }
-        learner_.replace_table(loaded.q);
+        learner_.replace_table(read_checkpoint_file(path));
         spdlog::info("table replaced from {} (hash {:016x})", path, learner_.table().hash());
         reply(m, true, {}, {}, nlohmann::json{{"loaded", path}, {"table_hash", learner_.table().hash()}}.dump());
         return;

@@ -2,16 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "sim_robot.h"
+#include "sim_starts.h"
 
 namespace vbrl {
-
-StartConfig at(double rx, double ry, double heading, double bx, double by) {
-  StartConfig s;
-  s.robot = {rx, ry, heading};
-  s.ball_x = bx;
-  s.ball_y = by;
-  return s;
-}
 
 TEST(SimRobot, ActionRepeatsUntilTheStateChanges) {
   SimRobot robot(SimRobotConfig{});

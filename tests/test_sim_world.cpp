@@ -5,16 +5,9 @@
 
 #include "field.h"
 #include "sim_world.h"
+#include "sim_starts.h"
 
 namespace vbrl {
-
-StartConfig at(double rx, double ry, double heading, double bx, double by) {
-  StartConfig s;
-  s.robot = {rx, ry, heading};
-  s.ball_x = bx;
-  s.ball_y = by;
-  return s;
-}
 
 constexpr WheelCommand kFF{MotorCommand::kForward, MotorCommand::kForward};
 constexpr WheelCommand kFB{MotorCommand::kForward, MotorCommand::kBack};
