@@ -84,19 +84,19 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.ball_pos = position(f.ball, layout.positions);
     s.ball_size = ball_size(f.ball, layout.touching);
     ball_last_side_ = side_of(f.ball);
+  } else {
+    s.ball_lost = int(ball_last_side_);
   }
-  s.ball_lost = int(ball_last_side_);
   s.goal_visible = f.goal.visible;
   if (f.goal.visible) {
     s.goal_pos = position(f.goal, layout.positions);
     s.goal_size = goal_size(f.goal);
     s.goal_orient = goal_orientation(f.goal, layout.orientations);
     goal_last_side_ = side_of(f.goal);
+  } else {
+    s.goal_lost = int(goal_last_side_);
   }
-  s.goal_lost = int(goal_last_side_);
   if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
-  if (s.ball_visible) s.ball_lost = 0;  // meaningful only when lost; keep BinnedState canonical
-  if (s.goal_visible) s.goal_lost = 0;
   return s;
 }
 
