@@ -127,6 +127,7 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
   rec.eval = m.mode == 1;
   rec.in_episode = true;
   rec.actions = rec.primitives = 0;
+  rec.trace.clear();  // credit never crosses from one episode into the next
   const bool has_mission = !rec.eval && rec.mission && rec.mission->episode == m.episode;
   rec.episode_stage = has_mission ? rec.mission->stage : -1;
   rec.episode_difficulty = has_mission ? rec.mission->difficulty : -1.0;
@@ -160,11 +161,14 @@ double Learner::learning_rate(int state, int action) const {
 }
 
 // Watkins' Q(lambda) with replacing traces: the pair just updated had eligibility 1 (that
-// is equation 3 itself); every earlier pair of the episode gets alpha * delta * e and its
-// e decays by gamma lambda per step. Entries below 1e-3 are dropped.
+// is equation 3 itself); every earlier pair of the episode gets alpha_n(s,a) * delta * e,
+// at its own learning rate, and its e decays by gamma lambda per step. Entries below 1e-3
+// are dropped. The trace starts empty each episode and a non-greedy step (exploration, or
+// the deadlock rule's best other action) empties it: credit through such a step would
+// bootstrap a pair from values it never reached, and that diverged.
 void Learner::credit_trace(AgentRecord& rec, int state, int action, double td_error) {
   std::erase_if(rec.trace, [&](const TraceEntry& e) { return e.state == state && e.action == action; });
-  for (TraceEntry& e : rec.trace) table_.credit(e.state, e.action, config_.alpha * td_error * e.eligibility);
+  for (TraceEntry& e : rec.trace) table_.credit(e.state, e.action, learning_rate(e.state, e.action) * td_error * e.eligibility);
   const double decay = config_.gamma * config_.lambda;
   for (TraceEntry& e : rec.trace) e.eligibility *= decay;
   std::erase_if(rec.trace, [](const TraceEntry& e) { return e.eligibility < 1e-3; });
@@ -214,7 +218,10 @@ int Learner::choose_action(int state, bool eval, int excluded, bool* explored) {
     *explored = table_.value(state, a) != table_.max_value(state);
     return a;
   }
-  return table_.greedy(state, explore_rng_, excluded);
+  const int a = table_.greedy(state, explore_rng_, excluded);
+  // The deadlock rule's "best other action" is greedy only if it ties with the best.
+  *explored = excluded >= 0 && table_.value(state, a) != table_.max_value(state);
+  return a;
 }
 
 int Learner::greedy_deterministic(int state, int excluded) const {

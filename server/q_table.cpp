@@ -31,6 +31,10 @@ int QTable::best_actions(int state, int excluded, int (&ties)[kNumActions]) cons
     }
     if (q == best) ties[n++] = a;
   }
+  if (n == 0) {  // every value NaN: never written by the learner, but never an empty choice
+    for (int a = 0; a < kNumActions; ++a)
+      if (a != excluded) ties[n++] = a;
+  }
   return n;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "learner.h"
 
@@ -179,6 +180,44 @@ TEST(Learner, RichLayoutTableHasARowPerStateAndRefusesOtherLayouts) {
   Learner again(cfg);
   again.restore(l.checkpoint());
   EXPECT_EQ(again.table().hash(), l.table().hash());
+}
+
+// Q(lambda) on a small world with dead ends: the only reward is 1 at the goal, so no
+// target ever exceeds 1 and every value must stay in [0, 1] up to rounding. This diverged
+// (to 1e131 in 3000 episodes of sim_agent) while the deadlock rule's "best other action"
+// kept the trace alive and trace credit used the base alpha instead of each pair's own.
+TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
+  LearnerConfig cfg;
+  cfg.lambda = 0.9;
+  cfg.alpha_visits = 100.0;
+  cfg.replay = 0.25;
+  Learner l(cfg);
+  std::mt19937_64 world(7);
+  int next_state[20][kNumActions];
+  for (auto& row : next_state)
+    for (int& s : row) s = std::uniform_int_distribution<int>(0, 19)(world);
+  for (std::uint32_t episode = 1; episode <= 3000; ++episode) {
+    ASSERT_TRUE(l.on_mission_request("robot-a", episode, nullptr));
+    int state = 1 + int(episode % 19);
+    Answer a = l.on_state(report(episode, 0, state));
+    for (std::uint32_t seq = 1; a.action; ++seq) {
+      StateMsg m = report(episode, seq, state);
+      const bool stuck = std::uniform_real_distribution<double>(0, 1)(world) < 0.3;  // a dead end
+      if (stuck) {
+        m.capped = true;
+      } else {
+        state = next_state[state][*a.action];
+        m.state = state;
+        m.terminated = state == 0;
+        m.reward = m.terminated ? 1.0 : 0.0;
+      }
+      m.truncated = !m.terminated && seq == 300;
+      a = l.on_state(m);
+    }
+  }
+  EXPECT_GT(l.learn_goals(), 0u);
+  EXPECT_LE(l.table().values().maxCoeff(), 1.0 + 1e-9);
+  EXPECT_GE(l.table().values().minCoeff(), -1e-9);
 }
 
 }  // namespace vbrl
