@@ -25,6 +25,8 @@ Discretiser::Discretiser(const DiscretiserConfig& config, const CameraConfig& ca
 void Discretiser::reset() {
   ball_last_side_ = LostSide::kLeft;
   goal_last_side_ = LostSide::kLeft;
+  ball_last_size_ = goal_last_size_ = -1;
+  goal_last_orient_ = 0;
 }
 
 // The bin of the centroid among `bins` equal slices of the width; the centre bin is closed
@@ -84,8 +86,10 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.ball_pos = position(f.ball, layout.positions);
     s.ball_size = ball_size(f.ball, layout.touching);
     ball_last_side_ = side_of(f.ball);
+    ball_last_size_ = s.ball_size;
   } else {
     s.ball_lost = int(ball_last_side_);
+    s.ball_last_size = ball_last_size_;
   }
   s.goal_visible = f.goal.visible;
   if (f.goal.visible) {
@@ -93,8 +97,12 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.goal_size = goal_size(f.goal);
     s.goal_orient = goal_orientation(f.goal, layout.orientations);
     goal_last_side_ = side_of(f.goal);
+    goal_last_size_ = s.goal_size;
+    goal_last_orient_ = s.goal_orient;
   } else {
     s.goal_lost = int(goal_last_side_);
+    s.goal_last_size = goal_last_size_;
+    s.goal_last_orient = goal_last_orient_;
   }
   if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
   return s;

@@ -85,6 +85,9 @@ class Discretiser {
   double height_px_;
   LostSide ball_last_side_ = LostSide::kLeft;
   LostSide goal_last_side_ = LostSide::kLeft;
+  int ball_last_size_ = -1;   // -1: not seen since reset()
+  int goal_last_size_ = -1;
+  int goal_last_orient_ = 0;
 };
 
 }  // namespace vbrl

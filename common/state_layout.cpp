@@ -37,6 +37,7 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "orientations") l.orientations = parse_bins(key, value);
   else if (key == "touching") l.touching = parse_bool(key, value);
   else if (key == "relative") l.relative = parse_bool(key, value);
+  else if (key == "memory") l.memory = value == "2" ? 2 : parse_bool(key, value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
                                    "' (positions, orientations, touching, relative)");
 }
@@ -57,13 +58,13 @@ StateLayout StateLayout::parse(std::string_view spec) {
 
 std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
-         std::uint32_t(relative) << 9;
+         std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
-  StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1)};
+  StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3)};
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
-  if (!bins_ok || (code >> 10) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (code >> 12) != 0) return std::nullopt;
   return l;
 }
 
@@ -71,14 +72,52 @@ std::string StateLayout::name() const {
   if (*this == paper()) return "paper";
   if (*this == rich()) return "rich";
   return "positions=" + std::to_string(positions) + ",orientations=" + std::to_string(orientations) +
-         ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative));
+         ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative)) + (memory ? ",memory=" + std::to_string(memory) : "");
+}
+
+// Lost sub-states: side only (memory 0); else unseen first, then side x last size
+// (x last orientation for the goal with memory 2).
+int StateLayout::ball_lost_index(const BinnedState& s) const {
+  if (!memory) return s.ball_lost;
+  return s.ball_last_size < 0 ? 0 : 1 + s.ball_lost * ball_sizes() + s.ball_last_size;
+}
+
+int StateLayout::goal_lost_index(const BinnedState& s) const {
+  if (!memory) return s.goal_lost;
+  if (s.goal_last_size < 0) return 0;
+  const int orient = memory == 2 ? s.goal_last_orient : 0, orients = memory == 2 ? orientations : 1;
+  return 1 + (s.goal_lost * 3 + s.goal_last_size) * orients + orient;
+}
+
+void StateLayout::set_ball_lost(BinnedState& s, int lost) const {
+  if (!memory) { s.ball_lost = lost; return; }
+  if (lost == 0) return;  // unseen: lost-L, size -1
+  s.ball_lost = (lost - 1) / ball_sizes();
+  s.ball_last_size = (lost - 1) % ball_sizes();
+}
+
+void StateLayout::set_goal_lost(BinnedState& s, int lost) const {
+  if (!memory) { s.goal_lost = lost; return; }
+  if (lost == 0) return;
+  const int orients = memory == 2 ? orientations : 1;
+  s.goal_last_orient = memory == 2 ? (lost - 1) % orients : 0;
+  s.goal_last_size = (lost - 1) / orients % 3;
+  s.goal_lost = (lost - 1) / orients / 3;
+}
+
+std::string StateLayout::lost_text(int side, int last_size, int last_orient) const {
+  if (!memory) return side == 0 ? "lost-L" : "lost-R";
+  if (last_size < 0) return "unseen";
+  std::string t = std::string(side == 0 ? "lost-L," : "lost-R,") + kSize[last_size];
+  if (last_orient >= 0) t += std::string(",") + kOrient[last_orient];
+  return t;
 }
 
 int StateLayout::index(const BinnedState& s) const {
-  const int sizes = 3 + int(touching);
-  const int ball = s.ball_visible ? s.ball_pos * sizes + s.ball_size : positions * sizes + s.ball_lost;
+  const int sizes = ball_sizes();
+  const int ball = s.ball_visible ? s.ball_pos * sizes + s.ball_size : positions * sizes + ball_lost_index(s);
   const int goal = s.goal_visible ? (s.goal_pos * 3 + s.goal_size) * orientations + s.goal_orient
-                                  : positions * 3 * orientations + s.goal_lost;
+                                  : positions * 3 * orientations + goal_lost_index(s);
   const int rel = relative && s.ball_visible && s.goal_visible ? s.rel : 0;
   return (ball * goal_states() + goal) * rel_states() + rel;
 }
@@ -89,13 +128,13 @@ BinnedState StateLayout::state(int index) const {
   s.rel = index % rel_states();
   const int ball = index / rel_states() / goal_states();
   const int goal = index / rel_states() % goal_states();
-  const int sizes = 3 + int(touching);
+  const int sizes = ball_sizes();
   s.ball_visible = ball < positions * sizes;
   if (s.ball_visible) {
     s.ball_pos = ball / sizes;
     s.ball_size = ball % sizes;
   } else {
-    s.ball_lost = ball - positions * sizes;
+    set_ball_lost(s, ball - positions * sizes);
   }
   s.goal_visible = goal < positions * 3 * orientations;
   if (s.goal_visible) {
@@ -103,7 +142,7 @@ BinnedState StateLayout::state(int index) const {
     s.goal_size = goal / orientations % 3;
     s.goal_orient = goal % orientations;
   } else {
-    s.goal_lost = goal - positions * 3 * orientations;
+    set_goal_lost(s, goal - positions * 3 * orientations);
   }
   return s;
 }
@@ -118,10 +157,10 @@ bool StateLayout::valid(long long index) const {
 std::string StateLayout::label(int index) const {
   const BinnedState s = state(index);
   std::string ball = s.ball_visible ? std::string("ball(") + pos_letter(*this, s.ball_pos) + "," + kSize[s.ball_size] + ")"
-                                    : std::string(s.ball_lost == 0 ? "ball(lost-L)" : "ball(lost-R)");
+                                    : "ball(" + lost_text(s.ball_lost, s.ball_last_size, -1) + ")";
   std::string goal = s.goal_visible ? std::string("goal(") + pos_letter(*this, s.goal_pos) + "," + kSize[s.goal_size] +
                                           "," + kOrient[s.goal_orient] + ")"
-                                    : std::string(s.goal_lost == 0 ? "goal(lost-L)" : "goal(lost-R)");
+                                    : "goal(" + lost_text(s.goal_lost, s.goal_last_size, memory == 2 ? s.goal_last_orient : -1) + ")";
   std::string text = ball + " " + goal;
   if (relative && s.ball_visible && s.goal_visible) text += std::string(" rel(") + kRel[s.rel] + ")";
   return text;

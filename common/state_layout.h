@@ -33,11 +33,15 @@ struct BinnedState {
   int ball_pos = 0;     // 0..P-1, left to right
   int ball_size = 0;    // 0 N, 1 M, 2 F, 3 T (touching)
   int ball_lost = 0;    // 0 lost-L, 1 lost-R (when not visible)
+  int ball_last_size = -1;  // with `memory`: size when last seen, -1 never seen
+
   bool goal_visible = false;
   int goal_pos = 0;     // 0..P-1
   int goal_size = 0;    // 0 N, 1 M, 2 F
   int goal_orient = 0;  // 0 Fo, 1 Lo, 2 Ro, 3 Lo+, 4 Ro+
   int goal_lost = 0;
+  int goal_last_size = -1;    // with `memory`: size when last seen, -1 never seen
+  int goal_last_orient = 0;   // with memory = 2: orientation when last seen
   int rel = 0;          // 0 ball left of the goal's mouth, 1 in it, 2 right of it
   bool operator==(const BinnedState&) const = default;
 };
@@ -47,6 +51,7 @@ struct StateLayout {
   int orientations = 3;  // goal orientation bins, 3 or 5
   bool touching = false; // a fourth ball size T: the ball at the bumper
   bool relative = false; // the ball's image position against the goal's mouth
+  int memory = 0;        // lost objects: 0 side only; 1 side x last size, or unseen; 2 also the goal's last orientation
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
@@ -58,8 +63,11 @@ struct StateLayout {
   static std::optional<StateLayout> from_code(std::uint32_t code);
   std::string name() const;  // "paper", "rich" or the key=value spec
 
-  int ball_states() const { return positions * (3 + int(touching)) + 2; }
-  int goal_states() const { return positions * 3 * orientations + 2; }
+  int ball_sizes() const { return 3 + int(touching); }
+  int ball_lost_states() const { return memory ? 2 * ball_sizes() + 1 : 2; }
+  int goal_lost_states() const { return memory == 0 ? 2 : memory == 1 ? 2 * 3 + 1 : 2 * 3 * orientations + 1; }
+  int ball_states() const { return positions * ball_sizes() + ball_lost_states(); }
+  int goal_states() const { return positions * 3 * orientations + goal_lost_states(); }
   int rel_states() const { return relative ? 3 : 1; }
   int count() const { return ball_states() * goal_states() * rel_states(); }  // table rows
 
@@ -70,6 +78,13 @@ struct StateLayout {
   std::optional<int> parse_label(std::string_view text) const;
 
   bool operator==(const StateLayout&) const = default;
+
+ private:
+  int ball_lost_index(const BinnedState& s) const;
+  int goal_lost_index(const BinnedState& s) const;
+  void set_ball_lost(BinnedState& s, int lost) const;
+  void set_goal_lost(BinnedState& s, int lost) const;
+  std::string lost_text(int side, int last_size, int last_orient) const;
 };
 
 }  // namespace vbrl
