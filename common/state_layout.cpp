@@ -27,6 +27,11 @@ int parse_bins(std::string_view key, std::string_view value) {
   throw std::invalid_argument("state layout: " + std::string(key) + " must be 3 or 5, not '" + std::string(value) + "'");
 }
 
+int parse_memory(std::string_view value) {
+  if (value == "0" || value == "1" || value == "2") return value[0] - '0';
+  throw std::invalid_argument("state layout: memory must be 0, 1 or 2, not '" + std::string(value) + "'");
+}
+
 void set_key(StateLayout& l, std::string_view item) {
   const std::size_t eq = item.find('=');
   if (eq == std::string_view::npos) {
@@ -37,9 +42,9 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "orientations") l.orientations = parse_bins(key, value);
   else if (key == "touching") l.touching = parse_bool(key, value);
   else if (key == "relative") l.relative = parse_bool(key, value);
-  else if (key == "memory") l.memory = value == "2" ? 2 : parse_bool(key, value);
+  else if (key == "memory") l.memory = parse_memory(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative)");
+                                   "' (positions, orientations, touching, relative, memory)");
 }
 
 }  // namespace

@@ -10,6 +10,11 @@
 //         G = P * 3 * O + 2
 //   rel:  with `relative`, when both are seen, where the ball's centroid is against the
 //         goal's mouth in the image: left of it, in it, right of it (R = 3, else R = 1)
+//   memory: what a lost object looked like when last seen (SPEC section 2's "memory of
+//         where the ball and goal were last seen"; the discretiser keeps it). memory = 0:
+//         the side only (the paper's lost-L/R); 1: unseen since the episode began, or side x
+//         last size (the ball's lost states become 2 * sizes + 1, the goal's 2 * 3 + 1);
+//         2: the goal also keeps its last orientation (2 * 3 * O + 1).
 // Index = (ball_index * G + goal_index) * R + rel, rel = 0 unless both are seen.
 // For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
 // 11 x 29 = 319, the same index and label as state_space.h. With relative, indices whose
@@ -17,7 +22,8 @@
 //
 // Labels: positions L, C, R (P = 3) or LL, L, C, R, RR (P = 5); sizes N, M, F, T;
 // orientations Fo, Lo, Ro (O = 3) and strongly turned Lo+, Ro+ (O = 5); rel(L), rel(in),
-// rel(R). For example "ball(C,T) goal(C,F,Fo) rel(in)".
+// rel(R); with memory, lost objects read "unseen", "lost-L,N" (ball, or goal with memory 1)
+// or "lost-R,F,Ro" (goal, memory 2). For example "ball(C,T) goal(C,F,Fo) rel(in)".
 #pragma once
 
 #include <cstdint>
@@ -55,10 +61,10 @@ struct StateLayout {
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
-  // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0" (keys optional,
+  // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
   // starting from paper); throws std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
-  // positions | orientations << 4 | touching << 8 | relative << 9; 0 is never a layout.
+  // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10; 0 is never a layout.
   std::uint32_t code() const;
   static std::optional<StateLayout> from_code(std::uint32_t code);
   std::string name() const;  // "paper", "rich" or the key=value spec

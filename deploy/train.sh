@@ -6,7 +6,7 @@
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 2 x 4), VBRL_EPISODES (learning
-# episodes per process, default 1500), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
+# episodes per process, default 7500), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
 # (geometric or render, default geometric for learning; evaluation uses the same).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +17,7 @@ domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}
 procs=${VBRL_PROCS:-2}
 robots=${VBRL_ROBOTS:-4}
-episodes=${VBRL_EPISODES:-1500}
+episodes=${VBRL_EPISODES:-7500}
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 run=runs/train-$(date +%Y%m%d-%H%M%S)

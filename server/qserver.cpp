@@ -14,14 +14,19 @@ namespace {
 // The named configurations the reproduction reports side by side. A preset sets only the
 // options the command line did not give.
 //   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM;
-//   beyond: the same 319 states, visit-count alpha and easy missions replayed;
-//   rich:   beyond's learning on the richer camera states (state_layout.h "rich").
+//   beyond: the same 319 states, visit-count alpha down to a low floor, easy missions
+//           replayed, Watkins' Q(lambda) with lambda 0.8;
+//   rich:   beyond's learning with the ball's image position against the goal's mouth
+//           added to the paper's bins (layout "relative=1", 957 rows): of the richer
+//           layouts measured (docs/RESULTS.md), the one that scored best from d = 1.
 void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerConfig& config,
                   std::string& states) {
   const bool beyond = preset != "paper";
   if (app.count("--alpha-visits") == 0) config.alpha_visits = beyond ? 100.0 : 0.0;
+  if (app.count("--alpha-floor") == 0) config.alpha_floor = beyond ? 0.005 : config.alpha_floor;
   if (app.count("--replay") == 0) config.replay = beyond ? 0.25 : 0.0;
-  if (app.count("--states") == 0) states = preset == "rich" ? "rich" : "paper";
+  if (app.count("--lambda") == 0) config.lambda = beyond ? 0.8 : 0.0;
+  if (app.count("--states") == 0) states = preset == "rich" ? "relative=1" : "paper";
 }
 
 }  // namespace
@@ -38,6 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--gamma", config.gamma, "discount factor of equation (3)")->check(CLI::Range(0.0, 0.9999999));
   app.add_option("--alpha", config.alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
   app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")->check(CLI::NonNegativeNumber);
+  app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay; 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
@@ -45,11 +51,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
-                 "alpha and easy missions replayed (the default); rich: beyond on the richer camera states. "
+                 "alpha, easy missions replayed and Q(lambda 0.8) (the default); rich: beyond with the ball's "
+                 "position against the goal's mouth added to the states (relative=1). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember({"paper", "beyond", "rich"}));
   app.add_option("--states", states,
-                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1");
+                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2");
   app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);

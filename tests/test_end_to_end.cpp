@@ -60,7 +60,7 @@ TEST(EndToEnd, RichLayoutLearnsAndItsStoreIsRefusedByAPaperServer) {
   const fs::path store = dir / "vbrl.sqlite";
   {
     std::vector<std::string> args = server_args(domain, store);
-    args.insert(args.end(), {"--preset", "rich"});
+    args.insert(args.end(), {"--states", "rich"});
     Process server(args, dir / "qserver1.out");
     const nlohmann::json learn = agent(domain, dir, "learn", {"--count", "2", "--episodes", "300"});  // --states auto
     EXPECT_EQ(learn["states"], "rich");

@@ -50,6 +50,41 @@ TEST(StateLayout, RichLayoutRoundTripsEveryStateAndLabel) {
   EXPECT_FALSE(rich.valid(rich.count()));
 }
 
+TEST(StateLayout, MemoryLayoutsRoundTripEveryStateAndLabel) {
+  // memory 1: a lost ball is unseen or side x last size (2 x 3 + 1), a lost goal likewise;
+  // memory 2: the goal also keeps its last orientation (2 x 3 x 3 + 1).
+  EXPECT_EQ(StateLayout::parse("memory=1").count(), (9 + 7) * (27 + 7));
+  EXPECT_EQ(StateLayout::parse("memory=2").count(), (9 + 7) * (27 + 19));
+  for (const char* spec : {"memory=1", "memory=2", "positions=5,orientations=5,touching=1,relative=1,memory=2"}) {
+    const StateLayout l = StateLayout::parse(spec);
+    EXPECT_EQ(StateLayout::parse(l.name()), l) << spec;
+    EXPECT_EQ(StateLayout::from_code(l.code()), l) << spec;
+    std::set<std::string> labels;
+    int valid = 0;
+    for (int i = 0; i < l.count(); ++i) {
+      if (!l.valid(i)) continue;
+      ++valid;
+      labels.insert(l.label(i));
+      ASSERT_EQ(l.index(l.state(i)), i) << spec << " " << l.label(i);
+      ASSERT_EQ(l.parse_label(l.label(i)), i) << spec;
+    }
+    EXPECT_EQ(labels.size(), std::size_t(valid)) << spec;
+  }
+  const StateLayout m2 = StateLayout::parse("memory=2");
+  const std::optional<int> s = m2.parse_label("ball(lost-R,N) goal(lost-L,F,Ro)");
+  ASSERT_TRUE(s);
+  const BinnedState b = m2.state(*s);
+  EXPECT_EQ(b.ball_lost, 1);
+  EXPECT_EQ(b.ball_last_size, 0);
+  EXPECT_EQ(b.goal_lost, 0);
+  EXPECT_EQ(b.goal_last_size, 2);
+  EXPECT_EQ(b.goal_last_orient, 2);
+  EXPECT_TRUE(m2.parse_label("ball(unseen) goal(C,M,Fo)"));
+  EXPECT_FALSE(m2.parse_label("ball(lost-L) goal(C,M,Fo)"));  // a memory layout always says the size
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 3u << 10));
+  EXPECT_THROW(StateLayout::parse("memory=3"), std::invalid_argument);
+}
+
 TEST(StateLayout, SpecsParseAndCodesRoundTrip) {
   EXPECT_EQ(StateLayout::parse("rich"), StateLayout::rich());
   EXPECT_EQ(StateLayout::parse("paper"), StateLayout::paper());

@@ -253,6 +253,27 @@ TEST(Discretiser, RichLayoutCutsTheSameFeaturesFiner) {
   EXPECT_EQ(rich.label(d.index(ImageFeatures{})), "ball(lost-L) goal(lost-R)");
 }
 
+TEST(Discretiser, MemoryLayoutsRememberWhatALostObjectLookedLike) {
+  DiscretiserConfig config;
+  config.layout = StateLayout::parse("memory=2");
+  Discretiser d(config, kCamera);
+  const StateLayout memory = config.layout;
+  EXPECT_EQ(memory.label(d.index(ImageFeatures{})), "ball(unseen) goal(unseen)");
+  ImageFeatures f;
+  f.ball = seen_at(300.0);
+  f.goal = seen_at(20.0);
+  f.goal.left_height_px = 80.0;
+  f.goal.right_height_px = 90.0;  // 12.5% taller on the right: Ro
+  EXPECT_EQ(memory.label(d.index(f)), "ball(R,M) goal(L,F,Ro)");
+  EXPECT_EQ(memory.label(d.index(ImageFeatures{})), "ball(lost-R,M) goal(lost-L,F,Ro)");
+  config.layout = StateLayout::parse("memory=1");  // the goal's orientation forgotten
+  Discretiser sizes(config, kCamera);
+  sizes.index(f);
+  EXPECT_EQ(config.layout.label(sizes.index(ImageFeatures{})), "ball(lost-R,M) goal(lost-L,F)");
+  d.reset();
+  EXPECT_EQ(memory.label(d.index(ImageFeatures{})), "ball(unseen) goal(unseen)");
+}
+
 TEST(Discretiser, PaperLayoutIndexIsThePaperState) {
   Discretiser d({}, kCamera);
   Discretiser same({}, kCamera);
