@@ -12,7 +12,8 @@
 #   6. presets side by side (qserver --preset, when it has one)
 #   7. the two beyond-the-paper tracks (presets beyond and rich) trained for longer, within the
 #      issue's 2-minute training budget, against the targets
-# --quick: fewer seeds, episodes and starts (about 7 minutes instead of about 25).
+#   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
+# --quick: fewer seeds, episodes and starts (about 9 minutes instead of about 35).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
 # --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
@@ -47,6 +48,7 @@ if [[ $mode == full ]]; then
   NOISE_N=200 NOISE_N_D03=50                 # render mode is ~20x slower than geometric
   SPEED_CHUNK=250 SPEED_MAX=5000             # exp. 5: evaluate every SPEED_CHUNK episodes
   BUDGET_CHECKPOINTS="5000 10000 15000"      # exp. 7: learning episodes, about 2 min of training
+  LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -58,7 +60,10 @@ else
   NOISE_N=100 NOISE_N_D03=20
   SPEED_CHUNK=250 SPEED_MAX=2000
   BUDGET_CHECKPOINTS="3000 6000"
+  LAYOUT_EPISODES=3000
 fi
+# exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
+LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 rich"}
 BUDGET_PRESETS="beyond rich"
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
@@ -331,6 +336,27 @@ if ((have_presets)); then
   done
 fi
 
+# ---- 8. state layouts under one learning configuration --------------------------------------------
+exp8_csv=$run/exp8.csv
+echo "layout,states,seed,episodes,train_s,d,success,goals,ball_out,robot_out,truncated" >"$exp8_csv"
+if ((have_presets)); then
+  for layout in $LAYOUTS; do
+    dir=$run/exp8/${layout//[=,]/_}
+    mkdir -p "$dir"
+    start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset beyond --states "$layout"
+    trained=0 train_s=0
+    train_to "$dir" "$LAYOUT_EPISODES" "${seeds[0]}"
+    states=$(grep -o '"state_count":[0-9]*' "$dir/qserver.log" | head -n 1 | cut -d: -f2)
+    for d in $D_LIST; do
+      f=$dir/eval-d$d.json
+      evaluate "$d" "$FINAL_EVAL_N" "$f"
+      echo "${layout//,/+},$states,${seeds[0]},$trained,$train_s,$d,$(json_num success_rate "$f"),$(json_num goals "$f"),$(json_num ball_out "$f"),$(json_num robot_out "$f"),$(json_num truncated "$f")" >>"$exp8_csv"
+    done
+    stop_server
+    log "exp 8: $layout ($states table rows): training $train_s s, d=1 success $(json_num success_rate "$dir/eval-d1.json")"
+  done
+fi
+
 # ---- RESULTS.md -----------------------------------------------------------------------------
 pct() { awk -v r="$1" 'BEGIN { printf "%.1f%%", 100 * r }'; }
 pct2() { awk -v r="$1" 'BEGIN { printf "%.2f%%", 100 * r }'; }  # misdetection ratios
@@ -598,6 +624,25 @@ cp "$figures"/*.png docs/figures/
       END { for (i = 1; i <= n; i++) { k = order[i]; split(k, kk, ",")
               printf "| %s | %s | %.1f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %s |\n", kk[1], kk[2], t[k],
                 100 * s[k, 0], 100 * s[k, 0.3], 100 * s[k, 0.6], 100 * s[k, 1], out[k] } }' "$exp7_csv"
+  else
+    echo "No \`--preset\` in this qserver: nothing to compare."
+  fi
+  echo
+  echo "## 8. State layouts side by side"
+  echo
+  if ((have_presets)); then
+    echo "The \`beyond\` preset's learning (seed ${seeds[0]}, $LAYOUT_EPISODES learning episodes) on each state layout"
+    echo "(\`qserver --preset beyond --states LAYOUT\`, \`common/state_layout.h\`); greedy success, $FINAL_EVAL_N starts per d."
+    echo "\`relative=1\` is the preset \`rich\`; \`rich\` the layout of every finer bin; \`memory=2\` keeps a lost"
+    echo "object's last size and the goal's last orientation."
+    echo
+    echo "| layout | table rows | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 | d = 1: ball out / robot out / 60 s |"
+    echo "|---|---:|---:|---:|---:|---:|---:|---|"
+    awk -F, 'NR > 1 { key = $1; if (!(key in t)) { order[++n] = key; rows[key] = $2; t[key] = $5 }
+                      s[key, $6] = $7; if ($6 == 1) out[key] = $9 " / " $10 " / " $11 }
+      END { for (i = 1; i <= n; i++) { k = order[i]; name = k; gsub(/\+/, ",", name)
+              printf "| `%s` | %s | %.1f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %s |\n", name, rows[k], t[k],
+                100 * s[k, 0], 100 * s[k, 0.3], 100 * s[k, 0.6], 100 * s[k, 1], out[k] } }' "$exp8_csv"
   else
     echo "No \`--preset\` in this qserver: nothing to compare."
   fi
