@@ -13,7 +13,7 @@
 #   7. the two beyond-the-paper tracks (presets beyond and rich) trained for longer, within the
 #      issue's 2-minute training budget, against the targets
 #   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
-# --quick: fewer seeds, episodes and starts (about 9 minutes instead of about 35).
+# --quick: fewer seeds, episodes and starts (the full run took 30 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
 # --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
@@ -405,7 +405,7 @@ cp "$figures"/*.png docs/figures/
   echo "Written by \`$command\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $commit, in ${SECONDS} s (build ${build_s} s) on"
   echo "$(nproc) cores ($(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1)). Every number below was measured by"
   echo "that run; regenerate this file and \`docs/figures/\` with \`$command\` (\`--quick\`: fewer seeds,"
-  echo "episodes and starts, about 7 minutes). Raw data (stores, traces, CSVs, logs): \`$run/\`."
+  echo "episodes and starts). Raw data (stores, traces, CSVs, logs): \`$run/\`."
   echo
   echo "## Summary (numbers from the sections below)"
   echo
