@@ -13,6 +13,7 @@
 #   7. the two beyond-the-paper tracks (presets beyond and rich) trained for longer, within the
 #      issue's 2-minute training budget, against the targets
 #   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
+#   9. the chatter rule: experiment 7's final tables evaluated with and without it
 # --quick: fewer seeds, episodes and starts (the full run took 30 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
@@ -357,6 +358,25 @@ if ((have_presets)); then
   done
 fi
 
+# ---- 9. the chatter rule, paired: the same final tables of experiment 7 evaluated without it ----------
+exp9_csv=$run/exp9.csv
+echo "preset,chatter_rule,d,success" >"$exp9_csv"
+if ((have_presets)); then
+  for preset in $BUDGET_PRESETS; do
+    dir=$run/exp7/$preset
+    last=${BUDGET_CHECKPOINTS##* }
+    for d in $D_LIST; do echo "$preset,true,$d,$(json_num success_rate "$dir/eval-$last-d$d.json")" >>"$exp9_csv"; done
+    cp "$dir/store.sqlite" "$dir/store-no-chatter.sqlite"
+    start_server "$dir/store-no-chatter.sqlite" "$dir/qserver-no-chatter.log" --seed "${seeds[0]}" --preset "$preset" --chatter-rule false
+    for d in $D_LIST; do
+      evaluate "$d" "$FINAL_EVAL_N" "$dir/eval-no-chatter-d$d.json"
+      echo "$preset,false,$d,$(json_num success_rate "$dir/eval-no-chatter-d$d.json")" >>"$exp9_csv"
+    done
+    stop_server
+    log "exp 9: $preset without the chatter rule: d=1 success $(json_num success_rate "$dir/eval-no-chatter-d1.json")"
+  done
+fi
+
 # ---- RESULTS.md -----------------------------------------------------------------------------
 pct() { awk -v r="$1" 'BEGIN { printf "%.1f%%", 100 * r }'; }
 pct2() { awk -v r="$1" 'BEGIN { printf "%.2f%%", 100 * r }'; }  # misdetection ratios
@@ -643,6 +663,23 @@ cp "$figures"/*.png docs/figures/
       END { for (i = 1; i <= n; i++) { k = order[i]; name = k; gsub(/\+/, ",", name)
               printf "| `%s` | %s | %.1f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %s |\n", name, rows[k], t[k],
                 100 * s[k, 0], 100 * s[k, 0.3], 100 * s[k, 0.6], 100 * s[k, 1], out[k] } }' "$exp8_csv"
+  else
+    echo "No \`--preset\` in this qserver: nothing to compare."
+  fi
+  echo
+  echo "## 9. The chatter rule, paired"
+  echo
+  if ((have_presets)); then
+    echo "The final tables of experiment 7 (${BUDGET_CHECKPOINTS##* } learning episodes) evaluated with the chatter rule (the presets'"
+    echo "default, as in section 7) and, on a copy of the same store, with \`--chatter-rule false\`: the same table,"
+    echo "the same $FINAL_EVAL_N starts per d; only the answer after a two-state cycle differs."
+    echo
+    echo "| preset | chatter rule | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
+    echo "|---|---|---:|---:|---:|---:|"
+    awk -F, 'NR > 1 { key = $1 "," $2; if (!(key in seen)) { seen[key] = 1; order[++n] = key } s[key, $3] = $4 }
+      END { for (i = 1; i <= n; i++) { k = order[i]; split(k, kk, ",")
+              printf "| %s | %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% |\n", kk[1], (kk[2] == "true" ? "on" : "off"),
+                100 * s[k, 0], 100 * s[k, 0.3], 100 * s[k, 0.6], 100 * s[k, 1] } }' "$exp9_csv"
   else
     echo "No \`--preset\` in this qserver: nothing to compare."
   fi

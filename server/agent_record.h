@@ -29,6 +29,8 @@ struct AgentRecord {
   bool in_episode = false;          // an episode is open (started, not yet ended)
   std::optional<int> last_state;    // s of the step in flight
   std::optional<int> last_action;   // a answered for it (resent on a duplicate report)
+  std::optional<int> prev_state;    // the step before it (the chatter rule's s1 -a-> s2 -b-> s1)
+  std::optional<int> prev_action;
   std::optional<MissionGrant> mission;  // the latest mission granted to this agent
   int episode_stage = -1;           // stage credited with this episode's result, -1 none
   double episode_difficulty = -1;   // d of this episode's start, -1 unknown

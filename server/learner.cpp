@@ -32,6 +32,7 @@ nlohmann::json to_json(const LearnerConfig& c) {
           {"alpha_visits", c.alpha_visits},
           {"alpha_floor", c.alpha_floor},
           {"replay", c.replay},
+          {"chatter_rule", c.chatter_rule},
           {"seed", c.seed},
           {"states", c.states.name()},
           {"state_count", c.states.count()},
@@ -113,7 +114,10 @@ Answer Learner::on_state(const StateMsg& m) {
   // is not answered again at once (stop-stop, or a spin that finds nothing, would repeat
   // forever under a greedy policy); the best other action is taken instead.
   const bool stalled = m.capped && int(m.state) == *rec.last_state;
-  return act(rec, int(m.state), stalled ? *rec.last_action : -1);
+  if (stalled) return act(rec, int(m.state), *rec.last_action);
+  const bool chatter = config_.chatter_rule && rec.eval && rec.prev_state && int(m.state) == *rec.prev_state &&
+                       int(m.state) != *rec.last_state;
+  return act(rec, int(m.state), chatter ? *rec.prev_action : -1);
 }
 
 Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
@@ -128,6 +132,8 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
   rec.in_episode = true;
   rec.actions = rec.primitives = 0;
   rec.trace.clear();  // credit never crosses from one episode into the next
+  rec.last_state.reset();
+  rec.last_action.reset();
   const bool has_mission = !rec.eval && rec.mission && rec.mission->episode == m.episode;
   rec.episode_stage = has_mission ? rec.mission->stage : -1;
   rec.episode_difficulty = has_mission ? rec.mission->difficulty : -1.0;
@@ -137,6 +143,8 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
 Answer Learner::act(AgentRecord& rec, int state, int excluded) {
   const int a = choose_action(state, rec.eval, excluded, &rec.explored);
   if (rec.explored) rec.trace.clear();  // Watkins: a non-greedy step ends the credit chain
+  rec.prev_state = rec.last_state;
+  rec.prev_action = rec.last_action;
   rec.last_state = state;
   rec.last_action = a;
   ++rec.actions;

@@ -47,6 +47,11 @@ struct LearnerConfig {
   // Probability that a learning mission is drawn at a random earlier curriculum stage
   // instead of the current one, so easy skills keep being practised (0: the paper's LEM).
   double replay = 0.0;
+  // Chatter rule, in evaluation (greedy) episodes: after s1 -a-> s2 -b-> s1, two actions
+  // that undo each other across a state boundary, a is not answered again at once in s1; the
+  // best other action is. Learning episodes are not affected (applied there too, it learned
+  // worse tables: docs/RESULTS.md and the README's "The experiment as built").
+  bool chatter_rule = false;
   std::uint64_t seed = 1;
   // The states the agents report in (the table has one row per state); agents must
   // discretise with the same layout, reports in another are rejected.

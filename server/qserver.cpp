@@ -15,7 +15,7 @@ namespace {
 // options the command line did not give.
 //   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM;
 //   beyond: the same 319 states, visit-count alpha down to a low floor, easy missions
-//           replayed, Watkins' Q(lambda) with lambda 0.8;
+//           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter rule in evaluation;
 //   rich:   beyond's learning with the ball's image position against the goal's mouth
 //           added to the paper's bins (layout "relative=1", 957 rows): of the richer
 //           layouts measured (docs/RESULTS.md), the one that scored best from d = 1.
@@ -26,6 +26,7 @@ void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerC
   if (app.count("--alpha-floor") == 0) config.alpha_floor = beyond ? 0.005 : config.alpha_floor;
   if (app.count("--replay") == 0) config.replay = beyond ? 0.25 : 0.0;
   if (app.count("--lambda") == 0) config.lambda = beyond ? 0.8 : 0.0;
+  if (app.count("--chatter-rule") == 0) config.chatter_rule = beyond;
   if (app.count("--states") == 0) states = preset == "rich" ? "relative=1" : "paper";
 }
 
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--alpha", config.alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
   app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")->check(CLI::NonNegativeNumber);
   app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--chatter-rule", config.chatter_rule,
+                 "in evaluation, after s1 -a-> s2 -b-> s1 answer the best action but a in s1 (true|false)");
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay; 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
@@ -51,7 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
-                 "alpha, easy missions replayed and Q(lambda 0.8) (the default); rich: beyond with the ball's "
+                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter rule (the default); rich: beyond with the ball's "
                  "position against the goal's mouth added to the states (relative=1). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember({"paper", "beyond", "rich"}));

@@ -220,4 +220,33 @@ TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
   EXPECT_GE(l.table().values().minCoeff(), -1e-9);
 }
 
+// The chatter rule: a greedy robot that went s1 -a-> s2 -b-> s1 is not sent back with a;
+// in learning episodes, and with the rule off, the table's greedy action stands.
+TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
+  const int s1 = 100, s2 = 101, a = 2, b = 5, second = 7;
+  QValues q = QValues::Zero(kNumStates, kNumActions);
+  q(s1, a) = 0.5;
+  q(s1, second) = 0.4;
+  q(s2, b) = 0.5;
+  for (const bool rule : {true, false}) {
+    for (const int mode : {1, 0}) {
+      LearnerConfig cfg;
+      cfg.chatter_rule = rule;
+      cfg.exploration.start = cfg.exploration.floor = 0.0;  // learning answers greedily too
+      cfg.alpha = 1e-9;                                      // and barely moves the table
+      Learner l(cfg);
+      l.replace_table(q);
+      StateMsg m = report(1, 0, s1);
+      m.mode = mode;
+      ASSERT_EQ(l.on_state(m).action, a);
+      m = report(1, 1, s2);
+      m.mode = mode;
+      ASSERT_EQ(l.on_state(m).action, b);
+      m = report(1, 2, s1);
+      m.mode = mode;
+      EXPECT_EQ(l.on_state(m).action, rule && mode == 1 ? second : a) << "rule " << rule << " mode " << mode;
+    }
+  }
+}
+
 }  // namespace vbrl
