@@ -18,7 +18,7 @@ namespace {
 //           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter rule in evaluation;
 //   rich:   beyond's learning with the ball's image position against the goal's mouth
 //           added to the paper's bins (layout "relative=1", 957 rows): of the richer
-//           layouts measured (docs/RESULTS.md), the one that scored best from d = 1.
+//           layouts tried, the one that scored best from d = 1 averaged over seeds (README).
 void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerConfig& config,
                   std::string& states) {
   const bool beyond = preset != "paper";
