@@ -76,8 +76,10 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
 std::string StateLayout::name() const {
   if (*this == paper()) return "paper";
   if (*this == rich()) return "rich";
-  return "positions=" + std::to_string(positions) + ",orientations=" + std::to_string(orientations) +
-         ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative)) + (memory ? ",memory=" + std::to_string(memory) : "");
+  std::string spec = "positions=" + std::to_string(positions) + ",orientations=" + std::to_string(orientations) +
+                     ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative));
+  if (memory) spec += ",memory=" + std::to_string(memory);  // absent for the layouts before memory existed
+  return spec;
 }
 
 // Lost sub-states: side only (memory 0); else unseen first, then side x last size

@@ -40,7 +40,6 @@ struct BinnedState {
   int ball_size = 0;    // 0 N, 1 M, 2 F, 3 T (touching)
   int ball_lost = 0;    // 0 lost-L, 1 lost-R (when not visible)
   int ball_last_size = -1;  // with `memory`: size when last seen, -1 never seen
-
   bool goal_visible = false;
   int goal_pos = 0;     // 0..P-1
   int goal_size = 0;    // 0 N, 1 M, 2 F

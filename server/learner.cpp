@@ -115,6 +115,7 @@ Answer Learner::on_state(const StateMsg& m) {
   // forever under a greedy policy); the best other action is taken instead.
   const bool stalled = m.capped && int(m.state) == *rec.last_state;
   if (stalled) return act(rec, int(m.state), *rec.last_action);
+  // Chatter rule (evaluation only): back in s1 after s1 -a-> s2 -b-> s1, a is not answered.
   const bool chatter = config_.chatter_rule && rec.eval && rec.prev_state && int(m.state) == *rec.prev_state &&
                        int(m.state) != *rec.last_state;
   return act(rec, int(m.state), chatter ? *rec.prev_action : -1);

@@ -50,7 +50,7 @@ struct LearnerConfig {
   // Chatter rule, in evaluation (greedy) episodes: after s1 -a-> s2 -b-> s1, two actions
   // that undo each other across a state boundary, a is not answered again at once in s1; the
   // best other action is. Learning episodes are not affected (applied there too, it learned
-  // worse tables: docs/RESULTS.md and the README's "The experiment as built").
+  // worse tables in our trials: README, "The experiment as built").
   bool chatter_rule = false;
   std::uint64_t seed = 1;
   // The states the agents report in (the table has one row per state); agents must

@@ -184,7 +184,7 @@ TEST(Learner, RichLayoutTableHasARowPerStateAndRefusesOtherLayouts) {
 
 // Q(lambda) on a small world with dead ends: the only reward is 1 at the goal, so no
 // target ever exceeds 1 and every value must stay in [0, 1] up to rounding. This diverged
-// (to 1e131 in 3000 episodes of sim_agent) while the deadlock rule's "best other action"
+// (to 1e131 within 3000 simulated episodes) while the deadlock rule's "best other action"
 // kept the trace alive and trace credit used the base alpha instead of each pair's own.
 TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
   LearnerConfig cfg;
