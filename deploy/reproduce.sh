@@ -315,6 +315,17 @@ for seed in "${seeds[@]}"; do
   log "exp 5: seed $seed: $( ((reached)) && echo "80% at d = 0 after $trained episodes, $train_s s" || echo "80% not reached in $trained episodes")"
 done
 
+# evaluate_outcomes ROW_PREFIX FILE_PREFIX: evaluates at each d ($FINAL_EVAL_N starts, into
+# FILE_PREFIX-dD.json) and prints one CSV row per d: prefix, d, success and the episode outcomes.
+evaluate_outcomes() {
+  local prefix=$1 files=$2 d f
+  for d in $D_LIST; do
+    f=$files-d$d.json
+    evaluate "$d" "$FINAL_EVAL_N" "$f"
+    echo "$prefix,$d,$(json_num success_rate "$f"),$(json_num goals "$f"),$(json_num ball_out "$f"),$(json_num robot_out "$f"),$(json_num truncated "$f")"
+  done
+}
+
 # ---- 7. the beyond-the-paper tracks with a longer training budget --------------------------------
 exp7_csv=$run/exp7.csv
 echo "preset,seed,episodes,train_s,d,success,goals,ball_out,robot_out,truncated" >"$exp7_csv"
@@ -326,11 +337,7 @@ if ((have_presets)); then
     trained=0 train_s=0
     for target in $BUDGET_CHECKPOINTS; do
       train_to "$dir" "$target" "${seeds[0]}"
-      for d in $D_LIST; do
-        f=$dir/eval-$target-d$d.json
-        evaluate "$d" "$FINAL_EVAL_N" "$f"
-        echo "$preset,${seeds[0]},$trained,$train_s,$d,$(json_num success_rate "$f"),$(json_num goals "$f"),$(json_num ball_out "$f"),$(json_num robot_out "$f"),$(json_num truncated "$f")" >>"$exp7_csv"
-      done
+      evaluate_outcomes "$preset,${seeds[0]},$trained,$train_s" "$dir/eval-$target" >>"$exp7_csv"
       log "exp 7: $preset: $trained episodes, training $train_s s, d=1 success $(json_num success_rate "$dir/eval-$target-d1.json")"
     done
     stop_server
@@ -348,11 +355,7 @@ if ((have_presets)); then
     trained=0 train_s=0
     train_to "$dir" "$LAYOUT_EPISODES" "${seeds[0]}"
     states=$(grep -o '"state_count":[0-9]*' "$dir/qserver.log" | head -n 1 | cut -d: -f2)
-    for d in $D_LIST; do
-      f=$dir/eval-d$d.json
-      evaluate "$d" "$FINAL_EVAL_N" "$f"
-      echo "${layout//,/+},$states,${seeds[0]},$trained,$train_s,$d,$(json_num success_rate "$f"),$(json_num goals "$f"),$(json_num ball_out "$f"),$(json_num robot_out "$f"),$(json_num truncated "$f")" >>"$exp8_csv"
-    done
+    evaluate_outcomes "${layout//,/+},$states,${seeds[0]},$trained,$train_s" "$dir/eval" >>"$exp8_csv"
     stop_server
     log "exp 8: $layout ($states table rows): training $train_s s, d=1 success $(json_num success_rate "$dir/eval-d1.json")"
   done
