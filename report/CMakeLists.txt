@@ -5,6 +5,7 @@
 #   draw_paths   sim_agent --trace CSV -> top-down picture of chosen episodes
 #   table1_log   sim_agent --trace CSV -> markdown table like Table 1 of the paper
 #   learning_curve  qserver store -> PNG of the moving success rate and curriculum stage
+#   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
 add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
 target_include_directories(vbrl_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vbrl_report PUBLIC vbrl_server)
@@ -13,3 +14,5 @@ foreach(tool plot_series store_curve draw_paths table1_log learning_curve)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()
+add_executable(learn_in_process learn_in_process.cpp)
+target_link_libraries(learn_in_process PRIVATE vbrl_server vbrl_robot CLI11::CLI11)

@@ -1,0 +1,170 @@
+// learn_in_process: a quick trial of a learning configuration without DDS. The server's
+// Learner and K simulated robots (SimRobot, geometric vision) run in one thread, the robots
+// taking turns action by action, so a run is deterministic for its options and 15000
+// episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
+// (seeded starts at d = 0, 0.3, 0.6, 1). The README's multi-seed comparisons of layouts and
+// rules were measured with it; the figures of docs/RESULTS.md come from the real qserver
+// and sim_agent processes (deploy/reproduce.sh), never from this tool.
+//
+// Prints one JSON object: the options, training wall time (s), success per d, and the
+// outcomes of the d = 1 evaluation.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "learner.h"
+#include "sim_robot.h"
+#include "start_sampler.h"
+
+namespace {
+
+struct Options {
+  long long episodes = 15000;  // learning episodes over all robots
+  int robots = 8;
+  int eval_starts = 300;       // per d
+  std::uint64_t eval_seed = 2026;
+};
+
+// One robot in learning: its episode, the seq of its last report and the action in flight.
+struct Learning {
+  vbrl::SimRobot robot;
+  std::string id;
+  std::uint32_t episode = 0;
+  std::uint32_t seq = 0;
+  int action = -1;
+  bool busy = false;
+};
+
+vbrl::StateMsg report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
+                      const vbrl::StateLayout& layout, int mode) {
+  vbrl::StateMsg m;
+  m.agent_id = id;
+  m.episode = episode;
+  m.seq = seq;
+  m.state = state;
+  m.mode = mode;
+  m.layout = layout.code();
+  return m;
+}
+
+void fill(vbrl::StateMsg& m, const vbrl::ActionResult& r) {
+  m.state = r.state;
+  m.reward = r.reward;
+  m.terminated = r.terminated;
+  m.truncated = r.truncated;
+  m.capped = r.capped;
+  m.primitives = r.primitives;
+}
+
+// Runs `episodes` learning episodes; the robots take one action each in turn.
+void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options& o, std::uint64_t seed) {
+  const vbrl::StateLayout& layout = rc.discretiser.layout;
+  std::vector<Learning> robots;
+  for (int i = 0; i < o.robots; ++i) robots.push_back({vbrl::SimRobot(rc), "robot-" + std::to_string(i)});
+  long long started = 0, finished = 0;
+  while (finished < o.episodes) {
+    for (Learning& r : robots) {
+      if (!r.busy) {
+        if (started >= o.episodes) continue;
+        ++started;
+        r.episode += 1;
+        r.seq = 0;
+        const auto mission = learner.on_mission_request(r.id, r.episode, nullptr);
+        const int first = r.robot.begin_episode(mission->start, std::uint64_t(started) * 7919 + seed);
+        r.action = *learner.on_state(report(r.id, r.episode, 0, first, layout, 0)).action;
+        r.busy = true;
+        continue;
+      }
+      const vbrl::ActionResult result = r.robot.execute(r.action);
+      vbrl::StateMsg m = report(r.id, r.episode, ++r.seq, 0, layout, 0);
+      fill(m, result);
+      const vbrl::Answer a = learner.on_state(m);
+      if (result.terminated || result.truncated) {
+        r.busy = false;
+        ++finished;
+      } else {
+        r.action = *a.action;
+      }
+    }
+  }
+}
+
+// SPEC evaluation: greedy, starts drawn from eval_seed at difficulty d; counts outcomes.
+double evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d, const Options& o,
+                nlohmann::json& outcomes) {
+  std::mt19937_64 rng(o.eval_seed);
+  vbrl::SimRobot robot(rc);
+  int goals = 0;
+  for (int j = 0; j < o.eval_starts; ++j) {
+    const vbrl::StartConfig start = vbrl::sample_start(d, rng);
+    vbrl::StateMsg m = report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1),
+                              rc.discretiser.layout, 1);
+    vbrl::Answer a = learner.on_state(m);
+    while (a.action) {
+      const vbrl::ActionResult result = robot.execute(*a.action);
+      m.seq += 1;
+      fill(m, result);
+      a = learner.on_state(m);
+      if (result.terminated || result.truncated) {
+        outcomes[vbrl::outcome_name(result.outcome)] = outcomes.value(vbrl::outcome_name(result.outcome), 0) + 1;
+        goals += result.outcome == vbrl::Outcome::kGoal;
+        break;
+      }
+    }
+  }
+  return double(goals) / o.eval_starts;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  vbrl::LearnerConfig config;
+  config.alpha_visits = 100.0;  // the beyond preset's learning (server/qserver.cpp)
+  config.alpha_floor = 0.005;
+  config.replay = 0.25;
+  config.lambda = 0.8;
+  config.chatter_rule = true;
+  std::string states = "paper";
+  CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
+  app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
+  app.add_option("--robots", o.robots, "simulated robots taking turns")->check(CLI::Range(1, 1024));
+  app.add_option("--seed", config.seed, "seed of exploration, missions and vision noise");
+  app.add_option("--states", states, "state layout (as qserver --states)");
+  app.add_option("--gamma", config.gamma, "discount factor")->check(CLI::Range(0.0, 0.9999999));
+  app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate scale; 0 = constant")->check(CLI::NonNegativeNumber);
+  app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier stage")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--chatter-rule", config.chatter_rule, "the chatter rule in evaluation (true|false)");
+  app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
+  app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    config.states = vbrl::StateLayout::parse(states);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "learn_in_process: --states: " << e.what() << "\n";
+    return 2;
+  }
+
+  vbrl::SimRobotConfig rc;
+  rc.discretiser.layout = config.states;
+  vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
+  const auto t0 = std::chrono::steady_clock::now();
+  train(learner, rc, o, config.seed);
+  const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
+                     {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
+  for (const double d : {0.0, 0.3, 0.6, 1.0}) {
+    nlohmann::json outcomes = nlohmann::json::object();
+    const double success = evaluate(learner, rc, d, o, outcomes);
+    out["success"][d == 0.0 ? "0" : d == 1.0 ? "1" : std::to_string(d).substr(0, 3)] = success;
+    if (d == 1.0) out["outcomes_d1"] = outcomes;
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}
