@@ -206,9 +206,13 @@ TEST(EndToEnd, ActionsGoOnlyToTheReportsReplyPartition) {
     std::lock_guard lock(mutex);
     return v.size();
   };
-  send("agent-a", "test-part-a");
-  // The partition's writer is created on this first report; its reader may match a little later.
-  for (int i = 0; i < 100 && count(got_a) == 0; ++i) std::this_thread::sleep_for(50ms);
+  // The partition's writer is created on this first report and may write the answer before
+  // our reader has matched it, and then that answer is lost: resend, as sim_agent does, until
+  // one arrives (the server answers a resend with the same action).
+  for (int i = 0; i < 50 && count(got_a) == 0; ++i) {
+    send("agent-a", "test-part-a");
+    std::this_thread::sleep_for(100ms);
+  }
   send("agent-d", "");           // the default partition still works
   send("agent-b", "test-part-b");  // a second partition: over the limit of 1
   send("agent-w", "test-*");       // a wildcard is no partition name
@@ -217,7 +221,8 @@ TEST(EndToEnd, ActionsGoOnlyToTheReportsReplyPartition) {
 
   {
     std::lock_guard lock(mutex);
-    EXPECT_EQ(got_a, std::vector<std::string>{"agent-a"});
+    ASSERT_FALSE(got_a.empty());
+    for (const std::string& id : got_a) EXPECT_EQ(id, "agent-a");  // resends may be answered twice
     EXPECT_EQ(got_default, std::vector<std::string>{"agent-d"});
     EXPECT_TRUE(got_b.empty());
   }

@@ -1,0 +1,50 @@
+// test_learn_in_process.cpp: the learn_in_process tool (report/learn_in_process.cpp), run as a
+// user would: the same options give the same learned result and evaluation (the README's
+// trials rely on it), and a bad state layout is refused with exit code 2.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "process.h"
+
+namespace vbrl {
+namespace {
+
+namespace fs = std::filesystem;
+using test::bin;
+using test::run;
+
+nlohmann::json last_json_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return nlohmann::json::parse(last);
+}
+
+TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
+  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::vector<std::string> args = {bin("learn_in_process"), "--episodes", "400", "--robots", "4",
+                                         "--eval-starts", "40", "--seed", "5", "--states", "relative=1"};
+  ASSERT_EQ(run(args, dir / "a.out"), 0);
+  ASSERT_EQ(run(args, dir / "b.out"), 0);
+  const nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
+  EXPECT_EQ(a["success"], b["success"]);
+  EXPECT_EQ(a["outcomes_d1"], b["outcomes_d1"]);
+  EXPECT_EQ(a["stage"], b["stage"]);
+  EXPECT_EQ(a["config"]["states"], "positions=3,orientations=3,touching=0,relative=1");
+  EXPECT_GT(a["success"]["0"].get<double>(), 0.5);  // 400 LEM episodes master the easiest starts
+  int ended = 0;
+  for (const auto& [outcome, count] : a["outcomes_d1"].items()) ended += count.get<int>();
+  EXPECT_EQ(ended, 40);
+  EXPECT_EQ(run({bin("learn_in_process"), "--states", "positions=4"}, dir / "bad.out"), 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vbrl
