@@ -371,10 +371,7 @@ if ((have_presets)); then
     for d in $D_LIST; do echo "$preset,true,$d,$(json_num success_rate "$dir/eval-$last-d$d.json")" >>"$exp9_csv"; done
     cp "$dir/store.sqlite" "$dir/store-no-chatter.sqlite"
     start_server "$dir/store-no-chatter.sqlite" "$dir/qserver-no-chatter.log" --seed "${seeds[0]}" --preset "$preset" --chatter-rule false
-    for d in $D_LIST; do
-      evaluate "$d" "$FINAL_EVAL_N" "$dir/eval-no-chatter-d$d.json"
-      echo "$preset,false,$d,$(json_num success_rate "$dir/eval-no-chatter-d$d.json")" >>"$exp9_csv"
-    done
+    evaluate_outcomes "$preset,false" "$dir/eval-no-chatter" | cut -d, -f1-4 >>"$exp9_csv"
     stop_server
     log "exp 9: $preset without the chatter rule: d=1 success $(json_num success_rate "$dir/eval-no-chatter-d1.json")"
   done

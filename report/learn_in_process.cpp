@@ -13,6 +13,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "learner.h"
@@ -159,10 +160,10 @@ int main(int argc, char** argv) {
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
-  for (const double d : {0.0, 0.3, 0.6, 1.0}) {
+  const std::pair<double, const char*> difficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
+  for (const auto& [d, name] : difficulties) {
     nlohmann::json outcomes = nlohmann::json::object();
-    const double success = evaluate(learner, rc, d, o, outcomes);
-    out["success"][d == 0.0 ? "0" : d == 1.0 ? "1" : std::to_string(d).substr(0, 3)] = success;
+    out["success"][name] = evaluate(learner, rc, d, o, outcomes);
     if (d == 1.0) out["outcomes_d1"] = outcomes;
   }
   std::cout << out.dump() << "\n";
