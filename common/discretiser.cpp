@@ -1,6 +1,7 @@
 // discretiser.cpp: thresholds on the image features (derivations in discretiser.h).
 #include "discretiser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -20,13 +21,17 @@ constexpr int kStrongLeft = 3, kStrongRight = 4;  // BinnedState::goal_orient Lo
 }  // namespace
 
 Discretiser::Discretiser(const DiscretiserConfig& config, const CameraConfig& camera)
-    : config_(config), width_px_(camera.image_width_px), height_px_(camera.image_height_px) {}
+    : config_(config),
+      width_px_(camera.image_width_px),
+      height_px_(camera.image_height_px),
+      tracker_(camera, config.odometry) {}
 
 void Discretiser::reset() {
   ball_last_side_ = LostSide::kLeft;
   goal_last_side_ = LostSide::kLeft;
   ball_last_size_ = goal_last_size_ = -1;
   goal_last_orient_ = 0;
+  tracker_.reset();
 }
 
 // The bin of the centroid among `bins` equal slices of the width; the centre bin is closed
@@ -79,6 +84,12 @@ LostSide Discretiser::side_of(const BlobFeatures& blob) const {
   return blob.centroid_x_px < width_px_ / 2.0 ? LostSide::kLeft : LostSide::kRight;
 }
 
+// Left (0) for bearings >= 0; sector k covers |bearing| in [k, k + 1) * 180 / sectors degrees.
+void Discretiser::bearing_sector(double bearing_deg, int sectors, int& side, int& sector) {
+  side = bearing_deg >= 0.0 ? 0 : 1;
+  sector = std::min(sectors - 1, int(std::abs(bearing_deg) * sectors / 180.0));
+}
+
 BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) {
   BinnedState s;
   s.ball_visible = f.ball.visible;
@@ -87,6 +98,9 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.ball_size = ball_size(f.ball, layout.touching);
     ball_last_side_ = side_of(f.ball);
     ball_last_size_ = s.ball_size;
+    tracker_.see_ball(f.ball);
+  } else if (layout.bearing) {
+    if (tracker_.ball_known()) bearing_sector(tracker_.ball_bearing_deg(), layout.bearing, s.ball_lost, s.ball_sector);
   } else {
     s.ball_lost = int(ball_last_side_);
     s.ball_last_size = ball_last_size_;
@@ -99,6 +113,9 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     goal_last_side_ = side_of(f.goal);
     goal_last_size_ = s.goal_size;
     goal_last_orient_ = s.goal_orient;
+    tracker_.see_goal(f.goal);
+  } else if (layout.bearing) {
+    if (tracker_.goal_known()) bearing_sector(tracker_.goal_bearing_deg(), layout.bearing, s.goal_lost, s.goal_sector);
   } else {
     s.goal_lost = int(goal_last_side_);
     s.goal_last_size = goal_last_size_;

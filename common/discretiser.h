@@ -39,11 +39,14 @@
 //
 // Lost sides: when an object is not visible its sub-state is lost-L if it was last seen with
 // centroid_x < W/2, else lost-R. An object never seen since reset() is lost-L (an arbitrary
-// but fixed choice, so the first state of an episode is reproducible).
+// but fixed choice, so the first state of an episode is reproducible). Layouts with bearing
+// instead take the side and sector of the bearing that the LastSeenTracker remembers, carried
+// along by the robot's own motion (move(), called once per primitive with the command sent).
 #pragma once
 
 #include "camera.h"
 #include "image_features.h"
+#include "last_seen_tracker.h"
 #include "state_layout.h"
 #include "state_space.h"
 
@@ -59,6 +62,7 @@ struct DiscretiserConfig {
   double ball_touch_diameter_frac = 0.6;  // of W: T above (layouts with `touching`)
   double orientation_tau_strong = 0.35;   // Lo+ / Ro+ above (layouts with 5 orientations)
   StateLayout layout = StateLayout::paper();  // the bins index() cuts the view into
+  OdometryConfig odometry;  // the robot's wheel kinematics, for layouts with bearing
 };
 
 class Discretiser {
@@ -71,6 +75,7 @@ class Discretiser {
   State discretise(const ImageFeatures& features);
   BinnedState bin(const ImageFeatures& features, const StateLayout& layout);
   void reset();  // forget where objects were last seen
+  void move(WheelCommand command) { tracker_.move(command); }  // one primitive of own motion
 
  private:
   int position(const BlobFeatures& blob, int bins) const;
@@ -79,6 +84,7 @@ class Discretiser {
   int goal_orientation(const BlobFeatures& goal, int bins) const;
   int relative(const BlobFeatures& ball, const BlobFeatures& goal) const;
   LostSide side_of(const BlobFeatures& blob) const;
+  static void bearing_sector(double bearing_deg, int sectors, int& side, int& sector);
 
   DiscretiserConfig config_;
   double width_px_;
@@ -88,6 +94,7 @@ class Discretiser {
   int ball_last_size_ = -1;   // -1: not seen since reset()
   int goal_last_size_ = -1;
   int goal_last_orient_ = 0;
+  LastSeenTracker tracker_;
 };
 
 }  // namespace vbrl

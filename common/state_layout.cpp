@@ -32,6 +32,11 @@ int parse_memory(std::string_view value) {
   throw std::invalid_argument("state layout: memory must be 0, 1 or 2, not '" + std::string(value) + "'");
 }
 
+int parse_bearing(std::string_view value) {
+  if (value.size() == 1 && value[0] >= '0' && value[0] <= '7') return value[0] - '0';
+  throw std::invalid_argument("state layout: bearing must be a sector count 0..7, not '" + std::string(value) + "'");
+}
+
 void set_key(StateLayout& l, std::string_view item) {
   const std::size_t eq = item.find('=');
   if (eq == std::string_view::npos) {
@@ -43,8 +48,9 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "touching") l.touching = parse_bool(key, value);
   else if (key == "relative") l.relative = parse_bool(key, value);
   else if (key == "memory") l.memory = parse_memory(value);
+  else if (key == "bearing") l.bearing = parse_bearing(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory)");
+                                   "' (positions, orientations, touching, relative, memory, bearing)");
 }
 
 }  // namespace
@@ -58,18 +64,20 @@ StateLayout StateLayout::parse(std::string_view spec) {
     set_key(l, spec.substr(0, comma));
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
   }
+  if (l.memory && l.bearing) throw std::invalid_argument("state layout: memory and bearing exclude each other");
   return l;
 }
 
 std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
-         std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10;
+         std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
-  StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3)};
+  StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
+                int(code >> 12 & 7)};
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
-  if (!bins_ok || l.memory == 3 || (code >> 12) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || (code >> 15) != 0) return std::nullopt;
   return l;
 }
 
@@ -79,17 +87,20 @@ std::string StateLayout::name() const {
   std::string spec = "positions=" + std::to_string(positions) + ",orientations=" + std::to_string(orientations) +
                      ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative));
   if (memory) spec += ",memory=" + std::to_string(memory);  // absent for the layouts before memory existed
+  if (bearing) spec += ",bearing=" + std::to_string(bearing);
   return spec;
 }
 
 // Lost sub-states: side only (memory 0); else unseen first, then side x last size
-// (x last orientation for the goal with memory 2).
+// (x last orientation for the goal with memory 2), or side x bearing sector.
 int StateLayout::ball_lost_index(const BinnedState& s) const {
+  if (bearing) return s.ball_sector < 0 ? 0 : 1 + s.ball_lost * bearing + s.ball_sector;
   if (!memory) return s.ball_lost;
   return s.ball_last_size < 0 ? 0 : 1 + s.ball_lost * ball_sizes() + s.ball_last_size;
 }
 
 int StateLayout::goal_lost_index(const BinnedState& s) const {
+  if (bearing) return s.goal_sector < 0 ? 0 : 1 + s.goal_lost * bearing + s.goal_sector;
   if (!memory) return s.goal_lost;
   if (s.goal_last_size < 0) return 0;
   const int orient = memory == 2 ? s.goal_last_orient : 0, orients = memory == 2 ? orientations : 1;
@@ -97,6 +108,10 @@ int StateLayout::goal_lost_index(const BinnedState& s) const {
 }
 
 void StateLayout::set_ball_lost(BinnedState& s, int lost) const {
+  if (bearing) {
+    if (lost > 0) { s.ball_lost = (lost - 1) / bearing; s.ball_sector = (lost - 1) % bearing; }
+    return;
+  }
   if (!memory) { s.ball_lost = lost; return; }
   if (lost == 0) return;  // unseen: lost-L, size -1
   s.ball_lost = (lost - 1) / ball_sizes();
@@ -104,6 +119,10 @@ void StateLayout::set_ball_lost(BinnedState& s, int lost) const {
 }
 
 void StateLayout::set_goal_lost(BinnedState& s, int lost) const {
+  if (bearing) {
+    if (lost > 0) { s.goal_lost = (lost - 1) / bearing; s.goal_sector = (lost - 1) % bearing; }
+    return;
+  }
   if (!memory) { s.goal_lost = lost; return; }
   if (lost == 0) return;
   const int orients = memory == 2 ? orientations : 1;
@@ -112,7 +131,8 @@ void StateLayout::set_goal_lost(BinnedState& s, int lost) const {
   s.goal_lost = (lost - 1) / orients / 3;
 }
 
-std::string StateLayout::lost_text(int side, int last_size, int last_orient) const {
+std::string StateLayout::lost_text(int side, int last_size, int last_orient, int sector) const {
+  if (bearing) return sector < 0 ? "unseen" : std::string(side == 0 ? "lost-L" : "lost-R") + std::to_string(sector + 1);
   if (!memory) return side == 0 ? "lost-L" : "lost-R";
   if (last_size < 0) return "unseen";
   std::string t = std::string(side == 0 ? "lost-L," : "lost-R,") + kSize[last_size];
@@ -164,10 +184,11 @@ bool StateLayout::valid(long long index) const {
 std::string StateLayout::label(int index) const {
   const BinnedState s = state(index);
   std::string ball = s.ball_visible ? std::string("ball(") + pos_letter(*this, s.ball_pos) + "," + kSize[s.ball_size] + ")"
-                                    : "ball(" + lost_text(s.ball_lost, s.ball_last_size, -1) + ")";
+                                    : "ball(" + lost_text(s.ball_lost, s.ball_last_size, -1, s.ball_sector) + ")";
   std::string goal = s.goal_visible ? std::string("goal(") + pos_letter(*this, s.goal_pos) + "," + kSize[s.goal_size] +
                                           "," + kOrient[s.goal_orient] + ")"
-                                    : "goal(" + lost_text(s.goal_lost, s.goal_last_size, memory == 2 ? s.goal_last_orient : -1) + ")";
+                                    : "goal(" + lost_text(s.goal_lost, s.goal_last_size, memory == 2 ? s.goal_last_orient : -1,
+                                                          s.goal_sector) + ")";
   std::string text = ball + " " + goal;
   if (relative && s.ball_visible && s.goal_visible) text += std::string(" rel(") + kRel[s.rel] + ")";
   return text;

@@ -15,6 +15,10 @@
 //         the side only (the paper's lost-L/R); 1: unseen since the episode began, or side x
 //         last size (the ball's lost states become 2 * sizes + 1, the goal's 2 * 3 + 1);
 //         2: the goal also keeps its last orientation (2 * 3 * O + 1).
+//   bearing: K > 0 (instead of memory): a lost object's remembered bearing in the robot's
+//         frame, dead-reckoned from the robot's own wheel commands since it was last seen
+//         (last_seen_tracker.h), cut into K sectors of 180/K degrees on each side, nearest the
+//         view first; or unseen since the episode began: 2 K + 1 lost states for each object.
 // Index = (ball_index * G + goal_index) * R + rel, rel = 0 unless both are seen.
 // For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
 // 11 x 29 = 319, the same index and label as state_space.h. With relative, indices whose
@@ -23,7 +27,8 @@
 // Labels: positions L, C, R (P = 3) or LL, L, C, R, RR (P = 5); sizes N, M, F, T;
 // orientations Fo, Lo, Ro (O = 3) and strongly turned Lo+, Ro+ (O = 5); rel(L), rel(in),
 // rel(R); with memory, lost objects read "unseen", "lost-L,N" (ball, or goal with memory 1)
-// or "lost-R,F,Ro" (goal, memory 2). For example "ball(C,T) goal(C,F,Fo) rel(in)".
+// or "lost-R,F,Ro" (goal, memory 2); with bearing, "unseen" or "lost-L1" .. "lost-LK" (sector
+// 1 within 180/K degrees of straight ahead, K behind). For example "ball(C,T) goal(C,F,Fo) rel(in)".
 #pragma once
 
 #include <cstdint>
@@ -47,6 +52,8 @@ struct BinnedState {
   int goal_lost = 0;
   int goal_last_size = -1;    // with `memory`: size when last seen, -1 never seen
   int goal_last_orient = 0;   // with memory = 2: orientation when last seen
+  int ball_sector = -1;       // with bearing: sector of the remembered bearing, -1 never seen
+  int goal_sector = -1;
   int rel = 0;          // 0 ball left of the goal's mouth, 1 in it, 2 right of it
   bool operator==(const BinnedState&) const = default;
 };
@@ -57,20 +64,25 @@ struct StateLayout {
   bool touching = false; // a fourth ball size T: the ball at the bumper
   bool relative = false; // the ball's image position against the goal's mouth
   int memory = 0;        // lost objects: 0 side only; 1 side x last size, or unseen; 2 also the goal's last orientation
+  int bearing = 0;       // lost objects: K > 0 sectors of the dead-reckoned bearing per side (memory must be 0)
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper); throws std::invalid_argument naming the bad part.
+  // starting from paper; also bearing=K, K in 0..7); throws std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
-  // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10; 0 is never a layout.
+  // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12;
+  // 0 is never a layout.
   std::uint32_t code() const;
   static std::optional<StateLayout> from_code(std::uint32_t code);
   std::string name() const;  // "paper", "rich" or the key=value spec
 
   int ball_sizes() const { return 3 + int(touching); }
-  int ball_lost_states() const { return memory ? 2 * ball_sizes() + 1 : 2; }
-  int goal_lost_states() const { return memory == 0 ? 2 : memory == 1 ? 2 * 3 + 1 : 2 * 3 * orientations + 1; }
+  int ball_lost_states() const { return bearing ? 2 * bearing + 1 : memory ? 2 * ball_sizes() + 1 : 2; }
+  int goal_lost_states() const {
+    if (bearing) return 2 * bearing + 1;
+    return memory == 0 ? 2 : memory == 1 ? 2 * 3 + 1 : 2 * 3 * orientations + 1;
+  }
   int ball_states() const { return positions * ball_sizes() + ball_lost_states(); }
   int goal_states() const { return positions * 3 * orientations + goal_lost_states(); }
   int rel_states() const { return relative ? 3 : 1; }
@@ -89,7 +101,7 @@ struct StateLayout {
   int goal_lost_index(const BinnedState& s) const;
   void set_ball_lost(BinnedState& s, int lost) const;
   void set_goal_lost(BinnedState& s, int lost) const;
-  std::string lost_text(int side, int last_size, int last_orient) const;
+  std::string lost_text(int side, int last_size, int last_orient, int sector) const;
 };
 
 }  // namespace vbrl

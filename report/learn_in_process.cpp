@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
   config.replay = 0.25;
   config.lambda = 0.8;
   config.chatter_rule = true;
+  config.loop_decay = 0.9;
   std::string states = "paper";
   CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
   app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
   app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--chatter-rule", config.chatter_rule, "the chatter rule in evaluation (true|false)");
+  app.add_option("--loop-decay", config.loop_decay, "the loop rule in evaluation: rank by decay^k Q (1 = off)")->check(CLI::Range(0.0, 1.0));
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   CLI11_PARSE(app, argc, argv);

@@ -42,6 +42,9 @@ struct Options {
   double hfov_deg = 36.0;     // the real camera's horizontal visual angle
   double action_timeout_s = 0.5;  // motors stop if no action arrives within this
   std::string states = "auto";    // state layout: auto (the server's), paper, rich or a spec
+  // The robot's wheel kinematics in field units, for layouts with bearing (the dead-reckoned
+  // memory of lost objects, common/last_seen_tracker.h); the defaults are the simulator's.
+  vbrl::OdometryConfig odometry;
 };
 
 struct Summary {
@@ -62,6 +65,7 @@ class RealAgent {
         waitset_(participant_) {
     waitset_.attach_reader(action_reader_.get());
     discretiser_config_.layout = vbrl::resolve_state_layout(o.states, participant_, 20s);
+    discretiser_config_.odometry = o.odometry;
     report_.state_layout = discretiser_config_.layout.code();
     vbrl::dds::copy_string(report_.agent_id, o.agent_id);
     vbrl::dds::copy_string(report_.reply_partition, vbrl::topics::process_reply_partition());
@@ -132,6 +136,7 @@ class RealAgent {
     std::uint32_t primitives = 0;
     while (true) {
       motors_.send(vbrl::wheel_command(action));
+      if (discretiser_) discretiser_->move(vbrl::wheel_command(action));  // one primitive of own motion
       ++primitives;
       if (!grab()) return false;
       if (state_ != before || int(primitives) >= o_.repeat_cap) break;
@@ -209,6 +214,9 @@ int main(int argc, char** argv) {
   app.add_option("--fps", o.fps, "frame rate to replay a video file at (default: the file's)")->check(CLI::NonNegativeNumber);
   app.add_option("--hfov", o.hfov_deg, "the camera's horizontal visual angle, degrees")->check(CLI::Range(5.0, 170.0));
   app.add_option("--repeat-cap", o.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
+  app.add_option("--wheel-speed", o.odometry.wheel_speed, "a wheel's forward speed, field units per second (bearing layouts)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--track", o.odometry.track, "distance between the wheels, field units (bearing layouts)")->check(CLI::PositiveNumber);
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_flag("--json", json, "print a JSON summary as the last line");
   CLI11_PARSE(app, argc, argv);

@@ -8,11 +8,19 @@ namespace vbrl {
 
 const char* vision_mode_name(VisionMode m) { return m == VisionMode::kRender ? "render" : "geometric"; }
 
+namespace {
+// The robot's odometry is its own wheel kinematics: the simulated motors' speed.
+SimRobotConfig with_odometry(SimRobotConfig config) {
+  config.discretiser.odometry.wheel_speed = config.physics.wheel_speed;
+  return config;
+}
+}  // namespace
+
 SimRobot::SimRobot(const SimRobotConfig& config)
-    : config_(config),
+    : config_(with_odometry(config)),
       world_(config.physics),
-      discretiser_(config.discretiser, config.camera),
-      truth_discretiser_(config.discretiser, config.camera) {
+      discretiser_(config_.discretiser, config.camera),
+      truth_discretiser_(config_.discretiser, config.camera) {
   if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);
 }
 
@@ -56,6 +64,8 @@ ActionResult SimRobot::execute(int action) {
   Outcome outcome = Outcome::kRunning;
   do {
     outcome = world_.step(command);
+    discretiser_.move(command);  // the robot's memory of lost objects follows its own motion
+    truth_discretiser_.move(command);
     ++r.primitives;
     state_ = observe();
     if (tracer_) tracer_({world_.primitives(), action, state_, true_state_, world_.robot(), world_.ball_x(), world_.ball_y()});

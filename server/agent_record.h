@@ -38,6 +38,7 @@ struct AgentRecord {
   std::uint32_t primitives = 0;     // primitives the agent reported in this episode
   bool explored = false;            // last_action was an exploratory (non-greedy) choice
   std::vector<TraceEntry> trace;    // earlier steps owed credit (lambda > 0 only)
+  std::vector<int> answered;        // (state * 9 + action) answered in this evaluation episode (loop rule only)
 };
 
 }  // namespace vbrl

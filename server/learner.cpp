@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,6 +34,7 @@ nlohmann::json to_json(const LearnerConfig& c) {
           {"alpha_floor", c.alpha_floor},
           {"replay", c.replay},
           {"chatter_rule", c.chatter_rule},
+          {"loop_decay", c.loop_decay},
           {"seed", c.seed},
           {"states", c.states.name()},
           {"state_count", c.states.count()},
@@ -133,6 +135,7 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
   rec.in_episode = true;
   rec.actions = rec.primitives = 0;
   rec.trace.clear();  // credit never crosses from one episode into the next
+  rec.answered.clear();
   rec.last_state.reset();
   rec.last_action.reset();
   const bool has_mission = !rec.eval && rec.mission && rec.mission->episode == m.episode;
@@ -142,7 +145,7 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
 }
 
 Answer Learner::act(AgentRecord& rec, int state, int excluded) {
-  const int a = choose_action(state, rec.eval, excluded, &rec.explored);
+  const int a = choose_action(rec, state, excluded);
   if (rec.explored) rec.trace.clear();  // Watkins: a non-greedy step ends the credit chain
   rec.prev_state = rec.last_state;
   rec.prev_action = rec.last_action;
@@ -219,9 +222,10 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
   agents_.erase(m.agent_id);
 }
 
-int Learner::choose_action(int state, bool eval, int excluded, bool* explored) {
+int Learner::choose_action(AgentRecord& rec, int state, int excluded) {
+  bool* explored = &rec.explored;
   *explored = false;
-  if (eval) return greedy_deterministic(state, excluded);
+  if (rec.eval) return config_.loop_decay < 1.0 ? loop_ranked(rec, state, excluded) : greedy_deterministic(state, excluded);
   if (std::uniform_real_distribution<double>(0.0, 1.0)(explore_rng_) < epsilon()) {
     const int a = std::uniform_int_distribution<int>(0, kNumActions - 1)(explore_rng_);
     *explored = table_.value(state, a) != table_.max_value(state);
@@ -230,6 +234,27 @@ int Learner::choose_action(int state, bool eval, int excluded, bool* explored) {
   const int a = table_.greedy(state, explore_rng_, excluded);
   // The deadlock rule's "best other action" is greedy only if it ties with the best.
   *explored = excluded >= 0 && table_.value(state, a) != table_.max_value(state);
+  return a;
+}
+
+// The loop rule: score(a) = loop_decay^k(s, a) Q(s, a), k = times a was answered in s in this
+// episode; the best score wins, ties broken by greedy_deterministic's fixed rotation.
+int Learner::loop_ranked(AgentRecord& rec, int state, int excluded) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double score[kNumActions];
+  double best = -kInf;
+  for (int a = 0; a < kNumActions; ++a) {
+    const long k = std::count(rec.answered.begin(), rec.answered.end(), state * kNumActions + a);
+    const double q = table_.value(state, a);
+    const double shrink = std::pow(config_.loop_decay, double(k));  // a negative value grows more negative
+    score[a] = a == excluded || !std::isfinite(q) ? -kInf : q >= 0.0 ? q * shrink : q / shrink;
+    best = std::max(best, score[a]);
+  }
+  int ties[kNumActions], n = 0;
+  for (int a = 0; a < kNumActions; ++a)
+    if (a != excluded && score[a] == best) ties[n++] = a;
+  const int a = n ? ties[(state * 7) % n] : greedy_deterministic(state, excluded);
+  rec.answered.push_back(state * kNumActions + a);
   return a;
 }
 

@@ -52,6 +52,10 @@ struct LearnerConfig {
   // best other action is. Learning episodes are not affected (applied there too, it learned
   // worse tables in our trials: README, "The experiment as built").
   bool chatter_rule = false;
+  // Loop rule, in evaluation episodes: an action already answered k times in the same state
+  // within the episode is ranked by loop_decay^k Q(s, a), so a greedy policy caught in a loop
+  // of several states (truncated at 60 s otherwise) tries its next-best actions. 1 = off.
+  double loop_decay = 1.0;
   std::uint64_t seed = 1;
   // The states the agents report in (the table has one row per state); agents must
   // discretise with the same layout, reports in another are rejected.
@@ -131,7 +135,8 @@ class Learner {
   Answer act(AgentRecord& rec, int state, int excluded = -1);
   void learn(AgentRecord& rec, const StateMsg& m);
   void finish(AgentRecord& rec, const StateMsg& m);
-  int choose_action(int state, bool eval, int excluded, bool* explored);
+  int choose_action(AgentRecord& rec, int state, int excluded);
+  int loop_ranked(AgentRecord& rec, int state, int excluded) const;
   void credit_trace(AgentRecord& rec, int state, int action, double td_error);
   double learning_rate(int state, int action) const;
   int mission_stage();

@@ -15,7 +15,8 @@ namespace {
 // options the command line did not give.
 //   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM;
 //   beyond: the same 319 states, visit-count alpha down to a low floor, easy missions
-//           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter rule in evaluation;
+//           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter and loop rules
+//           (loop decay 0.9) in evaluation;
 //   rich:   beyond's learning with the ball's image position against the goal's mouth
 //           added to the paper's bins (layout "relative=1", 957 rows): of the richer
 //           layouts tried, the one that scored best from d = 1 averaged over seeds (README).
@@ -27,6 +28,7 @@ void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerC
   if (app.count("--replay") == 0) config.replay = beyond ? 0.25 : 0.0;
   if (app.count("--lambda") == 0) config.lambda = beyond ? 0.8 : 0.0;
   if (app.count("--chatter-rule") == 0) config.chatter_rule = beyond;
+  if (app.count("--loop-decay") == 0) config.loop_decay = beyond ? 0.9 : 1.0;
   if (app.count("--states") == 0) states = preset == "rich" ? "relative=1" : "paper";
 }
 
@@ -47,6 +49,9 @@ int main(int argc, char** argv) {
   app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--chatter-rule", config.chatter_rule,
                  "in evaluation, after s1 -a-> s2 -b-> s1 answer the best action but a in s1 (true|false)");
+  app.add_option("--loop-decay", config.loop_decay,
+                 "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay; 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
@@ -54,12 +59,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
-                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter rule (the default); rich: beyond with the ball's "
+                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (the default); rich: beyond with the ball's "
                  "position against the goal's mouth added to the states (relative=1). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember({"paper", "beyond", "rich"}));
   app.add_option("--states", states,
-                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2");
+                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7");
   app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);

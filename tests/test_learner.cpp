@@ -249,4 +249,40 @@ TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
   }
 }
 
+// The loop rule: a greedy robot back in s1 after a three-state loop s1 -a-> s2 -b-> s3 -c->
+// s1 (which the chatter rule does not see) ranks a by 0.9 Q(s1, a) = 0.45 against the
+// untried second-best 0.46 and takes that; a new episode starts from a clean count. With the
+// rule off, and in learning episodes, the table's greedy action stands.
+TEST(Learner, LoopRuleTriesTheNextBestActionInARevisitedState) {
+  const int s1 = 100, s2 = 101, s3 = 102, a = 2, b = 5, c = 6, second = 7;
+  QValues q = QValues::Zero(kNumStates, kNumActions);
+  q(s1, a) = 0.5;
+  q(s1, second) = 0.46;
+  q(s2, b) = 0.5;
+  q(s3, c) = 0.5;
+  for (const double decay : {0.9, 1.0}) {
+    for (const int mode : {1, 0}) {
+      LearnerConfig cfg;
+      cfg.loop_decay = decay;
+      cfg.exploration.start = cfg.exploration.floor = 0.0;  // learning answers greedily too
+      cfg.alpha = 1e-9;                                      // and barely moves the table
+      Learner l(cfg);
+      l.replace_table(q);
+      std::uint32_t seq = 0;
+      const auto answer = [&](std::uint32_t episode, int state) {
+        StateMsg m = report(episode, seq++, state);
+        m.mode = mode;
+        return l.on_state(m).action;
+      };
+      ASSERT_EQ(answer(1, s1), a);
+      ASSERT_EQ(answer(1, s2), b);
+      ASSERT_EQ(answer(1, s3), c);
+      const bool rule = decay < 1.0 && mode == 1;
+      EXPECT_EQ(answer(1, s1), rule ? second : a) << "decay " << decay << " mode " << mode;
+      seq = 0;
+      EXPECT_EQ(answer(2, s1), a) << "a new episode forgets the counts";
+    }
+  }
+}
+
 }  // namespace vbrl

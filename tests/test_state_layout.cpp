@@ -85,6 +85,38 @@ TEST(StateLayout, MemoryLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_THROW(StateLayout::parse("memory=3"), std::invalid_argument);
 }
 
+TEST(StateLayout, BearingLayoutsRoundTripEveryStateAndLabel) {
+  // bearing K: a lost object is unseen or side x K sectors (2 K + 1 lost states).
+  EXPECT_EQ(StateLayout::parse("bearing=3").count(), (9 + 7) * (27 + 7));
+  EXPECT_EQ(StateLayout::parse("relative=1,bearing=1").count(), (9 + 3) * (27 + 3) * 3);
+  for (const char* spec : {"bearing=1", "bearing=3", "positions=5,orientations=5,touching=1,relative=1,bearing=7"}) {
+    const StateLayout l = StateLayout::parse(spec);
+    EXPECT_EQ(StateLayout::parse(l.name()), l) << spec;
+    EXPECT_EQ(StateLayout::from_code(l.code()), l) << spec;
+    std::set<std::string> labels;
+    int valid = 0;
+    for (int i = 0; i < l.count(); ++i) {
+      if (!l.valid(i)) continue;
+      ++valid;
+      labels.insert(l.label(i));
+      ASSERT_EQ(l.index(l.state(i)), i) << spec << " " << l.label(i);
+      ASSERT_EQ(l.parse_label(l.label(i)), i) << spec;
+    }
+    EXPECT_EQ(labels.size(), std::size_t(valid)) << spec;
+  }
+  const StateLayout b3 = StateLayout::parse("bearing=3");
+  const std::optional<int> s = b3.parse_label("ball(lost-R2) goal(unseen)");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(b3.state(*s).ball_lost, 1);
+  EXPECT_EQ(b3.state(*s).ball_sector, 1);
+  EXPECT_EQ(b3.state(*s).goal_sector, -1);
+  EXPECT_FALSE(b3.parse_label("ball(lost-R4) goal(unseen)"));
+  EXPECT_THROW(StateLayout::parse("bearing=8"), std::invalid_argument);
+  EXPECT_THROW(StateLayout::parse("memory=1,bearing=3"), std::invalid_argument);
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 10 | 3u << 12));  // both
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 15));
+}
+
 TEST(StateLayout, SpecsParseAndCodesRoundTrip) {
   EXPECT_EQ(StateLayout::parse("rich"), StateLayout::rich());
   EXPECT_EQ(StateLayout::parse("paper"), StateLayout::paper());

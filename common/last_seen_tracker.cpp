@@ -1,0 +1,60 @@
+// last_seen_tracker.cpp: image -> robot-frame point, and the PWS dead reckoning (last_seen_tracker.h).
+#include "last_seen_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "field.h"
+
+namespace vbrl {
+namespace {
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+}
+
+LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry)
+    : camera_(camera), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
+
+void LastSeenTracker::reset() { ball_known_ = goal_known_ = false; }
+
+// a = forward_offset + z, b = -(u - W/2) z / f.
+Eigen::Vector2d LastSeenTracker::from_image(double centroid_x_px, double depth) const {
+  const double lateral_right = (centroid_x_px - camera_.image_width_px / 2.0) * depth / focal_px_;
+  return {camera_.forward_offset + depth, -lateral_right};
+}
+
+// Ball: z = f * 6 / D, D = 2 sqrt(area / pi) the equivalent diameter (the discretiser's size cue).
+void LastSeenTracker::see_ball(const BlobFeatures& ball) {
+  const double diameter_px = std::max(1.0, 2.0 * std::sqrt(ball.area_px2 / std::numbers::pi));
+  ball_ = from_image(ball.centroid_x_px, focal_px_ * 2.0 * field::kBallRadius / diameter_px);
+  ball_known_ = true;
+}
+
+// Goal: z = f * 10 / h, h = area / extent the mean height (the discretiser's size cue).
+void LastSeenTracker::see_goal(const BlobFeatures& goal) {
+  const double extent_px = goal.max_x_px - goal.min_x_px;
+  const double height_px = std::max(1.0, extent_px > 0.0 ? goal.area_px2 / extent_px : 0.0);
+  goal_ = from_image(goal.centroid_x_px, focal_px_ * field::kGoalHeight / height_px);
+  goal_known_ = true;
+}
+
+// p' = Rot(-dtheta) (p - d), d the centre's displacement along the arc, in the old frame.
+void LastSeenTracker::move(WheelCommand command) {
+  const double v_l = motor_sign(command.left) * odometry_.wheel_speed;
+  const double v_r = motor_sign(command.right) * odometry_.wheel_speed;
+  const double v = (v_l + v_r) / 2.0, omega = (v_r - v_l) / odometry_.track;  // units/s, rad/s
+  const double dtheta = omega * odometry_.primitive_s;
+  Eigen::Vector2d d(v * odometry_.primitive_s, 0.0);
+  if (std::abs(omega) > 1e-9) d = (v / omega) * Eigen::Vector2d(std::sin(dtheta), 1.0 - std::cos(dtheta));
+  const double c = std::cos(dtheta), s = std::sin(dtheta);
+  const auto carry = [&](Eigen::Vector2d& p) {
+    const Eigen::Vector2d q = p - d;
+    p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
+  };
+  carry(ball_);
+  carry(goal_);
+}
+
+double LastSeenTracker::bearing_deg(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * kDegPerRad; }
+
+}  // namespace vbrl

@@ -1,0 +1,65 @@
+// last_seen_tracker.h: where the ball and the goal are now, in the robot's own frame, after
+// they went out of view: the place each was last seen (from its image position and size),
+// carried along by dead reckoning of the robot's own wheel commands since then. It is SPEC
+// section 2's "memory of where the ball and goal were last seen", kept by the robot itself
+// (camera + the commands it sent; no field map, no pose). Layouts with `bearing` (state_layout.h)
+// cut the remembered bearing of a lost object into sectors; the discretiser owns one tracker.
+//
+// Robot frame: origin at the robot centre, a forward along the heading, b to the left, field
+// units. Bearing phi = atan2(b, a), degrees, positive to the left.
+//
+// Seen: a blob at centroid u (pixels) of an object of true width w_true (ball: diameter 6) or
+// height h_true (goal: crossbar 10) measured as w_px / h_px lies at camera depth
+//   z = f w_true / w_px,   lateral x = (u - W/2) z / f (right of the axis),
+// i.e. at a = forward_offset + z, b = -x in the robot frame (camera.h's pinhole model).
+// Moved: one primitive of wheel speeds v_l, v_r (PWS, as sim_world.h) turns the robot by
+// dtheta = (v_r - v_l) / track * dt about a point, moving its centre along an arc to
+//   (R sin dtheta, R (1 - cos dtheta)) in the old frame, R = v / omega, v = (v_l + v_r) / 2
+// (straight: (v dt, 0)); a fixed point p of the field then reads p' = Rot(-dtheta)(p - d).
+// A ball that rolls on its own after a push is not followed: the memory is of where it was.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "action_space.h"
+#include "camera.h"
+#include "image_features.h"
+
+namespace vbrl {
+
+// The robot's nominal wheel kinematics, as the robot knows them from its own commands.
+struct OdometryConfig {
+  double wheel_speed = 30.0;    // field units / s at "forward" (sim_world.h's wheel_speed)
+  double track = 16.0;          // distance between the wheels, field units (field::kRobotWidth)
+  double primitive_s = 1.0 / 30.0;  // one action primitive, seconds
+};
+
+class LastSeenTracker {
+ public:
+  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry);
+
+  void reset();  // nothing seen yet
+  void see_ball(const BlobFeatures& ball);  // visible this frame
+  void see_goal(const BlobFeatures& goal);
+  void move(WheelCommand command);          // one primitive of the robot's own motion
+
+  bool ball_known() const { return ball_known_; }
+  bool goal_known() const { return goal_known_; }
+  double ball_bearing_deg() const { return bearing_deg(ball_); }  // only when known
+  double goal_bearing_deg() const { return bearing_deg(goal_); }
+  const Eigen::Vector2d& ball() const { return ball_; }  // robot frame (a, b), field units
+  const Eigen::Vector2d& goal() const { return goal_; }
+
+ private:
+  Eigen::Vector2d from_image(double centroid_x_px, double depth) const;
+  static double bearing_deg(const Eigen::Vector2d& p);
+
+  CameraConfig camera_;
+  OdometryConfig odometry_;
+  double focal_px_;
+  bool ball_known_ = false, goal_known_ = false;
+  Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace vbrl

@@ -1,0 +1,102 @@
+// test_last_seen_tracker.cpp: the dead-reckoned memory of lost objects against the simulator:
+// an object seen once, then carried by the robot's own wheel commands, must stay where the
+// simulated world says it is (robot frame); and the bearing layouts' sectors follow it.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "discretiser.h"
+#include "geometric_camera.h"
+#include "sim_world.h"
+
+namespace vbrl {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+// Where a field point lies in the robot's frame (a forward, b left), field units.
+Eigen::Vector2d robot_frame(const RobotPose& r, double x, double y) {
+  const double t = r.heading_deg / kDegPerRad, dx = x - r.x, dy = y - r.y;
+  return {std::cos(t) * dx + std::sin(t) * dy, -std::sin(t) * dx + std::cos(t) * dy};
+}
+
+WheelCommand command(const char* label) { return wheel_command(*parse_action_label(label)); }
+
+// Robot at (100, 100) facing the goal (+y), 100 away; the ball 40 ahead and 5 to the left,
+// or straight ahead (in front of the goal's centre, which it then hides symmetrically), or
+// behind the robot (out of view).
+StartConfig start(double ball_x = 95.0, double ball_y = 140.0) { return {{100.0, 100.0, 90.0}, ball_x, ball_y}; }
+
+TEST(LastSeenTracker, SeenObjectsLandWhereTheWorldHasThem) {
+  const CameraConfig camera;
+  SimWorld world(PhysicsConfig{});
+  world.reset(start());
+  LastSeenTracker tracker(camera, {});
+  const ImageFeatures f = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y());
+  ASSERT_TRUE(f.ball.visible);
+  tracker.see_ball(f.ball);
+  world.reset(start(100.0, 60.0));  // the goal alone, unoccluded
+  const ImageFeatures g = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y());
+  ASSERT_TRUE(g.goal.visible && !g.ball.visible);
+  tracker.see_goal(g.goal);
+  world.reset(start());
+  const Eigen::Vector2d ball = robot_frame(world.robot(), world.ball_x(), world.ball_y());
+  EXPECT_NEAR(tracker.ball().x(), ball.x(), 1.0);  // the size cue gives the depth to about 2%
+  EXPECT_NEAR(tracker.ball().y(), ball.y(), 0.2);
+  EXPECT_NEAR(tracker.ball_bearing_deg(), std::atan2(ball.y(), ball.x()) * kDegPerRad, 0.5);
+  const Eigen::Vector2d goal = robot_frame(world.robot(), 100.0, 200.0);
+  EXPECT_NEAR(tracker.goal().x(), goal.x(), 5.0);
+  EXPECT_NEAR(tracker.goal().y(), goal.y(), 0.5);
+}
+
+// Spin, pivot, back up: after every primitive the remembered ball is where the world has it.
+TEST(LastSeenTracker, OwnMotionCarriesTheMemoryAlong) {
+  const CameraConfig camera;
+  SimWorld world(PhysicsConfig{});
+  world.reset(start());
+  LastSeenTracker tracker(camera, {});
+  tracker.see_ball(geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()).ball);
+  const Eigen::Vector2d error0 = tracker.ball() - robot_frame(world.robot(), world.ball_x(), world.ball_y());
+  for (const char* a : {"FB", "FB", "FS", "BB", "SB", "BF", "FF"}) {
+    for (int i = 0; i < 10; ++i) {
+      world.step(command(a));
+      tracker.move(command(a));
+    }
+    const Eigen::Vector2d truth = robot_frame(world.robot(), world.ball_x(), world.ball_y());
+    // The error left is the first sighting's (depth from size), turned with the robot.
+    EXPECT_NEAR((tracker.ball() - truth).norm(), error0.norm(), 1e-6) << "after " << a;
+  }
+}
+
+// The discretiser's bearing sectors follow the robot's spin: the ball and the goal seen
+// straight ahead go out of view to the right as the robot spins left, move
+// through the right-hand sectors, and come round behind it on the left.
+TEST(Discretiser, BearingLayoutsFollowTheRobotsOwnMotion) {
+  DiscretiserConfig config;
+  config.layout = StateLayout::parse("bearing=3");
+  const CameraConfig camera;
+  Discretiser d(config, camera);
+  SimWorld world(PhysicsConfig{});
+  world.reset(start(100.0, 140.0));
+  const auto seen = [&] { return config.layout.label(d.index(geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()))); };
+  EXPECT_EQ(config.layout.label(d.index(ImageFeatures{})), "ball(unseen) goal(unseen)");
+  EXPECT_EQ(seen(), "ball(C,M) goal(C,F,Fo)");  // the ball hides part of the goal: Far by mean height
+  // BF (left wheel back, right forward) spins left in place at 7.16 degrees per primitive.
+  const auto spin = [&](const char* a, int primitives) {
+    for (int i = 0; i < primitives; ++i) {
+      world.step(command(a));
+      d.move(command(a));
+    }
+    return seen();
+  };
+  EXPECT_EQ(spin("BF", 5), "ball(lost-R1) goal(lost-R1)");   // 36 degrees to the right
+  EXPECT_EQ(spin("BF", 5), "ball(lost-R2) goal(lost-R2)");   // 72
+  EXPECT_EQ(spin("BF", 12), "ball(lost-R3) goal(lost-R3)");  // 158
+  EXPECT_EQ(spin("BF", 6), "ball(lost-L3) goal(lost-L3)");   // 201 to the right: behind, on the left
+  d.reset();
+  EXPECT_EQ(config.layout.label(d.index(ImageFeatures{})), "ball(unseen) goal(unseen)");
+}
+
+}  // namespace
+}  // namespace vbrl
