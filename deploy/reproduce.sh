@@ -13,7 +13,7 @@
 #   7. the two beyond-the-paper tracks (presets beyond and rich) trained for longer, within the
 #      issue's 2-minute training budget, against the targets
 #   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
-#   9. the chatter rule: experiment 7's final tables evaluated with and without it
+#   9. the evaluation rules (chatter, loop): experiment 7's final tables evaluated with each off
 # --quick: fewer seeds, episodes and starts (the full run took 30 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
@@ -64,7 +64,7 @@ else
   LAYOUT_EPISODES=3000
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
-LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 rich"}
+LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
 BUDGET_PRESETS="beyond rich"
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
@@ -361,19 +361,25 @@ if ((have_presets)); then
   done
 fi
 
-# ---- 9. the chatter rule, paired: the same final tables of experiment 7 evaluated without it ----------
+# ---- 9. the evaluation rules, paired: the same final tables of experiment 7 with each rule off ----------
 exp9_csv=$run/exp9.csv
-echo "preset,chatter_rule,d,success" >"$exp9_csv"
+echo "preset,rules,d,success" >"$exp9_csv"
+# name:qserver options; the presets' own (both rules on) is experiment 7's last evaluation.
+EVAL_RULES=("chatter:--loop-decay 1" "loop:--chatter-rule false" "none:--chatter-rule false --loop-decay 1")
 if ((have_presets)); then
   for preset in $BUDGET_PRESETS; do
     dir=$run/exp7/$preset
     last=${BUDGET_CHECKPOINTS##* }
-    for d in $D_LIST; do echo "$preset,true,$d,$(json_num success_rate "$dir/eval-$last-d$d.json")" >>"$exp9_csv"; done
-    cp "$dir/store.sqlite" "$dir/store-no-chatter.sqlite"
-    start_server "$dir/store-no-chatter.sqlite" "$dir/qserver-no-chatter.log" --seed "${seeds[0]}" --preset "$preset" --chatter-rule false
-    evaluate_outcomes "$preset,false" "$dir/eval-no-chatter" | cut -d, -f1-4 >>"$exp9_csv"
-    stop_server
-    log "exp 9: $preset without the chatter rule: d=1 success $(json_num success_rate "$dir/eval-no-chatter-d1.json")"
+    for d in $D_LIST; do echo "$preset,chatter+loop,$d,$(json_num success_rate "$dir/eval-$last-d$d.json")" >>"$exp9_csv"; done
+    for variant in "${EVAL_RULES[@]}"; do
+      name=${variant%%:*}
+      read -r -a rule_args <<<"${variant#*:}"
+      cp "$dir/store.sqlite" "$dir/store-$name.sqlite"
+      start_server "$dir/store-$name.sqlite" "$dir/qserver-$name.log" --seed "${seeds[0]}" --preset "$preset" "${rule_args[@]}"
+      evaluate_outcomes "$preset,$name" "$dir/eval-$name" | cut -d, -f1-4 >>"$exp9_csv"
+      stop_server
+      log "exp 9: $preset with rules '$name': d=1 success $(json_num success_rate "$dir/eval-$name-d1.json")"
+    done
   done
 fi
 
@@ -667,18 +673,19 @@ cp "$figures"/*.png docs/figures/
     echo "No \`--preset\` in this qserver: nothing to compare."
   fi
   echo
-  echo "## 9. The chatter rule, paired"
+  echo "## 9. The evaluation rules, paired"
   echo
   if ((have_presets)); then
-    echo "The final tables of experiment 7 (${BUDGET_CHECKPOINTS##* } learning episodes) evaluated with the chatter rule (the presets'"
-    echo "default, as in section 7) and, on a copy of the same store, with \`--chatter-rule false\`: the same table,"
-    echo "the same $FINAL_EVAL_N starts per d; only the answer after a two-state cycle differs."
+    echo "The final tables of experiment 7 (${BUDGET_CHECKPOINTS##* } learning episodes) evaluated with both of the presets'"
+    echo "evaluation rules (as in section 7: the chatter rule, and the loop rule with decay 0.9) and, on copies of the"
+    echo "same store, with one or both off (\`--chatter-rule false\`, \`--loop-decay 1\`): the same table, the same"
+    echo "$FINAL_EVAL_N starts per d; only the greedy answer in a state revisited within an episode differs."
     echo
-    echo "| preset | chatter rule | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
+    echo "| preset | rules on | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
     echo "|---|---|---:|---:|---:|---:|"
     awk -F, 'NR > 1 { key = $1 "," $2; if (!(key in seen)) { seen[key] = 1; order[++n] = key } s[key, $3] = $4 }
       END { for (i = 1; i <= n; i++) { k = order[i]; split(k, kk, ",")
-              printf "| %s | %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% |\n", kk[1], (kk[2] == "true" ? "on" : "off"),
+              printf "| %s | %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% |\n", kk[1], kk[2],
                 100 * s[k, 0], 100 * s[k, 0.3], 100 * s[k, 0.6], 100 * s[k, 1] } }' "$exp9_csv"
   else
     echo "No \`--preset\` in this qserver: nothing to compare."
