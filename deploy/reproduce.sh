@@ -14,6 +14,9 @@
 #      issue's 2-minute training budget, against the targets
 #   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
 #   9. the evaluation rules (chatter, loop): experiment 7's final tables evaluated with each off
+#  10. seeds: the beyond and rich presets' learning over SEEDS10, in one process per run
+#      (report/learn_in_process: the same Learner and SimRobot code without DDS, so many seeds
+#      fit the time), with and without the loop rule: the spread the single-seed runs hide
 # --quick: fewer seeds, episodes and starts (the full run took 30 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
@@ -50,6 +53,7 @@ if [[ $mode == full ]]; then
   SPEED_CHUNK=250 SPEED_MAX=5000             # exp. 5: evaluate every SPEED_CHUNK episodes
   BUDGET_CHECKPOINTS="5000 10000 15000"      # exp. 7: learning episodes, about 2 min of training
   LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
+  SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -62,6 +66,7 @@ else
   SPEED_CHUNK=250 SPEED_MAX=2000
   BUDGET_CHECKPOINTS="3000 6000"
   LAYOUT_EPISODES=3000
+  SEEDS10="1 2" EPISODES10=3000 STARTS10=100
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
 LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
@@ -78,7 +83,7 @@ log() { printf '[reproduce %4ds] %s\n' "$SECONDS" "$*"; }
 # ---- build ---------------------------------------------------------------------------------
 [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
 cmake -S . -B build >"$run/build.log" 2>&1
-if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log \
+if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process \
   >>"$run/build.log" 2>&1; then
   tail -n 40 "$run/build.log" >&2
   echo "reproduce: build failed (log: $run/build.log)" >&2
@@ -86,7 +91,7 @@ if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve 
 fi
 # A private copy of the binaries: others may rebuild build/bin while this runs.
 mkdir -p "$run/bin"
-for tool in qserver sim_agent plot_series store_curve draw_paths table1_log; do cp build/bin/$tool "$run/bin/"; done
+for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process; do cp build/bin/$tool "$run/bin/"; done
 bin=$run/bin
 build_s=$SECONDS
 log "built in ${build_s} s"
@@ -382,6 +387,31 @@ if ((have_presets)); then
     done
   done
 fi
+
+# ---- 10. seeds: the presets' learning in one process, with and without the loop rule -----------
+exp10_csv=$run/exp10.csv
+echo "preset,states,loop_decay,seed,train_s,d,success" >"$exp10_csv"
+# name:states:loop decay, as the presets set them (server/qserver.cpp); two runs at a time.
+EXP10_CONFIGS=("beyond:paper:0.9" "beyond:paper:1" "rich:relative=1:0.9" "rich:relative=1:1")
+in_process() {  # config seed -> CSV rows
+  local name=${1%%:*} rest=${1#*:} f=$run/exp10/$1-$2.json d
+  local states=${rest%%:*} decay=${rest#*:}
+  "$bin/learn_in_process" --states "$states" --loop-decay "$decay" --seed "$2" --episodes "$EPISODES10" \
+    --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" >"$f"
+  for d in $D_LIST; do
+    echo "$name,$states,$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
+  done >"$f.csv"
+}
+mkdir -p "$run/exp10"
+jobs10=()
+for config in "${EXP10_CONFIGS[@]}"; do for seed in $SEEDS10; do jobs10+=("$config $seed"); done; done
+for ((i = 0; i < ${#jobs10[@]}; i += 2)); do
+  in_process ${jobs10[i]} &
+  if ((i + 1 < ${#jobs10[@]})); then in_process ${jobs10[i + 1]} & fi
+  wait
+done
+for job in "${jobs10[@]}"; do read -r config seed <<<"$job"; cat "$run/exp10/$config-$seed.json.csv" >>"$exp10_csv"; done
+log "exp 10: ${#jobs10[@]} in-process runs of $EPISODES10 episodes"
 
 # ---- RESULTS.md -----------------------------------------------------------------------------
 pct() { awk -v r="$1" 'BEGIN { printf "%.1f%%", 100 * r }'; }
@@ -690,6 +720,26 @@ cp "$figures"/*.png docs/figures/
   else
     echo "No \`--preset\` in this qserver: nothing to compare."
   fi
+  echo
+  echo "## 10. Seeds: the presets' learning in one process"
+  echo
+  echo "Sections 7 to 9 train one table per configuration. Here the presets' learning runs on seeds"
+  echo "\`$SEEDS10\` ($EPISODES10 learning episodes, 8 simulated robots taking turns, then $STARTS10 SPEC starts per d from"
+  echo "seed $EVAL_SEED) in one process each: \`build/bin/learn_in_process --states S --loop-decay L --seed N\`"
+  echo "(report/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;"
+  echo "deterministic, so a row reruns exactly). The loop rule acts on evaluation only: each pair of rows"
+  echo "shares its tables. Mean (min-max) over the seeds."
+  echo
+  echo "| preset | states | loop rule | training s | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
+  echo "|---|---|---|---:|---:|---:|---:|---:|"
+  for config in "${EXP10_CONFIGS[@]}"; do
+    name=${config%%:*} rest=${config#*:}
+    states=${rest%%:*} decay=${rest#*:}
+    rows() { awk -F, -v n="$name" -v s="$states" -v l="$decay" -v d="$1" -v c="$2" 'NR > 1 && $1 == n && $2 == s && $3 == l && $6 == d { print $c }' "$exp10_csv"; }
+    rule=$([[ $decay == 1 ]] && echo off || echo "decay $decay")
+    printf '| %s | `%s` | %s | %s | %s | %s | %s | %s |\n' "$name" "$states" "$rule" "$(rows 0 5 | FMT=sec stats)" \
+      "$(rows 0 7 | stats)" "$(rows 0.3 7 | stats)" "$(rows 0.6 7 | stats)" "$(rows 1 7 | stats)"
+  done
 } >"$results"
 
 log "done in ${SECONDS} s: $results, docs/figures/"
