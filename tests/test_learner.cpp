@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include "learner.h"
@@ -220,6 +221,15 @@ TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
   EXPECT_GE(l.table().values().minCoeff(), -1e-9);
 }
 
+// A learner on the table q that answers greedily in learning episodes too and barely moves q.
+std::unique_ptr<Learner> greedy_learner(LearnerConfig cfg, const QValues& q) {
+  cfg.exploration.start = cfg.exploration.floor = 0.0;
+  cfg.alpha = 1e-9;
+  auto l = std::make_unique<Learner>(cfg);
+  l->replace_table(q);
+  return l;
+}
+
 // The chatter rule: a greedy robot that went s1 -a-> s2 -b-> s1 is not sent back with a;
 // in learning episodes, and with the rule off, the table's greedy action stands.
 TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
@@ -232,10 +242,8 @@ TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
     for (const int mode : {1, 0}) {
       LearnerConfig cfg;
       cfg.chatter_rule = rule;
-      cfg.exploration.start = cfg.exploration.floor = 0.0;  // learning answers greedily too
-      cfg.alpha = 1e-9;                                      // and barely moves the table
-      Learner l(cfg);
-      l.replace_table(q);
+      const std::unique_ptr<Learner> learner = greedy_learner(cfg, q);
+      Learner& l = *learner;
       StateMsg m = report(1, 0, s1);
       m.mode = mode;
       ASSERT_EQ(l.on_state(m).action, a);
@@ -264,10 +272,8 @@ TEST(Learner, LoopRuleTriesTheNextBestActionInARevisitedState) {
     for (const int mode : {1, 0}) {
       LearnerConfig cfg;
       cfg.loop_decay = decay;
-      cfg.exploration.start = cfg.exploration.floor = 0.0;  // learning answers greedily too
-      cfg.alpha = 1e-9;                                      // and barely moves the table
-      Learner l(cfg);
-      l.replace_table(q);
+      const std::unique_ptr<Learner> learner = greedy_learner(cfg, q);
+      Learner& l = *learner;
       std::uint32_t seq = 0;
       const auto answer = [&](std::uint32_t episode, int state) {
         StateMsg m = report(episode, seq++, state);

@@ -8,6 +8,27 @@
 #include "state_space.h"
 
 namespace vbrl {
+namespace {
+
+// The spec's layout survives name() and code(); every valid index -> state -> index and
+// label -> index round-trips, and no two states share a label.
+void expect_round_trips(const char* spec) {
+  const StateLayout l = StateLayout::parse(spec);
+  EXPECT_EQ(StateLayout::parse(l.name()), l) << spec;
+  EXPECT_EQ(StateLayout::from_code(l.code()), l) << spec;
+  std::set<std::string> labels;
+  int valid = 0;
+  for (int i = 0; i < l.count(); ++i) {
+    if (!l.valid(i)) continue;
+    ++valid;
+    labels.insert(l.label(i));
+    ASSERT_EQ(l.index(l.state(i)), i) << spec << " " << l.label(i);
+    ASSERT_EQ(l.parse_label(l.label(i)), i) << spec;
+  }
+  EXPECT_EQ(labels.size(), std::size_t(valid)) << spec;
+}
+
+}  // namespace
 
 TEST(StateLayout, PaperLayoutIsThe319StatesWithTheSameIndicesAndLabels) {
   const StateLayout paper = StateLayout::paper();
@@ -56,19 +77,7 @@ TEST(StateLayout, MemoryLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(StateLayout::parse("memory=1").count(), (9 + 7) * (27 + 7));
   EXPECT_EQ(StateLayout::parse("memory=2").count(), (9 + 7) * (27 + 19));
   for (const char* spec : {"memory=1", "memory=2", "positions=5,orientations=5,touching=1,relative=1,memory=2"}) {
-    const StateLayout l = StateLayout::parse(spec);
-    EXPECT_EQ(StateLayout::parse(l.name()), l) << spec;
-    EXPECT_EQ(StateLayout::from_code(l.code()), l) << spec;
-    std::set<std::string> labels;
-    int valid = 0;
-    for (int i = 0; i < l.count(); ++i) {
-      if (!l.valid(i)) continue;
-      ++valid;
-      labels.insert(l.label(i));
-      ASSERT_EQ(l.index(l.state(i)), i) << spec << " " << l.label(i);
-      ASSERT_EQ(l.parse_label(l.label(i)), i) << spec;
-    }
-    EXPECT_EQ(labels.size(), std::size_t(valid)) << spec;
+    expect_round_trips(spec);
   }
   const StateLayout m2 = StateLayout::parse("memory=2");
   const std::optional<int> s = m2.parse_label("ball(lost-R,N) goal(lost-L,F,Ro)");
@@ -90,19 +99,7 @@ TEST(StateLayout, BearingLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(StateLayout::parse("bearing=3").count(), (9 + 7) * (27 + 7));
   EXPECT_EQ(StateLayout::parse("relative=1,bearing=1").count(), (9 + 3) * (27 + 3) * 3);
   for (const char* spec : {"bearing=1", "bearing=3", "positions=5,orientations=5,touching=1,relative=1,bearing=7"}) {
-    const StateLayout l = StateLayout::parse(spec);
-    EXPECT_EQ(StateLayout::parse(l.name()), l) << spec;
-    EXPECT_EQ(StateLayout::from_code(l.code()), l) << spec;
-    std::set<std::string> labels;
-    int valid = 0;
-    for (int i = 0; i < l.count(); ++i) {
-      if (!l.valid(i)) continue;
-      ++valid;
-      labels.insert(l.label(i));
-      ASSERT_EQ(l.index(l.state(i)), i) << spec << " " << l.label(i);
-      ASSERT_EQ(l.parse_label(l.label(i)), i) << spec;
-    }
-    EXPECT_EQ(labels.size(), std::size_t(valid)) << spec;
+    expect_round_trips(spec);
   }
   const StateLayout b3 = StateLayout::parse("bearing=3");
   const std::optional<int> s = b3.parse_label("ball(lost-R2) goal(unseen)");
