@@ -277,7 +277,9 @@ for p in $NOISE_LEVELS; do
     n=$NOISE_N
     [[ $d == 0.3 ]] && n=$NOISE_N_D03
     out=$run/exp4-noise$p-d$d.json
-    evaluate "$d" "$n" "$out" --vision render --noise "$p"
+    trace=()
+    [[ $p == 0 ]] && trace=(--trace "$run/exp4-noise0-d$d-trace.csv")  # where render and geometric disagree
+    evaluate "$d" "$n" "$out" --vision render --noise "$p" "${trace[@]}"
     echo "$p,$d,$n,$(json_num success_rate "$out"),$(json_num misdetection_ratio "$out"),$(json_num frames "$out")" >>"$exp4_csv"
   done
   log "exp 4: noise $p: d=0 success $(json_num success_rate "$run/exp4-noise$p-d0.json"), misdetection $(json_num misdetection_ratio "$run/exp4-noise$p-d0.json")"
@@ -412,6 +414,19 @@ for ((i = 0; i < ${#jobs10[@]}; i += 2)); do
 done
 for job in "${jobs10[@]}"; do read -r config seed <<<"$job"; cat "$run/exp10/$config-$seed.json.csv" >>"$exp10_csv"; done
 log "exp 10: ${#jobs10[@]} in-process runs of $EPISODES10 episodes"
+
+# disagreement TRACE d: where the render and geometric states differ in a P = 0 trace: the
+# commonest (seen, true) pair, its share of the disagreeing frames, and the episodes holding it.
+disagreement() {  # states are quoted in the trace (they hold commas): split on the quotes
+  awk -F'"' -v d="$2" 'NR > 1 { split($5, f, ","); if (f[2] != 1) next; split($1, e, ","); n++; k = $2 " | " $4
+      c[k]++; if (!((k, e[1]) in ep)) { ep[k, e[1]] = 1; eps[k]++ } }
+    END { if (!n) { printf "At d = %s no frame disagreed.\n", d; exit }
+          for (k in c) if (c[k] > best) { best = c[k]; top = k }
+          split(top, st, " [|] ")
+          printf "At d = %s, %d of the %d disagreeing frames (%.0f%%) are one pair, `%s` seen where the geometric state is `%s`, in %d episodes", d, best, n, 100 * best / n, st[1], st[2], eps[top]
+          if (best >= n / 2) printf ": robots that stall on that threshold multiply one boundary case (tests/test_vision_agreement.cpp checks the agreement over its own episodes)"
+          printf ".\n" }' "$1"
+}
 
 # ---- RESULTS.md -----------------------------------------------------------------------------
 pct() { awk -v r="$1" 'BEGIN { printf "%.1f%%", 100 * r }'; }
@@ -624,6 +639,7 @@ cp "$figures"/*.png docs/figures/
     echo "At P = 0 the render pipeline's state differs from the geometric one in" \
       "$(pct2 "$(json_num misdetection_ratio "$run/exp4-noise0-d0.json")") of the frames at d = 0 and" \
       "$(pct2 "$(json_num misdetection_ratio "$run/exp4-noise0-d0.3.json")") at d = 0.3 (SPEC asks for agreement in at least 99% of frames)."
+    for d in 0 0.3; do disagreement "$run/exp4-noise0-d$d-trace.csv" "$d"; done
     echo
   fi
   echo "One successful episode at P = $table1_noise (the level whose measured ratio at d = 0 is nearest the paper's"
@@ -690,7 +706,8 @@ cp "$figures"/*.png docs/figures/
     echo "The \`beyond\` preset's learning (seed ${seeds[0]}, $LAYOUT_EPISODES learning episodes) on each state layout"
     echo "(\`qserver --preset beyond --states LAYOUT\`, \`common/state_layout.h\`); greedy success, $FINAL_EVAL_N starts per d."
     echo "\`relative=1\` is the preset \`rich\`; \`rich\` the layout of every finer bin; \`memory=2\` keeps a lost"
-    echo "object's last size and the goal's last orientation."
+    echo "object's last size and the goal's last orientation; \`bearing=3\` its bearing now, dead-reckoned from the"
+    echo "robot's own wheel commands since it was last seen, in three sectors a side (\`common/last_seen_tracker.h\`)."
     echo
     echo "| layout | table rows | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 | d = 1: ball out / robot out / 60 s |"
     echo "|---|---:|---:|---:|---:|---:|---:|---|"
