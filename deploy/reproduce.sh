@@ -423,7 +423,7 @@ disagreement() {  # states are quoted in the trace (they hold commas): split on 
     END { if (!n) { printf "At d = %s no frame disagreed.\n", d; exit }
           for (k in c) if (c[k] > best) { best = c[k]; top = k }
           split(top, st, " [|] ")
-          printf "At d = %s, %d of the %d disagreeing frames (%.0f%%) are one pair, `%s` seen where the geometric state is `%s`, in %d episodes", d, best, n, 100 * best / n, st[1], st[2], eps[top]
+          printf "At d = %s, %d of the %d disagreeing frames (%.0f%%) are one pair, `%s` seen where the geometric state is `%s`, in %d episode%s", d, best, n, 100 * best / n, st[1], st[2], eps[top], eps[top] == 1 ? "" : "s"
           if (best >= n / 2) printf ": robots that stall on that threshold multiply one boundary case (tests/test_vision_agreement.cpp checks the agreement over its own episodes)"
           printf ".\n" }' "$1"
 }
