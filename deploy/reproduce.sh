@@ -17,7 +17,7 @@
 #  10. seeds: the beyond and rich presets' learning over SEEDS10, in one process per run
 #      (report/learn_in_process: the same Learner and SimRobot code without DDS, so many seeds
 #      fit the time), with and without the loop rule: the spread the single-seed runs hide
-# --quick: fewer seeds, episodes and starts (the full run took 30 minutes here).
+# --quick: fewer seeds, episodes and starts (the full run took 25 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
 # --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
