@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 namespace vbrl {
@@ -38,7 +39,9 @@ struct AgentRecord {
   std::uint32_t primitives = 0;     // primitives the agent reported in this episode
   bool explored = false;            // last_action was an exploratory (non-greedy) choice
   std::vector<TraceEntry> trace;    // earlier steps owed credit (lambda > 0 only)
-  std::vector<int> answered;        // (state * 9 + action) answered in this evaluation episode (loop rule only)
+  // Times each (state * 9 + action) was answered in this evaluation episode (loop rule only);
+  // at most one entry per table cell, whatever the episode's length.
+  std::unordered_map<int, int> answered;
 };
 
 }  // namespace vbrl

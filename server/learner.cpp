@@ -95,6 +95,8 @@ Answer Learner::on_state(const StateMsg& m) {
     rec.eval = m.mode == 1;
     rec.in_episode = true;
     rec.episode_stage = -1;
+    rec.trace.clear();  // nothing of an earlier episode carries over
+    rec.answered.clear();
     Answer a = act(rec, int(m.state));
     a.rejected = "unknown agent or episode";
     return a;
@@ -222,18 +224,18 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
   agents_.erase(m.agent_id);
 }
 
+// Sets rec.explored: the answer is not one of the table's best in the state (Watkins cut).
 int Learner::choose_action(AgentRecord& rec, int state, int excluded) {
-  bool* explored = &rec.explored;
-  *explored = false;
+  rec.explored = false;
   if (rec.eval) return config_.loop_decay < 1.0 ? loop_ranked(rec, state, excluded) : greedy_deterministic(state, excluded);
   if (std::uniform_real_distribution<double>(0.0, 1.0)(explore_rng_) < epsilon()) {
     const int a = std::uniform_int_distribution<int>(0, kNumActions - 1)(explore_rng_);
-    *explored = table_.value(state, a) != table_.max_value(state);
+    rec.explored = table_.value(state, a) != table_.max_value(state);
     return a;
   }
   const int a = table_.greedy(state, explore_rng_, excluded);
   // The deadlock rule's "best other action" is greedy only if it ties with the best.
-  *explored = excluded >= 0 && table_.value(state, a) != table_.max_value(state);
+  rec.explored = excluded >= 0 && table_.value(state, a) != table_.max_value(state);
   return a;
 }
 
@@ -244,7 +246,8 @@ int Learner::loop_ranked(AgentRecord& rec, int state, int excluded) const {
   double score[kNumActions];
   double best = -kInf;
   for (int a = 0; a < kNumActions; ++a) {
-    const long k = std::count(rec.answered.begin(), rec.answered.end(), state * kNumActions + a);
+    const auto it = rec.answered.find(state * kNumActions + a);
+    const int k = it == rec.answered.end() ? 0 : it->second;
     const double q = table_.value(state, a);
     const double shrink = std::pow(config_.loop_decay, double(k));  // a negative value grows more negative
     score[a] = a == excluded || !std::isfinite(q) ? -kInf : q >= 0.0 ? q * shrink : q / shrink;
@@ -254,7 +257,7 @@ int Learner::loop_ranked(AgentRecord& rec, int state, int excluded) const {
   for (int a = 0; a < kNumActions; ++a)
     if (a != excluded && score[a] == best) ties[n++] = a;
   const int a = n ? ties[(state * 7) % n] : greedy_deterministic(state, excluded);
-  rec.answered.push_back(state * kNumActions + a);
+  ++rec.answered[state * kNumActions + a];
   return a;
 }
 
