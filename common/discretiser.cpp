@@ -98,7 +98,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.ball_size = ball_size(f.ball, layout.touching);
     ball_last_side_ = side_of(f.ball);
     ball_last_size_ = s.ball_size;
-    tracker_.see_ball(f.ball);
+    if (config_.layout.bearing) tracker_.see_ball(f.ball);
   } else if (layout.bearing) {
     if (tracker_.ball_known()) bearing_sector(tracker_.ball_bearing_deg(), layout.bearing, s.ball_lost, s.ball_sector);
   } else {
@@ -113,7 +113,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     goal_last_side_ = side_of(f.goal);
     goal_last_size_ = s.goal_size;
     goal_last_orient_ = s.goal_orient;
-    tracker_.see_goal(f.goal);
+    if (config_.layout.bearing) tracker_.see_goal(f.goal);
   } else if (layout.bearing) {
     if (tracker_.goal_known()) bearing_sector(tracker_.goal_bearing_deg(), layout.bearing, s.goal_lost, s.goal_sector);
   } else {

@@ -42,6 +42,7 @@
 // but fixed choice, so the first state of an episode is reproducible). Layouts with bearing
 // instead take the side and sector of the bearing that the LastSeenTracker remembers, carried
 // along by the robot's own motion (move(), called once per primitive with the command sent).
+// The tracker runs only when config.layout has bearing (the layout index() cuts into).
 #pragma once
 
 #include "camera.h"
@@ -75,7 +76,10 @@ class Discretiser {
   State discretise(const ImageFeatures& features);
   BinnedState bin(const ImageFeatures& features, const StateLayout& layout);
   void reset();  // forget where objects were last seen
-  void move(WheelCommand command) { tracker_.move(command); }  // one primitive of own motion
+  // One primitive of own motion; only layouts with bearing keep the dead-reckoned memory.
+  void move(WheelCommand command) {
+    if (config_.layout.bearing) tracker_.move(command);
+  }
 
  private:
   int position(const BlobFeatures& blob, int bins) const;

@@ -2,9 +2,10 @@
 // Learner and K simulated robots (SimRobot, geometric vision) run in one thread, the robots
 // taking turns action by action, so a run is deterministic for its options and 15000
 // episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
-// (seeded starts at d = 0, 0.3, 0.6, 1). The README's multi-seed comparisons of layouts and
-// rules were measured with it; the figures of docs/RESULTS.md come from the real qserver
-// and sim_agent processes (deploy/reproduce.sh), never from this tool.
+// (seeded starts at d = 0, 0.3, 0.6, 1). deploy/reproduce.sh runs it for docs/RESULTS.md
+// section 10 (the presets' learning over several seeds), and the README's multi-seed
+// comparisons of layouts and rules were measured with it; every other section of RESULTS.md
+// comes from the real qserver and sim_agent processes.
 //
 // Prints one JSON object: the options, training wall time (s), success per d, and the
 // outcomes of the d = 1 evaluation.
