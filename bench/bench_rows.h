@@ -67,12 +67,15 @@ class KeepingReporter : public benchmark::ConsoleReporter {
 };
 
 // Runs every registered Google Benchmark, then hands the kept runs to the program's
-// write_rows for the rows file; returns main's exit status.
+// write_rows for the rows file; returns main's exit status. With --benchmark_filter (a
+// profile of one kernel, deploy/profile.sh) the rows, which need every run, are not written.
 using WriteRows = void (*)(const KeepingReporter& runs, const RowFile& rows);
 inline int run_and_write_rows(const char* program, const std::string& rows_path, WriteRows write_rows) {
   KeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  const std::string filter = benchmark::GetBenchmarkFilter();
+  if (!filter.empty() && filter != "." && filter != "all") return 0;
   try {
     write_rows(reporter, RowFile(rows_path));
   } catch (const std::exception& e) {

@@ -7,6 +7,9 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libopencv-dev
   libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev)
+# Packages only one script needs (deploy/profile.sh: linux-perf), named by that script.
+read -r -a extra <<<"${VBRL_SETUP_EXTRA:-}"
+packages+=("${extra[@]}")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# deploy/profile.sh: where vbrl's time goes, measured with Linux perf (sampling, call graphs
+# off). Three profiles, each printed as its CPU seconds and the largest shares by library
+# (DSO) and by function, and kept in build/profile/ (perf.data files and the full reports):
+#   train     the main job's shape through DDS: qserver and two sim_agent processes of 4
+#             robots, 3000 learning episodes each (the real processes, loopback only)
+#   inprocess the same learning with no DDS: learn_in_process, 15000 episodes, 8 robots
+#   detect    the vision kernel: bench_vision detect at 320x240 (its benchmark loop)
+# Installs linux-perf (Debian) through deploy/setup.sh if perf is missing. Every DDS process
+# runs on domain VBRL_PROFILE_DOMAIN (default 140) with the loopback-only configuration.
+# Takes about 2 minutes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+domain=${VBRL_PROFILE_DOMAIN:-140}
+VBRL_SETUP_EXTRA=linux-perf deploy/setup.sh qserver sim_agent learn_in_process bench_vision
+unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
+out=$root/build/profile
+rm -rf "$out" && mkdir -p "$out"
+bin=$root/build/bin
+rate=499  # samples per second per thread
+
+# perf's CPU seconds in a recording: the sum of cpu-clock sample periods (ns).
+cpu_s() { perf script -i "$1" -F period 2>/dev/null | awk '{s += $1} END {printf "%.2f", s / 1e9}'; }
+# The N largest rows of a perf report file, without perf's padding (awk reads to the end, so
+# no stage of the pipe dies of SIGPIPE under pipefail).
+top() { grep '%' "$1" | sed -E 's/ {3,}-? *-? *$//; s/ +$//' | awk -v n="$2" 'NR <= n {print "    " $0}'; }
+show() {  # show NAME DATAFILE: CPU seconds, shares by library and by function
+  local name=$1 data=$2
+  perf report -i "$data" --no-children --sort dso --stdio -g none >"$out/$name.by-library.txt" 2>/dev/null
+  perf report -i "$data" --no-children --sort symbol --stdio -g none >"$out/$name.by-function.txt" 2>/dev/null
+  echo "  $name: $(cpu_s "$data") CPU s sampled"
+  echo "    by library:"
+  top "$out/$name.by-library.txt" 6
+  echo "    by function:"
+  top "$out/$name.by-function.txt" 10
+}
+
+echo "profile: train (qserver + 2 sim_agent x 4 robots x 3000 episodes over DDS, domain $domain)"
+perf record -q -F "$rate" -o "$out/qserver.data" "$bin/qserver" --store "$out/profile.sqlite" --domain "$domain" \
+  --seed 1 >"$out/qserver.log" 2>&1 &
+server=$!
+trap 'kill $server 2>/dev/null || true' EXIT
+sleep 1
+start=$SECONDS
+agents=()
+for i in 1 2; do
+  perf record -q -F "$rate" -o "$out/sim_agent$i.data" "$bin/sim_agent" --domain "$domain" --count 4 \
+    --episodes 3000 --seed "$((100 + i))" --json >"$out/sim_agent$i.json" 2>"$out/sim_agent$i.log" &
+  agents+=($!)
+done
+for pid in "${agents[@]}"; do wait "$pid"; done
+echo "  wall time of training: $((SECONDS - start)) s"
+kill -INT "$server"
+wait "$server" || true
+trap - EXIT
+show qserver "$out/qserver.data"
+show sim_agent1 "$out/sim_agent1.data"
+
+echo "profile: inprocess (learn_in_process, 15000 episodes, no DDS)"
+perf record -q -F "$rate" -o "$out/inprocess.data" "$bin/learn_in_process" --seed 1 >"$out/inprocess.json" 2>/dev/null
+show inprocess "$out/inprocess.data"
+
+echo "profile: detect (bench_vision detect/320/240)"
+perf record -q -F 2999 -o "$out/detect.data" "$bin/bench_vision" --benchmark_filter='^detect/320/240$' \
+  --benchmark_min_time=2 >"$out/detect.txt" 2>&1
+show detect "$out/detect.data"
+echo "profile: reports and perf.data files in build/profile/"
