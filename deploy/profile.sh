@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# deploy/profile.sh: where vbrl's time goes, measured with Linux perf (sampling, call graphs
-# off). Three profiles, each printed as its CPU seconds and the largest shares by library
-# (DSO) and by function, and kept in build/profile/ (perf.data files and the full reports):
+# deploy/profile.sh: where vbrl's time goes, measured with Linux perf (sampling). Three
+# profiles, each printed as its CPU seconds and the largest shares by library (DSO) and by
+# function, and kept in build/profile/ (perf.data files and the full reports):
 #   train     the main job's shape through DDS: qserver and two sim_agent processes of 4
-#             robots, 3000 learning episodes each (the real processes, loopback only)
+#             robots, 3000 learning episodes each (the real processes, loopback only); for
+#             qserver also the share inside send, receive, futex and the Learner, callees
+#             included (its recording keeps call graphs)
 #   inprocess the same learning with no DDS: learn_in_process, 15000 episodes, 8 robots
 #   detect    the vision kernel: bench_vision detect at 320x240 (its benchmark loop)
 # Installs linux-perf (Debian) through deploy/setup.sh if perf is missing. Every DDS process
@@ -37,7 +39,7 @@ show() {  # show NAME DATAFILE: CPU seconds, shares by library and by function
 }
 
 echo "profile: train (qserver + 2 sim_agent x 4 robots x 3000 episodes over DDS, domain $domain)"
-perf record -q -F "$rate" -o "$out/qserver.data" "$bin/qserver" --store "$out/profile.sqlite" --domain "$domain" \
+perf record -q -F "$rate" -g -o "$out/qserver.data" "$bin/qserver" --store "$out/profile.sqlite" --domain "$domain" \
   --seed 1 >"$out/qserver.log" 2>&1 &
 server=$!
 trap 'kill $server 2>/dev/null || true' EXIT
@@ -55,6 +57,12 @@ kill -INT "$server"
 wait "$server" || true
 trap - EXIT
 show qserver "$out/qserver.data"
+# qserver's samples inside each of these, callees included (its recording has call graphs).
+perf report -i "$out/qserver.data" --children --sort symbol --stdio -g none >"$out/qserver.inclusive.txt" 2>/dev/null
+echo "    including callees:"
+for f in __libc_sendmsg __libc_recvmsg __x64_sys_futex 'vbrl::Learner::on_state'; do
+  awk -v f="$f" '$0 ~ "] " f "( |$)" {printf "    %8s  %s\n", $1, f; exit}' "$out/qserver.inclusive.txt"
+done
 show sim_agent1 "$out/sim_agent1.data"
 
 echo "profile: inprocess (learn_in_process, 15000 episodes, no DDS)"
