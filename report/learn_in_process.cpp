@@ -144,6 +144,9 @@ int main(int argc, char** argv) {
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--chatter-rule", config.chatter_rule, "the chatter rule in evaluation (true|false)");
   app.add_option("--loop-decay", config.loop_decay, "the loop rule in evaluation: rank by decay^k Q (1 = off)")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   CLI11_PARSE(app, argc, argv);
