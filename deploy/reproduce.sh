@@ -289,6 +289,24 @@ table1_noise=$(awk -F, 'NR > 1 && $2 == 0 { e = $5 - 0.15; e = e < 0 ? -e : e; i
   END { print p }' "$exp4_csv")
 evaluate 0 40 "$run/exp4-table1.json" --vision render --noise "$table1_noise" --trace "$run/exp4-table1-trace.csv"
 stop_server
+# The 319-state track's noise target (issue 3: 80% at d = 0 at about 15% misdetection) is the
+# `beyond` preset's: its experiment-1 table (first seed, last checkpoint) through the same noise
+# levels at d = 0, evaluated with that preset's rules.
+exp4_track=""
+[[ " ${presets[*]} " == *" beyond "* && ${presets[0]} != beyond ]] && exp4_track=beyond
+if [[ -n $exp4_track ]]; then
+  start_server "$run/exp1/$exp4_track-lem-s${seeds[0]}/store.sqlite" "$run/exp4-$exp4_track-qserver.log" \
+    --seed "${seeds[0]}" --preset "$exp4_track"
+  for p in $NOISE_LEVELS; do
+    out=$run/exp4-$exp4_track-noise$p-d0.json
+    evaluate 0 "$NOISE_N" "$out" --vision render --noise "$p"
+    echo "$p,$(json_num success_rate "$out"),$(json_num misdetection_ratio "$out")" >>"$run/exp4-$exp4_track.csv"
+    log "exp 4: $exp4_track, noise $p: d=0 success $(json_num success_rate "$out"), misdetection $(json_num misdetection_ratio "$out")"
+  done
+  stop_server
+  track_noise=$(awk -F, '{ e = $3 - 0.15; e = e < 0 ? -e : e; if (best == "" || e < best) { best = e; p = $1 } } END { print p }' \
+    "$run/exp4-$exp4_track.csv")  # its level nearest 15% misdetection
+fi
 if ! "$bin/table1_log" --trace "$run/exp4-table1-trace.csv" --max-rows 60 >"$run/exp4-table1.md" 2>"$run/exp4-table1.err"; then
   "$bin/table1_log" --trace "$run/exp4-table1-trace.csv" --max-rows 400 >"$run/exp4-table1.md" 2>>"$run/exp4-table1.err" ||
     echo "(no successful episode among the 40 traced starts: $(cat "$run/exp4-table1.err"))" >"$run/exp4-table1.md"
@@ -501,6 +519,10 @@ cp "$figures"/*.png docs/figures/
     "(P = ${NOISE_LEVELS%% *}) to $(pct2 "$(json_num misdetection_ratio "$run/exp4-noise${NOISE_LEVELS##* }-d0.json")") (P = ${NOISE_LEVELS##* });" \
     "greedy success at d = 0 from $(pct "$(json_num success_rate "$run/exp4-noise${NOISE_LEVELS%% *}-d0.json")")" \
     "to $(pct "$(json_num success_rate "$run/exp4-noise${NOISE_LEVELS##* }-d0.json")")."
+  if [[ -n $exp4_track ]]; then
+    echo "  $exp4_track's table at d = 0: $(pct "$(json_num success_rate "$run/exp4-$exp4_track-noise$track_noise-d0.json")")" \
+      "at P = $track_noise ($(pct2 "$(json_num misdetection_ratio "$run/exp4-$exp4_track-noise$track_noise-d0.json")") misdetection, its level nearest 15%)."
+  fi
   echo "- Learning speed (default configuration): 80% at d = 0 in $(awk -F, 'NR > 1 { s += $2; n++ } END { printf "%d of %d", s, n }' "$exp5_csv") seeds," \
     "after $(awk -F, 'NR > 1 && $2 { print $3 }' "$exp5_csv" | FMT=int stats) learning episodes and" \
     "$(awk -F, 'NR > 1 && $2 { print $4 }' "$exp5_csv" | FMT=sec stats) s of training (mean (min-max) over the seeds that reached it)."
@@ -635,6 +657,18 @@ cp "$figures"/*.png docs/figures/
     echo "| $p | $(pct2 "$(json_num misdetection_ratio "$a")") | $(pct "$(json_num success_rate "$a")") | $(pct2 "$(json_num misdetection_ratio "$b")") | $(pct "$(json_num success_rate "$b")") |"
   done
   echo
+  if [[ -n $exp4_track ]]; then
+    echo "The \`$exp4_track\` preset's table of experiment 1 (seed ${seeds[0]}, $last_checkpoint episodes), the track whose"
+    echo "target is 80% at d = 0 at about 15% misdetection, through the same noise levels (its own rules in evaluation):"
+    echo
+    echo "| noise P | misdetection ratio, d = 0 | greedy success, d = 0 ($NOISE_N starts) |"
+    echo "|---:|---:|---:|"
+    for p in $NOISE_LEVELS; do
+      a=$run/exp4-$exp4_track-noise$p-d0.json
+      echo "| $p | $(pct2 "$(json_num misdetection_ratio "$a")") | $(pct "$(json_num success_rate "$a")") |"
+    done
+    echo
+  fi
   if [[ " $NOISE_LEVELS " == *" 0 "* ]]; then
     echo "At P = 0 the render pipeline's state differs from the geometric one in" \
       "$(pct2 "$(json_num misdetection_ratio "$run/exp4-noise0-d0.json")") of the frames at d = 0 and" \
