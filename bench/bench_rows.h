@@ -75,7 +75,10 @@ inline int run_and_write_rows(const char* program, const std::string& rows_path,
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   const std::string filter = benchmark::GetBenchmarkFilter();
-  if (!filter.empty() && filter != "." && filter != "all") return 0;
+  if (!filter.empty() && filter != "." && filter != "all") {
+    if (!rows_path.empty()) std::fprintf(stderr, "%s: --benchmark_filter given: no rows written to %s\n", program, rows_path.c_str());
+    return 0;
+  }
   try {
     write_rows(reporter, RowFile(rows_path));
   } catch (const std::exception& e) {
