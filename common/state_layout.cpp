@@ -53,6 +53,14 @@ void set_key(StateLayout& l, std::string_view item) {
                                    "' (positions, orientations, touching, relative, memory, bearing)");
 }
 
+// With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
+int bearing_lost_index(int side, int sector, int sectors) { return sector < 0 ? 0 : 1 + side * sectors + sector; }
+void set_bearing_lost(int lost, int sectors, int& side, int& sector) {
+  if (lost == 0) return;  // unseen: side 0, sector -1
+  side = (lost - 1) / sectors;
+  sector = (lost - 1) % sectors;
+}
+
 }  // namespace
 
 StateLayout StateLayout::parse(std::string_view spec) {
@@ -94,13 +102,13 @@ std::string StateLayout::name() const {
 // Lost sub-states: side only (memory 0); else unseen first, then side x last size
 // (x last orientation for the goal with memory 2), or side x bearing sector.
 int StateLayout::ball_lost_index(const BinnedState& s) const {
-  if (bearing) return s.ball_sector < 0 ? 0 : 1 + s.ball_lost * bearing + s.ball_sector;
+  if (bearing) return bearing_lost_index(s.ball_lost, s.ball_sector, bearing);
   if (!memory) return s.ball_lost;
   return s.ball_last_size < 0 ? 0 : 1 + s.ball_lost * ball_sizes() + s.ball_last_size;
 }
 
 int StateLayout::goal_lost_index(const BinnedState& s) const {
-  if (bearing) return s.goal_sector < 0 ? 0 : 1 + s.goal_lost * bearing + s.goal_sector;
+  if (bearing) return bearing_lost_index(s.goal_lost, s.goal_sector, bearing);
   if (!memory) return s.goal_lost;
   if (s.goal_last_size < 0) return 0;
   const int orient = memory == 2 ? s.goal_last_orient : 0, orients = memory == 2 ? orientations : 1;
@@ -108,10 +116,7 @@ int StateLayout::goal_lost_index(const BinnedState& s) const {
 }
 
 void StateLayout::set_ball_lost(BinnedState& s, int lost) const {
-  if (bearing) {
-    if (lost > 0) { s.ball_lost = (lost - 1) / bearing; s.ball_sector = (lost - 1) % bearing; }
-    return;
-  }
+  if (bearing) return set_bearing_lost(lost, bearing, s.ball_lost, s.ball_sector);
   if (!memory) { s.ball_lost = lost; return; }
   if (lost == 0) return;  // unseen: lost-L, size -1
   s.ball_lost = (lost - 1) / ball_sizes();
@@ -119,10 +124,7 @@ void StateLayout::set_ball_lost(BinnedState& s, int lost) const {
 }
 
 void StateLayout::set_goal_lost(BinnedState& s, int lost) const {
-  if (bearing) {
-    if (lost > 0) { s.goal_lost = (lost - 1) / bearing; s.goal_sector = (lost - 1) % bearing; }
-    return;
-  }
+  if (bearing) return set_bearing_lost(lost, bearing, s.goal_lost, s.goal_sector);
   if (!memory) { s.goal_lost = lost; return; }
   if (lost == 0) return;
   const int orients = memory == 2 ? orientations : 1;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "learner.h"
+#include "preset.h"
 #include "sim_robot.h"
 #include "start_sampler.h"
 
@@ -125,12 +126,6 @@ double evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d
 int main(int argc, char** argv) {
   Options o;
   vbrl::LearnerConfig config;
-  config.alpha_visits = 100.0;  // the beyond preset's learning (server/qserver.cpp)
-  config.alpha_floor = 0.005;
-  config.replay = 0.25;
-  config.lambda = 0.8;
-  config.chatter_rule = true;
-  config.loop_decay = 0.9;
   std::string states = "paper";
   CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
   app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
@@ -150,6 +145,7 @@ int main(int argc, char** argv) {
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   CLI11_PARSE(app, argc, argv);
+  vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
   try {
     config.states = vbrl::StateLayout::parse(states);
   } catch (const std::invalid_argument& e) {

@@ -7,32 +7,8 @@
 #include <csignal>
 #include <ctime>
 
+#include "preset.h"
 #include "server_node.h"
-
-namespace {
-
-// The named configurations the reproduction reports side by side. A preset sets only the
-// options the command line did not give.
-//   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM;
-//   beyond: the same 319 states, visit-count alpha down to a low floor, easy missions
-//           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter and loop rules
-//           (loop decay 0.9) in evaluation;
-//   rich:   beyond's learning with the ball's image position against the goal's mouth
-//           added to the paper's bins (layout "relative=1", 957 rows): of the richer
-//           layouts tried, the one that scored best from d = 1 averaged over seeds (README).
-void apply_preset(const std::string& preset, const CLI::App& app, vbrl::LearnerConfig& config,
-                  std::string& states) {
-  const bool beyond = preset != "paper";
-  if (app.count("--alpha-visits") == 0) config.alpha_visits = beyond ? 100.0 : 0.0;
-  if (app.count("--alpha-floor") == 0) config.alpha_floor = beyond ? 0.005 : config.alpha_floor;
-  if (app.count("--replay") == 0) config.replay = beyond ? 0.25 : 0.0;
-  if (app.count("--lambda") == 0) config.lambda = beyond ? 0.8 : 0.0;
-  if (app.count("--chatter-rule") == 0) config.chatter_rule = beyond;
-  if (app.count("--loop-decay") == 0) config.loop_decay = beyond ? 0.9 : 1.0;
-  if (app.count("--states") == 0) states = preset == "rich" ? "relative=1" : "paper";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   vbrl::ServerOptions options;
@@ -75,7 +51,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  apply_preset(preset, app, config, states);
+  const std::string preset_states = vbrl::apply_preset(preset, config, [&](const char* o) { return app.count(o) > 0; });
+  if (app.count("--states") == 0) states = preset_states;
   try {
     config.states = vbrl::StateLayout::parse(states);
   } catch (const std::invalid_argument& e) {
