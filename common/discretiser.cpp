@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace vbrl {
 namespace {
@@ -91,6 +92,10 @@ void Discretiser::bearing_sector(double bearing_deg, int sectors, int& side, int
 }
 
 BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) {
+  // The dead-reckoned memory is kept (move(), see_ball/see_goal) only for config_.layout.
+  if (layout.bearing && layout.bearing != config_.layout.bearing)
+    throw std::invalid_argument("Discretiser::bin: layout " + layout.name() + " needs bearing memory, but this discretiser keeps it for " +
+                                config_.layout.name());
   BinnedState s;
   s.ball_visible = f.ball.visible;
   if (f.ball.visible) {

@@ -74,11 +74,17 @@ class Discretiser {
   int index(const ImageFeatures& features) { return config_.layout.index(bin(features, config_.layout)); }
   // The paper's 319-state view of the same features; updates the lost-side memory.
   State discretise(const ImageFeatures& features);
+  // The features cut into `layout`'s bins; a layout with bearing must be config.layout's (only
+  // that one's dead-reckoned memory is kept), else std::invalid_argument.
   BinnedState bin(const ImageFeatures& features, const StateLayout& layout);
   void reset();  // forget where objects were last seen
-  // One primitive of own motion; only layouts with bearing keep the dead-reckoned memory.
+  // Own motion, one primitive or dt_s seconds of `command`; only layouts with bearing keep the
+  // dead-reckoned memory.
   void move(WheelCommand command) {
     if (config_.layout.bearing) tracker_.move(command);
+  }
+  void move(WheelCommand command, double dt_s) {
+    if (config_.layout.bearing) tracker_.move(command, dt_s);
   }
 
  private:

@@ -39,12 +39,12 @@ void LastSeenTracker::see_goal(const BlobFeatures& goal) {
 }
 
 // p' = Rot(-dtheta) (p - d), d the centre's displacement along the arc, in the old frame.
-void LastSeenTracker::move(WheelCommand command) {
+void LastSeenTracker::move(WheelCommand command, double dt_s) {
   const double v_l = motor_sign(command.left) * odometry_.wheel_speed;
   const double v_r = motor_sign(command.right) * odometry_.wheel_speed;
   const double v = (v_l + v_r) / 2.0, omega = (v_r - v_l) / odometry_.track;  // units/s, rad/s
-  const double dtheta = omega * odometry_.primitive_s;
-  Eigen::Vector2d d(v * odometry_.primitive_s, 0.0);
+  const double dtheta = omega * dt_s;
+  Eigen::Vector2d d(v * dt_s, 0.0);
   if (std::abs(omega) > 1e-9) d = (v / omega) * Eigen::Vector2d(std::sin(dtheta), 1.0 - std::cos(dtheta));
   const double c = std::cos(dtheta), s = std::sin(dtheta);
   const auto carry = [&](Eigen::Vector2d& p) {

@@ -41,7 +41,9 @@ class LastSeenTracker {
   void reset();  // nothing seen yet
   void see_ball(const BlobFeatures& ball);  // visible this frame
   void see_goal(const BlobFeatures& goal);
-  void move(WheelCommand command);          // one primitive of the robot's own motion
+  // The robot's own motion: `command` held for dt_s seconds (one primitive by default).
+  void move(WheelCommand command) { move(command, odometry_.primitive_s); }
+  void move(WheelCommand command, double dt_s);
 
   bool ball_known() const { return ball_known_; }
   bool goal_known() const { return goal_known_; }

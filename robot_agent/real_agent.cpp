@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "blob_detector.h"
@@ -73,6 +74,7 @@ class RealAgent {
     report_.mode = vbrl_msg_MODE_EVAL;
     const double source_fps = camera_.fps() > 0 ? camera_.fps() : 30.0;
     frame_period_ = std::chrono::duration<double>(1.0 / (o.fps > 0 ? o.fps : source_fps));
+    recorded_frame_s_ = 1.0 / source_fps;
   }
 
   Summary run() {
@@ -136,9 +138,8 @@ class RealAgent {
     std::uint32_t primitives = 0;
     while (true) {
       motors_.send(vbrl::wheel_command(action));
-      if (discretiser_) discretiser_->move(vbrl::wheel_command(action));  // one primitive of own motion
       ++primitives;
-      if (!grab()) return false;
+      if (!grab(vbrl::wheel_command(action))) return false;
       if (state_ != before || int(primitives) >= o_.repeat_cap) break;
       if (g_stop) {
         sum_.end = "stopped by signal";
@@ -154,8 +155,11 @@ class RealAgent {
   }
 
   // Next frame -> state. A file that ends stops the run normally; a live camera that stops
-  // delivering is an error (the caller stops the motors first).
-  bool grab() {
+  // delivering is an error (the caller stops the motors first). `moved`: the command the
+  // robot held since the last frame, dead-reckoned (bearing layouts) over the time between
+  // the two frames: as measured for a live camera, the recording's frame period for a file
+  // (whatever pace --fps replays it at).
+  bool grab(std::optional<vbrl::WheelCommand> moved = std::nullopt) {
     const auto due = last_frame_ + std::chrono::duration_cast<Clock::duration>(frame_period_);
     if (camera_.is_file()) std::this_thread::sleep_until(due);
     last_frame_ = Clock::now();
@@ -167,12 +171,18 @@ class RealAgent {
       sum_.end = "end of video";
       return false;
     }
+    const auto previous = frame_arrived_;
+    frame_arrived_ = Clock::now();
     ++sum_.frames;
     if (discretiser_.get() == nullptr) {
       camera_config_.image_width_px = frame_.cols;
       camera_config_.image_height_px = frame_.rows;
       camera_config_.hfov_deg = o_.hfov_deg;
       discretiser_ = std::make_unique<vbrl::Discretiser>(discretiser_config_, camera_config_);
+    }
+    if (moved) {
+      const double dt_s = camera_.is_file() ? recorded_frame_s_ : std::chrono::duration<double>(frame_arrived_ - previous).count();
+      discretiser_->move(*moved, dt_s);
     }
     state_ = discretiser_->index(detector_.detect(frame_));
     return true;
@@ -192,8 +202,10 @@ class RealAgent {
   vbrl_msg_StateReport report_{};
   cv::Mat frame_;
   int state_ = 0;
-  std::chrono::duration<double> frame_period_{1.0 / 30.0};
-  Clock::time_point last_frame_ = Clock::now();
+  std::chrono::duration<double> frame_period_{1.0 / 30.0};  // pace of a file's replay
+  double recorded_frame_s_ = 1.0 / 30.0;                    // a file's own frame period, s
+  Clock::time_point last_frame_ = Clock::now();     // when the last frame was asked for
+  Clock::time_point frame_arrived_ = Clock::now();  // when it came
   Summary sum_;
 };
 

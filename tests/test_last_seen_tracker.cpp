@@ -21,6 +21,13 @@ Eigen::Vector2d robot_frame(const RobotPose& r, double x, double y) {
   return {std::cos(t) * dx + std::sin(t) * dy, -std::sin(t) * dx + std::cos(t) * dy};
 }
 
+// Where a tracker that saw `ball` and has not moved keeps it.
+Eigen::Vector2d tracker_start(const CameraConfig& camera, const BlobFeatures& ball) {
+  LastSeenTracker t(camera, {});
+  t.see_ball(ball);
+  return t.ball();
+}
+
 WheelCommand command(const char* label) { return wheel_command(*parse_action_label(label)); }
 
 // Robot at (100, 100) facing the goal (+y), 100 away; the ball 40 ahead and 5 to the left,
@@ -69,6 +76,24 @@ TEST(LastSeenTracker, OwnMotionCarriesTheMemoryAlong) {
   }
 }
 
+// A command held for a measured interval (a real camera's frame time) moves the memory as far
+// as that many primitives of 1/30 s: one move of 5/30 s equals five primitives.
+TEST(LastSeenTracker, AMeasuredIntervalIsThatManyPrimitives) {
+  const CameraConfig camera;
+  SimWorld world(PhysicsConfig{});
+  world.reset(start());
+  const BlobFeatures ball = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()).ball;
+  for (const char* a : {"FS", "BF", "FF"}) {
+    LastSeenTracker stepped(camera, {}), held(camera, {});
+    stepped.see_ball(ball);
+    held.see_ball(ball);
+    for (int i = 0; i < 5; ++i) stepped.move(command(a));
+    held.move(command(a), 5.0 / 30.0);
+    EXPECT_NEAR((held.ball() - stepped.ball()).norm(), 0.0, 1e-9) << a;
+    EXPECT_GT((held.ball() - tracker_start(camera, ball)).norm(), 1.0) << a << " moved nothing";
+  }
+}
+
 // The discretiser's bearing sectors follow the robot's spin: the ball and the goal seen
 // straight ahead go out of view to the right as the robot spins left, move
 // through the right-hand sectors, and come round behind it on the left.
@@ -96,6 +121,20 @@ TEST(Discretiser, BearingLayoutsFollowTheRobotsOwnMotion) {
   EXPECT_EQ(spin("BF", 6), "ball(lost-L3) goal(lost-L3)");   // 201 to the right: behind, on the left
   d.reset();
   EXPECT_EQ(config.layout.label(d.index(ImageFeatures{})), "ball(unseen) goal(unseen)");
+}
+
+// Only the configured layout's bearing memory is kept: binning into another bearing layout
+// would read every lost object as unseen, so it is refused; the paper's view still works.
+TEST(Discretiser, RefusesABearingLayoutItDoesNotTrack) {
+  const CameraConfig camera;
+  Discretiser paper(DiscretiserConfig{}, camera);
+  EXPECT_THROW(paper.bin(ImageFeatures{}, StateLayout::parse("bearing=3")), std::invalid_argument);
+  DiscretiserConfig config;
+  config.layout = StateLayout::parse("bearing=3");
+  Discretiser bearing(config, camera);
+  EXPECT_THROW(bearing.bin(ImageFeatures{}, StateLayout::parse("bearing=2")), std::invalid_argument);
+  EXPECT_NO_THROW(bearing.bin(ImageFeatures{}, config.layout));
+  EXPECT_EQ(state_label(state_index(bearing.discretise(ImageFeatures{}))), "ball(lost-L) goal(lost-L)");
 }
 
 }  // namespace
