@@ -411,20 +411,25 @@ fi
 # ---- 10. seeds: the presets' learning in one process, with and without the loop rule -----------
 exp10_csv=$run/exp10.csv
 echo "preset,states,loop_decay,seed,train_s,d,success" >"$exp10_csv"
-# name:states:loop decay, as the presets set them (server/qserver.cpp); two runs at a time.
-EXP10_CONFIGS=("beyond:paper:0.9" "beyond:paper:1" "rich:relative=1:0.9" "rich:relative=1:1")
-in_process() {  # config seed -> CSV rows
-  local name=${1%%:*} rest=${1#*:} f=$run/exp10/$1-$2.json d
-  local states=${rest%%:*} decay=${rest#*:}
-  "$bin/learn_in_process" --states "$states" --loop-decay "$decay" --seed "$2" --episodes "$EPISODES10" \
-    --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" >"$f"
-  for d in $D_LIST; do
-    echo "$name,$states,$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
+# name:states, as the presets set them (server/preset.cpp); each table is learned once and
+# evaluated with the loop rule at the preset's decay and off; two runs at a time.
+EXP10_PRESETS=("beyond:paper" "rich:relative=1")
+EXP10_DECAYS="0.9 1"
+EXP10_CONFIGS=()
+for preset in "${EXP10_PRESETS[@]}"; do for decay in $EXP10_DECAYS; do EXP10_CONFIGS+=("$preset:$decay"); done; done
+in_process() {  # preset seed -> CSV rows, one per loop-rule decay and d
+  local name=${1%%:*} states=${1#*:} f=$run/exp10/$1-$2.json d decay
+  "$bin/learn_in_process" --states "$states" --seed "$2" --episodes "$EPISODES10" \
+    --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" --eval-loop-decays "${EXP10_DECAYS// /,}" >"$f"
+  for decay in $EXP10_DECAYS; do
+    for d in $D_LIST; do
+      echo "$name,$states,$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success_loop_decay_$decay\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
+    done
   done >"$f.csv"
 }
 mkdir -p "$run/exp10"
 jobs10=()
-for config in "${EXP10_CONFIGS[@]}"; do for seed in $SEEDS10; do jobs10+=("$config $seed"); done; done
+for preset in "${EXP10_PRESETS[@]}"; do for seed in $SEEDS10; do jobs10+=("$preset $seed"); done; done
 for ((i = 0; i < ${#jobs10[@]}; i += 2)); do
   in_process ${jobs10[i]} &
   if ((i + 1 < ${#jobs10[@]})); then in_process ${jobs10[i + 1]} & fi
@@ -776,10 +781,12 @@ cp "$figures"/*.png docs/figures/
   echo
   echo "Sections 7 to 9 train one table per configuration. Here the presets' learning runs on seeds"
   echo "\`$SEEDS10\` ($EPISODES10 learning episodes, 8 simulated robots taking turns, then $STARTS10 SPEC starts per d from"
-  echo "seed $EVAL_SEED) in one process each: \`build/bin/learn_in_process --states S --loop-decay L --seed N\`"
+  echo "seed $EVAL_SEED) in one process each:"
+  echo "\`build/bin/learn_in_process --states S --seed N --eval-loop-decays ${EXP10_DECAYS// /,}\`"
   echo "(report/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;"
-  echo "deterministic, so a row reruns exactly). The loop rule acts on evaluation only: each pair of rows"
-  echo "shares its tables. Mean (min-max) over the seeds."
+  echo "deterministic, so a row reruns exactly). The loop rule acts on evaluation only, so each table is"
+  echo "learned once and evaluated with the rule at each decay: each pair of rows shares its tables and"
+  echo "its training time. Mean (min-max) over the seeds."
   echo
   echo "| preset | states | loop rule | training s | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
   echo "|---|---|---|---:|---:|---:|---:|---:|"

@@ -8,7 +8,8 @@
 // comes from the real qserver and sim_agent processes.
 //
 // Prints one JSON object: the options, training wall time (s), success per d, and the
-// outcomes of the d = 1 evaluation.
+// outcomes of the d = 1 evaluation; with --eval-loop-decays, also the same table's success
+// per d under each of those loop-rule decays ("success_loop_decay_<L>").
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -28,6 +29,7 @@ struct Options {
   long long episodes = 15000;  // learning episodes over all robots
   int robots = 8;
   int eval_starts = 300;       // per d
+  std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
 };
 
@@ -146,6 +148,9 @@ int main(int argc, char** argv) {
   app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
+  app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
   CLI11_PARSE(app, argc, argv);
   vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
   try {
@@ -169,6 +174,11 @@ int main(int argc, char** argv) {
     nlohmann::json outcomes = nlohmann::json::object();
     out["success"][name] = evaluate(learner, rc, d, o, outcomes);
     if (d == 1.0) out["outcomes_d1"] = outcomes;
+  }
+  for (const std::string& decay : o.eval_loop_decays) {
+    learner.set_loop_decay(std::stod(decay));
+    nlohmann::json ignored = nlohmann::json::object();
+    for (const auto& [d, name] : difficulties) out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, ignored);
   }
   std::cout << out.dump() << "\n";
   return 0;

@@ -105,6 +105,9 @@ class Learner {
   const QTable& table() const { return table_; }
   const Curriculum& curriculum() const { return curriculum_; }
   const LearnerConfig& config() const { return config_; }
+  // The loop rule's decay (config.loop_decay); it acts on evaluation episodes only, so one
+  // learned table can be evaluated with and without it.
+  void set_loop_decay(double decay) { config_.loop_decay = decay; }
 
   // Replaces the table (qctl load); refuses a table with a non-finite value, or one of
   // another state layout (std::runtime_error naming both layouts).

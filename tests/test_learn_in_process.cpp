@@ -42,7 +42,17 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   int ended = 0;
   for (const auto& [outcome, count] : a["outcomes_d1"].items()) ended += count.get<int>();
   EXPECT_EQ(ended, 40);
+  // --eval-loop-decays evaluates the same table again: its own decay gives the same figures.
+  std::vector<std::string> again = args;
+  again.insert(again.end(), {"--eval-loop-decays", "0.9,1"});
+  ASSERT_EQ(run(again, dir / "c.out"), 0);
+  const nlohmann::json c = last_json_line(dir / "c.out");
+  EXPECT_EQ(c["success"], a["success"]);
+  EXPECT_EQ(c["success_loop_decay_0.9"], a["success"]);  // 0.9 is the default preset's decay
+  ASSERT_TRUE(c["success_loop_decay_1"].is_object());
+  EXPECT_EQ(c["success_loop_decay_1"].size(), 4u);
   EXPECT_EQ(run({bin("learn_in_process"), "--states", "positions=4"}, dir / "bad.out"), 2);
+  EXPECT_NE(run({bin("learn_in_process"), "--eval-loop-decays", "0.9,2"}, dir / "bad_decay.out"), 0);
   fs::remove_all(dir);
 }
 
