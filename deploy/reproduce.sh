@@ -411,6 +411,10 @@ fi
 # ---- 10. seeds: the presets' learning in one process, with and without the loop rule -----------
 exp10_csv=$run/exp10.csv
 echo "preset,states,loop_decay,seed,train_s,d,success" >"$exp10_csv"
+# The d = 1 evaluation at the preset's own decay, split by whether the episode saw an aligned
+# view (ball and goal in view, the ball in the goal's image position bin) at least once.
+exp10_aligned_csv=$run/exp10-aligned.csv
+echo "preset,states,seed,starts,goals,aligned,aligned_goals" >"$exp10_aligned_csv"
 # name:states, as the presets set them (server/preset.cpp); each table is learned once and
 # evaluated with the loop rule at the preset's decay and off; two runs at a time.
 EXP10_PRESETS=("beyond:paper" "rich:relative=1")
@@ -426,6 +430,10 @@ in_process() {  # preset seed -> CSV rows, one per loop-rule decay and d
       echo "$name,$states,$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success_loop_decay_$decay\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
     done
   done >"$f.csv"
+  local aligned
+  aligned=$(sed -nE 's/.*"aligned_d1":\{"episodes":([0-9]+),"goals":([0-9]+)\}.*/\1,\2/p' "$f")
+  awk -v s="$(sed -nE 's/.*"success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f")" -v n="$STARTS10" \
+    'BEGIN { printf "%.0f", s * n }' | { read -r goals; echo "$name,$states,$2,$STARTS10,$goals,$aligned"; } >"$f.aligned"
 }
 mkdir -p "$run/exp10"
 jobs10=()
@@ -435,7 +443,11 @@ for ((i = 0; i < ${#jobs10[@]}; i += 2)); do
   if ((i + 1 < ${#jobs10[@]})); then in_process ${jobs10[i + 1]} & fi
   wait
 done
-for job in "${jobs10[@]}"; do read -r config seed <<<"$job"; cat "$run/exp10/$config-$seed.json.csv" >>"$exp10_csv"; done
+for job in "${jobs10[@]}"; do
+  read -r config seed <<<"$job"
+  cat "$run/exp10/$config-$seed.json.csv" >>"$exp10_csv"
+  cat "$run/exp10/$config-$seed.json.aligned" >>"$exp10_aligned_csv"
+done
 log "exp 10: ${#jobs10[@]} in-process runs of $EPISODES10 episodes"
 
 # disagreement TRACE d: where the render and geometric states differ in a P = 0 trace: the
@@ -797,6 +809,21 @@ cp "$figures"/*.png docs/figures/
     rule=$([[ $decay == 1 ]] && echo off || echo "decay $decay")
     printf '| %s | `%s` | %s | %s | %s | %s | %s | %s |\n' "$name" "$states" "$rule" "$(rows 0 5 | FMT=sec stats)" \
       "$(rows 0 7 | stats)" "$(rows 0.3 7 | stats)" "$(rows 0.6 7 | stats)" "$(rows 1 7 | stats)"
+  done
+  echo
+  echo "Where d = 1 fails. An episode *saw an aligned view* if at some state the ball and the goal were"
+  echo "both in view with the ball in the goal's image position bin: the robot behind the ball as seen"
+  echo "from the goal, the position the easy missions start from. The same d = 1 evaluations (loop rule"
+  echo "at 0.9), split by that; mean (min-max) over the seeds:"
+  echo
+  echo "| preset | states | saw an aligned view | success after one | success without |"
+  echo "|---|---|---:|---:|---:|"
+  for preset in "${EXP10_PRESETS[@]}"; do
+    name=${preset%%:*} states=${preset#*:}
+    col() { awk -F, -v n="$name" -v s="$states" -v c="$1" 'NR > 1 && $1 == n && $2 == s {
+      a = $6; g = $7; if (c == "share") print a / $4; else if (c == "after") print (a ? g / a : 0); else print ($4 > a ? ($5 - g) / ($4 - a) : 0) }' \
+      "$exp10_aligned_csv"; }
+    printf '| %s | `%s` | %s | %s | %s |\n' "$name" "$states" "$(col share | stats)" "$(col after | stats)" "$(col without | stats)"
   done
 } >"$results"
 

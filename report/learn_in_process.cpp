@@ -7,9 +7,10 @@
 // comparisons of layouts and rules were measured with it; every other section of RESULTS.md
 // comes from the real qserver and sim_agent processes.
 //
-// Prints one JSON object: the options, training wall time (s), success per d, and the
-// outcomes of the d = 1 evaluation; with --eval-loop-decays, also the same table's success
-// per d under each of those loop-rule decays ("success_loop_decay_<L>").
+// Prints one JSON object: the options, training wall time (s), success per d, the outcomes
+// of the d = 1 evaluation and how many of its episodes saw an aligned view and how many of
+// those scored ("aligned_d1"); with --eval-loop-decays, also the same table's success per d
+// under each of those loop-rule decays ("success_loop_decay_<L>").
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -97,9 +98,17 @@ void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options
   }
 }
 
-// SPEC evaluation: greedy, starts drawn from eval_seed at difficulty d; counts outcomes.
+// An aligned view: the ball and the goal both in view, the ball in the goal's image
+// position bin (the robot behind the ball as seen from the goal, give or take a bin).
+bool aligned(const vbrl::StateLayout& layout, int state) {
+  const vbrl::BinnedState s = layout.state(state);
+  return s.ball_visible && s.goal_visible && s.ball_pos == s.goal_pos;
+}
+
+// SPEC evaluation: greedy, starts drawn from eval_seed at difficulty d; counts outcomes, and
+// the episodes and goals of those that saw an aligned view at least once.
 double evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d, const Options& o,
-                nlohmann::json& outcomes) {
+                nlohmann::json& outcomes, nlohmann::json& aligned_episodes) {
   std::mt19937_64 rng(o.eval_seed);
   vbrl::SimRobot robot(rc);
   int goals = 0;
@@ -108,14 +117,20 @@ double evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d
     vbrl::StateMsg m = report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1),
                               rc.discretiser.layout, 1);
     vbrl::Answer a = learner.on_state(m);
+    bool seen_aligned = aligned(rc.discretiser.layout, int(m.state));
     while (a.action) {
       const vbrl::ActionResult result = robot.execute(*a.action);
       m.seq += 1;
       fill(m, result);
+      seen_aligned = seen_aligned || aligned(rc.discretiser.layout, result.state);
       a = learner.on_state(m);
       if (result.terminated || result.truncated) {
         outcomes[vbrl::outcome_name(result.outcome)] = outcomes.value(vbrl::outcome_name(result.outcome), 0) + 1;
         goals += result.outcome == vbrl::Outcome::kGoal;
+        if (seen_aligned) {
+          aligned_episodes["episodes"] = aligned_episodes.value("episodes", 0) + 1;
+          aligned_episodes["goals"] = aligned_episodes.value("goals", 0) + int(result.outcome == vbrl::Outcome::kGoal);
+        }
         break;
       }
     }
@@ -171,14 +186,17 @@ int main(int argc, char** argv) {
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
   const std::pair<double, const char*> difficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
   for (const auto& [d, name] : difficulties) {
-    nlohmann::json outcomes = nlohmann::json::object();
-    out["success"][name] = evaluate(learner, rc, d, o, outcomes);
-    if (d == 1.0) out["outcomes_d1"] = outcomes;
+    nlohmann::json outcomes = nlohmann::json::object(), aligned = {{"episodes", 0}, {"goals", 0}};
+    out["success"][name] = evaluate(learner, rc, d, o, outcomes, aligned);
+    if (d == 1.0) {
+      out["outcomes_d1"] = outcomes;
+      out["aligned_d1"] = aligned;
+    }
   }
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
-    nlohmann::json ignored = nlohmann::json::object();
-    for (const auto& [d, name] : difficulties) out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, ignored);
+    nlohmann::json ignored = nlohmann::json::object(), aligned = nlohmann::json::object();
+    for (const auto& [d, name] : difficulties) out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, ignored, aligned);
   }
   std::cout << out.dump() << "\n";
   return 0;

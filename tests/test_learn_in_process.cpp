@@ -42,6 +42,12 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   int ended = 0;
   for (const auto& [outcome, count] : a["outcomes_d1"].items()) ended += count.get<int>();
   EXPECT_EQ(ended, 40);
+  // The d = 1 episodes that saw an aligned view, and their goals: a subset of the evaluation.
+  EXPECT_EQ(a["aligned_d1"], b["aligned_d1"]);
+  const int aligned = a["aligned_d1"]["episodes"], aligned_goals = a["aligned_d1"]["goals"];
+  EXPECT_LE(aligned, 40);
+  EXPECT_LE(aligned_goals, aligned);
+  EXPECT_LE(aligned_goals, a["outcomes_d1"].value("goal", 0));
   // --eval-loop-decays evaluates the same table again: its own decay gives the same figures.
   std::vector<std::string> again = args;
   again.insert(again.end(), {"--eval-loop-decays", "0.9,1"});
