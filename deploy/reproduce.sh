@@ -430,10 +430,10 @@ in_process() {  # preset seed -> CSV rows, one per loop-rule decay and d
       echo "$name,$states,$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success_loop_decay_$decay\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
     done
   done >"$f.csv"
-  local aligned
+  local aligned goals
   aligned=$(sed -nE 's/.*"aligned_d1":\{"episodes":([0-9]+),"goals":([0-9]+)\}.*/\1,\2/p' "$f")
-  awk -v s="$(sed -nE 's/.*"success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f")" -v n="$STARTS10" \
-    'BEGIN { printf "%.0f", s * n }' | { read -r goals; echo "$name,$states,$2,$STARTS10,$goals,$aligned"; } >"$f.aligned"
+  goals=$(awk -v s="$(sed -nE 's/.*"success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f")" -v n="$STARTS10" 'BEGIN { printf "%.0f", s * n }')
+  echo "$name,$states,$2,$STARTS10,$goals,$aligned" >"$f.aligned"
 }
 mkdir -p "$run/exp10"
 jobs10=()
@@ -449,6 +449,11 @@ for job in "${jobs10[@]}"; do
   cat "$run/exp10/$config-$seed.json.aligned" >>"$exp10_aligned_csv"
 done
 log "exp 10: ${#jobs10[@]} in-process runs of $EPISODES10 episodes"
+aligned_col() {  # preset share|after|without -> one fraction per seed
+  awk -F, -v n="$1" -v c="$2" 'NR > 1 && $1 == n {
+    a = $6; g = $7; if (c == "share") print a / $4; else if (c == "after") print (a ? g / a : 0); else print ($4 > a ? ($5 - g) / ($4 - a) : 0) }' \
+    "$exp10_aligned_csv"
+}
 
 # disagreement TRACE d: where the render and geometric states differ in a P = 0 trace: the
 # commonest (seen, true) pair, its share of the disagreeing frames, and the episodes holding it.
@@ -543,6 +548,9 @@ cp "$figures"/*.png docs/figures/
   echo "- Learning speed (default configuration): 80% at d = 0 in $(awk -F, 'NR > 1 { s += $2; n++ } END { printf "%d of %d", s, n }' "$exp5_csv") seeds," \
     "after $(awk -F, 'NR > 1 && $2 { print $3 }' "$exp5_csv" | FMT=int stats) learning episodes and" \
     "$(awk -F, 'NR > 1 && $2 { print $4 }' "$exp5_csv" | FMT=sec stats) s of training (mean (min-max) over the seeds that reached it)."
+  echo "- Where d = 1 fails (section 10, beyond, 319 states, 15000 episodes in one process): $(aligned_col beyond share | stats) of the"
+  echo "  d = 1 episodes saw an aligned view (ball and goal in view, the ball in the goal's position bin); $(aligned_col beyond after | stats)"
+  echo "  of those scored, $(aligned_col beyond without | stats) of the rest."
   echo
   echo "## How it was measured"
   echo
@@ -820,10 +828,8 @@ cp "$figures"/*.png docs/figures/
   echo "|---|---|---:|---:|---:|"
   for preset in "${EXP10_PRESETS[@]}"; do
     name=${preset%%:*} states=${preset#*:}
-    col() { awk -F, -v n="$name" -v s="$states" -v c="$1" 'NR > 1 && $1 == n && $2 == s {
-      a = $6; g = $7; if (c == "share") print a / $4; else if (c == "after") print (a ? g / a : 0); else print ($4 > a ? ($5 - g) / ($4 - a) : 0) }' \
-      "$exp10_aligned_csv"; }
-    printf '| %s | `%s` | %s | %s | %s |\n' "$name" "$states" "$(col share | stats)" "$(col after | stats)" "$(col without | stats)"
+    printf '| %s | `%s` | %s | %s | %s |\n' "$name" "$states" "$(aligned_col "$name" share | stats)" \
+      "$(aligned_col "$name" after | stats)" "$(aligned_col "$name" without | stats)"
   done
 } >"$results"
 
