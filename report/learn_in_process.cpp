@@ -186,17 +186,18 @@ int main(int argc, char** argv) {
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
   const std::pair<double, const char*> difficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
   for (const auto& [d, name] : difficulties) {
-    nlohmann::json outcomes = nlohmann::json::object(), aligned = {{"episodes", 0}, {"goals", 0}};
-    out["success"][name] = evaluate(learner, rc, d, o, outcomes, aligned);
+    nlohmann::json outcomes = nlohmann::json::object(), aligned_counts = {{"episodes", 0}, {"goals", 0}};
+    out["success"][name] = evaluate(learner, rc, d, o, outcomes, aligned_counts);
     if (d == 1.0) {
       out["outcomes_d1"] = outcomes;
-      out["aligned_d1"] = aligned;
+      out["aligned_d1"] = aligned_counts;
     }
   }
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
-    nlohmann::json ignored = nlohmann::json::object(), aligned = nlohmann::json::object();
-    for (const auto& [d, name] : difficulties) out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, ignored, aligned);
+    nlohmann::json unused_outcomes = nlohmann::json::object(), unused_counts = nlohmann::json::object();
+    for (const auto& [d, name] : difficulties)
+      out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, unused_outcomes, unused_counts);
   }
   std::cout << out.dump() << "\n";
   return 0;
