@@ -11,6 +11,13 @@
 // of the d = 1 evaluation and how many of its episodes saw an aligned view and how many of
 // those scored ("aligned_d1"); with --eval-loop-decays, also the same table's success per d
 // under each of those loop-rule decays ("success_loop_decay_<L>").
+//
+// --expert also runs the true-geometry controller of expert_controller.h from the same
+// evaluation starts ("expert_success"). --clone-expert N learns nothing: the table is the
+// expert's action frequencies, Q(s, a) = n(s, a) / n(s), counted per primitive over N expert
+// episodes (starts at d = 0, 0.3, 0.6, 1 in turn) in the chosen layout, and is evaluated
+// like a learned one; "clone" reports the states seen and the share of primitives on which
+// the expert did what its state's most frequent action says (what a table can copy).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -19,6 +26,8 @@
 #include <utility>
 #include <vector>
 
+#include "expert_controller.h"
+#include "geometric_camera.h"
 #include "learner.h"
 #include "preset.h"
 #include "sim_robot.h"
@@ -32,6 +41,8 @@ struct Options {
   int eval_starts = 300;       // per d
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
+  bool expert = false;           // also evaluate the true-geometry expert
+  long long clone_episodes = 0;  // > 0: the table copies the expert instead of learning
 };
 
 // One robot in learning: its episode, the seq of its last report and the action in flight.
@@ -138,6 +149,47 @@ double evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d
   return double(goals) / o.eval_starts;
 }
 
+constexpr std::pair<double, const char*> kDifficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
+
+// The expert alone from the evaluation starts of difficulty d: its success rate.
+double evaluate_expert(double d, const Options& o) {
+  std::mt19937_64 rng(o.eval_seed);
+  int goals = 0;
+  for (int j = 0; j < o.eval_starts; ++j)
+    goals += vbrl::run_expert_episode({}, vbrl::sample_start(d, rng)).outcome == vbrl::Outcome::kGoal;
+  return double(goals) / o.eval_starts;
+}
+
+// The expert's action frequencies per state of rc's layout, as a table: Q(s, a) = n(s, a) / n(s).
+// Reports the states seen and the share of primitives the rows' most frequent actions cover.
+vbrl::QValues clone_expert(const vbrl::SimRobotConfig& rc, const Options& o, std::uint64_t seed, nlohmann::json& report) {
+  const int states = rc.discretiser.layout.count();
+  vbrl::QValues counts = vbrl::QValues::Zero(states, vbrl::kNumActions);
+  vbrl::Discretiser view(rc.discretiser, rc.camera);
+  std::mt19937_64 rng(seed);
+  for (long long e = 0; e < o.clone_episodes; ++e) {
+    view.reset();
+    const double d = kDifficulties[e % 4].first;
+    vbrl::run_expert_episode({}, vbrl::sample_start(d, rng), [&](const vbrl::SimWorld& w, int action) {
+      counts(view.index(vbrl::geometric_features(rc.camera, w.robot(), w.ball_x(), w.ball_y())), action) += 1;
+      view.move(vbrl::wheel_command(action));
+    });
+  }
+  const double primitives = counts.sum();
+  int seen = 0;
+  double covered = 0;
+  for (int s = 0; s < states; ++s) {
+    const double n = counts.row(s).sum();
+    if (n == 0) continue;
+    ++seen;
+    covered += counts.row(s).maxCoeff();
+    counts.row(s) /= n;
+  }
+  report = {{"episodes", o.clone_episodes}, {"primitives", primitives}, {"states_seen", seen},
+            {"majority_share", primitives > 0 ? covered / primitives : 0.0}};
+  return counts;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +218,9 @@ int main(int argc, char** argv) {
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--expert", o.expert, "also evaluate the true-geometry expert controller from the same starts");
+  app.add_option("--clone-expert", o.clone_episodes, "copy the expert's most frequent action per state over N episodes instead of learning")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
   try {
@@ -178,14 +233,20 @@ int main(int argc, char** argv) {
   vbrl::SimRobotConfig rc;
   rc.discretiser.layout = config.states;
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
+  nlohmann::json clone_report;
   const auto t0 = std::chrono::steady_clock::now();
-  train(learner, rc, o, config.seed);
+  if (o.clone_episodes > 0)
+    learner.replace_table(clone_expert(rc, o, config.seed, clone_report));
+  else
+    train(learner, rc, o, config.seed);
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
-                     {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
-  const std::pair<double, const char*> difficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
-  for (const auto& [d, name] : difficulties) {
+  nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.clone_episodes > 0 ? 0 : o.episodes},
+                     {"robots", o.robots}, {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
+  if (o.clone_episodes > 0) out["clone"] = clone_report;
+  if (o.expert)
+    for (const auto& [d, name] : kDifficulties) out["expert_success"][name] = evaluate_expert(d, o);
+  for (const auto& [d, name] : kDifficulties) {
     nlohmann::json outcomes = nlohmann::json::object(), aligned_counts = {{"episodes", 0}, {"goals", 0}};
     out["success"][name] = evaluate(learner, rc, d, o, outcomes, aligned_counts);
     if (d == 1.0) {
@@ -196,7 +257,7 @@ int main(int argc, char** argv) {
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
     nlohmann::json unused_outcomes = nlohmann::json::object(), unused_counts = nlohmann::json::object();
-    for (const auto& [d, name] : difficulties)
+    for (const auto& [d, name] : kDifficulties)
       out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, unused_outcomes, unused_counts);
   }
   std::cout << out.dump() << "\n";
