@@ -1,17 +1,19 @@
 // expert_controller.h: a hand-coded shooter that sees the true geometry (robot pose and
 // ball position in the field frame), not the camera. It is a yardstick for issue 3's "what
 // limits d = 1": SPEC section 2 reports such a controller scoring about 92% from d = 1 in
-// another replica, and copying its most frequent action in each image state into a table
+// another replica (this one: 100 / 96.3 / 95.7 / 94.3% at d = 0 / 0.3 / 0.6 / 1 over 1000
+// starts each), and copying its most frequent action in each image state into a table
 // (learn_in_process --clone-expert) measures how much of that skill a state layout can hold.
 //
 // One decision per action primitive (1/30 s), one of the 9 actions:
-//   push:  the robot stands behind the ball on the goal-ball line (within kPushLateral of it,
-//          behind the ball): drive at the ball;
-//   orbit: the robot is close to the ball but not behind it: circle the ball at kOrbitRadius
-//          towards the behind side, turning kOrbitStep degrees round the ball per target;
-//   go:    otherwise: head for the point kBehind behind the ball on that line.
-// Steering turns a heading error into an action: spin beyond kSpinDeg, arc beyond kArcDeg,
-// else straight on.
+//   push:  the robot stands behind the ball on the goal-ball line (within push_lateral of it):
+//          drive at the ball;
+//   orbit: the robot is within orbit_radius of the ball but not behind it: circle the ball
+//          towards the behind side, aiming orbit_step_deg further round it;
+//   go:    otherwise: head for the point `behind` behind the ball on that line.
+// Targets stay 12 inside the field lines. Steering turns the heading error into an action:
+// spin beyond spin_deg, arc beyond arc_deg, else straight on. The defaults were chosen by a
+// small scan of these six values for the best d = 1 success.
 #pragma once
 
 #include <cstdint>
@@ -27,8 +29,8 @@ struct ExpertConfig {
   double push_lateral = 4.0;    // field units off the goal-ball line that still push
   double orbit_radius = 24.0;   // field units: closer than this and not behind, circle
   double orbit_step_deg = 50.0; // degrees round the ball between the robot and its target
-  double spin_deg = 30.0;       // heading error beyond which the robot spins in place
-  double arc_deg = 6.0;         // heading error beyond which the robot arcs (one wheel stopped)
+  double spin_deg = 60.0;       // heading error beyond which the robot spins in place
+  double arc_deg = 4.0;         // heading error beyond which the robot arcs (one wheel stopped)
 };
 
 // The action (action_space.h index) for this pose and ball position.

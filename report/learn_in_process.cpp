@@ -16,8 +16,10 @@
 // evaluation starts ("expert_success"). --clone-expert N learns nothing: the table is the
 // expert's action frequencies, Q(s, a) = n(s, a) / n(s), counted per primitive over N expert
 // episodes (starts at d = 0, 0.3, 0.6, 1 in turn) in the chosen layout, and is evaluated
-// like a learned one; "clone" reports the states seen and the share of primitives on which
-// the expert did what its state's most frequent action says (what a table can copy).
+// like a learned one; "clone" reports the states seen, the share of primitives on which the
+// expert did what its state's most frequent action says (what a table can copy), and the
+// same table's success when it picks every primitive's action itself ("per_primitive_success",
+// no repetition until the state changes).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -190,6 +192,29 @@ vbrl::QValues clone_expert(const vbrl::SimRobotConfig& rc, const Options& o, std
   return counts;
 }
 
+// The copied table driving the robot one primitive at a time (no repetition until the state
+// changes: each frame's state picks that primitive's action, as the expert decides): what the
+// layout can hold of the expert apart from the paper's action semantics.
+double evaluate_per_primitive(const vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d, const Options& o) {
+  std::mt19937_64 rng(o.eval_seed);
+  vbrl::Discretiser view(rc.discretiser, rc.camera);
+  int goals = 0;
+  for (int j = 0; j < o.eval_starts; ++j) {
+    vbrl::SimWorld world(rc.physics);
+    world.reset(vbrl::sample_start(d, rng));
+    view.reset();
+    vbrl::Outcome outcome = vbrl::Outcome::kRunning;
+    while (outcome == vbrl::Outcome::kRunning) {
+      const int state = view.index(vbrl::geometric_features(rc.camera, world.robot(), world.ball_x(), world.ball_y()));
+      const vbrl::WheelCommand command = vbrl::wheel_command(learner.greedy_deterministic(state));
+      outcome = world.step(command);
+      view.move(command);
+    }
+    goals += outcome == vbrl::Outcome::kGoal;
+  }
+  return double(goals) / o.eval_starts;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -243,7 +268,10 @@ int main(int argc, char** argv) {
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.clone_episodes > 0 ? 0 : o.episodes},
                      {"robots", o.robots}, {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
-  if (o.clone_episodes > 0) out["clone"] = clone_report;
+  if (o.clone_episodes > 0) {
+    out["clone"] = clone_report;
+    for (const auto& [d, name] : kDifficulties) out["clone"]["per_primitive_success"][name] = evaluate_per_primitive(learner, rc, d, o);
+  }
   if (o.expert)
     for (const auto& [d, name] : kDifficulties) out["expert_success"][name] = evaluate_expert(d, o);
   for (const auto& [d, name] : kDifficulties) {

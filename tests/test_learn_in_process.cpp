@@ -72,9 +72,9 @@ TEST(LearnInProcess, TheExpertScoresFromAnywhereAndItsCopyIsDeterministic) {
   ASSERT_EQ(run(args, dir / "b.out"), 0);
   const nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
   // The yardstick: it sees the true geometry, so it scores at d = 0 and mostly from d = 1
-  // (100% and 82% on these 60 starts when written; SPEC section 2's replica: about 92%).
+  // (100% and 97% on these 60 starts when written; SPEC section 2's replica: about 92%).
   EXPECT_EQ(a["expert_success"]["0"].get<double>(), 1.0);
-  EXPECT_GE(a["expert_success"]["1"].get<double>(), 0.6);
+  EXPECT_GE(a["expert_success"]["1"].get<double>(), 0.8);
   // The copy learns nothing: 200 expert episodes counted per primitive into the 319 states.
   EXPECT_EQ(a["episodes"], 0);
   EXPECT_EQ(a["clone"]["episodes"], 200);
@@ -84,10 +84,11 @@ TEST(LearnInProcess, TheExpertScoresFromAnywhereAndItsCopyIsDeterministic) {
   EXPECT_LE(seen, 319);
   const double share = a["clone"]["majority_share"];
   // The image state does not fix the expert's action: the most frequent one per state covers
-  // some two thirds of the primitives (0.66 when written), not all.
+  // some 60% of the primitives (0.59 when written), not all.
   EXPECT_GT(share, 0.5);
   EXPECT_LT(share, 0.9);
-  EXPECT_EQ(a["clone"], b["clone"]);
+  EXPECT_EQ(a["clone"], b["clone"]);  // with its per-primitive evaluation
+  ASSERT_EQ(a["clone"]["per_primitive_success"].size(), 4u);
   EXPECT_EQ(a["success"], b["success"]);
   EXPECT_EQ(a["expert_success"], b["expert_success"]);
   fs::remove_all(dir);
