@@ -6,6 +6,7 @@
 #   table1_log   sim_agent --trace CSV -> markdown table like Table 1 of the paper
 #   learning_curve  qserver store -> PNG of the moving success rate and curriculum stage
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
+#   expert_copy  a true-geometry expert's actions copied into a table, and the copy evaluated
 add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
 target_include_directories(vbrl_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vbrl_report PUBLIC vbrl_server)
@@ -14,5 +15,11 @@ foreach(tool plot_series store_curve draw_paths table1_log learning_curve)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()
-add_executable(learn_in_process learn_in_process.cpp expert_controller.cpp)
-target_link_libraries(learn_in_process PRIVATE vbrl_server vbrl_robot CLI11::CLI11)
+# In-process trials: SPEC evaluation without DDS, and the true-geometry expert.
+add_library(vbrl_trial STATIC spec_evaluation.cpp expert_controller.cpp)
+target_include_directories(vbrl_trial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vbrl_trial PUBLIC vbrl_server vbrl_robot)
+foreach(tool learn_in_process expert_copy)
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE vbrl_trial CLI11::CLI11)
+endforeach()

@@ -11,15 +11,6 @@
 // of the d = 1 evaluation and how many of its episodes saw an aligned view and how many of
 // those scored ("aligned_d1"); with --eval-loop-decays, also the same table's success per d
 // under each of those loop-rule decays ("success_loop_decay_<L>").
-//
-// --expert also runs the true-geometry controller of expert_controller.h from the same
-// evaluation starts ("expert_success"). --clone-expert N learns nothing: the table is the
-// expert's action frequencies, Q(s, a) = n(s, a) / n(s), counted per primitive over N expert
-// episodes (starts at d = 0, 0.3, 0.6, 1 in turn) in the chosen layout, and is evaluated
-// like a learned one; "clone" reports the states seen, the share of primitives on which the
-// expert did what its state's most frequent action says (what a table can copy), and the
-// same table's success when it picks every primitive's action itself ("per_primitive_success",
-// no repetition until the state changes).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -28,12 +19,10 @@
 #include <utility>
 #include <vector>
 
-#include "expert_controller.h"
-#include "geometric_camera.h"
 #include "learner.h"
 #include "preset.h"
 #include "sim_robot.h"
-#include "start_sampler.h"
+#include "spec_evaluation.h"
 
 namespace {
 
@@ -43,8 +32,6 @@ struct Options {
   int eval_starts = 300;       // per d
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
-  bool expert = false;           // also evaluate the true-geometry expert
-  long long clone_episodes = 0;  // > 0: the table copies the expert instead of learning
 };
 
 // One robot in learning: its episode, the seq of its last report and the action in flight.
@@ -56,27 +43,6 @@ struct Learning {
   int action = -1;
   bool busy = false;
 };
-
-vbrl::StateMsg report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
-                      const vbrl::StateLayout& layout, int mode) {
-  vbrl::StateMsg m;
-  m.agent_id = id;
-  m.episode = episode;
-  m.seq = seq;
-  m.state = state;
-  m.mode = mode;
-  m.layout = layout.code();
-  return m;
-}
-
-void fill(vbrl::StateMsg& m, const vbrl::ActionResult& r) {
-  m.state = r.state;
-  m.reward = r.reward;
-  m.terminated = r.terminated;
-  m.truncated = r.truncated;
-  m.capped = r.capped;
-  m.primitives = r.primitives;
-}
 
 // Runs `episodes` learning episodes; the robots take one action each in turn.
 void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options& o, std::uint64_t seed) {
@@ -93,13 +59,13 @@ void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options
         r.seq = 0;
         const auto mission = learner.on_mission_request(r.id, r.episode, nullptr);
         const int first = r.robot.begin_episode(mission->start, std::uint64_t(started) * 7919 + seed);
-        r.action = *learner.on_state(report(r.id, r.episode, 0, first, layout, 0)).action;
+        r.action = *learner.on_state(vbrl::state_report(r.id, r.episode, 0, first, layout, 0)).action;
         r.busy = true;
         continue;
       }
       const vbrl::ActionResult result = r.robot.execute(r.action);
-      vbrl::StateMsg m = report(r.id, r.episode, ++r.seq, 0, layout, 0);
-      fill(m, result);
+      vbrl::StateMsg m = vbrl::state_report(r.id, r.episode, ++r.seq, 0, layout, 0);
+      vbrl::fill(m, result);
       const vbrl::Answer a = learner.on_state(m);
       if (result.terminated || result.truncated) {
         r.busy = false;
@@ -109,110 +75,6 @@ void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options
       }
     }
   }
-}
-
-// An aligned view: the ball and the goal both in view, the ball in the goal's image
-// position bin (the robot behind the ball as seen from the goal, give or take a bin).
-bool aligned(const vbrl::StateLayout& layout, int state) {
-  const vbrl::BinnedState s = layout.state(state);
-  return s.ball_visible && s.goal_visible && s.ball_pos == s.goal_pos;
-}
-
-// SPEC evaluation: greedy, starts drawn from eval_seed at difficulty d; counts outcomes, and
-// the episodes and goals of those that saw an aligned view at least once.
-double evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d, const Options& o,
-                nlohmann::json& outcomes, nlohmann::json& aligned_episodes) {
-  std::mt19937_64 rng(o.eval_seed);
-  vbrl::SimRobot robot(rc);
-  int goals = 0;
-  for (int j = 0; j < o.eval_starts; ++j) {
-    const vbrl::StartConfig start = vbrl::sample_start(d, rng);
-    vbrl::StateMsg m = report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1),
-                              rc.discretiser.layout, 1);
-    vbrl::Answer a = learner.on_state(m);
-    bool seen_aligned = aligned(rc.discretiser.layout, int(m.state));
-    while (a.action) {
-      const vbrl::ActionResult result = robot.execute(*a.action);
-      m.seq += 1;
-      fill(m, result);
-      seen_aligned = seen_aligned || aligned(rc.discretiser.layout, result.state);
-      a = learner.on_state(m);
-      if (result.terminated || result.truncated) {
-        outcomes[vbrl::outcome_name(result.outcome)] = outcomes.value(vbrl::outcome_name(result.outcome), 0) + 1;
-        goals += result.outcome == vbrl::Outcome::kGoal;
-        if (seen_aligned) {
-          aligned_episodes["episodes"] = aligned_episodes.value("episodes", 0) + 1;
-          aligned_episodes["goals"] = aligned_episodes.value("goals", 0) + int(result.outcome == vbrl::Outcome::kGoal);
-        }
-        break;
-      }
-    }
-  }
-  return double(goals) / o.eval_starts;
-}
-
-constexpr std::pair<double, const char*> kDifficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
-
-// The expert alone from the evaluation starts of difficulty d: its success rate.
-double evaluate_expert(double d, const Options& o) {
-  std::mt19937_64 rng(o.eval_seed);
-  int goals = 0;
-  for (int j = 0; j < o.eval_starts; ++j)
-    goals += vbrl::run_expert_episode({}, vbrl::sample_start(d, rng)).outcome == vbrl::Outcome::kGoal;
-  return double(goals) / o.eval_starts;
-}
-
-// The expert's action frequencies per state of rc's layout, as a table: Q(s, a) = n(s, a) / n(s).
-// Reports the states seen and the share of primitives the rows' most frequent actions cover.
-vbrl::QValues clone_expert(const vbrl::SimRobotConfig& rc, const Options& o, std::uint64_t seed, nlohmann::json& report) {
-  const int states = rc.discretiser.layout.count();
-  vbrl::QValues counts = vbrl::QValues::Zero(states, vbrl::kNumActions);
-  vbrl::Discretiser view(rc.discretiser, rc.camera);
-  std::mt19937_64 rng(seed);
-  for (long long e = 0; e < o.clone_episodes; ++e) {
-    view.reset();
-    const double d = kDifficulties[e % 4].first;
-    vbrl::run_expert_episode({}, vbrl::sample_start(d, rng), [&](const vbrl::SimWorld& w, int action) {
-      counts(view.index(vbrl::geometric_features(rc.camera, w.robot(), w.ball_x(), w.ball_y())), action) += 1;
-      view.move(vbrl::wheel_command(action));
-    });
-  }
-  const double primitives = counts.sum();
-  int seen = 0;
-  double covered = 0;
-  for (int s = 0; s < states; ++s) {
-    const double n = counts.row(s).sum();
-    if (n == 0) continue;
-    ++seen;
-    covered += counts.row(s).maxCoeff();
-    counts.row(s) /= n;
-  }
-  report = {{"episodes", o.clone_episodes}, {"primitives", primitives}, {"states_seen", seen},
-            {"majority_share", primitives > 0 ? covered / primitives : 0.0}};
-  return counts;
-}
-
-// The copied table driving the robot one primitive at a time (no repetition until the state
-// changes: each frame's state picks that primitive's action, as the expert decides): what the
-// layout can hold of the expert apart from the paper's action semantics.
-double evaluate_per_primitive(const vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, double d, const Options& o) {
-  std::mt19937_64 rng(o.eval_seed);
-  vbrl::Discretiser view(rc.discretiser, rc.camera);
-  int goals = 0;
-  for (int j = 0; j < o.eval_starts; ++j) {
-    vbrl::SimWorld world(rc.physics);
-    world.reset(vbrl::sample_start(d, rng));
-    view.reset();
-    vbrl::Outcome outcome = vbrl::Outcome::kRunning;
-    while (outcome == vbrl::Outcome::kRunning) {
-      const int state = view.index(vbrl::geometric_features(rc.camera, world.robot(), world.ball_x(), world.ball_y()));
-      const vbrl::WheelCommand command = vbrl::wheel_command(learner.greedy_deterministic(state));
-      outcome = world.step(command);
-      view.move(command);
-    }
-    goals += outcome == vbrl::Outcome::kGoal;
-  }
-  return double(goals) / o.eval_starts;
 }
 
 }  // namespace
@@ -243,9 +105,6 @@ int main(int argc, char** argv) {
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0));
-  app.add_flag("--expert", o.expert, "also evaluate the true-geometry expert controller from the same starts");
-  app.add_option("--clone-expert", o.clone_episodes, "copy the expert's most frequent action per state over N episodes instead of learning")
-      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
   try {
@@ -258,35 +117,25 @@ int main(int argc, char** argv) {
   vbrl::SimRobotConfig rc;
   rc.discretiser.layout = config.states;
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
-  nlohmann::json clone_report;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.clone_episodes > 0)
-    learner.replace_table(clone_expert(rc, o, config.seed, clone_report));
-  else
-    train(learner, rc, o, config.seed);
+  train(learner, rc, o, config.seed);
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.clone_episodes > 0 ? 0 : o.episodes},
-                     {"robots", o.robots}, {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
-  if (o.clone_episodes > 0) {
-    out["clone"] = clone_report;
-    for (const auto& [d, name] : kDifficulties) out["clone"]["per_primitive_success"][name] = evaluate_per_primitive(learner, rc, d, o);
-  }
-  if (o.expert)
-    for (const auto& [d, name] : kDifficulties) out["expert_success"][name] = evaluate_expert(d, o);
-  for (const auto& [d, name] : kDifficulties) {
-    nlohmann::json outcomes = nlohmann::json::object(), aligned_counts = {{"episodes", 0}, {"goals", 0}};
-    out["success"][name] = evaluate(learner, rc, d, o, outcomes, aligned_counts);
+  nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
+                     {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
+  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
+    vbrl::EvalTally tally;
+    out["success"][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, tally);
     if (d == 1.0) {
-      out["outcomes_d1"] = outcomes;
-      out["aligned_d1"] = aligned_counts;
+      out["outcomes_d1"] = tally.outcomes;
+      out["aligned_d1"] = tally.aligned;
     }
   }
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
-    nlohmann::json unused_outcomes = nlohmann::json::object(), unused_counts = nlohmann::json::object();
-    for (const auto& [d, name] : kDifficulties)
-      out["success_loop_decay_" + decay][name] = evaluate(learner, rc, d, o, unused_outcomes, unused_counts);
+    vbrl::EvalTally unused;
+    for (const auto& [d, name] : vbrl::kEvalDifficulties)
+      out["success_loop_decay_" + decay][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, unused);
   }
   std::cout << out.dump() << "\n";
   return 0;

@@ -1,7 +1,6 @@
 // test_learn_in_process.cpp: the learn_in_process tool (report/learn_in_process.cpp), run as a
 // user would: the same options give the same learned result and evaluation (the README's
-// trials rely on it), and a bad state layout is refused with exit code 2; the true-geometry
-// expert scores from anywhere, and its copy into a table is a table of action frequencies.
+// trials rely on it), and a bad state layout is refused with exit code 2.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -60,37 +59,6 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   EXPECT_EQ(c["success_loop_decay_1"].size(), 4u);
   EXPECT_EQ(run({bin("learn_in_process"), "--states", "positions=4"}, dir / "bad.out"), 2);
   EXPECT_NE(run({bin("learn_in_process"), "--eval-loop-decays", "0.9,2"}, dir / "bad_decay.out"), 0);
-  fs::remove_all(dir);
-}
-
-TEST(LearnInProcess, TheExpertScoresFromAnywhereAndItsCopyIsDeterministic) {
-  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_expert_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::vector<std::string> args = {bin("learn_in_process"), "--expert", "--clone-expert", "200",
-                                         "--eval-starts", "60", "--seed", "3"};
-  ASSERT_EQ(run(args, dir / "a.out"), 0);
-  ASSERT_EQ(run(args, dir / "b.out"), 0);
-  const nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
-  // The yardstick: it sees the true geometry, so it scores at d = 0 and mostly from d = 1
-  // (100% and 97% on these 60 starts when written; SPEC section 2's replica: about 92%).
-  EXPECT_EQ(a["expert_success"]["0"].get<double>(), 1.0);
-  EXPECT_GE(a["expert_success"]["1"].get<double>(), 0.8);
-  // The copy learns nothing: 200 expert episodes counted per primitive into the 319 states.
-  EXPECT_EQ(a["episodes"], 0);
-  EXPECT_EQ(a["clone"]["episodes"], 200);
-  EXPECT_GT(a["clone"]["primitives"].get<double>(), 200.0);
-  const int seen = a["clone"]["states_seen"];
-  EXPECT_GT(seen, 0);
-  EXPECT_LE(seen, 319);
-  const double share = a["clone"]["majority_share"];
-  // The image state does not fix the expert's action: the most frequent one per state covers
-  // some 60% of the primitives (0.59 when written), not all.
-  EXPECT_GT(share, 0.5);
-  EXPECT_LT(share, 0.9);
-  EXPECT_EQ(a["clone"], b["clone"]);  // with its per-primitive evaluation
-  ASSERT_EQ(a["clone"]["per_primitive_success"].size(), 4u);
-  EXPECT_EQ(a["success"], b["success"]);
-  EXPECT_EQ(a["expert_success"], b["expert_success"]);
   fs::remove_all(dir);
 }
 

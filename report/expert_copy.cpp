@@ -1,0 +1,216 @@
+// expert_copy: how much of a good controller a table of states can hold (issue 3's "what
+// limits d = 1"). The true-geometry expert (expert_controller.h) drives N episodes (starts at
+// d = 0, 0.3, 0.6, 1 in turn); every primitive counts n(s, a) for the state s it was decided
+// in and the action a it took. The copy is the table Q(s, a) = n(s, a) / n(s): greedy, it
+// takes each state's most frequent expert action. SPEC section 2 reports such copies into
+// image-state tables scoring 5-9% from d = 1 in another replica.
+//
+// States come from one of two views of the same world:
+//   camera (--states LAYOUT): the robot's own discretised camera view, as qserver's tables see
+//     it (state_layout.h; memory and bearing layouts keep their memory). The copy is evaluated
+//     as a learned table is: through the Learner with the default preset's evaluation rules,
+//     one action per state change ("success"), and also one primitive at a time.
+//   geometry (--geometry-sectors K): the true bearing and distance of the ball and the goal
+//     centre from the robot, in full circle, whether in view or not: bearing in K sectors of
+//     360 / K degrees (the first centred straight ahead); ball distance < 20, < 35, < 70 or
+//     beyond; goal distance < 60, < 120 or beyond (field units): 12 K^2 states. No camera
+//     could give this view; it measures what a table of that size could hold with perfect
+//     memory. Evaluated one primitive at a time.
+// Every evaluation uses the SPEC starts of learn_in_process (--eval-seed, --eval-starts).
+//
+// Prints one JSON object: the view, its state count, the states the expert visited, the share
+// of primitives on which the expert did its state's most frequent action ("majority_share":
+// 1 would mean the state fixes the expert's action), the expert's own success per d, and the
+// copy's success per d.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "expert_controller.h"
+#include "field.h"
+#include "geometric_camera.h"
+#include "preset.h"
+#include "spec_evaluation.h"
+#include "start_sampler.h"
+
+namespace {
+
+struct Options {
+  long long episodes = 20000;  // expert episodes copied
+  std::uint64_t seed = 1;      // seed of the copied episodes' starts
+  int eval_starts = 300;       // per d
+  std::uint64_t eval_seed = 2026;
+};
+
+// A state view of the simulated world, one frame per primitive.
+class StateView {
+ public:
+  virtual ~StateView() = default;
+  virtual int count() const = 0;
+  virtual void reset() = 0;                        // a new episode
+  virtual int state(const vbrl::SimWorld& w) = 0;  // this frame's state
+  virtual void moved(vbrl::WheelCommand) {}        // the primitive just sent
+};
+
+// The robot's camera, discretised in a state layout (geometric projection, no noise).
+class CameraView : public StateView {
+ public:
+  explicit CameraView(const vbrl::SimRobotConfig& rc) : rc_(rc), view_(rc.discretiser, rc.camera) {}
+  int count() const override { return rc_.discretiser.layout.count(); }
+  void reset() override { view_.reset(); }
+  int state(const vbrl::SimWorld& w) override {
+    return view_.index(vbrl::geometric_features(rc_.camera, w.robot(), w.ball_x(), w.ball_y()));
+  }
+  void moved(vbrl::WheelCommand command) override { view_.move(command); }
+
+ private:
+  vbrl::SimRobotConfig rc_;
+  vbrl::Discretiser view_;
+};
+
+// The true egocentric geometry (header comment): bearings in `sectors`, distances in bins.
+class GeometryView : public StateView {
+ public:
+  explicit GeometryView(int sectors) : sectors_(sectors) {}
+  int count() const override { return sectors_ * 4 * sectors_ * 3; }
+  void reset() override {}
+  int state(const vbrl::SimWorld& w) override {
+    const vbrl::RobotPose& r = w.robot();
+    const int ball = sector(r, w.ball_x(), w.ball_y()) * 4 + bin(std::hypot(w.ball_x() - r.x, w.ball_y() - r.y), 20, 35, 70);
+    const double gx = vbrl::field::kGoalCentreX, gy = vbrl::field::kGoalLineY;
+    const int goal = sector(r, gx, gy) * 3 + bin(std::hypot(gx - r.x, gy - r.y), 60, 120);
+    return ball * sectors_ * 3 + goal;
+  }
+
+ private:
+  // Sector of the bearing of (x, y) from the robot, degrees counter-clockwise from its heading.
+  int sector(const vbrl::RobotPose& r, double x, double y) const {
+    const double width_deg = 360.0 / sectors_;
+    const double bearing_deg = std::atan2(y - r.y, x - r.x) * 180.0 / 3.14159265358979323846 - r.heading_deg;
+    double from_edge = std::fmod(bearing_deg + width_deg / 2, 360.0);
+    if (from_edge < 0) from_edge += 360.0;
+    return std::min(sectors_ - 1, int(from_edge / width_deg));
+  }
+  template <typename... Cuts>
+  static int bin(double distance, Cuts... cuts) {
+    return ((distance >= cuts) + ...);
+  }
+  int sectors_;
+};
+
+// The expert's action counts per state, normalised per row: Q(s, a) = n(s, a) / n(s).
+vbrl::QValues copy_expert(StateView& view, const Options& o, nlohmann::json& out) {
+  vbrl::QValues counts = vbrl::QValues::Zero(view.count(), vbrl::kNumActions);
+  std::mt19937_64 rng(o.seed);
+  for (long long e = 0; e < o.episodes; ++e) {
+    view.reset();
+    const double d = vbrl::kEvalDifficulties[e % 4].first;
+    vbrl::run_expert_episode({}, vbrl::sample_start(d, rng), [&](const vbrl::SimWorld& w, int action) {
+      counts(view.state(w), action) += 1;
+      view.moved(vbrl::wheel_command(action));
+    });
+  }
+  const double primitives = counts.sum();
+  int seen = 0;
+  double covered = 0;
+  for (int s = 0; s < counts.rows(); ++s) {
+    const double n = counts.row(s).sum();
+    if (n == 0) continue;
+    ++seen;
+    covered += counts.row(s).maxCoeff();
+    counts.row(s) /= n;
+  }
+  out["primitives"] = primitives;
+  out["states_seen"] = seen;
+  out["majority_share"] = primitives > 0 ? covered / primitives : 0.0;
+  return counts;
+}
+
+// The copy driving the robot one primitive at a time, as the expert decides: each frame's
+// state picks that primitive's action (the row's largest value, the first on a tie).
+double evaluate_per_primitive(const vbrl::QValues& q, StateView& view, double d, const Options& o) {
+  std::mt19937_64 rng(o.eval_seed);
+  int goals = 0;
+  for (int j = 0; j < o.eval_starts; ++j) {
+    vbrl::SimWorld world;
+    world.reset(vbrl::sample_start(d, rng));
+    view.reset();
+    while (world.outcome() == vbrl::Outcome::kRunning) {
+      int action = 0;
+      q.row(view.state(world)).maxCoeff(&action);
+      world.step(vbrl::wheel_command(action));
+      view.moved(vbrl::wheel_command(action));
+    }
+    goals += world.outcome() == vbrl::Outcome::kGoal;
+  }
+  return double(goals) / o.eval_starts;
+}
+
+double evaluate_expert(double d, const Options& o) {
+  std::mt19937_64 rng(o.eval_seed);
+  int goals = 0;
+  for (int j = 0; j < o.eval_starts; ++j)
+    goals += vbrl::run_expert_episode({}, vbrl::sample_start(d, rng)).outcome == vbrl::Outcome::kGoal;
+  return double(goals) / o.eval_starts;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::string states = "paper";
+  int sectors = 0;
+  CLI::App app{"expert_copy: copy the true-geometry expert's actions into a table of states and evaluate the copy"};
+  app.add_option("--episodes", o.episodes, "expert episodes copied")->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "seed of the copied episodes' starts");
+  auto* states_opt = app.add_option("--states", states, "camera view: the state layout (as qserver --states)");
+  app.add_option("--geometry-sectors", sectors, "true-geometry view instead: bearing sectors per full circle")
+      ->check(CLI::Range(1, 72))
+      ->excludes(states_opt);
+  app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
+  app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
+  CLI11_PARSE(app, argc, argv);
+
+  vbrl::LearnerConfig config;
+  vbrl::apply_preset("beyond", config, [](const char*) { return false; });  // its evaluation rules
+  vbrl::SimRobotConfig rc;
+  std::unique_ptr<StateView> view;
+  nlohmann::json out;
+  if (sectors > 0) {
+    view = std::make_unique<GeometryView>(sectors);
+    out["view"] = "geometry";
+    out["sectors"] = sectors;
+  } else {
+    try {
+      config.states = rc.discretiser.layout = vbrl::StateLayout::parse(states);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "expert_copy: --states: " << e.what() << "\n";
+      return 2;
+    }
+    view = std::make_unique<CameraView>(rc);
+    out["view"] = "camera";
+    out["states"] = config.states.name();
+  }
+  out["state_count"] = view->count();
+  out["episodes"] = o.episodes;
+  const vbrl::QValues copy = copy_expert(*view, o, out);
+  std::unique_ptr<vbrl::Learner> learner;
+  if (sectors == 0) {
+    learner = std::make_unique<vbrl::Learner>(config);
+    learner->replace_table(copy);
+  }
+  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
+    out["expert_success"][name] = evaluate_expert(d, o);
+    out["per_primitive_success"][name] = evaluate_per_primitive(copy, *view, d, o);
+    if (!learner) continue;
+    vbrl::EvalTally tally;
+    out["success"][name] = vbrl::evaluate(*learner, rc, d, o.eval_starts, o.eval_seed, tally);
+    if (d == 1.0) out["outcomes_d1"] = tally.outcomes;
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}

@@ -1,0 +1,72 @@
+// spec_evaluation.cpp: the greedy evaluation loop, one action per state change.
+#include "spec_evaluation.h"
+
+#include <random>
+
+#include "start_sampler.h"
+
+namespace vbrl {
+
+StateMsg state_report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
+                      const StateLayout& layout, int mode) {
+  StateMsg m;
+  m.agent_id = id;
+  m.episode = episode;
+  m.seq = seq;
+  m.state = state;
+  m.mode = mode;
+  m.layout = layout.code();
+  return m;
+}
+
+void fill(StateMsg& m, const ActionResult& r) {
+  m.state = r.state;
+  m.reward = r.reward;
+  m.terminated = r.terminated;
+  m.truncated = r.truncated;
+  m.capped = r.capped;
+  m.primitives = r.primitives;
+}
+
+bool aligned(const StateLayout& layout, int state) {
+  const BinnedState s = layout.state(state);
+  return s.ball_visible && s.goal_visible && s.ball_pos == s.goal_pos;
+}
+
+namespace {
+void count(EvalTally& tally, Outcome outcome, bool seen_aligned) {
+  const char* name = outcome_name(outcome);
+  tally.outcomes[name] = tally.outcomes.value(name, 0) + 1;
+  if (!seen_aligned) return;
+  tally.aligned["episodes"] = tally.aligned.value("episodes", 0) + 1;
+  tally.aligned["goals"] = tally.aligned.value("goals", 0) + int(outcome == Outcome::kGoal);
+}
+}  // namespace
+
+double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally) {
+  const StateLayout& layout = rc.discretiser.layout;
+  std::mt19937_64 rng(seed);
+  SimRobot robot(rc);
+  int goals = 0;
+  for (int j = 0; j < starts; ++j) {
+    const StartConfig start = sample_start(d, rng);
+    StateMsg m = state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), layout, 1);
+    Answer a = learner.on_state(m);
+    bool seen_aligned = aligned(layout, int(m.state));
+    while (a.action) {
+      const ActionResult result = robot.execute(*a.action);
+      m.seq += 1;
+      fill(m, result);
+      seen_aligned = seen_aligned || aligned(layout, result.state);
+      a = learner.on_state(m);
+      if (result.terminated || result.truncated) {
+        count(tally, result.outcome, seen_aligned);
+        goals += result.outcome == Outcome::kGoal;
+        break;
+      }
+    }
+  }
+  return double(goals) / starts;
+}
+
+}  // namespace vbrl

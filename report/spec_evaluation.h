@@ -1,0 +1,40 @@
+// spec_evaluation.h: SPEC section 2's evaluation of a table in one process, without DDS: the
+// server's Learner answering one simulated robot greedily from seeded starts at difficulty d.
+// Shared by learn_in_process (learned tables) and expert_copy (tables copied from the
+// true-geometry expert), with the report a simulated robot sends after each action.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+
+#include "learner.h"
+#include "sim_robot.h"
+
+namespace vbrl {
+
+// The difficulties every report gives, with their JSON keys.
+inline constexpr std::pair<double, const char*> kEvalDifficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
+
+// A robot's report as the server decodes it (mode 0 learn, 1 eval), and its action's result.
+StateMsg state_report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
+                      const StateLayout& layout, int mode);
+void fill(StateMsg& m, const ActionResult& r);
+
+// An aligned view: the ball and the goal both in view, the ball in the goal's image
+// position bin (the robot behind the ball as seen from the goal, give or take a bin).
+bool aligned(const StateLayout& layout, int state);
+
+// What an evaluation counted besides its success rate: episodes per outcome, and the
+// episodes that saw an aligned view at least once and the goals among them.
+struct EvalTally {
+  nlohmann::json outcomes = nlohmann::json::object();
+  nlohmann::json aligned = {{"episodes", 0}, {"goals", 0}};
+};
+
+// Greedy evaluation (the learner's evaluation rules apply) from `starts` starts drawn from
+// `seed` at difficulty d; returns goals / starts.
+double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally);
+
+}  // namespace vbrl
