@@ -17,6 +17,9 @@
 #  10. seeds: the beyond and rich presets' learning over SEEDS10, in one process per run
 #      (report/learn_in_process: the same Learner and SimRobot code without DDS, so many seeds
 #      fit the time), with and without the loop rule: the spread the single-seed runs hide
+#  11. what a table can hold: a true-geometry expert's actions copied into tables of camera
+#      states (EXPERT_LAYOUTS) and of full-circle true geometry (EXPERT_SECTORS), each copy
+#      evaluated (report/expert_copy, in one process)
 # --quick: fewer seeds, episodes and starts (the full run took 25 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
@@ -54,6 +57,7 @@ if [[ $mode == full ]]; then
   BUDGET_CHECKPOINTS="5000 10000 15000"      # exp. 7: learning episodes, about 2 min of training
   LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
   SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
+  EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -67,9 +71,13 @@ else
   BUDGET_CHECKPOINTS="3000 6000"
   LAYOUT_EPISODES=3000
   SEEDS10="1 2" EPISODES10=3000 STARTS10=100
+  EXPERT_EPISODES=4000
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
 LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
+# exp. 11: the camera layouts and the true-geometry bearing sectors the expert is copied into
+EXPERT_LAYOUTS="paper relative=1 memory=2 bearing=3 rich"
+EXPERT_SECTORS="12 24 36"
 BUDGET_PRESETS="beyond rich"
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
@@ -83,7 +91,7 @@ log() { printf '[reproduce %4ds] %s\n' "$SECONDS" "$*"; }
 # ---- build ---------------------------------------------------------------------------------
 [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
 cmake -S . -B build >"$run/build.log" 2>&1
-if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process \
+if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy \
   >>"$run/build.log" 2>&1; then
   tail -n 40 "$run/build.log" >&2
   echo "reproduce: build failed (log: $run/build.log)" >&2
@@ -91,7 +99,7 @@ if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve 
 fi
 # A private copy of the binaries: others may rebuild build/bin while this runs.
 mkdir -p "$run/bin"
-for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process; do cp build/bin/$tool "$run/bin/"; done
+for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy; do cp build/bin/$tool "$run/bin/"; done
 bin=$run/bin
 build_s=$SECONDS
 log "built in ${build_s} s"
@@ -453,6 +461,32 @@ aligned_col() {  # preset share|after|without -> one fraction per seed
   awk -F, -v n="$1" -v c="$2" 'NR > 1 && $1 == n {
     a = $6; g = $7; if (c == "share") print a / $4; else if (c == "after") print (a ? g / a : 0); else print ($4 > a ? ($5 - g) / ($4 - a) : 0) }' \
     "$exp10_aligned_csv"
+}
+
+# ---- 11. what a table can hold: the true-geometry expert copied into tables -------------------
+# One view per run: camera:LAYOUT or geometry:SECTORS; two runs at a time.
+expert_views=()
+for layout in $EXPERT_LAYOUTS; do expert_views+=("camera:$layout"); done
+for sectors in $EXPERT_SECTORS; do expert_views+=("geometry:$sectors"); done
+expert_copy() {  # view -> $run/exp11/<view>.json
+  local kind=${1%%:*} arg=${1#*:}
+  "$bin/expert_copy" $([[ $kind == camera ]] && echo --states || echo --geometry-sectors) "$arg" \
+    --episodes "$EXPERT_EPISODES" --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" >"$run/exp11/$1.json"
+}
+mkdir -p "$run/exp11"
+for ((i = 0; i < ${#expert_views[@]}; i += 2)); do
+  expert_copy "${expert_views[i]}" &
+  if ((i + 1 < ${#expert_views[@]})); then expert_copy "${expert_views[i + 1]}" & fi
+  wait
+done
+log "exp 11: the expert copied into ${#expert_views[@]} tables"
+per_d() {  # key file -> "a / b / c / d": that object's success per d, as percentages
+  local out="" d v
+  for d in $D_LIST; do
+    v=$(sed -nE "s/.*\"$1\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$2")
+    out+="${out:+ / }$([[ -n $v ]] && pct "$v" || echo "-")"
+  done
+  echo "$out"
 }
 
 # disagreement TRACE d: where the render and geometric states differ in a P = 0 trace: the
@@ -830,6 +864,33 @@ cp "$figures"/*.png docs/figures/
     name=${preset%%:*} states=${preset#*:}
     printf '| %s | `%s` | %s | %s | %s |\n' "$name" "$states" "$(aligned_col "$name" share | stats)" \
       "$(aligned_col "$name" after | stats)" "$(aligned_col "$name" without | stats)"
+  done
+  echo
+  echo "## 11. What a table can hold: a true-geometry expert, copied"
+  echo
+  echo "A hand-coded shooter that sees the true geometry (report/expert_controller.h: go to the point"
+  echo "behind the ball on the goal-ball line, circle the ball when close and not behind it, push when"
+  echo "behind) drove $EXPERT_EPISODES episodes (starts at d = ${D_LIST// /, } in turn). Each primitive counted the"
+  echo "expert's action in the state it was decided in; the copy is the table Q(s, a) = n(s, a) / n(s),"
+  echo "whose greedy action is each state's most frequent expert action. *Majority share*: the share of"
+  echo "the expert's primitives on which it did its state's most frequent action (1 would mean the state"
+  echo "fixes the action). Camera views are the robot's own discretised image (the layouts of section 8);"
+  echo "their copies are evaluated as a learned table is (the Learner, the \`beyond\` preset's rules,"
+  echo "one action per state change) and also one primitive at a time. Geometry views are what no"
+  echo "camera gives: the true bearing (K sectors of the full circle) and distance (4 bins for the"
+  echo "ball, 3 for the goal) of both objects, in view or not; evaluated one primitive at a time."
+  echo "$STARTS10 SPEC starts per d from seed $EVAL_SEED, as section 10."
+  echo "Command: \`build/bin/expert_copy --states S\` or \`--geometry-sectors K\`, \`--episodes $EXPERT_EPISODES --eval-starts $STARTS10\`."
+  echo
+  f=$run/exp11/${expert_views[0]}.json
+  echo "The expert itself, from the same starts: $(per_d expert_success "$f") at d = ${D_LIST// /, }."
+  echo
+  echo "| view | states | visited | majority share | copy, per state change: d = 0 / 0.3 / 0.6 / 1 | copy, per primitive: d = 0 / 0.3 / 0.6 / 1 |"
+  echo "|---|---:|---:|---:|---|---|"
+  for view in "${expert_views[@]}"; do
+    f=$run/exp11/$view.json
+    printf '| %s | %s | %s | %s | %s | %s |\n' "${view/:/ }" "$(json_num state_count "$f")" "$(json_num states_seen "$f")" \
+      "$(awk -v r="$(json_num majority_share "$f")" 'BEGIN { printf "%.2f", r }')" "$(per_d success "$f")" "$(per_d per_primitive_success "$f")"
   done
 } >"$results"
 
