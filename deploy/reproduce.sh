@@ -585,6 +585,16 @@ cp "$figures"/*.png docs/figures/
   echo "- Where d = 1 fails (section 10, beyond, 319 states, 15000 episodes in one process): $(aligned_col beyond share | stats) of the"
   echo "  d = 1 episodes saw an aligned view (ball and goal in view, the ball in the goal's position bin); $(aligned_col beyond after | stats)"
   echo "  of those scored, $(aligned_col beyond without | stats) of the rest."
+  copies_d1() {  # kind key -> that key's d = 1 success in each copy of that view kind, one a line
+    local view
+    for view in "${expert_views[@]}"; do
+      [[ $view == "$1":* ]] && sed -nE "s/.*\"$2\":\{[^}]*\"1\":([-0-9.eE+]+).*/\1/p" "$run/exp11/$view.json"
+    done
+  }
+  echo "- What a table can hold (section 11): a true-geometry expert scores $(per_d expert_success "$run/exp11/${expert_views[0]}.json")"
+  echo "  at d = ${D_LIST// /, }; copied into tables of camera states it scores $(copies_d1 camera success | stats) at d = 1"
+  echo "  (mean (min-max) over the layouts $EXPERT_LAYOUTS); into tables of true full-circle geometry,"
+  echo "  $(sep=""; for k in $EXPERT_SECTORS; do printf '%s%s sectors %s' "$sep" "$k" "$(pct "$(sed -nE 's/.*"per_primitive_success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$run/exp11/geometry:$k.json")")"; sep=", "; done)."
   echo
   echo "## How it was measured"
   echo
