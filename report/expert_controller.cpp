@@ -47,7 +47,7 @@ int steer(const ExpertConfig& c, double error_deg) {
   return action_index({M::kForward, M::kForward});                               // FF
 }
 
-// The orbit target: kOrbitStep further round the ball from the robot, towards the behind
+// The orbit target: orbit_step_deg further round the ball from the robot, towards the behind
 // side, or the behind point itself once the robot is within one step of it.
 Vec orbit_target(const ExpertConfig& c, Vec ball, Vec robot_from_ball, Vec behind_dir) {
   const double here = std::atan2(robot_from_ball.y, robot_from_ball.x);

@@ -23,6 +23,7 @@
 // 1 would mean the state fixes the expert's action), the expert's own success per d, and the
 // copy's success per d.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
