@@ -118,7 +118,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     goal_last_side_ = side_of(f.goal);
     goal_last_size_ = s.goal_size;
     goal_last_orient_ = s.goal_orient;
-    if (config_.layout.bearing) tracker_.see_goal(f.goal);
+    if (config_.layout.bearing) tracker_.see_goal(f.goal, f.ball);
   } else if (layout.bearing) {
     if (tracker_.goal_known()) bearing_sector(tracker_.goal_bearing_deg(), layout.bearing, s.goal_lost, s.goal_sector);
   } else {

@@ -23,18 +23,35 @@ Eigen::Vector2d LastSeenTracker::from_image(double centroid_x_px, double depth) 
   return {camera_.forward_offset + depth, -lateral_right};
 }
 
+// Half a pixel: the detector's extent is whole columns [x0, x1), the projection's is clipped to [0, W].
+bool LastSeenTracker::at_edge(const BlobFeatures& blob) const {
+  return blob.min_x_px <= 0.5 || blob.max_x_px >= camera_.image_width_px - 0.5;
+}
+
+// Uncut: the size cue's depth. Cut and known: the centroid's ray, at the remembered range from
+// the camera (c = (forward_offset, 0)): p = c + |known - c| (f, -(u - W/2)) / |(f, -(u - W/2))|.
+Eigen::Vector2d LastSeenTracker::place(const BlobFeatures& blob, bool cut, double depth, bool known,
+                                       const Eigen::Vector2d& known_at) const {
+  if (!cut) return from_image(blob.centroid_x_px, depth);
+  if (!known) return from_image(blob.centroid_x_px, std::min(depth, kMaxDepth));
+  const Eigen::Vector2d camera(camera_.forward_offset, 0.0);
+  const Eigen::Vector2d ray(focal_px_, -(blob.centroid_x_px - camera_.image_width_px / 2.0));
+  return camera + (known_at - camera).norm() * ray.normalized();
+}
+
 // Ball: z = f * 6 / D, D = 2 sqrt(area / pi) the equivalent diameter (the discretiser's size cue).
 void LastSeenTracker::see_ball(const BlobFeatures& ball) {
   const double diameter_px = std::max(1.0, 2.0 * std::sqrt(ball.area_px2 / std::numbers::pi));
-  ball_ = from_image(ball.centroid_x_px, focal_px_ * 2.0 * field::kBallRadius / diameter_px);
+  ball_ = place(ball, at_edge(ball), focal_px_ * 2.0 * field::kBallRadius / diameter_px, ball_known_, ball_);
   ball_known_ = true;
 }
 
 // Goal: z = f * 10 / h, h = area / extent the mean height (the discretiser's size cue).
-void LastSeenTracker::see_goal(const BlobFeatures& goal) {
+void LastSeenTracker::see_goal(const BlobFeatures& goal, const BlobFeatures& ball) {
   const double extent_px = goal.max_x_px - goal.min_x_px;
   const double height_px = std::max(1.0, extent_px > 0.0 ? goal.area_px2 / extent_px : 0.0);
-  goal_ = from_image(goal.centroid_x_px, focal_px_ * field::kGoalHeight / height_px);
+  const bool hidden = ball.visible && ball.max_x_px > goal.min_x_px && ball.min_x_px < goal.max_x_px;
+  goal_ = place(goal, at_edge(goal) || hidden, focal_px_ * field::kGoalHeight / height_px, goal_known_, goal_);
   goal_known_ = true;
 }
 

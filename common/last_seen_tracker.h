@@ -17,6 +17,12 @@
 //   (R sin dtheta, R (1 - cos dtheta)) in the old frame, R = v / omega, v = (v_l + v_r) / 2
 // (straight: (v dt, 0)); a fixed point p of the field then reads p' = Rot(-dtheta)(p - d).
 // A ball that rolls on its own after a push is not followed: the memory is of where it was.
+// Cut: a blob that reaches the left or right image edge, or a goal blob whose extent the
+// ball's overlaps (the ball in front hides part of it), shows only part of its object, so its
+// size cue reads too far (a sliver of ball at the edge, or a goal mostly hidden by a near
+// ball, looks hundreds of units away) and its centroid sits off the object's place. Such a
+// blob moves a known object onto its centroid's line of sight at the remembered distance
+// from the camera, and places an object not yet known by its size cue, at most kMaxDepth away.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,11 +42,12 @@ struct OdometryConfig {
 
 class LastSeenTracker {
  public:
+  static constexpr double kMaxDepth = 283.0;  // field units: the field's diagonal
   LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry);
 
   void reset();  // nothing seen yet
   void see_ball(const BlobFeatures& ball);  // visible this frame
-  void see_goal(const BlobFeatures& goal);
+  void see_goal(const BlobFeatures& goal, const BlobFeatures& ball_in_same_frame = {});
   // The robot's own motion: `command` held for dt_s seconds (one primitive by default).
   void move(WheelCommand command) { move(command, odometry_.primitive_s); }
   void move(WheelCommand command, double dt_s);
@@ -54,6 +61,9 @@ class LastSeenTracker {
 
  private:
   Eigen::Vector2d from_image(double centroid_x_px, double depth) const;
+  bool at_edge(const BlobFeatures& blob) const;
+  // Where a blob whose size cue says `depth` puts an object known (or not) at `known_at`.
+  Eigen::Vector2d place(const BlobFeatures& blob, bool cut, double depth, bool known, const Eigen::Vector2d& known_at) const;
   static double bearing_deg(const Eigen::Vector2d& p);
 
   CameraConfig camera_;

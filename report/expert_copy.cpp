@@ -13,9 +13,13 @@
 //   geometry (--geometry-sectors K): the true bearing and distance of the ball and the goal
 //     centre from the robot, in full circle, whether in view or not: bearing in K sectors of
 //     360 / K degrees (the first centred straight ahead); ball distance < 20, < 35, < 70 or
-//     beyond; goal distance < 60, < 120 or beyond (field units): 12 K^2 states. No camera
+//     beyond; goal distance < 60, < 120 or beyond (field units; PolarBins below). No camera
 //     could give this view; it measures what a table of that size could hold with perfect
 //     memory. Evaluated one primitive at a time.
+//   tracker (--tracker-sectors K): the same bins of the robot's own estimate, from the camera
+//     when an object is in view and dead-reckoned from its own wheel commands when not
+//     (last_seen_tracker.h), "unknown" until first seen: how much of the perfect memory the
+//     robot could have by itself. Evaluated one primitive at a time.
 // Every evaluation uses the SPEC starts of learn_in_process (--eval-seed, --eval-starts).
 //
 // Prints one JSON object: the view, its state count, the states the expert visited, the share
@@ -34,6 +38,7 @@
 #include "expert_controller.h"
 #include "field.h"
 #include "geometric_camera.h"
+#include "last_seen_tracker.h"
 #include "preset.h"
 #include "spec_evaluation.h"
 #include "start_sampler.h"
@@ -73,25 +78,24 @@ class CameraView : public StateView {
   vbrl::Discretiser view_;
 };
 
-// The true egocentric geometry (header comment): bearings in `sectors`, distances in bins.
-class GeometryView : public StateView {
+// Full-circle polar bins of the ball and the goal centre in the robot frame (a forward, b to
+// the left, field units): bearing in K sectors of 360 / K degrees, the first centred straight
+// ahead, counter-clockwise; ball distance < 20, < 35, < 70 or beyond; goal distance < 60,
+// < 120 or beyond; or unknown. (4 K + 1) (3 K + 1) states.
+class PolarBins {
  public:
-  explicit GeometryView(int sectors) : sectors_(sectors) {}
-  int count() const override { return sectors_ * 4 * sectors_ * 3; }
-  void reset() override {}
-  int state(const vbrl::SimWorld& w) override {
-    const vbrl::RobotPose& r = w.robot();
-    const int ball = sector(r, w.ball_x(), w.ball_y()) * 4 + bin(std::hypot(w.ball_x() - r.x, w.ball_y() - r.y), 20, 35, 70);
-    const double gx = vbrl::field::kGoalCentreX, gy = vbrl::field::kGoalLineY;
-    const int goal = sector(r, gx, gy) * 3 + bin(std::hypot(gx - r.x, gy - r.y), 60, 120);
-    return ball * sectors_ * 3 + goal;
+  explicit PolarBins(int sectors) : sectors_(sectors) {}
+  int count() const { return (4 * sectors_ + 1) * (3 * sectors_ + 1); }
+  int state(const Eigen::Vector2d* ball, const Eigen::Vector2d* goal) const {
+    const int b = ball ? 1 + sector(*ball) * 4 + bin(ball->norm(), 20, 35, 70) : 0;
+    const int g = goal ? 1 + sector(*goal) * 3 + bin(goal->norm(), 60, 120) : 0;
+    return b * (3 * sectors_ + 1) + g;
   }
 
  private:
-  // Sector of the bearing of (x, y) from the robot, degrees counter-clockwise from its heading.
-  int sector(const vbrl::RobotPose& r, double x, double y) const {
+  int sector(const Eigen::Vector2d& p) const {
     const double width_deg = 360.0 / sectors_;
-    const double bearing_deg = std::atan2(y - r.y, x - r.x) * 180.0 / 3.14159265358979323846 - r.heading_deg;
+    const double bearing_deg = std::atan2(p.y(), p.x()) * 180.0 / 3.14159265358979323846;
     double from_edge = std::fmod(bearing_deg + width_deg / 2, 360.0);
     if (from_edge < 0) from_edge += 360.0;
     return std::min(sectors_ - 1, int(from_edge / width_deg));
@@ -101,6 +105,55 @@ class GeometryView : public StateView {
     return ((distance >= cuts) + ...);
   }
   int sectors_;
+};
+
+// The true egocentric geometry, in view or not: what no camera gives.
+class GeometryView : public StateView {
+ public:
+  explicit GeometryView(int sectors) : bins_(sectors) {}
+  int count() const override { return bins_.count(); }
+  void reset() override {}
+  int state(const vbrl::SimWorld& w) override {
+    const Eigen::Vector2d ball = robot_frame(w.robot(), w.ball_x(), w.ball_y());
+    const Eigen::Vector2d goal = robot_frame(w.robot(), vbrl::field::kGoalCentreX, vbrl::field::kGoalLineY);
+    return bins_.state(&ball, &goal);
+  }
+
+ private:
+  static Eigen::Vector2d robot_frame(const vbrl::RobotPose& r, double x, double y) {
+    const double h = r.heading_deg * 3.14159265358979323846 / 180.0;
+    const double dx = x - r.x, dy = y - r.y;
+    return {std::cos(h) * dx + std::sin(h) * dy, -std::sin(h) * dx + std::cos(h) * dy};
+  }
+  PolarBins bins_;
+};
+
+// The robot's own memory of both objects (last_seen_tracker.h): where the camera saw them
+// (position and size in the image), carried along by dead reckoning of its own commands; the
+// same polar bins, "unknown" until first seen. What a camera layout could be.
+class TrackerView : public StateView {
+ public:
+  TrackerView(const vbrl::SimRobotConfig& rc, int sectors)
+      : camera_(rc.camera), tracker_(rc.camera, odometry(rc)), bins_(sectors) {}
+  int count() const override { return bins_.count(); }
+  void reset() override { tracker_.reset(); }
+  int state(const vbrl::SimWorld& w) override {
+    const vbrl::ImageFeatures f = vbrl::geometric_features(camera_, w.robot(), w.ball_x(), w.ball_y());
+    if (f.ball.visible) tracker_.see_ball(f.ball);
+    if (f.goal.visible) tracker_.see_goal(f.goal, f.ball);
+    return bins_.state(tracker_.ball_known() ? &tracker_.ball() : nullptr, tracker_.goal_known() ? &tracker_.goal() : nullptr);
+  }
+  void moved(vbrl::WheelCommand command) override { tracker_.move(command); }
+
+ private:
+  static vbrl::OdometryConfig odometry(const vbrl::SimRobotConfig& rc) {
+    vbrl::OdometryConfig o = rc.discretiser.odometry;
+    o.wheel_speed = rc.physics.wheel_speed;  // the robot knows its own motors
+    return o;
+  }
+  vbrl::CameraConfig camera_;
+  vbrl::LastSeenTracker tracker_;
+  PolarBins bins_;
 };
 
 // The expert's action counts per state, normalised per row: Q(s, a) = n(s, a) / n(s).
@@ -164,7 +217,7 @@ double evaluate_expert(double d, const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   std::string states = "paper";
-  int sectors = 0;
+  int sectors = 0, tracker_sectors = 0;
   CLI::App app{"expert_copy: copy the true-geometry expert's actions into a table of states and evaluate the copy"};
   app.add_option("--episodes", o.episodes, "expert episodes copied")->check(CLI::PositiveNumber);
   app.add_option("--seed", o.seed, "seed of the copied episodes' starts");
@@ -172,6 +225,10 @@ int main(int argc, char** argv) {
   app.add_option("--geometry-sectors", sectors, "true-geometry view instead: bearing sectors per full circle")
       ->check(CLI::Range(1, 72))
       ->excludes(states_opt);
+  app.add_option("--tracker-sectors", tracker_sectors, "the robot's own dead-reckoned memory instead, in these polar bins")
+      ->check(CLI::Range(1, 72))
+      ->excludes(states_opt)
+      ->excludes("--geometry-sectors");
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   CLI11_PARSE(app, argc, argv);
@@ -185,6 +242,10 @@ int main(int argc, char** argv) {
     view = std::make_unique<GeometryView>(sectors);
     out["view"] = "geometry";
     out["sectors"] = sectors;
+  } else if (tracker_sectors > 0) {
+    view = std::make_unique<TrackerView>(rc, tracker_sectors);
+    out["view"] = "tracker";
+    out["sectors"] = tracker_sectors;
   } else {
     try {
       config.states = rc.discretiser.layout = vbrl::StateLayout::parse(states);
@@ -200,7 +261,7 @@ int main(int argc, char** argv) {
   out["episodes"] = o.episodes;
   const vbrl::QValues copy = copy_expert(*view, o, out);
   std::unique_ptr<vbrl::Learner> learner;
-  if (sectors == 0) {
+  if (sectors == 0 && tracker_sectors == 0) {
     learner = std::make_unique<vbrl::Learner>(config);
     learner->replace_table(copy);
   }

@@ -57,6 +57,45 @@ TEST(LastSeenTracker, SeenObjectsLandWhereTheWorldHasThem) {
   EXPECT_NEAR(tracker.goal().y(), goal.y(), 0.5);
 }
 
+// Part of an object in view: a ball cut by the image edge, or a goal half hidden by a ball in
+// front of it, reads far too distant by its size. A known object keeps its remembered
+// distance and takes the blob's line of sight; an unknown one is placed at most kMaxDepth away.
+TEST(LastSeenTracker, PartlySeenObjectsKeepTheirRememberedDistance) {
+  const CameraConfig camera;
+  SimWorld world(PhysicsConfig{});
+  const auto features = [&](double ball_x, double ball_y) {
+    world.reset(start(ball_x, ball_y));
+    return geometric_features(camera, world.robot(), ball_x, ball_y);
+  };
+  // The ball 40 ahead, then 32 from the camera (8 ahead of the centre) and 18.5 degrees to
+  // its left: its centre just beyond the 36-degree view's edge, the rest cut at the image's
+  // left edge.
+  LastSeenTracker tracker(camera, {});
+  tracker.see_ball(features(100.0, 140.0).ball);
+  const double range = (tracker.ball() - Eigen::Vector2d(camera.forward_offset, 0.0)).norm();
+  const double x = 100.0 - 32.0 * std::sin(18.5 / kDegPerRad), y = 108.0 + 32.0 * std::cos(18.5 / kDegPerRad);
+  const BlobFeatures cut = features(x, y).ball;
+  ASSERT_TRUE(cut.visible);
+  ASSERT_LE(cut.min_x_px, 0.5);
+  LastSeenTracker fresh(camera, {});
+  fresh.see_ball(cut);
+  EXPECT_LE(fresh.ball().x(), LastSeenTracker::kMaxDepth + camera.forward_offset);  // the size cue alone, capped
+  tracker.see_ball(cut);
+  EXPECT_NEAR((tracker.ball() - Eigen::Vector2d(camera.forward_offset, 0.0)).norm(), range, 1e-9);
+  EXPECT_GT(tracker.ball_bearing_deg(), 12.0);  // towards the left edge (18 degrees)
+  // The goal seen whole, then with a ball 17 ahead of the camera hiding its middle.
+  LastSeenTracker goal_tracker(camera, {});
+  goal_tracker.see_goal(features(100.0, 60.0).goal);
+  const Eigen::Vector2d goal = goal_tracker.goal();
+  const ImageFeatures hidden = features(100.0, 125.0);
+  ASSERT_TRUE(hidden.goal.visible && hidden.ball.visible);
+  LastSeenTracker by_size(camera, {});
+  by_size.see_goal(hidden.goal);  // no ball given: the size cue of what is left of the goal
+  EXPECT_GT(by_size.goal().x(), 1.5 * goal.x());  // 177 for 100 when written
+  goal_tracker.see_goal(hidden.goal, hidden.ball);
+  EXPECT_NEAR((goal_tracker.goal() - goal).norm(), 0.0, 1.0);
+}
+
 // Spin, pivot, back up: after every primitive the remembered ball is where the world has it.
 TEST(LastSeenTracker, OwnMotionCarriesTheMemoryAlong) {
   const CameraConfig camera;
