@@ -78,6 +78,7 @@ LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich
 # exp. 11: the camera layouts and the true-geometry bearing sectors the expert is copied into
 EXPERT_LAYOUTS="paper relative=1 memory=2 bearing=3 rich"
 EXPERT_SECTORS="12 24 36"
+EXPERT_TRACKER_SECTORS="12 24"
 BUDGET_PRESETS="beyond rich"
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
@@ -468,9 +469,11 @@ aligned_col() {  # preset share|after|without -> one fraction per seed
 expert_views=()
 for layout in $EXPERT_LAYOUTS; do expert_views+=("camera:$layout"); done
 for sectors in $EXPERT_SECTORS; do expert_views+=("geometry:$sectors"); done
+for sectors in $EXPERT_TRACKER_SECTORS; do expert_views+=("tracker:$sectors"); done
 expert_copy() {  # view -> $run/exp11/<view>.json
-  local kind=${1%%:*} arg=${1#*:}
-  "$bin/expert_copy" $([[ $kind == camera ]] && echo --states || echo --geometry-sectors) "$arg" \
+  local kind=${1%%:*} arg=${1#*:} option=--states
+  [[ $kind == camera ]] || option=--$kind-sectors
+  "$bin/expert_copy" "$option" "$arg" \
     --episodes "$EXPERT_EPISODES" --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" >"$run/exp11/$1.json"
 }
 mkdir -p "$run/exp11"
@@ -594,7 +597,16 @@ cp "$figures"/*.png docs/figures/
   echo "- What a table can hold (section 11): a true-geometry expert scores $(per_d expert_success "$run/exp11/${expert_views[0]}.json")"
   echo "  at d = ${D_LIST// /, }; copied into tables of camera states it scores $(copies_d1 camera success | stats) at d = 1"
   echo "  (mean (min-max) over the layouts $EXPERT_LAYOUTS); into tables of true full-circle geometry,"
-  echo "  $(sep=""; for k in $EXPERT_SECTORS; do printf '%s%s sectors %s' "$sep" "$k" "$(pct "$(sed -nE 's/.*"per_primitive_success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$run/exp11/geometry:$k.json")")"; sep=", "; done)."
+  polar_d1() {  # kind sectors... -> "K sectors x%, ..." (the copies' d = 1 success, per primitive)
+    local kind=$1 sep="" k
+    shift
+    for k in "$@"; do
+      printf '%s%s sectors %s' "$sep" "$k" "$(pct "$(sed -nE 's/.*"per_primitive_success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$run/exp11/$kind:$k.json")")"
+      sep=", "
+    done
+  }
+  echo "  $(polar_d1 geometry $EXPERT_SECTORS); into the same bins of the robot's own dead-reckoned memory,"
+  echo "  $(polar_d1 tracker $EXPERT_TRACKER_SECTORS)."
   echo
   echo "## How it was measured"
   echo
@@ -888,9 +900,12 @@ cp "$figures"/*.png docs/figures/
   echo "their copies are evaluated as a learned table is (the Learner, the \`beyond\` preset's rules,"
   echo "one action per state change) and also one primitive at a time. Geometry views are what no"
   echo "camera gives: the true bearing (K sectors of the full circle) and distance (4 bins for the"
-  echo "ball, 3 for the goal) of both objects, in view or not; evaluated one primitive at a time."
+  echo "ball, 3 for the goal) of both objects, in view or not. Tracker views are the same bins of the"
+  echo "robot's own estimate (common/last_seen_tracker.h: from the image when in view, dead-reckoned"
+  echo "from its own wheel commands when not, unknown until first seen): what a camera layout with"
+  echo "that memory would see. Geometry and tracker copies are evaluated one primitive at a time."
   echo "$STARTS10 SPEC starts per d from seed $EVAL_SEED, as section 10."
-  echo "Command: \`build/bin/expert_copy --states S\` or \`--geometry-sectors K\`, \`--episodes $EXPERT_EPISODES --eval-starts $STARTS10\`."
+  echo "Command: \`build/bin/expert_copy --states S\` or \`--geometry-sectors K\` or \`--tracker-sectors K\`, \`--episodes $EXPERT_EPISODES --eval-starts $STARTS10\`."
   echo
   f=$run/exp11/${expert_views[0]}.json
   echo "The expert itself, from the same starts: $(per_d expert_success "$f") at d = ${D_LIST// /, }."

@@ -61,19 +61,26 @@ TEST_F(ExpertCopy, TheExpertScoresFromAnywhereAndTheCameraCopyIsDeterministic) {
   EXPECT_EQ(ended, 60);
 }
 
-TEST_F(ExpertCopy, TheGeometryViewHasTwelveSquaredSectorsStates) {
+// Polar bins: (4 K + 1) (3 K + 1) states, K bearing sectors x 4 ball / 3 goal distances, or
+// unknown. The true geometry always knows both objects; the robot's own memory starts unknown.
+TEST_F(ExpertCopy, PolarViewsCountTheirBins) {
   const nlohmann::json g = copy({"--geometry-sectors", "12"}, "g.json");
+  const nlohmann::json t = copy({"--tracker-sectors", "12"}, "t.json");
+  for (const nlohmann::json& j : {g, t}) {
+    EXPECT_EQ(j["state_count"], 49 * 37);
+    EXPECT_FALSE(j.contains("success"));  // no camera states: one primitive at a time only
+    ASSERT_EQ(j["per_primitive_success"].size(), 4u);
+  }
   EXPECT_EQ(g["view"], "geometry");
-  EXPECT_EQ(g["state_count"], 12 * 12 * 12);  // 12 K^2 with K = 12
-  EXPECT_LE(g["states_seen"].get<int>(), 1728);
-  EXPECT_FALSE(g.contains("success"));  // no camera states: one primitive at a time only
-  ASSERT_EQ(g["per_primitive_success"].size(), 4u);
+  EXPECT_EQ(t["view"], "tracker");
+  EXPECT_LE(g["states_seen"].get<int>(), 48 * 36);  // never unknown
 }
 
 TEST_F(ExpertCopy, BadOptionsAreRefused) {
   EXPECT_EQ(run({bin("expert_copy"), "--states", "positions=4"}, dir_ / "bad_layout.out"), 2);
   EXPECT_NE(run({bin("expert_copy"), "--states", "paper", "--geometry-sectors", "12"}, dir_ / "both.out"), 0);
   EXPECT_NE(run({bin("expert_copy"), "--geometry-sectors", "0"}, dir_ / "zero.out"), 0);
+  EXPECT_NE(run({bin("expert_copy"), "--geometry-sectors", "12", "--tracker-sectors", "12"}, dir_ / "two.out"), 0);
 }
 
 }  // namespace
