@@ -1,8 +1,10 @@
 // expert_controller.cpp: push / orbit / go towards the point behind the ball, then steer.
 #include "expert_controller.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "action_space.h"
 #include "field.h"
@@ -11,19 +13,12 @@ namespace vbrl {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kTargetMargin = 12.0;  // field units: targets are kept this far inside the lines
 
-struct Vec {
-  double x, y;
-};
-Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y}; }
-Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
-Vec operator*(double k, Vec a) { return {k * a.x, k * a.y}; }
-double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
-double cross(Vec a, Vec b) { return a.x * b.y - a.y * b.x; }
-double norm(Vec a) { return std::hypot(a.x, a.y); }
+using Vec = Eigen::Vector2d;  // field frame, field units
+double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+double length(const Vec& a) { return std::hypot(a.x(), a.y()); }
 Vec at_angle(double rad) { return {std::cos(rad), std::sin(rad)}; }
 
 double wrap_deg(double deg) {  // into (-180, 180]
@@ -32,9 +27,9 @@ double wrap_deg(double deg) {  // into (-180, 180]
   return deg - 180.0;
 }
 
-Vec inside_field(Vec p) {
-  return {std::clamp(p.x, kTargetMargin, field::kSide - kTargetMargin),
-          std::clamp(p.y, kTargetMargin, field::kSide - kTargetMargin)};
+Vec inside_field(const Vec& p) {
+  return {std::clamp(p.x(), kTargetMargin, field::kSide - kTargetMargin),
+          std::clamp(p.y(), kTargetMargin, field::kSide - kTargetMargin)};
 }
 
 // Heading error (degrees, counter-clockwise positive) -> spin, arc or straight.
@@ -49,9 +44,9 @@ int steer(const ExpertConfig& c, double error_deg) {
 
 // The orbit target: orbit_step_deg further round the ball from the robot, towards the behind
 // side, or the behind point itself once the robot is within one step of it.
-Vec orbit_target(const ExpertConfig& c, Vec ball, Vec robot_from_ball, Vec behind_dir) {
-  const double here = std::atan2(robot_from_ball.y, robot_from_ball.x);
-  const double goal_side = std::atan2(behind_dir.y, behind_dir.x);
+Vec orbit_target(const ExpertConfig& c, const Vec& ball, const Vec& robot_from_ball, const Vec& behind_dir) {
+  const double here = std::atan2(robot_from_ball.y(), robot_from_ball.x());
+  const double goal_side = std::atan2(behind_dir.y(), behind_dir.x());
   const double gap = wrap_deg((goal_side - here) * kDegPerRad);
   if (std::abs(gap) <= c.orbit_step_deg) return ball + c.behind * behind_dir;
   const double step = (gap > 0 ? c.orbit_step_deg : -c.orbit_step_deg) / kDegPerRad;
@@ -61,22 +56,22 @@ Vec orbit_target(const ExpertConfig& c, Vec ball, Vec robot_from_ball, Vec behin
 }  // namespace
 
 int expert_action(const ExpertConfig& c, const RobotPose& robot, double ball_x, double ball_y) {
-  const Vec ball{ball_x, ball_y}, me{robot.x, robot.y};
-  const Vec goal{field::kGoalCentreX, field::kGoalLineY};
+  const Vec ball(ball_x, ball_y), me(robot.x, robot.y);
+  const Vec goal(field::kGoalCentreX, field::kGoalLineY);
   const Vec from_goal = ball - goal;
-  const Vec behind_dir = (1.0 / std::max(norm(from_goal), 1e-9)) * from_goal;  // unit, goal -> ball
+  const Vec behind_dir = (1.0 / std::max(length(from_goal), 1e-9)) * from_goal;  // unit, goal -> ball
   const Vec rel = me - ball;
-  const double along = dot(rel, behind_dir);           // field units behind the ball
+  const double along = rel.dot(behind_dir);            // field units behind the ball
   const double lateral = cross(behind_dir, rel);       // field units off the goal-ball line
   Vec target;
   if (along > 0 && std::abs(lateral) < c.push_lateral)
     target = ball;                                                   // push
-  else if (norm(rel) < c.orbit_radius)
+  else if (length(rel) < c.orbit_radius)
     target = inside_field(orbit_target(c, ball, rel, behind_dir));  // orbit
   else
     target = inside_field(ball + c.behind * behind_dir);             // go
   const Vec to = target - me;
-  return steer(c, wrap_deg(std::atan2(to.y, to.x) * kDegPerRad - robot.heading_deg));
+  return steer(c, wrap_deg(std::atan2(to.y(), to.x()) * kDegPerRad - robot.heading_deg));
 }
 
 ExpertRun run_expert_episode(const ExpertConfig& config, const StartConfig& start, const ExpertObserver& observe) {

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -95,7 +96,7 @@ class PolarBins {
  private:
   int sector(const Eigen::Vector2d& p) const {
     const double width_deg = 360.0 / sectors_;
-    const double bearing_deg = std::atan2(p.y(), p.x()) * 180.0 / 3.14159265358979323846;
+    const double bearing_deg = std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi;
     double from_edge = std::fmod(bearing_deg + width_deg / 2, 360.0);
     if (from_edge < 0) from_edge += 360.0;
     return std::min(sectors_ - 1, int(from_edge / width_deg));
@@ -121,7 +122,7 @@ class GeometryView : public StateView {
 
  private:
   static Eigen::Vector2d robot_frame(const vbrl::RobotPose& r, double x, double y) {
-    const double h = r.heading_deg * 3.14159265358979323846 / 180.0;
+    const double h = r.heading_deg * std::numbers::pi / 180.0;
     const double dx = x - r.x, dy = y - r.y;
     return {std::cos(h) * dx + std::sin(h) * dy, -std::sin(h) * dx + std::cos(h) * dy};
   }
