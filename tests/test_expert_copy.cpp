@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -19,10 +18,7 @@ namespace fs = std::filesystem;
 using test::bin;
 using test::run;
 
-nlohmann::json json_of(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
+nlohmann::json last_json_line(const fs::path& file) { return nlohmann::json::parse(test::last_line(file)); }
 
 class ExpertCopy : public ::testing::Test {
  protected:
@@ -32,7 +28,7 @@ class ExpertCopy : public ::testing::Test {
     std::vector<std::string> args = {bin("expert_copy"), "--episodes", "200", "--eval-starts", "60", "--seed", "3"};
     args.insert(args.end(), view.begin(), view.end());
     EXPECT_EQ(run(args, dir_ / name), 0);
-    return json_of(dir_ / name);
+    return last_json_line(dir_ / name);
   }
   fs::path dir_ = fs::temp_directory_path() / ("vbrl_test_expert_copy_" + std::to_string(::getpid()));
 };

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,13 +17,7 @@ namespace fs = std::filesystem;
 using test::bin;
 using test::run;
 
-nlohmann::json last_json_line(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return nlohmann::json::parse(last);
-}
+nlohmann::json last_json_line(const fs::path& file) { return nlohmann::json::parse(test::last_line(file)); }
 
 TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_" + std::to_string(::getpid()));
