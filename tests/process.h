@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -46,6 +47,9 @@ inline std::string last_line(const std::filesystem::path& p) {
   }
   return last;
 }
+
+// The JSON object on a file's last non-empty line (a tool's one-line summary).
+inline nlohmann::json last_json_line(const std::filesystem::path& p) { return nlohmann::json::parse(last_line(p)); }
 
 class Process {
  public:

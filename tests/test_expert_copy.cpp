@@ -16,9 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::bin;
+using test::last_json_line;
 using test::run;
-
-nlohmann::json last_json_line(const fs::path& file) { return nlohmann::json::parse(test::last_line(file)); }
 
 class ExpertCopy : public ::testing::Test {
  protected:

@@ -15,9 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::bin;
+using test::last_json_line;
 using test::run;
-
-nlohmann::json last_json_line(const fs::path& file) { return nlohmann::json::parse(test::last_line(file)); }
 
 TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_" + std::to_string(::getpid()));
