@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # deploy/train.sh: vbrl's main job. Sets up if needed, then qserver and several simulated
-# robots learn to shoot from scratch with LEM (a progress line every few seconds), then the
-# greedy policy is evaluated on 500 seeded starts at each SPEC difficulty d = 0, 0.3, 0.6, 1
-# and a learning-curve PNG is written. Everything of the run lands in runs/train-<time>/.
+# robots learn to shoot from scratch with LEM (a progress line every few seconds), qrefine
+# searches the learned table's greedy policy in the simulator (report/policy_search.h) and the
+# server takes the searched table, then the greedy policy is evaluated on 500 seeded starts at
+# each SPEC difficulty d = 0, 0.3, 0.6, 1 and a learning-curve PNG is written. Everything of
+# the run lands in runs/train-<time>/.
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 2 x 4), VBRL_EPISODES (learning
 # episodes per process, default 7500), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
-# (geometric or render, default geometric for learning; evaluation uses the same).
+# (geometric or render, default geometric for learning; evaluation uses the same),
+# VBRL_SEARCH_TRIES (the policy search's candidate changes, default 600; 0 skips the search).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
-deploy/setup.sh qserver sim_agent qctl learning_curve
+deploy/setup.sh qserver sim_agent qctl learning_curve qrefine
 
 domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}
@@ -20,6 +23,7 @@ robots=${VBRL_ROBOTS:-4}
 episodes=${VBRL_EPISODES:-7500}
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
+search_tries=${VBRL_SEARCH_TRIES:-600}
 run=runs/train-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$run"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
@@ -36,8 +40,20 @@ for i in $(seq 1 "$procs"); do
   agents+=($!)
 done
 for pid in "${agents[@]}"; do wait "$pid"; done
+learn_s=$((SECONDS - train_start))
+echo "vbrl: Q-learning finished in ${learn_s} s"
+search_line="skipped (VBRL_SEARCH_TRIES=0)"
+if ((search_tries > 0)); then
+  # The second stage: the learned table's greedy policy searched in the simulator, on training
+  # starts of its own; the server then answers with the searched table.
+  build/bin/qctl --domain "$domain" save --path "$run/learned.sqlite" >/dev/null
+  search_line=$(build/bin/qrefine --store "$run/learned.sqlite" --out "$run/refined.sqlite" --tries "$search_tries" \
+    --seed "$seed" | tee "$run/qrefine.log")
+  build/bin/qctl --domain "$domain" load "$run/refined.sqlite" >/dev/null
+  echo "vbrl: policy search: ${search_line#qrefine: }"
+fi
 train_s=$((SECONDS - train_start))
-echo "vbrl: training finished in ${train_s} s"
+echo "vbrl: training (learning and search) finished in ${train_s} s"
 
 results=()
 for d in 0 0.3 0.6 1; do
@@ -65,4 +81,5 @@ echo "vbrl results ($run)"
 for r in "${results[@]}"; do echo "  $r"; done
 echo "  learning curve: $run/learning_curve.png"
 echo "  store (table, curriculum, episode log): $run/vbrl.sqlite"
-echo "  wall time: training ${train_s} s, whole job ${SECONDS} s"
+echo "  policy search: ${search_line#qrefine: }"
+echo "  wall time: training ${train_s} s (Q-learning ${learn_s} s, then the search), whole job ${SECONDS} s"

@@ -10,7 +10,10 @@
 // Prints one JSON object: the options, training wall time (s), success per d, the outcomes
 // of the d = 1 evaluation and how many of its episodes saw an aligned view and how many of
 // those scored ("aligned_d1"); with --eval-loop-decays, also the same table's success per d
-// under each of those loop-rule decays ("success_loop_decay_<L>").
+// under each of those loop-rule decays ("success_loop_decay_<L>"). With --search-tries N the
+// learned table is then refined by the policy search (policy_search.h): "learned_success" is
+// the learned table's success, "search" the search's counts, and everything else measures
+// the searched table.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "learner.h"
+#include "policy_search.h"
 #include "preset.h"
 #include "sim_robot.h"
 #include "spec_evaluation.h"
@@ -32,6 +36,7 @@ struct Options {
   int eval_starts = 300;       // per d
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
+  vbrl::PolicySearchConfig search{0};  // tries 0: Q-learning alone
 };
 
 // One robot in learning: its episode, the seq of its last report and the action in flight.
@@ -77,6 +82,22 @@ void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options
   }
 }
 
+// The policy search (policy_search.h) from the learned table, seeded like the learning. The
+// learned table's SPEC success goes to "learned_success"; the learner then holds the
+// searched table, which every later evaluation measures.
+void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, nlohmann::json& out) {
+  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
+    vbrl::EvalTally unused;
+    out["learned_success"][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, unused);
+  }
+  o.search.seed = learner.config().seed;
+  const vbrl::PolicySearchResult r = vbrl::search_policy(learner.config(), rc, learner.table().values(), o.search);
+  learner.replace_table(r.q);
+  out["search"] = {{"tries", r.tries},           {"accepted", r.accepted},       {"starts", r.starts},
+                   {"goals_before", r.goals_before}, {"goals_after", r.goals_after}, {"search_s", r.seconds},
+                   {"threads", o.search.threads}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +126,10 @@ int main(int argc, char** argv) {
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--search-tries", o.search.tries, "then search the greedy policy: candidate changes (0: no search)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--search-starts", o.search.starts, "the search's training starts at d = 1")->check(CLI::Range(6, 100000));
+  app.add_option("--search-threads", o.search.threads, "the search's replay threads")->check(CLI::Range(1, 64));
   CLI11_PARSE(app, argc, argv);
   vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
   try {
@@ -123,6 +148,7 @@ int main(int argc, char** argv) {
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
+  if (o.search.tries > 0) search(learner, rc, o, out);
   for (const auto& [d, name] : vbrl::kEvalDifficulties) {
     vbrl::EvalTally tally;
     out["success"][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, tally);

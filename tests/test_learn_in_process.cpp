@@ -1,6 +1,6 @@
 // test_learn_in_process.cpp: the learn_in_process tool (report/learn_in_process.cpp), run as a
 // user would: the same options give the same learned result and evaluation (the README's
-// trials rely on it), and a bad state layout is refused with exit code 2.
+// trials rely on it), with and without the policy search, and bad options are refused.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -49,6 +49,20 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   EXPECT_EQ(c["success_loop_decay_0.9"], a["success"]);  // 0.9 is the default preset's decay
   ASSERT_TRUE(c["success_loop_decay_1"].is_object());
   EXPECT_EQ(c["success_loop_decay_1"].size(), 4u);
+  // --search-tries refines the learned table (report/policy_search.h): deterministic too, on
+  // any number of threads; the learned table's figures move to "learned_success".
+  std::vector<std::string> searched = args;
+  searched.insert(searched.end(), {"--search-tries", "30", "--search-starts", "12"});
+  ASSERT_EQ(run(searched, dir / "s1.out"), 0);
+  searched.insert(searched.end(), {"--search-threads", "1"});
+  ASSERT_EQ(run(searched, dir / "s2.out"), 0);
+  const nlohmann::json s1 = last_json_line(dir / "s1.out"), s2 = last_json_line(dir / "s2.out");
+  EXPECT_EQ(s1["learned_success"], a["success"]);
+  EXPECT_EQ(s1["success"], s2["success"]);
+  EXPECT_EQ(s1["search"]["accepted"], s2["search"]["accepted"]);
+  EXPECT_EQ(s1["search"]["starts"], 22);
+  EXPECT_GE(s1["search"]["goals_after"].get<int>(), s1["search"]["goals_before"].get<int>());
+  EXPECT_NE(run({bin("learn_in_process"), "--search-starts", "3"}, dir / "bad_starts.out"), 0);
   EXPECT_EQ(run({bin("learn_in_process"), "--states", "positions=4"}, dir / "bad.out"), 2);
   EXPECT_NE(run({bin("learn_in_process"), "--eval-loop-decays", "0.9,2"}, dir / "bad_decay.out"), 0);
   fs::remove_all(dir);

@@ -1,0 +1,152 @@
+// policy_search.cpp: rollouts of the greedy policy and the accept-if-more-goals search.
+#include "policy_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "spec_evaluation.h"
+#include "start_sampler.h"
+
+namespace vbrl {
+namespace {
+
+// Streams of the search's two generators, apart from each other and from plain seeds.
+constexpr std::uint64_t kStartStream = 0x5eedf00dULL;
+constexpr std::uint64_t kDrawStream = 0xc0ffee11ULL;
+
+struct Episode {
+  bool goal = false;
+  std::vector<int> visited;  // states seen, sorted, each once
+  bool visits(int s) const { return std::binary_search(visited.begin(), visited.end(), s); }
+};
+
+// One greedy episode from start number j, as evaluate() plays it.
+Episode play(Learner& learner, SimRobot& robot, const StartConfig& start, int j) {
+  const StateLayout& layout = learner.config().states;
+  StateMsg m = state_report("search", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), layout, 1);
+  Episode e;
+  e.visited.push_back(int(m.state));
+  Answer a = learner.on_state(m);
+  while (a.action) {
+    const ActionResult r = robot.execute(*a.action);
+    m.seq += 1;
+    fill(m, r);
+    e.visited.push_back(r.state);
+    a = learner.on_state(m);
+    if (r.terminated || r.truncated) {
+      e.goal = r.outcome == Outcome::kGoal;
+      break;
+    }
+  }
+  std::sort(e.visited.begin(), e.visited.end());
+  e.visited.erase(std::unique(e.visited.begin(), e.visited.end()), e.visited.end());
+  return e;
+}
+
+// The training starts of step 1 (policy_search.h).
+std::vector<StartConfig> training_starts(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed ^ kStartStream);
+  std::vector<StartConfig> starts;
+  for (const auto& [d, count] : {std::pair{0.0, n / 6}, {0.3, n / 3}, {0.6, n / 3}, {1.0, n}})
+    for (int i = 0; i < count; ++i) starts.push_back(sample_start(d, rng));
+  return starts;
+}
+
+// Plays the listed starts with table q on `workers` threads; out[k] is the episode of which[k].
+class Replayer {
+ public:
+  Replayer(const LearnerConfig& rules, const SimRobotConfig& robot, int threads) {
+    learners_.reserve(threads);
+    robots_.reserve(threads);
+    for (int t = 0; t < threads; ++t) {
+      learners_.emplace_back(rules);
+      robots_.emplace_back(robot);
+    }
+  }
+  std::vector<Episode> play_all(const QValues& q, const std::vector<StartConfig>& starts, const std::vector<int>& which) {
+    std::vector<Episode> out(which.size());
+    const int n = int(learners_.size());
+    auto work = [&](int t) {
+      learners_[t].replace_table(q);
+      for (std::size_t k = t; k < which.size(); k += n) out[k] = play(learners_[t], robots_[t], starts[which[k]], which[k]);
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < n; ++t) threads.emplace_back(work, t);
+    work(0);
+    for (std::thread& th : threads) th.join();
+    return out;
+  }
+
+ private:
+  std::vector<Learner> learners_;
+  std::vector<SimRobot> robots_;
+};
+
+int count_goals(const std::vector<Episode>& episodes) {
+  return int(std::count_if(episodes.begin(), episodes.end(), [](const Episode& e) { return e.goal; }));
+}
+
+void check(const LearnerConfig& rules, const QValues& learned, const PolicySearchConfig& c) {
+  if (learned.rows() != rules.states.count())
+    throw std::invalid_argument("policy search: the table has " + std::to_string(learned.rows()) + " rows, layout '" +
+                                rules.states.name() + "' has " + std::to_string(rules.states.count()));
+  if (!learned.allFinite()) throw std::invalid_argument("policy search: the table holds a non-finite value");
+  if (c.tries < 0 || c.starts < 6 || c.threads < 1 || c.threads > 64)
+    throw std::invalid_argument("policy search: tries must be >= 0, starts >= 6, threads in 1..64");
+}
+
+}  // namespace
+
+PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfig& robot, const QValues& learned,
+                                 const PolicySearchConfig& config) {
+  check(rules, learned, config);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<StartConfig> starts = training_starts(config.starts, config.seed);
+  Replayer replayer(rules, robot, config.threads);
+  std::vector<int> all(starts.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = int(j);
+  std::vector<Episode> episodes = replayer.play_all(learned, starts, all);
+
+  PolicySearchResult result{learned, 0, 0, int(starts.size()), count_goals(episodes), 0, 0};
+  QValues& q = result.q;
+  std::mt19937_64 draw(config.seed ^ kDrawStream);
+  for (; result.tries < config.tries; ++result.tries) {
+    std::vector<int> failed;
+    for (std::size_t j = 0; j < episodes.size(); ++j)
+      if (!episodes[j].goal) failed.push_back(int(j));
+    if (failed.empty()) break;
+    const Episode& pick = episodes[failed[draw() % failed.size()]];
+    const int s = pick.visited[draw() % pick.visited.size()];
+    const double best = q.row(s).maxCoeff();
+    int others[kNumActions], n = 0;
+    for (int b = 0; b < kNumActions; ++b)
+      if (q(s, b) < best) others[n++] = b;
+    if (n == 0) continue;  // every action ties: nothing to make greedy
+    const int a = others[draw() % n];
+    const double old = q(s, a);
+    q(s, a) = best + 1e-3 * std::abs(best) + 1e-12;
+    std::vector<int> affected;
+    for (std::size_t j = 0; j < episodes.size(); ++j)
+      if (episodes[j].visits(s)) affected.push_back(int(j));
+    std::vector<Episode> replayed = replayer.play_all(q, starts, affected);
+    int gained = 0;
+    for (std::size_t k = 0; k < affected.size(); ++k) gained += int(replayed[k].goal) - int(episodes[affected[k]].goal);
+    if (gained <= 0) {
+      q(s, a) = old;
+      continue;
+    }
+    for (std::size_t k = 0; k < affected.size(); ++k) episodes[affected[k]] = std::move(replayed[k]);
+    ++result.accepted;
+  }
+  result.goals_after = count_goals(episodes);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace vbrl

@@ -1,0 +1,61 @@
+// policy_search.h: the second stage of the beyond-the-paper learning: a local search over the
+// greedy policy of a learned Q table, by rollouts in the simulator, that keeps a change only
+// when it scores more goals.
+//
+// Why: the camera state does not decide where the robot is (SPEC.md section 2: "a memoryless
+// image state cannot tell still circling behind the ball from ready to push"). Q-learning
+// assumes it does, so in states far from the goal its values are tiny (gamma^k after k
+// actions, about 1e-4) and flat, and their greedy actions are noise: traces showed robots
+// reversing off the field before they ever reached the ball. A policy of such a table is
+// better judged by what it scores than by what its values predict, so this stage measures
+// that directly (direct policy search, as for memoryless policies of partly observed
+// problems) and starts from what Q-learning found.
+//
+// The search, with N = `starts`:
+//   1. draw training starts: N / 6 at d = 0, N / 3 at d = 0.3, N / 3 at d = 0.6 and N at
+//      d = 1, by SPEC's start rule from a stream of their own (seed xor a constant), so they
+//      are not the evaluation's starts (train.sh and learn_in_process evaluate from 2026);
+//   2. play every start greedily, with the Learner's evaluation rules, and note which states
+//      each episode visited;
+//   3. `tries` times: take a state s visited by a random failed episode and a random action a
+//      of lower value than s's best; make a the greedy action, Q(s, a) <- max_b Q(s, b) +
+//      1e-3 |max| + 1e-12 (the other values, and so the rules' second choices, stay); replay the
+//      episodes that visited s (no other can change); keep the change if the goals over all
+//      starts rose, else restore Q(s, a).
+// The result is still a table of Q values (qctl, stores and real_agent read it unchanged);
+// its greedy actions are no longer all argmaxes of Q-learning's estimates. Learning on after
+// the search pulls the raised values back towards their estimates and may undo it.
+// Deterministic for a given seed, whatever the number of threads.
+#pragma once
+
+#include <cstdint>
+
+#include "learner.h"
+#include "sim_robot.h"
+
+namespace vbrl {
+
+struct PolicySearchConfig {
+  int tries = 600;          // candidate changes, each replaying the episodes it can change
+  int starts = 300;         // training starts at d = 1 (and N / 6, N / 3, N / 3 at d = 0, 0.3, 0.6)
+  std::uint64_t seed = 1;   // training starts and candidate draws
+  int threads = 2;          // replays run on this many threads
+};
+
+struct PolicySearchResult {
+  QValues q;                // the searched table
+  int tries = 0;
+  int accepted = 0;         // changes kept
+  int starts = 0;           // training starts over all d
+  int goals_before = 0;     // goals of the learned table on them
+  int goals_after = 0;      // goals of the searched table on them
+  double seconds = 0;       // wall time of the search
+};
+
+// `rules` gives the evaluation rules (chatter, loop decay) and the state layout the episodes
+// are played with; robot is the simulated robot (vision, cap). Throws std::invalid_argument
+// for a table of another size, a non-finite value, or a config out of range.
+PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfig& robot, const QValues& learned,
+                                 const PolicySearchConfig& config);
+
+}  // namespace vbrl
