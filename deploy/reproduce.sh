@@ -20,6 +20,9 @@
 #  11. what a table can hold: a true-geometry expert's actions copied into tables of camera
 #      states (EXPERT_LAYOUTS) and of full-circle true geometry (EXPERT_SECTORS), each copy
 #      evaluated (report/expert_copy, in one process)
+#  12. the policy search (report/policy_search.h): each preset's learned table over SEEDS10, in
+#      one process per run (learn_in_process --search-tries), before and after the search; and
+#      in experiment 7, the last tables refined by qrefine and evaluated through qserver again
 # --quick: fewer seeds, episodes and starts (the full run took 25 minutes here).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
@@ -58,6 +61,7 @@ if [[ $mode == full ]]; then
   LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
   SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
+  SEARCH_TRIES=600                           # exp. 7 and 12: the policy search's candidate changes
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -72,6 +76,7 @@ else
   LAYOUT_EPISODES=3000
   SEEDS10="1 2" EPISODES10=3000 STARTS10=100
   EXPERT_EPISODES=4000
+  SEARCH_TRIES=150
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
 LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
@@ -93,14 +98,14 @@ log() { printf '[reproduce %4ds] %s\n' "$SECONDS" "$*"; }
 [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
 cmake -S . -B build >"$run/build.log" 2>&1
 if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy \
-  >>"$run/build.log" 2>&1; then
+  qrefine >>"$run/build.log" 2>&1; then
   tail -n 40 "$run/build.log" >&2
   echo "reproduce: build failed (log: $run/build.log)" >&2
   exit 1
 fi
 # A private copy of the binaries: others may rebuild build/bin while this runs.
 mkdir -p "$run/bin"
-for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy; do cp build/bin/$tool "$run/bin/"; done
+for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy qrefine; do cp build/bin/$tool "$run/bin/"; done
 bin=$run/bin
 build_s=$SECONDS
 log "built in ${build_s} s"
@@ -375,6 +380,15 @@ if ((have_presets)); then
       log "exp 7: $preset: $trained episodes, training $train_s s, d=1 success $(json_num success_rate "$dir/eval-$target-d1.json")"
     done
     stop_server
+    # The last table, searched (qrefine; section 12) and evaluated through a server resumed
+    # from the searched store; its training time adds the search's.
+    "$bin/qrefine" --store "$dir/store.sqlite" --out "$dir/store-searched.sqlite" --tries "$SEARCH_TRIES" \
+      --seed "${seeds[0]}" --json >"$dir/qrefine.json"
+    train_s=$(awk -v a="$train_s" -v b="$(json_num search_s "$dir/qrefine.json")" 'BEGIN { printf "%.3f", a + b }')
+    start_server "$dir/store-searched.sqlite" "$dir/qserver-searched.log" --seed "${seeds[0]}" --preset "$preset"
+    evaluate_outcomes "$preset + search,${seeds[0]},$trained,$train_s" "$dir/eval-searched" >>"$exp7_csv"
+    stop_server
+    log "exp 7: $preset + search: training $train_s s, d=1 success $(json_num success_rate "$dir/eval-searched-d1.json")"
   done
 fi
 
@@ -492,6 +506,28 @@ per_d() {  # key file -> "a / b / c / d": that object's success per d, as percen
   echo "$out"
 }
 
+# ---- 12. the policy search on each preset's learned table, over seeds -------------------------
+# One run at a time: each search replays on both cores (--search-threads 2), so its wall time
+# is the one a user sees. The same presets and seeds as section 10.
+exp12_csv=$run/exp12.csv
+echo "preset,states,seed,train_s,search_s,accepted,tries,d,learned,searched" >"$exp12_csv"
+mkdir -p "$run/exp12"
+for preset in "${EXP10_PRESETS[@]}"; do
+  for seed in $SEEDS10; do
+    name=${preset%%:*} states=${preset#*:} f=$run/exp12/$preset-$seed.json
+    "$bin/learn_in_process" --states "$states" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
+      --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-threads 2 >"$f"
+    for d in $D_LIST; do
+      echo "$name,$states,$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(sed -nE "s/.*\"learned_success\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f"),$(sed -nE "s/.*\"success\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
+    done >>"$exp12_csv"
+    log "exp 12: $name seed $seed: d=1 $(sed -nE 's/.*"learned_success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f") -> $(sed -nE 's/.*"success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f")"
+  done
+done
+exp12_col() {  # preset d column -> one value per seed (column: learned, searched, train_s, search_s, total_s)
+  awk -F, -v n="$1" -v d="$2" -v c="$3" 'NR > 1 && $1 == n && $8 == d {
+    print c == "learned" ? $9 : c == "searched" ? $10 : c == "train_s" ? $4 : c == "search_s" ? $5 : $4 + $5 }' "$exp12_csv"
+}
+
 # disagreement TRACE d: where the render and geometric states differ in a P = 0 trace: the
 # commonest (seen, true) pair, its share of the disagreeing frames, and the episodes holding it.
 disagreement() {  # states are quoted in the trace (they hold commas): split on the quotes
@@ -607,6 +643,18 @@ cp "$figures"/*.png docs/figures/
   }
   echo "  $(polar_d1 geometry $EXPERT_SECTORS); into the same bins of the robot's own dead-reckoned memory,"
   echo "  $(polar_d1 tracker $EXPERT_TRACKER_SECTORS)."
+  echo "- The policy search (section 12, in one process, seeds \`$SEEDS10\`), learned -> searched, mean (min-max):"
+  for preset in "${EXP10_PRESETS[@]}"; do
+    name=${preset%%:*}
+    row=""
+    for d in $D_LIST; do row+="${row:+, }d = $d $(exp12_col "$name" "$d" learned | stats) -> $(exp12_col "$name" "$d" searched | stats)"; done
+    echo "  $name: $row; training $(exp12_col "$name" 0 total_s | FMT=sec stats) s in all."
+  done
+  if ((have_presets)); then
+    echo "  Through qserver (section 7, seed ${seeds[0]}), d = 1 after ${BUDGET_CHECKPOINTS##* } episodes, learned -> searched:"
+    echo "  $(awk -F, -v e="${BUDGET_CHECKPOINTS##* }" 'NR > 1 && $5 == 1 && $3 == e { if ($1 ~ / [+] search$/) { p = $1; sub(/ [+] search$/, "", p); after[p] = $6; t[p] = $4 } else before[$1] = $6 }
+      END { for (p in before) if (p in after) { printf "%s%s %.1f%% -> %.1f%% (%.0f s of training)", sep, p, 100 * before[p], 100 * after[p], t[p]; sep = "; " } }' "$exp7_csv")."
+  fi
   echo
   echo "## How it was measured"
   echo
@@ -802,7 +850,9 @@ cp "$figures"/*.png docs/figures/
     echo "greedy success ($FINAL_EVAL_N starts per d) after each. Targets (issue 3): same 319 states (\`beyond\`):"
     echo "95% at d = 0, 70% at d = 0.3, 30% at d = 1; richer states (\`rich\`): 70% at d = 1; each within 2 minutes"
     echo "of training wall time. The outcome columns count the d = 1 evaluation's episodes that ended with the"
-    echo "ball out, the robot out, or the 60 s limit."
+    echo "ball out, the robot out, or the 60 s limit. Rows \"+ search\": the last table after the policy search"
+    echo "(\`qrefine --tries $SEARCH_TRIES --seed ${seeds[0]}\`, section 12), evaluated through a qserver resumed from the"
+    echo "searched store; their training time is the Q-learning's plus the search's."
     echo
     echo "| preset | learning episodes | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 | d = 1: ball out / robot out / 60 s |"
     echo "|---|---:|---:|---:|---:|---:|---:|---|"
@@ -916,6 +966,36 @@ cp "$figures"/*.png docs/figures/
     f=$run/exp11/$view.json
     printf '| %s | %s | %s | %s | %s | %s |\n' "${view/:/ }" "$(json_num state_count "$f")" "$(json_num states_seen "$f")" \
       "$(awk -v r="$(json_num majority_share "$f")" 'BEGIN { printf "%.2f", r }')" "$(per_d success "$f")" "$(per_d per_primitive_success "$f")"
+  done
+  echo
+  echo "## 12. The policy search: the learned greedy policy, searched by rollouts"
+  echo
+  echo "A second stage of learning (report/policy_search.h): from the learned table, $SEARCH_TRIES times, a state"
+  echo "visited by a failed episode gets another greedy action, and the change is kept only if the"
+  echo "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and"
+  echo "N at d = 0, 0.3, 0.6, 1, N = 300, not the evaluation's starts); only the episodes that visited the"
+  echo "state are replayed. The same presets, seeds (\`$SEEDS10\`), learning ($EPISODES10 episodes) and SPEC"
+  echo "evaluation ($STARTS10 starts per d from seed $EVAL_SEED, loop rule at the preset's 0.9) as section 10:"
+  echo "\`build/bin/learn_in_process --states S --seed N --search-tries $SEARCH_TRIES --search-threads 2\`."
+  echo "Mean (min-max) over the seeds; times are wall seconds on this machine, the search on both cores."
+  echo
+  echo "| preset | states | table | d = 0 | d = 0.3 | d = 0.6 | d = 1 | training s |"
+  echo "|---|---|---|---:|---:|---:|---:|---:|"
+  for preset in "${EXP10_PRESETS[@]}"; do
+    name=${preset%%:*} states=${preset#*:}
+    printf '| %s | `%s` | learned | %s | %s | %s | %s | %s |\n' "$name" "$states" "$(exp12_col "$name" 0 learned | stats)" \
+      "$(exp12_col "$name" 0.3 learned | stats)" "$(exp12_col "$name" 0.6 learned | stats)" "$(exp12_col "$name" 1 learned | stats)" \
+      "$(exp12_col "$name" 0 train_s | FMT=sec stats)"
+    printf '| %s | `%s` | searched | %s | %s | %s | %s | %s |\n' "$name" "$states" "$(exp12_col "$name" 0 searched | stats)" \
+      "$(exp12_col "$name" 0.3 searched | stats)" "$(exp12_col "$name" 0.6 searched | stats)" "$(exp12_col "$name" 1 searched | stats)" \
+      "$(exp12_col "$name" 0 total_s | FMT=sec stats)"
+  done
+  echo
+  echo "Per seed, d = 1, learned -> searched (changes kept of $SEARCH_TRIES):"
+  echo
+  for preset in "${EXP10_PRESETS[@]}"; do
+    name=${preset%%:*}
+    echo "- $name: $(awk -F, -v n="$name" 'NR > 1 && $1 == n && $8 == 1 { printf "%sseed %s %.1f%% -> %.1f%% (%d)", sep, $3, 100 * $9, 100 * $10, $6; sep = ", " }' "$exp12_csv")."
   done
 } >"$results"
 
