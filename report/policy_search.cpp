@@ -75,6 +75,7 @@ class Replayer {
     auto work = [&](int t) {
       learners_[t].replace_table(q);
       for (std::size_t k = t; k < which.size(); k += n) out[k] = play(learners_[t], robots_[t], starts[which[k]], which[k]);
+      learners_[t].drain_finished();  // the episode log of replays is not kept
     };
     std::vector<std::thread> threads;
     for (int t = 1; t < n; ++t) threads.emplace_back(work, t);
