@@ -652,8 +652,13 @@ cp "$figures"/*.png docs/figures/
   done
   if ((have_presets)); then
     echo "  Through qserver (section 7, seed ${seeds[0]}), d = 1 after ${BUDGET_CHECKPOINTS##* } episodes, learned -> searched:"
-    echo "  $(awk -F, -v e="${BUDGET_CHECKPOINTS##* }" 'NR > 1 && $5 == 1 && $3 == e { if ($1 ~ / [+] search$/) { p = $1; sub(/ [+] search$/, "", p); after[p] = $6; t[p] = $4 } else before[$1] = $6 }
-      END { for (p in before) if (p in after) { printf "%s%s %.1f%% -> %.1f%% (%.0f s of training)", sep, p, 100 * before[p], 100 * after[p], t[p]; sep = "; " } }' "$exp7_csv")."
+    row=""
+    for preset in $BUDGET_PRESETS; do
+      row+="${row:+; }$(awk -F, -v p="$preset" -v e="${BUDGET_CHECKPOINTS##* }" 'NR > 1 && $5 == 1 && $3 == e {
+          if ($1 == p) before = $6; else if ($1 == p " + search") { after = $6; t = $4 } }
+        END { printf "%s %.1f%% -> %.1f%% (%.0f s of training)", p, 100 * before, 100 * after, t }' "$exp7_csv")"
+    done
+    echo "  $row."
   fi
   echo
   echo "## How it was measured"
