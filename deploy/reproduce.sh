@@ -23,7 +23,7 @@
 #  12. the policy search (report/policy_search.h): each preset's learned table over SEEDS10, in
 #      one process per run (learn_in_process --search-tries), before and after the search; and
 #      in experiment 7, the last tables refined by qrefine and evaluated through qserver again
-# --quick: fewer seeds, episodes and starts (the full run took 25 minutes here).
+# --quick: fewer seeds, episodes and starts (the full run took 41 minutes here, --quick 11).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
 # --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),

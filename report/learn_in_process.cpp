@@ -93,9 +93,7 @@ void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, n
   o.search.seed = learner.config().seed;
   const vbrl::PolicySearchResult r = vbrl::search_policy(learner.config(), rc, learner.table().values(), o.search);
   learner.replace_table(r.q);
-  out["search"] = {{"tries", r.tries},           {"accepted", r.accepted},       {"starts", r.starts},
-                   {"goals_before", r.goals_before}, {"goals_after", r.goals_after}, {"search_s", r.seconds},
-                   {"threads", o.search.threads}};
+  out["search"] = vbrl::to_json(r, o.search);
 }
 
 }  // namespace

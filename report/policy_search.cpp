@@ -150,4 +150,10 @@ PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfi
   return result;
 }
 
+nlohmann::json to_json(const PolicySearchResult& r, const PolicySearchConfig& c) {
+  return {{"tries", r.tries},         {"accepted", r.accepted},       {"starts", r.starts},
+          {"goals_before", r.goals_before}, {"goals_after", r.goals_after}, {"search_s", r.seconds},
+          {"seed", c.seed},            {"threads", c.threads}};
+}
+
 }  // namespace vbrl

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 
 #include "learner.h"
 #include "sim_robot.h"
@@ -57,5 +58,9 @@ struct PolicySearchResult {
 // for a table of another size, a non-finite value, or a config out of range.
 PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfig& robot, const QValues& learned,
                                  const PolicySearchConfig& config);
+
+// The counts of a search and its config, as qrefine and learn_in_process report them: tries,
+// accepted, starts, goals_before, goals_after, search_s, seed, threads.
+nlohmann::json to_json(const PolicySearchResult& result, const PolicySearchConfig& config);
 
 }  // namespace vbrl

@@ -61,9 +61,7 @@ int main(int argc, char** argv) {
     const std::uint64_t hash_before = vbrl::QTable(c.q).hash();
     const vbrl::PolicySearchResult r = vbrl::search_policy(rules, robot, c.q, search);
     c.q = r.q;
-    const nlohmann::json counts{{"tries", r.tries},           {"accepted", r.accepted},       {"starts", r.starts},
-                                {"goals_before", r.goals_before}, {"goals_after", r.goals_after}, {"search_s", r.seconds},
-                                {"seed", search.seed},         {"threads", search.threads}};
+    const nlohmann::json counts = vbrl::to_json(r, search);
     c.config["policy_search"] = counts;
     vbrl::Store(out).save_checkpoint(c);
     nlohmann::json report = counts;
