@@ -26,24 +26,10 @@ struct Episode {
   bool visits(int s) const { return std::binary_search(visited.begin(), visited.end(), s); }
 };
 
-// One greedy episode from start number j, as evaluate() plays it.
+// One greedy episode from start number j, with the states it visited.
 Episode play(Learner& learner, SimRobot& robot, const StartConfig& start, int j) {
-  const StateLayout& layout = learner.config().states;
-  StateMsg m = state_report("search", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), layout, 1);
   Episode e;
-  e.visited.push_back(int(m.state));
-  Answer a = learner.on_state(m);
-  while (a.action) {
-    const ActionResult r = robot.execute(*a.action);
-    m.seq += 1;
-    fill(m, r);
-    e.visited.push_back(r.state);
-    a = learner.on_state(m);
-    if (r.terminated || r.truncated) {
-      e.goal = r.outcome == Outcome::kGoal;
-      break;
-    }
-  }
+  e.goal = play_greedy(learner, robot, start, j, [&](int state) { e.visited.push_back(state); }) == Outcome::kGoal;
   std::sort(e.visited.begin(), e.visited.end());
   e.visited.erase(std::unique(e.visited.begin(), e.visited.end()), e.visited.end());
   return e;

@@ -43,28 +43,34 @@ void count(EvalTally& tally, Outcome outcome, bool seen_aligned) {
 }
 }  // namespace
 
+Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
+                    const std::function<void(int state)>& seen) {
+  const StateLayout& layout = learner.config().states;
+  StateMsg m = state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), layout, 1);
+  seen(int(m.state));
+  Answer a = learner.on_state(m);
+  while (a.action) {
+    const ActionResult result = robot.execute(*a.action);
+    m.seq += 1;
+    fill(m, result);
+    seen(result.state);
+    a = learner.on_state(m);
+    if (result.terminated || result.truncated) return result.outcome;
+  }
+  return Outcome::kRunning;  // the learner stopped answering (it never does for a valid report)
+}
+
 double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally) {
   const StateLayout& layout = rc.discretiser.layout;
   std::mt19937_64 rng(seed);
   SimRobot robot(rc);
   int goals = 0;
   for (int j = 0; j < starts; ++j) {
-    const StartConfig start = sample_start(d, rng);
-    StateMsg m = state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), layout, 1);
-    Answer a = learner.on_state(m);
-    bool seen_aligned = aligned(layout, int(m.state));
-    while (a.action) {
-      const ActionResult result = robot.execute(*a.action);
-      m.seq += 1;
-      fill(m, result);
-      seen_aligned = seen_aligned || aligned(layout, result.state);
-      a = learner.on_state(m);
-      if (result.terminated || result.truncated) {
-        count(tally, result.outcome, seen_aligned);
-        goals += result.outcome == Outcome::kGoal;
-        break;
-      }
-    }
+    bool seen_aligned = false;
+    const Outcome outcome = play_greedy(learner, robot, sample_start(d, rng), j,
+                                        [&](int state) { seen_aligned = seen_aligned || aligned(layout, state); });
+    count(tally, outcome, seen_aligned);
+    goals += outcome == Outcome::kGoal;
   }
   return double(goals) / starts;
 }

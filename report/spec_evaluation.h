@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -32,6 +33,12 @@ struct EvalTally {
   nlohmann::json outcomes = nlohmann::json::object();
   nlohmann::json aligned = {{"episodes", 0}, {"goals", 0}};
 };
+
+// One greedy episode (the learner's evaluation rules apply) from `start`, as evaluation
+// episode number j (vision noise seed j + 1); `seen` is called with every state the robot
+// reported, the first one included. Returns how the episode ended.
+Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
+                    const std::function<void(int state)>& seen);
 
 // Greedy evaluation (the learner's evaluation rules apply) from `starts` starts drawn from
 // `seed` at difficulty d; returns goals / starts.
