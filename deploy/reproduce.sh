@@ -178,6 +178,7 @@ train_to() {
   trained=$target
 }
 json_num() { sed -nE "s/.*\"$1\":([-0-9.eE+]+).*/\1/p" "$2"; }
+json_at_d() { sed -nE "s/.*\"$1\":\{[^}]*\"$2\":([-0-9.eE+]+).*/\1/p" "$3"; }  # KEY D FILE: KEY's value at d = D
 now() { date +%s.%N; }
 add() { awk -v a="$1" -v b="$2" -v c="$3" 'BEGIN { printf "%.3f", a + c - b }'; }  # a + (c - b)
 preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
@@ -500,7 +501,7 @@ log "exp 11: the expert copied into ${#expert_views[@]} tables"
 per_d() {  # key file -> "a / b / c / d": that object's success per d, as percentages
   local out="" d v
   for d in $D_LIST; do
-    v=$(sed -nE "s/.*\"$1\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$2")
+    v=$(json_at_d "$1" "$d" "$2")
     out+="${out:+ / }$([[ -n $v ]] && pct "$v" || echo "-")"
   done
   echo "$out"
@@ -518,9 +519,9 @@ for preset in "${EXP10_PRESETS[@]}"; do
     "$bin/learn_in_process" --states "$states" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
       --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-threads 2 >"$f"
     for d in $D_LIST; do
-      echo "$name,$states,$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(sed -nE "s/.*\"learned_success\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f"),$(sed -nE "s/.*\"success\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
+      echo "$name,$states,$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(json_at_d learned_success "$d" "$f"),$(json_at_d success "$d" "$f")"
     done >>"$exp12_csv"
-    log "exp 12: $name seed $seed: d=1 $(sed -nE 's/.*"learned_success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f") -> $(sed -nE 's/.*"success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f")"
+    log "exp 12: $name seed $seed: d=1 $(json_at_d learned_success 1 "$f") -> $(json_at_d success 1 "$f")"
   done
 done
 exp12_col() {  # preset d column -> one value per seed (column: learned, searched, train_s, search_s, total_s)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -88,6 +89,49 @@ void check(const LearnerConfig& rules, const QValues& learned, const PolicySearc
     throw std::invalid_argument("policy search: tries must be >= 0, starts >= 6, threads in 1..64");
 }
 
+// Step 3's candidate: state s, and the action to make greedy there (-1: every action of s
+// ties, nothing to try).
+struct Candidate {
+  int state;
+  int action;
+};
+
+// A state visited by a random failed episode and a random action of lower value than its best;
+// nullopt when no episode failed.
+std::optional<Candidate> draw_candidate(const QValues& q, const std::vector<Episode>& episodes, std::mt19937_64& draw) {
+  std::vector<int> failed;
+  for (std::size_t j = 0; j < episodes.size(); ++j)
+    if (!episodes[j].goal) failed.push_back(int(j));
+  if (failed.empty()) return std::nullopt;
+  const Episode& pick = episodes[failed[draw() % failed.size()]];
+  const int s = pick.visited[draw() % pick.visited.size()];
+  const double best = q.row(s).maxCoeff();
+  int others[kNumActions], n = 0;
+  for (int b = 0; b < kNumActions; ++b)
+    if (q(s, b) < best) others[n++] = b;
+  return Candidate{s, n ? others[draw() % n] : -1};
+}
+
+// Makes c.action greedy in c.state, replays the episodes that visited the state, and keeps the
+// change (and their new episodes) if the goals rose; otherwise restores the value.
+bool keep_if_better(QValues& q, const Candidate& c, std::vector<Episode>& episodes, const std::vector<StartConfig>& starts,
+                    Replayer& replayer) {
+  const double old = q(c.state, c.action), best = q.row(c.state).maxCoeff();
+  q(c.state, c.action) = best + 1e-3 * std::abs(best) + 1e-12;
+  std::vector<int> affected;
+  for (std::size_t j = 0; j < episodes.size(); ++j)
+    if (episodes[j].visits(c.state)) affected.push_back(int(j));
+  std::vector<Episode> replayed = replayer.play_all(q, starts, affected);
+  int gained = 0;
+  for (std::size_t k = 0; k < affected.size(); ++k) gained += int(replayed[k].goal) - int(episodes[affected[k]].goal);
+  if (gained <= 0) {
+    q(c.state, c.action) = old;
+    return false;
+  }
+  for (std::size_t k = 0; k < affected.size(); ++k) episodes[affected[k]] = std::move(replayed[k]);
+  return true;
+}
+
 }  // namespace
 
 PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfig& robot, const QValues& learned,
@@ -101,35 +145,11 @@ PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfi
   std::vector<Episode> episodes = replayer.play_all(learned, starts, all);
 
   PolicySearchResult result{learned, 0, 0, int(starts.size()), count_goals(episodes), 0, 0};
-  QValues& q = result.q;
   std::mt19937_64 draw(config.seed ^ kDrawStream);
   for (; result.tries < config.tries; ++result.tries) {
-    std::vector<int> failed;
-    for (std::size_t j = 0; j < episodes.size(); ++j)
-      if (!episodes[j].goal) failed.push_back(int(j));
-    if (failed.empty()) break;
-    const Episode& pick = episodes[failed[draw() % failed.size()]];
-    const int s = pick.visited[draw() % pick.visited.size()];
-    const double best = q.row(s).maxCoeff();
-    int others[kNumActions], n = 0;
-    for (int b = 0; b < kNumActions; ++b)
-      if (q(s, b) < best) others[n++] = b;
-    if (n == 0) continue;  // every action ties: nothing to make greedy
-    const int a = others[draw() % n];
-    const double old = q(s, a);
-    q(s, a) = best + 1e-3 * std::abs(best) + 1e-12;
-    std::vector<int> affected;
-    for (std::size_t j = 0; j < episodes.size(); ++j)
-      if (episodes[j].visits(s)) affected.push_back(int(j));
-    std::vector<Episode> replayed = replayer.play_all(q, starts, affected);
-    int gained = 0;
-    for (std::size_t k = 0; k < affected.size(); ++k) gained += int(replayed[k].goal) - int(episodes[affected[k]].goal);
-    if (gained <= 0) {
-      q(s, a) = old;
-      continue;
-    }
-    for (std::size_t k = 0; k < affected.size(); ++k) episodes[affected[k]] = std::move(replayed[k]);
-    ++result.accepted;
+    const std::optional<Candidate> c = draw_candidate(result.q, episodes, draw);
+    if (!c) break;  // every start scores
+    if (c->action >= 0 && keep_if_better(result.q, *c, episodes, starts, replayer)) ++result.accepted;
   }
   result.goals_after = count_goals(episodes);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
