@@ -128,6 +128,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--search-starts", o.search.starts, "the search's training starts at d = 1")->check(CLI::Range(6, 100000));
   app.add_option("--search-threads", o.search.threads, "the search's replay threads")->check(CLI::Range(1, 64));
+  app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
   try {

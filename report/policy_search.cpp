@@ -2,8 +2,12 @@
 #include "policy_search.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <functional>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -20,20 +24,112 @@ namespace {
 // Streams of the search's two generators, apart from each other and from plain seeds.
 constexpr std::uint64_t kStartStream = 0x5eedf00dULL;
 constexpr std::uint64_t kDrawStream = 0xc0ffee11ULL;
+// The scoring episodes are replayed this many at a time, whatever the number of threads, so
+// the replays made (and the work budget) are the same on any number of threads.
+constexpr std::size_t kScoredChunk = 8;
+
+// Where a replay can resume an episode: a report the learner had not yet answered, with the
+// robot and the learner's record of the episode as they were then.
+struct ResumePoint {
+  StateMsg report;
+  SimRobot::Snapshot robot;
+  AgentRecord record;
+};
+
+// A state an episode saw, at the first report of it; the first report of the episode has no
+// point (a replay from there plays the episode again).
+struct Visit {
+  int state;
+  std::optional<ResumePoint> point;
+};
 
 struct Episode {
   bool goal = false;
-  std::vector<int> visited;  // states seen, sorted, each once
-  bool visits(int s) const { return std::binary_search(visited.begin(), visited.end(), s); }
+  std::int64_t primitives = 0;               // simulated to play it
+  std::vector<Visit> visits;                 // in the order first seen
+  std::vector<std::pair<int, int>> by_state;  // (state, its index in visits), sorted
+
+  void index() {
+    by_state.clear();
+    for (std::size_t k = 0; k < visits.size(); ++k) by_state.emplace_back(visits[k].state, int(k));
+    std::sort(by_state.begin(), by_state.end());
+  }
+  // Index in visits of state s's first visit, -1 if never.
+  int first_visit(int s) const {
+    const auto it = std::lower_bound(by_state.begin(), by_state.end(), std::pair{s, -1});
+    return it != by_state.end() && it->first == s ? it->second : -1;
+  }
+  bool visits_state(int s) const { return first_visit(s) >= 0; }
 };
 
-// One greedy episode from start number j, with the states it visited.
+// A replayed episode: the old one's first `kept` visits (its play up to the changed state is
+// the same), then `rest`.
+struct Replay {
+  bool goal = false;
+  int kept = 0;
+  std::vector<Visit> rest;
+  std::int64_t primitives = 0;  // simulated to replay it
+};
+
+// The at-callback of play_greedy / finish_greedy that notes, for each state not yet seen, a
+// visit with its resume point.
+class VisitRecorder {
+ public:
+  VisitRecorder(const Learner& learner, const SimRobot& robot, std::vector<char> seen, std::vector<Visit>& out)
+      : learner_(learner), robot_(robot), seen_(std::move(seen)), out_(out) {}
+  void operator()(const StateMsg& m) {
+    if (seen_[m.state]) return;
+    seen_[m.state] = 1;
+    std::optional<ResumePoint> point;
+    if (m.seq > 0) point = ResumePoint{m, robot_.snapshot(), *learner_.agent_record(m.agent_id)};
+    out_.push_back({int(m.state), std::move(point)});
+  }
+
+ private:
+  const Learner& learner_;
+  const SimRobot& robot_;
+  std::vector<char> seen_;  // per state
+  std::vector<Visit>& out_;
+};
+
+// Episode j from its start, with the states it visited.
 Episode play(Learner& learner, SimRobot& robot, const StartConfig& start, int j) {
   Episode e;
-  e.goal = play_greedy(learner, robot, start, j, [&](int state) { e.visited.push_back(state); }) == Outcome::kGoal;
-  std::sort(e.visited.begin(), e.visited.end());
-  e.visited.erase(std::unique(e.visited.begin(), e.visited.end()), e.visited.end());
+  VisitRecorder recorder(learner, robot, std::vector<char>(std::size_t(learner.config().states.count()), 0), e.visits);
+  e.goal = play_greedy(learner, robot, start, j, std::ref(recorder)) == Outcome::kGoal;
+  e.primitives = robot.world().primitives();
+  e.index();
   return e;
+}
+
+// Episode j replayed with a table changed in state s only: the same as `old` up to s's first
+// visit, resumed there (resume false: played again from the start).
+Replay replay(Learner& learner, SimRobot& robot, const StartConfig& start, int j, const Episode& old, int s, bool resume) {
+  const int k = old.first_visit(s);
+  const Visit& v = old.visits[std::size_t(k)];
+  if (!v.point || !resume) {  // the first report: play it all again
+    Episode e = play(learner, robot, start, j);
+    return {e.goal, 0, std::move(e.visits), e.primitives};
+  }
+  if (v.point->report.terminated || v.point->report.truncated)  // the last report: no answer to change
+    return {old.goal, int(old.visits.size()), {}, 0};
+  Replay r{false, k, {}, 0};
+  std::vector<char> seen(std::size_t(learner.config().states.count()), 0);
+  for (int i = 0; i < k; ++i) seen[old.visits[i].state] = 1;
+  robot.restore(v.point->robot);
+  learner.restore_agent_record(v.point->report.agent_id, v.point->record);
+  VisitRecorder recorder(learner, robot, std::move(seen), r.rest);
+  r.goal = finish_greedy(learner, robot, v.point->report, std::ref(recorder)) == Outcome::kGoal;
+  r.primitives = robot.world().primitives() - v.point->robot.world.primitives();
+  return r;
+}
+
+// The episode a replay describes, made from the old one.
+void apply(Episode& old, Replay&& r) {
+  old.goal = r.goal;
+  old.visits.resize(std::size_t(r.kept));
+  for (Visit& v : r.rest) old.visits.push_back(std::move(v));
+  old.index();
 }
 
 // The training starts of step 1 (policy_search.h).
@@ -45,10 +141,10 @@ std::vector<StartConfig> training_starts(int n, std::uint64_t seed) {
   return starts;
 }
 
-// Plays the listed starts with table q on `workers` threads; out[k] is the episode of which[k].
+// Plays or replays listed episodes with table q, on its threads (one Learner and one robot each).
 class Replayer {
  public:
-  Replayer(const LearnerConfig& rules, const SimRobotConfig& robot, int threads) {
+  Replayer(const LearnerConfig& rules, const SimRobotConfig& robot, int threads, bool resume) : resume_(resume) {
     learners_.reserve(threads);
     robots_.reserve(threads);
     for (int t = 0; t < threads; ++t) {
@@ -56,28 +152,78 @@ class Replayer {
       robots_.emplace_back(robot);
     }
   }
-  std::vector<Episode> play_all(const QValues& q, const std::vector<StartConfig>& starts, const std::vector<int>& which) {
-    std::vector<Episode> out(which.size());
-    const int n = int(learners_.size());
-    auto work = [&](int t) {
-      learners_[t].replace_table(q);
-      for (std::size_t k = t; k < which.size(); k += n) out[k] = play(learners_[t], robots_[t], starts[which[k]], which[k]);
-      learners_[t].drain_finished();  // the episode log of replays is not kept
-    };
-    std::vector<std::thread> threads;
-    for (int t = 1; t < n; ++t) threads.emplace_back(work, t);
-    work(0);
-    for (std::thread& th : threads) th.join();
+  std::size_t threads() const { return learners_.size(); }
+
+  // Episodes of all starts from the beginning; out[j] is start j's.
+  std::vector<Episode> play_all(const QValues& q, const std::vector<StartConfig>& starts) {
+    std::vector<Episode> out(starts.size());
+    std::vector<std::size_t> order(starts.size());
+    std::iota(order.begin(), order.end(), 0);
+    on_threads(q, order, [&](Learner& l, SimRobot& r, std::size_t j) { out[j] = play(l, r, starts[j], int(j)); });
+    return out;
+  }
+  // Replays of episodes `which` after a change of q in state s; out[k] is which[k]'s.
+  std::vector<Replay> replay_all(const QValues& q, const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
+                                 const std::vector<int>& which, int s) {
+    std::vector<Replay> out(which.size());
+    on_threads(q, longest_first(episodes, which), [&](Learner& l, SimRobot& r, std::size_t k) {
+      out[k] = replay(l, r, starts[which[k]], which[k], episodes[which[k]], s, resume_);
+    });
     return out;
   }
 
  private:
+  // Indices into `which`, the longest old episodes first: taken in this order by whichever
+  // thread is free, the threads finish together.
+  static std::vector<std::size_t> longest_first(const std::vector<Episode>& episodes, const std::vector<int>& which) {
+    std::vector<std::size_t> order(which.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return episodes[which[a]].primitives > episodes[which[b]].primitives;
+    });
+    return order;
+  }
+
+  // job(learner, robot, k) for every k of `order`, each k taken by the next free thread. Each
+  // job writes only its own output, so the outputs do not depend on which thread ran it. The
+  // first exception a job throws is rethrown here, after every thread has stopped.
+  template <class Job>
+  void on_threads(const QValues& q, const std::vector<std::size_t>& order, Job job) {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> failure(learners_.size());
+    auto work = [&](std::size_t t) {
+      try {
+        learners_[t].replace_table(q);
+        for (std::size_t i = next++; i < order.size(); i = next++) job(learners_[t], robots_[t], order[i]);
+      } catch (...) {
+        failure[t] = std::current_exception();
+        next = order.size();  // the other threads stop too
+      }
+      learners_[t].drain_finished();  // the episode log of replays is not kept
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < std::min(learners_.size(), order.size()); ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& th : pool) th.join();
+    for (const std::exception_ptr& e : failure)
+      if (e) std::rethrow_exception(e);
+  }
+
+  bool resume_;
   std::vector<Learner> learners_;
   std::vector<SimRobot> robots_;
 };
 
-int count_goals(const std::vector<Episode>& episodes) {
-  return int(std::count_if(episodes.begin(), episodes.end(), [](const Episode& e) { return e.goal; }));
+template <class Played>  // Episode or Replay
+int count_goals(const std::vector<Played>& played) {
+  return int(std::count_if(played.begin(), played.end(), [](const Played& e) { return e.goal; }));
+}
+
+template <class Played>
+std::int64_t count_primitives(const std::vector<Played>& played) {
+  std::int64_t n = 0;
+  for (const Played& e : played) n += e.primitives;
+  return n;
 }
 
 void check(const LearnerConfig& rules, const QValues& learned, const PolicySearchConfig& c) {
@@ -104,7 +250,7 @@ std::optional<Candidate> draw_candidate(const QValues& q, const std::vector<Epis
     if (!episodes[j].goal) failed.push_back(int(j));
   if (failed.empty()) return std::nullopt;
   const Episode& pick = episodes[failed[draw() % failed.size()]];
-  const int s = pick.visited[draw() % pick.visited.size()];
+  const int s = pick.by_state[draw() % pick.by_state.size()].first;
   const double best = q.row(s).maxCoeff();
   int others[kNumActions], n = 0;
   for (int b = 0; b < kNumActions; ++b)
@@ -112,23 +258,49 @@ std::optional<Candidate> draw_candidate(const QValues& q, const std::vector<Epis
   return Candidate{s, n ? others[draw() % n] : -1};
 }
 
+// Replays episodes `which` after a change in state s, in order and `chunk` at a time, until
+// stop(the replays so far) is true; returns those replays (out[k] is which[k]'s).
+template <class Stop>
+std::vector<Replay> replay_until(const QValues& q, const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
+                                 const std::vector<int>& which, int s, Replayer& replayer, std::size_t chunk, Stop stop) {
+  std::vector<Replay> out;
+  for (std::size_t k = 0; k < which.size() && !stop(out); k += chunk) {
+    const std::vector<int> part(which.begin() + k, which.begin() + std::min(which.size(), k + chunk));
+    for (Replay& r : replayer.replay_all(q, starts, episodes, part, s)) out.push_back(std::move(r));
+  }
+  return out;
+}
+
 // Makes c.action greedy in c.state, replays the episodes that visited the state, and keeps the
-// change (and their new episodes) if the goals rose; otherwise restores the value.
+// change (and their new episodes) if the goals rose; otherwise restores the value. Only the
+// visiting episodes can change, and each only from its first visit of the state on (a replay
+// resumes it there). The failed ones can only gain a goal, the scoring ones only lose one. So
+// the failed ones are replayed first; no gain is a rejection without replaying the rest, and
+// the scoring ones stop as soon as their losses reach the gains. The decision is the one a
+// full replay would make.
 bool keep_if_better(QValues& q, const Candidate& c, std::vector<Episode>& episodes, const std::vector<StartConfig>& starts,
-                    Replayer& replayer) {
+                    Replayer& replayer, std::int64_t& primitives) {
   const double old = q(c.state, c.action), best = q.row(c.state).maxCoeff();
   q(c.state, c.action) = best + 1e-3 * std::abs(best) + 1e-12;
-  std::vector<int> affected;
+  std::vector<int> failed, scored;
   for (std::size_t j = 0; j < episodes.size(); ++j)
-    if (episodes[j].visits(c.state)) affected.push_back(int(j));
-  std::vector<Episode> replayed = replayer.play_all(q, starts, affected);
-  int gained = 0;
-  for (std::size_t k = 0; k < affected.size(); ++k) gained += int(replayed[k].goal) - int(episodes[affected[k]].goal);
-  if (gained <= 0) {
+    if (episodes[j].visits_state(c.state)) (episodes[j].goal ? scored : failed).push_back(int(j));
+  std::vector<Replay> now_failed = replayer.replay_all(q, starts, episodes, failed, c.state);
+  const int gains = count_goals(now_failed);
+  std::vector<Replay> now_scored;
+  if (gains > 0) {
+    const auto losses_reach_gains = [&](const std::vector<Replay>& so_far) {
+      return int(so_far.size()) - count_goals(so_far) >= gains;
+    };
+    now_scored = replay_until(q, starts, episodes, scored, c.state, replayer, kScoredChunk, losses_reach_gains);
+  }
+  primitives += count_primitives(now_failed) + count_primitives(now_scored);
+  if (gains == 0 || int(now_scored.size()) - count_goals(now_scored) >= gains) {
     q(c.state, c.action) = old;
     return false;
   }
-  for (std::size_t k = 0; k < affected.size(); ++k) episodes[affected[k]] = std::move(replayed[k]);
+  for (std::size_t k = 0; k < failed.size(); ++k) apply(episodes[failed[k]], std::move(now_failed[k]));
+  for (std::size_t k = 0; k < scored.size(); ++k) apply(episodes[scored[k]], std::move(now_scored[k]));
   return true;
 }
 
@@ -139,17 +311,16 @@ PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfi
   check(rules, learned, config);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<StartConfig> starts = training_starts(config.starts, config.seed);
-  Replayer replayer(rules, robot, config.threads);
-  std::vector<int> all(starts.size());
-  for (std::size_t j = 0; j < all.size(); ++j) all[j] = int(j);
-  std::vector<Episode> episodes = replayer.play_all(learned, starts, all);
+  Replayer replayer(rules, robot, config.threads, config.resume);
+  std::vector<Episode> episodes = replayer.play_all(learned, starts);
 
-  PolicySearchResult result{learned, 0, 0, int(starts.size()), count_goals(episodes), 0, 0};
+  PolicySearchResult result{learned, 0, 0, int(starts.size()), count_goals(episodes), 0, count_primitives(episodes), 0};
   std::mt19937_64 draw(config.seed ^ kDrawStream);
   for (; result.tries < config.tries; ++result.tries) {
+    if (config.max_primitives > 0 && result.primitives >= config.max_primitives) break;  // the work budget is spent
     const std::optional<Candidate> c = draw_candidate(result.q, episodes, draw);
     if (!c) break;  // every start scores
-    if (c->action >= 0 && keep_if_better(result.q, *c, episodes, starts, replayer)) ++result.accepted;
+    if (c->action >= 0 && keep_if_better(result.q, *c, episodes, starts, replayer, result.primitives)) ++result.accepted;
   }
   result.goals_after = count_goals(episodes);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -159,7 +330,7 @@ PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfi
 nlohmann::json to_json(const PolicySearchResult& r, const PolicySearchConfig& c) {
   return {{"tries", r.tries},         {"accepted", r.accepted},       {"starts", r.starts},
           {"goals_before", r.goals_before}, {"goals_after", r.goals_after}, {"search_s", r.seconds},
-          {"seed", c.seed},            {"threads", c.threads}};
+          {"primitives", r.primitives}, {"max_primitives", c.max_primitives}, {"seed", c.seed}, {"threads", c.threads}};
 }
 
 }  // namespace vbrl

@@ -16,12 +16,15 @@
 //      d = 1, by SPEC's start rule from a stream of their own (seed xor a constant), so they
 //      are not the evaluation's starts (train.sh and learn_in_process evaluate from 2026);
 //   2. play every start greedily, with the Learner's evaluation rules, and note which states
-//      each episode visited;
-//   3. `tries` times: take a state s visited by a random failed episode and a random action a
-//      of lower value than s's best; make a the greedy action, Q(s, a) <- max_b Q(s, b) +
-//      1e-3 |max| + 1e-12 (the other values, and so the rules' second choices, stay); replay the
-//      episodes that visited s (no other can change); keep the change if the goals over all
-//      starts rose, else restore Q(s, a).
+//      each episode visited, each with where it was first seen (robot and learner record);
+//   3. `tries` times (or until the work budget is spent): take a state s visited by a random
+//      failed episode and a random action a of lower value than s's best; make a the greedy
+//      action, Q(s, a) <- max_b Q(s, b) + 1e-3 |max| + 1e-12 (the other values, and so the
+//      rules' second choices, stay); replay the episodes that visited s (no other can change),
+//      each resumed where it first saw s (before that it cannot change either); keep the
+//      change if the goals over all starts rose, else restore Q(s, a).
+// Replays that cannot change the decision are skipped (policy_search.cpp), so step 3 costs
+// far less than playing every start again, and decides the same.
 // The result is still a table of Q values (qctl, stores and real_agent read it unchanged);
 // its greedy actions are no longer all argmaxes of Q-learning's estimates. Learning on after
 // the search pulls the raised values back towards their estimates and may undo it.
@@ -41,6 +44,12 @@ struct PolicySearchConfig {
   int starts = 300;         // training starts at d = 1 (and N / 6, N / 3, N / 3 at d = 0, 0.3, 0.6)
   std::uint64_t seed = 1;   // training starts and candidate draws
   int threads = 2;          // replays run on this many threads
+  // Work budget: no new try once the plays and replays have simulated this many primitives
+  // (0: none). Deterministic, unlike a time limit; about 2.4 million a second on two threads here.
+  std::int64_t max_primitives = 0;
+  // false: every replay plays its episode again from the start. Slower; the reference that
+  // resumed replays must agree with (tests/test_policy_search.cpp).
+  bool resume = true;
 };
 
 struct PolicySearchResult {
@@ -50,6 +59,7 @@ struct PolicySearchResult {
   int starts = 0;           // training starts over all d
   int goals_before = 0;     // goals of the learned table on them
   int goals_after = 0;      // goals of the searched table on them
+  std::int64_t primitives = 0;  // simulated by all plays and replays (1/30 s each)
   double seconds = 0;       // wall time of the search
 };
 

@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   app.add_option("--starts", search.starts, "training starts at d = 1 (N/6, N/3, N/3 at d = 0, 0.3, 0.6)")->check(CLI::Range(6, 100000));
   app.add_option("--seed", search.seed, "seed of the training starts and candidate draws");
   app.add_option("--threads", search.threads, "replay threads")->check(CLI::Range(1, 64));
+  app.add_option("--max-primitives", search.max_primitives, "work budget: no new try after this many simulated primitives (0: none)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", json, "print the result as one JSON object");
   CLI11_PARSE(app, argc, argv);
 

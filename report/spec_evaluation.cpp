@@ -2,6 +2,7 @@
 #include "spec_evaluation.h"
 
 #include <random>
+#include <stdexcept>
 
 #include "start_sampler.h"
 
@@ -44,16 +45,21 @@ void count(EvalTally& tally, Outcome outcome, bool seen_aligned) {
 }  // namespace
 
 Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
-                    const std::function<void(int state)>& seen) {
-  const StateLayout& layout = learner.config().states;
-  StateMsg m = state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), layout, 1);
-  seen(int(m.state));
+                    const std::function<void(const StateMsg& m)>& at) {
+  const StateMsg first =
+      state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), learner.config().states, 1);
+  return finish_greedy(learner, robot, first, at);
+}
+
+Outcome finish_greedy(Learner& learner, SimRobot& robot, StateMsg m, const std::function<void(const StateMsg& m)>& at) {
+  if (m.terminated || m.truncated) throw std::invalid_argument("finish_greedy: the report ends its episode; nothing is left to play");
+  at(m);
   Answer a = learner.on_state(m);
   while (a.action) {
     const ActionResult result = robot.execute(*a.action);
     m.seq += 1;
     fill(m, result);
-    seen(result.state);
+    at(m);
     a = learner.on_state(m);
     if (result.terminated || result.truncated) return result.outcome;
   }
@@ -68,7 +74,7 @@ double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts
   for (int j = 0; j < starts; ++j) {
     bool seen_aligned = false;
     const Outcome outcome = play_greedy(learner, robot, sample_start(d, rng), j,
-                                        [&](int state) { seen_aligned = seen_aligned || aligned(layout, state); });
+                                        [&](const StateMsg& m) { seen_aligned = seen_aligned || aligned(layout, int(m.state)); });
     count(tally, outcome, seen_aligned);
     goals += outcome == Outcome::kGoal;
   }

@@ -35,10 +35,16 @@ struct EvalTally {
 };
 
 // One greedy episode (the learner's evaluation rules apply) from `start`, as evaluation
-// episode number j (vision noise seed j + 1); `seen` is called with every state the robot
-// reported, the first one included. Returns how the episode ended.
+// episode number j (vision noise seed j + 1); at(m) is called with every report m the robot
+// sends, the first one included, before the learner answers it. Returns how the episode ended.
 Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
-                    const std::function<void(int state)>& seen);
+                    const std::function<void(const StateMsg& m)>& at);
+
+// The rest of a greedy episode from report m, which the learner has not yet answered; at is
+// called as in play_greedy, from m on. play_greedy is this from the first report; a replay
+// calls it on a restored robot and learner record (policy_search.cpp). Throws
+// std::invalid_argument for a report that ends its episode (its outcome is not in it).
+Outcome finish_greedy(Learner& learner, SimRobot& robot, StateMsg m, const std::function<void(const StateMsg& m)>& at);
 
 // Greedy evaluation (the learner's evaluation rules apply) from `starts` starts drawn from
 // `seed` at difficulty d; returns goals / starts.

@@ -33,6 +33,21 @@ int SimRobot::begin_episode(const StartConfig& start, std::uint64_t noise_seed) 
   return state_;
 }
 
+SimRobot::Snapshot SimRobot::snapshot() const {
+  std::optional<std::mt19937_64> rng;
+  if (config_.noise > 0) rng = noise_rng_;
+  return {world_, discretiser_, truth_discretiser_, rng, state_, true_state_};
+}
+
+void SimRobot::restore(const Snapshot& s) {
+  world_ = s.world;
+  discretiser_ = s.discretiser;
+  truth_discretiser_ = s.truth_discretiser;
+  if (s.noise_rng) noise_rng_ = *s.noise_rng;
+  state_ = s.state;
+  true_state_ = s.true_state;
+}
+
 // One frame: the noise-free geometric state is the ground truth; the robot's own state
 // comes from the configured vision path, with noise when asked.
 int SimRobot::observe() {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <random>
 
@@ -71,6 +72,19 @@ class SimRobot {
   // Places robot and ball, clears the discretiser's memory; returns the first state.
   int begin_episode(const StartConfig& start, std::uint64_t noise_seed);
   ActionResult execute(int action);
+
+  // Everything an episode's future depends on: the world, both vision memories, the noise
+  // stream (only with noise: without, it is never drawn, and it is most of the size) and the
+  // current state. A replay restores one to resume an episode part-way
+  // (report/policy_search.cpp); stats and the tracer are not part of it.
+  struct Snapshot {
+    SimWorld world;
+    Discretiser discretiser, truth_discretiser;
+    std::optional<std::mt19937_64> noise_rng;
+    int state, true_state;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
 
   const SimWorld& world() const { return world_; }
   const VisionStats& stats() const { return stats_; }

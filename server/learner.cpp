@@ -261,6 +261,11 @@ int Learner::loop_ranked(AgentRecord& rec, int state, int excluded) const {
   return a;
 }
 
+const AgentRecord* Learner::agent_record(const std::string& id) const {
+  const auto it = agents_.find(id);
+  return it == agents_.end() ? nullptr : &it->second;
+}
+
 int Learner::greedy_deterministic(int state, int excluded) const {
   int ties[kNumActions];
   const int n = table_.best_actions(state, excluded, ties);

@@ -129,6 +129,10 @@ class Learner {
   // Counts a report the server refused before it reached on_state (qctl status: rejected).
   void note_rejected(const std::string& why) { ++rejected_[why]; }
   std::size_t agent_count() const { return agents_.size(); }
+  // An agent's record (nullptr: none), and its replacement: a replay resumes an evaluation
+  // episode where it was (report/policy_search.cpp).
+  const AgentRecord* agent_record(const std::string& id) const;
+  void restore_agent_record(const std::string& id, const AgentRecord& rec) { agents_[id] = rec; }
 
  private:
   std::string validate(const StateMsg& m) const;

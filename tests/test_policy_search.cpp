@@ -1,6 +1,7 @@
 // test_policy_search.cpp: the policy search (report/policy_search.h) and qrefine, its tool:
 // a search raises the goals of a table on its training starts and says so truly, is the same
-// for the same seed on any number of threads, changes only the greedy actions it kept, refuses
+// for the same seed on any number of threads, changes only the greedy actions it kept, decides
+// with resumed replays as with replays from the start, stops at its work budget, refuses
 // bad tables; qrefine writes a new store with the searched table and the old checkpoint's
 // rest, and refuses a damaged input, an input without evaluation rules and an existing output.
 #include <gtest/gtest.h>
@@ -84,6 +85,41 @@ TEST(PolicySearch, ChangesOnlyTheGreedyActionsItKept) {
     }
   EXPECT_GT(changed, 0);
   EXPECT_LE(changed, r.accepted);  // one value per kept change (a value may be raised twice)
+}
+
+TEST(PolicySearch, ResumedReplaysDecideAsReplaysFromTheStart) {
+  // 110 starts and 150 tries: enough to meet a change in a state some scoring episode first
+  // saw at its goal; a replay resumed at an episode's last report must keep its outcome (this
+  // test failed when it did not).
+  PolicySearchConfig resumed = small_search(2);
+  resumed.starts = 60;
+  resumed.tries = 150;
+  PolicySearchConfig from_start = resumed;
+  from_start.resume = false;
+  const QValues q = seeded_table(13);
+  const PolicySearchResult a = search_policy(beyond_rules(), SimRobotConfig{}, q, resumed);
+  const PolicySearchResult b = search_policy(beyond_rules(), SimRobotConfig{}, q, from_start);
+  EXPECT_GT(a.accepted, 0);
+  EXPECT_EQ(QTable(a.q).hash(), QTable(b.q).hash());
+  EXPECT_EQ(a.accepted, b.accepted);
+  EXPECT_EQ(a.goals_after, b.goals_after);
+  EXPECT_LT(a.primitives, b.primitives);  // what resuming saves
+}
+
+TEST(PolicySearch, AWorkBudgetStopsTheTriesAndIsTheSameOnAnyNumberOfThreads) {
+  const QValues q = seeded_table(15);
+  PolicySearchConfig unlimited = small_search(2);
+  const PolicySearchResult all = search_policy(beyond_rules(), SimRobotConfig{}, q, unlimited);
+  PolicySearchConfig budget = unlimited;
+  budget.max_primitives = all.primitives / 3;
+  const PolicySearchResult two = search_policy(beyond_rules(), SimRobotConfig{}, q, budget);
+  budget.threads = 1;
+  const PolicySearchResult one = search_policy(beyond_rules(), SimRobotConfig{}, q, budget);
+  EXPECT_LT(two.tries, all.tries);
+  EXPECT_GE(two.primitives, budget.max_primitives);  // a try begun before the budget ran out finishes
+  EXPECT_EQ(two.tries, one.tries);
+  EXPECT_EQ(two.primitives, one.primitives);
+  EXPECT_EQ(QTable(two.q).hash(), QTable(one.q).hash());
 }
 
 TEST(PolicySearch, RefusesBadTablesAndConfigs) {

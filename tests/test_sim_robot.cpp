@@ -1,5 +1,8 @@
-// test_sim_robot.cpp: an action repeats its primitive until the state changes, with a cap.
+// test_sim_robot.cpp: an action repeats its primitive until the state changes, with a cap; a
+// snapshot resumes an episode exactly, vision noise included.
 #include <gtest/gtest.h>
+
+#include <vector>
 
 #include "sim_robot.h"
 #include "sim_starts.h"
@@ -50,6 +53,33 @@ TEST(SimRobot, RenderModeCountsNoMisdetectionsOnAPlainScene) {
   for (int i = 0; i < 5; ++i) robot.execute(*parse_action_label("FS"));
   EXPECT_GT(robot.stats().frames, 5u);
   EXPECT_LE(double(robot.stats().misdetected) / double(robot.stats().frames), 0.05);
+}
+
+// Plays `actions` from where the robot is; returns every result's state, primitives and outcome.
+std::vector<int> play(SimRobot& robot, const std::vector<const char*>& actions) {
+  std::vector<int> out;
+  for (const char* a : actions) {
+    const ActionResult r = robot.execute(*parse_action_label(a));
+    out.insert(out.end(), {r.state, int(r.primitives), int(r.outcome)});
+  }
+  return out;
+}
+
+TEST(SimRobot, ASnapshotResumesTheEpisodeExactlyInAnotherRobot) {
+  SimRobotConfig cfg;
+  cfg.noise = 0.3;  // the noise stream is part of the snapshot
+  const std::vector<const char*> before{"FB", "FF", "FS", "FF"}, after{"BF", "FF", "FF", "SF", "FF", "BB"};
+  SimRobot a(cfg), b(cfg);
+  a.begin_episode(at(60, 90, 45, 100, 130), 7);
+  play(a, before);
+  const SimRobot::Snapshot snap = a.snapshot();
+  const std::vector<int> first = play(a, after);
+  b.begin_episode(at(150, 40, 180, 30, 30), 99);  // another episode, elsewhere
+  play(b, {"FF", "BF"});
+  b.restore(snap);
+  EXPECT_EQ(play(b, after), first);
+  EXPECT_EQ(b.world().primitives(), a.world().primitives());
+  EXPECT_EQ(b.world().ball_x(), a.world().ball_x());
 }
 
 }  // namespace vbrl
