@@ -1,7 +1,8 @@
 // test_policy_search.cpp: the policy search (report/policy_search.h) and qrefine, its tool:
 // a search raises the goals of a table on its training starts and says so truly, is the same
 // for the same seed on any number of threads, changes only the greedy actions it kept, decides
-// with resumed replays as with replays from the start, stops at its work budget, refuses
+// with resumed replays as with replays from the start (never resuming at a last report),
+// stops at its work budget, refuses
 // bad tables; qrefine writes a new store with the searched table and the old checkpoint's
 // rest, and refuses a damaged input, an input without evaluation rules and an existing output.
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include "policy_search.h"
 #include "preset.h"
 #include "process.h"
+#include "spec_evaluation.h"
 #include "store.h"
 
 namespace vbrl {
@@ -104,6 +106,14 @@ TEST(PolicySearch, ResumedReplaysDecideAsReplaysFromTheStart) {
   EXPECT_EQ(a.accepted, b.accepted);
   EXPECT_EQ(a.goals_after, b.goals_after);
   EXPECT_LT(a.primitives, b.primitives);  // what resuming saves
+}
+
+TEST(PolicySearch, AnEpisodeCannotBeResumedAtItsLastReport) {
+  Learner learner(beyond_rules());
+  SimRobot robot(SimRobotConfig{});
+  StateMsg last = state_report("eval", 1, 5, 0, learner.config().states, 1);
+  last.terminated = true;  // its outcome (goal, ball out or robot out) is not in the report
+  EXPECT_THROW(finish_greedy(learner, robot, last, [](const StateMsg&) {}), std::invalid_argument);
 }
 
 TEST(PolicySearch, AWorkBudgetStopsTheTriesAndIsTheSameOnAnyNumberOfThreads) {
