@@ -2,9 +2,9 @@
 // a search raises the goals of a table on its training starts and says so truly, is the same
 // for the same seed on any number of threads, changes only the greedy actions it kept, decides
 // with resumed replays as with replays from the start (never resuming at a last report),
-// stops at its work budget, refuses
-// bad tables; qrefine writes a new store with the searched table and the old checkpoint's
-// rest, and refuses a damaged input, an input without evaluation rules and an existing output.
+// stops at its work budget, refuses bad tables; qrefine writes a new store with the searched
+// table and the old checkpoint's rest, and refuses a damaged input, an input without
+// evaluation rules and an existing output.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
