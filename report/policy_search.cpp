@@ -37,7 +37,7 @@ struct ResumePoint {
 };
 
 // A state an episode saw, at the first report of it; the first report of the episode has no
-// point (a replay from there plays the episode again).
+// point (a replay from there plays the episode again), nor has one the learner kept no record for.
 struct Visit {
   int state;
   std::optional<ResumePoint> point;
@@ -80,8 +80,9 @@ class VisitRecorder {
   void operator()(const StateMsg& m) {
     if (seen_[m.state]) return;
     seen_[m.state] = 1;
-    std::optional<ResumePoint> point;
-    if (m.seq > 0) point = ResumePoint{m, robot_.snapshot(), *learner_.agent_record(m.agent_id)};
+    std::optional<ResumePoint> point;  // none: a replay from here plays the episode again
+    const AgentRecord* record = m.seq > 0 ? learner_.agent_record(m.agent_id) : nullptr;
+    if (record) point = ResumePoint{m, robot_.snapshot(), *record};
     out_.push_back({int(m.state), std::move(point)});
   }
 

@@ -75,8 +75,8 @@ class SimRobot {
 
   // Everything an episode's future depends on: the world, both vision memories, the noise
   // stream (only with noise: without, it is never drawn, and it is most of the size) and the
-  // current state. A replay restores one to resume an episode part-way
-  // (report/policy_search.cpp); stats and the tracer are not part of it.
+  // current state. A replay restores one, into a robot of the same config, to resume an
+  // episode part-way (report/policy_search.cpp); stats and the tracer are not part of it.
   struct Snapshot {
     SimWorld world;
     Discretiser discretiser, truth_discretiser;
