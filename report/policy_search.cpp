@@ -153,21 +153,24 @@ class Replayer {
       robots_.emplace_back(robot);
     }
   }
-  std::size_t threads() const { return learners_.size(); }
+  // The table every later play and replay answers with, copied once into each thread's learner.
+  void load(const QValues& q) {
+    for (Learner& l : learners_) l.replace_table(q);
+  }
 
   // Episodes of all starts from the beginning; out[j] is start j's.
-  std::vector<Episode> play_all(const QValues& q, const std::vector<StartConfig>& starts) {
+  std::vector<Episode> play_all(const std::vector<StartConfig>& starts) {
     std::vector<Episode> out(starts.size());
     std::vector<std::size_t> order(starts.size());
     std::iota(order.begin(), order.end(), 0);
-    on_threads(q, order, [&](Learner& l, SimRobot& r, std::size_t j) { out[j] = play(l, r, starts[j], int(j)); });
+    on_threads(order, [&](Learner& l, SimRobot& r, std::size_t j) { out[j] = play(l, r, starts[j], int(j)); });
     return out;
   }
-  // Replays of episodes `which` after a change of q in state s; out[k] is which[k]'s.
-  std::vector<Replay> replay_all(const QValues& q, const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
+  // Replays of episodes `which` after a change of the loaded table in state s; out[k] is which[k]'s.
+  std::vector<Replay> replay_all(const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
                                  const std::vector<int>& which, int s) {
     std::vector<Replay> out(which.size());
-    on_threads(q, longest_first(episodes, which), [&](Learner& l, SimRobot& r, std::size_t k) {
+    on_threads(longest_first(episodes, which), [&](Learner& l, SimRobot& r, std::size_t k) {
       out[k] = replay(l, r, starts[which[k]], which[k], episodes[which[k]], s, resume_);
     });
     return out;
@@ -189,12 +192,11 @@ class Replayer {
   // job writes only its own output, so the outputs do not depend on which thread ran it. The
   // first exception a job throws is rethrown here, after every thread has stopped.
   template <class Job>
-  void on_threads(const QValues& q, const std::vector<std::size_t>& order, Job job) {
+  void on_threads(const std::vector<std::size_t>& order, Job job) {
     std::atomic<std::size_t> next{0};
     std::vector<std::exception_ptr> failure(learners_.size());
     auto work = [&](std::size_t t) {
       try {
-        learners_[t].replace_table(q);
         for (std::size_t i = next++; i < order.size(); i = next++) job(learners_[t], robots_[t], order[i]);
       } catch (...) {
         failure[t] = std::current_exception();
@@ -262,12 +264,12 @@ std::optional<Candidate> draw_candidate(const QValues& q, const std::vector<Epis
 // Replays episodes `which` after a change in state s, in order and `chunk` at a time, until
 // stop(the replays so far) is true; returns those replays (out[k] is which[k]'s).
 template <class Stop>
-std::vector<Replay> replay_until(const QValues& q, const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
+std::vector<Replay> replay_until(const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
                                  const std::vector<int>& which, int s, Replayer& replayer, std::size_t chunk, Stop stop) {
   std::vector<Replay> out;
   for (std::size_t k = 0; k < which.size() && !stop(out); k += chunk) {
     const std::vector<int> part(which.begin() + k, which.begin() + std::min(which.size(), k + chunk));
-    for (Replay& r : replayer.replay_all(q, starts, episodes, part, s)) out.push_back(std::move(r));
+    for (Replay& r : replayer.replay_all(starts, episodes, part, s)) out.push_back(std::move(r));
   }
   return out;
 }
@@ -286,14 +288,15 @@ bool keep_if_better(QValues& q, const Candidate& c, std::vector<Episode>& episod
   std::vector<int> failed, scored;
   for (std::size_t j = 0; j < episodes.size(); ++j)
     if (episodes[j].visits_state(c.state)) (episodes[j].goal ? scored : failed).push_back(int(j));
-  std::vector<Replay> now_failed = replayer.replay_all(q, starts, episodes, failed, c.state);
+  replayer.load(q);
+  std::vector<Replay> now_failed = replayer.replay_all(starts, episodes, failed, c.state);
   const int gains = count_goals(now_failed);
   std::vector<Replay> now_scored;
   if (gains > 0) {
     const auto losses_reach_gains = [&](const std::vector<Replay>& so_far) {
       return int(so_far.size()) - count_goals(so_far) >= gains;
     };
-    now_scored = replay_until(q, starts, episodes, scored, c.state, replayer, kScoredChunk, losses_reach_gains);
+    now_scored = replay_until(starts, episodes, scored, c.state, replayer, kScoredChunk, losses_reach_gains);
   }
   primitives += count_primitives(now_failed) + count_primitives(now_scored);
   if (gains == 0 || int(now_scored.size()) - count_goals(now_scored) >= gains) {
@@ -313,7 +316,8 @@ PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfi
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<StartConfig> starts = training_starts(config.starts, config.seed);
   Replayer replayer(rules, robot, config.threads, config.resume);
-  std::vector<Episode> episodes = replayer.play_all(learned, starts);
+  replayer.load(learned);
+  std::vector<Episode> episodes = replayer.play_all(starts);
 
   PolicySearchResult result{learned, 0, 0, int(starts.size()), count_goals(episodes), 0, count_primitives(episodes), 0};
   std::mt19937_64 draw(config.seed ^ kDrawStream);
