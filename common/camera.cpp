@@ -7,9 +7,19 @@
 
 namespace vbrl {
 
+// Every frame builds a CameraView, and a robot's camera config does not change: the last
+// config's focal length is kept (per thread) so the tangent is taken once, not per frame.
 double focal_length_px(const CameraConfig& config) {
-  const double half_fov_rad = 0.5 * config.hfov_deg * std::numbers::pi / 180.0;
-  return 0.5 * config.image_width_px / std::tan(half_fov_rad);
+  thread_local double last_hfov_deg = -1.0;
+  thread_local int last_width_px = -1;
+  thread_local double last_focal_px = 0.0;
+  if (config.hfov_deg != last_hfov_deg || config.image_width_px != last_width_px) {
+    const double half_fov_rad = 0.5 * config.hfov_deg * std::numbers::pi / 180.0;
+    last_focal_px = 0.5 * config.image_width_px / std::tan(half_fov_rad);
+    last_hfov_deg = config.hfov_deg;
+    last_width_px = config.image_width_px;
+  }
+  return last_focal_px;
 }
 
 // The heading h turns the forward axis to (cos h, sin h, 0); the image's right is the heading

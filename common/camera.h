@@ -57,6 +57,7 @@ class CameraView {
   // plane (Z > kNearPlaneDepth); the hot path of scene_projection.
   Eigen::Vector2d project_in_front(const Eigen::Vector3d& camera_point) const;
   const CameraConfig& config() const { return config_; }
+  double focal_px() const { return focal_px_; }
   const Eigen::Vector3d& centre() const { return centre_; }  // optical centre, field frame
 
  private:

@@ -51,12 +51,29 @@ ConvexPolygon clip_half_plane(const ConvexPolygon& poly, const Eigen::Vector2d& 
   return out;
 }
 
+// A side the polygon lies wholly inside would be copied unchanged by its clip: skipped.
 ConvexPolygon clip_to_strip(const ConvexPolygon& poly, double x_min, double x_max) {
+  if (poly.size() == 0) return poly;
+  const bool left_inside = min_x(poly) >= x_min;
+  const bool right_inside = max_x(poly) <= x_max;
+  if (left_inside && right_inside) return poly;
+  if (left_inside) return clip_half_plane(poly, {1.0, 0.0}, x_max);
+  if (right_inside) return clip_half_plane(poly, {-1.0, 0.0}, -x_min);
   return clip_half_plane(clip_half_plane(poly, {-1.0, 0.0}, -x_min), {1.0, 0.0}, x_max);
 }
 
+// A polygon wholly inside the rectangle comes out of the four clips unchanged, and one wholly
+// beyond an edge comes out empty, so its bounding box settles both without clipping.
 ConvexPolygon clip_to_rectangle(const ConvexPolygon& poly, double x_min, double y_min,
                                 double x_max, double y_max) {
+  if (poly.size() == 0) return poly;
+  Eigen::Vector2d low = poly[0], high = poly[0];
+  for (int i = 1; i < poly.size(); ++i) {
+    low = low.cwiseMin(poly[i]);
+    high = high.cwiseMax(poly[i]);
+  }
+  if (low.x() >= x_min && high.x() <= x_max && low.y() >= y_min && high.y() <= y_max) return poly;
+  if (high.x() < x_min || low.x() > x_max || high.y() < y_min || low.y() > y_max) return {};
   const ConvexPolygon strip = clip_to_strip(poly, x_min, x_max);
   return clip_half_plane(clip_half_plane(strip, {0.0, -1.0}, -y_min), {0.0, 1.0}, y_max);
 }
@@ -66,6 +83,7 @@ ConvexPolygon clip_to_rectangle(const ConvexPolygon& poly, double x_min, double 
 // with negative signed area has its interior to the right: flip n.
 ConvexPolygon intersect(const ConvexPolygon& subject, const ConvexPolygon& clipper) {
   if (subject.empty() || clipper.empty()) return {};
+  if (max_x(subject) < min_x(clipper) || max_x(clipper) < min_x(subject)) return {};  // apart
   const double orientation = twice_signed_area(clipper) >= 0.0 ? 1.0 : -1.0;
   ConvexPolygon out = subject;
   for (int i = 0, n = clipper.size(); i < n && !out.empty(); ++i) {
@@ -122,14 +140,22 @@ double max_x(const ConvexPolygon& poly) {
   return x;
 }
 
-// Inside a convex polygon means on the interior side of every edge (see intersect()).
 bool contains(const ConvexPolygon& poly, const Eigen::Vector2d& p, double tolerance) {
-  if (poly.empty()) return false;
-  const double orientation = twice_signed_area(poly) >= 0.0 ? 1.0 : -1.0;
-  for (int i = 0, n = poly.size(); i < n; ++i) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d e = poly[(i + 1) % n] - a;
-    if (orientation * cross(e, p - a) < -tolerance * e.norm()) return false;
+  return ConvexContainment(poly)(p, tolerance);
+}
+
+ConvexContainment::ConvexContainment(const ConvexPolygon& poly)
+    : poly_(poly), orientation_(twice_signed_area(poly) >= 0.0 ? 1.0 : -1.0) {}
+
+// Inside a convex polygon means on the interior side of every edge (see intersect()), within
+// tolerance times the edge's length; the length is only needed for a point on the outside.
+bool ConvexContainment::operator()(const Eigen::Vector2d& p, double tolerance) const {
+  if (poly_.empty()) return false;
+  for (int i = 0, n = poly_.size(); i < n; ++i) {
+    const Eigen::Vector2d& a = poly_[i];
+    const Eigen::Vector2d e = poly_[(i + 1) % n] - a;
+    const double side = orientation_ * cross(e, p - a);
+    if (side < 0.0 && side < -tolerance * e.norm()) return false;
   }
   return true;
 }

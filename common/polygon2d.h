@@ -25,6 +25,16 @@ class ConvexPolygon {
  public:
   static ConvexPolygon rectangle(double x_min, double y_min, double x_max, double y_max);
 
+  ConvexPolygon() = default;
+  // Copies move only the vertices in use, not the whole fixed array (the geometric camera
+  // copies polygons on every frame).
+  ConvexPolygon(const ConvexPolygon& o) : size_(o.size_) { copy_vertices(o); }
+  ConvexPolygon& operator=(const ConvexPolygon& o) {
+    size_ = o.size_;
+    copy_vertices(o);
+    return *this;
+  }
+
   void push(const Eigen::Vector2d& p) {
     assert(size_ < kMaxPolygonVertices);
     vertices_[size_++] = p;
@@ -35,6 +45,10 @@ class ConvexPolygon {
   const Eigen::Vector2d& operator[](int i) const { return vertices_[i]; }
 
  private:
+  void copy_vertices(const ConvexPolygon& o) {
+    for (int i = 0; i < size_; ++i) vertices_[i] = o.vertices_[i];
+  }
+
   std::array<Eigen::Vector2d, kMaxPolygonVertices> vertices_;
   int size_ = 0;
 };
@@ -75,6 +89,18 @@ double max_x(const ConvexPolygon& poly);
 
 // Inside or on the boundary, within tolerance (pixels).
 bool contains(const ConvexPolygon& poly, const Eigen::Vector2d& p, double tolerance = 1e-9);
+
+// contains() for many points of one polygon: its orientation is found once, not per point.
+// Holds a reference: poly must outlive it.
+class ConvexContainment {
+ public:
+  explicit ConvexContainment(const ConvexPolygon& poly);
+  bool operator()(const Eigen::Vector2d& p, double tolerance = 1e-9) const;
+
+ private:
+  const ConvexPolygon& poly_;
+  double orientation_;  // +1 or -1, the sign of the signed area
+};
 
 // The interval [y_low, y_high] where the vertical line at x crosses the polygon; nullopt
 // when it misses.

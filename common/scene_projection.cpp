@@ -28,7 +28,9 @@ struct CameraPolygon {
 // clipped polygon is convex and wholly in front of the camera, so its image is convex.
 ConvexPolygon clip_and_project(const CameraView& view, const CameraPolygon& poly) {
   CameraPolygon front;
-  for (int i = 0; i < poly.size; ++i) {
+  bool all_in_front = true;  // then the clip would copy poly unchanged
+  for (int i = 0; i < poly.size && all_in_front; ++i) all_in_front = poly.v[i].z() >= kNearPlaneDepth;
+  for (int i = 0; i < poly.size && !all_in_front; ++i) {
     const Eigen::Vector3d& prev = poly.v[(i + poly.size - 1) % poly.size];
     const Eigen::Vector3d& cur = poly.v[i];
     const double d_prev = kNearPlaneDepth - prev.z();  // inside when <= 0
@@ -40,8 +42,9 @@ ConvexPolygon clip_and_project(const CameraView& view, const CameraPolygon& poly
     }
     if (d_cur <= 0.0) front.push(cur);
   }
+  const CameraPolygon& kept = all_in_front ? poly : front;
   ConvexPolygon image;
-  for (int i = 0; i < front.size; ++i) image.push(view.project_in_front(front.v[i]));
+  for (int i = 0; i < kept.size; ++i) image.push(view.project_in_front(kept.v[i]));
   const CameraConfig& c = view.config();
   return clip_to_rectangle(image, 0.0, 0.0, c.image_width_px, c.image_height_px);
 }
@@ -67,6 +70,25 @@ const std::array<Eigen::Vector2d, kBallSilhouetteVertices>& rim_angles() {
   return table;
 }
 
+// Whether the whole sphere (centre c in the camera frame, radius r) lies beyond one plane of
+// the view frustum: the near plane, or a plane through the optical centre and an image edge.
+// Beyond the right one, f X > (W/2) Z, so u = W/2 + f X / Z > W; likewise for the others.
+// Every rim point is then clipped away or projects outside the image: nothing is seen. The
+// margin (field units) keeps rounding in the rim points from mattering.
+bool sphere_out_of_view(const CameraView& view, const Eigen::Vector3d& c, double r) {
+  constexpr double kMargin = 1e-6;
+  if (c.z() + r + kMargin < kNearPlaneDepth) return true;
+  const double f = view.focal_px();
+  const double half_w = 0.5 * view.config().image_width_px;
+  const double half_h = 0.5 * view.config().image_height_px;
+  // c lies beyond the plane f t = half Z (t = X or Y; normal (f, -half) / |(f, half)|) by
+  // more than the radius.
+  auto beyond = [&](double t, double half, double norm) { return f * t - half * c.z() > (r + kMargin) * norm; };
+  const double norm_w = std::hypot(f, half_w), norm_h = std::hypot(f, half_h);
+  return beyond(c.x(), half_w, norm_w) || beyond(-c.x(), half_w, norm_w) || beyond(c.y(), half_h, norm_h) ||
+         beyond(-c.y(), half_h, norm_h);
+}
+
 }  // namespace
 
 ConvexPolygon project_ball(const CameraView& view, double ball_x, double ball_y) {
@@ -77,6 +99,7 @@ ConvexPolygon project_ball(const CameraView& view, double ball_x, double ball_y)
   if (d <= r) {
     return ConvexPolygon::rectangle(0.0, 0.0, config.image_width_px, config.image_height_px);
   }
+  if (sphere_out_of_view(view, c, r)) return {};
   const Eigen::Vector3d dir = c / d;
   const Eigen::Vector3d circle_centre = c - (r * r / d) * dir;
   const double circle_radius = r * std::sqrt(d * d - r * r) / d;

@@ -12,9 +12,9 @@ constexpr int kBisectionSteps = 30;
 
 // Whether the ball polygon hides the goal's whole column at x (the column is an interval,
 // the ball convex: both end points inside suffice).
-bool column_hidden(const ConvexPolygon& goal, const ConvexPolygon& ball, double x) {
+bool column_hidden(const ConvexPolygon& goal, const ConvexContainment& in_ball, double x) {
   const auto slice = vertical_slice(goal, x);
-  return slice && contains(ball, {x, slice->y_low}) && contains(ball, {x, slice->y_high});
+  return slice && in_ball({x, slice->y_low}) && in_ball({x, slice->y_high});
 }
 
 // Where the visible part of the goal begins when walking from x_from (a goal end) towards
@@ -22,12 +22,13 @@ bool column_hidden(const ConvexPolygon& goal, const ConvexPolygon& ball, double 
 // with straight top and bottom edges), so bisection finds where it ends.
 double first_visible_column(const ConvexPolygon& goal, const ConvexPolygon& ball,
                             double x_from, double x_to) {
-  if (!column_hidden(goal, ball, x_from)) return x_from;
+  const ConvexContainment in_ball(ball);
+  if (!column_hidden(goal, in_ball, x_from)) return x_from;
   double hidden = x_from;
   double visible = x_to;
   for (int i = 0; i < kBisectionSteps; ++i) {
     const double mid = 0.5 * (hidden + visible);
-    (column_hidden(goal, ball, mid) ? hidden : visible) = mid;
+    (column_hidden(goal, in_ball, mid) ? hidden : visible) = mid;
   }
   return visible;
 }

@@ -58,15 +58,24 @@ void SimWorld::move_robot(double v_left, double v_right, double dt) {
   const double v = (v_left + v_right) / 2.0;
   const double omega = (v_right - v_left) / field::kRobotWidth;  // rad / s
   const double theta = robot_.heading_deg / kDegPerRad;
+  const HeadingTrig& now = heading_trig();
   if (std::abs(omega) < 1e-9) {
-    robot_.x += v * std::cos(theta) * dt;
-    robot_.y += v * std::sin(theta) * dt;
+    robot_.x += v * now.cos * dt;
+    robot_.y += v * now.sin * dt;
   } else {
     const double radius = v / omega;
-    robot_.x += radius * (std::sin(theta + omega * dt) - std::sin(theta));
-    robot_.y -= radius * (std::cos(theta + omega * dt) - std::cos(theta));
+    robot_.x += radius * (std::sin(theta + omega * dt) - now.sin);
+    robot_.y -= radius * (std::cos(theta + omega * dt) - now.cos);
   }
   robot_.heading_deg = std::fmod(robot_.heading_deg + omega * dt * kDegPerRad + 360.0, 360.0);
+}
+
+const SimWorld::HeadingTrig& SimWorld::heading_trig() {
+  if (heading_trig_.heading_deg != robot_.heading_deg) {
+    const double theta = robot_.heading_deg / kDegPerRad;
+    heading_trig_ = {robot_.heading_deg, std::cos(theta), std::sin(theta)};
+  }
+  return heading_trig_;
 }
 
 // Viscous friction dv/dt = -k v, integrated exactly over dt: v <- v exp(-k dt).
@@ -84,13 +93,14 @@ void SimWorld::move_ball(double dt) {
 // the robot surface, whose velocity at p is v_p = v + omega x (p - centre), its normal
 // relative speed is reversed and scaled by e: (v_b - v_p).n <- -e (v_b - v_p).n.
 void SimWorld::collide(double v_forward, double omega) {
-  const double theta = robot_.heading_deg / kDegPerRad;
-  const double c = std::cos(theta), s = std::sin(theta);
+  const double c = heading_trig().cos, s = heading_trig().sin;
   const double dx = ball_x_ - robot_.x, dy = ball_y_ - robot_.y;
   const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // ball in robot frame
   const double hx = field::kRobotLength / 2.0, hy = field::kRobotWidth / 2.0;
   double px = std::clamp(bx, -hx, hx), py = std::clamp(by, -hy, hy);
   double nx = bx - px, ny = by - py;
+  // hypot(nx, ny) >= max(|nx|, |ny|): a ball that far off in either axis does not touch.
+  if (std::abs(nx) >= field::kBallRadius || std::abs(ny) >= field::kBallRadius) return;
   double dist = std::hypot(nx, ny);
   if (dist >= field::kBallRadius) return;
   if (dist < 1e-9) {  // centre inside the body: leave through the nearest face

@@ -59,8 +59,17 @@ class SimWorld {
   void move_ball(double dt);
   void collide(double v_forward, double omega_rad_s);
   Outcome judge(double prev_ball_x, double prev_ball_y) const;
+  // cos and sin of the robot's heading (radians of heading_deg). collide() and the next
+  // substep's move_robot() see the same heading, so the pair is kept for the heading it
+  // was taken of.
+  struct HeadingTrig {
+    double heading_deg = -1.0;  // none yet: headings are in [0, 360)
+    double cos = 1.0, sin = 0.0;
+  };
+  const HeadingTrig& heading_trig();
 
   PhysicsConfig config_;
+  HeadingTrig heading_trig_;
   RobotPose robot_;
   double ball_x_ = 0, ball_y_ = 0;    // field units
   double ball_vx_ = 0, ball_vy_ = 0;  // field units / s
