@@ -45,6 +45,7 @@ esac
 # ---- configuration: everything below is written into RESULTS.md -------------------------------
 D_LIST="0 0.3 0.6 1"
 ROBOTS=4            # simulated robots per sim_agent process (learning and evaluation)
+BUDGET_ROBOTS=32    # exp. 7: robots of its one learning sim_agent process, as in deploy/train.sh
 EVAL_SEED=2026      # SPEC evaluation starts
 GAMMAS="0.6 0.8 0.999"
 if [[ $mode == full ]]; then
@@ -62,6 +63,7 @@ if [[ $mode == full ]]; then
   SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
   SEARCH_TRIES=600                           # exp. 7 and 12: the policy search's candidate changes
+  SEARCH_STARTS=600                          # ... and its training starts N at d = 1
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -77,6 +79,7 @@ else
   SEEDS10="1 2" EPISODES10=3000 STARTS10=100
   EXPERT_EPISODES=4000
   SEARCH_TRIES=150
+  SEARCH_STARTS=150
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
 LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
@@ -150,7 +153,7 @@ stop_server() {
 run_agent() {
   local out=$1
   shift
-  "$bin/sim_agent" --domain "$domain" --count "$ROBOTS" --json "$@" >"$out" 2>&1 &
+  "$bin/sim_agent" --domain "$domain" --count "${AGENT_COUNT:-$ROBOTS}" --json "$@" >"$out" 2>&1 &
   agent_pid=$!
   if ! wait "$agent_pid"; then
     agent_pid=""
@@ -376,7 +379,7 @@ if ((have_presets)); then
     start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset "$preset"
     trained=0 train_s=0
     for target in $BUDGET_CHECKPOINTS; do
-      train_to "$dir" "$target" "${seeds[0]}"
+      AGENT_COUNT=$BUDGET_ROBOTS train_to "$dir" "$target" "${seeds[0]}"
       evaluate_outcomes "$preset,${seeds[0]},$trained,$train_s" "$dir/eval-$target" >>"$exp7_csv"
       log "exp 7: $preset: $trained episodes, training $train_s s, d=1 success $(json_num success_rate "$dir/eval-$target-d1.json")"
     done
@@ -384,7 +387,7 @@ if ((have_presets)); then
     # The last table, searched (qrefine; section 12) and evaluated through a server resumed
     # from the searched store; its training time adds the search's.
     "$bin/qrefine" --store "$dir/store.sqlite" --out "$dir/store-searched.sqlite" --tries "$SEARCH_TRIES" \
-      --seed "${seeds[0]}" --json >"$dir/qrefine.json"
+      --starts "$SEARCH_STARTS" --seed "${seeds[0]}" --json >"$dir/qrefine.json"
     train_s=$(awk -v a="$train_s" -v b="$(json_num search_s "$dir/qrefine.json")" 'BEGIN { printf "%.3f", a + b }')
     start_server "$dir/store-searched.sqlite" "$dir/qserver-searched.log" --seed "${seeds[0]}" --preset "$preset"
     evaluate_outcomes "$preset + search,${seeds[0]},$trained,$train_s" "$dir/eval-searched" >>"$exp7_csv"
@@ -517,7 +520,7 @@ for preset in "${EXP10_PRESETS[@]}"; do
   for seed in $SEEDS10; do
     name=${preset%%:*} states=${preset#*:} f=$run/exp12/$preset-$seed.json
     "$bin/learn_in_process" --states "$states" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
-      --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-threads 2 >"$f"
+      --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-starts "$SEARCH_STARTS" --search-threads 2 >"$f"
     for d in $D_LIST; do
       echo "$name,$states,$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(json_at_d learned_success "$d" "$f"),$(json_at_d success "$d" "$f")"
     done >>"$exp12_csv"
@@ -665,7 +668,8 @@ cp "$figures"/*.png docs/figures/
   echo "## How it was measured"
   echo
   echo "- Mode: **$mode**. Seeds (qserver \`--seed\`): ${seeds[*]}. Learning with $ROBOTS simulated robots in one"
-  echo "  \`sim_agent\` process (geometric vision), one \`qserver\` at a time on a loopback-only DDS domain ($domain_base..)."
+  echo "  \`sim_agent\` process (experiment 7: $BUDGET_ROBOTS, as the main job), geometric vision, one \`qserver\` at a time"
+  echo "  on a loopback-only DDS domain ($domain_base..)."
   echo "- Success rate: SPEC protocol, greedy (\`sim_agent --eval\`), starts drawn with \`--seed $EVAL_SEED\` at"
   echo "  \`--difficulty\` d, goals / episodes. $EVAL_N starts per d at intermediate checkpoints, $FINAL_EVAL_N at the last checkpoint"
   echo "  of experiment 1 and for the final numbers of experiment 5, unless a table says otherwise."
@@ -852,12 +856,13 @@ cp "$figures"/*.png docs/figures/
   echo "## 7. Beyond the paper: the two tracks with a longer training budget"
   echo
   if ((have_presets)); then
-    echo "Presets $BUDGET_PRESETS, seed ${seeds[0]}, trained to $BUDGET_CHECKPOINTS learning episodes on one server each;"
+    echo "Presets $BUDGET_PRESETS, seed ${seeds[0]}, trained by $BUDGET_ROBOTS robots in one \`sim_agent\` (as in the main job) to"
+    echo "$BUDGET_CHECKPOINTS learning episodes on one server each;"
     echo "greedy success ($FINAL_EVAL_N starts per d) after each. Targets (issue 3): same 319 states (\`beyond\`):"
     echo "95% at d = 0, 70% at d = 0.3, 30% at d = 1; richer states (\`rich\`): 70% at d = 1; each within 2 minutes"
     echo "of training wall time. The outcome columns count the d = 1 evaluation's episodes that ended with the"
     echo "ball out, the robot out, or the 60 s limit. Rows \"+ search\": the last table after the policy search"
-    echo "(\`qrefine --tries $SEARCH_TRIES --seed ${seeds[0]}\`, section 12), evaluated through a qserver resumed from the"
+    echo "(\`qrefine --tries $SEARCH_TRIES --starts $SEARCH_STARTS --seed ${seeds[0]}\`, section 12), evaluated through a qserver resumed from the"
     echo "searched store; their training time is the Q-learning's plus the search's."
     echo
     echo "| preset | learning episodes | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 | d = 1: ball out / robot out / 60 s |"
@@ -979,10 +984,10 @@ cp "$figures"/*.png docs/figures/
   echo "A second stage of learning (report/policy_search.h): from the learned table, $SEARCH_TRIES times, a state"
   echo "visited by a failed episode gets another greedy action, and the change is kept only if the"
   echo "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and"
-  echo "N at d = 0, 0.3, 0.6, 1, N = 300, not the evaluation's starts); only the episodes that visited the"
+  echo "N at d = 0, 0.3, 0.6, 1, N = $SEARCH_STARTS, not the evaluation's starts); only the episodes that visited the"
   echo "state are replayed. The same presets, seeds (\`$SEEDS10\`), learning ($EPISODES10 episodes) and SPEC"
   echo "evaluation ($STARTS10 starts per d from seed $EVAL_SEED, loop rule at the preset's 0.9) as section 10:"
-  echo "\`build/bin/learn_in_process --states S --seed N --search-tries $SEARCH_TRIES --search-threads 2\`."
+  echo "\`build/bin/learn_in_process --states S --seed N --search-tries $SEARCH_TRIES --search-starts $SEARCH_STARTS --search-threads 2\`."
   echo "Mean (min-max) over the seeds; times are wall seconds on this machine, the search on both cores."
   echo
   echo "| preset | states | table | d = 0 | d = 0.3 | d = 0.6 | d = 1 | training s |"

@@ -7,10 +7,11 @@
 # the run lands in runs/train-<time>/.
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
-# VBRL_PROCS x VBRL_ROBOTS simulated robots (default 2 x 4), VBRL_EPISODES (learning
-# episodes per process, default 7500), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
+# VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
+# episodes in all, shared between the processes, default 15000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
 # (geometric or render, default geometric for learning; evaluation uses the same),
-# VBRL_SEARCH_TRIES (the policy search's candidate changes, default 600; 0 skips the search).
+# VBRL_SEARCH_TRIES (the policy search's candidate changes, default 600; 0 skips the search),
+# VBRL_SEARCH_STARTS (its training starts at d = 1, default 600; see report/policy_search.h).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
@@ -18,12 +19,13 @@ deploy/setup.sh qserver sim_agent qctl learning_curve qrefine
 
 domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}
-procs=${VBRL_PROCS:-2}
-robots=${VBRL_ROBOTS:-4}
-episodes=${VBRL_EPISODES:-7500}
+procs=${VBRL_PROCS:-1}
+robots=${VBRL_ROBOTS:-32}
+episodes=$(( ${VBRL_EPISODES:-15000} / procs ))  # per process
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 search_tries=${VBRL_SEARCH_TRIES:-600}
+search_starts=${VBRL_SEARCH_STARTS:-600}
 run=runs/train-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$run"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
@@ -48,7 +50,7 @@ if ((search_tries > 0)); then
   # starts of its own; the server then answers with the searched table.
   build/bin/qctl --domain "$domain" save --path "$run/learned.sqlite" >/dev/null
   search_line=$(build/bin/qrefine --store "$run/learned.sqlite" --out "$run/refined.sqlite" --tries "$search_tries" \
-    --seed "$seed" | tee "$run/qrefine.log")
+    --starts "$search_starts" --seed "$seed" | tee "$run/qrefine.log")
   build/bin/qctl --domain "$domain" load "$run/refined.sqlite" >/dev/null
   echo "vbrl: policy search: ${search_line#qrefine: }"
 fi

@@ -41,11 +41,11 @@ namespace vbrl {
 
 struct PolicySearchConfig {
   int tries = 600;          // candidate changes, each replaying the episodes it can change
-  int starts = 300;         // training starts at d = 1 (and N / 6, N / 3, N / 3 at d = 0, 0.3, 0.6)
+  int starts = 600;         // training starts at d = 1 (and N / 6, N / 3, N / 3 at d = 0, 0.3, 0.6)
   std::uint64_t seed = 1;   // training starts and candidate draws
   int threads = 2;          // replays run on this many threads
   // Work budget: no new try once the plays and replays have simulated this many primitives
-  // (0: none). Deterministic, unlike a time limit; about 2.4 million a second on two threads here.
+  // (0: none). Deterministic, unlike a time limit; about 2 million a second on two threads here.
   std::int64_t max_primitives = 0;
   // false: every replay plays its episode again from the start. Slower; the reference that
   // resumed replays must agree with (tests/test_policy_search.cpp).
