@@ -30,7 +30,7 @@ run=runs/train-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$run"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
 
-echo "vbrl: training $((procs * robots)) simulated robots ($procs processes x $robots), $((procs * episodes)) learning episodes, vision $vision, seed $seed, DDS domain $domain"
+echo "vbrl: training $((procs * robots)) simulated robots ($robots in each of $procs sim_agent process(es)), $((procs * episodes)) learning episodes, vision $vision, seed $seed, DDS domain $domain"
 build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
 server_pid=$!
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT

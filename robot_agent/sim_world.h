@@ -6,6 +6,8 @@
 // speeds in field units per second, headings in degrees (0 = +x, counter-clockwise).
 #pragma once
 
+#include <limits>
+
 #include "action_space.h"
 #include "pose.h"
 #include "start_sampler.h"
@@ -63,7 +65,7 @@ class SimWorld {
   // substep's move_robot() see the same heading, so the pair is kept for the heading it
   // was taken of.
   struct HeadingTrig {
-    double heading_deg = -1.0;  // none yet: headings are in [0, 360)
+    double heading_deg = std::numeric_limits<double>::quiet_NaN();  // none yet: equal to no heading
     double cos = 1.0, sin = 0.0;
   };
   const HeadingTrig& heading_trig();

@@ -1,6 +1,7 @@
 // test_polygon2d.cpp: convex clipping, area, centroid and strips against hand computations.
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,29 @@ TEST(Polygon2d, CircleApproximation) {
   EXPECT_NEAR(centroid(c).x(), 10.0, 1e-9);
   EXPECT_NEAR(min_x(c), 5.0, 1e-12);
   EXPECT_NEAR(max_x(c), 15.0, 1e-12);
+}
+
+// clip_to_strip and clip_to_rectangle skip the clips a polygon's bounding box settles; they
+// must give exactly what clipping by every side gives.
+TEST(Polygon2d, SkippedClipsGiveTheVerticesOfEveryClip) {
+  auto every_side = [](const ConvexPolygon& p, double x0, double y0, double x1, double y1) {
+    const ConvexPolygon strip = clip_half_plane(clip_half_plane(p, {-1.0, 0.0}, -x0), {1.0, 0.0}, x1);
+    return std::pair{strip, clip_half_plane(clip_half_plane(strip, {0.0, -1.0}, -y0), {0.0, 1.0}, y1)};
+  };
+  auto same = [](const ConvexPolygon& a, const ConvexPolygon& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (int i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "vertex " << i;
+  };
+  // inside, across the left side, across the right, across both, beyond the right, below
+  const double boxes[][4] = {{-1, -1, 7, 4}, {1, -1, 7, 4}, {-1, -1, 5, 4}, {1, 0.5, 5, 2},
+                             {-9, -1, -2, 4}, {-1, 3.5, 7, 9}};
+  for (const auto& b : boxes) {
+    for (const ConvexPolygon& t : {triangle(), reversed(triangle())}) {
+      const auto [strip, rect] = every_side(t, b[0], b[1], b[2], b[3]);
+      same(clip_to_strip(t, b[0], b[2]), strip);
+      same(clip_to_rectangle(t, b[0], b[1], b[2], b[3]), rect);
+    }
+  }
 }
 
 TEST(Polygon2d, ContainsAndVerticalSlice) {
