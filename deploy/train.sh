@@ -21,6 +21,10 @@ domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}
 procs=${VBRL_PROCS:-1}
 robots=${VBRL_ROBOTS:-32}
+if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
+  echo "train.sh: VBRL_PROCS and VBRL_ROBOTS must be positive integers (got '$procs', '$robots')" >&2
+  exit 2
+fi
 episodes=$(( ${VBRL_EPISODES:-15000} / procs ))  # per process
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
