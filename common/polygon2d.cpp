@@ -51,15 +51,37 @@ ConvexPolygon clip_half_plane(const ConvexPolygon& poly, const Eigen::Vector2d& 
   return out;
 }
 
-// A side the polygon lies wholly inside would be copied unchanged by its clip: skipped.
-ConvexPolygon clip_to_strip(const ConvexPolygon& poly, double x_min, double x_max) {
-  if (poly.size() == 0) return poly;
-  const bool left_inside = min_x(poly) >= x_min;
-  const bool right_inside = max_x(poly) <= x_max;
+namespace {
+
+struct Box {
+  Eigen::Vector2d low, high;
+};
+
+Box bounding_box(const ConvexPolygon& poly) {  // poly must not be empty of vertices
+  Box b{poly[0], poly[0]};
+  for (int i = 1; i < poly.size(); ++i) {
+    b.low = b.low.cwiseMin(poly[i]);
+    b.high = b.high.cwiseMax(poly[i]);
+  }
+  return b;
+}
+
+// The clip to x_min <= x <= x_max, left side first, skipping a side the polygon's box lies
+// wholly inside: that clip would copy the polygon unchanged.
+ConvexPolygon clip_crossed_x_sides(const ConvexPolygon& poly, const Box& box, double x_min, double x_max) {
+  const bool left_inside = box.low.x() >= x_min;
+  const bool right_inside = box.high.x() <= x_max;
   if (left_inside && right_inside) return poly;
   if (left_inside) return clip_half_plane(poly, {1.0, 0.0}, x_max);
   if (right_inside) return clip_half_plane(poly, {-1.0, 0.0}, -x_min);
   return clip_half_plane(clip_half_plane(poly, {-1.0, 0.0}, -x_min), {1.0, 0.0}, x_max);
+}
+
+}  // namespace
+
+ConvexPolygon clip_to_strip(const ConvexPolygon& poly, double x_min, double x_max) {
+  if (poly.size() == 0) return poly;
+  return clip_crossed_x_sides(poly, bounding_box(poly), x_min, x_max);
 }
 
 // A polygon wholly inside the rectangle comes out of the four clips unchanged, and one wholly
@@ -67,14 +89,10 @@ ConvexPolygon clip_to_strip(const ConvexPolygon& poly, double x_min, double x_ma
 ConvexPolygon clip_to_rectangle(const ConvexPolygon& poly, double x_min, double y_min,
                                 double x_max, double y_max) {
   if (poly.size() == 0) return poly;
-  Eigen::Vector2d low = poly[0], high = poly[0];
-  for (int i = 1; i < poly.size(); ++i) {
-    low = low.cwiseMin(poly[i]);
-    high = high.cwiseMax(poly[i]);
-  }
-  if (low.x() >= x_min && high.x() <= x_max && low.y() >= y_min && high.y() <= y_max) return poly;
-  if (high.x() < x_min || low.x() > x_max || high.y() < y_min || low.y() > y_max) return {};
-  const ConvexPolygon strip = clip_to_strip(poly, x_min, x_max);
+  const Box b = bounding_box(poly);
+  if (b.low.x() >= x_min && b.high.x() <= x_max && b.low.y() >= y_min && b.high.y() <= y_max) return poly;
+  if (b.high.x() < x_min || b.low.x() > x_max || b.high.y() < y_min || b.low.y() > y_max) return {};
+  const ConvexPolygon strip = clip_crossed_x_sides(poly, b, x_min, x_max);
   return clip_half_plane(clip_half_plane(strip, {0.0, -1.0}, -y_min), {0.0, 1.0}, y_max);
 }
 

@@ -291,15 +291,13 @@ bool keep_if_better(QValues& q, const Candidate& c, std::vector<Episode>& episod
   replayer.load(q);
   std::vector<Replay> now_failed = replayer.replay_all(starts, episodes, failed, c.state);
   const int gains = count_goals(now_failed);
+  const auto losses_reach_gains = [&](const std::vector<Replay>& so_far) {
+    return int(so_far.size()) - count_goals(so_far) >= gains;
+  };
   std::vector<Replay> now_scored;
-  if (gains > 0) {
-    const auto losses_reach_gains = [&](const std::vector<Replay>& so_far) {
-      return int(so_far.size()) - count_goals(so_far) >= gains;
-    };
-    now_scored = replay_until(starts, episodes, scored, c.state, replayer, kScoredChunk, losses_reach_gains);
-  }
+  if (gains > 0) now_scored = replay_until(starts, episodes, scored, c.state, replayer, kScoredChunk, losses_reach_gains);
   primitives += count_primitives(now_failed) + count_primitives(now_scored);
-  if (gains == 0 || int(now_scored.size()) - count_goals(now_scored) >= gains) {
+  if (gains == 0 || losses_reach_gains(now_scored)) {
     q(c.state, c.action) = old;
     return false;
   }
