@@ -7,6 +7,7 @@
 #   learning_curve  qserver store -> PNG of the moving success rate and curriculum stage
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
 #   expert_copy  a true-geometry expert's actions copied into a table, and the copy evaluated
+#   orbit_table  a hand-written camera-state policy (orbit_policy.h) as a table, evaluated and searched
 #   qrefine      the policy search (policy_search.h) on a qserver store's table: the main
 #                job's second stage of learning, between qserver's learning and evaluation
 add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
@@ -18,14 +19,16 @@ foreach(tool plot_series store_curve draw_paths table1_log learning_curve)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()
 # In-process trials: SPEC evaluation without DDS, the true-geometry expert, the policy search.
-add_library(vbrl_trial STATIC spec_evaluation.cpp expert_controller.cpp policy_search.cpp)
+add_library(vbrl_trial STATIC spec_evaluation.cpp expert_controller.cpp policy_search.cpp orbit_policy.cpp)
 target_include_directories(vbrl_trial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vbrl_trial PUBLIC vbrl_server vbrl_robot)
-foreach(tool learn_in_process expert_copy qrefine)
+foreach(tool learn_in_process expert_copy orbit_table qrefine)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_trial CLI11::CLI11)
 endforeach()
-# tests/ comes first in the tree; its policy-search test needs the trial library from here.
-if(TARGET test_policy_search)
-  target_link_libraries(test_policy_search PRIVATE vbrl_trial)
-endif()
+# tests/ comes first in the tree; its policy-search and orbit tests need the trial library from here.
+foreach(test test_policy_search test_orbit_table)
+  if(TARGET ${test})
+    target_link_libraries(${test} PRIVATE vbrl_trial)
+  endif()
+endforeach()

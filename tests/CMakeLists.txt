@@ -14,7 +14,7 @@ endforeach()
 # Tests that start the real processes need them built first.
 foreach(src ${VBRL_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  add_dependencies(${name} qserver qctl sim_agent real_agent learning_curve learn_in_process expert_copy qrefine)
+  add_dependencies(${name} qserver qctl sim_agent real_agent learning_curve learn_in_process expert_copy orbit_table qrefine)
 endforeach()
 
 # Server and agents on two "hosts" (network namespaces joined by veth), as README describes.
