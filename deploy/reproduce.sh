@@ -23,6 +23,9 @@
 #  12. the policy search (report/policy_search.h): each preset's learned table over SEEDS10, in
 #      one process per run (learn_in_process --search-tries), before and after the search; and
 #      in experiment 7, the last tables refined by qrefine and evaluated through qserver again
+#  13. what a table of camera states can hold: a hand-written policy over them (report/
+#      orbit_policy.h, layout ORBIT_LAYOUT) searched as in 12, against the same layout's
+#      learned tables searched, over SEEDS13 (orbit_table and learn_in_process, in one process)
 # --quick: fewer seeds, episodes and starts (the full run took 41 minutes here, --quick 11).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
@@ -64,6 +67,7 @@ if [[ $mode == full ]]; then
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
   SEARCH_TRIES=600                           # exp. 7 and 12: the policy search's candidate changes
   SEARCH_STARTS=600                          # ... and its training starts N at d = 1
+  SEEDS13="1 2 3"                            # exp. 13: search seeds (and learning seeds)
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="250 500 1000"
@@ -80,6 +84,7 @@ else
   EXPERT_EPISODES=4000
   SEARCH_TRIES=150
   SEARCH_STARTS=150
+  SEEDS13="1"
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
 LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
@@ -88,6 +93,7 @@ EXPERT_LAYOUTS="paper relative=1 memory=2 bearing=3 rich"
 EXPERT_SECTORS="12 24 36"
 EXPERT_TRACKER_SECTORS="12 24"
 BUDGET_PRESETS="beyond rich"
+ORBIT_LAYOUT="bearing=6"  # exp. 13: the layout the hand-written orbit policy is written in
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
@@ -101,14 +107,14 @@ log() { printf '[reproduce %4ds] %s\n' "$SECONDS" "$*"; }
 [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
 cmake -S . -B build >"$run/build.log" 2>&1
 if ! cmake --build build -j2 --target qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy \
-  qrefine >>"$run/build.log" 2>&1; then
+  orbit_table qrefine >>"$run/build.log" 2>&1; then
   tail -n 40 "$run/build.log" >&2
   echo "reproduce: build failed (log: $run/build.log)" >&2
   exit 1
 fi
 # A private copy of the binaries: others may rebuild build/bin while this runs.
 mkdir -p "$run/bin"
-for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy qrefine; do cp build/bin/$tool "$run/bin/"; done
+for tool in qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine; do cp build/bin/$tool "$run/bin/"; done
 bin=$run/bin
 build_s=$SECONDS
 log "built in ${build_s} s"
@@ -532,6 +538,28 @@ exp12_col() {  # preset d column -> one value per seed (column: learned, searche
     print c == "learned" ? $9 : c == "searched" ? $10 : c == "train_s" ? $4 : c == "search_s" ? $5 : $4 + $5 }' "$exp12_csv"
 }
 
+# ---- 13. what a table of camera states can hold: a hand-written table, searched --------------
+# Per seed: the orbit policy's table searched with that search seed (orbit_table), and the
+# same layout learned with that seed and searched (learn_in_process); one run at a time, as 12.
+exp13_csv=$run/exp13.csv
+echo "start,seed,search_s,accepted,d,before,after" >"$exp13_csv"
+mkdir -p "$run/exp13"
+for seed in $SEEDS13; do
+  f=$run/exp13/orbit-$seed.json g=$run/exp13/learned-$seed.json
+  "$bin/orbit_table" --states "$ORBIT_LAYOUT" --seed "$seed" --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" \
+    --search-tries "$SEARCH_TRIES" --search-starts "$SEARCH_STARTS" --search-threads 2 >"$f"
+  "$bin/learn_in_process" --states "$ORBIT_LAYOUT" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
+    --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-starts "$SEARCH_STARTS" --search-threads 2 >"$g"
+  for d in $D_LIST; do
+    echo "orbit,$seed,$(json_num search_s "$f"),$(json_num accepted "$f"),$d,$(json_at_d hand_success "$d" "$f"),$(json_at_d success "$d" "$f")"
+    echo "learned,$seed,$(json_num search_s "$g"),$(json_num accepted "$g"),$d,$(json_at_d learned_success "$d" "$g"),$(json_at_d success "$d" "$g")"
+  done >>"$exp13_csv"
+  log "exp 13: seed $seed: d=1 orbit $(json_at_d hand_success 1 "$f") -> $(json_at_d success 1 "$f"), learned $(json_at_d learned_success 1 "$g") -> $(json_at_d success 1 "$g")"
+done
+exp13_col() {  # start d column -> one value per seed (column: before, after, search_s)
+  awk -F, -v n="$1" -v d="$2" -v c="$3" 'NR > 1 && $1 == n && $5 == d { print c == "before" ? $6 : c == "after" ? $7 : $3 }' "$exp13_csv"
+}
+
 # disagreement TRACE d: where the render and geometric states differ in a P = 0 trace: the
 # commonest (seen, true) pair, its share of the disagreeing frames, and the episodes holding it.
 disagreement() {  # states are quoted in the trace (they hold commas): split on the quotes
@@ -664,6 +692,13 @@ cp "$figures"/*.png docs/figures/
     done
     echo "  $row."
   fi
+  orbit_row() {  # start -> "d = 0 a -> b, ..." over SEEDS13
+    local out="" d
+    for d in $D_LIST; do out+="${out:+, }d = $d $(exp13_col "$1" "$d" before | stats) -> $(exp13_col "$1" "$d" after | stats)"; done
+    echo "$out"
+  }
+  echo "- What a table of camera states can hold (section 13, \`$ORBIT_LAYOUT\`, seeds \`$SEEDS13\`), before -> after the search:"
+  echo "  a hand-written orbit table: $(orbit_row orbit); the layout's learned tables: $(orbit_row learned)."
   echo
   echo "## How it was measured"
   echo
@@ -1007,6 +1042,33 @@ cp "$figures"/*.png docs/figures/
   for preset in "${EXP10_PRESETS[@]}"; do
     name=${preset%%:*}
     echo "- $name: $(awk -F, -v n="$name" 'NR > 1 && $1 == n && $8 == 1 { printf "%sseed %s %.1f%% -> %.1f%% (%d)", sep, $3, 100 * $9, 100 * $10, $6; sep = ", " }' "$exp12_csv")."
+  done
+  echo
+  echo "## 13. What a table of camera states can hold: a hand-written policy, searched"
+  echo
+  echo "Section 11's copies measure what a table holds of a controller that decides by the true geometry."
+  echo "This measures what a table of camera states can hold at all: a policy written for the states"
+  echo "themselves (report/orbit_policy.h) in \`$ORBIT_LAYOUT\` (objects in view in the paper's bins, lost ones"
+  echo "by the bearing the robot dead-reckons for them), so that its table is exactly the policy. It looks"
+  echo "round until it has seen both objects, goes to the ball, circles a near ball with the ball's remembered"
+  echo "bearing held at 60-90 degrees until the goal's remembered bearing comes round to the ball's, then"
+  echo "faces the ball and pushes. The table is written by hand, not learned. It is then searched exactly as"
+  echo "section 12 searches a learned table ($SEARCH_TRIES tries, N = $SEARCH_STARTS), with the search seed below; beside it,"
+  echo "the same layout learned ($EPISODES10 episodes, \`beyond\` preset, that seed) and searched. SPEC evaluation,"
+  echo "$STARTS10 starts per d from seed $EVAL_SEED, the \`beyond\` preset's rules. Commands:"
+  echo "\`build/bin/orbit_table --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 --search-tries $SEARCH_TRIES --search-starts $SEARCH_STARTS\`"
+  echo "and \`build/bin/learn_in_process --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 --search-tries $SEARCH_TRIES --search-starts $SEARCH_STARTS\`."
+  echo
+  echo "| start table | seed | d = 0 | d = 0.3 | d = 0.6 | d = 1 | search s |"
+  echo "|---|---:|---|---|---|---|---:|"
+  for start in orbit learned; do
+    for seed in $SEEDS13; do
+      row="| $([[ $start == orbit ]] && echo "hand-written orbit" || echo "learned") | $seed |"
+      for d in $D_LIST; do
+        row+=" $(awk -F, -v n="$start" -v s="$seed" -v d="$d" 'NR > 1 && $1 == n && $2 == s && $5 == d { printf "%.1f%% -> %.1f%%", 100 * $6, 100 * $7 }' "$exp13_csv") |"
+      done
+      echo "$row $(awk -F, -v n="$start" -v s="$seed" 'NR > 1 && $1 == n && $2 == s && $5 == 0 { printf "%.1f", $3 }' "$exp13_csv") |"
+    done
   done
 } >"$results"
 
