@@ -12,9 +12,9 @@
 // With phi_b the ball's and phi_g the goal's, Delta = phi_g - phi_b (wrapped to (-180, 180];
 // beyond +-150, +179, so that a goal right behind the robot does not flip the choice) is how
 // far round the ball the goal lies; behind the ball means Delta near 0.
-//   ball and goal in view: steer at the ball while it is in the goal's mouth (rel(in), or
-//     with no `relative` bin always); a near ball beside the mouth: arc towards its side
-//     (rel(L): SF, rel(R): FS);
+//   ball and goal in view: steer at the ball, unless the layout has `relative` and a near
+//     ball (N or T) lies beside the goal's mouth: then arc towards its side (rel(L): SF,
+//     rel(R): FS);
 //   ball in view, goal lost: a ball not near (size M or F): steer at it. A near one (N or T)
 //     with |Delta| < tol: steer at it (push); else turn it out of view on the side the orbit
 //     keeps it (Delta > 0: FB, the ball to the left; else BF);
