@@ -18,7 +18,8 @@ foreach(tool plot_series store_curve draw_paths table1_log learning_curve)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()
-# In-process trials: SPEC evaluation without DDS, the true-geometry expert, the policy search.
+# In-process trials: SPEC evaluation without DDS, the true-geometry expert, the policy search,
+# the hand-written orbit policy.
 add_library(vbrl_trial STATIC spec_evaluation.cpp expert_controller.cpp policy_search.cpp orbit_policy.cpp)
 target_include_directories(vbrl_trial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vbrl_trial PUBLIC vbrl_server vbrl_robot)
