@@ -46,8 +46,13 @@ nlohmann::json evaluate_all(vbrl::Learner& learner, const vbrl::SimRobotConfig& 
   return success;
 }
 
+void refuse_existing(const std::string& path) {
+  if (!path.empty() && std::filesystem::exists(path))
+    throw vbrl::StoreError(path + " exists; orbit_table never overwrites a store");
+}
+
 void write_store(const std::string& path, const vbrl::Learner& learner, const nlohmann::json& search) {
-  if (std::filesystem::exists(path)) throw vbrl::StoreError(path + " exists; orbit_table never overwrites a store");
+  refuse_existing(path);  // again: it may have appeared while the search ran
   vbrl::Checkpoint c = learner.checkpoint();
   c.config["policy_search"] = search;
   c.config["start_table"] = "orbit_policy";
@@ -76,6 +81,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    refuse_existing(o.out);  // before the search, not after it
     vbrl::LearnerConfig rules;
     vbrl::apply_preset("beyond", rules, [](const char*) { return false; });
     rules.states = vbrl::StateLayout::parse(o.states);
