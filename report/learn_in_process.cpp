@@ -86,10 +86,7 @@ void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options
 // learned table's SPEC success goes to "learned_success"; the learner then holds the
 // searched table, which every later evaluation measures.
 void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, nlohmann::json& out) {
-  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
-    vbrl::EvalTally unused;
-    out["learned_success"][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, unused);
-  }
+  out["learned_success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);
   o.search.seed = learner.config().seed;
   const vbrl::PolicySearchResult r = vbrl::search_policy(learner.config(), rc, learner.table().values(), o.search);
   learner.replace_table(r.q);
@@ -149,19 +146,13 @@ int main(int argc, char** argv) {
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
   if (o.search.tries > 0) search(learner, rc, o, out);
-  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
-    vbrl::EvalTally tally;
-    out["success"][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, tally);
-    if (d == 1.0) {
-      out["outcomes_d1"] = tally.outcomes;
-      out["aligned_d1"] = tally.aligned;
-    }
-  }
+  vbrl::EvalTally d1;
+  out["success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1);
+  out["outcomes_d1"] = d1.outcomes;
+  out["aligned_d1"] = d1.aligned;
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
-    vbrl::EvalTally unused;
-    for (const auto& [d, name] : vbrl::kEvalDifficulties)
-      out["success_loop_decay_" + decay][name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, unused);
+    out["success_loop_decay_" + decay] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);
   }
   std::cout << out.dump() << "\n";
   return 0;

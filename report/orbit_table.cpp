@@ -37,12 +37,9 @@ struct Options {
 // SPEC success at every d; the d = 1 outcomes under "<key>_outcomes_d1".
 nlohmann::json evaluate_all(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options& o,
                             const std::string& key, nlohmann::json& out) {
-  nlohmann::json success;
-  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
-    vbrl::EvalTally tally;
-    success[name] = vbrl::evaluate(learner, rc, d, o.eval_starts, o.eval_seed, tally);
-    if (d == 1.0) out[key + "_outcomes_d1"] = tally.outcomes;
-  }
+  vbrl::EvalTally d1;
+  nlohmann::json success = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1);
+  out[key + "_outcomes_d1"] = d1.outcomes;
   return success;
 }
 

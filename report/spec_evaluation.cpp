@@ -81,4 +81,14 @@ double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts
   return double(goals) / starts;
 }
 
+nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed, EvalTally* d1) {
+  nlohmann::json success;
+  for (const auto& [d, name] : kEvalDifficulties) {
+    EvalTally tally;
+    success[name] = evaluate(learner, rc, d, starts, seed, tally);
+    if (d == 1.0 && d1) *d1 = tally;
+  }
+  return success;
+}
+
 }  // namespace vbrl

@@ -50,4 +50,9 @@ Outcome finish_greedy(Learner& learner, SimRobot& robot, StateMsg m, const std::
 // `seed` at difficulty d; returns goals / starts.
 double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally);
 
+// evaluate() at every d of kEvalDifficulties: {"0": rate, "0.3": rate, ...}. d1, when given,
+// receives the d = 1 evaluation's tally.
+nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed,
+                                EvalTally* d1 = nullptr);
+
 }  // namespace vbrl

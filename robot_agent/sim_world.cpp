@@ -93,7 +93,8 @@ void SimWorld::move_ball(double dt) {
 // the robot surface, whose velocity at p is v_p = v + omega x (p - centre), its normal
 // relative speed is reversed and scaled by e: (v_b - v_p).n <- -e (v_b - v_p).n.
 void SimWorld::collide(double v_forward, double omega) {
-  const double c = heading_trig().cos, s = heading_trig().sin;
+  const HeadingTrig& trig = heading_trig();
+  const double c = trig.cos, s = trig.sin;
   const double dx = ball_x_ - robot_.x, dy = ball_y_ - robot_.y;
   const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // ball in robot frame
   const double hx = field::kRobotLength / 2.0, hy = field::kRobotWidth / 2.0;
