@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   app.add_option("--states", states, "state layout (as qserver --states)");
   app.add_option("--gamma", config.gamma, "discount factor")->check(CLI::Range(0.0, 0.9999999));
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--sarsa", config.sarsa, "SARSA(lambda): on-policy target, traces not cut by exploration");
   app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate scale; 0 = constant")->check(CLI::NonNegativeNumber);
   app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier stage")->check(CLI::Range(0.0, 1.0));

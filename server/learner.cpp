@@ -30,6 +30,7 @@ nlohmann::json to_json(const LearnerConfig& c) {
   return {{"alpha", c.alpha},
           {"gamma", c.gamma},
           {"lambda", c.lambda},
+          {"sarsa", c.sarsa},
           {"alpha_visits", c.alpha_visits},
           {"alpha_floor", c.alpha_floor},
           {"replay", c.replay},
@@ -109,11 +110,25 @@ Answer Learner::on_state(const StateMsg& m) {
   if ((m.mode == 1) != rec.eval) return reject("mode changed within an episode");
   rec.seq = m.seq;
   rec.primitives += m.primitives;
-  if (!rec.eval) learn(rec, m);
+  const bool sarsa = config_.sarsa && !rec.eval;
+  if (!rec.eval && (!config_.sarsa || m.terminated || m.truncated)) learn(rec, m, -1);
   if (m.terminated || m.truncated) {
     finish(rec, m);
     return {};
   }
+  if (sarsa) {  // SARSA: the update waits for a' (the answer below)
+    const int s = *rec.last_state, a = *rec.last_action;
+    Answer next = answer(rec, m);
+    const int s2 = *rec.last_state, a2 = *rec.last_action;
+    rec.last_state = s, rec.last_action = a;
+    learn(rec, m, a2);
+    rec.last_state = s2, rec.last_action = a2;
+    return next;
+  }
+  return answer(rec, m);
+}
+
+Answer Learner::answer(AgentRecord& rec, const StateMsg& m) {
   // Deadlock rule: an action that ran into the repetition cap without changing the state
   // is not answered again at once (stop-stop, or a spin that finds nothing, would repeat
   // forever under a greedy policy); the best other action is taken instead.
@@ -148,7 +163,7 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
 
 Answer Learner::act(AgentRecord& rec, int state, int excluded) {
   const int a = choose_action(rec, state, excluded);
-  if (rec.explored) rec.trace.clear();  // Watkins: a non-greedy step ends the credit chain
+  if (rec.explored && !config_.sarsa) rec.trace.clear();  // Watkins: a non-greedy step ends the credit chain
   rec.prev_state = rec.last_state;
   rec.prev_action = rec.last_action;
   rec.last_state = state;
@@ -160,8 +175,8 @@ Answer Learner::act(AgentRecord& rec, int state, int excluded) {
 // One update of equation (3) for the step in flight. A capped action (the state never
 // changed within the repetition cap) is the transition s -> s with reward 0; a truncated
 // episode bootstraps from Q(s', .) because the task did not end, only the clock did.
-void Learner::learn(AgentRecord& rec, const StateMsg& m) {
-  const Transition t{*rec.last_state, *rec.last_action, m.reward, int(m.state), m.terminated};
+void Learner::learn(AgentRecord& rec, const StateMsg& m, int next_action) {
+  const Transition t{*rec.last_state, *rec.last_action, m.reward, int(m.state), m.terminated, next_action};
   const double alpha = learning_rate(t.state, t.action);
   const double td_error = table_.update(t, alpha, config_.gamma);
   ++visits_(t.state, t.action);

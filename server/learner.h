@@ -38,6 +38,9 @@ struct LearnerConfig {
   // also credits the episode's earlier steps by (gamma lambda)^k, until an exploratory
   // action cuts the trace.
   double lambda = 0.0;
+  // SARSA(lambda) instead of Watkins' Q(lambda): the target is r + gamma Q(s', a') with a' the
+  // action actually answered in s', and exploratory steps do not cut the trace.
+  bool sarsa = false;
   // Visit-count learning rate: alpha_n(s,a) = max(alpha_floor, alpha / (1 + n(s,a) / alpha_visits))
   // after n earlier updates of (s, a). 0 keeps alpha constant, as in equation (3). With it
   // the table settles to an average over all experience, so what was learned on easy
@@ -140,7 +143,10 @@ class Learner {
   Answer reject(const std::string& why);
   Answer begin_episode(AgentRecord& rec, const StateMsg& m);
   Answer act(AgentRecord& rec, int state, int excluded = -1);
-  void learn(AgentRecord& rec, const StateMsg& m);
+  // Equation (3) for the step in flight; next_action >= 0: SARSA's bootstrap Q(s', a').
+  void learn(AgentRecord& rec, const StateMsg& m, int next_action);
+  // The action for report m (the deadlock and chatter rules apply).
+  Answer answer(AgentRecord& rec, const StateMsg& m);
   void finish(AgentRecord& rec, const StateMsg& m);
   int choose_action(AgentRecord& rec, int state, int excluded);
   int loop_ranked(AgentRecord& rec, int state, int excluded) const;

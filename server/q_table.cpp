@@ -10,7 +10,9 @@ namespace vbrl {
 double QTable::update(const Transition& t, double alpha, double gamma) {
   assert(valid_state(t.state) && valid_action_index(t.action));
   assert(t.terminal || valid_state(t.next_state));
-  const double bootstrap = t.terminal ? 0.0 : max_value(t.next_state);
+  const double bootstrap = t.terminal              ? 0.0
+                           : t.next_action >= 0    ? values_(t.next_state, t.next_action)
+                                                   : max_value(t.next_state);
   double& q = values_(t.state, t.action);
   const double td_error = t.reward + gamma * bootstrap - q;
   // Q(s,a) <- (1 - alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a'))

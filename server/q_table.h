@@ -23,6 +23,7 @@ struct Transition {
   double reward;    // r, finite
   int next_state;   // s', a row (ignored when terminal)
   bool terminal;    // the episode ended in s': no bootstrap from Q(s', .)
+  int next_action = -1;  // SARSA: bootstrap from Q(s', a') for this a'; -1: max_a' Q(s', a')
 };
 
 class QTable {
