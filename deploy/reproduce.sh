@@ -67,6 +67,7 @@ if [[ $mode == full ]]; then
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
   SEARCH_TRIES=600                           # exp. 7 and 12: the policy search's candidate changes
   SEARCH_STARTS=600                          # ... and its training starts N at d = 1
+  RICH_SEARCH="1500 1200 110000000"          # ... for the rich preset: tries, N, work budget (primitives)
   SEEDS13="1 2 3"                            # exp. 13: search seeds (and learning seeds)
 else
   SEEDS=${SEEDS:-"1 2"}
@@ -84,6 +85,7 @@ else
   EXPERT_EPISODES=4000
   SEARCH_TRIES=150
   SEARCH_STARTS=150
+  RICH_SEARCH="300 300 20000000"
   SEEDS13="1"
 fi
 # exp. 8: state layouts compared under the beyond preset's learning (common/state_layout.h)
@@ -191,6 +193,17 @@ json_at_d() { sed -nE "s/.*\"$1\":\{[^}]*\"$2\":([-0-9.eE+]+).*/\1/p" "$3"; }  #
 now() { date +%s.%N; }
 add() { awk -v a="$1" -v b="$2" -v c="$3" 'BEGIN { printf "%.3f", a + c - b }'; }  # a + (c - b)
 preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
+# The policy search's options for a preset's tables, with prefix "--" (qrefine) or "--search-"
+# (learn_in_process): rich's 880 rows get more tries and training starts, within a work budget
+# that keeps learning plus search near 2 minutes on this machine (RICH_SEARCH).
+search_args() {  # preset prefix
+  if [[ $1 == rich ]]; then
+    read -r tries starts budget <<<"$RICH_SEARCH"
+    echo "${2}tries $tries ${2}starts $starts ${2}max-primitives $budget"
+  else
+    echo "${2}tries $SEARCH_TRIES ${2}starts $SEARCH_STARTS"
+  fi
+}
 series_name() {  # preset curriculum
   if [[ $2 == uniform ]]; then echo "$1 uniform starts"; elif [[ $1 == paper || $1 == default ]]; then
     echo "$1 LEM"; else echo "$1"; fi
@@ -392,8 +405,9 @@ if ((have_presets)); then
     stop_server
     # The last table, searched (qrefine; section 12) and evaluated through a server resumed
     # from the searched store; its training time adds the search's.
-    "$bin/qrefine" --store "$dir/store.sqlite" --out "$dir/store-searched.sqlite" --tries "$SEARCH_TRIES" \
-      --starts "$SEARCH_STARTS" --seed "${seeds[0]}" --json >"$dir/qrefine.json"
+    read -r -a search <<<"$(search_args "$preset" --)"
+    "$bin/qrefine" --store "$dir/store.sqlite" --out "$dir/store-searched.sqlite" "${search[@]}" \
+      --seed "${seeds[0]}" --json >"$dir/qrefine.json"
     train_s=$(awk -v a="$train_s" -v b="$(json_num search_s "$dir/qrefine.json")" 'BEGIN { printf "%.3f", a + b }')
     start_server "$dir/store-searched.sqlite" "$dir/qserver-searched.log" --seed "${seeds[0]}" --preset "$preset"
     evaluate_outcomes "$preset + search,${seeds[0]},$trained,$train_s" "$dir/eval-searched" >>"$exp7_csv"
@@ -450,13 +464,13 @@ exp10_aligned_csv=$run/exp10-aligned.csv
 echo "preset,states,seed,starts,goals,aligned,aligned_goals" >"$exp10_aligned_csv"
 # name:states, as the presets set them (server/preset.cpp); each table is learned once and
 # evaluated with the loop rule at the preset's decay and off; two runs at a time.
-EXP10_PRESETS=("beyond:paper" "rich:relative=1")
+EXP10_PRESETS=("beyond:paper" "rich:bearing=6")
 EXP10_DECAYS="0.9 1"
 EXP10_CONFIGS=()
 for preset in "${EXP10_PRESETS[@]}"; do for decay in $EXP10_DECAYS; do EXP10_CONFIGS+=("$preset:$decay"); done; done
 in_process() {  # preset seed -> CSV rows, one per loop-rule decay and d
   local name=${1%%:*} states=${1#*:} f=$run/exp10/$1-$2.json d decay
-  "$bin/learn_in_process" --states "$states" --seed "$2" --episodes "$EPISODES10" \
+  "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$2" --episodes "$EPISODES10" \
     --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" --eval-loop-decays "${EXP10_DECAYS// /,}" >"$f"
   for decay in $EXP10_DECAYS; do
     for d in $D_LIST; do
@@ -525,8 +539,9 @@ mkdir -p "$run/exp12"
 for preset in "${EXP10_PRESETS[@]}"; do
   for seed in $SEEDS10; do
     name=${preset%%:*} states=${preset#*:} f=$run/exp12/$preset-$seed.json
-    "$bin/learn_in_process" --states "$states" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
-      --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-starts "$SEARCH_STARTS" --search-threads 2 >"$f"
+    read -r -a search <<<"$(search_args "$name" --search-)"
+    "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
+      --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$f"
     for d in $D_LIST; do
       echo "$name,$states,$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(json_at_d learned_success "$d" "$f"),$(json_at_d success "$d" "$f")"
     done >>"$exp12_csv"
@@ -540,16 +555,19 @@ exp12_col() {  # preset d column -> one value per seed (column: learned, searche
 
 # ---- 13. what a table of camera states can hold: a hand-written table, searched --------------
 # Per seed: the orbit policy's table searched with that search seed (orbit_table), and the
-# same layout learned with that seed and searched (learn_in_process); one run at a time, as 12.
+# same layout learned with that seed by beyond's Watkins Q(lambda) and searched
+# (learn_in_process); both with the rich preset's search, one run at a time, as 12. Section
+# 12's rich rows are the same layout learned by SARSA(lambda) and searched the same way.
 exp13_csv=$run/exp13.csv
 echo "start,seed,search_s,accepted,d,before,after" >"$exp13_csv"
 mkdir -p "$run/exp13"
 for seed in $SEEDS13; do
   f=$run/exp13/orbit-$seed.json g=$run/exp13/learned-$seed.json
+  read -r -a search <<<"$(search_args rich --search-)"
   "$bin/orbit_table" --states "$ORBIT_LAYOUT" --seed "$seed" --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" \
-    --search-tries "$SEARCH_TRIES" --search-starts "$SEARCH_STARTS" --search-threads 2 >"$f"
-  "$bin/learn_in_process" --states "$ORBIT_LAYOUT" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
-    --eval-seed "$EVAL_SEED" --search-tries "$SEARCH_TRIES" --search-starts "$SEARCH_STARTS" --search-threads 2 >"$g"
+    "${search[@]}" --search-threads 2 >"$f"
+  "$bin/learn_in_process" --preset beyond --states "$ORBIT_LAYOUT" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
+    --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$g"
   for d in $D_LIST; do
     echo "orbit,$seed,$(json_num search_s "$f"),$(json_num accepted "$f"),$d,$(json_at_d hand_success "$d" "$f"),$(json_at_d success "$d" "$f")"
     echo "learned,$seed,$(json_num search_s "$g"),$(json_num accepted "$g"),$d,$(json_at_d learned_success "$d" "$g"),$(json_at_d success "$d" "$g")"
@@ -698,7 +716,7 @@ cp "$figures"/*.png docs/figures/
     echo "$out"
   }
   echo "- What a table of camera states can hold (section 13, \`$ORBIT_LAYOUT\`, seeds \`$SEEDS13\`), before -> after the search:"
-  echo "  a hand-written orbit table: $(orbit_row orbit); the layout's learned tables: $(orbit_row learned)."
+  echo "  a hand-written orbit table: $(orbit_row orbit); the layout learned by Watkins' Q(lambda) (beyond's learning): $(orbit_row learned)."
   echo
   echo "## How it was measured"
   echo
@@ -897,7 +915,7 @@ cp "$figures"/*.png docs/figures/
     echo "95% at d = 0, 70% at d = 0.3, 30% at d = 1; richer states (\`rich\`): 70% at d = 1; each within 2 minutes"
     echo "of training wall time. The outcome columns count the d = 1 evaluation's episodes that ended with the"
     echo "ball out, the robot out, or the 60 s limit. Rows \"+ search\": the last table after the policy search"
-    echo "(\`qrefine --tries $SEARCH_TRIES --starts $SEARCH_STARTS --seed ${seeds[0]}\`, section 12), evaluated through a qserver resumed from the"
+    echo "(\`qrefine $(search_args beyond --) --seed ${seeds[0]}\`; for rich \`qrefine $(search_args rich --) --seed ${seeds[0]}\`; section 12), evaluated through a qserver resumed from the"
     echo "searched store; their training time is the Q-learning's plus the search's."
     echo
     echo "| preset | learning episodes | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 | d = 1: ball out / robot out / 60 s |"
@@ -916,7 +934,7 @@ cp "$figures"/*.png docs/figures/
   if ((have_presets)); then
     echo "The \`beyond\` preset's learning (seed ${seeds[0]}, $LAYOUT_EPISODES learning episodes) on each state layout"
     echo "(\`qserver --preset beyond --states LAYOUT\`, \`common/state_layout.h\`); greedy success, $FINAL_EVAL_N starts per d."
-    echo "\`relative=1\` is the preset \`rich\`; \`rich\` the layout of every finer bin; \`memory=2\` keeps a lost"
+    echo "\`rich\` is the layout of every finer bin (not the preset \`rich\`, which learns \`bearing=6\` by SARSA(lambda)); \`memory=2\` keeps a lost"
     echo "object's last size and the goal's last orientation; \`bearing=3\` its bearing now, dead-reckoned from the"
     echo "robot's own wheel commands since it was last seen, in three sectors a side (\`common/last_seen_tracker.h\`)."
     echo
@@ -1016,13 +1034,15 @@ cp "$figures"/*.png docs/figures/
   echo
   echo "## 12. The policy search: the learned greedy policy, searched by rollouts"
   echo
-  echo "A second stage of learning (report/policy_search.h): from the learned table, $SEARCH_TRIES times, a state"
+  echo "A second stage of learning (report/policy_search.h): from the learned table, $SEARCH_TRIES times (rich: ${RICH_SEARCH%% *}), a state"
   echo "visited by a failed episode gets another greedy action, and the change is kept only if the"
   echo "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and"
-  echo "N at d = 0, 0.3, 0.6, 1, N = $SEARCH_STARTS, not the evaluation's starts); only the episodes that visited the"
+  echo "N at d = 0, 0.3, 0.6, 1, N = $SEARCH_STARTS, rich: $(echo "$RICH_SEARCH" | cut -d' ' -f2), not the evaluation's starts); only the episodes that visited the"
   echo "state are replayed. The same presets, seeds (\`$SEEDS10\`), learning ($EPISODES10 episodes) and SPEC"
   echo "evaluation ($STARTS10 starts per d from seed $EVAL_SEED, loop rule at the preset's 0.9) as section 10:"
-  echo "\`build/bin/learn_in_process --states S --seed N --search-tries $SEARCH_TRIES --search-starts $SEARCH_STARTS --search-threads 2\`."
+  echo "state are replayed; rich's search stops early once its plays and replays have simulated $(echo "$RICH_SEARCH" | cut -d' ' -f3) primitives."
+  echo "\`build/bin/learn_in_process --preset P --seed N $(search_args beyond --search-) --search-threads 2\`"
+  echo "(rich: \`$(search_args rich --search-)\`)."
   echo "Mean (min-max) over the seeds; times are wall seconds on this machine, the search on both cores."
   echo
   echo "| preset | states | table | d = 0 | d = 0.3 | d = 0.6 | d = 1 | training s |"
@@ -1037,11 +1057,11 @@ cp "$figures"/*.png docs/figures/
       "$(exp12_col "$name" 0 total_s | FMT=sec stats)"
   done
   echo
-  echo "Per seed, d = 1, learned -> searched (changes kept of $SEARCH_TRIES):"
+  echo "Per seed, d = 1, learned -> searched (changes kept, of the tries made):"
   echo
   for preset in "${EXP10_PRESETS[@]}"; do
     name=${preset%%:*}
-    echo "- $name: $(awk -F, -v n="$name" 'NR > 1 && $1 == n && $8 == 1 { printf "%sseed %s %.1f%% -> %.1f%% (%d)", sep, $3, 100 * $9, 100 * $10, $6; sep = ", " }' "$exp12_csv")."
+    echo "- $name: $(awk -F, -v n="$name" 'NR > 1 && $1 == n && $8 == 1 { printf "%sseed %s %.1f%% -> %.1f%% (%d of %d)", sep, $3, 100 * $9, 100 * $10, $6, $7; sep = ", " }' "$exp12_csv")."
   done
   echo
   echo "## 13. What a table of camera states can hold: a hand-written policy, searched"
@@ -1053,17 +1073,18 @@ cp "$figures"/*.png docs/figures/
   echo "round until it has seen both objects, goes to the ball, circles a near ball with the ball's remembered"
   echo "bearing held at 60-90 degrees until the goal's remembered bearing comes round to the ball's, then"
   echo "faces the ball and pushes. The table is written by hand, not learned. It is then searched exactly as"
-  echo "section 12 searches a learned table ($SEARCH_TRIES tries, N = $SEARCH_STARTS), with the search seed below; beside it,"
-  echo "the same layout learned ($EPISODES10 episodes, \`beyond\` preset, that seed) and searched. SPEC evaluation,"
-  echo "$STARTS10 starts per d from seed $EVAL_SEED, the \`beyond\` preset's rules. Commands:"
-  echo "\`build/bin/orbit_table --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 --search-tries $SEARCH_TRIES --search-starts $SEARCH_STARTS\`"
-  echo "and \`build/bin/learn_in_process --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 --search-tries $SEARCH_TRIES --search-starts $SEARCH_STARTS\`."
+  echo "section 12 searches the rich preset's learned tables, with the search seed below; beside it, the same"
+  echo "layout learned by the \`beyond\` preset's Watkins Q(lambda) ($EPISODES10 episodes, that seed) and searched the"
+  echo "same way. Section 12's rich rows are this layout learned by SARSA(lambda). SPEC evaluation, $STARTS10 starts"
+  echo "per d from seed $EVAL_SEED, the \`beyond\` preset's rules. Commands:"
+  echo "\`build/bin/orbit_table --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 $(search_args rich --search-)\`"
+  echo "and \`build/bin/learn_in_process --preset beyond --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 $(search_args rich --search-)\`."
   echo
   echo "| start table | seed | d = 0 | d = 0.3 | d = 0.6 | d = 1 | search s |"
   echo "|---|---:|---|---|---|---|---:|"
   for start in orbit learned; do
     for seed in $SEEDS13; do
-      row="| $([[ $start == orbit ]] && echo "hand-written orbit" || echo "learned") | $seed |"
+      row="| $([[ $start == orbit ]] && echo "hand-written orbit" || echo "learned by Watkins' Q(lambda)") | $seed |"
       for d in $D_LIST; do
         row+=" $(awk -F, -v n="$start" -v s="$seed" -v d="$d" 'NR > 1 && $1 == n && $2 == s && $5 == d { printf "%.1f%% -> %.1f%%", 100 * $6, 100 * $7 }' "$exp13_csv") |"
       done

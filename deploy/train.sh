@@ -10,8 +10,11 @@
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
 # episodes in all, shared between the processes, default 15000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
 # (geometric or render, default geometric for learning; evaluation uses the same),
-# VBRL_SEARCH_TRIES (the policy search's candidate changes, default 600; 0 skips the search),
-# VBRL_SEARCH_STARTS (its training starts at d = 1, default 600; see report/policy_search.h).
+# VBRL_PRESET (qserver --preset: beyond, the default, on the paper's 319 states; rich, SARSA(lambda)
+# on the bearing=6 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
+# default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
+# default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
+# million primitives; see report/policy_search.h).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
@@ -28,14 +31,21 @@ fi
 episodes=$(( ${VBRL_EPISODES:-15000} / procs ))  # per process
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
-search_tries=${VBRL_SEARCH_TRIES:-600}
-search_starts=${VBRL_SEARCH_STARTS:-600}
+preset=${VBRL_PRESET:-beyond}
+case $preset in
+  paper | beyond) search_defaults=(600 600 0) ;;
+  rich) search_defaults=(1500 1200 110000000) ;;
+  *) echo "train.sh: VBRL_PRESET must be paper, beyond or rich (got '$preset')" >&2; exit 2 ;;
+esac
+search_tries=${VBRL_SEARCH_TRIES:-${search_defaults[0]}}
+search_starts=${VBRL_SEARCH_STARTS:-${search_defaults[1]}}
+search_primitives=${VBRL_SEARCH_PRIMITIVES:-${search_defaults[2]}}
 run=runs/train-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$run"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
 
-echo "vbrl: training $((procs * robots)) simulated robots ($robots in each of $procs sim_agent process(es)), $((procs * episodes)) learning episodes, vision $vision, seed $seed, DDS domain $domain"
-build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
+echo "vbrl: training $((procs * robots)) simulated robots ($robots in each of $procs sim_agent process(es)), $((procs * episodes)) learning episodes, preset $preset, vision $vision, seed $seed, DDS domain $domain"
+build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --preset "$preset" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
 server_pid=$!
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 train_start=$SECONDS
@@ -54,7 +64,7 @@ if ((search_tries > 0)); then
   # starts of its own; the server then answers with the searched table.
   build/bin/qctl --domain "$domain" save --path "$run/learned.sqlite" >/dev/null
   search_line=$(build/bin/qrefine --store "$run/learned.sqlite" --out "$run/refined.sqlite" --tries "$search_tries" \
-    --starts "$search_starts" --seed "$seed" | tee "$run/qrefine.log")
+    --starts "$search_starts" --max-primitives "$search_primitives" --seed "$seed" | tee "$run/qrefine.log")
   build/bin/qctl --domain "$domain" load "$run/refined.sqlite" >/dev/null
   echo "vbrl: policy search: ${search_line#qrefine: }"
 fi
@@ -80,7 +90,7 @@ results+=("$(printf 'd = 0    greedy success %5.1f%%  (%s starts, render mode: d
 kill -INT "$server_pid"
 wait "$server_pid" || true
 trap - EXIT
-build/bin/learning_curve --store "$run/vbrl.sqlite" --out "$run/learning_curve.png" --title "vbrl, LEM (preset beyond), seed $seed" >/dev/null
+build/bin/learning_curve --store "$run/vbrl.sqlite" --out "$run/learning_curve.png" --title "vbrl, LEM (preset $preset), seed $seed" >/dev/null
 
 echo
 echo "vbrl results ($run)"

@@ -2,7 +2,8 @@
 // Learner and K simulated robots (SimRobot, geometric vision) run in one thread, the robots
 // taking turns action by action, so a run is deterministic for its options and 15000
 // episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
-// (seeded starts at d = 0, 0.3, 0.6, 1). deploy/reproduce.sh runs it for docs/RESULTS.md
+// (seeded starts at d = 0, 0.3, 0.6, 1). --preset picks the learning as qserver's does
+// (server/preset.h; beyond by default), --states overrides its layout. deploy/reproduce.sh runs it for docs/RESULTS.md
 // section 10 (the presets' learning over several seeds), and the README's multi-seed
 // comparisons of layouts and rules were measured with it; every other section of RESULTS.md
 // comes from the real qserver and sim_agent processes.
@@ -98,12 +99,13 @@ void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, n
 int main(int argc, char** argv) {
   Options o;
   vbrl::LearnerConfig config;
-  std::string states = "paper";
+  std::string states, preset = "beyond";
   CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
   app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
   app.add_option("--robots", o.robots, "simulated robots taking turns")->check(CLI::Range(1, 1024));
   app.add_option("--seed", config.seed, "seed of exploration, missions and vision noise");
-  app.add_option("--states", states, "state layout (as qserver --states)");
+  app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember({"paper", "beyond", "rich"}));
+  app.add_option("--states", states, "state layout (as qserver --states; default: the preset's)");
   app.add_option("--gamma", config.gamma, "discount factor")->check(CLI::Range(0.0, 0.9999999));
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay")->check(CLI::Range(0.0, 1.0));
   app.add_option("--sarsa", config.sarsa, "SARSA(lambda): on-policy target, traces not cut by exploration");
@@ -129,9 +131,9 @@ int main(int argc, char** argv) {
   app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
-  vbrl::apply_preset("beyond", config, [&](const char* o) { return app.count(o) > 0; });  // the default preset's learning
+  const std::string preset_states = vbrl::apply_preset(preset, config, [&](const char* o) { return app.count(o) > 0; });
   try {
-    config.states = vbrl::StateLayout::parse(states);
+    config.states = vbrl::StateLayout::parse(states.empty() ? preset_states : states);
   } catch (const std::invalid_argument& e) {
     std::cerr << "learn_in_process: --states: " << e.what() << "\n";
     return 2;

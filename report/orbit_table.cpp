@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
   app.add_option("--search-starts", o.search.starts, "the search's training starts at d = 1")->check(CLI::Range(6, 100000));
   app.add_option("--seed", o.search.seed, "seed of the search's training starts and candidate draws");
   app.add_option("--search-threads", o.search.threads, "the search's replay threads")->check(CLI::Range(1, 64));
+  app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--tol-deg", orbit.tol_deg, "policy: |goal - ball bearing| below which the robot goes at the ball")
       ->check(CLI::Range(0.0, 180.0));
   app.add_option("--orbit-deg", orbit.orbit_deg, "policy: the ball's bearing the orbit keeps")->check(CLI::Range(0.0, 180.0));

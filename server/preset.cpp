@@ -12,7 +12,11 @@ std::string apply_preset(const std::string& preset, LearnerConfig& config,
   if (!given("--lambda")) config.lambda = beyond ? 0.8 : 0.0;
   if (!given("--chatter-rule")) config.chatter_rule = beyond;
   if (!given("--loop-decay")) config.loop_decay = beyond ? 0.9 : 1.0;
-  return preset == "rich" ? "relative=1" : "paper";
+  const bool rich = preset == "rich";
+  if (!given("--sarsa")) config.sarsa = rich;
+  if (rich && !given("--lambda")) config.lambda = 0.95;
+  if (rich && !given("--gamma")) config.gamma = 0.95;
+  return rich ? "bearing=6" : "paper";
 }
 
 }  // namespace vbrl

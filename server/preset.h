@@ -5,9 +5,11 @@
 //   beyond: the same 319 states, visit-count alpha down to a low floor, easy missions
 //           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter and loop rules
 //           (loop decay 0.9) in evaluation;
-//   rich:   beyond's learning with the ball's image position against the goal's mouth
-//           added to the paper's bins (layout "relative=1", 957 rows): of the richer
-//           layouts tried, the one that scored best from d = 1 averaged over seeds (README).
+//   rich:   beyond's rules with SARSA(lambda) for Watkins' Q(lambda) (lambda 0.95, gamma
+//           0.95), in the layout "bearing=6" (880 rows: objects in view in the paper's bins,
+//           lost ones by the bearing the robot dead-reckons for them, in 30-degree sectors).
+//           The on-policy target values a memoryless policy by what it scores, where Watkins'
+//           max over aliased states overrates it (README, "What limits success from d = 1").
 #pragma once
 
 #include <functional>
@@ -18,7 +20,7 @@
 namespace vbrl {
 
 // given("--lambda") is true when the command line set that option (it is then left alone).
-// Returns the preset's state layout spec ("paper" or "relative=1").
+// Returns the preset's state layout spec ("paper" or "bearing=6").
 std::string apply_preset(const std::string& preset, LearnerConfig& config,
                          const std::function<bool(const char* option)>& given);
 

@@ -29,14 +29,15 @@ int main(int argc, char** argv) {
                  "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay; 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--sarsa", config.sarsa, "SARSA(lambda): bootstrap from the action answered, traces not cut by exploration (true|false)");
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
       ->check(CLI::IsMember({"lem", "uniform"}));
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
-                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (the default); rich: beyond with the ball's "
-                 "position against the goal's mouth added to the states (relative=1). "
+                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (the default); rich: beyond's rules with "
+                 "SARSA(lambda 0.95, gamma 0.95) in states with the dead-reckoned bearing of lost objects (bearing=6). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember({"paper", "beyond", "rich"}));
   app.add_option("--states", states,

@@ -221,6 +221,52 @@ TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
   EXPECT_GE(l.table().values().minCoeff(), -1e-9);
 }
 
+// SARSA(lambda): Q(s, a) moves towards r + gamma Q(s', a') for the a' the learner answered in
+// s', where Q-learning takes max_a' Q(s', a').
+TEST(Learner, SarsaBootstrapsFromTheActionAnswered) {
+  const int s1 = 100, s2 = 101;
+  QValues q = QValues::Zero(kNumStates, kNumActions);
+  for (int a = 0; a < kNumActions; ++a) q(s2, a) = 0.1 * (a + 1);  // max 0.9 at a = 8
+  for (const bool sarsa : {true, false}) {
+    LearnerConfig cfg;
+    cfg.alpha = 0.5;
+    cfg.sarsa = sarsa;
+    cfg.exploration.start = cfg.exploration.floor = 1.0;  // every answer random
+    Learner l(cfg);
+    l.replace_table(q);
+    const int a1 = *l.on_state(report(1, 0, s1)).action;
+    const int a2 = *l.on_state(report(1, 1, s2)).action;
+    const double bootstrap = sarsa ? q(s2, a2) : 0.9;
+    EXPECT_DOUBLE_EQ(l.table().value(s1, a1), 0.5 * 0.8 * bootstrap) << "sarsa " << sarsa << " a2 " << a2;
+  }
+}
+
+// Watkins' Q(lambda) cuts the trace at an exploratory step; SARSA(lambda) does not, so a goal
+// after exploratory steps still credits the episode's first step.
+TEST(Learner, SarsaTracesSurviveExploration) {
+  const int s1 = 100, s2 = 101, s3 = 102;
+  QValues q = QValues::Zero(kNumStates, kNumActions);
+  for (const int s : {s1, s2, s3}) q(s, 8) = 1e-6;  // every other action is exploratory
+  double first_step[2];
+  for (const bool sarsa : {true, false}) {
+    LearnerConfig cfg;
+    cfg.lambda = 0.9;
+    cfg.sarsa = sarsa;
+    cfg.seed = 3;
+    cfg.exploration.start = cfg.exploration.floor = 1.0;
+    Learner l(cfg);
+    l.replace_table(q);
+    const int a1 = *l.on_state(report(1, 0, s1)).action;
+    const int a2 = *l.on_state(report(1, 1, s2)).action;
+    const int a3 = *l.on_state(report(1, 2, s3)).action;
+    ASSERT_TRUE(a1 != 8 && a2 != 8 && a3 != 8) << "the seed must draw exploratory actions";
+    l.on_state(report(1, 3, 0, 1.0, true));
+    first_step[sarsa] = l.table().value(s1, a1);
+  }
+  EXPECT_GT(first_step[true], 0.01);   // credit (gamma lambda)^2 alpha delta from the goal
+  EXPECT_LT(first_step[false], 1e-5);  // only the bootstrap of its own step
+}
+
 // A learner on the table q that answers greedily in learning episodes too and barely moves q.
 std::unique_ptr<Learner> greedy_learner(LearnerConfig cfg, const QValues& q) {
   cfg.exploration.start = cfg.exploration.floor = 0.0;
