@@ -68,5 +68,29 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   fs::remove_all(dir);
 }
 
+// --preset rich learns as qserver --preset rich does: SARSA(lambda) on the bearing=6 states,
+// as deterministic as Watkins' Q(lambda); --states still overrides the preset's layout.
+TEST(LearnInProcess, PresetRichIsSarsaOnBearingSectors) {
+  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_rich_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::vector<std::string> args = {bin("learn_in_process"), "--preset", "rich", "--episodes", "400",
+                                         "--robots", "4", "--eval-starts", "40", "--seed", "5"};
+  ASSERT_EQ(run(args, dir / "a.out"), 0);
+  ASSERT_EQ(run(args, dir / "b.out"), 0);
+  const nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
+  EXPECT_EQ(a["success"], b["success"]);
+  EXPECT_EQ(a["config"]["sarsa"], true);
+  EXPECT_EQ(a["config"]["lambda"], 0.95);
+  EXPECT_EQ(a["config"]["gamma"], 0.95);
+  EXPECT_EQ(a["config"]["state_count"], 880);
+  EXPECT_GT(a["success"]["0"].get<double>(), 0.5);
+  std::vector<std::string> paper_states = args;
+  paper_states.insert(paper_states.end(), {"--states", "paper"});
+  ASSERT_EQ(run(paper_states, dir / "c.out"), 0);
+  EXPECT_EQ(last_json_line(dir / "c.out")["config"]["state_count"], 319);
+  EXPECT_NE(run({bin("learn_in_process"), "--preset", "nope"}, dir / "bad.out"), 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vbrl
