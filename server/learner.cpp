@@ -110,22 +110,18 @@ Answer Learner::on_state(const StateMsg& m) {
   if ((m.mode == 1) != rec.eval) return reject("mode changed within an episode");
   rec.seq = m.seq;
   rec.primitives += m.primitives;
-  const bool sarsa = config_.sarsa && !rec.eval;
-  if (!rec.eval && (!config_.sarsa || m.terminated || m.truncated)) learn(rec, m, -1);
-  if (m.terminated || m.truncated) {
+  const int s = *rec.last_state, a = *rec.last_action;  // the step this report ends
+  const bool ended = m.terminated || m.truncated;
+  // Q-learning updates now; SARSA waits for a', the action answered below (at the end of an
+  // episode there is none: a goal or a fall bootstraps 0, a truncation max Q(s', .)).
+  if (!rec.eval && (!config_.sarsa || ended)) learn(rec, s, a, m, -1);
+  if (ended) {
     finish(rec, m);
     return {};
   }
-  if (sarsa) {  // SARSA: the update waits for a' (the answer below)
-    const int s = *rec.last_state, a = *rec.last_action;
-    Answer next = answer(rec, m);
-    const int s2 = *rec.last_state, a2 = *rec.last_action;
-    rec.last_state = s, rec.last_action = a;
-    learn(rec, m, a2);
-    rec.last_state = s2, rec.last_action = a2;
-    return next;
-  }
-  return answer(rec, m);
+  const Answer next = answer(rec, m);
+  if (!rec.eval && config_.sarsa) learn(rec, s, a, m, *next.action);
+  return next;
 }
 
 Answer Learner::answer(AgentRecord& rec, const StateMsg& m) {
@@ -175,8 +171,8 @@ Answer Learner::act(AgentRecord& rec, int state, int excluded) {
 // One update of equation (3) for the step in flight. A capped action (the state never
 // changed within the repetition cap) is the transition s -> s with reward 0; a truncated
 // episode bootstraps from Q(s', .) because the task did not end, only the clock did.
-void Learner::learn(AgentRecord& rec, const StateMsg& m, int next_action) {
-  const Transition t{*rec.last_state, *rec.last_action, m.reward, int(m.state), m.terminated, next_action};
+void Learner::learn(AgentRecord& rec, int state, int action, const StateMsg& m, int next_action) {
+  const Transition t{state, action, m.reward, int(m.state), m.terminated, next_action};
   const double alpha = learning_rate(t.state, t.action);
   const double td_error = table_.update(t, alpha, config_.gamma);
   ++visits_(t.state, t.action);
@@ -194,7 +190,8 @@ double Learner::learning_rate(int state, int action) const {
 // at its own learning rate, and its e decays by gamma lambda per step. Entries below 1e-3
 // are dropped. The trace starts empty each episode and a non-greedy step (exploration, or
 // the deadlock rule's best other action) empties it: credit through such a step would
-// bootstrap a pair from values it never reached, and that diverged.
+// bootstrap a pair from values it never reached, and that diverged. SARSA(lambda) keeps it:
+// its targets are the values of the actions actually taken, exploratory ones included.
 void Learner::credit_trace(AgentRecord& rec, int state, int action, double td_error) {
   std::erase_if(rec.trace, [&](const TraceEntry& e) { return e.state == state && e.action == action; });
   for (TraceEntry& e : rec.trace) table_.credit(e.state, e.action, learning_rate(e.state, e.action) * td_error * e.eligibility);

@@ -143,8 +143,9 @@ class Learner {
   Answer reject(const std::string& why);
   Answer begin_episode(AgentRecord& rec, const StateMsg& m);
   Answer act(AgentRecord& rec, int state, int excluded = -1);
-  // Equation (3) for the step in flight; next_action >= 0: SARSA's bootstrap Q(s', a').
-  void learn(AgentRecord& rec, const StateMsg& m, int next_action);
+  // Equation (3) for the step (state, action) that report m ends; next_action >= 0: SARSA's
+  // bootstrap Q(s', a') instead of max Q(s', .).
+  void learn(AgentRecord& rec, int state, int action, const StateMsg& m, int next_action);
   // The action for report m (the deadlock and chatter rules apply).
   Answer answer(AgentRecord& rec, const StateMsg& m);
   void finish(AgentRecord& rec, const StateMsg& m);

@@ -16,6 +16,7 @@ double QTable::update(const Transition& t, double alpha, double gamma) {
   double& q = values_(t.state, t.action);
   const double td_error = t.reward + gamma * bootstrap - q;
   // Q(s,a) <- (1 - alpha) Q(s,a) + alpha (r + gamma max_a' Q(s',a'))
+  // (SARSA: Q(s',a') of the next action a' taken, in place of the max)
   q = (1.0 - alpha) * q + alpha * (t.reward + gamma * bootstrap);
   return td_error;
 }
