@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "process.h"
 
@@ -18,14 +20,24 @@ using test::bin;
 using test::last_json_line;
 using test::run;
 
-TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
-  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_" + std::to_string(::getpid()));
+fs::path scratch_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_" + name + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  return dir;
+}
+
+// The tool run twice with the same options: both JSON results, from dir/a.out and dir/b.out.
+std::pair<nlohmann::json, nlohmann::json> run_twice(const std::vector<std::string>& args, const fs::path& dir) {
+  EXPECT_EQ(run(args, dir / "a.out"), 0);
+  EXPECT_EQ(run(args, dir / "b.out"), 0);
+  return {last_json_line(dir / "a.out"), last_json_line(dir / "b.out")};
+}
+
+TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
+  const fs::path dir = scratch_dir("watkins");
   const std::vector<std::string> args = {bin("learn_in_process"), "--episodes", "400", "--robots", "4",
                                          "--eval-starts", "40", "--seed", "5", "--states", "relative=1"};
-  ASSERT_EQ(run(args, dir / "a.out"), 0);
-  ASSERT_EQ(run(args, dir / "b.out"), 0);
-  const nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
+  const auto [a, b] = run_twice(args, dir);
   EXPECT_EQ(a["success"], b["success"]);
   EXPECT_EQ(a["outcomes_d1"], b["outcomes_d1"]);
   EXPECT_EQ(a["stage"], b["stage"]);
@@ -71,13 +83,10 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
 // --preset rich learns as qserver --preset rich does: SARSA(lambda) on the bearing=6 states,
 // as deterministic as Watkins' Q(lambda); --states still overrides the preset's layout.
 TEST(LearnInProcess, PresetRichIsSarsaOnBearingSectors) {
-  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_lip_rich_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = scratch_dir("rich");
   const std::vector<std::string> args = {bin("learn_in_process"), "--preset", "rich", "--episodes", "400",
                                          "--robots", "4", "--eval-starts", "40", "--seed", "5"};
-  ASSERT_EQ(run(args, dir / "a.out"), 0);
-  ASSERT_EQ(run(args, dir / "b.out"), 0);
-  const nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
+  const auto [a, b] = run_twice(args, dir);
   EXPECT_EQ(a["success"], b["success"]);
   EXPECT_EQ(a["config"]["sarsa"], true);
   EXPECT_EQ(a["config"]["lambda"], 0.95);
