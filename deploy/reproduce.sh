@@ -26,7 +26,7 @@
 #  13. what a table of camera states can hold: a hand-written policy over them (report/
 #      orbit_policy.h, layout ORBIT_LAYOUT) searched as in 12, against the same layout's
 #      learned tables searched, over SEEDS13 (orbit_table and learn_in_process, in one process)
-# --quick: fewer seeds, episodes and starts (the full run took 45 minutes here, --quick 11).
+# --quick: fewer seeds, episodes and starts (the full run took 56 minutes here; --quick, before the rich preset's larger search, 11).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
 # --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
