@@ -24,8 +24,9 @@
 #      one process per run (learn_in_process --search-tries), before and after the search; and
 #      in experiment 7, the last tables refined by qrefine and evaluated through qserver again
 #  13. what a table of camera states can hold: a hand-written policy over them (report/
-#      orbit_policy.h, layout ORBIT_LAYOUT) searched as in 12, against the same layout's
-#      learned tables searched, over SEEDS13 (orbit_table and learn_in_process, in one process)
+#      orbit_policy.h, layout ORBIT_LAYOUT) searched as 12 searches rich's tables, against the
+#      same layout's tables learned by beyond's Watkins Q(lambda) and searched the same way,
+#      over SEEDS13 (orbit_table and learn_in_process, in one process)
 # --quick: fewer seeds, episodes and starts (the full run took 56 minutes here; --quick, before the rich preset's larger search, 11).
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
