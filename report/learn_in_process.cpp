@@ -3,10 +3,10 @@
 // taking turns action by action, so a run is deterministic for its options and 15000
 // episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
 // (seeded starts at d = 0, 0.3, 0.6, 1). --preset picks the learning as qserver's does
-// (server/preset.h; beyond by default), --states overrides its layout. deploy/reproduce.sh runs it for docs/RESULTS.md
-// section 10 (the presets' learning over several seeds), and the README's multi-seed
-// comparisons of layouts and rules were measured with it; every other section of RESULTS.md
-// comes from the real qserver and sim_agent processes.
+// (server/preset.h; beyond by default), --states overrides its layout. deploy/reproduce.sh
+// runs it for docs/RESULTS.md sections 10, 12 and 13 (the presets' learning over several
+// seeds), and the README's multi-seed comparisons of layouts and rules were measured with it;
+// the other sections of RESULTS.md come from the real qserver and sim_agent processes.
 //
 // Prints one JSON object: the options, training wall time (s), success per d, the outcomes
 // of the d = 1 evaluation and how many of its episodes saw an aligned view and how many of
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember({"paper", "beyond", "rich"}));
   app.add_option("--states", states, "state layout (as qserver --states; default: the preset's)");
   app.add_option("--gamma", config.gamma, "discount factor")->check(CLI::Range(0.0, 0.9999999));
-  app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lambda", config.lambda, "trace decay of Watkins' Q(lambda), or of SARSA(lambda) with --sarsa")->check(CLI::Range(0.0, 1.0));
   app.add_option("--sarsa", config.sarsa, "SARSA(lambda): on-policy target, traces not cut by exploration");
   app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate scale; 0 = constant")->check(CLI::NonNegativeNumber);
   app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--loop-decay", config.loop_decay,
                  "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--lambda", config.lambda, "Watkins Q(lambda) trace decay; 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lambda", config.lambda, "trace decay of Watkins' Q(lambda) (of SARSA(lambda) with --sarsa); 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
   app.add_option("--sarsa", config.sarsa, "SARSA(lambda): bootstrap from the action answered, traces not cut by exploration (true|false)");
   app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
