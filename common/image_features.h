@@ -21,7 +21,8 @@ struct BlobFeatures {
   double min_x_px = 0.0;   // horizontal extent of the visible part
   double max_x_px = 0.0;
   // Mean column height of the visible part in the leftmost / rightmost fifth of
-  // [min_x_px, max_x_px] (area in that strip / strip width); the goal's orientation cue.
+  // [min_x_px, max_x_px] (area in that strip / strip width); the goal's orientation cue
+  // (the geometric camera leaves the ball's 0).
   double left_height_px = 0.0;
   double right_height_px = 0.0;
 };

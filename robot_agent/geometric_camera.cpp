@@ -45,9 +45,10 @@ void end_strip_heights(const ConvexPolygon& shape, const ConvexPolygon& hidden,
 }
 
 // Features of shape minus hidden (hidden must lie inside shape, or be empty), with the
-// horizontal extent [x_min, x_max] of the visible part supplied by the caller.
+// horizontal extent [x_min, x_max] of the visible part supplied by the caller. The end-strip
+// heights only when asked: only the goal's orientation reads them.
 BlobFeatures blob_features(const ConvexPolygon& shape, const ConvexPolygon& hidden,
-                           double x_min, double x_max) {
+                           double x_min, double x_max, bool end_strips) {
   BlobFeatures blob;
   const AreaMoments m = area_moments(shape) - area_moments(hidden);
   if (m.area < kMinBlobAreaPx2 || x_max <= x_min) return blob;
@@ -58,13 +59,13 @@ BlobFeatures blob_features(const ConvexPolygon& shape, const ConvexPolygon& hidd
   blob.centroid_y_px = c.y();
   blob.min_x_px = x_min;
   blob.max_x_px = x_max;
-  end_strip_heights(shape, hidden, blob);
+  if (end_strips) end_strip_heights(shape, hidden, blob);
   return blob;
 }
 
 BlobFeatures ball_features(const ConvexPolygon& ball) {
   if (ball.empty()) return {};
-  return blob_features(ball, ConvexPolygon{}, min_x(ball), max_x(ball));
+  return blob_features(ball, ConvexPolygon{}, min_x(ball), max_x(ball), false);
 }
 
 BlobFeatures goal_features(const ConvexPolygon& goal, const ConvexPolygon& ball) {
@@ -77,7 +78,7 @@ BlobFeatures goal_features(const ConvexPolygon& goal, const ConvexPolygon& ball)
     right = first_visible_column(goal, ball, right, new_left);
     left = new_left;
   }
-  return blob_features(goal, hidden, left, right);
+  return blob_features(goal, hidden, left, right, true);
 }
 
 }  // namespace

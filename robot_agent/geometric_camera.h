@@ -9,7 +9,8 @@
 // horizontal extent is that of G \ B: G's, unless the ball covers a whole end column of G,
 // in which case the extent starts where G's columns stop being covered (found by
 // bisection). This matches the detector, which takes the goal as the union of all its blue
-// pieces (the ball may cut it in two). About 2 microseconds per call, no allocation.
+// pieces (the ball may cut it in two). The ball's end-strip heights are left 0: no state
+// reads them (the goal's give its orientation). About 2 microseconds per call, no allocation.
 #pragma once
 
 #include "camera.h"

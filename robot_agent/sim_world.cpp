@@ -40,10 +40,11 @@ Outcome SimWorld::step(WheelCommand command) {
   const double v_left = motor_sign(command.left) * config_.wheel_speed;
   const double v_right = motor_sign(command.right) * config_.wheel_speed;
   const double dt = field::kPrimitiveSeconds / config_.substeps;
+  const double decay = std::exp(-config_.friction_per_s * dt);
   for (int i = 0; i < config_.substeps && outcome_ == Outcome::kRunning; ++i) {
     const double prev_x = ball_x_, prev_y = ball_y_;
     move_robot(v_left, v_right, dt);
-    move_ball(dt);
+    move_ball(decay, dt);
     collide((v_left + v_right) / 2.0, (v_right - v_left) / field::kRobotWidth);
     outcome_ = judge(prev_x, prev_y);
   }
@@ -79,8 +80,7 @@ const SimWorld::HeadingTrig& SimWorld::heading_trig() {
 }
 
 // Viscous friction dv/dt = -k v, integrated exactly over dt: v <- v exp(-k dt).
-void SimWorld::move_ball(double dt) {
-  const double decay = std::exp(-config_.friction_per_s * dt);
+void SimWorld::move_ball(double decay, double dt) {
   ball_vx_ *= decay;
   ball_vy_ *= decay;
   ball_x_ += ball_vx_ * dt;

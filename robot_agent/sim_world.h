@@ -58,7 +58,7 @@ class SimWorld {
 
  private:
   void move_robot(double v_left, double v_right, double dt);
-  void move_ball(double dt);
+  void move_ball(double decay, double dt);  // decay = exp(-friction dt), the same every substep
   void collide(double v_forward, double omega_rad_s);
   Outcome judge(double prev_ball_x, double prev_ball_y) const;
   // cos and sin of the robot's heading (radians of heading_deg). collide() and the next

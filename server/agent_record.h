@@ -3,9 +3,10 @@
 // mission of its current episode and that episode's running totals. Owned by the Learner.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace vbrl {
@@ -21,6 +22,28 @@ struct TraceEntry {
   int state;
   int action;
   double eligibility;  // (gamma lambda)^k for a step k actions ago
+};
+
+// How often each action was answered in each state during one episode (the loop rule's k),
+// as (state * 9 + action, count) pairs sorted by cell: one entry per cell answered, and a copy
+// is a single block (the policy search copies records at every state an episode first sees).
+class AnswerCounts {
+ public:
+  void clear() { cells_.clear(); }
+  // k[a] = times action a was answered in `state`, for a in 0..actions-1.
+  void counts(int state, int actions, int* k) const {
+    std::fill(k, k + actions, 0);
+    auto it = std::lower_bound(cells_.begin(), cells_.end(), std::pair{state * actions, 0});
+    for (; it != cells_.end() && it->first < (state + 1) * actions; ++it) k[it->first - state * actions] = it->second;
+  }
+  void add(int cell) {
+    const auto it = std::lower_bound(cells_.begin(), cells_.end(), std::pair{cell, 0});
+    if (it != cells_.end() && it->first == cell) ++it->second;
+    else cells_.insert(it, {cell, 1});
+  }
+
+ private:
+  std::vector<std::pair<int, int>> cells_;
 };
 
 struct AgentRecord {
@@ -41,7 +64,7 @@ struct AgentRecord {
   std::vector<TraceEntry> trace;    // earlier steps owed credit (lambda > 0 only)
   // Times each (state * 9 + action) was answered in this evaluation episode (loop rule only);
   // at most one entry per table cell, whatever the episode's length.
-  std::unordered_map<int, int> answered;
+  AnswerCounts answered;
 };
 
 }  // namespace vbrl

@@ -257,9 +257,10 @@ int Learner::loop_ranked(AgentRecord& rec, int state, int excluded) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double score[kNumActions];
   double best = -kInf;
+  int answered[kNumActions];
+  rec.answered.counts(state, kNumActions, answered);
   for (int a = 0; a < kNumActions; ++a) {
-    const auto it = rec.answered.find(state * kNumActions + a);
-    const int k = it == rec.answered.end() ? 0 : it->second;
+    const int k = answered[a];
     const double q = table_.value(state, a);
     const double shrink = std::pow(config_.loop_decay, double(k));  // a negative value grows more negative
     score[a] = a == excluded || !std::isfinite(q) ? -kInf : q >= 0.0 ? q * shrink : q / shrink;
@@ -269,7 +270,7 @@ int Learner::loop_ranked(AgentRecord& rec, int state, int excluded) const {
   for (int a = 0; a < kNumActions; ++a)
     if (a != excluded && score[a] == best) ties[n++] = a;
   const int a = n ? ties[(state * 7) % n] : greedy_deterministic(state, excluded);
-  ++rec.answered[state * kNumActions + a];
+  rec.answered.add(state * kNumActions + a);
   return a;
 }
 

@@ -337,4 +337,25 @@ TEST(Learner, LoopRuleTriesTheNextBestActionInARevisitedState) {
   }
 }
 
+// The loop rule's counts: per state, how often each action was answered; cells of other
+// states (the ones either side included) do not leak in, and clear() forgets everything.
+TEST(AnswerCounts, CountsEachActionOfAStateAndNothingOfItsNeighbours) {
+  AnswerCounts counts;
+  const int s = 40;
+  for (const int cell : {s * kNumActions + 3, s * kNumActions + 3, s * kNumActions + 8, s * kNumActions,
+                         (s - 1) * kNumActions + 8, (s + 1) * kNumActions})
+    counts.add(cell);
+  int k[kNumActions];
+  counts.counts(s, kNumActions, k);
+  EXPECT_EQ(k[0], 1);
+  EXPECT_EQ(k[3], 2);
+  EXPECT_EQ(k[8], 1);
+  EXPECT_EQ(k[0] + k[1] + k[2] + k[4] + k[5] + k[6] + k[7], 1);
+  counts.counts(s - 1, kNumActions, k);
+  EXPECT_EQ(k[8], 1);
+  counts.clear();
+  counts.counts(s, kNumActions, k);
+  EXPECT_EQ(k[3], 0);
+}
+
 }  // namespace vbrl
