@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+
+#include "field.h"
 
 namespace vbrl {
 namespace {
@@ -91,6 +94,25 @@ void Discretiser::bearing_sector(double bearing_deg, int sectors, int& side, int
   sector = std::min(sectors - 1, int(std::abs(bearing_deg) * sectors / 180.0));
 }
 
+// Distance from p along unit direction d to the edge of [0, S]^2 (0 when p is outside).
+static double to_edge(double x, double y, double dx, double dy) {
+  const auto axis = [](double p, double d) {
+    if (std::abs(d) < 1e-12) return std::numeric_limits<double>::infinity();
+    return ((d > 0.0 ? field::kSide : 0.0) - p) / d;
+  };
+  return std::max(0.0, std::min(axis(x, dx), axis(y, dy)));
+}
+
+int Discretiser::wall() const {
+  if (!tracker_.posts_known()) return 0;
+  const RobotPose pose = tracker_.field_pose();
+  const double theta = pose.heading_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double ahead = to_edge(pose.x, pose.y, c, s), behind = to_edge(pose.x, pose.y, -c, -s);
+  if (std::min(ahead, behind) >= config_.wall_near_units) return 0;
+  return ahead <= behind ? 1 : 2;
+}
+
 BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) {
   // The dead-reckoned memory is kept (move(), see_ball/see_goal) only for config_.layout.
   if (layout.bearing && layout.bearing != config_.layout.bearing)
@@ -127,6 +149,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.goal_last_orient = goal_last_orient_;
   }
   if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
+  if (layout.walls) s.wall = wall();
   return s;
 }
 

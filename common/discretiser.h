@@ -43,6 +43,14 @@
 // instead take the side and sector of the bearing that the LastSeenTracker remembers, carried
 // along by the robot's own motion (move(), called once per primitive with the command sent).
 // The tracker runs only when config.layout has bearing (the layout index() cuts into).
+//
+// Walls (layouts with walls): from the field pose the tracker infers from the goal's posts,
+// the distance along the robot's axis to the field's edge, ahead and behind (the centre leaving
+// the field ends the episode). wall(ahead) when the edge ahead is nearer than wall_near_units
+// (30: one second of driving at full speed) and nearer than the one behind, wall(behind)
+// likewise, else none; none too until the posts have been seen. Over seeds 1-6 of the rich
+// preset, 30 and 20 gave the same mean at d = 1 searched (67.7%); 30's learned tables scored
+// more (48.0% against 45.6%) and its searched ones spread less (64.0-74.0% against 52.7-79.3%).
 #pragma once
 
 #include "camera.h"
@@ -62,6 +70,7 @@ struct DiscretiserConfig {
   double orientation_tau = 0.12;          // relative height difference of the end fifths
   double ball_touch_diameter_frac = 0.6;  // of W: T above (layouts with `touching`)
   double orientation_tau_strong = 0.35;   // Lo+ / Ro+ above (layouts with 5 orientations)
+  double wall_near_units = 30.0;          // field units: an edge nearer than this along the axis is near
   StateLayout layout = StateLayout::paper();  // the bins index() cuts the view into
   OdometryConfig odometry;  // the robot's wheel kinematics, for layouts with bearing
 };
@@ -95,6 +104,7 @@ class Discretiser {
   int relative(const BlobFeatures& ball, const BlobFeatures& goal) const;
   LostSide side_of(const BlobFeatures& blob) const;
   static void bearing_sector(double bearing_deg, int sectors, int& side, int& sector);
+  int wall() const;
 
   DiscretiserConfig config_;
   double width_px_;

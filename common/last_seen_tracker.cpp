@@ -15,7 +15,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry)
     : camera_(camera), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
 
-void LastSeenTracker::reset() { ball_known_ = goal_known_ = false; }
+void LastSeenTracker::reset() { ball_known_ = goal_known_ = posts_known_ = false; }
 
 // a = forward_offset + z, b = -(u - W/2) z / f.
 Eigen::Vector2d LastSeenTracker::from_image(double centroid_x_px, double depth) const {
@@ -53,6 +53,27 @@ void LastSeenTracker::see_goal(const BlobFeatures& goal, const BlobFeatures& bal
   const bool hidden = ball.visible && ball.max_x_px > goal.min_x_px && ball.min_x_px < goal.max_x_px;
   goal_ = place(goal, at_edge(goal) || hidden, focal_px_ * field::kGoalHeight / height_px, goal_known_, goal_);
   goal_known_ = true;
+  if (!at_edge(goal) && !hidden) see_posts(goal);
+}
+
+// h(min_x) = h_l - (h_r - h_l) / 8, h(max_x) = h_r + (h_r - h_l) / 8; z = f 10 / h at each end.
+void LastSeenTracker::see_posts(const BlobFeatures& goal) {
+  const double slope = (goal.right_height_px - goal.left_height_px) / 8.0;
+  const double h_left = goal.left_height_px - slope, h_right = goal.right_height_px + slope;
+  if (goal.max_x_px <= goal.min_x_px || h_left < 1.0 || h_right < 1.0) return;
+  left_post_ = from_image(goal.min_x_px, focal_px_ * field::kGoalHeight / h_left);
+  right_post_ = from_image(goal.max_x_px, focal_px_ * field::kGoalHeight / h_right);
+  posts_known_ = true;
+}
+
+// theta = -atan2(v_b, v_a) with v = right - left (the field's +x); centre = m_field - Rot(theta) m.
+RobotPose LastSeenTracker::field_pose() const {
+  const Eigen::Vector2d v = right_post_ - left_post_, m = (left_post_ + right_post_) / 2.0;
+  const double theta = -std::atan2(v.y(), v.x());
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double x = field::kGoalCentreX - (c * m.x() - s * m.y());
+  const double y = field::kGoalLineY - (s * m.x() + c * m.y());
+  return {x, y, std::fmod(theta * kDegPerRad + 360.0, 360.0)};
 }
 
 // p' = Rot(-dtheta) (p - d), d the centre's displacement along the arc, in the old frame.
@@ -70,6 +91,8 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   };
   carry(ball_);
   carry(goal_);
+  carry(left_post_);
+  carry(right_post_);
 }
 
 double LastSeenTracker::bearing_deg(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * kDegPerRad; }

@@ -23,6 +23,16 @@
 // ball, looks hundreds of units away) and its centroid sits off the object's place. Such a
 // blob moves a known object onto its centroid's line of sight at the remembered distance
 // from the camera, and places an object not yet known by its size cue, at most kMaxDepth away.
+//
+// Posts: a goal blob seen whole (not cut) also places its two posts. The goal's face is
+// planar, so its image height is affine in the column u, and an end fifth's mean height is
+// the height at that fifth's middle, u = min_x + w / 10 (left) or max_x - w / 10 (right), w the
+// extent. Extrapolated to the ends, h(min_x) = h_l - (h_r - h_l) / 8 and h(max_x) = h_r +
+// (h_r - h_l) / 8; each end then lies at depth z = f 10 / h on its column, as the goal above.
+// The posts are fixed points of the field (x = 75 and 125 on the goal line), carried along
+// like the ball and goal, so the robot's field pose follows from them at any time:
+//   heading theta = -atan2(v_b, v_a), v = right post - left post in the robot frame (the
+//   field's +x), and centre = m_field - Rot(theta) m_robot, m the posts' midpoint.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,6 +40,7 @@
 #include "action_space.h"
 #include "camera.h"
 #include "image_features.h"
+#include "pose.h"
 
 namespace vbrl {
 
@@ -53,6 +64,9 @@ class LastSeenTracker {
   void move(WheelCommand command, double dt_s);
 
   bool ball_known() const { return ball_known_; }
+  bool posts_known() const { return posts_known_; }
+  // The robot's field pose from the remembered posts; only when posts_known().
+  RobotPose field_pose() const;
   bool goal_known() const { return goal_known_; }
   double ball_bearing_deg() const { return bearing_deg(ball_); }  // only when known
   double goal_bearing_deg() const { return bearing_deg(goal_); }
@@ -65,13 +79,16 @@ class LastSeenTracker {
   // Where a blob whose size cue says `depth` puts an object known (or not) at `known_at`.
   Eigen::Vector2d place(const BlobFeatures& blob, bool cut, double depth, bool known, const Eigen::Vector2d& known_at) const;
   static double bearing_deg(const Eigen::Vector2d& p);
+  void see_posts(const BlobFeatures& goal);
 
   CameraConfig camera_;
   OdometryConfig odometry_;
   double focal_px_;
-  bool ball_known_ = false, goal_known_ = false;
+  bool ball_known_ = false, goal_known_ = false, posts_known_ = false;
   Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d left_post_ = Eigen::Vector2d::Zero();  // x = 75 (the image's left end, facing the goal)
+  Eigen::Vector2d right_post_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace vbrl

@@ -49,8 +49,9 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "relative") l.relative = parse_bool(key, value);
   else if (key == "memory") l.memory = parse_memory(value);
   else if (key == "bearing") l.bearing = parse_bearing(value);
+  else if (key == "walls") l.walls = parse_bool(key, value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -73,19 +74,22 @@ StateLayout StateLayout::parse(std::string_view spec) {
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
   }
   if (l.memory && l.bearing) throw std::invalid_argument("state layout: memory and bearing exclude each other");
+  if (l.walls && !l.bearing) throw std::invalid_argument("state layout: walls needs bearing (the dead-reckoned memory)");
   return l;
 }
 
 std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
-         std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12;
+         std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
+         std::uint32_t(walls) << 15;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
-                int(code >> 12 & 7)};
+                int(code >> 12 & 7), bool(code >> 15 & 1)};
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || (code >> 15) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || (l.walls && !l.bearing) || (code >> 16) != 0)
+    return std::nullopt;
   return l;
 }
 
@@ -96,6 +100,7 @@ std::string StateLayout::name() const {
                      ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative));
   if (memory) spec += ",memory=" + std::to_string(memory);  // absent for the layouts before memory existed
   if (bearing) spec += ",bearing=" + std::to_string(bearing);
+  if (walls) spec += ",walls=1";
   return spec;
 }
 
@@ -148,12 +153,14 @@ int StateLayout::index(const BinnedState& s) const {
   const int goal = s.goal_visible ? (s.goal_pos * 3 + s.goal_size) * orientations + s.goal_orient
                                   : positions * 3 * orientations + goal_lost_index(s);
   const int rel = relative && s.ball_visible && s.goal_visible ? s.rel : 0;
-  return (ball * goal_states() + goal) * rel_states() + rel;
+  return ((ball * goal_states() + goal) * rel_states() + rel) * wall_states() + (walls ? s.wall : 0);
 }
 
 BinnedState StateLayout::state(int index) const {
   assert(valid(index));
   BinnedState s;
+  s.wall = index % wall_states();
+  index /= wall_states();
   s.rel = index % rel_states();
   const int ball = index / rel_states() / goal_states();
   const int goal = index / rel_states() % goal_states();
@@ -178,8 +185,9 @@ BinnedState StateLayout::state(int index) const {
 
 bool StateLayout::valid(long long index) const {
   if (index < 0 || index >= count()) return false;
-  if (index % rel_states() == 0) return true;
-  const BinnedState s = state(int(index - index % rel_states()));  // rel 0 is always valid
+  const long long view = index / wall_states();  // every wall bin of a valid view is valid
+  if (view % rel_states() == 0) return true;
+  const BinnedState s = state(int((view - view % rel_states()) * wall_states()));  // rel 0 is always valid
   return s.ball_visible && s.goal_visible;
 }
 
@@ -193,6 +201,7 @@ std::string StateLayout::label(int index) const {
                                                           s.goal_sector) + ")";
   std::string text = ball + " " + goal;
   if (relative && s.ball_visible && s.goal_visible) text += std::string(" rel(") + kRel[s.rel] + ")";
+  if (s.wall) text += s.wall == 1 ? " wall(ahead)" : " wall(behind)";
   return text;
 }
 

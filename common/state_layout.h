@@ -19,7 +19,10 @@
 //         frame, dead-reckoned from the robot's own wheel commands since it was last seen
 //         (last_seen_tracker.h), cut into K sectors of 180/K degrees on each side, nearest the
 //         view first; or unseen since the episode began: 2 K + 1 lost states for each object.
-// Index = (ball_index * G + goal_index) * R + rel, rel = 0 unless both are seen.
+//   walls: with bearing, where the field's edge is along the robot's own axis, from the
+//         field pose it infers from the goal's posts (last_seen_tracker.h): none within
+//         reach (or the posts not yet seen), near ahead, near behind (W = 3, else W = 1).
+// Index = ((ball_index * G + goal_index) * R + rel) * W + wall, rel = 0 unless both are seen.
 // For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
 // 11 x 29 = 319, the same index and label as state_space.h. With relative, indices whose
 // rel is not 0 while an object is lost name no state (valid() is false, never reported).
@@ -28,7 +31,8 @@
 // orientations Fo, Lo, Ro (O = 3) and strongly turned Lo+, Ro+ (O = 5); rel(L), rel(in),
 // rel(R); with memory, lost objects read "unseen", "lost-L,N" (ball, or goal with memory 1)
 // or "lost-R,F,Ro" (goal, memory 2); with bearing, "unseen" or "lost-L1" .. "lost-LK" (sector
-// 1 within 180/K degrees of straight ahead, K behind). For example "ball(C,T) goal(C,F,Fo) rel(in)".
+// 1 within 180/K degrees of straight ahead, K behind); with walls, " wall(ahead)" or " wall(behind)"
+// after the rest (nothing for none). For example "ball(C,T) goal(C,F,Fo) rel(in)".
 #pragma once
 
 #include <cstdint>
@@ -55,6 +59,7 @@ struct BinnedState {
   int ball_sector = -1;       // with bearing: sector of the remembered bearing, -1 never seen
   int goal_sector = -1;
   int rel = 0;          // 0 ball left of the goal's mouth, 1 in it, 2 right of it
+  int wall = 0;         // with walls: 0 no edge near (or pose unknown), 1 near ahead, 2 near behind
   bool operator==(const BinnedState&) const = default;
 };
 
@@ -65,13 +70,16 @@ struct StateLayout {
   bool relative = false; // the ball's image position against the goal's mouth
   int memory = 0;        // lost objects: 0 side only; 1 side x last size, or unseen; 2 also the goal's last orientation
   int bearing = 0;       // lost objects: K > 0 sectors of the dead-reckoned bearing per side (memory must be 0)
+  bool walls = false;    // the field's edge near ahead / behind, from the posts' dead-reckoned pose (needs bearing)
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7); throws std::invalid_argument naming the bad part.
+  // starting from paper; also bearing=K, K in 0..7, and walls=1 with bearing); throws
+  // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
-  // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12;
+  // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
+  // | walls << 15;
   // 0 is never a layout.
   std::uint32_t code() const;
   static std::optional<StateLayout> from_code(std::uint32_t code);
@@ -86,7 +94,8 @@ struct StateLayout {
   int ball_states() const { return positions * ball_sizes() + ball_lost_states(); }
   int goal_states() const { return positions * 3 * orientations + goal_lost_states(); }
   int rel_states() const { return relative ? 3 : 1; }
-  int count() const { return ball_states() * goal_states() * rel_states(); }  // table rows
+  int wall_states() const { return walls ? 3 : 1; }
+  int count() const { return ball_states() * goal_states() * rel_states() * wall_states(); }  // table rows
 
   int index(const BinnedState& s) const;
   bool valid(long long index) const;         // names a state of this layout

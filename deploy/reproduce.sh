@@ -195,7 +195,7 @@ now() { date +%s.%N; }
 add() { awk -v a="$1" -v b="$2" -v c="$3" 'BEGIN { printf "%.3f", a + c - b }'; }  # a + (c - b)
 preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
 # The policy search's options for a preset's tables, with prefix "--" (qrefine) or "--search-"
-# (learn_in_process): rich's 880 rows get more tries and training starts, within a work budget
+# (learn_in_process): rich's 2640 rows get more tries and training starts, within a work budget
 # that keeps learning plus search near 2 minutes on this machine (RICH_SEARCH).
 search_args() {  # preset prefix
   if [[ $1 == rich ]]; then
@@ -465,7 +465,7 @@ exp10_aligned_csv=$run/exp10-aligned.csv
 echo "preset,states,seed,starts,goals,aligned,aligned_goals" >"$exp10_aligned_csv"
 # name:states, as the presets set them (server/preset.cpp); each table is learned once and
 # evaluated with the loop rule at the preset's decay and off; two runs at a time.
-EXP10_PRESETS=("beyond:paper" "rich:bearing=6")
+EXP10_PRESETS=("beyond:paper" "rich:bearing=6,walls=1")
 EXP10_DECAYS="0.9 1"
 EXP10_CONFIGS=()
 for preset in "${EXP10_PRESETS[@]}"; do for decay in $EXP10_DECAYS; do EXP10_CONFIGS+=("$preset:$decay"); done; done
@@ -475,13 +475,13 @@ in_process() {  # preset seed -> CSV rows, one per loop-rule decay and d
     --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" --eval-loop-decays "${EXP10_DECAYS// /,}" >"$f"
   for decay in $EXP10_DECAYS; do
     for d in $D_LIST; do
-      echo "$name,$states,$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success_loop_decay_$decay\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
+      echo "$name,${states//,/+},$decay,$2,$(json_num train_s "$f"),$d,$(sed -nE "s/.*\"success_loop_decay_$decay\":\{[^}]*\"$d\":([-0-9.eE+]+).*/\1/p" "$f")"
     done
   done >"$f.csv"
   local aligned goals
   aligned=$(sed -nE 's/.*"aligned_d1":\{"episodes":([0-9]+),"goals":([0-9]+)\}.*/\1,\2/p' "$f")
   goals=$(awk -v s="$(sed -nE 's/.*"success":\{[^}]*"1":([-0-9.eE+]+).*/\1/p' "$f")" -v n="$STARTS10" 'BEGIN { printf "%.0f", s * n }')
-  echo "$name,$states,$2,$STARTS10,$goals,$aligned" >"$f.aligned"
+  echo "$name,${states//,/+},$2,$STARTS10,$goals,$aligned" >"$f.aligned"
 }
 mkdir -p "$run/exp10"
 jobs10=()
@@ -544,7 +544,7 @@ for preset in "${EXP10_PRESETS[@]}"; do
     "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$seed" --episodes "$EPISODES10" --eval-starts "$STARTS10" \
       --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$f"
     for d in $D_LIST; do
-      echo "$name,$states,$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(json_at_d learned_success "$d" "$f"),$(json_at_d success "$d" "$f")"
+      echo "$name,${states//,/+},$seed,$(json_num train_s "$f"),$(json_num search_s "$f"),$(json_num accepted "$f"),$(json_num tries "$f"),$d,$(json_at_d learned_success "$d" "$f"),$(json_at_d success "$d" "$f")"
     done >>"$exp12_csv"
     log "exp 12: $name seed $seed: d=1 $(json_at_d learned_success 1 "$f") -> $(json_at_d success 1 "$f")"
   done
@@ -935,7 +935,7 @@ cp "$figures"/*.png docs/figures/
   if ((have_presets)); then
     echo "The \`beyond\` preset's learning (seed ${seeds[0]}, $LAYOUT_EPISODES learning episodes) on each state layout"
     echo "(\`qserver --preset beyond --states LAYOUT\`, \`common/state_layout.h\`); greedy success, $FINAL_EVAL_N starts per d."
-    echo "\`rich\` is the layout of every finer bin (not the preset \`rich\`, which learns \`bearing=6\` by SARSA(lambda)); \`memory=2\` keeps a lost"
+    echo "\`rich\` is the layout of every finer bin (not the preset \`rich\`, which learns \`bearing=6,walls=1\` by SARSA(lambda)); \`memory=2\` keeps a lost"
     echo "object's last size and the goal's last orientation; \`bearing=3\` its bearing now, dead-reckoned from the"
     echo "robot's own wheel commands since it was last seen, in three sectors a side (\`common/last_seen_tracker.h\`)."
     echo
@@ -984,7 +984,7 @@ cp "$figures"/*.png docs/figures/
   for config in "${EXP10_CONFIGS[@]}"; do
     name=${config%%:*} rest=${config#*:}
     states=${rest%%:*} decay=${rest#*:}
-    rows() { awk -F, -v n="$name" -v s="$states" -v l="$decay" -v d="$1" -v c="$2" 'NR > 1 && $1 == n && $2 == s && $3 == l && $6 == d { print $c }' "$exp10_csv"; }
+    rows() { awk -F, -v n="$name" -v s="${states//,/+}" -v l="$decay" -v d="$1" -v c="$2" 'NR > 1 && $1 == n && $2 == s && $3 == l && $6 == d { print $c }' "$exp10_csv"; }
     rule=$([[ $decay == 1 ]] && echo off || echo "decay $decay")
     printf '| %s | `%s` | %s | %s | %s | %s | %s | %s |\n' "$name" "$states" "$rule" "$(rows 0 5 | FMT=sec stats)" \
       "$(rows 0 7 | stats)" "$(rows 0.3 7 | stats)" "$(rows 0.6 7 | stats)" "$(rows 1 7 | stats)"
@@ -1076,7 +1076,7 @@ cp "$figures"/*.png docs/figures/
   echo "faces the ball and pushes. The table is written by hand, not learned. It is then searched exactly as"
   echo "section 12 searches the rich preset's learned tables, with the search seed below; beside it, the same"
   echo "layout learned by the \`beyond\` preset's Watkins Q(lambda) ($EPISODES10 episodes, that seed) and searched the"
-  echo "same way. Section 12's rich rows are this layout learned by SARSA(lambda). SPEC evaluation, $STARTS10 starts"
+  echo "same way. Section 12's rich rows are this layout with \`walls=1\` learned by SARSA(lambda). SPEC evaluation, $STARTS10 starts"
   echo "per d from seed $EVAL_SEED, the \`beyond\` preset's rules. Commands:"
   echo "\`build/bin/orbit_table --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 $(search_args rich --search-)\`"
   echo "and \`build/bin/learn_in_process --preset beyond --states $ORBIT_LAYOUT --seed N --eval-starts $STARTS10 $(search_args rich --search-)\`."

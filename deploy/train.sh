@@ -11,7 +11,7 @@
 # episodes in all, shared between the processes, default 15000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
 # (geometric or render, default geometric for learning; evaluation uses the same),
 # VBRL_PRESET (qserver --preset: beyond, the default, on the paper's 319 states; rich, SARSA(lambda)
-# on the bearing=6 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
+# on the bearing=6,walls=1 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
 # default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
 # default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
 # million primitives; see report/policy_search.h).

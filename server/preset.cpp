@@ -14,7 +14,7 @@ std::string apply_preset(const std::string& preset, LearnerConfig& config,
   if (!given("--gamma") && rich) config.gamma = 0.95;  // else the paper's 0.8, or as configured
   if (!given("--chatter-rule")) config.chatter_rule = beyond;
   if (!given("--loop-decay")) config.loop_decay = beyond ? 0.9 : 1.0;
-  return rich ? "bearing=6" : "paper";
+  return rich ? "bearing=6,walls=1" : "paper";
 }
 
 }  // namespace vbrl

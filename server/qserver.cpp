@@ -37,11 +37,12 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
                  "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (the default); rich: beyond's rules with "
-                 "SARSA(lambda 0.95, gamma 0.95) in states with the dead-reckoned bearing of lost objects (bearing=6). "
+                 "SARSA(lambda 0.95, gamma 0.95) in states with the dead-reckoned bearing of lost objects and the field's edge "
+                 "near ahead or behind (bearing=6,walls=1). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember({"paper", "beyond", "rich"}));
   app.add_option("--states", states,
-                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7");
+                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1 (walls needs bearing)");
   app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);

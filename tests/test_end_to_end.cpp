@@ -84,8 +84,8 @@ TEST(EndToEnd, RichLayoutLearnsAndItsStoreIsRefusedByAPaperServer) {
   EXPECT_NE(paper.output().find("state layout 'rich'"), std::string::npos) << paper.output();
 }
 
-// --preset rich: SARSA(lambda) on the bearing=6 states, with agents that follow the server's
-// layout (their trackers dead-reckon the bearings) and no report refused.
+// --preset rich: SARSA(lambda) on the bearing=6,walls=1 states, with agents that follow the
+// server's layout (their trackers dead-reckon the bearings and the posts) and no report refused.
 TEST(EndToEnd, PresetRichLearnsBySarsaOnBearingStates) {
   const int domain = 112;
   const fs::path dir = temp_dir("preset-rich");
@@ -93,13 +93,13 @@ TEST(EndToEnd, PresetRichLearnsBySarsaOnBearingStates) {
   args.insert(args.end(), {"--preset", "rich"});
   Process server(args, dir / "qserver.out");
   const nlohmann::json learn = agent(domain, dir, "learn", {"--count", "2", "--episodes", "300"});
-  EXPECT_EQ(learn["states"], "positions=3,orientations=3,touching=0,relative=0,bearing=6");
+  EXPECT_EQ(learn["states"], "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1");
   const nlohmann::json st = status(domain, dir);
   EXPECT_EQ(st["learn_episodes"], 300);
   EXPECT_EQ(st["rejected_total"], 0) << st.dump();
   EXPECT_EQ(st["config"]["sarsa"], true);
   EXPECT_EQ(st["config"]["lambda"], 0.95);
-  EXPECT_EQ(st["config"]["state_count"], 880);
+  EXPECT_EQ(st["config"]["state_count"], 2640);
   EXPECT_GT(st["stage"].get<int>(), 0) << "300 episodes should pass the first LEM stage";
   EXPECT_EQ(server.stop(), 0) << server.output();
 }

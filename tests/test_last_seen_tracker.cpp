@@ -176,5 +176,62 @@ TEST(Discretiser, RefusesABearingLayoutItDoesNotTrack) {
   EXPECT_EQ(state_label(state_index(bearing.discretise(ImageFeatures{}))), "ball(lost-L) goal(lost-L)");
 }
 
+// The posts of a goal seen whole give the robot's field pose; carried by its own commands
+// (a turn away from the goal, then a drive), the pose still follows the world's, though the goal
+// is then out of view. Off the goal's centre line, near and far.
+TEST(LastSeenTracker, PostsGiveTheFieldPoseAndFollowTheRobot) {
+  const CameraConfig camera;
+  for (const RobotPose start : {RobotPose{100.0, 100.0, 90.0}, RobotPose{40.0, 60.0, 70.0}, RobotPose{150.0, 120.0, 120.0}}) {
+    SimWorld world(PhysicsConfig{});
+    world.reset({start, 5.0, 5.0});  // the ball in a corner, out of view
+    LastSeenTracker tracker(camera, {});
+    EXPECT_FALSE(tracker.posts_known());
+    const ImageFeatures f = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y());
+    ASSERT_TRUE(f.goal.visible);
+    tracker.see_goal(f.goal);
+    ASSERT_TRUE(tracker.posts_known());
+    const auto expect_pose = [&](const char* when) {
+      const RobotPose got = tracker.field_pose(), want = world.robot();
+      EXPECT_NEAR(got.x, want.x, 2.0) << when << " from (" << start.x << ", " << start.y << ")";
+      EXPECT_NEAR(got.y, want.y, 2.0) << when;
+      EXPECT_NEAR(std::remainder(got.heading_deg - want.heading_deg, 360.0), 0.0, 1.0) << when;
+    };
+    expect_pose("seen");
+    for (const char* label : {"FB", "FF"}) {  // turn right, then drive
+      for (int i = 0; i < 20; ++i) {
+        world.step(command(label));
+        tracker.move(command(label));
+      }
+    }
+    expect_pose("moved");
+  }
+}
+
+// wall(ahead) / wall(behind) in a walls layout: a robot that saw the goal from the centre and
+// drove 85 towards it (the goal then too near to be seen whole) has the edge near ahead;
+// turned round, near behind; at the centre, none; before the goal has been seen, none.
+TEST(LastSeenTracker, WallsLayoutsSayWhereTheFieldsEdgeIsNear) {
+  const CameraConfig camera;
+  DiscretiserConfig config;
+  config.layout = StateLayout::parse("bearing=6,walls=1");
+  Discretiser d(config, camera);
+  SimWorld world(PhysicsConfig{});
+  world.reset({{100.0, 100.0, 90.0}, 5.0, 5.0});  // the ball in a corner, out of view
+  const auto wall_after = [&](const char* label, int primitives) {
+    for (int i = 0; i < primitives; ++i) {
+      world.step(command(label));
+      d.move(command(label));
+    }
+    return d.bin(geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()), config.layout).wall;
+  };
+  EXPECT_EQ(wall_after("FF", 0), 0);
+  EXPECT_EQ(wall_after("FF", 85), 1);  // 1 unit per primitive: 15 short of the goal line
+  // Turning in place: 180 degrees at omega = 2 * 30 / 16 rad/s is about 25 primitives.
+  EXPECT_EQ(wall_after("FB", 25), 2);
+  EXPECT_NEAR(world.robot().y, 185.0, 1.0);
+  Discretiser unseen(config, camera);
+  EXPECT_EQ(unseen.bin(geometric_features(camera, {100.0, 15.0, 270.0}, 5.0, 5.0), config.layout).wall, 0);
+}
+
 }  // namespace
 }  // namespace vbrl

@@ -80,7 +80,7 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   fs::remove_all(dir);
 }
 
-// --preset rich learns as qserver --preset rich does: SARSA(lambda) on the bearing=6 states,
+// --preset rich learns as qserver --preset rich does: SARSA(lambda) on the bearing=6,walls=1 states,
 // as deterministic as Watkins' Q(lambda); --states still overrides the preset's layout.
 TEST(LearnInProcess, PresetRichIsSarsaOnBearingSectors) {
   const fs::path dir = scratch_dir("rich");
@@ -91,7 +91,7 @@ TEST(LearnInProcess, PresetRichIsSarsaOnBearingSectors) {
   EXPECT_EQ(a["config"]["sarsa"], true);
   EXPECT_EQ(a["config"]["lambda"], 0.95);
   EXPECT_EQ(a["config"]["gamma"], 0.95);
-  EXPECT_EQ(a["config"]["state_count"], 880);
+  EXPECT_EQ(a["config"]["state_count"], 2640);
   EXPECT_GT(a["success"]["0"].get<double>(), 0.5);
   std::vector<std::string> paper_states = args;
   paper_states.insert(paper_states.end(), {"--states", "paper"});

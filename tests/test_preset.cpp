@@ -27,9 +27,9 @@ TEST(Preset, BeyondIsWatkinsQLambdaOnThePaperStates) {
   EXPECT_TRUE(c.chatter_rule);
 }
 
-TEST(Preset, RichIsSarsaLambdaOnDeadReckonedBearings) {
+TEST(Preset, RichIsSarsaLambdaOnDeadReckonedBearingsAndWalls) {
   LearnerConfig c;
-  EXPECT_EQ(apply_preset("rich", c, [](const char*) { return false; }), "bearing=6");
+  EXPECT_EQ(apply_preset("rich", c, [](const char*) { return false; }), "bearing=6,walls=1");
   EXPECT_TRUE(c.sarsa);
   EXPECT_EQ(c.lambda, 0.95);
   EXPECT_EQ(c.gamma, 0.95);

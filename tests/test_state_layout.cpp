@@ -114,6 +114,20 @@ TEST(StateLayout, BearingLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 15));
 }
 
+TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
+  // walls: every view three times, with no edge near, near ahead or near behind.
+  EXPECT_EQ(StateLayout::parse("bearing=6,walls=1").count(), 3 * StateLayout::parse("bearing=6").count());
+  for (const char* spec : {"bearing=2,walls=1", "relative=1,bearing=1,walls=1"}) expect_round_trips(spec);
+  const StateLayout w = StateLayout::parse("bearing=6,walls=1");
+  const std::optional<int> s = w.parse_label("ball(C,F) goal(unseen) wall(behind)");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(w.state(*s).wall, 2);
+  EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
+  EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
+  EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 16));
+}
+
 TEST(StateLayout, SpecsParseAndCodesRoundTrip) {
   EXPECT_EQ(StateLayout::parse("rich"), StateLayout::rich());
   EXPECT_EQ(StateLayout::parse("paper"), StateLayout::paper());
