@@ -19,6 +19,16 @@ int size_class(double measure, double near_above, double far_below) {
   return int(ImageSize::kMedium);
 }
 
+// Distance from (x, y) along the unit direction (dx, dy) to the edge of the field [0, S]^2,
+// field units (0 when the point is outside).
+double to_edge(double x, double y, double dx, double dy) {
+  const auto axis = [](double p, double d) {
+    if (std::abs(d) < 1e-12) return std::numeric_limits<double>::infinity();
+    return ((d > 0.0 ? field::kSide : 0.0) - p) / d;
+  };
+  return std::max(0.0, std::min(axis(x, dx), axis(y, dy)));
+}
+
 constexpr int kTouching = 3;                  // BinnedState::ball_size T
 constexpr int kStrongLeft = 3, kStrongRight = 4;  // BinnedState::goal_orient Lo+, Ro+
 
@@ -92,15 +102,6 @@ LostSide Discretiser::side_of(const BlobFeatures& blob) const {
 void Discretiser::bearing_sector(double bearing_deg, int sectors, int& side, int& sector) {
   side = bearing_deg >= 0.0 ? 0 : 1;
   sector = std::min(sectors - 1, int(std::abs(bearing_deg) * sectors / 180.0));
-}
-
-// Distance from p along unit direction d to the edge of [0, S]^2 (0 when p is outside).
-static double to_edge(double x, double y, double dx, double dy) {
-  const auto axis = [](double p, double d) {
-    if (std::abs(d) < 1e-12) return std::numeric_limits<double>::infinity();
-    return ((d > 0.0 ? field::kSide : 0.0) - p) / d;
-  };
-  return std::max(0.0, std::min(axis(x, dx), axis(y, dy)));
 }
 
 int Discretiser::wall() const {

@@ -64,10 +64,10 @@ class LastSeenTracker {
   void move(WheelCommand command, double dt_s);
 
   bool ball_known() const { return ball_known_; }
+  bool goal_known() const { return goal_known_; }
   bool posts_known() const { return posts_known_; }
   // The robot's field pose from the remembered posts; only when posts_known().
   RobotPose field_pose() const;
-  bool goal_known() const { return goal_known_; }
   double ball_bearing_deg() const { return bearing_deg(ball_); }  // only when known
   double goal_bearing_deg() const { return bearing_deg(goal_); }
   const Eigen::Vector2d& ball() const { return ball_; }  // robot frame (a, b), field units
