@@ -464,9 +464,10 @@ echo "preset,states,loop_decay,seed,train_s,d,success" >"$exp10_csv"
 exp10_aligned_csv=$run/exp10-aligned.csv
 echo "preset,states,seed,starts,goals,aligned,aligned_goals" >"$exp10_aligned_csv"
 # name:states, as the presets set them (server/preset.cpp); each table is learned once and
-# evaluated with the loop rule at the preset's decay and off; two runs at a time.
+# evaluated with the loop rule at each preset's decay (beyond 0.9, rich 0.98) and off; two runs
+# at a time.
 EXP10_PRESETS=("beyond:paper" "rich:bearing=6,walls=1")
-EXP10_DECAYS="0.9 1"
+EXP10_DECAYS="0.9 0.98 1"
 EXP10_CONFIGS=()
 for preset in "${EXP10_PRESETS[@]}"; do for decay in $EXP10_DECAYS; do EXP10_CONFIGS+=("$preset:$decay"); done; done
 in_process() {  # preset seed -> CSV rows, one per loop-rule decay and d
@@ -954,7 +955,7 @@ cp "$figures"/*.png docs/figures/
   echo
   if ((have_presets)); then
     echo "The final tables of experiment 7 (${BUDGET_CHECKPOINTS##* } learning episodes) evaluated with both of the presets'"
-    echo "evaluation rules (as in section 7: the chatter rule, and the loop rule with decay 0.9) and, on copies of the"
+    echo "evaluation rules (as in section 7: the chatter rule, and the loop rule with decay 0.9 in beyond, 0.98 in rich) and, on copies of the"
     echo "same store, with one or both off (\`--chatter-rule false\`, \`--loop-decay 1\`): the same table, the same"
     echo "$FINAL_EVAL_N starts per d; only the greedy answer in a state revisited within an episode differs."
     echo
@@ -973,10 +974,10 @@ cp "$figures"/*.png docs/figures/
   echo "Sections 7 to 9 train one table per configuration. Here the presets' learning runs on seeds"
   echo "\`$SEEDS10\` ($EPISODES10 learning episodes, 8 simulated robots taking turns, then $STARTS10 SPEC starts per d from"
   echo "seed $EVAL_SEED) in one process each:"
-  echo "\`build/bin/learn_in_process --states S --seed N --eval-loop-decays ${EXP10_DECAYS// /,}\`"
+  echo "\`build/bin/learn_in_process --preset P --states S --seed N --eval-loop-decays ${EXP10_DECAYS// /,}\`"
   echo "(report/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;"
   echo "deterministic, so a row reruns exactly). The loop rule acts on evaluation only, so each table is"
-  echo "learned once and evaluated with the rule at each decay: each pair of rows shares its tables and"
+  echo "learned once and evaluated with the rule at each decay: each preset's rows share its tables and"
   echo "its training time. Mean (min-max) over the seeds."
   echo
   echo "| preset | states | loop rule | training s | d = 0 | d = 0.3 | d = 0.6 | d = 1 |"
@@ -993,7 +994,7 @@ cp "$figures"/*.png docs/figures/
   echo "Where d = 1 fails. An episode *saw an aligned view* if at some state the ball and the goal were"
   echo "both in view with the ball in the goal's image position bin: the robot behind the ball as seen"
   echo "from the goal, the position the easy missions start from. The same d = 1 evaluations (loop rule"
-  echo "at 0.9), split by that; mean (min-max) over the seeds:"
+  echo "at the preset's decay), split by that; mean (min-max) over the seeds:"
   echo
   echo "| preset | states | saw an aligned view | success after one | success without |"
   echo "|---|---|---:|---:|---:|"
@@ -1040,8 +1041,8 @@ cp "$figures"/*.png docs/figures/
   echo "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and"
   echo "N at d = 0, 0.3, 0.6, 1, N = $SEARCH_STARTS, rich: $(echo "$RICH_SEARCH" | cut -d' ' -f2), not the evaluation's starts); only the episodes that visited the"
   echo "state are replayed. The same presets, seeds (\`$SEEDS10\`), learning ($EPISODES10 episodes) and SPEC"
-  echo "evaluation ($STARTS10 starts per d from seed $EVAL_SEED, loop rule at the preset's 0.9) as section 10:"
-  echo "state are replayed; rich's search stops early once its plays and replays have simulated $(echo "$RICH_SEARCH" | cut -d' ' -f3) primitives."
+  echo "evaluation ($STARTS10 starts per d from seed $EVAL_SEED, loop rule at the preset's decay) as section 10;"
+  echo "rich's search stops early once its plays and replays have simulated $(echo "$RICH_SEARCH" | cut -d' ' -f3) primitives."
   echo "\`build/bin/learn_in_process --preset P --seed N $(search_args beyond --search-) --search-threads 2\`"
   echo "(rich: \`$(search_args rich --search-)\`)."
   echo "Mean (min-max) over the seeds; times are wall seconds on this machine, the search on both cores."

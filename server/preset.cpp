@@ -13,7 +13,9 @@ std::string apply_preset(const std::string& preset, LearnerConfig& config,
   if (!given("--lambda")) config.lambda = rich ? 0.95 : beyond ? 0.8 : 0.0;
   if (!given("--gamma") && rich) config.gamma = 0.95;  // else the paper's 0.8, or as configured
   if (!given("--chatter-rule")) config.chatter_rule = beyond;
-  if (!given("--loop-decay")) config.loop_decay = beyond ? 0.9 : 1.0;
+  // rich's loop rule waits longer before it turns to the next-best action: in its states a loop
+  // through several states is often the way round the ball (measured: README, "Loop rule").
+  if (!given("--loop-decay")) config.loop_decay = rich ? 0.98 : beyond ? 0.9 : 1.0;
   return rich ? "bearing=6,walls=1" : "paper";
 }
 

@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", config.seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
-                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (the default); rich: beyond's rules with "
-                 "SARSA(lambda 0.95, gamma 0.95) in states with the dead-reckoned bearing of lost objects and the field's edge "
+                 "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (loop decay 0.9; the default); rich: beyond's rules with "
+                 "SARSA(lambda 0.95, gamma 0.95) and loop decay 0.98 in states with the dead-reckoned bearing of lost objects and the field's edge "
                  "near ahead or behind (bearing=6,walls=1). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember({"paper", "beyond", "rich"}));

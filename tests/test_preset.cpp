@@ -25,6 +25,7 @@ TEST(Preset, BeyondIsWatkinsQLambdaOnThePaperStates) {
   EXPECT_FALSE(c.sarsa);
   EXPECT_EQ(c.gamma, 0.8);
   EXPECT_TRUE(c.chatter_rule);
+  EXPECT_EQ(c.loop_decay, 0.9);
 }
 
 TEST(Preset, RichIsSarsaLambdaOnDeadReckonedBearingsAndWalls) {
@@ -34,7 +35,7 @@ TEST(Preset, RichIsSarsaLambdaOnDeadReckonedBearingsAndWalls) {
   EXPECT_EQ(c.lambda, 0.95);
   EXPECT_EQ(c.gamma, 0.95);
   EXPECT_EQ(c.alpha_visits, 100.0);  // beyond's rules otherwise
-  EXPECT_EQ(c.loop_decay, 0.9);
+  EXPECT_EQ(c.loop_decay, 0.98);     // but a slower loop rule
 }
 
 TEST(Preset, OptionsGivenOnTheCommandLineAreLeftAlone) {
