@@ -14,7 +14,8 @@ std::string apply_preset(const std::string& preset, LearnerConfig& config,
   if (!given("--gamma") && rich) config.gamma = 0.95;  // else the paper's 0.8, or as configured
   if (!given("--chatter-rule")) config.chatter_rule = beyond;
   // rich's loop rule waits longer before it turns to the next-best action: in its states a loop
-  // through several states is often the way round the ball (measured: README, "Loop rule").
+  // through several states is often the way round the ball (measured: README, "What limits
+  // success from d = 1", the loop rule, slower).
   if (!given("--loop-decay")) config.loop_decay = rich ? 0.98 : beyond ? 0.9 : 1.0;
   return rich ? "bearing=6,walls=1" : "paper";
 }

@@ -6,10 +6,11 @@
 //           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter and loop rules
 //           (loop decay 0.9) in evaluation;
 //   rich:   beyond's rules with SARSA(lambda) for Watkins' Q(lambda) (lambda 0.95, gamma
-//           0.95) and a slower loop rule (loop decay 0.98), in the layout "bearing=6,walls=1" (2640 rows: objects in view in the
-//           paper's bins, lost ones by the bearing the robot dead-reckons for them, in 30-degree
-//           sectors, each view with the field's edge near ahead, near behind or neither, from
-//           the field pose the robot infers from the goal's posts).
+//           0.95) and a slower loop rule (loop decay 0.98), in the layout "bearing=6,walls=1"
+//           (2640 rows: objects in view in the paper's bins, lost ones by the bearing the robot
+//           dead-reckons for them, in 30-degree sectors, each view with the field's edge near
+//           ahead, near behind or neither, from the field pose the robot infers from the goal's
+//           posts).
 //           The on-policy target values a memoryless policy by what it scores, where Watkins'
 //           max over aliased states overrates it (README, "What limits success from d = 1").
 #pragma once
