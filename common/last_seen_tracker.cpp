@@ -51,9 +51,10 @@ void LastSeenTracker::see_goal(const BlobFeatures& goal, const BlobFeatures& bal
   const double extent_px = goal.max_x_px - goal.min_x_px;
   const double height_px = std::max(1.0, extent_px > 0.0 ? goal.area_px2 / extent_px : 0.0);
   const bool hidden = ball.visible && ball.max_x_px > goal.min_x_px && ball.min_x_px < goal.max_x_px;
-  goal_ = place(goal, at_edge(goal) || hidden, focal_px_ * field::kGoalHeight / height_px, goal_known_, goal_);
+  const bool cut = at_edge(goal) || hidden;
+  goal_ = place(goal, cut, goal_depth(height_px), goal_known_, goal_);
   goal_known_ = true;
-  if (!at_edge(goal) && !hidden) see_posts(goal);
+  if (!cut) see_posts(goal);
 }
 
 // h(min_x) = h_l - (h_r - h_l) / 8, h(max_x) = h_r + (h_r - h_l) / 8; z = f 10 / h at each end.
@@ -61,8 +62,8 @@ void LastSeenTracker::see_posts(const BlobFeatures& goal) {
   const double slope = (goal.right_height_px - goal.left_height_px) / 8.0;
   const double h_left = goal.left_height_px - slope, h_right = goal.right_height_px + slope;
   if (goal.max_x_px <= goal.min_x_px || h_left < 1.0 || h_right < 1.0) return;
-  left_post_ = from_image(goal.min_x_px, focal_px_ * field::kGoalHeight / h_left);
-  right_post_ = from_image(goal.max_x_px, focal_px_ * field::kGoalHeight / h_right);
+  left_post_ = from_image(goal.min_x_px, goal_depth(h_left));
+  right_post_ = from_image(goal.max_x_px, goal_depth(h_right));
   posts_known_ = true;
 }
 

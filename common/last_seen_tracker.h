@@ -39,6 +39,7 @@
 
 #include "action_space.h"
 #include "camera.h"
+#include "field.h"
 #include "image_features.h"
 #include "pose.h"
 
@@ -75,6 +76,8 @@ class LastSeenTracker {
 
  private:
   Eigen::Vector2d from_image(double centroid_x_px, double depth) const;
+  // Depth z = f 10 / h, field units, of a goal column h pixels high (the crossbar is 10 units up).
+  double goal_depth(double height_px) const { return focal_px_ * field::kGoalHeight / height_px; }
   bool at_edge(const BlobFeatures& blob) const;
   // Where a blob whose size cue says `depth` puts an object known (or not) at `known_at`.
   Eigen::Vector2d place(const BlobFeatures& blob, bool cut, double depth, bool known, const Eigen::Vector2d& known_at) const;
