@@ -1,8 +1,20 @@
 # vbrl: vision-based reinforcement learning of ball shooting (Asada et al.), over Cyclone DDS.
-# Layout: common/ (state space, camera, vision, DDS wrappers), idl/ (wire types),
-# robot_agent/ (simulator, sim_agent, real_agent), server/ (Q learning, qserver, qctl), tests/.
+# The layers, each a folder and a library, every dependency pointing down:
+#   idl/          vbrl_wire     the DDS types (idlc)
+#   common/       vbrl_common   states, actions, camera, vision, DDS wrappers: both sides of the wire
+#   robot_agent/  vbrl_robot    the agent loop, the simulated and the real robot; sim_agent, real_agent
+#   server/       vbrl_server   Q learning, curriculum, store; qserver, qctl
+#   trainer/      vbrl_trainer  in-process learning, SPEC evaluation, the policy search; qrefine
+#   research/     vbrl_research probes of what a table can hold (expert copy, orbit table)
+#   report/       vbrl_report   figures and docs/RESULTS.md from the runs' raw output
+#   bench/, tests/              benchmarks and tests (options VBRL_BENCHMARKS, VBRL_TESTS)
+# Includes are rooted at the repository: #include "server/learner.h".
 cmake_minimum_required(VERSION 3.22)
 project(vbrl VERSION 0.1.0 LANGUAGES C CXX)
+
+option(VBRL_TESTS "Build the tests (needs GoogleTest)" ON)
+option(VBRL_TOOLS "Build the trainer, research and report tools" ON)
+option(VBRL_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -13,6 +25,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(GNUInstallDirs)
 
 find_package(CycloneDDS REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -22,22 +35,35 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark QUIET)
 
 # The loopback-only DDS configuration every binary falls back to when CYCLONEDDS_URI is unset.
-set(VBRL_DDS_CONFIG ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-loopback.xml)
+set(VBRL_DDS_CONFIG ${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml)
 
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(robot_agent)
 add_subdirectory(server)
-
-enable_testing()
-add_subdirectory(tests)
-if(EXISTS ${CMAKE_SOURCE_DIR}/report/CMakeLists.txt)
+if(VBRL_TOOLS)
+  add_subdirectory(trainer)
+  add_subdirectory(research)
   add_subdirectory(report)
 endif()
-if(benchmark_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+if(VBRL_BENCHMARKS)
+  find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+if(VBRL_TESTS)
+  if(NOT VBRL_TOOLS)
+    message(FATAL_ERROR "VBRL_TESTS needs VBRL_TOOLS (the tests run the trainer and report tools)")
+  endif()
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# What `cmake --install` adds beside the binaries (each folder installs its own): the DDS
+# configurations and the docs.
+install(FILES deploy/cyclonedds-loopback.xml deploy/cyclonedds-hosts.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/vbrl)
+install(FILES README.md docs/PROTOCOL.md docs/RESULTS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/figures DESTINATION ${CMAKE_INSTALL_DOCDIR})

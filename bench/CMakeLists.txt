@@ -2,6 +2,6 @@
 # DDS clients that time the control loop and its scaling against a running qserver. All
 # share bench_rows.h (figures as rows for the script), hence benchmark::benchmark for all.
 foreach(name bench_vision bench_sim loop_latency scale_client)
-  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE vbrl_robot benchmark::benchmark CLI11::CLI11)
 endforeach()

@@ -9,8 +9,8 @@
 #include <opencv2/core.hpp>
 #include <random>
 
-#include "bench_rows.h"
-#include "sim_robot.h"
+#include "bench/bench_rows.h"
+#include "robot_agent/sim_robot.h"
 
 namespace vbrl::bench {
 namespace {

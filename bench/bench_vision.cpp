@@ -14,11 +14,11 @@
 #include <spdlog/fmt/fmt.h>
 #include <vector>
 
-#include "bench_rows.h"
-#include "blob_detector.h"
-#include "camera_renderer.h"
-#include "geometric_camera.h"
-#include "start_sampler.h"
+#include "bench/bench_rows.h"
+#include "common/blob_detector.h"
+#include "robot_agent/camera_renderer.h"
+#include "robot_agent/geometric_camera.h"
+#include "common/start_sampler.h"
 
 namespace vbrl::bench {
 namespace {

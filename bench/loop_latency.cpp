@@ -17,10 +17,10 @@
 #include <numeric>
 #include <vector>
 
-#include "bench_rows.h"
-#include "dds.h"
-#include "protocol_agent.h"
-#include "topics.h"
+#include "bench/bench_rows.h"
+#include "common/dds.h"
+#include "bench/protocol_agent.h"
+#include "common/topics.h"
 
 namespace vbrl::bench {
 namespace {

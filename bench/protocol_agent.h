@@ -10,9 +10,9 @@
 #include <random>
 #include <string>
 
-#include "dds.h"
-#include "state_layout.h"
-#include "state_space.h"
+#include "common/dds.h"
+#include "common/state_layout.h"
+#include "common/state_space.h"
 
 namespace vbrl::bench {
 

@@ -19,9 +19,9 @@
 #include <string_view>
 #include <vector>
 
-#include "dds.h"
-#include "protocol_agent.h"
-#include "topics.h"
+#include "common/dds.h"
+#include "bench/protocol_agent.h"
+#include "common/topics.h"
 
 namespace vbrl::bench {
 namespace {

@@ -1,5 +1,5 @@
 // action_space.cpp: action index <-> wheel commands <-> labels.
-#include "action_space.h"
+#include "common/action_space.h"
 
 #include <cassert>
 

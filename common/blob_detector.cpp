@@ -1,6 +1,6 @@
 // blob_detector.cpp: colour rule, runs and their blobs, blob choice, pixel moments (see the
 // header).
-#include "blob_detector.h"
+#include "common/blob_detector.h"
 
 #include <algorithm>
 #include <bit>

@@ -29,7 +29,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "image_features.h"
+#include "common/image_features.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // camera.cpp: pinhole model and camera placement; the derivation is in camera.h.
-#include "camera.h"
+#include "common/camera.h"
 
 #include <cassert>
 #include <cmath>

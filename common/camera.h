@@ -22,7 +22,7 @@
 
 #include <Eigen/Core>
 
-#include "pose.h"
+#include "common/pose.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // dds.cpp: entity ownership, the default loopback domain, the waitset.
-#include "dds.h"
+#include "common/dds.h"
 
 #include <cstdlib>
 

@@ -1,5 +1,5 @@
 // discretiser.cpp: thresholds on the image features (derivations in discretiser.h).
-#include "discretiser.h"
+#include "common/discretiser.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "field.h"
+#include "common/field.h"
 
 namespace vbrl {
 namespace {

@@ -53,11 +53,11 @@
 // more (48.0% against 45.6%) and its searched ones spread less (64.0-74.0% against 52.7-79.3%).
 #pragma once
 
-#include "camera.h"
-#include "image_features.h"
-#include "last_seen_tracker.h"
-#include "state_layout.h"
-#include "state_space.h"
+#include "common/camera.h"
+#include "common/image_features.h"
+#include "common/last_seen_tracker.h"
+#include "common/state_layout.h"
+#include "common/state_space.h"
 
 namespace vbrl {
 

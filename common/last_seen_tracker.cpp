@@ -1,11 +1,11 @@
 // last_seen_tracker.cpp: image -> robot-frame point, and the PWS dead reckoning (last_seen_tracker.h).
-#include "last_seen_tracker.h"
+#include "common/last_seen_tracker.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "field.h"
+#include "common/field.h"
 
 namespace vbrl {
 namespace {

@@ -37,11 +37,11 @@
 
 #include <Eigen/Core>
 
-#include "action_space.h"
-#include "camera.h"
-#include "field.h"
-#include "image_features.h"
-#include "pose.h"
+#include "common/action_space.h"
+#include "common/camera.h"
+#include "common/field.h"
+#include "common/image_features.h"
+#include "common/pose.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // polygon2d.cpp: convex polygon clipping and integrals (formulas beside each function).
-#include "polygon2d.h"
+#include "common/polygon2d.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // scene_projection.cpp: ball silhouette and goal quad, clipped and projected (see the header).
-#include "scene_projection.h"
+#include "common/scene_projection.h"
 
 #include <array>
 #include <cassert>
@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "field.h"
+#include "common/field.h"
 
 namespace vbrl {
 namespace {

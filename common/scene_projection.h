@@ -21,8 +21,8 @@
 // image. The ball is always drawn in front of the goal: it is nearer for any ball on the field.
 #pragma once
 
-#include "camera.h"
-#include "polygon2d.h"
+#include "common/camera.h"
+#include "common/polygon2d.h"
 
 namespace vbrl {
 

@@ -1,11 +1,11 @@
 // start_sampler.cpp: the SPEC start distribution.
-#include "start_sampler.h"
+#include "common/start_sampler.h"
 
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-#include "field.h"
+#include "common/field.h"
 
 namespace vbrl {
 namespace {

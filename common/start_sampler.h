@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "pose.h"
+#include "common/pose.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // state_layout.cpp: bins <-> index <-> label for any layout (encoding in state_layout.h).
-#include "state_layout.h"
+#include "common/state_layout.h"
 
 #include <cassert>
 #include <stdexcept>

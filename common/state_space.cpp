@@ -1,9 +1,9 @@
 // state_space.cpp: the 319 states as the paper layout of state_layout.h (same index, label).
-#include "state_space.h"
+#include "common/state_space.h"
 
 #include <cassert>
 
-#include "state_layout.h"
+#include "common/state_layout.h"
 
 namespace vbrl {
 namespace {

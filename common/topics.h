@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "dds.h"
+#include "common/dds.h"
 
 namespace vbrl::topics {
 

@@ -1,5 +1,5 @@
 // vision_noise.cpp: image-level and feature-level disturbances (see the header).
-#include "vision_noise.h"
+#include "common/vision_noise.h"
 
 #include <algorithm>
 #include <cassert>
@@ -9,7 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "scene_palette.h"
+#include "common/scene_palette.h"
 
 namespace vbrl {
 namespace {

@@ -24,8 +24,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "camera.h"
-#include "image_features.h"
+#include "common/camera.h"
+#include "common/image_features.h"
 
 namespace vbrl {
 

@@ -15,12 +15,12 @@
 #   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
 #   9. the evaluation rules (chatter, loop): experiment 7's final tables evaluated with each off
 #  10. seeds: the beyond and rich presets' learning over SEEDS10, in one process per run
-#      (report/learn_in_process: the same Learner and SimRobot code without DDS, so many seeds
+#      (trainer/learn_in_process: the same Learner and SimRobot code without DDS, so many seeds
 #      fit the time), with and without the loop rule: the spread the single-seed runs hide
 #  11. what a table can hold: a true-geometry expert's actions copied into tables of camera
 #      states (EXPERT_LAYOUTS) and of full-circle true geometry (EXPERT_SECTORS), each copy
-#      evaluated (report/expert_copy, in one process)
-#  12. the policy search (report/policy_search.h): each preset's learned table over SEEDS10, in
+#      evaluated (research/expert_copy, in one process)
+#  12. the policy search (trainer/policy_search.h): each preset's learned table over SEEDS10, in
 #      one process per run (learn_in_process --search-tries), before and after the search; and
 #      in experiment 7, the last tables refined by qrefine and evaluated through qserver again
 #  13. what a table of camera states can hold: a hand-written policy over them (report/
@@ -975,7 +975,7 @@ cp "$figures"/*.png docs/figures/
   echo "\`$SEEDS10\` ($EPISODES10 learning episodes, 8 simulated robots taking turns, then $STARTS10 SPEC starts per d from"
   echo "seed $EVAL_SEED) in one process each:"
   echo "\`build/bin/learn_in_process --preset P --states S --seed N --eval-loop-decays ${EXP10_DECAYS// /,}\`"
-  echo "(report/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;"
+  echo "(trainer/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;"
   echo "deterministic, so a row reruns exactly). The loop rule acts on evaluation only, so each table is"
   echo "learned once and evaluated with the rule at each decay: each preset's rows share its tables and"
   echo "its training time. Mean (min-max) over the seeds."
@@ -1006,7 +1006,7 @@ cp "$figures"/*.png docs/figures/
   echo
   echo "## 11. What a table can hold: a true-geometry expert, copied"
   echo
-  echo "A hand-coded shooter that sees the true geometry (report/expert_controller.h: go to the point"
+  echo "A hand-coded shooter that sees the true geometry (research/expert_controller.h: go to the point"
   echo "behind the ball on the goal-ball line, circle the ball when close and not behind it, push when"
   echo "behind) drove $EXPERT_EPISODES episodes (starts at d = ${D_LIST// /, } in turn). Each primitive counted the"
   echo "expert's action in the state it was decided in; the copy is the table Q(s, a) = n(s, a) / n(s),"
@@ -1036,7 +1036,7 @@ cp "$figures"/*.png docs/figures/
   echo
   echo "## 12. The policy search: the learned greedy policy, searched by rollouts"
   echo
-  echo "A second stage of learning (report/policy_search.h): from the learned table, $SEARCH_TRIES times (rich: ${RICH_SEARCH%% *}), a state"
+  echo "A second stage of learning (trainer/policy_search.h): from the learned table, $SEARCH_TRIES times (rich: ${RICH_SEARCH%% *}), a state"
   echo "visited by a failed episode gets another greedy action, and the change is kept only if the"
   echo "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and"
   echo "N at d = 0, 0.3, 0.6, 1, N = $SEARCH_STARTS, rich: $(echo "$RICH_SEARCH" | cut -d' ' -f2), not the evaluation's starts); only the episodes that visited the"
@@ -1070,7 +1070,7 @@ cp "$figures"/*.png docs/figures/
   echo
   echo "Section 11's copies measure what a table holds of a controller that decides by the true geometry."
   echo "This measures what a table of camera states can hold at all: a policy written for the states"
-  echo "themselves (report/orbit_policy.h) in \`$ORBIT_LAYOUT\` (objects in view in the paper's bins, lost ones"
+  echo "themselves (research/orbit_policy.h) in \`$ORBIT_LAYOUT\` (objects in view in the paper's bins, lost ones"
   echo "by the bearing the robot dead-reckons for them), so that its table is exactly the policy. It looks"
   echo "round until it has seen both objects, goes to the ball, circles a near ball with the ball's remembered"
   echo "bearing held at 60-90 degrees until the goal's remembered bearing comes round to the ball's, then"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # deploy/train.sh: vbrl's main job. Sets up if needed, then qserver and several simulated
 # robots learn to shoot from scratch with LEM (a progress line every few seconds), qrefine
-# searches the learned table's greedy policy in the simulator (report/policy_search.h) and the
+# searches the learned table's greedy policy in the simulator (trainer/policy_search.h) and the
 # server takes the searched table, then the greedy policy is evaluated on 500 seeded starts at
 # each SPEC difficulty d = 0, 0.3, 0.6, 1 and a learning-curve PNG is written. Everything of
 # the run lands in runs/train-<time>/.
@@ -14,7 +14,7 @@
 # on the bearing=6,walls=1 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
 # default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
 # default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
-# million primitives; see report/policy_search.h).
+# million primitives; see trainer/policy_search.h).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "field.h"
-#include "plot_canvas.h"
-#include "trace_csv.h"
+#include "common/field.h"
+#include "report/plot_canvas.h"
+#include "report/trace_csv.h"
 
 namespace vbrl::report {
 namespace {

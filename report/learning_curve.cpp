@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "episode_record.h"
-#include "plot_canvas.h"
-#include "store.h"
+#include "server/episode_record.h"
+#include "report/plot_canvas.h"
+#include "server/store.h"
 
 namespace vbrl {
 namespace {

@@ -1,4 +1,4 @@
-#include "plot_canvas.h"
+#include "report/plot_canvas.h"
 
 #include <opencv2/imgproc.hpp>
 

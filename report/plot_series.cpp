@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "plot_canvas.h"
-#include "trace_csv.h"
+#include "report/plot_canvas.h"
+#include "report/trace_csv.h"
 
 namespace vbrl::report {
 namespace {

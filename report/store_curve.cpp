@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "episode_record.h"
-#include "store.h"
+#include "server/episode_record.h"
+#include "server/store.h"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "trace_csv.h"
+#include "report/trace_csv.h"
 
 namespace vbrl::report {
 namespace {

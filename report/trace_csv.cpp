@@ -1,8 +1,8 @@
-#include "trace_csv.h"
+#include "report/trace_csv.h"
 
 #include <fstream>
 
-#include "field.h"
+#include "common/field.h"
 
 namespace vbrl::report {
 namespace {

@@ -1,14 +1,17 @@
-# vbrl_robot: the simulator, camera renderer and agent loop; sim_agent and real_agent mains.
-set(VBRL_ROBOT_MAINS ${CMAKE_CURRENT_SOURCE_DIR}/sim_agent.cpp ${CMAKE_CURRENT_SOURCE_DIR}/real_agent.cpp)
-file(GLOB VBRL_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM VBRL_ROBOT_SOURCES ${VBRL_ROBOT_MAINS})
-add_library(vbrl_robot STATIC ${VBRL_ROBOT_SOURCES})
-target_include_directories(vbrl_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# vbrl_robot: the agent's side of the protocol, the simulated robot (world, camera renderer,
+# geometric camera) and the real robot's camera source and motor sink; sim_agent and real_agent.
+add_library(vbrl_robot STATIC
+  camera_renderer.cpp
+  frame_source.cpp
+  geometric_camera.cpp
+  motor_sink.cpp
+  server_layout.cpp
+  sim_fleet.cpp
+  sim_robot.cpp
+  sim_world.cpp)
 target_link_libraries(vbrl_robot PUBLIC vbrl_common nlohmann_json::nlohmann_json)
-foreach(main ${VBRL_ROBOT_MAINS})
-  if(EXISTS ${main})
-    get_filename_component(name ${main} NAME_WE)
-    add_executable(${name} ${main})
-    target_link_libraries(${name} PRIVATE vbrl_robot CLI11::CLI11)
-  endif()
+foreach(main sim_agent real_agent)
+  add_executable(${main} ${main}.cpp)
+  target_link_libraries(${main} PRIVATE vbrl_robot CLI11::CLI11)
 endforeach()
+install(TARGETS sim_agent real_agent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,13 +1,13 @@
 // camera_renderer.cpp: background, goal, ball (see the header for the conventions).
-#include "camera_renderer.h"
+#include "robot_agent/camera_renderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <utility>
 
-#include "scene_palette.h"
-#include "scene_projection.h"
+#include "common/scene_palette.h"
+#include "common/scene_projection.h"
 
 namespace vbrl {
 namespace {

@@ -19,9 +19,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "camera.h"
-#include "polygon2d.h"
-#include "pose.h"
+#include "common/camera.h"
+#include "common/polygon2d.h"
+#include "common/pose.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // frame_source.cpp: OpenCV VideoCapture behind one small interface.
-#include "frame_source.h"
+#include "robot_agent/frame_source.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,8 +1,8 @@
 // geometric_camera.cpp: blob features as integrals over the clipped scene polygons.
-#include "geometric_camera.h"
+#include "robot_agent/geometric_camera.h"
 
-#include "polygon2d.h"
-#include "scene_projection.h"
+#include "common/polygon2d.h"
+#include "common/scene_projection.h"
 
 namespace vbrl {
 namespace {

@@ -13,9 +13,9 @@
 // reads them (the goal's give its orientation). About 2 microseconds per call, no allocation.
 #pragma once
 
-#include "camera.h"
-#include "image_features.h"
-#include "pose.h"
+#include "common/camera.h"
+#include "common/image_features.h"
+#include "common/pose.h"
 
 namespace vbrl {
 

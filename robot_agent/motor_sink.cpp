@@ -1,5 +1,5 @@
 // motor_sink.cpp: serial port (termios) or UDP/TCP socket carrying the motor protocol.
-#include "motor_sink.h"
+#include "robot_agent/motor_sink.h"
 
 #include <arpa/inet.h>
 #include <fcntl.h>

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "action_space.h"
+#include "common/action_space.h"
 
 namespace vbrl {
 

@@ -18,14 +18,14 @@
 #include <optional>
 #include <thread>
 
-#include "blob_detector.h"
-#include "dds.h"
-#include "discretiser.h"
-#include "server_layout.h"
-#include "field.h"
-#include "frame_source.h"
-#include "motor_sink.h"
-#include "topics.h"
+#include "common/blob_detector.h"
+#include "common/dds.h"
+#include "common/discretiser.h"
+#include "robot_agent/server_layout.h"
+#include "common/field.h"
+#include "robot_agent/frame_source.h"
+#include "robot_agent/motor_sink.h"
+#include "common/topics.h"
 
 namespace {
 

@@ -1,10 +1,10 @@
 // server_layout.cpp: the layout from the spec, or from the server's status sample.
-#include "server_layout.h"
+#include "robot_agent/server_layout.h"
 
 #include <optional>
 #include <stdexcept>
 
-#include "topics.h"
+#include "common/topics.h"
 
 namespace vbrl {
 

@@ -7,8 +7,8 @@
 #include <chrono>
 #include <string>
 
-#include "dds.h"
-#include "state_layout.h"
+#include "common/dds.h"
+#include "common/state_layout.h"
 
 namespace vbrl {
 

@@ -10,7 +10,7 @@
 #include <csignal>
 #include <iostream>
 
-#include "sim_fleet.h"
+#include "robot_agent/sim_fleet.h"
 
 namespace {
 std::atomic<bool> g_stop{false};

@@ -1,5 +1,5 @@
 // sim_fleet.cpp: the fleet's event loop over DDS.
-#include "sim_fleet.h"
+#include "robot_agent/sim_fleet.h"
 
 #include <spdlog/fmt/fmt.h>
 #include <unistd.h>
@@ -10,9 +10,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "dds.h"
-#include "server_layout.h"
-#include "topics.h"
+#include "common/dds.h"
+#include "robot_agent/server_layout.h"
+#include "common/topics.h"
 
 namespace vbrl {
 namespace {

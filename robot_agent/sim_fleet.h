@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim_robot.h"
+#include "robot_agent/sim_robot.h"
 
 namespace vbrl {
 

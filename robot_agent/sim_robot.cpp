@@ -1,8 +1,8 @@
 // sim_robot.cpp: observe (render/detect or project, discretise) and the repeated primitive.
-#include "sim_robot.h"
+#include "robot_agent/sim_robot.h"
 
-#include "geometric_camera.h"
-#include "vision_noise.h"
+#include "robot_agent/geometric_camera.h"
+#include "common/vision_noise.h"
 
 namespace vbrl {
 

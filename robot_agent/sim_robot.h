@@ -12,12 +12,12 @@
 #include <opencv2/core.hpp>
 #include <random>
 
-#include "blob_detector.h"
-#include "camera.h"
-#include "camera_renderer.h"
-#include "discretiser.h"
-#include "sim_world.h"
-#include "start_sampler.h"
+#include "common/blob_detector.h"
+#include "common/camera.h"
+#include "robot_agent/camera_renderer.h"
+#include "common/discretiser.h"
+#include "robot_agent/sim_world.h"
+#include "common/start_sampler.h"
 
 namespace vbrl {
 
@@ -76,7 +76,7 @@ class SimRobot {
   // Everything an episode's future depends on: the world, both vision memories, the noise
   // stream (only with noise: without, it is never drawn, and it is most of the size) and the
   // current state. A replay restores one, into a robot of the same config, to resume an
-  // episode part-way (report/policy_search.cpp); stats and the tracer are not part of it.
+  // episode part-way (trainer/policy_search.cpp); stats and the tracer are not part of it.
   struct Snapshot {
     SimWorld world;
     Discretiser discretiser, truth_discretiser;

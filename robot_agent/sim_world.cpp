@@ -1,11 +1,11 @@
 // sim_world.cpp: PWS kinematics, ball contact and friction, end rules.
-#include "sim_world.h"
+#include "robot_agent/sim_world.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "field.h"
+#include "common/field.h"
 
 namespace vbrl {
 namespace {

@@ -8,9 +8,9 @@
 
 #include <limits>
 
-#include "action_space.h"
-#include "pose.h"
-#include "start_sampler.h"
+#include "common/action_space.h"
+#include "common/pose.h"
+#include "common/start_sampler.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // curriculum.cpp: the LEM stage walk and its persistence.
-#include "curriculum.h"
+#include "server/curriculum.h"
 
 #include <numeric>
 #include <stdexcept>

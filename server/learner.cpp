@@ -1,5 +1,5 @@
 // learner.cpp: validation, the per-agent step protocol, equation (3), episode bookkeeping.
-#include "learner.h"
+#include "server/learner.h"
 
 #include <algorithm>
 #include <cmath>

@@ -20,14 +20,14 @@
 #include <unordered_map>
 #include <vector>
 
-#include "agent_record.h"
-#include "curriculum.h"
-#include "episode_record.h"
-#include "exploration.h"
-#include "q_table.h"
-#include "start_sampler.h"
-#include "state_layout.h"
-#include "store.h"
+#include "server/agent_record.h"
+#include "server/curriculum.h"
+#include "server/episode_record.h"
+#include "server/exploration.h"
+#include "server/q_table.h"
+#include "common/start_sampler.h"
+#include "common/state_layout.h"
+#include "server/store.h"
 
 namespace vbrl {
 
@@ -133,7 +133,7 @@ class Learner {
   void note_rejected(const std::string& why) { ++rejected_[why]; }
   std::size_t agent_count() const { return agents_.size(); }
   // An agent's record (nullptr: none), and its replacement: a replay resumes an evaluation
-  // episode where it was (report/policy_search.cpp).
+  // episode where it was (trainer/policy_search.cpp).
   const AgentRecord* agent_record(const std::string& id) const;
   void restore_agent_record(const std::string& id, const AgentRecord& rec) { agents_[id] = rec; }
 

@@ -1,5 +1,5 @@
 // preset.cpp: the values of the presets (preset.h).
-#include "preset.h"
+#include "server/preset.h"
 
 namespace vbrl {
 

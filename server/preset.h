@@ -18,7 +18,7 @@
 #include <functional>
 #include <string>
 
-#include "learner.h"
+#include "server/learner.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // q_table.cpp: equation (3), greedy selection with random tie-breaking, table hash.
-#include "q_table.h"
+#include "server/q_table.h"
 
 #include <cassert>
 #include <cstring>

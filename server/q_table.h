@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <random>
 
-#include "action_space.h"
-#include "state_space.h"
+#include "common/action_space.h"
+#include "common/state_space.h"
 
 namespace vbrl {
 

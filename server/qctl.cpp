@@ -15,11 +15,11 @@
 #include <iostream>
 #include <random>
 
-#include "action_space.h"
-#include "dds.h"
-#include "state_layout.h"
-#include "state_space.h"
-#include "topics.h"
+#include "common/action_space.h"
+#include "common/dds.h"
+#include "common/state_layout.h"
+#include "common/state_space.h"
+#include "common/topics.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <csignal>
 #include <ctime>
 
-#include "preset.h"
-#include "server_node.h"
+#include "server/preset.h"
+#include "server/server_node.h"
 
 int main(int argc, char** argv) {
   vbrl::ServerOptions options;

@@ -1,5 +1,5 @@
 // server_node.cpp: DDS listeners -> Learner -> DDS writers, and the periodic tick.
-#include "server_node.h"
+#include "server/server_node.h"
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>

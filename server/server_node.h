@@ -21,10 +21,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "dds.h"
-#include "learner.h"
-#include "store.h"
-#include "topics.h"
+#include "common/dds.h"
+#include "server/learner.h"
+#include "server/store.h"
+#include "common/topics.h"
 
 namespace vbrl {
 

@@ -1,7 +1,7 @@
 // store.cpp: the SQLite store behind store.h, written against the SQLite C API. Three small
 // RAII classes own the connection, the prepared statements and the transactions; every failed
 // call throws StoreError naming the file, what was being done, and sqlite3_errmsg.
-#include "store.h"
+#include "server/store.h"
 
 #include <sqlite3.h>
 #include <spdlog/spdlog.h>
@@ -10,8 +10,8 @@
 #include <set>
 #include <utility>
 
-#include "action_space.h"
-#include "state_space.h"
+#include "common/action_space.h"
+#include "common/state_space.h"
 
 namespace vbrl {
 namespace {

@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "episode_record.h"
-#include "q_table.h"
-#include "state_layout.h"
+#include "server/episode_record.h"
+#include "server/q_table.h"
+#include "common/state_layout.h"
 
 namespace vbrl {
 

@@ -1,22 +1,49 @@
-# One GoogleTest executable per module: tests/test_<module>.cpp. Tests that start real
-# processes find them in build/bin through VBRL_BIN_DIR and each use their own DDS domain.
+# One GoogleTest executable per module: tests/test_<module>.cpp, linked with the one library
+# it tests. Tests that start real processes find them in build/bin through VBRL_BIN_DIR, are
+# built after them, and each use their own DDS domain.
 include(GoogleTest)
-file(GLOB VBRL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(src ${VBRL_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE vbrl_server vbrl_robot GTest::gtest GTest::gtest_main)
+
+# vbrl_add_test(<name> <library> [binaries the test runs...])
+function(vbrl_add_test name library)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE VBRL_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-    VBRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    VBRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(ARGN)
+    add_dependencies(${name} ${ARGN})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
-endforeach()
-# Tests that start the real processes need them built first.
-foreach(src ${VBRL_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_dependencies(${name} qserver qctl sim_agent real_agent learning_curve learn_in_process expert_copy orbit_table qrefine)
-endforeach()
+endfunction()
+
+# common/
+vbrl_add_test(test_camera vbrl_common)
+vbrl_add_test(test_polygon2d vbrl_common)
+vbrl_add_test(test_start_sampler vbrl_common)
+vbrl_add_test(test_state_layout vbrl_common)
+vbrl_add_test(test_state_space vbrl_common)
+# robot_agent/ (the simulator and vision on real OpenCV images)
+vbrl_add_test(test_last_seen_tracker vbrl_robot)
+vbrl_add_test(test_sim_robot vbrl_robot)
+vbrl_add_test(test_sim_world vbrl_robot)
+vbrl_add_test(test_vision vbrl_robot)
+vbrl_add_test(test_vision_agreement vbrl_robot)
+vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
+# server/
+vbrl_add_test(test_curriculum vbrl_server)
+vbrl_add_test(test_learner vbrl_server)
+vbrl_add_test(test_preset vbrl_server)
+vbrl_add_test(test_q_table vbrl_server)
+vbrl_add_test(test_store vbrl_server)
+vbrl_add_test(test_learning_curve vbrl_server learning_curve)
+# trainer/ and research/
+vbrl_add_test(test_policy_search vbrl_trainer qrefine)
+vbrl_add_test(test_learn_in_process vbrl_common learn_in_process)
+vbrl_add_test(test_expert_copy vbrl_common expert_copy)
+vbrl_add_test(test_orbit_table vbrl_research orbit_table qrefine)
+# the processes over DDS
+vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 
 # Server and agents on two "hosts" (network namespaces joined by veth), as README describes.
-add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
+add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

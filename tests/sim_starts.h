@@ -1,7 +1,7 @@
 // sim_starts.h: a start configuration written out in one call, for the simulator tests.
 #pragma once
 
-#include "start_sampler.h"
+#include "common/start_sampler.h"
 
 namespace vbrl {
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "camera.h"
+#include "common/camera.h"
 
 namespace vbrl {
 namespace {

@@ -1,7 +1,7 @@
 // test_curriculum.cpp: LEM advances on measured success, one stage at a time, and resumes.
 #include <gtest/gtest.h>
 
-#include "curriculum.h"
+#include "server/curriculum.h"
 
 namespace vbrl {
 

@@ -9,10 +9,10 @@
 #include <thread>
 #include <vector>
 
-#include "dds.h"
-#include "process.h"
-#include "state_layout.h"
-#include "topics.h"
+#include "common/dds.h"
+#include "tests/process.h"
+#include "common/state_layout.h"
+#include "common/topics.h"
 
 namespace vbrl::test {
 namespace {

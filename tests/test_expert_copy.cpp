@@ -1,4 +1,4 @@
-// test_expert_copy.cpp: the expert_copy tool (report/expert_copy.cpp), run as a user would:
+// test_expert_copy.cpp: the expert_copy tool (research/expert_copy.cpp), run as a user would:
 // the true-geometry expert scores from anywhere, its copy into a table is deterministic and
 // is a table of action frequencies that the state does not fully decide, and bad options are
 // refused.
@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "process.h"
+#include "tests/process.h"
 
 namespace vbrl {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "discretiser.h"
-#include "geometric_camera.h"
-#include "sim_world.h"
+#include "common/discretiser.h"
+#include "robot_agent/geometric_camera.h"
+#include "robot_agent/sim_world.h"
 
 namespace vbrl {
 namespace {

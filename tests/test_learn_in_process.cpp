@@ -1,4 +1,4 @@
-// test_learn_in_process.cpp: the learn_in_process tool (report/learn_in_process.cpp), run as a
+// test_learn_in_process.cpp: the learn_in_process tool (trainer/learn_in_process.cpp), run as a
 // user would: the same options give the same learned result and evaluation (the README's
 // trials rely on it), with and without the policy search, and bad options are refused.
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "process.h"
+#include "tests/process.h"
 
 namespace vbrl {
 namespace {
@@ -61,7 +61,7 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
   EXPECT_EQ(c["success_loop_decay_0.9"], a["success"]);  // 0.9 is the default preset's decay
   ASSERT_TRUE(c["success_loop_decay_1"].is_object());
   EXPECT_EQ(c["success_loop_decay_1"].size(), 4u);
-  // --search-tries refines the learned table (report/policy_search.h): deterministic too, on
+  // --search-tries refines the learned table (trainer/policy_search.h): deterministic too, on
   // any number of threads; the learned table's figures move to "learned_success".
   std::vector<std::string> searched = args;
   searched.insert(searched.end(), {"--search-tries", "30", "--search-starts", "12"});

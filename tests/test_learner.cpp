@@ -6,7 +6,7 @@
 #include <memory>
 #include <random>
 
-#include "learner.h"
+#include "server/learner.h"
 
 namespace vbrl {
 

@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
-#include "store.h"
+#include "server/store.h"
 
 namespace vbrl {
 namespace {

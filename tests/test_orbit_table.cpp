@@ -1,5 +1,5 @@
-// test_orbit_table.cpp: the hand-written orbit policy (report/orbit_policy.h) decides by the
-// camera state as its rules say, and the orbit_table tool (report/orbit_table.cpp), run as a
+// test_orbit_table.cpp: the hand-written orbit policy (research/orbit_policy.h) decides by the
+// camera state as its rules say, and the orbit_table tool (research/orbit_table.cpp), run as a
 // user would, plays it, searches it deterministically, writes a store qrefine reads, and
 // refuses layouts without bearing sectors.
 #include <gtest/gtest.h>
@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "action_space.h"
-#include "orbit_policy.h"
-#include "process.h"
+#include "common/action_space.h"
+#include "research/orbit_policy.h"
+#include "tests/process.h"
 
 namespace vbrl {
 namespace {

@@ -1,4 +1,4 @@
-// test_policy_search.cpp: the policy search (report/policy_search.h) and qrefine, its tool:
+// test_policy_search.cpp: the policy search (trainer/policy_search.h) and qrefine, its tool:
 // a search raises the goals of a table on its training starts and says so truly, is the same
 // for the same seed on any number of threads, changes only the greedy actions it kept, decides
 // with resumed replays as with replays from the start (never resuming at a last report),
@@ -16,11 +16,11 @@
 #include <random>
 #include <string>
 
-#include "policy_search.h"
-#include "preset.h"
-#include "process.h"
-#include "spec_evaluation.h"
-#include "store.h"
+#include "trainer/policy_search.h"
+#include "server/preset.h"
+#include "tests/process.h"
+#include "trainer/spec_evaluation.h"
+#include "server/store.h"
 
 namespace vbrl {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "polygon2d.h"
+#include "common/polygon2d.h"
 
 namespace vbrl {
 namespace {

@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "preset.h"
+#include "server/preset.h"
 
 namespace vbrl {
 

@@ -1,7 +1,7 @@
 // test_q_table.cpp: equation (3) against hand computations, greedy ties, the hash.
 #include <gtest/gtest.h>
 
-#include "q_table.h"
+#include "server/q_table.h"
 
 namespace vbrl {
 

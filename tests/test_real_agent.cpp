@@ -11,8 +11,8 @@
 #include <opencv2/videoio.hpp>
 #include <regex>
 
-#include "camera_renderer.h"
-#include "process.h"
+#include "robot_agent/camera_renderer.h"
+#include "tests/process.h"
 
 namespace vbrl::test {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "sim_robot.h"
-#include "sim_starts.h"
+#include "robot_agent/sim_robot.h"
+#include "tests/sim_starts.h"
 
 namespace vbrl {
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "field.h"
-#include "sim_world.h"
-#include "sim_starts.h"
+#include "common/field.h"
+#include "robot_agent/sim_world.h"
+#include "tests/sim_starts.h"
 
 namespace vbrl {
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "field.h"
-#include "start_sampler.h"
+#include "common/field.h"
+#include "common/start_sampler.h"
 
 namespace vbrl {
 

@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "state_layout.h"
-#include "state_space.h"
+#include "common/state_layout.h"
+#include "common/state_space.h"
 
 namespace vbrl {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <set>
 
-#include "action_space.h"
-#include "state_space.h"
+#include "common/action_space.h"
+#include "common/state_space.h"
 
 namespace vbrl {
 

@@ -13,7 +13,7 @@
 #include <limits>
 #include <random>
 
-#include "store.h"
+#include "server/store.h"
 
 namespace vbrl {
 namespace {

@@ -11,15 +11,15 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "blob_detector.h"
-#include "camera.h"
-#include "camera_renderer.h"
-#include "discretiser.h"
-#include "field.h"
-#include "geometric_camera.h"
-#include "scene_projection.h"
-#include "state_space.h"
-#include "vision_noise.h"
+#include "common/blob_detector.h"
+#include "common/camera.h"
+#include "robot_agent/camera_renderer.h"
+#include "common/discretiser.h"
+#include "common/field.h"
+#include "robot_agent/geometric_camera.h"
+#include "common/scene_projection.h"
+#include "common/state_space.h"
+#include "common/vision_noise.h"
 
 namespace vbrl {
 namespace {

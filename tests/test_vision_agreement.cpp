@@ -11,13 +11,13 @@
 
 #include <gtest/gtest.h>
 
-#include "blob_detector.h"
-#include "camera.h"
-#include "camera_renderer.h"
-#include "discretiser.h"
-#include "field.h"
-#include "geometric_camera.h"
-#include "state_space.h"
+#include "common/blob_detector.h"
+#include "common/camera.h"
+#include "robot_agent/camera_renderer.h"
+#include "common/discretiser.h"
+#include "common/field.h"
+#include "robot_agent/geometric_camera.h"
+#include "common/state_space.h"
 
 namespace vbrl {
 namespace {

@@ -1,12 +1,12 @@
 // orbit_policy.cpp: the hand-written orbit policy over bearing layouts (orbit_policy.h).
-#include "orbit_policy.h"
+#include "research/orbit_policy.h"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "action_space.h"
-#include "camera.h"
+#include "common/action_space.h"
+#include "common/camera.h"
 
 namespace vbrl {
 namespace {

@@ -36,13 +36,13 @@
 #include <random>
 #include <string>
 
-#include "expert_controller.h"
-#include "field.h"
-#include "geometric_camera.h"
-#include "last_seen_tracker.h"
-#include "preset.h"
-#include "spec_evaluation.h"
-#include "start_sampler.h"
+#include "research/expert_controller.h"
+#include "common/field.h"
+#include "robot_agent/geometric_camera.h"
+#include "common/last_seen_tracker.h"
+#include "server/preset.h"
+#include "trainer/spec_evaluation.h"
+#include "common/start_sampler.h"
 
 namespace {
 

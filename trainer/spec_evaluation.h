@@ -10,8 +10,8 @@
 #include <string>
 #include <utility>
 
-#include "learner.h"
-#include "sim_robot.h"
+#include "server/learner.h"
+#include "robot_agent/sim_robot.h"
 
 namespace vbrl {
 

@@ -23,11 +23,11 @@
 #include <utility>
 #include <vector>
 
-#include "learner.h"
-#include "policy_search.h"
-#include "preset.h"
-#include "sim_robot.h"
-#include "spec_evaluation.h"
+#include "server/learner.h"
+#include "trainer/policy_search.h"
+#include "server/preset.h"
+#include "robot_agent/sim_robot.h"
+#include "trainer/spec_evaluation.h"
 
 namespace {
 

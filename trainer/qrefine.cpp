@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "policy_search.h"
-#include "store.h"
+#include "trainer/policy_search.h"
+#include "server/store.h"
 
 namespace {
 

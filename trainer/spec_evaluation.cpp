@@ -1,10 +1,10 @@
 // spec_evaluation.cpp: the greedy evaluation loop, one action per state change.
-#include "spec_evaluation.h"
+#include "trainer/spec_evaluation.h"
 
 #include <random>
 #include <stdexcept>
 
-#include "start_sampler.h"
+#include "common/start_sampler.h"
 
 namespace vbrl {
 

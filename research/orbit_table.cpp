@@ -18,11 +18,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "orbit_policy.h"
-#include "policy_search.h"
-#include "preset.h"
-#include "spec_evaluation.h"
-#include "store.h"
+#include "research/orbit_policy.h"
+#include "trainer/policy_search.h"
+#include "server/preset.h"
+#include "trainer/spec_evaluation.h"
+#include "server/store.h"
 
 namespace {
 

@@ -34,8 +34,8 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "learner.h"
-#include "sim_robot.h"
+#include "server/learner.h"
+#include "robot_agent/sim_robot.h"
 
 namespace vbrl {
 

@@ -1,5 +1,5 @@
 // policy_search.cpp: rollouts of the greedy policy and the accept-if-more-goals search.
-#include "policy_search.h"
+#include "trainer/policy_search.h"
 
 #include <algorithm>
 #include <atomic>
@@ -15,8 +15,8 @@
 #include <thread>
 #include <vector>
 
-#include "spec_evaluation.h"
-#include "start_sampler.h"
+#include "trainer/spec_evaluation.h"
+#include "common/start_sampler.h"
 
 namespace vbrl {
 namespace {

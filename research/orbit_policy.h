@@ -25,8 +25,8 @@
 // Steering at a bearing phi: spin beyond spin_deg, arc beyond arc_deg, else straight on.
 #pragma once
 
-#include "learner.h"
-#include "state_layout.h"
+#include "server/learner.h"
+#include "common/state_layout.h"
 
 namespace vbrl {
 

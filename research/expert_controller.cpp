@@ -1,13 +1,13 @@
 // expert_controller.cpp: push / orbit / go towards the point behind the ball, then steer.
-#include "expert_controller.h"
+#include "research/expert_controller.h"
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "action_space.h"
-#include "field.h"
+#include "common/action_space.h"
+#include "common/field.h"
 
 namespace vbrl {
 

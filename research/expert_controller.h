@@ -19,8 +19,8 @@
 #include <cstdint>
 #include <functional>
 
-#include "pose.h"
-#include "sim_world.h"
+#include "common/pose.h"
+#include "robot_agent/sim_world.h"
 
 namespace vbrl {
 

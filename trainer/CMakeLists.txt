@@ -1,0 +1,15 @@
+# vbrl_trainer: the layer above the server and the robots. The server's Learner and simulated
+# robots in one process: in-process learning, the SPEC evaluation without DDS, and the policy
+# search, the second stage of learning that the main job runs between qserver's learning and
+# the evaluation.
+#   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
+#   qrefine           the policy search (policy_search.h) on a qserver store's table
+add_library(vbrl_trainer STATIC
+  policy_search.cpp
+  spec_evaluation.cpp)
+target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)
+foreach(tool learn_in_process qrefine)
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE vbrl_trainer CLI11::CLI11)
+endforeach()
+install(TARGETS qrefine RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
