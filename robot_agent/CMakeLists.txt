@@ -1,11 +1,16 @@
 # vbrl_robot: the agent's side of the protocol, the simulated robot (world, camera renderer,
 # geometric camera) and the real robot's camera source and motor sink; sim_agent and real_agent.
 add_library(vbrl_robot STATIC
+  action_repeater.cpp
+  agent_channel.cpp
+  agent_link.cpp
   camera_renderer.cpp
   frame_source.cpp
   geometric_camera.cpp
   motor_sink.cpp
+  real_body.cpp
   server_layout.cpp
+  sim_body.cpp
   sim_fleet.cpp
   sim_robot.cpp
   sim_world.cpp)

@@ -34,6 +34,7 @@ struct FleetSummary {
   long long primitives = 0, actions = 0, capped = 0;
   long long exchanges = 0;       // state reports answered by an action
   long long resends = 0;
+  long long bad_actions = 0;     // answers out of the action range, not taken
   VisionStats vision;
   double wall_s = 0;
   std::string states;            // the state layout the robots discretised in

@@ -5,7 +5,8 @@ add_library(vbrl_server STATIC
   preset.cpp
   q_table.cpp
   server_node.cpp
-  store.cpp)
+  store.cpp
+  wire_codec.cpp)
 target_link_libraries(vbrl_server PUBLIC vbrl_common SQLite::SQLite3 nlohmann_json::nlohmann_json)
 foreach(main qserver qctl)
   add_executable(${main} ${main}.cpp)

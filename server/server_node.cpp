@@ -8,14 +8,10 @@
 #include <algorithm>
 #include <cstring>
 
+#include "server/wire_codec.h"
+
 namespace vbrl {
 namespace {
-
-// A bounded IDL string from the wire is not trusted to be NUL-terminated.
-template <std::size_t N>
-std::string from_wire(const char (&s)[N]) {
-  return std::string(s, strnlen(s, N));
-}
 
 bool is_power_of_two(std::uint64_t n) { return n && !(n & (n - 1)); }
 
@@ -124,20 +120,14 @@ void ServerNode::on_state_locked(const vbrl_msg_StateReport& m) {
     }
     return;
   }
-  StateMsg s{from_wire(m.agent_id), m.episode, m.seq, m.state, m.reward, m.terminated, m.truncated,
-             m.capped, m.primitives, m.mode, m.state_layout};
+  const StateMsg s = decode(m);
   const Answer a = learner_.on_state(s);
   if (!a.rejected.empty()) {
     const std::uint64_t n = learner_.rejected_total();
     if (is_power_of_two(n)) spdlog::warn("rejected report from '{}' ep {} seq {}: {} ({} rejected so far)", s.agent_id, s.episode, s.seq, a.rejected, n);
   }
   if (!a.action) return;
-  vbrl_msg_ActionCommand cmd{};
-  std::memcpy(cmd.agent_id, m.agent_id, sizeof cmd.agent_id);
-  cmd.agent_id[sizeof cmd.agent_id - 1] = '\0';
-  cmd.episode = m.episode;
-  cmd.seq = m.seq;
-  cmd.action = static_cast<std::uint8_t>(*a.action);
+  const vbrl_msg_ActionCommand cmd = action_command(m, *a.action);
   writer->write_batched(cmd);
   if (std::find(unflushed_.begin(), unflushed_.end(), writer) == unflushed_.end()) unflushed_.push_back(writer);
 }
@@ -196,18 +186,7 @@ void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
     spdlog::warn("rejected mission request: {}", why);
     return;
   }
-  vbrl_msg_Mission out{};
-  std::memcpy(out.agent_id, m.agent_id, sizeof out.agent_id);
-  out.agent_id[sizeof out.agent_id - 1] = '\0';
-  out.episode = m.episode;
-  out.stage = static_cast<std::uint16_t>(mission->stage);
-  out.difficulty = mission->difficulty;
-  out.robot_x = mission->start.robot.x;
-  out.robot_y = mission->start.robot.y;
-  out.robot_heading_deg = mission->start.robot.heading_deg;
-  out.ball_x = mission->start.ball_x;
-  out.ball_y = mission->start.ball_y;
-  mission_writer_.write(out);
+  mission_writer_.write(mission_message(m, *mission));
 }
 
 void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q,

@@ -12,15 +12,17 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 
-#include "trainer/policy_search.h"
+#include "common/start_sampler.h"
 #include "server/preset.h"
-#include "tests/process.h"
-#include "trainer/spec_evaluation.h"
 #include "server/store.h"
+#include "tests/process.h"
+#include "trainer/policy_search.h"
+#include "trainer/spec_evaluation.h"
 
 namespace vbrl {
 namespace {
@@ -110,10 +112,15 @@ TEST(PolicySearch, ResumedReplaysDecideAsReplaysFromTheStart) {
 
 TEST(PolicySearch, AnEpisodeCannotBeResumedAtItsLastReport) {
   Learner learner(beyond_rules());
-  SimRobot robot(SimRobotConfig{});
-  StateMsg last = state_report("eval", 1, 5, 0, learner.config().states, 1);
-  last.terminated = true;  // its outcome (goal, ball out or robot out) is not in the report
-  EXPECT_THROW(finish_greedy(learner, robot, last, [](const StateMsg&) {}), std::invalid_argument);
+  GreedyPlayer player(learner, SimRobotConfig{});
+  std::optional<InProcessAgent::Resume> last;
+  player.agent().observe([&](const vbrl_msg_StateReport& r) {
+    if (r.terminated || r.truncated) last = player.agent().resume_point();
+  });
+  std::mt19937_64 rng(3);
+  player.play(sample_start(0.0, rng), 0);
+  ASSERT_TRUE(last.has_value());  // its outcome (goal, ball out or robot out) is not in the report
+  EXPECT_THROW(player.finish(*last), std::invalid_argument);
 }
 
 TEST(PolicySearch, AWorkBudgetStopsTheTriesAndIsTheSameOnAnyNumberOfThreads) {

@@ -5,6 +5,9 @@
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
 #   qrefine           the policy search (policy_search.h) on a qserver store's table
 add_library(vbrl_trainer STATIC
+  in_process_agent.cpp
+  in_process_channel.cpp
+  in_process_learning.cpp
   policy_search.cpp
   spec_evaluation.cpp)
 target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)

@@ -27,6 +27,7 @@
 #include "trainer/policy_search.h"
 #include "server/preset.h"
 #include "robot_agent/sim_robot.h"
+#include "trainer/in_process_learning.h"
 #include "trainer/spec_evaluation.h"
 
 namespace {
@@ -39,49 +40,6 @@ struct Options {
   std::uint64_t eval_seed = 2026;
   vbrl::PolicySearchConfig search{0};  // tries 0: Q-learning alone
 };
-
-// One robot in learning: its episode, the seq of its last report and the action in flight.
-struct Learning {
-  vbrl::SimRobot robot;
-  std::string id;
-  std::uint32_t episode = 0;
-  std::uint32_t seq = 0;
-  int action = -1;
-  bool busy = false;
-};
-
-// Runs `episodes` learning episodes; the robots take one action each in turn.
-void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options& o, std::uint64_t seed) {
-  const vbrl::StateLayout& layout = rc.discretiser.layout;
-  std::vector<Learning> robots;
-  for (int i = 0; i < o.robots; ++i) robots.push_back({vbrl::SimRobot(rc), "robot-" + std::to_string(i)});
-  long long started = 0, finished = 0;
-  while (finished < o.episodes) {
-    for (Learning& r : robots) {
-      if (!r.busy) {
-        if (started >= o.episodes) continue;
-        ++started;
-        r.episode += 1;
-        r.seq = 0;
-        const auto mission = learner.on_mission_request(r.id, r.episode, nullptr);
-        const int first = r.robot.begin_episode(mission->start, std::uint64_t(started) * 7919 + seed);
-        r.action = *learner.on_state(vbrl::state_report(r.id, r.episode, 0, first, layout, 0)).action;
-        r.busy = true;
-        continue;
-      }
-      const vbrl::ActionResult result = r.robot.execute(r.action);
-      vbrl::StateMsg m = vbrl::state_report(r.id, r.episode, ++r.seq, 0, layout, 0);
-      vbrl::fill(m, result);
-      const vbrl::Answer a = learner.on_state(m);
-      if (result.terminated || result.truncated) {
-        r.busy = false;
-        ++finished;
-      } else {
-        r.action = *a.action;
-      }
-    }
-  }
-}
 
 // The policy search (policy_search.h) from the learned table, seeded like the learning. The
 // learned table's SPEC success goes to "learned_success"; the learner then holds the
@@ -143,7 +101,7 @@ int main(int argc, char** argv) {
   rc.discretiser.layout = config.states;
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
   const auto t0 = std::chrono::steady_clock::now();
-  train(learner, rc, o, config.seed);
+  vbrl::learn_in_process(learner, rc, {o.episodes, o.robots, config.seed});
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -15,8 +16,9 @@
 #include <thread>
 #include <vector>
 
-#include "trainer/spec_evaluation.h"
 #include "common/start_sampler.h"
+#include "server/wire_codec.h"
+#include "trainer/spec_evaluation.h"
 
 namespace vbrl {
 namespace {
@@ -31,8 +33,7 @@ constexpr std::size_t kScoredChunk = 8;
 // Where a replay can resume an episode: a report the learner had not yet answered, with the
 // robot and the learner's record of the episode as they were then.
 struct ResumePoint {
-  StateMsg report;
-  SimRobot::Snapshot robot;
+  InProcessAgent::Resume agent;  // the agent's link with the report in flight, and the robot
   AgentRecord record;
 };
 
@@ -71,57 +72,68 @@ struct Replay {
   std::int64_t primitives = 0;  // simulated to replay it
 };
 
-// The at-callback of play_greedy / finish_greedy that notes, for each state not yet seen, a
-// visit with its resume point.
+// The player's observer while it plays: notes, for each state not yet seen, a visit with its
+// resume point (the report not yet answered).
 class VisitRecorder {
  public:
-  VisitRecorder(const Learner& learner, const SimRobot& robot, std::vector<char> seen, std::vector<Visit>& out)
-      : learner_(learner), robot_(robot), seen_(std::move(seen)), out_(out) {}
-  void operator()(const StateMsg& m) {
+  VisitRecorder(GreedyPlayer& player, std::vector<char> seen, std::vector<Visit>& out)
+      : player_(player), seen_(std::move(seen)), out_(out) {
+    player_.agent().observe(std::ref(*this));
+  }
+  ~VisitRecorder() { player_.agent().observe({}); }
+  VisitRecorder(const VisitRecorder&) = delete;
+  VisitRecorder& operator=(const VisitRecorder&) = delete;
+
+  void operator()(const vbrl_msg_StateReport& m) {
     if (seen_[m.state]) return;
     seen_[m.state] = 1;
     std::optional<ResumePoint> point;  // none: a replay from here plays the episode again
-    const AgentRecord* record = m.seq > 0 ? learner_.agent_record(m.agent_id) : nullptr;
-    if (record) point = ResumePoint{m, robot_.snapshot(), *record};
+    const AgentRecord* record = m.seq > 0 ? player_.learner().agent_record(from_wire(m.agent_id)) : nullptr;
+    if (record) point = ResumePoint{player_.agent().resume_point(), *record};
     out_.push_back({int(m.state), std::move(point)});
   }
 
  private:
-  const Learner& learner_;
-  const SimRobot& robot_;
+  GreedyPlayer& player_;
   std::vector<char> seen_;  // per state
   std::vector<Visit>& out_;
 };
 
+std::size_t state_count(GreedyPlayer& player) { return std::size_t(player.learner().config().states.count()); }
+
 // Episode j from its start, with the states it visited.
-Episode play(Learner& learner, SimRobot& robot, const StartConfig& start, int j) {
+Episode play(GreedyPlayer& player, const StartConfig& start, int j) {
   Episode e;
-  VisitRecorder recorder(learner, robot, std::vector<char>(std::size_t(learner.config().states.count()), 0), e.visits);
-  e.goal = play_greedy(learner, robot, start, j, std::ref(recorder)) == Outcome::kGoal;
-  e.primitives = robot.world().primitives();
+  {
+    VisitRecorder recorder(player, std::vector<char>(state_count(player), 0), e.visits);
+    e.goal = player.play(start, j) == Outcome::kGoal;
+  }
+  e.primitives = player.agent().robot().world().primitives();
   e.index();
   return e;
 }
 
 // Episode j replayed with a table changed in state s only: the same as `old` up to s's first
 // visit, resumed there (resume false: played again from the start).
-Replay replay(Learner& learner, SimRobot& robot, const StartConfig& start, int j, const Episode& old, int s, bool resume) {
+Replay replay(GreedyPlayer& player, const StartConfig& start, int j, const Episode& old, int s, bool resume) {
   const int k = old.first_visit(s);
   const Visit& v = old.visits[std::size_t(k)];
   if (!v.point || !resume) {  // the first report: play it all again
-    Episode e = play(learner, robot, start, j);
+    Episode e = play(player, start, j);
     return {e.goal, 0, std::move(e.visits), e.primitives};
   }
-  if (v.point->report.terminated || v.point->report.truncated)  // the last report: no answer to change
+  const vbrl_msg_StateReport& report = v.point->agent.link.last_report();
+  if (report.terminated || report.truncated)  // the last report: no answer to change
     return {old.goal, int(old.visits.size()), {}, 0};
   Replay r{false, k, {}, 0};
-  std::vector<char> seen(std::size_t(learner.config().states.count()), 0);
+  std::vector<char> seen(state_count(player), 0);
   for (int i = 0; i < k; ++i) seen[old.visits[i].state] = 1;
-  robot.restore(v.point->robot);
-  learner.restore_agent_record(v.point->report.agent_id, v.point->record);
-  VisitRecorder recorder(learner, robot, std::move(seen), r.rest);
-  r.goal = finish_greedy(learner, robot, v.point->report, std::ref(recorder)) == Outcome::kGoal;
-  r.primitives = robot.world().primitives() - v.point->robot.world.primitives();
+  player.learner().restore_agent_record(from_wire(report.agent_id), v.point->record);
+  {
+    VisitRecorder recorder(player, std::move(seen), r.rest);
+    r.goal = player.finish(v.point->agent) == Outcome::kGoal;
+  }
+  r.primitives = player.agent().robot().world().primitives() - v.point->agent.robot.body.world.primitives();
   return r;
 }
 
@@ -142,20 +154,22 @@ std::vector<StartConfig> training_starts(int n, std::uint64_t seed) {
   return starts;
 }
 
-// Plays or replays listed episodes with table q, on its threads (one Learner and one robot each).
+// One thread's Learner and the greedy player it answers.
+struct Seat {
+  Seat(const LearnerConfig& rules, const SimRobotConfig& robot) : learner(rules), player(learner, robot) {}
+  Learner learner;
+  GreedyPlayer player;
+};
+
+// Plays or replays listed episodes with table q, on its threads (one seat each).
 class Replayer {
  public:
   Replayer(const LearnerConfig& rules, const SimRobotConfig& robot, int threads, bool resume) : resume_(resume) {
-    learners_.reserve(threads);
-    robots_.reserve(threads);
-    for (int t = 0; t < threads; ++t) {
-      learners_.emplace_back(rules);
-      robots_.emplace_back(robot);
-    }
+    for (int t = 0; t < threads; ++t) seats_.push_back(std::make_unique<Seat>(rules, robot));
   }
   // The table every later play and replay answers with, copied once into each thread's learner.
   void load(const QValues& q) {
-    for (Learner& l : learners_) l.replace_table(q);
+    for (auto& seat : seats_) seat->learner.replace_table(q);
   }
 
   // Episodes of all starts from the beginning; out[j] is start j's.
@@ -163,15 +177,15 @@ class Replayer {
     std::vector<Episode> out(starts.size());
     std::vector<std::size_t> order(starts.size());
     std::iota(order.begin(), order.end(), 0);
-    on_threads(order, [&](Learner& l, SimRobot& r, std::size_t j) { out[j] = play(l, r, starts[j], int(j)); });
+    on_threads(order, [&](GreedyPlayer& p, std::size_t j) { out[j] = play(p, starts[j], int(j)); });
     return out;
   }
   // Replays of episodes `which` after a change of the loaded table in state s; out[k] is which[k]'s.
   std::vector<Replay> replay_all(const std::vector<StartConfig>& starts, const std::vector<Episode>& episodes,
                                  const std::vector<int>& which, int s) {
     std::vector<Replay> out(which.size());
-    on_threads(longest_first(episodes, which), [&](Learner& l, SimRobot& r, std::size_t k) {
-      out[k] = replay(l, r, starts[which[k]], which[k], episodes[which[k]], s, resume_);
+    on_threads(longest_first(episodes, which), [&](GreedyPlayer& p, std::size_t k) {
+      out[k] = replay(p, starts[which[k]], which[k], episodes[which[k]], s, resume_);
     });
     return out;
   }
@@ -188,24 +202,24 @@ class Replayer {
     return order;
   }
 
-  // job(learner, robot, k) for every k of `order`, each k taken by the next free thread. Each
+  // job(player, k) for every k of `order`, each k taken by the next free thread. Each
   // job writes only its own output, so the outputs do not depend on which thread ran it. The
   // first exception a job throws is rethrown here, after every thread has stopped.
   template <class Job>
   void on_threads(const std::vector<std::size_t>& order, Job job) {
     std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> failure(learners_.size());
+    std::vector<std::exception_ptr> failure(seats_.size());
     auto work = [&](std::size_t t) {
       try {
-        for (std::size_t i = next++; i < order.size(); i = next++) job(learners_[t], robots_[t], order[i]);
+        for (std::size_t i = next++; i < order.size(); i = next++) job(seats_[t]->player, order[i]);
       } catch (...) {
         failure[t] = std::current_exception();
         next = order.size();  // the other threads stop too
       }
-      learners_[t].drain_finished();  // the episode log of replays is not kept
+      seats_[t]->learner.drain_finished();  // the episode log of replays is not kept
     };
     std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < std::min(learners_.size(), order.size()); ++t) pool.emplace_back(work, t);
+    for (std::size_t t = 1; t < std::min(seats_.size(), order.size()); ++t) pool.emplace_back(work, t);
     work(0);
     for (std::thread& th : pool) th.join();
     for (const std::exception_ptr& e : failure)
@@ -213,8 +227,7 @@ class Replayer {
   }
 
   bool resume_;
-  std::vector<Learner> learners_;
-  std::vector<SimRobot> robots_;
+  std::vector<std::unique_ptr<Seat>> seats_;
 };
 
 template <class Played>  // Episode or Replay

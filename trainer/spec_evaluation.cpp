@@ -8,27 +8,6 @@
 
 namespace vbrl {
 
-StateMsg state_report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
-                      const StateLayout& layout, int mode) {
-  StateMsg m;
-  m.agent_id = id;
-  m.episode = episode;
-  m.seq = seq;
-  m.state = state;
-  m.mode = mode;
-  m.layout = layout.code();
-  return m;
-}
-
-void fill(StateMsg& m, const ActionResult& r) {
-  m.state = r.state;
-  m.reward = r.reward;
-  m.terminated = r.terminated;
-  m.truncated = r.truncated;
-  m.capped = r.capped;
-  m.primitives = r.primitives;
-}
-
 bool aligned(const StateLayout& layout, int state) {
   const BinnedState s = layout.state(state);
   return s.ball_visible && s.goal_visible && s.ball_pos == s.goal_pos;
@@ -44,23 +23,26 @@ void count(EvalTally& tally, Outcome outcome, bool seen_aligned) {
 }
 }  // namespace
 
-Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
-                    const std::function<void(const StateMsg& m)>& at) {
-  const StateMsg first =
-      state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), learner.config().states, 1);
-  return finish_greedy(learner, robot, first, at);
+GreedyPlayer::GreedyPlayer(Learner& learner, const SimRobotConfig& robot)
+    : learner_(learner),
+      channel_(learner),
+      agent_({"eval", "", learner.config().states, AgentMode::kEval}, robot, channel_) {}
+
+Outcome GreedyPlayer::play(const StartConfig& start, int j) {
+  agent_.begin(std::uint32_t(1000000 + j), start, std::uint64_t(j) + 1);
+  return play_on();
 }
 
-Outcome finish_greedy(Learner& learner, SimRobot& robot, StateMsg m, const std::function<void(const StateMsg& m)>& at) {
-  if (m.terminated || m.truncated) throw std::invalid_argument("finish_greedy: the report ends its episode; nothing is left to play");
-  at(m);
-  Answer a = learner.on_state(m);
-  while (a.action) {
-    const ActionResult result = robot.execute(*a.action);
-    m.seq += 1;
-    fill(m, result);
-    at(m);
-    a = learner.on_state(m);
+Outcome GreedyPlayer::finish(const InProcessAgent::Resume& point) {
+  const vbrl_msg_StateReport& r = point.link.last_report();
+  if (r.terminated || r.truncated) throw std::invalid_argument("GreedyPlayer::finish: the report ends its episode; nothing is left to play");
+  agent_.resume(point);
+  return play_on();
+}
+
+Outcome GreedyPlayer::play_on() {
+  while (agent_.has_action()) {
+    const ActionResult result = agent_.step();
     if (result.terminated || result.truncated) return result.outcome;
   }
   return Outcome::kRunning;  // the learner stopped answering (it never does for a valid report)
@@ -69,12 +51,13 @@ Outcome finish_greedy(Learner& learner, SimRobot& robot, StateMsg m, const std::
 double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally) {
   const StateLayout& layout = rc.discretiser.layout;
   std::mt19937_64 rng(seed);
-  SimRobot robot(rc);
+  GreedyPlayer player(learner, rc);
+  bool seen_aligned = false;
+  player.agent().observe([&](const vbrl_msg_StateReport& r) { seen_aligned = seen_aligned || aligned(layout, r.state); });
   int goals = 0;
   for (int j = 0; j < starts; ++j) {
-    bool seen_aligned = false;
-    const Outcome outcome = play_greedy(learner, robot, sample_start(d, rng), j,
-                                        [&](const StateMsg& m) { seen_aligned = seen_aligned || aligned(layout, int(m.state)); });
+    seen_aligned = false;
+    const Outcome outcome = player.play(sample_start(d, rng), j);
     count(tally, outcome, seen_aligned);
     goals += outcome == Outcome::kGoal;
   }

@@ -5,23 +5,19 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 
 #include "server/learner.h"
 #include "robot_agent/sim_robot.h"
+#include "trainer/in_process_agent.h"
+#include "trainer/in_process_channel.h"
 
 namespace vbrl {
 
 // The difficulties every report gives, with their JSON keys.
 inline constexpr std::pair<double, const char*> kEvalDifficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
-
-// A robot's report as the server decodes it (mode 0 learn, 1 eval), and its action's result.
-StateMsg state_report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
-                      const StateLayout& layout, int mode);
-void fill(StateMsg& m, const ActionResult& r);
 
 // An aligned view: the ball and the goal both in view, the ball in the goal's image
 // position bin (the robot behind the ball as seen from the goal, give or take a bin).
@@ -34,17 +30,31 @@ struct EvalTally {
   nlohmann::json aligned = {{"episodes", 0}, {"goals", 0}};
 };
 
-// One greedy episode (the learner's evaluation rules apply) from `start`, as evaluation
-// episode number j (vision noise seed j + 1); at(m) is called with every report m the robot
-// sends, the first one included, before the learner answers it. Returns how the episode ended.
-Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
-                    const std::function<void(const StateMsg& m)>& at);
+// One simulated robot played greedily by a Learner in the same process (the learner's
+// evaluation rules apply), over the same agent link sim_agent --eval runs over DDS. Its agent
+// id is "eval"; evaluation episode j is episode 1000000 + j with vision noise seed j + 1.
+class GreedyPlayer {
+ public:
+  GreedyPlayer(Learner& learner, const SimRobotConfig& robot);
 
-// The rest of a greedy episode from report m, which the learner has not yet answered; at is
-// called as in play_greedy, from m on. play_greedy is this from the first report; a replay
-// calls it on a restored robot and learner record (policy_search.cpp). Throws
-// std::invalid_argument for a report that ends its episode (its outcome is not in it).
-Outcome finish_greedy(Learner& learner, SimRobot& robot, StateMsg m, const std::function<void(const StateMsg& m)>& at);
+  // Episode j from `start`, to its end; returns how it ended.
+  Outcome play(const StartConfig& start, int j);
+  // The rest of an episode from a resume point (the report there not yet answered): a replay
+  // of the policy search on a restored robot and learner record (policy_search.cpp). Throws
+  // std::invalid_argument for a point whose report ends its episode (nothing is left to play).
+  Outcome finish(const InProcessAgent::Resume& point);
+
+  // The agent: its observer sees every report before the learner answers it.
+  InProcessAgent& agent() { return agent_; }
+  Learner& learner() { return learner_; }
+
+ private:
+  Outcome play_on();
+
+  Learner& learner_;
+  InProcessChannel channel_;
+  InProcessAgent agent_;
+};
 
 // Greedy evaluation (the learner's evaluation rules apply) from `starts` starts drawn from
 // `seed` at difficulty d; returns goals / starts.

@@ -1,0 +1,34 @@
+// agent_channel.cpp: the agent process's DDS entities, created in the protocol's order.
+#include "robot_agent/agent_channel.h"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <stdexcept>
+
+namespace vbrl {
+
+AgentChannel::AgentChannel(int domain)
+    : domain_(domain),
+      partition_(topics::process_reply_partition()),
+      participant_(domain),
+      state_writer_(participant_, topics::kState, topics::control_loop_qos()),
+      mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
+      action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
+      mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
+      waitset_(participant_) {
+  waitset_.attach_reader(action_reader_.get());
+  waitset_.attach_reader(mission_reader_.get());
+}
+
+void AgentChannel::connect(std::chrono::milliseconds timeout, bool missions) {
+  const bool ok = dds::wait_for_match(state_writer_, 1, timeout) &&
+                  (!missions || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
+  if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", domain_, timeout.count() / 1000.0));
+}
+
+void AgentChannel::flush() {
+  state_writer_.flush();
+  mission_writer_.flush();
+}
+
+}  // namespace vbrl

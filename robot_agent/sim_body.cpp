@@ -1,0 +1,66 @@
+// sim_body.cpp: integrate the world, then look: project, or draw and segment, with noise.
+#include "robot_agent/sim_body.h"
+
+#include "common/vision_noise.h"
+#include "robot_agent/geometric_camera.h"
+
+namespace vbrl {
+
+const char* vision_mode_name(VisionMode m) { return m == VisionMode::kRender ? "render" : "geometric"; }
+
+SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.physics) {
+  if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);
+  if (config_.vision == VisionMode::kRender || config_.noise > 0) truth_.emplace(config_.discretiser, config_.camera);
+}
+
+Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
+  world_.reset(start);
+  if (truth_) truth_->reset();
+  noise_rng_.seed(noise_seed);
+  return look();
+}
+
+Sight SimBody::primitive(const WheelCommand& command) {
+  Sight sight;
+  const Outcome outcome = world_.step(command);
+  if (truth_) truth_->move(command);
+  sight = look();
+  sight.outcome = outcome;
+  return sight;
+}
+
+// One frame: the exact projection is the ground truth; what the robot sees comes from the
+// configured vision path, with noise when asked.
+Sight SimBody::look() {
+  const RobotPose& pose = world_.robot();
+  Sight sight;
+  sight.features = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
+  if (!truth_) return sight;
+  true_state_ = truth_->index(sight.features);
+  if (config_.vision == VisionMode::kRender) {
+    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y());
+    if (config_.noise > 0) {
+      frame.copyTo(noisy_frame_);
+      add_image_noise(noisy_frame_, config_.noise, noise_rng_);
+    }
+    sight.features = detector_.detect(config_.noise > 0 ? noisy_frame_ : frame);
+  } else {
+    perturb_features(sight.features, config_.camera, config_.noise, noise_rng_);
+  }
+  return sight;
+}
+
+SimBody::Snapshot SimBody::snapshot() const {
+  std::optional<std::mt19937_64> rng;
+  if (config_.noise > 0) rng = noise_rng_;
+  return {world_, truth_, rng, true_state_};
+}
+
+void SimBody::restore(const Snapshot& s) {
+  world_ = s.world;
+  truth_ = s.truth;
+  if (s.noise_rng) noise_rng_ = *s.noise_rng;
+  true_state_ = s.true_state;
+}
+
+}  // namespace vbrl

@@ -1,0 +1,36 @@
+// wire_codec.cpp: field by field, as docs/PROTOCOL.md lists them.
+#include "server/wire_codec.h"
+
+namespace vbrl {
+
+StateMsg decode(const vbrl_msg_StateReport& m) {
+  return StateMsg{from_wire(m.agent_id), m.episode, m.seq,       m.state,      m.reward, m.terminated,
+                  m.truncated,           m.capped,  m.primitives, m.mode, m.state_layout};
+}
+
+vbrl_msg_ActionCommand action_command(const vbrl_msg_StateReport& m, int action) {
+  vbrl_msg_ActionCommand cmd{};
+  std::memcpy(cmd.agent_id, m.agent_id, sizeof cmd.agent_id);
+  cmd.agent_id[sizeof cmd.agent_id - 1] = '\0';
+  cmd.episode = m.episode;
+  cmd.seq = m.seq;
+  cmd.action = static_cast<std::uint8_t>(action);
+  return cmd;
+}
+
+vbrl_msg_Mission mission_message(const vbrl_msg_MissionRequest& m, const MissionAnswer& mission) {
+  vbrl_msg_Mission out{};
+  std::memcpy(out.agent_id, m.agent_id, sizeof out.agent_id);
+  out.agent_id[sizeof out.agent_id - 1] = '\0';
+  out.episode = m.episode;
+  out.stage = static_cast<std::uint16_t>(mission.stage);
+  out.difficulty = mission.difficulty;
+  out.robot_x = mission.start.robot.x;
+  out.robot_y = mission.start.robot.y;
+  out.robot_heading_deg = mission.start.robot.heading_deg;
+  out.ball_x = mission.start.ball_x;
+  out.ball_y = mission.start.ball_y;
+  return out;
+}
+
+}  // namespace vbrl

@@ -1,0 +1,41 @@
+// in_process_agent.cpp: the agent link's steps, each answered by the in-process channel.
+#include "trainer/in_process_agent.h"
+
+namespace vbrl {
+
+InProcessAgent::InProcessAgent(const AgentLinkConfig& link, const SimRobotConfig& robot, InProcessChannel& channel)
+    : link_(link), robot_(robot), channel_(channel) {}
+
+bool InProcessAgent::begin_mission(std::uint32_t episode, std::uint64_t noise_seed) {
+  action_.reset();
+  const std::optional<vbrl_msg_Mission> mission = channel_.send(link_.request_mission(episode));
+  if (!mission) return false;
+  const std::optional<StartConfig> start = link_.take_mission(*mission);
+  if (!start) return false;
+  begin(episode, *start, noise_seed);
+  return true;
+}
+
+void InProcessAgent::begin(std::uint32_t episode, const StartConfig& start, std::uint64_t noise_seed) {
+  send(link_.open(episode, robot_.begin_episode(start, noise_seed)));
+}
+
+ActionResult InProcessAgent::step() {
+  const ActionResult r = robot_.execute(*action_);
+  send(link_.report(r));
+  return r;
+}
+
+void InProcessAgent::resume(const Resume& r) {
+  link_ = r.link;
+  robot_.restore(r.robot);
+  send(link_.last_report());
+}
+
+void InProcessAgent::send(const vbrl_msg_StateReport& report) {
+  if (observer_) observer_(report);
+  const std::optional<vbrl_msg_ActionCommand> answer = channel_.send(report);
+  action_ = answer ? link_.take_action(*answer) : std::nullopt;
+}
+
+}  // namespace vbrl
