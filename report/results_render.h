@@ -1,0 +1,26 @@
+// results_render.h: docs/RESULTS.md, written whole from a reproduce.sh run directory: the
+// header (command, commit, time, machine), a summary, how it was measured, where issue 3's
+// targets stand, and sections 1 to 13. Every number is computed here from the raw files
+// (results_figures.h); nothing is copied by hand.
+#pragma once
+
+#include <ctime>
+#include <string>
+
+#include "report/results_run.h"
+
+namespace vbrl::report {
+
+// The markdown of RESULTS.md; written_at is the time the header gives (UTC). Throws InputError
+// for a raw file that is missing or malformed.
+std::string render_results(const RunDirectory& run, std::time_t written_at);
+
+// Sections 1 to 6 (the paper's experiments and the presets) and 7 to 13 (beyond the paper).
+std::string render_paper_sections(const RunDirectory& run);
+std::string render_track_sections(const RunDirectory& run);
+
+// The options of the policy search for a preset's tables with an option prefix ("--" for
+// qrefine, "--search-" for learn_in_process), as reproduce.sh passes them.
+std::string search_options(const RunDirectory& run, const std::string& preset, const std::string& prefix);
+
+}  // namespace vbrl::report

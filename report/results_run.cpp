@@ -1,0 +1,105 @@
+// results_run.cpp: reading a reproduce.sh run directory (manifest, JSON lines, CSVs, times).
+#include "report/results_run.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "report/trace_csv.h"
+
+namespace vbrl::report {
+
+namespace {
+
+std::vector<std::string> read_lines(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace
+
+RunDirectory::RunDirectory(std::string root) : root_(std::move(root)) {
+  const std::string file = path("manifest.txt");
+  int number = 0;
+  for (const std::string& line : read_lines(file)) {
+    ++number;
+    if (line.empty()) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) throw InputError(file + ":" + std::to_string(number) + ": no '=' in \"" + line + "\"");
+    manifest_[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+}
+
+bool RunDirectory::exists(const std::string& relative) const { return std::filesystem::exists(path(relative)); }
+
+const std::string& RunDirectory::setting(const std::string& key) const {
+  const auto it = manifest_.find(key);
+  if (it == manifest_.end()) throw InputError(path("manifest.txt") + ": no " + key);
+  return it->second;
+}
+
+std::vector<std::string> RunDirectory::list(const std::string& key) const {
+  std::istringstream in(setting(key));
+  std::vector<std::string> items;
+  for (std::string item; in >> item;) items.push_back(item);
+  return items;
+}
+
+long RunDirectory::integer(const std::string& key) const {
+  return std::lround(parse_csv_number(setting(key), path("manifest.txt") + ": " + key));
+}
+
+nlohmann::json RunDirectory::json(const std::string& relative) const { return read_json_line(path(relative)); }
+
+nlohmann::json read_json_line(const std::string& file) {
+  const std::vector<std::string> lines = read_lines(file);
+  for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
+    if (it->empty()) continue;
+    try {
+      return nlohmann::json::parse(*it);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(file + ": last line is not JSON: " + e.what());
+    }
+  }
+  throw InputError(file + ": empty");
+}
+
+std::string RunDirectory::text(const std::string& relative) const {
+  std::ifstream in(path(relative));
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+std::vector<std::vector<std::string>> RunDirectory::csv(const std::string& relative) const {
+  return read_csv_file(path(relative));
+}
+
+std::vector<std::vector<std::string>> read_csv_file(const std::string& file) {
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& line : read_lines(file))
+    if (!line.empty()) rows.push_back(split_csv_line(line));
+  return rows;
+}
+
+double RunDirectory::seconds(const std::string& relative) const {
+  const std::string file = path(relative + ".time");
+  const std::vector<std::string> lines = read_lines(file);
+  if (lines.size() < 2) throw InputError(file + ": expected a start and an end time");
+  return parse_csv_number(lines[1], file + ":2") - parse_csv_number(lines[0], file + ":1");
+}
+
+double number_at(const nlohmann::json& json, const std::string& key, const std::string& where) {
+  const auto it = json.find(key);
+  if (it == json.end() || !it->is_number()) throw InputError(where + ": no number \"" + key + "\"");
+  return it->get<double>();
+}
+
+}  // namespace vbrl::report
