@@ -41,6 +41,9 @@ vbrl_add_test(test_policy_search vbrl_trainer qrefine)
 vbrl_add_test(test_learn_in_process vbrl_common learn_in_process)
 vbrl_add_test(test_expert_copy vbrl_common expert_copy)
 vbrl_add_test(test_orbit_table vbrl_research orbit_table qrefine)
+# report/ (RESULTS.md from a reproduce.sh run directory)
+vbrl_add_test(test_results_stats vbrl_results)
+vbrl_add_test(test_results_report vbrl_results)
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 
