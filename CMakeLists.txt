@@ -65,5 +65,5 @@ endif()
 # configurations and the docs.
 install(FILES deploy/cyclonedds-loopback.xml deploy/cyclonedds-hosts.xml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/vbrl)
-install(FILES README.md docs/PROTOCOL.md docs/RESULTS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md docs/PROTOCOL.md docs/DESIGN.md docs/RESULTS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/figures DESTINATION ${CMAKE_INSTALL_DOCDIR})
