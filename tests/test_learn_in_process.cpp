@@ -1,6 +1,6 @@
 // test_learn_in_process.cpp: the learn_in_process tool (trainer/learn_in_process.cpp), run as a
-// user would: the same options give the same learned result and evaluation (the README's
-// trials rely on it), with and without the policy search, and bad options are refused.
+// user would: the same options give the same learned result and evaluation (every in-process
+// comparison relies on it), with and without the policy search, and bad options are refused.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,12 +1,11 @@
 // learn_in_process: a quick trial of a learning configuration without DDS. The server's
-// Learner and K simulated robots (SimRobot, geometric vision) run in one thread, the robots
-// taking turns action by action, so a run is deterministic for its options and 15000
-// episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
+// Learner and K simulated robots (SimRobot, geometric vision) on the agent link run in one
+// thread (trainer/in_process_learning.h), the robots taking turns action by action, so a run
+// is deterministic for its options and 15000 episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
 // (seeded starts at d = 0, 0.3, 0.6, 1). --preset picks the learning as qserver's does
 // (server/preset.h; beyond by default), --states overrides its layout. deploy/reproduce.sh
 // runs it for docs/RESULTS.md sections 10, 12 and 13 (the presets' learning over several
-// seeds), and the README's multi-seed comparisons of layouts and rules were measured with it;
-// the other sections of RESULTS.md come from the real qserver and sim_agent processes.
+// seeds); the other sections of RESULTS.md come from the real qserver and sim_agent processes.
 //
 // Prints one JSON object: the options, training wall time (s), success per d, the outcomes
 // of the d = 1 evaluation and how many of its episodes saw an aligned view and how many of
