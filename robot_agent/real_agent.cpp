@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 
+#include "common/cli_checks.h"
 #include "common/discretiser.h"
 #include "robot_agent/action_repeater.h"
 #include "robot_agent/agent_channel.h"
@@ -143,14 +144,14 @@ int main(int argc, char** argv) {
   app.add_option("--motors", o.body.motors, "serial device (/dev/ttyUSB0), udp://HOST:PORT or tcp://HOST:PORT; protocol \"M <L> <R>\\n\"")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--agent-id", o.agent_id, "agent id on the wire");
-  app.add_option("--duration", o.duration_s, "seconds to drive")->check(CLI::PositiveNumber);
-  app.add_option("--fps", o.body.fps, "frame rate to replay a video file at (default: the file's)")->check(CLI::NonNegativeNumber);
-  app.add_option("--hfov", o.body.hfov_deg, "the camera's horizontal visual angle, degrees")->check(CLI::Range(5.0, 170.0));
+  app.add_option("--duration", o.duration_s, "seconds to drive")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--fps", o.body.fps, "frame rate to replay a video file at (default: the file's)")->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
+  app.add_option("--hfov", o.body.hfov_deg, "the camera's horizontal visual angle, degrees")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(5.0, 170.0));
   app.add_option("--repeat-cap", o.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
   app.add_option("--wheel-speed", o.odometry.wheel_speed, "a wheel's forward speed, field units per second (bearing layouts)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--track", o.odometry.track, "distance between the wheels, field units (bearing layouts)")->check(CLI::PositiveNumber);
-  app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(CLI::PositiveNumber);
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--track", o.odometry.track, "distance between the wheels, field units (bearing layouts)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_flag("--json", json, "print a JSON summary as the last line");
   CLI11_PARSE(app, argc, argv);

@@ -10,6 +10,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "common/cli_checks.h"
 #include "robot_agent/sim_fleet.h"
 
 namespace {
@@ -28,14 +29,14 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "seed of evaluation starts and vision noise");
   app.add_option("--vision", vision, "render (OpenCV image + colour segmentation) or geometric (analytic projection)")
       ->check(CLI::IsMember({"render", "geometric"}));
-  app.add_option("--noise", o.robot.noise, "per-frame probability of a vision disturbance")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--noise", o.robot.noise, "per-frame probability of a vision disturbance")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_flag("--eval", o.eval, "evaluate the greedy policy: no learning, seeded starts at --difficulty");
-  app.add_option("--difficulty", o.difficulty, "SPEC start difficulty d of evaluation starts")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--difficulty", o.difficulty, "SPEC start difficulty d of evaluation starts")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--repeat-cap", o.robot.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
   app.add_option("--trace", o.trace_path, "write every primitive (poses, actions, states) to this CSV file");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default sim-<host>-<pid>)");
-  app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(CLI::PositiveNumber);
+  app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print the summary as one JSON object on the last line");
   CLI11_PARSE(app, argc, argv);
   o.robot.vision = vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
