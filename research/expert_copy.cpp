@@ -234,8 +234,7 @@ int main(int argc, char** argv) {
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   CLI11_PARSE(app, argc, argv);
 
-  vbrl::LearnerConfig config;
-  vbrl::apply_preset("beyond", config, [](const char*) { return false; });  // its evaluation rules
+  vbrl::LearnerConfig config = vbrl::preset_config("beyond");  // its evaluation rules
   vbrl::SimRobotConfig rc;
   std::unique_ptr<StateView> view;
   nlohmann::json out;

@@ -81,8 +81,7 @@ int main(int argc, char** argv) {
 
   try {
     refuse_existing(o.out);  // before the search, not after it
-    vbrl::LearnerConfig rules;
-    vbrl::apply_preset("beyond", rules, [](const char*) { return false; });
+    vbrl::LearnerConfig rules = vbrl::preset_config("beyond");
     rules.states = vbrl::StateLayout::parse(o.states);
     vbrl::SimRobotConfig rc;
     rc.discretiser.layout = rules.states;

@@ -1,11 +1,18 @@
-# vbrl_server: Q table, exploration, curriculum, agent bookkeeping, SQLite store; qserver, qctl.
+# vbrl_server: the Learner (Q table, TD update, action selection, curriculum, agent records),
+# SQLite store; qserver, qctl.
 add_library(vbrl_server STATIC
+  action_selection.cpp
+  agent_records.cpp
   curriculum.cpp
+  greedy.cpp
   learner.cpp
+  learner_config.cpp
   preset.cpp
   q_table.cpp
   server_node.cpp
-  store.cpp)
+  state_report.cpp
+  store.cpp
+  td_update.cpp)
 target_link_libraries(vbrl_server PUBLIC vbrl_common SQLite::SQLite3 nlohmann_json::nlohmann_json)
 foreach(main qserver qctl)
   add_executable(${main} ${main}.cpp)

@@ -1,6 +1,7 @@
 // agent_record.h: what the server remembers about one agent between two of its messages:
 // the step in flight (last state and action, for the next update of equation 3), the
-// mission of its current episode and that episode's running totals. Owned by the Learner.
+// mission of its current episode and that episode's running totals. Kept by AgentRecords
+// (agent_records.h) for the Learner; the policy search copies records to resume an episode.
 #pragma once
 
 #include <algorithm>
@@ -9,19 +10,14 @@
 #include <utility>
 #include <vector>
 
+#include "server/td_update.h"
+
 namespace vbrl {
 
 struct MissionGrant {
   std::uint32_t episode = 0;  // agent episode the mission was granted for
   int stage = 0;              // curriculum stage it was drawn at
   double difficulty = 0;      // SPEC difficulty d of that stage
-};
-
-// An earlier step of the episode still owed credit by Watkins' Q(lambda).
-struct TraceEntry {
-  int state;
-  int action;
-  double eligibility;  // (gamma lambda)^k for a step k actions ago
 };
 
 // How often each action was answered in each state during one episode (the loop rule's k),
@@ -60,8 +56,7 @@ struct AgentRecord {
   double episode_difficulty = -1;   // d of this episode's start, -1 unknown
   std::uint32_t actions = 0;        // actions answered in this episode
   std::uint32_t primitives = 0;     // primitives the agent reported in this episode
-  bool explored = false;            // last_action was an exploratory (non-greedy) choice
-  std::vector<TraceEntry> trace;    // earlier steps owed credit (lambda > 0 only)
+  Trace trace;                      // earlier steps owed credit (lambda > 0 only)
   // Times each (state * 9 + action) was answered in this evaluation episode (loop rule only);
   // at most one entry per table cell, whatever the episode's length.
   AnswerCounts answered;

@@ -1,7 +1,8 @@
-// preset.h: the named learning configurations the reproduction reports side by side
-// (qserver --preset; learn_in_process runs beyond's). A preset sets only the options the
-// command line did not give.
-//   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM;
+// preset.h: the named learning configurations the reproduction reports side by side, each a
+// whole LearnerConfig, its state layout included (qserver --preset and learn_in_process
+// --preset start from one; config_overrides.h then applies the options given on the command
+// line; the search tools take beyond's evaluation rules from it).
+//   paper:  the 1994 protocol: 319 states, constant alpha, plain LEM (LearnerConfig's defaults);
 //   beyond: the same 319 states, visit-count alpha down to a low floor, easy missions
 //           replayed, Watkins' Q(lambda) with lambda 0.8, and the chatter and loop rules
 //           (loop decay 0.9) in evaluation;
@@ -15,16 +16,18 @@
 //           max over aliased states overrates it (README, "What limits success from d = 1").
 #pragma once
 
-#include <functional>
 #include <string>
+#include <string_view>
+#include <vector>
 
-#include "server/learner.h"
+#include "server/learner_config.h"
 
 namespace vbrl {
 
-// given("--lambda") is true when the command line set that option (it is then left alone).
-// Returns the preset's state layout spec ("paper" or "bearing=6,walls=1").
-std::string apply_preset(const std::string& preset, LearnerConfig& config,
-                         const std::function<bool(const char* option)>& given);
+// The preset names, in the order above.
+const std::vector<std::string>& preset_names();
+
+// The preset's whole config; std::invalid_argument naming the known presets for any other name.
+LearnerConfig preset_config(std::string_view name);
 
 }  // namespace vbrl

@@ -2,7 +2,8 @@
 // vbrl/control_reply, correlated by client_id + request_id).
 //   qctl status                       counters, curriculum stage, exploration rate
 //   qctl policy --state "ball(C,F) goal(C,F,Fo)"   Q values and the greedy action
-//   qctl table                        every state's Q values and greedy action
+//   qctl table                        every state's Q values and greedy action (the server's
+//                                     rule, server/greedy.h)
 //   qctl save [--path FILE]           checkpoint to the server's store (or to FILE)
 //   qctl load FILE                    replace the server's table by FILE's
 // --json prints the reply as one JSON object instead of text.
@@ -18,8 +19,8 @@
 #include "common/action_space.h"
 #include "common/dds.h"
 #include "common/state_layout.h"
-#include "common/state_space.h"
 #include "common/topics.h"
+#include "server/greedy.h"
 
 namespace {
 
@@ -89,8 +90,6 @@ void print_row(const std::string& label, const double* q, int greedy) {
   std::cout << "  -> " << vbrl::action_label(greedy) << '\n';
 }
 
-int argmax(const double* q) { return int(std::max_element(q, q + vbrl::kNumActions) - q); }
-
 void print_header() {
   std::cout << std::left << std::setw(40) << "state" << std::right;
   for (int a = 0; a < vbrl::kNumActions; ++a) std::cout << ' ' << std::setw(7) << vbrl::action_label(a);
@@ -146,11 +145,11 @@ int main(int argc, char** argv) {
         if (!layout->valid(s)) continue;
         const double* q = &r.q[std::size_t(s) * vbrl::kNumActions];
         if (!json) {
-          print_row(layout->label(s), q, argmax(q));
+          print_row(layout->label(s), q, vbrl::greedy_action(q, s));
           continue;
         }
         out["states"].push_back({{"state", s}, {"label", layout->label(s)}, {"q", std::vector<double>(q, q + vbrl::kNumActions)},
-                                 {"greedy", vbrl::action_label(argmax(q))}});
+                                 {"greedy", vbrl::action_label(vbrl::greedy_action(q, s))}});
       }
       if (json) std::cout << out.dump() << '\n';
     } else if (*save) {

@@ -7,56 +7,64 @@
 #include <csignal>
 #include <ctime>
 
+#include "server/config_overrides.h"
 #include "server/preset.h"
 #include "server/server_node.h"
 
 int main(int argc, char** argv) {
   vbrl::ServerOptions options;
-  vbrl::LearnerConfig config;
+  vbrl::ConfigOverrides given;
   std::string curriculum = "lem";
   std::string preset = "beyond";
-  std::string states = "paper";
+  std::string states;
+  using C = vbrl::LearnerConfig;
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--gamma", config.gamma, "discount factor of equation (3)")->check(CLI::Range(0.0, 0.9999999));
-  app.add_option("--alpha", config.alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")->check(CLI::NonNegativeNumber);
-  app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--chatter-rule", config.chatter_rule,
-                 "in evaluation, after s1 -a-> s2 -b-> s1 answer the best action but a in s1 (true|false)");
-  app.add_option("--loop-decay", config.loop_decay,
-                 "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
+  given.add(app, "--gamma", &C::gamma, "discount factor of equation (3)")->check(CLI::Range(0.0, 0.9999999));
+  given.add(app, "--alpha", &C::alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
+  given.add(app, "--alpha-visits", &C::alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")
+      ->check(CLI::NonNegativeNumber);
+  given.add(app, "--alpha-floor", &C::alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--chatter-rule", &C::chatter_rule,
+            "in evaluation, after s1 -a-> s2 -b-> s1 answer the best action but a in s1 (true|false)");
+  given.add(app, "--loop-decay", &C::loop_decay,
+            "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--lambda", config.lambda, "trace decay of Watkins' Q(lambda) (of SARSA(lambda) with --sarsa); 0 = the paper's one-step Q-learning")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--sarsa", config.sarsa, "SARSA(lambda): bootstrap from the action answered, traces not cut by exploration (true|false)");
-  app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--lambda", &C::lambda,
+            "trace decay of Watkins' Q(lambda) (of SARSA(lambda) with --sarsa); 0 = the paper's one-step Q-learning")
+      ->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--sarsa", &C::sarsa, "SARSA(lambda): bootstrap from the action answered, traces not cut by exploration (true|false)");
+  given.add(app, "--replay", &C::replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
       ->check(CLI::IsMember({"lem", "uniform"}));
-  app.add_option("--seed", config.seed, "seed of exploration and mission draws");
+  given.add(app, "--seed", &C::seed, "seed of exploration and mission draws");
   app.add_option("--preset", preset,
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
                  "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (loop decay 0.9; the default); rich: beyond's rules with "
                  "SARSA(lambda 0.95, gamma 0.95) and loop decay 0.98 in states with the dead-reckoned bearing of lost objects and the field's edge "
                  "near ahead or behind (bearing=6,walls=1). "
                  "Explicit options override the preset.")
-      ->check(CLI::IsMember({"paper", "beyond", "rich"}));
+      ->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states,
-                 "state layout: paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1 (walls needs bearing)");
-  app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
-  app.add_option("--stage-window", config.curriculum.window, "episodes judged before a stage can advance")->check(CLI::PositiveNumber);
-  app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
+                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1 (walls needs bearing)");
+  given.add(app, "--epsilon", &C::exploration, &vbrl::ExplorationConfig::start, "exploration rate at the start of each stage")
+      ->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--epsilon-floor", &C::exploration, &vbrl::ExplorationConfig::floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--epsilon-decay", &C::exploration, &vbrl::ExplorationConfig::decay_episodes, "episodes over which epsilon decays by e")
+      ->check(CLI::PositiveNumber);
+  given.add(app, "--stage-window", &C::curriculum, &vbrl::CurriculumConfig::window, "episodes judged before a stage can advance")
+      ->check(CLI::PositiveNumber);
+  given.add(app, "--advance-success", &C::curriculum, &vbrl::CurriculumConfig::advance_success, "success over the window that advances a stage")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")
       ->check(CLI::Range(1, 4096));
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  const std::string preset_states = vbrl::apply_preset(preset, config, [&](const char* o) { return app.count(o) > 0; });
-  if (app.count("--states") == 0) states = preset_states;
+  vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
-    config.states = vbrl::StateLayout::parse(states);
+    if (app.count("--states") > 0) config.states = vbrl::StateLayout::parse(states);
   } catch (const std::invalid_argument& e) {
     spdlog::error("qserver: --states: {}", e.what());
     return 2;

@@ -19,6 +19,13 @@ std::string from_wire(const char (&s)[N]) {
 
 bool is_power_of_two(std::uint64_t n) { return n && !(n & (n - 1)); }
 
+// The wire's mode byte (idl/vbrl.idl), nullopt when it names neither mode.
+std::optional<Mode> mode_from_wire(std::uint8_t mode) {
+  if (mode == vbrl_msg_MODE_LEARN) return Mode::kLearn;
+  if (mode == vbrl_msg_MODE_EVAL) return Mode::kEval;
+  return std::nullopt;
+}
+
 }  // namespace
 
 ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config)
@@ -113,24 +120,27 @@ void ServerNode::drain_states_locked() {
 
 void ServerNode::on_state_locked(const vbrl_msg_StateReport& m) {
   // Route first: a report whose answer cannot be delivered must not change the table.
-  const char* why = nullptr;
+  RejectReason why{};
   dds::Writer<vbrl_msg_ActionCommand>* writer =
       action_writer_for(std::string_view(m.reply_partition, strnlen(m.reply_partition, sizeof m.reply_partition)), &why);
   if (!writer) {
     learner_.note_rejected(why);
     if (is_power_of_two(++route_refused_)) {
-      spdlog::warn("refused report from '{}' ep {} seq {}: {} ({} refused so far)", from_wire(m.agent_id), m.episode, m.seq, why,
-                   route_refused_);
+      spdlog::warn("refused report from '{}' ep {} seq {}: {} ({} refused so far)", from_wire(m.agent_id), m.episode, m.seq,
+                   reject_text(why), route_refused_);
     }
     return;
   }
-  StateMsg s{from_wire(m.agent_id), m.episode, m.seq, m.state, m.reward, m.terminated, m.truncated,
-             m.capped, m.primitives, m.mode, m.state_layout};
-  const Answer a = learner_.on_state(s);
-  if (!a.rejected.empty()) {
-    const std::uint64_t n = learner_.rejected_total();
-    if (is_power_of_two(n)) spdlog::warn("rejected report from '{}' ep {} seq {}: {} ({} rejected so far)", s.agent_id, s.episode, s.seq, a.rejected, n);
+  const std::optional<Mode> mode = mode_from_wire(m.mode);
+  if (!mode) {
+    learner_.note_rejected(RejectReason::kUnknownMode);
+    warn_rejected(m, RejectReason::kUnknownMode);
+    return;
   }
+  const StateMsg s{from_wire(m.agent_id), m.episode, m.seq, m.state, m.reward, m.terminated, m.truncated,
+                   m.capped, m.primitives, *mode, m.state_layout};
+  const Answer a = learner_.on_state(s);
+  if (a.rejected) warn_rejected(m, *a.rejected);
   if (!a.action) return;
   vbrl_msg_ActionCommand cmd{};
   std::memcpy(cmd.agent_id, m.agent_id, sizeof cmd.agent_id);
@@ -142,7 +152,16 @@ void ServerNode::on_state_locked(const vbrl_msg_StateReport& m) {
   if (std::find(unflushed_.begin(), unflushed_.end(), writer) == unflushed_.end()) unflushed_.push_back(writer);
 }
 
-dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_view partition, const char** why) {
+// Logged at the 1st, 2nd, 4th, ... rejection, so a flood of bad reports cannot flood the log.
+void ServerNode::warn_rejected(const vbrl_msg_StateReport& m, RejectReason why) const {
+  const std::uint64_t n = learner_.rejected_total();
+  if (is_power_of_two(n)) {
+    spdlog::warn("rejected report from '{}' ep {} seq {}: {} ({} rejected so far)", from_wire(m.agent_id), m.episode, m.seq,
+                 reject_text(why), n);
+  }
+}
+
+dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_view partition, RejectReason* why) {
   if (partition.empty()) return &action_writer_;
   const auto now = std::chrono::steady_clock::now();
   if (const auto it = routes_.find(partition); it != routes_.end()) {
@@ -150,12 +169,12 @@ dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_v
     return it->second.writer.get();
   }
   if (partition.size() >= sizeof(vbrl_msg_StateReport{}.reply_partition) || !topics::valid_reply_partition(partition)) {
-    *why = "bad reply partition";
+    *why = RejectReason::kBadReplyPartition;
     return nullptr;
   }
   if (routes_.size() >= std::size_t(options_.max_reply_partitions)) prune_routes_locked(1.0);
   if (routes_.size() >= std::size_t(options_.max_reply_partitions)) {
-    *why = "reply partition limit reached";
+    *why = RejectReason::kReplyPartitionLimit;
     if (is_power_of_two(route_refused_ + 1)) {
       spdlog::error("reply partition limit reached: {} partitions have live readers, '{}' refused (qserver --max-reply-partitions)",
                     routes_.size(), partition);
@@ -190,10 +209,10 @@ void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
   // them in that order; answer any report still waiting for the state thread first, so the
   // mission is drawn from the curriculum that report updated (as when both were listeners).
   drain_states_locked();
-  std::string why;
+  RejectReason why{};
   const auto mission = learner_.on_mission_request(from_wire(m.agent_id), m.episode, &why);
   if (!mission) {
-    spdlog::warn("rejected mission request: {}", why);
+    spdlog::warn("rejected mission request: {}", reject_text(why));
     return;
   }
   vbrl_msg_Mission out{};
@@ -238,7 +257,7 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
       case vbrl_msg_REQ_POLICY: {
         const int state = policy_state(m);
         std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
-        const int greedy = learner_.greedy_deterministic(state);
+        const int greedy = learner_.greedy(state);
         reply(m, true, {}, row, nlohmann::json{{"state", state}, {"label", layout.label(state)}, {"greedy", action_label(greedy)}}.dump());
         return;
       }

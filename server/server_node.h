@@ -66,7 +66,8 @@ class ServerNode {
   void publish_status_locked();
   // The action writer of a reply partition ("" = the default one), created on first use;
   // nullptr (and *why set) when the name is invalid or the partition limit is reached.
-  dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, const char** why);
+  dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, RejectReason* why);
+  void warn_rejected(const vbrl_msg_StateReport& m, RejectReason why) const;
   // Retires reply-partition writers no reader has matched for idle_s (their process is gone):
   // they move to retired_routes_, which tick() deletes after releasing mutex_. dds_delete
   // waits for listeners in progress, and a listener may be waiting for mutex_.

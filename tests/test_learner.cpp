@@ -45,10 +45,10 @@ TEST(Learner, EvaluationLearnsNothing) {
   Learner l(LearnerConfig{});
   const std::uint64_t before = l.table().hash();
   StateMsg m = report(1, 0, 100);
-  m.mode = 1;
+  m.mode = Mode::kEval;
   ASSERT_TRUE(l.on_state(m).action);
   m = report(1, 1, 5, 1.0, true);
-  m.mode = 1;
+  m.mode = Mode::kEval;
   l.on_state(m);
   EXPECT_EQ(l.table().hash(), before);
   EXPECT_EQ(l.eval_episodes(), 1u);
@@ -59,17 +59,17 @@ TEST(Learner, BadReportsAreRejectedCountedAndLeaveTheTableAlone) {
   Learner l(LearnerConfig{});
   l.on_state(report(1, 0, 10));
   const std::uint64_t before = l.table().hash();
-  EXPECT_EQ(l.on_state(report(1, 1, 319)).rejected, "state out of range");
-  EXPECT_EQ(l.on_state(report(1, 1, -4)).rejected, "state out of range");
-  EXPECT_EQ(l.on_state(report(1, 1, 10, std::numeric_limits<double>::quiet_NaN())).rejected, "non-finite reward");
-  EXPECT_EQ(l.on_state(report(1, 1, 10, 7.0)).rejected, "reward out of range");
+  EXPECT_EQ(l.on_state(report(1, 1, 319)).rejected, RejectReason::kStateOutOfRange);
+  EXPECT_EQ(l.on_state(report(1, 1, -4)).rejected, RejectReason::kStateOutOfRange);
+  EXPECT_EQ(l.on_state(report(1, 1, 10, std::numeric_limits<double>::quiet_NaN())).rejected, RejectReason::kNonFiniteReward);
+  EXPECT_EQ(l.on_state(report(1, 1, 10, 7.0)).rejected, RejectReason::kRewardOutOfRange);
   StateMsg both = report(1, 1, 10, 0.0, true);
   both.truncated = true;
-  EXPECT_EQ(l.on_state(both).rejected, "both terminated and truncated");
-  EXPECT_EQ(l.on_state(report(1, 5, 10)).rejected, "out-of-order seq");
+  EXPECT_EQ(l.on_state(both).rejected, RejectReason::kTerminatedAndTruncated);
+  EXPECT_EQ(l.on_state(report(1, 5, 10)).rejected, RejectReason::kOutOfOrderSeq);
   StateMsg nobody = report(1, 0, 10);
   nobody.agent_id.clear();
-  EXPECT_EQ(l.on_state(nobody).rejected, "empty agent_id");
+  EXPECT_EQ(l.on_state(nobody).rejected, RejectReason::kEmptyAgentId);
   EXPECT_EQ(l.rejected_total(), 7u);
   EXPECT_EQ(l.table().hash(), before);
   EXPECT_TRUE(l.on_state(report(1, 1, 11)).action);  // the agent carries on afterwards
@@ -79,7 +79,7 @@ TEST(Learner, AnUnknownAgentMidEpisodeIsCountedAndStillAnswered) {
   Learner l(LearnerConfig{});
   const Answer a = l.on_state(report(3, 17, 20));
   EXPECT_TRUE(a.action);
-  EXPECT_EQ(a.rejected, "unknown agent or episode");
+  EXPECT_EQ(a.rejected, RejectReason::kUnknownAgentOrEpisode);
   EXPECT_EQ(l.rejected_total(), 1u);
   EXPECT_EQ(l.updates(), 0u);
   EXPECT_TRUE(l.on_state(report(3, 18, 21)).action);
@@ -97,7 +97,7 @@ TEST(Learner, AResentReportGetsTheSameActionAndNoSecondUpdate) {
 }
 
 TEST(Learner, ACappedActionIsNotAnsweredAgainInTheSameState) {
-  for (int mode : {0, 1}) {
+  for (const Mode mode : {Mode::kLearn, Mode::kEval}) {
     Learner l(LearnerConfig{});
     StateMsg start = report(1, 0, 50);
     start.mode = mode;
@@ -105,7 +105,7 @@ TEST(Learner, ACappedActionIsNotAnsweredAgainInTheSameState) {
     StateMsg stalled = report(1, 1, 50);  // same state, the action ran into the cap
     stalled.capped = true;
     stalled.mode = mode;
-    EXPECT_NE(*l.on_state(stalled).action, first) << "mode " << mode;
+    EXPECT_NE(*l.on_state(stalled).action, first) << "mode " << int(mode);
   }
 }
 
@@ -120,7 +120,7 @@ TEST(Learner, VisitCountLearningRateShrinksWithVisits) {
     l.on_state(report(ep, 0, 7));
     l.on_state(report(ep, 1, 8, 1.0, true));
   }
-  const int a = l.greedy_deterministic(7);
+  const int a = l.greedy(7);
   // First goal: 0 + 0.5 (1 - 0) = 0.5; second: 0.5 + 0.25 (1 - 0.5) = 0.625.
   EXPECT_DOUBLE_EQ(l.table().value(7, a), 0.625);
 }
@@ -167,14 +167,14 @@ TEST(Learner, RichLayoutTableHasARowPerStateAndRefusesOtherLayouts) {
   const int top = StateLayout::rich().count() - 3;  // ball(lost-R) goal(lost-R): rel 0
   StateMsg m = report(1, 0, top);
   m.layout = StateLayout::rich().code();
-  m.mode = 1;
+  m.mode = Mode::kEval;
   EXPECT_TRUE(l.on_state(m).action);
   StateMsg paper = report(1, 0, 10);  // discretised in the paper's layout
-  EXPECT_EQ(l.on_state(paper).rejected, "state layout mismatch");
+  EXPECT_EQ(l.on_state(paper).rejected, RejectReason::kLayoutMismatch);
   StateMsg gap = report(2, 0, top - 2);  // ball(lost-R) goal(lost-L) rel(R): names no state
   gap.agent_id = "robot-b";
   gap.layout = StateLayout::rich().code();
-  EXPECT_EQ(l.on_state(gap).rejected, "state out of range");
+  EXPECT_EQ(l.on_state(gap).rejected, RejectReason::kStateOutOfRange);
   Learner paper_learner(LearnerConfig{});
   EXPECT_THROW(paper_learner.restore(l.checkpoint()), std::runtime_error);  // the store's layout differs
   EXPECT_THROW(paper_learner.replace_table(l.table().values()), std::invalid_argument);
@@ -285,7 +285,7 @@ TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
   q(s1, second) = 0.4;
   q(s2, b) = 0.5;
   for (const bool rule : {true, false}) {
-    for (const int mode : {1, 0}) {
+    for (const Mode mode : {Mode::kEval, Mode::kLearn}) {
       LearnerConfig cfg;
       cfg.chatter_rule = rule;
       const std::unique_ptr<Learner> learner = greedy_learner(cfg, q);
@@ -298,7 +298,7 @@ TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
       ASSERT_EQ(l.on_state(m).action, b);
       m = report(1, 2, s1);
       m.mode = mode;
-      EXPECT_EQ(l.on_state(m).action, rule && mode == 1 ? second : a) << "rule " << rule << " mode " << mode;
+      EXPECT_EQ(l.on_state(m).action, rule && mode == Mode::kEval ? second : a) << "rule " << rule << " mode " << int(mode);
     }
   }
 }
@@ -315,7 +315,7 @@ TEST(Learner, LoopRuleTriesTheNextBestActionInARevisitedState) {
   q(s2, b) = 0.5;
   q(s3, c) = 0.5;
   for (const double decay : {0.9, 1.0}) {
-    for (const int mode : {1, 0}) {
+    for (const Mode mode : {Mode::kEval, Mode::kLearn}) {
       LearnerConfig cfg;
       cfg.loop_decay = decay;
       const std::unique_ptr<Learner> learner = greedy_learner(cfg, q);
@@ -329,8 +329,8 @@ TEST(Learner, LoopRuleTriesTheNextBestActionInARevisitedState) {
       ASSERT_EQ(answer(1, s1), a);
       ASSERT_EQ(answer(1, s2), b);
       ASSERT_EQ(answer(1, s3), c);
-      const bool rule = decay < 1.0 && mode == 1;
-      EXPECT_EQ(answer(1, s1), rule ? second : a) << "decay " << decay << " mode " << mode;
+      const bool rule = decay < 1.0 && mode == Mode::kEval;
+      EXPECT_EQ(answer(1, s1), rule ? second : a) << "decay " << decay << " mode " << int(mode);
       seq = 0;
       EXPECT_EQ(answer(2, s1), a) << "a new episode forgets the counts";
     }

@@ -31,11 +31,7 @@ using test::last_json_line;
 using test::run;
 
 // The beyond preset's evaluation rules in the paper's layout.
-LearnerConfig beyond_rules() {
-  LearnerConfig c;
-  apply_preset("beyond", c, [](const char*) { return false; });
-  return c;
-}
+LearnerConfig beyond_rules() { return preset_config("beyond"); }
 
 // A table of small seeded values: no ties, so every state has actions to try.
 QValues seeded_table(std::uint64_t seed) {
@@ -111,7 +107,7 @@ TEST(PolicySearch, ResumedReplaysDecideAsReplaysFromTheStart) {
 TEST(PolicySearch, AnEpisodeCannotBeResumedAtItsLastReport) {
   Learner learner(beyond_rules());
   SimRobot robot(SimRobotConfig{});
-  StateMsg last = state_report("eval", 1, 5, 0, learner.config().states, 1);
+  StateMsg last = state_report("eval", 1, 5, 0, learner.config().states, Mode::kEval);
   last.terminated = true;  // its outcome (goal, ball out or robot out) is not in the report
   EXPECT_THROW(finish_greedy(learner, robot, last, [](const StateMsg&) {}), std::invalid_argument);
 }

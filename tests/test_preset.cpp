@@ -1,53 +1,78 @@
-// test_preset.cpp: the named learning configurations (server/preset.h) and that a preset
-// leaves alone what the command line gave.
+// test_preset.cpp: the named learning configurations (server/preset.h), that an unknown name
+// is an error, and that the command line changes only the options it gives
+// (server/config_overrides.h).
 #include <gtest/gtest.h>
 
-#include <set>
+#include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "server/config_overrides.h"
 #include "server/preset.h"
 
 namespace vbrl {
 
 TEST(Preset, PaperIsTheOneStepQLearningOf1994) {
-  LearnerConfig c;
-  EXPECT_EQ(apply_preset("paper", c, [](const char*) { return false; }), "paper");
+  const LearnerConfig c = preset_config("paper");
   EXPECT_EQ(c.lambda, 0.0);
   EXPECT_FALSE(c.sarsa);
   EXPECT_EQ(c.alpha_visits, 0.0);
   EXPECT_EQ(c.gamma, 0.8);
+  EXPECT_EQ(c.states, StateLayout::paper());
+  EXPECT_EQ(to_json(c), to_json(LearnerConfig{}));  // the paper's protocol is the defaults
 }
 
 TEST(Preset, BeyondIsWatkinsQLambdaOnThePaperStates) {
-  LearnerConfig c;
-  EXPECT_EQ(apply_preset("beyond", c, [](const char*) { return false; }), "paper");
+  const LearnerConfig c = preset_config("beyond");
   EXPECT_EQ(c.lambda, 0.8);
   EXPECT_FALSE(c.sarsa);
   EXPECT_EQ(c.gamma, 0.8);
+  EXPECT_EQ(c.alpha_visits, 100.0);
+  EXPECT_EQ(c.alpha_floor, 0.005);
+  EXPECT_EQ(c.replay, 0.25);
   EXPECT_TRUE(c.chatter_rule);
   EXPECT_EQ(c.loop_decay, 0.9);
+  EXPECT_EQ(c.states, StateLayout::paper());
 }
 
 TEST(Preset, RichIsSarsaLambdaOnDeadReckonedBearingsAndWalls) {
-  LearnerConfig c;
-  EXPECT_EQ(apply_preset("rich", c, [](const char*) { return false; }), "bearing=6,walls=1");
+  const LearnerConfig c = preset_config("rich");
   EXPECT_TRUE(c.sarsa);
   EXPECT_EQ(c.lambda, 0.95);
   EXPECT_EQ(c.gamma, 0.95);
   EXPECT_EQ(c.alpha_visits, 100.0);  // beyond's rules otherwise
   EXPECT_EQ(c.loop_decay, 0.98);     // but a slower loop rule
+  EXPECT_EQ(c.states, StateLayout::parse("bearing=6,walls=1"));
 }
 
-TEST(Preset, OptionsGivenOnTheCommandLineAreLeftAlone) {
-  LearnerConfig c;
-  c.gamma = 0.7;
-  c.lambda = 0.3;
-  c.sarsa = false;
-  const std::set<std::string> given = {"--gamma", "--lambda", "--sarsa"};
-  apply_preset("rich", c, [&](const char* o) { return given.count(o) > 0; });
-  EXPECT_EQ(c.gamma, 0.7);
-  EXPECT_EQ(c.lambda, 0.3);
-  EXPECT_FALSE(c.sarsa);
+TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
+  EXPECT_THROW(preset_config("richer"), std::invalid_argument);
+  try {
+    preset_config("");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("paper, beyond, rich"), std::string::npos) << e.what();
+  }
+  for (const std::string& name : preset_names()) EXPECT_NO_THROW(preset_config(name)) << name;
+}
+
+TEST(Preset, OptionsGivenOnTheCommandLineChangeOnlyThemselves) {
+  CLI::App app;
+  ConfigOverrides given;
+  given.add(app, "--gamma", &LearnerConfig::gamma, "");
+  given.add(app, "--lambda", &LearnerConfig::lambda, "");
+  given.add(app, "--sarsa", &LearnerConfig::sarsa, "");
+  given.add(app, "--loop-decay", &LearnerConfig::loop_decay, "");
+  given.add(app, "--epsilon", &LearnerConfig::exploration, &ExplorationConfig::start, "");
+  std::vector<std::string> args = {"--epsilon", "0.5", "--sarsa", "false", "--lambda", "0.3", "--gamma", "0.7"};
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  app.parse(args);
+  LearnerConfig expected = preset_config("rich");
+  expected.gamma = 0.7;
+  expected.lambda = 0.3;
+  expected.sarsa = false;
+  expected.exploration.start = 0.5;
+  EXPECT_EQ(to_json(given.apply(preset_config("rich"))), to_json(expected));  // loop_decay stays rich's
 }
 
 }  // namespace vbrl

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "server/config_overrides.h"
 #include "server/learner.h"
 #include "trainer/policy_search.h"
 #include "server/preset.h"
@@ -65,12 +66,12 @@ void train(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options
         r.seq = 0;
         const auto mission = learner.on_mission_request(r.id, r.episode, nullptr);
         const int first = r.robot.begin_episode(mission->start, std::uint64_t(started) * 7919 + seed);
-        r.action = *learner.on_state(vbrl::state_report(r.id, r.episode, 0, first, layout, 0)).action;
+        r.action = *learner.on_state(vbrl::state_report(r.id, r.episode, 0, first, layout, vbrl::Mode::kLearn)).action;
         r.busy = true;
         continue;
       }
       const vbrl::ActionResult result = r.robot.execute(r.action);
-      vbrl::StateMsg m = vbrl::state_report(r.id, r.episode, ++r.seq, 0, layout, 0);
+      vbrl::StateMsg m = vbrl::state_report(r.id, r.episode, ++r.seq, 0, layout, vbrl::Mode::kLearn);
       vbrl::fill(m, result);
       const vbrl::Answer a = learner.on_state(m);
       if (result.terminated || result.truncated) {
@@ -98,27 +99,33 @@ void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, n
 
 int main(int argc, char** argv) {
   Options o;
-  vbrl::LearnerConfig config;
+  vbrl::ConfigOverrides given;
   std::string states, preset = "beyond";
+  using C = vbrl::LearnerConfig;
   CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
   app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
   app.add_option("--robots", o.robots, "simulated robots taking turns")->check(CLI::Range(1, 1024));
-  app.add_option("--seed", config.seed, "seed of exploration, missions and vision noise");
-  app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember({"paper", "beyond", "rich"}));
+  given.add(app, "--seed", &C::seed, "seed of exploration, missions and vision noise");
+  app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states, "state layout (as qserver --states; default: the preset's)");
-  app.add_option("--gamma", config.gamma, "discount factor")->check(CLI::Range(0.0, 0.9999999));
-  app.add_option("--lambda", config.lambda, "trace decay of Watkins' Q(lambda), or of SARSA(lambda) with --sarsa")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--sarsa", config.sarsa, "SARSA(lambda): on-policy target, traces not cut by exploration");
-  app.add_option("--alpha-visits", config.alpha_visits, "visit-count learning rate scale; 0 = constant")->check(CLI::NonNegativeNumber);
-  app.add_option("--alpha-floor", config.alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--replay", config.replay, "probability a mission is drawn at an earlier stage")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--chatter-rule", config.chatter_rule, "the chatter rule in evaluation (true|false)");
-  app.add_option("--loop-decay", config.loop_decay, "the loop rule in evaluation: rank by decay^k Q (1 = off)")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--epsilon", config.exploration.start, "exploration rate at the start of each stage")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--epsilon-floor", config.exploration.floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--epsilon-decay", config.exploration.decay_episodes, "episodes over which epsilon decays by e")->check(CLI::PositiveNumber);
-  app.add_option("--stage-window", config.curriculum.window, "episodes judged before an LEM stage can advance")->check(CLI::PositiveNumber);
-  app.add_option("--advance-success", config.curriculum.advance_success, "success over the window that advances a stage")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--gamma", &C::gamma, "discount factor")->check(CLI::Range(0.0, 0.9999999));
+  given.add(app, "--lambda", &C::lambda, "trace decay of Watkins' Q(lambda), or of SARSA(lambda) with --sarsa")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--sarsa", &C::sarsa, "SARSA(lambda): on-policy target, traces not cut by exploration");
+  given.add(app, "--alpha-visits", &C::alpha_visits, "visit-count learning rate scale; 0 = constant")->check(CLI::NonNegativeNumber);
+  given.add(app, "--alpha-floor", &C::alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--replay", &C::replay, "probability a mission is drawn at an earlier stage")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--chatter-rule", &C::chatter_rule, "the chatter rule in evaluation (true|false)");
+  given.add(app, "--loop-decay", &C::loop_decay, "the loop rule in evaluation: rank by decay^k Q (1 = off)")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--epsilon", &C::exploration, &vbrl::ExplorationConfig::start, "exploration rate at the start of each stage")
+      ->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--epsilon-floor", &C::exploration, &vbrl::ExplorationConfig::floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--epsilon-decay", &C::exploration, &vbrl::ExplorationConfig::decay_episodes, "episodes over which epsilon decays by e")
+      ->check(CLI::PositiveNumber);
+  given.add(app, "--stage-window", &C::curriculum, &vbrl::CurriculumConfig::window, "episodes judged before an LEM stage can advance")
+      ->check(CLI::PositiveNumber);
+  given.add(app, "--advance-success", &C::curriculum, &vbrl::CurriculumConfig::advance_success,
+            "success over the window that advances a stage")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
@@ -131,9 +138,9 @@ int main(int argc, char** argv) {
   app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
-  const std::string preset_states = vbrl::apply_preset(preset, config, [&](const char* o) { return app.count(o) > 0; });
+  vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
-    config.states = vbrl::StateLayout::parse(states.empty() ? preset_states : states);
+    if (!states.empty()) config.states = vbrl::StateLayout::parse(states);
   } catch (const std::invalid_argument& e) {
     std::cerr << "learn_in_process: --states: " << e.what() << "\n";
     return 2;

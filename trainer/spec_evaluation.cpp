@@ -9,7 +9,7 @@
 namespace vbrl {
 
 StateMsg state_report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
-                      const StateLayout& layout, int mode) {
+                      const StateLayout& layout, Mode mode) {
   StateMsg m;
   m.agent_id = id;
   m.episode = episode;
@@ -47,7 +47,7 @@ void count(EvalTally& tally, Outcome outcome, bool seen_aligned) {
 Outcome play_greedy(Learner& learner, SimRobot& robot, const StartConfig& start, int j,
                     const std::function<void(const StateMsg& m)>& at) {
   const StateMsg first =
-      state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), learner.config().states, 1);
+      state_report("eval", std::uint32_t(1000000 + j), 0, robot.begin_episode(start, std::uint64_t(j) + 1), learner.config().states, Mode::kEval);
   return finish_greedy(learner, robot, first, at);
 }
 

@@ -18,9 +18,9 @@ namespace vbrl {
 // The difficulties every report gives, with their JSON keys.
 inline constexpr std::pair<double, const char*> kEvalDifficulties[] = {{0.0, "0"}, {0.3, "0.3"}, {0.6, "0.6"}, {1.0, "1"}};
 
-// A robot's report as the server decodes it (mode 0 learn, 1 eval), and its action's result.
+// A robot's report as the server decodes it, and its action's result.
 StateMsg state_report(const std::string& id, std::uint32_t episode, std::uint32_t seq, int state,
-                      const StateLayout& layout, int mode);
+                      const StateLayout& layout, Mode mode);
 void fill(StateMsg& m, const ActionResult& r);
 
 // An aligned view: the ball and the goal both in view, the ball in the goal's image

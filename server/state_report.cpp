@@ -1,0 +1,38 @@
+// state_report.cpp: the report's checks and the reject texts (state_report.h).
+#include "server/state_report.h"
+
+#include <cmath>
+
+namespace vbrl {
+
+const char* reject_text(RejectReason why) {
+  switch (why) {
+    case RejectReason::kEmptyAgentId: return "empty agent_id";
+    case RejectReason::kLayoutMismatch: return "state layout mismatch";
+    case RejectReason::kStateOutOfRange: return "state out of range";
+    case RejectReason::kNonFiniteReward: return "non-finite reward";
+    case RejectReason::kRewardOutOfRange: return "reward out of range";
+    case RejectReason::kUnknownMode: return "unknown mode";
+    case RejectReason::kTerminatedAndTruncated: return "both terminated and truncated";
+    case RejectReason::kStartWithOutcome: return "episode start with an outcome";
+    case RejectReason::kUnknownAgentOrEpisode: return "unknown agent or episode";
+    case RejectReason::kOutOfOrderSeq: return "out-of-order seq";
+    case RejectReason::kModeChanged: return "mode changed within an episode";
+    case RejectReason::kBadReplyPartition: return "bad reply partition";
+    case RejectReason::kReplyPartitionLimit: return "reply partition limit reached";
+  }
+  return "unknown reject reason";
+}
+
+std::optional<RejectReason> invalid_report(const StateMsg& m, const StateLayout& layout) {
+  if (m.agent_id.empty()) return RejectReason::kEmptyAgentId;
+  if (m.layout != layout.code()) return RejectReason::kLayoutMismatch;
+  if (!layout.valid(m.state)) return RejectReason::kStateOutOfRange;
+  if (!std::isfinite(m.reward)) return RejectReason::kNonFiniteReward;
+  if (m.reward < 0.0 || m.reward > 1.0) return RejectReason::kRewardOutOfRange;
+  if (m.terminated && m.truncated) return RejectReason::kTerminatedAndTruncated;
+  if (m.seq == 0 && (m.terminated || m.truncated || m.reward != 0.0)) return RejectReason::kStartWithOutcome;
+  return std::nullopt;
+}
+
+}  // namespace vbrl

@@ -1,0 +1,61 @@
+// state_report.h: one agent's StateReport as the Learner reads it (decoded from the wire,
+// idl/vbrl.idl), what the Learner answers to it, and why it may refuse one. Filled by
+// server_node.cpp from the wire and by the in-process trainers directly.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "common/state_layout.h"
+
+namespace vbrl {
+
+// The kind of episode a report belongs to (wire: vbrl_msg_MODE_LEARN / vbrl_msg_MODE_EVAL).
+enum class Mode {
+  kLearn,  // epsilon-greedy answers, every step updates Q
+  kEval,   // greedy answers under the evaluation rules, nothing learned changes
+};
+
+// Why a report or a mission request was refused; counted by reason in qctl status.
+enum class RejectReason {
+  kEmptyAgentId,
+  kLayoutMismatch,        // discretised in another state layout than the server's
+  kStateOutOfRange,
+  kNonFiniteReward,
+  kRewardOutOfRange,      // outside [0, 1]
+  kUnknownMode,
+  kTerminatedAndTruncated,
+  kStartWithOutcome,      // seq 0 carrying a reward or an episode end
+  kUnknownAgentOrEpisode, // mid-episode report the server has no record of (still answered)
+  kOutOfOrderSeq,
+  kModeChanged,           // learn / eval switched within an episode
+  kBadReplyPartition,     // server_node: the reply partition is not a valid name
+  kReplyPartitionLimit,   // server_node: qserver --max-reply-partitions reached
+};
+// The text shown in qctl status ("rejected": {text: count}) and in the logs.
+const char* reject_text(RejectReason why);
+
+struct StateMsg {
+  std::string agent_id;
+  std::uint32_t episode = 0;
+  std::uint32_t seq = 0;           // 0 opens the episode
+  long long state = 0;             // index in the layout the agent discretised in
+  double reward = 0;               // in [0, 1]: 1 for a goal
+  bool terminated = false;         // the episode ended (goal, or the ball or robot left the field)
+  bool truncated = false;          // cut at 60 s simulated time
+  bool capped = false;             // the action hit the repetition cap without a state change
+  std::uint32_t primitives = 0;    // primitives executed since the last report
+  Mode mode = Mode::kLearn;
+  std::uint32_t layout = StateLayout::paper().code();  // StateLayout::code() the agent discretised in
+};
+
+// Why `m` cannot be taken at all (before any record is looked at), nullopt when it can.
+std::optional<RejectReason> invalid_report(const StateMsg& m, const StateLayout& layout);
+
+struct Answer {
+  std::optional<int> action;            // send this action (absent: nothing to send)
+  std::optional<RejectReason> rejected;  // set when the report was refused or not fully taken
+};
+
+}  // namespace vbrl
