@@ -12,7 +12,7 @@
 
 #include "common/dds.h"
 #include "common/state_layout.h"
-#include "common/state_space.h"
+#include "common/state_layout.h"
 
 namespace vbrl::bench {
 
@@ -63,7 +63,7 @@ class ProtocolAgent {
     report_.primitives = 0;
     return report_;
   }
-  int draw_state() { return std::uniform_int_distribution<int>(0, kNumStates - 1)(rng_); }
+  int draw_state() { return std::uniform_int_distribution<int>(0, StateLayout::paper().count() - 1)(rng_); }
 
   int actions_per_episode_;
   std::mt19937_64 rng_;

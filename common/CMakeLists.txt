@@ -12,7 +12,6 @@ add_library(vbrl_common STATIC
   scene_projection.cpp
   start_sampler.cpp
   state_layout.cpp
-  state_space.cpp
   vision_noise.cpp)
 target_include_directories(vbrl_common PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(vbrl_common PUBLIC vbrl_wire Eigen3::Eigen ${OpenCV_LIBS} spdlog::spdlog Threads::Threads)

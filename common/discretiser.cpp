@@ -12,7 +12,7 @@
 namespace vbrl {
 namespace {
 
-// 0 Near, 1 Medium, 2 Far (state_space.h's ImageSize order).
+// 0 Near, 1 Medium, 2 Far (ImageSize's order, discretiser.h).
 int size_class(double measure, double near_above, double far_below) {
   if (measure > near_above) return int(ImageSize::kNear);
   if (measure < far_below) return int(ImageSize::kFar);
@@ -154,9 +154,9 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
   return s;
 }
 
-State Discretiser::discretise(const ImageFeatures& f) {
-  const BinnedState b = bin(f, StateLayout::paper());
-  return state_from_index(StateLayout::paper().index(b));
+BinnedState Discretiser::discretise(const ImageFeatures& f) {
+  constexpr StateLayout kPaper = StateLayout::paper();
+  return kPaper.state(kPaper.index(bin(f, kPaper)));
 }
 
 }  // namespace vbrl

@@ -1,4 +1,4 @@
-// discretiser.h: image features (pixels) -> the paper's discrete state (state_space.h), with
+// discretiser.h: image features (pixels) -> a discrete state of a layout (state_layout.h), with
 // the memory of the side where a lost object was last seen. Used by sim_agent and real_agent
 // after either vision mode, and by the agreement test.
 //
@@ -57,9 +57,13 @@
 #include "common/image_features.h"
 #include "common/last_seen_tracker.h"
 #include "common/state_layout.h"
-#include "common/state_space.h"
 
 namespace vbrl {
+
+// The bin numbers of BinnedState's sizes, orientations and lost sides, by name.
+enum class ImageSize { kNear = 0, kMedium = 1, kFar = 2 };    // N (large blob) .. F (small)
+enum class GoalOrient { kFront = 0, kLeft = 1, kRight = 2 };   // Fo, Lo, Ro
+enum class LostSide { kLeft = 0, kRight = 1 };                 // side where it was last seen
 
 // The discretiser's thresholds; the defaults are the values run (derivations above).
 struct DiscretiserConfig {
@@ -81,8 +85,9 @@ class Discretiser {
 
   // The state index in config.layout; updates the lost-side memory.
   int index(const ImageFeatures& features) { return config_.layout.index(bin(features, config_.layout)); }
-  // The paper's 319-state view of the same features; updates the lost-side memory.
-  State discretise(const ImageFeatures& features);
+  // The paper's 319-state view of the same features, as the bins of its state index (the bins
+  // that index ignores left at their defaults); updates the lost-side memory.
+  BinnedState discretise(const ImageFeatures& features);
   // The features cut into `layout`'s bins; a layout with bearing must be config.layout's (only
   // that one's dead-reckoned memory is kept), else std::invalid_argument.
   BinnedState bin(const ImageFeatures& features, const StateLayout& layout);

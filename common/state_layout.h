@@ -1,7 +1,7 @@
 // state_layout.h: how finely the camera's view is cut into discrete states: the bins of the
 // ball and goal sub-states, the state count, the index <-> label map and the wire code that
-// server, agents and stores compare. The paper's 319 states (state_space.h) are the layout
-// "paper"; "rich" is the beyond-the-paper track of issue 3, still from the image alone.
+// server, agents and stores compare. The paper's 319 states (section 4.1a) are the layout
+// "paper" (StateLayout::paper()); "rich" is the beyond-the-paper track of issue 3, still from the image alone.
 //
 // Sub-states, with P image positions, O goal orientations:
 //   ball: seen at one of P positions x sizes (N, M, F and, with `touching`, T), or lost-L/R
@@ -24,7 +24,7 @@
 //         reach (or the posts not yet seen), near ahead, near behind (W = 3, else W = 1).
 // Index = ((ball_index * G + goal_index) * R + rel) * W + wall, rel = 0 unless both are seen.
 // For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
-// 11 x 29 = 319, the same index and label as state_space.h. With relative, indices whose
+// 11 x 29 = 319, as in the paper. With relative, indices whose
 // rel is not 0 while an object is lost name no state (valid() is false, never reported).
 //
 // Labels: positions L, C, R (P = 3) or LL, L, C, R, RR (P = 5); sizes N, M, F, T;

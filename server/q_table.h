@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "common/action_space.h"
-#include "common/state_space.h"
+#include "common/state_layout.h"
 
 namespace vbrl {
 
@@ -18,7 +18,7 @@ using QValues = Eigen::Matrix<double, Eigen::Dynamic, kNumActions, Eigen::RowMaj
 
 class QTable {
  public:
-  explicit QTable(int states = kNumStates) { values_.setZero(states, kNumActions); }  // the paper: "usually 0"
+  explicit QTable(int states = StateLayout::paper().count()) { values_.setZero(states, kNumActions); }  // the paper: "usually 0"
   explicit QTable(const QValues& values) : values_(values) {}
 
   double value(int state, int action) const { return values_(state, action); }

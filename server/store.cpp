@@ -11,7 +11,6 @@
 #include <utility>
 
 #include "common/action_space.h"
-#include "common/state_space.h"
 
 namespace vbrl {
 namespace {

@@ -40,7 +40,7 @@ class StoreError : public std::runtime_error {
 // Everything the server needs to resume learning. The JSON documents are the server's own;
 // the store keeps them verbatim as meta rows.
 struct Checkpoint {
-  QValues q = QValues::Zero(kNumStates, kNumActions);  // one row per state of `states`
+  QValues q = QValues::Zero(StateLayout::paper().count(), kNumActions);  // one row per state of `states`
   StateLayout states = StateLayout::paper();   // meta 'state_layout'; absent = paper (older stores)
   nlohmann::json curriculum;
   nlohmann::json counters;

@@ -17,11 +17,11 @@ function(vbrl_add_test name library)
 endfunction()
 
 # common/
+vbrl_add_test(test_action_space vbrl_common)
 vbrl_add_test(test_camera vbrl_common)
 vbrl_add_test(test_polygon2d vbrl_common)
 vbrl_add_test(test_start_sampler vbrl_common)
 vbrl_add_test(test_state_layout vbrl_common)
-vbrl_add_test(test_state_space vbrl_common)
 # robot_agent/ (the simulator and vision on real OpenCV images)
 vbrl_add_test(test_last_seen_tracker vbrl_robot)
 vbrl_add_test(test_sim_robot vbrl_robot)

@@ -173,7 +173,7 @@ TEST(Discretiser, RefusesABearingLayoutItDoesNotTrack) {
   Discretiser bearing(config, camera);
   EXPECT_THROW(bearing.bin(ImageFeatures{}, StateLayout::parse("bearing=2")), std::invalid_argument);
   EXPECT_NO_THROW(bearing.bin(ImageFeatures{}, config.layout));
-  EXPECT_EQ(state_label(state_index(bearing.discretise(ImageFeatures{}))), "ball(lost-L) goal(lost-L)");
+  EXPECT_EQ(StateLayout::paper().label(StateLayout::paper().index(bearing.discretise(ImageFeatures{}))), "ball(lost-L) goal(lost-L)");
 }
 
 // The posts of a goal seen whole give the robot's field pose; carried by its own commands

@@ -225,7 +225,7 @@ TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
 // s', where Q-learning takes max_a' Q(s', a').
 TEST(Learner, SarsaBootstrapsFromTheActionAnswered) {
   const int s1 = 100, s2 = 101;
-  QValues q = QValues::Zero(kNumStates, kNumActions);
+  QValues q = QValues::Zero(StateLayout::paper().count(), kNumActions);
   for (int a = 0; a < kNumActions; ++a) q(s2, a) = 0.1 * (a + 1);  // max 0.9 at a = 8
   for (const bool sarsa : {true, false}) {
     LearnerConfig cfg;
@@ -245,7 +245,7 @@ TEST(Learner, SarsaBootstrapsFromTheActionAnswered) {
 // after exploratory steps still credits the episode's first step.
 TEST(Learner, SarsaTracesSurviveExploration) {
   const int s1 = 100, s2 = 101, s3 = 102;
-  QValues q = QValues::Zero(kNumStates, kNumActions);
+  QValues q = QValues::Zero(StateLayout::paper().count(), kNumActions);
   for (const int s : {s1, s2, s3}) q(s, 8) = 1e-6;  // every other action is exploratory
   double first_step[2];
   for (const bool sarsa : {true, false}) {
@@ -280,7 +280,7 @@ std::unique_ptr<Learner> greedy_learner(LearnerConfig cfg, const QValues& q) {
 // in learning episodes, and with the rule off, the table's greedy action stands.
 TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
   const int s1 = 100, s2 = 101, a = 2, b = 5, second = 7;
-  QValues q = QValues::Zero(kNumStates, kNumActions);
+  QValues q = QValues::Zero(StateLayout::paper().count(), kNumActions);
   q(s1, a) = 0.5;
   q(s1, second) = 0.4;
   q(s2, b) = 0.5;
@@ -309,7 +309,7 @@ TEST(Learner, ChatterRuleBreaksATwoStateCycleInEvaluation) {
 // rule off, and in learning episodes, the table's greedy action stands.
 TEST(Learner, LoopRuleTriesTheNextBestActionInARevisitedState) {
   const int s1 = 100, s2 = 101, s3 = 102, a = 2, b = 5, c = 6, second = 7;
-  QValues q = QValues::Zero(kNumStates, kNumActions);
+  QValues q = QValues::Zero(StateLayout::paper().count(), kNumActions);
   q(s1, a) = 0.5;
   q(s1, second) = 0.46;
   q(s2, b) = 0.5;

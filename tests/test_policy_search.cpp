@@ -37,8 +37,8 @@ LearnerConfig beyond_rules() { return preset_config("beyond"); }
 QValues seeded_table(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1e-3);
-  QValues q(kNumStates, kNumActions);
-  for (int s = 0; s < kNumStates; ++s)
+  QValues q(StateLayout::paper().count(), kNumActions);
+  for (int s = 0; s < StateLayout::paper().count(); ++s)
     for (int a = 0; a < kNumActions; ++a) q(s, a) = u(rng);
   return q;
 }
@@ -74,7 +74,7 @@ TEST(PolicySearch, ChangesOnlyTheGreedyActionsItKept) {
   const QValues q = seeded_table(12);
   const PolicySearchResult r = search_policy(beyond_rules(), SimRobotConfig{}, q, small_search(2));
   int changed = 0;
-  for (int s = 0; s < kNumStates; ++s)
+  for (int s = 0; s < StateLayout::paper().count(); ++s)
     for (int a = 0; a < kNumActions; ++a) {
       if (r.q(s, a) == q(s, a)) continue;
       ++changed;

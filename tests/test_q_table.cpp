@@ -14,7 +14,7 @@
 namespace vbrl {
 
 TEST(QTable, UpdateMatchesEquationThreeByHand) {
-  QValues v = QValues::Zero(kNumStates, kNumActions);
+  QValues v = QValues::Zero(StateLayout::paper().count(), kNumActions);
   v(7, 3) = 0.5;  // max over s' = 7 is 0.5
   v(7, 1) = 0.2;
   v(2, 0) = 0.1;  // Q(s, a) before
@@ -26,7 +26,7 @@ TEST(QTable, UpdateMatchesEquationThreeByHand) {
 }
 
 TEST(QTable, TerminalTransitionDoesNotBootstrap) {
-  QValues v = QValues::Zero(kNumStates, kNumActions);
+  QValues v = QValues::Zero(StateLayout::paper().count(), kNumActions);
   v(7, 3) = 0.9;
   QTable q(v);
   // Goal: Q <- (1 - 0.5) 0 + 0.5 (1 + 0) = 0.5, whatever Q(s', .) holds.
@@ -52,11 +52,11 @@ TEST(Greedy, PicksTheMaximumAndRotatesTiesByState) {
 }
 
 TEST(Greedy, TheLearnerAnswersTheRuleQctlShows) {
-  QValues v = QValues::Zero(kNumStates, kNumActions);
-  for (int s = 0; s < kNumStates; ++s) v(s, s % 3) = v(s, 4 + s % 5) = 0.5;  // two-way ties
+  QValues v = QValues::Zero(StateLayout::paper().count(), kNumActions);
+  for (int s = 0; s < StateLayout::paper().count(); ++s) v(s, s % 3) = v(s, 4 + s % 5) = 0.5;  // two-way ties
   Learner l(LearnerConfig{});
   l.replace_table(v);
-  for (int s = 0; s < kNumStates; ++s) {
+  for (int s = 0; s < StateLayout::paper().count(); ++s) {
     StateMsg m;
     m.agent_id = "eval-" + std::to_string(s);
     m.episode = 1;
@@ -68,7 +68,7 @@ TEST(Greedy, TheLearnerAnswersTheRuleQctlShows) {
 }
 
 TEST(ActionSelection, LearningBreaksTiesAtRandom) {
-  QValues v = QValues::Zero(kNumStates, kNumActions);
+  QValues v = QValues::Zero(StateLayout::paper().count(), kNumActions);
   v(10, 5) = 1.0;
   const QTable q(v);
   ActionSelection selection(LearnerConfig{});
@@ -82,7 +82,7 @@ TEST(ActionSelection, LearningBreaksTiesAtRandom) {
 TEST(QTable, HashSeesEveryBit) {
   QTable a, b;
   EXPECT_EQ(a.hash(), b.hash());
-  QValues v = QValues::Zero(kNumStates, kNumActions);
+  QValues v = QValues::Zero(StateLayout::paper().count(), kNumActions);
   v(318, 8) = 1e-300;
   b.replace(v);
   EXPECT_NE(a.hash(), b.hash());

@@ -1,11 +1,10 @@
 // test_state_layout.cpp: layouts of the camera's view (state_layout.h): the paper layout is
-// the 319 states of state_space.h, richer layouts round-trip, specs and codes are checked.
+// the paper's 319 states with the labels of SPEC.md, richer layouts round-trip, specs and codes are checked.
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "common/state_layout.h"
-#include "common/state_space.h"
 
 namespace vbrl {
 namespace {
@@ -32,13 +31,30 @@ void expect_round_trips(const char* spec) {
 
 TEST(StateLayout, PaperLayoutIsThe319StatesWithTheSameIndicesAndLabels) {
   const StateLayout paper = StateLayout::paper();
-  ASSERT_EQ(paper.count(), kNumStates);
-  for (int i = 0; i < kNumStates; ++i) {
-    ASSERT_TRUE(paper.valid(i));
-    ASSERT_EQ(paper.label(i), state_label(i));
-  }
+  ASSERT_EQ(paper.count(), 319);  // 11 ball x 29 goal sub-states
+  for (int i = 0; i < paper.count(); ++i) ASSERT_TRUE(paper.valid(i));
   EXPECT_FALSE(paper.valid(319));
+  EXPECT_FALSE(paper.valid(-1));
   EXPECT_EQ(paper.name(), "paper");
+}
+
+TEST(StateLayout, PaperLabelsReadAsInTheSpec) {
+  const StateLayout paper = StateLayout::paper();
+  BinnedState s;
+  s.ball_visible = s.goal_visible = true;
+  s.ball_pos = s.goal_pos = 1;    // C
+  s.ball_size = s.goal_size = 2;  // F
+  EXPECT_EQ(paper.label(paper.index(s)), "ball(C,F) goal(C,F,Fo)");
+  EXPECT_EQ(paper.index(s), 5 * 29 + 15);  // ball_index (3 pos + size) * 29 + goal_index (9 pos + 3 size + orient)
+  s = {};
+  s.goal_visible = true;
+  s.goal_pos = 2, s.goal_size = 1, s.goal_orient = 2;
+  EXPECT_EQ(paper.label(paper.index(s)), "ball(lost-L) goal(R,M,Ro)");
+  s = {};
+  s.ball_lost = s.goal_lost = 1;
+  EXPECT_EQ(paper.label(paper.index(s)), "ball(lost-R) goal(lost-R)");
+  EXPECT_FALSE(paper.parse_label("ball(X,F) goal(C,F,Fo)"));
+  EXPECT_FALSE(paper.parse_label(""));
 }
 
 TEST(StateLayout, RichLayoutRoundTripsEveryStateAndLabel) {

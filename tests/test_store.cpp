@@ -40,7 +40,7 @@ class StoreTest : public ::testing::Test {
 // magnitudes, a denormal, integers (which SQLite may store as integers on disk).
 Checkpoint distinctive_checkpoint() {
   Checkpoint c;
-  for (int s = 0; s < kNumStates; ++s) {
+  for (int s = 0; s < StateLayout::paper().count(); ++s) {
     for (int a = 0; a < kNumActions; ++a) {
       c.q(s, a) = std::sin(1.0 + s * kNumActions + a) * std::pow(10.0, (s % 13) - 6);
     }

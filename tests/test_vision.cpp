@@ -18,7 +18,6 @@
 #include "common/field.h"
 #include "robot_agent/geometric_camera.h"
 #include "common/scene_projection.h"
-#include "common/state_space.h"
 #include "common/vision_noise.h"
 
 namespace vbrl {
@@ -26,7 +25,7 @@ namespace {
 
 const CameraConfig kCamera;
 
-std::string label(const State& s) { return state_label(state_index(s)); }
+std::string label(const BinnedState& s) { return StateLayout::paper().label(StateLayout::paper().index(s)); }
 
 // render -> detect -> discretise, from a fresh discretiser.
 std::string seen_label(const RobotPose& robot, double ball_x, double ball_y) {
@@ -280,10 +279,10 @@ TEST(Discretiser, PaperLayoutIndexIsThePaperState) {
   ImageFeatures f;
   f.ball = seen_at(213.34);  // just right of 2W/3: R
   f.goal = seen_at(106.66);  // just left of W/3: L
-  EXPECT_EQ(d.index(f), state_index(same.discretise(f)));
-  EXPECT_EQ(state_label(d.index(f)), "ball(R,M) goal(L,F,Fo)");
+  EXPECT_EQ(d.index(f), StateLayout::paper().index(same.discretise(f)));
+  EXPECT_EQ(StateLayout::paper().label(d.index(f)), "ball(R,M) goal(L,F,Fo)");
   f.ball = seen_at(320.0 * 2.0 / 3.0);  // on the boundary: the centre third is closed
-  EXPECT_EQ(state_label(d.index(f)), "ball(C,M) goal(L,F,Fo)");
+  EXPECT_EQ(StateLayout::paper().label(d.index(f)), "ball(C,M) goal(L,F,Fo)");
 }
 
 TEST(SceneProjection, BallOnTheAxisIsACircleOfTheTangentCone) {
@@ -336,7 +335,7 @@ double render_error_ratio(double p, int frames) {
     renderer.render(s.robot, s.ball_x, s.ball_y).copyTo(frame);
     clean.reset();
     noisy.reset();
-    const State truth = clean.discretise(detector.detect(frame));
+    const BinnedState truth = clean.discretise(detector.detect(frame));
     add_image_noise(frame, p, noise_rng);
     errors += noisy.discretise(detector.detect(frame)) != truth;
   }
@@ -352,7 +351,7 @@ double geometric_error_ratio(double p, int frames) {
     ImageFeatures f = geometric_features(kCamera, s.robot, s.ball_x, s.ball_y);
     clean.reset();
     noisy.reset();
-    const State truth = clean.discretise(f);
+    const BinnedState truth = clean.discretise(f);
     perturb_features(f, kCamera, p, noise_rng);
     errors += noisy.discretise(f) != truth;
   }

@@ -17,7 +17,6 @@
 #include "common/discretiser.h"
 #include "common/field.h"
 #include "robot_agent/geometric_camera.h"
-#include "common/state_space.h"
 
 namespace vbrl {
 namespace {
@@ -58,21 +57,21 @@ const char* kSubNames[] = {"ball visible", "ball pos", "ball size", "goal visibl
                            "goal size", "goal orient"};
 
 // Which sub-features differ, as indices into kSubNames.
-std::vector<int> differences(const State& a, const State& b) {
+std::vector<int> differences(const BinnedState& a, const BinnedState& b) {
   std::vector<int> d;
   auto note = [&](bool differs, int index) {
     if (differs) d.push_back(index);
   };
-  note(a.ball.visible != b.ball.visible, 0);
-  if (a.ball.visible && b.ball.visible) {
-    note(a.ball.pos != b.ball.pos, 1);
-    note(a.ball.size != b.ball.size, 2);
+  note(a.ball_visible != b.ball_visible, 0);
+  if (a.ball_visible && b.ball_visible) {
+    note(a.ball_pos != b.ball_pos, 1);
+    note(a.ball_size != b.ball_size, 2);
   }
-  note(a.goal.visible != b.goal.visible, 3);
-  if (a.goal.visible && b.goal.visible) {
-    note(a.goal.pos != b.goal.pos, 4);
-    note(a.goal.size != b.goal.size, 5);
-    note(a.goal.orient != b.goal.orient, 6);
+  note(a.goal_visible != b.goal_visible, 3);
+  if (a.goal_visible && b.goal_visible) {
+    note(a.goal_pos != b.goal_pos, 4);
+    note(a.goal_size != b.goal_size, 5);
+    note(a.goal_orient != b.goal_orient, 6);
   }
   return d;
 }
@@ -118,15 +117,16 @@ TEST(VisionAgreement, RenderAndGeometricGiveTheSameState) {
     const ImageFeatures geometric = geometric_features(camera, s.robot, s.ball_x, s.ball_y);
     render_discretiser.reset();  // every frame on its own: lost sides are lost-L in both
     geometric_discretiser.reset();
-    const State a = render_discretiser.discretise(detected);
-    const State b = geometric_discretiser.discretise(geometric);
+    const BinnedState a = render_discretiser.discretise(detected);
+    const BinnedState b = geometric_discretiser.discretise(geometric);
     if (a == b) {
       ++agree;
     } else {
       for (int d : differences(a, b)) ++disagreements[d];
       std::printf("  differ: robot (%.2f, %.2f, %.2f) ball (%.2f, %.2f): render %s, geometric %s\n",
                   s.robot.x, s.robot.y, s.robot.heading_deg, s.ball_x, s.ball_y,
-                  state_label(state_index(a)).c_str(), state_label(state_index(b)).c_str());
+                  StateLayout::paper().label(StateLayout::paper().index(a)).c_str(),
+                  StateLayout::paper().label(StateLayout::paper().index(b)).c_str());
     }
     both_visible += geometric.ball.visible && geometric.goal.visible;
     ball_error.add(detected.ball, geometric.ball);
