@@ -3,9 +3,13 @@
 
 namespace vbrl {
 
-StateMsg decode(const vbrl_msg_StateReport& m) {
-  return StateMsg{from_wire(m.agent_id), m.episode, m.seq,       m.state,      m.reward, m.terminated,
-                  m.truncated,           m.capped,  m.primitives, m.mode, m.state_layout};
+std::optional<StateMsg> decode(const vbrl_msg_StateReport& m) {
+  Mode mode;
+  if (m.mode == vbrl_msg_MODE_LEARN) mode = Mode::kLearn;
+  else if (m.mode == vbrl_msg_MODE_EVAL) mode = Mode::kEval;
+  else return std::nullopt;
+  return StateMsg{from_wire(m.agent_id), m.episode, m.seq,      m.state, m.reward,      m.terminated,
+                  m.truncated,           m.capped,  m.primitives, mode,  m.state_layout};
 }
 
 vbrl_msg_ActionCommand action_command(const vbrl_msg_StateReport& m, int action) {

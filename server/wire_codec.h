@@ -5,9 +5,11 @@
 #pragma once
 
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "server/learner.h"
+#include "server/state_report.h"
 #include "vbrl.h"
 
 namespace vbrl {
@@ -18,7 +20,8 @@ std::string from_wire(const char (&s)[N]) {
   return std::string(s, strnlen(s, N));
 }
 
-StateMsg decode(const vbrl_msg_StateReport& m);
+// nullopt when the mode byte names neither MODE_LEARN nor MODE_EVAL (RejectReason::kUnknownMode).
+std::optional<StateMsg> decode(const vbrl_msg_StateReport& m);
 // The command answering report `m` with `action` (0..8).
 vbrl_msg_ActionCommand action_command(const vbrl_msg_StateReport& m, int action);
 // The mission answering request `m`.

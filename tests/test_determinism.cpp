@@ -17,11 +17,7 @@
 namespace vbrl {
 namespace {
 
-LearnerConfig preset(const std::string& name) {
-  LearnerConfig c;
-  c.states = StateLayout::parse(apply_preset(name, c, [](const char*) { return false; }));
-  return c;
-}
+LearnerConfig preset(const std::string& name) { return preset_config(name); }
 
 SimRobotConfig robot_for(const LearnerConfig& c) {
   SimRobotConfig rc;

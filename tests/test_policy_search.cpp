@@ -33,18 +33,14 @@ using test::last_json_line;
 using test::run;
 
 // The beyond preset's evaluation rules in the paper's layout.
-LearnerConfig beyond_rules() {
-  LearnerConfig c;
-  apply_preset("beyond", c, [](const char*) { return false; });
-  return c;
-}
+LearnerConfig beyond_rules() { return preset_config("beyond"); }
 
 // A table of small seeded values: no ties, so every state has actions to try.
 QValues seeded_table(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1e-3);
-  QValues q(kNumStates, kNumActions);
-  for (int s = 0; s < kNumStates; ++s)
+  QValues q(StateLayout::paper().count(), kNumActions);
+  for (int s = 0; s < StateLayout::paper().count(); ++s)
     for (int a = 0; a < kNumActions; ++a) q(s, a) = u(rng);
   return q;
 }
@@ -80,7 +76,7 @@ TEST(PolicySearch, ChangesOnlyTheGreedyActionsItKept) {
   const QValues q = seeded_table(12);
   const PolicySearchResult r = search_policy(beyond_rules(), SimRobotConfig{}, q, small_search(2));
   int changed = 0;
-  for (int s = 0; s < kNumStates; ++s)
+  for (int s = 0; s < StateLayout::paper().count(); ++s)
     for (int a = 0; a < kNumActions; ++a) {
       if (r.q(s, a) == q(s, a)) continue;
       ++changed;

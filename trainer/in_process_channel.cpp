@@ -6,7 +6,9 @@
 namespace vbrl {
 
 std::optional<vbrl_msg_ActionCommand> InProcessChannel::send(const vbrl_msg_StateReport& report) {
-  const Answer a = learner_.on_state(decode(report));
+  const std::optional<StateMsg> m = decode(report);
+  if (!m) return std::nullopt;
+  const Answer a = learner_.on_state(*m);
   if (!a.action) return std::nullopt;
   return action_command(report, *a.action);
 }
