@@ -35,7 +35,7 @@ struct LearnerConfig {
   // Chatter rule, in evaluation (greedy) episodes: after s1 -a-> s2 -b-> s1, two actions
   // that undo each other across a state boundary, a is not answered again at once in s1; the
   // best other action is. Learning episodes are not affected (applied there too, it learned
-  // worse tables in our trials: README, "The experiment as built").
+  // worse tables: docs/DESIGN.md, "The action rules").
   bool chatter_rule = false;
   // Loop rule, in evaluation episodes: an action already answered k times in the same state
   // within the episode is ranked by loop_decay^k Q(s, a), so a greedy policy caught in a loop

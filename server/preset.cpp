@@ -25,8 +25,8 @@ LearnerConfig rich() {
   c.lambda = 0.95;
   c.gamma = 0.95;
   // rich's loop rule waits longer before it turns to the next-best action: in its states a loop
-  // through several states is often the way round the ball (measured: README, "What limits
-  // success from d = 1", the loop rule, slower).
+  // through several states is often the way round the ball (docs/DESIGN.md, "The action
+  // rules"; the figures in docs/RESULTS.md section 10).
   c.loop_decay = 0.98;
   c.states = StateLayout::parse("bearing=6,walls=1");
   return c;

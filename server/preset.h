@@ -13,7 +13,7 @@
 //           ahead, near behind or neither, from the field pose the robot infers from the goal's
 //           posts).
 //           The on-policy target values a memoryless policy by what it scores, where Watkins'
-//           max over aliased states overrates it (README, "What limits success from d = 1").
+//           max over aliased states overrates it (docs/DESIGN.md, "What limits success from d = 1").
 #pragma once
 
 #include <string>
