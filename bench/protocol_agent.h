@@ -27,7 +27,7 @@ class ProtocolAgent {
 
   // True when a is the answer to the report in flight (same episode and seq), which it then
   // takes; the agent id is the caller's business.
-  bool answers(const vbrl_msg_ActionCommand& a) { return link_.take_action(a).has_value(); }
+  bool answers(const vbrl_msg_ActionCommand& a) { return link_.take_action(a).kind == AgentLink::Answered::kAction; }
 
   // After the answer: writes the next report(s) with write(report). Returns after the one
   // that expects an answer; when the episode is over that is preceded by its terminal report.

@@ -6,6 +6,7 @@ add_library(vbrl_common STATIC
   blob_detector.cpp
   camera.cpp
   dds.cpp
+  dds_identity.cpp
   discretiser.cpp
   last_seen_tracker.cpp
   polygon2d.cpp

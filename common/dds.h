@@ -129,6 +129,11 @@ class Writer {
   // taken) uses this and flushes once at the end of the burst.
   void write_batched(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
   void flush() const { dds_write_flush(writer_.get()); }
+  // The writer is done with the sample's instance (its key): readers may free it. A reply to
+  // one client, say, so a reader's instances do not pile up with every client that came.
+  void unregister(const T& sample) const { check(dds_unregister_instance(writer_.get(), &sample), "dds_unregister_instance"); }
+  // The instance is gone for good (an agent leaving): readers see it disposed.
+  void dispose(const T& sample) const { check(dds_dispose(writer_.get(), &sample), "dds_dispose"); }
   // Readers currently matched (used to wait for discovery before the first write).
   std::uint32_t matched() const {
     dds_publication_matched_status_t st{};
@@ -183,6 +188,26 @@ class Reader {
           f(*static_cast<const T*>(samples[i]));
           ++total;
         }
+      }
+      if (n > 0) dds_return_loan(reader_.get(), samples, n);
+      if (n < kBatch) return total;
+    }
+  }
+  // Takes every available sample, valid or not, and calls f(sample, info) on each: sample is
+  // nullptr for an invalid one (an instance's state changed: its writer left, or disposed it),
+  // whose key fields are then in key (as Cyclone fills them). Returns the number taken.
+  template <typename F>
+  int take_each_with_info(F&& f) {
+    int total = 0;
+    for (;;) {
+      void* samples[kBatch] = {nullptr};
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
+      check(n, "dds_take");
+      for (int i = 0; i < n; ++i) {
+        const T& key = *static_cast<const T*>(samples[i]);
+        f(infos[i].valid_data ? &key : nullptr, key, infos[i]);
+        ++total;
       }
       if (n > 0) dds_return_loan(reader_.get(), samples, n);
       if (n < kBatch) return total;

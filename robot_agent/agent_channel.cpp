@@ -26,6 +26,18 @@ void AgentChannel::connect(std::chrono::milliseconds timeout, bool missions) {
   if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", domain_, timeout.count() / 1000.0));
 }
 
+bool AgentChannel::from_server(dds::WriterIdentities& senders, const dds_sample_info_t& info) {
+  const std::optional<dds::ParticipantKey> p = senders.participant(info.publication_handle);
+  const bool ok = server_ && p && *p == *server_;
+  foreign_ += !ok;
+  return ok;
+}
+
+void AgentChannel::leave(const vbrl_msg_StateReport& last_report, const vbrl_msg_MissionRequest& last_request, bool missions) {
+  state_writer_.dispose(last_report);
+  if (missions) mission_writer_.dispose(last_request);
+}
+
 void AgentChannel::flush() {
   state_writer_.flush();
   mission_writer_.flush();

@@ -2,13 +2,18 @@
 // writers for state reports and mission requests, readers for actions (in this process's own
 // reply partition, so it reads its own agents' actions and nothing else) and missions, and a
 // waitset on both readers. Every agent link of the process (agent_link.h) sends through it:
-// sim_agent's K robots and real_agent's one.
+// sim_agent's K robots and real_agent's one. Once attached to a server (server_layout.h) it
+// passes on only the actions and missions that server's participant wrote; others are
+// counted (foreign()) and dropped. Agents dispose their instances when they leave, so the
+// server frees their records at once.
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "common/dds.h"
+#include "common/dds_identity.h"
 #include "common/topics.h"
 
 namespace vbrl {
@@ -22,6 +27,8 @@ class AgentChannel {
   // no server is found within timeout. The action reader is not waited for: the server
   // opens this process's reply partition on its first report.
   void connect(std::chrono::milliseconds timeout, bool missions);
+  // From now on only this participant's actions and missions are taken.
+  void attach(const dds::ParticipantKey& server) { server_ = server; }
 
   // Queued, and sent together at flush().
   void send(const vbrl_msg_StateReport& report) { state_writer_.write_batched(report); }
@@ -32,15 +39,26 @@ class AgentChannel {
   void wait(std::chrono::milliseconds timeout) { waitset_.wait(timeout); }
   template <typename OnAction, typename OnMission>
   void take(OnAction&& on_action, OnMission&& on_mission) {
-    mission_reader_.take_each(on_mission);
-    action_reader_.take_each(on_action);
+    mission_reader_.take_each_with_info([&](const vbrl_msg_Mission* m, const vbrl_msg_Mission&, const dds_sample_info_t& info) {
+      if (m && from_server(mission_senders_, info)) on_mission(*m);
+    });
+    action_reader_.take_each_with_info([&](const vbrl_msg_ActionCommand* a, const vbrl_msg_ActionCommand&, const dds_sample_info_t& info) {
+      if (a && from_server(action_senders_, info)) on_action(*a);
+    });
   }
+
+  // The agent is leaving: its report and mission request instances are disposed.
+  void leave(const vbrl_msg_StateReport& last_report, const vbrl_msg_MissionRequest& last_request, bool missions);
+
+  std::uint64_t foreign() const { return foreign_; }  // samples from a participant other than the server's
 
   const dds::Participant& participant() const { return participant_; }
   const std::string& reply_partition() const { return partition_; }
   int domain() const { return domain_; }
 
  private:
+  bool from_server(dds::WriterIdentities& senders, const dds_sample_info_t& info);
+
   int domain_;
   std::string partition_;  // this process's reply partition: the server answers our reports there
   dds::Participant participant_;
@@ -49,6 +67,10 @@ class AgentChannel {
   dds::Reader<vbrl_msg_ActionCommand> action_reader_;
   dds::Reader<vbrl_msg_Mission> mission_reader_;
   dds::WaitSet waitset_;
+  dds::WriterIdentities action_senders_{action_reader_.get()};
+  dds::WriterIdentities mission_senders_{mission_reader_.get()};
+  std::optional<dds::ParticipantKey> server_;  // unset: not attached, nothing is taken
+  std::uint64_t foreign_ = 0;
 };
 
 }  // namespace vbrl

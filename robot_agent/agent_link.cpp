@@ -55,16 +55,23 @@ const vbrl_msg_StateReport& AgentLink::open(std::uint32_t episode, int first_sta
   return report_;
 }
 
-std::optional<int> AgentLink::take_action(const vbrl_msg_ActionCommand& a) {
-  if (waiting_ != Waiting::kAction || a.episode != report_.episode || a.seq != report_.seq || !mine(a.agent_id)) return std::nullopt;
+AgentLink::Taken AgentLink::take_action(const vbrl_msg_ActionCommand& a) {
+  if (waiting_ != Waiting::kAction || a.episode != report_.episode || a.seq != report_.seq || !mine(a.agent_id)) return {};
+  waiting_ = Waiting::kNothing;
   if (!valid_action_index(a.action)) {
     ++bad_actions_;
-    spdlog::warn("agent {}: action {} out of range answered episode {} seq {}; not taken", config_.agent_id, a.action,
+    spdlog::warn("agent {}: action {} out of range answered episode {} seq {}; the episode ends", config_.agent_id, a.action,
                  a.episode, a.seq);
-    return std::nullopt;
+    return {Answered::kOutOfRange, -1};
   }
-  waiting_ = Waiting::kNothing;
-  return a.action;
+  return {Answered::kAction, a.action};
+}
+
+const vbrl_msg_StateReport& AgentLink::end_episode(Clock::time_point now) {
+  ActionResult r;
+  r.state = report_.state;
+  r.truncated = true;
+  return report(r, now);
 }
 
 const vbrl_msg_StateReport& AgentLink::report(const ActionResult& r, Clock::time_point now) {

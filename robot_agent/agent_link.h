@@ -47,10 +47,18 @@ class AgentLink {
 
   // Opens episode `episode` in the first frame's state: the report seq 0, to send now.
   const vbrl_msg_StateReport& open(std::uint32_t episode, int first_state, Clock::time_point now = Clock::now());
-  // The action an ActionCommand carries, when it answers the report in flight; nullopt for
-  // another agent's, a late or a repeated one. An answer out of the action range is
-  // counted (bad_actions) and not taken.
-  std::optional<int> take_action(const vbrl_msg_ActionCommand& a);
+  // What an ActionCommand is to this agent: not the answer to the report in flight (another
+  // agent's, a late or a repeated one), its action, or an answer out of the action range
+  // (counted in bad_actions; the episode ends: end_episode()).
+  enum class Answered { kNotOurs, kAction, kOutOfRange };
+  struct Taken {
+    Answered kind = Answered::kNotOurs;
+    int action = -1;  // 0..8 when kind is kAction
+  };
+  Taken take_action(const vbrl_msg_ActionCommand& a);
+  // The report that ends the episode in flight early (truncated, in the last state seen), to
+  // send now: the server's answer was unusable.
+  const vbrl_msg_StateReport& end_episode(Clock::time_point now = Clock::now());
   // The report after an action, to send now; the episode is over when it says so.
   const vbrl_msg_StateReport& report(const ActionResult& r, Clock::time_point now = Clock::now());
 

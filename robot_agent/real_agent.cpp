@@ -41,13 +41,14 @@ struct Options {
   double action_timeout_s = 0.5;  // motors stop if no action arrives within this
   double resend_after_s = 1.0;    // an unanswered report is sent again after this
   std::string states = "auto";    // state layout: auto (the server's), paper, rich or a spec
+  std::string server_id;          // the qserver to attach to; empty = the first heard
   // The robot's wheel kinematics in field units, for layouts with bearing (the dead-reckoned
   // memory of lost objects, common/last_seen_tracker.h); the defaults are the simulator's.
   vbrl::OdometryConfig odometry;
 };
 
 struct Summary {
-  long long frames = 0, actions = 0, resends = 0, bad_actions = 0;
+  long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0;
   std::string end = "duration";
 };
 
@@ -56,7 +57,9 @@ struct Summary {
 class RealAgent {
  public:
   explicit RealAgent(const Options& o) : o_(o), body_(with_stop(o.body)), channel_(o.domain) {
-    discretiser_.layout = vbrl::resolve_state_layout(o.states, channel_.participant(), 20s);
+    const vbrl::AttachedServer server = vbrl::attach_to_server(o.states, o.server_id, channel_.participant(), 20s);
+    channel_.attach(server.participant);
+    discretiser_.layout = server.layout;
     discretiser_.odometry = o.odometry;
   }
 
@@ -66,13 +69,20 @@ class RealAgent {
     const auto began = Clock::now();
     const vbrl::Sight first = body_.first();
     repeater_ = std::make_unique<vbrl::ActionRepeater>(discretiser_, body_.camera(), o_.repeat_cap);
-    send(link.open(1, repeater_->begin(first.features)));
+    std::uint32_t episode = 1;
+    send(link.open(episode, repeater_->begin(first.features)));
     vbrl::ActionResult last;
     for (;;) {
-      const std::optional<int> action = await_action(link);
-      if (!action) break;
+      const std::optional<vbrl::AgentLink::Taken> answer = await_action(link);
+      if (!answer) break;
+      if (answer->kind == vbrl::AgentLink::Answered::kOutOfRange) {  // unusable: stop, end the episode, go on
+        body_.stop();
+        send(link.end_episode());
+        send(link.open(++episode, repeater_->state()));
+        continue;
+      }
       ++sum_.actions;
-      last = repeater_->execute(body_, *action);
+      last = repeater_->execute(body_, answer->action);
       if (last.truncated) break;
       if (Clock::now() - began > std::chrono::duration<double>(o_.duration_s)) break;
       send(link.report(last));
@@ -82,9 +92,12 @@ class RealAgent {
     last.state = repeater_->state();
     last.truncated = true;
     send(link.report(last));
+    channel_.leave(link.last_report(), link.last_request(), false);
+    channel_.flush();
     sum_.end = g_stop ? "stopped by signal" : body_.ended() ? "end of video" : "duration";
     sum_.frames = body_.frames();
     sum_.bad_actions = long(link.bad_actions());
+    sum_.foreign = long(channel_.foreign());
     return sum_;
   }
 
@@ -101,13 +114,19 @@ class RealAgent {
 
   // Waits for the answer to the report in flight, resending it; the motors stop while the
   // remote brain is late. nullopt: the operator stopped the run.
-  std::optional<int> await_action(vbrl::AgentLink& link) {
+  std::optional<vbrl::AgentLink::Taken> await_action(vbrl::AgentLink& link) {
     const auto asked = Clock::now();
     bool stopped = false;
     while (!g_stop) {
       channel_.wait(20ms);
-      std::optional<int> got;
-      channel_.take([&](const vbrl_msg_ActionCommand& a) { if (!got) got = link.take_action(a); }, [](const vbrl_msg_Mission&) {});
+      std::optional<vbrl::AgentLink::Taken> got;
+      channel_.take(
+          [&](const vbrl_msg_ActionCommand& a) {
+            if (got) return;
+            const vbrl::AgentLink::Taken t = link.take_action(a);
+            if (t.kind != vbrl::AgentLink::Answered::kNotOurs) got = t;
+          },
+          [](const vbrl_msg_Mission&) {});
       if (got) return got;
       const auto now = Clock::now();
       if (!stopped && now - asked > std::chrono::duration<double>(o_.action_timeout_s)) {
@@ -152,6 +171,7 @@ int main(int argc, char** argv) {
       ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--track", o.odometry.track, "distance between the wheels, field units (bearing layouts)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_flag("--json", json, "print a JSON summary as the last line");
   CLI11_PARSE(app, argc, argv);
@@ -161,7 +181,7 @@ int main(int argc, char** argv) {
     RealAgent agent(o);
     const Summary s = agent.run();
     const nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
-                              {"bad_actions", s.bad_actions}, {"end", s.end}};
+                              {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"end", s.end}};
     std::cout << (json ? j.dump() : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) +
                                         " actions, ended: " + s.end) << std::endl;
     return 0;

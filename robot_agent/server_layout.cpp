@@ -1,27 +1,65 @@
-// server_layout.cpp: the layout from the spec, or from the server's status sample.
+// server_layout.cpp: the first (or the named) server's status, and its participant.
 #include "robot_agent/server_layout.h"
 
+#include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "common/topics.h"
 
 namespace vbrl {
 
-StateLayout resolve_state_layout(const std::string& spec, const dds::Participant& participant,
-                                 std::chrono::milliseconds timeout) {
-  if (spec != "auto") return StateLayout::parse(spec);
+namespace {
+
+// Statuses are heard for this long after the first one, so two servers on one domain are
+// noticed rather than one picked at random.
+constexpr auto kSettle = std::chrono::milliseconds(300);
+
+struct Heard {
+  AttachedServer server;
+  std::uint32_t layout_code;
+};
+
+}  // namespace
+
+AttachedServer attach_to_server(const std::string& states_spec, const std::string& server_id, const dds::Participant& participant,
+                                std::chrono::milliseconds timeout) {
   dds::Reader<vbrl_msg_ServerStatus> status(participant, topics::kStatus, topics::status_qos());
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::optional<std::uint32_t> code;
-  while (!code && std::chrono::steady_clock::now() < deadline) {
-    status.take_each([&](const vbrl_msg_ServerStatus& s) { code = s.state_layout; });
-    if (!code) dds_sleepfor(DDS_MSECS(10));
+  dds::WriterIdentities senders(status.get());
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::vector<Heard> heard;
+  while (std::chrono::steady_clock::now() < deadline) {
+    status.take_each_with_info([&](const vbrl_msg_ServerStatus* s, const vbrl_msg_ServerStatus&, const dds_sample_info_t& info) {
+      if (!s) return;
+      const std::string id(s->server_id, strnlen(s->server_id, sizeof s->server_id));
+      if (!server_id.empty() && id != server_id) return;
+      const std::optional<dds::ParticipantKey> p = senders.participant(info.publication_handle);
+      if (!p) return;
+      for (const Heard& h : heard)
+        if (h.server.participant == *p) return;
+      if (heard.empty()) deadline = std::min(deadline, std::chrono::steady_clock::now() + kSettle);
+      heard.push_back({AttachedServer{StateLayout::paper(), id, *p}, s->state_layout});
+    });
+    dds_sleepfor(DDS_MSECS(10));
   }
-  if (!code) throw std::runtime_error("no qserver status heard, so the state layout is unknown (give --states)");
-  const std::optional<StateLayout> layout = StateLayout::from_code(*code);
-  if (!layout) throw std::runtime_error("qserver announced an unknown state layout code " + std::to_string(*code));
-  return *layout;
+  if (heard.empty()) {
+    throw std::runtime_error(server_id.empty() ? "no qserver status heard" : "no status of qserver '" + server_id + "' heard");
+  }
+  if (heard.size() > 1) {
+    std::string ids;
+    for (const Heard& h : heard) ids += (ids.empty() ? "" : ", ") + h.server.server_id;
+    throw std::runtime_error("several qservers publish status on this domain (" + ids + "); name one with --server");
+  }
+  AttachedServer found = heard.front().server;
+  if (states_spec != "auto") {
+    found.layout = StateLayout::parse(states_spec);
+    return found;
+  }
+  const std::optional<StateLayout> layout = StateLayout::from_code(heard.front().layout_code);
+  if (!layout) throw std::runtime_error("qserver announced an unknown state layout code " + std::to_string(heard.front().layout_code));
+  found.layout = *layout;
+  return found;
 }
 
 }  // namespace vbrl

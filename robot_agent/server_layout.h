@@ -1,20 +1,32 @@
-// server_layout.h: which state layout an agent discretises in. "auto" asks the running
-// qserver (its vbrl/status sample carries the layout, transient-local so a new agent gets
-// it at once); a named layout or key=value spec is used as given, and the server rejects
-// reports in a layout other than its own. Used by sim_agent's fleet and real_agent.
+// server_layout.h: the server an agent attaches to, and the state layout it discretises in.
+// Every qserver publishes a vbrl/status sample (transient-local, so a new agent gets it at
+// once) naming itself (server_id) and its layout. The agent attaches to the server named by
+// --server, or to the first one it hears; from then on it takes actions and missions only
+// from that server's participant (agent_channel.h), so no other peer can steer its robot. The
+// layout is the server's for "auto", else the named layout or key=value spec as given (the
+// server rejects reports in a layout other than its own). Used by sim_agent's fleet and
+// real_agent. Without DDS Security a peer can still pose as a server before the real one is
+// heard; --server names the real one.
 #pragma once
 
 #include <chrono>
 #include <string>
 
 #include "common/dds.h"
+#include "common/dds_identity.h"
 #include "common/state_layout.h"
 
 namespace vbrl {
 
-// Throws std::runtime_error when "auto" hears no server status within timeout, and
-// std::invalid_argument for a bad spec.
-StateLayout resolve_state_layout(const std::string& spec, const dds::Participant& participant,
-                                 std::chrono::milliseconds timeout);
+struct AttachedServer {
+  StateLayout layout = StateLayout::paper();
+  std::string server_id;             // as in its status (qserver-<pid>)
+  dds::ParticipantKey participant{};  // whose writers the agent listens to
+};
+
+// Throws std::runtime_error naming the domain when no status (of the named server) is heard
+// within timeout, or the layout code is unknown; std::invalid_argument for a bad spec.
+AttachedServer attach_to_server(const std::string& states_spec, const std::string& server_id, const dds::Participant& participant,
+                                std::chrono::milliseconds timeout);
 
 }  // namespace vbrl

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--repeat-cap", o.robot.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
   app.add_option("--trace", o.trace_path, "write every primitive (poses, actions, states) to this CSV file");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
+  app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print the summary as one JSON object on the last line");

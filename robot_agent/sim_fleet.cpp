@@ -54,7 +54,9 @@ std::string default_prefix() {
 class Fleet {
  public:
   Fleet(const FleetOptions& o) : o_(o), starts_(evaluation_starts(o)), channel_(o.domain) {
-    o_.robot.discretiser.layout = resolve_state_layout(o_.states, channel_.participant(), connect_timeout());
+    const AttachedServer server = attach_to_server(o_.states, o_.server_id, channel_.participant(), connect_timeout());
+    channel_.attach(server.participant);
+    o_.robot.discretiser.layout = server.layout;
     const std::string prefix = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     AgentLinkConfig link{"", channel_.reply_partition(), layout(), o.eval ? AgentMode::kEval : AgentMode::kLearn, o.resend_after_s};
     slots_.reserve(std::size_t(o.count));
@@ -80,6 +82,9 @@ class Fleet {
       channel_.flush();
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
+    for (const Slot& s : slots_) channel_.leave(s.link.last_report(), s.link.last_request(), !o_.eval);
+    channel_.flush();
+    sum_.foreign = long(channel_.foreign());
     sum_.states = layout().name();
     for (const Slot& s : slots_) {
       sum_.vision.frames += s.robot.stats().frames;
@@ -143,10 +148,16 @@ class Fleet {
   void on_action(const vbrl_msg_ActionCommand& a) {
     Slot* s = find(a.agent_id);
     if (!s) return;
-    const std::optional<int> action = s->link.take_action(a);
-    if (!action) return;
+    const AgentLink::Taken taken = s->link.take_action(a);
+    if (taken.kind == AgentLink::Answered::kNotOurs) return;
+    if (taken.kind == AgentLink::Answered::kOutOfRange) {  // the server's answer is unusable: end the episode
+      channel_.send(s->link.end_episode());
+      finish_episode(Outcome::kTruncated);
+      start_next(*s);
+      return;
+    }
     ++sum_.exchanges;
-    const ActionResult r = s->robot.execute(*action);
+    const ActionResult r = s->robot.execute(taken.action);
     ++sum_.actions;
     sum_.primitives += r.primitives;
     sum_.capped += r.capped;
@@ -204,6 +215,7 @@ nlohmann::json FleetSummary::to_json(const FleetOptions& o) const {
           {"exchanges_per_s", wall_s > 0 ? double(exchanges) / wall_s : 0.0},
           {"resends", resends},
           {"bad_actions", bad_actions},
+          {"foreign_messages", foreign},
           {"frames", vision.frames},
           {"misdetection_ratio", vision.frames ? double(vision.misdetected) / double(vision.frames) : 0.0},
           {"wall_s", wall_s},

@@ -26,6 +26,7 @@ struct FleetOptions {
   std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>
   std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none
   std::string states = "auto";   // state layout: auto (the server's), paper, rich or a spec
+  std::string server_id;         // the qserver to attach to (its status' server_id); empty = the first heard
   SimRobotConfig robot;
 };
 
@@ -34,7 +35,8 @@ struct FleetSummary {
   long long primitives = 0, actions = 0, capped = 0;
   long long exchanges = 0;       // state reports answered by an action
   long long resends = 0;
-  long long bad_actions = 0;     // answers out of the action range, not taken
+  long long bad_actions = 0;     // answers out of the action range: each ended its episode
+  long long foreign = 0;         // actions and missions from a participant other than the server's, dropped
   VisionStats vision;
   double wall_s = 0;
   std::string states;            // the state layout the robots discretised in

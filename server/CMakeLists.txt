@@ -2,6 +2,7 @@
 # SQLite store; qserver, qctl.
 add_library(vbrl_server STATIC
   action_selection.cpp
+  agent_owners.cpp
   agent_records.cpp
   curriculum.cpp
   greedy.cpp

@@ -60,4 +60,12 @@ void note_answer(AgentRecord& rec, int state, int action) {
   ++rec.actions;
 }
 
+int AgentRecords::erase(const std::string& id) {
+  const auto it = records_.find(id);
+  if (it == records_.end()) return 0;
+  const int in_flight = it->second.in_episode ? 1 : 0;
+  records_.erase(it);
+  return in_flight;
+}
+
 }  // namespace vbrl

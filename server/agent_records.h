@@ -27,6 +27,8 @@ class AgentRecords {
   // mission can arrive first); then only that mission is kept.
   void release(const std::string& id, std::uint32_t ended);
   std::size_t size() const { return records_.size(); }
+  // Drops the record; returns 1 when it had an episode in flight, else 0.
+  int erase(const std::string& id);
 
  private:
   std::unordered_map<std::string, AgentRecord> records_;

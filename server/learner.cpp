@@ -86,7 +86,8 @@ Answer Learner::step(AgentRecord& rec, const StateMsg& m) {
 }
 
 Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
-  if (rec.in_episode && rec.episode == m.episode && rec.seq == 0) {
+  if (rec.in_episode && rec.episode == m.episode) {
+    if (rec.seq > 0) return reject(RejectReason::kOutOfOrderSeq);  // seq 2 -> 0: no silent restart
     ++duplicates_;
     return {rec.last_action, {}};
   }
@@ -148,9 +149,9 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
 }
 
 std::optional<MissionAnswer> Learner::on_mission_request(const std::string& agent_id, std::uint32_t episode, RejectReason* why) {
-  if (agent_id.empty()) {
-    ++rejected_[RejectReason::kEmptyAgentId];
-    if (why) *why = RejectReason::kEmptyAgentId;
+  if (const auto bad = invalid_agent(agent_id, episode)) {
+    ++rejected_[*bad];
+    if (why) *why = *bad;
     return std::nullopt;
   }
   AgentRecord& rec = agents_.find_or_create(agent_id).record;

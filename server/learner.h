@@ -84,6 +84,9 @@ class Learner {
   // episode where it was (trainer/policy_search.cpp).
   const AgentRecord* agent_record(const std::string& id) const { return agents_.find(id); }
   void restore_agent_record(const std::string& id, const AgentRecord& rec) { agents_.replace(id, rec); }
+  // Drops an agent's record (its writer went away, or it fell idle): an episode in flight is
+  // abandoned, a mission granted for a later one forgotten. Nothing learned changes.
+  void forget_agent(const std::string& id) { abandoned_ += agents_.erase(id); }
 
  private:
   Answer reject(RejectReason why);

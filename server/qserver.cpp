@@ -7,6 +7,7 @@
 #include <csignal>
 #include <ctime>
 
+#include "common/cli_checks.h"
 #include "server/config_overrides.h"
 #include "server/preset.h"
 #include "server/server_node.h"
@@ -60,6 +61,15 @@ int main(int argc, char** argv) {
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")
       ->check(CLI::Range(1, 4096));
+  app.add_option("--max-agents-per-participant", options.owners.max_agents,
+                 "most agent ids one DDS participant (agent process) may hold; more are refused")
+      ->check(CLI::Range(1, 1 << 20));
+  app.add_option("--max-partitions-per-participant", options.owners.max_partitions,
+                 "most reply partitions one DDS participant may name")
+      ->check(CLI::Range(1, 4096));
+  app.add_option("--agent-idle", options.owners.idle_s, "seconds after which a silent agent id and its record are freed")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::PositiveNumber);
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));

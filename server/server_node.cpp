@@ -3,6 +3,7 @@
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@ bool is_power_of_two(std::uint64_t n) { return n && !(n & (n - 1)); }
 ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config)
     : options_(options),
       learner_(config),
+      owners_(options.owners),
       store_(options.store_path),
       server_id_(fmt::format("qserver-{}", ::getpid())),
       started_(std::chrono::steady_clock::now()),
@@ -39,11 +41,17 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
   }
   spdlog::info("config {}", to_json(config).dump());
   state_thread_ = std::thread([this] { state_loop(); });
-  state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
-      participant_, topics::kState, topics::control_loop_qos(),
-      dds::Reader<vbrl_msg_StateReport>::OnAvailable{[this] { on_states_available(); }});
-  mission_reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
-      participant_, topics::kMissionRequest, topics::control_loop_qos(), [this](const auto& m) { on_mission_request(m); });
+  {
+    std::lock_guard lock(mutex_);  // the listeners may fire before the identities are set
+    state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
+        participant_, topics::kState, topics::control_loop_qos(),
+        dds::Reader<vbrl_msg_StateReport>::OnAvailable{[this] { on_states_available(); }});
+    state_senders_ = std::make_unique<dds::WriterIdentities>(state_reader_->get());
+    mission_reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
+        participant_, topics::kMissionRequest, topics::control_loop_qos(),
+        dds::Reader<vbrl_msg_MissionRequest>::OnAvailable{[this] { on_missions_available(); }});
+    mission_senders_ = std::make_unique<dds::WriterIdentities>(mission_reader_->get());
+  }
   control_reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
       participant_, topics::kControlRequest, topics::control_qos(), [this](const auto& m) { on_control(m); });
   {
@@ -97,8 +105,15 @@ void ServerNode::state_loop() {
 }
 
 void ServerNode::drain_states_locked() {
+  if (!state_senders_) return;  // still being constructed
+  const auto now = std::chrono::steady_clock::now();
   try {
-    state_reader_->take_each([this](const vbrl_msg_StateReport& m) { on_state_locked(m); });
+    state_reader_->take_each_with_info([&](const vbrl_msg_StateReport* m, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
+      if (!m) return on_instance_gone_locked(from_wire(key.agent_id), info, *state_senders_);
+      const std::optional<dds::ParticipantKey> sender = state_senders_->participant(info.publication_handle);
+      if (!sender) return learner_.note_rejected(RejectReason::kNotOwner);  // its writer left before the sample was taken
+      on_state_locked(*m, *sender, now);
+    });
   } catch (const std::exception& e) {
     spdlog::error("state reports: {}", e.what());
   }
@@ -107,11 +122,18 @@ void ServerNode::drain_states_locked() {
   answer_inline_ = learner_.agent_count() <= kInlineAgents;
 }
 
-void ServerNode::on_state_locked(const vbrl_msg_StateReport& m) {
-  // Route first: a report whose answer cannot be delivered must not change the table.
+void ServerNode::on_state_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender,
+                                 std::chrono::steady_clock::time_point now) {
+  // The id must be the sender's (or new to the server), before anything reads the report.
+  if (const std::optional<RejectReason> refused = owners_.admit(from_wire(m.agent_id), sender, now)) {
+    learner_.note_rejected(*refused);
+    warn_rejected(m, *refused);
+    return;
+  }
+  // Route next: a report whose answer cannot be delivered must not change the table.
   RejectReason why{};
   dds::Writer<vbrl_msg_ActionCommand>* writer =
-      action_writer_for(std::string_view(m.reply_partition, strnlen(m.reply_partition, sizeof m.reply_partition)), &why);
+      action_writer_for(std::string_view(m.reply_partition, strnlen(m.reply_partition, sizeof m.reply_partition)), sender, &why);
   if (!writer) {
     learner_.note_rejected(why);
     if (is_power_of_two(++route_refused_)) {
@@ -143,7 +165,43 @@ void ServerNode::warn_rejected(const vbrl_msg_StateReport& m, RejectReason why) 
   }
 }
 
-dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_view partition, RejectReason* why) {
+void ServerNode::on_instance_gone_locked(const std::string& agent_id, const dds_sample_info_t& info, dds::WriterIdentities& senders) {
+  // Disposed: only its owner may end an id (any peer can dispose any instance). No writers
+  // left: the owner's writer is gone too.
+  if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
+    const std::optional<dds::ParticipantKey> by = senders.participant(info.publication_handle);
+    if (!by || !owners_.owned_by(agent_id, *by)) return;
+  } else if (info.instance_state != DDS_IST_NOT_ALIVE_NO_WRITERS) {
+    return;
+  }
+  if (!owners_.release(agent_id)) return;
+  learner_.forget_agent(agent_id);
+  ++agents_freed_;
+}
+
+void ServerNode::expire_idle_agents_locked(std::chrono::steady_clock::time_point now) {
+  for (const std::string& id : owners_.expire(now)) {
+    learner_.forget_agent(id);
+    ++agents_freed_;
+  }
+  if (agents_freed_ - freed_at_trim_ >= 256) {
+    malloc_trim(0);
+    freed_at_trim_ = agents_freed_;
+  }
+}
+
+nlohmann::json ServerNode::status_json_locked() const {
+  nlohmann::json j = learner_.status();
+  j["server_id"] = server_id_;
+  j["participants"] = owners_.participants();
+  j["owned_agent_ids"] = owners_.agents();
+  j["agents_freed"] = agents_freed_;
+  j["reply_partitions"] = routes_.size();
+  return j;
+}
+
+dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_view partition, const dds::ParticipantKey& sender,
+                                                                   RejectReason* why) {
   if (partition.empty()) return &action_writer_;
   const auto now = std::chrono::steady_clock::now();
   if (const auto it = routes_.find(partition); it != routes_.end()) {
@@ -152,6 +210,10 @@ dds::Writer<vbrl_msg_ActionCommand>* ServerNode::action_writer_for(std::string_v
   }
   if (partition.size() >= sizeof(vbrl_msg_StateReport{}.reply_partition) || !topics::valid_reply_partition(partition)) {
     *why = RejectReason::kBadReplyPartition;
+    return nullptr;
+  }
+  if (!owners_.admit_partition(std::string(partition), sender)) {
+    *why = RejectReason::kReplyPartitionLimit;  // this participant's share
     return nullptr;
   }
   if (routes_.size() >= std::size_t(options_.max_reply_partitions)) prune_routes_locked(1.0);
@@ -181,16 +243,37 @@ void ServerNode::prune_routes_locked(double idle_s) {
       continue;
     }
     retired_routes_.push_back(std::move(route.writer));
+    owners_.partition_closed(it->first);
     it = routes_.erase(it);
   }
 }
 
-void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
+void ServerNode::on_missions_available() {
   std::lock_guard lock(mutex_);
+  if (!mission_senders_) return;  // still being constructed
   // An agent sends its terminal report before the next mission request, and Cyclone stores
   // them in that order; answer any report still waiting for the state thread first, so the
   // mission is drawn from the curriculum that report updated (as when both were listeners).
   drain_states_locked();
+  const auto now = std::chrono::steady_clock::now();
+  try {
+    mission_reader_->take_each_with_info(
+        [&](const vbrl_msg_MissionRequest* m, const vbrl_msg_MissionRequest& key, const dds_sample_info_t& info) {
+          if (!m) return on_instance_gone_locked(from_wire(key.agent_id), info, *mission_senders_);
+          const std::optional<dds::ParticipantKey> sender = mission_senders_->participant(info.publication_handle);
+          if (!sender) return learner_.note_rejected(RejectReason::kNotOwner);
+          if (const std::optional<RejectReason> refused = owners_.admit(from_wire(m->agent_id), *sender, now)) {
+            learner_.note_rejected(*refused);
+            return;
+          }
+          on_mission_request(*m);
+        });
+  } catch (const std::exception& e) {
+    spdlog::error("mission requests: {}", e.what());
+  }
+}
+
+void ServerNode::on_mission_request(const vbrl_msg_MissionRequest& m) {
   RejectReason why{};
   const auto mission = learner_.on_mission_request(from_wire(m.agent_id), m.episode, &why);
   if (!mission) {
@@ -213,6 +296,7 @@ void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::str
   r.q._release = false;
   r.json = const_cast<char*>(json.c_str());
   reply_writer_.write(r);
+  reply_writer_.unregister(r);  // answered: the client's instance is not kept (nor held by its readers)
 }
 
 void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
@@ -223,7 +307,7 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
   try {
     switch (m.kind) {
       case vbrl_msg_REQ_STATUS:
-        reply(m, true, {}, {}, learner_.status().dump());
+        reply(m, true, {}, {}, status_json_locked().dump());
         return;
       case vbrl_msg_REQ_POLICY: {
         const int state = policy_state(m);
@@ -315,6 +399,7 @@ void ServerNode::tick(bool final) {
   learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
   prune_routes_locked(10.0);
   retired.swap(retired_routes_);
+  expire_idle_agents_locked(now);
   const auto finished = learner_.drain_finished();
   if (!finished.empty()) store_.append_episodes(finished);
   publish_status_locked();

@@ -22,9 +22,11 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "common/dds_identity.h"
+#include "common/topics.h"
+#include "server/agent_owners.h"
 #include "server/learner.h"
 #include "server/store.h"
-#include "common/topics.h"
 
 namespace vbrl {
 
@@ -34,6 +36,7 @@ struct ServerOptions {
   double progress_period_s = 5.0;     // progress line and status sample
   double checkpoint_period_s = 10.0;  // table + curriculum to the store
   int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
+  AgentOwnersConfig owners;  // agent ids and reply partitions per participant, idle expiry
 };
 
 class ServerNode {
@@ -56,7 +59,11 @@ class ServerNode {
   static constexpr std::size_t kInlineAgents = 4;
   void on_states_available();  // the state reader's listener
   void state_loop();           // the state thread: wait for a burst, answer it, flush
-  void on_state_locked(const vbrl_msg_StateReport& m);
+  void on_state_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, std::chrono::steady_clock::time_point now);
+  // An agent's instance is no longer alive (its writer left, or it was disposed by its owner):
+  // its id and record are freed.
+  void on_instance_gone_locked(const std::string& agent_id, const dds_sample_info_t& info, dds::WriterIdentities& senders);
+  void on_missions_available();  // the mission request reader's listener
   void drain_states_locked();  // takes and answers every state report waiting, then flushes
   void on_mission_request(const vbrl_msg_MissionRequest& m);
   void on_control(const vbrl_msg_ControlRequest& m);
@@ -64,9 +71,14 @@ class ServerNode {
   void save_checkpoint_locked();
   int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
+  nlohmann::json status_json_locked() const;  // the Learner's status, with the participants' shares
+  // Frees the ids idle for longer than the owners' idle_s, and returns freed memory to the
+  // system once many records have gone (a peer that came with 10,000 ids and left).
+  void expire_idle_agents_locked(std::chrono::steady_clock::time_point now);
   // The action writer of a reply partition ("" = the default one), created on first use;
   // nullptr (and *why set) when the name is invalid or the partition limit is reached.
-  dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, RejectReason* why);
+  dds::Writer<vbrl_msg_ActionCommand>* action_writer_for(std::string_view partition, const dds::ParticipantKey& sender,
+                                                         RejectReason* why);
   void warn_rejected(const vbrl_msg_StateReport& m, RejectReason why) const;
   // Retires reply-partition writers no reader has matched for idle_s (their process is gone):
   // they move to retired_routes_, which tick() deletes after releasing mutex_. dds_delete
@@ -86,12 +98,15 @@ class ServerNode {
   ServerOptions options_;
   std::mutex mutex_;  // guards learner_, store_ and the counters below
   Learner learner_;
+  AgentOwners owners_;  // which participant each agent id belongs to
   Store store_;
   std::string server_id_;
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_checkpoint_;
   std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
   std::uint64_t route_refused_ = 0;  // reports refused: bad reply partition or too many
+  std::uint64_t agents_freed_ = 0;   // ids freed (writer gone or idle) since the server started
+  std::uint64_t freed_at_trim_ = 0;  // agents_freed_ when memory was last returned
 
   dds::Participant participant_;
   dds::Writer<vbrl_msg_ActionCommand> action_writer_;  // default partition (empty reply_partition)
@@ -108,7 +123,9 @@ class ServerNode {
   bool stopping_ = false;
   std::thread state_thread_;
   std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> state_reader_;
+  std::unique_ptr<dds::WriterIdentities> state_senders_;    // guarded by mutex_
   std::unique_ptr<dds::Reader<vbrl_msg_MissionRequest>> mission_reader_;
+  std::unique_ptr<dds::WriterIdentities> mission_senders_;  // guarded by mutex_
   std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> control_reader_;
 };
 

@@ -2,12 +2,15 @@
 #include "server/state_report.h"
 
 #include <cmath>
+#include <limits>
 
 namespace vbrl {
 
 const char* reject_text(RejectReason why) {
   switch (why) {
     case RejectReason::kEmptyAgentId: return "empty agent_id";
+    case RejectReason::kBadAgentId: return "bad agent_id";
+    case RejectReason::kBadEpisode: return "bad episode number";
     case RejectReason::kLayoutMismatch: return "state layout mismatch";
     case RejectReason::kStateOutOfRange: return "state out of range";
     case RejectReason::kNonFiniteReward: return "non-finite reward";
@@ -20,12 +23,23 @@ const char* reject_text(RejectReason why) {
     case RejectReason::kModeChanged: return "mode changed within an episode";
     case RejectReason::kBadReplyPartition: return "bad reply partition";
     case RejectReason::kReplyPartitionLimit: return "reply partition limit reached";
+    case RejectReason::kNotOwner: return "agent id owned by another participant";
+    case RejectReason::kAgentLimit: return "agent limit of the participant reached";
   }
   return "unknown reject reason";
 }
 
+std::optional<RejectReason> invalid_agent(const std::string& agent_id, std::uint32_t episode) {
+  if (agent_id.empty()) return RejectReason::kEmptyAgentId;
+  if (agent_id.size() > 63) return RejectReason::kBadAgentId;
+  for (const char c : agent_id)
+    if (c <= ' ' || c > '~') return RejectReason::kBadAgentId;
+  if (episode == 0 || episode == std::numeric_limits<std::uint32_t>::max()) return RejectReason::kBadEpisode;
+  return std::nullopt;
+}
+
 std::optional<RejectReason> invalid_report(const StateMsg& m, const StateLayout& layout) {
-  if (m.agent_id.empty()) return RejectReason::kEmptyAgentId;
+  if (const auto why = invalid_agent(m.agent_id, m.episode)) return why;
   if (m.layout != layout.code()) return RejectReason::kLayoutMismatch;
   if (!layout.valid(m.state)) return RejectReason::kStateOutOfRange;
   if (!std::isfinite(m.reward)) return RejectReason::kNonFiniteReward;

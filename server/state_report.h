@@ -20,6 +20,8 @@ enum class Mode {
 // Why a report or a mission request was refused; counted by reason in qctl status.
 enum class RejectReason {
   kEmptyAgentId,
+  kBadAgentId,            // a character outside printable ASCII (no spaces, no controls)
+  kBadEpisode,            // episode 0 or 2^32 - 1 (episodes count from 1 and must be able to advance)
   kLayoutMismatch,        // discretised in another state layout than the server's
   kStateOutOfRange,
   kNonFiniteReward,
@@ -31,7 +33,9 @@ enum class RejectReason {
   kOutOfOrderSeq,
   kModeChanged,           // learn / eval switched within an episode
   kBadReplyPartition,     // server_node: the reply partition is not a valid name
-  kReplyPartitionLimit,   // server_node: qserver --max-reply-partitions reached
+  kReplyPartitionLimit,   // server_node: qserver --max-reply-partitions reached, or the participant's share
+  kNotOwner,              // server_node: the agent id belongs to another DDS participant
+  kAgentLimit,            // server_node: the participant has as many agents as it may (--max-agents-per-participant)
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* reject_text(RejectReason why);
@@ -50,6 +54,10 @@ struct StateMsg {
   std::uint32_t layout = StateLayout::paper().code();  // StateLayout::code() the agent discretised in
 };
 
+// Why an agent id or episode number cannot be taken, nullopt when it can: ids are 1 to 63
+// printable ASCII characters without spaces (they go into logs and status), episodes 1 to
+// 2^32 - 2. Shared by reports and mission requests.
+std::optional<RejectReason> invalid_agent(const std::string& agent_id, std::uint32_t episode);
 // Why `m` cannot be taken at all (before any record is looked at), nullopt when it can.
 std::optional<RejectReason> invalid_report(const StateMsg& m, const StateLayout& layout);
 

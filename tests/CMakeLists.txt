@@ -30,6 +30,7 @@ vbrl_add_test(test_vision vbrl_robot)
 vbrl_add_test(test_vision_agreement vbrl_robot)
 vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
 # server/
+vbrl_add_test(test_agent_owners vbrl_server)
 vbrl_add_test(test_curriculum vbrl_server)
 vbrl_add_test(test_learner vbrl_server)
 vbrl_add_test(test_preset vbrl_server)
@@ -47,6 +48,7 @@ vbrl_add_test(test_results_stats vbrl_results)
 vbrl_add_test(test_results_report vbrl_results)
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
+vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 
 # Server and agents on two "hosts" (network namespaces joined by veth), as README "Many hosts" describes.
 add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

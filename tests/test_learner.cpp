@@ -75,6 +75,42 @@ TEST(Learner, BadReportsAreRejectedCountedAndLeaveTheTableAlone) {
   EXPECT_TRUE(l.on_state(report(1, 1, 11)).action);  // the agent carries on afterwards
 }
 
+TEST(Learner, ASeqZeroMidEpisodeIsRefusedNotARestart) {
+  Learner l(LearnerConfig{});
+  ASSERT_TRUE(l.on_state(report(1, 0, 10)).action);
+  ASSERT_TRUE(l.on_state(report(1, 1, 11)).action);
+  ASSERT_TRUE(l.on_state(report(1, 2, 12)).action);
+  EXPECT_EQ(l.on_state(report(1, 0, 40)).rejected, RejectReason::kOutOfOrderSeq);
+  EXPECT_TRUE(l.on_state(report(1, 3, 13)).action);  // the episode goes on where it was
+  EXPECT_EQ(l.updates(), 3u);
+}
+
+TEST(Learner, EpisodeNumbersAndAgentIdsOutsideTheProtocolAreRefused) {
+  Learner l(LearnerConfig{});
+  EXPECT_EQ(l.on_state(report(0, 0, 10)).rejected, RejectReason::kBadEpisode);
+  EXPECT_EQ(l.on_state(report(std::numeric_limits<std::uint32_t>::max(), 0, 10)).rejected, RejectReason::kBadEpisode);
+  for (const std::string id : {std::string("robot\n-a"), std::string("robot a"), std::string("r\x1b[31m"), std::string(64, 'x')}) {
+    StateMsg m = report(1, 0, 10);
+    m.agent_id = id;
+    EXPECT_EQ(l.on_state(m).rejected, RejectReason::kBadAgentId) << id;
+  }
+  RejectReason why{};
+  EXPECT_FALSE(l.on_mission_request("robot\ta", 1, &why));
+  EXPECT_EQ(why, RejectReason::kBadAgentId);
+  EXPECT_FALSE(l.on_mission_request("robot-a", 0, &why));
+  EXPECT_EQ(why, RejectReason::kBadEpisode);
+  EXPECT_EQ(l.agent_count(), 0u);
+}
+
+TEST(Learner, AForgottenAgentLeavesNoRecordAndItsNextReportIsAdopted) {
+  Learner l(LearnerConfig{});
+  ASSERT_TRUE(l.on_state(report(1, 0, 10)).action);
+  ASSERT_EQ(l.agent_count(), 1u);
+  l.forget_agent("robot-a");
+  EXPECT_EQ(l.agent_count(), 0u);
+  EXPECT_EQ(l.on_state(report(1, 1, 11)).rejected, RejectReason::kUnknownAgentOrEpisode);
+}
+
 TEST(Learner, AnUnknownAgentMidEpisodeIsCountedAndStillAnswered) {
   Learner l(LearnerConfig{});
   const Answer a = l.on_state(report(3, 17, 20));

@@ -35,7 +35,10 @@ void InProcessAgent::resume(const Resume& r) {
 void InProcessAgent::send(const vbrl_msg_StateReport& report) {
   if (observer_) observer_(report);
   const std::optional<vbrl_msg_ActionCommand> answer = channel_.send(report);
-  action_ = answer ? link_.take_action(*answer) : std::nullopt;
+  action_.reset();
+  if (!answer) return;
+  const AgentLink::Taken taken = link_.take_action(*answer);
+  if (taken.kind == AgentLink::Answered::kAction) action_ = taken.action;
 }
 
 }  // namespace vbrl

@@ -1,0 +1,72 @@
+// agent_owners.cpp: claims, shares and expiry of agent ids.
+#include "server/agent_owners.h"
+
+namespace vbrl {
+
+std::optional<RejectReason> AgentOwners::admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now) {
+  if (const auto it = owners_.find(id); it != owners_.end()) {
+    if (it->second.participant != sender) return RejectReason::kNotOwner;
+    it->second.last_seen = now;
+    return std::nullopt;
+  }
+  Peer& peer = peers_[sender];
+  if (peer.agents >= config_.max_agents) {
+    drop_peer_if_empty(sender);
+    return RejectReason::kAgentLimit;
+  }
+  ++peer.agents;
+  owners_.emplace(id, Owner{sender, now});
+  return std::nullopt;
+}
+
+bool AgentOwners::admit_partition(const std::string& partition, const dds::ParticipantKey& sender) {
+  if (partitions_.count(partition)) return true;  // open already: whoever named it first pays for it
+  Peer& peer = peers_[sender];
+  if (peer.partitions >= config_.max_partitions) {
+    drop_peer_if_empty(sender);
+    return false;
+  }
+  ++peer.partitions;
+  partitions_.emplace(partition, sender);
+  return true;
+}
+
+void AgentOwners::partition_closed(const std::string& partition) {
+  const auto it = partitions_.find(partition);
+  if (it == partitions_.end()) return;
+  const dds::ParticipantKey p = it->second;
+  partitions_.erase(it);
+  if (const auto peer = peers_.find(p); peer != peers_.end()) --peer->second.partitions;
+  drop_peer_if_empty(p);
+}
+
+bool AgentOwners::release(const std::string& id) {
+  const auto it = owners_.find(id);
+  if (it == owners_.end()) return false;
+  const dds::ParticipantKey p = it->second.participant;
+  owners_.erase(it);
+  if (const auto peer = peers_.find(p); peer != peers_.end()) --peer->second.agents;
+  drop_peer_if_empty(p);
+  return true;
+}
+
+bool AgentOwners::owned_by(const std::string& id, const dds::ParticipantKey& p) const {
+  const auto it = owners_.find(id);
+  return it != owners_.end() && it->second.participant == p;
+}
+
+std::vector<std::string> AgentOwners::expire(Clock::time_point now) {
+  std::vector<std::string> idle;
+  const auto limit = std::chrono::duration<double>(config_.idle_s);
+  for (const auto& [id, owner] : owners_)
+    if (now - owner.last_seen > limit) idle.push_back(id);
+  for (const std::string& id : idle) release(id);
+  return idle;
+}
+
+void AgentOwners::drop_peer_if_empty(const dds::ParticipantKey& p) {
+  const auto it = peers_.find(p);
+  if (it != peers_.end() && it->second.agents <= 0 && it->second.partitions <= 0) peers_.erase(it);
+}
+
+}  // namespace vbrl

@@ -1,0 +1,68 @@
+// agent_owners.h: which DDS participant each agent id belongs to, and what each participant
+// may hold. An id belongs to the participant whose writer first used it (a report or a
+// mission request); a message under that id from any other participant is refused
+// (RejectReason::kNotOwner), so no peer can steer, stall or teach through another's robot. A
+// participant holds at most max_agents ids and names at most max_partitions reply partitions,
+// so no peer can exhaust the server's records or its action writers. An id is freed when its
+// writer goes away (its instance has no writers left, or its owner disposed it: agents do on
+// exit) or when it has been idle for idle_s. Used by server_node.cpp; pure bookkeeping, no DDS.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "common/dds_identity.h"
+#include "server/state_report.h"
+
+namespace vbrl {
+
+struct AgentOwnersConfig {
+  int max_agents = 4096;     // agent ids per participant (sim_agent runs up to 4096 robots in one process)
+  int max_partitions = 8;    // reply partitions a participant may name (an agent process uses one)
+  double idle_s = 60.0;      // an id with no message for this long is freed
+};
+
+class AgentOwners {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit AgentOwners(const AgentOwnersConfig& config = {}) : config_(config) {}
+
+  // May `sender` send under `id` now? Claims a new id for it; nullopt when it may, else why not.
+  std::optional<RejectReason> admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now);
+  // May `sender` name `partition` as a reply partition? Counts it against its share once.
+  bool admit_partition(const std::string& partition, const dds::ParticipantKey& sender);
+  void partition_closed(const std::string& partition);  // the server dropped its writer
+
+  // The id's writer went away: freed. False when the id was not held.
+  bool release(const std::string& id);
+  bool owned_by(const std::string& id, const dds::ParticipantKey& p) const;
+  // Frees and returns the ids idle for longer than idle_s.
+  std::vector<std::string> expire(Clock::time_point now);
+
+  std::size_t agents() const { return owners_.size(); }
+  std::size_t participants() const { return peers_.size(); }
+  const AgentOwnersConfig& config() const { return config_; }
+
+ private:
+  struct Owner {
+    dds::ParticipantKey participant;
+    Clock::time_point last_seen;
+  };
+  struct Peer {
+    int agents = 0;
+    int partitions = 0;
+  };
+  void drop_peer_if_empty(const dds::ParticipantKey& p);
+
+  AgentOwnersConfig config_;
+  std::unordered_map<std::string, Owner> owners_;
+  std::map<dds::ParticipantKey, Peer> peers_;
+  std::unordered_map<std::string, dds::ParticipantKey> partitions_;  // reply partition -> who named it first
+};
+
+}  // namespace vbrl

@@ -1,0 +1,83 @@
+// test_agent_owners.cpp: server/agent_owners.h: an agent id belongs to the participant that
+// first used it; shares per participant; ids freed when their writer goes or they fall idle.
+#include <gtest/gtest.h>
+
+#include "server/agent_owners.h"
+
+namespace vbrl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+dds::ParticipantKey key(std::uint8_t n) {
+  dds::ParticipantKey k{};
+  k[15] = n;
+  return k;
+}
+
+TEST(AgentOwners, AnIdBelongsToTheParticipantThatFirstUsedIt) {
+  AgentOwners owners;
+  const auto now = Clock::now();
+  EXPECT_FALSE(owners.admit("robot-0", key(1), now));
+  EXPECT_FALSE(owners.admit("robot-0", key(1), now));
+  EXPECT_EQ(owners.admit("robot-0", key(2), now), RejectReason::kNotOwner);
+  EXPECT_TRUE(owners.owned_by("robot-0", key(1)));
+  EXPECT_FALSE(owners.owned_by("robot-0", key(2)));
+}
+
+TEST(AgentOwners, AReleasedIdCanBeClaimedAgain) {
+  AgentOwners owners;
+  const auto now = Clock::now();
+  ASSERT_FALSE(owners.admit("robot-0", key(1), now));
+  EXPECT_TRUE(owners.release("robot-0"));
+  EXPECT_FALSE(owners.release("robot-0"));
+  EXPECT_FALSE(owners.admit("robot-0", key(2), now));
+  EXPECT_EQ(owners.agents(), 1u);
+  EXPECT_EQ(owners.participants(), 1u);
+}
+
+TEST(AgentOwners, AParticipantHoldsAtMostItsShareOfIds) {
+  AgentOwners owners({3, 8, 60.0});
+  const auto now = Clock::now();
+  for (int i = 0; i < 3; ++i) ASSERT_FALSE(owners.admit("a-" + std::to_string(i), key(1), now));
+  EXPECT_EQ(owners.admit("a-3", key(1), now), RejectReason::kAgentLimit);
+  EXPECT_FALSE(owners.admit("b-0", key(2), now));  // another participant is not affected
+  ASSERT_TRUE(owners.release("a-0"));
+  EXPECT_FALSE(owners.admit("a-3", key(1), now));
+}
+
+TEST(AgentOwners, AParticipantNamesAtMostItsShareOfReplyPartitions) {
+  AgentOwners owners({16, 2, 60.0});
+  EXPECT_TRUE(owners.admit_partition("p1", key(1)));
+  EXPECT_TRUE(owners.admit_partition("p2", key(1)));
+  EXPECT_TRUE(owners.admit_partition("p2", key(1)));  // open already
+  EXPECT_FALSE(owners.admit_partition("p3", key(1)));
+  EXPECT_TRUE(owners.admit_partition("q1", key(2)));
+  owners.partition_closed("p1");
+  EXPECT_TRUE(owners.admit_partition("p3", key(1)));
+}
+
+TEST(AgentOwners, IdleIdsExpireAndActiveOnesStay) {
+  AgentOwners owners({16, 8, 10.0});
+  const auto t0 = Clock::now();
+  ASSERT_FALSE(owners.admit("quiet", key(1), t0));
+  ASSERT_FALSE(owners.admit("busy", key(1), t0));
+  ASSERT_FALSE(owners.admit("busy", key(1), t0 + std::chrono::seconds(8)));
+  const std::vector<std::string> gone = owners.expire(t0 + std::chrono::seconds(12));
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_EQ(gone[0], "quiet");
+  EXPECT_TRUE(owners.owned_by("busy", key(1)));
+}
+
+TEST(AgentOwners, TenThousandIdsAreAllReturnedWhenTheirWriterLeaves) {
+  AgentOwners owners({20000, 8, 60.0});
+  const auto now = Clock::now();
+  for (int i = 0; i < 10000; ++i) ASSERT_FALSE(owners.admit("flood-" + std::to_string(i), key(9), now));
+  EXPECT_EQ(owners.agents(), 10000u);
+  for (int i = 0; i < 10000; ++i) ASSERT_TRUE(owners.release("flood-" + std::to_string(i)));
+  EXPECT_EQ(owners.agents(), 0u);
+  EXPECT_EQ(owners.participants(), 0u);
+}
+
+}  // namespace
+}  // namespace vbrl

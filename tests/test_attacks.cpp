@@ -1,0 +1,248 @@
+// test_attacks.cpp: a hostile DDS participant (this test process) on the domain of a real
+// qserver and real sim_agent processes: it reads the victims' reports and forges reports,
+// actions, statuses, partitions and ids. Each attack is refused and counted, the table is
+// unchanged, and the victim agent finishes its run as if the attacker were not there.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "common/dds.h"
+#include "common/state_layout.h"
+#include "common/topics.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+nlohmann::json status(int domain, const fs::path& dir) {
+  const fs::path out = dir / "status.out";
+  EXPECT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}, out, 30s), 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+std::uint64_t rejected(const nlohmann::json& st, const char* reason) { return st["rejected"].value(reason, std::uint64_t{0}); }
+
+long rss_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+// The attacker: a participant of its own, with a writer and a reader on each control topic.
+struct Attacker {
+  explicit Attacker(int domain)
+      : participant(domain),
+        states(participant, topics::kState, topics::control_loop_qos()),
+        state_writer(participant, topics::kState, topics::control_loop_qos()) {}
+  // Reports the victims sent, as the attacker sees them (any peer can read vbrl/state).
+  std::vector<vbrl_msg_StateReport> overheard() {
+    std::vector<vbrl_msg_StateReport> out;
+    states.take_each([&](const vbrl_msg_StateReport& r) { out.push_back(r); });
+    return out;
+  }
+  dds::Participant participant;
+  dds::Reader<vbrl_msg_StateReport> states;
+  dds::Writer<vbrl_msg_StateReport> state_writer;
+};
+
+std::vector<std::string> server_args(int domain, const fs::path& dir, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string(), "--progress", "1"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+std::vector<std::string> victim_args(int domain, std::vector<std::string> extra) {
+  std::vector<std::string> a = {bin("sim_agent"), "--domain", std::to_string(domain), "--json", "--id-prefix", "victim"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+TEST(Attacks, ReportsForgedUnderALiveAgentsIdAreRefusedAndTheAgentIsUnaffected) {
+  const int domain = 200;
+  const fs::path dir = temp_dir("attack_forged_reports");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  const std::uint64_t table_before = status(domain, dir)["table_hash"];
+  Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
+                 dir / "victim.out");
+  Attacker attacker(domain);
+  int forged = 0;
+  const auto until = std::chrono::steady_clock::now() + 3s;
+  while (std::chrono::steady_clock::now() < until) {
+    for (vbrl_msg_StateReport r : attacker.overheard()) {
+      r.seq = 0;  // restart (stall) the victim's episode
+      attacker.state_writer.write(r);
+      r.seq = 1;  // a forged goal, and a fabricated state
+      r.reward = 1.0;
+      r.terminated = true;
+      attacker.state_writer.write(r);
+      r.reward = 0.0;
+      r.terminated = false;
+      r.state = 7;
+      r.seq = 2;
+      attacker.state_writer.write(r);
+      forged += 3;
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_EQ(victim.wait(120s), 0) << victim.output();
+  const nlohmann::json run = nlohmann::json::parse(last_line(dir / "victim.out"));
+  EXPECT_EQ(run["episodes"], 200);
+  const nlohmann::json st = status(domain, dir);
+  std::cout << "forged reports: " << forged << ", refused as another participant's: " << rejected(st, "agent id owned by another participant") << "\n";
+  EXPECT_GT(forged, 0);
+  // Each forged report that reached the server was refused (keep-last 8 per id may drop some first).
+  EXPECT_GT(rejected(st, "agent id owned by another participant"), 0u) << st.dump();
+  EXPECT_LE(rejected(st, "agent id owned by another participant"), std::uint64_t(forged)) << st.dump();
+  EXPECT_EQ(st["eval_episodes"], 200);
+  EXPECT_EQ(st["updates"], 0);
+  EXPECT_EQ(st["table_hash"], table_before);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(Attacks, ActionsForgedByAnotherParticipantAreDroppedByTheAgent) {
+  const int domain = 201;
+  const fs::path dir = temp_dir("attack_forged_actions");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
+                 dir / "victim.out");
+  Attacker attacker(domain);
+  std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> into;  // a writer per victim partition
+  int forged = 0;
+  const auto until = std::chrono::steady_clock::now() + 3s;
+  while (std::chrono::steady_clock::now() < until) {
+    for (const vbrl_msg_StateReport& r : attacker.overheard()) {
+      auto& w = into[r.reply_partition];
+      if (!w) w = std::make_unique<dds::Writer<vbrl_msg_ActionCommand>>(attacker.participant, topics::kAction, topics::control_loop_qos(), r.reply_partition);
+      vbrl_msg_ActionCommand a{};
+      std::memcpy(a.agent_id, r.agent_id, sizeof a.agent_id);
+      a.episode = r.episode;
+      a.seq = r.seq;
+      a.action = forged % 2 ? 200 : 4;  // out of range, or a valid "stop-stop"
+      w->write(a);
+      ++forged;
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_EQ(victim.wait(120s), 0) << victim.output();
+  const nlohmann::json run = nlohmann::json::parse(last_line(dir / "victim.out"));
+  std::cout << "forged actions: " << forged << ", dropped by the agent: " << run["foreign_messages"] << "\n";
+  EXPECT_EQ(run["episodes"], 200);
+  EXPECT_EQ(run["bad_actions"], 0);
+  EXPECT_GT(run["foreign_messages"].get<long>(), 0);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(Attacks, ARogueStatusMakesAgentsAskWhichServerAndTheNamedOneServesThem) {
+  const int domain = 202;
+  const fs::path dir = temp_dir("attack_rogue_status");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  const std::string real_id = status(domain, dir)["server_id"];
+  dds::Participant rogue(domain);
+  dds::Writer<vbrl_msg_ServerStatus> fake(rogue, topics::kStatus, topics::status_qos());
+  vbrl_msg_ServerStatus st{};
+  dds::copy_string(st.server_id, std::string("rogue"));
+  st.state_layout = StateLayout::parse("rich").code();
+  fake.write(st);
+  const fs::path unnamed = dir / "unnamed.out";
+  EXPECT_NE(run(victim_args(domain, {"--eval", "--episodes", "10"}), unnamed, 60s), 0);
+  EXPECT_NE(read_file(unnamed).find("several qservers"), std::string::npos) << read_file(unnamed);
+  const fs::path named = dir / "named.out";
+  ASSERT_EQ(run(victim_args(domain, {"--eval", "--episodes", "50", "--server", real_id}), named, 60s), 0) << read_file(named);
+  const nlohmann::json r = nlohmann::json::parse(last_line(named));
+  EXPECT_EQ(r["episodes"], 50);
+  EXPECT_EQ(r["states"], "paper");
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Reports in fresh ids, each naming its own reply partition, from one participant. Sent once
+// the server's reader has matched the writer too (a volatile reader gets nothing sent before).
+void flood(dds::Writer<vbrl_msg_StateReport>& w, int ids, bool own_partitions) {
+  ASSERT_TRUE(dds::wait_for_match(w, 1, std::chrono::seconds(20)));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  for (int i = 0; i < ids; ++i) {
+    vbrl_msg_StateReport r{};
+    dds::copy_string(r.agent_id, "flood-" + std::to_string(i));
+    if (own_partitions) dds::copy_string(r.reply_partition, "flood-partition-" + std::to_string(i));
+    r.episode = 1;
+    r.mode = vbrl_msg_MODE_EVAL;
+    r.state_layout = StateLayout::paper().code();
+    w.write_batched(r);
+    if (i % 64 == 63) w.flush();
+  }
+  w.flush();
+}
+
+TEST(Attacks, OneParticipantCannotTakeEveryReplyPartition) {
+  const int domain = 203;
+  const fs::path dir = temp_dir("attack_partitions");
+  Process server(server_args(domain, dir, {"--max-partitions-per-participant", "4"}), dir / "qserver.out");
+  Attacker attacker(domain);
+  flood(attacker.state_writer, 300, true);
+  std::this_thread::sleep_for(1s);
+  const fs::path out = dir / "agent.out";
+  ASSERT_EQ(run(victim_args(domain, {"--eval", "--episodes", "50"}), out, 60s), 0) << read_file(out);
+  EXPECT_EQ(nlohmann::json::parse(last_line(out))["episodes"], 50);
+  const nlohmann::json st = status(domain, dir);
+  EXPECT_GE(rejected(st, "reply partition limit reached"), 290u) << st.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(Attacks, TenThousandIdsAreCappedAndFreedWhenTheirParticipantLeaves) {
+  const int domain = 204;
+  const fs::path dir = temp_dir("attack_ids");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  status(domain, dir);
+  const long rss_before = rss_kb(server.pid());
+  {
+    Attacker attacker(domain);
+    flood(attacker.state_writer, 10000, false);
+    std::this_thread::sleep_for(2s);
+    const nlohmann::json st = status(domain, dir);
+    std::cout << "agents held from one participant of 10000 ids: " << st["owned_agent_ids"] << ", qserver RSS " << rss_before << " kB -> "
+              << rss_kb(server.pid()) << " kB\n";
+    EXPECT_LE(st["owned_agent_ids"].get<int>(), 4096) << st.dump();
+    EXPECT_GT(rejected(st, "agent limit of the participant reached"), 0u) << st.dump();
+  }  // the attacker leaves: its writer's instances have no writers
+  nlohmann::json st;
+  for (int i = 0; i < 100; ++i) {
+    st = status(domain, dir);
+    if (st["owned_agent_ids"] == 0 && st["agents"] == 0) break;
+    std::this_thread::sleep_for(200ms);
+  }
+  std::this_thread::sleep_for(1500ms);  // a tick returns the memory
+  std::cout << "after the participant left: agents " << st["agents"] << ", qserver RSS " << rss_kb(server.pid()) << " kB\n";
+  EXPECT_EQ(st["owned_agent_ids"], 0) << st.dump();
+  EXPECT_EQ(st["agents"], 0) << st.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(Attacks, IdleIdsExpire) {
+  const int domain = 205;
+  const fs::path dir = temp_dir("attack_idle");
+  Process server(server_args(domain, dir, {"--agent-idle", "2"}), dir / "qserver.out");
+  Attacker attacker(domain);  // stays, silent
+  flood(attacker.state_writer, 100, false);
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(status(domain, dir)["owned_agent_ids"], 100);
+  nlohmann::json st;
+  for (int i = 0; i < 50; ++i) {
+    st = status(domain, dir);
+    if (st["owned_agent_ids"] == 0) break;
+    std::this_thread::sleep_for(200ms);
+  }
+  EXPECT_EQ(st["owned_agent_ids"], 0) << st.dump();
+  EXPECT_EQ(st["agents"], 0) << st.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+}  // namespace
+}  // namespace vbrl::test
