@@ -48,6 +48,7 @@ vbrl_add_test(test_results_report vbrl_results)
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 
-# Server and agents on two "hosts" (network namespaces joined by veth), as README "Many hosts" describes.
+# Server and two agent hosts (network namespaces on a bridge), as README "Many hosts" describes;
+# one agent host is cut off for longer than the participant lease and healed.
 add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
