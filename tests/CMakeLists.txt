@@ -52,3 +52,6 @@ vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 # one agent host is cut off for longer than the participant lease and healed.
 add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
+# deploy/systemd's units, checked by systemd-analyze verify where it is installed.
+add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
