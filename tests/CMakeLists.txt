@@ -55,3 +55,9 @@ set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 # deploy/systemd's units, checked by systemd-analyze verify where it is installed.
 add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
+
+# A Fast DDS client of qserver (docs/PROTOCOL.md, "Clients of other DDS vendors"); off by default.
+option(VBRL_FASTDDS_CLIENT "build tests/interop's Fast DDS 2.9 client and its test (needs libfastrtps-dev)" OFF)
+if(VBRL_FASTDDS_CLIENT)
+  add_subdirectory(interop)
+endif()
