@@ -67,7 +67,7 @@ wait_for() {  # SECONDS DESCRIPTION TEST... -> runs TEST every 0.5 s until it ho
   until "$@"; do ((SECONDS < until)) || fail "$what"; sleep 0.5; done
 }
 agents_are() { [[ $(status_field agents) == "$1" ]]; }
-episodes_beyond() { (($(status_field learn_episodes) >= $1)); }
+episodes_at_least() { (($(status_field learn_episodes) >= $1)); }
 
 ip netns exec "$srv" env CYCLONEDDS_URI="$srv_uri" "$bin/qserver" --domain $domain --store "$dir/vbrl.sqlite" >"$dir/qserver.log" 2>&1 &
 pids+=($!)
@@ -80,7 +80,7 @@ done
 host_pid=("${pids[1]}" "${pids[2]}")
 
 wait_for 30 "both agent hosts' robots did not reach the server" agents_are $((2 * robots))
-wait_for 20 "the server counted no learning episodes" episodes_beyond $((2 * robots))
+wait_for 20 "the server counted no learning episodes" episodes_at_least $((2 * robots))
 echo "both agent hosts learn: $(status_field agents) agents, $(status_field learn_episodes) learning episodes"
 
 echo "cutting agent host 2's link for $cut_s s (lease $lease_s s)"
@@ -100,7 +100,7 @@ wait_for 30 "agent host 2's robots did not come back to the server" agents_are $
 kill -INT "${host_pid[0]}" && wait "${host_pid[0]}" || fail "agent host 1 did not stop cleanly"
 sleep 0.5  # host 1's last reports have arrived
 alone=$(status_field learn_episodes)
-wait_for 30 "agent host 2 did not resume learning after the heal" episodes_beyond $((alone + robots))
+wait_for 30 "agent host 2 did not resume learning after the heal" episodes_at_least $((alone + robots))
 echo "after the heal, host 2 alone: learning episodes $alone -> $(status_field learn_episodes)"
 kill -INT "${host_pid[1]}" && wait "${host_pid[1]}" || fail "agent host 2 did not stop cleanly"
 echo "agent host 1: $(tail -n 1 "$dir/host1.out" | cut -c1-120)"
