@@ -50,6 +50,16 @@ vbrl_add_test(test_results_report vbrl_results)
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 
-# Server and agents on two "hosts" (network namespaces joined by veth), as README "Many hosts" describes.
+# Server and two agent hosts (network namespaces on a bridge), as README "Many hosts" describes;
+# one agent host is cut off for longer than the participant lease and healed.
 add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
+# deploy/systemd's units, checked by systemd-analyze verify where it is installed.
+add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
+
+# A Fast DDS client of qserver (docs/PROTOCOL.md, "Clients of other DDS vendors"); off by default.
+option(VBRL_FASTDDS_CLIENT "build tests/interop's Fast DDS 2.9 client and its test (needs libfastrtps-dev)" OFF)
+if(VBRL_FASTDDS_CLIENT)
+  add_subdirectory(interop)
+endif()
