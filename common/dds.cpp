@@ -1,7 +1,11 @@
-// dds.cpp: entity ownership, the default loopback domain, the waitset.
+// dds.cpp: entity ownership, the default loopback domain, DDS Security identities, the waitset.
 #include "common/dds.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 
 #include "dds_default_config.h"
 
@@ -17,7 +21,59 @@ void Entity::reset() {
   handle_ = 0;
 }
 
-Participant::Participant(dds_domainid_t domain) {
+std::optional<SecurityIdentity> security_from_env() {
+  const char* value = std::getenv("VBRL_SECURITY");
+  if (value == nullptr || *value == '\0') return std::nullopt;
+  const std::string v(value);
+  const std::size_t colon = v.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == v.size()) {
+    throw DdsError("VBRL_SECURITY='" + v + "': expected DIR:ROLE (a directory made by deploy/security.sh and a role in it)");
+  }
+  return SecurityIdentity{v.substr(0, colon), v.substr(colon + 1)};
+}
+
+namespace {
+
+// The files an identity presents, each checked before Cyclone sees it: the plugins only say
+// "not allowed by security" when one is missing.
+std::string identity_file(const SecurityIdentity& id, const std::string& relative) {
+  const std::string path = id.dir + "/" + relative;
+  if (::access(path.c_str(), R_OK) != 0) {
+    throw DdsError("DDS Security identity '" + id.dir + ":" + id.role + "': cannot read " + path + " (" +
+                   std::strerror(errno) + "); deploy/security.sh DIR creates it");
+  }
+  return "file:" + path;
+}
+
+// The participant QoS of the OMG DDS Security builtin plugins as Debian's Cyclone DDS ships
+// them (libdds_security_auth, _ac, _crypto, found in libddsc's own plugin directory): the
+// identity CA and the permissions CA are the one CA of deploy/security.sh.
+Qos security_qos(const SecurityIdentity& id) {
+  Qos q;
+  const auto prop = [&q](const char* name, const std::string& value) { dds_qset_prop(q.get(), name, value.c_str()); };
+  prop("dds.sec.auth.library.path", "dds_security_auth");
+  prop("dds.sec.auth.library.init", "init_authentication");
+  prop("dds.sec.auth.library.finalize", "finalize_authentication");
+  prop("dds.sec.crypto.library.path", "dds_security_crypto");
+  prop("dds.sec.crypto.library.init", "init_crypto");
+  prop("dds.sec.crypto.library.finalize", "finalize_crypto");
+  prop("dds.sec.access.library.path", "dds_security_ac");
+  prop("dds.sec.access.library.init", "init_access_control");
+  prop("dds.sec.access.library.finalize", "finalize_access_control");
+  prop("dds.sec.auth.identity_ca", identity_file(id, "ca.pem"));
+  prop("dds.sec.auth.identity_certificate", identity_file(id, id.role + "/cert.pem"));
+  prop("dds.sec.auth.private_key", identity_file(id, id.role + "/key.pem"));
+  prop("dds.sec.access.permissions_ca", identity_file(id, "ca.pem"));
+  prop("dds.sec.access.governance", identity_file(id, "governance.p7s"));
+  prop("dds.sec.access.permissions", identity_file(id, id.role + "/permissions.p7s"));
+  return q;
+}
+
+}  // namespace
+
+Participant::Participant(dds_domainid_t domain) : Participant(domain, security_from_env()) {}
+
+Participant::Participant(dds_domainid_t domain, const std::optional<SecurityIdentity>& identity) {
   const char* uri = std::getenv("CYCLONEDDS_URI");
   if (uri == nullptr || *uri == '\0') {
     // dds_create_domain takes the XML itself; the participant below then joins that domain.
@@ -26,7 +82,14 @@ Participant::Participant(dds_domainid_t domain) {
     if (d != DDS_RETCODE_PRECONDITION_NOT_MET) domain_ = Entity(check(d, "dds_create_domain (loopback config)"));
     default_config_ = true;
   }
-  participant_ = Entity(check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant"));
+  if (identity) {
+    const Qos q = security_qos(*identity);
+    const std::string what = "dds_create_participant (DDS Security identity " + identity->dir + ":" + identity->role + ")";
+    participant_ = Entity(check(dds_create_participant(domain, q.get(), nullptr), what.c_str()));
+    secured_ = true;
+  } else {
+    participant_ = Entity(check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant"));
+  }
 }
 
 Entity make_publisher(const Participant& p, const std::string& partition) {

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -49,18 +50,37 @@ class Entity {
   dds_entity_t handle_ = 0;
 };
 
+// A DDS Security identity made by deploy/security.sh (docs/DESIGN.md "DDS Security"): the
+// directory holding ca.pem and governance.p7s, and the role whose ROLE/cert.pem, key.pem and
+// permissions.p7s the participant presents (server, agent, control or observer).
+struct SecurityIdentity {
+  std::string dir;
+  std::string role;
+};
+
+// The identity named by VBRL_SECURITY=DIR:ROLE, or none when it is unset or empty. Throws
+// DdsError naming the variable when it has no ':' or a file the identity needs is missing.
+std::optional<SecurityIdentity> security_from_env();
+
 // A domain participant. When CYCLONEDDS_URI is unset the domain is created with vbrl's
 // loopback-only configuration (deploy/cyclonedds-loopback.xml), so nothing leaves the host.
+// With a security identity the participant authenticates with it and everything it sends is
+// protected as the governance says (the network configuration is unchanged); without one it
+// is an ordinary unsecured participant, which a secured domain neither lets in nor answers.
 class Participant {
  public:
+  // Secured when VBRL_SECURITY names an identity: the one switch for every vbrl binary.
   explicit Participant(dds_domainid_t domain);
+  Participant(dds_domainid_t domain, const std::optional<SecurityIdentity>& identity);
   dds_entity_t get() const { return participant_.get(); }
   bool uses_default_config() const { return default_config_; }
+  bool secured() const { return secured_; }
 
  private:
   Entity domain_;
   Entity participant_;
   bool default_config_ = false;
+  bool secured_ = false;
 };
 
 // Maps a generated C type to its topic descriptor.

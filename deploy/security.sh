@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# deploy/security.sh DIR: creates everything DDS Security needs to run vbrl with Debian's Cyclone
+# DDS plugins (authentication, access control, cryptography; docs/DESIGN.md "DDS Security"):
+#   DIR/ca.pem, ca.key        the CA: signs every identity, the governance and the permissions
+#   DIR/governance.p7s        signed governance: no unauthenticated participant joins; discovery,
+#                             liveliness and every topic's data encrypted (AES-GCM, so signed too)
+#   DIR/ROLE/cert.pem, key.pem   one identity per role, signed by the CA
+#   DIR/ROLE/permissions.p7s     what that role may publish and subscribe, signed by the CA
+# Roles (docs/PROTOCOL.md "Security"):
+#   server    publishes vbrl/action, vbrl/mission, vbrl/status, vbrl/control_reply;
+#             subscribes vbrl/state, vbrl/mission_request, vbrl/control_request
+#   agent     publishes vbrl/state, vbrl/mission_request; subscribes vbrl/action, vbrl/mission, vbrl/status
+#   control   publishes vbrl/control_request; subscribes vbrl/control_reply, vbrl/status
+#   observer  subscribes vbrl/status
+# Every vbrl binary then runs secured with VBRL_SECURITY=DIR:ROLE in its environment. The XML
+# sources (governance.xml, ROLE/permissions.xml) are kept beside their signed copies for
+# reading. DIR must not exist yet or be empty, so an existing CA is never overwritten.
+# Options (environment): VBRL_SECURITY_DAYS (validity of certificates and permissions, default
+# 3650), VBRL_SECURITY_DOMAINS ("MIN MAX", the DDS domain ids covered, default "0 230").
+set -euo pipefail
+
+usage() { echo "usage: deploy/security.sh DIR   (DIR must not exist or be empty)" >&2; exit 2; }
+(($# == 1)) || usage
+dir=$1
+if [[ -e $dir && -n $(ls -A "$dir" 2>/dev/null) ]]; then
+  echo "security: $dir is not empty; refusing to overwrite an existing CA" >&2
+  exit 1
+fi
+command -v openssl >/dev/null || { echo "security: openssl not found (deploy/setup.sh installs it)" >&2; exit 1; }
+days=${VBRL_SECURITY_DAYS:-3650}
+read -r domain_min domain_max <<<"${VBRL_SECURITY_DOMAINS:-0 230}"
+roles=(server agent control observer)
+mkdir -p "$dir"
+umask 077  # private keys readable by their owner only
+
+# ---- the CA ---------------------------------------------------------------------------------
+# ECDSA P-256: one of the two key types Cyclone's authentication plugin accepts (RSA-2048 is
+# the other), and the cheaper handshake.
+openssl ecparam -name prime256v1 -genkey -noout -out "$dir/ca.key"
+openssl req -x509 -new -key "$dir/ca.key" -sha256 -days "$days" -subj "/O=vbrl/CN=vbrl CA" \
+  -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature" \
+  -out "$dir/ca.pem" 2>/dev/null
+
+# sign_xml IN OUT: S/MIME signature by the CA, as the DDS Security specification requires for
+# governance and permissions documents.
+sign_xml() { openssl smime -sign -in "$1" -text -out "$2" -signer "$dir/ca.pem" -inkey "$dir/ca.key"; }
+
+domains_xml="<domains><id_range><min>$domain_min</min><max>$domain_max</max></id_range></domains>"
+
+# ---- governance -------------------------------------------------------------------------------
+# No unauthenticated participant; join access control, so a participant must also hold valid
+# permissions; discovery and liveliness encrypted; on every topic read and write access
+# control, submessages and payloads encrypted. RTPS-message protection stays NONE: the
+# submessage and payload protection already covers every vbrl sample.
+cat >"$dir/governance.xml" <<EOF
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      $domains_xml
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+EOF
+sign_xml "$dir/governance.xml" "$dir/governance.p7s"
+
+# ---- identities and permissions per role ---------------------------------------------------------
+publishes() {
+  case $1 in
+    server) echo "vbrl/action vbrl/mission vbrl/status vbrl/control_reply" ;;
+    agent) echo "vbrl/state vbrl/mission_request" ;;
+    control) echo "vbrl/control_request" ;;
+    observer) echo "" ;;
+  esac
+}
+subscribes() {
+  case $1 in
+    server) echo "vbrl/state vbrl/mission_request vbrl/control_request" ;;
+    agent) echo "vbrl/action vbrl/mission vbrl/status" ;;
+    control) echo "vbrl/control_reply vbrl/status" ;;
+    observer) echo "vbrl/status" ;;
+  esac
+}
+# criteria KIND TOPICS...: a <publish> or <subscribe> block in any partition (actions go in
+# per-process reply partitions, docs/PROTOCOL.md), or nothing for no topics.
+criteria() {
+  local kind=$1
+  shift
+  (($#)) || return 0
+  echo "        <$kind>"
+  echo "          <topics>"
+  for t in "$@"; do echo "            <topic>$t</topic>"; done
+  echo "          </topics>"
+  echo "          <partitions><partition>*</partition></partitions>"
+  echo "        </$kind>"
+}
+not_before=$(date -u +%Y-%m-%dT%H:%M:%S -d '-1 day')
+not_after=$(date -u +%Y-%m-%dT%H:%M:%S -d "+$days days")
+for role in "${roles[@]}"; do
+  mkdir -p "$dir/$role"
+  subject="/O=vbrl/CN=vbrl $role"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$dir/$role/key.pem"
+  openssl req -new -key "$dir/$role/key.pem" -subj "$subject" -out "$dir/$role/cert.csr"
+  openssl x509 -req -in "$dir/$role/cert.csr" -CA "$dir/ca.pem" -CAkey "$dir/ca.key" -CAcreateserial \
+    -days "$days" -sha256 -out "$dir/$role/cert.pem" 2>/dev/null
+  rm "$dir/$role/cert.csr"
+  cat >"$dir/$role/permissions.xml" <<EOF
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name="vbrl_$role">
+      <subject_name>CN=vbrl $role,O=vbrl</subject_name>
+      <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>
+      <allow_rule>
+        $domains_xml
+$(criteria publish $(publishes "$role"))
+$(criteria subscribe $(subscribes "$role"))
+      </allow_rule>
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
+EOF
+  sign_xml "$dir/$role/permissions.xml" "$dir/$role/permissions.p7s"
+done
+rm -f "$dir/ca.srl"
+chmod 644 "$dir/ca.pem" "$dir"/*.xml "$dir"/*.p7s "$dir"/*/cert.pem "$dir"/*/permissions.*
+echo "security: CA, governance and ${roles[*]} identities in $dir; run a binary with VBRL_SECURITY=$dir:ROLE"
