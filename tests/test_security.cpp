@@ -1,0 +1,313 @@
+// test_security.cpp: DDS Security end to end (docs/DESIGN.md "DDS Security"). Identities
+// come from deploy/security.sh, run twice: vbrl's CA and a foreign one. Real qserver,
+// sim_agent and qctl processes run secured through VBRL_SECURITY; the attacker is a
+// participant of this process, with no identity, with a foreign CA's, or with vbrl's own
+// agent and observer identities. Each test on its own DDS domain (80-99).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/dds.h"
+#include "common/state_layout.h"
+#include "common/topics.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+// vbrl's CA and a foreign one, made once for the whole test program.
+const fs::path& security_dir(const std::string& name) {
+  static const fs::path root = temp_dir("security");
+  static const bool made = [] {
+    for (const char* ca : {"vbrl", "foreign"}) {
+      const fs::path out = root / (std::string(ca) + ".out");
+      const int rc = run({std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", (root / ca).string()}, out, 60s);
+      EXPECT_EQ(rc, 0) << read_file(out);
+    }
+    return true;
+  }();
+  static const fs::path vbrl = root / "vbrl", foreign = root / "foreign";
+  (void)made;
+  return name == "vbrl" ? vbrl : foreign;
+}
+
+dds::SecurityIdentity identity(const std::string& ca, const std::string& role) { return {security_dir(ca).string(), role}; }
+
+// The strongest outsider: the foreign CA's server identity with permissions, signed by that
+// CA, to publish and subscribe every topic in every partition.
+dds::SecurityIdentity foreign_allowed_everything() {
+  const fs::path dir = security_dir("foreign");
+  static const bool granted = [&dir] {
+    std::string xml = read_file(dir / "server" / "permissions.xml");
+    const auto rule = [](const char* kind) {
+      return std::string("<") + kind + "><topics><topic>*</topic></topics><partitions><partition>*</partition></partitions></" +
+             kind + ">";
+    };
+    const std::size_t begin = xml.find("<publish>"), end = xml.find("</allow_rule>");
+    xml.replace(begin, end - begin, rule("publish") + rule("subscribe"));
+    std::ofstream(dir / "everything.xml") << xml;
+    const std::string sign = "openssl smime -sign -text -in " + (dir / "everything.xml").string() + " -out " +
+                             (dir / "server" / "permissions.p7s").string() + " -signer " + (dir / "ca.pem").string() +
+                             " -inkey " + (dir / "ca.key").string();
+    return std::system(sign.c_str()) == 0;
+  }();
+  EXPECT_TRUE(granted);
+  return identity("foreign", "server");
+}
+
+// argv run with VBRL_SECURITY naming vbrl's identity for role, through env(1).
+std::vector<std::string> secured(const std::string& role, std::vector<std::string> argv) {
+  argv.insert(argv.begin(), {"/usr/bin/env", "VBRL_SECURITY=" + security_dir("vbrl").string() + ":" + role});
+  return argv;
+}
+
+std::vector<std::string> server_args(int domain, const fs::path& dir) {
+  return {bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string(), "--seed", "1",
+          "--progress", "1"};
+}
+std::vector<std::string> agent_args(int domain, int episodes) {
+  return {bin("sim_agent"), "--domain", std::to_string(domain), "--json", "--count", "2", "--episodes", std::to_string(episodes)};
+}
+
+nlohmann::json run_json(const std::vector<std::string>& argv, const fs::path& out) {
+  const int rc = run(argv, out, 120s);
+  EXPECT_EQ(rc, 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+// The server's status, asked by the control role.
+nlohmann::json status(int domain, const fs::path& dir) {
+  return run_json(secured("control", {bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}), dir / "status.out");
+}
+
+// What an attacker got from the domain: samples read on any topic, and answers to its own
+// forged reports and control requests (a forged sample the server accepted is answered).
+struct AttackResult {
+  int reports_sent = 0;
+  int requests_sent = 0;
+  int samples_read = 0;
+  int reports_answered = 0;
+  int requests_answered = 0;
+  std::uint32_t writers_matched = 0;
+};
+
+dds::Qos remote_only(dds::Qos q) {
+  dds_qset_ignorelocal(q.get(), DDS_IGNORELOCAL_PROCESS);
+  return q;
+}
+
+// One participant on `domain` (no identity, or the given one) reads every vbrl topic in
+// every partition and, every 100 ms for `duration`, forges what issue 19 found effective:
+// 20 episodes (a report opening each, one ending it with a goal), control requests (status,
+// save), an out-of-range action in every partition and a status with another layout.
+AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who, std::chrono::milliseconds duration) {
+  dds::Participant p(domain, who);
+  // The attacker's readers must not count its own forgeries: every entity ignores this process.
+  const auto loop = remote_only(topics::control_loop_qos()), control = remote_only(topics::control_qos()),
+             status = remote_only(topics::status_qos());
+  std::atomic<int> read{0}, answered{0}, replies{0};
+  const auto count = [&read](const auto&) { ++read; };
+  const auto on_action = [&](const vbrl_msg_ActionCommand& a) {
+    ++read;
+    if (std::string(a.agent_id).rfind("forged-", 0) == 0) ++answered;
+  };
+  dds::Reader<vbrl_msg_ActionCommand> actions(p, topics::kAction, loop, on_action, "*");
+  dds::Reader<vbrl_msg_ActionCommand> default_actions(p, topics::kAction, loop, on_action);
+  dds::Reader<vbrl_msg_Mission> missions(p, topics::kMission, loop, count, "*");
+  dds::Reader<vbrl_msg_StateReport> reports(p, topics::kState, loop, count);
+  dds::Reader<vbrl_msg_MissionRequest> mission_requests(p, topics::kMissionRequest, loop, count);
+  dds::Reader<vbrl_msg_ServerStatus> statuses(p, topics::kStatus, status, count);
+  dds::Reader<vbrl_msg_ControlRequest> requests(p, topics::kControlRequest, control, count);
+  dds::Reader<vbrl_msg_ControlReply> control_replies(p, topics::kControlReply, control,
+                                                     [&](const vbrl_msg_ControlReply& r) {
+                                                       ++read;
+                                                       if (std::string(r.client_id) == "forged-client") ++replies;
+                                                     });
+  dds::Writer<vbrl_msg_StateReport> report_writer(p, topics::kState, loop);
+  dds::Writer<vbrl_msg_ControlRequest> request_writer(p, topics::kControlRequest, control);
+  dds::Writer<vbrl_msg_ActionCommand> action_writer(p, topics::kAction, loop, "*");
+  dds::Writer<vbrl_msg_ServerStatus> status_writer(p, topics::kStatus, status);
+  const auto deadline = std::chrono::steady_clock::now() + duration;
+  std::uint32_t round = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    ++round;
+    for (int i = 0; i < 20; ++i) {
+      vbrl_msg_StateReport m{};
+      dds::copy_string(m.agent_id, "forged-" + std::to_string(i));
+      m.episode = round;
+      m.state = 10;
+      m.state_layout = StateLayout::paper().code();
+      m.mode = vbrl_msg_MODE_LEARN;
+      report_writer.write(m);
+      m.seq = 1;
+      m.reward = 1.0;
+      m.terminated = true;
+      report_writer.write(m);
+    }
+    for (const std::uint8_t kind : {vbrl_msg_REQ_STATUS, vbrl_msg_REQ_SAVE}) {
+      vbrl_msg_ControlRequest r{};
+      dds::copy_string(r.client_id, "forged-client");
+      r.request_id = round;
+      r.kind = kind;
+      request_writer.write(r);
+    }
+    vbrl_msg_ActionCommand a{};
+    dds::copy_string(a.agent_id, "forged-0");
+    a.episode = round;
+    a.action = 200;
+    action_writer.write(a);
+    vbrl_msg_ServerStatus s{};
+    dds::copy_string(s.server_id, "rogue");
+    s.state_layout = StateLayout::rich().code();
+    s.state_count = StateLayout::rich().count();
+    status_writer.write(s);
+    std::this_thread::sleep_for(100ms);
+  }
+  AttackResult result{int(round) * 40, int(round) * 2, read, answered, replies, 0};
+  result.writers_matched = report_writer.matched() + request_writer.matched() + action_writer.matched() + status_writer.matched();
+  return result;
+}
+
+// What a secured server counted, before and after an attack.
+void expect_unchanged(const nlohmann::json& before, const nlohmann::json& after) {
+  for (const char* field : {"learn_episodes", "updates", "rejected_total", "table_hash", "duplicates", "abandoned_episodes"}) {
+    EXPECT_EQ(after[field], before[field]) << field << " changed: " << after.dump();
+  }
+}
+
+TEST(Security, SecuredServerAndAgentsLearn) {
+  const int domain = 80;
+  const fs::path dir = temp_dir("secure-learn");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  const nlohmann::json learn = run_json(secured("agent", agent_args(domain, 200)), dir / "learn.out");
+  EXPECT_EQ(learn["episodes"], 200);
+  EXPECT_GT(learn["exchanges"].get<int>(), 1000);
+  const nlohmann::json st = status(domain, dir);
+  EXPECT_EQ(st["learn_episodes"], 200) << st.dump();
+  EXPECT_EQ(st["rejected_total"], 0) << st.dump();
+  EXPECT_GT(st["updates"].get<int>(), 1000) << st.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+  EXPECT_NE(server.output().find("listening on DDS domain"), std::string::npos) << server.output();
+}
+
+// The same attack against an unsecured server: the figure the secured tests compare with.
+TEST(Security, WithoutSecurityTheAttackIsAccepted) {
+  const int domain = 81;
+  const fs::path dir = temp_dir("unsecured-attack");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  run_json(agent_args(domain, 20), dir / "learn.out");
+  const AttackResult r = attack(domain, std::nullopt, 3s);
+  std::cout << "without security: " << r.reports_answered << " of " << r.reports_sent << " forged reports answered, "
+            << r.requests_answered << " of " << r.requests_sent << " forged control requests answered, " << r.samples_read
+            << " samples read\n";
+  EXPECT_GT(r.reports_answered, 0);
+  EXPECT_GT(r.requests_answered, 0);
+  EXPECT_GT(r.samples_read, 0);
+  EXPECT_GT(r.writers_matched, 0u);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// An attacker with no identity (the certificate of none) or with a foreign CA's server
+// identity, on a secured domain, while a secured victim agent learns.
+void expect_shut_out(int domain, const std::string& name, const std::optional<dds::SecurityIdentity>& who) {
+  const fs::path dir = temp_dir(name);
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  run_json(secured("agent", agent_args(domain, 20)), dir / "warmup.out");
+  const nlohmann::json before = status(domain, dir);
+  Process victim(secured("agent", agent_args(domain, 100)), dir / "victim.out");
+  const AttackResult r = attack(domain, who, 4s);
+  std::cout << name << ": " << r.reports_answered << " of " << r.reports_sent << " forged reports answered, "
+            << r.requests_answered << " of " << r.requests_sent << " forged control requests answered, " << r.samples_read
+            << " samples read\n";
+  EXPECT_EQ(r.samples_read, 0);
+  EXPECT_EQ(r.reports_answered, 0);
+  EXPECT_EQ(r.requests_answered, 0);
+  EXPECT_EQ(r.writers_matched, 0u);
+  ASSERT_EQ(victim.wait(120s), 0) << victim.output();
+  const nlohmann::json v = nlohmann::json::parse(last_line(dir / "victim.out"), nullptr, false);
+  EXPECT_EQ(v["episodes"], 100);
+  EXPECT_EQ(v["bad_actions"], 0);
+  const nlohmann::json after = status(domain, dir);
+  EXPECT_EQ(after["learn_episodes"].get<int>() - before["learn_episodes"].get<int>(), 100) << after.dump();
+  EXPECT_EQ(after["rejected_total"], before["rejected_total"]) << after.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(Security, ParticipantWithoutCertificateSeesNothingAndIsNotHeard) {
+  expect_shut_out(82, "no-certificate", std::nullopt);
+}
+
+TEST(Security, ParticipantOfAnotherCaSeesNothingAndIsNotHeard) {
+  expect_shut_out(83, "foreign-ca", foreign_allowed_everything());
+}
+
+// With no victim running, nothing the shut-out attacker sends may move a single counter.
+TEST(Security, ShutOutAttackLeavesTheServerUnchanged) {
+  const int domain = 84;
+  const fs::path dir = temp_dir("unchanged");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  run_json(secured("agent", agent_args(domain, 20)), dir / "learn.out");
+  const nlohmann::json before = status(domain, dir);
+  attack(domain, std::nullopt, 2s);
+  attack(domain, foreign_allowed_everything(), 2s);
+  expect_unchanged(before, status(domain, dir));
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Access control refuses, in the participant itself, every writer its permissions do not
+// grant; a granted one still matches the secured server.
+void expect_refused(const std::function<void()>& create, const char* what) {
+  try {
+    create();
+    ADD_FAILURE() << what << " was created";
+  } catch (const dds::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("Not Allowed By Security"), std::string::npos) << what << ": " << e.what();
+  }
+}
+
+TEST(Security, AgentCertificateCannotPublishActionsOrControlRequests) {
+  const int domain = 85;
+  const fs::path dir = temp_dir("agent-permissions");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  dds::Participant p(domain, identity("vbrl", "agent"));
+  expect_refused([&] { dds::Writer<vbrl_msg_ActionCommand>(p, topics::kAction, topics::control_loop_qos(), "*"); }, "action writer");
+  expect_refused([&] { dds::Writer<vbrl_msg_ActionCommand>(p, topics::kAction, topics::control_loop_qos()); }, "action writer");
+  expect_refused([&] { dds::Writer<vbrl_msg_ControlRequest>(p, topics::kControlRequest, topics::control_qos()); },
+                 "control request writer");
+  expect_refused([&] { dds::Writer<vbrl_msg_ServerStatus>(p, topics::kStatus, topics::status_qos()); }, "status writer");
+  expect_refused([&] { dds::Writer<vbrl_msg_Mission>(p, topics::kMission, topics::control_loop_qos()); }, "mission writer");
+  expect_refused([&] { dds::Writer<vbrl_msg_ControlReply>(p, topics::kControlReply, topics::control_qos()); },
+                 "control reply writer");
+  dds::Writer<vbrl_msg_StateReport> reports(p, topics::kState, topics::control_loop_qos());
+  EXPECT_TRUE(dds::wait_for_match(reports, 1, 10s)) << "the agent's own report writer must match the server";
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(Security, ObserverOnlyReadsStatus) {
+  const int domain = 86;
+  const fs::path dir = temp_dir("observer");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  dds::Participant p(domain, identity("vbrl", "observer"));
+  expect_refused([&] { dds::Writer<vbrl_msg_StateReport>(p, topics::kState, topics::control_loop_qos()); }, "report writer");
+  expect_refused([&] { dds::Reader<vbrl_msg_ActionCommand>(p, topics::kAction, topics::control_loop_qos(), {}, "*"); },
+                 "action reader");
+  std::atomic<int> statuses{0};
+  dds::Reader<vbrl_msg_ServerStatus> reader(p, topics::kStatus, topics::status_qos(), [&](const auto&) { ++statuses; });
+  for (int i = 0; i < 200 && statuses == 0; ++i) std::this_thread::sleep_for(50ms);
+  EXPECT_GT(statuses.load(), 0) << "the observer reads the secured server's status";
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+}  // namespace
+}  // namespace vbrl::test
