@@ -59,7 +59,17 @@ class LatencyClient {
       throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", o_.domain, o_.connect_timeout_s));
     }
     std::unique_lock lock(mutex_);
-    write(agent_.first());
+    // The server makes its writer in this process's reply partition on the first report, and
+    // an answer written before that writer matched our reader is lost (with DDS Security the
+    // match waits for the key exchange): resend the report each second until it is answered,
+    // as agents do (docs/PROTOCOL.md); the server answers a repeated seq with the same action.
+    const vbrl_msg_StateReport first = agent_.first();
+    write(first);
+    const auto give_up = Clock::now() + timeout;
+    while (!finished_.wait_for(lock, std::chrono::seconds(1), [this] { return answered_ > 0; })) {
+      if (Clock::now() > give_up) throw std::runtime_error(fmt::format("no answer to the first report within {} s", o_.connect_timeout_s));
+      write(first);
+    }
     const auto limit = std::chrono::milliseconds(long(o_.run_timeout_s * 1000));
     if (!finished_.wait_for(lock, limit, [this] { return done_; })) {
       throw std::runtime_error(fmt::format("only {} of {} exchanges answered within {} s", answered_, o_.warmup + o_.samples,

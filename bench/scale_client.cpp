@@ -72,6 +72,7 @@ class ScaleClient {
     while (Clock::now() < stop_at) {
       waitset_.wait(std::chrono::milliseconds(20));
       action_reader_.take_each([this](const vbrl_msg_ActionCommand& a) { on_action(a); });
+      resend_unanswered();
       state_writer_.flush();
     }
     const double window_s = std::chrono::duration<double>(window_end_ - window_begin_).count();
@@ -99,6 +100,17 @@ class ScaleClient {
   void write(Slot& s, const vbrl_msg_StateReport& r) {
     s.sent_at = Clock::now();
     state_writer_.write_batched(r);
+  }
+
+  // A report unanswered for 1 s is sent again, as agents do (docs/PROTOCOL.md): the answers
+  // to the first reports are lost when the server's writer in this process's reply partition
+  // (made on the first report) matches our reader only after they were written, as with DDS
+  // Security, whose match waits for the key exchange.
+  void resend_unanswered() {
+    const auto stale = Clock::now() - std::chrono::seconds(1);
+    for (Slot& s : slots_) {
+      if (s.sent_at < stale) write(s, s.agent.report());
+    }
   }
 
   // Index k of "<prefix>-<k>", or -1 for an id that is not ours (none should arrive: the

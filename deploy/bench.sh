@@ -11,12 +11,16 @@
 #               in several client processes (scale_client)
 #   learning.*  training episodes and wall time until greedy success at d = 0 reaches 80%,
 #               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
-# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, default
-# 150 .. 159) with the loopback-only configuration, and is stopped on exit. Takes ~5 minutes.
+#   security.*  the loop round trip (loop_latency) and exchanges per second (scale_client)
+#               against an unsecured and a DDS Security qserver in the same run, and their
+#               ratios (identities from deploy/security.sh)
+# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, and +20 .. +21
+# for security; default 150 .. 159, 170 .. 171) with the loopback-only configuration, and is
+# stopped on exit. Takes ~5 minutes.
 # Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
 # default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
-# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning]` runs only the named
-# sections (default: all five); build/bench.json then holds only their rows.
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security]` runs only the
+# named sections (default: all six); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -24,7 +28,7 @@ SECONDS=0
 domain0=${VBRL_BENCH_DOMAIN:-150}
 scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
-all_sections=(vision sim loop scale learning)
+all_sections=(vision sim loop scale learning security)
 sections=("$@")
 ((${#sections[@]})) || sections=("${all_sections[@]}")
 for s in "${sections[@]}"; do
@@ -78,6 +82,7 @@ json_field() {  # field json-line: a number from sim_agent's --json line
 }
 
 # start_server DOMAIN NAME: a qserver on a fresh store; sets server_pid once it listens.
+# With VBRL_SECURITY set (the security section) it runs secured.
 start_server() {
   local domain=$1 name=$2
   "$bin/qserver" --domain "$domain" --store "$work/$name.sqlite" --progress 5 >"$work/$name.log" 2>&1 &
@@ -236,6 +241,42 @@ for d in 0.3 0.6 1; do
   row "learning.success_d$d" "$(json_field success_rate "$line")" rate "greedy, 500 starts, seed 2026, same table"
 done
 stop_server
+fi
+
+# ---- 6. security: the same loop and exchanges, unsecured and with DDS Security ----------------------
+if want security; then
+echo "bench: security (loop round trip and exchanges per second, unsecured vs DDS Security)"
+deploy/security.sh "$work/security" >/dev/null
+# measure KIND DOMAIN: one loop_latency and one scale_client run against a fresh qserver, every
+# process with the identity of its role when KIND is secured (an empty VBRL_SECURITY is
+# unsecured); the loop rows are renamed security.KIND_rtt_*.
+measure() {
+  local kind=$1 domain=$2 server_identity="" agent_identity=""
+  if [[ $kind == secured ]]; then
+    server_identity=$work/security:server agent_identity=$work/security:agent
+  fi
+  VBRL_SECURITY=$server_identity start_server "$domain" "security-$kind"
+  VBRL_SECURITY=$agent_identity "$bin/loop_latency" --domain "$domain" --samples 10000 --warmup 1000 \
+    --rows "$work/loop-$kind.tsv" >"$work/loop-$kind.txt" 2>&1 || { cat "$work/loop-$kind.txt" >&2; exit 1; }
+  sed -E "s/^loop\.vbrl_rtt_/security.${kind}_rtt_/" "$work/loop-$kind.tsv" >>"$rows"
+  VBRL_SECURITY=$agent_identity "$bin/scale_client" --domain "$domain" --agents 16 --seconds "$scale_s" \
+    --start-at "$(($(date +%s%3N) + 2000))" --id-prefix "bench-sec-$kind" >"$work/scale-$kind.txt" 2>&1 ||
+    { cat "$work/scale-$kind.txt" >&2; exit 1; }
+  stop_server
+  row "security.${kind}_exchanges_per_s_16_agents" \
+    "$(awk '/^agents=/ { for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }; printf "%.0f", v["exchanges"] / v["window_s"] }' \
+      "$work/scale-$kind.txt")" exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
+}
+figure() { awk -F'\t' -v n="$1" '$1 == n { print $2 }' "$rows"; }
+measure plain $((domain0 + 20))
+measure secured $((domain0 + 21))
+for p in p50 p99; do
+  row "security.secured_over_plain_rtt_$p" "$(calc "$(figure "security.secured_rtt_${p}_us") / $(figure "security.plain_rtt_${p}_us")")" \
+    ratio "loop round trip $p, DDS Security (governance of deploy/security.sh) / unsecured, same run; target <= 1.5"
+done
+row security.secured_over_plain_exchanges_per_s \
+  "$(calc "$(figure security.secured_exchanges_per_s_16_agents) / $(figure security.plain_exchanges_per_s_16_agents)")" ratio \
+  "exchanges per second with 16 agents, DDS Security / unsecured, same run"
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------
