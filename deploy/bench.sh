@@ -256,8 +256,12 @@ measure() {
     server_identity=$work/security:server agent_identity=$work/security:agent
   fi
   VBRL_SECURITY=$server_identity start_server "$domain" "security-$kind"
+  local cpu0
+  cpu0=$(cpu_ticks "$server_pid")
   VBRL_SECURITY=$agent_identity "$bin/loop_latency" --domain "$domain" --samples 10000 --warmup 1000 \
     --rows "$work/loop-$kind.tsv" >"$work/loop-$kind.txt" 2>&1 || { cat "$work/loop-$kind.txt" >&2; exit 1; }
+  row "security.${kind}_server_cpu_us_per_exchange" "$(calc "($(cpu_ticks "$server_pid") - $cpu0) * 1e6 / $ticks / 11000")" us \
+    "qserver user + system CPU time over the loop run / its 11000 exchanges (1000 warm-up); load-independent"
   sed -E "s/^loop\.vbrl_rtt_/security.${kind}_rtt_/" "$work/loop-$kind.tsv" >>"$rows"
   VBRL_SECURITY=$agent_identity "$bin/scale_client" --domain "$domain" --agents 16 --seconds "$scale_s" \
     --start-at "$(($(date +%s%3N) + 2000))" --id-prefix "bench-sec-$kind" >"$work/scale-$kind.txt" 2>&1 ||
@@ -267,13 +271,18 @@ measure() {
     "$(awk '/^agents=/ { for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }; printf "%.0f", v["exchanges"] / v["window_s"] }' \
       "$work/scale-$kind.txt")" exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
 }
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
+ticks=$(getconf CLK_TCK)
 figure() { awk -F'\t' -v n="$1" '$1 == n { print $2 }' "$rows"; }
 measure plain $((domain0 + 20))
 measure secured $((domain0 + 21))
 for p in p50 p99; do
   row "security.secured_over_plain_rtt_$p" "$(calc "$(figure "security.secured_rtt_${p}_us") / $(figure "security.plain_rtt_${p}_us")")" \
-    ratio "loop round trip $p, DDS Security (governance of deploy/security.sh) / unsecured, same run; target <= 1.5"
+    ratio "loop round trip $p, DDS Security (governance of deploy/security.sh) / unsecured, same run; target <= 1.5; load average $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
 done
+row security.secured_over_plain_server_cpu_per_exchange \
+  "$(calc "$(figure security.secured_server_cpu_us_per_exchange) / $(figure security.plain_server_cpu_us_per_exchange)")" ratio \
+  "qserver CPU per exchange, DDS Security / unsecured, same run"
 row security.secured_over_plain_exchanges_per_s \
   "$(calc "$(figure security.secured_exchanges_per_s_16_agents) / $(figure security.plain_exchanges_per_s_16_agents)")" ratio \
   "exchanges per second with 16 agents, DDS Security / unsecured, same run"
