@@ -86,7 +86,6 @@ Participant::Participant(dds_domainid_t domain, const std::optional<SecurityIden
     const Qos q = security_qos(*identity);
     const std::string what = "dds_create_participant (DDS Security identity " + identity->dir + ":" + identity->role + ")";
     participant_ = Entity(check(dds_create_participant(domain, q.get(), nullptr), what.c_str()));
-    secured_ = true;
   } else {
     participant_ = Entity(check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant"));
   }

@@ -74,13 +74,11 @@ class Participant {
   Participant(dds_domainid_t domain, const std::optional<SecurityIdentity>& identity);
   dds_entity_t get() const { return participant_.get(); }
   bool uses_default_config() const { return default_config_; }
-  bool secured() const { return secured_; }
 
  private:
   Entity domain_;
   Entity participant_;
   bool default_config_ = false;
-  bool secured_ = false;
 };
 
 // Maps a generated C type to its topic descriptor.

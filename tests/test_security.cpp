@@ -309,5 +309,31 @@ TEST(Security, ObserverOnlyReadsStatus) {
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// The switch itself: DIR:ROLE or nothing, and a missing file named before Cyclone sees it.
+TEST(Security, VbrlSecurityIsDirColonRole) {
+  ::setenv("VBRL_SECURITY", "", 1);
+  EXPECT_FALSE(dds::security_from_env().has_value());
+  ::setenv("VBRL_SECURITY", "/etc/vbrl-security:agent", 1);
+  const auto id = dds::security_from_env();
+  ASSERT_TRUE(id.has_value());
+  EXPECT_EQ(id->dir, "/etc/vbrl-security");
+  EXPECT_EQ(id->role, "agent");
+  for (const char* bad : {"/etc/vbrl-security", "/etc/vbrl-security:", ":agent"}) {
+    ::setenv("VBRL_SECURITY", bad, 1);
+    EXPECT_THROW(dds::security_from_env(), dds::DdsError) << bad;
+  }
+  ::unsetenv("VBRL_SECURITY");
+}
+
+TEST(Security, AMissingIdentityFileIsNamed) {
+  const dds::SecurityIdentity wrong_role{security_dir("vbrl").string(), "pilot"};
+  try {
+    dds::Participant p(87, wrong_role);
+    ADD_FAILURE() << "a participant was created with the identity of a role that does not exist";
+  } catch (const dds::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find(security_dir("vbrl").string() + "/pilot/cert.pem"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace vbrl::test
