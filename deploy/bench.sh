@@ -11,11 +11,12 @@
 #               in several client processes (scale_client)
 #   learning.*  training episodes and wall time until greedy success at d = 0 reaches 80%,
 #               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
-#   security.*  the loop round trip (loop_latency) and exchanges per second (scale_client)
-#               against an unsecured and a DDS Security qserver in the same run, and their
-#               ratios (identities from deploy/security.sh)
-# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, and +20 .. +21
-# for security; default 150 .. 159, 170 .. 171) with the loopback-only configuration, and is
+#   security.*  the loop round trip (loop_latency), exchanges per second (scale_client) and
+#               qserver CPU per exchange against an unsecured and a DDS Security qserver in
+#               the same run, and their ratios (identities from deploy/security.sh); ddsperf
+#               ping/pong with and without the same governance, Cyclone's own price of it
+# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, and +20 .. +23
+# for security; default 150 .. 159, 170 .. 173) with the loopback-only configuration, and is
 # stopped on exit. Takes ~5 minutes.
 # Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
 # default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
@@ -104,6 +105,38 @@ status_kb() {  # field pid: VmRSS / VmHWM of a live process, kB
   awk -v f="$1:" '$1 == f { print $2 }' "/proc/$2/status"
 }
 
+# ddsperf_rtt URI DOMAIN NAME: Cyclone's own `ddsperf ping`/`pong` for 10 s on the DDS config
+# URI; prints "p50 p99 mean count" of the round trip, us (output in $work/NAME.txt).
+# ddsperf ping without a rate sends the next ping as soon as the pong is in (one in flight,
+# like loop_latency); it prints one line per second with mean, 50%, 90%, 99% of that second.
+# ddsperf prints (t_received - t_sent) / 2, a one-way estimate (ddsperf.c update_roundtrip);
+# doubled here into the round trip loop_latency measures. Per-second lines after the first
+# (discovery, warm-up): median of the per-second medians and 99th percentiles, count-weighted
+# mean of the means.
+ddsperf_rtt() {
+  local uri=$1 domain=$2 name=$3 pong_pid
+  CYCLONEDDS_URI=$uri ddsperf -D 12 -i "$domain" pong >"$work/$name-pong.txt" 2>&1 &
+  pong_pid=$!
+  CYCLONEDDS_URI=$uri ddsperf -D 10 -i "$domain" ping >"$work/$name.txt" 2>&1 || true
+  kill -INT "$pong_pid" 2>/dev/null || true
+  wait "$pong_pid" 2>/dev/null || true
+  awk '
+  / size [0-9]+ mean / {
+    if (++line == 1) next
+    for (i = 1; i <= NF; i++) {
+      if ($i == "mean") mean = $(i + 1); if ($i == "50%") p50 = $(i + 1)
+      if ($i == "99%") p99 = $(i + 1); if ($i == "cnt") cnt = $(i + 1)
+    }
+    gsub("us", "", mean); gsub("us", "", p50); gsub("us", "", p99)
+    n++; m50[n] = 2 * p50; m99[n] = 2 * p99; sum += 2 * mean * cnt; total += cnt
+  }
+  function median(a, n,   i, j, t) {
+    for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
+    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+  }
+  END { if (n == 0) exit 1; printf "%.3f %.3f %.3f %d\n", median(m50, n), median(m99, n), sum / total, total }' "$work/$name.txt"
+}
+
 # ---- 1. vision, 2. simulator -----------------------------------------------------------------
 if want vision; then
 echo "bench: vision (render, detect, straightforward OpenCV, geometric)"
@@ -122,34 +155,8 @@ start_server "$domain0" loop
   { cat "$work/loop.txt" >&2; exit 1; }
 stop_server
 
-# ddsperf ping without a rate sends the next ping as soon as the pong is in (one in flight,
-# like loop_latency); it prints one line per second with mean, 50%, 90%, 99% of that second.
 ping_domain=$((domain0 + 1))
-CYCLONEDDS_URI=$loopback_uri ddsperf -D 12 -i "$ping_domain" pong >"$work/pong.txt" 2>&1 &
-pong_pid=$!
-CYCLONEDDS_URI=$loopback_uri ddsperf -D 10 -i "$ping_domain" ping >"$work/ping.txt" 2>&1 ||
-  { cat "$work/ping.txt" >&2; exit 1; }
-kill -INT "$pong_pid" 2>/dev/null || true
-wait "$pong_pid" 2>/dev/null || true
-# ddsperf prints (t_received - t_sent) / 2, a one-way estimate (ddsperf.c update_roundtrip);
-# doubled here into the round trip loop_latency measures. Per-second lines after the first
-# (discovery, warm-up): median of the per-second medians and 99th percentiles, count-weighted
-# mean of the means.
-read -r dp_p50 dp_p99 dp_mean dp_n < <(awk '
-  / size [0-9]+ mean / {
-    if (++line == 1) next
-    for (i = 1; i <= NF; i++) {
-      if ($i == "mean") mean = $(i + 1); if ($i == "50%") p50 = $(i + 1)
-      if ($i == "99%") p99 = $(i + 1); if ($i == "cnt") cnt = $(i + 1)
-    }
-    gsub("us", "", mean); gsub("us", "", p50); gsub("us", "", p99)
-    n++; m50[n] = 2 * p50; m99[n] = 2 * p99; sum += 2 * mean * cnt; total += cnt
-  }
-  function median(a, n,   i, j, t) {
-    for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
-    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-  }
-  END { if (n == 0) exit 1; printf "%.3f %.3f %.3f %d\n", median(m50, n), median(m99, n), sum / total, total }' "$work/ping.txt") ||
+read -r dp_p50 dp_p99 dp_mean dp_n < <(ddsperf_rtt "$loopback_uri" "$ping_domain" ping) ||
   { echo "bench: no round trips in ddsperf ping output:" >&2; cat "$work/ping.txt" >&2; exit 1; }
 ddsperf_note="ddsperf -D 10 ping / pong, same loopback config, KS 12 B, listener; 2 x its printed one-way figure; median of per-second values, $dp_n round trips"
 row loop.ddsperf_rtt_p50_us "$dp_p50" us "$ddsperf_note"
@@ -286,6 +293,32 @@ row security.secured_over_plain_server_cpu_per_exchange \
 row security.secured_over_plain_exchanges_per_s \
   "$(calc "$(figure security.secured_exchanges_per_s_16_agents) / $(figure security.plain_exchanges_per_s_16_agents)")" ratio \
   "exchanges per second with 16 agents, DDS Security / unsecured, same run"
+# Cyclone's own cost of the same governance, without vbrl: ddsperf ping/pong with the
+# security settings in its XML configuration and, for this run only, an identity allowed
+# ddsperf's topics (signed by the run's CA, deleted with the run's directory).
+sec=$work/security
+awk '/<allow_rule>/ { print; getline; print; print "        <publish><topics><topic>*</topic></topics><partitions><partition>*</partition></partitions></publish>"
+                     print "        <subscribe><topics><topic>*</topic></topics><partitions><partition>*</partition></partitions></subscribe>"; skip = 1; next }
+     /<\/allow_rule>/ { skip = 0 } !skip' "$sec/server/permissions.xml" >"$sec/ddsperf-permissions.xml"
+openssl smime -sign -in "$sec/ddsperf-permissions.xml" -text -out "$sec/ddsperf-permissions.p7s" -signer "$sec/ca.pem" -inkey "$sec/ca.key"
+library() { echo "<Library path=\"dds_security_$1\" initFunction=\"init_$2\" finalizeFunction=\"finalize_$2\"/>"; }
+security_xml="<Security><Authentication>$(library auth authentication)<IdentityCA>file:$sec/ca.pem</IdentityCA>"
+security_xml+="<IdentityCertificate>file:$sec/server/cert.pem</IdentityCertificate><PrivateKey>file:$sec/server/key.pem</PrivateKey>"
+security_xml+="</Authentication><AccessControl>$(library ac access_control)<PermissionsCA>file:$sec/ca.pem</PermissionsCA>"
+security_xml+="<Governance>file:$sec/governance.p7s</Governance><Permissions>file:$sec/ddsperf-permissions.p7s</Permissions>"
+security_xml+="</AccessControl><Cryptographic>$(library crypto crypto)</Cryptographic></Security>"
+awk -v s="$security_xml" '/<Internal>/ { print "    " s } { print }' "$root/deploy/cyclonedds-loopback.xml" >"$sec/cyclonedds-secured.xml"
+for kind in plain secured; do
+  uri=$loopback_uri domain=$((domain0 + 22))
+  [[ $kind == secured ]] && uri="file://$sec/cyclonedds-secured.xml" domain=$((domain0 + 23))
+  read -r dp_p50 dp_p99 _ dp_n < <(ddsperf_rtt "$uri" "$domain" "ddsperf-$kind") ||
+    { echo "bench: no round trips in ddsperf ping output ($kind):" >&2; cat "$work/ddsperf-$kind.txt" >&2; exit 1; }
+  row "security.ddsperf_${kind}_rtt_p50_us" "$dp_p50" us "ddsperf -D 10 ping / pong, loopback config$([[ $kind == secured ]] && echo " + the same governance"), $dp_n round trips"
+  row "security.ddsperf_${kind}_rtt_p99_us" "$dp_p99" us "same run"
+done
+row security.ddsperf_secured_over_plain_rtt_p50 \
+  "$(calc "$(figure security.ddsperf_secured_rtt_p50_us) / $(figure security.ddsperf_plain_rtt_p50_us)")" ratio \
+  "Cyclone DDS 0.10's own price of the governance, ddsperf round trip p50: the floor under security.secured_over_plain_rtt_p50"
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------
