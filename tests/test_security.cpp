@@ -11,6 +11,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <mutex>
+#include <set>
+#include <utility>
 #include <string>
 #include <thread>
 #include <vector>
@@ -91,13 +94,18 @@ nlohmann::json status(int domain, const fs::path& dir) {
   return run_json(secured("control", {bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}), dir / "status.out");
 }
 
+nlohmann::json unsecured_status(int domain, const fs::path& dir) {
+  return run_json({bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}, dir / "status.out");
+}
+
 // What an attacker got from the domain: samples read on any topic, and answers to its own
-// forged reports and control requests (a forged sample the server accepted is answered).
+// forged episodes and control requests (the server answers the report opening an episode
+// it accepted, and a request it carried out), each counted once however many readers see it.
 struct AttackResult {
-  int reports_sent = 0;
+  int episodes_forged = 0;
   int requests_sent = 0;
   int samples_read = 0;
-  int reports_answered = 0;
+  int episodes_answered = 0;
   int requests_answered = 0;
   std::uint32_t writers_matched = 0;
 };
@@ -116,11 +124,15 @@ AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who,
   // The attacker's readers must not count its own forgeries: every entity ignores this process.
   const auto loop = remote_only(topics::control_loop_qos()), control = remote_only(topics::control_qos()),
              status = remote_only(topics::status_qos());
-  std::atomic<int> read{0}, answered{0}, replies{0};
+  std::atomic<int> read{0};
+  std::mutex mutex;
+  std::set<std::pair<std::string, std::uint32_t>> answered;  // (agent id, episode)
+  std::set<std::uint64_t> replies;                           // request ids
   const auto count = [&read](const auto&) { ++read; };
   const auto on_action = [&](const vbrl_msg_ActionCommand& a) {
     ++read;
-    if (std::string(a.agent_id).rfind("forged-", 0) == 0) ++answered;
+    std::lock_guard lock(mutex);
+    if (std::string(a.agent_id).rfind("forged-", 0) == 0) answered.emplace(a.agent_id, a.episode);
   };
   dds::Reader<vbrl_msg_ActionCommand> actions(p, topics::kAction, loop, on_action, "*");
   dds::Reader<vbrl_msg_ActionCommand> default_actions(p, topics::kAction, loop, on_action);
@@ -132,7 +144,8 @@ AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who,
   dds::Reader<vbrl_msg_ControlReply> control_replies(p, topics::kControlReply, control,
                                                      [&](const vbrl_msg_ControlReply& r) {
                                                        ++read;
-                                                       if (std::string(r.client_id) == "forged-client") ++replies;
+                                                       std::lock_guard lock(mutex);
+                                                       if (std::string(r.client_id) == "forged-client") replies.insert(r.request_id);
                                                      });
   dds::Writer<vbrl_msg_StateReport> report_writer(p, topics::kState, loop);
   dds::Writer<vbrl_msg_ControlRequest> request_writer(p, topics::kControlRequest, control);
@@ -158,7 +171,7 @@ AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who,
     for (const std::uint8_t kind : {vbrl_msg_REQ_STATUS, vbrl_msg_REQ_SAVE}) {
       vbrl_msg_ControlRequest r{};
       dds::copy_string(r.client_id, "forged-client");
-      r.request_id = round;
+      r.request_id = 2 * round + kind;
       r.kind = kind;
       request_writer.write(r);
     }
@@ -174,7 +187,8 @@ AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who,
     status_writer.write(s);
     std::this_thread::sleep_for(100ms);
   }
-  AttackResult result{int(round) * 40, int(round) * 2, read, answered, replies, 0};
+  std::lock_guard lock(mutex);
+  AttackResult result{int(round) * 20, int(round) * 2, read, int(answered.size()), int(replies.size()), 0};
   result.writers_matched = report_writer.matched() + request_writer.matched() + action_writer.matched() + status_writer.matched();
   return result;
 }
@@ -207,19 +221,23 @@ TEST(Security, WithoutSecurityTheAttackIsAccepted) {
   const fs::path dir = temp_dir("unsecured-attack");
   Process server(server_args(domain, dir), dir / "qserver.out");
   run_json(agent_args(domain, 20), dir / "learn.out");
+  const nlohmann::json before = unsecured_status(domain, dir);
   const AttackResult r = attack(domain, std::nullopt, 3s);
-  std::cout << "without security: " << r.reports_answered << " of " << r.reports_sent << " forged reports answered, "
-            << r.requests_answered << " of " << r.requests_sent << " forged control requests answered, " << r.samples_read
-            << " samples read\n";
-  EXPECT_GT(r.reports_answered, 0);
+  const nlohmann::json after = unsecured_status(domain, dir);
+  const int learned = after["learn_episodes"].get<int>() - before["learn_episodes"].get<int>();
+  std::cout << "without security: " << r.episodes_answered << " of " << r.episodes_forged << " forged episodes answered and "
+            << learned << " learned, " << r.requests_answered << " of " << r.requests_sent
+            << " forged control requests answered, " << r.samples_read << " samples read\n";
+  EXPECT_GT(learned, 0);
+  EXPECT_GT(r.episodes_answered, 0);
   EXPECT_GT(r.requests_answered, 0);
   EXPECT_GT(r.samples_read, 0);
   EXPECT_GT(r.writers_matched, 0u);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
-// An attacker with no identity (the certificate of none) or with a foreign CA's server
-// identity, on a secured domain, while a secured victim agent learns.
+// An attacker with no certificate, or with a foreign CA's identity allowed everything, on a
+// secured domain while a secured victim agent learns.
 void expect_shut_out(int domain, const std::string& name, const std::optional<dds::SecurityIdentity>& who) {
   const fs::path dir = temp_dir(name);
   Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
@@ -227,11 +245,11 @@ void expect_shut_out(int domain, const std::string& name, const std::optional<dd
   const nlohmann::json before = status(domain, dir);
   Process victim(secured("agent", agent_args(domain, 100)), dir / "victim.out");
   const AttackResult r = attack(domain, who, 4s);
-  std::cout << name << ": " << r.reports_answered << " of " << r.reports_sent << " forged reports answered, "
+  std::cout << name << ": " << r.episodes_answered << " of " << r.episodes_forged << " forged episodes answered, "
             << r.requests_answered << " of " << r.requests_sent << " forged control requests answered, " << r.samples_read
             << " samples read\n";
   EXPECT_EQ(r.samples_read, 0);
-  EXPECT_EQ(r.reports_answered, 0);
+  EXPECT_EQ(r.episodes_answered, 0);
   EXPECT_EQ(r.requests_answered, 0);
   EXPECT_EQ(r.writers_matched, 0u);
   ASSERT_EQ(victim.wait(120s), 0) << victim.output();
