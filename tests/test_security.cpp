@@ -312,6 +312,17 @@ TEST(Security, AgentCertificateCannotPublishActionsOrControlRequests) {
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// Permissions files are not secret, but a grant holds only for its subject: an agent's
+// certificate and key with the server's signed permissions make no participant.
+TEST(Security, AnotherRolesPermissionsDoNotFitAnAgentCertificate) {
+  const fs::path vbrl = security_dir("vbrl"), mixed = temp_dir("mixed-role");
+  fs::create_directories(mixed / "agent");
+  for (const char* f : {"ca.pem", "governance.p7s"}) fs::copy_file(vbrl / f, mixed / f);
+  for (const char* f : {"cert.pem", "key.pem"}) fs::copy_file(vbrl / "agent" / f, mixed / "agent" / f);
+  fs::copy_file(vbrl / "server" / "permissions.p7s", mixed / "agent" / "permissions.p7s");
+  EXPECT_THROW(dds::Participant(88, dds::SecurityIdentity{mixed.string(), "agent"}), dds::DdsError);
+}
+
 TEST(Security, ObserverOnlyReadsStatus) {
   const int domain = 86;
   const fs::path dir = temp_dir("observer");
