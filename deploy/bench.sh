@@ -263,12 +263,13 @@ measure() {
     server_identity=$work/security:server agent_identity=$work/security:agent
   fi
   VBRL_SECURITY=$server_identity start_server "$domain" "security-$kind"
-  local cpu0
+  local cpu0 samples=10000 warmup=1000
   cpu0=$(cpu_ticks "$server_pid")
-  VBRL_SECURITY=$agent_identity "$bin/loop_latency" --domain "$domain" --samples 10000 --warmup 1000 \
+  VBRL_SECURITY=$agent_identity "$bin/loop_latency" --domain "$domain" --samples "$samples" --warmup "$warmup" \
     --rows "$work/loop-$kind.tsv" >"$work/loop-$kind.txt" 2>&1 || { cat "$work/loop-$kind.txt" >&2; exit 1; }
-  row "security.${kind}_server_cpu_us_per_exchange" "$(calc "($(cpu_ticks "$server_pid") - $cpu0) * 1e6 / $ticks / 11000")" us \
-    "qserver user + system CPU time over the loop run / its 11000 exchanges (1000 warm-up); load-independent"
+  row "security.${kind}_server_cpu_us_per_exchange" \
+    "$(calc "($(cpu_ticks "$server_pid") - $cpu0) * 1e6 / $ticks / ($samples + $warmup)")" us \
+    "qserver user + system CPU time over the loop run / its $((samples + warmup)) exchanges (warm-up included); load-independent"
   sed -E "s/^loop\.vbrl_rtt_/security.${kind}_rtt_/" "$work/loop-$kind.tsv" >>"$rows"
   VBRL_SECURITY=$agent_identity "$bin/scale_client" --domain "$domain" --agents 16 --seconds "$scale_s" \
     --start-at "$(($(date +%s%3N) + 2000))" --id-prefix "bench-sec-$kind" >"$work/scale-$kind.txt" 2>&1 ||
