@@ -11,12 +11,17 @@
 #               in several client processes (scale_client)
 #   learning.*  training episodes and wall time until greedy success at d = 0 reaches 80%,
 #               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
-# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, default
-# 150 .. 159) with the loopback-only configuration, and is stopped on exit. Takes ~5 minutes.
+#   security.*  the loop round trip (loop_latency), exchanges per second (scale_client) and
+#               qserver CPU per exchange against an unsecured and a DDS Security qserver in
+#               the same run, and their ratios (identities from deploy/security.sh); ddsperf
+#               ping/pong with and without the same governance, Cyclone's own price of it
+# Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, and +20 .. +23
+# for security; default 150 .. 159, 170 .. 173) with the loopback-only configuration, and is
+# stopped on exit. Takes ~5 minutes.
 # Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
 # default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
-# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning]` runs only the named
-# sections (default: all five); build/bench.json then holds only their rows.
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security]` runs only the
+# named sections (default: all six); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -24,7 +29,7 @@ SECONDS=0
 domain0=${VBRL_BENCH_DOMAIN:-150}
 scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
-all_sections=(vision sim loop scale learning)
+all_sections=(vision sim loop scale learning security)
 sections=("$@")
 ((${#sections[@]})) || sections=("${all_sections[@]}")
 for s in "${sections[@]}"; do
@@ -78,6 +83,7 @@ json_field() {  # field json-line: a number from sim_agent's --json line
 }
 
 # start_server DOMAIN NAME: a qserver on a fresh store; sets server_pid once it listens.
+# With VBRL_SECURITY set (the security section) it runs secured.
 start_server() {
   local domain=$1 name=$2
   "$bin/qserver" --domain "$domain" --store "$work/$name.sqlite" --progress 5 >"$work/$name.log" 2>&1 &
@@ -99,6 +105,38 @@ status_kb() {  # field pid: VmRSS / VmHWM of a live process, kB
   awk -v f="$1:" '$1 == f { print $2 }' "/proc/$2/status"
 }
 
+# ddsperf_rtt URI DOMAIN NAME: Cyclone's own `ddsperf ping`/`pong` for 10 s on the DDS config
+# URI; prints "p50 p99 mean count" of the round trip, us (output in $work/NAME.txt).
+# ddsperf ping without a rate sends the next ping as soon as the pong is in (one in flight,
+# like loop_latency); it prints one line per second with mean, 50%, 90%, 99% of that second.
+# ddsperf prints (t_received - t_sent) / 2, a one-way estimate (ddsperf.c update_roundtrip);
+# doubled here into the round trip loop_latency measures. Per-second lines after the first
+# (discovery, warm-up): median of the per-second medians and 99th percentiles, count-weighted
+# mean of the means.
+ddsperf_rtt() {
+  local uri=$1 domain=$2 name=$3 pong_pid
+  CYCLONEDDS_URI=$uri ddsperf -D 12 -i "$domain" pong >"$work/$name-pong.txt" 2>&1 &
+  pong_pid=$!
+  CYCLONEDDS_URI=$uri ddsperf -D 10 -i "$domain" ping >"$work/$name.txt" 2>&1 || true
+  kill -INT "$pong_pid" 2>/dev/null || true
+  wait "$pong_pid" 2>/dev/null || true
+  awk '
+  / size [0-9]+ mean / {
+    if (++line == 1) next
+    for (i = 1; i <= NF; i++) {
+      if ($i == "mean") mean = $(i + 1); if ($i == "50%") p50 = $(i + 1)
+      if ($i == "99%") p99 = $(i + 1); if ($i == "cnt") cnt = $(i + 1)
+    }
+    gsub("us", "", mean); gsub("us", "", p50); gsub("us", "", p99)
+    n++; m50[n] = 2 * p50; m99[n] = 2 * p99; sum += 2 * mean * cnt; total += cnt
+  }
+  function median(a, n,   i, j, t) {
+    for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
+    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+  }
+  END { if (n == 0) exit 1; printf "%.3f %.3f %.3f %d\n", median(m50, n), median(m99, n), sum / total, total }' "$work/$name.txt"
+}
+
 # ---- 1. vision, 2. simulator -----------------------------------------------------------------
 if want vision; then
 echo "bench: vision (render, detect, straightforward OpenCV, geometric)"
@@ -117,34 +155,8 @@ start_server "$domain0" loop
   { cat "$work/loop.txt" >&2; exit 1; }
 stop_server
 
-# ddsperf ping without a rate sends the next ping as soon as the pong is in (one in flight,
-# like loop_latency); it prints one line per second with mean, 50%, 90%, 99% of that second.
 ping_domain=$((domain0 + 1))
-CYCLONEDDS_URI=$loopback_uri ddsperf -D 12 -i "$ping_domain" pong >"$work/pong.txt" 2>&1 &
-pong_pid=$!
-CYCLONEDDS_URI=$loopback_uri ddsperf -D 10 -i "$ping_domain" ping >"$work/ping.txt" 2>&1 ||
-  { cat "$work/ping.txt" >&2; exit 1; }
-kill -INT "$pong_pid" 2>/dev/null || true
-wait "$pong_pid" 2>/dev/null || true
-# ddsperf prints (t_received - t_sent) / 2, a one-way estimate (ddsperf.c update_roundtrip);
-# doubled here into the round trip loop_latency measures. Per-second lines after the first
-# (discovery, warm-up): median of the per-second medians and 99th percentiles, count-weighted
-# mean of the means.
-read -r dp_p50 dp_p99 dp_mean dp_n < <(awk '
-  / size [0-9]+ mean / {
-    if (++line == 1) next
-    for (i = 1; i <= NF; i++) {
-      if ($i == "mean") mean = $(i + 1); if ($i == "50%") p50 = $(i + 1)
-      if ($i == "99%") p99 = $(i + 1); if ($i == "cnt") cnt = $(i + 1)
-    }
-    gsub("us", "", mean); gsub("us", "", p50); gsub("us", "", p99)
-    n++; m50[n] = 2 * p50; m99[n] = 2 * p99; sum += 2 * mean * cnt; total += cnt
-  }
-  function median(a, n,   i, j, t) {
-    for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
-    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-  }
-  END { if (n == 0) exit 1; printf "%.3f %.3f %.3f %d\n", median(m50, n), median(m99, n), sum / total, total }' "$work/ping.txt") ||
+read -r dp_p50 dp_p99 dp_mean dp_n < <(ddsperf_rtt "$loopback_uri" "$ping_domain" ping) ||
   { echo "bench: no round trips in ddsperf ping output:" >&2; cat "$work/ping.txt" >&2; exit 1; }
 ddsperf_note="ddsperf -D 10 ping / pong, same loopback config, KS 12 B, listener; 2 x its printed one-way figure; median of per-second values, $dp_n round trips"
 row loop.ddsperf_rtt_p50_us "$dp_p50" us "$ddsperf_note"
@@ -236,6 +248,78 @@ for d in 0.3 0.6 1; do
   row "learning.success_d$d" "$(json_field success_rate "$line")" rate "greedy, 500 starts, seed 2026, same table"
 done
 stop_server
+fi
+
+# ---- 6. security: the same loop and exchanges, unsecured and with DDS Security ----------------------
+if want security; then
+echo "bench: security (loop round trip and exchanges per second, unsecured vs DDS Security)"
+deploy/security.sh "$work/security" >/dev/null
+# measure KIND DOMAIN: one loop_latency and one scale_client run against a fresh qserver, every
+# process with the identity of its role when KIND is secured (an empty VBRL_SECURITY is
+# unsecured); the loop rows are renamed security.KIND_rtt_*.
+measure() {
+  local kind=$1 domain=$2 server_identity="" agent_identity=""
+  if [[ $kind == secured ]]; then
+    server_identity=$work/security:server agent_identity=$work/security:agent
+  fi
+  VBRL_SECURITY=$server_identity start_server "$domain" "security-$kind"
+  local cpu0 samples=10000 warmup=1000
+  cpu0=$(cpu_ticks "$server_pid")
+  VBRL_SECURITY=$agent_identity "$bin/loop_latency" --domain "$domain" --samples "$samples" --warmup "$warmup" \
+    --rows "$work/loop-$kind.tsv" >"$work/loop-$kind.txt" 2>&1 || { cat "$work/loop-$kind.txt" >&2; exit 1; }
+  row "security.${kind}_server_cpu_us_per_exchange" \
+    "$(calc "($(cpu_ticks "$server_pid") - $cpu0) * 1e6 / $ticks / ($samples + $warmup)")" us \
+    "qserver user + system CPU time over the loop run / its $((samples + warmup)) exchanges (warm-up included); load-independent"
+  sed -E "s/^loop\.vbrl_rtt_/security.${kind}_rtt_/" "$work/loop-$kind.tsv" >>"$rows"
+  VBRL_SECURITY=$agent_identity "$bin/scale_client" --domain "$domain" --agents 16 --seconds "$scale_s" \
+    --start-at "$(($(date +%s%3N) + 2000))" --id-prefix "bench-sec-$kind" >"$work/scale-$kind.txt" 2>&1 ||
+    { cat "$work/scale-$kind.txt" >&2; exit 1; }
+  stop_server
+  row "security.${kind}_exchanges_per_s_16_agents" \
+    "$(awk '/^agents=/ { for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }; printf "%.0f", v["exchanges"] / v["window_s"] }' \
+      "$work/scale-$kind.txt")" exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
+}
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
+ticks=$(getconf CLK_TCK)
+figure() { awk -F'\t' -v n="$1" '$1 == n { print $2 }' "$rows"; }
+measure plain $((domain0 + 20))
+measure secured $((domain0 + 21))
+for p in p50 p99; do
+  row "security.secured_over_plain_rtt_$p" "$(calc "$(figure "security.secured_rtt_${p}_us") / $(figure "security.plain_rtt_${p}_us")")" \
+    ratio "loop round trip $p, DDS Security (governance of deploy/security.sh) / unsecured, same run; target <= 1.5; load average $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
+done
+row security.secured_over_plain_server_cpu_per_exchange \
+  "$(calc "$(figure security.secured_server_cpu_us_per_exchange) / $(figure security.plain_server_cpu_us_per_exchange)")" ratio \
+  "qserver CPU per exchange, DDS Security / unsecured, same run"
+row security.secured_over_plain_exchanges_per_s \
+  "$(calc "$(figure security.secured_exchanges_per_s_16_agents) / $(figure security.plain_exchanges_per_s_16_agents)")" ratio \
+  "exchanges per second with 16 agents, DDS Security / unsecured, same run"
+# Cyclone's own cost of the same governance, without vbrl: ddsperf ping/pong with the
+# security settings in its XML configuration and, for this run only, an identity allowed
+# ddsperf's topics (signed by the run's CA, deleted with the run's directory).
+sec=$work/security
+awk '/<allow_rule>/ { print; getline; print; print "        <publish><topics><topic>*</topic></topics><partitions><partition>*</partition></partitions></publish>"
+                     print "        <subscribe><topics><topic>*</topic></topics><partitions><partition>*</partition></partitions></subscribe>"; skip = 1; next }
+     /<\/allow_rule>/ { skip = 0 } !skip' "$sec/server/permissions.xml" >"$sec/ddsperf-permissions.xml"
+openssl smime -sign -in "$sec/ddsperf-permissions.xml" -text -out "$sec/ddsperf-permissions.p7s" -signer "$sec/ca.pem" -inkey "$sec/ca.key"
+library() { echo "<Library path=\"dds_security_$1\" initFunction=\"init_$2\" finalizeFunction=\"finalize_$2\"/>"; }
+security_xml="<Security><Authentication>$(library auth authentication)<IdentityCA>file:$sec/ca.pem</IdentityCA>"
+security_xml+="<IdentityCertificate>file:$sec/server/cert.pem</IdentityCertificate><PrivateKey>file:$sec/server/key.pem</PrivateKey>"
+security_xml+="</Authentication><AccessControl>$(library ac access_control)<PermissionsCA>file:$sec/ca.pem</PermissionsCA>"
+security_xml+="<Governance>file:$sec/governance.p7s</Governance><Permissions>file:$sec/ddsperf-permissions.p7s</Permissions>"
+security_xml+="</AccessControl><Cryptographic>$(library crypto crypto)</Cryptographic></Security>"
+awk -v s="$security_xml" '/<Internal>/ { print "    " s } { print }' "$root/deploy/cyclonedds-loopback.xml" >"$sec/cyclonedds-secured.xml"
+for kind in plain secured; do
+  uri=$loopback_uri domain=$((domain0 + 22))
+  [[ $kind == secured ]] && uri="file://$sec/cyclonedds-secured.xml" domain=$((domain0 + 23))
+  read -r dp_p50 dp_p99 _ dp_n < <(ddsperf_rtt "$uri" "$domain" "ddsperf-$kind") ||
+    { echo "bench: no round trips in ddsperf ping output ($kind):" >&2; cat "$work/ddsperf-$kind.txt" >&2; exit 1; }
+  row "security.ddsperf_${kind}_rtt_p50_us" "$dp_p50" us "ddsperf -D 10 ping / pong, loopback config$([[ $kind == secured ]] && echo " + the same governance"), $dp_n round trips"
+  row "security.ddsperf_${kind}_rtt_p99_us" "$dp_p99" us "same run"
+done
+row security.ddsperf_secured_over_plain_rtt_p50 \
+  "$(calc "$(figure security.ddsperf_secured_rtt_p50_us) / $(figure security.ddsperf_plain_rtt_p50_us)")" ratio \
+  "Cyclone DDS 0.10's own price of the governance, ddsperf round trip p50: the floor under security.secured_over_plain_rtt_p50"
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------
