@@ -62,10 +62,10 @@ search_line="skipped (VBRL_SEARCH_TRIES=0)"
 if ((search_tries > 0)); then
   # The second stage: the learned table's greedy policy searched in the simulator, on training
   # starts of its own; the server then answers with the searched table.
-  build/bin/qctl --domain "$domain" save --path "$run/learned.sqlite" >/dev/null
+  build/bin/qctl --domain "$domain" save --path learned.sqlite >/dev/null  # into the store's directory, $run
   search_line=$(build/bin/qrefine --store "$run/learned.sqlite" --out "$run/refined.sqlite" --tries "$search_tries" \
     --starts "$search_starts" --max-primitives "$search_primitives" --seed "$seed" | tee "$run/qrefine.log")
-  build/bin/qctl --domain "$domain" load "$run/refined.sqlite" >/dev/null
+  build/bin/qctl --domain "$domain" load refined.sqlite >/dev/null
   echo "vbrl: policy search: ${search_line#qrefine: }"
 fi
 train_s=$((SECONDS - train_start))

@@ -3,6 +3,7 @@
 add_library(vbrl_server STATIC
   action_selection.cpp
   agent_records.cpp
+  control_files.cpp
   curriculum.cpp
   greedy.cpp
   learner.cpp

@@ -3,6 +3,7 @@
 #include "server/learner.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -117,7 +118,10 @@ Answer Learner::act(AgentRecord& rec, int state, int excluded) {
 // s -> s with reward 0; a truncated episode bootstraps from Q(s', .) because the task did not
 // end, only the clock did.
 void Learner::learn(AgentRecord& rec, int state, int action, const StateMsg& m, int next_action) {
-  td_.learn(table_, rec.trace, {state, action, m.reward, int(m.state), m.terminated, next_action});
+  if (!td_.learn(table_, rec.trace, {state, action, m.reward, int(m.state), m.terminated, next_action})) {
+    ++rejected_[RejectReason::kUpdateOutOfBound];
+    return;
+  }
   ++updates_;
 }
 
@@ -175,6 +179,12 @@ void Learner::replace_table(const QValues& q) {
                                 config_.states.name() + "' has " + std::to_string(table_.states()));
   }
   if (!q.allFinite()) throw std::invalid_argument("table has a non-finite value");
+  if (!within_q_bound(q, config_.gamma)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "table has a value of magnitude %.6g, beyond the bound 1 / (1 - gamma) = %.6g",
+                  q.cwiseAbs().maxCoeff(), q_bound(config_.gamma));
+    throw std::invalid_argument(text);
+  }
   table_.replace(q);
 }
 

@@ -60,8 +60,9 @@ class Learner {
   // learned table can be evaluated with and without it.
   void set_loop_decay(double decay);
 
-  // Replaces the table (qctl load); refuses a table with a non-finite value, or one of
-  // another state layout (std::runtime_error naming both layouts).
+  // Replaces the table (qctl load); refuses a table with a non-finite value or one beyond
+  // q_bound(gamma) (std::invalid_argument), or one of another state layout (std::runtime_error
+  // naming both layouts).
   void replace_table(const QValues& q);
   void replace_table(const Checkpoint& c);
   Checkpoint checkpoint() const;

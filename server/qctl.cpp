@@ -4,8 +4,11 @@
 //   qctl policy --state "ball(C,F) goal(C,F,Fo)"   Q values and the greedy action
 //   qctl table                        every state's Q values and greedy action (the server's
 //                                     rule, server/greedy.h)
-//   qctl save [--path FILE]           checkpoint to the server's store (or to FILE)
-//   qctl load FILE                    replace the server's table by FILE's
+//   qctl save [--path NAME]           checkpoint to the server's store (or to a new file NAME
+//                                     in the server's control directory, qserver --control-dir)
+//   qctl load NAME                    replace the server's table by that of store NAME in the
+//                                     server's control directory
+// NAME is a plain file name (no directories: A-Z a-z 0-9 . _ -), on the server's host.
 // --json prints the reply as one JSON object instead of text.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -114,9 +117,14 @@ int main(int argc, char** argv) {
   policy->add_option("--state", state_label, "state label in the server's layout, e.g. \"ball(C,F) goal(C,F,Fo)\", or an index")->required();
   auto* table = app.add_subcommand("table", "every state's Q values and greedy action (319 in the paper's layout)");
   auto* save = app.add_subcommand("save", "checkpoint the table and curriculum");
-  save->add_option("--path", save_path, "another SQLite file to save into (default: the server's store)");
+  save->add_option("--path", save_path,
+                   "a new file to save into, by plain name (A-Z a-z 0-9 . _ -), created in the server's control directory "
+                   "(qserver --control-dir, default: its store's directory); default: the server's own store");
   auto* load = app.add_subcommand("load", "replace the server's table by another store's");
-  load->add_option("file", load_path, "SQLite store to read the table from")->required();
+  load->add_option("name", load_path,
+                   "the store to read the table from, by plain file name in the server's control directory "
+                   "(qserver --control-dir, default: its store's directory)")
+      ->required();
   CLI11_PARSE(app, argc, argv);
   const std::chrono::milliseconds timeout(timeout_ms);
 

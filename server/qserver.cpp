@@ -1,12 +1,16 @@
 // qserver: the central Q-learning server. Owns the Q table and the curriculum, answers
 // every agent's state with an action over DDS, and keeps everything in a SQLite store; it
-// resumes from the store when restarted. Runs until SIGINT or SIGTERM, then checkpoints.
+// resumes from the store when restarted. Checkpoints every --checkpoint-period (1 s), so a
+// SIGKILL loses at most that much learning; runs until SIGINT or SIGTERM, then checkpoints.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <ctime>
 
+#include "common/cli_checks.h"
 #include "server/config_overrides.h"
 #include "server/preset.h"
 #include "server/server_node.h"
@@ -21,21 +25,21 @@ int main(int argc, char** argv) {
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  given.add(app, "--gamma", &C::gamma, "discount factor of equation (3)")->check(CLI::Range(0.0, 0.9999999));
-  given.add(app, "--alpha", &C::alpha, "learning rate of equation (3)")->check(CLI::Range(1e-6, 1.0));
+  given.add(app, "--gamma", &C::gamma, "discount factor of equation (3)")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 0.9999999));
+  given.add(app, "--alpha", &C::alpha, "learning rate of equation (3)")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(1e-6, 1.0));
   given.add(app, "--alpha-visits", &C::alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")
-      ->check(CLI::NonNegativeNumber);
-  given.add(app, "--alpha-floor", &C::alpha_floor, "lowest visit-count learning rate")->check(CLI::Range(0.0, 1.0));
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
+  given.add(app, "--alpha-floor", &C::alpha_floor, "lowest visit-count learning rate")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   given.add(app, "--chatter-rule", &C::chatter_rule,
             "in evaluation, after s1 -a-> s2 -b-> s1 answer the best action but a in s1 (true|false)");
   given.add(app, "--loop-decay", &C::loop_decay,
             "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   given.add(app, "--lambda", &C::lambda,
             "trace decay of Watkins' Q(lambda) (of SARSA(lambda) with --sarsa); 0 = the paper's one-step Q-learning")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   given.add(app, "--sarsa", &C::sarsa, "SARSA(lambda): bootstrap from the action answered, traces not cut by exploration (true|false)");
-  given.add(app, "--replay", &C::replay, "probability a mission is drawn at an earlier LEM stage")->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--replay", &C::replay, "probability a mission is drawn at an earlier LEM stage")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
       ->check(CLI::IsMember({"lem", "uniform"}));
   given.add(app, "--seed", &C::seed, "seed of exploration and mission draws");
@@ -49,18 +53,27 @@ int main(int argc, char** argv) {
   app.add_option("--states", states,
                  "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1 (walls needs bearing)");
   given.add(app, "--epsilon", &C::exploration, &vbrl::ExplorationConfig::start, "exploration rate at the start of each stage")
-      ->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--epsilon-floor", &C::exploration, &vbrl::ExplorationConfig::floor, "lowest exploration rate")->check(CLI::Range(0.0, 1.0));
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  given.add(app, "--epsilon-floor", &C::exploration, &vbrl::ExplorationConfig::floor, "lowest exploration rate")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   given.add(app, "--epsilon-decay", &C::exploration, &vbrl::ExplorationConfig::decay_episodes, "episodes over which epsilon decays by e")
-      ->check(CLI::PositiveNumber);
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   given.add(app, "--stage-window", &C::curriculum, &vbrl::CurriculumConfig::window, "episodes judged before a stage can advance")
       ->check(CLI::PositiveNumber);
   given.add(app, "--advance-success", &C::curriculum, &vbrl::CurriculumConfig::advance_success, "success over the window that advances a stage")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")
       ->check(CLI::Range(1, 4096));
-  app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(CLI::PositiveNumber);
+  app.add_option("--checkpoint-period", options.checkpoint_period_s,
+                 "seconds between checkpoints of table, curriculum and counters to the store: the most learning a crash "
+                 "(SIGKILL, power cut of the process) loses")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::Range(0.01, 3600.0));
+  app.add_option("--control-dir", options.control_dir,
+                 "the only directory qctl save --path NAME and qctl load NAME may use, by plain file name "
+                 "(default: the store's directory)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
@@ -80,13 +93,19 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   try {
     vbrl::ServerNode node(options, config);
-    const timespec period{static_cast<time_t>(options.progress_period_s),
-                          static_cast<long>((options.progress_period_s - static_cast<time_t>(options.progress_period_s)) * 1e9)};
+    // Ticks come every checkpoint period (or progress period, if shorter); progress lines every progress period.
+    const double tick_s = std::min(options.progress_period_s, options.checkpoint_period_s);
+    const timespec period{static_cast<time_t>(tick_s), static_cast<long>((tick_s - static_cast<time_t>(tick_s)) * 1e9)};
+    auto last_progress = std::chrono::steady_clock::now();
     for (;;) {
       const int sig = sigtimedwait(&stop_signals, nullptr, &period);
       const bool stop = sig == SIGINT || sig == SIGTERM;
       node.tick(stop);
-      spdlog::info("{}", node.progress_line());
+      const auto now = std::chrono::steady_clock::now();
+      if (stop || std::chrono::duration<double>(now - last_progress).count() >= options.progress_period_s - 1e-3) {
+        spdlog::info("{}", node.progress_line());
+        last_progress = now;
+      }
       if (stop) {
         spdlog::info("signal {}: checkpoint saved, stopping", sig);
         return 0;

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
+#include <optional>
 
 #include "server/wire_codec.h"
 
@@ -21,6 +23,9 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
     : options_(options),
       learner_(config),
       store_(options.store_path),
+      control_files_(options.control_dir.empty() ? std::filesystem::absolute(options.store_path).parent_path()
+                                                 : std::filesystem::path(options.control_dir),
+                     options.store_path),
       server_id_(fmt::format("qserver-{}", ::getpid())),
       started_(std::chrono::steady_clock::now()),
       last_checkpoint_(started_),
@@ -38,6 +43,8 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
     spdlog::info("new store {}", store_.path());
   }
   spdlog::info("config {}", to_json(config).dump());
+  spdlog::info("checkpoint every {} s; control requests save and load only in {}", options.checkpoint_period_s,
+               control_files_.dir().string());
   state_thread_ = std::thread([this] { state_loop(); });
   state_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
       participant_, topics::kState, topics::control_loop_qos(),
@@ -216,15 +223,22 @@ void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::str
 }
 
 void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
+  if (m.kind == vbrl_msg_REQ_SAVE || m.kind == vbrl_msg_REQ_LOAD) {
+    on_file_request(m);
+    return;
+  }
   std::lock_guard lock(mutex_);
   drain_states_locked();  // a request sees every report that arrived before it
   const QValues& q = learner_.table().values();
   const StateLayout& layout = learner_.config().states;
   try {
     switch (m.kind) {
-      case vbrl_msg_REQ_STATUS:
-        reply(m, true, {}, {}, learner_.status().dump());
+      case vbrl_msg_REQ_STATUS: {
+        nlohmann::json status = learner_.status();
+        status["control_refused"] = control_refused_;
+        reply(m, true, {}, {}, status.dump());
         return;
+      }
       case vbrl_msg_REQ_POLICY: {
         const int state = policy_state(m);
         std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
@@ -237,32 +251,59 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
               nlohmann::json{{"table_hash", learner_.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
                              {"state_count", layout.count()}}.dump());
         return;
-      case vbrl_msg_REQ_SAVE: {
-        const std::string path = from_wire(m.path);
-        if (path.empty()) {
-          save_checkpoint_locked();
-        } else {
-          Store(path).save_checkpoint(learner_.checkpoint());
-        }
-        reply(m, true, {}, {}, nlohmann::json{{"saved", path.empty() ? store_.path() : path}}.dump());
-        return;
-      }
-      case vbrl_msg_REQ_LOAD: {
-        const std::string path = from_wire(m.path);
-        if (path.empty()) throw std::invalid_argument("load needs a store path");
-        learner_.replace_table(read_checkpoint_file(path));
-        spdlog::info("table replaced from {} (hash {:016x})", path, learner_.table().hash());
-        reply(m, true, {}, {}, nlohmann::json{{"loaded", path}, {"table_hash", learner_.table().hash()}}.dump());
-        return;
-      }
       default:
         throw std::invalid_argument("unknown request kind " + std::to_string(m.kind));
     }
   } catch (const std::exception& e) {
     ++bad_wire_;
+    ++control_refused_;
     spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), e.what());
     reply(m, false, e.what(), {}, "{}");
   }
+}
+
+void ServerNode::on_file_request(const vbrl_msg_ControlRequest& m) {
+  const std::string name = from_wire(m.path);
+  try {
+    reply(m, true, {}, {}, (m.kind == vbrl_msg_REQ_SAVE ? save_request(name) : load_request(name)).dump());
+  } catch (const std::exception& e) {
+    refuse_control(m, e.what());
+  }
+}
+
+// An empty name is the server's own store; any other a new file of the control directory.
+nlohmann::json ServerNode::save_request(const std::string& name) {
+  Checkpoint checkpoint;
+  {
+    std::lock_guard lock(mutex_);
+    drain_states_locked();  // a request sees every report that arrived before it
+    checkpoint = learner_.checkpoint();
+  }
+  if (name.empty()) {
+    write_checkpoint(checkpoint);
+    return {{"saved", store_.path()}};
+  }
+  return {{"saved", control_files_.save(name, checkpoint).filename().string()}};
+}
+
+// The file is read and checked (checksum, layout, bound) before the table is touched.
+nlohmann::json ServerNode::load_request(const std::string& name) {
+  const Checkpoint loaded = control_files_.read(name);
+  std::lock_guard lock(mutex_);
+  drain_states_locked();
+  learner_.replace_table(loaded);
+  spdlog::info("table replaced from {} (hash {:016x})", name, learner_.table().hash());
+  return {{"loaded", name}, {"table_hash", learner_.table().hash()}};
+}
+
+void ServerNode::refuse_control(const vbrl_msg_ControlRequest& m, const std::string& why) {
+  {
+    std::lock_guard lock(mutex_);
+    ++bad_wire_;
+    ++control_refused_;
+  }
+  spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), why);
+  reply(m, false, why, {}, "{}");
 }
 
 // The state a policy request names: its label in the server's layout, else its index.
@@ -281,9 +322,11 @@ int ServerNode::policy_state(const vbrl_msg_ControlRequest& m) const {
   return m.state;
 }
 
-void ServerNode::save_checkpoint_locked() {
-  store_.save_checkpoint(learner_.checkpoint());
-  last_checkpoint_ = std::chrono::steady_clock::now();
+void ServerNode::write_checkpoint(const Checkpoint& checkpoint) {
+  const auto start = std::chrono::steady_clock::now();
+  std::lock_guard lock(store_mutex_);
+  store_.save_checkpoint(checkpoint);
+  checkpoint_write_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 void ServerNode::publish_status_locked() {
@@ -310,17 +353,27 @@ void ServerNode::publish_status_locked() {
 void ServerNode::tick(bool final) {
   // Declared before the lock, so destroyed after the unlock: see prune_routes_locked.
   std::vector<std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> retired;
-  std::lock_guard lock(mutex_);
-  const auto now = std::chrono::steady_clock::now();
-  learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
-  prune_routes_locked(10.0);
-  retired.swap(retired_routes_);
-  const auto finished = learner_.drain_finished();
-  if (!finished.empty()) store_.append_episodes(finished);
-  publish_status_locked();
-  if (final || std::chrono::duration<double>(now - last_checkpoint_).count() >= options_.checkpoint_period_s) {
-    save_checkpoint_locked();
+  std::vector<EpisodeRecord> finished;
+  std::optional<Checkpoint> due;
+  {
+    std::lock_guard lock(mutex_);
+    const auto now = std::chrono::steady_clock::now();
+    learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
+    prune_routes_locked(10.0);
+    retired.swap(retired_routes_);
+    finished = learner_.drain_finished();
+    publish_status_locked();
+    if (final || std::chrono::duration<double>(now - last_checkpoint_).count() >= options_.checkpoint_period_s) {
+      due = learner_.checkpoint();
+      last_checkpoint_ = now;
+      checkpoint_copy_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count();
+    }
   }
+  if (!finished.empty()) {
+    std::lock_guard lock(store_mutex_);
+    store_.append_episodes(finished);
+  }
+  if (due) write_checkpoint(*due);
 }
 
 std::string ServerNode::progress_line() {
@@ -329,10 +382,11 @@ std::string ServerNode::progress_line() {
   const std::uint64_t eps = learner_.learn_episodes(), goals = learner_.learn_goals();
   return fmt::format(
       "learning episodes {} goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
-      "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {}",
+      "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {} | checkpoint copy {:.2f} ms write {:.1f} ms",
       eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage(), c.stage_count() - 1, c.difficulty(),
       100.0 * c.window_success(), learner_.epsilon(), learner_.eval_episodes(), learner_.eval_goals(),
-      learner_.agent_count(), routes_.size(), learner_.updates(), learner_.rejected_total() + bad_wire_);
+      learner_.agent_count(), routes_.size(), learner_.updates(), learner_.rejected_total() + bad_wire_,
+      checkpoint_copy_ms_.load(), checkpoint_write_ms_.load());
 }
 
 }  // namespace vbrl

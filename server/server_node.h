@@ -5,8 +5,10 @@
 // goes to the Learner under one mutex and its action is written batched; at the end of the
 // burst every writer written to is flushed once, so the answers to one agent process leave
 // in as few packets as fit. Mission and control requests are handled by listeners (on
-// Cyclone's receive thread). The main thread calls tick() every progress period to publish
-// status, log progress, append finished episodes and checkpoint the table.
+// Cyclone's receive thread). The main thread calls tick() every checkpoint period (or progress
+// period, if shorter) to publish status, append finished episodes and checkpoint the table.
+// A checkpoint is copied under the learner's mutex and written to the store outside it, so
+// the answer path waits only for the copy; store_mutex_ serialises the writes.
 #pragma once
 
 #include <atomic>
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "server/control_files.h"
 #include "server/learner.h"
 #include "server/store.h"
 #include "common/topics.h"
@@ -31,8 +34,11 @@ namespace vbrl {
 struct ServerOptions {
   int domain = 0;
   std::string store_path = "vbrl.sqlite";
-  double progress_period_s = 5.0;     // progress line and status sample
-  double checkpoint_period_s = 10.0;  // table + curriculum to the store
+  double progress_period_s = 5.0;    // progress line
+  // Table, curriculum and counters to the store: a SIGKILL loses at most this much learning
+  // (plus one checkpoint's write, milliseconds). qserver --checkpoint-period.
+  double checkpoint_period_s = 1.0;
+  std::string control_dir;  // the only directory REQ_SAVE / REQ_LOAD touch; empty: the store's own
   int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
 };
 
@@ -60,8 +66,13 @@ class ServerNode {
   void drain_states_locked();  // takes and answers every state report waiting, then flushes
   void on_mission_request(const vbrl_msg_MissionRequest& m);
   void on_control(const vbrl_msg_ControlRequest& m);
+  // REQ_SAVE and REQ_LOAD: files are read and written without the learner's mutex held.
+  void on_file_request(const vbrl_msg_ControlRequest& m);
+  nlohmann::json save_request(const std::string& name);
+  nlohmann::json load_request(const std::string& name);
+  void refuse_control(const vbrl_msg_ControlRequest& m, const std::string& why);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
-  void save_checkpoint_locked();
+  void write_checkpoint(const Checkpoint& checkpoint);  // takes store_mutex_
   int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
   // The action writer of a reply partition ("" = the default one), created on first use;
@@ -84,13 +95,18 @@ class ServerNode {
   std::vector<const dds::Writer<vbrl_msg_ActionCommand>*> unflushed_;  // written in this burst
 
   ServerOptions options_;
-  std::mutex mutex_;  // guards learner_, store_ and the counters below
+  std::mutex mutex_;  // guards learner_ and the counters below
   Learner learner_;
+  std::mutex store_mutex_;  // guards store_ and the checkpoint timings; taken after mutex_, never before
   Store store_;
+  ControlFiles control_files_;
+  // The last checkpoint's copy (under mutex_: the answer path waits for it) and write (not).
+  std::atomic<double> checkpoint_copy_ms_{0}, checkpoint_write_ms_{0};
   std::string server_id_;
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_checkpoint_;
   std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
+  std::uint64_t control_refused_ = 0;  // control requests refused (qctl status: control_refused)
   std::uint64_t route_refused_ = 0;  // reports refused: bad reply partition or too many
 
   dds::Participant participant_;

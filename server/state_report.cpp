@@ -20,6 +20,7 @@ const char* reject_text(RejectReason why) {
     case RejectReason::kModeChanged: return "mode changed within an episode";
     case RejectReason::kBadReplyPartition: return "bad reply partition";
     case RejectReason::kReplyPartitionLimit: return "reply partition limit reached";
+    case RejectReason::kUpdateOutOfBound: return "update out of bound";
   }
   return "unknown reject reason";
 }

@@ -32,6 +32,7 @@ enum class RejectReason {
   kModeChanged,           // learn / eval switched within an episode
   kBadReplyPartition,     // server_node: the reply partition is not a valid name
   kReplyPartitionLimit,   // server_node: qserver --max-reply-partitions reached
+  kUpdateOutOfBound,      // the step's update would leave |Q| <= 1 / (1 - gamma) (td_update.h): not learned
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* reject_text(RejectReason why);

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <utility>
 
@@ -15,8 +16,8 @@
 namespace vbrl {
 namespace {
 
-constexpr int kBusyTimeout_ms = 5000;  // a second process (qctl, learning_curve) may hold a lock
 constexpr const char* kSchemaVersionKey = "schema_version";
+constexpr const char* kChecksumKey = "checksum";  // checkpoint_checksum() of the checkpoint
 
 const char* const kCreateSchemaSql = R"sql(
   CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);
@@ -115,7 +116,7 @@ class Statement {
 // One open database file.
 class Connection {
  public:
-  Connection(const std::string& path, Store::Mode mode) : path_(path) {
+  Connection(const std::string& path, Store::Mode mode, std::chrono::milliseconds busy_timeout) : path_(path) {
     const int flags = mode == Store::Mode::kReadOnly
                           ? SQLITE_OPEN_READONLY
                           : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
@@ -125,7 +126,7 @@ class Connection {
       throw StoreError(message);
     }
     sqlite3_extended_result_codes(db_, 1);
-    sqlite3_busy_timeout(db_, kBusyTimeout_ms);
+    sqlite3_busy_timeout(db_, static_cast<int>(busy_timeout.count()));
   }
   ~Connection() { sqlite3_close_v2(db_); }
   Connection(const Connection&) = delete;
@@ -262,6 +263,52 @@ std::string q_entry(const StateLayout& layout, int state, int action) {
   return "Q(" + name + ", " + action_label(action) + ")";
 }
 
+// The checkpoint's text documents exactly as they are stored in meta.
+struct CheckpointTexts {
+  std::string layout, curriculum, counters, config;
+};
+
+std::string stored_text(const nlohmann::json& doc) { return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+CheckpointTexts texts_of(const Checkpoint& c) {
+  return {stored_text({{"code", c.states.code()}, {"name", c.states.name()}}), stored_text(c.curriculum), stored_text(c.counters),
+          stored_text(c.config)};
+}
+
+// FNV-1a (64 bit) over the table's values in (state, action) order and the four documents,
+// each prefixed by its length: any flipped bit of a stored value or document changes it (but
+// for a chance of 2^-64). It guards against damage, not against someone who rewrites the
+// file: that one can rewrite the checksum too. -0.0 is hashed as +0.0, as SQLite gives it back.
+std::string checkpoint_checksum(const QValues& q, const CheckpointTexts& t) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto add = [&h](const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  };
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const double value = q.data()[i] + 0.0;  // -0.0 + 0.0 is +0.0
+    add(&value, sizeof value);
+  }
+  for (const std::string* text : {&t.layout, &t.curriculum, &t.counters, &t.config}) {
+    const std::uint64_t size = text->size();
+    add(&size, sizeof size);
+    add(text->data(), text->size());
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+void require_checksum(const Connection& db, const QValues& q, const CheckpointTexts& t) {
+  const std::optional<std::string> stored = meta_value(db, kChecksumKey);
+  if (!stored) throw StoreError(store_message(db.path(), "checkpoint has no checksum (damaged, or written before checksums)"));
+  const std::string computed = checkpoint_checksum(q, t);
+  if (*stored != computed) {
+    throw StoreError(store_message(db.path(), "checksum mismatch, the stored checkpoint is damaged (stored " + *stored +
+                                                  ", computed " + computed + ")"));
+  }
+}
+
 void require_finite(const Checkpoint& c, const std::string& path) {
   const QValues& q = c.q;
   if (q.rows() != c.states.count()) {
@@ -324,28 +371,31 @@ QValues read_q_values(const Connection& db, const StateLayout& layout) {
   return q;
 }
 
-nlohmann::json read_json_meta(const Connection& db, const std::string& key) {
-  const std::optional<std::string> text = meta_value(db, key);
+std::string read_meta_text(const Connection& db, const std::string& key) {
+  std::optional<std::string> text = meta_value(db, key);
   if (!text) throw StoreError(store_message(db.path(), "checkpoint lacks meta '" + key + "'"));
+  return std::move(*text);
+}
+
+nlohmann::json parse_meta(const Connection& db, const std::string& key, const std::string& text) {
   try {
-    return nlohmann::json::parse(*text);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw StoreError(store_message(db.path(), "meta '" + key + "' is not JSON: " + e.what()));
   }
 }
 
-void write_json_meta(const Connection& db, const std::string& key, const nlohmann::json& doc) {
-  const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+void write_meta(const Connection& db, const std::string& key, const std::string& text) {
   db.prepare("INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)")
       .bind_text(1, key)
       .bind_text(2, text)
       .step();
 }
 
-// The layout the table was saved in; stores written before layouts existed hold the paper's.
-StateLayout read_layout(const Connection& db) {
-  if (!meta_value(db, "state_layout")) return StateLayout::paper();
-  const nlohmann::json doc = read_json_meta(db, "state_layout");
+// The layout the table was saved in (its meta text in *text).
+StateLayout read_layout(const Connection& db, std::string* text) {
+  *text = read_meta_text(db, "state_layout");
+  const nlohmann::json doc = parse_meta(db, "state_layout", *text);
   const std::optional<StateLayout> layout =
       doc.contains("code") && doc["code"].is_number_unsigned() ? StateLayout::from_code(doc["code"].get<std::uint32_t>())
                                                                 : std::nullopt;
@@ -401,8 +451,8 @@ class Store::Database : public Connection {
   using Connection::Connection;
 };
 
-Store::Store(const std::string& path, Mode mode)
-    : path_(path), db_(std::make_unique<Database>(path, mode)) {
+Store::Store(const std::string& path, Mode mode, std::chrono::milliseconds busy_timeout)
+    : path_(path), db_(std::make_unique<Database>(path, mode, busy_timeout)) {
   if (mode == Mode::kReadWrite && object_count(*db_) == 0) create_schema(*db_);
   check_schema(*db_);
   if (mode == Mode::kReadWrite) configure_for_writing(*db_);
@@ -414,11 +464,16 @@ std::optional<Checkpoint> Store::load_checkpoint() const {
   Transaction snapshot(*db_, Transaction::Kind::kRead);  // table and documents from one commit
   if (!has_checkpoint(*db_)) return std::nullopt;
   Checkpoint checkpoint;
-  checkpoint.states = read_layout(*db_);
+  CheckpointTexts texts;
+  checkpoint.states = read_layout(*db_, &texts.layout);
   checkpoint.q = read_q_values(*db_, checkpoint.states);
-  checkpoint.curriculum = read_json_meta(*db_, "curriculum");
-  checkpoint.counters = read_json_meta(*db_, "counters");
-  checkpoint.config = read_json_meta(*db_, "config");
+  texts.curriculum = read_meta_text(*db_, "curriculum");
+  texts.counters = read_meta_text(*db_, "counters");
+  texts.config = read_meta_text(*db_, "config");
+  checkpoint.curriculum = parse_meta(*db_, "curriculum", texts.curriculum);
+  checkpoint.counters = parse_meta(*db_, "counters", texts.counters);
+  checkpoint.config = parse_meta(*db_, "config", texts.config);
+  require_checksum(*db_, checkpoint.q, texts);
   snapshot.commit();
   return checkpoint;
 }
@@ -435,10 +490,12 @@ void Store::save_checkpoint(const Checkpoint& checkpoint) {
       insert.reset();
     }
   }
-  write_json_meta(*db_, "state_layout", {{"code", checkpoint.states.code()}, {"name", checkpoint.states.name()}});
-  write_json_meta(*db_, "curriculum", checkpoint.curriculum);
-  write_json_meta(*db_, "counters", checkpoint.counters);
-  write_json_meta(*db_, "config", checkpoint.config);
+  const CheckpointTexts texts = texts_of(checkpoint);
+  write_meta(*db_, "state_layout", texts.layout);
+  write_meta(*db_, "curriculum", texts.curriculum);
+  write_meta(*db_, "counters", texts.counters);
+  write_meta(*db_, "config", texts.config);
+  write_meta(*db_, kChecksumKey, checkpoint_checksum(checkpoint.q, texts));
   tx.commit();
 }
 
@@ -473,8 +530,8 @@ std::int64_t Store::episode_count(bool eval) const {
   return count.int64(0);
 }
 
-Checkpoint read_checkpoint_file(const std::string& path) {
-  const Store store(path, Store::Mode::kReadOnly);
+Checkpoint read_checkpoint_file(const std::string& path, std::chrono::milliseconds busy_timeout) {
+  const Store store(path, Store::Mode::kReadOnly, busy_timeout);
   std::optional<Checkpoint> checkpoint = store.load_checkpoint();
   if (!checkpoint) throw StoreError(store_message(path, "holds no checkpoint"));
   return std::move(*checkpoint);

@@ -4,16 +4,20 @@
 // checkpoint; learning_curve reads the episode log.
 //
 // Schema (version kStoreSchemaVersion, kept in meta as key "schema_version"):
-//   meta(key TEXT PRIMARY KEY, value TEXT)      schema_version, curriculum, counters, config
+//   meta(key TEXT PRIMARY KEY, value TEXT)      schema_version, state_layout, curriculum, counters,
+//                                                config, checksum
 //   q_values(state, action, value REAL)          one row per (s, a), 319 x 9 = 2871 rows
 //   episodes(id AUTOINCREMENT, agent_id, ...)    one row per EpisodeRecord, in arrival order
 // The tables are plain so a user can read them with the sqlite3 command-line tool.
 //
 // A file that is not SQLite, not a vbrl store, or of another schema version is never written:
-// opening it throws StoreError. Caveat of SQLite's REAL affinity: a Q value of -0.0 is stored as
+// opening it throws StoreError. Every checkpoint carries a checksum over its table and documents
+// (meta 'checksum', FNV-1a 64): a checkpoint whose checksum is missing or does not match (a
+// flipped bit) is refused on load, naming the store. Caveat of SQLite's REAL affinity: a Q value of -0.0 is stored as
 // the integer 0 and comes back as +0.0 (equal as a value; every other double is bit-identical).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -49,12 +53,16 @@ struct Checkpoint {
 
 class Store {
  public:
+  // A second process (qctl, learning_curve) may hold a lock for a moment.
+  static constexpr std::chrono::milliseconds kDefaultBusyTimeout{5000};
   enum class Mode {
     kReadWrite,  // creates the file if missing; WAL journal, synchronous=NORMAL
     kReadOnly,   // the file must exist and be a vbrl store; nothing is ever written
   };
 
-  explicit Store(const std::string& path, Mode mode = Mode::kReadWrite);
+  // busy_timeout: how long a statement waits for another process's lock before it fails.
+  explicit Store(const std::string& path, Mode mode = Mode::kReadWrite,
+                 std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout);
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
@@ -62,7 +70,8 @@ class Store {
   const std::string& path() const { return path_; }
 
   // nullopt for a store that never saw a checkpoint. Throws StoreError when a checkpoint is
-  // there but incomplete or damaged (missing rows, non-finite values, unparsable JSON).
+  // there but incomplete or damaged (missing rows, non-finite values, unparsable JSON, a
+  // missing or mismatched checksum).
   std::optional<Checkpoint> load_checkpoint() const;
 
   // Replaces the checkpoint in one transaction: all of it or none. A table with a non-finite
@@ -83,6 +92,7 @@ class Store {
 
 // The checkpoint of another store, opened read-only (qctl load FILE). Throws StoreError when the
 // file cannot be read, is not a vbrl store, or holds no checkpoint.
-Checkpoint read_checkpoint_file(const std::string& path);
+Checkpoint read_checkpoint_file(const std::string& path,
+                                std::chrono::milliseconds busy_timeout = Store::kDefaultBusyTimeout);
 
 }  // namespace vbrl

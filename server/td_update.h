@@ -27,6 +27,13 @@ struct Transition {
 // Returns the TD error r + gamma max Q(s') - Q(s,a) before the update.
 double q_update(QTable& q, const Transition& t, double alpha, double gamma);
 
+// The bound every Q value keeps: with rewards r in [0, 1], gamma < 1 and |Q| <= B everywhere,
+// equation (3) gives |(1 - alpha) Q + alpha (r + gamma Q')| <= (1 - alpha) B + alpha (1 + gamma B),
+// which is B exactly when B = 1 / (1 - gamma). The server refuses a loaded table outside it,
+// and an update that would leave it (only a table from outside, or the traces' credit, could).
+double q_bound(double gamma);
+bool within_q_bound(const QValues& q, double gamma);
+
 // An earlier step of the episode still owed credit by the trace.
 struct TraceEntry {
   int state;
@@ -44,8 +51,9 @@ class TdUpdate {
 
   // SARSA bootstraps from the next answered action: its update waits for that answer.
   bool on_policy() const { return sarsa_; }
-  // Equation (3) for step t, then the trace's credit (lambda > 0); counts the visit.
-  void learn(QTable& q, Trace& trace, const Transition& t);
+  // Equation (3) for step t, then the trace's credit (lambda > 0); counts the visit. Changes
+  // nothing and returns false when a changed value would leave q_bound(gamma).
+  bool learn(QTable& q, Trace& trace, const Transition& t);
   // After an answer: a non-greedy one ends Watkins' credit chain (SARSA keeps it).
   void after_answer(Trace& trace, bool explored) const;
 
@@ -53,13 +61,21 @@ class TdUpdate {
   void restore_visits(const VisitCounts& visits) { visits_ = visits; }
 
  private:
+  // One Q value a step changes, and its new value; applied only when all are within the bound.
+  struct Change {
+    int state, action;
+    double value;
+  };
   double learning_rate(int state, int action) const;
-  void credit_trace(QTable& q, Trace& trace, int state, int action, double td_error) const;
+  void stage_trace_credit(const QTable& q, const Trace& trace, int state, int action, double td_error);
+  void update_trace(Trace& trace, int state, int action) const;
 
   double alpha_, gamma_, lambda_;
   double alpha_visits_, alpha_floor_;
   bool sarsa_;
+  double bound_;  // q_bound(gamma)
   VisitCounts visits_;  // updates of each (s, a)
+  std::vector<Change> staged_;  // the changes of the step being learned (kept to reuse its memory)
 };
 
 }  // namespace vbrl

@@ -305,9 +305,9 @@ TEST(EndToEnd, QctlShowsPolicyTableAndSavesALoadableStore) {
   const fs::path table = dir / "table.out";
   ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "table", "--json"}, table, 30s), 0);
   EXPECT_EQ(nlohmann::json::parse(last_line(table))["states"].size(), 319u);
-  const fs::path copy = dir / "copy.sqlite";
-  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "save", "--path", copy.string()}, dir / "save.out", 30s), 0);
-  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "load", copy.string()}, dir / "load.out", 30s), 0);
+  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "save", "--path", "copy.sqlite"}, dir / "save.out", 30s), 0);
+  EXPECT_TRUE(fs::is_regular_file(dir / "copy.sqlite"));  // the control directory: the store's own
+  ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "load", "copy.sqlite"}, dir / "load.out", 30s), 0);
   EXPECT_EQ(server.stop(), 0);
 }
 

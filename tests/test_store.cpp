@@ -1,6 +1,7 @@
 // test_store.cpp: the SQLite store (server/store.h): checkpoints survive a round trip and a
 // reopen bit for bit, the episode log keeps order and fields, and damaged or foreign files are
-// refused without being touched.
+// refused without being touched; a checkpoint whose checksum does not match (a flipped bit) is
+// refused naming the store.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <unistd.h>
@@ -278,6 +279,52 @@ TEST_F(StoreTest, NonFiniteTableIsRefusedAndThePreviousCheckpointKept) {
   const std::optional<Checkpoint> loaded = Store(path).load_checkpoint();
   ASSERT_TRUE(loaded.has_value());
   expect_same_checkpoint(good, *loaded);
+}
+
+// The attack: one flipped bit in a stored value, in the file's own bytes (SQLite keeps
+// a REAL as 8 big-endian bytes), must not open silently.
+TEST_F(StoreTest, FlippedBitInAStoredValueIsRefusedNamingTheStore) {
+  const std::string path = file("flipped.sqlite");
+  Checkpoint c = distinctive_checkpoint();
+  const double marker = 0.123456789012345;  // found once in the file
+  c.q(150, 4) = marker;
+  {
+    Store store(path);
+    store.save_checkpoint(c);
+  }
+  std::string bytes = file_bytes(path);
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &marker, sizeof bits);
+  std::string big_endian(8, '\0');
+  for (int i = 0; i < 8; ++i) big_endian[i] = static_cast<char>(bits >> (56 - 8 * i));
+  const std::size_t at = bytes.find(big_endian);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(bytes.find(big_endian, at + 1), std::string::npos);
+  bytes[at + 7] ^= 0x01;  // the lowest mantissa bit: a value as plausible as the original
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  try {
+    read_checkpoint_file(path);
+    FAIL() << "a store with a flipped bit was loaded";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("checksum mismatch"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(StoreTest, ChangedValueOrDocumentOrMissingChecksumFailsTheLoad) {
+  const std::string path = file("changed.sqlite");
+  for (const char* sql : {"UPDATE q_values SET value = value * 2 WHERE state = 17 AND action = 2",
+                          "UPDATE meta SET value = '{\"stage\": 9}' WHERE key = 'curriculum'",
+                          "UPDATE meta SET value = replace(value, '4321', '4322') WHERE key = 'counters'",
+                          "DELETE FROM meta WHERE key = 'checksum'"}) {
+    fs::remove(path);
+    {
+      Store store(path);
+      store.save_checkpoint(distinctive_checkpoint());
+    }
+    run_sql(path, sql);
+    EXPECT_THROW(read_checkpoint_file(path), StoreError) << sql;
+  }
 }
 
 TEST_F(StoreTest, ReadCheckpointFileNeedsAnExistingStoreWithACheckpoint) {
