@@ -11,12 +11,17 @@
 #               in several client processes (scale_client)
 #   learning.*  training episodes and wall time until greedy success at d = 0 reaches 80%,
 #               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
+#   kill.*      qserver SIGKILLed 1000 times while robots learn: kills survived, learning lost per
+#               kill (updates and seconds, median and max), and one checkpoint's cost (kill_bench)
 # Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, default
-# 150 .. 159) with the loopback-only configuration, and is stopped on exit. Takes ~5 minutes.
+# 150 .. 159; kill_bench 160) with the loopback-only configuration, and is stopped on exit. Takes
+# ~5 minutes, and the kill section ~6 more.
 # Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
-# default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
-# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning]` runs only the named
-# sections (default: all five); build/bench.json then holds only their rows.
+# default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180), VBRL_BENCH_KILLS
+# (default 1000), VBRL_BENCH_KILL_PERIOD (qserver --checkpoint-period in the kill section,
+# default 0.1: the servers live 0.2-0.4 s, so the default 1 s would keep nothing).
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [kill]` runs only the named
+# sections (default: all six); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -24,7 +29,9 @@ SECONDS=0
 domain0=${VBRL_BENCH_DOMAIN:-150}
 scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
-all_sections=(vision sim loop scale learning)
+kills=${VBRL_BENCH_KILLS:-1000}
+kill_period=${VBRL_BENCH_KILL_PERIOD:-0.1}
+all_sections=(vision sim loop scale learning kill)
 sections=("$@")
 ((${#sections[@]})) || sections=("${all_sections[@]}")
 for s in "${sections[@]}"; do
@@ -37,7 +44,7 @@ unset CYCLONEDDS_URI
 loopback_uri="file://$root/deploy/cyclonedds-loopback.xml"
 
 # ---- build -------------------------------------------------------------------------------
-targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client)
+targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client kill_bench)
 if [[ ! -x build/bin/qserver ]]; then
   deploy/setup.sh
 else
@@ -236,6 +243,13 @@ for d in 0.3 0.6 1; do
   row "learning.success_d$d" "$(json_field success_rate "$line")" rate "greedy, 500 starts, seed 2026, same table"
 done
 stop_server
+fi
+
+# ---- 6. kill: SIGKILL during learning ---------------------------------------------------------------
+if want kill; then
+echo "bench: kill qserver $kills times during learning (checkpoint period $kill_period s)"
+"$bin/kill_bench" --domain "$((domain0 + 10))" --kills "$kills" --checkpoint-period "$kill_period" --dir "$work/kill" \
+  --rows "$rows" >"$work/kill.txt" 2>&1 || { cat "$work/kill.txt" >&2; exit 1; }
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------

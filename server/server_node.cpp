@@ -277,7 +277,7 @@ nlohmann::json ServerNode::save_request(const std::string& name) {
   {
     std::lock_guard lock(mutex_);
     drain_states_locked();  // a request sees every report that arrived before it
-    checkpoint = learner_.checkpoint();
+    checkpoint = stamped_checkpoint_locked();
   }
   if (name.empty()) {
     write_checkpoint(checkpoint);
@@ -322,6 +322,14 @@ int ServerNode::policy_state(const vbrl_msg_ControlRequest& m) const {
   return m.state;
 }
 
+// The learner's checkpoint with the moment it was taken (counters 'checkpoint_unix_s', seconds
+// since 1970): what a crash afterwards loses is the learning since then (tests/test_crash.cpp).
+Checkpoint ServerNode::stamped_checkpoint_locked() const {
+  Checkpoint c = learner_.checkpoint();
+  c.counters["checkpoint_unix_s"] = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return c;
+}
+
 void ServerNode::write_checkpoint(const Checkpoint& checkpoint) {
   const auto start = std::chrono::steady_clock::now();
   std::lock_guard lock(store_mutex_);
@@ -364,7 +372,7 @@ void ServerNode::tick(bool final) {
     finished = learner_.drain_finished();
     publish_status_locked();
     if (final || std::chrono::duration<double>(now - last_checkpoint_).count() >= options_.checkpoint_period_s) {
-      due = learner_.checkpoint();
+      due = stamped_checkpoint_locked();
       last_checkpoint_ = now;
       checkpoint_copy_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count();
     }

@@ -72,6 +72,7 @@ class ServerNode {
   nlohmann::json load_request(const std::string& name);
   void refuse_control(const vbrl_msg_ControlRequest& m, const std::string& why);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
+  Checkpoint stamped_checkpoint_locked() const;
   void write_checkpoint(const Checkpoint& checkpoint);  // takes store_mutex_
   int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();

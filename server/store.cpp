@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <utility>
 
@@ -413,6 +414,31 @@ bool has_checkpoint(const Connection& db) {
   return any.int64(0) != 0;
 }
 
+void write_all_values(const Connection& db, const QValues& q) {
+  db.prepare("DELETE FROM q_values").step();  // a table of another layout leaves no rows behind
+  Statement insert = db.prepare("INSERT INTO q_values(state, action, value) VALUES (?1, ?2, ?3)");
+  for (int s = 0; s < q.rows(); ++s) {
+    for (int a = 0; a < kNumActions; ++a) {
+      insert.bind_int(1, s).bind_int(2, a).bind_real(3, q(s, a)).step();
+      insert.reset();
+    }
+  }
+}
+
+// Only the rows whose value differs (bit for bit) from the table this Store wrote last: a
+// checkpoint a second after the last one changes hundreds of the 2871 (paper) or 23760 (rich)
+// values, so it costs a fraction of a full rewrite.
+void write_changed_values(const Connection& db, const QValues& before, const QValues& q) {
+  Statement update = db.prepare("UPDATE q_values SET value = ?3 WHERE state = ?1 AND action = ?2");
+  for (int s = 0; s < q.rows(); ++s) {
+    for (int a = 0; a < kNumActions; ++a) {
+      if (std::memcmp(&before(s, a), &q(s, a), sizeof(double)) == 0) continue;
+      update.bind_int(1, s).bind_int(2, a).bind_real(3, q(s, a)).step();
+      update.reset();
+    }
+  }
+}
+
 void bind_episode(Statement& insert, const EpisodeRecord& r) {
   insert.bind_text(1, r.agent_id)
       .bind_int(2, r.episode)
@@ -480,15 +506,12 @@ std::optional<Checkpoint> Store::load_checkpoint() const {
 
 void Store::save_checkpoint(const Checkpoint& checkpoint) {
   require_finite(checkpoint, path_);
+  QValues stored = checkpoint.q.array() + 0.0;  // as SQLite keeps it: -0.0 is +0.0
   Transaction tx(*db_, Transaction::Kind::kWrite);
-  db_->prepare("DELETE FROM q_values").step();  // a table of another layout leaves no rows behind
-  Statement insert =
-      db_->prepare("INSERT OR REPLACE INTO q_values(state, action, value) VALUES (?1, ?2, ?3)");
-  for (int s = 0; s < checkpoint.q.rows(); ++s) {
-    for (int a = 0; a < kNumActions; ++a) {
-      insert.bind_int(1, s).bind_int(2, a).bind_real(3, checkpoint.q(s, a)).step();
-      insert.reset();
-    }
+  if (saved_q_ && saved_q_->rows() == stored.rows()) {
+    write_changed_values(*db_, *saved_q_, stored);
+  } else {
+    write_all_values(*db_, stored);
   }
   const CheckpointTexts texts = texts_of(checkpoint);
   write_meta(*db_, "state_layout", texts.layout);
@@ -497,6 +520,7 @@ void Store::save_checkpoint(const Checkpoint& checkpoint) {
   write_meta(*db_, "config", texts.config);
   write_meta(*db_, kChecksumKey, checkpoint_checksum(checkpoint.q, texts));
   tx.commit();
+  saved_q_ = std::move(stored);
 }
 
 void Store::append_episodes(const std::vector<EpisodeRecord>& records) {

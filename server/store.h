@@ -75,7 +75,9 @@ class Store {
   std::optional<Checkpoint> load_checkpoint() const;
 
   // Replaces the checkpoint in one transaction: all of it or none. A table with a non-finite
-  // value is refused (StoreError) before anything is written.
+  // value is refused (StoreError) before anything is written. This process is assumed to be
+  // the file's only writer: after the first save only changed rows are written (a row
+  // changed behind its back then fails the next load's checksum).
   void save_checkpoint(const Checkpoint& checkpoint);
 
   // Appends in one transaction, in the given order.
@@ -88,6 +90,9 @@ class Store {
   class Database;  // RAII sqlite3 connection, defined in store.cpp
   std::string path_;
   std::unique_ptr<Database> db_;
+  // The table as this Store last saved it (-0.0 as +0.0): the next save writes only the rows
+  // that changed. Empty until the first save, which rewrites every row.
+  std::optional<QValues> saved_q_;
 };
 
 // The checkpoint of another store, opened read-only (qctl load FILE). Throws StoreError when the

@@ -48,6 +48,7 @@ vbrl_add_test(test_results_report vbrl_results)
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)
+vbrl_add_test(test_crash vbrl_server qserver sim_agent)
 
 # Server and agents on two "hosts" (network namespaces joined by veth), as README "Many hosts" describes.
 add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,91 @@
+// test_crash.cpp: crash safety (issue 19, item 1). qserver is killed with SIGKILL 200 times at
+// random moments while four simulated robots learn (tests/kill_loop.h); every restart must open
+// its store, each kill must lose at most about one checkpoint period of learning, and the
+// table learned through all the kills must be as good as that of an unkilled run of the same
+// number of learning episodes. Domains 60-69.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "tests/kill_loop.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+// Greedy success at d = 0.3 on 200 fixed starts, against the server on `domain`.
+double eval_success(int domain, const fs::path& out) {
+  EXPECT_EQ(run({bin("sim_agent"), "--domain", std::to_string(domain), "--eval", "--difficulty", "0.3", "--episodes", "200", "--count", "8",
+                 "--seed", "2026", "--json"},
+                out, 300s),
+            0)
+      << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false).value("success_rate", -1.0);
+}
+
+std::int64_t learn_episodes(const fs::path& store) {
+  const std::optional<Checkpoint> c = Store(store.string(), Store::Mode::kReadOnly).load_checkpoint();
+  return c ? c->counters.at("learn_episodes").get<std::int64_t>() : 0;
+}
+
+TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn) {
+  KillLoopConfig config;
+  config.domain = 60;
+  config.dir = temp_dir("crash");
+  if (const char* kills = std::getenv("VBRL_CRASH_KILLS")) config.kills = std::atoi(kills);
+  const KillLoopResult result = run_kill_loop(config);  // throws if a restart did not open its store
+
+  std::vector<double> updates_lost, seconds_lost;
+  for (const KillSample& s : result.samples) {
+    seconds_lost.push_back(s.seconds_lost);
+    if (!s.updates_lost) continue;
+    EXPECT_GE(*s.updates_lost, 0) << "the store is never ahead of the server";
+    updates_lost.push_back(double(*s.updates_lost));
+  }
+  const auto [updates_median, updates_max] = median_and_max(updates_lost);
+  const auto [seconds_median, seconds_max] = median_and_max(seconds_lost);
+  std::cout << result.samples.size() << " kills survived, " << updates_lost.size() << " with the counter asked just before: updates lost per kill median "
+            << updates_median << " max " << updates_max << "; seconds of learning lost per kill median " << seconds_median << " max "
+            << seconds_max << " (checkpoint period " << config.checkpoint_period_s << " s); " << result.stored_updates << " updates kept\n";
+  EXPECT_EQ(result.samples.size(), std::size_t(config.kills));
+  EXPECT_GE(updates_lost.size(), result.samples.size() / 2) << "the server answered before too few kills";
+  // The bound is a time: a checkpoint period, plus one checkpoint's write and the tick's
+  // lateness. Slack for a loaded machine (2 cores shared with builds): 0.5 s.
+  EXPECT_LE(seconds_max, config.checkpoint_period_s + 0.5);
+  EXPECT_GT(result.stored_updates, 0);
+
+  // The table learned through the kills, evaluated, against an unkilled run of as many
+  // learning episodes (the ones the store kept).
+  const std::int64_t episodes = learn_episodes(config.dir / "vbrl.sqlite");
+  ASSERT_GT(episodes, 0);
+  double killed_success = 0;
+  {
+    Process server(kill_loop_server_args(config), config.dir / "qserver-final.out");
+    killed_success = eval_success(config.domain, config.dir / "eval-killed.out");
+    EXPECT_EQ(server.stop(), 0) << server.output();
+  }
+  const int domain = config.domain + 1;
+  const fs::path unkilled = temp_dir("crash-unkilled");
+  Process server({bin("qserver"), "--domain", std::to_string(domain), "--store", (unkilled / "vbrl.sqlite").string(), "--seed", "1"},
+                 unkilled / "qserver.out");
+  ASSERT_EQ(run({bin("sim_agent"), "--domain", std::to_string(domain), "--count", std::to_string(config.robots), "--episodes",
+                 std::to_string(episodes), "--seed", "1"},
+                unkilled / "learn.out", 300s),
+            0)
+      << read_file(unkilled / "learn.out");
+  const double unkilled_success = eval_success(domain, unkilled / "eval.out");
+  EXPECT_EQ(server.stop(), 0) << server.output();
+  std::cout << episodes << " learning episodes kept: greedy success at d = 0.3 " << killed_success << " through the kills, "
+            << unkilled_success << " unkilled\n";
+  // Noise: 200 evaluation starts (binomial sd about 0.035 per run) and two learning runs whose
+  // reports interleave differently.
+  EXPECT_GE(killed_success, unkilled_success - 0.15);
+}
+
+}  // namespace
+}  // namespace vbrl::test
