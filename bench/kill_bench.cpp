@@ -27,7 +27,9 @@ double ms_since(Clock::time_point start) { return std::chrono::duration<double, 
 void kill_rows(const vbrl::test::KillLoopConfig& config, const vbrl::bench::RowFile& rows) {
   const vbrl::test::KillLoopResult result = vbrl::test::run_kill_loop(config);
   std::vector<double> updates, seconds;
+  int starting = 0;
   for (const auto& s : result.samples) {
+    starting += !s.came_up;
     seconds.push_back(s.seconds_lost);
     if (s.updates_lost) updates.push_back(double(*s.updates_lost));
   }
@@ -36,7 +38,8 @@ void kill_rows(const vbrl::test::KillLoopConfig& config, const vbrl::bench::RowF
   const std::string how = "qserver --checkpoint-period " + std::to_string(config.checkpoint_period_s) + ", SIGKILL after " +
                           std::to_string(config.min_up_s) + ".." + std::to_string(config.max_up_s) + " s up, " +
                           std::to_string(config.robots) + " learning robots riding through";
-  rows.add("kill.kills_survived", double(result.samples.size()), "kills", how + "; every restart opened its store");
+  rows.add("kill.kills_survived", double(result.samples.size()), "kills",
+           how + "; no restart failed to open its store; " + std::to_string(starting) + " kills came while a server was starting");
   rows.add("kill.updates_lost_median", u_median, "updates", "updates counter asked just before the kill - stored; " +
                                                                 std::to_string(updates.size()) + " kills with an answer");
   rows.add("kill.updates_lost_max", u_max, "updates", "same kills");

@@ -39,8 +39,9 @@ struct KillLoopConfig {
 };
 
 struct KillSample {
+  bool came_up = false;  // the server had opened its store (false: killed while starting, nothing served)
   std::optional<std::int64_t> updates_lost;  // absent: the server had not answered before the kill
-  double seconds_lost = 0;
+  double seconds_lost = 0;                   // 0 for a kill while starting
 };
 
 struct KillLoopResult {
@@ -104,13 +105,15 @@ inline std::pair<std::int64_t, double> stored_progress(const std::filesystem::pa
   return {c->counters.at("updates").get<std::int64_t>(), c->counters.value("checkpoint_unix_s", 0.0)};
 }
 
-// Every life must have opened the store and come up: its log says so, and says no error.
-inline void require_came_up(const std::filesystem::path& log, int life) {
+// Whether a life had opened its store when it was killed (its log says so; a kill can also come
+// while it starts, before it opened anything). Throws when it failed: qserver logs an error
+// ("qserver: ...") and exits when it cannot open or load its store.
+inline bool came_up(const std::filesystem::path& log, int life) {
   const std::string out = read_file(log);
-  const bool up = out.find("resumed from") != std::string::npos || out.find("new store") != std::string::npos;
-  if (!up || out.find("qserver: ") != std::string::npos) {
-    throw std::runtime_error("qserver life " + std::to_string(life) + " did not open its store: " + out);
+  if (out.find("qserver: ") != std::string::npos) {
+    throw std::runtime_error("qserver life " + std::to_string(life) + " failed: " + out);
   }
+  return out.find("resumed from") != std::string::npos || out.find("new store") != std::string::npos;
 }
 
 // Runs the loop; the robots learn throughout and are stopped at the end.
@@ -132,10 +135,10 @@ inline KillLoopResult run_kill_loop(const KillLoopConfig& c) {
     const std::optional<std::int64_t> asked = client.updates(std::chrono::milliseconds(30));
     const double killed = unix_now_s();
     server.reset();  // SIGKILL, and wait for it
-    require_came_up(log, life);
+    sample.came_up = came_up(log, life);
     const auto [stored, stored_at] = stored_progress(c.dir / "vbrl.sqlite");
     if (asked) sample.updates_lost = *asked - stored;
-    sample.seconds_lost = killed - std::max(stored_at, started);
+    if (sample.came_up) sample.seconds_lost = killed - std::max(stored_at, started);
     result.samples.push_back(sample);
     result.stored_updates = stored;
   }

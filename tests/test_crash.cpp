@@ -41,7 +41,9 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
   const KillLoopResult result = run_kill_loop(config);  // throws if a restart did not open its store
 
   std::vector<double> updates_lost, seconds_lost;
+  std::size_t came_up = 0;
   for (const KillSample& s : result.samples) {
+    came_up += s.came_up;
     seconds_lost.push_back(s.seconds_lost);
     if (!s.updates_lost) continue;
     EXPECT_GE(*s.updates_lost, 0) << "the store is never ahead of the server";
@@ -49,10 +51,11 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
   }
   const auto [updates_median, updates_max] = median_and_max(updates_lost);
   const auto [seconds_median, seconds_max] = median_and_max(seconds_lost);
-  std::cout << result.samples.size() << " kills survived, " << updates_lost.size() << " with the counter asked just before: updates lost per kill median "
+  std::cout << result.samples.size() << " kills survived (" << result.samples.size() - came_up << " while starting), " << updates_lost.size() << " with the counter asked just before: updates lost per kill median "
             << updates_median << " max " << updates_max << "; seconds of learning lost per kill median " << seconds_median << " max "
             << seconds_max << " (checkpoint period " << config.checkpoint_period_s << " s); " << result.stored_updates << " updates kept\n";
   EXPECT_EQ(result.samples.size(), std::size_t(config.kills));
+  EXPECT_GE(came_up, result.samples.size() / 2) << "too few kills came after the server had opened its store";
   EXPECT_GE(updates_lost.size(), result.samples.size() / 2) << "the server answered before too few kills";
   // The bound is a time: a checkpoint period, plus one checkpoint's write and the tick's
   // lateness. Slack for a loaded machine (2 cores shared with builds): 0.5 s.
