@@ -44,7 +44,8 @@ void kill_rows(const vbrl::test::KillLoopConfig& config, const vbrl::bench::RowF
                                                                 std::to_string(updates.size()) + " kills with an answer");
   rows.add("kill.updates_lost_max", u_max, "updates", "same kills");
   rows.add("kill.seconds_lost_median", s_median, "s", "kill time - the stored checkpoint's time (or the server's start)");
-  rows.add("kill.seconds_lost_max", s_max, "s", "same kills; the bound is the checkpoint period plus one write");
+  rows.add("kill.seconds_lost_p99", vbrl::test::quantile(seconds, 0.99), "s", "same kills");
+  rows.add("kill.seconds_lost_max", s_max, "s", "same kills; the bound is the checkpoint period plus one write, and CPU starvation");
   rows.add("kill.updates_kept", double(result.stored_updates), "updates", "in the store after the last kill");
 }
 

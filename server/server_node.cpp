@@ -273,17 +273,17 @@ void ServerNode::on_file_request(const vbrl_msg_ControlRequest& m) {
 
 // An empty name is the server's own store; any other a new file of the control directory.
 nlohmann::json ServerNode::save_request(const std::string& name) {
-  Checkpoint checkpoint;
+  TakenCheckpoint taken;
   {
     std::lock_guard lock(mutex_);
     drain_states_locked();  // a request sees every report that arrived before it
-    checkpoint = stamped_checkpoint_locked();
+    taken = take_checkpoint_locked();
   }
   if (name.empty()) {
-    write_checkpoint(checkpoint);
+    write_checkpoint(taken);
     return {{"saved", store_.path()}};
   }
-  return {{"saved", control_files_.save(name, checkpoint).filename().string()}};
+  return {{"saved", control_files_.save(name, taken.checkpoint).filename().string()}};
 }
 
 // The file is read and checked (checksum, layout, bound) before the table is touched.
@@ -324,16 +324,18 @@ int ServerNode::policy_state(const vbrl_msg_ControlRequest& m) const {
 
 // The learner's checkpoint with the moment it was taken (counters 'checkpoint_unix_s', seconds
 // since 1970): what a crash afterwards loses is the learning since then (tests/test_crash.cpp).
-Checkpoint ServerNode::stamped_checkpoint_locked() const {
+ServerNode::TakenCheckpoint ServerNode::take_checkpoint_locked() {
   Checkpoint c = learner_.checkpoint();
   c.counters["checkpoint_unix_s"] = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  return c;
+  return {std::move(c), ++checkpoints_taken_};
 }
 
-void ServerNode::write_checkpoint(const Checkpoint& checkpoint) {
+void ServerNode::write_checkpoint(const TakenCheckpoint& taken) {
   const auto start = std::chrono::steady_clock::now();
   std::lock_guard lock(store_mutex_);
-  store_.save_checkpoint(checkpoint);
+  if (taken.number < checkpoint_written_) return;  // a newer one is there already
+  store_.save_checkpoint(taken.checkpoint);
+  checkpoint_written_ = taken.number;
   checkpoint_write_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -362,7 +364,7 @@ void ServerNode::tick(bool final) {
   // Declared before the lock, so destroyed after the unlock: see prune_routes_locked.
   std::vector<std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> retired;
   std::vector<EpisodeRecord> finished;
-  std::optional<Checkpoint> due;
+  std::optional<TakenCheckpoint> due;
   {
     std::lock_guard lock(mutex_);
     const auto now = std::chrono::steady_clock::now();
@@ -372,7 +374,7 @@ void ServerNode::tick(bool final) {
     finished = learner_.drain_finished();
     publish_status_locked();
     if (final || std::chrono::duration<double>(now - last_checkpoint_).count() >= options_.checkpoint_period_s) {
-      due = stamped_checkpoint_locked();
+      due = take_checkpoint_locked();
       last_checkpoint_ = now;
       checkpoint_copy_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count();
     }

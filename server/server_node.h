@@ -72,8 +72,14 @@ class ServerNode {
   nlohmann::json load_request(const std::string& name);
   void refuse_control(const vbrl_msg_ControlRequest& m, const std::string& why);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
-  Checkpoint stamped_checkpoint_locked() const;
-  void write_checkpoint(const Checkpoint& checkpoint);  // takes store_mutex_
+  // A checkpoint copied under mutex_, numbered in the order taken: the tick and REQ_SAVE may
+  // write theirs in either order, and an older one never replaces a newer one in the store.
+  struct TakenCheckpoint {
+    Checkpoint checkpoint;
+    std::uint64_t number;
+  };
+  TakenCheckpoint take_checkpoint_locked();
+  void write_checkpoint(const TakenCheckpoint& taken);  // takes store_mutex_
   int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
   // The action writer of a reply partition ("" = the default one), created on first use;
@@ -100,12 +106,14 @@ class ServerNode {
   Learner learner_;
   std::mutex store_mutex_;  // guards store_ and the checkpoint timings; taken after mutex_, never before
   Store store_;
+  std::uint64_t checkpoint_written_ = 0;  // number of the checkpoint in store_ (guarded by store_mutex_)
   ControlFiles control_files_;
   // The last checkpoint's copy (under mutex_: the answer path waits for it) and write (not).
   std::atomic<double> checkpoint_copy_ms_{0}, checkpoint_write_ms_{0};
   std::string server_id_;
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_checkpoint_;
+  std::uint64_t checkpoints_taken_ = 0;
   std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
   std::uint64_t control_refused_ = 0;  // control requests refused (qctl status: control_refused)
   std::uint64_t route_refused_ = 0;  // reports refused: bad reply partition or too many

@@ -145,11 +145,13 @@ inline KillLoopResult run_kill_loop(const KillLoopConfig& c) {
   return result;
 }
 
-// The median and the largest of some figures (0, 0 for none).
-inline std::pair<double, double> median_and_max(std::vector<double> v) {
-  if (v.empty()) return {0.0, 0.0};
+// The q-quantile (0..1, nearest rank) of some figures; 0 for none.
+inline double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v.back()};
+  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
 }
+// The median and the largest of some figures (0, 0 for none).
+inline std::pair<double, double> median_and_max(const std::vector<double>& v) { return {quantile(v, 0.5), quantile(v, 1.0)}; }
 
 }  // namespace vbrl::test

@@ -163,6 +163,24 @@ TEST_F(StoreTest, ReopenResumesTheLastCheckpoint) {
   expect_same_checkpoint(last, read_checkpoint_file(file("reopen.sqlite")));
 }
 
+// After a Store's first save only changed rows are written: a few changed values, a value set
+// back, and -0.0 against a stored 0 all read back as a full rewrite would.
+TEST_F(StoreTest, SavesAfterTheFirstWriteOnlyChangedRowsAndReadBackTheSame) {
+  Checkpoint c = distinctive_checkpoint();
+  Store store(file("changed_rows.sqlite"));
+  store.save_checkpoint(c);
+  const double original = c.q(7, 7);
+  c.q(7, 7) = 0.5;
+  c.q(300, 0) = -0.0;
+  c.q(301, 1) = 0.0;
+  store.save_checkpoint(c);
+  c.q(7, 7) = original;
+  c.q(12, 3) += 1.0;
+  store.save_checkpoint(c);
+  c.q(300, 0) = 0.0;  // as SQLite gives -0.0 back
+  expect_same_checkpoint(c, read_checkpoint_file(file("changed_rows.sqlite")));
+}
+
 // SQLite's REAL affinity stores an integral double as an integer, which has no sign of zero;
 // store.h documents this. The value compares equal, so the policy is unchanged.
 TEST_F(StoreTest, NegativeZeroComesBackAsPositiveZero) {
