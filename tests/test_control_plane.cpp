@@ -131,6 +131,21 @@ TEST(QBound, StepThatWouldLeaveTheBoundChangesNothing) {
   EXPECT_TRUE(td.learn(q, trace, {2, 0, 0.0, 3, true}));  // an ordinary step still learns
 }
 
+// CLI11's ranges let NaN through; every floating-point option of qserver also takes
+// cli::FiniteNumber, so a NaN or inf is refused at start, naming the option.
+TEST(Options, NonFiniteNumbersAreRefusedAtStart) {
+  const fs::path dir = temp_dir("options");
+  for (const std::string option : {"--epsilon", "--advance-success", "--loop-decay", "--gamma", "--checkpoint-period"}) {
+    for (const std::string value : {"nan", "inf"}) {
+      const fs::path out = dir / "qserver.out";
+      EXPECT_NE(run({bin("qserver"), "--domain", "71", "--store", (dir / "vbrl.sqlite").string(), option, value}, out, 30s), 0)
+          << option << " " << value;
+      EXPECT_NE(read_file(out).find("not a finite number"), std::string::npos) << read_file(out);
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "vbrl.sqlite"));  // refused before the store is opened
+}
+
 // ---- against a running qserver -------------------------------------------------------------
 
 struct Qctl {
