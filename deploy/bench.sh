@@ -20,8 +20,13 @@
 # stopped on exit. Takes ~5 minutes.
 # Knobs (environment): VBRL_BENCH_DOMAIN, VBRL_BENCH_SCALE_S (seconds per scale point,
 # default 5), VBRL_BENCH_LEARN_MAX_S (training time limit, default 180).
-# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security]` runs only the
-# named sections (default: all six); build/bench.json then holds only their rows.
+#   kill.*      qserver SIGKILLed 1000 times while robots learn: kills survived, learning lost per
+#               kill (updates and seconds, median and max), and one checkpoint's cost (kill_bench,
+#               domain VBRL_BENCH_DOMAIN + 10; ~6 more minutes). VBRL_BENCH_KILLS (default 1000),
+#               VBRL_BENCH_KILL_PERIOD (qserver --checkpoint-period there, default 0.1: the servers
+#               live 0.2-0.4 s, so the default 1 s would keep nothing).
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security] [kill]` runs
+# only the named sections (default: all seven); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -29,7 +34,9 @@ SECONDS=0
 domain0=${VBRL_BENCH_DOMAIN:-150}
 scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
-all_sections=(vision sim loop scale learning security)
+kills=${VBRL_BENCH_KILLS:-1000}
+kill_period=${VBRL_BENCH_KILL_PERIOD:-0.1}
+all_sections=(vision sim loop scale learning security kill)
 sections=("$@")
 ((${#sections[@]})) || sections=("${all_sections[@]}")
 for s in "${sections[@]}"; do
@@ -42,7 +49,7 @@ unset CYCLONEDDS_URI
 loopback_uri="file://$root/deploy/cyclonedds-loopback.xml"
 
 # ---- build -------------------------------------------------------------------------------
-targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client)
+targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client kill_bench)
 if [[ ! -x build/bin/qserver ]]; then
   deploy/setup.sh
 else
@@ -320,6 +327,13 @@ done
 row security.ddsperf_secured_over_plain_rtt_p50 \
   "$(calc "$(figure security.ddsperf_secured_rtt_p50_us) / $(figure security.ddsperf_plain_rtt_p50_us)")" ratio \
   "Cyclone DDS 0.10's own price of the governance, ddsperf round trip p50: the floor under security.secured_over_plain_rtt_p50"
+fi
+
+# ---- 7. kill: SIGKILL during learning ---------------------------------------------------------------
+if want kill; then
+echo "bench: kill qserver $kills times during learning (checkpoint period $kill_period s)"
+"$bin/kill_bench" --domain "$((domain0 + 10))" --kills "$kills" --checkpoint-period "$kill_period" --dir "$work/kill" \
+  --rows "$rows" >"$work/kill.txt" 2>&1 || { cat "$work/kill.txt" >&2; exit 1; }
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------

@@ -5,8 +5,10 @@
 // goes to the Learner under one mutex and its action is written batched; at the end of the
 // burst every writer written to is flushed once, so the answers to one agent process leave
 // in as few packets as fit. Mission and control requests are handled by listeners (on
-// Cyclone's receive thread). The main thread calls tick() every progress period to publish
-// status, log progress, append finished episodes and checkpoint the table.
+// Cyclone's receive thread). The main thread calls tick() every checkpoint period (or progress
+// period, if shorter) to publish status, append finished episodes and checkpoint the table.
+// A checkpoint is copied under the learner's mutex and written to the store outside it, so
+// the answer path waits only for the copy; store_mutex_ serialises the writes.
 #pragma once
 
 #include <atomic>
@@ -25,6 +27,7 @@
 #include "common/dds_identity.h"
 #include "common/topics.h"
 #include "server/agent_owners.h"
+#include "server/control_files.h"
 #include "server/learner.h"
 #include "server/store.h"
 
@@ -33,8 +36,11 @@ namespace vbrl {
 struct ServerOptions {
   int domain = 0;
   std::string store_path = "vbrl.sqlite";
-  double progress_period_s = 5.0;     // progress line and status sample
-  double checkpoint_period_s = 10.0;  // table + curriculum to the store
+  double progress_period_s = 5.0;    // progress line
+  // Table, curriculum and counters to the store: a SIGKILL loses at most this much learning
+  // (plus one checkpoint's write, milliseconds). qserver --checkpoint-period.
+  double checkpoint_period_s = 1.0;
+  std::string control_dir;  // the only directory REQ_SAVE / REQ_LOAD touch; empty: the store's own
   int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
   AgentOwnersConfig owners;  // agent ids and reply partitions per participant, idle expiry
 };
@@ -67,8 +73,20 @@ class ServerNode {
   void drain_states_locked();  // takes and answers every state report waiting, then flushes
   void on_mission_request(const vbrl_msg_MissionRequest& m);
   void on_control(const vbrl_msg_ControlRequest& m);
+  // REQ_SAVE and REQ_LOAD: files are read and written without the learner's mutex held.
+  void on_file_request(const vbrl_msg_ControlRequest& m);
+  nlohmann::json save_request(const std::string& name);
+  nlohmann::json load_request(const std::string& name);
+  void refuse_control(const vbrl_msg_ControlRequest& m, const std::string& why);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
-  void save_checkpoint_locked();
+  // A checkpoint copied under mutex_, numbered in the order taken: the tick and REQ_SAVE may
+  // write theirs in either order, and an older one never replaces a newer one in the store.
+  struct TakenCheckpoint {
+    Checkpoint checkpoint;
+    std::uint64_t number;
+  };
+  TakenCheckpoint take_checkpoint_locked();
+  void write_checkpoint(const TakenCheckpoint& taken);  // takes store_mutex_
   int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
   nlohmann::json status_json_locked() const;  // the Learner's status, with the participants' shares
@@ -96,14 +114,21 @@ class ServerNode {
   std::vector<const dds::Writer<vbrl_msg_ActionCommand>*> unflushed_;  // written in this burst
 
   ServerOptions options_;
-  std::mutex mutex_;  // guards learner_, store_ and the counters below
+  std::mutex mutex_;  // guards learner_ and the counters below
   Learner learner_;
   AgentOwners owners_;  // which participant each agent id belongs to
+  std::mutex store_mutex_;  // guards store_ and the checkpoint timings; taken after mutex_, never before
   Store store_;
+  std::uint64_t checkpoint_written_ = 0;  // number of the checkpoint in store_ (guarded by store_mutex_)
+  ControlFiles control_files_;
+  // The last checkpoint's copy (under mutex_: the answer path waits for it) and write (not).
+  std::atomic<double> checkpoint_copy_ms_{0}, checkpoint_write_ms_{0};
   std::string server_id_;
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_checkpoint_;
+  std::uint64_t checkpoints_taken_ = 0;
   std::uint64_t bad_wire_ = 0;  // messages rejected before reaching the learner
+  std::uint64_t control_refused_ = 0;  // control requests refused (qctl status: control_refused)
   std::uint64_t route_refused_ = 0;  // reports refused: bad reply partition or too many
   std::uint64_t agents_freed_ = 0;   // ids freed (writer gone or idle) since the server started
   std::uint64_t freed_at_trim_ = 0;  // agents_freed_ when memory was last returned

@@ -36,6 +36,7 @@ enum class RejectReason {
   kReplyPartitionLimit,   // server_node: qserver --max-reply-partitions reached, or the participant's share
   kNotOwner,              // server_node: the agent id belongs to another DDS participant
   kAgentLimit,            // server_node: the participant has as many agents as it may (--max-agents-per-participant)
+  kUpdateOutOfBound,      // the step's update would leave |Q| <= 1 / (1 - gamma) (td_update.h): not learned
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* reject_text(RejectReason why);

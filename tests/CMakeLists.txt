@@ -50,6 +50,8 @@ vbrl_add_test(test_results_report vbrl_results)
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_security vbrl_common qserver qctl sim_agent)
+vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)
+vbrl_add_test(test_crash vbrl_server qserver sim_agent)
 
 # Server and two agent hosts (network namespaces on a bridge), as README "Many hosts" describes;
 # one agent host is cut off for longer than the participant lease and healed.
