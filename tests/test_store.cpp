@@ -329,12 +329,11 @@ TEST_F(StoreTest, FlippedBitInAStoredValueIsRefusedNamingTheStore) {
   }
 }
 
-TEST_F(StoreTest, ChangedValueOrDocumentOrMissingChecksumFailsTheLoad) {
+TEST_F(StoreTest, ChangedValueOrDocumentFailsTheLoad) {
   const std::string path = file("changed.sqlite");
   for (const char* sql : {"UPDATE q_values SET value = value * 2 WHERE state = 17 AND action = 2",
                           "UPDATE meta SET value = '{\"stage\": 9}' WHERE key = 'curriculum'",
-                          "UPDATE meta SET value = replace(value, '4321', '4322') WHERE key = 'counters'",
-                          "DELETE FROM meta WHERE key = 'checksum'"}) {
+                          "UPDATE meta SET value = replace(value, '4321', '4322') WHERE key = 'counters'"}) {
     fs::remove(path);
     {
       Store store(path);
@@ -343,6 +342,25 @@ TEST_F(StoreTest, ChangedValueOrDocumentOrMissingChecksumFailsTheLoad) {
     run_sql(path, sql);
     EXPECT_THROW(read_checkpoint_file(path), StoreError) << sql;
   }
+}
+
+// A store written before checkpoints had checksums keeps what it learned: it opens, and its next
+// checkpoint is checksummed.
+TEST_F(StoreTest, AStoreFromBeforeChecksumsOpensAndGainsOne) {
+  const std::string path = file("legacy.sqlite");
+  {
+    Store store(path);
+    store.save_checkpoint(distinctive_checkpoint());
+  }
+  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'");
+  const Checkpoint legacy = read_checkpoint_file(path);
+  EXPECT_EQ(QTable(legacy.q).hash(), QTable(distinctive_checkpoint().q).hash());
+  {
+    Store store(path);
+    store.save_checkpoint(legacy);
+  }
+  run_sql(path, "UPDATE q_values SET value = value * 2 WHERE state = 17 AND action = 2");
+  EXPECT_THROW(read_checkpoint_file(path), StoreError);
 }
 
 TEST_F(StoreTest, ReadCheckpointFileNeedsAnExistingStoreWithACheckpoint) {
