@@ -7,6 +7,7 @@ add_library(vbrl_robot STATIC
   camera_renderer.cpp
   frame_source.cpp
   geometric_camera.cpp
+  motor_line.cpp
   motor_sink.cpp
   real_body.cpp
   server_layout.cpp

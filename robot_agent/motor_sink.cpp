@@ -14,8 +14,6 @@
 namespace vbrl {
 namespace {
 
-constexpr char kLetter[] = {'F', 'S', 'B'};
-
 int open_serial(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY);
   if (fd < 0) throw MotorError("motor sink " + path + ": " + std::strerror(errno));
@@ -51,8 +49,6 @@ int open_socket(const std::string& sink, int type) {
 }
 
 }  // namespace
-
-std::string motor_line(WheelCommand c) { return {'M', ' ', kLetter[int(c.left)], ' ', kLetter[int(c.right)], '\n'}; }
 
 MotorSink::MotorSink(const std::string& sink) : name_(sink) {
   if (sink.rfind("udp://", 0) == 0) fd_ = open_socket(sink, SOCK_DGRAM);

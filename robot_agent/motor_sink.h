@@ -1,7 +1,7 @@
 // motor_sink.h: where a real robot's wheel commands go, and the motor protocol they use.
 //
-// Protocol (documented in README "Driving a real robot"): one ASCII line per action
-// primitive, "M <left> <right>\n", each of left / right one of F (forward), S (stop),
+// Protocol (documented in README "Driving a real robot"; the grammar in motor_line.h): one ASCII
+// line per action primitive, "M <left> <right>\n", each of left / right one of F (forward), S (stop),
 // B (back), for example "M F B\n" = spin right. The robot applies a line until the next
 // one; vbrl sends a line every primitive (1/30 s) and "M S S\n" when it stops or loses the
 // camera or the server. Sinks:
@@ -13,14 +13,13 @@
 #include <string>
 
 #include "common/action_space.h"
+#include "robot_agent/motor_line.h"
 
 namespace vbrl {
 
 struct MotorError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-std::string motor_line(WheelCommand command);  // "M F B\n"
 
 class MotorSink {
  public:

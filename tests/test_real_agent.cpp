@@ -9,9 +9,9 @@
 #include <atomic>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
-#include <regex>
 
 #include "robot_agent/camera_renderer.h"
+#include "robot_agent/motor_line.h"
 #include "tests/process.h"
 
 namespace vbrl::test {
@@ -98,8 +98,7 @@ TEST(RealAgent, DrivesMotorsFromAVideoCameraThroughTheServer) {
   EXPECT_GE(summary["actions"].get<int>(), 2);  // the rendered scene changes state along the way
   const std::vector<std::string> lines = motors.stop();
   ASSERT_FALSE(lines.empty());
-  const std::regex protocol("M [FSB] [FSB]\n");
-  for (const auto& l : lines) EXPECT_TRUE(std::regex_match(l, protocol)) << "bad motor line '" << l << "'";
+  for (const auto& l : lines) EXPECT_TRUE(parse_motor_line(l)) << "bad motor line '" << l << "'";
   EXPECT_EQ(lines.back(), "M S S\n");  // motors stopped at the end
   const fs::path status = dir / "status.out";
   ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}, status, 30s), 0);
