@@ -8,6 +8,7 @@
 #   research/     vbrl_research probes of what a table can hold (expert copy, orbit table)
 #   report/       vbrl_report   figures and docs/RESULTS.md from the runs' raw output
 #   bench/, tests/              benchmarks and tests (options VBRL_BENCHMARKS, VBRL_TESTS)
+#   tests/fuzz/                 libFuzzer targets (option VBRL_FUZZ, clang; deploy/fuzz.sh)
 # Includes are rooted at the repository: #include "server/learner.h".
 cmake_minimum_required(VERSION 3.22)
 project(vbrl VERSION 0.1.0 LANGUAGES C CXX)
@@ -15,6 +16,7 @@ project(vbrl VERSION 0.1.0 LANGUAGES C CXX)
 option(VBRL_TESTS "Build the tests (needs GoogleTest)" ON)
 option(VBRL_TOOLS "Build the trainer, research and report tools" ON)
 option(VBRL_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(VBRL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; deploy/fuzz.sh builds them in build-fuzz/)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,6 +27,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(VBRL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VBRL_FUZZ needs clang and clang++ (libFuzzer), not ${CMAKE_C_COMPILER_ID}/${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++, as deploy/fuzz.sh does")
+  endif()
+  # Every library is instrumented for libFuzzer's coverage and checked by AddressSanitizer and
+  # UBSan (undefined behaviour aborts, so the fuzzer records it as a crash); -O1 after the build
+  # type's flags, so a Debug build (deploy/fuzz.sh: asserts on) still runs fast.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 include(GNUInstallDirs)
 
 find_package(CycloneDDS REQUIRED)
@@ -59,6 +72,9 @@ if(VBRL_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VBRL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # What `cmake --install` adds beside the binaries (each folder installs its own): the DDS

@@ -4,6 +4,7 @@ add_library(vbrl_server STATIC
   action_selection.cpp
   agent_owners.cpp
   agent_records.cpp
+  control_request.cpp
   curriculum.cpp
   greedy.cpp
   learner.cpp

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "server/control_request.h"
 #include "server/wire_codec.h"
 
 namespace vbrl {
@@ -305,24 +306,25 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
   const QValues& q = learner_.table().values();
   const StateLayout& layout = learner_.config().states;
   try {
-    switch (m.kind) {
-      case vbrl_msg_REQ_STATUS:
+    const ControlCommand command = decode_control_request(m, layout);
+    switch (command.kind) {
+      case ControlKind::kStatus:
         reply(m, true, {}, {}, status_json_locked().dump());
         return;
-      case vbrl_msg_REQ_POLICY: {
-        const int state = policy_state(m);
+      case ControlKind::kPolicy: {
+        const int state = command.state;
         std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
         const int greedy = learner_.greedy(state);
         reply(m, true, {}, row, nlohmann::json{{"state", state}, {"label", layout.label(state)}, {"greedy", action_label(greedy)}}.dump());
         return;
       }
-      case vbrl_msg_REQ_TABLE:
+      case ControlKind::kTable:
         reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()),
               nlohmann::json{{"table_hash", learner_.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
                              {"state_count", layout.count()}}.dump());
         return;
-      case vbrl_msg_REQ_SAVE: {
-        const std::string path = from_wire(m.path);
+      case ControlKind::kSave: {
+        const std::string& path = command.path;
         if (path.empty()) {
           save_checkpoint_locked();
         } else {
@@ -331,38 +333,19 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
         reply(m, true, {}, {}, nlohmann::json{{"saved", path.empty() ? store_.path() : path}}.dump());
         return;
       }
-      case vbrl_msg_REQ_LOAD: {
-        const std::string path = from_wire(m.path);
-        if (path.empty()) throw std::invalid_argument("load needs a store path");
+      case ControlKind::kLoad: {
+        const std::string& path = command.path;
         learner_.replace_table(read_checkpoint_file(path));
         spdlog::info("table replaced from {} (hash {:016x})", path, learner_.table().hash());
         reply(m, true, {}, {}, nlohmann::json{{"loaded", path}, {"table_hash", learner_.table().hash()}}.dump());
         return;
       }
-      default:
-        throw std::invalid_argument("unknown request kind " + std::to_string(m.kind));
     }
   } catch (const std::exception& e) {
     ++bad_wire_;
     spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), e.what());
     reply(m, false, e.what(), {}, "{}");
   }
-}
-
-// The state a policy request names: its label in the server's layout, else its index.
-int ServerNode::policy_state(const vbrl_msg_ControlRequest& m) const {
-  const StateLayout& layout = learner_.config().states;
-  const std::string label = from_wire(m.state_label);
-  if (!label.empty()) {
-    const std::optional<int> s = layout.parse_label(label);
-    if (!s) throw std::invalid_argument("unknown state '" + label + "' in layout '" + layout.name() + "'");
-    return *s;
-  }
-  if (!layout.valid(m.state)) {
-    throw std::invalid_argument("unknown state " + std::to_string(m.state) + " in layout '" + layout.name() + "' (" +
-                                std::to_string(layout.count()) + " indices)");
-  }
-  return m.state;
 }
 
 void ServerNode::save_checkpoint_locked() {

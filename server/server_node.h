@@ -69,7 +69,6 @@ class ServerNode {
   void on_control(const vbrl_msg_ControlRequest& m);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
   void save_checkpoint_locked();
-  int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
   nlohmann::json status_json_locked() const;  // the Learner's status, with the participants' shares
   // Frees the ids idle for longer than the owners' idle_s, and returns freed memory to the

@@ -1,0 +1,33 @@
+// control_request.h: a control request (vbrl_msg_ControlRequest, idl/vbrl.idl) checked and
+// decoded before the server acts on it: its kind, the state a policy request names, the path a
+// save or load names. Pure (no DDS, no store, no table): server_node.cpp acts on what it
+// returns, tests/fuzz/fuzz_control_request.cpp feeds it arbitrary requests.
+#pragma once
+
+#include <string>
+
+#include "common/state_layout.h"
+#include "vbrl.h"
+
+namespace vbrl {
+
+enum class ControlKind {
+  kStatus,  // REQ_STATUS: the Learner's status document
+  kPolicy,  // REQ_POLICY: Q(state, .) and the greedy action
+  kTable,   // REQ_TABLE: the whole table
+  kSave,    // REQ_SAVE: a checkpoint to the server's store or to path
+  kLoad,    // REQ_LOAD: the table replaced by the one stored at path
+};
+
+struct ControlCommand {
+  ControlKind kind = ControlKind::kStatus;
+  int state = 0;     // kPolicy: a valid state of the server's layout
+  std::string path;  // kSave (empty: the server's store), kLoad (never empty); valid UTF-8, no NUL
+};
+
+// The command request `m` asks of a server whose table is in `layout`. Throws
+// std::invalid_argument naming what is wrong: an unknown kind, a policy state (label or index)
+// the layout does not have, a load without a path, a path that is not UTF-8.
+ControlCommand decode_control_request(const vbrl_msg_ControlRequest& m, const StateLayout& layout);
+
+}  // namespace vbrl
