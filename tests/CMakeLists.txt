@@ -32,6 +32,7 @@ vbrl_add_test(test_vision_agreement vbrl_robot)
 vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
 # server/
 vbrl_add_test(test_agent_owners vbrl_server)
+vbrl_add_test(test_control_request vbrl_server)
 vbrl_add_test(test_curriculum vbrl_server)
 vbrl_add_test(test_learner vbrl_server)
 vbrl_add_test(test_preset vbrl_server)

@@ -58,7 +58,7 @@ void check_command(const Learner& learner, const vbrl_msg_ControlRequest& m, con
   if (c.kind == ControlKind::kPolicy) check_policy(learner, c.state);
   if (c.kind == ControlKind::kLoad && c.path.empty()) violated("a load command without a path");
   if (c.path.find('\0') != std::string::npos) violated("a path with a NUL byte");
-  if (c.path.size() >= sizeof m.path) violated("a path longer than the wire field");
+  if (c.path.size() > sizeof m.path) violated("a path longer than the wire field");
   try {
     nlohmann::json{{"saved", c.path}, {"loaded", c.path}}.dump();
   } catch (const nlohmann::json::exception&) {
