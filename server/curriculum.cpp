@@ -4,6 +4,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "server/stored_json.h"
+
 namespace vbrl {
 
 const char* curriculum_name(CurriculumKind k) { return k == CurriculumKind::kLem ? "lem" : "uniform"; }
@@ -49,10 +51,10 @@ void Curriculum::restore(const nlohmann::json& saved) {
       throw std::runtime_error("store was trained with curriculum '" + kind + "', not '" +
                                curriculum_name(config_.kind) + "'");
     }
-    const int stage = saved.at("stage").get<int>();
+    const int stage = stored_integer_at<int>(saved, "stage");
     if (stage < 0 || stage >= stage_count()) throw std::runtime_error("stored stage " + std::to_string(stage) + " out of range");
     stage_ = stage;
-    episodes_at_stage_ = saved.at("episodes_at_stage").get<long long>();
+    episodes_at_stage_ = stored_integer_at<long long>(saved, "episodes_at_stage");
     const auto recent = saved.at("recent").get<std::vector<bool>>();
     recent_.assign(recent.begin(), recent.end());
     while (int(recent_.size()) > config_.window) recent_.pop_front();

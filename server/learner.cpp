@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "server/greedy.h"
+#include "server/stored_json.h"
 
 namespace vbrl {
 namespace {
@@ -212,15 +213,15 @@ void Learner::restore(const Checkpoint& c) {
   replace_table(c);
   curriculum_.restore(c.curriculum);
   try {
-    learn_episodes_ = c.counters.at("learn_episodes").get<std::uint64_t>();
-    learn_goals_ = c.counters.at("learn_goals").get<std::uint64_t>();
-    updates_ = c.counters.at("updates").get<std::uint64_t>();
+    learn_episodes_ = stored_integer_at<std::uint64_t>(c.counters, "learn_episodes");
+    learn_goals_ = stored_integer_at<std::uint64_t>(c.counters, "learn_goals");
+    updates_ = stored_integer_at<std::uint64_t>(c.counters, "updates");
     wall_offset_s_ = wall_s_ = c.counters.at("wall_s").get<double>();
     rng_from_string(selection_.rng(), c.counters.at("explore_rng").get<std::string>());
     rng_from_string(mission_rng_, c.counters.at("mission_rng").get<std::string>());
     VisitCounts visits = VisitCounts::Zero(table_.states(), kNumActions);  // a store written before visit counts existed starts them at 0
     if (c.counters.contains("visits")) {
-      const auto stored = c.counters.at("visits").get<std::vector<std::uint32_t>>();
+      const auto stored = stored_integers_at<std::uint32_t>(c.counters, "visits");
       if (stored.size() != std::size_t(visits.size())) throw std::runtime_error("bad visit counts in store");
       std::copy(stored.begin(), stored.end(), visits.data());
     }

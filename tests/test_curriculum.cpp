@@ -71,4 +71,18 @@ TEST(Curriculum, RestoresItsStageAndWindow) {
   EXPECT_THROW(u.restore(a.to_json()), std::runtime_error);
 }
 
+// A float out of range where an integer is stored was undefined behaviour when read
+// (tests/fuzz/fuzz_store_reader.cpp); it is refused like any other bad document.
+TEST(Curriculum, RefusesStoredCountsThatAreNotIntegers) {
+  const Curriculum a(small_lem());
+  Curriculum b(small_lem());
+  for (const char* key : {"stage", "episodes_at_stage"}) {
+    for (const double bad : {1e300, -1e300, 0.5}) {
+      nlohmann::json doc = a.to_json();
+      doc[key] = bad;
+      EXPECT_THROW(b.restore(doc), std::runtime_error) << key << " = " << bad;
+    }
+  }
+}
+
 }  // namespace vbrl

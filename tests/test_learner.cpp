@@ -195,6 +195,23 @@ TEST(Learner, CheckpointRestoresTableCurriculumAndCounters) {
   EXPECT_THROW(b.restore(bad), std::invalid_argument);
 }
 
+// Counters are integers; a float out of range was undefined behaviour when read
+// (tests/fuzz/fuzz_store_reader.cpp), and is refused like any other bad document.
+TEST(Learner, RefusesStoredCountersThatAreNotIntegers) {
+  const Learner a(LearnerConfig{});
+  Learner b(LearnerConfig{});
+  for (const char* key : {"learn_episodes", "learn_goals", "updates"}) {
+    Checkpoint bad = a.checkpoint();
+    bad.counters[key] = 1e300;
+    EXPECT_THROW(b.restore(bad), std::runtime_error) << key;
+  }
+  Checkpoint bad = a.checkpoint();
+  bad.counters["visits"][5] = 1e300;
+  EXPECT_THROW(b.restore(bad), std::runtime_error);
+  bad.counters["visits"][5] = -1;
+  EXPECT_THROW(b.restore(bad), std::runtime_error);
+}
+
 TEST(Learner, RichLayoutTableHasARowPerStateAndRefusesOtherLayouts) {
   LearnerConfig cfg;
   cfg.states = StateLayout::rich();

@@ -51,7 +51,7 @@ void fill_agent_id(FuzzedDataProvider& in, char (&id)[N], int* agent) {
   }
 }
 
-std::uint32_t next_episode(FuzzedDataProvider& in, AgentCursor& c) {
+std::uint32_t next_episode(FuzzedDataProvider& in, const AgentCursor& c) {
   switch (in.ConsumeIntegralInRange<int>(0, 3)) {
     case 0: return c.episode;
     case 1: return c.episode + 1;

@@ -1,8 +1,9 @@
 // fuzz_store_reader.cpp: libFuzzer target for the store reader (server/store.h).
 // Feeds: the bytes, written as a file, opened as qctl load and REQ_LOAD open another store
 // (read_checkpoint_file, read-only) and as qserver opens its own (Store, read-write, then
-// load_checkpoint); a checkpoint read is then taken by a Learner of the layout it names, as
-// qserver resumes from it (restore) and REQ_LOAD takes it (replace_table).
+// load_checkpoint; then the episode log, as learning_curve reads it); a checkpoint read is
+// then taken by a Learner of the layout it names, as qserver resumes from it (restore) and
+// REQ_LOAD takes it (replace_table).
 // Must hold: every open ends in a StoreError, or in a checkpoint whose table has one row per
 // state of its layout and only finite values; the Learner takes that checkpoint or refuses it
 // with std::runtime_error (restore's documented error; replace_table's std::invalid_argument
@@ -77,6 +78,8 @@ void open_read_write(const std::string& path) {
   try {
     const Store store(path);
     if (const std::optional<Checkpoint> c = store.load_checkpoint()) check_checkpoint(*c);
+    store.episodes(false);  // the episode log, as learning_curve reads it
+    store.episodes(true);
   } catch (const StoreError&) {
   }
 }
