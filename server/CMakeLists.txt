@@ -5,6 +5,7 @@ add_library(vbrl_server STATIC
   agent_owners.cpp
   agent_records.cpp
   control_files.cpp
+  control_request.cpp
   curriculum.cpp
   greedy.cpp
   learner.cpp

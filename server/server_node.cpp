@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "server/control_request.h"
 #include "server/wire_codec.h"
 
 namespace vbrl {
@@ -317,25 +318,26 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
   const QValues& q = learner_.table().values();
   const StateLayout& layout = learner_.config().states;
   try {
-    switch (m.kind) {
-      case vbrl_msg_REQ_STATUS: {
+    const ControlCommand command = decode_control_request(m, layout);
+    switch (command.kind) {
+      case ControlKind::kStatus:
         reply(m, true, {}, {}, status_json_locked().dump());
         return;
-      }
-      case vbrl_msg_REQ_POLICY: {
-        const int state = policy_state(m);
+      case ControlKind::kPolicy: {
+        const int state = command.state;
         std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
         const int greedy = learner_.greedy(state);
         reply(m, true, {}, row, nlohmann::json{{"state", state}, {"label", layout.label(state)}, {"greedy", action_label(greedy)}}.dump());
         return;
       }
-      case vbrl_msg_REQ_TABLE:
+      case ControlKind::kTable:
         reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()),
               nlohmann::json{{"table_hash", learner_.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
                              {"state_count", layout.count()}}.dump());
         return;
-      default:
-        throw std::invalid_argument("unknown request kind " + std::to_string(m.kind));
+      case ControlKind::kSave:
+      case ControlKind::kLoad:
+        return;  // on_file_request, above
     }
   } catch (const std::exception& e) {
     ++bad_wire_;
@@ -348,6 +350,7 @@ void ServerNode::on_control(const vbrl_msg_ControlRequest& m) {
 void ServerNode::on_file_request(const vbrl_msg_ControlRequest& m) {
   const std::string name = from_wire(m.path);
   try {
+    decode_control_request(m, learner_.config().states);  // a path that is not UTF-8, a load without one
     reply(m, true, {}, {}, (m.kind == vbrl_msg_REQ_SAVE ? save_request(name) : load_request(name)).dump());
   } catch (const std::exception& e) {
     refuse_control(m, e.what());
@@ -387,22 +390,6 @@ void ServerNode::refuse_control(const vbrl_msg_ControlRequest& m, const std::str
   }
   spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), why);
   reply(m, false, why, {}, "{}");
-}
-
-// The state a policy request names: its label in the server's layout, else its index.
-int ServerNode::policy_state(const vbrl_msg_ControlRequest& m) const {
-  const StateLayout& layout = learner_.config().states;
-  const std::string label = from_wire(m.state_label);
-  if (!label.empty()) {
-    const std::optional<int> s = layout.parse_label(label);
-    if (!s) throw std::invalid_argument("unknown state '" + label + "' in layout '" + layout.name() + "'");
-    return *s;
-  }
-  if (!layout.valid(m.state)) {
-    throw std::invalid_argument("unknown state " + std::to_string(m.state) + " in layout '" + layout.name() + "' (" +
-                                std::to_string(layout.count()) + " indices)");
-  }
-  return m.state;
 }
 
 // The learner's checkpoint with the moment it was taken (counters 'checkpoint_unix_s', seconds

@@ -87,7 +87,6 @@ class ServerNode {
   };
   TakenCheckpoint take_checkpoint_locked();
   void write_checkpoint(const TakenCheckpoint& taken);  // takes store_mutex_
-  int policy_state(const vbrl_msg_ControlRequest& m) const;
   void publish_status_locked();
   nlohmann::json status_json_locked() const;  // the Learner's status, with the participants' shares
   // Frees the ids idle for longer than the owners' idle_s, and returns freed memory to the
