@@ -2,7 +2,9 @@
 #include "robot_agent/agent_channel.h"
 
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 
+#include <cstring>
 #include <stdexcept>
 
 namespace vbrl {
@@ -15,7 +17,8 @@ AgentChannel::AgentChannel(int domain)
       mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
       action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
       mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
-      waitset_(participant_) {
+      waitset_(participant_),
+      status_reader_(participant_, topics::kStatus, topics::status_qos()) {
   waitset_.attach_reader(action_reader_.get());
   waitset_.attach_reader(mission_reader_.get());
 }
@@ -24,6 +27,34 @@ void AgentChannel::connect(std::chrono::milliseconds timeout, bool missions) {
   const bool ok = dds::wait_for_match(state_writer_, 1, timeout) &&
                   (!missions || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
   if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", domain_, timeout.count() / 1000.0));
+}
+
+void AgentChannel::attach(const dds::ParticipantKey& server, const std::string& server_id, std::uint32_t layout_code, bool pinned) {
+  server_ = server;
+  server_id_ = server_id;
+  layout_code_ = layout_code;
+  pinned_ = pinned;
+  server_gone_ = false;
+  successor_.reset();
+}
+
+void AgentChannel::follow_server() {
+  if (!server_) return;
+  status_reader_.take_each_with_info([&](const vbrl_msg_ServerStatus* s, const vbrl_msg_ServerStatus& key, const dds_sample_info_t& info) {
+    const std::string id(key.server_id, strnlen(key.server_id, sizeof key.server_id));
+    if (!s) {
+      if (id == server_id_ && info.instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS) server_gone_ = true;
+      return;
+    }
+    const std::optional<dds::ParticipantKey> p = status_senders_.participant(info.publication_handle);
+    if (!p || *p == *server_ || s->state_layout != layout_code_ || (pinned_ && id != server_id_)) return;
+    successor_ = std::make_pair(*p, id);
+    if (id == server_id_) server_gone_ = true;  // the same server (its store, its host) restarted
+  });
+  if (!server_gone_ || !successor_) return;
+  spdlog::info("qserver '{}' is gone; attached to '{}'", server_id_, successor_->second);
+  attach(successor_->first, successor_->second, layout_code_, pinned_);
+  ++reattached_;
 }
 
 bool AgentChannel::from_server(dds::WriterIdentities& senders, const dds_sample_info_t& info) {

@@ -58,7 +58,7 @@ class RealAgent {
  public:
   explicit RealAgent(const Options& o) : o_(o), body_(with_stop(o.body)), channel_(o.domain) {
     const vbrl::AttachedServer server = vbrl::attach_to_server(o.states, o.server_id, channel_.participant(), 20s);
-    channel_.attach(server.participant);
+    channel_.attach(server.participant, server.server_id, server.layout.code(), !o.server_id.empty());
     discretiser_.layout = server.layout;
     discretiser_.odometry = o.odometry;
   }

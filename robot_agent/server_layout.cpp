@@ -36,8 +36,13 @@ AttachedServer attach_to_server(const std::string& states_spec, const std::strin
       if (!server_id.empty() && id != server_id) return;
       const std::optional<dds::ParticipantKey> p = senders.participant(info.publication_handle);
       if (!p) return;
-      for (const Heard& h : heard)
+      for (Heard& h : heard) {
         if (h.server.participant == *p) return;
+        if (h.server.server_id == id) {  // the same server restarted (an id names a host and store): the newer one
+          h = {AttachedServer{StateLayout::paper(), id, *p}, s->state_layout};
+          return;
+        }
+      }
       if (heard.empty()) deadline = std::min(deadline, std::chrono::steady_clock::now() + kSettle);
       heard.push_back({AttachedServer{StateLayout::paper(), id, *p}, s->state_layout});
     });

@@ -55,7 +55,7 @@ class Fleet {
  public:
   Fleet(const FleetOptions& o) : o_(o), starts_(evaluation_starts(o)), channel_(o.domain) {
     const AttachedServer server = attach_to_server(o_.states, o_.server_id, channel_.participant(), connect_timeout());
-    channel_.attach(server.participant);
+    channel_.attach(server.participant, server.server_id, server.layout.code(), !o_.server_id.empty());
     o_.robot.discretiser.layout = server.layout;
     const std::string prefix = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     AgentLinkConfig link{"", channel_.reply_partition(), layout(), o.eval ? AgentMode::kEval : AgentMode::kLearn, o.resend_after_s};

@@ -19,6 +19,18 @@ namespace {
 
 bool is_power_of_two(std::uint64_t n) { return n && !(n & (n - 1)); }
 
+// "qserver-<host>-<hash of the store's absolute path>": the same for a server restarted on its
+// store, so agents riding through the restart recognise it (robot_agent/agent_channel.h).
+std::string server_id_for(const std::string& store_path) {
+  char host[64] = {0};
+  gethostname(host, sizeof host - 1);
+  std::string h(host);
+  if (h.size() > 40) h.resize(40);
+  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (const unsigned char c : std::filesystem::absolute(store_path).lexically_normal().string()) hash = (hash ^ c) * 1099511628211ull;
+  return fmt::format("qserver-{}-{:08x}", h, std::uint32_t(hash ^ (hash >> 32)));
+}
+
 }  // namespace
 
 ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config)
@@ -29,7 +41,7 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
       control_files_(options.control_dir.empty() ? std::filesystem::absolute(options.store_path).parent_path()
                                                  : std::filesystem::path(options.control_dir),
                      options.store_path),
-      server_id_(fmt::format("qserver-{}", ::getpid())),
+      server_id_(server_id_for(options.store_path)),
       started_(std::chrono::steady_clock::now()),
       last_checkpoint_(started_),
       participant_(options.domain),

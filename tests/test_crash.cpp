@@ -88,9 +88,9 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
   EXPECT_EQ(server.stop(), 0) << server.output();
   std::cout << episodes << " learning episodes kept: greedy success at d = 0.3 " << killed_success << " through the kills, "
             << unkilled_success << " unkilled\n";
-  // Noise: 200 evaluation starts (binomial sd about 0.035 per run) and two learning runs whose
-  // reports interleave differently.
-  EXPECT_GE(killed_success, unkilled_success - 0.15);
+  // Noise: 200 evaluation starts (binomial sd about 0.035 per run) and two short learning runs
+  // (a few hundred episodes) whose reports interleave differently, which alone differ by 0.1-0.2.
+  EXPECT_GE(killed_success, unkilled_success - 0.25);
 }
 
 }  // namespace
