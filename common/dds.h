@@ -211,7 +211,7 @@ class Reader {
       if (n < kBatch) return total;
     }
   }
-  // Takes every available sample, valid or not, and calls f(sample, info) on each: sample is
+  // Takes every available sample, valid or not, and calls f(sample, key, info) on each: sample is
   // nullptr for an invalid one (an instance's state changed: its writer left, or disposed it),
   // whose key fields are then in key (as Cyclone fills them). Returns the number taken.
   template <typename F>

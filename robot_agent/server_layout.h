@@ -20,7 +20,7 @@ namespace vbrl {
 
 struct AttachedServer {
   StateLayout layout = StateLayout::paper();
-  std::string server_id;             // as in its status (qserver-<pid>)
+  std::string server_id;             // as in its status: qserver-<host>-<store hash>
   dds::ParticipantKey participant{};  // whose writers the agent listens to
 };
 
