@@ -73,6 +73,10 @@ TEST(Attacks, ReportsForgedUnderALiveAgentsIdAreRefusedAndTheAgentIsUnaffected) 
   const std::uint64_t table_before = status(domain, dir)["table_hash"];
   Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
                  dir / "victim.out");
+  // The attack is on ids the server has bound already: before an id's first report reaches
+  // the server, whoever uses it first gets it (without DDS Security a forged report can win
+  // that race, and the victim then waits out --agent-idle; docs/DESIGN.md).
+  for (int i = 0; i < 100 && status(domain, dir)["owned_agent_ids"] != 2; ++i) std::this_thread::sleep_for(50ms);
   Attacker attacker(domain);
   int forged = 0;
   const auto until = std::chrono::steady_clock::now() + 3s;
