@@ -25,8 +25,11 @@
 #               domain VBRL_BENCH_DOMAIN + 10; ~6 more minutes). VBRL_BENCH_KILLS (default 1000),
 #               VBRL_BENCH_KILL_PERIOD (qserver --checkpoint-period there, default 0.1: the servers
 #               live 0.2-0.4 s, so the default 1 s would keep nothing).
-# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security] [kill]` runs
-# only the named sections (default: all seven); build/bench.json then holds only their rows.
+#   flood.*     one eval agent's round trip, quiet and while one other participant floods the
+#               server with state reports (flood_client: restarts, or one-step episodes), and
+#               their ratios; the flooder pinned to its own core (domain VBRL_BENCH_DOMAIN + 12)
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security] [kill] [flood]`
+# runs only the named sections (default: all eight); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -36,7 +39,7 @@ scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
 kills=${VBRL_BENCH_KILLS:-1000}
 kill_period=${VBRL_BENCH_KILL_PERIOD:-0.1}
-all_sections=(vision sim loop scale learning security kill)
+all_sections=(vision sim loop scale learning security kill flood)
 sections=("$@")
 ((${#sections[@]})) || sections=("${all_sections[@]}")
 for s in "${sections[@]}"; do
@@ -49,7 +52,7 @@ unset CYCLONEDDS_URI
 loopback_uri="file://$root/deploy/cyclonedds-loopback.xml"
 
 # ---- build -------------------------------------------------------------------------------
-targets=(qserver sim_agent bench_vision bench_sim loop_latency scale_client kill_bench)
+targets=(qserver qctl sim_agent bench_vision bench_sim loop_latency scale_client kill_bench flood_client)
 if [[ ! -x build/bin/qserver ]]; then
   deploy/setup.sh
 else
@@ -85,6 +88,7 @@ row() {  # name value unit note
 }
 now_s() { date +%s.%N; }
 calc() { awk "BEGIN { printf \"%.6g\", $1 }"; }
+figure() { awk -F'\t' -v n="$1" '$1 == n { print $2 }' "$rows"; }
 json_field() {  # field json-line: a number from sim_agent's --json line
   sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"
 }
@@ -288,7 +292,6 @@ measure() {
 }
 cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
 ticks=$(getconf CLK_TCK)
-figure() { awk -F'\t' -v n="$1" '$1 == n { print $2 }' "$rows"; }
 measure plain $((domain0 + 20))
 measure secured $((domain0 + 21))
 for p in p50 p99; do
@@ -334,6 +337,47 @@ if want kill; then
 echo "bench: kill qserver $kills times during learning (checkpoint period $kill_period s)"
 "$bin/kill_bench" --domain "$((domain0 + 10))" --kills "$kills" --checkpoint-period "$kill_period" --dir "$work/kill" \
   --rows "$rows" >"$work/kill.txt" 2>&1 || { cat "$work/kill.txt" >&2; exit 1; }
+fi
+
+# ---- 8. flood: one hostile participant floods, one legitimate agent's round trip ------------------
+# The flooder stands for another host: pinned to the last core, the server and the timed agent
+# to the first (the same in the quiet run), so the figures are the server's own cost of the
+# flood, not two processes fighting over one core. Patterns (bench/flood_client.cpp):
+# restarts (off-protocol; the per-agent rate limit refuses most) and episodes (one-step
+# episodes that follow the protocol: each is answered, as a fleet's would be).
+if want flood; then
+echo "bench: flood (loop round trip, quiet and under a flood of state reports from one participant)"
+last_cpu=$(($(nproc) - 1))
+flood_domain=$((domain0 + 12))
+taskset -c 0 "$bin/qserver" --domain "$flood_domain" --store "$work/flood.sqlite" --progress 5 >"$work/flood.log" 2>&1 &
+server_pid=$!
+for _ in $(seq 100); do grep -q "listening on DDS domain" "$work/flood.log" && break; sleep 0.1; done
+flood_loop() {  # NAME: loop_latency against the flood server, rows renamed flood.NAME_rtt_*
+  taskset -c 0 "$bin/loop_latency" --domain "$flood_domain" --samples 10000 --warmup 1000 --rows "$work/flood-$1.tsv" \
+    >"$work/flood-$1.txt" 2>&1 || { cat "$work/flood-$1.txt" >&2; exit 1; }
+  sed -E "s/^loop\.vbrl_rtt_/flood.${1}_rtt_/" "$work/flood-$1.tsv" >>"$rows"
+}
+flood_loop quiet
+for pattern in restarts episodes; do
+  taskset -c "$last_cpu" "$bin/flood_client" --domain "$flood_domain" --seconds 120 --pattern "$pattern" >"$work/flood-$pattern-client.txt" 2>&1 &
+  flood_pid=$!
+  sleep 1
+  flood_loop "$pattern"
+  kill -TERM "$flood_pid"
+  wait "$flood_pid" || { cat "$work/flood-$pattern-client.txt" >&2; exit 1; }
+  row "flood.${pattern}_reports_per_s" "$(sed -nE 's/.*rate_per_s=([0-9.]+).*/\1/p' "$work/flood-$pattern-client.txt")" reports/s \
+    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu; answers it read: $(sed -nE 's/.*answers=([0-9]+).*/\1/p' "$work/flood-$pattern-client.txt")"
+  for s in p50 mean p99; do
+    target=""
+    [[ $s == p50 ]] && target="; target <= 2"
+    row "flood.${pattern}_over_quiet_rtt_$s" "$(calc "$(figure "flood.${pattern}_rtt_${s}_us") / $(figure "flood.quiet_rtt_${s}_us")")" ratio \
+      "loop round trip $s under the $pattern flood / quiet, same server, same run$target"
+  done
+done
+"$bin/qctl" --domain "$flood_domain" status --json >"$work/flood-status.txt" 2>&1 || true
+row flood.refused_by_rate_limit "$(sed -nE 's/.*"off-protocol reports of the agent beyond its rate":([0-9]+).*/\1/p' "$work/flood-status.txt" | tail -1)" reports \
+  "qctl status after both floods: off-protocol reports refused by qserver's per-agent rate limit (--off-protocol-rate 10/s, burst 20)"
+stop_server
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------

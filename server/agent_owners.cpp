@@ -1,6 +1,8 @@
 // agent_owners.cpp: claims, shares and expiry of agent ids.
 #include "server/agent_owners.h"
 
+#include <algorithm>
+
 namespace vbrl {
 
 std::optional<RejectReason> AgentOwners::admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now) {
@@ -15,8 +17,21 @@ std::optional<RejectReason> AgentOwners::admit(const std::string& id, const dds:
     return RejectReason::kAgentLimit;
   }
   ++peer.agents;
-  owners_.emplace(id, Owner{sender, now});
+  owners_.emplace(id, Owner{sender, now, config_.off_protocol_burst, now});
   return std::nullopt;
+}
+
+// A token bucket: tokens += rate * elapsed, at most the burst; one token per report.
+bool AgentOwners::take_off_protocol_token(const std::string& id, Clock::time_point now) {
+  const auto it = owners_.find(id);
+  if (it == owners_.end()) return false;
+  Owner& o = it->second;
+  const double elapsed_s = std::chrono::duration<double>(now - o.refilled).count();
+  o.tokens = std::min(config_.off_protocol_burst, o.tokens + config_.off_protocol_per_s * elapsed_s);
+  o.refilled = now;
+  if (o.tokens < 1.0) return false;
+  o.tokens -= 1.0;
+  return true;
 }
 
 bool AgentOwners::admit_partition(const std::string& partition, const dds::ParticipantKey& sender) {

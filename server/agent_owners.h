@@ -25,6 +25,13 @@ struct AgentOwnersConfig {
   int max_agents = 4096;     // agent ids per participant (sim_agent runs up to 4096 robots in one process)
   int max_partitions = 8;    // reply partitions a participant may name (an agent process uses one)
   double idle_s = 60.0;      // an id with no message for this long is freed
+  // Off-protocol reports (a restart, a resend, a report out of order: anything but the seq 0
+  // that opens an episode when none is open, or the seq + 1 that follows the server's answer)
+  // each take a token from the id's bucket, which refills at off_protocol_per_s up to
+  // off_protocol_burst; an empty bucket refuses them (RejectReason::kRateLimited). An agent
+  // that follows the protocol needs none, and its resends come once a second.
+  double off_protocol_per_s = 10.0;
+  double off_protocol_burst = 20.0;
 };
 
 class AgentOwners {
@@ -41,6 +48,8 @@ class AgentOwners {
   // The id's writer went away: freed. False when the id was not held.
   bool release(const std::string& id);
   bool owned_by(const std::string& id, const dds::ParticipantKey& p) const;
+  // Takes one token for an off-protocol report of the (admitted) id; false when it has none.
+  bool take_off_protocol_token(const std::string& id, Clock::time_point now);
   // Frees and returns the ids idle for longer than idle_s.
   std::vector<std::string> expire(Clock::time_point now);
 
@@ -52,6 +61,8 @@ class AgentOwners {
   struct Owner {
     dds::ParticipantKey participant;
     Clock::time_point last_seen;
+    double tokens = 0.0;          // off-protocol reports it may still send now
+    Clock::time_point refilled;   // when tokens was last brought up to date
   };
   struct Peer {
     int agents = 0;

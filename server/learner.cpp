@@ -69,6 +69,12 @@ Answer Learner::on_state(const StateMsg& m) {
   return step(rec, m);
 }
 
+bool Learner::follows_protocol(const StateMsg& m) const {
+  const AgentRecord* rec = agents_.find(m.agent_id);
+  if (!rec || !rec->in_episode) return m.seq == 0;
+  return m.episode == rec->episode && m.seq == rec->seq + 1 && rec->last_action.has_value();
+}
+
 // Steps 1-5 for report m: the step in flight (s, a) ends in s' = m.state with reward r.
 Answer Learner::step(AgentRecord& rec, const StateMsg& m) {
   rec.seq = m.seq;

@@ -46,6 +46,11 @@ class Learner {
   explicit Learner(const LearnerConfig& config);
 
   Answer on_state(const StateMsg& msg);
+  // Whether `msg` is what the protocol has its agent send next: seq 0 when no episode of its
+  // is open, or seq + 1 of the open episode once the server has answered (docs/PROTOCOL.md).
+  // Anything else (a restart, a resend, a report out of order or of an unknown episode) is
+  // off-protocol; qserver rate-limits those per agent (agent_owners.h).
+  bool follows_protocol(const StateMsg& msg) const;
   // The next mission for the agent's `episode`; nullopt (and *why) when refused.
   std::optional<MissionAnswer> on_mission_request(const std::string& agent_id, std::uint32_t episode, RejectReason* why);
 

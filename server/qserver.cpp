@@ -70,6 +70,18 @@ int main(int argc, char** argv) {
   app.add_option("--max-partitions-per-participant", options.owners.max_partitions,
                  "most reply partitions one DDS participant may name")
       ->check(CLI::Range(1, 4096));
+  app.add_option("--off-protocol-rate", options.owners.off_protocol_per_s,
+                 "off-protocol reports (restarts, resends, out of order) one agent id may send per second, sustained; "
+                 "more are refused and counted")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::Range(0.001, 1e9));
+  app.add_option("--off-protocol-burst", options.owners.off_protocol_burst,
+                 "off-protocol reports one agent id may send at once before --off-protocol-rate applies")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::Range(1.0, 1e9));
+  app.add_option("--episode-log-rows", options.episode_log_rows,
+                 "episodes the store's log keeps, the newest (about 100 bytes each); the counters count them all")
+      ->check(CLI::Range(std::int64_t{1000}, std::int64_t{1} << 40));
   app.add_option("--agent-idle", options.owners.idle_s, "seconds after which a silent agent id and its record are freed")
       ->check(vbrl::cli::FiniteNumber)
       ->check(CLI::PositiveNumber);

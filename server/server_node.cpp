@@ -168,6 +168,12 @@ void ServerNode::on_state_locked(const vbrl_msg_StateReport& m, const dds::Parti
     warn_rejected(m, RejectReason::kUnknownMode);
     return;
   }
+  // A flood of restarts or resends under one id costs the server an answer each: budgeted.
+  if (!learner_.follows_protocol(*s) && !owners_.take_off_protocol_token(s->agent_id, now)) {
+    learner_.note_rejected(RejectReason::kRateLimited);
+    warn_rejected(m, RejectReason::kRateLimited);
+    return;
+  }
   const Answer a = learner_.on_state(*s);
   if (a.rejected) warn_rejected(m, *a.rejected);
   if (!a.action) return;
@@ -464,7 +470,7 @@ void ServerNode::tick(bool final) {
   }
   if (!finished.empty()) {
     std::lock_guard lock(store_mutex_);
-    store_.append_episodes(finished);
+    store_.append_episodes(finished, options_.episode_log_rows);
   }
   if (due) write_checkpoint(*due);
 }

@@ -40,6 +40,7 @@ struct ServerOptions {
   // Table, curriculum and counters to the store: a SIGKILL loses at most this much learning
   // (plus one checkpoint's write, milliseconds). qserver --checkpoint-period.
   double checkpoint_period_s = 1.0;
+  std::int64_t episode_log_rows = 2'000'000;  // the store's episode log keeps the newest this many (about 100 B each)
   std::string control_dir;  // the only directory REQ_SAVE / REQ_LOAD touch; empty: the store's own
   int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
   AgentOwnersConfig owners;  // agent ids and reply partitions per participant, idle expiry

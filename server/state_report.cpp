@@ -25,6 +25,7 @@ const char* reject_text(RejectReason why) {
     case RejectReason::kReplyPartitionLimit: return "reply partition limit reached";
     case RejectReason::kNotOwner: return "agent id owned by another participant";
     case RejectReason::kAgentLimit: return "agent limit of the participant reached";
+    case RejectReason::kRateLimited: return "off-protocol reports of the agent beyond its rate";
     case RejectReason::kUpdateOutOfBound: return "update out of bound";
   }
   return "unknown reject reason";

@@ -37,6 +37,7 @@ enum class RejectReason {
   kNotOwner,              // server_node: the agent id belongs to another DDS participant
   kAgentLimit,            // server_node: the participant has as many agents as it may (--max-agents-per-participant)
   kUpdateOutOfBound,      // the step's update would leave |Q| <= 1 / (1 - gamma) (td_update.h): not learned
+  kRateLimited,           // server_node: an off-protocol report (restart, resend, out of order) beyond the id's budget
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* reject_text(RejectReason why);

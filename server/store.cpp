@@ -529,7 +529,7 @@ void Store::save_checkpoint(const Checkpoint& checkpoint) {
   saved_q_ = std::move(stored);
 }
 
-void Store::append_episodes(const std::vector<EpisodeRecord>& records) {
+void Store::append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest) {
   Transaction tx(*db_, Transaction::Kind::kWrite);
   Statement insert = db_->prepare(
       "INSERT INTO episodes(agent_id, episode, eval, stage, difficulty, goal, truncated, "
@@ -539,6 +539,11 @@ void Store::append_episodes(const std::vector<EpisodeRecord>& records) {
     bind_episode(insert, record);
     insert.step();
     insert.reset();
+  }
+  if (keep_latest > 0) {  // ids only grow (AUTOINCREMENT): the newest keep_latest rows are the top ids
+    Statement drop = db_->prepare("DELETE FROM episodes WHERE id <= (SELECT max(id) FROM episodes) - ?1");
+    drop.bind_int(1, keep_latest);
+    drop.step();
   }
   tx.commit();
 }

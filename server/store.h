@@ -80,8 +80,9 @@ class Store {
   // changed behind its back then fails the next load's checksum).
   void save_checkpoint(const Checkpoint& checkpoint);
 
-  // Appends in one transaction, in the given order.
-  void append_episodes(const std::vector<EpisodeRecord>& records);
+  // Appends in one transaction, in the given order; with keep_latest > 0 the log then holds
+  // at most that many rows, the oldest dropped (so no stream of episodes fills the disk).
+  void append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest = 0);
 
   std::vector<EpisodeRecord> episodes(bool eval) const;  // in arrival order
   std::int64_t episode_count(bool eval) const;

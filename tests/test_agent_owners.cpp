@@ -25,6 +25,26 @@ TEST(AgentOwners, AnIdBelongsToTheParticipantThatFirstUsedIt) {
   EXPECT_FALSE(owners.owned_by("robot-0", key(2)));
 }
 
+TEST(AgentOwners, OffProtocolReportsDrawOnABucketPerId) {
+  AgentOwnersConfig c;
+  c.off_protocol_per_s = 10.0;
+  c.off_protocol_burst = 3.0;
+  AgentOwners owners(c);
+  const auto t0 = Clock::now();
+  ASSERT_FALSE(owners.admit("robot-0", key(1), t0));
+  ASSERT_FALSE(owners.admit("robot-1", key(1), t0));
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(owners.take_off_protocol_token("robot-0", t0)) << i;  // the burst
+  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", t0));
+  EXPECT_TRUE(owners.take_off_protocol_token("robot-1", t0));  // another id's bucket is its own
+  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", t0 + std::chrono::milliseconds(50)));  // half a token
+  EXPECT_TRUE(owners.take_off_protocol_token("robot-0", t0 + std::chrono::milliseconds(110)));  // 10 per second
+  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", t0 + std::chrono::milliseconds(110)));
+  int after_10_s = 0;
+  while (owners.take_off_protocol_token("robot-0", t0 + std::chrono::seconds(10))) ++after_10_s;
+  EXPECT_EQ(after_10_s, 3);  // refilled to the burst, no further
+  EXPECT_FALSE(owners.take_off_protocol_token("unknown", t0));
+}
+
 TEST(AgentOwners, AReleasedIdCanBeClaimedAgain) {
   AgentOwners owners;
   const auto now = Clock::now();

@@ -112,6 +112,49 @@ TEST(Attacks, ReportsForgedUnderALiveAgentsIdAreRefusedAndTheAgentIsUnaffected) 
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// A flood of restarts (seq 0 again and again, each a new episode) under the attacker's own
+// ids: each would cost the server an answer, but restarts are off-protocol and draw on the
+// id's bucket (qserver --off-protocol-rate / --off-protocol-burst, defaults 10/s and 20).
+TEST(Attacks, AFloodOfRestartsIsRateLimitedPerIdAndTheVictimFinishes) {
+  const int domain = 206;
+  const fs::path dir = temp_dir("attack_restart_flood");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  const std::uint64_t table_before = status(domain, dir)["table_hash"];
+  Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
+                 dir / "victim.out");
+  Attacker attacker(domain);
+  constexpr int kIds = 8;
+  std::vector<vbrl_msg_StateReport> mine(kIds);
+  for (int i = 0; i < kIds; ++i) {
+    mine[i] = vbrl_msg_StateReport{};
+    std::snprintf(mine[i].agent_id, sizeof mine[i].agent_id, "flooder-%d", i);
+    mine[i].state_layout = StateLayout::paper().code();
+    mine[i].mode = vbrl_msg_MODE_EVAL;
+  }
+  long long flooded = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < start + 3s) {
+    vbrl_msg_StateReport& r = mine[std::size_t(flooded % kIds)];
+    ++r.episode;
+    r.state = int(flooded % 319);
+    attacker.state_writer.write(r);
+    if (++flooded % 64 == 0) std::this_thread::sleep_for(1ms);  // ~50k reports/s: keep the victim's CPU
+  }
+  ASSERT_EQ(victim.wait(120s), 0) << victim.output();
+  EXPECT_EQ(nlohmann::json::parse(last_line(dir / "victim.out"))["episodes"], 200);
+  const nlohmann::json st = status(domain, dir);
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::uint64_t limited = rejected(st, "off-protocol reports of the agent beyond its rate");
+  std::cout << "restarts flooded: " << flooded << ", refused by the rate limit: " << limited << ", taken: " << st["abandoned_episodes"] << "\n";
+  EXPECT_GT(limited, 0u) << st.dump();
+  // Taken restarts: at most the burst plus the rate over the time since the flood began, per id.
+  EXPECT_LE(st["abandoned_episodes"].get<double>(), kIds * (20.0 + 10.0 * elapsed_s)) << st.dump();
+  EXPECT_EQ(st["eval_episodes"], 200);
+  EXPECT_EQ(st["updates"], 0);
+  EXPECT_EQ(st["table_hash"], table_before);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
 TEST(Attacks, ActionsForgedByAnotherParticipantAreDroppedByTheAgent) {
   const int domain = 201;
   const fs::path dir = temp_dir("attack_forged_actions");

@@ -85,6 +85,21 @@ TEST(Learner, ASeqZeroMidEpisodeIsRefusedNotARestart) {
   EXPECT_EQ(l.updates(), 3u);
 }
 
+// What qserver's per-agent rate limit spares: the report the protocol has the agent send next.
+TEST(Learner, FollowsProtocolIsTheNextReportOnly) {
+  Learner l(LearnerConfig{});
+  EXPECT_TRUE(l.follows_protocol(report(1, 0, 10)));   // a new agent opens an episode
+  EXPECT_FALSE(l.follows_protocol(report(1, 3, 10)));  // ... not mid-episode
+  ASSERT_TRUE(l.on_state(report(1, 0, 10)).action);
+  EXPECT_TRUE(l.follows_protocol(report(1, 1, 11)));   // seq + 1 after the answer
+  EXPECT_FALSE(l.follows_protocol(report(1, 0, 10)));  // a resend of seq 0
+  EXPECT_FALSE(l.follows_protocol(report(2, 0, 10)));  // a restart in another episode
+  EXPECT_FALSE(l.follows_protocol(report(1, 2, 10)));  // a seq skipped
+  ASSERT_FALSE(l.on_state(report(1, 1, 11, 1.0, true)).action);  // a goal ends it
+  EXPECT_TRUE(l.follows_protocol(report(2, 0, 10)));   // the next episode opens
+  EXPECT_FALSE(l.follows_protocol(report(1, 2, 10)));
+}
+
 TEST(Learner, EpisodeNumbersAndAgentIdsOutsideTheProtocolAreRefused) {
   Learner l(LearnerConfig{});
   EXPECT_EQ(l.on_state(report(0, 0, 10)).rejected, RejectReason::kBadEpisode);

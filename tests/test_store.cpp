@@ -3,6 +3,8 @@
 // refused without being touched; a checkpoint whose checksum does not match (a flipped bit) is
 // refused naming the store.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -205,6 +207,23 @@ TEST_F(StoreTest, EpisodesReadBackInOrderWithAllFields) {
   EXPECT_EQ(store.episodes(true), only(records, true));
   EXPECT_EQ(store.episode_count(false), static_cast<std::int64_t>(only(records, false).size()));
   EXPECT_EQ(store.episode_count(true), static_cast<std::int64_t>(only(records, true).size()));
+}
+
+// qserver passes --episode-log-rows: a stream of episodes (a flood of one-step episodes from
+// a hostile peer, or a long run) keeps the newest rows and never grows the file without end.
+TEST_F(StoreTest, EpisodeLogKeepsOnlyTheNewestRows) {
+  const std::vector<EpisodeRecord> records = sample_episodes();
+  ASSERT_GT(records.size(), 10u);
+  Store store(file("episode_log.sqlite"));
+  for (std::size_t i = 0; i < records.size(); i += 3)
+    store.append_episodes({records.begin() + long(i), records.begin() + long(std::min(i + 3, records.size()))}, 10);
+  std::vector<EpisodeRecord> kept = store.episodes(false);
+  const std::vector<EpisodeRecord> eval = store.episodes(true);
+  kept.insert(kept.end(), eval.begin(), eval.end());
+  EXPECT_EQ(store.episode_count(false) + store.episode_count(true), 10);
+  const std::vector<EpisodeRecord> newest(records.end() - 10, records.end());
+  EXPECT_EQ(kept.size(), 10u);
+  for (const EpisodeRecord& r : newest) EXPECT_NE(std::find(kept.begin(), kept.end(), r), kept.end());
 }
 
 TEST_F(StoreTest, GarbageFileIsRefusedAndLeftUntouched) {
