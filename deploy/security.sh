@@ -3,7 +3,8 @@
 # DDS plugins (authentication, access control, cryptography; docs/DESIGN.md "DDS Security"):
 #   DIR/ca.pem, ca.key        the CA: signs every identity, the governance and the permissions
 #   DIR/governance.p7s        signed governance: no unauthenticated participant joins; discovery,
-#                             liveliness and every topic's data encrypted (AES-GCM, so signed too)
+#                             liveliness and every topic's data encrypted (AES-GCM, so signed too),
+#                             every topic's submessages signed
 #   DIR/ROLE/cert.pem, key.pem   one identity per role, signed by the CA
 #   DIR/ROLE/permissions.p7s     what that role may publish and subscribe, signed by the CA
 # Roles (docs/PROTOCOL.md "Security"):
@@ -16,7 +17,9 @@
 # sources (governance.xml, ROLE/permissions.xml) are kept beside their signed copies for
 # reading. DIR must not exist yet or be empty, so an existing CA is never overwritten.
 # Options (environment): VBRL_SECURITY_DAYS (validity of certificates and permissions, default
-# 3650), VBRL_SECURITY_DOMAINS ("MIN MAX", the DDS domain ids covered, default "0 230").
+# 3650), VBRL_SECURITY_DOMAINS ("MIN MAX", the DDS domain ids covered, default "0 230"),
+# VBRL_SECURITY_METADATA (protection of every topic's submessages: SIGN, the default, or ENCRYPT,
+# which also hides their headers and costs about twice as much per round trip).
 set -euo pipefail
 
 usage() { echo "usage: deploy/security.sh DIR   (DIR must not exist or be empty)" >&2; exit 2; }
@@ -28,6 +31,9 @@ if [[ -e $dir && -n $(ls -A "$dir" 2>/dev/null) ]]; then
 fi
 command -v openssl >/dev/null || { echo "security: openssl not found (deploy/setup.sh installs it)" >&2; exit 1; }
 days=${VBRL_SECURITY_DAYS:-3650}
+metadata_protection=${VBRL_SECURITY_METADATA:-SIGN}
+[[ $metadata_protection == SIGN || $metadata_protection == ENCRYPT ]] ||
+  { echo "security: VBRL_SECURITY_METADATA must be SIGN or ENCRYPT, not '$metadata_protection'" >&2; exit 2; }
 read -r domain_min domain_max <<<"${VBRL_SECURITY_DOMAINS:-0 230}"
 roles=(server agent control observer)
 mkdir -p "$dir"
@@ -50,7 +56,9 @@ domains_xml="<domains><id_range><min>$domain_min</min><max>$domain_max</max></id
 # ---- governance -------------------------------------------------------------------------------
 # No unauthenticated participant; join access control, so a participant must also hold valid
 # permissions; discovery and liveliness encrypted; on every topic read and write access
-# control, submessages and payloads encrypted. RTPS-message protection stays NONE: the
+# control, payloads encrypted (AES-GCM: encrypted and authenticated) and submessages signed
+# (a MAC: no heartbeat, acknowledgement or header forged or altered on the wire), or
+# encrypted with VBRL_SECURITY_METADATA=ENCRYPT. RTPS-message protection stays NONE: the
 # submessage and payload protection already covers every vbrl sample.
 cat >"$dir/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
@@ -71,7 +79,7 @@ cat >"$dir/governance.xml" <<EOF
           <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <metadata_protection_kind>$metadata_protection</metadata_protection_kind>
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
