@@ -195,21 +195,13 @@ class Reader {
   // Takes every available valid sample and calls f on each; returns the number taken.
   template <typename F>
   int take_each(F&& f) {
-    int total = 0;
-    for (;;) {
-      void* samples[kBatch] = {nullptr};
-      dds_sample_info_t infos[kBatch];
-      const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
-      check(n, "dds_take");
-      for (int i = 0; i < n; ++i) {
-        if (infos[i].valid_data) {
-          f(*static_cast<const T*>(samples[i]));
-          ++total;
-        }
-      }
-      if (n > 0) dds_return_loan(reader_.get(), samples, n);
-      if (n < kBatch) return total;
-    }
+    int valid = 0;
+    take_each_with_info([&](const T* sample, const T&, const dds_sample_info_t&) {
+      if (!sample) return;
+      f(*sample);
+      ++valid;
+    });
+    return valid;
   }
   // Takes every available sample, valid or not, and calls f(sample, key, info) on each: sample is
   // nullptr for an invalid one (an instance's state changed: its writer left, or disposed it),

@@ -25,21 +25,7 @@ int main(int argc, char** argv) {
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  given.add(app, "--gamma", &C::gamma, "discount factor of equation (3)")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 0.9999999));
-  given.add(app, "--alpha", &C::alpha, "learning rate of equation (3)")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(1e-6, 1.0));
-  given.add(app, "--alpha-visits", &C::alpha_visits, "visit-count learning rate: alpha / (1 + n(s,a) / this); 0 = constant")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
-  given.add(app, "--alpha-floor", &C::alpha_floor, "lowest visit-count learning rate")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--chatter-rule", &C::chatter_rule,
-            "in evaluation, after s1 -a-> s2 -b-> s1 answer the best action but a in s1 (true|false)");
-  given.add(app, "--loop-decay", &C::loop_decay,
-            "in evaluation, rank an action taken k times in a state this episode by decay^k Q; 1 = off")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--lambda", &C::lambda,
-            "trace decay of Watkins' Q(lambda) (of SARSA(lambda) with --sarsa); 0 = the paper's one-step Q-learning")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--sarsa", &C::sarsa, "SARSA(lambda): bootstrap from the action answered, traces not cut by exploration (true|false)");
-  given.add(app, "--replay", &C::replay, "probability a mission is drawn at an earlier LEM stage")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  vbrl::add_learning_options(app, given);
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
       ->check(CLI::IsMember({"lem", "uniform"}));
   given.add(app, "--seed", &C::seed, "seed of exploration and mission draws");
@@ -52,15 +38,6 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states,
                  "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1 (walls needs bearing)");
-  given.add(app, "--epsilon", &C::exploration, &vbrl::ExplorationConfig::start, "exploration rate at the start of each stage")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--epsilon-floor", &C::exploration, &vbrl::ExplorationConfig::floor, "lowest exploration rate")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--epsilon-decay", &C::exploration, &vbrl::ExplorationConfig::decay_episodes, "episodes over which epsilon decays by e")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
-  given.add(app, "--stage-window", &C::curriculum, &vbrl::CurriculumConfig::window, "episodes judged before a stage can advance")
-      ->check(CLI::PositiveNumber);
-  given.add(app, "--advance-success", &C::curriculum, &vbrl::CurriculumConfig::advance_success, "success over the window that advances a stage")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")
       ->check(CLI::Range(1, 4096));

@@ -66,24 +66,7 @@ int main(int argc, char** argv) {
   given.add(app, "--seed", &C::seed, "seed of exploration, missions and vision noise");
   app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states, "state layout (as qserver --states; default: the preset's)");
-  given.add(app, "--gamma", &C::gamma, "discount factor")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 0.9999999));
-  given.add(app, "--lambda", &C::lambda, "trace decay of Watkins' Q(lambda), or of SARSA(lambda) with --sarsa")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--sarsa", &C::sarsa, "SARSA(lambda): on-policy target, traces not cut by exploration");
-  given.add(app, "--alpha-visits", &C::alpha_visits, "visit-count learning rate scale; 0 = constant")->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
-  given.add(app, "--alpha-floor", &C::alpha_floor, "lowest visit-count learning rate")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--replay", &C::replay, "probability a mission is drawn at an earlier stage")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--chatter-rule", &C::chatter_rule, "the chatter rule in evaluation (true|false)");
-  given.add(app, "--loop-decay", &C::loop_decay, "the loop rule in evaluation: rank by decay^k Q (1 = off)")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--epsilon", &C::exploration, &vbrl::ExplorationConfig::start, "exploration rate at the start of each stage")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--epsilon-floor", &C::exploration, &vbrl::ExplorationConfig::floor, "lowest exploration rate")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
-  given.add(app, "--epsilon-decay", &C::exploration, &vbrl::ExplorationConfig::decay_episodes, "episodes over which epsilon decays by e")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
-  given.add(app, "--stage-window", &C::curriculum, &vbrl::CurriculumConfig::window, "episodes judged before an LEM stage can advance")
-      ->check(CLI::PositiveNumber);
-  given.add(app, "--advance-success", &C::curriculum, &vbrl::CurriculumConfig::advance_success,
-            "success over the window that advances a stage")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  vbrl::add_learning_options(app, given);
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
