@@ -18,7 +18,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
-deploy/setup.sh qserver sim_agent qctl learning_curve qrefine real_agent
+deploy/setup.sh qserver sim_agent qctl learning_curve qrefine real_agent learn_in_process
 
 domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}

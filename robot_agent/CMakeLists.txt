@@ -5,10 +5,12 @@ add_library(vbrl_robot STATIC
   agent_channel.cpp
   agent_link.cpp
   camera_renderer.cpp
+  frame_grabber.cpp
   frame_source.cpp
   geometric_camera.cpp
   motor_line.cpp
   motor_sink.cpp
+  motor_watchdog.cpp
   real_body.cpp
   server_layout.cpp
   sim_body.cpp

@@ -4,7 +4,12 @@
 // motors (serial port or network socket, protocol in motor_sink.h) one primitive per frame
 // until the state changes: the paper's remote-brain loop of section 5.2. The server is
 // asked in evaluation mode (a real robot has no goal sensor to give a reward), so it learns
-// nothing from the real run. If the camera or the server goes away the motors are stopped.
+// nothing from the real run. The motors are driven only through the motor watchdog
+// (motor_watchdog.h), whose own thread stops them within 0.1 s when frames stop, when the
+// server is late, on SIGINT/SIGTERM and on any error. Exit status: 0 when the run ends (its
+// duration, the camera's end of stream, the operator's signal), 1 on a bad option or motor
+// sink, 3 when the camera cannot be opened or stalls, 4 when the server stays away longer
+// than --server-wait.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -38,8 +43,8 @@ struct Options {
   int domain = 0;
   double duration_s = 60.0;       // one episode, seconds of camera time
   int repeat_cap = 30;            // primitives, as in the simulator
-  double action_timeout_s = 0.5;  // motors stop if no action arrives within this
   double resend_after_s = 1.0;    // an unanswered report is sent again after this
+  double server_wait_s = 30.0;    // the server silent this long after a report: give up (status 4)
   std::string states = "auto";    // state layout: auto (the server's), paper, rich or a spec
   std::string server_id;          // the qserver to attach to; empty = the first heard
   // The robot's wheel kinematics in field units, for layouts with bearing (the dead-reckoned
@@ -48,8 +53,12 @@ struct Options {
 };
 
 struct Summary {
-  long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0;
+  long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0;
   std::string end = "duration";
+};
+
+struct ServerGone : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // One agent link on DDS in front of the real body: the agent loop sim_agent's robots run,
@@ -91,13 +100,16 @@ class RealAgent {
     // A real run ends by time, camera or operator, never by a sensed goal.
     last.state = repeater_->state();
     last.truncated = true;
-    send(link.report(last));
+    channel_.send(link.report(last));  // the episode's end: no answer to wait for
+    channel_.flush();
     channel_.leave(link.last_report(), link.last_request(), false);
     channel_.flush();
-    sum_.end = g_stop ? "stopped by signal" : body_.ended() ? "end of video" : "duration";
+    sum_.end = g_stop ? "stopped by signal" : body_.ended() ? "end of stream" : "duration";
     sum_.frames = body_.frames();
     sum_.bad_actions = long(link.bad_actions());
     sum_.foreign = long(channel_.foreign());
+    sum_.watchdog_stops = body_.watchdog().watchdog_stops();
+    sum_.stale_frames = body_.stale_frames();
     return sum_;
   }
 
@@ -107,16 +119,18 @@ class RealAgent {
     return c;
   }
 
+  // A report that waits for its answer: the watchdog times the server from now.
   void send(const vbrl_msg_StateReport& r) {
     channel_.send(r);
     channel_.flush();
+    body_.watchdog().report_sent();
   }
 
-  // Waits for the answer to the report in flight, resending it; the motors stop while the
-  // remote brain is late. nullopt: the operator stopped the run.
+  // Waits for the answer to the report in flight, resending it; the watchdog stops the motors
+  // while the remote brain is late. nullopt: the operator stopped the run. Throws ServerGone
+  // after --server-wait without an answer.
   std::optional<vbrl::AgentLink::Taken> await_action(vbrl::AgentLink& link) {
     const auto asked = Clock::now();
-    bool stopped = false;
     while (!g_stop) {
       channel_.wait(20ms);
       std::optional<vbrl::AgentLink::Taken> got;
@@ -127,11 +141,13 @@ class RealAgent {
             if (t.kind != vbrl::AgentLink::Answered::kNotOurs) got = t;
           },
           [](const vbrl_msg_Mission&) {});
-      if (got) return got;
+      if (got) {
+        body_.watchdog().answered();
+        return got;
+      }
       const auto now = Clock::now();
-      if (!stopped && now - asked > std::chrono::duration<double>(o_.action_timeout_s)) {
-        body_.stop();  // do not keep driving blind
-        stopped = true;
+      if (now - asked > std::chrono::duration<double>(o_.server_wait_s)) {
+        throw ServerGone("no answer from qserver for " + std::to_string(o_.server_wait_s) + " s");
       }
       if (link.overdue(now)) {
         link.resent(now);
@@ -159,17 +175,28 @@ int main(int argc, char** argv) {
   o.agent_id = std::string("real-") + host;
   bool json = false;
   CLI::App app{"real_agent: drive a real robot with vbrl's learned policy (camera -> qserver -> motors)"};
+  app.option_defaults()->always_capture_default();
   app.add_option("--camera", o.body.camera, "V4L2 device (/dev/video0 or 0), video file, or stream URL (http://.../stream.mjpg)")->required();
   app.add_option("--motors", o.body.motors, "serial device (/dev/ttyUSB0), udp://HOST:PORT or tcp://HOST:PORT; protocol \"M <L> <R>\\n\"")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--agent-id", o.agent_id, "agent id on the wire");
-  app.add_option("--duration", o.duration_s, "seconds to drive")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--duration", o.duration_s, "seconds to drive (wall clock)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--fps", o.body.fps, "frame rate to replay a video file at (default: the file's)")->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
   app.add_option("--hfov", o.body.hfov_deg, "the camera's horizontal visual angle, degrees")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(5.0, 170.0));
   app.add_option("--repeat-cap", o.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
   app.add_option("--wheel-speed", o.odometry.wheel_speed, "a wheel's forward speed, field units per second (bearing layouts)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--track", o.odometry.track, "distance between the wheels, field units (bearing layouts)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--frame-timeout", o.body.watchdog.frame_timeout_s, "the motors stop when no camera frame came for this long, seconds")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 10.0));
+  app.add_option("--action-timeout", o.body.watchdog.answer_timeout_s, "the motors stop when the server has not answered a report for this long, seconds")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 60.0));
+  app.add_option("--max-frame-age", o.body.max_frame_age_s, "a frame older than this when the agent gets to it is dropped, seconds")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.001, 10.0));
+  app.add_option("--stall-timeout", o.body.stall_s, "no frame for this long: the camera has stalled (exit status 3), seconds")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.05, 3600.0));
+  app.add_option("--server-wait", o.server_wait_s, "how long to wait, motors stopped, for a server that went silent (then exit status 4), seconds")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
@@ -181,13 +208,17 @@ int main(int argc, char** argv) {
     RealAgent agent(o);
     const Summary s = agent.run();
     const nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
-                              {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"end", s.end}};
+                              {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"watchdog_stops", s.watchdog_stops},
+                              {"stale_frames", s.stale_frames}, {"end", s.end}};
     std::cout << (json ? j.dump() : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) +
                                         " actions, ended: " + s.end) << std::endl;
     return 0;
   } catch (const vbrl::CameraError& e) {
     spdlog::error("real_agent: {} (motors stopped)", e.what());
     return 3;
+  } catch (const ServerGone& e) {
+    spdlog::error("real_agent: {} (motors stopped)", e.what());
+    return 4;
   } catch (const std::exception& e) {
     spdlog::error("real_agent: {}", e.what());
     return 1;

@@ -1,57 +1,71 @@
-// real_body.cpp: motors out, frames in, paced and timed.
+// real_body.cpp: motors out through the watchdog, fresh frames in, timed.
 #include "robot_agent/real_body.h"
 
-#include <thread>
-
 namespace vbrl {
+namespace {
 
 using Clock = std::chrono::steady_clock;
 
-RealBody::RealBody(const RealBodyConfig& config) : config_(config), camera_(config.camera), motors_(config.motors) {
-  const double source_fps = camera_.fps() > 0 ? camera_.fps() : 30.0;
-  frame_period_ = std::chrono::duration<double>(1.0 / (config.fps > 0 ? config.fps : source_fps));
-  recorded_frame_s_ = 1.0 / source_fps;
+WatchdogConfig with_signal(WatchdogConfig w, const std::atomic<bool>* stop) {
+  w.stop_signal = stop;
+  return w;
 }
 
+}  // namespace
+
+RealBody::RealBody(const RealBodyConfig& config)
+    : config_(config),
+      motors_(config.motors),
+      watchdog_(motors_, with_signal(config.watchdog, config.stop)),
+      grabber_(
+          [&] {
+            auto source = std::make_unique<FrameSource>(config.camera);  // throws CameraError: motors_ stops
+            camera_name_ = source->name();
+            file_ = source->is_file();
+            recorded_frame_s_ = 1.0 / (source->fps() > 0 ? source->fps() : 30.0);
+            return source;
+          }(),
+          config.fps, [this] { watchdog_.frame_arrived(); }) {}
+
 Sight RealBody::first() {
-  if (!grab()) throw CameraError("camera " + camera_.name() + " gave no first frame");
-  camera_config_.image_width_px = frame_.cols;
-  camera_config_.image_height_px = frame_.rows;
+  if (!grab(std::chrono::duration<double>(config_.first_frame_s))) throw CameraError("camera " + camera_name_ + " gave no first frame");
+  camera_config_.image_width_px = frame_.bgr.cols;
+  camera_config_.image_height_px = frame_.bgr.rows;
   camera_config_.hfov_deg = config_.hfov_deg;
-  seen_ = detector_.detect(frame_);
+  seen_ = detector_.detect(frame_.bgr);
   return {seen_, std::nullopt, Outcome::kRunning};
 }
 
 Sight RealBody::primitive(const WheelCommand& command) {
   if (config_.stop && *config_.stop) {
-    motors_.stop();
+    watchdog_.stop();
     return {seen_, 0.0, Outcome::kTruncated};
   }
-  motors_.send(command);
-  if (!grab()) {
-    motors_.stop();
+  watchdog_.drive(command);
+  if (!grab(std::chrono::duration<double>(config_.stall_s))) {
+    watchdog_.stop();
     return {seen_, 0.0, Outcome::kTruncated};
   }
-  seen_ = detector_.detect(frame_);
+  seen_ = detector_.detect(frame_.bgr);
   return {seen_, held_s_, Outcome::kRunning};
 }
 
-// Next frame. A file is replayed at its pace; a live camera that stops delivering is an error.
-bool RealBody::grab() {
-  const auto due = last_frame_ + std::chrono::duration_cast<Clock::duration>(frame_period_);
-  if (camera_.is_file()) std::this_thread::sleep_until(due);
-  last_frame_ = Clock::now();
-  if (!camera_.next(frame_)) {
-    if (!camera_.is_file()) {
-      motors_.stop();
-      throw CameraError("camera " + camera_.name() + " stopped delivering frames after " + std::to_string(camera_.frames()));
-    }
-    ended_ = true;
-    return false;
+// The next fresh frame; false at the source's end. A camera that stalls is an error.
+bool RealBody::grab(std::chrono::duration<double> stall) {
+  const Clock::time_point previous = frame_.arrived;
+  const auto max_age = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.max_frame_age_s));
+  switch (grabber_.next(frame_, max_age, std::chrono::duration_cast<Clock::duration>(stall))) {
+    case FrameGrabber::Got::kEnded:
+      ended_ = true;
+      return false;
+    case FrameGrabber::Got::kStalled:
+      watchdog_.trip();
+      throw CameraError("camera " + camera_name_ + " stalled: no frame for " + std::to_string(stall.count()) + " s after " +
+                        std::to_string(frames_) + " frames");
+    case FrameGrabber::Got::kFrame:
+      break;
   }
-  const auto previous = frame_arrived_;
-  frame_arrived_ = Clock::now();
-  held_s_ = camera_.is_file() ? recorded_frame_s_ : std::chrono::duration<double>(frame_arrived_ - previous).count();
+  held_s_ = file_ ? recorded_frame_s_ : std::chrono::duration<double>(frame_.arrived - previous).count();
   ++frames_;
   return true;
 }

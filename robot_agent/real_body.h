@@ -1,8 +1,10 @@
-// real_body.h: a real robot's body (body.h): its camera (frame_source.h) through the blob
-// detector, and its motors (motor_sink.h). A primitive sends the wheel command and waits
-// for the next frame; the time between the two frames is the time the command was held,
-// which the bearing layouts dead-reckon with (a file's recorded frame period, whatever pace
-// it is replayed at). Used by real_agent, the same agent loop as sim_agent's robots.
+// real_body.h: a real robot's body (body.h): its camera (frame_source.h, read on a thread of
+// its own by frame_grabber.h) through the blob detector, and its motors (motor_sink.h) behind
+// the motor watchdog (motor_watchdog.h), which stops them whenever frames stop, the server is
+// late or anything fails. A primitive sends the wheel command and takes the next fresh frame;
+// the time between the two frames is the time the command was held, which the bearing
+// layouts dead-reckon with (a file's recorded frame period, whatever pace it is replayed at).
+// Used by real_agent, the same agent loop as sim_agent's robots.
 #pragma once
 
 #include <atomic>
@@ -13,8 +15,10 @@
 #include "common/blob_detector.h"
 #include "common/camera.h"
 #include "robot_agent/body.h"
+#include "robot_agent/frame_grabber.h"
 #include "robot_agent/frame_source.h"
 #include "robot_agent/motor_sink.h"
+#include "robot_agent/motor_watchdog.h"
 
 namespace vbrl {
 
@@ -24,39 +28,47 @@ struct RealBodyConfig {
   double fps = 0;           // pacing for files; 0 = the file's own rate (30 if unknown)
   double hfov_deg = 36.0;   // the camera's horizontal visual angle, degrees
   const std::atomic<bool>* stop = nullptr;  // the operator's signal: the run ends at the next primitive
+  WatchdogConfig watchdog;   // when the motors stop by themselves (its stop_signal is `stop`)
+  double max_frame_age_s = 0.1;  // a frame older than this when the agent gets to it is dropped
+  double stall_s = 2.0;      // no frame for this long: the camera has stalled (CameraError)
+  double first_frame_s = 10.0;  // how long the first frame may take (a stream connecting)
 };
 
 class RealBody final : public Body {
  public:
-  // Opens camera and motors; throws CameraError or MotorError naming the one that failed.
+  // Opens motors, then camera; throws MotorError or CameraError naming the one that failed
+  // (the motors, when open, get "M S S").
   explicit RealBody(const RealBodyConfig& config);
 
   // The first frame (its size fixes camera()); throws CameraError when there is none.
   Sight first();
-  // Sends the command, then the next frame. A file that ends, or the operator's signal, gives
-  // kTruncated with the last frame seen (a normal end, the motors stopped); a live camera that
-  // stops delivering throws CameraError (the motors stopped).
+  // Sends the command, then the next fresh frame. The source's end (a file's, or a stream
+  // that closed), or the operator's signal, gives kTruncated with the last frame seen (a normal
+  // end, the motors stopped); a camera that stalls throws CameraError (the motors stopped).
   Sight primitive(const WheelCommand& command) override;
-  void stop() noexcept { motors_.stop(); }
+  void stop() { watchdog_.stop(); }
+  MotorWatchdog& watchdog() { return watchdog_; }
 
   const CameraConfig& camera() const { return camera_config_; }
   long long frames() const { return frames_; }
-  bool ended() const { return ended_; }  // the video file has ended
+  long long stale_frames() const { return grabber_.dropped_stale(); }
+  bool ended() const { return ended_; }  // the source has ended
+  const std::string& camera_name() const { return camera_name_; }
 
  private:
-  bool grab();
+  bool grab(std::chrono::duration<double> stall);
 
   RealBodyConfig config_;
-  FrameSource camera_;
-  MotorSink motors_;
+  MotorSink motors_;          // first: open before the camera, so a camera that fails stops them
+  MotorWatchdog watchdog_;
+  std::string camera_name_;
+  bool file_ = false;
+  double recorded_frame_s_ = 1.0 / 30.0;  // a file's own frame period, s
+  FrameGrabber grabber_;
   BlobDetector detector_;
   CameraConfig camera_config_;
-  cv::Mat frame_;
+  FrameGrabber::Frame frame_;
   ImageFeatures seen_;      // the last frame's detections
-  std::chrono::duration<double> frame_period_{1.0 / 30.0};  // pace of a file's replay
-  double recorded_frame_s_ = 1.0 / 30.0;                    // a file's own frame period, s
-  std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();     // when the last frame was asked for
-  std::chrono::steady_clock::time_point frame_arrived_ = std::chrono::steady_clock::now();  // when it came
   double held_s_ = 0;       // seconds between the last two frames
   long long frames_ = 0;
   bool ended_ = false;

@@ -1,13 +1,18 @@
 // test_real_agent.cpp: real_agent against a real qserver, its camera a video file of
-// rendered frames (MJPEG in AVI, through OpenCV's VideoCapture) and its motors a UDP socket
-// on loopback; plus the failures a user meets first (no camera, bad motor sink).
+// rendered frames (MJPEG in AVI, through OpenCV's VideoCapture) or an MJPEG stream over HTTP
+// served by the test, and its motors a UDP socket on loopback; the failures a user meets
+// first (no camera, bad motor sink); and the motor watchdog: a stalled or closed stream, a
+// signal and a killed server each stop the motors ("M S S") at once.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "robot_agent/camera_renderer.h"
@@ -54,7 +59,10 @@ class UdpListener {
       char buf[64];
       while (!done_) {
         const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-        if (n > 0) lines_.emplace_back(buf, std::size_t(n));
+        if (n <= 0) continue;
+        std::lock_guard lock(mutex_);
+        lines_.emplace_back(buf, std::size_t(n));
+        times_.push_back(std::chrono::steady_clock::now());
       }
     });
   }
@@ -64,6 +72,21 @@ class UdpListener {
     ::close(fd_);
   }
   int port() const { return port_; }
+  std::string sink() const { return "udp://127.0.0.1:" + std::to_string(port_); }
+  // When the first "M S S" after `t` arrived; nullopt: none yet.
+  std::optional<std::chrono::steady_clock::time_point> first_stop_after(std::chrono::steady_clock::time_point t) {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < lines_.size(); ++i)
+      if (times_[i] >= t && lines_[i] == "M S S\n") return times_[i];
+    return std::nullopt;
+  }
+  // The last line before `t` (empty: none).
+  std::string last_before(std::chrono::steady_clock::time_point t) {
+    std::lock_guard lock(mutex_);
+    std::string last;
+    for (std::size_t i = 0; i < lines_.size() && times_[i] < t; ++i) last = lines_[i];
+    return last;
+  }
   std::vector<std::string> stop() {
     std::this_thread::sleep_for(200ms);
     done_ = true;
@@ -76,9 +99,112 @@ class UdpListener {
   int fd_ = -1;
   int port_ = 0;
   std::atomic<bool> done_{false};
+  std::mutex mutex_;
   std::vector<std::string> lines_;
+  std::vector<std::chrono::steady_clock::time_point> times_;
   std::thread thread_;
 };
+
+// An MJPEG stream over HTTP on loopback (multipart/x-mixed-replace, as IP cameras send it):
+// rendered frames of a robot facing the ball and goal, 30 a second, until stall() (the
+// connection stays open, no more frames) or close().
+class MjpegServer {
+ public:
+  MjpegServer() {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    const int one = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    for (int port = 3000 + ::getpid() % 1000; port < 4500 && port_ == 0; ++port) {  // not ephemeral, not DDS
+      addr.sin_port = htons(static_cast<uint16_t>(port));
+      if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0) port_ = port;
+    }
+    ::listen(fd_, 4);
+    CameraConfig cam;
+    CameraRenderer renderer(cam);
+    for (int i = 0; i < 30; ++i) {
+      std::vector<uchar> jpeg;
+      cv::imencode(".jpg", renderer.render(RobotPose{100.0, 120.0 + i, 90.0 + 4.0 * i}, 100.0, 165.0), jpeg);
+      jpegs_.push_back(std::move(jpeg));
+    }
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~MjpegServer() {
+    close();
+    thread_.join();
+    ::close(fd_);
+  }
+  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/stream.mjpg"; }
+  void stall() { stalled_ = true; }
+  void close() { closed_ = true; }
+  long long frames_sent() const { return sent_; }
+  std::chrono::steady_clock::time_point last_frame_at() {
+    std::lock_guard lock(mutex_);
+    return last_at_;
+  }
+
+ private:
+  void serve() {
+    timeval tv{0, 100000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    int client = -1;
+    while (!closed_ && client < 0) client = ::accept(fd_, nullptr, nullptr);
+    if (client < 0) return;
+    const std::string head = "HTTP/1.0 200 OK\r\nContent-Type: multipart/x-mixed-replace; boundary=frame\r\n\r\n";
+    ::send(client, head.data(), head.size(), MSG_NOSIGNAL);
+    for (long long i = 0; !closed_; ++i) {
+      if (!stalled_) {
+        const std::vector<uchar>& j = jpegs_[std::size_t(i) % jpegs_.size()];
+        const std::string part = "--frame\r\nContent-Type: image/jpeg\r\nContent-Length: " + std::to_string(j.size()) + "\r\n\r\n";
+        ::send(client, part.data(), part.size(), MSG_NOSIGNAL);
+        ::send(client, j.data(), j.size(), MSG_NOSIGNAL);
+        ::send(client, "\r\n", 2, MSG_NOSIGNAL);
+        std::lock_guard lock(mutex_);
+        last_at_ = std::chrono::steady_clock::now();
+        ++sent_;
+      }
+      std::this_thread::sleep_for(33ms);
+    }
+    ::close(client);
+  }
+
+  int fd_ = -1;
+  int port_ = 0;
+  std::vector<std::vector<uchar>> jpegs_;
+  std::atomic<bool> stalled_{false}, closed_{false};
+  std::atomic<long long> sent_{0};
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_at_;
+  std::thread thread_;
+};
+
+// A real_agent on an MJPEG stream, started once the server listens; waits for it to drive.
+struct StreamRun {
+  StreamRun(int domain, const fs::path& dir, std::vector<std::string> extra)
+      : server({bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string()}, dir / "qserver.out") {
+    std::vector<std::string> argv = {bin("real_agent"), "--domain", std::to_string(domain), "--camera", camera.url(),
+                                     "--motors", motors.sink(), "--json", "--duration", "60"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    agent = std::make_unique<Process>(argv, dir / "real_agent.out");
+    for (int i = 0; i < 300 && camera.frames_sent() < 60; ++i) std::this_thread::sleep_for(50ms);  // 2 s of driving
+  }
+  MjpegServer camera;
+  UdpListener motors;
+  Process server;
+  std::unique_ptr<Process> agent;
+};
+
+// Milliseconds from `t` to the first "M S S" after it; fails when none came within 2 s.
+double ms_to_stop(UdpListener& motors, std::chrono::steady_clock::time_point t) {
+  for (int i = 0; i < 200; ++i) {
+    if (const auto at = motors.first_stop_after(t)) return std::chrono::duration<double, std::milli>(*at - t).count();
+    std::this_thread::sleep_for(10ms);
+  }
+  ADD_FAILURE() << "no M S S within 2 s";
+  return 1e9;
+}
 
 TEST(RealAgent, DrivesMotorsFromAVideoCameraThroughTheServer) {
   const int domain = 107;
@@ -93,8 +219,11 @@ TEST(RealAgent, DrivesMotorsFromAVideoCameraThroughTheServer) {
                      out, 120s);
   ASSERT_EQ(rc, 0) << read_file(out);
   const auto summary = nlohmann::json::parse(last_line(out));
-  EXPECT_EQ(summary["frames"], 90);
-  EXPECT_EQ(summary["end"], "end of video");
+  // The agent takes the newest frame: at 200 frames/s some are overtaken while it waits for
+  // the server, and counted.
+  EXPECT_EQ(summary["frames"].get<int>() + summary["stale_frames"].get<int>(), 90) << summary.dump();
+  EXPECT_GT(summary["frames"].get<int>(), 10);
+  EXPECT_EQ(summary["end"], "end of stream");
   EXPECT_GE(summary["actions"].get<int>(), 2);  // the rendered scene changes state along the way
   const std::vector<std::string> lines = motors.stop();
   ASSERT_FALSE(lines.empty());
@@ -111,12 +240,80 @@ TEST(RealAgent, DrivesMotorsFromAVideoCameraThroughTheServer) {
 TEST(RealAgent, MissingCameraAndBadMotorSinkAreClearErrors) {
   const fs::path dir = temp_dir("real-errors");
   const fs::path out = dir / "no_camera.out";
-  EXPECT_EQ(run({bin("real_agent"), "--domain", "108", "--camera", (dir / "missing.avi").string(), "--motors", "udp://127.0.0.1:9"}, out, 30s), 3);
+  UdpListener motors;
+  EXPECT_EQ(run({bin("real_agent"), "--domain", "108", "--camera", (dir / "missing.avi").string(), "--motors", motors.sink()}, out, 30s), 3);
   EXPECT_NE(read_file(out).find("no such file"), std::string::npos) << read_file(out);
+  const std::vector<std::string> sent = motors.stop();
+  ASSERT_FALSE(sent.empty()) << "the motors hear a stop when the camera cannot be opened";
+  for (const std::string& line : sent) EXPECT_EQ(line, "M S S\n");
   write_video(dir / "camera.avi");
   const fs::path bad = dir / "bad_motors.out";
   EXPECT_EQ(run({bin("real_agent"), "--domain", "108", "--camera", (dir / "camera.avi").string(), "--motors", "nonsense"}, bad, 30s), 1);
   EXPECT_NE(read_file(bad).find("motor sink nonsense"), std::string::npos) << read_file(bad);
+}
+
+// The bound the issue sets is 100 ms (200 ms on a loaded machine); the tests allow 400 ms for
+// a CI machine running other tests beside them and print what they saw.
+constexpr double kStopBoundMs = 400.0;
+
+TEST(RealAgentWatchdog, AStalledStreamStopsTheMotorsAtOnceAndEndsWithStatus3) {
+  const fs::path dir = temp_dir("real-stall");
+  StreamRun r(113, dir, {"--stall-timeout", "1.5"});
+  ASSERT_GE(r.camera.frames_sent(), 60) << "the stream was not read";
+  r.camera.stall();
+  std::this_thread::sleep_for(50ms);  // the frame in flight lands
+  const auto last = r.camera.last_frame_at();
+  const double ms = ms_to_stop(r.motors, last);
+  std::cout << "stream stalled: M S S " << ms << " ms after the last frame\n";
+  EXPECT_LE(ms, kStopBoundMs);
+  EXPECT_EQ(r.agent->wait(30s), 3) << r.agent->output();
+  EXPECT_NE(r.agent->output().find("stalled"), std::string::npos) << r.agent->output();
+  EXPECT_EQ(r.server.stop(), 0);
+}
+
+TEST(RealAgentWatchdog, AClosedStreamIsANormalEndWithASummary) {
+  const fs::path dir = temp_dir("real-close");
+  StreamRun r(114, dir, {});
+  ASSERT_GE(r.camera.frames_sent(), 60);
+  r.camera.close();
+  const auto closed = std::chrono::steady_clock::now();
+  const double ms = ms_to_stop(r.motors, closed - 40ms);
+  std::cout << "stream closed: M S S " << ms << " ms after the last frame\n";
+  EXPECT_LE(ms, kStopBoundMs);
+  ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+  const auto summary = nlohmann::json::parse(last_line(dir / "real_agent.out"));
+  EXPECT_EQ(summary["end"], "end of stream");
+  EXPECT_GT(summary["frames"].get<int>(), 30);
+  EXPECT_EQ(r.server.stop(), 0);
+}
+
+TEST(RealAgentWatchdog, SigtermStopsTheMotorsAtOnce) {
+  const fs::path dir = temp_dir("real-sigterm");
+  StreamRun r(115, dir, {});
+  ASSERT_GE(r.camera.frames_sent(), 60);
+  const auto signalled = std::chrono::steady_clock::now();
+  ::kill(r.agent->pid(), SIGTERM);
+  const double ms = ms_to_stop(r.motors, signalled);
+  std::cout << "SIGTERM: M S S " << ms << " ms after the signal\n";
+  EXPECT_LE(ms, kStopBoundMs);
+  ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+  EXPECT_EQ(nlohmann::json::parse(last_line(dir / "real_agent.out"))["end"], "stopped by signal");
+  EXPECT_EQ(r.server.stop(), 0);
+}
+
+TEST(RealAgentWatchdog, AKilledServerStopsTheMotorsWithinTheActionTimeout) {
+  const fs::path dir = temp_dir("real-server-killed");
+  StreamRun r(116, dir, {"--action-timeout", "0.2", "--server-wait", "2"});
+  ASSERT_GE(r.camera.frames_sent(), 60);
+  const auto killed = std::chrono::steady_clock::now();
+  ::kill(r.server.pid(), SIGKILL);
+  // The report in flight (or the next one) goes unanswered: stopped 0.2 s after it was sent.
+  const double ms = ms_to_stop(r.motors, killed);
+  std::cout << "server killed: M S S " << ms << " ms after the kill (action timeout 200 ms)\n";
+  EXPECT_LE(ms, 200.0 + kStopBoundMs);
+  EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
+  EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
+  r.server.wait(5s);
 }
 
 }  // namespace
