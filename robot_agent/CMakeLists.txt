@@ -8,6 +8,7 @@ add_library(vbrl_robot STATIC
   frame_grabber.cpp
   frame_source.cpp
   geometric_camera.cpp
+  loop_timing.cpp
   motor_line.cpp
   motor_sink.cpp
   motor_watchdog.cpp

@@ -30,7 +30,9 @@ class FrameGrabber {
 
   // Reads `source` (owned from now on), a file at `replay_fps` frames per second (0: its own
   // rate, 30 when it names none); on_frame runs on the grabber's thread at each frame's arrival.
-  FrameGrabber(std::unique_ptr<FrameSource> source, double replay_fps, std::function<void()> on_frame);
+  // A live source that stops delivering is opened again, after 0.1 s, then 0.2, 0.4 ... at most
+  // 2 s apart, for up to `reconnect_s` seconds; then it has ended.
+  FrameGrabber(std::unique_ptr<FrameSource> source, double replay_fps, double reconnect_s, std::function<void()> on_frame);
   ~FrameGrabber();  // stops reading; a read that never returns is left to the process's exit
   FrameGrabber(const FrameGrabber&) = delete;
   FrameGrabber& operator=(const FrameGrabber&) = delete;
@@ -40,10 +42,13 @@ class FrameGrabber {
   // file's end, or a live stream that closed); kStalled: no frame within `stall`.
   Got next(Frame& out, Clock::duration max_age, Clock::duration stall);
   long long dropped_stale() const;  // frames never handed out: too old, or overtaken by a newer one
+  long long reconnects() const;     // times a live source was opened again and delivered
 
  private:
   struct Shared;  // what the thread and the object share; outlives a detached thread
   static void read_frames(const std::shared_ptr<Shared>& s);  // the thread
+  static bool reconnect(const std::shared_ptr<Shared>& s, cv::Mat& bgr);
+  static bool reopen_until(const std::shared_ptr<Shared>& s, cv::Mat& bgr, Clock::time_point give_up, std::chrono::milliseconds wait);
   std::shared_ptr<Shared> shared_;
   std::thread thread_;
 };

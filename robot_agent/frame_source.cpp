@@ -19,6 +19,16 @@ FrameSource::FrameSource(const std::string& source) : name_(source) {
   fps_ = capture_.get(cv::CAP_PROP_FPS);
 }
 
+bool FrameSource::reopen() {
+  capture_.release();
+  const bool device_index = !name_.empty() && std::all_of(name_.begin(), name_.end(), ::isdigit);
+  const bool device_path = name_.rfind("/dev/video", 0) == 0;
+  const bool opened = device_index ? capture_.open(std::stoi(name_), cv::CAP_V4L2)
+                      : device_path ? capture_.open(name_, cv::CAP_V4L2)
+                                    : capture_.open(name_);
+  return opened && capture_.isOpened();
+}
+
 bool FrameSource::next(cv::Mat& bgr, int retries) {
   for (int attempt = 0; attempt <= (is_file_ ? 0 : retries); ++attempt) {
     if (capture_.read(bgr) && !bgr.empty()) {

@@ -24,6 +24,9 @@ class FrameSource {
   // stops delivering is reported as false too after `retries` failed reads.
   bool next(cv::Mat& bgr, int retries = 30);
 
+  // Closes and opens the source again (a live stream that dropped); false when it cannot be.
+  bool reopen();
+
   bool is_file() const { return is_file_; }
   double fps() const { return fps_; }  // frames per second the source reports, 0 if unknown
   const std::string& name() const { return name_; }

@@ -27,6 +27,7 @@
 #include "robot_agent/action_repeater.h"
 #include "robot_agent/agent_channel.h"
 #include "robot_agent/agent_link.h"
+#include "robot_agent/loop_timing.h"
 #include "robot_agent/real_body.h"
 #include "robot_agent/server_layout.h"
 
@@ -50,10 +51,12 @@ struct Options {
   // The robot's wheel kinematics in field units, for layouts with bearing (the dead-reckoned
   // memory of lost objects, common/last_seen_tracker.h); the defaults are the simulator's.
   vbrl::OdometryConfig odometry;
+  double report_every_s = 5.0;    // the timing line on the console
+  std::string frames_csv;         // per-frame log, empty = none
 };
 
 struct Summary {
-  long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0;
+  long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0, reconnects = 0;
   std::string end = "duration";
 };
 
@@ -65,11 +68,12 @@ struct ServerGone : std::runtime_error {
 // in evaluation mode (a real robot has no goal sensor to give a reward).
 class RealAgent {
  public:
-  explicit RealAgent(const Options& o) : o_(o), body_(with_stop(o.body)), channel_(o.domain) {
+  explicit RealAgent(const Options& o) : o_(o), body_(with_stop(o.body)), channel_(o.domain), timing_(o.report_every_s) {
     const vbrl::AttachedServer server = vbrl::attach_to_server(o.states, o.server_id, channel_.participant(), 20s);
     channel_.attach(server.participant, server.server_id, server.layout.code(), !o.server_id.empty());
     discretiser_.layout = server.layout;
     discretiser_.odometry = o.odometry;
+    if (!o.frames_csv.empty()) frame_log_ = std::make_unique<vbrl::FrameLog>(o.frames_csv, server.layout);
   }
 
   Summary run() {
@@ -91,7 +95,7 @@ class RealAgent {
         continue;
       }
       ++sum_.actions;
-      last = repeater_->execute(body_, answer->action);
+      last = repeater_->execute(body_, answer->action, [&](int state) { on_frame(began, state, answer->action); });
       if (last.truncated) break;
       if (Clock::now() - began > std::chrono::duration<double>(o_.duration_s)) break;
       send(link.report(last));
@@ -110,6 +114,7 @@ class RealAgent {
     sum_.foreign = long(channel_.foreign());
     sum_.watchdog_stops = body_.watchdog().watchdog_stops();
     sum_.stale_frames = body_.stale_frames();
+    sum_.reconnects = body_.reconnects();
     return sum_;
   }
 
@@ -124,6 +129,18 @@ class RealAgent {
     channel_.send(r);
     channel_.flush();
     body_.watchdog().report_sent();
+    sent_at_ = Clock::now();
+  }
+
+  void on_frame(Clock::time_point began, int state, int action) {
+    if (body_.frames() == logged_frames_) return;  // the run ended on this primitive: no new frame
+    logged_frames_ = body_.frames();
+    timing_.frame(body_.frame_age_ms(), body_.vision_ms());
+    if (frame_log_) {
+      frame_log_->row(std::chrono::duration<double>(Clock::now() - began).count(), body_.frames(), body_.seen(), state, action,
+                      body_.frame_age_ms(), body_.vision_ms());
+    }
+    if (const std::string line = timing_.line_if_due(); !line.empty()) spdlog::info("{}", line);
   }
 
   // Waits for the answer to the report in flight, resending it; the watchdog stops the motors
@@ -143,6 +160,7 @@ class RealAgent {
           [](const vbrl_msg_Mission&) {});
       if (got) {
         body_.watchdog().answered();
+        timing_.round_trip(std::chrono::duration<double, std::milli>(Clock::now() - sent_at_).count());
         return got;
       }
       const auto now = Clock::now();
@@ -164,6 +182,10 @@ class RealAgent {
   vbrl::DiscretiserConfig discretiser_;
   std::unique_ptr<vbrl::ActionRepeater> repeater_;  // made at the first frame, which gives the image size
   Summary sum_;
+  vbrl::LoopTiming timing_;
+  std::unique_ptr<vbrl::FrameLog> frame_log_;
+  Clock::time_point sent_at_;  // the report in flight was sent (resends do not restart it)
+  long long logged_frames_ = 1;  // frames seen by on_frame (the first opens the episode)
 };
 
 }  // namespace
@@ -195,8 +217,13 @@ int main(int argc, char** argv) {
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.001, 10.0));
   app.add_option("--stall-timeout", o.body.stall_s, "no frame for this long: the camera has stalled (exit status 3), seconds")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.05, 3600.0));
+  app.add_option("--reconnect-for", o.body.reconnect_s, "a live camera stream that drops is opened again (back-off 0.1 .. 2 s) for up to this long, seconds")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 3600.0));
   app.add_option("--server-wait", o.server_wait_s, "how long to wait, motors stopped, for a server that went silent (then exit status 4), seconds")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--report-every", o.report_every_s, "seconds between the console's timing lines (frames/s, frame age, vision, round trip)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--frames-csv", o.frames_csv, "write one row per frame (what was seen of ball and goal, state, action, timings) to this CSV");
   app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
@@ -209,7 +236,7 @@ int main(int argc, char** argv) {
     const Summary s = agent.run();
     const nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
                               {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"watchdog_stops", s.watchdog_stops},
-                              {"stale_frames", s.stale_frames}, {"end", s.end}};
+                              {"stale_frames", s.stale_frames}, {"reconnects", s.reconnects}, {"end", s.end}};
     std::cout << (json ? j.dump() : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) +
                                         " actions, ended: " + s.end) << std::endl;
     return 0;

@@ -25,14 +25,14 @@ RealBody::RealBody(const RealBodyConfig& config)
             recorded_frame_s_ = 1.0 / (source->fps() > 0 ? source->fps() : 30.0);
             return source;
           }(),
-          config.fps, [this] { watchdog_.frame_arrived(); }) {}
+          config.fps, config.reconnect_s, [this] { watchdog_.frame_arrived(); }) {}
 
 Sight RealBody::first() {
   if (!grab(std::chrono::duration<double>(config_.first_frame_s))) throw CameraError("camera " + camera_name_ + " gave no first frame");
   camera_config_.image_width_px = frame_.bgr.cols;
   camera_config_.image_height_px = frame_.bgr.rows;
   camera_config_.hfov_deg = config_.hfov_deg;
-  seen_ = detector_.detect(frame_.bgr);
+  detect();
   return {seen_, std::nullopt, Outcome::kRunning};
 }
 
@@ -46,8 +46,15 @@ Sight RealBody::primitive(const WheelCommand& command) {
     watchdog_.stop();
     return {seen_, 0.0, Outcome::kTruncated};
   }
-  seen_ = detector_.detect(frame_.bgr);
+  detect();
   return {seen_, held_s_, Outcome::kRunning};
+}
+
+void RealBody::detect() {
+  const auto t0 = Clock::now();
+  age_ms_ = std::chrono::duration<double, std::milli>(t0 - frame_.arrived).count();
+  seen_ = detector_.detect(frame_.bgr);
+  vision_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 // The next fresh frame; false at the source's end. A camera that stalls is an error.

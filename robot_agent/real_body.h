@@ -32,6 +32,7 @@ struct RealBodyConfig {
   double max_frame_age_s = 0.1;  // a frame older than this when the agent gets to it is dropped
   double stall_s = 2.0;      // no frame for this long: the camera has stalled (CameraError)
   double first_frame_s = 10.0;  // how long the first frame may take (a stream connecting)
+  double reconnect_s = 10.0;    // a live stream that drops is opened again for up to this long
 };
 
 class RealBody final : public Body {
@@ -52,11 +53,17 @@ class RealBody final : public Body {
   const CameraConfig& camera() const { return camera_config_; }
   long long frames() const { return frames_; }
   long long stale_frames() const { return grabber_.dropped_stale(); }
+  long long reconnects() const { return grabber_.reconnects(); }
   bool ended() const { return ended_; }  // the source has ended
+  // The last frame: what it showed, how old it was when taken and how long detection took.
+  const ImageFeatures& seen() const { return seen_; }
+  double frame_age_ms() const { return age_ms_; }
+  double vision_ms() const { return vision_ms_; }
   const std::string& camera_name() const { return camera_name_; }
 
  private:
   bool grab(std::chrono::duration<double> stall);
+  void detect();  // seen_ from frame_, timed
 
   RealBodyConfig config_;
   MotorSink motors_;          // first: open before the camera, so a camera that fails stops them
@@ -70,6 +77,7 @@ class RealBody final : public Body {
   FrameGrabber::Frame frame_;
   ImageFeatures seen_;      // the last frame's detections
   double held_s_ = 0;       // seconds between the last two frames
+  double age_ms_ = 0, vision_ms_ = 0;
   long long frames_ = 0;
   bool ended_ = false;
 };

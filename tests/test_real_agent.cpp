@@ -9,6 +9,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -107,7 +108,8 @@ class UdpListener {
 
 // An MJPEG stream over HTTP on loopback (multipart/x-mixed-replace, as IP cameras send it):
 // rendered frames of a robot facing the ball and goal, 30 a second, until stall() (the
-// connection stays open, no more frames) or close().
+// connection stays open, no more frames) or close(); drop() closes the client's connection
+// and serves the next one (a camera restarted).
 class MjpegServer {
  public:
   MjpegServer() {
@@ -138,6 +140,8 @@ class MjpegServer {
   }
   std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/stream.mjpg"; }
   void stall() { stalled_ = true; }
+  void drop() { drop_ = true; }
+  int connections() const { return connections_; }
   void close() { closed_ = true; }
   long long frames_sent() const { return sent_; }
   std::chrono::steady_clock::time_point last_frame_at() {
@@ -149,12 +153,20 @@ class MjpegServer {
   void serve() {
     timeval tv{0, 100000};
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-    int client = -1;
-    while (!closed_ && client < 0) client = ::accept(fd_, nullptr, nullptr);
-    if (client < 0) return;
+    while (!closed_) {
+      int client = -1;
+      while (!closed_ && client < 0) client = ::accept(fd_, nullptr, nullptr);
+      if (client < 0) return;
+      ++connections_;
+      stream_to(client);
+      ::close(client);
+      drop_ = false;
+    }
+  }
+  void stream_to(int client) {
     const std::string head = "HTTP/1.0 200 OK\r\nContent-Type: multipart/x-mixed-replace; boundary=frame\r\n\r\n";
     ::send(client, head.data(), head.size(), MSG_NOSIGNAL);
-    for (long long i = 0; !closed_; ++i) {
+    for (long long i = 0; !closed_ && !drop_; ++i) {
       if (!stalled_) {
         const std::vector<uchar>& j = jpegs_[std::size_t(i) % jpegs_.size()];
         const std::string part = "--frame\r\nContent-Type: image/jpeg\r\nContent-Length: " + std::to_string(j.size()) + "\r\n\r\n";
@@ -167,13 +179,13 @@ class MjpegServer {
       }
       std::this_thread::sleep_for(33ms);
     }
-    ::close(client);
   }
 
   int fd_ = -1;
   int port_ = 0;
   std::vector<std::vector<uchar>> jpegs_;
-  std::atomic<bool> stalled_{false}, closed_{false};
+  std::atomic<bool> stalled_{false}, closed_{false}, drop_{false};
+  std::atomic<int> connections_{0};
   std::atomic<long long> sent_{0};
   std::mutex mutex_;
   std::chrono::steady_clock::time_point last_at_;
@@ -273,7 +285,7 @@ TEST(RealAgentWatchdog, AStalledStreamStopsTheMotorsAtOnceAndEndsWithStatus3) {
 
 TEST(RealAgentWatchdog, AClosedStreamIsANormalEndWithASummary) {
   const fs::path dir = temp_dir("real-close");
-  StreamRun r(114, dir, {});
+  StreamRun r(114, dir, {"--report-every", "0.5", "--frames-csv", (dir / "frames.csv").string(), "--reconnect-for", "0"});
   ASSERT_GE(r.camera.frames_sent(), 60);
   r.camera.close();
   const auto closed = std::chrono::steady_clock::now();
@@ -284,6 +296,31 @@ TEST(RealAgentWatchdog, AClosedStreamIsANormalEndWithASummary) {
   const auto summary = nlohmann::json::parse(last_line(dir / "real_agent.out"));
   EXPECT_EQ(summary["end"], "end of stream");
   EXPECT_GT(summary["frames"].get<int>(), 30);
+  // The console's timing lines, and one CSV row per frame after the first.
+  EXPECT_NE(r.agent->output().find("frames/s "), std::string::npos) << r.agent->output();
+  const std::string csv = read_file(dir / "frames.csv");
+  EXPECT_EQ(csv.rfind("t_s,frame,ball_visible", 0), 0u) << csv.substr(0, 200);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), summary["frames"].get<long>()) << "header + frames - 1 rows";
+  EXPECT_EQ(r.server.stop(), 0);
+}
+
+TEST(RealAgentWatchdog, ACameraThatRestartsIsReconnectedByItself) {
+  const fs::path dir = temp_dir("real-reconnect");
+  StreamRun r(118, dir, {"--reconnect-for", "10"});
+  ASSERT_GE(r.camera.frames_sent(), 60);
+  r.camera.drop();
+  const auto dropped = std::chrono::steady_clock::now();
+  const double ms = ms_to_stop(r.motors, dropped);
+  std::cout << "camera dropped: M S S " << ms << " ms later\n";
+  EXPECT_LE(ms, kStopBoundMs);
+  for (int i = 0; i < 200 && r.camera.connections() < 2; ++i) std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(r.camera.connections(), 2) << "real_agent did not open the stream again";
+  std::this_thread::sleep_for(1500ms);  // driving again
+  ::kill(r.agent->pid(), SIGTERM);
+  ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+  const auto summary = nlohmann::json::parse(last_line(dir / "real_agent.out"));
+  EXPECT_EQ(summary["reconnects"], 1) << summary.dump();
+  EXPECT_EQ(summary["end"], "stopped by signal");
   EXPECT_EQ(r.server.stop(), 0);
 }
 
