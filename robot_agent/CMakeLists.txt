@@ -1,5 +1,6 @@
 # vbrl_robot: the agent's side of the protocol, the simulated robot (world, camera renderer,
-# geometric camera) and the real robot's camera source and motor sink; sim_agent and real_agent.
+# geometric camera) and the real robot's camera source and motor sink; sim_agent and real_agent;
+# robot_emulator (emulator/), the simulated field dressed up as a real robot for real_agent.
 add_library(vbrl_robot STATIC
   action_repeater.cpp
   agent_channel.cpp
@@ -22,4 +23,13 @@ foreach(main sim_agent real_agent)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE vbrl_robot CLI11::CLI11)
 endforeach()
-install(TARGETS sim_agent real_agent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# robot_emulator: the simulated field served as a camera robot (MJPEG over HTTP, motor lines).
+add_executable(robot_emulator
+  emulator/robot_emulator.cpp
+  emulator/camera_look.cpp
+  emulator/emulated_field.cpp
+  emulator/ground_truth_log.cpp
+  emulator/mjpeg_server.cpp
+  emulator/motor_receiver.cpp)
+target_link_libraries(robot_emulator PRIVATE vbrl_robot CLI11::CLI11)
+install(TARGETS sim_agent real_agent robot_emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

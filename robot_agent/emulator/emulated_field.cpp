@@ -1,0 +1,45 @@
+// emulated_field.cpp: starts, steps and the ground-truth state of robot_emulator's field.
+#include "robot_agent/emulator/emulated_field.h"
+
+#include "common/field.h"
+#include "common/start_sampler.h"
+#include "robot_agent/geometric_camera.h"
+
+namespace vbrl {
+namespace {
+
+PhysicsConfig with_wheel_error(double pct) {
+  PhysicsConfig physics;
+  physics.wheel_speed *= 1.0 + pct / 100.0;
+  return physics;
+}
+
+}  // namespace
+
+EmulatedField::EmulatedField(const FieldConfig& config)
+    : config_(config), world_(with_wheel_error(config.wheel_error_pct)), truth_(config.discretiser, config.camera), starts_(config.seed) {}
+
+void EmulatedField::begin_episode() {
+  world_.reset(sample_start(config_.difficulty, starts_));
+  truth_.reset();
+  ++episode_;
+  look();
+}
+
+Outcome EmulatedField::step(WheelCommand command) {
+  if (world_.outcome() != Outcome::kRunning) return world_.outcome();
+  const Outcome outcome = world_.step(command);
+  truth_.move(command);
+  look();
+  if (outcome != Outcome::kRunning) ++ended_[int(outcome)];
+  return outcome;
+}
+
+double EmulatedField::episode_seconds() const { return world_.primitives() * field::kPrimitiveSeconds; }
+
+void EmulatedField::look() {
+  const RobotPose& pose = world_.robot();
+  true_state_ = truth_.index(geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y()));
+}
+
+}  // namespace vbrl

@@ -1,0 +1,56 @@
+// emulated_field.h: robot_emulator's field: one SimWorld (sim_world.h) run episode after
+// episode from the SPEC starts at one difficulty (start_sampler.h), with the simulator's own
+// end rules, and the true discretised state of every frame: the geometric camera through a
+// noise-free discretiser, as sim_body.h computes its ground truth. The emulator's clock,
+// network and camera look are elsewhere (robot_emulator.cpp, mjpeg_server.h, camera_look.h).
+//
+// Units: field units, seconds, degrees (sim_world.h).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "common/camera.h"
+#include "common/discretiser.h"
+#include "robot_agent/sim_world.h"
+
+namespace vbrl {
+
+struct FieldConfig {
+  double difficulty = 0.0;  // SPEC start difficulty d in [0, 1]
+  std::uint64_t seed = 1;   // seed of the start draws
+  // Wheel speed error, percent: both wheels run (1 + pct / 100) times the simulator's speed
+  // while the agent's odometry still assumes the nominal one.
+  double wheel_error_pct = 0.0;
+  CameraConfig camera;
+  DiscretiserConfig discretiser;  // its layout cuts the true state
+};
+
+class EmulatedField {
+ public:
+  explicit EmulatedField(const FieldConfig& config);
+
+  void begin_episode();  // the next start: episode() counts up from 1
+  // One primitive (1/30 s) of `command`; the outcome of the episode so far.
+  Outcome step(WheelCommand command);
+
+  const SimWorld& world() const { return world_; }
+  int episode() const { return episode_; }
+  int true_state() const { return true_state_; }
+  double episode_seconds() const;  // emulated time since the episode's start
+  int ended(Outcome o) const { return ended_[int(o)]; }  // episodes that ended so, all so far
+
+ private:
+  void look();
+
+  FieldConfig config_;
+  SimWorld world_;
+  Discretiser truth_;
+  std::mt19937_64 starts_;
+  int episode_ = 0;
+  int true_state_ = 0;
+  std::array<int, 5> ended_{};  // by Outcome
+};
+
+}  // namespace vbrl

@@ -1,0 +1,282 @@
+// robot_emulator: the simulator dressed up as a physical robot, for trying real_agent (and
+// anything else that drives a camera robot) without one. It runs the simulated field
+// (emulated_field.h) in real time, or --speed times it, one primitive per 1/30 s; serves the
+// camera as MJPEG over HTTP on loopback (mjpeg_server.h), rendered by camera_renderer.h and
+// then made to look like a camera (camera_look.h); and takes motor lines (motor_line.h) over
+// UDP on loopback or a pseudo-terminal (motor_receiver.h). The line in force drives the
+// wheels until the next; none for 0.2 s of wall time and the wheels stop by themselves, the
+// robot-side watchdog of docs/PROTOCOL.md "Motor lines". Episodes end by the simulator's
+// rules, are logged, and the next start follows after --pause. Faults: dropped frames, a
+// stalled stream, latency and jitter, wrong wheel speeds. Ground truth per frame to --log.
+// Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
+// or the log cannot be opened.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <random>
+#include <thread>
+
+#include "common/cli_checks.h"
+#include "common/field.h"
+#include "robot_agent/camera_renderer.h"
+#include "robot_agent/emulator/camera_look.h"
+#include "robot_agent/emulator/emulated_field.h"
+#include "robot_agent/emulator/ground_truth_log.h"
+#include "robot_agent/emulator/mjpeg_server.h"
+#include "robot_agent/emulator/motor_receiver.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+std::atomic<bool> g_stop{false};
+void request_stop(int) { g_stop = true; }
+
+constexpr double kSilenceStopS = 0.2;  // PROTOCOL.md: the robot stops when no line came for this long
+constexpr vbrl::WheelCommand kStop{vbrl::MotorCommand::kStop, vbrl::MotorCommand::kStop};
+
+struct Faults {
+  double drop_p = 0.0;         // probability a frame is not sent
+  double stall_after_s = -1;   // emulated seconds; after them no frame is sent (negative: never)
+  double latency_ms = 0.0;     // wall delay before each frame leaves
+  double jitter_ms = 0.0;      // plus uniform [0, jitter]
+};
+
+struct Options {
+  vbrl::FieldConfig field;
+  vbrl::LookConfig look;
+  std::string colour_shift = "6,-4,4";
+  std::string states = "paper";
+  Faults faults;
+  int fps = 30;                // frames per second of emulated time; 30 / fps primitives a frame
+  double speed = 1.0;          // emulated seconds per wall second
+  double pause_s = 0.5;        // emulated seconds of still frames between episodes
+  int episodes = 0;            // 0: until a signal
+  int http_port = 0, udp_port = 0;
+  bool pty = false, wait_client = false, json = false;
+  std::string log;
+};
+
+struct Summary {
+  long long frames = 0, dropped = 0, stalled = 0, watchdog_stops = 0;
+  double emulated_s = 0;
+  std::string end = "episodes";
+};
+
+class Emulator {
+ public:
+  explicit Emulator(const Options& o)
+      : o_(o), field_(o.field), renderer_(o.field.camera), look_(o.look, o.field.seed), server_(o.http_port),
+        motors_(o.udp_port, o.pty), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
+    if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
+  }
+
+  void announce() const {
+    std::cout << "robot_emulator: camera http://127.0.0.1:" << server_.port() << "/stream.mjpg motors udp://127.0.0.1:"
+              << motors_.udp_port();
+    if (o_.pty) std::cout << " pty " << motors_.pty_path();
+    std::cout << std::endl;
+  }
+
+  Summary run() {
+    if (o_.wait_client) wait_for_client();
+    next_episode();
+    const int per_frame = 30 / o_.fps;
+    const double frame_s = per_frame * vbrl::field::kPrimitiveSeconds;
+    int pause_frames = 0;
+    auto due = Clock::now();
+    while (!g_stop) {
+      std::this_thread::sleep_until(due);
+      due = pace(due, frame_s);
+      if (pause_frames > 0) {  // still frames of the episode's end, the wheels idle
+        in_force_ = command_now();
+        if (--pause_frames == 0) next_episode();
+      } else if (advance(per_frame) != vbrl::Outcome::kRunning) {
+        end_episode();
+        if (o_.episodes > 0 && completed() >= o_.episodes) break;
+        pause_frames = int(o_.pause_s / frame_s + 0.5);
+        if (pause_frames == 0) next_episode();
+      }
+      const bool sent = offer();
+      if (log_) log_->row(sum_.emulated_s, field_, in_force_, sent);
+      ++sum_.frames;
+      sum_.emulated_s += frame_s;
+    }
+    if (g_stop) sum_.end = "signal";
+    return sum_;
+  }
+
+  nlohmann::json summary_json(const Summary& s) const {
+    using vbrl::Outcome;
+    return {{"episodes", completed()}, {"goals", field_.ended(Outcome::kGoal)}, {"ball_out", field_.ended(Outcome::kBallOut)},
+            {"robot_out", field_.ended(Outcome::kRobotOut)}, {"truncated", field_.ended(Outcome::kTruncated)},
+            {"frames", s.frames}, {"frames_sent", server_.frames_sent()}, {"frames_dropped", s.dropped},
+            {"frames_stalled", s.stalled}, {"camera_clients", server_.clients()},
+            {"motor_lines_applied", motors_.applied()}, {"bad_lines", motors_.bad()}, {"watchdog_stops", s.watchdog_stops},
+            {"emulated_s", s.emulated_s}, {"end", s.end}};
+  }
+
+ private:
+  int completed() const {
+    using vbrl::Outcome;
+    return field_.ended(Outcome::kGoal) + field_.ended(Outcome::kBallOut) + field_.ended(Outcome::kRobotOut) +
+           field_.ended(Outcome::kTruncated);
+  }
+
+  void wait_for_client() {
+    draw();  // the scene before any start, so a client sees a picture at once
+    while (!g_stop && !server_.has_client()) {
+      server_.publish(jpeg_, Clock::now());
+      std::this_thread::sleep_for(33ms);
+    }
+  }
+
+  // The wall time the next frame is due; a loop that fell more than 0.5 s behind (a loaded
+  // machine) starts again from now rather than rushing to catch up.
+  Clock::time_point pace(Clock::time_point due, double frame_s) const {
+    const auto next = due + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(frame_s / o_.speed));
+    return Clock::now() - next > 500ms ? Clock::now() : next;
+  }
+
+  // The robot-side watchdog: the last good line, unless it is older than 0.2 s.
+  vbrl::WheelCommand command_now() {
+    const vbrl::MotorReceiver::InForce got = motors_.in_force();
+    const bool fresh = got.received != Clock::time_point{} && Clock::now() - got.received <= std::chrono::duration<double>(kSilenceStopS);
+    const vbrl::WheelCommand c = fresh ? got.command : kStop;
+    const bool stopping = !fresh && got.received != Clock::time_point{};
+    if (stopping && !watchdog_stopped_ && vbrl::action_index(got.command) != vbrl::action_index(kStop)) ++sum_.watchdog_stops;
+    watchdog_stopped_ = stopping;
+    return c;
+  }
+
+  vbrl::Outcome advance(int primitives) {
+    vbrl::Outcome outcome = vbrl::Outcome::kRunning;
+    for (int i = 0; i < primitives && outcome == vbrl::Outcome::kRunning; ++i) {
+      in_force_ = command_now();
+      outcome = field_.step(in_force_);
+    }
+    draw();
+    return outcome;
+  }
+
+  void next_episode() {
+    field_.begin_episode();
+    draw();
+  }
+
+  void draw() {
+    const vbrl::SimWorld& w = field_.world();
+    look_.apply(renderer_.render(w.robot(), w.ball_x(), w.ball_y()));
+    jpeg_ = look_.encode();
+  }
+
+  void end_episode() const {
+    const vbrl::SimWorld& w = field_.world();
+    spdlog::info("robot_emulator: episode {} {} after {:.2f} s ({} goals in {} episodes)", field_.episode(),
+                 vbrl::outcome_name(w.outcome()), field_.episode_seconds(), field_.ended(vbrl::Outcome::kGoal), completed());
+  }
+
+  // The frame to the camera stream, through the faults; false when it is not sent.
+  bool offer() {
+    if (o_.faults.stall_after_s >= 0 && sum_.emulated_s >= o_.faults.stall_after_s) {
+      ++sum_.stalled;
+      return false;
+    }
+    if (o_.faults.drop_p > 0 && std::uniform_real_distribution<double>(0, 1)(fault_rng_) < o_.faults.drop_p) {
+      ++sum_.dropped;
+      return false;
+    }
+    const double delay_ms = o_.faults.latency_ms + o_.faults.jitter_ms * std::uniform_real_distribution<double>(0, 1)(fault_rng_);
+    server_.publish(jpeg_, Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms)));
+    return true;
+  }
+
+  Options o_;
+  vbrl::EmulatedField field_;
+  vbrl::CameraRenderer renderer_;
+  vbrl::CameraLook look_;
+  vbrl::MjpegServer server_;
+  vbrl::MotorReceiver motors_;
+  std::unique_ptr<vbrl::GroundTruthLog> log_;
+  std::mt19937_64 fault_rng_;
+  std::vector<unsigned char> jpeg_;
+  vbrl::WheelCommand in_force_ = kStop;
+  bool watchdog_stopped_ = false;
+  Summary sum_;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  using vbrl::cli::FiniteNumber;
+  app.add_option("--difficulty", o.field.difficulty, "SPEC start difficulty d of the episodes' starts")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--seed", o.field.seed, "seed of the starts, the camera noise and the faults");
+  app.add_option("--episodes", o.episodes, "episodes to run, then exit 0 (0: until SIGINT / SIGTERM)")->check(CLI::NonNegativeNumber);
+  app.add_option("--speed", o.speed, "emulated seconds per wall-clock second")->check(FiniteNumber)->check(CLI::Range(0.05, 20.0));
+  app.add_option("--fps", o.fps, "camera frames per second of emulated time (a divisor of 30)")->check(CLI::IsMember({1, 2, 3, 5, 6, 10, 15, 30}));
+  app.add_option("--pause", o.pause_s, "emulated seconds of still frames between episodes")->check(FiniteNumber)->check(CLI::Range(0.0, 10.0));
+  app.add_option("--http-port", o.http_port, "camera TCP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
+  app.add_option("--udp-port", o.udp_port, "motor-line UDP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
+  app.add_flag("--pty", o.pty, "also take motor lines on a pseudo-terminal (its path printed; real_agent --motors PATH)");
+  app.add_flag("--wait-client", o.wait_client, "hold the first episode until a camera client connects");
+  app.add_option("--states", o.states, "state layout of the logged true state: paper, rich or a key=value spec");
+  app.add_option("--floor-gradient", o.look.floor_gradient, "floor darkening towards the bottom row, fraction")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--noise-sigma", o.look.noise_sigma, "Gaussian noise per channel, grey levels")->check(FiniteNumber)->check(CLI::Range(0.0, 100.0));
+  app.add_option("--blur", o.look.blur_kernel, "Gaussian blur kernel, pixels (odd; 0 or 1: none)")->check(CLI::Range(0, 31));
+  app.add_option("--colour-shift", o.colour_shift, "added to the B,G,R channels, grey levels");
+  app.add_option("--jpeg-quality", o.look.jpeg_quality, "JPEG quality of the stream")->check(CLI::Range(1, 100));
+  app.add_option("--drop-frames", o.faults.drop_p, "probability a frame is not sent")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--stall-after", o.faults.stall_after_s, "emulated seconds after which no frame is sent, the connection kept open (negative: never)")
+      ->check(FiniteNumber);
+  app.add_option("--latency-ms", o.faults.latency_ms, "delay before each frame is sent, ms")->check(FiniteNumber)->check(CLI::Range(0.0, 10000.0));
+  app.add_option("--jitter-ms", o.faults.jitter_ms, "plus a uniform random delay up to this, ms")->check(FiniteNumber)->check(CLI::Range(0.0, 10000.0));
+  app.add_option("--wheel-error", o.field.wheel_error_pct, "both wheels this percentage faster (negative: slower) than the simulator's")
+      ->check(FiniteNumber)->check(CLI::Range(-90.0, 200.0));
+  app.add_option("--log", o.log, "ground truth CSV, one row per frame (pose, ball, true state, motor line in force)");
+  app.add_flag("--json", o.json, "print a JSON summary as the last line");
+}
+
+// The options CLI11 cannot check alone; throws std::invalid_argument saying which.
+void finish_options(Options& o) {
+  o.look.colour_shift = vbrl::parse_colour_shift(o.colour_shift);
+  if (o.look.blur_kernel > 1 && o.look.blur_kernel % 2 == 0) throw std::invalid_argument("--blur " + std::to_string(o.look.blur_kernel) + ": the kernel must be odd");
+  o.field.discretiser.layout = o.states == "paper" ? vbrl::StateLayout::paper()
+                               : o.states == "rich" ? vbrl::StateLayout::rich()
+                                                    : vbrl::StateLayout::parse(o.states);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"robot_emulator: the simulated field as a camera robot: MJPEG camera over HTTP, motor lines over UDP or a pty"};
+  app.option_defaults()->always_capture_default();
+  add_options(app, o);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    finish_options(o);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "robot_emulator: " << e.what() << "\n";
+    return 2;
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    Emulator emulator(o);
+    emulator.announce();
+    const Summary s = emulator.run();
+    const nlohmann::json j = emulator.summary_json(s);
+    std::cout << (o.json ? j.dump() : "robot_emulator: " + std::to_string(j["episodes"].get<int>()) + " episodes, " +
+                                          std::to_string(j["goals"].get<int>()) + " goals, ended: " + s.end)
+              << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("robot_emulator: {}", e.what());
+    return 1;
+  }
+}
