@@ -1,0 +1,212 @@
+// test_robot_emulator.cpp: robot_emulator as the robot real_agent drives. Its MJPEG stream is
+// read by OpenCV's VideoCapture and the blob detector finds ball and goal in it; motor lines
+// over UDP and over its pty move the robot in the ground-truth log, malformed, truncated and
+// oversized ones are counted and never applied, and the wheels stop by themselves 0.2 s after
+// the last line. Then the closed loop: a table learned by sim_agent through qserver on domain
+// 117, real_agent on the emulator's camera and motor port, and the emulator counts goals.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+#include <regex>
+#include <sstream>
+
+#include "common/blob_detector.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+constexpr int kDomain = 117;
+
+// A free loopback port of `type` at or above `from`, below `to`: not an ephemeral port, where
+// Cyclone DDS peers may still send RTPS to a participant that exited (test_real_agent.cpp).
+int free_port(int type, int from, int to) {
+  for (int port = from; port < to; ++port) {
+    const int fd = ::socket(AF_INET, type, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    addr.sin_port = htons(static_cast<uint16_t>(port));
+    const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+    ::close(fd);
+    if (ok) return port;
+  }
+  return 0;
+}
+
+// The emulator's listening line: camera URL, motor UDP port and, with --pty, the pty path.
+struct Endpoints {
+  std::string camera;
+  int udp_port = 0;
+  std::string pty;
+};
+
+// Waits (up to 10 s) for the line robot_emulator prints once it listens.
+std::optional<Endpoints> endpoints(const fs::path& out) {
+  const std::regex line(R"(robot_emulator: camera (\S+) motors udp://127\.0\.0\.1:(\d+)(?: pty (\S+))?)");
+  for (int i = 0; i < 200; ++i) {
+    std::smatch m;
+    const std::string text = read_file(out);
+    if (std::regex_search(text, m, line)) return Endpoints{m[1], std::stoi(m[2]), m[3]};
+    std::this_thread::sleep_for(50ms);
+  }
+  return std::nullopt;
+}
+
+class UdpSender {
+ public:
+  explicit UdpSender(int port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    addr.sin_port = htons(static_cast<uint16_t>(port));
+    ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
+  }
+  ~UdpSender() { ::close(fd_); }
+  void send(const std::string& datagram) { ASSERT_EQ(::send(fd_, datagram.data(), datagram.size(), 0), ssize_t(datagram.size())); }
+
+ private:
+  int fd_;
+};
+
+struct Row {
+  double t_s;
+  int episode;
+  double x, y, heading;
+  std::string motor;
+};
+
+std::vector<Row> read_log(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<std::string> f;
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (f.size() != 11) continue;
+    rows.push_back({std::stod(f[0]), std::stoi(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4]), f[8]});
+  }
+  return rows;
+}
+
+TEST(RobotEmulator, StreamsACameraAndAppliesOnlyGoodMotorLines) {
+  const fs::path dir = temp_dir("emulator");
+  const int http = free_port(SOCK_STREAM, 3000 + ::getpid() % 1000, 4500);
+  const int udp = free_port(SOCK_DGRAM, 5000 + ::getpid() % 2000, 7400);
+  ASSERT_NE(http * udp, 0) << "no free loopback ports below the ephemeral range";
+  Process emulator({bin("robot_emulator"), "--difficulty", "0", "--seed", "5", "--http-port", std::to_string(http), "--udp-port",
+                    std::to_string(udp), "--pty", "--log", (dir / "truth.csv").string(), "--json"},
+                   dir / "emulator.out");
+  const std::optional<Endpoints> at = endpoints(dir / "emulator.out");
+  ASSERT_TRUE(at) << read_file(dir / "emulator.out");
+  EXPECT_EQ(at->camera, "http://127.0.0.1:" + std::to_string(http) + "/stream.mjpg");
+  EXPECT_EQ(at->udp_port, udp);
+  ASSERT_FALSE(at->pty.empty());
+
+  // The camera: an MJPEG stream OpenCV reads, in which the detector sees the ball and goal
+  // of a d = 0 start (the ball in front of the goal, the robot facing both).
+  cv::VideoCapture camera(at->camera, cv::CAP_FFMPEG);
+  ASSERT_TRUE(camera.isOpened()) << "VideoCapture cannot open " << at->camera;
+  cv::Mat frame;
+  int read = 0;
+  for (int i = 0; i < 10; ++i) read += camera.read(frame);
+  EXPECT_EQ(read, 10);
+  ASSERT_EQ(frame.cols, 320);
+  ASSERT_EQ(frame.rows, 240);
+  BlobDetector detector;
+  const ImageFeatures seen = detector.detect(frame);
+  EXPECT_TRUE(seen.ball.visible);
+  EXPECT_TRUE(seen.goal.visible);
+  camera.release();
+
+  // Bad lines first: none may drive the wheels (their commands all have a B in them).
+  UdpSender motors(udp);
+  for (const std::string& bad : {std::string("M B F"), std::string("m B B\n"), std::string("M B B\r\n"), std::string("M B B\nM F F\n"),
+                                 std::string(200, 'M'), std::string("M  B B\n")}) {
+    motors.send(bad);
+  }
+  {
+    const int pty = ::open(at->pty.c_str(), O_WRONLY | O_NOCTTY);
+    ASSERT_GE(pty, 0) << "cannot open the emulator's pty " << at->pty;
+    const std::string stream = "M B B" + std::string(100, 'x') + "\nM F F\n";  // one oversized line, one good one
+    ASSERT_EQ(::write(pty, stream.data(), stream.size()), ssize_t(stream.size()));
+    ::close(pty);
+  }
+  std::this_thread::sleep_for(300ms);  // the pty's one good line expires
+  // Then drive forward for 1 s, a line every 50 ms, and go silent.
+  int good = 1;
+  for (int i = 0; i < 20; ++i, ++good) {
+    motors.send("M F F\n");
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(600ms);
+  ASSERT_EQ(emulator.stop(), 0) << emulator.output();
+  const nlohmann::json summary = last_json_line(dir / "emulator.out");
+  std::cout << "emulator summary: " << summary.dump() << "\n";
+  EXPECT_EQ(summary["motor_lines_applied"], good);
+  EXPECT_EQ(summary["bad_lines"], 7);
+  EXPECT_GE(summary["frames_sent"].get<int>(), 10);
+  EXPECT_GE(summary["watchdog_stops"].get<int>(), 1);
+
+  const std::vector<Row> rows = read_log(dir / "truth.csv");
+  ASSERT_GT(rows.size(), 30u);
+  EXPECT_EQ(rows.size(), summary["frames"].get<std::size_t>());
+  double moved = 0;
+  for (const Row& r : rows) {
+    EXPECT_EQ(r.motor.find('B'), std::string::npos) << "a bad line was applied at t = " << r.t_s << " s: " << r.motor;
+    if (r.episode == rows.front().episode) moved = std::max(moved, std::hypot(r.x - rows.front().x, r.y - rows.front().y));
+  }
+  std::cout << "robot moved " << moved << " field units under M F F\n";
+  EXPECT_GT(moved, 5.0) << "M F F lines did not move the robot";
+  EXPECT_EQ(rows.back().motor, "M S S") << "the wheels did not stop 0.2 s after the last line";
+}
+
+// The whole chain on one machine: learn, then drive the emulated robot with real_agent.
+TEST(RobotEmulator, RealAgentScoresOnTheEmulatorWithALearnedTable) {
+  const auto began = std::chrono::steady_clock::now();
+  const fs::path dir = temp_dir("emulator-loop");
+  const std::string domain = std::to_string(kDomain);
+  Process server({bin("qserver"), "--domain", domain, "--store", (dir / "vbrl.sqlite").string()}, dir / "qserver.out");
+  const fs::path learn = dir / "learn.out";
+  ASSERT_EQ(run({bin("sim_agent"), "--domain", domain, "--count", "8", "--episodes", "3000", "--seed", "1", "--json"}, learn, 120s), 0)
+      << read_file(learn);
+  const double learn_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  std::cout << "learned 3000 episodes in " << learn_s << " s: " << last_line(learn) << "\n";
+
+  const int http = free_port(SOCK_STREAM, 3000 + (::getpid() + 500) % 1000, 4500);
+  const int udp = free_port(SOCK_DGRAM, 5000 + (::getpid() + 1000) % 2000, 7400);
+  ASSERT_NE(http * udp, 0);
+  Process emulator({bin("robot_emulator"), "--difficulty", "0", "--seed", "7", "--episodes", "3", "--wait-client", "--http-port",
+                    std::to_string(http), "--udp-port", std::to_string(udp), "--log", (dir / "truth.csv").string(), "--json"},
+                   dir / "emulator.out");
+  const std::optional<Endpoints> at = endpoints(dir / "emulator.out");
+  ASSERT_TRUE(at) << read_file(dir / "emulator.out");
+  Process agent({bin("real_agent"), "--domain", domain, "--camera", at->camera, "--motors", "udp://127.0.0.1:" + std::to_string(udp),
+                 "--duration", "30", "--json"},
+                dir / "real_agent.out");
+  const int agent_rc = agent.wait(60s);
+  EXPECT_EQ(agent_rc, 0) << agent.output();
+  const int emulator_rc = emulator.stop();  // done after 3 episodes (then SIGINT finds it exited), or stopped now
+  EXPECT_EQ(emulator_rc, 0) << emulator.output();
+  const nlohmann::json summary = last_json_line(dir / "emulator.out");
+  std::cout << "real_agent: " << last_line(dir / "real_agent.out") << "\nemulator: " << summary.dump() << "\n";
+  EXPECT_GE(summary["goals"].get<int>(), 1) << "real_agent scored no goal on the emulator\n" << emulator.output();
+  EXPECT_GT(summary["motor_lines_applied"].get<int>(), 10);
+  EXPECT_EQ(summary["bad_lines"], 0);
+  EXPECT_EQ(server.stop(), 0);
+  std::cout << "closed loop took " << std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() << " s\n";
+}
+
+}  // namespace
+}  // namespace vbrl::test
