@@ -172,6 +172,82 @@ TEST(RobotEmulator, StreamsACameraAndAppliesOnlyGoodMotorLines) {
   EXPECT_EQ(rows.back().motor, "M S S") << "the wheels did not stop 0.2 s after the last line";
 }
 
+// A raw HTTP client of the camera: connects, asks for the stream, and notes when each part's
+// boundary arrives.
+class StreamClient {
+ public:
+  explicit StreamClient(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    addr.sin_port = htons(static_cast<uint16_t>(port));
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+    const std::string request = "GET /stream.mjpg HTTP/1.0\r\n\r\n";
+    ::send(fd_, request.data(), request.size(), MSG_NOSIGNAL);
+    timeval tv{0, 50000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    opened_ = std::chrono::steady_clock::now();
+  }
+  ~StreamClient() { ::close(fd_); }
+  bool connected() const { return connected_; }
+  // Reads for `how_long`; the arrival times of parts (seconds since the connection).
+  std::vector<double> read_for(std::chrono::milliseconds how_long) {
+    const auto until = std::chrono::steady_clock::now() + how_long;
+    char buf[65536];
+    while (std::chrono::steady_clock::now() < until) {
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+      if (n == 0) break;
+      if (n < 0) continue;
+      text_.append(buf, std::size_t(n));
+      for (std::size_t at; (at = text_.find("--frame\r\n", scanned_)) != std::string::npos; scanned_ = at + 1) {
+        parts_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - opened_).count());
+      }
+      if (text_.size() > 16) {  // keep only a tail that could hold a split boundary
+        scanned_ = scanned_ > text_.size() - 16 ? scanned_ - (text_.size() - 16) : 0;
+        text_.erase(0, text_.size() - 16);
+      }
+    }
+    return parts_;
+  }
+
+ private:
+  int fd_;
+  bool connected_ = false;
+  std::chrono::steady_clock::time_point opened_;
+  std::string text_;
+  std::size_t scanned_ = 0;
+  std::vector<double> parts_;
+};
+
+// Faults of the camera link: half the frames dropped, each sent 100-150 ms late, none after
+// 1.5 s of emulated time while the connection stays open.
+TEST(RobotEmulator, CameraFaultsDropDelayAndStallFrames) {
+  const fs::path dir = temp_dir("emulator-faults");
+  const int http = free_port(SOCK_STREAM, 3000 + (::getpid() + 250) % 1000, 4500);
+  const int udp = free_port(SOCK_DGRAM, 5000 + (::getpid() + 500) % 2000, 7400);
+  ASSERT_NE(http * udp, 0);
+  Process emulator({bin("robot_emulator"), "--wait-client", "--http-port", std::to_string(http), "--udp-port", std::to_string(udp),
+                    "--drop-frames", "0.5", "--latency-ms", "100", "--jitter-ms", "50", "--stall-after", "1.5", "--json"},
+                   dir / "emulator.out");
+  ASSERT_TRUE(endpoints(dir / "emulator.out")) << read_file(dir / "emulator.out");
+  StreamClient client(http);
+  ASSERT_TRUE(client.connected());
+  const std::vector<double> parts = client.read_for(3000ms);
+  ASSERT_EQ(emulator.stop(), 0) << emulator.output();
+  const nlohmann::json summary = last_json_line(dir / "emulator.out");
+  std::cout << "faults: " << summary.dump() << "\nparts " << parts.size() << ", first at " << (parts.empty() ? -1 : parts.front())
+            << " s, last at " << (parts.empty() ? -1 : parts.back()) << " s\n";
+  // 45 frames in 1.5 s, about half of them dropped (binomial: 13..32 with odds of a billion to one).
+  const int offered = 45 - summary["frames_dropped"].get<int>();
+  EXPECT_GE(summary["frames_dropped"].get<int>(), 8);
+  EXPECT_LE(summary["frames_dropped"].get<int>(), 37);
+  EXPECT_GE(summary["frames_stalled"].get<int>(), 30);  // 1.5 s of the 3 s read
+  ASSERT_FALSE(parts.empty());
+  EXPECT_GE(parts.front(), 0.09) << "the first frame came before the latency";
+  EXPECT_LE(parts.back(), 1.5 + 0.15 + 0.5) << "a frame came after the stall";
+  EXPECT_NEAR(double(parts.size()), offered, 3.0);
+}
+
 // The whole chain on one machine: learn, then drive the emulated robot with real_agent.
 TEST(RobotEmulator, RealAgentScoresOnTheEmulatorWithALearnedTable) {
   const auto began = std::chrono::steady_clock::now();

@@ -130,12 +130,9 @@ class Emulator {
            field_.ended(Outcome::kTruncated);
   }
 
-  void wait_for_client() {
-    draw();  // the scene before any start, so a client sees a picture at once
-    while (!g_stop && !server_.has_client()) {
-      server_.publish(jpeg_, Clock::now());
-      std::this_thread::sleep_for(33ms);
-    }
+  // --wait-client: no frame is made (nor any emulated time spent) until a client connects.
+  void wait_for_client() const {
+    while (!g_stop && !server_.has_client()) std::this_thread::sleep_for(10ms);
   }
 
   // The wall time the next frame is due; a loop that fell more than 0.5 s behind (a loaded
