@@ -1,6 +1,7 @@
 // ground_truth_log.h: robot_emulator --log FILE.csv, one row per emulated frame: what no
 // agent can see, to hold a run's behaviour against (columns in the header row):
-//   t_s          emulated seconds since the emulator started
+//   t_s          emulated seconds since the emulator started (or its first client, --wait-client)
+//                at the end of the frame's primitives: the time of the world it shows
 //   episode      1, 2, ...
 //   robot_x, robot_y, robot_heading_deg   the true pose (field units, degrees)
 //   ball_x, ball_y                        the true ball centre (field units)

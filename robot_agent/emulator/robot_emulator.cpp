@@ -44,7 +44,7 @@ constexpr vbrl::WheelCommand kStop{vbrl::MotorCommand::kStop, vbrl::MotorCommand
 
 struct Faults {
   double drop_p = 0.0;         // probability a frame is not sent
-  double stall_after_s = -1;   // emulated seconds; after them no frame is sent (negative: never)
+  double stall_after_s = -1;   // emulated seconds; frames of later times are not sent (negative: never)
   double latency_ms = 0.0;     // wall delay before each frame leaves
   double jitter_ms = 0.0;      // plus uniform [0, jitter]
 };
@@ -92,22 +92,25 @@ class Emulator {
     const double frame_s = per_frame * vbrl::field::kPrimitiveSeconds;
     int pause_frames = 0;
     auto due = Clock::now();
-    while (!g_stop) {
+    bool finished = false;
+    while (!g_stop && !finished) {
       std::this_thread::sleep_until(due);
       due = pace(due, frame_s);
+      bool next = false;
       if (pause_frames > 0) {  // still frames of the episode's end, the wheels idle
         in_force_ = command_now();
-        if (--pause_frames == 0) next_episode();
+        next = --pause_frames == 0;
       } else if (advance(per_frame) != vbrl::Outcome::kRunning) {
         end_episode();
-        if (o_.episodes > 0 && completed() >= o_.episodes) break;
+        finished = o_.episodes > 0 && completed() >= o_.episodes;
         pause_frames = int(o_.pause_s / frame_s + 0.5);
-        if (pause_frames == 0) next_episode();
+        next = pause_frames == 0;
       }
-      const bool sent = offer();
-      if (log_) log_->row(sum_.emulated_s, field_, in_force_, sent);
       ++sum_.frames;
-      sum_.emulated_s += frame_s;
+      sum_.emulated_s = double(sum_.frames) * frame_s;  // the time of the world this frame shows
+      const bool sent = offer();  // the episode's last frame is sent and logged too
+      if (log_) log_->row(sum_.emulated_s, field_, in_force_, sent);
+      if (next && !finished) next_episode();
     }
     if (g_stop) sum_.end = "signal";
     return sum_;
