@@ -66,12 +66,23 @@ std::vector<std::string> victim_args(int domain, std::vector<std::string> extra)
   return a;
 }
 
+// The victim: two robots evaluating 200 episodes at d = 0.
+const std::vector<std::string> kVictimEvaluation = {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"};
+
+// The server's counters after the victim's run: its 200 evaluation episodes, all counted, and
+// nothing learned from anything the attacker sent.
+void expect_victim_unaffected(const nlohmann::json& st, std::uint64_t table_before) {
+  EXPECT_EQ(st["eval_episodes"], 200) << st.dump();
+  EXPECT_EQ(st["updates"], 0);
+  EXPECT_EQ(st["table_hash"], table_before);
+}
+
 TEST(Attacks, ReportsForgedUnderALiveAgentsIdAreRefusedAndTheAgentIsUnaffected) {
   const int domain = 200;
   const fs::path dir = temp_dir("attack_forged_reports");
   Process server(server_args(domain, dir), dir / "qserver.out");
   const std::uint64_t table_before = status(domain, dir)["table_hash"];
-  Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
+  Process victim(victim_args(domain, kVictimEvaluation),
                  dir / "victim.out");
   // The attack is on ids the server has bound already: before an id's first report reaches
   // the server, whoever uses it first gets it (without DDS Security a forged report can win
@@ -106,9 +117,7 @@ TEST(Attacks, ReportsForgedUnderALiveAgentsIdAreRefusedAndTheAgentIsUnaffected) 
   // Each forged report that reached the server was refused (keep-last 8 per id may drop some first).
   EXPECT_GT(rejected(st, "agent id owned by another participant"), 0u) << st.dump();
   EXPECT_LE(rejected(st, "agent id owned by another participant"), std::uint64_t(forged)) << st.dump();
-  EXPECT_EQ(st["eval_episodes"], 200);
-  EXPECT_EQ(st["updates"], 0);
-  EXPECT_EQ(st["table_hash"], table_before);
+  expect_victim_unaffected(st, table_before);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
@@ -120,7 +129,7 @@ TEST(Attacks, AFloodOfRestartsIsRateLimitedPerIdAndTheVictimFinishes) {
   const fs::path dir = temp_dir("attack_restart_flood");
   Process server(server_args(domain, dir), dir / "qserver.out");
   const std::uint64_t table_before = status(domain, dir)["table_hash"];
-  Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
+  Process victim(victim_args(domain, kVictimEvaluation),
                  dir / "victim.out");
   Attacker attacker(domain);
   constexpr int kIds = 8;
@@ -149,9 +158,7 @@ TEST(Attacks, AFloodOfRestartsIsRateLimitedPerIdAndTheVictimFinishes) {
   EXPECT_GT(limited, 0u) << st.dump();
   // Taken restarts: at most the burst plus the rate over the time since the flood began, per id.
   EXPECT_LE(st["abandoned_episodes"].get<double>(), kIds * (20.0 + 10.0 * elapsed_s)) << st.dump();
-  EXPECT_EQ(st["eval_episodes"], 200);
-  EXPECT_EQ(st["updates"], 0);
-  EXPECT_EQ(st["table_hash"], table_before);
+  expect_victim_unaffected(st, table_before);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
@@ -159,7 +166,7 @@ TEST(Attacks, ActionsForgedByAnotherParticipantAreDroppedByTheAgent) {
   const int domain = 201;
   const fs::path dir = temp_dir("attack_forged_actions");
   Process server(server_args(domain, dir), dir / "qserver.out");
-  Process victim(victim_args(domain, {"--eval", "--difficulty", "0", "--count", "2", "--episodes", "200", "--seed", "5"}),
+  Process victim(victim_args(domain, kVictimEvaluation),
                  dir / "victim.out");
   Attacker attacker(domain);
   std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> into;  // a writer per victim partition
