@@ -245,9 +245,7 @@ void add_options(CLI::App& app, Options& o) {
 void finish_options(Options& o) {
   o.look.colour_shift = vbrl::parse_colour_shift(o.colour_shift);
   if (o.look.blur_kernel > 1 && o.look.blur_kernel % 2 == 0) throw std::invalid_argument("--blur " + std::to_string(o.look.blur_kernel) + ": the kernel must be odd");
-  o.field.discretiser.layout = o.states == "paper" ? vbrl::StateLayout::paper()
-                               : o.states == "rich" ? vbrl::StateLayout::rich()
-                                                    : vbrl::StateLayout::parse(o.states);
+  o.field.discretiser.layout = vbrl::StateLayout::parse(o.states);  // "paper", "rich" or a key=value spec
 }
 
 }  // namespace
