@@ -21,6 +21,7 @@ inline constexpr const char* kMission = "vbrl/mission";                   // ser
 inline constexpr const char* kControlRequest = "vbrl/control_request";    // client -> server
 inline constexpr const char* kControlReply = "vbrl/control_reply";        // server -> client
 inline constexpr const char* kStatus = "vbrl/status";                     // server -> all
+inline constexpr const char* kReferee = "vbrl/referee";                   // referee -> agents
 
 // Control loop (state, action, mission and their requests): reliable, because a lost
 // report or action stalls that robot until its resend timer fires; volatile, because a
@@ -72,6 +73,15 @@ inline dds::Qos control_qos() {
 inline dds::Qos status_qos() {
   dds::Qos q;
   q.reliable().keep_last(1).transient_local();
+  return q;
+}
+
+// Referee calls: reliable (a lost goal would be a lost reward, a lost "ready" a robot that
+// waits for ever), volatile (an old call is no use to an agent that starts later), keep-last
+// 8 per robot: a goal and the "ready" after it may queue while the agent is busy.
+inline dds::Qos referee_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(8);
   return q;
 }
 

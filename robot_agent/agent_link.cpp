@@ -17,6 +17,7 @@ AgentLink::AgentLink(const AgentLinkConfig& config) : config_(config) {
   }
   dds::copy_string(report_.agent_id, config.agent_id);
   dds::copy_string(report_.reply_partition, config.reply_partition);
+  report_.body = std::uint8_t(config.body);
   dds::copy_string(request_.agent_id, config.agent_id);
   report_.state_layout = config.layout.code();
   report_.mode = static_cast<std::uint8_t>(config.mode);

@@ -23,6 +23,8 @@ namespace vbrl {
 // What the agent asks the server for: learning (epsilon-greedy, Q updated, missions from the
 // curriculum) or evaluation (greedy, nothing learned, starts chosen by the agent).
 enum class AgentMode : std::uint8_t { kLearn = vbrl_msg_MODE_LEARN, kEval = vbrl_msg_MODE_EVAL };
+// The kind of robot behind the link, told to the server in every report (StateReport.body).
+enum class AgentBody : std::uint8_t { kSim = vbrl_msg_BODY_SIM, kReal = vbrl_msg_BODY_REAL };
 
 struct AgentLinkConfig {
   std::string agent_id;         // unique per robot on the domain, at most 63 characters
@@ -30,6 +32,7 @@ struct AgentLinkConfig {
   StateLayout layout = StateLayout::paper();  // the bins the robot discretises in
   AgentMode mode = AgentMode::kLearn;
   double resend_after_s = 1.0;  // an unanswered report or mission request is sent again after this
+  AgentBody body = AgentBody::kSim;
 };
 
 class AgentLink {

@@ -78,7 +78,8 @@ class RealAgent {
 
   Summary run() {
     channel_.connect(20s, false);
-    vbrl::AgentLink link({o_.agent_id, channel_.reply_partition(), discretiser_.layout, vbrl::AgentMode::kEval, o_.resend_after_s});
+    vbrl::AgentLink link({o_.agent_id, channel_.reply_partition(), discretiser_.layout, vbrl::AgentMode::kEval, o_.resend_after_s,
+                          vbrl::AgentBody::kReal});
     const auto began = Clock::now();
     const vbrl::Sight first = body_.first();
     repeater_ = std::make_unique<vbrl::ActionRepeater>(discretiser_, body_.camera(), o_.repeat_cap);

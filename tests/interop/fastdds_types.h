@@ -26,13 +26,14 @@ struct StateReport {
   std::uint8_t mode = 0;           // MODE_LEARN 0, MODE_EVAL 1
   std::uint32_t state_layout = 0;  // StateLayout::code(); the paper's 319 states: 51
   std::string reply_partition;     // string<63>
+  std::uint8_t body = 0;           // BODY_SIM 0, BODY_REAL 1
   void write(eprosima::fastcdr::Cdr& c) const {
     c << agent_id << episode << seq << state << reward << terminated << truncated << capped << primitives << mode
-      << state_layout << reply_partition;
+      << state_layout << reply_partition << body;
   }
   void read(eprosima::fastcdr::Cdr& c) {
     c >> agent_id >> episode >> seq >> state >> reward >> terminated >> truncated >> capped >> primitives >> mode >>
-        state_layout >> reply_partition;
+        state_layout >> reply_partition >> body;
   }
 };
 
