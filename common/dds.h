@@ -92,6 +92,7 @@ VBRL_DDS_TYPE(vbrl_msg_Mission);
 VBRL_DDS_TYPE(vbrl_msg_ControlRequest);
 VBRL_DDS_TYPE(vbrl_msg_ControlReply);
 VBRL_DDS_TYPE(vbrl_msg_ServerStatus);
+VBRL_DDS_TYPE(vbrl_msg_RefereeCall);
 #undef VBRL_DDS_TYPE
 
 // Owns a dds_qos_t.

@@ -14,6 +14,9 @@ add_library(vbrl_robot STATIC
   motor_sink.cpp
   motor_watchdog.cpp
   real_body.cpp
+  referee_call.cpp
+  referee_listener.cpp
+  referee/referee_writer.cpp
   server_layout.cpp
   sim_body.cpp
   sim_fleet.cpp
@@ -33,4 +36,7 @@ add_executable(robot_emulator
   emulator/mjpeg_server.cpp
   emulator/motor_receiver.cpp)
 target_link_libraries(robot_emulator PRIVATE vbrl_robot CLI11::CLI11)
-install(TARGETS sim_agent real_agent robot_emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# referee: a person's keys or an overhead camera call a real robot's episodes (referee/).
+add_executable(referee referee/referee.cpp referee/key_referee.cpp)
+target_link_libraries(referee PRIVATE vbrl_robot CLI11::CLI11)
+install(TARGETS sim_agent real_agent robot_emulator referee RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

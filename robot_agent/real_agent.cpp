@@ -1,15 +1,18 @@
-// real_agent: drives a real robot with the server's learned policy. Frames come from a
-// camera (V4L2 device, video file or stream URL), go through the same blob detector and
-// discretiser as sim_agent --vision render, and the server's greedy action is sent to the
-// motors (serial port or network socket, protocol in motor_sink.h) one primitive per frame
-// until the state changes: the paper's remote-brain loop of section 5.2. The server is
-// asked in evaluation mode (a real robot has no goal sensor to give a reward), so it learns
-// nothing from the real run. The motors are driven only through the motor watchdog
+// real_agent: drives a real robot with the server's policy. Frames come from a camera (V4L2
+// device, video file or stream URL), go through the same blob detector and discretiser as
+// sim_agent --vision render, and the server's action is sent to the motors (serial port or
+// network socket, protocol in motor_sink.h) one primitive per frame until the state changes:
+// the paper's remote-brain loop of section 5.2. A robot has no goal sensor, so its episodes
+// end by a referee (topic vbrl/referee, referee_listener.h: robot_emulator, referee keys or
+// referee camera): with --referee or --learn the referee's call ends an episode (reward 1 for
+// a goal) and the next starts at its "ready"; --learn asks the server in learning mode, so the
+// real robot learns on the table beside the simulated ones. Without a referee the whole run is
+// one evaluation episode. The motors are driven only through the motor watchdog
 // (motor_watchdog.h), whose own thread stops them within 0.1 s when frames stop, when the
 // server is late, on SIGINT/SIGTERM and on any error. Exit status: 0 when the run ends (its
-// duration, the camera's end of stream, the operator's signal), 1 on a bad option or motor
-// sink, 3 when the camera cannot be opened or stalls, 4 when the server stays away longer
-// than --server-wait.
+// duration or episodes, the camera's end of stream, the operator's signal), 1 on a bad option
+// or motor sink, 3 when the camera cannot be opened or stalls, 4 when the server stays away
+// longer than --server-wait.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -29,6 +32,7 @@
 #include "robot_agent/agent_link.h"
 #include "robot_agent/loop_timing.h"
 #include "robot_agent/real_body.h"
+#include "robot_agent/referee_listener.h"
 #include "robot_agent/server_layout.h"
 
 namespace {
@@ -42,7 +46,12 @@ struct Options {
   vbrl::RealBodyConfig body;
   std::string agent_id;
   int domain = 0;
-  double duration_s = 60.0;       // one episode, seconds of camera time
+  double duration_s = 60.0;       // the run, wall-clock seconds
+  bool learn = false;             // learning mode (needs the referee)
+  bool referee = false;           // episodes end by the referee's calls
+  vbrl::RefereeListenerConfig referee_config;  // robot name (default: the agent id), referee id
+  int episodes = 0;               // with the referee: stop after this many episodes (0: no limit)
+  double episode_time_s = 60.0;   // with the referee: an episode is cut after this long, seconds
   int repeat_cap = 30;            // primitives, as in the simulator
   double resend_after_s = 1.0;    // an unanswered report is sent again after this
   double server_wait_s = 30.0;    // the server silent this long after a report: give up (status 4)
@@ -57,6 +66,10 @@ struct Options {
 
 struct Summary {
   long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0, reconnects = 0;
+  // Episodes by how they ended: the referee's four calls, or cut (the episode's or the run's time
+  // ran out, a "ready" came mid-episode, the server's answer was unusable).
+  long long episodes = 0, goals = 0, ball_out = 0, robot_out = 0, time_up = 0, cut = 0;
+  long long calls_between = 0;  // ending calls heard between episodes (no episode to end)
   std::string end = "duration";
 };
 
@@ -64,8 +77,32 @@ struct ServerGone : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The real body with the referee's word on how the episode stands: an ending call ends the
+// action in progress with that outcome; "ready" in mid-episode (the robot was placed again)
+// cuts the episode, and the next one starts at once.
+class RefereedBody final : public vbrl::Body {
+ public:
+  RefereedBody(vbrl::RealBody& body, vbrl::RefereeListener* referee) : body_(body), referee_(referee) {}
+  vbrl::Sight primitive(const vbrl::WheelCommand& command) override {
+    vbrl::Sight sight = body_.primitive(command);
+    if (sight.outcome != vbrl::Outcome::kRunning || !referee_) return sight;
+    if (const std::optional<vbrl::RefereeSignal> call = referee_->next()) {
+      last_ = call;
+      sight.outcome = vbrl::outcome_of(*call).value_or(vbrl::Outcome::kTruncated);
+    }
+    return sight;
+  }
+  void new_episode() { last_.reset(); }
+  const std::optional<vbrl::RefereeSignal>& call() const { return last_; }  // the call that ended the episode
+
+ private:
+  vbrl::RealBody& body_;
+  vbrl::RefereeListener* referee_;
+  std::optional<vbrl::RefereeSignal> last_;
+};
+
 // One agent link on DDS in front of the real body: the agent loop sim_agent's robots run,
-// in evaluation mode (a real robot has no goal sensor to give a reward).
+// episode after episode as the referee calls them (or one evaluation episode without one).
 class RealAgent {
  public:
   explicit RealAgent(const Options& o) : o_(o), body_(with_stop(o.body)), channel_(o.domain), timing_(o.report_every_s) {
@@ -73,43 +110,30 @@ class RealAgent {
     channel_.attach(server.participant, server.server_id, server.layout.code(), !o.server_id.empty());
     discretiser_.layout = server.layout;
     discretiser_.odometry = o.odometry;
+    if (o.referee) referee_ = std::make_unique<vbrl::RefereeListener>(channel_.participant(), o.referee_config);
+    refereed_ = std::make_unique<RefereedBody>(body_, referee_.get());
     if (!o.frames_csv.empty()) frame_log_ = std::make_unique<vbrl::FrameLog>(o.frames_csv, server.layout);
   }
 
   Summary run() {
     channel_.connect(20s, false);
-    vbrl::AgentLink link({o_.agent_id, channel_.reply_partition(), discretiser_.layout, vbrl::AgentMode::kEval, o_.resend_after_s,
-                          vbrl::AgentBody::kReal});
-    const auto began = Clock::now();
-    const vbrl::Sight first = body_.first();
+    vbrl::AgentLink link({o_.agent_id, channel_.reply_partition(), discretiser_.layout,
+                          o_.learn ? vbrl::AgentMode::kLearn : vbrl::AgentMode::kEval, o_.resend_after_s, vbrl::AgentBody::kReal});
+    began_ = Clock::now();
+    vbrl::Sight start = body_.first();
     repeater_ = std::make_unique<vbrl::ActionRepeater>(discretiser_, body_.camera(), o_.repeat_cap);
-    std::uint32_t episode = 1;
-    send(link.open(episode, repeater_->begin(first.features)));
-    vbrl::ActionResult last;
-    for (;;) {
-      const std::optional<vbrl::AgentLink::Taken> answer = await_action(link);
-      if (!answer) break;
-      if (answer->kind == vbrl::AgentLink::Answered::kOutOfRange) {  // unusable: stop, end the episode, go on
-        body_.stop();
-        send(link.end_episode());
-        send(link.open(++episode, repeater_->state()));
-        continue;
-      }
-      ++sum_.actions;
-      last = repeater_->execute(body_, answer->action, [&](int state) { on_frame(began, state, answer->action); });
-      if (last.truncated) break;
-      if (Clock::now() - began > std::chrono::duration<double>(o_.duration_s)) break;
-      send(link.report(last));
+    if (referee_) referee_->clear();  // calls from before this run are not about its episodes
+    for (std::uint32_t episode = 1;; ++episode) {
+      const EpisodeEnd end = run_episode(link, episode, start.features);
+      if (end.run_over || (o_.episodes > 0 && sum_.episodes >= o_.episodes)) break;
+      start = end.next_at_once ? body_.fresh() : wait_ready(episode);
+      if (start.outcome != vbrl::Outcome::kRunning) break;
     }
     body_.stop();
-    // A real run ends by time, camera or operator, never by a sensed goal.
-    last.state = repeater_->state();
-    last.truncated = true;
-    channel_.send(link.report(last));  // the episode's end: no answer to wait for
     channel_.flush();
     channel_.leave(link.last_report(), link.last_request(), false);
     channel_.flush();
-    sum_.end = g_stop ? "stopped by signal" : body_.ended() ? "end of stream" : "duration";
+    sum_.end = g_stop ? "stopped by signal" : body_.ended() ? "end of stream" : over_time() ? "duration" : "episodes";
     sum_.frames = body_.frames();
     sum_.bad_actions = long(link.bad_actions());
     sum_.foreign = long(channel_.foreign());
@@ -119,10 +143,93 @@ class RealAgent {
     return sum_;
   }
 
+  const vbrl::RefereeListener* referee() const { return referee_.get(); }
+
  private:
+  struct EpisodeEnd {
+    bool run_over = false;      // the run ends with this episode
+    bool next_at_once = false;  // the next episode starts without waiting for "ready"
+  };
+
   static vbrl::RealBodyConfig with_stop(vbrl::RealBodyConfig c) {
     c.stop = &g_stop;
     return c;
+  }
+
+  bool over_time() const { return Clock::now() - began_ > std::chrono::duration<double>(o_.duration_s); }
+
+  // One episode from the frame `first`: actions until the referee ends it, the episode's time
+  // runs out (with a referee), the server's answer is unusable, or the run ends.
+  EpisodeEnd run_episode(vbrl::AgentLink& link, std::uint32_t episode, const vbrl::ImageFeatures& first) {
+    const auto opened = Clock::now();
+    refereed_->new_episode();
+    send(link.open(episode, repeater_->begin(first)));
+    vbrl::ActionResult last;
+    last.state = repeater_->state();
+    for (;;) {
+      const std::optional<vbrl::AgentLink::Taken> answer = await_action(link);
+      if (!answer) return close(link, last, true);  // the operator's signal
+      if (answer->kind == vbrl::AgentLink::Answered::kOutOfRange) {  // unusable: stop, end the episode, go on
+        body_.stop();
+        send_final(link.end_episode());
+        ++sum_.cut;
+        return {false, true};
+      }
+      ++sum_.actions;
+      last = repeater_->execute(*refereed_, answer->action, [&](int state) { on_frame(state, answer->action); });
+      const bool run_ended = g_stop || body_.ended();
+      if (last.terminated || last.truncated) return finish(link, last, run_ended);
+      const bool episode_over = referee_ && Clock::now() - opened > std::chrono::duration<double>(o_.episode_time_s);
+      if (over_time() || episode_over) return close(link, last, over_time());
+      send(link.report(last));
+    }
+  }
+
+  // The episode ended by the referee, or by the run's end: its last report, no answer to wait for.
+  EpisodeEnd finish(vbrl::AgentLink& link, const vbrl::ActionResult& last, bool run_ended) {
+    body_.stop();
+    send_final(link.report(last));
+    const std::optional<vbrl::RefereeSignal>& call = refereed_->call();
+    ++sum_.episodes;
+    if (!call) return {true, false};  // the camera's end or the operator's signal
+    spdlog::info("real_agent: episode {} ended by the referee: {}", link.last_report().episode, vbrl::referee_signal_name(*call));
+    switch (*call) {
+      case vbrl::RefereeSignal::kGoal: ++sum_.goals; break;
+      case vbrl::RefereeSignal::kBallOut: ++sum_.ball_out; break;
+      case vbrl::RefereeSignal::kRobotOut: ++sum_.robot_out; break;
+      case vbrl::RefereeSignal::kTimeUp: ++sum_.time_up; break;
+      case vbrl::RefereeSignal::kReady: ++sum_.cut; return {run_ended, true};
+    }
+    return {run_ended || !referee_, false};
+  }
+
+  // Cuts the episode in flight (its time, or the run's, ran out): truncated in the last state seen.
+  EpisodeEnd close(vbrl::AgentLink& link, vbrl::ActionResult last, bool run_over) {
+    body_.stop();
+    last.truncated = true;
+    last.terminated = false;
+    last.reward = 0;
+    last.primitives = 0;
+    send_final(link.report(last));
+    ++sum_.episodes;
+    ++sum_.cut;
+    return {run_over || !referee_, false};
+  }
+
+  // Between two episodes, motors stopped: frames go on being taken (a stalled camera is still
+  // noticed) until the referee says "ready"; the first frame after it starts the next episode.
+  // kTruncated when the run ends first.
+  vbrl::Sight wait_ready(std::uint32_t ended) {
+    spdlog::info("real_agent: episode {} over, motors stopped; waiting for the referee's ready", ended);
+    for (;;) {
+      if (over_time()) return {{}, 0.0, vbrl::Outcome::kTruncated};
+      const vbrl::Sight frame = body_.fresh();
+      if (frame.outcome != vbrl::Outcome::kRunning) return frame;
+      while (const std::optional<vbrl::RefereeSignal> call = referee_->next()) {
+        if (*call == vbrl::RefereeSignal::kReady) return body_.fresh();
+        ++sum_.calls_between;
+      }
+    }
   }
 
   // A report that waits for its answer: the watchdog times the server from now.
@@ -132,13 +239,18 @@ class RealAgent {
     body_.watchdog().report_sent();
     sent_at_ = Clock::now();
   }
+  // The report that ends an episode: the server answers none.
+  void send_final(const vbrl_msg_StateReport& r) {
+    channel_.send(r);
+    channel_.flush();
+  }
 
-  void on_frame(Clock::time_point began, int state, int action) {
+  void on_frame(int state, int action) {
     if (body_.frames() == logged_frames_) return;  // the run ended on this primitive: no new frame
     logged_frames_ = body_.frames();
     timing_.frame(body_.frame_age_ms(), body_.vision_ms());
     if (frame_log_) {
-      frame_log_->row(std::chrono::duration<double>(Clock::now() - began).count(), body_.frames(), body_.seen(), state, action,
+      frame_log_->row(std::chrono::duration<double>(Clock::now() - began_).count(), body_.frames(), body_.seen(), state, action,
                       body_.frame_age_ms(), body_.vision_ms());
     }
     if (const std::string line = timing_.line_if_due(); !line.empty()) spdlog::info("{}", line);
@@ -181,10 +293,13 @@ class RealAgent {
   vbrl::RealBody body_;
   vbrl::AgentChannel channel_;
   vbrl::DiscretiserConfig discretiser_;
+  std::unique_ptr<vbrl::RefereeListener> referee_;  // with --referee / --learn
+  std::unique_ptr<RefereedBody> refereed_;
   std::unique_ptr<vbrl::ActionRepeater> repeater_;  // made at the first frame, which gives the image size
   Summary sum_;
   vbrl::LoopTiming timing_;
   std::unique_ptr<vbrl::FrameLog> frame_log_;
+  Clock::time_point began_;
   Clock::time_point sent_at_;  // the report in flight was sent (resends do not restart it)
   long long logged_frames_ = 1;  // frames seen by on_frame (the first opens the episode)
 };
@@ -228,18 +343,35 @@ int main(int argc, char** argv) {
   app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
+  app.add_flag("--learn", o.learn, "learn on the server's table (learning mode); episodes end by the referee (implies --referee)");
+  app.add_flag("--referee", o.referee, "episodes end by the referee's calls on vbrl/referee and start at its \"ready\"");
+  app.add_option("--referee-robot", o.referee_config.robot, "the robot name the referee calls (default: the agent id)");
+  app.add_option("--referee-id", o.referee_config.referee_id, "listen only to this referee (default: the first heard)");
+  app.add_option("--episodes", o.episodes, "with the referee: stop after this many episodes (0: no limit)")->check(CLI::NonNegativeNumber);
+  app.add_option("--episode-time", o.episode_time_s, "with the referee: an episode is cut after this long, seconds (wall clock)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print a JSON summary as the last line");
   CLI11_PARSE(app, argc, argv);
+  o.referee = o.referee || o.learn;
+  if (o.referee_config.robot.empty()) o.referee_config.robot = o.agent_id;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
     RealAgent agent(o);
     const Summary s = agent.run();
-    const nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
-                              {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"watchdog_stops", s.watchdog_stops},
-                              {"stale_frames", s.stale_frames}, {"reconnects", s.reconnects}, {"end", s.end}};
+    nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
+                        {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"watchdog_stops", s.watchdog_stops},
+                        {"stale_frames", s.stale_frames}, {"reconnects", s.reconnects}, {"end", s.end},
+                        {"mode", o.learn ? "learn" : "eval"}, {"episodes", s.episodes}, {"goals", s.goals},
+                        {"ball_out", s.ball_out}, {"robot_out", s.robot_out}, {"time_up", s.time_up}, {"cut", s.cut}};
+    if (const vbrl::RefereeListener* r = agent.referee()) {
+      const auto& c = r->counts();
+      j["referee"] = {{"id", r->referee()}, {"calls", c.taken}, {"bad", c.bad}, {"foreign", c.foreign},
+                      {"repeated", c.repeated}, {"other_robot", c.other_robot}, {"overflowed", c.overflowed},
+                      {"between_episodes", s.calls_between}};
+    }
     std::cout << (json ? j.dump() : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) +
-                                        " actions, ended: " + s.end) << std::endl;
+                                        " actions, " + std::to_string(s.episodes) + " episodes, " + std::to_string(s.goals) + " goals, ended: " + s.end) << std::endl;
     return 0;
   } catch (const vbrl::CameraError& e) {
     spdlog::error("real_agent: {} (motors stopped)", e.what());

@@ -50,6 +50,12 @@ Sight RealBody::primitive(const WheelCommand& command) {
   return {seen_, held_s_, Outcome::kRunning};
 }
 
+Sight RealBody::fresh() {
+  if ((config_.stop && *config_.stop) || !grab(std::chrono::duration<double>(config_.stall_s))) return {seen_, 0.0, Outcome::kTruncated};
+  detect();
+  return {seen_, std::nullopt, Outcome::kRunning};
+}
+
 void RealBody::detect() {
   const auto t0 = Clock::now();
   age_ms_ = std::chrono::duration<double, std::milli>(t0 - frame_.arrived).count();

@@ -47,6 +47,9 @@ class RealBody final : public Body {
   // that closed), or the operator's signal, gives kTruncated with the last frame seen (a normal
   // end, the motors stopped); a camera that stalls throws CameraError (the motors stopped).
   Sight primitive(const WheelCommand& command) override;
+  // The next fresh frame with the motors left as they are (stopped, between two episodes);
+  // kTruncated at the source's end or the operator's signal; a camera that stalls throws.
+  Sight fresh();
   void stop() { watchdog_.stop(); }
   MotorWatchdog& watchdog() { return watchdog_; }
 

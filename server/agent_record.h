@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "server/state_report.h"
 #include "server/td_update.h"
 
 namespace vbrl {
@@ -47,6 +48,7 @@ struct AgentRecord {
   std::uint32_t seq = 0;            // seq of the last accepted report
   bool eval = false;                // mode of the current episode
   bool in_episode = false;          // an episode is open (started, not yet ended)
+  BodyKind body = BodyKind::kSim;           // the robot the agent said it drives, at the episode's start
   std::optional<int> last_state;    // s of the step in flight
   std::optional<int> last_action;   // a answered for it (resent on a duplicate report)
   std::optional<int> prev_state;    // the step before it (the chatter rule's s1 -a-> s2 -b-> s1)

@@ -14,6 +14,12 @@ const AgentRecord* AgentRecords::find(const std::string& id) const {
   return it == records_.end() ? nullptr : &it->second;
 }
 
+std::size_t AgentRecords::count(BodyKind body) const {
+  std::size_t n = 0;
+  for (const auto& [id, rec] : records_) n += rec.body == body;
+  return n;
+}
+
 void AgentRecords::release(const std::string& id, std::uint32_t ended) {
   const auto it = records_.find(id);
   if (it == records_.end()) return;

@@ -27,6 +27,7 @@ class AgentRecords {
   // mission can arrive first); then only that mission is kept.
   void release(const std::string& id, std::uint32_t ended);
   std::size_t size() const { return records_.size(); }
+  std::size_t count(BodyKind body) const;  // records of agents driving that kind of robot
   // Drops the record; returns 1 when it had an episode in flight, else 0.
   int erase(const std::string& id);
 

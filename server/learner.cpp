@@ -101,6 +101,7 @@ Answer Learner::begin_episode(AgentRecord& rec, const StateMsg& m) {
   }
   if (rec.in_episode) ++abandoned_;
   open_episode(rec, m.episode, m.mode == Mode::kEval);
+  rec.body = m.body;
   return act(rec, int(m.state));
 }
 
@@ -110,6 +111,7 @@ Answer Learner::adopt_unknown(AgentRecord& rec, const StateMsg& m) {
   if (m.terminated || m.truncated) return reject(RejectReason::kUnknownAgentOrEpisode);
   ++rejected_[RejectReason::kUnknownAgentOrEpisode];
   adopt_episode(rec, m.episode, m.seq, m.mode == Mode::kEval);
+  rec.body = m.body;
   Answer a = act(rec, int(m.state));
   a.rejected = RejectReason::kUnknownAgentOrEpisode;
   return a;
@@ -148,10 +150,15 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
   r.epsilon = rec.eval ? 0.0 : epsilon();
   r.wall_s = wall_s_;
   finished_.push_back(r);
+  BodyTally& by_body = by_body_[int(rec.body)];
   if (rec.eval) {
     ++eval_episodes_;
     eval_goals_ += goal;
+    ++by_body.eval_episodes;
+    by_body.eval_goals += goal;
   } else {
+    ++by_body.learn_episodes;
+    by_body.learn_goals += goal;
     ++learn_episodes_;
     learn_goals_ += goal;
     if (rec.episode_stage >= 0) curriculum_.record(rec.episode_stage, goal);
@@ -262,6 +269,14 @@ std::uint64_t Learner::rejected_total() const {
 nlohmann::json Learner::status() const {
   nlohmann::json rejected = nlohmann::json::object();
   for (const auto& [why, count] : rejected_) rejected[reject_text(why)] = count;
+  nlohmann::json bodies = nlohmann::json::object();
+  for (int b = 0; b < kBodyKinds; ++b) {
+    const BodyTally& t = by_body_[b];
+    const std::size_t agents = agents_.count(BodyKind(b));
+    if (BodyKind(b) == BodyKind::kOther && agents == 0 && t.learn_episodes + t.eval_episodes == 0) continue;
+    bodies[body_name(BodyKind(b))] = {{"agents", agents},           {"learn_episodes", t.learn_episodes}, {"learn_goals", t.learn_goals},
+                                  {"eval_episodes", t.eval_episodes}, {"eval_goals", t.eval_goals}};
+  }
   return {{"learn_episodes", learn_episodes_},
           {"learn_goals", learn_goals_},
           {"learn_success_rate", learn_episodes_ ? double(learn_goals_) / double(learn_episodes_) : 0.0},
@@ -278,6 +293,7 @@ nlohmann::json Learner::status() const {
           {"duplicates", duplicates_},
           {"abandoned_episodes", abandoned_},
           {"rejected", rejected},
+          {"bodies", bodies},
           {"rejected_total", rejected_total()},
           {"table_hash", table_.hash()},
           {"wall_s", wall_s_},

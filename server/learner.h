@@ -13,6 +13,7 @@
 // nothing learned.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -86,6 +87,12 @@ class Learner {
   // Counts a report the server refused before it reached on_state (qctl status: rejected).
   void note_rejected(RejectReason why) { ++rejected_[why]; }
   std::size_t agent_count() const { return agents_.size(); }
+  // Episodes finished since this server started by the robots of one kind (qctl status "bodies").
+  struct BodyTally {
+    std::uint64_t learn_episodes = 0, learn_goals = 0, eval_episodes = 0, eval_goals = 0;
+  };
+  const BodyTally& tally(BodyKind body) const { return by_body_[int(body)]; }
+  std::size_t agent_count(BodyKind body) const { return agents_.count(body); }
   // An agent's record (nullptr: none), and its replacement: a replay resumes an evaluation
   // episode where it was (trainer/policy_search.cpp).
   const AgentRecord* agent_record(const std::string& id) const { return agents_.find(id); }
@@ -119,6 +126,7 @@ class Learner {
   std::uint64_t learn_episodes_ = 0, learn_goals_ = 0;
   std::uint64_t eval_episodes_ = 0, eval_goals_ = 0;
   std::uint64_t updates_ = 0, duplicates_ = 0, abandoned_ = 0;
+  std::array<BodyTally, kBodyKinds> by_body_{};
   double wall_s_ = 0;         // seconds since the store was created, set by the server
   double wall_offset_s_ = 0;  // wall_s at the last restore
 };

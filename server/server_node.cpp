@@ -445,6 +445,10 @@ void ServerNode::publish_status_locked() {
   st.rejected = learner_.rejected_total() + bad_wire_;
   st.state_layout = learner_.config().states.code();
   st.state_count = static_cast<std::uint32_t>(learner_.config().states.count());
+  const Learner::BodyTally& real = learner_.tally(BodyKind::kReal);
+  st.real_agents = static_cast<std::uint32_t>(learner_.agent_count(BodyKind::kReal));
+  st.real_episodes = real.learn_episodes + real.eval_episodes;
+  st.real_goals = real.learn_goals + real.eval_goals;
   status_writer_.write(st);
 }
 
@@ -479,13 +483,20 @@ std::string ServerNode::progress_line() {
   std::lock_guard lock(mutex_);
   const auto& c = learner_.curriculum();
   const std::uint64_t eps = learner_.learn_episodes(), goals = learner_.learn_goals();
-  return fmt::format(
+  std::string line = fmt::format(
       "learning episodes {} goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
       "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {} | checkpoint copy {:.2f} ms write {:.1f} ms",
       eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage(), c.stage_count() - 1, c.difficulty(),
       100.0 * c.window_success(), learner_.epsilon(), learner_.eval_episodes(), learner_.eval_goals(),
       learner_.agent_count(), routes_.size(), learner_.updates(), learner_.rejected_total() + bad_wire_,
       checkpoint_copy_ms_.load(), checkpoint_write_ms_.load());
+  const Learner::BodyTally& real = learner_.tally(BodyKind::kReal);  // shown once a real robot has come
+  const std::uint64_t real_episodes = real.learn_episodes + real.eval_episodes;
+  if (real_episodes > 0 || learner_.agent_count(BodyKind::kReal) > 0) {
+    line += fmt::format(" | real robots {} episodes {} goals {}", learner_.agent_count(BodyKind::kReal), real_episodes,
+                        real.learn_goals + real.eval_goals);
+  }
+  return line;
 }
 
 }  // namespace vbrl

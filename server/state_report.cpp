@@ -6,6 +6,15 @@
 
 namespace vbrl {
 
+const char* body_name(BodyKind b) {
+  switch (b) {
+    case BodyKind::kSim: return "sim";
+    case BodyKind::kReal: return "real";
+    case BodyKind::kOther: return "other";
+  }
+  return "other";
+}
+
 const char* reject_text(RejectReason why) {
   switch (why) {
     case RejectReason::kEmptyAgentId: return "empty agent_id";

@@ -17,6 +17,16 @@ enum class Mode {
   kEval,   // greedy answers under the evaluation rules, nothing learned changes
 };
 
+// The kind of robot behind an agent (wire: StateReport.body, vbrl_msg_BODY_*): counted apart
+// in the status, nothing else depends on it.
+enum class BodyKind : std::uint8_t {
+  kSim,    // a simulated robot (sim_agent, the in-process trainer)
+  kReal,   // a camera robot (real_agent)
+  kOther,  // a body byte vbrl does not know (another client's)
+};
+inline constexpr int kBodyKinds = 3;
+const char* body_name(BodyKind b);  // "sim", "real", "other"
+
 // Why a report or a mission request was refused; counted by reason in qctl status.
 enum class RejectReason {
   kEmptyAgentId,
@@ -54,6 +64,7 @@ struct StateMsg {
   std::uint32_t primitives = 0;    // primitives executed since the last report
   Mode mode = Mode::kLearn;
   std::uint32_t layout = StateLayout::paper().code();  // StateLayout::code() the agent discretised in
+  BodyKind body = BodyKind::kSim;
 };
 
 // Why an agent id or episode number cannot be taken, nullopt when it can: ids are 1 to 63

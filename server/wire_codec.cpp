@@ -8,8 +8,9 @@ std::optional<StateMsg> decode(const vbrl_msg_StateReport& m) {
   if (m.mode == vbrl_msg_MODE_LEARN) mode = Mode::kLearn;
   else if (m.mode == vbrl_msg_MODE_EVAL) mode = Mode::kEval;
   else return std::nullopt;
+  const BodyKind body = m.body == vbrl_msg_BODY_SIM ? BodyKind::kSim : m.body == vbrl_msg_BODY_REAL ? BodyKind::kReal : BodyKind::kOther;
   return StateMsg{from_wire(m.agent_id), m.episode, m.seq,      m.state, m.reward,      m.terminated,
-                  m.truncated,           m.capped,  m.primitives, mode,  m.state_layout};
+                  m.truncated,           m.capped,  m.primitives, mode,  m.state_layout, body};
 }
 
 vbrl_msg_ActionCommand action_command(const vbrl_msg_StateReport& m, int action) {

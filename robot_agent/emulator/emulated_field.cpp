@@ -22,17 +22,19 @@ EmulatedField::EmulatedField(const FieldConfig& config)
 void EmulatedField::begin_episode() {
   world_.reset(sample_start(config_.difficulty, starts_));
   truth_.reset();
+  outcome_ = Outcome::kRunning;
   ++episode_;
   look();
 }
 
 Outcome EmulatedField::step(WheelCommand command) {
-  if (world_.outcome() != Outcome::kRunning) return world_.outcome();
-  const Outcome outcome = world_.step(command);
+  if (outcome_ != Outcome::kRunning) return outcome_;
+  outcome_ = world_.step(command);
   truth_.move(command);
   look();
-  if (outcome != Outcome::kRunning) ++ended_[int(outcome)];
-  return outcome;
+  if (outcome_ == Outcome::kRunning && episode_seconds() >= config_.time_limit_s - 1e-9) outcome_ = Outcome::kTruncated;
+  if (outcome_ != Outcome::kRunning) ++ended_[int(outcome_)];
+  return outcome_;
 }
 
 double EmulatedField::episode_seconds() const { return world_.primitives() * field::kPrimitiveSeconds; }

@@ -23,6 +23,9 @@ struct FieldConfig {
   // Wheel speed error, percent: both wheels run (1 + pct / 100) times the simulator's speed
   // while the agent's odometry still assumes the nominal one.
   double wheel_error_pct = 0.0;
+  // An episode ends (time up) after this much emulated time, seconds; the simulator's own
+  // limit (SPEC: 60 s) is the longest.
+  double time_limit_s = 60.0;
   CameraConfig camera;
   DiscretiserConfig discretiser;  // its layout cuts the true state
 };
@@ -34,6 +37,7 @@ class EmulatedField {
   void begin_episode();  // the next start: episode() counts up from 1
   // One primitive (1/30 s) of `command`; the outcome of the episode so far.
   Outcome step(WheelCommand command);
+  Outcome outcome() const { return outcome_; }  // of the episode so far
 
   const SimWorld& world() const { return world_; }
   int episode() const { return episode_; }
@@ -50,6 +54,7 @@ class EmulatedField {
   std::mt19937_64 starts_;
   int episode_ = 0;
   int true_state_ = 0;
+  Outcome outcome_ = Outcome::kRunning;
   std::array<int, 5> ended_{};  // by Outcome
 };
 

@@ -18,7 +18,7 @@ void GroundTruthLog::row(double t_s, const EmulatedField& field, WheelCommand in
   std::string motor = motor_line(in_force);
   motor.pop_back();  // no LF inside a CSV field
   out_ << t_s << ',' << field.episode() << ',' << w.robot().x << ',' << w.robot().y << ',' << w.robot().heading_deg << ','
-       << w.ball_x() << ',' << w.ball_y() << ',' << field.true_state() << ',' << motor << ',' << outcome_name(w.outcome()) << ','
+       << w.ball_x() << ',' << w.ball_y() << ',' << field.true_state() << ',' << motor << ',' << outcome_name(field.outcome()) << ','
        << int(sent) << '\n';
   if (!out_) throw std::runtime_error("ground truth log: write to " + path_ + " failed");
 }

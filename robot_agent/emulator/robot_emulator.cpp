@@ -6,7 +6,9 @@
 // UDP on loopback or a pseudo-terminal (motor_receiver.h). The line in force drives the
 // wheels until the next; none for 0.2 s of wall time and the wheels stop by themselves, the
 // robot-side watchdog of docs/PROTOCOL.md "Motor lines". Episodes end by the simulator's
-// rules, are logged, and the next start follows after --pause. Faults: dropped frames, a
+// rules, are logged, and the next start follows after --pause; with --referee the emulator is
+// also the field's referee (vbrl/referee, referee_writer.h): it calls each episode's outcome
+// and "ready" when the next start is placed, so real_agent --learn can learn. Faults: dropped frames, a
 // stalled stream, latency and jitter, wrong wheel speeds. Ground truth per frame to --log.
 // Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
 // or the log cannot be opened.
@@ -22,6 +24,7 @@
 #include <optional>
 #include <random>
 #include <thread>
+#include <unistd.h>
 
 #include "common/cli_checks.h"
 #include "common/field.h"
@@ -31,6 +34,7 @@
 #include "robot_agent/emulator/ground_truth_log.h"
 #include "robot_agent/emulator/mjpeg_server.h"
 #include "robot_agent/emulator/motor_receiver.h"
+#include "robot_agent/referee/referee_writer.h"
 
 namespace {
 
@@ -62,6 +66,9 @@ struct Options {
   int http_port = 0, udp_port = 0;
   bool pty = false, wait_client = false, json = false;
   std::string log;
+  bool referee = false;        // call the episodes on vbrl/referee
+  int domain = 0;              // its DDS domain
+  std::string referee_robot;   // the robot name it calls (real_agent's agent id; default real-<host>)
 };
 
 struct Summary {
@@ -76,6 +83,7 @@ class Emulator {
       : o_(o), field_(o.field), renderer_(o.field.camera), look_(o.look, o.field.seed), server_(o.http_port),
         motors_(o.udp_port, o.pty), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
     if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
+    if (o.referee) referee_ = std::make_unique<vbrl::RefereeWriter>(o.domain, o.referee_robot, vbrl::default_referee_id("emulator"));
   }
 
   void announce() const {
@@ -123,7 +131,7 @@ class Emulator {
             {"frames", s.frames}, {"frames_sent", server_.frames_sent()}, {"frames_dropped", s.dropped},
             {"frames_stalled", s.stalled}, {"camera_clients", server_.clients()},
             {"motor_lines_applied", motors_.applied()}, {"bad_lines", motors_.bad()}, {"watchdog_stops", s.watchdog_stops},
-            {"emulated_s", s.emulated_s}, {"end", s.end}};
+            {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0}, {"end", s.end}};
   }
 
  private:
@@ -169,6 +177,7 @@ class Emulator {
   void next_episode() {
     field_.begin_episode();
     draw();
+    if (referee_) referee_->call(vbrl::RefereeSignal::kReady, sum_.emulated_s);
   }
 
   void draw() {
@@ -177,10 +186,10 @@ class Emulator {
     jpeg_ = look_.encode();
   }
 
-  void end_episode() const {
-    const vbrl::SimWorld& w = field_.world();
+  void end_episode() {
     spdlog::info("robot_emulator: episode {} {} after {:.2f} s ({} goals in {} episodes)", field_.episode(),
-                 vbrl::outcome_name(w.outcome()), field_.episode_seconds(), field_.ended(vbrl::Outcome::kGoal), completed());
+                 vbrl::outcome_name(field_.outcome()), field_.episode_seconds(), field_.ended(vbrl::Outcome::kGoal), completed());
+    if (referee_) referee_->call(*vbrl::signal_for(field_.outcome()), sum_.emulated_s);
   }
 
   // The frame to the camera stream, through the faults; false when it is not sent.
@@ -205,6 +214,7 @@ class Emulator {
   vbrl::MjpegServer server_;
   vbrl::MotorReceiver motors_;
   std::unique_ptr<vbrl::GroundTruthLog> log_;
+  std::unique_ptr<vbrl::RefereeWriter> referee_;
   std::mt19937_64 fault_rng_;
   std::vector<unsigned char> jpeg_;
   vbrl::WheelCommand in_force_ = kStop;
@@ -219,6 +229,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--episodes", o.episodes, "episodes to run, then exit 0 (0: until SIGINT / SIGTERM)")->check(CLI::NonNegativeNumber);
   app.add_option("--speed", o.speed, "emulated seconds per wall-clock second")->check(FiniteNumber)->check(CLI::Range(0.05, 20.0));
   app.add_option("--fps", o.fps, "camera frames per second of emulated time (a divisor of 30)")->check(CLI::IsMember({1, 2, 3, 5, 6, 10, 15, 30}));
+  app.add_option("--time-limit", o.field.time_limit_s, "an episode ends, time up, after this many emulated seconds (the SPEC's 60 at most)")
+      ->check(FiniteNumber)->check(CLI::Range(1.0, 60.0));
   app.add_option("--pause", o.pause_s, "emulated seconds of still frames between episodes")->check(FiniteNumber)->check(CLI::Range(0.0, 10.0));
   app.add_option("--http-port", o.http_port, "camera TCP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
   app.add_option("--udp-port", o.udp_port, "motor-line UDP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
@@ -238,6 +250,9 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--wheel-error", o.field.wheel_error_pct, "both wheels this percentage faster (negative: slower) than the simulator's")
       ->check(FiniteNumber)->check(CLI::Range(-90.0, 200.0));
   app.add_option("--log", o.log, "ground truth CSV, one row per frame (pose, ball, true state, motor line in force)");
+  app.add_flag("--referee", o.referee, "be the field's referee: call each episode's outcome and \"ready\" on vbrl/referee");
+  app.add_option("--domain", o.domain, "DDS domain id of the referee's calls")->check(CLI::Range(0, 232));
+  app.add_option("--referee-robot", o.referee_robot, "the robot name the referee calls (real_agent's --agent-id or --referee-robot)");
   app.add_flag("--json", o.json, "print a JSON summary as the last line");
 }
 
@@ -252,6 +267,9 @@ void finish_options(Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
+  char host[64] = {0};
+  gethostname(host, sizeof host - 1);
+  o.referee_robot = std::string("real-") + host;  // real_agent's default agent id on this host
   CLI::App app{"robot_emulator: the simulated field as a camera robot: MJPEG camera over HTTP, motor lines over UDP or a pty"};
   app.option_defaults()->always_capture_default();
   add_options(app, o);
