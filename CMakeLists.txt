@@ -7,6 +7,7 @@
 #   trainer/      vbrl_trainer  in-process learning, SPEC evaluation, the policy search; qrefine
 #   research/     vbrl_research probes of what a table can hold (expert copy, orbit table)
 #   report/       vbrl_report   figures and docs/RESULTS.md from the runs' raw output
+#   dashboard/                  vbrl_dashboard, the live web page of a domain
 #   bench/, tests/              benchmarks and tests (options VBRL_BENCHMARKS, VBRL_TESTS)
 #   tests/fuzz/                 libFuzzer targets (option VBRL_FUZZ, clang; deploy/fuzz.sh)
 # Includes are rooted at the repository: #include "server/learner.h".
@@ -56,6 +57,7 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(robot_agent)
 add_subdirectory(server)
+add_subdirectory(dashboard)
 if(VBRL_TOOLS)
   add_subdirectory(trainer)
   add_subdirectory(research)

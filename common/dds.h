@@ -92,6 +92,9 @@ VBRL_DDS_TYPE(vbrl_msg_Mission);
 VBRL_DDS_TYPE(vbrl_msg_ControlRequest);
 VBRL_DDS_TYPE(vbrl_msg_ControlReply);
 VBRL_DDS_TYPE(vbrl_msg_ServerStatus);
+VBRL_DDS_TYPE(vbrl_msg_ViewRequest);
+VBRL_DDS_TYPE(vbrl_msg_SimPose);
+VBRL_DDS_TYPE(vbrl_msg_SimFrame);
 #undef VBRL_DDS_TYPE
 
 // Owns a dds_qos_t.
@@ -106,6 +109,9 @@ class Qos {
   Qos& operator=(const Qos&) = delete;
   dds_qos_t* get() const { return qos_; }
   Qos& reliable() { dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1)); return *this; }
+  Qos& best_effort() { dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0); return *this; }
+  // A reader keeps at most `instances` keys (samples of further keys are refused).
+  Qos& max_instances(int instances) { dds_qset_resource_limits(qos_, DDS_LENGTH_UNLIMITED, instances, DDS_LENGTH_UNLIMITED); return *this; }
   Qos& keep_last(int depth) { dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth); return *this; }
   Qos& transient_local() { dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL); return *this; }
   Qos& partition(const std::string& name) { dds_qset_partition1(qos_, name.c_str()); return *this; }

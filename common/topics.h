@@ -22,6 +22,9 @@ inline constexpr const char* kControlRequest = "vbrl/control_request";    // cli
 inline constexpr const char* kControlReply = "vbrl/control_reply";        // server -> client
 inline constexpr const char* kStatus = "vbrl/status";                     // server -> all
 inline constexpr const char* kReferee = "vbrl/referee";                   // referee -> agents
+inline constexpr const char* kViewRequest = "vbrl/view_request";          // dashboard -> sim_agent
+inline constexpr const char* kSimPose = "vbrl/sim_pose";                  // sim_agent -> dashboards
+inline constexpr const char* kSimFrame = "vbrl/sim_frame";                // sim_agent -> dashboards
 
 // Control loop (state, action, mission and their requests): reliable, because a lost
 // report or action stalls that robot until its resend timer fires; volatile, because a
@@ -82,6 +85,40 @@ inline dds::Qos status_qos() {
 inline dds::Qos referee_qos() {
   dds::Qos q;
   q.reliable().keep_last(8);
+  return q;
+}
+
+// Watching a simulated robot (vbrl_dashboard, robot_agent/sim_view.h); none of these reaches
+// the learner, and none may slow the robots down.
+// View requests: reliable (a dashboard's change of robot should arrive at once, not on its next
+// repeat a second later), volatile (a request lapses within 3 s anyway), keep-last 1 per
+// client: only a client's newest request counts. A reader keeps at most kMaxViewClients
+// clients' instances, so a peer inventing client ids cannot grow sim_agent's memory.
+inline constexpr int kMaxViewClients = 16;
+inline dds::Qos view_request_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(1);
+  return q;
+}
+inline dds::Qos view_request_reader_qos() {
+  dds::Qos q = view_request_qos();
+  q.max_instances(4 * kMaxViewClients);
+  return q;
+}
+// Poses: reliable, because each sample carries the path since the previous one and a lost one
+// is a gap in the drawn path; volatile (a late dashboard draws from now on); keep-last 4 per
+// robot, so a slow dashboard loses old path segments instead of holding up sim_agent.
+inline dds::Qos sim_pose_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(4);
+  return q;
+}
+// Frames: best-effort, volatile, keep-last 1: a frame is worth showing only until the next one
+// (at most 200 ms later), so a lost one is not sent again, and a JPEG of up to 64 KiB is never
+// queued for a reader that cannot keep up.
+inline dds::Qos sim_frame_qos() {
+  dds::Qos q;
+  q.best_effort().keep_last(1);
   return q;
 }
 

@@ -13,6 +13,7 @@
 #include "robot_agent/server_layout.h"
 #include "robot_agent/agent_channel.h"
 #include "robot_agent/agent_link.h"
+#include "robot_agent/sim_view.h"
 
 namespace vbrl {
 namespace {
@@ -28,6 +29,7 @@ struct Slot {
   std::uint32_t episode = 0;  // the robot's episodes so far
   long long run_index = 0;    // the run's episode this robot plays now (evaluation start, noise seed)
   bool done = false;
+  bool watched = false;       // a dashboard watches it (sim_view.h)
 };
 
 // Evaluation starts: episode j of the run uses start j of one seeded sequence, whichever
@@ -66,6 +68,8 @@ class Fleet {
     }
     for (std::size_t i = 0; i < slots_.size(); ++i) by_id_[slots_[i].link.agent_id()] = i;
     if (!o.trace_path.empty()) open_trace();
+    view_.emplace(channel_.participant(), o_.robot.camera, layout().code());
+    install_tracers();
   }
 
   FleetSummary run(const std::atomic<bool>& stop) {
@@ -79,6 +83,7 @@ class Fleet {
       channel_.wait(50ms);
       channel_.take([&](const vbrl_msg_ActionCommand& a) { on_action(a); }, [&](const vbrl_msg_Mission& m) { on_mission(m); });
       resend_overdue();
+      show_watched();
       channel_.flush();
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
@@ -102,12 +107,43 @@ class Fleet {
     trace_.open(o_.trace_path);
     if (!trace_) throw std::runtime_error("cannot write trace file " + o_.trace_path);
     trace_ << "run_episode,agent,primitive,action,state,true_state,misdetected,robot_x,robot_y,robot_heading_deg,ball_x,ball_y\n";
+  }
+
+  // Every primitive goes to the trace file (--trace) and, for a watched robot, to its path.
+  void install_tracers() {
+    if (!trace_.is_open()) {  // without a trace file, only watched robots need their primitives
+      for (Slot& s : slots_) {
+        s.robot.set_tracer([this, &s](const PrimitiveTrace& t) {
+          if (s.watched) view_->record(s.link.agent_id(), s.episode, t.robot, t.ball_x, t.ball_y);
+        });
+      }
+      return;
+    }
     for (Slot& s : slots_) {
       s.robot.set_tracer([this, &s](const PrimitiveTrace& t) {
+        if (s.watched) view_->record(s.link.agent_id(), s.episode, t.robot, t.ball_x, t.ball_y);
         trace_ << s.run_index << ',' << s.link.agent_id() << ',' << t.primitive << ',' << action_label(t.action) << ",\""
                << layout().label(t.state) << "\",\"" << layout().label(t.true_state) << "\"," << (t.state != t.true_state) << ','
                << t.robot.x << ',' << t.robot.y << ',' << t.robot.heading_deg << ',' << t.ball_x << ',' << t.ball_y << '\n';
       });
+    }
+  }
+
+  // Dashboards' view requests in, the watched robots' poses and frames out (sim_view.h).
+  void show_watched() {
+    const auto now = Clock::now();
+    if (view_->poll(now, [this](const std::string& id) { return by_id_.count(id) > 0; })) {
+      for (std::size_t i : watched_) slots_[i].watched = false;
+      watched_.clear();
+      for (const std::string& id : view_->watched()) {
+        watched_.push_back(by_id_.at(id));
+        slots_[watched_.back()].watched = true;
+      }
+    }
+    for (std::size_t i : watched_) {
+      const Slot& s = slots_[i];
+      const SimWorld& w = s.robot.world();
+      view_->publish_due(s.link.agent_id(), {s.episode, w.primitives(), w.robot(), w.ball_x(), w.ball_y(), s.link.last_report().state}, now);
     }
   }
 
@@ -131,6 +167,7 @@ class Fleet {
 
   void begin(Slot& s, const StartConfig& start) {
     const int first = s.robot.begin_episode(start, noise_seed(o_.seed, s.run_index));
+    if (s.watched) view_->record(s.link.agent_id(), s.episode, s.robot.world().robot(), s.robot.world().ball_x(), s.robot.world().ball_y());
     channel_.send(s.link.open(s.episode, first));
   }
 
@@ -193,6 +230,8 @@ class Fleet {
   std::vector<Slot> slots_;
   std::unordered_map<std::string, std::size_t> by_id_;
   std::ofstream trace_;
+  std::optional<SimView> view_;       // made once the layout is known
+  std::vector<std::size_t> watched_;  // slots a dashboard watches
   long long started_ = 0;
   int active_ = 0;
   FleetSummary sum_;

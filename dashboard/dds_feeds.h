@@ -1,0 +1,36 @@
+// dds_feeds.h: the dashboard's DDS readers and its one writer of its own topics. It reads what
+// the server and the agents publish anyway (vbrl/status, vbrl/state, vbrl/action in every reply
+// partition) and what sim_agent publishes for a watched robot (vbrl/sim_pose, vbrl/sim_frame),
+// into the live model (live_model.h), on Cyclone's listener threads; and it names the robot it
+// watches (vbrl/view_request). It writes nothing a server or agent learns from.
+#pragma once
+
+#include <string>
+
+#include "common/dds.h"
+#include "dashboard/live_model.h"
+
+namespace vbrl::dashboard {
+
+class DdsFeeds {
+ public:
+  DdsFeeds(const dds::Participant& participant, LiveModel& model, std::string client_id);
+
+  // Asks the simulated robots' processes for agent_id's pose and frames; repeated every second
+  // by the caller while it watches (a request lapses after 3 s). Empty: watch nothing.
+  void request_view(const std::string& agent_id);
+
+ private:
+  void take_reports();
+
+  LiveModel& model_;
+  std::string client_id_;
+  dds::Writer<vbrl_msg_ViewRequest> view_writer_;
+  dds::Reader<vbrl_msg_ServerStatus> status_reader_;
+  dds::Reader<vbrl_msg_StateReport> state_reader_;
+  dds::Reader<vbrl_msg_ActionCommand> action_reader_;
+  dds::Reader<vbrl_msg_SimPose> pose_reader_;
+  dds::Reader<vbrl_msg_SimFrame> frame_reader_;
+};
+
+}  // namespace vbrl::dashboard

@@ -1,0 +1,54 @@
+// server_client.cpp: control requests out, replies matched to them by request id.
+#include "dashboard/server_client.h"
+
+#include <cstring>
+#include <random>
+
+#include "common/topics.h"
+
+namespace vbrl::dashboard {
+
+using namespace std::chrono_literals;
+
+ServerClient::ServerClient(const dds::Participant& participant, std::string client_id)
+    : client_id_(std::move(client_id)),
+      writer_(participant, topics::kControlRequest, topics::control_qos()),
+      next_request_id_(std::random_device{}() | 1),
+      reader_(participant, topics::kControlReply, topics::control_qos(), [this](const vbrl_msg_ControlReply& r) { on_reply(r); }) {}
+
+void ServerClient::on_reply(const vbrl_msg_ControlReply& r) {
+  if (client_id_ != std::string(r.client_id, strnlen(r.client_id, sizeof r.client_id))) return;  // another client's
+  std::lock_guard lock(mutex_);
+  const auto it = pending_.find(r.request_id);
+  if (it == pending_.end() || it->second) return;  // not asked, or answered already
+  ControlAnswer a;
+  a.ok = r.ok;
+  a.error = std::string(r.error, strnlen(r.error, sizeof r.error));
+  a.q.assign(r.q._buffer, r.q._buffer + r.q._length);
+  a.json = nlohmann::json::parse(r.json ? r.json : "{}", nullptr, false);
+  if (a.json.is_discarded()) a.json = nlohmann::json::object();
+  it->second = std::move(a);
+  answered_.notify_all();
+}
+
+std::optional<ControlAnswer> ServerClient::ask(std::uint8_t kind, int state, std::chrono::milliseconds timeout) {
+  vbrl_msg_ControlRequest req{};
+  dds::copy_string(req.client_id, client_id_);
+  req.kind = kind;
+  req.state = state;
+  std::unique_lock lock(mutex_);
+  req.request_id = next_request_id_++;
+  pending_[req.request_id];
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::optional<ControlAnswer> answer;
+  while (std::chrono::steady_clock::now() < deadline) {
+    writer_.write(req);
+    const auto until = std::min(deadline, std::chrono::steady_clock::now() + 300ms);
+    if (answered_.wait_until(lock, until, [&] { return pending_[req.request_id].has_value(); })) break;
+  }
+  answer = std::move(pending_[req.request_id]);
+  pending_.erase(req.request_id);
+  return answer;
+}
+
+}  // namespace vbrl::dashboard

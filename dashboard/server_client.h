@@ -1,0 +1,53 @@
+// server_client.h: the dashboard's side of the control topics (docs/PROTOCOL.md "Control
+// requests"): it asks the qserver on the domain for its status, its whole table or one state's
+// Q values, under a client id of its own and the control QoS, as qctl does. Any thread may ask;
+// replies are matched to the question by request id. Used by the dashboard's poller and its
+// HTTP handlers.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/dds.h"
+
+namespace vbrl::dashboard {
+
+struct ControlAnswer {
+  bool ok = false;
+  std::string error;      // why the server refused, when !ok
+  std::vector<double> q;  // REQ_POLICY: 9 values; REQ_TABLE: states x 9, row-major
+  nlohmann::json json;    // the reply's JSON document (an empty object when it had none)
+};
+
+class ServerClient {
+ public:
+  ServerClient(const dds::Participant& participant, std::string client_id);
+
+  // Sends the request (kind REQ_STATUS, REQ_POLICY with `state`, or REQ_TABLE), repeats it
+  // every 300 ms as qctl does (a reply written before the server matched our reader is lost),
+  // and returns the reply, or nullopt when none came within timeout.
+  std::optional<ControlAnswer> ask(std::uint8_t kind, int state, std::chrono::milliseconds timeout);
+
+  const std::string& client_id() const { return client_id_; }
+
+ private:
+  void on_reply(const vbrl_msg_ControlReply& r);
+
+  std::string client_id_;
+  dds::Writer<vbrl_msg_ControlRequest> writer_;
+  std::mutex mutex_;
+  std::condition_variable answered_;
+  std::map<std::uint64_t, std::optional<ControlAnswer>> pending_;  // by request id
+  std::uint64_t next_request_id_;
+  dds::Reader<vbrl_msg_ControlReply> reader_;  // last: its listener uses the members above
+};
+
+}  // namespace vbrl::dashboard
