@@ -65,9 +65,14 @@ void answer_policy(WebContext& c, const httplib::Request& req, httplib::Response
     send_error(res, 502, "qserver refused REQ_POLICY for state " + text + ": " + a->error);
     return;
   }
-  json q = json::object();
-  for (int i = 0; i < kNumActions; ++i) q[action_label(i)] = a->q[std::size_t(i)];
-  send_json(res, json{{"state", state}, {"label", a->json.value("label", "")}, {"greedy", a->json.value("greedy", "")}, {"q", q}}.dump());
+  json actions = json::array();
+  for (int i = 0; i < kNumActions; ++i) actions.push_back(action_label(i));
+  send_json(res, json{{"state", state},
+                      {"label", a->json.value("label", "")},
+                      {"greedy", a->json.value("greedy", "")},
+                      {"actions", std::move(actions)},
+                      {"q", a->q}}
+                     .dump());
 }
 
 void serve_frame(WebContext& c, httplib::Response& res) {

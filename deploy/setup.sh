@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
 # deploy/setup.sh [TARGET...]: installs vbrl's Debian 12 packages if any is missing, then
 # configures and builds (Release) into build/: the given targets, or everything (binaries,
-# tests, benchmarks, report tools). Safe to run again: it only does what is not done yet.
+# tests, benchmarks, report tools), and installs the browser test's npm packages
+# (tests/browser, npm ci into its node_modules/). Safe to run again: it only does what is not
+# done yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libopencv-dev
   libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev openssl
-  clang libclang-rt-14-dev llvm)  # deploy/fuzz.sh: clang, libFuzzer's runtime, llvm-symbolizer for its traces
+  clang libclang-rt-14-dev llvm  # deploy/fuzz.sh: clang, libFuzzer's runtime, llvm-symbolizer for its traces
+  libcpp-httplib-dev             # vbrl_dashboard's HTTP server
+  chromium nodejs)               # the dashboard's browser test (tests/browser: playwright-core drives chromium)
+# npm comes with some builds of nodejs (NodeSource's); Debian's own is a package of its own.
+command -v npm >/dev/null || packages+=(npm)
 # Packages only one script needs (deploy/profile.sh: linux-perf), named by that script.
 read -r -a extra <<<"${VBRL_SETUP_EXTRA:-}"
 packages+=("${extra[@]}")
@@ -30,6 +36,10 @@ if ! cmake --build build -j"$(nproc)" "${targets[@]}" >build/build.log 2>&1; the
   tail -n 60 build/build.log >&2
   echo "setup: build failed (full log: build/build.log)" >&2
   exit 1
+fi
+browser_tests=tests/browser
+if [[ ! -d $browser_tests/node_modules || $browser_tests/package-lock.json -nt $browser_tests/node_modules ]]; then
+  (cd "$browser_tests" && npm ci --no-audit --no-fund >/dev/null) || { echo "setup: npm ci in $browser_tests failed" >&2; exit 1; }
 fi
 echo "setup: built ${*:-everything} in build/"
 

@@ -64,6 +64,14 @@ set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
 
+# The dashboard in a real browser (Debian's chromium through playwright-core, tests/browser/),
+# against a real qserver and sim_agent on domain 121, page on port 4101; saves build/dashboard.png.
+# Skipped (77) when chromium or the npm packages are missing (deploy/setup.sh installs them).
+add_test(NAME dashboard_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/dashboard.png)
+set_tests_properties(dashboard_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS "browser;dds")
+
 # A Fast DDS client of qserver (docs/PROTOCOL.md, "Clients of other DDS vendors"); off by default.
 option(VBRL_FASTDDS_CLIENT "build tests/interop's Fast DDS 2.9 client and its test (needs libfastrtps-dev)" OFF)
 if(VBRL_FASTDDS_CLIENT)
