@@ -10,9 +10,12 @@
 # Roles (docs/PROTOCOL.md "Security"):
 #   server    publishes vbrl/action, vbrl/mission, vbrl/status, vbrl/control_reply;
 #             subscribes vbrl/state, vbrl/mission_request, vbrl/control_request
-#   agent     publishes vbrl/state, vbrl/mission_request; subscribes vbrl/action, vbrl/mission, vbrl/status
+#   agent     publishes vbrl/state, vbrl/mission_request, vbrl/sim_pose, vbrl/sim_frame;
+#             subscribes vbrl/action, vbrl/mission, vbrl/status, vbrl/view_request
 #   control   publishes vbrl/control_request; subscribes vbrl/control_reply, vbrl/status
 #   observer  subscribes vbrl/status
+#   dashboard publishes vbrl/control_request, vbrl/view_request; subscribes vbrl/status,
+#             vbrl/state, vbrl/action, vbrl/control_reply, vbrl/sim_pose, vbrl/sim_frame
 # Every vbrl binary then runs secured with VBRL_SECURITY=DIR:ROLE in its environment. The XML
 # sources (governance.xml, ROLE/permissions.xml) are kept beside their signed copies for
 # reading. DIR must not exist yet or be empty, so an existing CA is never overwritten.
@@ -35,7 +38,7 @@ metadata_protection=${VBRL_SECURITY_METADATA:-SIGN}
 [[ $metadata_protection == SIGN || $metadata_protection == ENCRYPT ]] ||
   { echo "security: VBRL_SECURITY_METADATA must be SIGN or ENCRYPT, not '$metadata_protection'" >&2; exit 2; }
 read -r domain_min domain_max <<<"${VBRL_SECURITY_DOMAINS:-0 230}"
-roles=(server agent control observer)
+roles=(server agent control observer dashboard)
 mkdir -p "$dir"
 umask 077  # private keys readable by their owner only
 
@@ -93,17 +96,19 @@ sign_xml "$dir/governance.xml" "$dir/governance.p7s"
 publishes() {
   case $1 in
     server) echo "vbrl/action vbrl/mission vbrl/status vbrl/control_reply" ;;
-    agent) echo "vbrl/state vbrl/mission_request" ;;
+    agent) echo "vbrl/state vbrl/mission_request vbrl/sim_pose vbrl/sim_frame" ;;
     control) echo "vbrl/control_request" ;;
     observer) echo "" ;;
+    dashboard) echo "vbrl/control_request vbrl/view_request" ;;
   esac
 }
 subscribes() {
   case $1 in
     server) echo "vbrl/state vbrl/mission_request vbrl/control_request" ;;
-    agent) echo "vbrl/action vbrl/mission vbrl/status" ;;
+    agent) echo "vbrl/action vbrl/mission vbrl/status vbrl/view_request" ;;
     control) echo "vbrl/control_reply vbrl/status" ;;
     observer) echo "vbrl/status" ;;
+    dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/control_reply vbrl/sim_pose vbrl/sim_frame" ;;
   esac
 }
 # criteria KIND TOPICS...: a <publish> or <subscribe> block in any partition (actions go in
