@@ -2,6 +2,7 @@
 #include "dashboard/live_model.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "common/action_space.h"
@@ -23,6 +24,13 @@ std::string state_label(std::uint32_t code, int state) {
 }
 
 // v rounded to `decimals` decimals (the nearest double, so the JSON shows it short).
+// A table hash as 16 hex digits: a JSON number above 2^53 would lose digits in the browser.
+std::string hex(std::uint64_t v) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
 double round_to(double v, int decimals) {
   const double scale = std::pow(10.0, decimals);
   return std::round(v * scale) / scale;
@@ -272,7 +280,7 @@ std::string LiveModel::snapshot_json(Clock::time_point now) {
                   {"curve", {{"epoch", curve_epoch_}, {"count", curve_.size()}, {"tail", std::move(tail)}}},
                   {"agents", agents_json(now)},
                   {"view", view_json()},
-                  {"table", {{"version", table_version_}, {"hash", table_hash_}}}};
+                  {"table", {{"version", table_version_}, {"hash", hex(table_hash_)}}}};
   return j.dump();
 }
 
@@ -299,7 +307,7 @@ std::string LiveModel::table_json() const {
       rows.push_back({s, layout->label(s), greedy_action(q, s), std::move(values)});
     }
   }
-  return json{{"version", table_version_}, {"hash", table_hash_}, {"layout", layout ? layout->name() : ""},
+  return json{{"version", table_version_}, {"hash", hex(table_hash_)}, {"layout", layout ? layout->name() : ""},
               {"actions", std::move(actions)}, {"rows", std::move(rows)}}.dump();
 }
 
