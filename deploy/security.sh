@@ -38,7 +38,7 @@ metadata_protection=${VBRL_SECURITY_METADATA:-SIGN}
 [[ $metadata_protection == SIGN || $metadata_protection == ENCRYPT ]] ||
   { echo "security: VBRL_SECURITY_METADATA must be SIGN or ENCRYPT, not '$metadata_protection'" >&2; exit 2; }
 read -r domain_min domain_max <<<"${VBRL_SECURITY_DOMAINS:-0 230}"
-roles=(server agent control observer dashboard)
+roles=(server agent control observer dashboard referee)
 mkdir -p "$dir"
 umask 077  # private keys readable by their owner only
 
@@ -100,15 +100,17 @@ publishes() {
     control) echo "vbrl/control_request" ;;
     observer) echo "" ;;
     dashboard) echo "vbrl/control_request vbrl/view_request" ;;
+    referee) echo "vbrl/referee" ;;
   esac
 }
 subscribes() {
   case $1 in
     server) echo "vbrl/state vbrl/mission_request vbrl/control_request" ;;
-    agent) echo "vbrl/action vbrl/mission vbrl/status vbrl/view_request" ;;
+    agent) echo "vbrl/action vbrl/mission vbrl/status vbrl/view_request vbrl/referee" ;;
     control) echo "vbrl/control_reply vbrl/status" ;;
     observer) echo "vbrl/status" ;;
     dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/control_reply vbrl/sim_pose vbrl/sim_frame" ;;
+    referee) echo "" ;;
   esac
 }
 # criteria KIND TOPICS...: a <publish> or <subscribe> block in any partition (actions go in

@@ -53,7 +53,7 @@ vbrl_add_test(test_results_report vbrl_results)
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
-vbrl_add_test(test_security vbrl_common qserver qctl sim_agent)
+vbrl_add_test(test_security vbrl_robot qserver qctl sim_agent referee)
 vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)
 vbrl_add_test(test_crash vbrl_server qserver sim_agent)
 

@@ -21,6 +21,8 @@
 #include "common/dds.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
+#include "robot_agent/referee_call.h"
+#include "robot_agent/referee_listener.h"
 #include "tests/process.h"
 
 namespace vbrl::test {
@@ -336,6 +338,30 @@ TEST(Security, ObserverOnlyReadsStatus) {
   for (int i = 0; i < 200 && statuses == 0; ++i) std::this_thread::sleep_for(50ms);
   EXPECT_GT(statuses.load(), 0) << "the observer reads the secured server's status";
   EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Only the referee role calls a real robot's episodes, and an agent hears it; an agent's
+// certificate cannot publish calls.
+TEST(Security, OnlyTheRefereeRoleCallsEpisodes) {
+  const int domain = 89;
+  dds::Participant agent(domain, identity("vbrl", "agent"));
+  expect_refused([&] { dds::Writer<vbrl_msg_RefereeCall>(agent, topics::kReferee, topics::referee_qos()); }, "referee writer");
+  RefereeListener listener(agent, {"robo", ""});
+  // The referee in its own process (one process holds one identity per domain): calls "ready"
+  // every 0.2 s, while the secured handshake completes, then a goal.
+  const fs::path dir = temp_dir("referee-secured");
+  Process referee(secured("referee", {"/bin/sh", "-c",
+                                      "(for i in $(seq 40); do printf r; sleep 0.2; done; printf g; sleep 2) | " + bin("referee") +
+                                          " --domain " + std::to_string(domain) + " --robot robo --id keys-secured keys"}),
+                  dir / "referee.out");
+  std::optional<RefereeSignal> heard;
+  for (int i = 0; i < 1000 && heard != RefereeSignal::kGoal; ++i) {
+    heard = listener.next();
+    if (!heard) std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_EQ(referee.wait(30s), 0) << referee.output();
+  EXPECT_EQ(listener.referee(), "keys-secured");
+  EXPECT_EQ(heard, RefereeSignal::kGoal);
 }
 
 // The switch itself: DIR:ROLE or nothing, and a missing file named before Cyclone sees it.
