@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# deploy/real_path.sh: the whole real-robot path on one machine, robot_emulator playing the
+# robot. qserver learns from simulated robots (sim_agent) and, on the same table at the same
+# time, from real_agent --learn driving the emulated robot through its MJPEG camera, its UDP
+# motor port and its referee (vbrl/referee). Then the learned table's greedy policy drives the
+# emulated robot through the real path at d = 0 and d = 0.3, and sim_agent --vision render
+# plays the same table on the simulator's own renderer for comparison. Everything lands in
+# runs/real-<time>/. Loopback only, like every vbrl binary without CYCLONEDDS_URI.
+#
+# Knobs (environment): VBRL_DOMAIN (default 43), VBRL_PRESET (qserver --preset, default beyond),
+# VBRL_EPISODES (sim_agent's learning episodes, default 3000), VBRL_EVAL_EPISODES (greedy
+# episodes per d and per path, default 30), VBRL_SPEED (emulated seconds per wall second,
+# default 4), VBRL_LOOK (extra robot_emulator options for the evaluation, e.g. "--noise-sigma 8
+# --blur 5" for a harder look, "--wheel-error 10" for wheels 10% fast).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+deploy/setup.sh qserver sim_agent real_agent robot_emulator qctl >/dev/null
+
+domain=${VBRL_DOMAIN:-43}
+preset=${VBRL_PRESET:-beyond}
+episodes=${VBRL_EPISODES:-3000}
+eval_episodes=${VBRL_EVAL_EPISODES:-30}
+speed=${VBRL_SPEED:-4}
+read -r -a look <<<"${VBRL_LOOK:-}"
+run=runs/real-$(date +%Y%m%d-%H%M%S)
+mkdir -p "$run"
+unset CYCLONEDDS_URI
+robot=real-path-$$
+trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
+
+build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --preset "$preset" --progress 5 >"$run/qserver.log" 2>&1 &
+server_pid=$!
+
+# emulator OUT D [OPTIONS...]: starts robot_emulator as the referee of $robot at difficulty D;
+# sets camera and motors from the line it prints once it listens.
+emulator() {
+  local out=$1 d=$2
+  shift 2
+  build/bin/robot_emulator --referee --domain "$domain" --referee-robot "$robot" --difficulty "$d" --speed "$speed" \
+    --time-limit 30 --seed 11 "$@" >"$out" 2>&1 &
+  emulator_pid=$!
+  for _ in $(seq 200); do
+    if line=$(grep -m1 -o 'camera [^ ]* motors [^ ]*' "$out"); then
+      camera=$(awk '{print $2}' <<<"$line")
+      motors=$(awk '{print $4}' <<<"$line")
+      return 0
+    fi
+    sleep 0.05
+  done
+  echo "real_path: robot_emulator did not start: $(cat "$out")" >&2
+  exit 1
+}
+real_agent() {
+  build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --json "$@"
+}
+json_field() { sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"; }
+percent() { awk -v g="$1" -v n="$2" 'BEGIN{printf "%5.1f%%", n ? 100 * g / n : 0}'; }
+
+echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
+emulator "$run/emulator-learn.log" 0.3
+build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
+sims=$!
+build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --json --learn \
+  --duration 100000 >"$run/real-learn.log" 2>&1 &
+learner=$!
+wait "$sims"
+kill -TERM "$learner"
+wait "$learner" || true
+kill -TERM "$emulator_pid"
+wait "$emulator_pid" || true
+learned=$(tail -n 1 "$run/real-learn.log")
+echo "real_path: the real path learned $(json_field episodes "$learned") episodes ($(json_field goals "$learned") goals) beside $episodes simulated ones"
+
+results=()
+for d in 0 0.3; do
+  emulator "$run/emulator-d$d.log" "$d" "${look[@]}"
+  real=$(real_agent --referee --episodes "$eval_episodes" --duration 100000 2>"$run/real-d$d.log" | tail -n 1)
+  echo "$real" >"$run/real-d$d.json"
+  kill -TERM "$emulator_pid"
+  wait "$emulator_pid" || true
+  sim=$(build/bin/sim_agent --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 --seed 2026 \
+    --vision render --json | tail -n 1)
+  echo "$sim" >"$run/sim-render-d$d.json"
+  n=$(json_field episodes "$real")
+  results+=("$(printf 'd = %-4s real path %s of %s (%s)   sim_agent --vision render %s' "$d" "$(json_field goals "$real")" "$n" \
+    "$(percent "$(json_field goals "$real")" "$n")" "$(percent "$(json_field success_rate "$sim")" 1)")")
+done
+kill -TERM "$server_pid"
+wait "$server_pid" || true
+trap - EXIT
+
+echo
+echo "real_path results ($run), greedy, $eval_episodes episodes per d and path"
+for r in "${results[@]}"; do echo "  $r"; done
+echo "  frame-to-command timing: the 'frames/s | frame age | vision | server round trip' lines in $run/real-d*.log"
+echo "  server by robot kind: $(grep -o '| real robots .*' "$run/qserver.log" | tail -n 1)"
