@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libopencv-dev
-  libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev openssl
+  libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev openssl jq
   clang libclang-rt-14-dev llvm  # deploy/fuzz.sh: clang, libFuzzer's runtime, llvm-symbolizer for its traces
   libcpp-httplib-dev             # vbrl_dashboard's HTTP server
   chromium nodejs)               # the dashboard's browser test (tests/browser: playwright-core drives chromium)

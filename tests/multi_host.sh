@@ -59,7 +59,7 @@ config() {  # interface -> a copy of the template for the host on that interface
 }
 srv_uri=$(config "$tag-br")
 status_field() {  # NAME -> that number in the server's status, asked on the server host
-  ip netns exec "$srv" env CYCLONEDDS_URI="$srv_uri" "$bin/qctl" --domain $domain --timeout-ms 3000 status --json | grep -o "\"$1\":[0-9]*" | cut -d: -f2
+  ip netns exec "$srv" env CYCLONEDDS_URI="$srv_uri" "$bin/qctl" --domain $domain --timeout-ms 3000 status --json | jq -e ".$1"
 }
 wait_for() {  # SECONDS DESCRIPTION TEST... -> runs TEST every 0.5 s until it holds
   local until=$((SECONDS + $1)) what=$2
