@@ -23,3 +23,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VBRL_DDS_CONFIG
 file(READ ${VBRL_DDS_CONFIG} VBRL_DDS_CONFIG_XML)
 configure_file(dds_default_config.h.in ${CMAKE_CURRENT_BINARY_DIR}/dds_default_config.h @ONLY)
 target_include_directories(vbrl_common PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+# vbrl_config_file: the one TOML config file fed into a program's CLI11 options (config_file.h).
+find_package(tomlplusplus REQUIRED)
+add_library(vbrl_config_file STATIC config_file.cpp)
+target_include_directories(vbrl_config_file PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vbrl_config_file PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog PRIVATE tomlplusplus::tomlplusplus)

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libopencv-dev
-  libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev openssl
+  libcli11-dev libspdlog-dev nlohmann-json3-dev libtomlplusplus-dev libsqlite3-dev libgtest-dev libbenchmark-dev openssl
   clang libclang-rt-14-dev llvm)  # deploy/fuzz.sh: clang, libFuzzer's runtime, llvm-symbolizer for its traces
 # Packages only one script needs (deploy/profile.sh: linux-perf), named by that script.
 read -r -a extra <<<"${VBRL_SETUP_EXTRA:-}"

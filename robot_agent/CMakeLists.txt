@@ -22,7 +22,7 @@ add_library(vbrl_robot STATIC
 target_link_libraries(vbrl_robot PUBLIC vbrl_common nlohmann_json::nlohmann_json)
 foreach(main sim_agent real_agent)
   add_executable(${main} ${main}.cpp)
-  target_link_libraries(${main} PRIVATE vbrl_robot CLI11::CLI11)
+  target_link_libraries(${main} PRIVATE vbrl_robot vbrl_config_file CLI11::CLI11)
 endforeach()
 # robot_emulator: the simulated field served as a camera robot (MJPEG over HTTP, motor lines).
 add_executable(robot_emulator

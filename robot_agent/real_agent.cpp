@@ -23,6 +23,7 @@
 #include <optional>
 
 #include "common/cli_checks.h"
+#include "common/config_file.h"
 #include "common/discretiser.h"
 #include "robot_agent/action_repeater.h"
 #include "robot_agent/agent_channel.h"
@@ -229,7 +230,9 @@ int main(int argc, char** argv) {
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_flag("--json", json, "print a JSON summary as the last line");
+  vbrl::config::add_config_file(app, "real_agent");
   CLI11_PARSE(app, argc, argv);
+  if (vbrl::config::announce(app, "real_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {

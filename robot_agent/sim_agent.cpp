@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "common/cli_checks.h"
+#include "common/config_file.h"
 #include "robot_agent/sim_fleet.h"
 
 namespace {
@@ -39,7 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print the summary as one JSON object on the last line");
+  vbrl::config::add_config_file(app, "sim_agent");
   CLI11_PARSE(app, argc, argv);
+  if (vbrl::config::announce(app, "sim_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.robot.vision = vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
 
   std::signal(SIGINT, request_stop);

@@ -8,6 +8,7 @@ add_library(vbrl_server STATIC
   control_request.cpp
   curriculum.cpp
   greedy.cpp
+  kept_settings.cpp
   learner.cpp
   learner_config.cpp
   preset.cpp
@@ -20,6 +21,6 @@ add_library(vbrl_server STATIC
 target_link_libraries(vbrl_server PUBLIC vbrl_common SQLite::SQLite3 nlohmann_json::nlohmann_json)
 foreach(main qserver qctl)
   add_executable(${main} ${main}.cpp)
-  target_link_libraries(${main} PRIVATE vbrl_server CLI11::CLI11)
+  target_link_libraries(${main} PRIVATE vbrl_server vbrl_config_file CLI11::CLI11)
 endforeach()
 install(TARGETS qserver qctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

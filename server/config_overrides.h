@@ -1,11 +1,14 @@
 // config_overrides.h: command-line options that change a LearnerConfig after the preset is
 // chosen. Each option given on the command line records its edit; apply() plays the edits onto
-// a copy of the preset's config, so an option not given keeps the preset's value. Used by
-// qserver and learn_in_process, which share the learning options (add_learning_options).
+// a copy of the preset's config, so an option not given keeps the preset's value. Each option
+// also reads and writes its field as JSON (values, set), by the option's name without dashes:
+// qserver stores a run's learning settings that way and resumes from them. Used by qserver and
+// learn_in_process, which share the learning options (add_learning_options).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -19,12 +22,16 @@ class ConfigOverrides {
   // `name` sets config.*field.
   template <class T>
   CLI::Option* add(CLI::App& app, const std::string& name, T LearnerConfig::*field, const std::string& help) {
+    fields_.push_back({name.substr(2), [field](const LearnerConfig& c) { return nlohmann::json(c.*field); },
+                       [field](LearnerConfig& c, const nlohmann::json& v) { c.*field = v.get<T>(); }});
     return app.add_option_function<T>(
         name, [this, field](const T& v) { edits_.push_back([field, v](LearnerConfig& c) { c.*field = v; }); }, help);
   }
   // `name` sets (config.*part).*field, e.g. &LearnerConfig::exploration, &ExplorationConfig::start.
   template <class Part, class T>
   CLI::Option* add(CLI::App& app, const std::string& name, Part LearnerConfig::*part, T Part::*field, const std::string& help) {
+    fields_.push_back({name.substr(2), [part, field](const LearnerConfig& c) { return nlohmann::json((c.*part).*field); },
+                       [part, field](LearnerConfig& c, const nlohmann::json& v) { (c.*part).*field = v.get<T>(); }});
     return app.add_option_function<T>(
         name, [this, part, field](const T& v) { edits_.push_back([part, field, v](LearnerConfig& c) { (c.*part).*field = v; }); },
         help);
@@ -35,8 +42,28 @@ class ConfigOverrides {
     return config;
   }
 
+  // {name without dashes: config's value} for every option added, e.g. {"gamma": 0.8, ...}.
+  nlohmann::json values(const LearnerConfig& config) const {
+    nlohmann::json out = nlohmann::json::object();
+    for (const Field& f : fields_) out[f.key] = f.get(config);
+    return out;
+  }
+  // Sets every field `values` names (keys as values() writes them); other keys are left alone.
+  // nlohmann::json::type_error when a value is of the wrong type.
+  void set(LearnerConfig& config, const nlohmann::json& values) const {
+    for (const Field& f : fields_) {
+      if (values.contains(f.key)) f.set(config, values.at(f.key));
+    }
+  }
+
  private:
+  struct Field {
+    std::string key;
+    std::function<nlohmann::json(const LearnerConfig&)> get;
+    std::function<void(LearnerConfig&, const nlohmann::json&)> set;
+  };
   std::vector<std::function<void(LearnerConfig&)>> edits_;
+  std::vector<Field> fields_;
 };
 
 // The options that tune learning, the same in every program that learns: equation (3)'s

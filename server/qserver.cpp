@@ -2,6 +2,8 @@
 // every agent's state with an action over DDS, and keeps everything in a SQLite store; it
 // resumes from the store when restarted. Checkpoints every --checkpoint-period (1 s), so a
 // SIGKILL loses at most that much learning; runs until SIGINT or SIGTERM, then checkpoints.
+// Reads the [qserver] section of a config file (--config, common/config_file.h); a store it
+// resumes keeps the learning settings it was learned with (server/kept_settings.h).
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -9,11 +11,33 @@
 #include <chrono>
 #include <csignal>
 #include <ctime>
+#include <filesystem>
 
 #include "common/cli_checks.h"
+#include "common/config_file.h"
 #include "server/config_overrides.h"
+#include "server/kept_settings.h"
 #include "server/preset.h"
 #include "server/server_node.h"
+
+namespace {
+
+// The settings the store at `path` keeps; nullopt for a new store.
+std::optional<nlohmann::json> stored_settings(const std::string& path) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  return vbrl::Store(path, vbrl::Store::Mode::kReadOnly).settings();
+}
+
+// The learning config the settings describe: the preset's, then every kept key set.
+vbrl::LearnerConfig config_of(const nlohmann::json& settings, const vbrl::ConfigOverrides& given) {
+  vbrl::LearnerConfig config = vbrl::preset_config(settings.at("preset").get<std::string>());
+  given.set(config, settings);
+  config.states = vbrl::StateLayout::parse(settings.at("states").get<std::string>());
+  config.curriculum.kind = settings.at("curriculum").get<std::string>() == "lem" ? vbrl::CurriculumKind::kLem : vbrl::CurriculumKind::kUniform;
+  return config;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   vbrl::ServerOptions options;
@@ -72,6 +96,13 @@ int main(int argc, char** argv) {
                  "(default: the store's directory)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  std::vector<std::string> overrides;
+  bool override_all = false;
+  app.add_option("--override", overrides,
+                 "a learning setting (option name without dashes) that may differ from the resumed store's; repeatable")
+      ->configurable(false);
+  app.add_flag("--override-all", override_all, "every learning setting may differ from the resumed store's")->configurable(false);
+  vbrl::config::add_config_file(app, "qserver");
   CLI11_PARSE(app, argc, argv);
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
@@ -81,6 +112,40 @@ int main(int argc, char** argv) {
     return 2;
   }
   config.curriculum.kind = curriculum == "lem" ? vbrl::CurriculumKind::kLem : vbrl::CurriculumKind::kUniform;
+
+  vbrl::SettingsRequest request;
+  const nlohmann::json learning = given.values(config);
+  request.fresh = vbrl::config::effective_options(app);
+  request.fresh.update(learning);
+  request.fresh["states"] = config.states.name();
+  request.kept = {"preset", "states", "curriculum"};
+  for (const auto& [key, value] : learning.items()) request.kept.insert(key);
+  for (const auto& [key, value] : request.fresh.items()) {
+    if (app.count("--" + key) > 0) request.given.insert(key);
+  }
+  for (const std::string& key : overrides) {
+    if (!request.kept.contains(key)) {
+      spdlog::error("qserver: --override {}: not a learning setting a store keeps; those are: {}", key, nlohmann::json(request.kept).dump());
+      return 2;
+    }
+  }
+  request.overrides = {overrides.begin(), overrides.end()};
+  request.override_all = override_all;
+  try {
+    const vbrl::ResolvedSettings resolved = vbrl::resolve_settings(request, stored_settings(options.store_path), options.store_path,
+                                                                   [&app](const std::string& key) { return vbrl::config::source_of(app, key); });
+    for (const std::string& line : resolved.overridden) spdlog::warn("qserver: override of the store's setting {}", line);
+    if (resolved.resumed) spdlog::info("qserver: resuming {} with the learning settings it keeps", options.store_path);
+    config = config_of(resolved.settings, given);
+    options.settings = resolved.settings;
+  } catch (const vbrl::SettingRefused& e) {
+    spdlog::error("qserver: {}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("qserver: store {}: cannot use its kept settings: {}", options.store_path, e.what());
+    return 1;
+  }
+  if (vbrl::config::announce(app, "qserver", options.settings)) return 0;
 
   // Block the stop signals before DDS starts its threads, then wait for them here: no
   // handler runs, so nothing async-signal-unsafe can happen.

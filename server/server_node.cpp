@@ -57,6 +57,7 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
   } else {
     spdlog::info("new store {}", store_.path());
   }
+  if (!options.settings.is_null()) store_.save_settings(options.settings);
   spdlog::info("config {}", to_json(config).dump());
   spdlog::info("checkpoint every {} s; control requests save and load only in {}", options.checkpoint_period_s,
                control_files_.dir().string());

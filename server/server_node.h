@@ -44,6 +44,9 @@ struct ServerOptions {
   std::string control_dir;  // the only directory REQ_SAVE / REQ_LOAD touch; empty: the store's own
   int max_reply_partitions = topics::kMaxReplyPartitions;  // action writers, one per reply partition
   AgentOwnersConfig owners;  // agent ids and reply partitions per participant, idle expiry
+  // qserver's effective options (kept_settings.h), written to the store's meta 'settings' at
+  // start; null: none written.
+  nlohmann::json settings;
 };
 
 class ServerNode {

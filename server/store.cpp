@@ -19,6 +19,7 @@ namespace {
 
 constexpr const char* kSchemaVersionKey = "schema_version";
 constexpr const char* kChecksumKey = "checksum";  // checkpoint_checksum() of the checkpoint
+constexpr const char* kSettingsKey = "settings";  // qserver's effective options (kept_settings.h)
 
 const char* const kCreateSchemaSql = R"sql(
   CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);
@@ -545,6 +546,20 @@ void Store::append_episodes(const std::vector<EpisodeRecord>& records, std::int6
     drop.bind_int(1, keep_latest);
     drop.step();
   }
+  tx.commit();
+}
+
+std::optional<nlohmann::json> Store::settings() const {
+  const std::optional<std::string> text = meta_value(*db_, kSettingsKey);
+  if (!text) return std::nullopt;
+  nlohmann::json doc = parse_meta(*db_, kSettingsKey, *text);
+  if (!doc.is_object()) throw StoreError(store_message(path_, "meta 'settings' is not a JSON object"));
+  return doc;
+}
+
+void Store::save_settings(const nlohmann::json& settings) {
+  Transaction tx(*db_, Transaction::Kind::kWrite);
+  write_meta(*db_, kSettingsKey, stored_text(settings));
   tx.commit();
 }
 

@@ -5,9 +5,12 @@
 //
 // Schema (version kStoreSchemaVersion, kept in meta as key "schema_version"):
 //   meta(key TEXT PRIMARY KEY, value TEXT)      schema_version, state_layout, curriculum, counters,
-//                                                config, checksum
+//                                                config, checksum, settings
 //   q_values(state, action, value REAL)          one row per (s, a), 319 x 9 = 2871 rows
 //   episodes(id AUTOINCREMENT, agent_id, ...)    one row per EpisodeRecord, in arrival order
+// meta 'settings' (a JSON object: qserver's effective options of its latest start, by option name
+// without dashes, kept_settings.h) came later in schema version 1: a store without it reads as
+// before, and gets it at its next qserver start, so no migration is needed.
 // The tables are plain so a user can read them with the sqlite3 command-line tool.
 //
 // A file that is not SQLite, not a vbrl store, or of another schema version is never written:
@@ -83,6 +86,11 @@ class Store {
   // Appends in one transaction, in the given order; with keep_latest > 0 the log then holds
   // at most that many rows, the oldest dropped (so no stream of episodes fills the disk).
   void append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest = 0);
+
+  // meta 'settings': nullopt when absent (a new store, or one written before settings were
+  // kept); StoreError when it is not a JSON object.
+  std::optional<nlohmann::json> settings() const;
+  void save_settings(const nlohmann::json& settings);  // replaces them, in one transaction
 
   std::vector<EpisodeRecord> episodes(bool eval) const;  // in arrival order
   std::int64_t episode_count(bool eval) const;

@@ -13,6 +13,6 @@ add_library(vbrl_trainer STATIC
 target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)
 foreach(tool learn_in_process qrefine)
   add_executable(${tool} ${tool}.cpp)
-  target_link_libraries(${tool} PRIVATE vbrl_trainer CLI11::CLI11)
+  target_link_libraries(${tool} PRIVATE vbrl_trainer vbrl_config_file CLI11::CLI11)
 endforeach()
 install(TARGETS qrefine RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
