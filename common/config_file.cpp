@@ -153,7 +153,7 @@ class TomlSection : public CLI::Config {
         throw CLI::ConfigError(where(key, value) + ": refused: " + error + " (allowed: " + opt->get_type_name() + ")");
       }
     }
-    keys_.insert(key);
+    if (opt->count() == 0) keys_.insert(key);  // else the command line gave it, and wins
     CLI::ConfigItem item;
     item.name = key;
     item.inputs = {input};
@@ -237,15 +237,17 @@ nlohmann::json effective_options(CLI::App& app) {
 }
 
 bool announce(const CLI::App& app, const std::string& program, const nlohmann::json& effective, AnnounceTo to) {
+  const CLI::Option* print = app.get_option_no_throw(kPrintOption);
+  if (print != nullptr && print->count() > 0) {
+    std::cout << effective.dump(2) << std::endl;
+    return true;
+  }
   if (to == AnnounceTo::kLog) {
     spdlog::info("{}: effective config {}", program, effective.dump());
   } else {
     std::cerr << program << ": effective config " << effective.dump() << std::endl;
   }
-  const CLI::Option* print = app.get_option_no_throw(kPrintOption);
-  if (print == nullptr || print->count() == 0) return false;
-  std::cout << effective.dump(2) << std::endl;
-  return true;
+  return false;
 }
 
 }  // namespace vbrl::config

@@ -23,7 +23,8 @@ const std::vector<std::string>& known_sections();
 // --print-config to `app`: the file's [section] feeds the app's options. Call before parsing.
 void add_config_file(CLI::App& app, const std::string& section);
 
-// The keys the config file gave (after parsing), e.g. {"domain", "seed"}.
+// The keys whose values came from the config file (after parsing; not those the command line
+// gave too), e.g. {"domain", "seed"}.
 std::set<std::string> keys_from_file(const CLI::App& app);
 
 // Where an option's value came from, for messages: "the command line", "config FILE [section]"
@@ -35,8 +36,8 @@ std::string source_of(const CLI::App& app, const std::string& key);
 // variable (CLI::App::add_option_function) appears only when given.
 nlohmann::json effective_options(CLI::App& app);
 
-// Logs "<program>: effective config {...}" (one JSON line) and, when --print-config was given,
-// prints the same JSON document to stdout: the caller then exits with status 0. kLog logs
+// Logs "<program>: effective config {...}" (one JSON line); when --print-config was given,
+// prints the JSON document to stdout instead and returns true: the caller then exits with 0. kLog logs
 // with spdlog (the server's log), kStderr writes the line to stderr (an agent's stdout is its
 // result, read by scripts).
 enum class AnnounceTo { kLog, kStderr };

@@ -15,10 +15,30 @@
 # default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
 # default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
 # million primitives; see trainer/policy_search.h).
+# Config file: deploy/train.sh --config FILE (or VBRL_CONFIG=FILE) reads the knobs from FILE's
+# [train] section (keys without VBRL_, lower case, '-' for '_': eval-episodes = 500; checked by
+# train_knobs); a knob set in the environment wins over the file. qserver and sim_agent read
+# their own sections of the same file; the knobs above are passed to them as flags, so they win.
+# deploy/vbrl.toml lists every key with its default.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
-deploy/setup.sh qserver sim_agent qctl learning_curve qrefine real_agent learn_in_process
+if [[ ${1:-} == --config ]]; then
+  [[ -n ${2:-} ]] || { echo "train.sh: --config needs a file" >&2; exit 2; }
+  export VBRL_CONFIG=$(realpath "$2")
+elif (($#)); then
+  echo "train.sh: unknown argument '$1' (usage: deploy/train.sh [--config FILE]; knobs are VBRL_* variables)" >&2
+  exit 2
+fi
+deploy/setup.sh qserver sim_agent qctl learning_curve qrefine real_agent learn_in_process train_knobs
+config=()
+if [[ -n ${VBRL_CONFIG:-} ]]; then
+  knobs=$(build/bin/train_knobs --config "$VBRL_CONFIG") || exit 2
+  while IFS='=' read -r name value; do
+    [[ -n $name && -z ${!name+set} ]] && export "$name=$value"
+  done <<<"$knobs"
+  config=(--config "$VBRL_CONFIG")
+fi
 
 domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}
@@ -45,13 +65,13 @@ mkdir -p "$run"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
 
 echo "vbrl: training $((procs * robots)) simulated robots ($robots in each of $procs sim_agent process(es)), $((procs * episodes)) learning episodes, preset $preset, vision $vision, seed $seed, DDS domain $domain"
-build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --preset "$preset" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
+build/bin/qserver "${config[@]}" --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --preset "$preset" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
 server_pid=$!
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 train_start=$SECONDS
 agents=()
 for i in $(seq 1 "$procs"); do
-  build/bin/sim_agent --domain "$domain" --count "$robots" --episodes "$episodes" --seed "$((seed * 100 + i))" \
+  build/bin/sim_agent "${config[@]}" --domain "$domain" --count "$robots" --episodes "$episodes" --seed "$((seed * 100 + i))" \
     --vision "$vision" --json >"$run/train-agent-$i.json" &
   agents+=($!)
 done
@@ -73,7 +93,7 @@ echo "vbrl: training (learning and search) finished in ${train_s} s"
 
 results=()
 for d in 0 0.3 0.6 1; do
-  line=$(build/bin/sim_agent --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 \
+  line=$(build/bin/sim_agent "${config[@]}" --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 \
     --seed 2026 --vision "$vision" --json | tail -n 1)
   echo "$line" >"$run/eval-d$d.json"
   rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")
@@ -81,7 +101,7 @@ for d in 0 0.3 0.6 1; do
 done
 
 # The same table through the real vision pipeline (OpenCV image + colour segmentation).
-line=$(build/bin/sim_agent --domain "$domain" --eval --difficulty 0 --episodes "$eval_episodes" --count 8 \
+line=$(build/bin/sim_agent "${config[@]}" --domain "$domain" --eval --difficulty 0 --episodes "$eval_episodes" --count 8 \
   --seed 2026 --vision render --json | tail -n 1)
 echo "$line" >"$run/eval-render-d0.json"
 rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")

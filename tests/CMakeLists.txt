@@ -55,6 +55,9 @@ vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_security vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)
 vbrl_add_test(test_crash vbrl_server qserver sim_agent)
+# the one config file (common/config_file.h) and the settings a resumed store keeps
+vbrl_add_test(test_config_file vbrl_server qserver sim_agent real_agent train_knobs)
+target_link_libraries(test_config_file PRIVATE vbrl_config_file)
 
 # Server and two agent hosts (network namespaces on a bridge), as README "Many hosts" describes;
 # one agent host is cut off for longer than the participant lease and healed.
