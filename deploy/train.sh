@@ -24,8 +24,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
 if [[ ${1:-} == --config ]]; then
-  [[ -n ${2:-} ]] || { echo "train.sh: --config needs a file" >&2; exit 2; }
-  export VBRL_CONFIG=$(realpath "$2")
+  [[ -f ${2:-} ]] || { echo "train.sh: --config needs an existing file (got '${2:-}')" >&2; exit 2; }
+  VBRL_CONFIG=$(realpath "$2")
+  export VBRL_CONFIG
 elif (($#)); then
   echo "train.sh: unknown argument '$1' (usage: deploy/train.sh [--config FILE]; knobs are VBRL_* variables)" >&2
   exit 2
