@@ -244,7 +244,7 @@ bool announce(const CLI::App& app, const std::string& program, const nlohmann::j
     return true;
   }
   if (to == AnnounceTo::kLog) {
-    spdlog::info("{}: effective config {}", program, effective.dump());
+    spdlog::info("effective config {}", effective.dump());  // the program's own log
   } else {
     std::cerr << program << ": effective config " << effective.dump() << std::endl;
   }

@@ -36,7 +36,8 @@ std::string source_of(const CLI::App& app, const std::string& key);
 // variable (CLI::App::add_option_function) appears only when given.
 nlohmann::json effective_options(CLI::App& app);
 
-// Logs "<program>: effective config {...}" (one JSON line); when --print-config was given,
+// Logs "effective config {...}" (one JSON line; to stderr as "<program>: effective config
+// {...}"); when --print-config was given,
 // prints the JSON document to stdout instead and returns true: the caller then exits with 0. kLog logs
 // with spdlog (the server's log), kStderr writes the line to stderr (an agent's stdout is its
 // result, read by scripts).

@@ -134,8 +134,8 @@ int main(int argc, char** argv) {
   try {
     const vbrl::ResolvedSettings resolved = vbrl::resolve_settings(request, stored_settings(options.store_path), options.store_path,
                                                                    [&app](const std::string& key) { return vbrl::config::source_of(app, key); });
-    for (const std::string& line : resolved.overridden) spdlog::warn("qserver: override of the store's setting {}", line);
-    if (resolved.resumed) spdlog::info("qserver: resuming {} with the learning settings it keeps", options.store_path);
+    for (const std::string& line : resolved.overridden) spdlog::warn("override of the store's setting {}", line);
+    if (resolved.resumed) spdlog::info("resuming {} with the learning settings it keeps", options.store_path);
     config = config_of(resolved.settings, given);
     options.settings = resolved.settings;
   } catch (const vbrl::SettingRefused& e) {

@@ -79,9 +79,21 @@ TEST(EndToEnd, RichLayoutLearnsAndItsStoreIsRefusedByAPaperServer) {
     EXPECT_EQ(t["states"].size(), 4694u);
     ASSERT_EQ(server.stop(), 0) << server.output();
   }
-  Process paper(server_args(domain, store), dir / "qserver2.out");  // default preset: the paper's 319 states
-  EXPECT_EQ(paper.wait(30s), 1);
-  EXPECT_NE(paper.output().find("state layout 'rich'"), std::string::npos) << paper.output();
+  // Without flags the store keeps its layout; a server told the paper's 319 states is refused,
+  // and when that is marked as an override the store's table is refused by its layout.
+  const fs::path resumed = dir / "qserver-resumed.out";
+  EXPECT_EQ(run({bin("qserver"), "--store", store.string(), "--print-config"}, resumed, 30s), 0) << read_file(resumed);
+  EXPECT_NE(read_file(resumed).find("\"states\": \"rich\""), std::string::npos) << read_file(resumed);
+  std::vector<std::string> paper_args = server_args(domain, store);
+  paper_args.insert(paper_args.end(), {"--states", "paper"});
+  Process paper(paper_args, dir / "qserver2.out");
+  EXPECT_EQ(paper.wait(30s), 2);
+  EXPECT_NE(paper.output().find("learned with states = \"rich\"; states = \"paper\" from the command line differs"), std::string::npos)
+      << paper.output();
+  paper_args.insert(paper_args.end(), {"--override", "states"});
+  Process forced(paper_args, dir / "qserver3.out");
+  EXPECT_EQ(forced.wait(30s), 1);
+  EXPECT_NE(forced.output().find("state layout 'rich'"), std::string::npos) << forced.output();
 }
 
 // --preset rich: SARSA(lambda) on the bearing=6,walls=1 states, with agents that follow the
