@@ -5,6 +5,7 @@
 // against a real qserver, and a real qserver refuses to resume its store with a differing
 // setting unless that setting is marked as an override. DDS domains 125-126.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -240,6 +241,33 @@ TEST(KeptSettings, AResumedStoreRefusesADifferingSettingUnlessOverridden) {
   // An override of a setting that is not kept is refused.
   const std::string not_kept = serve_once(dir, "not-kept", {"--override", "domain"});
   EXPECT_NE(not_kept.find("--override domain: not a learning setting"), std::string::npos) << not_kept;
+}
+
+void exec_sql(const std::filesystem::path& store, const char* sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(store.c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
+TEST(KeptSettings, AStoreWrittenBeforeSettingsResumesWithTheGivenOnes) {
+  const auto dir = temp_dir("config-old-store");
+  {
+    Store fresh((dir / "s.sqlite").string());
+    EXPECT_FALSE(fresh.settings().has_value());
+  }
+  ASSERT_NE(serve_once(dir, "first", {"--preset", "paper"}).find("exit 0"), std::string::npos);
+  exec_sql(dir / "s.sqlite", "DELETE FROM meta WHERE key = 'settings'");  // as a store of an older build
+  const std::string resumed = serve_once(dir, "resumed", {"--alpha", "0.3"});
+  EXPECT_NE(resumed.find("exit 0"), std::string::npos) << resumed;
+  EXPECT_NE(resumed.find("resumed from"), std::string::npos) << resumed;
+  EXPECT_EQ(stored_settings(dir)["alpha"], 0.3);  // kept from now on
+  EXPECT_NE(serve_once(dir, "refused", {"--alpha", "0.25"}).find("exit 2"), std::string::npos);
+
+  exec_sql(dir / "s.sqlite", "UPDATE meta SET value = '[1, 2' WHERE key = 'settings'");  // damaged
+  const std::string damaged = serve_once(dir, "damaged", {});
+  EXPECT_NE(damaged.find("exit 1"), std::string::npos) << damaged;
+  EXPECT_NE(damaged.find("meta 'settings' is not JSON"), std::string::npos) << damaged;
 }
 
 }  // namespace
