@@ -9,6 +9,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "common/cli_checks.h"
 #include "common/config_file.h"
@@ -143,6 +145,26 @@ nlohmann::json printed_config(const std::filesystem::path& out) {
   return nlohmann::json::parse(text.substr(start));
 }
 
+// The keys deploy/vbrl.toml names in [section], set or commented out ("# key = value").
+std::set<std::string> shipped_keys(const std::string& text, const std::string& section) {
+  std::set<std::string> keys;
+  std::istringstream in(text);
+  std::string line, current;
+  const std::regex header(R"(^\[([a-z_]+)\].*)"), key(R"(^#? ?([a-z][a-z0-9-]*) += .*)");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, header)) current = m[1];
+    else if (current == section && std::regex_match(line, m, key)) keys.insert(m[1]);
+  }
+  return keys;
+}
+
+// Every option the program would take from the file is listed in the shipped file's section.
+void expect_every_key_shipped(const nlohmann::json& printed, const std::string& text, const std::string& section) {
+  const std::set<std::string> listed = shipped_keys(text, section);
+  for (const auto& [key, value] : printed.items()) EXPECT_TRUE(listed.contains(key)) << "[" << section << "] lacks " << key;
+}
+
 TEST(ConfigFile, TheShippedConfigParsesForEverySection) {
   const auto dir = temp_dir("config-shipped");
   const std::string shipped = std::string(VBRL_SOURCE_DIR) + "/deploy/vbrl.toml";
@@ -153,11 +175,19 @@ TEST(ConfigFile, TheShippedConfigParsesForEverySection) {
   EXPECT_EQ(q["episode-log-rows"], 2000000);
   EXPECT_EQ(q["lambda"], 0.8);  // commented out in the file: the preset's
   EXPECT_FALSE(std::filesystem::exists(dir / "s.sqlite"));  // printing creates no store
+  const std::string text = read_file(shipped);
+  expect_every_key_shipped(q, text, "qserver");
   ASSERT_EQ(run({bin("sim_agent"), "--config", shipped, "--print-config"}, dir / "s.out"), 0) << read_file(dir / "s.out");
   EXPECT_EQ(printed_config(dir / "s.out")["connect-timeout"], 20.0);
+  expect_every_key_shipped(printed_config(dir / "s.out"), text, "sim_agent");
   ASSERT_EQ(run({bin("real_agent"), "--config", shipped, "--camera", "x", "--motors", "y", "--print-config"}, dir / "r.out"), 0)
       << read_file(dir / "r.out");
   EXPECT_EQ(printed_config(dir / "r.out")["frame-timeout"], 0.09);
+  expect_every_key_shipped(printed_config(dir / "r.out"), text, "real_agent");
+  for (const char* knob : {"domain", "seed", "procs", "robots", "episodes", "eval-episodes", "vision", "preset", "search-tries",
+                           "search-starts", "search-primitives"}) {
+    EXPECT_TRUE(shipped_keys(text, "train").contains(knob)) << "[train] lacks " << knob;
+  }
   ASSERT_EQ(run({bin("train_knobs"), "--config", shipped}, dir / "t.out"), 0) << read_file(dir / "t.out");
   const std::string knobs = read_file(dir / "t.out");
   for (const char* line : {"VBRL_EPISODES=15000\n", "VBRL_EVAL_EPISODES=500\n", "VBRL_PRESET=beyond\n", "VBRL_DOMAIN=42\n"}) {
