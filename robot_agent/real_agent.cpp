@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "common/cli_checks.h"
+#include "common/config_file.h"
 #include "common/discretiser.h"
 #include "robot_agent/action_repeater.h"
 #include "robot_agent/agent_channel.h"
@@ -351,7 +352,9 @@ int main(int argc, char** argv) {
   app.add_option("--episode-time", o.episode_time_s, "with the referee: an episode is cut after this long, seconds (wall clock)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print a JSON summary as the last line");
+  vbrl::config::add_config_file(app, "real_agent");
   CLI11_PARSE(app, argc, argv);
+  if (vbrl::config::announce(app, "real_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.referee = o.referee || o.learn;
   if (o.referee_config.robot.empty()) o.referee_config.robot = o.agent_id;
   std::signal(SIGINT, request_stop);
