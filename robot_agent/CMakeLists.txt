@@ -17,6 +17,7 @@ add_library(vbrl_robot STATIC
   referee_call.cpp
   referee_listener.cpp
   referee/referee_writer.cpp
+  calibrate/colour_calibration.cpp
   server_layout.cpp
   sim_body.cpp
   sim_fleet.cpp
@@ -37,7 +38,10 @@ add_executable(robot_emulator
   emulator/mjpeg_server.cpp
   emulator/motor_receiver.cpp)
 target_link_libraries(robot_emulator PRIVATE vbrl_robot CLI11::CLI11)
+# vbrl_calibrate: the blob detector's colour thresholds from a camera's frames (calibrate/).
+add_executable(vbrl_calibrate calibrate/vbrl_calibrate.cpp)
+target_link_libraries(vbrl_calibrate PRIVATE vbrl_robot CLI11::CLI11)
 # referee: a person's keys or an overhead camera call a real robot's episodes (referee/).
 add_executable(referee referee/referee.cpp referee/key_referee.cpp)
 target_link_libraries(referee PRIVATE vbrl_robot CLI11::CLI11)
-install(TARGETS sim_agent real_agent robot_emulator referee RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sim_agent real_agent robot_emulator referee vbrl_calibrate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

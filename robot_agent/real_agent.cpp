@@ -344,6 +344,15 @@ int main(int argc, char** argv) {
   app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
+  app.add_option("--width", o.body.camera_mode.width_px, "frame width to ask the camera for, pixels (0: its own; other sources are scaled)")
+      ->check(CLI::Range(0, 8192));
+  app.add_option("--height", o.body.camera_mode.height_px, "frame height to ask the camera for, pixels (0: its own)")->check(CLI::Range(0, 8192));
+  app.add_option("--camera-fps", o.body.camera_mode.fps, "frame rate to ask a V4L2 device for (0: its own)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 240.0));
+  app.add_option("--min-level", o.body.detector.min_level, "colour rule: the dominant channel at least this bright, 0..255 (vbrl_calibrate)")
+      ->check(CLI::Range(0, 255));
+  app.add_option("--min-margin", o.body.detector.min_margin, "colour rule: the dominant channel above both others by this, 0..255 (vbrl_calibrate)")
+      ->check(CLI::Range(0, 255));
   app.add_flag("--learn", o.learn, "learn on the server's table (learning mode); episodes end by the referee (implies --referee)");
   app.add_flag("--referee", o.referee, "episodes end by the referee's calls on vbrl/referee and start at its \"ready\"");
   app.add_option("--referee-robot", o.referee_config.robot, "the robot name the referee calls (default: the agent id)");

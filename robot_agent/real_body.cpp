@@ -19,13 +19,14 @@ RealBody::RealBody(const RealBodyConfig& config)
       watchdog_(motors_, with_signal(config.watchdog, config.stop)),
       grabber_(
           [&] {
-            auto source = std::make_unique<FrameSource>(config.camera);  // throws CameraError: motors_ stops
+            auto source = std::make_unique<FrameSource>(config.camera, config.camera_mode);  // throws CameraError: motors_ stops
             camera_name_ = source->name();
             file_ = source->is_file();
             recorded_frame_s_ = 1.0 / (source->fps() > 0 ? source->fps() : 30.0);
             return source;
           }(),
-          config.fps, config.reconnect_s, [this] { watchdog_.frame_arrived(); }) {}
+          config.fps, config.reconnect_s, [this] { watchdog_.frame_arrived(); }),
+      detector_(config.detector) {}
 
 Sight RealBody::first() {
   if (!grab(std::chrono::duration<double>(config_.first_frame_s))) throw CameraError("camera " + camera_name_ + " gave no first frame");

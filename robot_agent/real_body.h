@@ -24,6 +24,8 @@ namespace vbrl {
 
 struct RealBodyConfig {
   std::string camera;       // V4L2 device (/dev/video0 or 0), video file, or stream URL
+  CameraMode camera_mode;   // size (and, for a device, rate) to ask for
+  BlobDetectorConfig detector;  // colour thresholds (vision_config.h: real_agent calibrate writes them)
   std::string motors;       // serial device, udp://HOST:PORT or tcp://HOST:PORT
   double fps = 0;           // pacing for files; 0 = the file's own rate (30 if unknown)
   double hfov_deg = 36.0;   // the camera's horizontal visual angle, degrees
