@@ -17,6 +17,7 @@ add_library(vbrl_robot STATIC
   referee_call.cpp
   referee_listener.cpp
   referee/referee_writer.cpp
+  referee/overhead_referee.cpp
   calibrate/colour_calibration.cpp
   server_layout.cpp
   sim_body.cpp
@@ -36,7 +37,8 @@ add_executable(robot_emulator
   emulator/emulated_field.cpp
   emulator/ground_truth_log.cpp
   emulator/mjpeg_server.cpp
-  emulator/motor_receiver.cpp)
+  emulator/motor_receiver.cpp
+  emulator/overhead_view.cpp)
 target_link_libraries(robot_emulator PRIVATE vbrl_robot CLI11::CLI11)
 # vbrl_calibrate: the blob detector's colour thresholds from a camera's frames (calibrate/).
 add_executable(vbrl_calibrate calibrate/vbrl_calibrate.cpp)

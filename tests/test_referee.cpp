@@ -9,10 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <thread>
 
 #include "common/dds.h"
 #include "common/topics.h"
+#include "robot_agent/referee/overhead_referee.h"
 #include "robot_agent/referee/referee_writer.h"
 #include "robot_agent/referee_call.h"
 #include "robot_agent/referee_listener.h"
@@ -27,6 +29,7 @@ namespace fs = std::filesystem;
 
 constexpr int kListenerDomain = 132;
 constexpr int kMixedDomain = 119;
+constexpr int kOverheadDomain = 135;
 
 TEST(RefereeCall, CallsAreCheckedFieldByField) {
   const vbrl_msg_RefereeCall good = make_referee_call("robo", "keys-1", 1, RefereeSignal::kGoal, 3.5);
@@ -142,6 +145,97 @@ TEST(RefereeListener, APinnedRefereeIdIsTheOnlyOneHeardAndAFloodIsBounded) {
   ASSERT_FALSE(heard.empty());
   EXPECT_LE(heard.size(), RefereeListener::kMaxPending);
   EXPECT_EQ(heard.back(), RefereeSignal::kReady);  // call 40
+}
+
+ImageFeatures at(std::optional<cv::Point2d> ball, std::optional<cv::Point2d> robot) {
+  ImageFeatures f;
+  if (ball) f.ball = {true, 40, ball->x, ball->y};
+  if (robot) f.goal = {true, 300, robot->x, robot->y};
+  return f;
+}
+
+TEST(OverheadReferee, CallsConfirmedEndingsAndReadyWhenBothArePlacedAndStill) {
+  OverheadRefereeConfig c;
+  c.field_px = {40, 40, 400, 400};
+  c.goal_px = {190, 10, 100, 30};
+  OverheadReferee r(c);
+  const cv::Point2d mid{240, 240}, robot{240, 300};
+  EXPECT_EQ(r.see(at(mid, robot), 0.0), std::nullopt);
+  EXPECT_EQ(r.see(at(cv::Point2d{240, 20}, robot), 0.1), std::nullopt) << "one frame in the mouth is not yet a goal";
+  EXPECT_EQ(r.see(at(mid, robot), 0.2), std::nullopt);
+  EXPECT_EQ(r.see(at(cv::Point2d{240, 20}, robot), 0.3), std::nullopt);
+  EXPECT_EQ(r.see(at(cv::Point2d{240, 20}, robot), 0.4), RefereeSignal::kGoal);
+  EXPECT_FALSE(r.in_episode());
+  EXPECT_EQ(r.see(at(cv::Point2d{240, 20}, robot), 0.5), std::nullopt) << "the ball still in the goal is not placed";
+  for (double t = 0.6; t < 1.05; t += 0.1) EXPECT_EQ(r.see(at(mid, cv::Point2d{240 + 20 * t, 300}), t), std::nullopt) << "the robot moves";
+  std::optional<RefereeSignal> call;
+  double t = 1.1;
+  for (; t < 2.0 && !call; t += 0.1) call = r.see(at(mid, robot), t);
+  EXPECT_EQ(call, RefereeSignal::kReady);
+  EXPECT_GE(t, 1.1 + c.ready_s);
+  EXPECT_EQ(r.see(at(std::nullopt, cv::Point2d{10, 300}), 3.0), std::nullopt);
+  EXPECT_EQ(r.see(at(std::nullopt, cv::Point2d{10, 300}), 3.1), RefereeSignal::kRobotOut) << "a ball not seen calls nothing, a robot out does";
+}
+
+// The emulator's overhead camera through `referee camera`, against the emulator's own calls
+// (the truth: the simulator's end rules). The test drives the robot forward while the camera
+// referee has an episode under way and stops it until its "ready", as real_agent does.
+TEST(OverheadReferee, TheCameraRefereeCallsTheEmulatorsEpisodes) {
+  const fs::path dir = temp_dir("referee-camera");
+  const std::string domain = std::to_string(kOverheadDomain);
+  const int http = free_port(SOCK_STREAM, 3000 + (::getpid() + 900) % 1000, 4500);
+  const int udp = free_port(SOCK_DGRAM, 5000 + (::getpid() + 1800) % 2000, 7400);
+  ASSERT_NE(http * udp, 0);
+  dds::Participant p(kOverheadDomain);
+  RefereeListener truth(p, {"truth", ""}), seen(p, {"seen", ""});
+  Process emulator({bin("robot_emulator"), "--overhead", "--referee", "--domain", domain, "--referee-robot", "truth", "--speed", "1",
+                    "--difficulty", "0.5", "--seed", "4", "--time-limit", "30", "--http-port", std::to_string(http), "--udp-port",
+                    std::to_string(udp)},
+                   dir / "emulator.out");
+  ASSERT_TRUE(endpoints(dir / "emulator.out"));
+  std::smatch m;
+  const std::string announced = read_file(dir / "emulator.out");
+  ASSERT_TRUE(std::regex_search(announced, m, std::regex(R"(overhead (\S+) field (\S+) goal (\S+))"))) << announced;
+  Process referee({bin("referee"), "--domain", domain, "--robot", "seen", "camera", "--camera", m[1], "--field", m[2], "--goal", m[3],
+                   "--trace", (dir / "referee.csv").string()},
+                  dir / "referee.out");
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  to.sin_port = htons(static_cast<uint16_t>(udp));
+  struct Ending {
+    RefereeSignal call;
+    double t_s;
+  };
+  std::vector<Ending> truths, calls;
+  bool driving = true;
+  const auto began = std::chrono::steady_clock::now();
+  const auto now_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
+  while (now_s() < 90 && truths.size() < 8) {
+    while (const auto c = seen.next()) {
+      driving = *c == RefereeSignal::kReady;
+      if (!driving) calls.push_back({*c, now_s()});
+    }
+    while (const auto c = truth.next()) {
+      if (*c != RefereeSignal::kReady && *c != RefereeSignal::kTimeUp) truths.push_back({*c, now_s()});
+    }
+    const std::string line = driving ? "M F F\n" : "M S S\n";
+    ::sendto(fd, line.data(), line.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+    std::this_thread::sleep_for(30ms);
+  }
+  ::close(fd);
+  int matched = 0;
+  for (const Ending& t : truths) {
+    for (const Ending& c : calls) matched += c.call == t.call && std::abs(c.t_s - t.t_s) < 1.0;
+  }
+  std::cout << "the emulator ended " << truths.size() << " episodes (goal, ball or robot out); the camera referee called " << calls.size()
+            << ", " << matched << " of them the same within 1 s\n";
+  EXPECT_GE(truths.size(), 5u);
+  EXPECT_GE(matched, int(0.8 * double(truths.size())));
+  EXPECT_LE(calls.size(), truths.size() + 1);
+  EXPECT_EQ(referee.stop(), 0) << referee.output();
+  EXPECT_EQ(emulator.stop(), 0) << emulator.output();
 }
 
 // real_agent through the emulator: its JSON summary; `extra` adds to the command line.

@@ -13,6 +13,7 @@
 // Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
 // or the log cannot be opened.
 #include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -34,6 +35,7 @@
 #include "robot_agent/emulator/ground_truth_log.h"
 #include "robot_agent/emulator/mjpeg_server.h"
 #include "robot_agent/emulator/motor_receiver.h"
+#include "robot_agent/emulator/overhead_view.h"
 #include "robot_agent/referee/referee_writer.h"
 
 namespace {
@@ -66,6 +68,8 @@ struct Options {
   int http_port = 0, udp_port = 0;
   bool pty = false, wait_client = false, json = false;
   std::string log;
+  bool overhead = false;       // serve the overhead referee camera too
+  int overhead_port = 0;
   bool referee = false;        // call the episodes on vbrl/referee
   int domain = 0;              // its DDS domain
   std::string referee_robot;   // the robot name it calls (real_agent's agent id; default real-<host>)
@@ -83,6 +87,7 @@ class Emulator {
       : o_(o), field_(o.field), renderer_(o.field.camera), look_(o.look, o.field.seed), server_(o.http_port),
         motors_(o.udp_port, o.pty), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
     if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
+    if (o.overhead) overhead_ = std::make_unique<vbrl::MjpegServer>(o.overhead_port);
     if (o.referee) referee_ = std::make_unique<vbrl::RefereeWriter>(o.domain, o.referee_robot, vbrl::default_referee_id("emulator"));
   }
 
@@ -91,6 +96,14 @@ class Emulator {
               << motors_.udp_port();
     if (o_.pty) std::cout << " pty " << motors_.pty_path();
     std::cout << std::endl;
+    if (overhead_) {
+      const auto rect = [](const cv::Rect2d& r) {
+        return std::to_string(int(r.x)) + "," + std::to_string(int(r.y)) + "," + std::to_string(int(r.x + r.width)) + "," +
+               std::to_string(int(r.y + r.height));
+      };
+      std::cout << "robot_emulator: overhead http://127.0.0.1:" << overhead_->port() << "/stream.mjpg field " << rect(overhead_view_.field_px())
+                << " goal " << rect(overhead_view_.goal_px()) << std::endl;
+    }
   }
 
   Summary run() {
@@ -117,6 +130,11 @@ class Emulator {
       ++sum_.frames;
       sum_.emulated_s = double(sum_.frames) * frame_s;  // the time of the world this frame shows
       const bool sent = offer();  // the episode's last frame is sent and logged too
+      if (overhead_ && overhead_->has_client()) {
+        std::vector<unsigned char> top;
+        cv::imencode(".jpg", overhead_view_.draw(field_.world()), top, {cv::IMWRITE_JPEG_QUALITY, 90});
+        overhead_->publish(std::move(top), Clock::now());
+      }
       if (log_) log_->row(sum_.emulated_s, field_, in_force_, sent);
       if (next && !finished) next_episode();
     }
@@ -215,6 +233,8 @@ class Emulator {
   vbrl::MotorReceiver motors_;
   std::unique_ptr<vbrl::GroundTruthLog> log_;
   std::unique_ptr<vbrl::RefereeWriter> referee_;
+  std::unique_ptr<vbrl::MjpegServer> overhead_;  // --overhead: the referee camera above the field
+  vbrl::OverheadView overhead_view_;
   std::mt19937_64 fault_rng_;
   std::vector<unsigned char> jpeg_;
   vbrl::WheelCommand in_force_ = kStop;
@@ -250,6 +270,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--wheel-error", o.field.wheel_error_pct, "both wheels this percentage faster (negative: slower) than the simulator's")
       ->check(FiniteNumber)->check(CLI::Range(-90.0, 200.0));
   app.add_option("--log", o.log, "ground truth CSV, one row per frame (pose, ball, true state, motor line in force)");
+  app.add_flag("--overhead", o.overhead, "also serve a camera above the field (MJPEG), for `referee camera`; its field and goal pixels printed");
+  app.add_option("--overhead-port", o.overhead_port, "its TCP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
   app.add_flag("--referee", o.referee, "be the field's referee: call each episode's outcome and \"ready\" on vbrl/referee");
   app.add_option("--domain", o.domain, "DDS domain id of the referee's calls")->check(CLI::Range(0, 232));
   app.add_option("--referee-robot", o.referee_robot, "the robot name the referee calls (real_agent's --agent-id or --referee-robot)");
