@@ -74,7 +74,8 @@ echo "real_path: the real path learned $(json_field episodes "$learned") episode
 results=()
 for d in 0 0.3; do
   emulator "$run/emulator-d$d.log" "$d" "${look[@]}"
-  real=$(real_agent --referee --episodes "$eval_episodes" --duration 100000 2>"$run/real-d$d.log" | tail -n 1)
+  real_agent --referee --episodes "$eval_episodes" --duration 100000 >"$run/real-d$d.log" 2>&1
+  real=$(tail -n 1 "$run/real-d$d.log")
   echo "$real" >"$run/real-d$d.json"
   kill -TERM "$emulator_pid"
   wait "$emulator_pid" || true
