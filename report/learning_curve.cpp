@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "server/curve_series.h"
 #include "server/episode_record.h"
 #include "report/plot_canvas.h"
 #include "server/store.h"
@@ -40,19 +41,6 @@ constexpr int kHeight_px = 600;
 const cv::Rect kPlotArea_px(90, 70, 820, 450);  // left, top, width, height of the axes box
 const cv::Scalar kRateColour(180, 90, 20);    // BGR: blue
 const cv::Scalar kStageColour(0, 140, 255);   // BGR: orange
-
-// rate[k] = goals / episodes over episodes max(0, k - window + 1) .. k (fewer at the start).
-std::vector<double> moving_success_rate(const std::vector<EpisodeRecord>& episodes, int window) {
-  std::vector<double> rate(episodes.size());
-  int goals_in_window = 0;
-  for (std::size_t k = 0; k < episodes.size(); ++k) {
-    goals_in_window += episodes[k].goal;
-    if (k >= static_cast<std::size_t>(window)) goals_in_window -= episodes[k - window].goal;
-    const double in_window = static_cast<double>(std::min<std::size_t>(k + 1, window));
-    rate[k] = goals_in_window / in_window;
-  }
-  return rate;
-}
 
 // The canvas and the three data-to-pixel maps: episode number, success rate, stage.
 struct Plot {

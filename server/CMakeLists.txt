@@ -1,5 +1,5 @@
 # vbrl_server: the Learner (Q table, TD update, action selection, curriculum, agent records),
-# SQLite store; qserver, qctl.
+# SQLite store, its CSV export; qserver, qctl, qexport.
 add_library(vbrl_server STATIC
   action_selection.cpp
   agent_owners.cpp
@@ -7,6 +7,7 @@ add_library(vbrl_server STATIC
   control_files.cpp
   control_request.cpp
   curriculum.cpp
+  curve_series.cpp
   greedy.cpp
   learner.cpp
   learner_config.cpp
@@ -15,11 +16,12 @@ add_library(vbrl_server STATIC
   server_node.cpp
   state_report.cpp
   store.cpp
+  store_export.cpp
   td_update.cpp
   wire_codec.cpp)
 target_link_libraries(vbrl_server PUBLIC vbrl_common SQLite::SQLite3 nlohmann_json::nlohmann_json)
-foreach(main qserver qctl)
+foreach(main qserver qctl qexport)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE vbrl_server CLI11::CLI11)
 endforeach()
-install(TARGETS qserver qctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS qserver qctl qexport RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

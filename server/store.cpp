@@ -485,7 +485,8 @@ class Store::Database : public Connection {
 
 Store::Store(const std::string& path, Mode mode, std::chrono::milliseconds busy_timeout)
     : path_(path), db_(std::make_unique<Database>(path, mode, busy_timeout)) {
-  if (mode == Mode::kReadWrite && object_count(*db_) == 0) create_schema(*db_);
+  const std::int64_t objects = object_count(*db_);  // read-only too: a file that is not SQLite says so
+  if (mode == Mode::kReadWrite && objects == 0) create_schema(*db_);
   check_schema(*db_);
   if (mode == Mode::kReadWrite) configure_for_writing(*db_);
 }
@@ -553,6 +554,15 @@ std::vector<EpisodeRecord> Store::episodes(bool eval) const {
       "SELECT agent_id, episode, eval, stage, difficulty, goal, truncated, actions, "
       "primitives, epsilon, wall_s FROM episodes WHERE eval = ?1 ORDER BY id");
   select.bind_int(1, eval);
+  std::vector<EpisodeRecord> records;
+  while (select.step()) records.push_back(read_episode(select));
+  return records;
+}
+
+std::vector<EpisodeRecord> Store::all_episodes() const {
+  Statement select = db_->prepare(
+      "SELECT agent_id, episode, eval, stage, difficulty, goal, truncated, actions, "
+      "primitives, epsilon, wall_s FROM episodes ORDER BY id");
   std::vector<EpisodeRecord> records;
   while (select.step()) records.push_back(read_episode(select));
   return records;

@@ -85,6 +85,7 @@ class Store {
   void append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest = 0);
 
   std::vector<EpisodeRecord> episodes(bool eval) const;  // in arrival order
+  std::vector<EpisodeRecord> all_episodes() const;       // learning and evaluation, in arrival order
   std::int64_t episode_count(bool eval) const;
 
  private:

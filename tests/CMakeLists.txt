@@ -40,6 +40,7 @@ vbrl_add_test(test_preset vbrl_server)
 vbrl_add_test(test_q_table vbrl_server)
 vbrl_add_test(test_store vbrl_server)
 vbrl_add_test(test_learning_curve vbrl_server learning_curve)
+vbrl_add_test(test_store_export vbrl_server qexport qserver sim_agent)
 # trainer/ and research/
 vbrl_add_test(test_policy_search vbrl_trainer qrefine)
 vbrl_add_test(test_learn_in_process vbrl_common learn_in_process)
