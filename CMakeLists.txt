@@ -39,6 +39,9 @@ if(VBRL_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 include(GNUInstallDirs)
+# What `cmake --install` adds beside the binaries (each folder installs its own): configurations,
+# systemd units, docs; VBRL_INSTALL_DATADIR and VBRL_INSTALL_DASHBOARDDIR for the folders.
+include(cmake/vbrl_install.cmake)
 
 find_package(CycloneDDS REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -77,9 +80,5 @@ if(VBRL_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# What `cmake --install` adds beside the binaries (each folder installs its own): the DDS
-# configurations and the docs.
-install(FILES deploy/cyclonedds-loopback.xml deploy/cyclonedds-hosts.xml
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/vbrl)
-install(FILES README.md docs/PROTOCOL.md docs/DESIGN.md docs/RESULTS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY docs/figures DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The .deb of what is installed (cmake/vbrl_package.cmake).
+include(cmake/vbrl_package.cmake)

@@ -65,6 +65,11 @@ set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
 
+# The .deb built by CPack, installed with apt-get, run from /usr/bin (DDS domain 130), removed;
+# skipped without root. Needs the whole build (cpack installs every target).
+add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS package RESOURCE_LOCK vbrl_package)
+
 # A Fast DDS client of qserver (docs/PROTOCOL.md, "Clients of other DDS vendors"); off by default.
 option(VBRL_FASTDDS_CLIENT "build tests/interop's Fast DDS 2.9 client and its test (needs libfastrtps-dev)" OFF)
 if(VBRL_FASTDDS_CLIENT)
