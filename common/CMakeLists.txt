@@ -1,5 +1,5 @@
 # vbrl_common: everything both sides of the wire share (states, actions, camera, vision,
-# discretiser, start sampler, DDS wrappers). Its include root is the repository, so every
+# discretiser, start sampler, DDS wrappers, the progress line of long work). Its include root is the repository, so every
 # consumer includes "common/camera.h", "server/learner.h", ...
 add_library(vbrl_common STATIC
   action_space.cpp
@@ -10,6 +10,7 @@ add_library(vbrl_common STATIC
   discretiser.cpp
   last_seen_tracker.cpp
   polygon2d.cpp
+  progress_line.cpp
   scene_projection.cpp
   start_sampler.cpp
   state_layout.cpp
