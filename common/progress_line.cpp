@@ -1,0 +1,116 @@
+// progress_line.cpp: the progress line of progress_line.h.
+#include "common/progress_line.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace vbrl {
+namespace {
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool is_terminal(std::FILE* out) {
+  const char* term = std::getenv("TERM");
+  return ::isatty(::fileno(out)) == 1 && !(term && std::strcmp(term, "dumb") == 0);
+}
+
+std::string count(double value) {
+  return value == std::floor(value) && std::fabs(value) < 1e15 ? fmt::format("{:.0f}", value) : fmt::format("{:.1f}", value);
+}
+
+}  // namespace
+
+std::string format_duration(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 60) return fmt::format("{}s", s);
+  if (s < 3600) return fmt::format("{}m{:02}s", s / 60, s % 60);
+  return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
+}
+
+std::string format_progress(const std::string& what, double done, double total, std::optional<double> rate_per_s,
+                            std::optional<double> left_s, const std::string& detail) {
+  std::string line = what + " " + count(done);
+  if (total > 0) line += fmt::format("/{} ({:.1f}%)", count(total), 100.0 * done / total);
+  line += rate_per_s ? fmt::format(" | {:.3g} /s", *rate_per_s) : std::string(" | - /s");
+  if (total > 0) line += left_s ? " | " + format_duration(*left_s) + " left" : std::string(" | ? left");
+  if (!detail.empty()) line += " | " + detail;
+  return line;
+}
+
+ProgressLine::ProgressLine(ProgressOptions options) : o_(std::move(options)) {
+  if (!o_.clock_s) o_.clock_s = steady_seconds;
+  if (!o_.print_line) {
+    o_.print_line = [out = o_.out](const std::string& line) {
+      std::fprintf(out, "%s\n", line.c_str());
+      std::fflush(out);
+    };
+  }
+  terminal_ = o_.style == ProgressStyle::kTerminal || (o_.style == ProgressStyle::kAuto && is_terminal(o_.out));
+}
+
+ProgressLine::~ProgressLine() {
+  if (shown_) {
+    std::fputc('\n', o_.out);
+    std::fflush(o_.out);
+  }
+}
+
+std::optional<double> ProgressLine::rate(double now, double done) const {
+  const double elapsed = now - *first_t_;
+  if (!(elapsed > 0) || done <= first_done_) return std::nullopt;
+  return (done - first_done_) / elapsed;
+}
+
+void ProgressLine::update(double done, const std::string& detail, const std::string& aside) {
+  if (finished_) return;
+  const double now = o_.clock_s();
+  if (!first_t_) {
+    first_t_ = now;
+    first_done_ = done;
+  }
+  if (printed_t_) {
+    const double since = now - *printed_t_;
+    if (terminal_ && since < o_.terminal_period_s) return;
+    if (!terminal_ && (since < o_.period_s || (done == printed_done_ && detail == printed_detail_))) return;
+  }
+  print(now, done, detail, aside, false);
+}
+
+void ProgressLine::finish(double done, const std::string& detail, const std::string& aside) {
+  if (finished_) return;
+  const double now = o_.clock_s();
+  if (!first_t_) {
+    first_t_ = now;
+    first_done_ = done;
+  }
+  print(now, done, detail, aside, true);
+  finished_ = true;
+}
+
+void ProgressLine::print(double now, double done, const std::string& detail, const std::string& aside, bool last) {
+  const std::optional<double> r = rate(now, done);
+  std::optional<double> left;
+  if (o_.total > 0 && done >= o_.total) left = 0.0;
+  else if (o_.total > 0 && r) left = (o_.total - done) / *r;
+  const std::string shown = aside.empty() ? detail : detail.empty() ? aside : detail + " | " + aside;
+  const std::string line = format_progress(o_.what, done, o_.total, r, left, shown);
+  if (terminal_) {
+    std::fprintf(o_.out, "\r%s\033[K%s", line.c_str(), last ? "\n" : "");
+    std::fflush(o_.out);
+    shown_ = !last;
+  } else {
+    o_.print_line(line);
+  }
+  printed_t_ = now;
+  printed_done_ = done;
+  printed_detail_ = detail;
+}
+
+}  // namespace vbrl
