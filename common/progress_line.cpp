@@ -2,6 +2,7 @@
 #include "common/progress_line.h"
 
 #include <fmt/format.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,6 +24,12 @@ bool is_terminal(std::FILE* out) {
 
 std::string count(double value) {
   return value == std::floor(value) && std::fabs(value) < 1e15 ? fmt::format("{:.0f}", value) : fmt::format("{:.1f}", value);
+}
+
+// Columns of the terminal behind `out`; 0 when unknown.
+int terminal_columns(std::FILE* out) {
+  winsize size{};
+  return ::ioctl(::fileno(out), TIOCGWINSZ, &size) == 0 ? size.ws_col : 0;
 }
 
 }  // namespace
@@ -62,19 +69,30 @@ ProgressLine::~ProgressLine() {
   }
 }
 
-std::optional<double> ProgressLine::rate(double now, double done) const {
-  const double elapsed = now - *first_t_;
+// Over the time from the first update to the last change of done: an idle phase (a search on
+// other cores, the end of the work) does not dilute it.
+std::optional<double> ProgressLine::rate(double done) const {
+  const double elapsed = changed_t_ - *first_t_;  // note() has seen done
   if (!(elapsed > 0) || done <= first_done_) return std::nullopt;
   return (done - first_done_) / elapsed;
+}
+
+void ProgressLine::note(double now, double done) {
+  if (!first_t_) {
+    first_t_ = now;
+    first_done_ = changed_done_ = done;
+    changed_t_ = now;
+  }
+  if (done != changed_done_) {
+    changed_done_ = done;
+    changed_t_ = now;
+  }
 }
 
 void ProgressLine::update(double done, const std::string& detail, const std::string& aside) {
   if (finished_) return;
   const double now = o_.clock_s();
-  if (!first_t_) {
-    first_t_ = now;
-    first_done_ = done;
-  }
+  note(now, done);
   if (printed_t_) {
     const double since = now - *printed_t_;
     if (terminal_ && since < o_.terminal_period_s) return;
@@ -86,22 +104,22 @@ void ProgressLine::update(double done, const std::string& detail, const std::str
 void ProgressLine::finish(double done, const std::string& detail, const std::string& aside) {
   if (finished_) return;
   const double now = o_.clock_s();
-  if (!first_t_) {
-    first_t_ = now;
-    first_done_ = done;
-  }
+  note(now, done);
   print(now, done, detail, aside, true);
   finished_ = true;
 }
 
 void ProgressLine::print(double now, double done, const std::string& detail, const std::string& aside, bool last) {
-  const std::optional<double> r = rate(now, done);
+  const std::optional<double> r = rate(done);
   std::optional<double> left;
   if (o_.total > 0 && done >= o_.total) left = 0.0;
   else if (o_.total > 0 && r) left = (o_.total - done) / *r;
   const std::string shown = aside.empty() ? detail : detail.empty() ? aside : detail + " | " + aside;
-  const std::string line = format_progress(o_.what, done, o_.total, r, left, shown);
+  std::string line = format_progress(o_.what, done, o_.total, r, left, shown);
   if (terminal_) {
+    // A line longer than the terminal wraps, and "\r" would go back to its last row only.
+    const int columns = terminal_columns(o_.out);
+    if (columns > 1 && line.size() >= std::size_t(columns)) line.resize(std::size_t(columns) - 1);
     std::fprintf(o_.out, "\r%s\033[K%s", line.c_str(), last ? "\n" : "");
     std::fflush(o_.out);
     shown_ = !last;

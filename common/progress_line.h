@@ -5,7 +5,9 @@
 // terminal_period_s; elsewhere (a log file, a pipe, the journal) it is a plain line at most
 // every period_s, and only when what is done or the detail changed since the last line: an
 // idle phase prints nothing, never the same line again. The rate is measured from the first
-// update (so a resumed count is not taken for speed); the time left is (total - done) / rate.
+// update (so a resumed count is not taken for speed) to the last change of what is done (so an
+// idle phase does not dilute it); the time left is (total - done) / rate. A terminal line is cut
+// to the terminal's width.
 #pragma once
 
 #include <cstdio>
@@ -58,7 +60,8 @@ class ProgressLine {
 
  private:
   void print(double now, double done, const std::string& detail, const std::string& aside, bool last);
-  std::optional<double> rate(double now, double done) const;
+  void note(double now, double done);  // the first update, and when done last changed
+  std::optional<double> rate(double done) const;
 
   ProgressOptions o_;
   bool terminal_ = false;
@@ -66,6 +69,8 @@ class ProgressLine {
   bool shown_ = false;             // kTerminal: a line is on the screen without its newline
   std::optional<double> first_t_;  // first update: time and done
   double first_done_ = 0;
+  double changed_t_ = 0;  // when done last changed, and to what
+  double changed_done_ = 0;
   std::optional<double> printed_t_;  // the last printed line: time, done and detail
   double printed_done_ = 0;
   std::string printed_detail_;

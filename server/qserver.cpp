@@ -2,6 +2,10 @@
 // every agent's state with an action over DDS, and keeps everything in a SQLite store; it
 // resumes from the store when restarted. Checkpoints every --checkpoint-period (1 s), so a
 // SIGKILL loses at most that much learning; runs until SIGINT or SIGTERM, then checkpoints.
+// Every --progress seconds a progress line (common/progress_line.h): rewritten in place on
+// stderr when that is a terminal, else logged, and then only when something changed; with
+// --progress-total (the learning episodes the run will see) it also shows the time left, and a
+// terminal line ends once that many are counted.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -11,6 +15,7 @@
 #include <ctime>
 
 #include "common/cli_checks.h"
+#include "common/progress_line.h"
 #include "server/config_overrides.h"
 #include "server/preset.h"
 #include "server/server_node.h"
@@ -21,6 +26,8 @@ int main(int argc, char** argv) {
   std::string curriculum = "lem";
   std::string preset = "beyond";
   std::string states;
+  double progress_total = 0;
+  std::string progress_style = "auto";
   using C = vbrl::LearnerConfig;
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
@@ -72,6 +79,14 @@ int main(int argc, char** argv) {
                  "(default: the store's directory)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--progress", options.progress_period_s, "seconds between progress lines")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--progress-total", progress_total,
+                 "learning episodes this run will count, for the progress line's share and time left (0: unknown)")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--progress-style", progress_style,
+                 "terminal: one line rewritten on stderr; lines: logged lines, none repeated unchanged; auto: terminal "
+                 "when stderr is one")
+      ->check(CLI::IsMember({"auto", "terminal", "lines"}));
   CLI11_PARSE(app, argc, argv);
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
@@ -95,13 +110,32 @@ int main(int argc, char** argv) {
     const double tick_s = std::min(options.progress_period_s, options.checkpoint_period_s);
     const timespec period{static_cast<time_t>(tick_s), static_cast<long>((tick_s - static_cast<time_t>(tick_s)) * 1e9)};
     auto last_progress = std::chrono::steady_clock::now();
+    vbrl::ProgressOptions progress_options;
+    progress_options.what = "learning episodes";
+    progress_options.total = progress_total;
+    progress_options.period_s = 0;  // the loop below keeps the period
+    progress_options.terminal_period_s = 0;
+    progress_options.style = progress_style == "terminal" ? vbrl::ProgressStyle::kTerminal
+                             : progress_style == "lines"  ? vbrl::ProgressStyle::kLines
+                                                          : vbrl::ProgressStyle::kAuto;
+    progress_options.out = stderr;
+    progress_options.print_line = [](const std::string& line) { spdlog::info("{}", line); };
+    vbrl::ProgressLine progress(progress_options);
     for (;;) {
       const int sig = sigtimedwait(&stop_signals, nullptr, &period);
       const bool stop = sig == SIGINT || sig == SIGTERM;
       node.tick(stop);
       const auto now = std::chrono::steady_clock::now();
       if (stop || std::chrono::duration<double>(now - last_progress).count() >= options.progress_period_s - 1e-3) {
-        spdlog::info("{}", node.progress_line());
+        const vbrl::ServerNode::Progress p = node.progress();
+        const double done = static_cast<double>(p.learn_episodes);
+        // The last line on stop; on a terminal also once the run's learning is all counted, so
+        // the line stands while what follows (a search, an evaluation) prints its own.
+        if (stop || (progress.terminal() && progress_total > 0 && done >= progress_total)) {
+          progress.finish(done, p.detail, p.timings);
+        } else {
+          progress.update(done, p.detail, p.timings);
+        }
         last_progress = now;
       }
       if (stop) {

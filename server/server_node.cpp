@@ -475,17 +475,20 @@ void ServerNode::tick(bool final) {
   if (due) write_checkpoint(*due);
 }
 
-std::string ServerNode::progress_line() {
+ServerNode::Progress ServerNode::progress() {
   std::lock_guard lock(mutex_);
   const auto& c = learner_.curriculum();
   const std::uint64_t eps = learner_.learn_episodes(), goals = learner_.learn_goals();
-  return fmt::format(
-      "learning episodes {} goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
-      "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {} | checkpoint copy {:.2f} ms write {:.1f} ms",
-      eps, goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage(), c.stage_count() - 1, c.difficulty(),
+  Progress p;
+  p.learn_episodes = eps;
+  p.detail = fmt::format(
+      "goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
+      "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {}",
+      goals, eps ? 100.0 * double(goals) / double(eps) : 0.0, c.stage(), c.stage_count() - 1, c.difficulty(),
       100.0 * c.window_success(), learner_.epsilon(), learner_.eval_episodes(), learner_.eval_goals(),
-      learner_.agent_count(), routes_.size(), learner_.updates(), learner_.rejected_total() + bad_wire_,
-      checkpoint_copy_ms_.load(), checkpoint_write_ms_.load());
+      learner_.agent_count(), routes_.size(), learner_.updates(), learner_.rejected_total() + bad_wire_);
+  p.timings = fmt::format("checkpoint copy {:.2f} ms write {:.1f} ms", checkpoint_copy_ms_.load(), checkpoint_write_ms_.load());
+  return p;
 }
 
 }  // namespace vbrl

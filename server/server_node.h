@@ -54,7 +54,14 @@ class ServerNode {
   // Periodic work on the caller's thread: episodes to the store, status, progress line,
   // and a checkpoint when due (always when final is true).
   void tick(bool final);
-  std::string progress_line();
+  // What the progress line (common/progress_line.h) shows: the learning episodes counted, the
+  // rest of the state (compared for change) and the checkpoint timings (shown, not compared).
+  struct Progress {
+    std::uint64_t learn_episodes = 0;
+    std::string detail;
+    std::string timings;
+  };
+  Progress progress();
 
  private:
   // State reports are answered where the latency is lowest while few agents run, and where

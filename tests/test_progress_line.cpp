@@ -65,7 +65,8 @@ TEST(ProgressLine, PlainLinesAreNeverRepeatedUnchangedNorMoreThanOneAPeriod) {
   t.now += 5;
   p.update(7, "agents 1");  // the detail alone changed
   ASSERT_EQ(t.printed.size(), 3u);
-  EXPECT_NE(t.printed[2].find("learning episodes 7 | 0.0541 /s | agents 1"), std::string::npos) << t.printed[2];
+  // 2 episodes from the first update (t = 100) to the last change (t = 132), not to now (t = 137)
+  EXPECT_NE(t.printed[2].find("learning episodes 7 | 0.0625 /s | agents 1"), std::string::npos) << t.printed[2];
   p.finish(7, "agents 1");  // the last line is always printed
   p.update(9, "agents 0");  // nothing after finish
   EXPECT_EQ(t.printed.size(), 4u);
