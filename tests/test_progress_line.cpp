@@ -32,6 +32,7 @@ TEST(ProgressLine, FormatsShareRateAndTimeLeft) {
             "policy search tries 120/600 (20.0%) | 3.12 /s | 2m34s left | kept 14");
   EXPECT_EQ(format_progress("episodes", 7, 0, std::nullopt, std::nullopt, ""), "episodes 7 | - /s");
   EXPECT_EQ(format_progress("episodes", 7, 10, std::nullopt, std::nullopt, ""), "episodes 7/10 (70.0%) | - /s | ? left");
+  EXPECT_EQ(format_progress("primitives", 2e6, 0, 812345.6, std::nullopt, ""), "primitives 2000000 | 812346 /s");
   EXPECT_EQ(format_duration(59.4), "59s");
   EXPECT_EQ(format_duration(3600 + 7 * 60 + 20), "1h07m");
 }

@@ -39,7 +39,11 @@ struct Options {
   int eval_starts = 300;       // per d
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
-  vbrl::PolicySearchConfig search{0};  // tries 0: Q-learning alone
+  vbrl::PolicySearchConfig search = [] {  // tries 0: Q-learning alone
+    vbrl::PolicySearchConfig none;
+    none.tries = 0;
+    return none;
+  }();
 };
 
 // The policy search (policy_search.h) from the learned table, seeded like the learning. The

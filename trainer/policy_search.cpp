@@ -319,6 +319,19 @@ bool keep_if_better(QValues& q, const Candidate& c, std::vector<Episode>& episod
   return true;
 }
 
+// The counts after try result.tries (0-based, so tries + 1 are done), without the table.
+void report_try(const PolicySearchResult& result, const std::vector<Episode>& episodes,
+                const std::function<void(const PolicySearchResult&)>& on_try) {
+  PolicySearchResult so_far;
+  so_far.tries = result.tries + 1;
+  so_far.accepted = result.accepted;
+  so_far.starts = result.starts;
+  so_far.goals_before = result.goals_before;
+  so_far.goals_after = count_goals(episodes);
+  so_far.primitives = result.primitives;
+  on_try(so_far);
+}
+
 }  // namespace
 
 PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfig& robot, const QValues& learned,
@@ -337,6 +350,7 @@ PolicySearchResult search_policy(const LearnerConfig& rules, const SimRobotConfi
     const std::optional<Candidate> c = draw_candidate(result.q, episodes, draw);
     if (!c) break;  // every start scores
     if (c->action >= 0 && keep_if_better(result.q, *c, episodes, starts, replayer, result.primitives)) ++result.accepted;
+    if (config.on_try) report_try(result, episodes, config.on_try);
   }
   result.goals_after = count_goals(episodes);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -32,12 +32,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "server/learner.h"
 #include "robot_agent/sim_robot.h"
 
 namespace vbrl {
+
+struct PolicySearchResult;
 
 struct PolicySearchConfig {
   int tries = 600;          // candidate changes, each replaying the episodes it can change
@@ -50,6 +53,9 @@ struct PolicySearchConfig {
   // false: every replay plays its episode again from the start. Slower; the reference that
   // resumed replays must agree with (tests/test_policy_search.cpp).
   bool resume = true;
+  // Called after each try with the counts so far (q not filled in), e.g. for a progress line
+  // (qrefine); it only observes, so the search is the same with or without it.
+  std::function<void(const PolicySearchResult& so_far)> on_try;
 };
 
 struct PolicySearchResult {

@@ -8,7 +8,10 @@
 // config) with the searched table, and the search's counts under config "policy_search".
 // The input is only read, and an existing output is never overwritten: nothing learned is lost.
 //
-// Prints one line of counts; with --json one JSON object instead.
+// Prints one line of counts; with --json one JSON object instead. While it searches, a progress
+// line on stderr (common/progress_line.h): tries done of --tries, the rate, the time left (the
+// work budget may end it sooner), changes kept and goals; rewritten in place on a terminal,
+// else a plain line every --progress seconds when something changed.
 // Exit status: 0 done, 1 the input store is unreadable or unfit or the output exists.
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -16,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/progress_line.h"
 #include "trainer/policy_search.h"
 #include "server/store.h"
 
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
   std::string in, out;
   vbrl::PolicySearchConfig search;
   bool json = false;
+  double progress_period_s = 10.0;
   CLI::App app{"qrefine: search the greedy policy of a qserver store's table in the simulator; write a new store"};
   app.add_option("--store", in, "the learned store (qserver --store, or qctl save --path)")->required();
   app.add_option("--out", out, "the new store to write (must not exist)")->required();
@@ -52,6 +57,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-primitives", search.max_primitives, "work budget: no new try after this many simulated primitives (0: none)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", json, "print the result as one JSON object");
+  app.add_option("--progress", progress_period_s, "seconds between progress lines on stderr when it is not a terminal")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -61,7 +68,22 @@ int main(int argc, char** argv) {
     vbrl::SimRobotConfig robot;
     robot.discretiser.layout = c.states;
     const std::uint64_t hash_before = vbrl::QTable(c.q).hash();
+    vbrl::ProgressOptions progress_options;
+    // Measured in tries, or in simulated primitives when a work budget ends the search first.
+    const bool budget = search.max_primitives > 0;
+    progress_options.what = budget ? "policy search primitives" : "policy search tries";
+    progress_options.total = budget ? double(search.max_primitives) : double(search.tries);
+    progress_options.period_s = progress_period_s;
+    vbrl::ProgressLine progress(progress_options);
+    const auto done_of = [budget](const vbrl::PolicySearchResult& p) { return budget ? double(p.primitives) : double(p.tries); };
+    const auto counts_of = [&](const vbrl::PolicySearchResult& p) {
+      return (budget ? "tries " + std::to_string(p.tries) + "/" + std::to_string(search.tries) + " | " : std::string()) +
+             std::to_string(p.accepted) + " kept | goals on " + std::to_string(p.starts) + " starts " +
+             std::to_string(p.goals_before) + " -> " + std::to_string(p.goals_after);
+    };
+    search.on_try = [&](const vbrl::PolicySearchResult& so_far) { progress.update(done_of(so_far), counts_of(so_far)); };
     const vbrl::PolicySearchResult r = vbrl::search_policy(rules, robot, c.q, search);
+    progress.finish(done_of(r), counts_of(r));
     c.q = r.q;
     const nlohmann::json counts = vbrl::to_json(r, search);
     c.config["policy_search"] = counts;
