@@ -46,7 +46,8 @@ std::string format_progress(const std::string& what, double done, double total, 
   std::string line = what + " " + count(done);
   if (total > 0) line += fmt::format("/{} ({:.1f}%)", count(total), 100.0 * done / total);
   if (!rate_per_s) line += " | - /s";
-  else line += fmt::format(*rate_per_s >= 1000 ? " | {:.0f} /s" : " | {:.3g} /s", *rate_per_s);
+  else if (*rate_per_s >= 1000) line += fmt::format(" | {:.0f} /s", *rate_per_s);
+  else line += fmt::format(" | {:.3g} /s", *rate_per_s);
   if (total > 0) line += left_s ? " | " + format_duration(*left_s) + " left" : std::string(" | ? left");
   if (!detail.empty()) line += " | " + detail;
   return line;
