@@ -2,15 +2,19 @@
 // Learning starts come from the server's curriculum; with --eval the server answers
 // greedy actions, learns nothing, and starts are drawn from --seed at --difficulty.
 // With --json the last line of stdout is one JSON object (episodes, goals, success_rate,
-// mean_primitives, misdetection_ratio, ...).
+// mean_primitives, misdetection_ratio, ...). With --progress, a progress line on stderr
+// (common/progress_line.h: episodes done of --episodes, rate, time left, goals): rewritten in
+// place on a terminal, else a plain line every --progress seconds when something changed.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include "common/cli_checks.h"
+#include "common/progress_line.h"
 #include "robot_agent/sim_fleet.h"
 
 namespace {
@@ -22,6 +26,7 @@ int main(int argc, char** argv) {
   vbrl::FleetOptions o;
   std::string vision = "geometric";
   bool json = false;
+  double progress_period_s = 0;  // 0: no progress line
   CLI::App app{"sim_agent: simulated vbrl robots (Asada et al. shooting task) driven by qserver over DDS"};
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--count", o.count, "robots in this process")->check(CLI::Range(1, 4096));
@@ -39,13 +44,29 @@ int main(int argc, char** argv) {
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print the summary as one JSON object on the last line");
+  app.add_option("--progress", progress_period_s,
+                 "show a progress line on stderr; seconds between its lines when stderr is not a terminal (default: none)")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   o.robot.vision = vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
+    std::optional<vbrl::ProgressLine> progress;
+    const auto goals_of = [](const vbrl::FleetSummary& so_far) { return "goals " + std::to_string(so_far.goals); };
+    if (progress_period_s > 0) {
+      vbrl::ProgressOptions p;
+      p.what = o.eval ? "evaluation episodes" : "episodes";
+      if (o.eval) p.what += " at d = " + fmt::format("{}", o.difficulty);
+      p.total = double(o.episodes);
+      p.period_s = progress_period_s;
+      progress.emplace(p);
+      o.on_progress = [&](const vbrl::FleetSummary& so_far) { progress->update(double(so_far.episodes), goals_of(so_far)); };
+    }
     const vbrl::FleetSummary s = vbrl::run_fleet(o, g_stop);
+    if (progress) progress->finish(double(s.episodes), goals_of(s));
     const nlohmann::json j = s.to_json(o);
     if (json) {
       std::cout << j.dump() << std::endl;

@@ -80,6 +80,7 @@ class Fleet {
       channel_.take([&](const vbrl_msg_ActionCommand& a) { on_action(a); }, [&](const vbrl_msg_Mission& m) { on_mission(m); });
       resend_overdue();
       channel_.flush();
+      if (o_.on_progress) o_.on_progress(sum_);
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
     for (const Slot& s : slots_) channel_.leave(s.link.last_report(), s.link.last_request(), !o_.eval);

@@ -7,12 +7,15 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "robot_agent/sim_robot.h"
 
 namespace vbrl {
+
+struct FleetSummary;
 
 struct FleetOptions {
   int domain = 0;
@@ -28,6 +31,9 @@ struct FleetOptions {
   std::string states = "auto";   // state layout: auto (the server's), paper, rich or a spec
   std::string server_id;         // the qserver to attach to (its status' server_id); empty = the first heard
   SimRobotConfig robot;
+  // Called on run_fleet's thread after each pass of its loop (about every 50 ms) with the counts
+  // so far, e.g. for sim_agent's progress line; it only observes.
+  std::function<void(const FleetSummary& so_far)> on_progress;
 };
 
 struct FleetSummary {
