@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # deploy/train.sh: vbrl's main job. Sets up if needed, then qserver and several simulated
-# robots learn to shoot from scratch with LEM (a progress line every few seconds), qrefine
+# robots learn to shoot from scratch with LEM (a progress line with rate and time left), qrefine
 # searches the learned table's greedy policy in the simulator (trainer/policy_search.h) and the
 # server takes the searched table, then the greedy policy is evaluated on 500 seeded starts at
 # each SPEC difficulty d = 0, 0.3, 0.6, 1 and a learning-curve PNG is written. Everything of
@@ -15,6 +15,9 @@
 # default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
 # default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
 # million primitives; see trainer/policy_search.h).
+# Progress (common/progress_line.h): on a terminal, qserver's learning, qrefine's search and each
+# evaluation rewrite one line in place (the server's log then goes to the run's qserver.log
+# only); elsewhere they print plain lines, none repeated unchanged.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
@@ -45,7 +48,14 @@ mkdir -p "$run"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
 
 echo "vbrl: training $((procs * robots)) simulated robots ($robots in each of $procs sim_agent process(es)), $((procs * episodes)) learning episodes, preset $preset, vision $vision, seed $seed, DDS domain $domain"
-build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --preset "$preset" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
+server_args=(--store "$run/vbrl.sqlite" --domain "$domain" --seed "$seed" --preset "$preset" --progress-total "$((procs * episodes))")
+if [[ -t 1 ]]; then
+  # qserver's progress line on the terminal (its stderr), its log into the file (its stdout).
+  echo "vbrl: server log: $run/qserver.log"
+  build/bin/qserver "${server_args[@]}" --progress 1 2>&1 >"$run/qserver.log" &
+else
+  build/bin/qserver "${server_args[@]}" --progress 5 > >(tee "$run/qserver.log") 2>&1 &
+fi
 server_pid=$!
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 train_start=$SECONDS
@@ -57,6 +67,7 @@ for i in $(seq 1 "$procs"); do
 done
 for pid in "${agents[@]}"; do wait "$pid"; done
 learn_s=$((SECONDS - train_start))
+[[ -t 1 ]] && sleep 1.5  # qserver's next tick (1 s) counts the last episodes and ends its terminal line
 echo "vbrl: Q-learning finished in ${learn_s} s"
 search_line="skipped (VBRL_SEARCH_TRIES=0)"
 if ((search_tries > 0)); then
@@ -74,7 +85,7 @@ echo "vbrl: training (learning and search) finished in ${train_s} s"
 results=()
 for d in 0 0.3 0.6 1; do
   line=$(build/bin/sim_agent --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 \
-    --seed 2026 --vision "$vision" --json | tail -n 1)
+    --seed 2026 --vision "$vision" --json --progress 10 | tail -n 1)
   echo "$line" >"$run/eval-d$d.json"
   rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")
   results+=("$(printf 'd = %-4s greedy success %5.1f%%  (%s starts, seed 2026)' "$d" "$(awk -v r="$rate" 'BEGIN{print 100*r}')" "$eval_episodes")")
@@ -82,7 +93,7 @@ done
 
 # The same table through the real vision pipeline (OpenCV image + colour segmentation).
 line=$(build/bin/sim_agent --domain "$domain" --eval --difficulty 0 --episodes "$eval_episodes" --count 8 \
-  --seed 2026 --vision render --json | tail -n 1)
+  --seed 2026 --vision render --json --progress 10 | tail -n 1)
 echo "$line" >"$run/eval-render-d0.json"
 rate=$(sed -E 's/.*"success_rate":([-0-9.e+]+).*/\1/' <<<"$line")
 results+=("$(printf 'd = 0    greedy success %5.1f%%  (%s starts, render mode: drawn images, colour segmentation)' "$(awk -v r="$rate" 'BEGIN{print 100*r}')" "$eval_episodes")")

@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
     progress_options.out = stderr;
     progress_options.print_line = [](const std::string& line) { spdlog::info("{}", line); };
     vbrl::ProgressLine progress(progress_options);
+    {
+      const vbrl::ServerNode::Progress p = node.progress();  // the rate counts from here
+      progress.update(static_cast<double>(p.learn_episodes), p.detail, p.timings);
+    }
     for (;;) {
       const int sig = sigtimedwait(&stop_signals, nullptr, &period);
       const bool stop = sig == SIGINT || sig == SIGTERM;
