@@ -17,11 +17,6 @@ double steady_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-bool is_terminal(std::FILE* out) {
-  const char* term = std::getenv("TERM");
-  return ::isatty(::fileno(out)) == 1 && !(term && std::strcmp(term, "dumb") == 0);
-}
-
 std::string count(double value) {
   return value == std::floor(value) && std::fabs(value) < 1e15 ? fmt::format("{:.0f}", value) : fmt::format("{:.1f}", value);
 }
@@ -33,6 +28,19 @@ int terminal_columns(std::FILE* out) {
 }
 
 }  // namespace
+
+bool is_terminal(std::FILE* out) {
+  const char* term = std::getenv("TERM");
+  return ::isatty(::fileno(out)) == 1 && !(term && std::strcmp(term, "dumb") == 0);
+}
+
+void write_terminal_line(std::FILE* out, std::string line, bool last) {
+  // A line longer than the terminal wraps, and "\r" would go back to its last row only.
+  const int columns = terminal_columns(out);
+  if (columns > 1 && line.size() >= std::size_t(columns)) line.resize(std::size_t(columns) - 1);
+  std::fprintf(out, "\r%s\033[K%s", line.c_str(), last ? "\n" : "");
+  std::fflush(out);
+}
 
 std::string format_duration(double seconds) {
   const long s = std::lround(seconds);
@@ -117,13 +125,9 @@ void ProgressLine::print(double now, double done, const std::string& detail, con
   if (o_.total > 0 && done >= o_.total) left = 0.0;
   else if (o_.total > 0 && r) left = (o_.total - done) / *r;
   const std::string shown = aside.empty() ? detail : detail.empty() ? aside : detail + " | " + aside;
-  std::string line = format_progress(o_.what, done, o_.total, r, left, shown);
+  const std::string line = format_progress(o_.what, done, o_.total, r, left, shown);
   if (terminal_) {
-    // A line longer than the terminal wraps, and "\r" would go back to its last row only.
-    const int columns = terminal_columns(o_.out);
-    if (columns > 1 && line.size() >= std::size_t(columns)) line.resize(std::size_t(columns) - 1);
-    std::fprintf(o_.out, "\r%s\033[K%s", line.c_str(), last ? "\n" : "");
-    std::fflush(o_.out);
+    write_terminal_line(o_.out, line, last);
     shown_ = !last;
   } else {
     o_.print_line(line);

@@ -40,6 +40,13 @@ struct ProgressOptions {
 std::string format_progress(const std::string& what, double done, double total, std::optional<double> rate_per_s,
                             std::optional<double> left_s, const std::string& detail);
 
+// Draws `line` over the terminal's current line ("\r", the line cut to the terminal's width,
+// cleared to its end); `last` ends it with a newline.
+void write_terminal_line(std::FILE* out, std::string line, bool last);
+
+// Whether `out` is a terminal (and TERM is not "dumb").
+bool is_terminal(std::FILE* out);
+
 // "45s", "2m34s", "3h07m"; seconds >= 0.
 std::string format_duration(double seconds);
 

@@ -108,11 +108,27 @@ out_dir=${VBRL_REPRO_OUT:-docs}
 figures=$run/figures  # copied to $out_dir/figures/ with RESULTS.md at the end, so the two always match
 mkdir -p "$run" "$figures"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
-log() { printf '[reproduce %4ds] %s\n' "$((EPOCHSECONDS - started))" "$*"; }
+# log MESSAGE: the progress line (build/bin/progress_step, common/progress_line.h): sections done
+# of the 13 (a message "exp N: ..." starts section N), their rate and the time left at it, and
+# the message; rewritten in place on a terminal, a plain line each call elsewhere. Before the
+# build, and if progress_step is missing, a plain line.
+sections=13 section=0
+log() {
+  [[ $* =~ ^exp\ ([0-9]+): ]] && section=${BASH_REMATCH[1]}
+  [[ $* == done:* ]] && section=$((sections + 1))
+  local message
+  message="$* ($((EPOCHSECONDS - started)) s)"
+  if [[ -x ${bin:-}/progress_step ]]; then
+    "$bin/progress_step" --what "reproduce sections" --done "$((section > 0 ? section - 1 : 0))" --total "$sections" \
+      --started "$started" --detail "$message"
+  else
+    printf '[reproduce %4ds] %s\n' "$((EPOCHSECONDS - started))" "$*"
+  fi
+}
 
 # ---- build ---------------------------------------------------------------------------------
 tools=(qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine
-  results_report)
+  results_report progress_step)
 [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
 cmake -S . -B build >"$run/build.log" 2>&1
 if ! cmake --build build -j2 --target "${tools[@]}" >>"$run/build.log" 2>&1; then
