@@ -4,7 +4,7 @@
 #   P/share/vbrl/systemd/          vbrl-qserver.service, vbrl-sim-agent@.service, vbrl.env: the
 #                                  units start P/bin's binaries (README "Many hosts" says where to copy them)
 #   P/share/vbrl/dashboard/        the dashboard page's assets, installed by dashboard/CMakeLists.txt
-#                                  (VBRL_INSTALL_DASHBOARDDIR); vbrl_dashboard into P/bin
+#                                  (VBRL_INSTALL_DASHBOARDDIR, where vbrl_dashboard looks beside its bin/)
 #   P/share/doc/vbrl/              README.md, PROTOCOL.md, DESIGN.md, RESULTS.md, figures/
 # Nothing is compiled with P in it: the binaries need no file of the installation (the default DDS
 # configuration is compiled in), so one build installs to any prefix and into the .deb

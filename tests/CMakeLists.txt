@@ -20,7 +20,7 @@ endfunction()
 vbrl_add_test(test_action_space vbrl_common)
 vbrl_add_test(test_camera vbrl_common)
 vbrl_add_test(test_polygon2d vbrl_common)
-vbrl_add_test(test_progress_line vbrl_common)
+vbrl_add_test(test_progress_line vbrl_common qserver sim_agent)
 vbrl_add_test(test_start_sampler vbrl_common)
 vbrl_add_test(test_state_layout vbrl_common)
 # robot_agent/ (the simulator and vision on real OpenCV images)
@@ -32,6 +32,7 @@ vbrl_add_test(test_vision vbrl_robot)
 vbrl_add_test(test_vision_agreement vbrl_robot)
 vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
 vbrl_add_test(test_robot_emulator vbrl_robot robot_emulator qserver sim_agent real_agent)
+vbrl_add_test(test_referee vbrl_robot robot_emulator qserver sim_agent real_agent qctl)
 # server/
 vbrl_add_test(test_agent_owners vbrl_server)
 vbrl_add_test(test_control_request vbrl_server)
@@ -70,6 +71,14 @@ set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
 # skipped without root. Needs the whole build (cpack installs every target).
 add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS package RESOURCE_LOCK vbrl_package)
+
+# The dashboard in a real browser (Debian's chromium through playwright-core, tests/browser/),
+# against a real qserver and sim_agent on domain 121, page on port 4101; saves build/dashboard.png.
+# Skipped (77) when chromium or the npm packages are missing (deploy/setup.sh installs them).
+add_test(NAME dashboard_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/dashboard.png)
+set_tests_properties(dashboard_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS "browser;dds")
 
 # A Fast DDS client of qserver (docs/PROTOCOL.md, "Clients of other DDS vendors"); off by default.
 option(VBRL_FASTDDS_CLIENT "build tests/interop's Fast DDS 2.9 client and its test (needs libfastrtps-dev)" OFF)

@@ -8,7 +8,9 @@
 #     libsqlite3-0);
 #   - /usr/bin/qserver and /usr/bin/sim_agent, started outside the source tree with
 #     CYCLONEDDS_URI unset (so on the compiled-in loopback configuration), learn on DDS domain
-#     130: /usr/bin/qctl status counts the agent's episodes, /usr/bin/qexport exports the store;
+#     130: /usr/bin/qctl status counts the agent's episodes, /usr/bin/qexport exports the store,
+#     and /usr/bin/vbrl_dashboard (when built) serves its page from /usr/share/vbrl/dashboard
+#     on port 4300;
 #   - after `apt-get remove` the package and its files are gone.
 # The package is removed on every exit path once installed (trap). Runs one at a time on a
 # machine (a lock file). Exit 77 (skipped) without root, apt-get or cpack, or when a vbrl
@@ -19,7 +21,7 @@ src=${2:?usage: package.sh BUILD_DIR SOURCE_DIR}
 domain=130
 episodes=120
 [[ $(id -u) -eq 0 ]] || { echo "skipped: installing a package needs root"; exit 77; }
-for tool in cpack apt-get dpkg dpkg-deb dpkg-shlibdeps flock; do
+for tool in cpack apt-get dpkg dpkg-deb dpkg-shlibdeps flock curl; do
   command -v "$tool" >/dev/null || { echo "skipped: no $tool"; exit 77; }
 done
 exec 9>/run/lock/vbrl-package-test.lock
@@ -63,11 +65,13 @@ for dep in libddsc0debian libopencv-core406 libopencv-imgproc406 libspdlog1.10 l
 done
 dpkg-deb -c "$deb" | awk '{print $NF}' >"$dir/contents.txt"
 binaries=(qserver qctl qexport qrefine sim_agent real_agent robot_emulator learning_curve)
-[[ -x $build/bin/vbrl_dashboard ]] && binaries+=(vbrl_dashboard)  # once dashboard/ is in the build
+dashboard=0
+[[ -x $build/bin/vbrl_dashboard ]] && dashboard=1 && binaries+=(vbrl_dashboard)
 expected=(./usr/share/vbrl/cyclonedds-loopback.xml ./usr/share/vbrl/cyclonedds-hosts.xml
   ./usr/share/vbrl/systemd/vbrl-qserver.service ./usr/share/vbrl/systemd/vbrl-sim-agent@.service
   ./usr/share/vbrl/systemd/vbrl.env ./usr/share/doc/vbrl/README.md ./usr/share/doc/vbrl/PROTOCOL.md)
 for b in "${binaries[@]}"; do expected+=("./usr/bin/$b"); done
+((dashboard)) && expected+=(./usr/share/vbrl/dashboard/index.html)
 for f in "${expected[@]}"; do grep -qxF "$f" "$dir/contents.txt" || fail "the package lacks $f"; done
 
 # ---- install it ----------------------------------------------------------------------------
@@ -91,6 +95,15 @@ pids+=($!)
   fail "/usr/bin/sim_agent failed"
 /usr/bin/qctl --domain "$domain" status --json >"$dir/status.log" 2>&1 || fail "/usr/bin/qctl status failed"
 grep -q "\"learn_episodes\":$episodes[,}]" "$dir/status.log" || fail "the server did not count $episodes learning episodes: $(cat "$dir/status.log")"
+if ((dashboard)); then  # the installed dashboard serves the installed page (port 4300)
+  /usr/bin/vbrl_dashboard --domain "$domain" --port 4300 >"$dir/dashboard.log" 2>&1 &
+  pids+=($!)
+  page=""
+  for _ in $(seq 50); do page=$(curl -sf http://127.0.0.1:4300/ 2>/dev/null) && break; sleep 0.2; done
+  [[ $page == *"<html"* ]] || fail "/usr/bin/vbrl_dashboard did not serve its page from /usr/share/vbrl/dashboard"
+  grep -q "/usr/share/vbrl/dashboard" "$dir/dashboard.log" || fail "vbrl_dashboard did not take the installed page"
+  kill -INT "${pids[1]}" && wait "${pids[1]}"
+fi
 kill -INT "${pids[0]}" && wait "${pids[0]}" || fail "/usr/bin/qserver did not stop cleanly on SIGINT"
 pids=()
 /usr/bin/qexport --store "$dir/run/vbrl.sqlite" --out "$dir/run/csv" >"$dir/qexport.log" 2>&1 || fail "/usr/bin/qexport failed"

@@ -1,6 +1,7 @@
 // test_progress_line.cpp: the progress line of long work (common/progress_line.h) on a clock of
 // the test's own: its text, rate and time left; plain lines never repeated unchanged and at most
-// one a period; a terminal line rewritten in place and ended once.
+// one a period; a terminal line rewritten in place and ended once; and a real qserver (DDS
+// domain 129) whose agent has finished logs no unchanged line.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "common/progress_line.h"
+#include "tests/process.h"
 
 namespace vbrl {
 namespace {
@@ -118,3 +120,50 @@ TEST(ProgressLine, AutoStyleWritesPlainLinesWhenNotOnATerminal) {
 
 }  // namespace
 }  // namespace vbrl
+
+namespace vbrl::test {
+namespace {
+
+// (count, detail) of each of qserver's logged progress lines: the text between "learning
+// episodes " and the rate, and after the time left up to the checkpoint timings.
+std::vector<std::string> progress_states(const std::string& log) {
+  std::vector<std::string> states;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find("learning episodes ");
+    if (at == std::string::npos) continue;
+    const std::string text = line.substr(at);
+    const std::size_t left = text.find(" left | ");
+    const std::size_t timings = text.find(" | checkpoint copy");
+    if (left == std::string::npos || timings == std::string::npos) continue;
+    states.push_back(text.substr(0, text.find(" (")) + text.substr(left + 8, timings - left - 8));
+  }
+  return states;
+}
+
+// The issue's complaint: a server with nothing going on (here, after its only agent finished)
+// printed the same progress line every period. Real qserver and sim_agent, DDS domain 129.
+TEST(QserverProgress, AnIdleServerLogsNoUnchangedLine) {
+  ::unsetenv("CYCLONEDDS_URI");
+  const auto dir = temp_dir("progress");
+  Process server({bin("qserver"), "--domain", "129", "--store", (dir / "vbrl.sqlite").string(), "--progress", "0.2",
+                  "--progress-total", "100"},
+                 dir / "qserver.out");
+  ASSERT_EQ(run({bin("sim_agent"), "--domain", "129", "--count", "2", "--episodes", "100"}, dir / "agent.out"), 0)
+      << read_file(dir / "agent.out");
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // 15 progress periods with nothing to report
+  ASSERT_EQ(server.stop(), 0) << server.output();
+  const std::vector<std::string> states = progress_states(server.output());
+  ASSERT_GE(states.size(), 3u) << server.output();
+  EXPECT_EQ(states.front().rfind("learning episodes 0/100", 0), 0u) << states.front();  // the first, at start
+  EXPECT_EQ(states.back().rfind("learning episodes 100/100", 0), 0u) << states.back();
+  for (std::size_t k = 1; k + 1 < states.size(); ++k) {  // all but the last, printed on stop whatever it says
+    EXPECT_NE(states[k], states[k - 1]) << "line " << k << " repeats the one before:\n" << server.output();
+  }
+  long at_total = 0;
+  for (const std::string& s : states) at_total += s.rfind("learning episodes 100/100", 0) == 0;
+  EXPECT_LE(at_total, 3) << server.output();  // reached, agents gone (their records freed), on stop
+}
+
+}  // namespace
+}  // namespace vbrl::test
