@@ -94,7 +94,9 @@ pids+=($!)
 /usr/bin/sim_agent --domain "$domain" --count 2 --episodes "$episodes" --seed 7 --json >"$dir/sim_agent.log" 2>&1 ||
   fail "/usr/bin/sim_agent failed"
 /usr/bin/qctl --domain "$domain" status --json >"$dir/status.log" 2>&1 || fail "/usr/bin/qctl status failed"
-grep -q "\"learn_episodes\":$episodes[,}]" "$dir/status.log" || fail "the server did not count $episodes learning episodes: $(cat "$dir/status.log")"
+# The top-level count: the last "learn_episodes" of the reply (keys in order; "bodies" holds per-body ones).
+counted=$(grep -o '"learn_episodes":[0-9]*' "$dir/status.log" | tail -n 1 | cut -d: -f2)
+[[ $counted == "$episodes" ]] || fail "the server counted ${counted:-no} learning episodes, not $episodes: $(cat "$dir/status.log")"
 if ((dashboard)); then  # the installed dashboard serves the installed page (port 4300)
   /usr/bin/vbrl_dashboard --domain "$domain" --port 4300 >"$dir/dashboard.log" 2>&1 &
   pids+=($!)
@@ -108,7 +110,7 @@ kill -INT "${pids[0]}" && wait "${pids[0]}" || fail "/usr/bin/qserver did not st
 pids=()
 /usr/bin/qexport --store "$dir/run/vbrl.sqlite" --out "$dir/run/csv" >"$dir/qexport.log" 2>&1 || fail "/usr/bin/qexport failed"
 [[ $(wc -l <"$dir/run/csv/curve.csv") -eq $((episodes + 1)) ]] || fail "curve.csv has not $episodes rows"
-echo "installed binaries learned: $(grep -o '"learn_episodes":[0-9]*' "$dir/status.log") on DDS domain $domain"
+echo "installed binaries learned: the server counted $counted learning episodes on DDS domain $domain"
 cd / || exit 1
 
 # ---- remove it -----------------------------------------------------------------------------
