@@ -15,6 +15,7 @@
 
 #include "common/cli_checks.h"
 #include "common/progress_line.h"
+#include "common/config_file.h"
 #include "robot_agent/sim_fleet.h"
 
 namespace {
@@ -48,7 +49,9 @@ int main(int argc, char** argv) {
                  "show a progress line on stderr; seconds between its lines when stderr is not a terminal (default: none)")
       ->check(vbrl::cli::FiniteNumber)
       ->check(CLI::PositiveNumber);
+  vbrl::config::add_config_file(app, "sim_agent");
   CLI11_PARSE(app, argc, argv);
+  if (vbrl::config::announce(app, "sim_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.robot.vision = vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
 
   std::signal(SIGINT, request_stop);
