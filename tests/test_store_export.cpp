@@ -4,6 +4,7 @@
 // file written.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/file.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -49,28 +50,57 @@ std::vector<Row> read_csv(const fs::path& path) {
 }
 
 // A store learned by a real server from one sim_agent process (2 robots, 300 learning
-// episodes) and then evaluated for 24 episodes; made once for the tests below.
+// episodes) and then evaluated for 24 episodes; made once per test process. ctest runs each
+// test in a process of its own, in parallel: a lock file lets one at a time use domain 128.
+// A failed step fails every test (a fatal failure in SetUpTestSuite would only skip them).
 class ExportedStore : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     ::unsetenv("CYCLONEDDS_URI");  // the loopback-only default configuration
     dir_ = new fs::path(temp_dir("export"));
+    failure_ = new std::string(make_store());
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete failure_;
+  }
+  void SetUp() override {
+    if (!failure_->empty()) FAIL() << *failure_;
+  }
+
+  // Empty, or what went wrong.
+  static std::string make_store() {
+    const int lock = ::open("/tmp/vbrl-test-domain-128.lock", O_CREAT | O_RDWR, 0666);
+    if (lock < 0 || ::flock(lock, LOCK_EX) != 0) return "cannot lock /tmp/vbrl-test-domain-128.lock";
+    const std::string failure = learn_and_export();
+    ::close(lock);  // releases the lock
+    return failure;
+  }
+  static std::string learn_and_export() {
     const std::string domain = "128";
     Process server({bin("qserver"), "--domain", domain, "--store", store().string(), "--seed", "3", "--progress", "1"},
                    *dir_ / "qserver.out");
-    ASSERT_EQ(run({bin("sim_agent"), "--domain", domain, "--count", "2", "--episodes", "300", "--seed", "5", "--json"},
-                  *dir_ / "learn.out", 300s), 0) << read_file(*dir_ / "learn.out");
-    ASSERT_EQ(run({bin("sim_agent"), "--domain", domain, "--eval", "--count", "2", "--episodes", "24", "--seed", "2026", "--json"},
-                  *dir_ / "eval.out", 300s), 0) << read_file(*dir_ / "eval.out");
-    ASSERT_EQ(server.stop(), 0) << server.output();
-    ASSERT_EQ(run({bin("qexport"), "--store", store().string(), "--out", (*dir_ / "csv").string(), "--window", "50"},
-                  *dir_ / "qexport.out", 60s), 0) << read_file(*dir_ / "qexport.out");
+    if (run({bin("sim_agent"), "--domain", domain, "--count", "2", "--episodes", "300", "--seed", "5", "--json"},
+            *dir_ / "learn.out", 300s) != 0) {
+      return "sim_agent (learning) failed: " + read_file(*dir_ / "learn.out");
+    }
+    if (run({bin("sim_agent"), "--domain", domain, "--eval", "--count", "2", "--episodes", "24", "--seed", "2026", "--json"},
+            *dir_ / "eval.out", 300s) != 0) {
+      return "sim_agent (evaluation) failed: " + read_file(*dir_ / "eval.out");
+    }
+    if (server.stop() != 0) return "qserver did not stop cleanly: " + server.output();
+    if (run({bin("qexport"), "--store", store().string(), "--out", (*dir_ / "csv").string(), "--window", "50"},
+            *dir_ / "qexport.out", 60s) != 0) {
+      return "qexport failed: " + read_file(*dir_ / "qexport.out");
+    }
+    return {};
   }
-  static void TearDownTestSuite() { delete dir_; }
   static fs::path store() { return *dir_ / "vbrl.sqlite"; }
   static fs::path csv(const std::string& name) { return *dir_ / "csv" / name; }
   static fs::path* dir_;
+  static std::string* failure_;
 };
+std::string* ExportedStore::failure_ = nullptr;
 fs::path* ExportedStore::dir_ = nullptr;
 
 TEST_F(ExportedStore, CurveHasOneRowPerLearningEpisodeWithTheRunningCounts) {
