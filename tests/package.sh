@@ -64,7 +64,7 @@ for dep in libddsc0debian libopencv-core406 libopencv-imgproc406 libspdlog1.10 l
   [[ ", $depends" == *", $dep"* ]] || fail "Depends lacks $dep: $depends"  # shlibdeps names libspdlog1.10-fmt9, which libspdlog1.10 provides
 done
 dpkg-deb -c "$deb" | awk '{print $NF}' >"$dir/contents.txt"
-binaries=(qserver qctl qexport qrefine sim_agent real_agent robot_emulator learning_curve)
+binaries=(qserver qctl qexport qrefine sim_agent real_agent robot_emulator referee vbrl_calibrate learning_curve)
 dashboard=0
 [[ -x $build/bin/vbrl_dashboard ]] && dashboard=1 && binaries+=(vbrl_dashboard)
 expected=(./usr/share/vbrl/cyclonedds-loopback.xml ./usr/share/vbrl/cyclonedds-hosts.xml
