@@ -85,6 +85,7 @@ class Fleet {
       resend_overdue();
       show_watched();
       channel_.flush();
+      if (o_.on_progress) o_.on_progress(sum_);
     }
     sum_.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
     for (const Slot& s : slots_) channel_.leave(s.link.last_report(), s.link.last_request(), !o_.eval);

@@ -93,6 +93,7 @@ class Store {
   void save_settings(const nlohmann::json& settings);  // replaces them, in one transaction
 
   std::vector<EpisodeRecord> episodes(bool eval) const;  // in arrival order
+  std::vector<EpisodeRecord> all_episodes() const;       // learning and evaluation, in arrival order
   std::int64_t episode_count(bool eval) const;
 
  private:

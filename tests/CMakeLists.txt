@@ -20,6 +20,7 @@ endfunction()
 vbrl_add_test(test_action_space vbrl_common)
 vbrl_add_test(test_camera vbrl_common)
 vbrl_add_test(test_polygon2d vbrl_common)
+vbrl_add_test(test_progress_line vbrl_common qserver sim_agent)
 vbrl_add_test(test_start_sampler vbrl_common)
 vbrl_add_test(test_state_layout vbrl_common)
 # robot_agent/ (the simulator and vision on real OpenCV images)
@@ -42,6 +43,7 @@ vbrl_add_test(test_preset vbrl_server)
 vbrl_add_test(test_q_table vbrl_server)
 vbrl_add_test(test_store vbrl_server)
 vbrl_add_test(test_learning_curve vbrl_server learning_curve)
+vbrl_add_test(test_store_export vbrl_server qexport qserver sim_agent)
 # trainer/ and research/
 vbrl_add_test(test_policy_search vbrl_trainer qrefine)
 vbrl_add_test(test_learn_in_process vbrl_common learn_in_process)
@@ -68,6 +70,11 @@ set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 # deploy/systemd's units, checked by systemd-analyze verify where it is installed.
 add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
+
+# The .deb built by CPack, installed with apt-get, run from /usr/bin (DDS domain 130), removed;
+# skipped without root. Needs the whole build (cpack installs every target).
+add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS package RESOURCE_LOCK vbrl_package)
 
 # The dashboard in a real browser (Debian's chromium through playwright-core, tests/browser/),
 # against a real qserver and sim_agent on domain 121, page on port 4101; saves build/dashboard.png.
