@@ -79,9 +79,10 @@ void matched(const W& w) {
 }
 
 TEST(RefereeListener, HearsOneRefereeInOrderAndCountsTheRest) {
+  const std::string robo = "robo-" + std::to_string(::getpid());  // apart from any other run on the domain
   dds::Participant agent(kListenerDomain);
-  RefereeListener listener(agent, {"robo", ""});
-  auto first = std::make_unique<RefereeWriter>(kListenerDomain, "robo", "field-1");
+  RefereeListener listener(agent, {robo, ""});
+  auto first = std::make_unique<RefereeWriter>(kListenerDomain, robo, "field-1");
   matched(*first);
   first->call(RefereeSignal::kGoal, 1.0);
   first->call(RefereeSignal::kReady, 2.0);
@@ -94,25 +95,25 @@ TEST(RefereeListener, HearsOneRefereeInOrderAndCountsTheRest) {
   matched(raw);
   RefereeWriter other_robot(kListenerDomain, "someone-else", "field-9");
   other_robot.call(RefereeSignal::kGoal, 0);
-  vbrl_msg_RefereeCall bad = make_referee_call("robo", "field-1", 50, RefereeSignal::kGoal, 0);
+  vbrl_msg_RefereeCall bad = make_referee_call(robo, "field-1", 50, RefereeSignal::kGoal, 0);
   bad.call = 200;
   raw.write(bad);
-  bad = make_referee_call("robo", "field-1", 51, RefereeSignal::kGoal, 0);
+  bad = make_referee_call(robo, "field-1", 51, RefereeSignal::kGoal, 0);
   bad.field_time_s = std::numeric_limits<double>::infinity();
   raw.write(bad);
-  raw.write(make_referee_call("robo", "field-1", 52, RefereeSignal::kGoal, 0));  // the bound id from another writer
-  raw.write(make_referee_call("robo", "field-2", 1, RefereeSignal::kGoal, 0));   // a second referee while the first is there
+  raw.write(make_referee_call(robo, "field-1", 52, RefereeSignal::kGoal, 0));  // the bound id from another writer
+  raw.write(make_referee_call(robo, "field-2", 1, RefereeSignal::kGoal, 0));   // a second referee while the first is there
   first->call(RefereeSignal::kBallOut, 3.0);
   EXPECT_EQ(hear(listener, 2), std::vector{RefereeSignal::kBallOut});
   const RefereeListener::Counts c = listener.counts();
-  EXPECT_EQ(c.other_robot, 1u);
-  EXPECT_EQ(c.bad, 2u);
+  EXPECT_GE(c.other_robot, 1u);  // and any other run's on the domain
+  EXPECT_GE(c.bad, 2u);  // (a bad sample is counted before its robot is looked at)
   EXPECT_EQ(c.foreign, 2u);
   EXPECT_EQ(c.taken, 3u);
 
   // The bound referee quits: the next one heard takes its place, numbering from 1 again.
   first.reset();
-  RefereeWriter second(kListenerDomain, "robo", "field-2");
+  RefereeWriter second(kListenerDomain, robo, "field-2");
   matched(second);
   std::vector<RefereeSignal> got;
   for (int i = 0; i < 100 && got.empty(); ++i) {  // until the first's writer is seen gone
@@ -127,10 +128,11 @@ TEST(RefereeListener, HearsOneRefereeInOrderAndCountsTheRest) {
 }
 
 TEST(RefereeListener, APinnedRefereeIdIsTheOnlyOneHeardAndAFloodIsBounded) {
+  const std::string pinned = "robo-pinned-" + std::to_string(::getpid());
   dds::Participant agent(kListenerDomain);
-  RefereeListener listener(agent, {"robo-pinned", "keys-7"});
-  RefereeWriter impostor(kListenerDomain, "robo-pinned", "keys-8");
-  RefereeWriter keys(kListenerDomain, "robo-pinned", "keys-7");
+  RefereeListener listener(agent, {pinned, "keys-7"});
+  RefereeWriter impostor(kListenerDomain, pinned, "keys-8");
+  RefereeWriter keys(kListenerDomain, pinned, "keys-7");
   matched(keys);
   matched(impostor);
   impostor.call(RefereeSignal::kGoal, 0);
