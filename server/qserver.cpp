@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
     for (;;) {
       const int sig = sigtimedwait(&stop_signals, nullptr, &period);
       const bool stop = sig == SIGINT || sig == SIGTERM;
+      if (stop) node.stop_listening();  // nothing answered after the final checkpoint
       node.tick(stop);
       const auto now = std::chrono::steady_clock::now();
       if (stop || std::chrono::duration<double>(now - last_progress).count() >= options.progress_period_s - 1e-3) {

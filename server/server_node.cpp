@@ -83,17 +83,40 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
                participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI");
 }
 
-ServerNode::~ServerNode() {
-  // Stop the listeners and the state thread before the learner and store go away.
-  state_reader_.reset();
+ServerNode::~ServerNode() { stop_listening(); }
+
+namespace {
+
+// Deletes a reader whose listener reaches it through `owned` (ServerNode's pointer): the pointer
+// is emptied under `mutex` first, so a listener that runs on sees no reader (and returns), then
+// the reader is deleted with the mutex released: dds_delete waits for a listener in progress,
+// which may be waiting for the mutex.
+template <typename R>
+void close_reader(std::unique_ptr<R>& owned, std::mutex& mutex) {
+  std::unique_ptr<R> closing;
+  {
+    std::lock_guard lock(mutex);
+    closing = std::move(owned);
+  }
+  closing.reset();
+}
+
+}  // namespace
+
+void ServerNode::stop_listening() {
+  // Every listener answers waiting state reports (drain_states_locked) through state_reader_:
+  // a mission request's listener fired by an agent leaving during the shutdown once found it
+  // half deleted (SIGSEGV, tests/test_crash.cpp). So each reader is first taken away under
+  // mutex_, then deleted; the state thread goes last.
+  close_reader(control_reader_, mutex_);
+  close_reader(mission_reader_, mutex_);
+  close_reader(state_reader_, mutex_);
   {
     std::lock_guard lock(burst_mutex_);
     stopping_ = true;
   }
   burst_cv_.notify_one();
-  state_thread_.join();
-  control_reader_.reset();
-  mission_reader_.reset();
+  if (state_thread_.joinable()) state_thread_.join();
 }
 
 void ServerNode::on_states_available() {
@@ -125,7 +148,7 @@ void ServerNode::state_loop() {
 }
 
 void ServerNode::drain_states_locked() {
-  if (!state_senders_) return;  // still being constructed
+  if (!state_reader_ || !state_senders_) return;  // still being constructed, or stopped
   const auto now = std::chrono::steady_clock::now();
   try {
     state_reader_->take_each_with_info([&](const vbrl_msg_StateReport* m, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
@@ -277,7 +300,7 @@ void ServerNode::prune_routes_locked(double idle_s) {
 
 void ServerNode::on_missions_available() {
   std::lock_guard lock(mutex_);
-  if (!mission_senders_) return;  // still being constructed
+  if (!mission_reader_ || !mission_senders_) return;  // still being constructed, or stopped
   // An agent sends its terminal report before the next mission request, and Cyclone stores
   // them in that order; answer any report still waiting for the state thread first, so the
   // mission is drawn from the curriculum that report updated (as when both were listeners).

@@ -49,8 +49,11 @@ struct ServerOptions {
 class ServerNode {
  public:
   ServerNode(const ServerOptions& options, const LearnerConfig& config);
-  ~ServerNode();
+  ~ServerNode();  // stop_listening()
 
+  // Stops answering: no listener runs and the state thread has ended once this returns, so a
+  // tick(true) after it checkpoints everything the server answered. Idempotent.
+  void stop_listening();
   // Periodic work on the caller's thread: episodes to the store, status, progress line,
   // and a checkpoint when due (always when final is true).
   void tick(bool final);

@@ -2,8 +2,11 @@
 // random moments while four simulated robots learn (tests/kill_loop.h); every restart must open
 // its store, each kill must lose at most about one checkpoint period of learning, and the
 // table learned through all the kills must be as good as that of an unkilled run of the same
-// number of learning episodes. Domains 60-69.
+// number of learning episodes. Domains 60-69. And qserver stopped by SIGTERM at the same moment
+// as its agents, 30 times: every stop exits 0 with its last checkpoint stored (domain 133).
 #include <gtest/gtest.h>
+
+#include <signal.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -91,6 +94,49 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
   // Noise: 200 evaluation starts (binomial sd about 0.035 per run) and two short learning runs
   // (a few hundred episodes) whose reports interleave differently, which alone differ by 0.1-0.2.
   EXPECT_GE(killed_success, unkilled_success - 0.25);
+}
+
+// qserver and a sim_agent of 8 robots stopped by SIGTERM at the same moment (as a service
+// manager stops both): the agents' leaving (instances unregistered, readers and writers gone)
+// fires the server's listeners while it shuts down, which must stop them before what they use
+// goes away. Every stop must exit 0 (it crashed with SIGSEGV about 1 in 3 before), and store
+// the learning the server had answered when it was told to stop.
+TEST(Crash, SimultaneousSigtermOfServerAndAgentsExitsCleanlyWithItsLastCheckpoint) {
+  constexpr int kDomain = 133;
+  const int runs = std::getenv("VBRL_SIGTERM_RUNS") ? std::atoi(std::getenv("VBRL_SIGTERM_RUNS")) : 30;
+  const fs::path dir = temp_dir("sigterm");
+  StatusClient client(kDomain);
+  int clean = 0;
+  for (int run = 0; run < runs; ++run) {
+    const fs::path store = dir / ("run-" + std::to_string(run) + ".sqlite");
+    Process server({bin("qserver"), "--domain", std::to_string(kDomain), "--store", store.string(), "--progress", "60"},
+                   dir / "qserver.out");
+    Process agents({bin("sim_agent"), "--domain", std::to_string(kDomain), "--count", "8", "--episodes", "100000", "--seed",
+                    std::to_string(run + 1), "--connect-timeout", "60"},
+                   dir / "agents.out");
+    ASSERT_TRUE(server.started() && agents.started());
+    // The robots learning in full swing: the server has answered, and goes on for a second.
+    std::optional<std::int64_t> updates;
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (!(updates && *updates > 0) && std::chrono::steady_clock::now() < deadline) {
+      updates = client.updates(100ms);
+      std::this_thread::sleep_for(50ms);
+    }
+    ASSERT_TRUE(updates && *updates > 0) << "run " << run << ": the server never answered\n" << server.output() << agents.output();
+    std::this_thread::sleep_for(1s);
+    const std::optional<std::int64_t> answered = client.updates(1s);
+    ASSERT_TRUE(answered) << "run " << run << ": no status before the stop\n" << server.output();
+    ::kill(server.pid(), SIGTERM);
+    ::kill(agents.pid(), SIGTERM);
+    const int server_exit = server.wait(30s);
+    const int agents_exit = agents.wait(30s);
+    EXPECT_EQ(server_exit, 0) << "run " << run << ": qserver died (-1: by a signal) stopping with its agents\n" << server.output();
+    EXPECT_EQ(agents_exit, 0) << "run " << run << ": sim_agent\n" << agents.output();
+    const auto [stored_updates, stored_at] = stored_progress(store);  // throws when the store cannot be opened
+    EXPECT_GE(stored_updates, *answered) << "run " << run << ": the last checkpoint lacks updates answered before the stop";
+    clean += server_exit == 0;
+  }
+  std::cout << clean << " of " << runs << " simultaneous stops exited cleanly\n";
 }
 
 }  // namespace
