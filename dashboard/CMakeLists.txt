@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_executable(vbrl_dashboard
   vbrl_dashboard.cpp
+  action_feeds.cpp
   dds_feeds.cpp
   live_model.cpp
   server_client.cpp

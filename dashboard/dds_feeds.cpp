@@ -12,21 +12,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Every partition: the server answers each agent process in a partition of its own.
-constexpr const char* kEveryPartition = "*";
-
 }  // namespace
 
 DdsFeeds::DdsFeeds(const dds::Participant& participant, LiveModel& model, std::string client_id)
     : model_(model),
       client_id_(std::move(client_id)),
       view_writer_(participant, topics::kViewRequest, topics::view_request_qos()),
+      actions_(participant, model),
       status_reader_(participant, topics::kStatus, topics::status_qos(),
                      [this](const vbrl_msg_ServerStatus& s) { model_.on_status(s, Clock::now()); }),
       state_reader_(participant, topics::kState, topics::control_loop_qos(),
                     dds::Reader<vbrl_msg_StateReport>::OnAvailable{[this] { take_reports(); }}),
-      action_reader_(participant, topics::kAction, topics::control_loop_qos(),
-                     [this](const vbrl_msg_ActionCommand& a) { model_.on_action(a); }, kEveryPartition),
       pose_reader_(participant, topics::kSimPose, topics::sim_pose_qos(), [this](const vbrl_msg_SimPose& p) { model_.on_pose(p); }),
       frame_reader_(participant, topics::kSimFrame, topics::sim_frame_qos(), [this](const vbrl_msg_SimFrame& f) { model_.on_frame(f); }) {}
 
@@ -37,6 +33,7 @@ void DdsFeeds::take_reports() {
     state_reader_.take_each_with_info([&](const vbrl_msg_StateReport* r, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
       if (r) {
         model_.on_report(*r, now);
+        actions_.note(std::string_view(r->reply_partition, strnlen(r->reply_partition, sizeof r->reply_partition)), now);
       } else if (info.instance_state != DDS_IST_ALIVE) {
         model_.on_agent_left(std::string(key.agent_id, strnlen(key.agent_id, sizeof key.agent_id)));
       }

@@ -1,6 +1,6 @@
 // dds_feeds.h: the dashboard's DDS readers and its one writer of its own topics. It reads what
-// the server and the agents publish anyway (vbrl/status, vbrl/state, vbrl/action in every reply
-// partition) and what sim_agent publishes for a watched robot (vbrl/sim_pose, vbrl/sim_frame),
+// the server and the agents publish anyway (vbrl/status, vbrl/state, vbrl/action in the reply
+// partitions the reports name: action_feeds.h) and what sim_agent publishes for a watched robot (vbrl/sim_pose, vbrl/sim_frame),
 // into the live model (live_model.h), on Cyclone's listener threads; and it names the robot it
 // watches (vbrl/view_request). It writes nothing a server or agent learns from.
 #pragma once
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/dds.h"
+#include "dashboard/action_feeds.h"
 #include "dashboard/live_model.h"
 
 namespace vbrl::dashboard {
@@ -19,6 +20,9 @@ class DdsFeeds {
   // Asks the simulated robots' processes for agent_id's pose and frames; repeated every second
   // by the caller while it watches (a request lapses after 3 s). Empty: watch nothing.
   void request_view(const std::string& agent_id);
+  // Follows the reply partitions the reports named lately (ActionFeeds::refresh); called by
+  // the caller's periodic thread, never by a listener.
+  void refresh_actions(ActionFeeds::Clock::time_point now) { actions_.refresh(now); }
 
  private:
   void take_reports();
@@ -26,9 +30,9 @@ class DdsFeeds {
   LiveModel& model_;
   std::string client_id_;
   dds::Writer<vbrl_msg_ViewRequest> view_writer_;
+  ActionFeeds actions_;  // before state_reader_, whose listener notes partitions in it
   dds::Reader<vbrl_msg_ServerStatus> status_reader_;
   dds::Reader<vbrl_msg_StateReport> state_reader_;
-  dds::Reader<vbrl_msg_ActionCommand> action_reader_;
   dds::Reader<vbrl_msg_SimPose> pose_reader_;
   dds::Reader<vbrl_msg_SimFrame> frame_reader_;
 };

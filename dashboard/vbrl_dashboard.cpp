@@ -52,13 +52,15 @@ std::string client_id() {
   return "dashboard-" + h + "-" + std::to_string(::getpid());
 }
 
-// Snapshots to the event streams every sse_period; the watched robot kept chosen and named.
+// Snapshots to the event streams every sse_period; the watched robot kept chosen and named; the
+// action readers kept to the reply partitions the reports name.
 void tick(const Options& o, LiveModel& model, vbrl::dashboard::DdsFeeds& feeds, vbrl::dashboard::EventHub& hub) {
   auto next_view_request = std::chrono::steady_clock::now();
   std::string requested;
   while (!hub.closed()) {
     const auto now = std::chrono::steady_clock::now();
     model.ensure_selection(now);
+    feeds.refresh_actions(now);
     const std::string chosen = model.selected();
     if (chosen != requested || now >= next_view_request) {
       feeds.request_view(chosen);

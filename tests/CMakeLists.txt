@@ -56,6 +56,12 @@ vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_security vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)
 vbrl_add_test(test_crash vbrl_server qserver sim_agent)
+# vbrl_dashboard with qserver and sim_agent processes coming and going (domain 134, port 4401);
+# it reads the page's snapshot with cpp-httplib's client.
+vbrl_add_test(test_dashboard vbrl_common qserver qctl sim_agent vbrl_dashboard)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(test_dashboard PRIVATE PkgConfig::TEST_HTTPLIB)
 
 # Server and two agent hosts (network namespaces on a bridge), as README "Many hosts" describes;
 # one agent host is cut off for longer than the participant lease and healed.

@@ -1,0 +1,77 @@
+// action_feeds.cpp: vbrl/action readers opened and closed as reports name reply partitions.
+#include "dashboard/action_feeds.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+#include "common/topics.h"
+
+namespace vbrl::dashboard {
+
+ActionFeeds::ActionFeeds(const dds::Participant& participant, LiveModel& model) : participant_(participant), model_(model) {}
+
+void ActionFeeds::note(std::string_view partition, Clock::time_point now) {
+  if (!topics::valid_reply_partition(partition)) return;  // the server refuses it too: nothing to read
+  std::lock_guard lock(mutex_);
+  if (const auto it = noted_.find(std::string(partition)); it != noted_.end()) {
+    it->second = std::max(it->second, now);
+    return;
+  }
+  if (noted_.size() >= kMaxNoted) {
+    ++dropped_;
+    return;
+  }
+  noted_.emplace(partition, now);
+}
+
+void ActionFeeds::refresh(Clock::time_point now) {
+  std::vector<std::pair<std::string, Clock::time_point>> recent;
+  {
+    std::lock_guard lock(mutex_);
+    std::erase_if(noted_, [&](const auto& entry) { return now - entry.second >= kLapse; });
+    recent.assign(noted_.begin(), noted_.end());
+    if (dropped_ != dropped_warned_) {
+      spdlog::warn("dashboard: {} reply partition names not followed ({} already named within {} s)", dropped_, kMaxNoted,
+                   kLapse.count());
+      dropped_warned_ = dropped_;
+    }
+  }
+  if (recent.size() > kMaxPartitions) {  // the most recently named first
+    std::nth_element(recent.begin(), recent.begin() + kMaxPartitions, recent.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    recent.resize(kMaxPartitions);
+  }
+  const std::unordered_map<std::string, Clock::time_point> wanted(recent.begin(), recent.end());
+  close_unwanted(wanted);
+  open_wanted(wanted);
+}
+
+void ActionFeeds::close_unwanted(const std::unordered_map<std::string, Clock::time_point>& wanted) {
+  for (auto it = readers_.begin(); it != readers_.end();) {
+    if (wanted.contains(it->first)) {
+      ++it;
+      continue;
+    }
+    spdlog::debug("dashboard: stops reading vbrl/action in '{}'", it->first);
+    it = readers_.erase(it);  // deletes the reader, once its listener (if running) returns
+  }
+}
+
+void ActionFeeds::open_wanted(const std::unordered_map<std::string, Clock::time_point>& wanted) {
+  for (const auto& [partition, named_at] : wanted) {
+    if (readers_.contains(partition)) continue;
+    try {
+      readers_.emplace(partition, std::make_unique<ActionReader>(
+                                      participant_, topics::kAction, topics::control_loop_qos(),
+                                      [this](const vbrl_msg_ActionCommand& a) { model_.on_action(a); }, partition));
+      spdlog::debug("dashboard: reads vbrl/action in '{}' ({} partitions)", partition, readers_.size());
+    } catch (const dds::DdsError& e) {
+      spdlog::warn("dashboard: cannot read vbrl/action in reply partition '{}': {}", partition, e.what());
+    }
+  }
+}
+
+}  // namespace vbrl::dashboard
