@@ -17,6 +17,8 @@ add_library(vbrl_robot STATIC
   referee_call.cpp
   referee_listener.cpp
   referee/referee_writer.cpp
+  referee/overhead_referee.cpp
+  calibrate/colour_calibration.cpp
   server_layout.cpp
   sim_body.cpp
   sim_fleet.cpp
@@ -26,7 +28,7 @@ add_library(vbrl_robot STATIC
 target_link_libraries(vbrl_robot PUBLIC vbrl_common nlohmann_json::nlohmann_json)
 foreach(main sim_agent real_agent)
   add_executable(${main} ${main}.cpp)
-  target_link_libraries(${main} PRIVATE vbrl_robot CLI11::CLI11)
+  target_link_libraries(${main} PRIVATE vbrl_robot vbrl_config_file CLI11::CLI11)
 endforeach()
 # robot_emulator: the simulated field served as a camera robot (MJPEG over HTTP, motor lines).
 add_executable(robot_emulator
@@ -35,9 +37,13 @@ add_executable(robot_emulator
   emulator/emulated_field.cpp
   emulator/ground_truth_log.cpp
   emulator/mjpeg_server.cpp
-  emulator/motor_receiver.cpp)
+  emulator/motor_receiver.cpp
+  emulator/overhead_view.cpp)
 target_link_libraries(robot_emulator PRIVATE vbrl_robot CLI11::CLI11)
+# vbrl_calibrate: the blob detector's colour thresholds from a camera's frames (calibrate/).
+add_executable(vbrl_calibrate calibrate/vbrl_calibrate.cpp)
+target_link_libraries(vbrl_calibrate PRIVATE vbrl_robot CLI11::CLI11)
 # referee: a person's keys or an overhead camera call a real robot's episodes (referee/).
 add_executable(referee referee/referee.cpp referee/key_referee.cpp)
 target_link_libraries(referee PRIVATE vbrl_robot CLI11::CLI11)
-install(TARGETS sim_agent real_agent robot_emulator referee RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sim_agent real_agent robot_emulator referee vbrl_calibrate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

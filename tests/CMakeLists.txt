@@ -31,7 +31,8 @@ vbrl_add_test(test_vision vbrl_robot)
 vbrl_add_test(test_vision_agreement vbrl_robot)
 vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
 vbrl_add_test(test_robot_emulator vbrl_robot robot_emulator qserver sim_agent real_agent)
-vbrl_add_test(test_referee vbrl_robot robot_emulator qserver sim_agent real_agent qctl)
+vbrl_add_test(test_referee vbrl_robot robot_emulator qserver sim_agent real_agent qctl referee)
+vbrl_add_test(test_calibrate vbrl_robot robot_emulator vbrl_calibrate real_agent)
 # server/
 vbrl_add_test(test_agent_owners vbrl_server)
 vbrl_add_test(test_control_request vbrl_server)
@@ -53,7 +54,7 @@ vbrl_add_test(test_results_report vbrl_results)
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
-vbrl_add_test(test_security vbrl_common qserver qctl sim_agent)
+vbrl_add_test(test_security vbrl_robot qserver qctl sim_agent referee)
 vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)
 vbrl_add_test(test_crash vbrl_server qserver sim_agent)
 # vbrl_dashboard with qserver and sim_agent processes coming and going (domain 134, port 4401);
@@ -62,6 +63,9 @@ vbrl_add_test(test_dashboard vbrl_common qserver qctl sim_agent vbrl_dashboard)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(test_dashboard PRIVATE PkgConfig::TEST_HTTPLIB)
+# the one config file (common/config_file.h) and the settings a resumed store keeps
+vbrl_add_test(test_config_file vbrl_server qserver sim_agent real_agent train_knobs)
+target_link_libraries(test_config_file PRIVATE vbrl_config_file)
 
 # Server and two agent hosts (network namespaces on a bridge), as README "Many hosts" describes;
 # one agent host is cut off for longer than the participant lease and healed.
