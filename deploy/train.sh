@@ -34,7 +34,8 @@ elif (($#)); then
   echo "train.sh: unknown argument '$1' (usage: deploy/train.sh [--config FILE]; knobs are VBRL_* variables)" >&2
   exit 2
 fi
-deploy/setup.sh qserver sim_agent qctl learning_curve qrefine real_agent learn_in_process train_knobs
+deploy/setup.sh qserver sim_agent qctl learning_curve qrefine real_agent learn_in_process train_knobs \
+  robot_emulator referee vbrl_calibrate vbrl_dashboard qexport  # every binary the README runs
 config=()
 if [[ -n ${VBRL_CONFIG:-} ]]; then
   knobs=$(build/bin/train_knobs --config "$VBRL_CONFIG") || exit 2
