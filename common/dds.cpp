@@ -9,6 +9,10 @@
 
 #include "dds_default_config.h"
 
+#include <atomic>
+
+#include <spdlog/spdlog.h>
+
 namespace vbrl::dds {
 
 dds_return_t check(dds_return_t rc, const char* what) {
@@ -125,5 +129,16 @@ void WaitSet::wait(std::chrono::milliseconds timeout) {
 }
 
 void WaitSet::wake() { check(dds_set_guardcondition(guard_.get(), true), "dds_set_guardcondition"); }
+
+namespace {
+std::atomic<std::uint64_t> g_listener_failures{0};
+}  // namespace
+
+void listener_failed(const DdsError& e) noexcept {
+  const std::uint64_t n = ++g_listener_failures;
+  if ((n & (n - 1)) == 0) spdlog::warn("a DDS call in a listener failed: {} ({} so far; a reader being deleted fails so)", e.what(), n);
+}
+
+std::uint64_t listener_failures() { return g_listener_failures.load(); }
 
 }  // namespace vbrl::dds

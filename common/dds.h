@@ -173,6 +173,10 @@ class Writer {
   Entity writer_;
 };
 
+// A DDS call failed inside a listener (common/dds.cpp: logged and counted, never thrown on).
+void listener_failed(const DdsError& e) noexcept;
+std::uint64_t listener_failures();
+
 // A reader whose samples are taken in batches with loans (no copies for fixed-size types).
 // With a handler it also installs a data-available listener, which runs the handler on
 // Cyclone's receive thread: the lowest-latency way to react (no waitset wake-up).
@@ -249,11 +253,23 @@ class Reader {
                            "dds_create_reader"));
     if (listener) dds_delete_listener(listener);
   }
+  // Listeners run on Cyclone's threads, from C: no exception may leave them. A take on a reader
+  // that is being deleted (a process stopping) fails with DdsError; there is nothing left to take.
   static void on_data_available(dds_entity_t, void* arg) {
     auto* self = static_cast<Reader*>(arg);
-    self->take_each(self->handler_);
+    try {
+      self->take_each(self->handler_);
+    } catch (const DdsError& e) {
+      listener_failed(e);
+    }
   }
-  static void on_burst_available(dds_entity_t, void* arg) { static_cast<Reader*>(arg)->on_available_(); }
+  static void on_burst_available(dds_entity_t, void* arg) {
+    try {
+      static_cast<Reader*>(arg)->on_available_();
+    } catch (const DdsError& e) {
+      listener_failed(e);
+    }
+  }
   Entity topic_;
   Entity subscriber_;
   Handler handler_;
