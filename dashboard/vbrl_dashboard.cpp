@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "common/stop_signals.h"
 #include "common/dds.h"
 #include "dashboard/dds_feeds.h"
 #include "dashboard/web_routes.h"
@@ -105,11 +106,7 @@ int main(int argc, char** argv) {
 
   // The stop signals are blocked before DDS and the HTTP server start their threads, and
   // taken by one thread that stops the rest.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = vbrl::block_stop_signals();
   try {
     vbrl::dds::Participant participant(o.domain);
     LiveModel model;

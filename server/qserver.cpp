@@ -17,6 +17,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "common/stop_signals.h"
 #include "common/cli_checks.h"
 #include "common/progress_line.h"
 #include "common/config_file.h"
@@ -164,11 +165,7 @@ int main(int argc, char** argv) {
 
   // Block the stop signals before DDS starts its threads, then wait for them here: no
   // handler runs, so nothing async-signal-unsafe can happen.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = vbrl::block_stop_signals();
   try {
     vbrl::ServerNode node(options, config);
     // Ticks come every checkpoint period (or progress period, if shorter); progress lines every progress period.
