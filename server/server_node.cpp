@@ -161,9 +161,10 @@ void ServerNode::drain_states_locked() {
   } catch (const std::exception& e) {
     spdlog::error("state reports: {}", e.what());
   }
+  const bool answered = !unflushed_.empty();
   for (const auto* w : unflushed_) w->flush();
   unflushed_.clear();
-  answer_inline_ = learner_.agent_count() <= kInlineAgents;
+  answer_inline_ = learner_.agent_count() <= kInlineAgents || !answered;
 }
 
 void ServerNode::on_state_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender,

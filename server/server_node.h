@@ -75,7 +75,10 @@ class ServerNode {
   // listener answers them on Cyclone's receive thread (one thread hop less: loop latency as
   // ddsperf's); with more, the listener only wakes the state thread, which takes the burst,
   // answers it and flushes once per reply partition while the receive thread keeps reading
-  // the network (bench.sh: about 3 times the exchanges per second at 64 agents).
+  // the network (bench.sh: about 3 times the exchanges per second at 64 agents). A burst that
+  // answered nothing (every report refused: a flood of restarts, say) had nothing to batch, so
+  // the next is taken inline too: handing each refused report to the state thread cost the
+  // server a futex wake, a sleep and two context switches, a quarter of its CPU per report.
   static constexpr std::size_t kInlineAgents = 4;
   void on_states_available();  // the state reader's listener
   void state_loop();           // the state thread: wait for a burst, answer it, flush
@@ -154,7 +157,7 @@ class ServerNode {
   dds::Writer<vbrl_msg_ControlReply> reply_writer_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;
   // Readers last: their listeners may fire as soon as they exist, and use everything above.
-  std::atomic<bool> answer_inline_{true};  // agent count <= kInlineAgents, updated per burst
+  std::atomic<bool> answer_inline_{true};  // few agents, or the last burst answered nothing; per burst
   std::mutex burst_mutex_;                 // guards burst_pending_ and stopping_ for burst_cv_
   std::condition_variable burst_cv_;
   bool burst_pending_ = false;
