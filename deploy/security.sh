@@ -3,8 +3,8 @@
 # DDS plugins (authentication, access control, cryptography; docs/DESIGN.md "DDS Security"):
 #   DIR/ca.pem, ca.key        the CA: signs every identity, the governance and the permissions
 #   DIR/governance.p7s        signed governance: no unauthenticated participant joins; discovery,
-#                             liveliness and every topic's data encrypted (AES-GCM, so signed too),
-#                             every topic's submessages signed
+#                             liveliness and every topic's submessages (samples, heartbeats,
+#                             acknowledgements) encrypted with AES-GCM, so signed too
 #   DIR/ROLE/cert.pem, key.pem   one identity per role, signed by the CA
 #   DIR/ROLE/permissions.p7s     what that role may publish and subscribe, signed by the CA
 # Roles (docs/PROTOCOL.md "Security"):
@@ -21,8 +21,12 @@
 # reading. DIR must not exist yet or be empty, so an existing CA is never overwritten.
 # Options (environment): VBRL_SECURITY_DAYS (validity of certificates and permissions, default
 # 3650), VBRL_SECURITY_DOMAINS ("MIN MAX", the DDS domain ids covered, default "0 230"),
-# VBRL_SECURITY_METADATA (protection of every topic's submessages: SIGN, the default, or ENCRYPT,
-# which also hides their headers and costs about twice as much per round trip).
+# VBRL_SECURITY_METADATA (protection of every topic's submessages: ENCRYPT, the default, or SIGN)
+# and VBRL_SECURITY_DATA (a second, separate protection of each sample's payload: NONE, the
+# default, or ENCRYPT). The default encrypts each submessage once, the sample's payload inside
+# it; DATA=ENCRYPT adds the payload's own encryption (end to end, should a relay ever forward
+# the samples), one more AES-GCM operation per sample at each end. SIGN needs DATA=ENCRYPT, so
+# that no payload goes out in clear (SIGN + ENCRYPT was the default before; docs/DESIGN.md).
 set -euo pipefail
 
 usage() { echo "usage: deploy/security.sh DIR   (DIR must not exist or be empty)" >&2; exit 2; }
@@ -34,9 +38,14 @@ if [[ -e $dir && -n $(ls -A "$dir" 2>/dev/null) ]]; then
 fi
 command -v openssl >/dev/null || { echo "security: openssl not found (deploy/setup.sh installs it)" >&2; exit 1; }
 days=${VBRL_SECURITY_DAYS:-3650}
-metadata_protection=${VBRL_SECURITY_METADATA:-SIGN}
+metadata_protection=${VBRL_SECURITY_METADATA:-ENCRYPT}
+data_protection=${VBRL_SECURITY_DATA:-NONE}
 [[ $metadata_protection == SIGN || $metadata_protection == ENCRYPT ]] ||
   { echo "security: VBRL_SECURITY_METADATA must be SIGN or ENCRYPT, not '$metadata_protection'" >&2; exit 2; }
+[[ $data_protection == NONE || $data_protection == ENCRYPT ]] ||
+  { echo "security: VBRL_SECURITY_DATA must be NONE or ENCRYPT, not '$data_protection'" >&2; exit 2; }
+[[ $metadata_protection == ENCRYPT || $data_protection == ENCRYPT ]] ||
+  { echo "security: VBRL_SECURITY_METADATA=SIGN with VBRL_SECURITY_DATA=NONE would send every sample in clear; set one to ENCRYPT" >&2; exit 2; }
 read -r domain_min domain_max <<<"${VBRL_SECURITY_DOMAINS:-0 230}"
 roles=(server agent control observer dashboard referee)
 mkdir -p "$dir"
@@ -59,10 +68,11 @@ domains_xml="<domains><id_range><min>$domain_min</min><max>$domain_max</max></id
 # ---- governance -------------------------------------------------------------------------------
 # No unauthenticated participant; join access control, so a participant must also hold valid
 # permissions; discovery and liveliness encrypted; on every topic read and write access
-# control, payloads encrypted (AES-GCM: encrypted and authenticated) and submessages signed
-# (a MAC: no heartbeat, acknowledgement or header forged or altered on the wire), or
-# encrypted with VBRL_SECURITY_METADATA=ENCRYPT. RTPS-message protection stays NONE: the
-# submessage and payload protection already covers every vbrl sample.
+# control and every submessage encrypted with AES-GCM, which authenticates as it encrypts: a
+# sample's header and payload, heartbeats and acknowledgements are neither read, forged nor
+# altered on the wire. The keys are the writer's, given only to the readers its permissions
+# match. RTPS-message protection stays NONE: its key is the participant's, which every
+# authenticated participant gets, so an observer could read the actions it overhears.
 cat >"$dir/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -83,7 +93,7 @@ cat >"$dir/governance.xml" <<EOF
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>$metadata_protection</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
+          <data_protection_kind>$data_protection</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>

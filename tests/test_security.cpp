@@ -2,7 +2,7 @@
 // come from deploy/security.sh, run twice: vbrl's CA and a foreign one. Real qserver,
 // sim_agent and qctl processes run secured through VBRL_SECURITY; the attacker is a
 // participant of this process, with no identity, with a foreign CA's, or with vbrl's own
-// agent and observer identities. Each test on its own DDS domain (80-99).
+// agent and observer identities. Each test on its own DDS domain (80-99; 207-208 for the wire).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +17,13 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <arpa/inet.h>
+#include <linux/if_packet.h>
+#include <net/ethernet.h>
+#include <net/if.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "common/dds.h"
 #include "common/state_layout.h"
@@ -365,6 +372,83 @@ TEST(Security, OnlyTheRefereeRoleCallsEpisodes) {
 }
 
 // The switch itself: DIR:ROLE or nothing, and a missing file named before Cyclone sees it.
+// Every sample leaves encrypted (deploy/security.sh's governance: each submessage encrypted with
+// AES-GCM, the payload inside it): a raw socket on `lo` sees every packet of a secured agent
+// and server learning, and none holds the agent's id, which every report and action carries;
+// the same run unsecured shows it, so the capture would see it. A raw socket needs
+// CAP_NET_RAW: without it the test is skipped, saying so.
+class LoopbackCapture {
+ public:
+  LoopbackCapture() : fd_(::socket(AF_PACKET, SOCK_RAW, htons(ETH_P_ALL))) {
+    if (fd_ < 0) return;
+    sockaddr_ll at{};
+    at.sll_family = AF_PACKET;
+    at.sll_protocol = htons(ETH_P_ALL);
+    at.sll_ifindex = int(if_nametoindex("lo"));
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&at), sizeof at) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+      return;
+    }
+    timeval wait{0, 100000};  // 100 ms: the reading thread checks for stop that often
+    setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
+    reader_ = std::thread([this] { read_packets(); });
+  }
+  ~LoopbackCapture() { stop(); }
+  bool open() const { return fd_ >= 0; }
+  // Stops capturing; returns {packets seen, packets holding `marker`}.
+  std::pair<int, int> stop() {
+    stop_ = true;
+    if (reader_.joinable()) reader_.join();
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    return {packets_, hits_};
+  }
+  void look_for(const std::string& marker) { marker_ = marker; }
+
+ private:
+  void read_packets() {
+    std::vector<char> buf(65536);
+    while (!stop_) {
+      const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
+      if (n <= 0) continue;
+      ++packets_;
+      if (std::string_view(buf.data(), std::size_t(n)).find(marker_) != std::string_view::npos) ++hits_;
+    }
+  }
+  int fd_;
+  std::string marker_;
+  std::atomic<bool> stop_{false};
+  int packets_ = 0, hits_ = 0;
+  std::thread reader_;
+};
+
+// Packets on `lo` while sim_agent (ids "<prefix>-N") learns 50 episodes against a fresh server,
+// secured or not; returns {packets, packets holding the prefix}.
+std::pair<int, int> capture_learning(int domain, bool secure, const std::string& prefix) {
+  const fs::path dir = temp_dir(secure ? "wire-secured" : "wire-plain");
+  std::vector<std::string> server = server_args(domain, dir), agent = agent_args(domain, 50);
+  agent.insert(agent.end(), {"--id-prefix", prefix});
+  if (secure) server = secured("server", server), agent = secured("agent", agent);
+  LoopbackCapture capture;
+  capture.look_for(prefix);
+  Process qserver(server, dir / "qserver.out");
+  const nlohmann::json learn = run_json(agent, dir / "learn.out");
+  EXPECT_EQ(learn["episodes"], 50) << learn.dump();
+  EXPECT_EQ(qserver.stop(), 0) << qserver.output();
+  return capture.stop();
+}
+
+TEST(Security, NoSampleLeavesInClear) {
+  if (!LoopbackCapture().open()) GTEST_SKIP() << "no raw socket on lo (needs CAP_NET_RAW): the wire is not looked at";
+  const std::string prefix = "wire-" + std::to_string(::getpid());
+  const auto [plain_packets, plain_hits] = capture_learning(207, false, prefix + "p");
+  EXPECT_GT(plain_hits, 100) << "the capture must see an unsecured agent's id (" << plain_packets << " packets)";
+  const auto [packets, hits] = capture_learning(208, true, prefix + "s");
+  EXPECT_GT(packets, 1000);
+  EXPECT_EQ(hits, 0) << hits << " of " << packets << " packets hold the secured agent's id in clear";
+}
+
 TEST(Security, VbrlSecurityIsDirColonRole) {
   ::setenv("VBRL_SECURITY", "", 1);
   EXPECT_FALSE(dds::security_from_env().has_value());
