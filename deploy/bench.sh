@@ -13,7 +13,8 @@
 #               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
 #   security.*  the loop round trip (loop_latency), exchanges per second (scale_client) and
 #               qserver CPU per exchange against an unsecured and a DDS Security qserver in
-#               the same run, and their ratios (identities from deploy/security.sh); ddsperf
+#               the same run, the loop alternating between them (VBRL_BENCH_SECURITY_ROUNDS
+#               rounds, default 7), and their ratios (identities from deploy/security.sh); ddsperf
 #               ping/pong with and without the same governance, Cyclone's own price of it
 # Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, and +20 .. +23
 # for security; default 150 .. 159, 170 .. 173) with the loopback-only configuration, and is
@@ -265,35 +266,50 @@ fi
 if want security; then
 echo "bench: security (loop round trip and exchanges per second, unsecured vs DDS Security)"
 deploy/security.sh "$work/security" >/dev/null
-# measure KIND DOMAIN: one loop_latency and one scale_client run against a fresh qserver, every
-# process with the identity of its role when KIND is secured (an empty VBRL_SECURITY is
-# unsecured); the loop rows are renamed security.KIND_rtt_*.
-measure() {
-  local kind=$1 domain=$2 server_identity="" agent_identity=""
-  if [[ $kind == secured ]]; then
-    server_identity=$work/security:server agent_identity=$work/security:agent
-  fi
-  VBRL_SECURITY=$server_identity start_server "$domain" "security-$kind"
-  local cpu0 samples=10000 warmup=1000
-  cpu0=$(cpu_ticks "$server_pid")
-  VBRL_SECURITY=$agent_identity "$bin/loop_latency" --domain "$domain" --samples "$samples" --warmup "$warmup" \
-    --rows "$work/loop-$kind.tsv" >"$work/loop-$kind.txt" 2>&1 || { cat "$work/loop-$kind.txt" >&2; exit 1; }
+# Both qservers (unsecured on +20, secured on +21, every process with the identity of its role)
+# run at once, and loop_latency alternates between them for $sec_rounds rounds of 2000 round
+# trips, so that the load of the machine falls on both alike: a row is the median of the
+# rounds' figures, the CPU per exchange the total over the rounds. Then one scale_client run
+# against each. An empty VBRL_SECURITY is unsecured.
+sec_rounds=${VBRL_BENCH_SECURITY_ROUNDS:-7}
+identity() { [[ $1 == secured ]] && echo "$work/security:$2" || true; }
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
+ticks=$(getconf CLK_TCK)
+declare -A sec_pid sec_domain sec_cpu
+for kind in plain secured; do
+  sec_domain[$kind]=$((domain0 + 20))
+  [[ $kind == secured ]] && sec_domain[$kind]=$((domain0 + 21))
+  VBRL_SECURITY=$(identity "$kind" server) start_server "${sec_domain[$kind]}" "security-$kind"
+  sec_pid[$kind]=$server_pid sec_cpu[$kind]=0
+done
+samples=2000 warmup=200
+for round in $(seq "$sec_rounds"); do
+  for kind in plain secured; do
+    cpu0=$(cpu_ticks "${sec_pid[$kind]}")
+    VBRL_SECURITY=$(identity "$kind" agent) "$bin/loop_latency" --domain "${sec_domain[$kind]}" --samples "$samples" \
+      --warmup "$warmup" --rows "$work/loop-$kind-$round.tsv" >"$work/loop-$kind.txt" 2>&1 || { cat "$work/loop-$kind.txt" >&2; exit 1; }
+    sec_cpu[$kind]=$((sec_cpu[$kind] + $(cpu_ticks "${sec_pid[$kind]}") - cpu0))
+  done
+done
+for kind in plain secured; do
   row "security.${kind}_server_cpu_us_per_exchange" \
-    "$(calc "($(cpu_ticks "$server_pid") - $cpu0) * 1e6 / $ticks / ($samples + $warmup)")" us \
-    "qserver user + system CPU time over the loop run / its $((samples + warmup)) exchanges (warm-up included); load-independent"
-  sed -E "s/^loop\.vbrl_rtt_/security.${kind}_rtt_/" "$work/loop-$kind.tsv" >>"$rows"
-  VBRL_SECURITY=$agent_identity "$bin/scale_client" --domain "$domain" --agents 16 --seconds "$scale_s" \
+    "$(calc "${sec_cpu[$kind]} * 1e6 / $ticks / ($sec_rounds * ($samples + $warmup))")" us \
+    "qserver user + system CPU time over the loop rounds / their $((sec_rounds * (samples + warmup))) exchanges (warm-ups included)"
+  for s in p50 p90 p99 mean; do
+    row "security.${kind}_rtt_${s}_us" "$(cat "$work"/loop-"$kind"-*.tsv | awk -F'\t' -v n="loop.vbrl_rtt_${s}_us" '$1 == n { print $2 }' |
+      sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')" us \
+      "StateReport -> ActionCommand, 1 eval agent, 1 in flight; median over $sec_rounds rounds of $samples (after $warmup warm-up), alternating with the other server"
+  done
+done
+for kind in plain secured; do
+  VBRL_SECURITY=$(identity "$kind" agent) "$bin/scale_client" --domain "${sec_domain[$kind]}" --agents 16 --seconds "$scale_s" \
     --start-at "$(($(date +%s%3N) + 2000))" --id-prefix "bench-sec-$kind" >"$work/scale-$kind.txt" 2>&1 ||
     { cat "$work/scale-$kind.txt" >&2; exit 1; }
-  stop_server
   row "security.${kind}_exchanges_per_s_16_agents" \
     "$(awk '/^agents=/ { for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }; printf "%.0f", v["exchanges"] / v["window_s"] }' \
       "$work/scale-$kind.txt")" exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
-}
-cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
-ticks=$(getconf CLK_TCK)
-measure plain $((domain0 + 20))
-measure secured $((domain0 + 21))
+done
+for kind in plain secured; do server_pid=${sec_pid[$kind]} stop_server; done
 for p in p50 p99; do
   row "security.secured_over_plain_rtt_$p" "$(calc "$(figure "security.secured_rtt_${p}_us") / $(figure "security.plain_rtt_${p}_us")")" \
     ratio "loop round trip $p, DDS Security (governance of deploy/security.sh) / unsecured, same run; target <= 1.5; load average $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
