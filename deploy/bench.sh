@@ -28,7 +28,8 @@
 #               live 0.2-0.4 s, so the default 1 s would keep nothing).
 #   flood.*     one eval agent's round trip, quiet and while one other participant floods the
 #               server with state reports (flood_client: restarts, or one-step episodes), and
-#               their ratios; the flooder pinned to its own core (domain VBRL_BENCH_DOMAIN + 12)
+#               their ratios, quiet and flooded windows alternating (VBRL_BENCH_FLOOD_ROUNDS,
+#               default 3); the flooder pinned to its own core (domain VBRL_BENCH_DOMAIN + 12)
 # Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security] [kill] [flood]`
 # runs only the named sections (default: all eight); build/bench.json then holds only their rows.
 set -euo pipefail
@@ -368,26 +369,40 @@ flood_domain=$((domain0 + 12))
 taskset -c 0 "$bin/qserver" --domain "$flood_domain" --store "$work/flood.sqlite" --progress 5 >"$work/flood.log" 2>&1 &
 server_pid=$!
 for _ in $(seq 100); do grep -q "listening on DDS domain" "$work/flood.log" && break; sleep 0.1; done
-flood_loop() {  # NAME: loop_latency against the flood server, rows renamed flood.NAME_rtt_*
-  taskset -c 0 "$bin/loop_latency" --domain "$flood_domain" --samples 10000 --warmup 1000 --rows "$work/flood-$1.tsv" \
+# Quiet and flooded windows alternate, $flood_rounds rounds of each (a fresh flooder per window),
+# so the machine's load falls on both alike; a row is the median over the rounds.
+flood_rounds=${VBRL_BENCH_FLOOD_ROUNDS:-3}
+flood_loop() {  # NAME ROUND: loop_latency against the flood server, rows in $work/flood-NAME-ROUND.tsv
+  taskset -c 0 "$bin/loop_latency" --domain "$flood_domain" --samples 4000 --warmup 400 --rows "$work/flood-$1-$2.tsv" \
     >"$work/flood-$1.txt" 2>&1 || { cat "$work/flood-$1.txt" >&2; exit 1; }
-  sed -E "s/^loop\.vbrl_rtt_/flood.${1}_rtt_/" "$work/flood-$1.tsv" >>"$rows"
 }
-flood_loop quiet
+median() { sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+for round in $(seq "$flood_rounds"); do
+  flood_loop quiet "$round"
+  for pattern in restarts episodes; do
+    taskset -c "$last_cpu" "$bin/flood_client" --domain "$flood_domain" --seconds 120 --pattern "$pattern" \
+      >"$work/flood-$pattern-client-$round.txt" 2>&1 &
+    flood_pid=$!
+    sleep 1
+    flood_loop "$pattern" "$round"
+    kill -TERM "$flood_pid"
+    wait "$flood_pid" || { cat "$work/flood-$pattern-client-$round.txt" >&2; exit 1; }
+  done
+done
+for name in quiet restarts episodes; do
+  for s in p50 p90 p99 mean; do
+    row "flood.${name}_rtt_${s}_us" "$(cat "$work"/flood-"$name"-*.tsv | awk -F'\t' -v n="loop.vbrl_rtt_${s}_us" '$1 == n { print $2 }' | median)" us \
+      "StateReport -> ActionCommand, 1 eval agent, 1 in flight; median over $flood_rounds windows of 4000 (after 400 warm-up), quiet and flooded windows alternating"
+  done
+done
 for pattern in restarts episodes; do
-  taskset -c "$last_cpu" "$bin/flood_client" --domain "$flood_domain" --seconds 120 --pattern "$pattern" >"$work/flood-$pattern-client.txt" 2>&1 &
-  flood_pid=$!
-  sleep 1
-  flood_loop "$pattern"
-  kill -TERM "$flood_pid"
-  wait "$flood_pid" || { cat "$work/flood-$pattern-client.txt" >&2; exit 1; }
-  row "flood.${pattern}_reports_per_s" "$(sed -nE 's/.*rate_per_s=([0-9.]+).*/\1/p' "$work/flood-$pattern-client.txt")" reports/s \
-    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu; answers it read: $(sed -nE 's/.*answers=([0-9]+).*/\1/p' "$work/flood-$pattern-client.txt")"
+  row "flood.${pattern}_reports_per_s" "$(cat "$work"/flood-"$pattern"-client-*.txt | sed -nE 's/.*rate_per_s=([0-9.]+).*/\1/p' | median)" reports/s \
+    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu, median over the windows; answers it read: $(cat "$work"/flood-"$pattern"-client-*.txt | sed -nE 's/.*answers=([0-9]+).*/\1/p' | paste -sd' ')"
   for s in p50 mean p99; do
     target=""
     [[ $s == p50 ]] && target="; target <= 2"
     row "flood.${pattern}_over_quiet_rtt_$s" "$(calc "$(figure "flood.${pattern}_rtt_${s}_us") / $(figure "flood.quiet_rtt_${s}_us")")" ratio \
-      "loop round trip $s under the $pattern flood / quiet, same server, same run$target"
+      "loop round trip $s under the $pattern flood / quiet, same server, same run$target; load average $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
   done
 done
 "$bin/qctl" --domain "$flood_domain" status --json >"$work/flood-status.txt" 2>&1 || true
