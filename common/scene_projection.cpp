@@ -121,6 +121,12 @@ ConvexPolygon project_goal(const CameraView& view) {
   return clip_and_project(view, quad);
 }
 
+ConvexPolygon project_floor_quad(const CameraView& view, const std::array<Eigen::Vector2d, 4>& corners) {
+  CameraPolygon quad;
+  for (const Eigen::Vector2d& c : corners) quad.push(view.to_camera({c.x(), c.y(), 0.0}));
+  return clip_and_project(view, quad);
+}
+
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot,
                               double ball_x, double ball_y) {
   const CameraView view(config, robot);

@@ -21,6 +21,10 @@
 // image. The ball is always drawn in front of the goal: it is nearer for any ball on the field.
 #pragma once
 
+#include <array>
+
+#include <Eigen/Core>
+
 #include "common/camera.h"
 #include "common/polygon2d.h"
 
@@ -35,6 +39,11 @@ struct SceneProjection {
 
 ConvexPolygon project_ball(const CameraView& view, double ball_x, double ball_y);
 ConvexPolygon project_goal(const CameraView& view);
+// A convex quadrilateral lying on the floor (z = 0), corners in field units in order around
+// it, as it appears in the image (empty when out of view). robot_emulator draws the field's
+// white lines with it; the learner's own vision never uses it.
+ConvexPolygon project_floor_quad(const CameraView& view, const std::array<Eigen::Vector2d, 4>& corners);
+
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot,
                               double ball_x, double ball_y);
 

@@ -35,6 +35,8 @@ add_executable(robot_emulator
   emulator/robot_emulator.cpp
   emulator/camera_look.cpp
   emulator/emulated_field.cpp
+  emulator/field_markings.cpp
+  emulator/line_latency.cpp
   emulator/ground_truth_log.cpp
   emulator/mjpeg_server.cpp
   emulator/motor_receiver.cpp

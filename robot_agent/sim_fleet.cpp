@@ -152,7 +152,7 @@ class Fleet {
 
   void start_next(Slot& s) {
     if (started_ >= o_.episodes) {
-      if (!s.done) --active_;
+      if (!s.done && s.episode > 0) --active_;  // a robot that never started was never counted active
       s.done = true;
       return;
     }

@@ -37,8 +37,8 @@ void SimWorld::reset(const StartConfig& start) {
 
 Outcome SimWorld::step(WheelCommand command) {
   if (outcome_ != Outcome::kRunning) return outcome_;
-  const double v_left = motor_sign(command.left) * config_.wheel_speed;
-  const double v_right = motor_sign(command.right) * config_.wheel_speed;
+  const double v_left = motor_sign(command.left) * config_.wheel_speed * config_.left_wheel_gain;
+  const double v_right = motor_sign(command.right) * config_.wheel_speed * config_.right_wheel_gain;
   const double dt = field::kPrimitiveSeconds / config_.substeps;
   const double decay = std::exp(-config_.friction_per_s * dt);
   for (int i = 0; i < config_.substeps && outcome_ == Outcome::kRunning; ++i) {

@@ -21,6 +21,10 @@ struct PhysicsConfig {
   // track, 2 * 30 / 16 = 3.75 rad/s = 0.125 rad = 7.16 degrees per primitive, so a spin crosses one third
   // of the 36-degree image (12 degrees) in about two primitives.
   double wheel_speed = 30.0;
+  // Each wheel's true speed over the nominal one: 1 everywhere but robot_emulator's wheel
+  // error fault (emulated_field.h), where the odometry still assumes wheel_speed.
+  double left_wheel_gain = 1.0;
+  double right_wheel_gain = 1.0;
   // Ball-robot restitution e: the normal speed of the ball relative to the robot after a
   // contact is -e times the speed before (the robot is infinitely heavier). 0.4 lets a
   // robot dribble: a push at 30 sends the ball off at 42, and friction brings it back.

@@ -51,6 +51,11 @@ TEST(EndToEnd, LearnsToShootFromScratchOverDds) {
   std::cout << "greedy success at d = 0 after 1500 learning episodes: " << eval["success_rate"] << "\n";
   EXPECT_EQ(eval["episodes"], 500);
   EXPECT_GE(eval["success_rate"].get<double>(), 0.70);
+  // Fewer episodes than robots: each asked-for episode still runs (it once ran none).
+  const nlohmann::json few = agent(domain, dir, "few", {"--eval", "--count", "8", "--episodes", "3", "--seed", "2026"});
+  EXPECT_EQ(few["episodes"], 3);
+  const nlohmann::json few_learn = agent(domain, dir, "few-learn", {"--count", "8", "--episodes", "2", "--seed", "3"});
+  EXPECT_EQ(few_learn["episodes"], 2);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

@@ -1,7 +1,9 @@
 // camera_look.h: what makes robot_emulator's camera look like a camera and not like the
-// simulator's flat-colour renderer (camera_renderer.h): uneven lighting of the floor, sensor
-// noise, a soft lens, a colour cast, and JPEG compression. Applied to each rendered frame
-// before it is served (mjpeg_server.h); the blob detector then has to see through it.
+// simulator's flat-colour renderer (camera_renderer.h): the room's light (its level, uneven
+// lighting of the floor, a vignette), a lens that bends straight lines and softens, sensor
+// noise, a colour cast, and JPEG compression. Applied to each rendered frame (after
+// field_markings.h's lines) before it is served (mjpeg_server.h); the blob detector then
+// has to see through it.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -20,7 +22,18 @@ struct LookConfig {
   int blur_kernel = 3;       // Gaussian blur kernel size, pixels, odd; 1 or 0 = none
   cv::Scalar colour_shift{6, -4, 4};  // added to B, G, R, grey levels
   int jpeg_quality = 80;     // cv::imencode IMWRITE_JPEG_QUALITY, 1..100
+  double light_gain = 1.0;   // the room's light: every pixel's brightness times this
+  // Vignette: brightness falls with the square of the distance from the image centre to
+  // (1 - vignette) at the corners. 0 = none.
+  double vignette = 0.0;
+  // Radial lens distortion: the pixel at normalised radius r (1 = the image corner) shows
+  // what the pinhole puts at r (1 + lens_k1 r^2); negative = barrel, as wide lenses. 0 = none.
+  double lens_k1 = 0.0;
 };
+
+// The harder look robot_emulator --look hard names: a dim, unevenly lit room, a barrel lens
+// with a vignette, more noise and blur, a stronger cast and a lower JPEG quality.
+LookConfig hard_look();
 
 // "B,G,R" -> the shift; throws std::invalid_argument naming the text when it is not three numbers.
 cv::Scalar parse_colour_shift(const std::string& text);
@@ -36,10 +49,14 @@ class CameraLook {
 
  private:
   void light_floor(cv::Mat& image) const;  // CV_32FC3 in place
+  void light_room(cv::Mat& image);          // gain and vignette, CV_32FC3 in place
+  void bend(cv::Mat& image);                // lens distortion, CV_32FC3 in place
 
   LookConfig config_;
   cv::RNG rng_;
-  cv::Mat work_, noise_, out_;
+  cv::Mat work_, noise_, out_, bent_;
+  cv::Mat gain_;            // light_gain x vignette per pixel, CV_32FC3, for the last size
+  cv::Mat map_x_, map_y_;   // the lens's remap for the last size
 };
 
 }  // namespace vbrl

@@ -8,16 +8,17 @@
 namespace vbrl {
 namespace {
 
-PhysicsConfig with_wheel_error(double pct) {
+PhysicsConfig with_wheel_errors(const FieldConfig& config) {
   PhysicsConfig physics;
-  physics.wheel_speed *= 1.0 + pct / 100.0;
+  physics.left_wheel_gain = 1.0 + config.left_wheel_error_pct / 100.0;
+  physics.right_wheel_gain = 1.0 + config.right_wheel_error_pct / 100.0;
   return physics;
 }
 
 }  // namespace
 
 EmulatedField::EmulatedField(const FieldConfig& config)
-    : config_(config), world_(with_wheel_error(config.wheel_error_pct)), truth_(config.discretiser, config.camera), starts_(config.seed) {}
+    : config_(config), world_(with_wheel_errors(config)), truth_(config.discretiser, config.camera), starts_(config.seed) {}
 
 void EmulatedField::begin_episode() {
   world_.reset(sample_start(config_.difficulty, starts_));

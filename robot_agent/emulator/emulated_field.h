@@ -20,9 +20,11 @@ namespace vbrl {
 struct FieldConfig {
   double difficulty = 0.0;  // SPEC start difficulty d in [0, 1]
   std::uint64_t seed = 1;   // seed of the start draws
-  // Wheel speed error, percent: both wheels run (1 + pct / 100) times the simulator's speed
-  // while the agent's odometry still assumes the nominal one.
-  double wheel_error_pct = 0.0;
+  // Wheel speed errors, percent: the left wheel runs (1 + left_wheel_error_pct / 100) times
+  // the simulator's speed, the right one likewise, while the agent's odometry still assumes
+  // the nominal speed. Equal errors misjudge distance; unequal ones make the robot drift.
+  double left_wheel_error_pct = 0.0;
+  double right_wheel_error_pct = 0.0;
   // An episode ends (time up) after this much emulated time, seconds; the simulator's own
   // limit (SPEC: 60 s) is the longest.
   double time_limit_s = 60.0;

@@ -45,7 +45,7 @@ void read_request(int fd) {
 
 }  // namespace
 
-MjpegServer::MjpegServer(int port) {
+MjpegServer::MjpegServer(int port, SentHook on_sent) : on_sent_(std::move(on_sent)) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
   if (listen_fd_ < 0) throw ServerError(std::string("camera server: socket: ") + std::strerror(errno));
   const int one = 1;
@@ -97,7 +97,10 @@ void MjpegServer::serve() {
     Frame frame = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();
-    if (client_ >= 0 && send_frame(frame.jpeg)) ++sent_;
+    if (client_ >= 0 && send_frame(frame.jpeg)) {
+      ++sent_;
+      if (on_sent_) on_sent_(Clock::now());
+    }
   }
 }
 

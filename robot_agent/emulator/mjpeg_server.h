@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -25,7 +26,10 @@ class MjpegServer {
  public:
   using Clock = std::chrono::steady_clock;
 
-  explicit MjpegServer(int port);  // 0: a free port the kernel picks; throws ServerError
+  using SentHook = std::function<void(Clock::time_point)>;  // called on the server's thread
+  // port 0: a free port the kernel picks; on_sent, when given, hears each frame's last byte
+  // leave (line_latency.h). Throws ServerError.
+  explicit MjpegServer(int port, SentHook on_sent = {});
   ~MjpegServer();
   MjpegServer(const MjpegServer&) = delete;
   MjpegServer& operator=(const MjpegServer&) = delete;
@@ -56,6 +60,7 @@ class MjpegServer {
   std::condition_variable wake_;
   std::deque<Frame> queue_;
   Clock::time_point last_due_{};
+  SentHook on_sent_;
   std::thread thread_;
 };
 

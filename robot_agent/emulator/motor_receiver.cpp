@@ -56,7 +56,7 @@ void open_pty(int& master, int& slave, std::string& path) {
 
 }  // namespace
 
-MotorReceiver::MotorReceiver(int udp_port, bool with_pty) {
+MotorReceiver::MotorReceiver(int udp_port, bool with_pty, LineHook on_line) : on_line_(std::move(on_line)) {
   udp_fd_ = open_udp(udp_port, udp_port_);
   if (with_pty) {
     try {
@@ -130,9 +130,13 @@ void MotorReceiver::line(std::string_view text) {
     ++bad_;
     return;
   }
-  std::lock_guard lock(mutex_);
-  in_force_ = {*command, Clock::now()};
-  ++applied_;
+  const Clock::time_point now = Clock::now();
+  {
+    std::lock_guard lock(mutex_);
+    in_force_ = {*command, now};
+    ++applied_;
+  }
+  if (on_line_) on_line_(now);
 }
 
 }  // namespace vbrl

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -27,9 +28,11 @@ class MotorReceiver {
   using Clock = std::chrono::steady_clock;
   static constexpr std::size_t kMaxLineBytes = 64;  // a pty line longer than this is oversized
 
-  // udp_port 0: a free port the kernel picks. with_pty: also open a pseudo-terminal.
-  // Throws MotorInputError saying which input could not be opened.
-  MotorReceiver(int udp_port, bool with_pty);
+  using LineHook = std::function<void(Clock::time_point)>;  // called on the receiver's thread
+  // udp_port 0: a free port the kernel picks. with_pty: also open a pseudo-terminal. on_line,
+  // when given, hears each good line arrive (line_latency.h). Throws MotorInputError saying
+  // which input could not be opened.
+  MotorReceiver(int udp_port, bool with_pty, LineHook on_line = {});
   ~MotorReceiver();
   MotorReceiver(const MotorReceiver&) = delete;
   MotorReceiver& operator=(const MotorReceiver&) = delete;
@@ -58,6 +61,7 @@ class MotorReceiver {
   bool pty_oversized_ = false;  // the current pty line passed kMaxLineBytes: bad at its LF
   mutable std::mutex mutex_;
   InForce in_force_;
+  LineHook on_line_;
   std::atomic<long long> applied_{0}, bad_{0};
   std::atomic<bool> done_{false};
   std::thread thread_;

@@ -2,14 +2,16 @@
 // anything else that drives a camera robot) without one. It runs the simulated field
 // (emulated_field.h) in real time, or --speed times it, one primitive per 1/30 s; serves the
 // camera as MJPEG over HTTP on loopback (mjpeg_server.h), rendered by camera_renderer.h and
-// then made to look like a camera (camera_look.h); and takes motor lines (motor_line.h) over
+// then given the field's lines (field_markings.h, --field-lines) and made to look like a
+// camera (camera_look.h; --look hard for a harder one); and takes motor lines (motor_line.h) over
 // UDP on loopback or a pseudo-terminal (motor_receiver.h). The line in force drives the
 // wheels until the next; none for 0.2 s of wall time and the wheels stop by themselves, the
 // robot-side watchdog of docs/PROTOCOL.md "Motor lines". Episodes end by the simulator's
 // rules, are logged, and the next start follows after --pause; with --referee the emulator is
 // also the field's referee (vbrl/referee, referee_writer.h): it calls each episode's outcome
 // and "ready" when the next start is placed, so real_agent --learn can learn. Faults: dropped frames, a
-// stalled stream, latency and jitter, wrong wheel speeds. Ground truth per frame to --log.
+// stalled stream, latency and jitter, wrong wheel speeds (both alike, or each its own: drift).
+// Ground truth per frame to --log; the frame-to-motor-line latency (line_latency.h) in --json.
 // Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
 // or the log cannot be opened.
 #include <CLI/CLI.hpp>
@@ -31,6 +33,8 @@
 #include "common/field.h"
 #include "robot_agent/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
+#include "robot_agent/emulator/field_markings.h"
+#include "robot_agent/emulator/line_latency.h"
 #include "robot_agent/emulator/emulated_field.h"
 #include "robot_agent/emulator/ground_truth_log.h"
 #include "robot_agent/emulator/mjpeg_server.h"
@@ -59,6 +63,8 @@ struct Options {
   vbrl::FieldConfig field;
   vbrl::LookConfig look;
   std::string colour_shift = "6,-4,4";
+  bool field_lines = false;    // paint the field's white lines (field_markings.h)
+  double wheel_error_pct = 0;  // both wheels; the per-wheel errors add to it
   std::string states = "paper";
   Faults faults;
   int fps = 30;                // frames per second of emulated time; 30 / fps primitives a frame
@@ -84,8 +90,8 @@ struct Summary {
 class Emulator {
  public:
   explicit Emulator(const Options& o)
-      : o_(o), field_(o.field), renderer_(o.field.camera), look_(o.look, o.field.seed), server_(o.http_port),
-        motors_(o.udp_port, o.pty), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
+      : o_(o), field_(o.field), renderer_(o.field.camera), markings_(o.field.camera), look_(o.look, o.field.seed), server_(o.http_port, [this](Clock::time_point t) { latency_.frame_sent(t); }),
+        motors_(o.udp_port, o.pty, [this](Clock::time_point t) { latency_.line_received(t); }), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
     if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
     if (o.overhead) overhead_ = std::make_unique<vbrl::MjpegServer>(o.overhead_port);
     if (o.referee) referee_ = std::make_unique<vbrl::RefereeWriter>(o.domain, o.referee_robot, vbrl::default_referee_id("emulator"));
@@ -144,12 +150,15 @@ class Emulator {
 
   nlohmann::json summary_json(const Summary& s) const {
     using vbrl::Outcome;
+    const vbrl::LineLatency::Figures lat = latency_.figures();
     return {{"episodes", completed()}, {"goals", field_.ended(Outcome::kGoal)}, {"ball_out", field_.ended(Outcome::kBallOut)},
             {"robot_out", field_.ended(Outcome::kRobotOut)}, {"truncated", field_.ended(Outcome::kTruncated)},
             {"frames", s.frames}, {"frames_sent", server_.frames_sent()}, {"frames_dropped", s.dropped},
             {"frames_stalled", s.stalled}, {"camera_clients", server_.clients()},
             {"motor_lines_applied", motors_.applied()}, {"bad_lines", motors_.bad()}, {"watchdog_stops", s.watchdog_stops},
-            {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0}, {"end", s.end}};
+            {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0},
+            {"frame_to_line_ms", {{"p50", lat.p50_ms}, {"p99", lat.p99_ms}, {"max", lat.max_ms}}},
+            {"frames_answered", lat.answered}, {"frames_unanswered", lat.unanswered}, {"end", s.end}};
   }
 
  private:
@@ -200,7 +209,8 @@ class Emulator {
 
   void draw() {
     const vbrl::SimWorld& w = field_.world();
-    look_.apply(renderer_.render(w.robot(), w.ball_x(), w.ball_y()));
+    const cv::Mat& rendered = renderer_.render(w.robot(), w.ball_x(), w.ball_y());
+    look_.apply(o_.field_lines ? markings_.draw(rendered, w.robot()) : rendered);
     jpeg_ = look_.encode();
   }
 
@@ -228,7 +238,9 @@ class Emulator {
   Options o_;
   vbrl::EmulatedField field_;
   vbrl::CameraRenderer renderer_;
+  vbrl::FieldMarkings markings_;
   vbrl::CameraLook look_;
+  vbrl::LineLatency latency_;  // before the server and the receiver, which feed it from their threads
   vbrl::MjpegServer server_;
   vbrl::MotorReceiver motors_;
   std::unique_ptr<vbrl::GroundTruthLog> log_;
@@ -257,17 +269,37 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--pty", o.pty, "also take motor lines on a pseudo-terminal (its path printed; real_agent --motors PATH)");
   app.add_flag("--wait-client", o.wait_client, "hold the first episode until a camera client connects");
   app.add_option("--states", o.states, "state layout of the logged true state: paper, rich or a key=value spec");
+  // First: its callback sets the look's values, which the look's own options given then override
+  // (CLI11 runs the callbacks in the order the options are added).
+  app.add_option_function<std::string>(
+         "--look",
+         [&o](const std::string& name) {
+           if (name != "hard") return;
+           o.look = vbrl::hard_look();
+           o.colour_shift = "12,-10,8";
+           o.field_lines = true;
+         },
+         "the camera's look: default, or hard (a dim, unevenly lit room, a barrel lens, field lines, more noise; each option below overrides)")
+      ->check(CLI::IsMember({"default", "hard"}));
   app.add_option("--floor-gradient", o.look.floor_gradient, "floor darkening towards the bottom row, fraction")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--noise-sigma", o.look.noise_sigma, "Gaussian noise per channel, grey levels")->check(FiniteNumber)->check(CLI::Range(0.0, 100.0));
   app.add_option("--blur", o.look.blur_kernel, "Gaussian blur kernel, pixels (odd; 0 or 1: none)")->check(CLI::Range(0, 31));
   app.add_option("--colour-shift", o.colour_shift, "added to the B,G,R channels, grey levels");
   app.add_option("--jpeg-quality", o.look.jpeg_quality, "JPEG quality of the stream")->check(CLI::Range(1, 100));
+  app.add_option("--light-gain", o.look.light_gain, "the room's light: brightness times this")->check(FiniteNumber)->check(CLI::Range(0.1, 3.0));
+  app.add_option("--vignette", o.look.vignette, "brightness falls to (1 - this) at the image corners")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lens-k1", o.look.lens_k1, "radial lens distortion k1 (negative: barrel)")->check(FiniteNumber)->check(CLI::Range(-0.5, 0.5));
+  app.add_flag("--field-lines", o.field_lines, "paint the field's white lines on the floor");
   app.add_option("--drop-frames", o.faults.drop_p, "probability a frame is not sent")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--stall-after", o.faults.stall_after_s, "emulated seconds after which no frame is sent, the connection kept open (negative: never)")
       ->check(FiniteNumber);
   app.add_option("--latency-ms", o.faults.latency_ms, "delay before each frame is sent, ms")->check(FiniteNumber)->check(CLI::Range(0.0, 10000.0));
   app.add_option("--jitter-ms", o.faults.jitter_ms, "plus a uniform random delay up to this, ms")->check(FiniteNumber)->check(CLI::Range(0.0, 10000.0));
-  app.add_option("--wheel-error", o.field.wheel_error_pct, "both wheels this percentage faster (negative: slower) than the simulator's")
+  app.add_option("--wheel-error", o.wheel_error_pct, "both wheels this percentage faster (negative: slower) than the simulator's")
+      ->check(FiniteNumber)->check(CLI::Range(-90.0, 200.0));
+  app.add_option("--wheel-error-left", o.field.left_wheel_error_pct, "the left wheel this percentage faster still (unequal wheels: the robot drifts)")
+      ->check(FiniteNumber)->check(CLI::Range(-90.0, 200.0));
+  app.add_option("--wheel-error-right", o.field.right_wheel_error_pct, "the right wheel this percentage faster still")
       ->check(FiniteNumber)->check(CLI::Range(-90.0, 200.0));
   app.add_option("--log", o.log, "ground truth CSV, one row per frame (pose, ball, true state, motor line in force)");
   app.add_flag("--overhead", o.overhead, "also serve a camera above the field (MJPEG), for `referee camera`; its field and goal pixels printed");
@@ -281,6 +313,11 @@ void add_options(CLI::App& app, Options& o) {
 // The options CLI11 cannot check alone; throws std::invalid_argument saying which.
 void finish_options(Options& o) {
   o.look.colour_shift = vbrl::parse_colour_shift(o.colour_shift);
+  o.field.left_wheel_error_pct += o.wheel_error_pct;
+  o.field.right_wheel_error_pct += o.wheel_error_pct;
+  for (const double pct : {o.field.left_wheel_error_pct, o.field.right_wheel_error_pct}) {
+    if (pct <= -90.0) throw std::invalid_argument("wheel error " + std::to_string(pct) + "%: a wheel would stop or run backwards");
+  }
   if (o.look.blur_kernel > 1 && o.look.blur_kernel % 2 == 0) throw std::invalid_argument("--blur " + std::to_string(o.look.blur_kernel) + ": the kernel must be odd");
   o.field.discretiser.layout = vbrl::StateLayout::parse(o.states);  // "paper", "rich" or a key=value spec
 }
