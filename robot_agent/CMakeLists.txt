@@ -31,8 +31,7 @@ foreach(main sim_agent real_agent)
   target_link_libraries(${main} PRIVATE vbrl_robot vbrl_config_file CLI11::CLI11)
 endforeach()
 # robot_emulator: the simulated field served as a camera robot (MJPEG over HTTP, motor lines).
-add_executable(robot_emulator
-  emulator/robot_emulator.cpp
+add_library(vbrl_emulator STATIC
   emulator/camera_look.cpp
   emulator/emulated_field.cpp
   emulator/field_markings.cpp
@@ -41,7 +40,9 @@ add_executable(robot_emulator
   emulator/mjpeg_server.cpp
   emulator/motor_receiver.cpp
   emulator/overhead_view.cpp)
-target_link_libraries(robot_emulator PRIVATE vbrl_robot CLI11::CLI11)
+target_link_libraries(vbrl_emulator PUBLIC vbrl_robot)
+add_executable(robot_emulator emulator/robot_emulator.cpp)
+target_link_libraries(robot_emulator PRIVATE vbrl_emulator CLI11::CLI11)
 # vbrl_calibrate: the blob detector's colour thresholds from a camera's frames (calibrate/).
 add_executable(vbrl_calibrate calibrate/vbrl_calibrate.cpp)
 target_link_libraries(vbrl_calibrate PRIVATE vbrl_robot CLI11::CLI11)

@@ -31,7 +31,7 @@ vbrl_add_test(test_sim_world vbrl_robot)
 vbrl_add_test(test_vision vbrl_robot)
 vbrl_add_test(test_vision_agreement vbrl_robot)
 vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
-vbrl_add_test(test_robot_emulator vbrl_robot robot_emulator qserver sim_agent real_agent)
+vbrl_add_test(test_robot_emulator vbrl_emulator robot_emulator qserver sim_agent real_agent)
 vbrl_add_test(test_referee vbrl_robot robot_emulator qserver sim_agent real_agent qctl referee)
 vbrl_add_test(test_calibrate vbrl_robot robot_emulator vbrl_calibrate real_agent)
 # server/

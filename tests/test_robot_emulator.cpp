@@ -17,6 +17,12 @@
 #include <sstream>
 
 #include "common/blob_detector.h"
+#include "common/scene_palette.h"
+#include "robot_agent/camera_renderer.h"
+#include "robot_agent/emulator/camera_look.h"
+#include "robot_agent/emulator/field_markings.h"
+#include "robot_agent/emulator/line_latency.h"
+#include "robot_agent/sim_world.h"
 #include "tests/emulator_endpoints.h"
 #include "tests/process.h"
 
@@ -248,6 +254,101 @@ TEST(RobotEmulator, RealAgentScoresOnTheEmulatorWithALearnedTable) {
   EXPECT_EQ(summary["bad_lines"], 0);
   EXPECT_EQ(server.stop(), 0);
   std::cout << "closed loop took " << std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() << " s\n";
+}
+
+
+// The look's parts one at a time, on synthetic frames, with noise, blur, cast and gradient off.
+LookConfig plain_look() {
+  LookConfig c;
+  c.floor_gradient = 0;
+  c.noise_sigma = 0;
+  c.blur_kernel = 0;
+  c.colour_shift = {0, 0, 0};
+  return c;
+}
+
+// Row of the first white pixel from the top in column u (the image is white above an edge).
+int edge_row(const cv::Mat& image, int u) {
+  for (int v = 0; v < image.rows; ++v) {
+    if (image.at<cv::Vec3b>(v, u)[0] < 128) return v;
+  }
+  return image.rows;
+}
+
+TEST(CameraLook, ABarrelLensBowsAStraightEdgeAwayFromTheCentre) {
+  cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
+  frame.rowRange(0, 60).setTo(cv::Scalar(255, 255, 255));  // a straight edge at v = 60, above the centre
+  LookConfig straight = plain_look();
+  CameraLook flat(straight, 1);
+  const cv::Mat& same = flat.apply(frame);
+  EXPECT_EQ(edge_row(same, 160), 60);
+  EXPECT_EQ(edge_row(same, 2), 60);
+  LookConfig barrel = plain_look();
+  barrel.lens_k1 = -0.12;
+  CameraLook bent(barrel, 1);
+  const cv::Mat& out = bent.apply(frame);
+  std::cout << "barrel lens: edge at row " << edge_row(out, 160) << " in the middle, " << edge_row(out, 2) << " at the side\n";
+  EXPECT_GT(edge_row(out, 2), edge_row(out, 160) + 2);  // the ends come towards the centre row (120)
+}
+
+TEST(CameraLook, DimLightAndAVignetteDarkenTheCornersMost) {
+  const cv::Mat grey(240, 320, CV_8UC3, cv::Scalar(200, 200, 200));
+  LookConfig room = plain_look();
+  room.light_gain = 0.7;
+  room.vignette = 0.35;
+  CameraLook look(room, 1);
+  const cv::Mat& out = look.apply(grey);
+  const int centre = out.at<cv::Vec3b>(120, 160)[1], corner = out.at<cv::Vec3b>(0, 0)[1];
+  EXPECT_NEAR(centre, 200 * 0.7, 2);
+  EXPECT_NEAR(corner, 200 * 0.7 * (1 - 0.35), 3);
+}
+
+TEST(FieldMarkings, LinesArePaintedOnTheFloorOnlyNeverOverTheBall) {
+  CameraConfig camera;
+  CameraRenderer renderer(camera);
+  const RobotPose robot{100, 80, 90};  // facing the goal, the half-way line 20 ahead
+  const cv::Mat rendered = renderer.render(robot, 100, 110).clone();
+  cv::Mat ball_before;
+  cv::inRange(rendered, palette::kBall, palette::kBall, ball_before);
+  FieldMarkings markings(camera);
+  const cv::Mat& lined = markings.draw(rendered, robot);
+  cv::Mat white, ball_after;
+  cv::inRange(lined, cv::Scalar(235, 235, 235), cv::Scalar(235, 235, 235), white);
+  cv::inRange(lined, palette::kBall, palette::kBall, ball_after);
+  std::cout << "field lines: " << cv::countNonZero(white) << " white pixels, ball " << cv::countNonZero(ball_before) << " pixels\n";
+  EXPECT_GT(cv::countNonZero(white), 200);
+  EXPECT_GT(cv::countNonZero(ball_before), 100);
+  EXPECT_EQ(cv::countNonZero(ball_after), cv::countNonZero(ball_before));
+}
+
+TEST(EmulatedWheels, UnequalWheelErrorsMakeTheRobotDriftAsTheKinematicsSay) {
+  PhysicsConfig physics;
+  physics.left_wheel_gain = 0.95;
+  physics.right_wheel_gain = 1.05;
+  SimWorld world(physics);
+  world.reset({{100, 60, 90}, 20, 20});  // ball out of the way
+  for (int i = 0; i < 30; ++i) world.step({MotorCommand::kForward, MotorCommand::kForward});
+  // omega = (v_r - v_l) / track = (31.5 - 28.5) / 16 rad/s, for 1 s: 10.74 degrees to the left.
+  EXPECT_NEAR(world.robot().heading_deg - 90.0, 3.0 / 16.0 * 180.0 / 3.14159265358979, 0.01);
+}
+
+TEST(LineLatency, TimesTheFirstLineAfterEachFrameAndCountsFramesLeftUnanswered) {
+  LineLatency latency;
+  const auto t0 = LineLatency::Clock::now();
+  using std::chrono::microseconds;
+  latency.line_received(t0);  // before any frame: nothing to time
+  for (int i = 0; i < 100; ++i) {
+    const auto sent = t0 + std::chrono::milliseconds(10 * i);
+    latency.frame_sent(sent);
+    if (i % 10 == 9) continue;  // every tenth frame gets no line before the next one
+    latency.line_received(sent + microseconds(1000 + 10 * i));
+    latency.line_received(sent + microseconds(5000));  // a repeat: not a new answer
+  }
+  const LineLatency::Figures f = latency.figures();
+  EXPECT_EQ(f.answered, 90);
+  EXPECT_EQ(f.unanswered, 9);  // the last frame is still pending, not yet unanswered
+  EXPECT_NEAR(f.p50_ms, 1.0 + 0.01 * 49, 0.011);  // the 45th of 90 latencies 1.00, 1.01, ... (i = 0..98, no i % 10 == 9)
+  EXPECT_NEAR(f.max_ms, 1.98, 1e-9);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ void CameraLook::bend(cv::Mat& image) {
     const double cu = 0.5 * image.cols, cv_ = 0.5 * image.rows;
     for (int v = 0; v < image.rows; ++v) {
       for (int u = 0; u < image.cols; ++u) {
-        const double k = 1.0 + config_.lens_k1 * radius2(u + 0.5, v + 0.5, cu, cv_);
+        const double k = 1.0 - config_.lens_k1 * radius2(u + 0.5, v + 0.5, cu, cv_);
         map_x_.at<float>(v, u) = float(cu + (u + 0.5 - cu) * k - 0.5);
         map_y_.at<float>(v, u) = float(cv_ + (v + 0.5 - cv_) * k - 0.5);
       }

@@ -27,7 +27,8 @@ struct LookConfig {
   // (1 - vignette) at the corners. 0 = none.
   double vignette = 0.0;
   // Radial lens distortion: the pixel at normalised radius r (1 = the image corner) shows
-  // what the pinhole puts at r (1 + lens_k1 r^2); negative = barrel, as wide lenses. 0 = none.
+  // what the pinhole puts at r (1 - lens_k1 r^2); negative = barrel, as wide lenses (the
+  // corners see farther out, straight lines bow away from the centre). 0 = none.
   double lens_k1 = 0.0;
 };
 
