@@ -36,13 +36,14 @@ trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --preset "$preset" --progress 5 >"$run/qserver.log" 2>&1 &
 server_pid=$!
 
-# emulator OUT D [OPTIONS...]: starts robot_emulator as the referee of $robot at difficulty D;
-# sets camera and motors from the line it prints once it listens.
+# emulator OUT D LIMIT [OPTIONS...]: starts robot_emulator as the referee of $robot at
+# difficulty D, episodes timed up after LIMIT emulated seconds; sets camera and motors from
+# the line it prints once it listens.
 emulator() {
-  local out=$1 d=$2
-  shift 2
+  local out=$1 d=$2 limit=$3
+  shift 3
   build/bin/robot_emulator --referee --domain "$domain" --referee-robot "$robot" --difficulty "$d" --speed "$speed" \
-    --time-limit 30 --seed 11 "$@" >"$out" 2>&1 &
+    --time-limit "$limit" --seed 11 "$@" >"$out" 2>&1 &
   emulator_pid=$!
   for _ in $(seq 200); do
     if line=$(grep -m1 -o 'camera [^ ]* motors [^ ]*' "$out"); then
@@ -62,7 +63,7 @@ json_field() { sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"; }
 percent() { awk -v g="$1" -v n="$2" 'BEGIN{printf "%5.1f%%", n ? 100 * g / n : 0}'; }
 
 echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
-emulator "$run/emulator-learn.log" 0.3
+emulator "$run/emulator-learn.log" 0.3 30  # a stuck robot learns little after 30 s
 build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
 sims=$!
 build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --json --learn \
@@ -97,7 +98,7 @@ for d in 0 0.3; do
   for look in "${looks[@]}"; do
     name=${look%%:*}
     read -r -a options <<<"$(look_options "$look")"
-    emulator "$run/emulator-$name-d$d.log" "$d" --json "${options[@]}"
+    emulator "$run/emulator-$name-d$d.log" "$d" 60 --json "${options[@]}"  # the SPEC's 60 s, as sim_agent
     real_agent --referee --episodes "$eval_episodes" --duration 100000 >"$run/real-$name-d$d.log" 2>&1
     real=$(tail -n 1 "$run/real-$name-d$d.log")
     echo "$real" >"$run/real-$name-d$d.json"
