@@ -57,7 +57,7 @@ emulator() {
   exit 1
 }
 real_agent() {
-  build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --json "$@"
+  build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --time-scale "$speed" --json "$@"
 }
 json_field() { sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"; }
 percent() { awk -v g="$1" -v n="$2" 'BEGIN{printf "%5.1f%%", n ? 100 * g / n : 0}'; }
@@ -66,7 +66,7 @@ echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agen
 emulator "$run/emulator-learn.log" 0.3 30  # a stuck robot learns little after 30 s
 build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
 sims=$!
-build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --json --learn \
+build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --time-scale "$speed" --json --learn \
   --duration 100000 >"$run/real-learn.log" 2>&1 &
 learner=$!
 wait "$sims"

@@ -320,6 +320,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--agent-id", o.agent_id, "agent id on the wire");
   app.add_option("--duration", o.duration_s, "seconds to drive (wall clock)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--time-scale", o.body.time_scale, "the robot's seconds per wall-clock second: 1 for a real robot, S for robot_emulator --speed S (dead reckoning counts the time between frames so)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.05, 20.0));
   app.add_option("--fps", o.body.fps, "frame rate to replay a video file at (default: the file's)")->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
   app.add_option("--hfov", o.body.hfov_deg, "the camera's horizontal visual angle, degrees")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(5.0, 170.0));
   app.add_option("--repeat-cap", o.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));

@@ -79,7 +79,7 @@ bool RealBody::grab(std::chrono::duration<double> stall) {
     case FrameGrabber::Got::kFrame:
       break;
   }
-  held_s_ = file_ ? recorded_frame_s_ : std::chrono::duration<double>(frame_.arrived - previous).count();
+  held_s_ = file_ ? recorded_frame_s_ : config_.time_scale * std::chrono::duration<double>(frame_.arrived - previous).count();
   ++frames_;
   return true;
 }

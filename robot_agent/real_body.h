@@ -29,6 +29,10 @@ struct RealBodyConfig {
   std::string motors;       // serial device, udp://HOST:PORT or tcp://HOST:PORT
   double fps = 0;           // pacing for files; 0 = the file's own rate (30 if unknown)
   double hfov_deg = 36.0;   // the camera's horizontal visual angle, degrees
+  // The world's seconds per wall-clock second of a live source: 1 for a real robot; an
+  // emulated one run faster (robot_emulator --speed S) moves S seconds' worth between frames
+  // S times closer together, and the dead reckoning (bearing layouts) must count them so.
+  double time_scale = 1.0;
   const std::atomic<bool>* stop = nullptr;  // the operator's signal: the run ends at the next primitive
   WatchdogConfig watchdog;   // when the motors stop by themselves (its stop_signal is `stop`)
   double max_frame_age_s = 0.1;  // a frame older than this when the agent gets to it is dropped

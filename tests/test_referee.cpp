@@ -243,7 +243,7 @@ TEST(OverheadReferee, TheCameraRefereeCallsTheEmulatorsEpisodes) {
 // real_agent through the emulator: its JSON summary; `extra` adds to the command line.
 nlohmann::json drive(const fs::path& dir, const std::string& name, const Endpoints& at, std::vector<std::string> extra) {
   std::vector<std::string> argv = {bin("real_agent"), "--domain", std::to_string(kMixedDomain), "--camera", at.camera,
-                                   "--motors", "udp://127.0.0.1:" + std::to_string(at.udp_port), "--agent-id", "robo-mixed", "--json"};
+                                   "--motors", "udp://127.0.0.1:" + std::to_string(at.udp_port), "--agent-id", "robo-mixed", "--time-scale", "6", "--json"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const fs::path out = dir / (name + ".out");
   EXPECT_EQ(run(argv, out, 240s), 0) << read_file(out);
