@@ -1,8 +1,11 @@
 // camera.cpp: pinhole model and camera placement; the derivation is in camera.h.
 #include "common/camera.h"
 
+#include <bit>
 #include <cassert>
+#include <cstdint>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace vbrl {
@@ -22,13 +25,33 @@ double focal_length_px(const CameraConfig& config) {
   return last_focal_px;
 }
 
+namespace {
+
+struct HeadingTrig {
+  double cos, sin;
+};
+
+// cos and sin of a heading (degrees). A robot driving straight keeps its heading from frame
+// to frame, so the last heading's pair is kept (per thread) and reused when it comes again.
+HeadingTrig heading_trig(double heading_deg) {
+  thread_local double last_heading_deg = std::numeric_limits<double>::quiet_NaN();  // equal to none
+  thread_local HeadingTrig last{1.0, 0.0};
+  // Bitwise: -0 and +0 compare equal but their sines differ in sign; NaN (none yet) matches nothing.
+  if (std::bit_cast<std::uint64_t>(heading_deg) != std::bit_cast<std::uint64_t>(last_heading_deg)) {
+    const double h_rad = heading_deg * std::numbers::pi / 180.0;
+    last = {std::cos(h_rad), std::sin(h_rad)};
+    last_heading_deg = heading_deg;
+  }
+  return last;
+}
+
+}  // namespace
+
 // The heading h turns the forward axis to (cos h, sin h, 0); the image's right is the heading
 // turned clockwise by 90 deg, (sin h, -cos h, 0); image down is field -z.
 CameraView::CameraView(const CameraConfig& config, const RobotPose& robot)
     : config_(config), focal_px_(focal_length_px(config)) {
-  const double h_rad = robot.heading_deg * std::numbers::pi / 180.0;
-  const double c = std::cos(h_rad);
-  const double s = std::sin(h_rad);
+  const auto [c, s] = heading_trig(robot.heading_deg);
   forward_ = {c, s, 0.0};
   right_ = {s, -c, 0.0};
   down_ = {0.0, 0.0, -1.0};

@@ -2,6 +2,8 @@
 #include "common/last_seen_tracker.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -83,9 +85,10 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   const double v_r = motor_sign(command.right) * odometry_.wheel_speed;
   const double v = (v_l + v_r) / 2.0, omega = (v_r - v_l) / odometry_.track;  // units/s, rad/s
   const double dtheta = omega * dt_s;
+  const TurnTrig& turn = turn_trig(dtheta);
   Eigen::Vector2d d(v * dt_s, 0.0);
-  if (std::abs(omega) > 1e-9) d = (v / omega) * Eigen::Vector2d(std::sin(dtheta), 1.0 - std::cos(dtheta));
-  const double c = std::cos(dtheta), s = std::sin(dtheta);
+  if (std::abs(omega) > 1e-9) d = (v / omega) * Eigen::Vector2d(turn.sin, 1.0 - turn.cos);
+  const double c = turn.cos, s = turn.sin;
   const auto carry = [&](Eigen::Vector2d& p) {
     const Eigen::Vector2d q = p - d;
     p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
@@ -94,6 +97,12 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   carry(goal_);
   carry(left_post_);
   carry(right_post_);
+}
+
+const LastSeenTracker::TurnTrig& LastSeenTracker::turn_trig(double dtheta) {
+  // Bitwise: -0 and +0 compare equal but their sines differ in sign; NaN (none yet) matches nothing.
+  if (std::bit_cast<std::uint64_t>(turn_trig_.dtheta) != std::bit_cast<std::uint64_t>(dtheta)) turn_trig_ = {dtheta, std::sin(dtheta), std::cos(dtheta)};
+  return turn_trig_;
 }
 
 double LastSeenTracker::bearing_deg(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * kDegPerRad; }

@@ -35,6 +35,8 @@
 //   field's +x), and centre = m_field - Rot(theta) m_robot, m the posts' midpoint.
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "common/action_space.h"
@@ -84,7 +86,16 @@ class LastSeenTracker {
   static double bearing_deg(const Eigen::Vector2d& p);
   void see_posts(const BlobFeatures& goal);
 
+  // sin and cos of a turn dtheta (rad). A robot turns by one of five angles per primitive,
+  // so the last turn's pair is kept and reused when the same turn comes again.
+  struct TurnTrig {
+    double dtheta = std::numeric_limits<double>::quiet_NaN();  // none yet: equal to no turn
+    double sin = 0.0, cos = 1.0;
+  };
+  const TurnTrig& turn_trig(double dtheta);
+
   CameraConfig camera_;
+  TurnTrig turn_trig_;
   OdometryConfig odometry_;
   double focal_px_;
   bool ball_known_ = false, goal_known_ = false, posts_known_ = false;

@@ -11,10 +11,13 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
+// (i + 1) % n for 0 <= i < n, without the integer division: these loops run per frame.
+int next(int i, int n) { return i + 1 == n ? 0 : i + 1; }
+
 // Twice the signed area, by the shoelace formula sum(x_i y_{i+1} - x_{i+1} y_i).
 double twice_signed_area(const ConvexPolygon& poly) {
   double sum = 0.0;
-  for (int i = 0, n = poly.size(); i < n; ++i) sum += cross(poly[i], poly[(i + 1) % n]);
+  for (int i = 0, n = poly.size(); i < n; ++i) sum += cross(poly[i], poly[next(i, n)]);
   return sum;
 }
 
@@ -38,8 +41,8 @@ ConvexPolygon clip_half_plane(const ConvexPolygon& poly, const Eigen::Vector2d& 
   const int n = poly.size();
   if (n == 0) return out;
   double d_prev = normal.dot(poly[n - 1]) - offset;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d& prev = poly[(i + n - 1) % n];
+  for (int i = 0, i_prev = n - 1; i < n; i_prev = i++) {
+    const Eigen::Vector2d& prev = poly[i_prev];
     const Eigen::Vector2d& cur = poly[i];
     const double d_cur = normal.dot(cur) - offset;
     if ((d_prev <= 0.0) != (d_cur <= 0.0)) {
@@ -106,7 +109,7 @@ ConvexPolygon intersect(const ConvexPolygon& subject, const ConvexPolygon& clipp
   ConvexPolygon out = subject;
   for (int i = 0, n = clipper.size(); i < n && !out.empty(); ++i) {
     const Eigen::Vector2d& a = clipper[i];
-    const Eigen::Vector2d e = clipper[(i + 1) % n] - a;
+    const Eigen::Vector2d e = clipper[next(i, n)] - a;
     const Eigen::Vector2d normal = orientation * Eigen::Vector2d(e.y(), -e.x());
     out = clip_half_plane(out, normal, normal.dot(a));
   }
@@ -120,7 +123,7 @@ AreaMoments area_moments(const ConvexPolygon& poly) {
   AreaMoments m;
   for (int i = 0, n = poly.size(); i < n; ++i) {
     const Eigen::Vector2d& p = poly[i];
-    const Eigen::Vector2d& q = poly[(i + 1) % n];
+    const Eigen::Vector2d& q = poly[next(i, n)];
     const double c = cross(p, q);
     m.area += c / 2.0;
     m.first_x += (p.x() + q.x()) * c / 6.0;
@@ -163,17 +166,21 @@ bool contains(const ConvexPolygon& poly, const Eigen::Vector2d& p, double tolera
 }
 
 ConvexContainment::ConvexContainment(const ConvexPolygon& poly)
-    : poly_(poly), orientation_(twice_signed_area(poly) >= 0.0 ? 1.0 : -1.0) {}
+    : size_(poly.size()), empty_(poly.empty()), orientation_(twice_signed_area(poly) >= 0.0 ? 1.0 : -1.0) {
+  for (int i = 0; i < size_; ++i) edges_[i] = {poly[i], poly[next(i, size_)] - poly[i]};
+}
 
 // Inside a convex polygon means on the interior side of every edge (see intersect()), within
 // tolerance times the edge's length; the length is only needed for a point on the outside.
 bool ConvexContainment::operator()(const Eigen::Vector2d& p, double tolerance) const {
-  if (poly_.empty()) return false;
-  for (int i = 0, n = poly_.size(); i < n; ++i) {
-    const Eigen::Vector2d& a = poly_[i];
-    const Eigen::Vector2d e = poly_[(i + 1) % n] - a;
-    const double side = orientation_ * cross(e, p - a);
-    if (side < 0.0 && side < -tolerance * e.norm()) return false;
+  if (empty_) return false;
+  for (int k = 0, i = first_test_; k < size_; ++k, i = next(i, size_)) {
+    const Edge& edge = edges_[i];
+    const double side = orientation_ * cross(edge.step, p - edge.from);
+    if (side < 0.0 && side < -tolerance * edge.step.norm()) {
+      first_test_ = i;
+      return false;
+    }
   }
   return true;
 }
@@ -189,7 +196,7 @@ std::optional<VerticalSlice> vertical_slice(const ConvexPolygon& poly, double x)
   };
   for (int i = 0, n = poly.size(); i < n; ++i) {
     const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[(i + 1) % n];
+    const Eigen::Vector2d& b = poly[next(i, n)];
     if ((a.x() - x) * (b.x() - x) > 0.0) continue;
     if (a.x() == b.x()) {
       include(a.y());

@@ -90,16 +90,24 @@ double max_x(const ConvexPolygon& poly);
 // Inside or on the boundary, within tolerance (pixels).
 bool contains(const ConvexPolygon& poly, const Eigen::Vector2d& p, double tolerance = 1e-9);
 
-// contains() for many points of one polygon: its orientation is found once, not per point.
-// Holds a reference: poly must outlive it.
+// contains() for many points of one polygon: its orientation and edge vectors are found
+// once, not per point, and the edge that last rejected a point is tested first (a point is
+// inside when no edge rejects it, so the order of the tests never changes the answer).
 class ConvexContainment {
  public:
   explicit ConvexContainment(const ConvexPolygon& poly);
   bool operator()(const Eigen::Vector2d& p, double tolerance = 1e-9) const;
 
  private:
-  const ConvexPolygon& poly_;
+  struct Edge {
+    Eigen::Vector2d from;  // the edge's first vertex, pixels
+    Eigen::Vector2d step;  // to its second vertex, pixels
+  };
+  std::array<Edge, kMaxPolygonVertices> edges_;
+  int size_;
+  bool empty_;
   double orientation_;  // +1 or -1, the sign of the signed area
+  mutable int first_test_ = 0;  // the edge that rejected the last point rejected
 };
 
 // The interval [y_low, y_high] where the vertical line at x crosses the polygon; nullopt

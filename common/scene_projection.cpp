@@ -30,8 +30,8 @@ ConvexPolygon clip_and_project(const CameraView& view, const CameraPolygon& poly
   CameraPolygon front;
   bool all_in_front = true;  // then the clip would copy poly unchanged
   for (int i = 0; i < poly.size && all_in_front; ++i) all_in_front = poly.v[i].z() >= kNearPlaneDepth;
-  for (int i = 0; i < poly.size && !all_in_front; ++i) {
-    const Eigen::Vector3d& prev = poly.v[(i + poly.size - 1) % poly.size];
+  for (int i = 0, i_prev = poly.size - 1; i < poly.size && !all_in_front; i_prev = i++) {
+    const Eigen::Vector3d& prev = poly.v[i_prev];
     const Eigen::Vector3d& cur = poly.v[i];
     const double d_prev = kNearPlaneDepth - prev.z();  // inside when <= 0
     const double d_cur = kNearPlaneDepth - cur.z();

@@ -26,6 +26,12 @@ const char* outcome_name(Outcome o) {
   return "unknown";
 }
 
+// The substep and its friction decay depend on the config only: taken once, not per primitive.
+SimWorld::SimWorld(const PhysicsConfig& config)
+    : config_(config),
+      substep_s_(field::kPrimitiveSeconds / config.substeps),
+      substep_decay_(std::exp(-config.friction_per_s * substep_s_)) {}
+
 void SimWorld::reset(const StartConfig& start) {
   robot_ = start.robot;
   ball_x_ = start.ball_x;
@@ -39,8 +45,8 @@ Outcome SimWorld::step(WheelCommand command) {
   if (outcome_ != Outcome::kRunning) return outcome_;
   const double v_left = motor_sign(command.left) * config_.wheel_speed;
   const double v_right = motor_sign(command.right) * config_.wheel_speed;
-  const double dt = field::kPrimitiveSeconds / config_.substeps;
-  const double decay = std::exp(-config_.friction_per_s * dt);
+  const double dt = substep_s_;
+  const double decay = substep_decay_;
   for (int i = 0; i < config_.substeps && outcome_ == Outcome::kRunning; ++i) {
     const double prev_x = ball_x_, prev_y = ball_y_;
     move_robot(v_left, v_right, dt);

@@ -44,7 +44,7 @@ const char* outcome_name(Outcome o);
 
 class SimWorld {
  public:
-  explicit SimWorld(const PhysicsConfig& config = {}) : config_(config) {}
+  explicit SimWorld(const PhysicsConfig& config = {});
 
   void reset(const StartConfig& start);
   // One action primitive of 1/30 s: integrate, collide, apply the end rules.
@@ -71,6 +71,8 @@ class SimWorld {
   const HeadingTrig& heading_trig();
 
   PhysicsConfig config_;
+  double substep_s_;      // dt of one integration substep, s
+  double substep_decay_;  // exp(-friction dt): the ball speed's factor per substep
   HeadingTrig heading_trig_;
   RobotPose robot_;
   double ball_x_ = 0, ball_y_ = 0;    // field units
