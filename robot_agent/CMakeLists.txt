@@ -23,6 +23,7 @@ add_library(vbrl_robot STATIC
   sim_body.cpp
   sim_fleet.cpp
   sim_robot.cpp
+  trace_csv_writer.cpp
   sim_view.cpp
   sim_world.cpp)
 target_link_libraries(vbrl_robot PUBLIC vbrl_common nlohmann_json::nlohmann_json)

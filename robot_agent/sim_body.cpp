@@ -1,6 +1,9 @@
 // sim_body.cpp: integrate the world, then look: project, or draw and segment, with noise.
 #include "robot_agent/sim_body.h"
 
+#include <bit>
+#include <cstdint>
+
 #include "common/vision_noise.h"
 #include "robot_agent/geometric_camera.h"
 
@@ -34,7 +37,7 @@ Sight SimBody::primitive(const WheelCommand& command) {
 Sight SimBody::look() {
   const RobotPose& pose = world_.robot();
   Sight sight;
-  sight.features = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
+  sight.features = scene_features();
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {
@@ -48,6 +51,23 @@ Sight SimBody::look() {
     perturb_features(sight.features, config_.camera, config_.noise, noise_rng_);
   }
   return sight;
+}
+
+bool SimBody::SceneKey::operator==(const SceneKey& o) const {
+  auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  return same(robot_x, o.robot_x) && same(robot_y, o.robot_y) && same(heading_deg, o.heading_deg) && same(ball_x, o.ball_x) &&
+         same(ball_y, o.ball_y);
+}
+
+// The features are a function of the (fixed) camera config, the pose and the ball alone.
+const ImageFeatures& SimBody::scene_features() {
+  const RobotPose& pose = world_.robot();
+  const SceneKey key{pose.x, pose.y, pose.heading_deg, world_.ball_x(), world_.ball_y()};
+  if (scene_key_ != key) {
+    scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
+    scene_key_ = key;
+  }
+  return scene_features_;
 }
 
 SimBody::Snapshot SimBody::snapshot() const {

@@ -67,6 +67,17 @@ class SimBody final : public Body {
 
  private:
   Sight look();
+  // geometric_features() of the world as it is now. A robot standing still beside a ball at
+  // rest sees the same scene frame after frame (a quarter of the d = 1 evaluation's
+  // primitives), so the last frame's features are kept with the exact pose and ball position
+  // (bitwise) they were projected from, and reused when those come again.
+  const ImageFeatures& scene_features();
+  struct SceneKey {
+    double robot_x, robot_y, heading_deg, ball_x, ball_y;
+    bool operator==(const SceneKey&) const;  // bitwise
+  };
+  std::optional<SceneKey> scene_key_;
+  ImageFeatures scene_features_;
 
   SimRobotConfig config_;
   SimWorld world_;

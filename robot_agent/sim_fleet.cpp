@@ -6,7 +6,7 @@
 
 #include <chrono>
 #include <cstring>
-#include <fstream>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -14,6 +14,7 @@
 #include "robot_agent/agent_channel.h"
 #include "robot_agent/agent_link.h"
 #include "robot_agent/sim_view.h"
+#include "robot_agent/trace_csv_writer.h"
 
 namespace vbrl {
 namespace {
@@ -67,7 +68,7 @@ class Fleet {
       slots_.emplace_back(link, o_.robot);
     }
     for (std::size_t i = 0; i < slots_.size(); ++i) by_id_[slots_[i].link.agent_id()] = i;
-    if (!o.trace_path.empty()) open_trace();
+    if (!o.trace_path.empty()) trace_.emplace(o_.trace_path, layout());
     view_.emplace(channel_.participant(), o_.robot.camera, layout().code());
     install_tracers();
   }
@@ -103,16 +104,9 @@ class Fleet {
  private:
   std::chrono::milliseconds connect_timeout() const { return std::chrono::milliseconds(long(o_.connect_timeout_s * 1000)); }
 
-  // One CSV row per primitive of every robot: what the Table-1 logs and path pictures read.
-  void open_trace() {
-    trace_.open(o_.trace_path);
-    if (!trace_) throw std::runtime_error("cannot write trace file " + o_.trace_path);
-    trace_ << "run_episode,agent,primitive,action,state,true_state,misdetected,robot_x,robot_y,robot_heading_deg,ball_x,ball_y\n";
-  }
-
   // Every primitive goes to the trace file (--trace) and, for a watched robot, to its path.
   void install_tracers() {
-    if (!trace_.is_open()) {  // without a trace file, only watched robots need their primitives
+    if (!trace_) {  // without a trace file, only watched robots need their primitives
       for (Slot& s : slots_) {
         s.robot.set_tracer([this, &s](const PrimitiveTrace& t) {
           if (s.watched) view_->record(s.link.agent_id(), s.episode, t.robot, t.ball_x, t.ball_y);
@@ -123,9 +117,7 @@ class Fleet {
     for (Slot& s : slots_) {
       s.robot.set_tracer([this, &s](const PrimitiveTrace& t) {
         if (s.watched) view_->record(s.link.agent_id(), s.episode, t.robot, t.ball_x, t.ball_y);
-        trace_ << s.run_index << ',' << s.link.agent_id() << ',' << t.primitive << ',' << action_label(t.action) << ",\""
-               << layout().label(t.state) << "\",\"" << layout().label(t.true_state) << "\"," << (t.state != t.true_state) << ','
-               << t.robot.x << ',' << t.robot.y << ',' << t.robot.heading_deg << ',' << t.ball_x << ',' << t.ball_y << '\n';
+        trace_->write(long(s.run_index), s.link.agent_id(), t);
       });
     }
   }
@@ -230,7 +222,7 @@ class Fleet {
   AgentChannel channel_;
   std::vector<Slot> slots_;
   std::unordered_map<std::string, std::size_t> by_id_;
-  std::ofstream trace_;
+  std::optional<TraceCsvWriter> trace_;  // --trace: one CSV row per primitive of every robot
   std::optional<SimView> view_;       // made once the layout is known
   std::vector<std::size_t> watched_;  // slots a dashboard watches
   long long started_ = 0;

@@ -25,10 +25,10 @@ SimRobotConfig robot_for(const LearnerConfig& c) {
   return rc;
 }
 
-// The table after `episodes` learning episodes of 8 robots, seed 1.
-QValues learned(const LearnerConfig& c, long long episodes) {
+// The table after `episodes` learning episodes of 8 robots, seed 1, simulated on `threads` threads.
+QValues learned(const LearnerConfig& c, long long episodes, int threads = 1) {
   Learner learner(c);
-  learn_in_process(learner, robot_for(c), {episodes, 8, c.seed});
+  learn_in_process(learner, robot_for(c), {episodes, 8, c.seed, threads});
   return learner.table().values();
 }
 
@@ -42,6 +42,12 @@ TEST(Determinism, BeyondPresetLearnsThePinnedTable) {
 
 TEST(Determinism, RichPresetLearnsThePinnedTable) {
   EXPECT_EQ(QTable(learned(preset("rich"), 1000)).hash(), 8008307822928847201u);
+}
+
+// The robots' actions of a turn simulated on two or three threads: the same pinned table.
+TEST(Determinism, LearningOnSeveralThreadsLearnsThePinnedTable) {
+  EXPECT_EQ(QTable(learned(preset("rich"), 1000, 2)).hash(), 8008307822928847201u);
+  EXPECT_EQ(QTable(learned(preset("beyond"), 2000, 3)).hash(), 7988152185311042692u);
 }
 
 TEST(Determinism, ThePolicySearchGivesThePinnedTable) {

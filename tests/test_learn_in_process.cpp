@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "report/trace_csv.h"
 #include "tests/process.h"
 
 namespace vbrl {
@@ -82,6 +83,34 @@ TEST(LearnInProcess, SameOptionsGiveTheSameResult) {
 
 // --preset rich learns as qserver --preset rich does: SARSA(lambda) on the bearing=6,walls=1 states,
 // as deterministic as Watkins' Q(lambda); --states still overrides the preset's layout.
+// --trace writes the final d = 1 evaluation in sim_agent --trace's format: the report tools'
+// reader takes it, one episode per start, and its goals are the evaluation's. --learn-threads
+// changes nothing of the result.
+TEST(LearnInProcess, TraceHoldsTheD1EvaluationAndThreadsChangeNothing) {
+  const fs::path dir = scratch_dir("trace");
+  const std::vector<std::string> args = {bin("learn_in_process"), "--episodes", "300", "--robots", "4",
+                                         "--eval-starts", "30", "--seed", "3", "--preset", "rich"};
+  std::vector<std::string> traced = args;
+  traced.insert(traced.end(), {"--trace", (dir / "d1.csv").string(), "--learn-threads", "2"});
+  ASSERT_EQ(run(args, dir / "a.out"), 0);
+  ASSERT_EQ(run(traced, dir / "b.out"), 0);
+  nlohmann::json a = last_json_line(dir / "a.out"), b = last_json_line(dir / "b.out");
+  a.erase("train_s");
+  b.erase("train_s");
+  EXPECT_EQ(a, b);
+  const auto episodes = report::read_trace((dir / "d1.csv").string());
+  ASSERT_EQ(episodes.size(), 30u);
+  int goals = 0;
+  for (const auto& [id, episode] : episodes) {
+    EXPECT_EQ(episode.agent, "eval");
+    goals += episode.goal();
+  }
+  EXPECT_EQ(goals, a["outcomes_d1"].value("goal", 0));
+  EXPECT_NE(run({bin("learn_in_process"), "--episodes", "10", "--eval-starts", "1", "--trace", "/nonexistent-dir/d1.csv"},
+                dir / "c.out"), 0);
+  fs::remove_all(dir);
+}
+
 TEST(LearnInProcess, PresetRichIsSarsaOnBearingSectors) {
   const fs::path dir = scratch_dir("rich");
   const std::vector<std::string> args = {bin("learn_in_process"), "--preset", "rich", "--episodes", "400",

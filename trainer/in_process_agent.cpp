@@ -21,10 +21,14 @@ void InProcessAgent::begin(std::uint32_t episode, const StartConfig& start, std:
 }
 
 ActionResult InProcessAgent::step() {
-  const ActionResult r = robot_.execute(*action_);
-  send(link_.report(r));
+  const ActionResult r = execute();
+  report(r);
   return r;
 }
+
+ActionResult InProcessAgent::execute() { return robot_.execute(*action_); }
+
+void InProcessAgent::report(const ActionResult& result) { send(link_.report(result)); }
 
 void InProcessAgent::resume(const Resume& r) {
   link_ = r.link;

@@ -25,8 +25,11 @@ class InProcessAgent {
   // Evaluation (or any start the agent chooses): episode `episode` from `start`.
   void begin(std::uint32_t episode, const StartConfig& start, std::uint64_t noise_seed);
   // Executes the action that answered the last report and sends the next report. Only while
-  // has_action().
+  // has_action(). step() = report(execute()); execute() touches only this agent's robot
+  // (in-process learning runs its robots' executes on several threads, then their reports in order).
   ActionResult step();
+  ActionResult execute();
+  void report(const ActionResult& result);
   bool has_action() const { return action_.has_value(); }
 
   const vbrl_msg_StateReport& last_report() const { return link_.last_report(); }

@@ -1,6 +1,7 @@
 // in_process_learning.cpp: the robots' turns.
 #include "trainer/in_process_learning.h"
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "trainer/in_process_agent.h"
 #include "trainer/in_process_channel.h"
+#include "trainer/round_pool.h"
 
 namespace vbrl {
 
@@ -19,8 +21,17 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
     const AgentLinkConfig link{"robot-" + std::to_string(i), "", learner.config().states, AgentMode::kLearn};
     agents.push_back(std::make_unique<InProcessAgent>(link, robot, channel));
   }
+  RoundPool pool(config.threads);
+  std::vector<std::size_t> acting;             // the robots with an action this turn
+  std::vector<ActionResult> results(agents.size());
+  const std::function<void(int)> execute = [&](int k) { results[acting[std::size_t(k)]] = agents[acting[std::size_t(k)]]->execute(); };
   long long started = 0, finished = 0;
   while (finished < config.episodes) {
+    acting.clear();
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (agents[i]->has_action()) acting.push_back(i);
+    }
+    pool.run(int(acting.size()), execute);
     for (std::size_t i = 0; i < agents.size(); ++i) {
       InProcessAgent& agent = *agents[i];
       if (!agent.has_action()) {  // between episodes: the next one's mission and first report
@@ -31,7 +42,8 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
         }
         continue;
       }
-      const ActionResult r = agent.step();
+      const ActionResult& r = results[i];
+      agent.report(r);
       const bool ended = r.terminated || r.truncated;
       if (ended) ++finished;
       else if (!agent.has_action()) throw std::runtime_error("learn_in_process: a report of robot-" + std::to_string(i) + " went unanswered");

@@ -3,6 +3,9 @@
 // Learner in this thread. The robots take turns action by action (a robot between episodes
 // asks for its mission and sends its first report in its turn), so a run is deterministic for
 // its options and 15000 episodes take seconds. Used by learn_in_process and the tests.
+// Each turn, the robots' actions are simulated first (on config.threads threads: a robot's
+// simulation reads nothing the learner or another robot writes), then the learner answers
+// their reports and mission requests in robot order, as with one thread.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +19,7 @@ struct InProcessLearningConfig {
   long long episodes = 15000;  // learning episodes over all robots
   int robots = 8;              // simulated robots taking turns
   std::uint64_t seed = 1;      // vision noise: episode n (from 1) has noise seed n * 7919 + seed
+  int threads = 1;             // threads simulating the robots' actions of a turn (round_pool.h); no result depends on it
 };
 
 // Runs the episodes with the learner answering; throws std::runtime_error if the learner

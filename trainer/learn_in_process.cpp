@@ -13,11 +13,13 @@
 // under each of those loop-rule decays ("success_loop_decay_<L>"). With --search-tries N the
 // learned table is then refined by the policy search (policy_search.h): "learned_success" is
 // the learned table's success, "search" the search's counts, and everything else measures
-// the searched table.
+// the searched table. --trace FILE writes the final d = 1 evaluation's primitives (start j is
+// run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +30,7 @@
 #include "trainer/policy_search.h"
 #include "server/preset.h"
 #include "robot_agent/sim_robot.h"
+#include "robot_agent/trace_csv_writer.h"
 #include "trainer/in_process_learning.h"
 #include "trainer/spec_evaluation.h"
 
@@ -36,9 +39,11 @@ namespace {
 struct Options {
   long long episodes = 15000;  // learning episodes over all robots
   int robots = 8;
+  int learn_threads = 1;       // threads simulating the robots while learning; no result depends on it
   int eval_starts = 300;       // per d
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
+  std::string trace_path;  // the final d = 1 evaluation's primitives as a trace CSV; empty: none
   vbrl::PolicySearchConfig search = [] {  // tries 0: Q-learning alone
     vbrl::PolicySearchConfig none;
     none.tries = 0;
@@ -67,6 +72,8 @@ int main(int argc, char** argv) {
   CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
   app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
   app.add_option("--robots", o.robots, "simulated robots taking turns")->check(CLI::Range(1, 1024));
+  app.add_option("--learn-threads", o.learn_threads, "threads simulating the robots' actions while learning (the same result for any)")
+      ->check(CLI::Range(1, 64));
   given.add(app, "--seed", &C::seed, "seed of exploration, missions and vision noise");
   app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states, "state layout (as qserver --states; default: the preset's)");
@@ -82,6 +89,8 @@ int main(int argc, char** argv) {
   app.add_option("--search-threads", o.search.threads, "the search's replay threads")->check(CLI::Range(1, 64));
   app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--trace", o.trace_path,
+                 "write the final d = 1 evaluation's primitives to this CSV (sim_agent --trace's format: draw_paths, table1_log)");
   CLI11_PARSE(app, argc, argv);
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
@@ -95,14 +104,25 @@ int main(int argc, char** argv) {
   rc.discretiser.layout = config.states;
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
   const auto t0 = std::chrono::steady_clock::now();
-  vbrl::learn_in_process(learner, rc, {o.episodes, o.robots, config.seed});
+  vbrl::learn_in_process(learner, rc, {o.episodes, o.robots, config.seed, o.learn_threads});
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
   if (o.search.tries > 0) search(learner, rc, o, out);
   vbrl::EvalTally d1;
-  out["success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1);
+  std::optional<vbrl::TraceCsvWriter> trace;
+  vbrl::EvalTracer tracer;
+  if (!o.trace_path.empty()) {
+    try {
+      trace.emplace(o.trace_path, config.states);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "learn_in_process: --trace: " << e.what() << "\n";
+      return 2;
+    }
+    tracer = [&trace](int j, const vbrl::PrimitiveTrace& t) { trace->write(j, "eval", t); };
+  }
+  out["success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1, tracer);
   out["outcomes_d1"] = d1.outcomes;
   out["aligned_d1"] = d1.aligned;
   for (const std::string& decay : o.eval_loop_decays) {

@@ -48,14 +48,17 @@ Outcome GreedyPlayer::play_on() {
   return Outcome::kRunning;  // the learner stopped answering (it never does for a valid report)
 }
 
-double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally) {
+double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally,
+                const EvalTracer& tracer) {
   const StateLayout& layout = rc.discretiser.layout;
   std::mt19937_64 rng(seed);
   GreedyPlayer player(learner, rc);
   bool seen_aligned = false;
   player.agent().observe([&](const vbrl_msg_StateReport& r) { seen_aligned = seen_aligned || aligned(layout, r.state); });
   int goals = 0;
-  for (int j = 0; j < starts; ++j) {
+  int j = 0;
+  if (tracer) player.agent().robot().set_tracer([&](const PrimitiveTrace& t) { tracer(j, t); });
+  for (; j < starts; ++j) {
     seen_aligned = false;
     const Outcome outcome = player.play(sample_start(d, rng), j);
     count(tally, outcome, seen_aligned);
@@ -64,11 +67,12 @@ double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts
   return double(goals) / starts;
 }
 
-nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed, EvalTally* d1) {
+nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed, EvalTally* d1,
+                                const EvalTracer& d1_tracer) {
   nlohmann::json success;
   for (const auto& [d, name] : kEvalDifficulties) {
     EvalTally tally;
-    success[name] = evaluate(learner, rc, d, starts, seed, tally);
+    success[name] = evaluate(learner, rc, d, starts, seed, tally, d == 1.0 ? d1_tracer : EvalTracer{});
     if (d == 1.0 && d1) *d1 = tally;
   }
   return success;

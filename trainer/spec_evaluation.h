@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -56,13 +57,17 @@ class GreedyPlayer {
   InProcessAgent agent_;
 };
 
+// Sees every primitive of an evaluation: the start's index j and the primitive (traces).
+using EvalTracer = std::function<void(int j, const PrimitiveTrace&)>;
+
 // Greedy evaluation (the learner's evaluation rules apply) from `starts` starts drawn from
-// `seed` at difficulty d; returns goals / starts.
-double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally);
+// `seed` at difficulty d; returns goals / starts. tracer, when set, sees every primitive.
+double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally,
+                const EvalTracer& tracer = {});
 
 // evaluate() at every d of kEvalDifficulties: {"0": rate, "0.3": rate, ...}. d1, when given,
-// receives the d = 1 evaluation's tally.
+// receives the d = 1 evaluation's tally; d1_tracer sees the d = 1 evaluation's primitives.
 nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed,
-                                EvalTally* d1 = nullptr);
+                                EvalTally* d1 = nullptr, const EvalTracer& d1_tracer = {});
 
 }  // namespace vbrl
