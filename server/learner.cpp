@@ -39,6 +39,9 @@ Learner::Learner(const LearnerConfig& config)
   if (!(config.gamma >= 0.0 && config.gamma < 1.0)) throw std::invalid_argument("gamma must be in [0, 1)");
   if (!(config.lambda >= 0.0 && config.lambda <= 1.0)) throw std::invalid_argument("lambda must be in [0, 1]");
   if (!(config.replay >= 0.0 && config.replay <= 1.0)) throw std::invalid_argument("replay must be in [0, 1]");
+  if (!(config.initial_q >= 0.0 && config.initial_q <= q_bound(config.gamma)))
+    throw std::invalid_argument("initial_q must be in [0, 1 / (1 - gamma)]");
+  if (config.initial_q != 0.0) table_.replace(QValues::Constant(config.states.count(), kNumActions, config.initial_q));
 }
 
 double Learner::epsilon() const { return exploration_rate(config_.exploration, curriculum_.episodes_at_stage()); }

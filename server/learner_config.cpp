@@ -4,7 +4,7 @@
 namespace vbrl {
 
 nlohmann::json to_json(const LearnerConfig& c) {
-  return {{"alpha", c.alpha},
+  nlohmann::json j = {{"alpha", c.alpha},
           {"gamma", c.gamma},
           {"lambda", c.lambda},
           {"sarsa", c.sarsa},
@@ -24,6 +24,9 @@ nlohmann::json to_json(const LearnerConfig& c) {
           {"stages", c.curriculum.stages},
           {"stage_window", c.curriculum.window},
           {"advance_success", c.curriculum.advance_success}};
+  // Only when set: the documents of runs with the paper's zero start stay as they were.
+  if (c.initial_q != 0.0) j["initial_q"] = c.initial_q;
+  return j;
 }
 
 }  // namespace vbrl

@@ -41,6 +41,10 @@ struct LearnerConfig {
   // within the episode is ranked by loop_decay^k Q(s, a), so a greedy policy caught in a loop
   // of several states (truncated at 60 s otherwise) tries its next-best actions. 1 = off.
   double loop_decay = 1.0;
+  // Optimistic initial values: every Q(s, a) starts at this before any learning (0: the
+  // paper's "usually 0"), so an action not yet tried in a state looks better than the tried
+  // ones that led nowhere and greedy answers try it. Within [0, 1 / (1 - gamma)].
+  double initial_q = 0.0;
   std::uint64_t seed = 1;
   // The states the agents report in (the table has one row per state); agents must
   // discretise with the same layout, reports in another are rejected.

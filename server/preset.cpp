@@ -32,10 +32,19 @@ LearnerConfig rich() {
   return c;
 }
 
+// rich's learning from optimistic initial values: every Q(s, a) starts at 0.3, above what
+// most states far from the goal come to be worth, so the greedy answer in a state tries the
+// actions not yet taken there before settling (docs/DESIGN.md, "The presets").
+LearnerConfig rich_optimistic() {
+  LearnerConfig c = rich();
+  c.initial_q = 0.3;
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "beyond", "rich"};
+  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic"};
   return names;
 }
 
@@ -43,6 +52,7 @@ LearnerConfig preset_config(std::string_view name) {
   if (name == "paper") return paper();
   if (name == "beyond") return beyond();
   if (name == "rich") return rich();
+  if (name == "rich-optimistic") return rich_optimistic();
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");

@@ -14,6 +14,8 @@
 //           posts).
 //           The on-policy target values a memoryless policy by what it scores, where Watkins'
 //           max over aliased states overrates it (docs/DESIGN.md, "What limits success from d = 1").
+//   rich-optimistic: rich with every Q(s, a) starting at 0.3 (optimistic initial values)
+//           instead of 0, so each state's untried actions are tried before it settles.
 #pragma once
 
 #include <string>

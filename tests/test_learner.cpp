@@ -41,6 +41,26 @@ TEST(Learner, AGoalUpdatesTheStepThatScoredIt) {
   EXPECT_EQ(eps[0].primitives, 5u);
 }
 
+// Optimistic initial values: every Q(s, a) starts at initial_q, a terminal step without a goal
+// pulls its own value down from there, and a start outside [0, 1 / (1 - gamma)] is refused.
+TEST(Learner, StartsFromTheInitialValueAndLearnsDownFromIt) {
+  LearnerConfig cfg;
+  cfg.alpha = 0.5;
+  cfg.initial_q = 0.3;
+  Learner l(cfg);
+  EXPECT_EQ(l.table().value(0, 0), 0.3);
+  EXPECT_EQ(l.table().value(318, 8), 0.3);
+  ASSERT_TRUE(l.on_mission_request("robot-a", 1, nullptr));
+  const Answer first = l.on_state(report(1, 0, 100));
+  ASSERT_TRUE(first.action);
+  l.on_state(report(1, 1, 101, 0.0, true));  // ball or robot out: reward 0, no bootstrap
+  EXPECT_DOUBLE_EQ(l.table().value(100, *first.action), 0.15);  // 0.5 * 0.3 + 0.5 * 0
+  cfg.initial_q = 1.0 / (1.0 - cfg.gamma) + 0.1;
+  EXPECT_THROW(Learner{cfg}, std::invalid_argument);
+  cfg.initial_q = -0.1;
+  EXPECT_THROW(Learner{cfg}, std::invalid_argument);
+}
+
 TEST(Learner, EvaluationLearnsNothing) {
   Learner l(LearnerConfig{});
   const std::uint64_t before = l.table().hash();

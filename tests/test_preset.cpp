@@ -46,6 +46,15 @@ TEST(Preset, RichIsSarsaLambdaOnDeadReckonedBearingsAndWalls) {
   EXPECT_EQ(c.states, StateLayout::parse("bearing=6,walls=1"));
 }
 
+TEST(Preset, RichOptimisticIsRichFromOptimisticInitialValues) {
+  LearnerConfig c = preset_config("rich-optimistic");
+  EXPECT_EQ(c.initial_q, 0.3);
+  EXPECT_EQ(to_json(c)["initial_q"], 0.3);
+  EXPECT_FALSE(to_json(preset_config("rich")).contains("initial_q"));  // the other presets' documents are unchanged
+  c.initial_q = 0.0;
+  EXPECT_EQ(to_json(c), to_json(preset_config("rich")));  // rich otherwise
+}
+
 TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_THROW(preset_config("richer"), std::invalid_argument);
   try {

@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset, "learning preset (as qserver --preset)")->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states, "state layout (as qserver --states; default: the preset's)");
   vbrl::add_learning_options(app, given);
+  given.add(app, "--initial-q", &C::initial_q, "optimistic initial value of every Q(s, a) (0: the paper's)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
