@@ -43,14 +43,19 @@ try {
   }, 15000);
   check(rows >= AGENTS, `the agent list fills (${rows} simulated agents listed)`);
 
-  const points = () => page.$eval('#curve', (c) => Number(c.dataset.points || 0));
-  const lastEpisodes = () => page.evaluate(() => { const c = window.vbrlDashboard.curve; return c.length ? c[c.length - 1][0] : 0; });
-  const before = await poll('two curve points', async () => ((await points()) >= 2 ? points() : 0), 15000);
-  const episodesBefore = await lastEpisodes();
-  const after = await poll('the curve to grow', async () => ((await points()) > before ? points() : 0), 15000);
-  const episodesAfter = await lastEpisodes();
-  check(after > before && episodesAfter > episodesBefore,
-    `the curve grows (${before} points to ${episodesBefore} episodes, then ${after} points to ${episodesAfter})`);
+  // The curve's points and its last point's episodes, read from the same array in one go:
+  // read apart (or the count from the canvas, drawn a moment later), an event between the
+  // reads paired one update's count with the next update's episodes. The canvas must have
+  // drawn the points too.
+  const curveNow = () => page.evaluate(() => {
+    const c = window.vbrlDashboard.curve;
+    const drawn = Number(document.getElementById('curve').dataset.points || 0);
+    return { points: c.length, drawn, episodes: c.length ? c[c.length - 1][0] : 0 };
+  });
+  const before = await poll('two curve points', async () => { const n = await curveNow(); return n.points >= 2 ? n : 0; }, 15000);
+  const after = await poll('the curve to grow', async () => { const n = await curveNow(); return n.points > before.points ? n : 0; }, 15000);
+  check(after.points > before.points && after.episodes > before.episodes && after.drawn >= 2,
+    `the curve grows (${before.points} points to ${before.episodes} episodes, then ${after.points} points to ${after.episodes})`);
 
   const states = await poll('the heat map', () => page.$eval('#qtable', (c) => Number(c.dataset.states || 0)), 15000);
   const target = Math.min(40, states - 1);  // the column of the 41st state of the table
