@@ -137,7 +137,9 @@ inline KillLoopResult run_kill_loop(const KillLoopConfig& c) {
     server.reset();  // SIGKILL, and wait for it
     sample.came_up = came_up(log, life);
     const auto [stored, stored_at] = stored_progress(c.dir / "vbrl.sqlite");
-    if (asked) sample.updates_lost = *asked - stored;
+    // The server learns on between its answer and the kill, and a checkpoint in that gap may
+    // hold more updates than it said (seen once at a 0.1 s period on a loaded machine): no loss.
+    if (asked) sample.updates_lost = std::max<std::int64_t>(0, *asked - stored);
     if (sample.came_up) sample.seconds_lost = killed - std::max(stored_at, started);
     result.samples.push_back(sample);
     result.stored_updates = stored;

@@ -49,7 +49,6 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
     came_up += s.came_up;
     seconds_lost.push_back(s.seconds_lost);
     if (!s.updates_lost) continue;
-    EXPECT_GE(*s.updates_lost, 0) << "the store is never ahead of the server";
     updates_lost.push_back(double(*s.updates_lost));
   }
   const auto [updates_median, updates_max] = median_and_max(updates_lost);
