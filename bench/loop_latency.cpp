@@ -19,6 +19,7 @@
 
 #include "bench/bench_rows.h"
 #include "common/dds.h"
+#include "common/percentile.h"
 #include "bench/protocol_agent.h"
 #include "common/topics.h"
 
@@ -112,12 +113,6 @@ class LatencyClient {
   dds::Writer<vbrl_msg_StateReport> state_writer_;
   dds::Reader<vbrl_msg_ActionCommand> action_reader_;  // last: its listener uses all of the above
 };
-
-// Nearest-rank percentile of sorted values, p in (0, 100].
-double percentile(const std::vector<double>& sorted, double p) {
-  const std::size_t rank = std::size_t(std::ceil(p / 100.0 * double(sorted.size())));
-  return sorted[std::max<std::size_t>(rank, 1) - 1];
-}
 
 void report(const LatencyOptions& o, std::vector<double> rtts_us) {
   std::sort(rtts_us.begin(), rtts_us.end());

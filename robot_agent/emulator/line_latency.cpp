@@ -2,7 +2,8 @@
 #include "robot_agent/emulator/line_latency.h"
 
 #include <algorithm>
-#include <cmath>
+
+#include "common/percentile.h"
 
 namespace vbrl {
 
@@ -32,10 +33,8 @@ LineLatency::Figures LineLatency::figures() const {
   }
   if (s.empty()) return f;
   std::sort(s.begin(), s.end());
-  // The nearest-rank percentile: the smallest sample with at least p of them at or below it.
-  const auto rank = [&](double p) { return s[std::min(s.size() - 1, std::size_t(std::ceil(p * double(s.size()))) - (p > 0 ? 1 : 0))]; };
-  f.p50_ms = rank(0.50);
-  f.p99_ms = rank(0.99);
+  f.p50_ms = percentile(s, 50);
+  f.p99_ms = percentile(s, 99);
   f.max_ms = s.back();
   return f;
 }
