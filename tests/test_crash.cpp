@@ -36,6 +36,22 @@ std::int64_t learn_episodes(const fs::path& store) {
   return c ? c->counters.at("learn_episodes").get<std::int64_t>() : 0;
 }
 
+// Greedy success at d = 0.3 of a table learned without kills: `episodes` learning episodes of
+// `robots` robots, qserver and sim_agent on seed `seed`, on `domain`.
+double unkilled_success(int domain, int seed, int robots, std::int64_t episodes) {
+  const fs::path dir = temp_dir("crash-unkilled-" + std::to_string(seed));
+  Process server({bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string(), "--seed", std::to_string(seed)},
+                 dir / "qserver.out");
+  EXPECT_EQ(run({bin("sim_agent"), "--domain", std::to_string(domain), "--count", std::to_string(robots), "--episodes",
+                 std::to_string(episodes), "--seed", std::to_string(seed)},
+                dir / "learn.out", 300s),
+            0)
+      << read_file(dir / "learn.out");
+  const double success = eval_success(domain, dir / "eval.out");
+  EXPECT_EQ(server.stop(), 0) << server.output();
+  return success;
+}
+
 TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn) {
   KillLoopConfig config;
   config.domain = 60;
@@ -67,8 +83,8 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
   EXPECT_LE(seconds_max, 1.0);
   EXPECT_GT(result.stored_updates, 0);
 
-  // The table learned through the kills, evaluated, against an unkilled run of as many
-  // learning episodes (the ones the store kept).
+  // The table learned through the kills, evaluated, against unkilled runs of as many learning
+  // episodes (the ones the store kept), on three seeds.
   const std::int64_t episodes = learn_episodes(config.dir / "vbrl.sqlite");
   ASSERT_GT(episodes, 0);
   double killed_success = 0;
@@ -77,22 +93,17 @@ TEST(Crash, KillsDuringLearningLoseAtMostACheckpointPeriodEachAndLearningGoesOn)
     killed_success = eval_success(config.domain, config.dir / "eval-killed.out");
     EXPECT_EQ(server.stop(), 0) << server.output();
   }
-  const int domain = config.domain + 1;
-  const fs::path unkilled = temp_dir("crash-unkilled");
-  Process server({bin("qserver"), "--domain", std::to_string(domain), "--store", (unkilled / "vbrl.sqlite").string(), "--seed", "1"},
-                 unkilled / "qserver.out");
-  ASSERT_EQ(run({bin("sim_agent"), "--domain", std::to_string(domain), "--count", std::to_string(config.robots), "--episodes",
-                 std::to_string(episodes), "--seed", "1"},
-                unkilled / "learn.out", 300s),
-            0)
-      << read_file(unkilled / "learn.out");
-  const double unkilled_success = eval_success(domain, unkilled / "eval.out");
-  EXPECT_EQ(server.stop(), 0) << server.output();
-  std::cout << episodes << " learning episodes kept: greedy success at d = 0.3 " << killed_success << " through the kills, "
-            << unkilled_success << " unkilled\n";
-  // Noise: 200 evaluation starts (binomial sd about 0.035 per run) and two short learning runs
-  // (a few hundred episodes) whose reports interleave differently, which alone differ by 0.1-0.2.
-  EXPECT_GE(killed_success, unkilled_success - 0.25);
+  std::vector<double> unkilled;
+  for (int seed = 1; seed <= 3; ++seed) unkilled.push_back(unkilled_success(config.domain + seed, seed, config.robots, episodes));
+  const double unkilled_mean = (unkilled[0] + unkilled[1] + unkilled[2]) / 3;
+  std::cout << episodes << " learning episodes kept: greedy success at d = 0.3 " << killed_success << " through the kills; unkilled, seeds 1-3: "
+            << unkilled[0] << " " << unkilled[1] << " " << unkilled[2] << " (mean " << unkilled_mean << ")\n";
+  // Noise: at about 800 episodes one learning run's success at d = 0.3 spreads with an sd of
+  // about 0.08 over seeds (0.64-0.87 over seeds 1-6 at 810 episodes, 200 starts each), so the
+  // killed run against the mean of three has an sd of about 0.09; 0.25 is 2.7 of them. A run
+  // a quarter as long scores about 0.39 (0.21-0.52 over seeds 1-6 at 200 episodes): lost
+  // learning fails the test.
+  EXPECT_GE(killed_success, unkilled_mean - 0.25);
 }
 
 // qserver and a sim_agent of 8 robots stopped by SIGTERM at the same moment (as a service
