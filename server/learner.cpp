@@ -41,6 +41,7 @@ Learner::Learner(const LearnerConfig& config)
   if (!(config.replay >= 0.0 && config.replay <= 1.0)) throw std::invalid_argument("replay must be in [0, 1]");
   if (!(config.initial_q >= 0.0 && config.initial_q <= q_bound(config.gamma)))
     throw std::invalid_argument("initial_q must be in [0, 1 / (1 - gamma)]");
+  if (!(config.out_reward >= -1.0 && config.out_reward <= 0.0)) throw std::invalid_argument("out_reward must be in [-1, 0]");
   if (config.initial_q != 0.0) table_.replace(QValues::Constant(config.states.count(), kNumActions, config.initial_q));
 }
 
@@ -129,9 +130,11 @@ Answer Learner::act(AgentRecord& rec, int state, int excluded) {
 
 // A capped action (the state never changed within the repetition cap) is the transition
 // s -> s with reward 0; a truncated episode bootstraps from Q(s', .) because the task did not
-// end, only the clock did.
+// end, only the clock did. A step that ended the episode without a goal (ball or robot out)
+// is rewarded config.out_reward.
 void Learner::learn(AgentRecord& rec, int state, int action, const StateMsg& m, int next_action) {
-  if (!td_.learn(table_, rec.trace, {state, action, m.reward, int(m.state), m.terminated, next_action})) {
+  const double reward = m.terminated && !(m.reward > 0.0) ? config_.out_reward : m.reward;
+  if (!td_.learn(table_, rec.trace, {state, action, reward, int(m.state), m.terminated, next_action})) {
     ++rejected_[RejectReason::kUpdateOutOfBound];
     return;
   }

@@ -26,6 +26,7 @@ nlohmann::json to_json(const LearnerConfig& c) {
           {"advance_success", c.curriculum.advance_success}};
   // Only when set: the documents of runs with the paper's zero start stay as they were.
   if (c.initial_q != 0.0) j["initial_q"] = c.initial_q;
+  if (c.out_reward != 0.0) j["out_reward"] = c.out_reward;
   return j;
 }
 

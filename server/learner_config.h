@@ -45,6 +45,11 @@ struct LearnerConfig {
   // paper's "usually 0"), so an action not yet tried in a state looks better than the tried
   // ones that led nowhere and greedy answers try it. Within [0, 1 / (1 - gamma)].
   double initial_q = 0.0;
+  // Reward of a step that ends the episode without a goal: the ball or the robot left the
+  // field (a report terminated with reward 0). 0 is the paper's reward (1 for a goal, 0
+  // otherwise), so leaving the field costs no more than the clock running out; below 0 it
+  // does. Within [-1, 0].
+  double out_reward = 0.0;
   std::uint64_t seed = 1;
   // The states the agents report in (the table has one row per state); agents must
   // discretise with the same layout, reports in another are rejected.

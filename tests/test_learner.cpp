@@ -61,6 +61,31 @@ TEST(Learner, StartsFromTheInitialValueAndLearnsDownFromIt) {
   EXPECT_THROW(Learner{cfg}, std::invalid_argument);
 }
 
+// The out reward: a step that ends the episode without a goal (ball or robot out) is
+// rewarded out_reward; a goal keeps its 1, a truncation its bootstrap; outside [-1, 0] refused.
+TEST(Learner, AnEpisodeEndedWithoutAGoalIsRewardedTheOutReward) {
+  LearnerConfig cfg;
+  cfg.alpha = 0.5;
+  cfg.out_reward = -0.4;
+  Learner l(cfg);
+  ASSERT_TRUE(l.on_mission_request("robot-a", 1, nullptr));
+  const Answer first = l.on_state(report(1, 0, 100));
+  ASSERT_TRUE(first.action);
+  l.on_state(report(1, 1, 101, 0.0, true));
+  EXPECT_DOUBLE_EQ(l.table().value(100, *first.action), -0.2);  // 0.5 * (-0.4 + 0)
+  ASSERT_TRUE(l.on_mission_request("robot-a", 2, nullptr));
+  const Answer second = l.on_state(report(2, 0, 200));
+  ASSERT_TRUE(second.action);
+  l.on_state(report(2, 1, 201, 1.0, true));
+  EXPECT_DOUBLE_EQ(l.table().value(200, *second.action), 0.5);  // a goal: 0.5 * (1 + 0)
+  EXPECT_EQ(to_json(cfg)["out_reward"], -0.4);
+  EXPECT_FALSE(to_json(LearnerConfig{}).contains("out_reward"));  // the paper's document is unchanged
+  cfg.out_reward = 0.1;
+  EXPECT_THROW(Learner{cfg}, std::invalid_argument);
+  cfg.out_reward = -1.5;
+  EXPECT_THROW(Learner{cfg}, std::invalid_argument);
+}
+
 TEST(Learner, EvaluationLearnsNothing) {
   Learner l(LearnerConfig{});
   const std::uint64_t before = l.table().hash();

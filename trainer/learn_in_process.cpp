@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
   vbrl::add_learning_options(app, given);
   given.add(app, "--initial-q", &C::initial_q, "optimistic initial value of every Q(s, a) (0: the paper's)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
+  given.add(app, "--out-reward", &C::out_reward, "reward of a step that ends the episode with the ball or the robot out (0: the paper's)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(-1.0, 0.0));
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
