@@ -41,10 +41,18 @@ LearnerConfig rich_optimistic() {
   return c;
 }
 
+// rich-optimistic with a longer horizon: gamma 0.97 (docs/DESIGN.md, "The presets": six
+// seeds, d = 1 learned 66.4% -> 72.1% at 15000 episodes, 72.1% -> 76.1% at 45000).
+LearnerConfig rich_far() {
+  LearnerConfig c = rich_optimistic();
+  c.gamma = 0.97;
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic"};
+  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far"};
   return names;
 }
 
@@ -53,6 +61,7 @@ LearnerConfig preset_config(std::string_view name) {
   if (name == "beyond") return beyond();
   if (name == "rich") return rich();
   if (name == "rich-optimistic") return rich_optimistic();
+  if (name == "rich-far") return rich_far();
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");

@@ -16,6 +16,8 @@
 //           max over aliased states overrates it (docs/DESIGN.md, "What limits success from d = 1").
 //   rich-optimistic: rich with every Q(s, a) starting at 0.3 (optimistic initial values)
 //           instead of 0, so each state's untried actions are tried before it settles.
+//   rich-far: rich-optimistic with gamma 0.97 for 0.95: a goal k actions away is worth
+//           0.97^k, so the long approaches of d = 1 starts keep more of their value.
 #pragma once
 
 #include <string>

@@ -55,6 +55,13 @@ TEST(Preset, RichOptimisticIsRichFromOptimisticInitialValues) {
   EXPECT_EQ(to_json(c), to_json(preset_config("rich")));  // rich otherwise
 }
 
+TEST(Preset, RichFarIsRichOptimisticWithALongerHorizon) {
+  LearnerConfig c = preset_config("rich-far");
+  EXPECT_EQ(c.gamma, 0.97);
+  c.gamma = 0.95;
+  EXPECT_EQ(to_json(c), to_json(preset_config("rich-optimistic")));  // rich-optimistic otherwise
+}
+
 TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_THROW(preset_config("richer"), std::invalid_argument);
   try {
