@@ -65,6 +65,7 @@ if [[ $mode == full ]]; then
   LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
   LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
   SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
+  EPISODES10_OF="rich-far:45000"             # exp. 10 and 12: presets that learn longer than EPISODES10
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
   EXPERT_LAYOUTS="paper relative=1 memory=2 bearing=3 rich"
   EXPERT_SECTORS="12 24 36"
@@ -87,6 +88,7 @@ else
   LAYOUT_EPISODES=200
   LAYOUTS=${LAYOUTS:-"paper bearing=3"}
   SEEDS10="1 2" EPISODES10=300 STARTS10=20
+  EPISODES10_OF="rich-far:900"
   EXPERT_EPISODES=200
   EXPERT_LAYOUTS="paper bearing=3"
   EXPERT_SECTORS="12"
@@ -97,7 +99,7 @@ else
   SEEDS13="1"
 fi
 BUDGET_PRESETS="beyond rich"
-EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1"  # preset:states, as the presets set them (server/preset.cpp)
+EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1"  # preset:states, as the presets set them (server/preset.cpp)
 EXP10_DECAYS="0.9 0.98 1"  # exp. 10: loop-rule decays each table is evaluated with (beyond 0.9, rich 0.98, off)
 ORBIT_LAYOUT="bearing=6"   # exp. 13: the layout the hand-written orbit policy is written in
 PRESETS=${PRESETS:-"paper beyond rich"}
@@ -159,7 +161,7 @@ command=deploy/reproduce.sh
 # manifest.txt: what results_report needs to know of the run besides the files themselves.
 manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVAL_SEED GAMMAS TABLE1_STARTS SEEDS
   CHECKPOINTS EVAL_N FINAL_EVAL_N GAMMA_EPISODES BEHAVIOUR_D BEHAVIOUR_N NOISE_LEVELS NOISE_N NOISE_N_D03 SPEED_CHUNK
-  SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
+  SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
   EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS have_presets exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
@@ -235,12 +237,18 @@ preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
 # (learn_in_process): rich's 2640 rows get more tries and training starts, within a work budget
 # that keeps learning plus search near 2 minutes on this machine (RICH_SEARCH).
 search_args() {  # preset prefix
-  if [[ $1 == rich* ]]; then  # rich and rich-optimistic: the same 2640 rows
+  if [[ $1 == rich* ]]; then  # rich, rich-optimistic and rich-far: the same 2640 rows
     read -r tries starts budget <<<"$RICH_SEARCH"
     echo "${2}tries $tries ${2}starts $starts ${2}max-primitives $budget"
   else
     echo "${2}tries $SEARCH_TRIES ${2}starts $SEARCH_STARTS"
   fi
+}
+# The learning episodes of exp. 10 and 12 for a preset: its EPISODES10_OF entry, else EPISODES10.
+episodes10() {  # preset
+  local entry
+  for entry in $EPISODES10_OF; do [[ ${entry%%:*} == "$1" ]] && { echo "${entry#*:}"; return; }; done
+  echo "$EPISODES10"
 }
 # Two runs at a time: run_pairs FUNCTION ARG...: FUNCTION ARG for every ARG, two at once.
 run_pairs() {
@@ -456,7 +464,7 @@ fi
 # exp10/PRESET-sSEED.json: learn_in_process, each table evaluated at every decay of EXP10_DECAYS.
 exp10_run() {  # preset:states seed
   local name=${1%%:*} states=${1#*:}
-  "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$2" --episodes "$EPISODES10" \
+  "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$2" --episodes "$(episodes10 "$name")" \
     --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" --eval-loop-decays "${EXP10_DECAYS// /,}" >"$run/exp10/$name-s$2.json"
 }
 mkdir -p "$run/exp10"
@@ -482,14 +490,14 @@ run_pairs exp11_run "${views[@]}"
 log "exp 11: the expert copied into ${#views[@]} tables"
 
 # ---- 12. the policy search on each preset's learned table, over seeds -------------------------
-# exp12/PRESET-sSEED.json. One run at a time: each search replays on both cores
-# (--search-threads 2), so its wall time is the one a user sees.
+# exp12/PRESET-sSEED.json. One run at a time: each learns and searches on both cores
+# (--learn-threads 2 --search-threads 2: the same bits as one thread), so its wall time is the one a user sees.
 mkdir -p "$run/exp12"
 for preset in $EXP10_PRESETS; do
   name=${preset%%:*} states=${preset#*:}
   read -r -a search <<<"$(search_args "$name" --search-)"
   for seed in $SEEDS10; do
-    "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$seed" --episodes "$EPISODES10" \
+    "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$seed" --episodes "$(episodes10 "$name")" --learn-threads 2 \
       --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$run/exp12/$name-s$seed.json"
     log "exp 12: $name seed $seed"
   done

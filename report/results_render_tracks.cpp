@@ -82,13 +82,24 @@ void section9(const RunDirectory& run, std::ostream& o) {
   o << "\n";
 }
 
+// The presets that learn longer than EPISODES10 (EPISODES10_OF, "rich-far:45000"), as text:
+// "; rich-far: 45000", or nothing.
+std::string longer_learning(const RunDirectory& run) {
+  std::string text;
+  for (const std::string& entry : run.list("EPISODES10_OF")) {
+    const std::size_t colon = entry.find(':');
+    text += "; " + entry.substr(0, colon) + ": " + entry.substr(colon + 1);
+  }
+  return text;
+}
+
 void section10(const RunDirectory& run, std::ostream& o) {
   const std::string seeds = run.setting("SEEDS10"), decays = run.setting("EXP10_DECAYS");
   std::string decay_list = decays;
   for (char& c : decay_list) c = c == ' ' ? ',' : c;
   o << "## 10. Seeds: the presets' learning in one process\n\n"
     << "Sections 7 to 9 train one table per configuration. Here the presets' learning runs on seeds\n"
-    << "`" << seeds << "` (" << run.setting("EPISODES10") << " learning episodes, 8 simulated robots taking turns, then " << run.setting("STARTS10")
+    << "`" << seeds << "` (" << run.setting("EPISODES10") << " learning episodes" << longer_learning(run) << ", 8 simulated robots taking turns, then " << run.setting("STARTS10")
     << " SPEC starts per d from\nseed " << run.setting("EVAL_SEED") << ") in one process each:\n"
     << "`build/bin/learn_in_process --preset P --states S --seed N --eval-loop-decays " << decay_list << "`\n"
     << "(trainer/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;\n"
@@ -166,12 +177,13 @@ void section12(const RunDirectory& run, std::ostream& o) {
     << "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and\n"
     << "N at d = 0, 0.3, 0.6, 1, N = " << run.setting("SEARCH_STARTS") << ", rich: " << rich.at(1)
     << ", not the evaluation's starts); only the episodes that visited the\nstate are replayed. The same presets, seeds (`" << run.setting("SEEDS10")
-    << "`), learning (" << run.setting("EPISODES10") << " episodes) and SPEC\nevaluation (" << run.setting("STARTS10") << " starts per d from seed "
+    << "`), learning (" << run.setting("EPISODES10") << " episodes" << longer_learning(run) << ") and SPEC\nevaluation (" << run.setting("STARTS10") << " starts per d from seed "
     << run.setting("EVAL_SEED") << ", loop rule at the preset's decay) as section 10;\n"
     << "rich's search stops early once its plays and replays have simulated " << rich.at(2) << " primitives.\n"
     << "`build/bin/learn_in_process --preset P --seed N " << search_options(run, "beyond", "--search-") << " --search-threads 2`\n"
     << "(rich: `" << search_options(run, "rich", "--search-") << "`).\n"
-    << "Mean (min-max) over the seeds; times are wall seconds on this machine, the search on both cores.\n\n"
+    << "Mean (min-max) over the seeds; times are wall seconds on this machine, learning and search on both cores\n"
+    << "(`--learn-threads 2`, the same bits as one thread).\n\n"
     << "| preset | states | table | d = 0 | d = 0.3 | d = 0.6 | d = 1 | training s |\n|---|---|---|---:|---:|---:|---:|---:|\n";
   for (const std::string& ps : run.list("EXP10_PRESETS")) {
     const std::vector<InProcess> runs = runs_of(run, "exp12", preset_of(ps), run.list("SEEDS10"));
