@@ -99,7 +99,7 @@ else
   SEEDS13="1"
 fi
 BUDGET_PRESETS="beyond rich"
-EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1"  # preset:states, as the presets set them (server/preset.cpp)
+EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1 rich-319:paper"  # preset:states, as the presets set them (server/preset.cpp)
 EXP10_DECAYS="0.9 0.98 1"  # exp. 10: loop-rule decays each table is evaluated with (beyond 0.9, rich 0.98, off)
 ORBIT_LAYOUT="bearing=6"   # exp. 13: the layout the hand-written orbit policy is written in
 PRESETS=${PRESETS:-"paper beyond rich"}
@@ -237,7 +237,7 @@ preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
 # (learn_in_process): rich's 2640 rows get more tries and training starts, within a work budget
 # that keeps learning plus search near 2 minutes on this machine (RICH_SEARCH).
 search_args() {  # preset prefix
-  if [[ $1 == rich* ]]; then  # rich, rich-optimistic and rich-far: the same 2640 rows
+  if [[ $1 == rich* ]]; then  # rich's search for every rich-* preset (rich-319: on 319 rows)
     read -r tries starts budget <<<"$RICH_SEARCH"
     echo "${2}tries $tries ${2}starts $starts ${2}max-primitives $budget"
   else

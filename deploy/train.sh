@@ -12,7 +12,7 @@
 # (geometric or render, default geometric for learning; evaluation uses the same),
 # VBRL_PRESET (qserver --preset: beyond, the default, on the paper's 319 states; rich, SARSA(lambda)
 # on the bearing=6,walls=1 states; rich-optimistic and rich-far, rich from optimistic values, rich-far
-# with gamma 0.97; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
+# with gamma 0.97; rich-319, rich's learning on the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
 # default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
 # default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
 # million primitives; see trainer/policy_search.h).
@@ -62,8 +62,8 @@ eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 case $preset in
   paper | beyond) search_defaults=(600 600 0) ;;
-  rich | rich-optimistic | rich-far) search_defaults=(1500 1200 110000000) ;;
-  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic or rich-far (got '$preset')" >&2; exit 2 ;;
+  rich | rich-optimistic | rich-far | rich-319) search_defaults=(1500 1200 110000000) ;;
+  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far or rich-319 (got '$preset')" >&2; exit 2 ;;
 esac
 search_tries=${VBRL_SEARCH_TRIES:-${search_defaults[0]}}
 search_starts=${VBRL_SEARCH_STARTS:-${search_defaults[1]}}

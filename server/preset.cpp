@@ -49,10 +49,18 @@ LearnerConfig rich_far() {
   return c;
 }
 
+// rich's on-policy learning and slower loop rule on the paper's 319 states: from d = 1 they
+// learn what Watkins' Q(lambda) in beyond does not (docs/DESIGN.md, "The presets").
+LearnerConfig rich_319() {
+  LearnerConfig c = rich();
+  c.states = StateLayout::paper();
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far"};
+  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319"};
   return names;
 }
 
@@ -62,6 +70,7 @@ LearnerConfig preset_config(std::string_view name) {
   if (name == "rich") return rich();
   if (name == "rich-optimistic") return rich_optimistic();
   if (name == "rich-far") return rich_far();
+  if (name == "rich-319") return rich_319();
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");

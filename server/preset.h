@@ -18,6 +18,7 @@
 //           instead of 0, so each state's untried actions are tried before it settles.
 //   rich-far: rich-optimistic with gamma 0.97 for 0.95: a goal k actions away is worth
 //           0.97^k, so the long approaches of d = 1 starts keep more of their value.
+//   rich-319: rich's learning and rules on the paper's 319 states (the layout "paper").
 #pragma once
 
 #include <string>

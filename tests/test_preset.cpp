@@ -62,6 +62,14 @@ TEST(Preset, RichFarIsRichOptimisticWithALongerHorizon) {
   EXPECT_EQ(to_json(c), to_json(preset_config("rich-optimistic")));  // rich-optimistic otherwise
 }
 
+TEST(Preset, Rich319IsRichOnThePapersStates) {
+  LearnerConfig c = preset_config("rich-319");
+  EXPECT_EQ(c.states, StateLayout::paper());
+  EXPECT_EQ(c.states.count(), 319);
+  c.states = StateLayout::parse("bearing=6,walls=1");
+  EXPECT_EQ(to_json(c), to_json(preset_config("rich")));  // rich otherwise
+}
+
 TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_THROW(preset_config("richer"), std::invalid_argument);
   try {
