@@ -8,11 +8,11 @@
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
-# episodes in all, shared between the processes, default 15000, rich-far 45000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
+# episodes in all, shared between the processes, default 45000 for rich-far, else 15000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
 # (geometric or render, default geometric for learning; evaluation uses the same),
-# VBRL_PRESET (qserver --preset: beyond, the default, on the paper's 319 states; rich, SARSA(lambda)
-# on the bearing=6,walls=1 states; rich-optimistic and rich-far, rich from optimistic values, rich-far
-# with gamma 0.97; rich-319, rich's learning on the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
+# VBRL_PRESET (qserver --preset: rich-far, the default, rich from optimistic values with gamma 0.97;
+# beyond, on the paper's 319 states; rich, SARSA(lambda) on the bearing=6,walls=1 states;
+# rich-optimistic; rich-319, rich's learning on the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
 # default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
 # default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
 # million primitives; see trainer/policy_search.h).
@@ -54,7 +54,7 @@ if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
   echo "train.sh: VBRL_PROCS and VBRL_ROBOTS must be positive integers (got '$procs', '$robots')" >&2
   exit 2
 fi
-preset=${VBRL_PRESET:-beyond}
+preset=${VBRL_PRESET:-rich-far}
 default_episodes=15000
 [[ $preset == rich-far ]] && default_episodes=45000  # the preset's figures are for three times the learning
 episodes=$(( ${VBRL_EPISODES:-$default_episodes} / procs ))  # per process

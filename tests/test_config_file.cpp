@@ -190,9 +190,10 @@ TEST(ConfigFile, TheShippedConfigParsesForEverySection) {
   }
   ASSERT_EQ(run({bin("train_knobs"), "--config", shipped}, dir / "t.out"), 0) << read_file(dir / "t.out");
   const std::string knobs = read_file(dir / "t.out");
-  for (const char* line : {"VBRL_EPISODES=15000\n", "VBRL_EVAL_EPISODES=500\n", "VBRL_PRESET=beyond\n", "VBRL_DOMAIN=42\n"}) {
+  for (const char* line : {"VBRL_EVAL_EPISODES=500\n", "VBRL_PRESET=rich-far\n", "VBRL_DOMAIN=42\n"}) {
     EXPECT_NE(knobs.find(line), std::string::npos) << knobs;
   }
+  EXPECT_EQ(knobs.find("VBRL_EPISODES="), std::string::npos) << knobs;  // commented out: train.sh's per-preset default
   write_toml(dir, "bad-train.toml", "[train]\nrobots = 0\n");
   EXPECT_NE(run({bin("train_knobs"), "--config", (dir / "bad-train.toml").string()}, dir / "bt.out"), 0);
   EXPECT_NE(read_file(dir / "bt.out").find("robots = 0"), std::string::npos) << read_file(dir / "bt.out");

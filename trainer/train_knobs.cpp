@@ -17,14 +17,14 @@ int main(int argc, char** argv) {
   const auto budget = CLI::Range(std::int64_t{0}, std::int64_t{1} << 40);
   int domain = 42, procs = 1, robots = 32;
   std::uint64_t seed = 1;
-  std::int64_t episodes = 15000, eval_episodes = 500, search_tries = 0, search_starts = 0, search_primitives = 0;
-  std::string vision = "geometric", preset = "beyond";
+  std::int64_t episodes = 45000, eval_episodes = 500, search_tries = 0, search_starts = 0, search_primitives = 0;
+  std::string vision = "geometric", preset = "rich-far";
   CLI::App app{"train_knobs: deploy/train.sh's [train] section of a config file as VBRL_* lines"};
   app.add_option("--domain", domain, "DDS domain id of the job's processes")->check(CLI::Range(0, 232));
   app.add_option("--seed", seed, "seed of the server and (times 100, plus i) of agent process i");
   app.add_option("--procs", procs, "sim_agent processes")->check(CLI::Range(1, 1024));
   app.add_option("--robots", robots, "simulated robots in each sim_agent process")->check(CLI::Range(1, 4096));
-  app.add_option("--episodes", episodes, "learning episodes in all, shared between the processes")->check(count);
+  app.add_option("--episodes", episodes, "learning episodes in all, shared between the processes (default: rich-far's 45000, the other presets' 15000)")->check(count);
   app.add_option("--eval-episodes", eval_episodes, "evaluation starts at each difficulty")->check(count);
   app.add_option("--vision", vision, "geometric or render")->check(CLI::IsMember({"geometric", "render"}));
   app.add_option("--preset", preset, "qserver --preset")->check(CLI::IsMember(vbrl::preset_names()));
