@@ -444,7 +444,9 @@ fi
 
 # ---- 9. the evaluation rules, paired: the same final tables of experiment 7 with each rule off ----------
 # exp7/PRESET/eval-RULES-dD.json, RULES naming the rules left on; both on is experiment 7's last.
-EVAL_RULES=("chatter:--loop-decay 1" "loop:--chatter-rule false" "none:--chatter-rule false --loop-decay 1")
+# The rules are settings the store keeps, so each is overridden on resuming it (qserver --override).
+EVAL_RULES=("chatter:--loop-decay 1 --override loop-decay" "loop:--chatter-rule false --override chatter-rule"
+  "none:--chatter-rule false --loop-decay 1 --override chatter-rule --override loop-decay")
 if ((have_presets)); then
   for preset in $BUDGET_PRESETS; do
     dir=$run/exp7/$preset

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
                  "paper: the paper's one-step Q-learning with constant alpha and plain LEM; beyond: visit-count "
                  "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (loop decay 0.9; the default); rich: beyond's rules with "
                  "SARSA(lambda 0.95, gamma 0.95) and loop decay 0.98 in states with the dead-reckoned bearing of lost objects and the field's edge "
-                 "near ahead or behind (bearing=6,walls=1). "
+                 "near ahead or behind (bearing=6,walls=1); rich-optimistic: rich with every Q value starting at 0.3; rich-far: "
+                 "rich-optimistic with gamma 0.97; rich-319: rich's learning on the paper's 319 states. "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states,
