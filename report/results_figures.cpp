@@ -246,16 +246,6 @@ std::vector<Evaluation> exp7_rows(const RunDirectory& run) {
 
 namespace {
 
-// The configuration qserver logs at start-up: the JSON after "config " in its log.
-nlohmann::json logged_config(const RunDirectory& run, const std::string& log) {
-  std::istringstream in(run.text(log));
-  for (std::string line; std::getline(in, line);) {
-    const auto at = line.find("config {");
-    if (at != std::string::npos) return nlohmann::json::parse(line.substr(at + 7));
-  }
-  throw InputError(run.path(log) + ": no \"config {...}\" line");
-}
-
 std::string dir_name(std::string layout) {
   std::replace_if(layout.begin(), layout.end(), [](char c) { return c == '=' || c == ','; }, '_');
   return layout;
@@ -271,7 +261,7 @@ std::vector<Evaluation> exp8_rows(const RunDirectory& run) {
     Evaluation row = evaluate_files(run, dir + "eval");
     row.label = layout;
     row.episodes = std::stol(episodes);
-    row.states = logged_config(run, dir + "qserver.log").at("state_count").get<long>();
+    row.states = nlohmann::json::parse(run.logged_config(dir + "qserver.log")).at("state_count").get<long>();
     row.train_s = run.seconds(dir + "train-" + episodes);
     rows.push_back(row);
   }

@@ -30,16 +30,6 @@ std::string utc(std::time_t t, const char* format) {
   return text;
 }
 
-// The configuration line qserver logged at start-up, as JSON text.
-std::string logged_config(const RunDirectory& run, const std::string& log) {
-  std::istringstream in(run.text(log));
-  for (std::string line; std::getline(in, line);) {
-    const auto at = line.find("config {");
-    if (at != std::string::npos) return line.substr(at + 7);
-  }
-  throw InputError(run.path(log) + ": no \"config {...}\" line");
-}
-
 std::string final_row(const RunDirectory& run, const Series& s) {
   const std::size_t last = s.runs.begin()->second.size() - 1;
   std::vector<std::string> parts;
@@ -201,7 +191,7 @@ void method(const RunDirectory& run, const std::vector<Series>& series, std::ost
     o << "- `qserver --help` lists no `--preset` in this build: only the default configuration was run;\n  its configuration, as logged, is listed below.\n";
   o << "- Server configuration of each experiment-1 series, as qserver logged it at start-up (seed " << run.list("SEEDS").front() << "):\n\n";
   for (const Series& s : series)
-    o << "  - " << s.name << ": `" << logged_config(run, "exp1/" + s.preset + "-" + s.curriculum + "-s" + run.list("SEEDS").front() + "/qserver.log") << "`\n";
+    o << "  - " << s.name << ": `" << run.logged_config("exp1/" + s.preset + "-" + s.curriculum + "-s" + run.list("SEEDS").front() + "/qserver.log") << "`\n";
   o << "\n";
 }
 
@@ -391,7 +381,7 @@ void section5(const RunDirectory& run, std::ostream& o) {
     << " starts) after every\n" << run.setting("SPEED_CHUNK") << " learning episodes, stopping at the first evaluation at or above 80% (at most "
     << run.setting("SPEED_MAX") << "\nepisodes); then the same policy at d = 0.3, 0.6 and 1 (" << run.setting("FINAL_EVAL_N")
     << " starts each; the d = 0 column is the\nstopping evaluation). Configuration as logged: `"
-    << logged_config(run, "exp5/s" + runs.front().seed + "/qserver.log") << "`\n\n"
+    << run.logged_config("exp5/s" + runs.front().seed + "/qserver.log") << "`\n\n"
     << "| seed | 80% at d = 0 reached | learning episodes | training wall time, s | d = 0 | d = 0.3 | d = 0.6 | d = 1 |\n"
     << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   std::vector<double> episodes, times;

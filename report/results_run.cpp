@@ -52,6 +52,16 @@ std::vector<std::string> RunDirectory::list(const std::string& key) const {
   return items;
 }
 
+std::string RunDirectory::logged_config(const std::string& log) const {
+  const std::string tag = "] config {";
+  std::istringstream in(text(log));
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find(tag);
+    if (at != std::string::npos) return line.substr(at + tag.size() - 1);
+  }
+  throw InputError(path(log) + ": no \"config {...}\" line");
+}
+
 long RunDirectory::integer(const std::string& key) const {
   return std::lround(parse_csv_number(setting(key), path("manifest.txt") + ": " + key));
 }

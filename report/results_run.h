@@ -35,6 +35,10 @@ class RunDirectory {
   std::vector<std::vector<std::string>> csv(const std::string& relative) const;
   // End minus start of a NAME.time file (relative without ".time"), seconds.
   double seconds(const std::string& relative) const;
+  // The learning configuration a qserver log names at start-up: the JSON text of its
+  // "[info] config {...}" line (not of "effective config {...}", the options); throws
+  // InputError if there is none.
+  std::string logged_config(const std::string& log) const;
 
  private:
   std::string root_;
