@@ -8,14 +8,15 @@
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
-# episodes in all, shared between the processes, default 45000 for rich-far, else 15000), VBRL_EVAL_EPISODES (default 500), VBRL_VISION
-# (geometric or render, default geometric for learning; evaluation uses the same),
-# VBRL_PRESET (qserver --preset: rich-far, the default, rich from optimistic values with gamma 0.97;
-# beyond, on the paper's 319 states; rich, SARSA(lambda) on the bearing=6,walls=1 states;
-# rich-optimistic; rich-319, rich's learning on the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
-# default 600, rich 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at d = 1,
-# default 600, rich 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none, rich 110
-# million primitives; see trainer/policy_search.h).
+# episodes in all, shared between the processes, default 45000 for rich-far, else 15000),
+# VBRL_EVAL_EPISODES (default 500), VBRL_VISION (geometric or render, default geometric for
+# learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far, the default,
+# rich from optimistic values with gamma 0.97; beyond, on the paper's 319 states; rich,
+# SARSA(lambda) on the bearing=6,walls=1 states; rich-optimistic; rich-319, rich's learning on
+# the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
+# default 600, rich-* 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at
+# d = 1, default 600, rich-* 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none,
+# rich-* 110 million primitives; see trainer/policy_search.h).
 # Progress (common/progress_line.h): on a terminal, qserver's learning, qrefine's search and each
 # evaluation rewrite one line in place (the server's log then goes to the run's qserver.log
 # only); elsewhere they print plain lines, none repeated unchanged.
