@@ -26,6 +26,10 @@ void rng_from_string(std::mt19937_64& rng, const std::string& s) {
   if (!in) throw std::runtime_error("bad RNG state in store");
 }
 
+// A report that ends its episode with a goal: terminated with a positive reward (terminated
+// with reward 0 is the ball or the robot out).
+bool scored(const StateMsg& m) { return m.terminated && m.reward > 0.0; }
+
 }  // namespace
 
 Learner::Learner(const LearnerConfig& config)
@@ -133,7 +137,7 @@ Answer Learner::act(AgentRecord& rec, int state, int excluded) {
 // end, only the clock did. A step that ended the episode without a goal (ball or robot out)
 // is rewarded config.out_reward.
 void Learner::learn(AgentRecord& rec, int state, int action, const StateMsg& m, int next_action) {
-  const double reward = m.terminated && !(m.reward > 0.0) ? config_.out_reward : m.reward;
+  const double reward = m.terminated && !scored(m) ? config_.out_reward : m.reward;
   if (!td_.learn(table_, rec.trace, {state, action, reward, int(m.state), m.terminated, next_action})) {
     ++rejected_[RejectReason::kUpdateOutOfBound];
     return;
@@ -142,7 +146,7 @@ void Learner::learn(AgentRecord& rec, int state, int action, const StateMsg& m, 
 }
 
 void Learner::finish(AgentRecord& rec, const StateMsg& m) {
-  const bool goal = m.terminated && m.reward > 0.0;
+  const bool goal = scored(m);
   EpisodeRecord r;
   r.agent_id = m.agent_id;
   r.episode = m.episode;
