@@ -60,13 +60,22 @@ struct Box {
   Eigen::Vector2d low, high;
 };
 
+// Two running boxes, of the even and of the odd vertices, merged at the end: neither waits
+// on the other's minima and maxima (the box is exact whatever the order).
 Box bounding_box(const ConvexPolygon& poly) {  // poly must not be empty of vertices
-  Box b{poly[0], poly[0]};
-  for (int i = 1; i < poly.size(); ++i) {
-    b.low = b.low.cwiseMin(poly[i]);
-    b.high = b.high.cwiseMax(poly[i]);
+  Box even{poly[0], poly[0]}, odd = even;
+  auto grow = [](Box& b, const Eigen::Vector2d& p) {
+    b.low = b.low.cwiseMin(p);
+    b.high = b.high.cwiseMax(p);
+  };
+  const int n = poly.size();
+  int i = 1;
+  for (; i + 1 < n; i += 2) {
+    grow(odd, poly[i]);
+    grow(even, poly[i + 1]);
   }
-  return b;
+  if (i < n) grow(odd, poly[i]);
+  return {even.low.cwiseMin(odd.low), even.high.cwiseMax(odd.high)};
 }
 
 // The clip to x_min <= x <= x_max, left side first, skipping a side the polygon's box lies

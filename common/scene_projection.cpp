@@ -24,6 +24,11 @@ struct CameraPolygon {
   }
 };
 
+// An image-plane polygon clipped to the image rectangle.
+ConvexPolygon clip_to_image(const CameraConfig& c, const ConvexPolygon& image) {
+  return clip_to_rectangle(image, 0.0, 0.0, c.image_width_px, c.image_height_px);
+}
+
 // Sutherland-Hodgman against the near plane z >= kNearPlaneDepth, then the pinhole; the
 // clipped polygon is convex and wholly in front of the camera, so its image is convex.
 ConvexPolygon clip_and_project(const CameraView& view, const CameraPolygon& poly) {
@@ -45,8 +50,7 @@ ConvexPolygon clip_and_project(const CameraView& view, const CameraPolygon& poly
   const CameraPolygon& kept = all_in_front ? poly : front;
   ConvexPolygon image;
   for (int i = 0; i < kept.size; ++i) image.push(view.project_in_front(kept.v[i]));
-  const CameraConfig& c = view.config();
-  return clip_to_rectangle(image, 0.0, 0.0, c.image_width_px, c.image_height_px);
+  return clip_to_image(view.config(), image);
 }
 
 // Two unit vectors completing the unit vector dir to an orthonormal basis.
@@ -68,6 +72,47 @@ const std::array<Eigen::Vector2d, kBallSilhouetteVertices>& rim_angles() {
     return t;
   }();
   return table;
+}
+
+// The ball's rim points in the camera frame, one array per coordinate: the loops over all
+// of them compile to packed (two-lane) arithmetic, each lane the same operations, in the same
+// order, as one Eigen::Vector3d expression per point, so the same bits.
+struct RimPoints {
+  std::array<double, kBallSilhouetteVertices> x, y, z;
+  bool all_in_front() const {
+    bool in_front = true;
+    for (double depth : z) in_front &= depth >= kNearPlaneDepth;
+    return in_front;
+  }
+};
+
+// p_k = centre + radius (cos a_k e1 + sin a_k e2), a_k = 2 pi k / n.
+RimPoints rim_points(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) {
+  const auto& angles = rim_angles();
+  RimPoints rim;
+  auto coordinate = [&](std::array<double, kBallSilhouetteVertices>& out, int i) {
+    const double c = centre(i), a = e1(i), b = e2(i);
+    for (int k = 0; k < kBallSilhouetteVertices; ++k) out[k] = c + radius * (angles[k].x() * a + angles[k].y() * b);
+  };
+  coordinate(rim.x, 0);
+  coordinate(rim.y, 1);
+  coordinate(rim.z, 2);
+  return rim;
+}
+
+// The pinhole of every rim point (all in front of the near plane): u = W/2 + f X / Z,
+// v = H/2 + f Y / Z, as CameraView::project_in_front computes them.
+ConvexPolygon project_rim(const CameraView& view, const RimPoints& rim) {
+  const double f = view.focal_px();
+  const double half_w = 0.5 * view.config().image_width_px, half_h = 0.5 * view.config().image_height_px;
+  std::array<double, kBallSilhouetteVertices> u, v;
+  for (int k = 0; k < kBallSilhouetteVertices; ++k) {
+    u[k] = half_w + f * rim.x[k] / rim.z[k];
+    v[k] = half_h + f * rim.y[k] / rim.z[k];
+  }
+  ConvexPolygon image;
+  for (int k = 0; k < kBallSilhouetteVertices; ++k) image.push({u[k], v[k]});
+  return image;
 }
 
 // Whether the whole sphere (centre c in the camera frame, radius r) lies beyond one plane of
@@ -104,11 +149,11 @@ ConvexPolygon project_ball(const CameraView& view, double ball_x, double ball_y)
   const Eigen::Vector3d circle_centre = c - (r * r / d) * dir;
   const double circle_radius = r * std::sqrt(d * d - r * r) / d;
   const auto [e1, e2] = perpendicular_basis(dir);
-  CameraPolygon rim;
-  for (const Eigen::Vector2d& cs : rim_angles()) {
-    rim.push(circle_centre + circle_radius * (cs.x() * e1 + cs.y() * e2));
-  }
-  return clip_and_project(view, rim);
+  const RimPoints rim = rim_points(circle_centre, circle_radius, e1, e2);
+  if (rim.all_in_front()) return clip_to_image(view.config(), project_rim(view, rim));
+  CameraPolygon poly;  // partly behind the near plane: clipped in 3D first
+  for (int k = 0; k < kBallSilhouetteVertices; ++k) poly.push({rim.x[k], rim.y[k], rim.z[k]});
+  return clip_and_project(view, poly);
 }
 
 ConvexPolygon project_goal(const CameraView& view) {

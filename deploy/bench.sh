@@ -4,7 +4,8 @@
 # [{"name": ..., "value": ..., "unit": ..., "note": ...}, ...]:
 #   vision.*    render / detect microseconds per frame at three image sizes, against a
 #               straightforward OpenCV pipeline; geometric_features() per call (bench_vision)
-#   sim.*       simulated action primitives per second, geometric and render (bench_sim)
+#   sim.*       simulated action primitives per second, geometric and render, and the geometric
+#               primitive's physics and camera apart (bench_sim)
 #   loop.*      one eval agent's state -> action round trip against a real qserver
 #               (loop_latency), and Cyclone's own `ddsperf ping`/`pong` on the same config
 #   scale.*     exchanges per second and the server's memory with 1 .. 256 pipelined agents
