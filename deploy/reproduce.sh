@@ -146,7 +146,9 @@ built=$EPOCHSECONDS
 log "built in $((built - started)) s"
 
 have_presets=0
-"$bin/qserver" --help | grep -q -- '--preset' && have_presets=1
+# The help read whole first: under pipefail, grep -q leaving early kills qserver with SIGPIPE,
+# and the pipe's status would then say "no presets" at random.
+grep -q -- '--preset' <<<"$("$bin/qserver" --help)" && have_presets=1
 ((have_presets)) || PRESETS=default
 read -r -a presets <<<"$PRESETS"
 UNIFORM_PRESETS=${UNIFORM_PRESETS:-${presets[0]}}

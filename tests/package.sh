@@ -81,7 +81,7 @@ apt-get -o DPkg::Lock::Timeout=120 install -y --no-install-recommends "$deb" >"$
 installed || fail "dpkg does not list vbrl as installed after apt-get install"
 for b in "${binaries[@]}"; do
   [[ -x /usr/bin/$b ]] || fail "/usr/bin/$b is not installed"
-  if ldd "/usr/bin/$b" | grep -q "not found"; then fail "/usr/bin/$b misses libraries: $(ldd "/usr/bin/$b" | grep 'not found')"; fi
+  if grep -q "not found" <<<"$(ldd "/usr/bin/$b")"; then fail "/usr/bin/$b misses libraries: $(ldd "/usr/bin/$b" | grep 'not found')"; fi
 done
 grep -qx "ExecStart=/usr/bin/qserver .*" /usr/share/vbrl/systemd/vbrl-qserver.service ||
   fail "the installed qserver unit does not start /usr/bin/qserver: $(grep ExecStart /usr/share/vbrl/systemd/vbrl-qserver.service)"
