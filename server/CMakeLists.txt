@@ -8,7 +8,6 @@ add_library(vbrl_server STATIC
   control_request.cpp
   curriculum.cpp
   curve_series.cpp
-  dyna_model.cpp
   greedy.cpp
   kept_settings.cpp
   learner.cpp

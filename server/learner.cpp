@@ -13,9 +13,7 @@
 namespace vbrl {
 namespace {
 
-constexpr std::uint64_t kMissionStream = 0x9e3779b97f4a7c15ull;  // separates the RNG streams
-constexpr std::uint64_t kPlanningStream = 0xc2b2ae3d27d4eb4full;
-constexpr int kMaxPlanningSteps = 1000;
+constexpr std::uint64_t kMissionStream = 0x9e3779b97f4a7c15ull;  // separates the two RNG streams
 
 std::string rng_to_string(const std::mt19937_64& rng) {
   std::ostringstream out;
@@ -49,12 +47,6 @@ Learner::Learner(const LearnerConfig& config)
     throw std::invalid_argument("initial_q must be in [0, 1 / (1 - gamma)]");
   if (!(config.out_reward >= -1.0 && config.out_reward <= 0.0)) throw std::invalid_argument("out_reward must be in [-1, 0]");
   if (config.initial_q != 0.0) table_.replace(QValues::Constant(config.states.count(), kNumActions, config.initial_q));
-  if (!(config.planning_steps >= 0 && config.planning_steps <= kMaxPlanningSteps))
-    throw std::invalid_argument("planning_steps must be in [0, " + std::to_string(kMaxPlanningSteps) + "]");
-  if (!(config.planning_alpha > 0.0 && config.planning_alpha <= 1.0)) throw std::invalid_argument("planning_alpha must be in (0, 1]");
-  if (config.planning_steps > 0) {
-    dyna_.emplace(config.states.count(), config.planning_alpha, config.gamma, config.seed ^ kPlanningStream);
-  }
 }
 
 double Learner::epsilon() const { return exploration_rate(config_.exploration, curriculum_.episodes_at_stage()); }
@@ -146,16 +138,11 @@ Answer Learner::act(AgentRecord& rec, int state, int excluded) {
 // is rewarded config.out_reward.
 void Learner::learn(AgentRecord& rec, int state, int action, const StateMsg& m, int next_action) {
   const double reward = m.terminated && !scored(m) ? config_.out_reward : m.reward;
-  const Transition t{state, action, reward, int(m.state), m.terminated, next_action};
-  if (!td_.learn(table_, rec.trace, t)) {
+  if (!td_.learn(table_, rec.trace, {state, action, reward, int(m.state), m.terminated, next_action})) {
     ++rejected_[RejectReason::kUpdateOutOfBound];
     return;
   }
   ++updates_;
-  if (dyna_) {
-    dyna_->remember(t);
-    planning_backups_ += dyna_->plan(table_, config_.planning_steps);
-  }
 }
 
 void Learner::finish(AgentRecord& rec, const StateMsg& m) {

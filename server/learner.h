@@ -33,7 +33,6 @@
 #include "server/state_report.h"
 #include "server/store.h"
 #include "server/td_update.h"
-#include "server/dyna_model.h"
 
 namespace vbrl {
 
@@ -84,7 +83,6 @@ class Learner {
   std::uint64_t eval_episodes() const { return eval_episodes_; }
   std::uint64_t eval_goals() const { return eval_goals_; }
   std::uint64_t updates() const { return updates_; }
-  std::uint64_t planning_backups() const { return planning_backups_; }
   std::uint64_t rejected_total() const;
   // Counts a report the server refused before it reached on_state (qctl status: rejected).
   void note_rejected(RejectReason why) { ++rejected_[why]; }
@@ -119,7 +117,6 @@ class Learner {
   LearnerConfig config_;
   QTable table_;
   TdUpdate td_;
-  std::optional<DynaModel> dyna_;  // planning_steps > 0 only
   ActionSelection selection_;
   Curriculum curriculum_;
   std::mt19937_64 mission_rng_;
@@ -129,7 +126,6 @@ class Learner {
   std::uint64_t learn_episodes_ = 0, learn_goals_ = 0;
   std::uint64_t eval_episodes_ = 0, eval_goals_ = 0;
   std::uint64_t updates_ = 0, duplicates_ = 0, abandoned_ = 0;
-  std::uint64_t planning_backups_ = 0;
   std::array<BodyTally, kBodyKinds> by_body_{};
   double wall_s_ = 0;         // seconds since the store was created, set by the server
   double wall_offset_s_ = 0;  // wall_s at the last restore

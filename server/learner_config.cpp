@@ -27,10 +27,6 @@ nlohmann::json to_json(const LearnerConfig& c) {
   // Only when set: the documents of runs with the paper's zero start stay as they were.
   if (c.initial_q != 0.0) j["initial_q"] = c.initial_q;
   if (c.out_reward != 0.0) j["out_reward"] = c.out_reward;
-  if (c.planning_steps != 0) {
-    j["planning_steps"] = c.planning_steps;
-    j["planning_alpha"] = c.planning_alpha;
-  }
   return j;
 }
 

@@ -50,11 +50,6 @@ struct LearnerConfig {
   // otherwise), so leaving the field costs no more than the clock running out; below 0 it
   // does. Within [-1, 0].
   double out_reward = 0.0;
-  // Dyna-Q planning (dyna_model.h): after each real update, this many one-step backups of
-  // remembered (s, a) outcomes, drawn uniformly, with learning rate planning_alpha. 0: off
-  // (the paper's: only experienced steps change Q).
-  int planning_steps = 0;
-  double planning_alpha = 0.1;
   std::uint64_t seed = 1;
   // The states the agents report in (the table has one row per state); agents must
   // discretise with the same layout, reports in another are rejected.

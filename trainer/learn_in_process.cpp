@@ -82,10 +82,6 @@ int main(int argc, char** argv) {
       ->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
   given.add(app, "--out-reward", &C::out_reward, "reward of a step that ends the episode with the ball or the robot out (0: the paper's)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(-1.0, 0.0));
-  given.add(app, "--planning-steps", &C::planning_steps, "Dyna-Q planning backups of remembered steps after each update (0: off, the paper's)")
-      ->check(CLI::Range(0, 1000));
-  given.add(app, "--planning-alpha", &C::planning_alpha, "learning rate of the planning backups")
-      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(1e-6, 1.0));
   app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   app.add_option("--eval-loop-decays", o.eval_loop_decays, "also evaluate the learned table with each of these loop-rule decays")
