@@ -13,7 +13,8 @@ packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libei
   clang libclang-rt-14-dev llvm  # deploy/fuzz.sh: clang, libFuzzer's runtime, llvm-symbolizer for its traces
   libcpp-httplib-dev             # vbrl_dashboard's HTTP server
   chromium nodejs                # the dashboard's browser test (tests/browser: playwright-core drives chromium)
-  dpkg-dev curl)                 # tests/package.sh: dpkg-shlibdeps for the .deb's Depends, curl for the installed page
+  dpkg-dev curl                  # tests/package.sh: dpkg-shlibdeps for the .deb's Depends, curl for the installed page
+  python3)                       # research/failure_traces: reads learn_in_process traces
 # npm comes with some builds of nodejs (NodeSource's); Debian's own is a package of its own.
 command -v npm >/dev/null || packages+=(npm)
 # Packages only one script needs (deploy/profile.sh: linux-perf), named by that script.
