@@ -46,6 +46,7 @@ void Discretiser::reset() {
   ball_last_size_ = goal_last_size_ = -1;
   goal_last_orient_ = 0;
   tracker_.reset();
+  ball_in_view_last_ = goal_in_view_last_ = false;
 }
 
 // The bin of the centroid among `bins` equal slices of the width; the centre bin is closed
@@ -126,7 +127,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     s.ball_size = ball_size(f.ball, layout.touching);
     ball_last_side_ = side_of(f.ball);
     ball_last_size_ = s.ball_size;
-    if (config_.layout.bearing) tracker_.see_ball(f.ball);
+    if (config_.layout.bearing && (!config_.layout.confirm || ball_in_view_last_)) tracker_.see_ball(f.ball);
   } else if (layout.bearing) {
     if (tracker_.ball_known()) bearing_sector(tracker_.ball_bearing_deg(), layout.bearing, s.ball_lost, s.ball_sector);
   } else {
@@ -141,7 +142,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
     goal_last_side_ = side_of(f.goal);
     goal_last_size_ = s.goal_size;
     goal_last_orient_ = s.goal_orient;
-    if (config_.layout.bearing) tracker_.see_goal(f.goal, f.ball);
+    if (config_.layout.bearing && (!config_.layout.confirm || goal_in_view_last_)) tracker_.see_goal(f.goal, f.ball);
   } else if (layout.bearing) {
     if (tracker_.goal_known()) bearing_sector(tracker_.goal_bearing_deg(), layout.bearing, s.goal_lost, s.goal_sector);
   } else {
@@ -151,6 +152,8 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
   }
   if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
   if (layout.walls) s.wall = wall();
+  ball_in_view_last_ = f.ball.visible;
+  goal_in_view_last_ = f.goal.visible;
   return s;
 }
 

@@ -119,6 +119,8 @@ class Discretiser {
   int ball_last_size_ = -1;   // -1: not seen since reset()
   int goal_last_size_ = -1;
   int goal_last_orient_ = 0;
+  // Whether each object was in view in the last frame bin() read (layouts with confirm).
+  bool ball_in_view_last_ = false, goal_in_view_last_ = false;
   LastSeenTracker tracker_;
 };
 

@@ -50,8 +50,9 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "memory") l.memory = parse_memory(value);
   else if (key == "bearing") l.bearing = parse_bearing(value);
   else if (key == "walls") l.walls = parse_bool(key, value);
+  else if (key == "confirm") l.confirm = parse_bool(key, value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing, walls)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -75,21 +76,22 @@ StateLayout StateLayout::parse(std::string_view spec) {
   }
   if (l.memory && l.bearing) throw std::invalid_argument("state layout: memory and bearing exclude each other");
   if (l.walls && !l.bearing) throw std::invalid_argument("state layout: walls needs bearing (the dead-reckoned memory)");
+  if (l.confirm && !l.bearing) throw std::invalid_argument("state layout: confirm needs bearing (the dead-reckoned memory)");
   return l;
 }
 
 std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
          std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
-         std::uint32_t(walls) << 15;
+         std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
-                int(code >> 12 & 7), bool(code >> 15 & 1)};
+                int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1)};
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || (l.walls && !l.bearing) || (code >> 16) != 0)
-    return std::nullopt;
+  const bool needs_bearing = (l.walls || l.confirm) && !l.bearing;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (code >> 17) != 0) return std::nullopt;
   return l;
 }
 
@@ -101,6 +103,7 @@ std::string StateLayout::name() const {
   if (memory) spec += ",memory=" + std::to_string(memory);  // absent for the layouts before memory existed
   if (bearing) spec += ",bearing=" + std::to_string(bearing);
   if (walls) spec += ",walls=1";
+  if (confirm) spec += ",confirm=1";
   return spec;
 }
 

@@ -71,15 +71,19 @@ struct StateLayout {
   int memory = 0;        // lost objects: 0 side only; 1 side x last size, or unseen; 2 also the goal's last orientation
   int bearing = 0;       // lost objects: K > 0 sectors of the dead-reckoned bearing per side (memory must be 0)
   bool walls = false;    // the field's edge near ahead / behind, from the posts' dead-reckoned pose (needs bearing)
+  // The dead-reckoned memory (needs bearing) takes a sighting only of an object in view in this
+  // frame and the last: a blob a misread frame made up does not move where the object is
+  // remembered (nor the posts, and so the pose walls reads). The visible bins are unchanged.
+  bool confirm = false;
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, and walls=1 with bearing); throws
+  // starting from paper; also bearing=K, K in 0..7, and walls=1 and confirm=1 with bearing); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
-  // | walls << 15;
+  // | walls << 15 | confirm << 16;
   // 0 is never a layout.
   std::uint32_t code() const;
   static std::optional<StateLayout> from_code(std::uint32_t code);

@@ -233,5 +233,35 @@ TEST(LastSeenTracker, WallsLayoutsSayWhereTheFieldsEdgeIsNear) {
   EXPECT_EQ(unseen.bin(geometric_features(camera, {100.0, 15.0, 270.0}, 5.0, 5.0), config.layout).wall, 0);
 }
 
+// confirm=1: a ball in view for one frame only (a blob a misread frame made up) leaves the
+// memory as it was; in view two frames running, the memory takes it. Without confirm, one
+// frame is enough. The visible bins are the frame's either way.
+TEST(LastSeenTracker, ConfirmLayoutsRememberOnlyAnObjectSeenInTwoFramesRunning) {
+  const CameraConfig camera;
+  BlobFeatures ball;
+  ball.visible = true;
+  ball.area_px2 = 400.0;
+  ball.centroid_x_px = 60.0;  // left of the image centre
+  ball.centroid_y_px = 150.0;
+  ball.min_x_px = 49.0;
+  ball.max_x_px = 71.0;
+  const ImageFeatures seen{ball, {}}, nothing{};
+  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) {
+    DiscretiserConfig config;
+    config.layout = StateLayout::parse(spec);
+    Discretiser d(config, camera);
+    BinnedState s;
+    for (const ImageFeatures* f : frames) s = d.bin(*f, config.layout);
+    return s;
+  };
+  const BinnedState once = after("bearing=6,confirm=1", {&nothing, &seen, &nothing});
+  EXPECT_FALSE(once.ball_visible);
+  EXPECT_EQ(once.ball_sector, -1);  // never taken into memory: unseen
+  const BinnedState twice = after("bearing=6,confirm=1", {&seen, &seen, &nothing});
+  EXPECT_GE(twice.ball_sector, 0);
+  EXPECT_EQ(after("bearing=6", {&nothing, &seen, &nothing}).ball_sector, twice.ball_sector);
+  EXPECT_TRUE(after("bearing=6,confirm=1", {&nothing, &seen}).ball_visible);
+}
+
 }  // namespace
 }  // namespace vbrl

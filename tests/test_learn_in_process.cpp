@@ -130,5 +130,28 @@ TEST(LearnInProcess, PresetRichIsSarsaOnBearingSectors) {
   fs::remove_all(dir);
 }
 
+// --eval-vision render --eval-noise P: learning (geometric, noise-free) is unchanged, the final
+// evaluations draw and segment disturbed frames, seeded like the rest: twice the same result.
+TEST(LearnInProcess, EvaluationThroughNoisyDrawnFramesLearnsTheSameAndRepeats) {
+  const fs::path dir = scratch_dir("eval_vision");
+  const std::vector<std::string> args = {bin("learn_in_process"), "--preset", "rich", "--episodes", "200",
+                                         "--robots", "4", "--eval-starts", "8", "--seed", "2"};
+  std::vector<std::string> noisy = args;
+  noisy.insert(noisy.end(), {"--eval-vision", "render", "--eval-noise", "0.3"});
+  ASSERT_EQ(run(args, dir / "clean.out"), 0);
+  const auto [a, b] = run_twice(noisy, dir);
+  const nlohmann::json clean = last_json_line(dir / "clean.out");
+  EXPECT_FALSE(clean.contains("eval_vision"));
+  EXPECT_EQ(a["eval_vision"], "render");
+  EXPECT_EQ(a["eval_noise"], 0.3);
+  EXPECT_EQ(a["config"], clean["config"]);
+  EXPECT_EQ(a["stage"], clean["stage"]);
+  EXPECT_EQ(a["success"], b["success"]);
+  EXPECT_EQ(a["outcomes_d1"], b["outcomes_d1"]);
+  EXPECT_NE(run({bin("learn_in_process"), "--episodes", "10", "--eval-vision", "fisheye"}, dir / "bad.out"), 0);
+  EXPECT_NE(run({bin("learn_in_process"), "--episodes", "10", "--eval-noise", "1.5"}, dir / "bad2.out"), 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vbrl

@@ -141,7 +141,23 @@ TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
   EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 16));
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 17));
+}
+
+// confirm: the same states (it changes what the memory takes, not the bins), its own code and
+// name, and only with bearing.
+TEST(StateLayout, ConfirmLayoutsHaveTheSameStatesUnderTheirOwnCode) {
+  const StateLayout plain = StateLayout::parse("bearing=6,walls=1");
+  const StateLayout c = StateLayout::parse("bearing=6,walls=1,confirm=1");
+  EXPECT_TRUE(c.confirm);
+  EXPECT_EQ(c.count(), plain.count());
+  EXPECT_NE(c.code(), plain.code());
+  EXPECT_EQ(StateLayout::from_code(c.code()), c);
+  EXPECT_EQ(c.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,confirm=1");
+  EXPECT_EQ(StateLayout::parse(c.name()), c);
+  EXPECT_EQ(plain.name().find("confirm"), std::string::npos);  // the older layouts' names stay
+  EXPECT_THROW(StateLayout::parse("confirm=1"), std::invalid_argument);  // needs bearing
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 16));
 }
 
 TEST(StateLayout, SpecsParseAndCodesRoundTrip) {

@@ -44,6 +44,10 @@ struct Options {
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
   std::string trace_path;  // the final d = 1 evaluation's primitives as a trace CSV; empty: none
+  // The final evaluations' vision (learning and the search always see geometric, noise-free
+  // frames): "render" draws and segments each frame, eval_noise disturbs it (sim_agent --noise).
+  std::string eval_vision = "geometric";
+  double eval_noise = 0.0;
   vbrl::PolicySearchConfig search = [] {  // tries 0: Q-learning alone
     vbrl::PolicySearchConfig none;
     none.tries = 0;
@@ -93,6 +97,10 @@ int main(int argc, char** argv) {
   app.add_option("--search-threads", o.search.threads, "the search's replay threads")->check(CLI::Range(1, 64));
   app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--eval-vision", o.eval_vision, "the final evaluations' vision (learning and search: geometric)")
+      ->check(CLI::IsMember({"geometric", "render"}));
+  app.add_option("--eval-noise", o.eval_noise, "the final evaluations' vision noise (sim_agent --noise; learning and search: none)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--trace", o.trace_path,
                  "write the final d = 1 evaluation's primitives to this CSV (sim_agent --trace's format: draw_paths, table1_log)");
   CLI11_PARSE(app, argc, argv);
@@ -114,6 +122,12 @@ int main(int argc, char** argv) {
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
   if (o.search.tries > 0) search(learner, rc, o, out);
+  rc.vision = o.eval_vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
+  rc.noise = o.eval_noise;
+  if (rc.vision != vbrl::VisionMode::kGeometric || rc.noise > 0) {
+    out["eval_vision"] = o.eval_vision;
+    out["eval_noise"] = o.eval_noise;
+  }
   vbrl::EvalTally d1;
   std::optional<vbrl::TraceCsvWriter> trace;
   vbrl::EvalTracer tracer;
