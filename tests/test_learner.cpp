@@ -149,7 +149,7 @@ TEST(Learner, EpisodeNumbersAndAgentIdsOutsideTheProtocolAreRefused) {
   Learner l(LearnerConfig{});
   EXPECT_EQ(l.on_state(report(0, 0, 10)).rejected, RejectReason::kBadEpisode);
   EXPECT_EQ(l.on_state(report(std::numeric_limits<std::uint32_t>::max(), 0, 10)).rejected, RejectReason::kBadEpisode);
-  for (const std::string id : {std::string("robot\n-a"), std::string("robot a"), std::string("r\x1b[31m"), std::string(64, 'x')}) {
+  for (const std::string& id : {std::string("robot\n-a"), std::string("robot a"), std::string("r\x1b[31m"), std::string(64, 'x')}) {
     StateMsg m = report(1, 0, 10);
     m.agent_id = id;
     EXPECT_EQ(l.on_state(m).rejected, RejectReason::kBadAgentId) << id;
