@@ -534,7 +534,7 @@ done
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
 
 mkdir -p "$out_dir/figures"
-rm -f "$out_dir"/figures/*.png
+rm -f "$out_dir"/figures/exp*.png  # its own figures only: docs/figures/dashboard.png is the browser test's
 cp "$figures"/*.png "$out_dir/figures/"
 "$bin/results_report" render "$run" "$out_dir/RESULTS.md"
 log "done: $out_dir/RESULTS.md, $out_dir/figures/ (raw data: $run/)"
