@@ -64,21 +64,6 @@ Eigen::Vector3d CameraView::to_camera(const Eigen::Vector3d& field_point) const 
   return {right_.dot(d), down_.dot(d), forward_.dot(d)};
 }
 
-namespace {
-
-// u = W/2 + f X / Z, v = H/2 + f Y / Z (camera.h).
-Eigen::Vector2d pinhole(const CameraConfig& config, double f, const Eigen::Vector3d& p) {
-  assert(p.z() > 0.0);
-  return {0.5 * config.image_width_px + f * p.x() / p.z(),
-          0.5 * config.image_height_px + f * p.y() / p.z()};
-}
-
-}  // namespace
-
-Eigen::Vector2d CameraView::project_in_front(const Eigen::Vector3d& camera_point) const {
-  return pinhole(config_, focal_px_, camera_point);
-}
-
 std::optional<Eigen::Vector2d> camera_to_pixel(const CameraConfig& config,
                                                const Eigen::Vector3d& camera_point) {
   if (camera_point.z() <= kNearPlaneDepth) return std::nullopt;

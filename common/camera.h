@@ -18,6 +18,7 @@
 // v = H/2 and vertical lines of the field (goal posts) stay vertical in the image.
 #pragma once
 
+#include <cassert>
 #include <optional>
 
 #include <Eigen/Core>
@@ -47,6 +48,13 @@ struct CameraConfig {
 double focal_length_px(const CameraConfig& config);  // f = (W/2) / tan(hfov/2), pixels
 
 // The camera placed on a robot at one pose: the rigid transform field frame -> camera frame.
+// u = W/2 + f X / Z, v = H/2 + f Y / Z for a camera-frame point p with Z > 0, f in pixels.
+// Inline: the ball's rim projects 40 points a frame through it (scene_projection.cpp).
+inline Eigen::Vector2d pinhole(const CameraConfig& config, double f, const Eigen::Vector3d& p) {
+  assert(p.z() > 0.0);
+  return {0.5 * config.image_width_px + f * p.x() / p.z(), 0.5 * config.image_height_px + f * p.y() / p.z()};
+}
+
 class CameraView {
  public:
   CameraView(const CameraConfig& config, const RobotPose& robot);
@@ -55,7 +63,9 @@ class CameraView {
   Eigen::Vector3d to_camera(const Eigen::Vector3d& field_point) const;
   // Image point (pixels) of a camera-frame point already known to be in front of the near
   // plane (Z > kNearPlaneDepth); the hot path of scene_projection.
-  Eigen::Vector2d project_in_front(const Eigen::Vector3d& camera_point) const;
+  Eigen::Vector2d project_in_front(const Eigen::Vector3d& camera_point) const {
+    return pinhole(config_, focal_px_, camera_point);
+  }
   const CameraConfig& config() const { return config_; }
   double focal_px() const { return focal_px_; }
   const Eigen::Vector3d& centre() const { return centre_; }  // optical centre, field frame

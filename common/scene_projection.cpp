@@ -100,18 +100,10 @@ RimPoints rim_points(const Eigen::Vector3d& centre, double radius, const Eigen::
   return rim;
 }
 
-// The pinhole of every rim point (all in front of the near plane): u = W/2 + f X / Z,
-// v = H/2 + f Y / Z, as CameraView::project_in_front computes them.
+// The pinhole image of every rim point (all in front of the near plane).
 ConvexPolygon project_rim(const CameraView& view, const RimPoints& rim) {
-  const double f = view.focal_px();
-  const double half_w = 0.5 * view.config().image_width_px, half_h = 0.5 * view.config().image_height_px;
-  std::array<double, kBallSilhouetteVertices> u, v;
-  for (int k = 0; k < kBallSilhouetteVertices; ++k) {
-    u[k] = half_w + f * rim.x[k] / rim.z[k];
-    v[k] = half_h + f * rim.y[k] / rim.z[k];
-  }
   ConvexPolygon image;
-  for (int k = 0; k < kBallSilhouetteVertices; ++k) image.push({u[k], v[k]});
+  for (int k = 0; k < kBallSilhouetteVertices; ++k) image.push(view.project_in_front({rim.x[k], rim.y[k], rim.z[k]}));
   return image;
 }
 

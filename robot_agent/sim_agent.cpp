@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   vbrl::config::add_config_file(app, "sim_agent");
   CLI11_PARSE(app, argc, argv);
   if (vbrl::config::announce(app, "sim_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
-  o.robot.vision = vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
+  o.robot.vision = vbrl::vision_mode(vision);
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);

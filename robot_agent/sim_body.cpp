@@ -10,6 +10,7 @@
 namespace vbrl {
 
 const char* vision_mode_name(VisionMode m) { return m == VisionMode::kRender ? "render" : "geometric"; }
+VisionMode vision_mode(std::string_view name) { return name == "render" ? VisionMode::kRender : VisionMode::kGeometric; }
 
 SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.physics) {
   if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);

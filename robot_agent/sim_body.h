@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <random>
@@ -26,6 +27,8 @@ enum class VisionMode {
   kRender,     // OpenCV image + colour segmentation (the real pipeline)
 };
 const char* vision_mode_name(VisionMode m);
+// "render" is kRender, anything else kGeometric (callers check the name against both first).
+VisionMode vision_mode(std::string_view name);
 
 struct SimRobotConfig {
   VisionMode vision = VisionMode::kGeometric;

@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
   if (o.search.tries > 0) search(learner, rc, o, out);
-  rc.vision = o.eval_vision == "render" ? vbrl::VisionMode::kRender : vbrl::VisionMode::kGeometric;
+  rc.vision = vbrl::vision_mode(o.eval_vision);
   rc.noise = o.eval_noise;
   if (rc.vision != vbrl::VisionMode::kGeometric || rc.noise > 0) {
     out["eval_vision"] = o.eval_vision;
