@@ -1,8 +1,10 @@
 # vbrl: vision-based reinforcement learning of ball shooting (Asada et al.), over Cyclone DDS.
 # The layers, each a folder and a library, every dependency pointing down:
 #   idl/          vbrl_wire     the DDS types (idlc)
-#   common/       vbrl_common   states, actions, camera, vision, DDS wrappers: both sides of the wire
-#   robot_agent/  vbrl_robot    the agent loop, the simulated and the real robot; sim_agent, real_agent
+#   common/       vbrl_common   states, actions, camera, outcomes, DDS wrappers: both sides of the wire
+#   common/vision vbrl_vision   images to features (OpenCV): the agents' and tools' side, not the server's
+#   robot_agent/  vbrl_robot    the agent's side, in rooms (robot_agent/CMakeLists.txt): link/ sim/ real/
+#                               referee/ calibrate/ emulator/; sim_agent, real_agent, referee, robot_emulator
 #   server/       vbrl_server   Q learning, curriculum, store; qserver, qctl
 #   trainer/      vbrl_trainer  in-process learning, SPEC evaluation, the policy search; qrefine
 #   research/     vbrl_research probes of what a table can hold (expert copy, orbit table)

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "bench/bench_rows.h"
-#include "robot_agent/geometric_camera.h"
-#include "robot_agent/sim_robot.h"
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/geometric_camera.h"
+#include "robot_agent/sim/sim_robot.h"
+#include "robot_agent/sim/sim_world.h"
 
 namespace vbrl::bench {
 namespace {

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "bench/bench_rows.h"
-#include "common/blob_detector.h"
-#include "robot_agent/camera_renderer.h"
-#include "robot_agent/geometric_camera.h"
+#include "common/vision/blob_detector.h"
+#include "robot_agent/sim/camera_renderer.h"
+#include "robot_agent/sim/geometric_camera.h"
 #include "common/start_sampler.h"
 
 namespace vbrl::bench {

@@ -1,6 +1,6 @@
 // protocol_agent.h: the wire side of one evaluation agent, without a robot, for the DDS
 // benchmarks (loop_latency, scale_client). It plays docs/PROTOCOL.md through the agent link
-// sim_agent's robots use (robot_agent/agent_link.h), in --eval mode: seq 0 opens an episode, each ActionCommand answering the current seq
+// sim_agent's robots use (robot_agent/link/agent_link.h), in --eval mode: seq 0 opens an episode, each ActionCommand answering the current seq
 // is followed by the report seq + 1, and after a fixed number of actions a terminal report
 // (no answer) closes the episode and the next one opens at once. States are drawn uniformly
 // from a seeded stream, so the server's greedy lookup touches the whole table.
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "common/state_layout.h"
-#include "robot_agent/agent_link.h"
+#include "robot_agent/link/agent_link.h"
 
 namespace vbrl::bench {
 

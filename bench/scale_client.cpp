@@ -22,6 +22,7 @@
 #include "common/dds.h"
 #include "bench/protocol_agent.h"
 #include "common/topics.h"
+#include "common/wire_string.h"
 
 namespace vbrl::bench {
 namespace {
@@ -115,8 +116,7 @@ class ScaleClient {
 
   // Index k of "<prefix>-<k>", or -1 for an id that is not ours (none should arrive: the
   // actions come in this process's own reply partition).
-  int slot_of(const char* agent_id) const {
-    const std::string_view id(agent_id, strnlen(agent_id, sizeof(vbrl_msg_ActionCommand{}.agent_id)));
+  int slot_of(std::string_view id) const {
     if (!id.starts_with(prefix_)) return -1;
     int k = -1;
     const auto [end, ec] = std::from_chars(id.data() + prefix_.size(), id.data() + id.size(), k);
@@ -128,7 +128,7 @@ class ScaleClient {
   // is flushed with the rest of the burst's).
   void on_action(const vbrl_msg_ActionCommand& a) {
     const auto received = Clock::now();
-    const int k = slot_of(a.agent_id);
+    const int k = slot_of(wire_view(a.agent_id));
     if (k < 0) return;
     Slot& s = slots_[std::size_t(k)];
     if (!s.agent.answers(a)) return;

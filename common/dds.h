@@ -292,14 +292,6 @@ class WaitSet {
   std::vector<Entity> conditions_;
 };
 
-// Bounded-string helpers for the IDL's string<63> / string<255> fields.
-template <std::size_t N>
-void copy_string(char (&dst)[N], const std::string& src) {
-  const std::size_t n = std::min(src.size(), N - 1);
-  src.copy(dst, n);
-  dst[n] = '\0';
-}
-
 // Polls matched() until it reaches want or the timeout passes; true when matched.
 template <typename E>
 bool wait_for_match(const E& endpoint, std::uint32_t want, std::chrono::milliseconds timeout) {

@@ -88,7 +88,7 @@ inline dds::Qos referee_qos() {
   return q;
 }
 
-// Watching a simulated robot (vbrl_dashboard, robot_agent/sim_view.h); none of these reaches
+// Watching a simulated robot (vbrl_dashboard, robot_agent/sim/sim_view.h); none of these reaches
 // the learner, and none may slow the robots down.
 // View requests: reliable (a dashboard's change of robot should arrive at once, not on its next
 // repeat a second later), volatile (a request lapses within 3 s anyway), keep-last 1 per

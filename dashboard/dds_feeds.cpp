@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "common/topics.h"
+#include "common/wire_string.h"
 
 namespace vbrl::dashboard {
 namespace {
@@ -33,9 +34,9 @@ void DdsFeeds::take_reports() {
     state_reader_.take_each_with_info([&](const vbrl_msg_StateReport* r, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
       if (r) {
         model_.on_report(*r, now);
-        actions_.note(std::string_view(r->reply_partition, strnlen(r->reply_partition, sizeof r->reply_partition)), now);
+        actions_.note(wire_view(r->reply_partition), now);
       } else if (info.instance_state != DDS_IST_ALIVE) {
-        model_.on_agent_left(std::string(key.agent_id, strnlen(key.agent_id, sizeof key.agent_id)));
+        model_.on_agent_left(from_wire(key.agent_id));
       }
     });
   } catch (const dds::DdsError& e) {  // on a listener thread: reported, never thrown into Cyclone
@@ -45,8 +46,8 @@ void DdsFeeds::take_reports() {
 
 void DdsFeeds::request_view(const std::string& agent_id) {
   vbrl_msg_ViewRequest r{};
-  dds::copy_string(r.client_id, client_id_);
-  dds::copy_string(r.agent_id, agent_id);
+  to_wire(r.client_id, client_id_);
+  to_wire(r.agent_id, agent_id);
   r.frames = true;
   view_writer_.write(r);
 }

@@ -7,14 +7,13 @@
 
 #include "common/action_space.h"
 #include "common/state_layout.h"
+#include "common/wire_string.h"
 #include "server/greedy.h"
 
 namespace vbrl::dashboard {
 namespace {
 
 using nlohmann::json;
-
-std::string id_of(const char* text, std::size_t capacity) { return std::string(text, strnlen(text, capacity)); }
 
 // A state's label in the layout of `code`, or "" when the code or the index names none.
 std::string state_label(std::uint32_t code, int state) {
@@ -90,7 +89,7 @@ void LiveModel::add_curve_point(const CurvePoint& p) {
 
 void LiveModel::on_report(const vbrl_msg_StateReport& r, Clock::time_point now) {
   std::lock_guard lock(mutex_);
-  const std::string id = id_of(r.agent_id, sizeof r.agent_id);
+  const std::string id = from_wire(r.agent_id);
   auto it = agents_.find(id);
   if (it == agents_.end()) {
     expire_agents(now);
@@ -121,12 +120,12 @@ void LiveModel::on_agent_left(const std::string& agent_id) {
 
 void LiveModel::on_action(const vbrl_msg_ActionCommand& a) {
   std::lock_guard lock(mutex_);
-  if (const auto it = agents_.find(id_of(a.agent_id, sizeof a.agent_id)); it != agents_.end()) it->second.action = a.action;
+  if (const auto it = agents_.find(from_wire(a.agent_id)); it != agents_.end()) it->second.action = a.action;
 }
 
 void LiveModel::on_pose(const vbrl_msg_SimPose& p) {
   std::lock_guard lock(mutex_);
-  if (id_of(p.agent_id, sizeof p.agent_id) != selected_) return;  // another dashboard's robot
+  if (from_wire(p.agent_id) != selected_) return;  // another dashboard's robot
   if (p.episode != path_episode_) {
     path_.clear();
     path_episode_ = p.episode;
@@ -139,7 +138,7 @@ void LiveModel::on_pose(const vbrl_msg_SimPose& p) {
 
 void LiveModel::on_frame(const vbrl_msg_SimFrame& f) {
   std::lock_guard lock(mutex_);
-  const std::string id = id_of(f.agent_id, sizeof f.agent_id);
+  const std::string id = from_wire(f.agent_id);
   if (id != selected_) return;
   frame_.agent_id = id;
   frame_.jpeg.assign(reinterpret_cast<const char*>(f.jpeg._buffer), f.jpeg._length);
@@ -247,7 +246,7 @@ json LiveModel::view_json() const {
 json LiveModel::server_json(Clock::time_point now) const {
   if (!status_) return nullptr;
   const vbrl_msg_ServerStatus& s = *status_;
-  json j = {{"server_id", id_of(s.server_id, sizeof s.server_id)},
+  json j = {{"server_id", from_wire(s.server_id)},
             {"uptime_s", s.uptime_s},
             {"learn_episodes", s.learn_episodes},
             {"learn_goals", s.learn_goals},

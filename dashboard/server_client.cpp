@@ -5,6 +5,7 @@
 #include <random>
 
 #include "common/topics.h"
+#include "common/wire_string.h"
 
 namespace vbrl::dashboard {
 
@@ -17,13 +18,13 @@ ServerClient::ServerClient(const dds::Participant& participant, std::string clie
       reader_(participant, topics::kControlReply, topics::control_qos(), [this](const vbrl_msg_ControlReply& r) { on_reply(r); }) {}
 
 void ServerClient::on_reply(const vbrl_msg_ControlReply& r) {
-  if (client_id_ != std::string(r.client_id, strnlen(r.client_id, sizeof r.client_id))) return;  // another client's
+  if (client_id_ != from_wire(r.client_id)) return;  // another client's
   std::lock_guard lock(mutex_);
   const auto it = pending_.find(r.request_id);
   if (it == pending_.end() || it->second) return;  // not asked, or answered already
   ControlAnswer a;
   a.ok = r.ok;
-  a.error = std::string(r.error, strnlen(r.error, sizeof r.error));
+  a.error = from_wire(r.error);
   a.q.assign(r.q._buffer, r.q._buffer + r.q._length);
   a.json = nlohmann::json::parse(r.json ? r.json : "{}", nullptr, false);
   if (a.json.is_discarded()) a.json = nlohmann::json::object();
@@ -33,7 +34,7 @@ void ServerClient::on_reply(const vbrl_msg_ControlReply& r) {
 
 std::optional<ControlAnswer> ServerClient::ask(std::uint8_t kind, int state, std::chrono::milliseconds timeout) {
   vbrl_msg_ControlRequest req{};
-  dds::copy_string(req.client_id, client_id_);
+  to_wire(req.client_id, client_id_);
   req.kind = kind;
   req.state = state;
   std::unique_lock lock(mutex_);

@@ -7,7 +7,7 @@
 #   results_report  deploy/reproduce.sh's run directory -> docs/RESULTS.md (vbrl_results)
 #   progress_step   one progress line (common/progress_line.h) for a shell script's step (reproduce.sh)
 add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
-target_link_libraries(vbrl_report PUBLIC vbrl_common)
+target_link_libraries(vbrl_report PUBLIC vbrl_vision)
 foreach(tool plot_series draw_paths table1_log progress_step)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)

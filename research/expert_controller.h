@@ -20,7 +20,7 @@
 #include <functional>
 
 #include "common/pose.h"
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/sim_world.h"
 
 namespace vbrl {
 

@@ -38,7 +38,7 @@
 
 #include "research/expert_controller.h"
 #include "common/field.h"
-#include "robot_agent/geometric_camera.h"
+#include "robot_agent/sim/geometric_camera.h"
 #include "common/last_seen_tracker.h"
 #include "server/preset.h"
 #include "trainer/spec_evaluation.h"

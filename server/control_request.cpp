@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "common/wire_string.h"
 #include "server/wire_codec.h"
 
 namespace vbrl {

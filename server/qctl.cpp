@@ -23,6 +23,7 @@
 #include "common/dds.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
+#include "common/wire_string.h"
 #include "server/greedy.h"
 
 namespace {
@@ -48,15 +49,15 @@ Reply ask(int domain, std::uint8_t kind, const std::string& text, std::chrono::m
   }
   vbrl_msg_ControlRequest req{};
   const std::string client = "qctl-" + std::to_string(::getpid());
-  vbrl::dds::copy_string(req.client_id, client);
+  vbrl::to_wire(req.client_id, client);
   req.request_id = std::random_device{}();
   req.kind = kind;
   if (kind == vbrl_msg_REQ_POLICY) {
     const bool index = !text.empty() && std::all_of(text.begin(), text.end(), ::isdigit) && text.size() < 9;
     req.state = index ? std::stoi(text) : -1;
-    if (!index) vbrl::dds::copy_string(req.state_label, text);  // the server reads it in its own layout
+    if (!index) vbrl::to_wire(req.state_label, text);  // the server reads it in its own layout
   } else {
-    vbrl::dds::copy_string(req.path, text);
+    vbrl::to_wire(req.path, text);
   }
   vbrl::dds::WaitSet waitset(participant);
   waitset.attach_reader(reader.get());

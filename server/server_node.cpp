@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "common/wire_string.h"
 #include "server/control_request.h"
 #include "server/wire_codec.h"
 
@@ -20,7 +21,7 @@ namespace {
 bool is_power_of_two(std::uint64_t n) { return n && !(n & (n - 1)); }
 
 // "qserver-<host>-<hash of the store's absolute path>": the same for a server restarted on its
-// store, so agents riding through the restart recognise it (robot_agent/agent_channel.h).
+// store, so agents riding through the restart recognise it (robot_agent/link/agent_channel.h).
 std::string server_id_for(const std::string& store_path) {
   char host[64] = {0};
   gethostname(host, sizeof host - 1);
@@ -178,7 +179,7 @@ void ServerNode::on_state_locked(const vbrl_msg_StateReport& m, const dds::Parti
   // Route next: a report whose answer cannot be delivered must not change the table.
   RejectReason why{};
   dds::Writer<vbrl_msg_ActionCommand>* writer =
-      action_writer_for(std::string_view(m.reply_partition, strnlen(m.reply_partition, sizeof m.reply_partition)), sender, &why);
+      action_writer_for(wire_view(m.reply_partition), sender, &why);
   if (!writer) {
     learner_.note_rejected(why);
     if (is_power_of_two(++route_refused_)) {
@@ -342,7 +343,7 @@ void ServerNode::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::str
   r.client_id[sizeof r.client_id - 1] = '\0';
   r.request_id = m.request_id;
   r.ok = ok;
-  dds::copy_string(r.error, error);
+  to_wire(r.error, error);
   r.q._buffer = q.data();
   r.q._length = r.q._maximum = static_cast<std::uint32_t>(q.size());
   r.q._release = false;
@@ -454,7 +455,7 @@ void ServerNode::write_checkpoint(const TakenCheckpoint& taken) {
 
 void ServerNode::publish_status_locked() {
   vbrl_msg_ServerStatus st{};
-  dds::copy_string(st.server_id, server_id_);
+  to_wire(st.server_id, server_id_);
   st.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   st.learn_episodes = learner_.learn_episodes();
   st.learn_goals = learner_.learn_goals();

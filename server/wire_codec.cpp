@@ -1,4 +1,5 @@
 // wire_codec.cpp: field by field, as docs/PROTOCOL.md lists them.
+#include "common/wire_string.h"
 #include "server/wire_codec.h"
 
 namespace vbrl {

@@ -8,17 +8,12 @@
 #include <optional>
 #include <string>
 
+#include "common/wire_string.h"
 #include "server/learner.h"
 #include "server/state_report.h"
 #include "vbrl.h"
 
 namespace vbrl {
-
-// A bounded IDL string from the wire is not trusted to be NUL-terminated.
-template <std::size_t N>
-std::string from_wire(const char (&s)[N]) {
-  return std::string(s, strnlen(s, N));
-}
 
 // nullopt when the mode byte names neither MODE_LEARN nor MODE_EVAL (RejectReason::kUnknownMode).
 std::optional<StateMsg> decode(const vbrl_msg_StateReport& m);

@@ -43,6 +43,7 @@ vbrl_add_test(test_preset vbrl_server)
 vbrl_add_test(test_q_table vbrl_server)
 vbrl_add_test(test_store vbrl_server)
 vbrl_add_test(test_learning_curve vbrl_server learning_curve)
+target_link_libraries(test_learning_curve PRIVATE vbrl_vision)  # decodes the PNG it checks
 vbrl_add_test(test_store_export vbrl_server qexport qserver sim_agent)
 # trainer/ and research/
 vbrl_add_test(test_policy_search vbrl_trainer qrefine)

@@ -23,6 +23,7 @@
 
 #include "common/dds.h"
 #include "common/topics.h"
+#include "common/wire_string.h"
 #include "server/store.h"
 #include "tests/process.h"
 
@@ -63,7 +64,7 @@ class StatusClient {
   // The server's updates counter, or nullopt when no reply came within `timeout`.
   std::optional<std::int64_t> updates(std::chrono::milliseconds timeout) {
     vbrl_msg_ControlRequest req{};
-    dds::copy_string(req.client_id, kClientId);
+    to_wire(req.client_id, kClientId);
     req.request_id = ++request_id_;
     req.kind = vbrl_msg_REQ_STATUS;
     const auto deadline = std::chrono::steady_clock::now() + timeout;

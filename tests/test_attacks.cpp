@@ -13,6 +13,7 @@
 #include "common/dds.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
+#include "common/wire_string.h"
 #include "tests/process.h"
 
 namespace vbrl::test {
@@ -203,7 +204,7 @@ TEST(Attacks, ARogueStatusMakesAgentsAskWhichServerAndTheNamedOneServesThem) {
   dds::Participant rogue(domain);
   dds::Writer<vbrl_msg_ServerStatus> fake(rogue, topics::kStatus, topics::status_qos());
   vbrl_msg_ServerStatus st{};
-  dds::copy_string(st.server_id, std::string("rogue"));
+  to_wire(st.server_id, std::string("rogue"));
   st.state_layout = StateLayout::parse("rich").code();
   fake.write(st);
   const fs::path unnamed = dir / "unnamed.out";
@@ -224,8 +225,8 @@ void flood(dds::Writer<vbrl_msg_StateReport>& w, int ids, bool own_partitions) {
   std::this_thread::sleep_for(std::chrono::seconds(1));
   for (int i = 0; i < ids; ++i) {
     vbrl_msg_StateReport r{};
-    dds::copy_string(r.agent_id, "flood-" + std::to_string(i));
-    if (own_partitions) dds::copy_string(r.reply_partition, "flood-partition-" + std::to_string(i));
+    to_wire(r.agent_id, "flood-" + std::to_string(i));
+    if (own_partitions) to_wire(r.reply_partition, "flood-partition-" + std::to_string(i));
     r.episode = 1;
     r.mode = vbrl_msg_MODE_EVAL;
     r.state_layout = StateLayout::paper().code();

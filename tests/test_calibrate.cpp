@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "common/blob_detector.h"
+#include "common/vision/blob_detector.h"
 #include "robot_agent/calibrate/colour_calibration.h"
 #include "tests/emulator_endpoints.h"
 #include "tests/process.h"

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "common/wire_string.h"
 #include "tests/process.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
@@ -169,7 +170,7 @@ TEST(EndToEnd, MalformedMessagesAreCountedAndNeverTouchTheTable) {
   auto send = [&](const char* id, std::uint32_t seq, int state, double reward,
                   std::uint32_t layout = StateLayout::paper().code()) {
     vbrl_msg_StateReport m{};
-    dds::copy_string(m.agent_id, id);
+    to_wire(m.agent_id, id);
     m.episode = 1;
     m.seq = seq;
     m.state = state;
@@ -231,8 +232,8 @@ TEST(EndToEnd, ActionsGoOnlyToTheReportsReplyPartition) {
   ASSERT_TRUE(dds::wait_for_match(w, 1, 10s));
   auto send = [&](const char* id, const char* partition) {
     vbrl_msg_StateReport m{};
-    dds::copy_string(m.agent_id, id);
-    dds::copy_string(m.reply_partition, partition);
+    to_wire(m.agent_id, id);
+    to_wire(m.reply_partition, partition);
     m.episode = 1;
     m.state = 10;
     m.state_layout = StateLayout::paper().code();

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "common/discretiser.h"
-#include "robot_agent/geometric_camera.h"
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/geometric_camera.h"
+#include "robot_agent/sim/sim_world.h"
 
 namespace vbrl {
 namespace {

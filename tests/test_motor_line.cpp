@@ -1,7 +1,7 @@
-// test_motor_line.cpp: the motor protocol line, formatted and parsed strictly (robot_agent/motor_line.h).
+// test_motor_line.cpp: the motor protocol line, formatted and parsed strictly (robot_agent/real/motor_line.h).
 #include <gtest/gtest.h>
 
-#include "robot_agent/motor_line.h"
+#include "robot_agent/real/motor_line.h"
 
 namespace vbrl {
 

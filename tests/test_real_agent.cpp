@@ -16,8 +16,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "robot_agent/camera_renderer.h"
-#include "robot_agent/motor_line.h"
+#include "robot_agent/sim/camera_renderer.h"
+#include "robot_agent/real/motor_line.h"
 #include "tests/process.h"
 
 namespace vbrl::test {

@@ -16,8 +16,8 @@
 #include "common/topics.h"
 #include "robot_agent/referee/overhead_referee.h"
 #include "robot_agent/referee/referee_writer.h"
-#include "robot_agent/referee_call.h"
-#include "robot_agent/referee_listener.h"
+#include "robot_agent/referee/referee_call.h"
+#include "robot_agent/referee/referee_listener.h"
 #include "tests/emulator_endpoints.h"
 #include "tests/process.h"
 

@@ -16,13 +16,13 @@
 #include <regex>
 #include <sstream>
 
-#include "common/blob_detector.h"
-#include "common/scene_palette.h"
-#include "robot_agent/camera_renderer.h"
+#include "common/vision/blob_detector.h"
+#include "common/vision/scene_palette.h"
+#include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
 #include "robot_agent/emulator/field_markings.h"
 #include "robot_agent/emulator/line_latency.h"
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/sim_world.h"
 #include "tests/emulator_endpoints.h"
 #include "tests/process.h"
 

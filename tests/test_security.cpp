@@ -28,8 +28,9 @@
 #include "common/dds.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
-#include "robot_agent/referee_call.h"
-#include "robot_agent/referee_listener.h"
+#include "common/wire_string.h"
+#include "robot_agent/referee/referee_call.h"
+#include "robot_agent/referee/referee_listener.h"
 #include "tests/process.h"
 
 namespace vbrl::test {
@@ -166,7 +167,7 @@ AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who,
     ++round;
     for (int i = 0; i < 20; ++i) {
       vbrl_msg_StateReport m{};
-      dds::copy_string(m.agent_id, "forged-" + std::to_string(i));
+      to_wire(m.agent_id, "forged-" + std::to_string(i));
       m.episode = round;
       m.state = 10;
       m.state_layout = StateLayout::paper().code();
@@ -179,18 +180,18 @@ AttackResult attack(int domain, const std::optional<dds::SecurityIdentity>& who,
     }
     for (const std::uint8_t kind : {vbrl_msg_REQ_STATUS, vbrl_msg_REQ_SAVE}) {
       vbrl_msg_ControlRequest r{};
-      dds::copy_string(r.client_id, "forged-client");
+      to_wire(r.client_id, "forged-client");
       r.request_id = 2 * round + kind;
       r.kind = kind;
       request_writer.write(r);
     }
     vbrl_msg_ActionCommand a{};
-    dds::copy_string(a.agent_id, "forged-0");
+    to_wire(a.agent_id, "forged-0");
     a.episode = round;
     a.action = 200;
     action_writer.write(a);
     vbrl_msg_ServerStatus s{};
-    dds::copy_string(s.server_id, "rogue");
+    to_wire(s.server_id, "rogue");
     s.state_layout = StateLayout::rich().code();
     s.state_count = StateLayout::rich().count();
     status_writer.write(s);

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "robot_agent/sim_robot.h"
+#include "robot_agent/sim/sim_robot.h"
 #include "tests/sim_starts.h"
 
 namespace vbrl {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "common/field.h"
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/sim_world.h"
 #include "tests/sim_starts.h"
 
 namespace vbrl {

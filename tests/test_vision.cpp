@@ -11,14 +11,14 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "common/blob_detector.h"
+#include "common/vision/blob_detector.h"
 #include "common/camera.h"
-#include "robot_agent/camera_renderer.h"
+#include "robot_agent/sim/camera_renderer.h"
 #include "common/discretiser.h"
 #include "common/field.h"
-#include "robot_agent/geometric_camera.h"
+#include "robot_agent/sim/geometric_camera.h"
 #include "common/scene_projection.h"
-#include "common/vision_noise.h"
+#include "common/vision/vision_noise.h"
 
 namespace vbrl {
 namespace {

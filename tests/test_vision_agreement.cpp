@@ -11,12 +11,12 @@
 
 #include <gtest/gtest.h>
 
-#include "common/blob_detector.h"
+#include "common/vision/blob_detector.h"
 #include "common/camera.h"
-#include "robot_agent/camera_renderer.h"
+#include "robot_agent/sim/camera_renderer.h"
 #include "common/discretiser.h"
 #include "common/field.h"
-#include "robot_agent/geometric_camera.h"
+#include "robot_agent/sim/geometric_camera.h"
 
 namespace vbrl {
 namespace {

@@ -1,5 +1,5 @@
 // in_process_agent.h: one simulated robot on the in-process channel: the agent link
-// (robot_agent/agent_link.h) that sim_agent's robots run over DDS, here answered at once by
+// (robot_agent/link/agent_link.h) that sim_agent's robots run over DDS, here answered at once by
 // a Learner in the same process (in_process_channel.h). The trainer drives it one action at
 // a time: in-process learning lets its robots take turns, the SPEC evaluation and the policy
 // search play one robot's episode to its end.
@@ -9,8 +9,8 @@
 #include <functional>
 #include <optional>
 
-#include "robot_agent/agent_link.h"
-#include "robot_agent/sim_robot.h"
+#include "robot_agent/link/agent_link.h"
+#include "robot_agent/sim/sim_robot.h"
 #include "trainer/in_process_channel.h"
 
 namespace vbrl {

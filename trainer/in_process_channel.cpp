@@ -1,6 +1,7 @@
 // in_process_channel.cpp: qserver's decode -> Learner -> encode, without the network.
 #include "trainer/in_process_channel.h"
 
+#include "common/wire_string.h"
 #include "server/wire_codec.h"
 
 namespace vbrl {

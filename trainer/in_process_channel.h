@@ -1,4 +1,4 @@
-// in_process_channel.h: the agent link's channel (robot_agent/agent_link.h) when the
+// in_process_channel.h: the agent link's channel (robot_agent/link/agent_link.h) when the
 // server's Learner runs in the same process: a report or mission request goes straight to
 // the Learner, decoded as qserver decodes it (server/wire_codec.h), and its answer comes
 // back as the ActionCommand or Mission qserver would publish. No DDS, no threads, no clock:

@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#include "robot_agent/sim_robot.h"
+#include "robot_agent/sim/sim_robot.h"
 #include "server/learner.h"
 
 namespace vbrl {

@@ -29,8 +29,8 @@
 #include "server/learner.h"
 #include "trainer/policy_search.h"
 #include "server/preset.h"
-#include "robot_agent/sim_robot.h"
-#include "robot_agent/trace_csv_writer.h"
+#include "robot_agent/sim/sim_robot.h"
+#include "robot_agent/sim/trace_csv_writer.h"
 #include "trainer/in_process_learning.h"
 #include "trainer/spec_evaluation.h"
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/start_sampler.h"
+#include "common/wire_string.h"
 #include "server/wire_codec.h"
 #include "trainer/spec_evaluation.h"
 

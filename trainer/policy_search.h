@@ -36,7 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/learner.h"
-#include "robot_agent/sim_robot.h"
+#include "robot_agent/sim/sim_robot.h"
 
 namespace vbrl {
 

@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "server/learner.h"
-#include "robot_agent/sim_robot.h"
+#include "robot_agent/sim/sim_robot.h"
 #include "trainer/in_process_agent.h"
 #include "trainer/in_process_channel.h"
 

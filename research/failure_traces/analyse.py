@@ -4,7 +4,7 @@
 Usage: analyse.py trace-sS.csv run-sS.json > feat-sS.json
 One JSON object per seed: the outcome counts (derived vs the run's outcomes_d1) and a list of
 per-episode feature dicts that summarise.py sums over seeds. Geometry from common/field.h,
-robot body from robot_agent/sim_world.cpp (20 long, 16 wide), wall rule from
+robot body from robot_agent/sim/sim_world.cpp (20 long, 16 wide), wall rule from
 common/discretiser.cpp (edge along the robot axis nearer than 30).
 """
 import csv, json, math, re, sys

@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "common/blob_detector.h"
+#include "common/vision/blob_detector.h"
 
 namespace vbrl {
 

@@ -12,7 +12,7 @@
 
 #include "common/cli_checks.h"
 #include "robot_agent/calibrate/colour_calibration.h"
-#include "robot_agent/frame_source.h"
+#include "robot_agent/real/frame_source.h"
 
 int main(int argc, char** argv) {
   std::string camera, out = "calibration.toml";

@@ -3,7 +3,7 @@
 
 #include "common/field.h"
 #include "common/start_sampler.h"
-#include "robot_agent/geometric_camera.h"
+#include "robot_agent/sim/geometric_camera.h"
 
 namespace vbrl {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "common/camera.h"
 #include "common/discretiser.h"
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/sim_world.h"
 
 namespace vbrl {
 

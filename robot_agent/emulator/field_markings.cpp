@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "common/field.h"
-#include "common/scene_palette.h"
+#include "common/vision/scene_palette.h"
 #include "common/scene_projection.h"
 
 namespace vbrl {

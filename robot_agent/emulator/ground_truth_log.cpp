@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "robot_agent/motor_line.h"
+#include "robot_agent/real/motor_line.h"
 
 namespace vbrl {
 

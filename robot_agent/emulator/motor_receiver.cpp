@@ -12,7 +12,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "robot_agent/motor_line.h"
+#include "robot_agent/real/motor_line.h"
 
 namespace vbrl {
 namespace {

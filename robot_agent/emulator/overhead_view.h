@@ -8,7 +8,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "robot_agent/sim_world.h"
+#include "robot_agent/sim/sim_world.h"
 
 namespace vbrl {
 

@@ -31,7 +31,7 @@
 
 #include "common/cli_checks.h"
 #include "common/field.h"
-#include "robot_agent/camera_renderer.h"
+#include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
 #include "robot_agent/emulator/field_markings.h"
 #include "robot_agent/emulator/line_latency.h"

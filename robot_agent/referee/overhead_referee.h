@@ -16,7 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/image_features.h"
-#include "robot_agent/referee_call.h"
+#include "robot_agent/referee/referee_call.h"
 
 namespace vbrl {
 

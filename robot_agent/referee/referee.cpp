@@ -15,9 +15,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "common/blob_detector.h"
+#include "common/vision/blob_detector.h"
 #include "common/cli_checks.h"
-#include "robot_agent/frame_source.h"
+#include "robot_agent/real/frame_source.h"
 #include "robot_agent/referee/key_referee.h"
 #include "robot_agent/referee/overhead_referee.h"
 #include "robot_agent/referee/referee_writer.h"

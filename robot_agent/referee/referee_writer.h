@@ -8,7 +8,7 @@
 
 #include "common/dds.h"
 #include "common/topics.h"
-#include "robot_agent/referee_call.h"
+#include "robot_agent/referee/referee_call.h"
 
 namespace vbrl {
 

@@ -9,7 +9,7 @@ foreach(target ${server_targets})
 endforeach()
 # The motor line alone (with vbrl_common's actions): the fuzz build need not build the whole
 # robot library, the simulator and the camera renderer, for one 6-byte parser.
-add_executable(fuzz_motor_line fuzz_motor_line.cpp ${PROJECT_SOURCE_DIR}/robot_agent/motor_line.cpp)
+add_executable(fuzz_motor_line fuzz_motor_line.cpp ${PROJECT_SOURCE_DIR}/robot_agent/real/motor_line.cpp)
 target_link_libraries(fuzz_motor_line PRIVATE vbrl_common)
 foreach(target ${server_targets} fuzz_motor_line)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

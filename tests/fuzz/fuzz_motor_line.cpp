@@ -1,4 +1,4 @@
-// fuzz_motor_line.cpp: libFuzzer target for the motor protocol line (robot_agent/motor_line.h).
+// fuzz_motor_line.cpp: libFuzzer target for the motor protocol line (robot_agent/real/motor_line.h).
 // Feeds: the bytes as one line to parse_motor_line, and their first byte as a wheel command
 // to format with motor_line (the sink's formatting) and parse back.
 // Must hold: a line parses only when it is exactly what motor_line formats for the command it
@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "robot_agent/motor_line.h"
+#include "robot_agent/real/motor_line.h"
 
 namespace vbrl {
 namespace {

@@ -18,6 +18,7 @@
 #include <limits>
 
 #include "server/learner.h"
+#include "common/wire_string.h"
 #include "server/preset.h"
 #include "server/wire_codec.h"
 

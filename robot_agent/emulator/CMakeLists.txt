@@ -1,0 +1,15 @@
+# vbrl_emulator: the simulated field served as a camera robot (MJPEG over HTTP, motor lines,
+# faults on request); robot_emulator.
+add_library(vbrl_emulator STATIC
+  camera_look.cpp
+  emulated_field.cpp
+  field_markings.cpp
+  line_latency.cpp
+  ground_truth_log.cpp
+  mjpeg_server.cpp
+  motor_receiver.cpp
+  overhead_view.cpp)
+target_link_libraries(vbrl_emulator PUBLIC vbrl_sim vbrl_real)
+add_executable(robot_emulator robot_emulator.cpp)
+target_link_libraries(robot_emulator PRIVATE vbrl_emulator CLI11::CLI11)
+install(TARGETS robot_emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,7 @@
+# vbrl_agent_link: a robot's side of the protocol, for simulated and real robots alike.
+add_library(vbrl_agent_link STATIC
+  action_repeater.cpp
+  agent_channel.cpp
+  agent_link.cpp
+  server_layout.cpp)
+target_link_libraries(vbrl_agent_link PUBLIC vbrl_common)

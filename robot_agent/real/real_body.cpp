@@ -1,0 +1,87 @@
+// real_body.cpp: motors out through the watchdog, fresh frames in, timed.
+#include "robot_agent/real/real_body.h"
+
+namespace vbrl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+WatchdogConfig with_signal(WatchdogConfig w, const std::atomic<bool>* stop) {
+  w.stop_signal = stop;
+  return w;
+}
+
+}  // namespace
+
+RealBody::RealBody(const RealBodyConfig& config)
+    : config_(config),
+      motors_(config.motors),
+      watchdog_(motors_, with_signal(config.watchdog, config.stop)),
+      grabber_(
+          [&] {
+            auto source = std::make_unique<FrameSource>(config.camera, config.camera_mode);  // throws CameraError: motors_ stops
+            camera_name_ = source->name();
+            file_ = source->is_file();
+            recorded_frame_s_ = 1.0 / (source->fps() > 0 ? source->fps() : 30.0);
+            return source;
+          }(),
+          config.fps, config.reconnect_s, [this] { watchdog_.frame_arrived(); }),
+      detector_(config.detector) {}
+
+Sight RealBody::first() {
+  if (!grab(std::chrono::duration<double>(config_.first_frame_s))) throw CameraError("camera " + camera_name_ + " gave no first frame");
+  camera_config_.image_width_px = frame_.bgr.cols;
+  camera_config_.image_height_px = frame_.bgr.rows;
+  camera_config_.hfov_deg = config_.hfov_deg;
+  detect();
+  return {seen_, std::nullopt, Outcome::kRunning};
+}
+
+Sight RealBody::primitive(const WheelCommand& command) {
+  if (config_.stop && *config_.stop) {
+    watchdog_.stop();
+    return {seen_, 0.0, Outcome::kTruncated};
+  }
+  watchdog_.drive(command);
+  if (!grab(std::chrono::duration<double>(config_.stall_s))) {
+    watchdog_.stop();
+    return {seen_, 0.0, Outcome::kTruncated};
+  }
+  detect();
+  return {seen_, held_s_, Outcome::kRunning};
+}
+
+Sight RealBody::fresh() {
+  if ((config_.stop && *config_.stop) || !grab(std::chrono::duration<double>(config_.stall_s))) return {seen_, 0.0, Outcome::kTruncated};
+  detect();
+  return {seen_, std::nullopt, Outcome::kRunning};
+}
+
+void RealBody::detect() {
+  const auto t0 = Clock::now();
+  age_ms_ = std::chrono::duration<double, std::milli>(t0 - frame_.arrived).count();
+  seen_ = detector_.detect(frame_.bgr);
+  vision_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The next fresh frame; false at the source's end. A camera that stalls is an error.
+bool RealBody::grab(std::chrono::duration<double> stall) {
+  const Clock::time_point previous = frame_.arrived;
+  const auto max_age = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.max_frame_age_s));
+  switch (grabber_.next(frame_, max_age, std::chrono::duration_cast<Clock::duration>(stall))) {
+    case FrameGrabber::Got::kEnded:
+      ended_ = true;
+      return false;
+    case FrameGrabber::Got::kStalled:
+      watchdog_.trip();
+      throw CameraError("camera " + camera_name_ + " stalled: no frame for " + std::to_string(stall.count()) + " s after " +
+                        std::to_string(frames_) + " frames");
+    case FrameGrabber::Got::kFrame:
+      break;
+  }
+  held_s_ = file_ ? recorded_frame_s_ : config_.time_scale * std::chrono::duration<double>(frame_.arrived - previous).count();
+  ++frames_;
+  return true;
+}
+
+}  // namespace vbrl

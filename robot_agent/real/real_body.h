@@ -1,0 +1,94 @@
+// real_body.h: a real robot's body (body.h): its camera (frame_source.h, read on a thread of
+// its own by frame_grabber.h) through the blob detector, and its motors (motor_sink.h) behind
+// the motor watchdog (motor_watchdog.h), which stops them whenever frames stop, the server is
+// late or anything fails. A primitive sends the wheel command and takes the next fresh frame;
+// the time between the two frames is the time the command was held, which the bearing
+// layouts dead-reckon with (a file's recorded frame period, whatever pace it is replayed at).
+// Used by real_agent, the same agent loop as sim_agent's robots.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "common/vision/blob_detector.h"
+#include "common/camera.h"
+#include "robot_agent/link/body.h"
+#include "robot_agent/real/frame_grabber.h"
+#include "robot_agent/real/frame_source.h"
+#include "robot_agent/real/motor_sink.h"
+#include "robot_agent/real/motor_watchdog.h"
+
+namespace vbrl {
+
+struct RealBodyConfig {
+  std::string camera;       // V4L2 device (/dev/video0 or 0), video file, or stream URL
+  CameraMode camera_mode;   // size (and, for a device, rate) to ask for
+  BlobDetectorConfig detector;  // colour thresholds (vision_config.h: real_agent calibrate writes them)
+  std::string motors;       // serial device, udp://HOST:PORT or tcp://HOST:PORT
+  double fps = 0;           // pacing for files; 0 = the file's own rate (30 if unknown)
+  double hfov_deg = 36.0;   // the camera's horizontal visual angle, degrees
+  // The world's seconds per wall-clock second of a live source: 1 for a real robot; an
+  // emulated one run faster (robot_emulator --speed S) moves S seconds' worth between frames
+  // S times closer together, and the dead reckoning (bearing layouts) must count them so.
+  double time_scale = 1.0;
+  const std::atomic<bool>* stop = nullptr;  // the operator's signal: the run ends at the next primitive
+  WatchdogConfig watchdog;   // when the motors stop by themselves (its stop_signal is `stop`)
+  double max_frame_age_s = 0.1;  // a frame older than this when the agent gets to it is dropped
+  double stall_s = 2.0;      // no frame for this long: the camera has stalled (CameraError)
+  double first_frame_s = 10.0;  // how long the first frame may take (a stream connecting)
+  double reconnect_s = 10.0;    // a live stream that drops is opened again for up to this long
+};
+
+class RealBody final : public Body {
+ public:
+  // Opens motors, then camera; throws MotorError or CameraError naming the one that failed
+  // (the motors, when open, get "M S S").
+  explicit RealBody(const RealBodyConfig& config);
+
+  // The first frame (its size fixes camera()); throws CameraError when there is none.
+  Sight first();
+  // Sends the command, then the next fresh frame. The source's end (a file's, or a stream
+  // that closed), or the operator's signal, gives kTruncated with the last frame seen (a normal
+  // end, the motors stopped); a camera that stalls throws CameraError (the motors stopped).
+  Sight primitive(const WheelCommand& command) override;
+  // The next fresh frame with the motors left as they are (stopped, between two episodes);
+  // kTruncated at the source's end or the operator's signal; a camera that stalls throws.
+  Sight fresh();
+  void stop() { watchdog_.stop(); }
+  MotorWatchdog& watchdog() { return watchdog_; }
+
+  const CameraConfig& camera() const { return camera_config_; }
+  long long frames() const { return frames_; }
+  long long stale_frames() const { return grabber_.dropped_stale(); }
+  long long reconnects() const { return grabber_.reconnects(); }
+  bool ended() const { return ended_; }  // the source has ended
+  // The last frame: what it showed, how old it was when taken and how long detection took.
+  const ImageFeatures& seen() const { return seen_; }
+  double frame_age_ms() const { return age_ms_; }
+  double vision_ms() const { return vision_ms_; }
+  const std::string& camera_name() const { return camera_name_; }
+
+ private:
+  bool grab(std::chrono::duration<double> stall);
+  void detect();  // seen_ from frame_, timed
+
+  RealBodyConfig config_;
+  MotorSink motors_;          // first: open before the camera, so a camera that fails stops them
+  MotorWatchdog watchdog_;
+  std::string camera_name_;
+  bool file_ = false;
+  double recorded_frame_s_ = 1.0 / 30.0;  // a file's own frame period, s
+  FrameGrabber grabber_;
+  BlobDetector detector_;
+  CameraConfig camera_config_;
+  FrameGrabber::Frame frame_;
+  ImageFeatures seen_;      // the last frame's detections
+  double held_s_ = 0;       // seconds between the last two frames
+  double age_ms_ = 0, vision_ms_ = 0;
+  long long frames_ = 0;
+  bool ended_ = false;
+};
+
+}  // namespace vbrl

@@ -1,0 +1,92 @@
+// geometric_camera.cpp: blob features as integrals over the clipped scene polygons.
+#include "robot_agent/sim/geometric_camera.h"
+
+#include "common/polygon2d.h"
+#include "common/scene_projection.h"
+
+namespace vbrl {
+namespace {
+
+// Bisection steps for an extent end: 2^-30 of the image width is far below a pixel.
+constexpr int kBisectionSteps = 30;
+
+// Whether the ball polygon hides the goal's whole column at x (the column is an interval,
+// the ball convex: both end points inside suffice).
+bool column_hidden(const ConvexPolygon& goal, const ConvexContainment& in_ball, double x) {
+  const auto slice = vertical_slice(goal, x);
+  return slice && in_ball({x, slice->y_low}) && in_ball({x, slice->y_high});
+}
+
+// Where the visible part of the goal begins when walking from x_from (a goal end) towards
+// x_to (its other end). The hidden columns form one interval (a convex ball over a goal
+// with straight top and bottom edges), so bisection finds where it ends.
+double first_visible_column(const ConvexPolygon& goal, const ConvexPolygon& ball,
+                            double x_from, double x_to) {
+  const ConvexContainment in_ball(ball);
+  if (!column_hidden(goal, in_ball, x_from)) return x_from;
+  double hidden = x_from;
+  double visible = x_to;
+  for (int i = 0; i < kBisectionSteps; ++i) {
+    const double mid = 0.5 * (hidden + visible);
+    (column_hidden(goal, in_ball, mid) ? hidden : visible) = mid;
+  }
+  return visible;
+}
+
+// The mean heights of the end fifths: area of the visible part in each strip / strip width.
+void end_strip_heights(const ConvexPolygon& shape, const ConvexPolygon& hidden,
+                       BlobFeatures& blob) {
+  const double strip = kEndStripFraction * (blob.max_x_px - blob.min_x_px);
+  auto visible_in = [&](double a, double b) {
+    return area_in_strip(shape, a, b) - (hidden.empty() ? 0.0 : area_in_strip(hidden, a, b));
+  };
+  blob.left_height_px = visible_in(blob.min_x_px, blob.min_x_px + strip) / strip;
+  blob.right_height_px = visible_in(blob.max_x_px - strip, blob.max_x_px) / strip;
+}
+
+// Features of shape minus hidden (hidden must lie inside shape, or be empty), with the
+// horizontal extent [x_min, x_max] of the visible part supplied by the caller. The end-strip
+// heights only when asked: only the goal's orientation reads them.
+BlobFeatures blob_features(const ConvexPolygon& shape, const ConvexPolygon& hidden,
+                           double x_min, double x_max, bool end_strips) {
+  BlobFeatures blob;
+  const AreaMoments m = area_moments(shape) - area_moments(hidden);
+  if (m.area < kMinBlobAreaPx2 || x_max <= x_min) return blob;
+  blob.visible = true;
+  blob.area_px2 = m.area;
+  const Eigen::Vector2d c = m.centroid();
+  blob.centroid_x_px = c.x();
+  blob.centroid_y_px = c.y();
+  blob.min_x_px = x_min;
+  blob.max_x_px = x_max;
+  if (end_strips) end_strip_heights(shape, hidden, blob);
+  return blob;
+}
+
+BlobFeatures ball_features(const ConvexPolygon& ball) {
+  if (ball.empty()) return {};
+  return blob_features(ball, ConvexPolygon{}, min_x(ball), max_x(ball), false);
+}
+
+BlobFeatures goal_features(const ConvexPolygon& goal, const ConvexPolygon& ball) {
+  if (goal.empty()) return {};
+  const ConvexPolygon hidden = intersect(ball, goal);
+  double left = min_x(goal);
+  double right = max_x(goal);
+  if (!hidden.empty()) {
+    const double new_left = first_visible_column(goal, ball, left, right);
+    right = first_visible_column(goal, ball, right, new_left);
+    left = new_left;
+  }
+  return blob_features(goal, hidden, left, right, true);
+}
+
+}  // namespace
+
+ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
+                                 double ball_x, double ball_y) {
+  const SceneProjection scene = project_scene(config, robot, ball_x, ball_y);
+  return {ball_features(scene.ball), goal_features(scene.goal, scene.ball)};
+}
+
+}  // namespace vbrl

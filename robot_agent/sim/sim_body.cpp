@@ -1,0 +1,87 @@
+// sim_body.cpp: integrate the world, then look: project, or draw and segment, with noise.
+#include "robot_agent/sim/sim_body.h"
+
+#include <bit>
+#include <cstdint>
+
+#include "common/vision/vision_noise.h"
+#include "robot_agent/sim/geometric_camera.h"
+
+namespace vbrl {
+
+const char* vision_mode_name(VisionMode m) { return m == VisionMode::kRender ? "render" : "geometric"; }
+VisionMode vision_mode(std::string_view name) { return name == "render" ? VisionMode::kRender : VisionMode::kGeometric; }
+
+SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.physics) {
+  if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);
+  if (config_.vision == VisionMode::kRender || config_.noise > 0) truth_.emplace(config_.discretiser, config_.camera);
+}
+
+Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
+  world_.reset(start);
+  if (truth_) truth_->reset();
+  noise_rng_.seed(noise_seed);
+  return look();
+}
+
+Sight SimBody::primitive(const WheelCommand& command) {
+  Sight sight;
+  const Outcome outcome = world_.step(command);
+  if (truth_) truth_->move(command);
+  sight = look();
+  sight.outcome = outcome;
+  return sight;
+}
+
+// One frame: the exact projection is the ground truth; what the robot sees comes from the
+// configured vision path, with noise when asked.
+Sight SimBody::look() {
+  const RobotPose& pose = world_.robot();
+  Sight sight;
+  sight.features = scene_features();
+  if (!truth_) return sight;
+  true_state_ = truth_->index(sight.features);
+  if (config_.vision == VisionMode::kRender) {
+    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y());
+    if (config_.noise > 0) {
+      frame.copyTo(noisy_frame_);
+      add_image_noise(noisy_frame_, config_.noise, noise_rng_);
+    }
+    sight.features = detector_.detect(config_.noise > 0 ? noisy_frame_ : frame);
+  } else {
+    perturb_features(sight.features, config_.camera, config_.noise, noise_rng_);
+  }
+  return sight;
+}
+
+bool SimBody::SceneKey::operator==(const SceneKey& o) const {
+  auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  return same(robot_x, o.robot_x) && same(robot_y, o.robot_y) && same(heading_deg, o.heading_deg) && same(ball_x, o.ball_x) &&
+         same(ball_y, o.ball_y);
+}
+
+// The features are a function of the (fixed) camera config, the pose and the ball alone.
+const ImageFeatures& SimBody::scene_features() {
+  const RobotPose& pose = world_.robot();
+  const SceneKey key{pose.x, pose.y, pose.heading_deg, world_.ball_x(), world_.ball_y()};
+  if (scene_key_ != key) {
+    scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
+    scene_key_ = key;
+  }
+  return scene_features_;
+}
+
+SimBody::Snapshot SimBody::snapshot() const {
+  std::optional<std::mt19937_64> rng;
+  if (config_.noise > 0) rng = noise_rng_;
+  return {world_, truth_, rng, true_state_};
+}
+
+void SimBody::restore(const Snapshot& s) {
+  world_ = s.world;
+  truth_ = s.truth;
+  if (s.noise_rng) noise_rng_ = *s.noise_rng;
+  true_state_ = s.true_state;
+}
+
+}  // namespace vbrl

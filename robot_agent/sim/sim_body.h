@@ -1,0 +1,95 @@
+// sim_body.h: the simulated robot's body (body.h): the world's physics, the camera (the
+// analytic projection, or an OpenCV image and the blob detector: the real pipeline) and the
+// vision noise of --noise. It also knows what no real robot does, the noise-free geometric
+// state of each frame (ground truth, for misdetection counts and traces only; it never
+// reaches the learner). Used by SimRobot (sim_robot.h).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <random>
+
+#include "common/vision/blob_detector.h"
+#include "common/camera.h"
+#include "common/discretiser.h"
+#include "common/start_sampler.h"
+#include "robot_agent/link/body.h"
+#include "robot_agent/sim/camera_renderer.h"
+#include "robot_agent/sim/sim_world.h"
+
+namespace vbrl {
+
+enum class VisionMode {
+  kGeometric,  // analytic projection of the same camera (fast training)
+  kRender,     // OpenCV image + colour segmentation (the real pipeline)
+};
+const char* vision_mode_name(VisionMode m);
+// "render" is kRender, anything else kGeometric (callers check the name against both first).
+VisionMode vision_mode(std::string_view name);
+
+struct SimRobotConfig {
+  VisionMode vision = VisionMode::kGeometric;
+  double noise = 0.0;  // --noise P: per-frame probability of a vision disturbance
+  // Repetition cap, primitives (30 = 1 s). An action that reaches it without a state change
+  // ends there and is reported as the transition s -> s with reward 0 (capped = true); the
+  // server updates Q(s, a) towards gamma max Q(s, .), so an action that never changes the
+  // state, such as stop-stop, loses value instead of stalling the robot.
+  int repeat_cap = 30;
+  CameraConfig camera;
+  DiscretiserConfig discretiser;
+  PhysicsConfig physics;
+};
+
+class SimBody final : public Body {
+ public:
+  explicit SimBody(const SimRobotConfig& config);
+
+  // Places robot and ball and seeds the noise; returns the first frame.
+  Sight reset(const StartConfig& start, std::uint64_t noise_seed);
+  Sight primitive(const WheelCommand& command) override;
+
+  // True when the robot's vision can differ from the ground truth (render mode or noise);
+  // otherwise the state the repeater discretises is the true state.
+  bool sees_differently() const { return truth_.has_value(); }
+  int true_state() const { return true_state_; }  // the last frame's, when sees_differently()
+  const SimWorld& world() const { return world_; }
+
+  // Everything the body's future depends on: the world, the ground truth's memory and the
+  // noise stream (only with noise: without, it is never drawn, and it is most of the size).
+  struct Snapshot {
+    SimWorld world;
+    std::optional<Discretiser> truth;
+    std::optional<std::mt19937_64> noise_rng;
+    int true_state;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
+
+ private:
+  Sight look();
+  // geometric_features() of the world as it is now. A robot standing still beside a ball at
+  // rest sees the same scene frame after frame (a quarter of the d = 1 evaluation's
+  // primitives), so the last frame's features are kept with the exact pose and ball position
+  // (bitwise) they were projected from, and reused when those come again.
+  const ImageFeatures& scene_features();
+  struct SceneKey {
+    double robot_x, robot_y, heading_deg, ball_x, ball_y;
+    bool operator==(const SceneKey&) const;  // bitwise
+  };
+  std::optional<SceneKey> scene_key_;
+  ImageFeatures scene_features_;
+
+  SimRobotConfig config_;
+  SimWorld world_;
+  std::optional<Discretiser> truth_;          // noise-free geometric ground truth
+  std::unique_ptr<CameraRenderer> renderer_;  // render mode only
+  BlobDetector detector_;
+  cv::Mat noisy_frame_;                       // render mode with noise: the frame the detector sees
+  std::mt19937_64 noise_rng_;
+  int true_state_ = 0;
+};
+
+}  // namespace vbrl

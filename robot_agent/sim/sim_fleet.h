@@ -1,0 +1,56 @@
+// sim_fleet.h: K simulated robots in one process, each a separate DDS agent of qserver.
+// One thread drives them all: it waits on a waitset for actions and missions, steps the
+// robot each one is for, and writes that robot's next report; while the server answers
+// one robot the others are simulated, so K robots keep the control loop busy. Used by
+// sim_agent.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "robot_agent/sim/sim_robot.h"
+
+namespace vbrl {
+
+struct FleetSummary;
+
+struct FleetOptions {
+  int domain = 0;
+  int count = 1;                 // K robots
+  long long episodes = 100;      // total episodes over all K robots
+  std::uint64_t seed = 1;        // evaluation starts and vision noise
+  bool eval = false;             // greedy, no learning, starts from the seed at `difficulty`
+  double difficulty = 1.0;       // SPEC d of evaluation starts
+  double resend_after_s = 1.0;   // an unanswered report or mission request is sent again
+  double connect_timeout_s = 20.0;
+  std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>
+  std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none
+  std::string states = "auto";   // state layout: auto (the server's), paper, rich or a spec
+  std::string server_id;         // the qserver to attach to (its status' server_id); empty = the first heard
+  SimRobotConfig robot;
+  // Called on run_fleet's thread after each pass of its loop (about every 50 ms) with the counts
+  // so far, e.g. for sim_agent's progress line; it only observes.
+  std::function<void(const FleetSummary& so_far)> on_progress;
+};
+
+struct FleetSummary {
+  long long episodes = 0, goals = 0, truncated = 0, ball_out = 0, robot_out = 0;
+  long long primitives = 0, actions = 0, capped = 0;
+  long long exchanges = 0;       // state reports answered by an action
+  long long resends = 0;
+  long long bad_actions = 0;     // answers out of the action range: each ended its episode
+  long long foreign = 0;         // actions and missions from a participant other than the server's, dropped
+  VisionStats vision;
+  double wall_s = 0;
+  std::string states;            // the state layout the robots discretised in
+  nlohmann::json to_json(const FleetOptions& o) const;
+};
+
+// Runs until `episodes` have finished or stop becomes true. Throws on DDS errors and when
+// no server is found within connect_timeout_s.
+FleetSummary run_fleet(const FleetOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace vbrl

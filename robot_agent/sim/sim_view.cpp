@@ -1,0 +1,152 @@
+// sim_view.cpp: view requests in; poses, paths and camera frames of the watched robots out.
+#include "robot_agent/sim/sim_view.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/topics.h"
+#include "common/wire_string.h"
+
+namespace vbrl {
+namespace {
+
+vbrl_msg_BlobOutline outline(const BlobFeatures& b) {
+  return {b.visible,
+          float(b.area_px2),
+          float(b.centroid_x_px),
+          float(b.centroid_y_px),
+          float(b.min_x_px),
+          float(b.max_x_px),
+          float(b.left_height_px),
+          float(b.right_height_px)};
+}
+
+bool far_enough(const vbrl_msg_FieldPose& a, const vbrl_msg_FieldPose& b) {
+  const double turn = std::abs(std::remainder(a.robot_heading_deg - b.robot_heading_deg, 360.0));
+  return std::hypot(a.robot_x - b.robot_x, a.robot_y - b.robot_y) >= SimView::kPathStep ||
+         std::hypot(a.ball_x - b.ball_x, a.ball_y - b.ball_y) >= SimView::kPathStep || turn >= SimView::kPathTurnDeg;
+}
+
+}  // namespace
+
+SimView::SimView(const dds::Participant& participant, const CameraConfig& camera, std::uint32_t layout_code)
+    : pose_writer_(participant, topics::kSimPose, topics::sim_pose_qos()),
+      frame_writer_(participant, topics::kSimFrame, topics::sim_frame_qos()),
+      request_reader_(participant, topics::kViewRequest, topics::view_request_reader_qos()),
+      renderer_(camera),
+      camera_(camera),
+      layout_code_(layout_code) {}
+
+// A request for one of our robots is kept (replacing the client's last); one for another
+// process's robot, or for none, ends the client's request here.
+bool SimView::take(const vbrl_msg_ViewRequest& r, Clock::time_point now, bool ours) {
+  const std::string client = from_wire(r.client_id);
+  const std::string agent = from_wire(r.agent_id);
+  const auto it = requests_.find(client);
+  if (!ours || agent.empty()) {
+    if (it == requests_.end()) return false;
+    requests_.erase(it);
+    return true;
+  }
+  if (it == requests_.end() && requests_.size() >= std::size_t(topics::kMaxViewClients)) {
+    if ((refused_clients_++ & 1023) == 0) {
+      spdlog::warn("view request of '{}' refused: {} clients already watch (topics::kMaxViewClients)", client, requests_.size());
+    }
+    return false;
+  }
+  Request& kept = requests_[client];
+  const bool changed = kept.agent_id != agent || kept.frames != r.frames;
+  kept = {agent, bool(r.frames), now + kRequestLifetime};
+  return changed || it == requests_.end();
+}
+
+std::vector<std::string> SimView::watched() const {
+  std::vector<std::string> ids;
+  for (const auto& [id, watch] : watches_) ids.push_back(id);
+  return ids;
+}
+
+bool SimView::frames_wanted(const std::string& agent_id) const {
+  for (const auto& [client, request] : requests_) {
+    if (request.agent_id == agent_id && request.frames) return true;
+  }
+  return false;
+}
+
+void SimView::record(const std::string& agent_id, std::uint32_t episode, const RobotPose& robot, double ball_x, double ball_y) {
+  const auto it = watches_.find(agent_id);
+  if (it == watches_.end()) return;
+  Watch& w = it->second;
+  if (w.episode != episode) {
+    w.episode = episode;
+    w.path.clear();
+  }
+  const vbrl_msg_FieldPose pose{robot.x, robot.y, robot.heading_deg, ball_x, ball_y};
+  if (!w.path.empty() && !far_enough(w.path.back(), pose)) return;
+  if (w.path.size() == kMaxPath) w.path.pop_back();  // the first 63 and the newest
+  w.path.push_back(pose);
+}
+
+void SimView::publish_due(const std::string& agent_id, const RobotView& view, Clock::time_point now) {
+  const auto it = watches_.find(agent_id);
+  if (it == watches_.end()) return;
+  Watch& w = it->second;
+  if (now >= w.next_pose) {
+    w.next_pose = now + kPosePeriod;
+    publish_pose(agent_id, w, view);
+  }
+  if (now >= w.next_frame && frames_wanted(agent_id)) {
+    w.next_frame = now + kFramePeriod;
+    publish_frame(agent_id, w, view);
+  }
+}
+
+// The path since the last sample, ending in the pose now.
+void SimView::publish_pose(const std::string& agent_id, Watch& w, const RobotView& view) {
+  if (w.episode != view.episode) {
+    w.episode = view.episode;
+    w.path.clear();
+  }
+  const vbrl_msg_FieldPose now{view.robot.x, view.robot.y, view.robot.heading_deg, view.ball_x, view.ball_y};
+  if (w.path.size() == kMaxPath) w.path.pop_back();
+  w.path.push_back(now);
+  vbrl_msg_SimPose m{};
+  to_wire(m.agent_id, agent_id);
+  m.episode = view.episode;
+  m.primitives = std::uint32_t(view.primitives);
+  m.path._buffer = w.path.data();
+  m.path._length = m.path._maximum = std::uint32_t(w.path.size());
+  m.path._release = false;
+  pose_writer_.write(m);
+  w.path.clear();
+  w.path.push_back(now);  // the next segment starts where this one ended
+}
+
+// Rendered and segmented as sim_agent --vision render would see it (without noise), JPEG.
+void SimView::publish_frame(const std::string& agent_id, Watch& w, const RobotView& view) {
+  const cv::Mat& image = renderer_.render(view.robot, view.ball_x, view.ball_y);
+  const ImageFeatures seen = detector_.detect(image);
+  if (!cv::imencode(".jpg", image, jpeg_, {cv::IMWRITE_JPEG_QUALITY, 80}) || jpeg_.size() > vbrl_msg_SIM_FRAME_MAX_JPEG) {
+    spdlog::warn("frame of '{}' not sent: JPEG encoding failed or exceeds {} bytes", agent_id, vbrl_msg_SIM_FRAME_MAX_JPEG);
+    return;
+  }
+  vbrl_msg_SimFrame m{};
+  to_wire(m.agent_id, agent_id);
+  m.episode = view.episode;
+  m.frame_seq = ++w.frame_seq;
+  m.state = view.state;
+  m.state_layout = layout_code_;
+  m.width_px = std::uint16_t(camera_.image_width_px);
+  m.height_px = std::uint16_t(camera_.image_height_px);
+  m.ball = outline(seen.ball);
+  m.goal = outline(seen.goal);
+  m.jpeg._buffer = jpeg_.data();
+  m.jpeg._length = m.jpeg._maximum = std::uint32_t(jpeg_.size());
+  m.jpeg._release = false;
+  frame_writer_.write(m);
+  ++frames_sent_;
+}
+
+}  // namespace vbrl

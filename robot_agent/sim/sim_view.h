@@ -1,0 +1,126 @@
+// sim_view.h: what sim_agent shows a dashboard of its robots (docs/PROTOCOL.md "Watching a
+// simulated robot"). It reads view requests (vbrl/view_request); for each robot of this process
+// that a live request names it records the path of robot and ball, publishes it (vbrl/sim_pose)
+// at most every kPosePeriod, and, when a request asks for frames, renders the robot's camera
+// image, runs the blob detector on it and publishes it as JPEG (vbrl/sim_frame) at most every
+// kFramePeriod. Whatever peers send, the work stays bounded: requests are read at most every
+// kRequestPoll, at most topics::kMaxViewClients clients are kept (further ones are counted and
+// ignored), a request lapses kRequestLifetime after it came, so at most kMaxViewClients robots
+// are watched and each costs at most 5 renders a second. Used by the fleet (sim_fleet.cpp);
+// nothing here touches a robot's learning.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/vision/blob_detector.h"
+#include "common/camera.h"
+#include "common/dds.h"
+#include "common/pose.h"
+#include "common/wire_string.h"
+#include "robot_agent/sim/camera_renderer.h"
+
+namespace vbrl {
+
+class SimView {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr auto kPosePeriod = std::chrono::milliseconds(100);   // 10 pose samples/s per robot
+  static constexpr auto kFramePeriod = std::chrono::milliseconds(200);  // 5 frames/s per robot
+  static constexpr auto kRequestLifetime = std::chrono::seconds(3);
+  static constexpr auto kRequestPoll = std::chrono::milliseconds(100);
+  // A pose is added to the path when the robot or ball moved this far (field units) or the
+  // robot turned this much (degrees) since the last one: 64 points then span a field crossing.
+  static constexpr double kPathStep = 2.0;
+  static constexpr double kPathTurnDeg = 10.0;
+
+  // What a watched robot looks like at the moment of publishing.
+  struct RobotView {
+    std::uint32_t episode;
+    int primitives;        // since the episode began
+    RobotPose robot;
+    double ball_x, ball_y; // field units
+    int state;             // the state the robot last reported
+  };
+
+  SimView(const dds::Participant& participant, const CameraConfig& camera, std::uint32_t layout_code);
+
+  // Reads the requests that came (at most every kRequestPoll) and drops lapsed ones; true when
+  // the set of watched robots may have changed. is_ours(agent_id) says whether a robot is this
+  // process's: requests for others' robots are not kept.
+  template <typename IsOurs>
+  bool poll(Clock::time_point now, IsOurs&& is_ours);
+  // The robots watched now, by agent id.
+  std::vector<std::string> watched() const;
+
+  // A pose of a watched robot, every primitive: kept when it moved far enough.
+  void record(const std::string& agent_id, std::uint32_t episode, const RobotPose& robot, double ball_x, double ball_y);
+  // Publishes what is due for a watched robot: its path (kPosePeriod) and its frame (kFramePeriod).
+  void publish_due(const std::string& agent_id, const RobotView& view, Clock::time_point now);
+
+  std::uint64_t refused_clients() const { return refused_clients_; }
+  std::uint64_t frames_sent() const { return frames_sent_; }
+
+ private:
+  struct Request {
+    std::string agent_id;
+    bool frames = false;
+    Clock::time_point expires;
+  };
+  struct Watch {
+    std::uint32_t episode = 0;
+    std::vector<vbrl_msg_FieldPose> path;  // since the last sample, at most kMaxPath
+    Clock::time_point next_pose{}, next_frame{};
+    std::uint32_t frame_seq = 0;
+  };
+  static constexpr std::size_t kMaxPath = 64;  // the IDL's bound of SimPose.path
+
+  bool take(const vbrl_msg_ViewRequest& r, Clock::time_point now, bool ours);
+  bool frames_wanted(const std::string& agent_id) const;
+  void publish_pose(const std::string& agent_id, Watch& w, const RobotView& view);
+  void publish_frame(const std::string& agent_id, Watch& w, const RobotView& view);
+
+  dds::Writer<vbrl_msg_SimPose> pose_writer_;
+  dds::Writer<vbrl_msg_SimFrame> frame_writer_;
+  dds::Reader<vbrl_msg_ViewRequest> request_reader_;
+  CameraRenderer renderer_;
+  BlobDetector detector_;
+  CameraConfig camera_;
+  std::uint32_t layout_code_;
+  std::map<std::string, Request> requests_;  // by client id, at most kMaxViewClients
+  std::map<std::string, Watch> watches_;     // by agent id, the robots requests name
+  Clock::time_point next_poll_{};
+  std::uint64_t refused_clients_ = 0, frames_sent_ = 0;
+  std::vector<unsigned char> jpeg_;
+};
+
+template <typename IsOurs>
+bool SimView::poll(Clock::time_point now, IsOurs&& is_ours) {
+  if (now < next_poll_) return false;
+  next_poll_ = now + kRequestPoll;
+  bool changed = false;
+  request_reader_.take_each([&](const vbrl_msg_ViewRequest& r) {
+    changed |= take(r, now, is_ours(from_wire(r.agent_id))); });
+  for (auto it = requests_.begin(); it != requests_.end();) {
+    if (it->second.expires > now) {
+      ++it;
+      continue;
+    }
+    it = requests_.erase(it);
+    changed = true;
+  }
+  if (!changed) return false;
+  std::map<std::string, Watch> kept;
+  for (const auto& [client, request] : requests_) {
+    auto found = watches_.find(request.agent_id);
+    kept[request.agent_id] = found == watches_.end() ? Watch{} : std::move(found->second);
+  }
+  watches_ = std::move(kept);
+  return true;
+}
+
+}  // namespace vbrl

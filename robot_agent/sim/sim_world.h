@@ -1,0 +1,80 @@
+// sim_world.h: the simulated field of section 5.1: a Power Wheeled Steering robot, a ball
+// that bounces off it and rolls with viscous friction, and the episode end rules of SPEC.md
+// section 2. One SimWorld is one robot's private world; sim_agent runs K of them.
+//
+// Frames and units: field frame (common/field.h), lengths in field units, time in seconds,
+// speeds in field units per second, headings in degrees (0 = +x, counter-clockwise).
+#pragma once
+
+#include <limits>
+
+#include "common/action_space.h"
+#include "common/outcome.h"
+#include "common/pose.h"
+#include "common/start_sampler.h"
+
+namespace vbrl {
+
+// Physical constants SPEC.md leaves open. The defaults are the values every run uses.
+struct PhysicsConfig {
+  // Speed of one wheel at "forward" (field units / s). 30 gives 1 field unit per primitive
+  // straight ahead (a field crossing takes about 7 s) and, spinning in place on the 16-wide
+  // track, 2 * 30 / 16 = 3.75 rad/s = 0.125 rad = 7.16 degrees per primitive, so a spin crosses one third
+  // of the 36-degree image (12 degrees) in about two primitives.
+  double wheel_speed = 30.0;
+  // Each wheel's true speed over the nominal one: 1 everywhere but robot_emulator's wheel
+  // error fault (emulated_field.h), where the odometry still assumes wheel_speed.
+  double left_wheel_gain = 1.0;
+  double right_wheel_gain = 1.0;
+  // Ball-robot restitution e: the normal speed of the ball relative to the robot after a
+  // contact is -e times the speed before (the robot is infinitely heavier). 0.4 lets a
+  // robot dribble: a push at 30 sends the ball off at 42, and friction brings it back.
+  double restitution = 0.4;
+  // Viscous friction k on the field: dv/dt = -k v, so v(t) = v0 exp(-k t) and a ball shot
+  // at v0 rolls v0 / k before stopping (42 / 1.2 = 35 field units).
+  double friction_per_s = 1.2;
+  // Integration substeps per action primitive (1/30 s); 4 keeps every step under 0.5
+  // field units for the fastest point of the robot, well below the ball radius of 3.
+  int substeps = 4;
+};
+
+class SimWorld {
+ public:
+  explicit SimWorld(const PhysicsConfig& config = {});
+
+  void reset(const StartConfig& start);
+  // One action primitive of 1/30 s: integrate, collide, apply the end rules.
+  Outcome step(WheelCommand command);
+
+  const RobotPose& robot() const { return robot_; }
+  double ball_x() const { return ball_x_; }
+  double ball_y() const { return ball_y_; }
+  int primitives() const { return primitives_; }
+  Outcome outcome() const { return outcome_; }
+
+ private:
+  void move_robot(double v_left, double v_right, double dt);
+  void move_ball(double decay, double dt);  // decay = exp(-friction dt), the same every substep
+  void collide(double v_forward, double omega_rad_s);
+  Outcome judge(double prev_ball_x, double prev_ball_y) const;
+  // cos and sin of the robot's heading (radians of heading_deg). collide() and the next
+  // substep's move_robot() see the same heading, so the pair is kept for the heading it
+  // was taken of.
+  struct HeadingTrig {
+    double heading_deg = std::numeric_limits<double>::quiet_NaN();  // none yet: equal to no heading
+    double cos = 1.0, sin = 0.0;
+  };
+  const HeadingTrig& heading_trig();
+
+  PhysicsConfig config_;
+  double substep_s_;      // dt of one integration substep, s
+  double substep_decay_;  // exp(-friction dt): the ball speed's factor per substep
+  HeadingTrig heading_trig_;
+  RobotPose robot_;
+  double ball_x_ = 0, ball_y_ = 0;    // field units
+  double ball_vx_ = 0, ball_vy_ = 0;  // field units / s
+  int primitives_ = 0;
+  Outcome outcome_ = Outcome::kRunning;
+};
+
+}  // namespace vbrl
