@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# deploy/reproduce.sh [--quick]: re-runs the paper's experiments through the real qserver and
-# sim_agent processes over DDS (loopback only), keeps every raw output in a run directory and
-# has build/bin/results_report (report/results_report.cpp) compute the figures and write
-# docs/RESULTS.md whole; the PNG figures go to docs/figures/. Every success rate is the SPEC
+# deploy/reproduce.sh [--quick] [--out DIR] [--render RUN]: re-runs the paper's experiments
+# through the real qserver and sim_agent processes over DDS (loopback only), keeps every raw
+# output in a run directory and has build/bin/results_report (report/results_report.cpp) compute
+# the figures and write RESULTS.md whole, the PNG figures beside it in figures/. Where they go:
+# a full run replaces docs/RESULTS.md and docs/figures/exp*.png; --quick writes them into its run
+# directory (build/reproduce/<time>/RESULTS.md and figures/) and leaves docs/ alone; --out DIR
+# writes them to DIR/RESULTS.md and DIR/figures/ in either mode. --render RUN runs no experiment:
+# it draws section 1's figures and writes RESULTS.md again from the run directory RUN (its
+# manifest.txt gives the mode, hence where they go). Every success rate is the SPEC
 # evaluation protocol: the greedy policy (sim_agent --eval), seeded starts (--seed 2026) at
 # d = 0, 0.3, 0.6 and 1.
 #   1. LEM against uniform random starts: greedy success against learning episodes and wall time
@@ -11,7 +16,7 @@
 #   4. noisy vision (Table 1): misdetection ratio and greedy success against the noise level,
 #      and a Table-1-like log of one successful noisy episode
 #   5. learning speed: episodes and wall time to 80% greedy success at d = 0
-#   6. presets side by side (qserver --preset, when it has one)
+#   6. presets side by side (qserver --preset)
 #   7. the two beyond-the-paper tracks (presets beyond and rich) trained for longer, then searched
 #   8. state layouts (LAYOUTS) side by side under the beyond preset's learning
 #   9. the evaluation rules (chatter, loop): experiment 7's final tables evaluated with each off
@@ -22,27 +27,44 @@
 # --quick (or VBRL_REPRO_QUICK=1): one or two seeds, few episodes and starts; every section
 # runs end to end in a few minutes, for checking the pipeline, not the figures.
 #
-# Knobs (environment): PRESETS (default "paper beyond rich"; used when qserver --help lists
-# --preset), UNIFORM_PRESETS (presets that also get a uniform-start curve, default: the first),
-# SEEDS, LAYOUTS, VBRL_DOMAIN_BASE (first DDS domain id, default 160; one id per server,
-# 160..199), VBRL_REPRO_RUN (the run directory, default build/reproduce/<time>), VBRL_REPRO_OUT
-# (where RESULTS.md and figures/ go, default docs).
+# Knobs (environment): PRESETS (default "paper beyond rich"), UNIFORM_PRESETS (presets that also
+# get a uniform-start curve, default: the first), SEEDS, LAYOUTS, VBRL_DOMAIN_BASE (first DDS
+# domain id, default 160; one id per server, 160..199), VBRL_REPRO_RUN (the run directory,
+# default build/reproduce/<time>), VBRL_REPRO_OUT (as --out), VBRL_REPRO_BIN (a directory of
+# already built binaries to use instead of building; the render test's).
 # Layout of the run directory: manifest.txt (the configuration below, one KEY=value a line),
-# bin/ (the binaries used), figures/, and one folder per section (exp1/ ... exp13/) holding the
-# stores, logs, JSON lines, traces and CSVs the binaries wrote; results_report reads only these.
+# bin/ (the binaries used), figures/, one folder per section (exp1/ ... exp13/) holding the
+# stores, logs, JSON lines, traces and CSVs the binaries wrote (results_report reads only these),
+# and a quick run's RESULTS.md. Everything the script writes is there, in DIR of --out, in
+# build/ (the build) or, for a full run without --out, in docs/.
 set -euo pipefail
-cd "$(dirname "$0")/.."
 started=$EPOCHSECONDS
 
-usage() { sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//'; }
 mode=full
 [[ ${VBRL_REPRO_QUICK:-0} == 1 ]] && mode=quick
-case "${1:-}" in
-  "") ;;
-  --quick) mode=quick ;;
-  -h | --help) usage; exit 0 ;;
-  *) echo "reproduce: unknown argument '$1' (expected --quick or nothing)" >&2; exit 2 ;;
-esac
+out_dir=${VBRL_REPRO_OUT:-}
+render_run=""
+while (($#)); do
+  case $1 in
+    --quick) mode=quick ;;
+    --out) [[ -n ${2:-} ]] || { echo "reproduce: --out needs a directory" >&2; exit 2; }; out_dir=$2; shift ;;
+    --render) [[ -n ${2:-} ]] || { echo "reproduce: --render needs a run directory" >&2; exit 2; }; render_run=$2; shift ;;
+    -h | --help) usage; exit 0 ;;
+    *) echo "reproduce: unknown argument '$1' (expected --quick, --out DIR, --render RUN)" >&2; exit 2 ;;
+  esac
+  shift
+done
+# Directories named on the command line are the caller's; the script then works from the checkout.
+[[ -n $out_dir ]] && out_dir=$(realpath -m "$out_dir")
+prebuilt_bin=""
+[[ -n ${VBRL_REPRO_BIN:-} ]] && prebuilt_bin=$(realpath "$VBRL_REPRO_BIN")
+if [[ -n $render_run ]]; then
+  render_run=$(realpath -m "$render_run")
+  [[ -f $render_run/manifest.txt ]] || { echo "reproduce: --render $render_run: no manifest.txt there" >&2; exit 2; }
+  mode=$(sed -n 's/^mode=//p' "$render_run/manifest.txt")  # the mode the run was made in
+fi
+cd "$(dirname "$0")/.."
 
 # ---- configuration: everything below is written to manifest.txt and into RESULTS.md ------------
 D_LIST="0 0.3 0.6 1"
@@ -105,8 +127,12 @@ ORBIT_LAYOUT="bearing=6"   # exp. 13: the layout the hand-written orbit policy i
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
-run=${VBRL_REPRO_RUN:-build/reproduce/$(date +%Y%m%d-%H%M%S)}
-out_dir=${VBRL_REPRO_OUT:-docs}
+run=${render_run:-${VBRL_REPRO_RUN:-build/reproduce/$(date +%Y%m%d-%H%M%S)}}
+# Where RESULTS.md and figures/ go unless named: only a full run replaces the committed docs/ ones.
+if [[ -z $out_dir ]]; then
+  out_dir=$run
+  [[ $mode == full ]] && out_dir=docs
+fi
 figures=$run/figures  # copied to $out_dir/figures/ with RESULTS.md at the end, so the two always match
 mkdir -p "$run" "$figures"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
@@ -131,25 +157,34 @@ log() {
 # ---- build ---------------------------------------------------------------------------------
 tools=(qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine
   results_report progress_step)
-[[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
-cmake -S . -B build >"$run/build.log" 2>&1
-if ! cmake --build build -j2 --target "${tools[@]}" >>"$run/build.log" 2>&1; then
-  tail -n 40 "$run/build.log" >&2
-  echo "reproduce: build failed (log: $run/build.log)" >&2
-  exit 1
+build_log=$run/build.log
+if [[ -n $render_run ]]; then
+  tools=(plot_series results_report progress_step)
+  build_log=$run/render-build.log
 fi
-# A private copy of the binaries: others may rebuild build/bin while this runs.
-mkdir -p "$run/bin"
-for tool in "${tools[@]}"; do cp "build/bin/$tool" "$run/bin/"; done
-bin=$run/bin
+if [[ -n $prebuilt_bin ]]; then
+  bin=$prebuilt_bin
+else
+  [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
+  cmake -S . -B build >"$build_log" 2>&1
+  if ! cmake --build build -j2 --target "${tools[@]}" >>"$build_log" 2>&1; then
+    tail -n 40 "$build_log" >&2
+    echo "reproduce: build failed (log: $build_log)" >&2
+    exit 1
+  fi
+  # A private copy of the binaries: others may rebuild build/bin while this runs.
+  mkdir -p "$run/bin"
+  for tool in "${tools[@]}"; do cp "build/bin/$tool" "$run/bin/"; done
+  bin=$run/bin
+fi
+for tool in "${tools[@]}"; do
+  [[ -x $bin/$tool ]] || { echo "reproduce: $bin/$tool missing" >&2; exit 1; }
+done
 built=$EPOCHSECONDS
 log "built in $((built - started)) s"
 
-have_presets=0
-# The help read whole first: under pipefail, grep -q leaving early kills qserver with SIGPIPE,
-# and the pipe's status would then say "no presets" at random.
-grep -q -- '--preset' <<<"$("$bin/qserver" --help)" && have_presets=1
-((have_presets)) || PRESETS=default
+# ---- sections 1 to 13; --render skips to the figures of section 1 and RESULTS.md -------------
+if [[ -z $render_run ]]; then
 read -r -a presets <<<"$PRESETS"
 UNIFORM_PRESETS=${UNIFORM_PRESETS:-${presets[0]}}
 read -r -a seeds <<<"$SEEDS"
@@ -166,6 +201,7 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
   EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS have_presets exp4_track domain_base)
+have_presets=1  # every qserver has --preset now; results_report (report/) still reads the key
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
   >>"$run/manifest.txt"
@@ -234,7 +270,6 @@ train_to() {
     --seed "$((seed * 100000 + target))"
   trained=$target
 }
-preset_args() { [[ $1 == default ]] || echo "--preset $1"; }
 # The policy search's options for a preset's tables, with prefix "--" (qrefine) or "--search-"
 # (learn_in_process): rich's 2640 rows get more tries and training starts, within a work budget
 # that keeps learning plus search near 2 minutes on this machine (RICH_SEARCH).
@@ -270,9 +305,7 @@ exp1_run() {  # preset curriculum seed
   local preset=$1 curriculum=$2 seed=$3 trained=0 target d n
   local dir=$run/exp1/$1-$2-s$3
   mkdir -p "$dir"
-  local args=(--seed "$seed")
-  read -r -a extra <<<"$(preset_args "$preset")"
-  args+=("${extra[@]}")
+  local args=(--seed "$seed" --preset "$preset")
   [[ $curriculum == uniform ]] && args+=(--curriculum uniform)
   start_server "$dir/store.sqlite" "$dir/qserver.log" "${args[@]}"
   for target in $CHECKPOINTS; do
@@ -292,7 +325,7 @@ for preset in "${presets[@]}"; do
   done
 done
 reference_store=$run/exp1/${presets[0]}-lem-s${seeds[0]}/store.sqlite  # policy trained without noise
-read -r -a ref_args <<<"$(preset_args "${presets[0]}")"            # experiments 2-4 use the first preset
+ref_args=(--preset "${presets[0]}")                                 # experiments 2-4 use the first preset
 
 # ---- 2. discount factor: accumulated goals against learning episodes ----------------------------
 # exp2/gammaG-sSEED/: train.{json,time}, goals.csv (store_curve: x,series,seed,y, no header);
@@ -404,65 +437,59 @@ evaluate_all() {
 # ---- 7. the beyond-the-paper tracks with a longer training budget --------------------------------
 # exp7/PRESET/: train-E.{json,time} and eval-E-dD.json per checkpoint, qrefine.json and
 # eval-searched-dD.json for the last table searched.
-if ((have_presets)); then
-  for preset in $BUDGET_PRESETS; do
-    dir=$run/exp7/$preset
-    mkdir -p "$dir"
-    start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset "$preset"
-    trained=0
-    for target in $BUDGET_CHECKPOINTS; do
-      AGENT_COUNT=$BUDGET_ROBOTS train_to "$dir" "$target" "${seeds[0]}"
-      evaluate_all "$dir/eval-$target"
-      log "exp 7: $preset: $trained episodes"
-    done
-    stop_server
-    # The last table, searched (qrefine; section 12) and evaluated through a server resumed
-    # from the searched store.
-    read -r -a search <<<"$(search_args "$preset" --)"
-    "$bin/qrefine" --store "$dir/store.sqlite" --out "$dir/store-searched.sqlite" "${search[@]}" \
-      --seed "${seeds[0]}" --json >"$dir/qrefine.json"
-    start_server "$dir/store-searched.sqlite" "$dir/qserver-searched.log" --seed "${seeds[0]}" --preset "$preset"
-    evaluate_all "$dir/eval-searched"
-    stop_server
-    log "exp 7: $preset + search"
+for preset in $BUDGET_PRESETS; do
+  dir=$run/exp7/$preset
+  mkdir -p "$dir"
+  start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset "$preset"
+  trained=0
+  for target in $BUDGET_CHECKPOINTS; do
+    AGENT_COUNT=$BUDGET_ROBOTS train_to "$dir" "$target" "${seeds[0]}"
+    evaluate_all "$dir/eval-$target"
+    log "exp 7: $preset: $trained episodes"
   done
-fi
+  stop_server
+  # The last table, searched (qrefine; section 12) and evaluated through a server resumed
+  # from the searched store.
+  read -r -a search <<<"$(search_args "$preset" --)"
+  "$bin/qrefine" --store "$dir/store.sqlite" --out "$dir/store-searched.sqlite" "${search[@]}" \
+    --seed "${seeds[0]}" --json >"$dir/qrefine.json"
+  start_server "$dir/store-searched.sqlite" "$dir/qserver-searched.log" --seed "${seeds[0]}" --preset "$preset"
+  evaluate_all "$dir/eval-searched"
+  stop_server
+  log "exp 7: $preset + search"
+done
 
 # ---- 8. state layouts under one learning configuration --------------------------------------------
 # exp8/LAYOUT (with = and , as _)/: qserver.log (its config line gives the table rows),
 # train-E.{json,time}, eval-dD.json.
-if ((have_presets)); then
-  for layout in $LAYOUTS; do
-    dir=$run/exp8/${layout//[=,]/_}
-    mkdir -p "$dir"
-    start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset beyond --states "$layout"
-    trained=0
-    train_to "$dir" "$LAYOUT_EPISODES" "${seeds[0]}"
-    evaluate_all "$dir/eval"
-    stop_server
-    log "exp 8: $layout"
-  done
-fi
+for layout in $LAYOUTS; do
+  dir=$run/exp8/${layout//[=,]/_}
+  mkdir -p "$dir"
+  start_server "$dir/store.sqlite" "$dir/qserver.log" --seed "${seeds[0]}" --preset beyond --states "$layout"
+  trained=0
+  train_to "$dir" "$LAYOUT_EPISODES" "${seeds[0]}"
+  evaluate_all "$dir/eval"
+  stop_server
+  log "exp 8: $layout"
+done
 
 # ---- 9. the evaluation rules, paired: the same final tables of experiment 7 with each rule off ----------
 # exp7/PRESET/eval-RULES-dD.json, RULES naming the rules left on; both on is experiment 7's last.
 # The rules are settings the store keeps, so each is overridden on resuming it (qserver --override).
 EVAL_RULES=("chatter:--loop-decay 1 --override loop-decay" "loop:--chatter-rule false --override chatter-rule"
   "none:--chatter-rule false --loop-decay 1 --override chatter-rule --override loop-decay")
-if ((have_presets)); then
-  for preset in $BUDGET_PRESETS; do
-    dir=$run/exp7/$preset
-    for variant in "${EVAL_RULES[@]}"; do
-      name=${variant%%:*}
-      read -r -a rule_args <<<"${variant#*:}"
-      cp "$dir/store.sqlite" "$dir/store-$name.sqlite"
-      start_server "$dir/store-$name.sqlite" "$dir/qserver-$name.log" --seed "${seeds[0]}" --preset "$preset" "${rule_args[@]}"
-      evaluate_all "$dir/eval-$name"
-      stop_server
-      log "exp 9: $preset with rules '$name'"
-    done
+for preset in $BUDGET_PRESETS; do
+  dir=$run/exp7/$preset
+  for variant in "${EVAL_RULES[@]}"; do
+    name=${variant%%:*}
+    read -r -a rule_args <<<"${variant#*:}"
+    cp "$dir/store.sqlite" "$dir/store-$name.sqlite"
+    start_server "$dir/store-$name.sqlite" "$dir/qserver-$name.log" --seed "${seeds[0]}" --preset "$preset" "${rule_args[@]}"
+    evaluate_all "$dir/eval-$name"
+    stop_server
+    log "exp 9: $preset with rules '$name'"
   done
-fi
+done
 
 # ---- 10. seeds: the presets' learning in one process, with and without the loop rule -----------
 # exp10/PRESET-sSEED.json: learn_in_process, each table evaluated at every decay of EXP10_DECAYS.
@@ -519,6 +546,7 @@ for seed in $SEEDS13; do
     --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$run/exp13/learned-s$seed.json"
   log "exp 13: seed $seed"
 done
+fi  # sections 1 to 13
 
 # ---- figures of section 1, then RESULTS.md ----------------------------------------------------
 for axis in episodes train_s; do
@@ -533,8 +561,11 @@ done
   --xlabel "training wall time, s" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
 
-mkdir -p "$out_dir/figures"
-rm -f "$out_dir"/figures/exp*.png  # its own figures only: docs/figures/dashboard.png is the browser test's
-cp "$figures"/*.png "$out_dir/figures/"
+if [[ $(realpath -m "$out_dir/figures") != $(realpath -m "$figures") ]]; then  # else they are already there
+  mkdir -p "$out_dir/figures"
+  rm -f "$out_dir"/figures/exp*.png  # its own figures only: docs/figures/dashboard.png is the browser test's
+  cp "$figures"/*.png "$out_dir/figures/"
+fi
 "$bin/results_report" render "$run" "$out_dir/RESULTS.md"
 log "done: $out_dir/RESULTS.md, $out_dir/figures/ (raw data: $run/)"
+echo "reproduce: $mode run: RESULTS.md and figures/ in $out_dir/, raw data in $run/"
