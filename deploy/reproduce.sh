@@ -40,7 +40,7 @@
 set -euo pipefail
 started=$EPOCHSECONDS
 
-usage() { sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; }
 mode=full
 [[ ${VBRL_REPRO_QUICK:-0} == 1 ]] && mode=quick
 out_dir=${VBRL_REPRO_OUT:-}
