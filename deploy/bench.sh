@@ -84,16 +84,38 @@ cleanup() {  # stops this script's own background jobs that still run (qserver c
 trap cleanup EXIT
 trap 'exit 130' INT TERM
 
+# The rows: name<TAB>value<TAB>unit<TAB>note a line (bench/bench_rows.h), the C++ programs' and
+# the script's alike, in the order of the printed table; build/bench.json is made of them by jq.
+# Numbers computed here are printed as the programs print theirs (%.6g).
 rows=$work/rows.tsv
 : >"$rows"
 row() {  # name value unit note
   printf '%s\t%s\t%s\t%s\n' "$1" "$2" "$3" "$4" >>"$rows"
 }
 now_s() { date +%s.%N; }
-calc() { awk "BEGIN { printf \"%.6g\", $1 }"; }
-figure() { awk -F'\t' -v n="$1" '$1 == n { print $2 }' "$rows"; }
-json_field() {  # field json-line: a number from sim_agent's --json line
-  sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"
+calc() {  # calc EXPRESSION: jq arithmetic on numbers
+  local value
+  value=$(jq -n "($1)") || return 1
+  printf '%.6g' "$value"
+}
+holds() { jq -en "($1)" >/dev/null; }  # holds COMPARISON: true when it does
+# row_values NAME FILE...: the value of every row NAME in rows files, one a line.
+row_values() { jq -R -r --arg name "$1" 'split("\t") | select(.[0] == $name) | .[1]' "${@:2}"; }
+figure() { row_values "$1" "$rows"; }
+# median: of the numbers on stdin (one a line), %.6g; nothing and an error when there are none.
+median() {
+  local m
+  m=$(jq -s 'sort | if length == 0 then error("median of no values")
+                   elif length % 2 == 1 then .[(length - 1) / 2] else (.[length / 2 - 1] + .[length / 2]) / 2 end') || return 1
+  printf '%.6g' "$m"
+}
+json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
+# fields_json FILE...: the lines "key=value key=value ..." that scale_client and flood_client
+# print, as one JSON object a line (values that are numbers as numbers).
+fields_json() {
+  jq -R -c '[splits(" +") | select(contains("=")) | capture("^(?<key>[^=]+)=(?<value>.*)$")
+             | .value as $text | .value = (($text | tonumber?) // $text)]
+            | select(length > 0) | from_entries' "$@"
 }
 
 # start_server DOMAIN NAME: a qserver on a fresh store; sets server_pid once it listens.
@@ -134,21 +156,19 @@ ddsperf_rtt() {
   CYCLONEDDS_URI=$uri ddsperf -D 10 -i "$domain" ping >"$work/$name.txt" 2>&1 || true
   kill -INT "$pong_pid" 2>/dev/null || true
   wait "$pong_pid" 2>/dev/null || true
-  awk '
-  / size [0-9]+ mean / {
-    if (++line == 1) next
-    for (i = 1; i <= NF; i++) {
-      if ($i == "mean") mean = $(i + 1); if ($i == "50%") p50 = $(i + 1)
-      if ($i == "99%") p99 = $(i + 1); if ($i == "cnt") cnt = $(i + 1)
-    }
-    gsub("us", "", mean); gsub("us", "", p50); gsub("us", "", p99)
-    n++; m50[n] = 2 * p50; m99[n] = 2 * p99; sum += 2 * mean * cnt; total += cnt
-  }
-  function median(a, n,   i, j, t) {
-    for (i = 2; i <= n; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
-    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-  }
-  END { if (n == 0) exit 1; printf "%.3f %.3f %.3f %d\n", median(m50, n), median(m99, n), sum / total, total }' "$work/$name.txt"
+  local figures p50 p99 mean count
+  figures=$(jq -R -s -r '
+    def value($key): .[index($key) + 1] | rtrimstr("us") | tonumber;
+    def median: sort | if length % 2 == 1 then .[(length - 1) / 2] else (.[length / 2 - 1] + .[length / 2]) / 2 end;
+    [split("\n")[] | select(test(" size [0-9]+ mean ")) | [splits("[ \t]+")]
+      | {p50: (2 * value("50%")), p99: (2 * value("99%")), mean: (2 * value("mean")), count: value("cnt")}]
+    | .[1:]
+    | if length == 0 then empty
+      else "\(map(.p50) | median) \(map(.p99) | median) \((map(.mean * .count) | add) / (map(.count) | add)) \(map(.count) | add)" end' \
+    "$work/$name.txt")
+  [[ -n $figures ]] || return 1
+  read -r p50 p99 mean count <<<"$figures"
+  printf '%.3f %.3f %.3f %d\n' "$p50" "$p99" "$mean" "$count"
 }
 
 # ---- 1. vision, 2. simulator -----------------------------------------------------------------
@@ -176,7 +196,7 @@ ddsperf_note="ddsperf -D 10 ping / pong, same loopback config, KS 12 B, listener
 row loop.ddsperf_rtt_p50_us "$dp_p50" us "$ddsperf_note"
 row loop.ddsperf_rtt_p99_us "$dp_p99" us "same run"
 row loop.ddsperf_rtt_mean_us "$dp_mean" us "same run"
-vbrl_p50=$(awk -F'\t' '$1 == "loop.vbrl_rtt_p50_us" { print $2 }' "$rows")
+vbrl_p50=$(figure loop.vbrl_rtt_p50_us)
 row loop.vbrl_over_ddsperf_p50 "$(calc "$vbrl_p50 / $dp_p50")" ratio "target <= 1.5"
 fi
 
@@ -213,12 +233,10 @@ for i in "${!points[@]}"; do
   rss=$(status_kb VmRSS "$server_pid")
   hwm=$(status_kb VmHWM "$server_pid")
   stop_server
-  read -r rate mean_rtt < <(cat "$work"/scale-"$n"-*.txt | awk '
-    /^agents=/ {
-      for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
-      ex += v["exchanges"]; w = v["window_s"]; rtt += v["mean_rtt_us"] * v["exchanges"]
-    }
-    END { printf "%.0f %.1f\n", ex / w, ex ? rtt / ex : 0 }')
+  read -r rate mean_rtt < <(fields_json "$work"/scale-"$n"-*.txt | jq -s -r '
+    map(select(has("agents"))) | (map(.exchanges) | add) as $exchanges
+    | "\($exchanges / last.window_s) \(if $exchanges > 0 then (map(.mean_rtt_us * .exchanges) | add) / $exchanges else 0 end)"' |
+    { read -r r m; printf '%.0f %.1f\n' "$r" "$m"; })
   row "scale.exchanges_per_s_$label" "$rate" exchanges/s \
     "$procs scale_client x $per_proc eval agents, 1 report in flight each, ${scale_s} s window; mean rtt $mean_rtt us"
   row "scale.server_rss_kb_$label" "$rss" kB "qserver VmRSS after the window; VmHWM $hwm kB; idle before clients $rss_idle kB"
@@ -248,8 +266,8 @@ while :; do
   line=$("${agent[@]}" --eval --difficulty 0 --episodes 200 --count 8 --seed 2026 | tail -n 1)
   success0=$(json_field success_rate "$line")
   echo "bench:   $episodes episodes, ${train_s%.*} s: greedy success at d = 0 $(calc "100 * $success0")%"
-  if awk -v s="$success0" 'BEGIN { exit !(s >= 0.8) }'; then reached=yes; break; fi
-  if awk -v t="$train_s" -v m="$learn_max_s" 'BEGIN { exit !(t >= m) }'; then reached=no; break; fi
+  if holds "$success0 >= 0.8"; then reached=yes; break; fi
+  if holds "$train_s >= $learn_max_s"; then reached=no; break; fi
 done
 how="qserver LEM defaults, chunks of sim_agent --count 4 --episodes 250 (geometric), eval after each chunk: a multiple of 250, an upper bound"
 [[ $reached == yes ]] || how="NOT REACHED within ${learn_max_s} s; $how"
@@ -298,8 +316,7 @@ for kind in plain secured; do
     "$(calc "${sec_cpu[$kind]} * 1e6 / $ticks / ($sec_rounds * ($samples + $warmup))")" us \
     "qserver user + system CPU time over the loop rounds / their $((sec_rounds * (samples + warmup))) exchanges (warm-ups included)"
   for s in p50 p90 p99 mean; do
-    row "security.${kind}_rtt_${s}_us" "$(cat "$work"/loop-"$kind"-*.tsv | awk -F'\t' -v n="loop.vbrl_rtt_${s}_us" '$1 == n { print $2 }' |
-      sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')" us \
+    row "security.${kind}_rtt_${s}_us" "$(row_values "loop.vbrl_rtt_${s}_us" "$work"/loop-"$kind"-*.tsv | median)" us \
       "StateReport -> ActionCommand, 1 eval agent, 1 in flight; median over $sec_rounds rounds of $samples (after $warmup warm-up), alternating with the other server"
   done
 done
@@ -308,8 +325,8 @@ for kind in plain secured; do
     --start-at "$(($(date +%s%3N) + 2000))" --id-prefix "bench-sec-$kind" >"$work/scale-$kind.txt" 2>&1 ||
     { cat "$work/scale-$kind.txt" >&2; exit 1; }
   row "security.${kind}_exchanges_per_s_16_agents" \
-    "$(awk '/^agents=/ { for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }; printf "%.0f", v["exchanges"] / v["window_s"] }' \
-      "$work/scale-$kind.txt")" exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
+    "$(printf '%.0f' "$(fields_json "$work/scale-$kind.txt" | jq -s 'map(select(has("agents"))) | last | .exchanges / .window_s')")" \
+    exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
 done
 for kind in plain secured; do server_pid=${sec_pid[$kind]} stop_server; done
 for p in p50 p99; do
@@ -377,7 +394,6 @@ flood_loop() {  # NAME ROUND: loop_latency against the flood server, rows in $wo
   taskset -c 0 "$bin/loop_latency" --domain "$flood_domain" --samples 4000 --warmup 400 --rows "$work/flood-$1-$2.tsv" \
     >"$work/flood-$1.txt" 2>&1 || { cat "$work/flood-$1.txt" >&2; exit 1; }
 }
-median() { sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 for round in $(seq "$flood_rounds"); do
   flood_loop quiet "$round"
   for pattern in restarts episodes; do
@@ -392,13 +408,14 @@ for round in $(seq "$flood_rounds"); do
 done
 for name in quiet restarts episodes; do
   for s in p50 p90 p99 mean; do
-    row "flood.${name}_rtt_${s}_us" "$(cat "$work"/flood-"$name"-*.tsv | awk -F'\t' -v n="loop.vbrl_rtt_${s}_us" '$1 == n { print $2 }' | median)" us \
+    row "flood.${name}_rtt_${s}_us" "$(row_values "loop.vbrl_rtt_${s}_us" "$work"/flood-"$name"-*.tsv | median)" us \
       "StateReport -> ActionCommand, 1 eval agent, 1 in flight; median over $flood_rounds windows of 4000 (after 400 warm-up), quiet and flooded windows alternating"
   done
 done
 for pattern in restarts episodes; do
-  row "flood.${pattern}_reports_per_s" "$(cat "$work"/flood-"$pattern"-client-*.txt | sed -nE 's/.*rate_per_s=([0-9.]+).*/\1/p' | median)" reports/s \
-    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu, median over the windows; answers it read: $(cat "$work"/flood-"$pattern"-client-*.txt | sed -nE 's/.*answers=([0-9]+).*/\1/p' | paste -sd' ')"
+  clients=$(fields_json "$work"/flood-"$pattern"-client-*.txt | jq -c 'select(has("rate_per_s"))')
+  row "flood.${pattern}_reports_per_s" "$(jq '.rate_per_s' <<<"$clients" | median)" reports/s \
+    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu, median over the windows; answers it read: $(jq -s -r 'map(.answers) | join(" ")' <<<"$clients")"
   for s in p50 mean p99; do
     target=""
     [[ $s == p50 ]] && target="; target <= 2"
@@ -406,8 +423,10 @@ for pattern in restarts episodes; do
       "loop round trip $s under the $pattern flood / quiet, same server, same run$target; load average $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
   done
 done
-"$bin/qctl" --domain "$flood_domain" status --json >"$work/flood-status.txt" 2>&1 || true
-row flood.refused_by_rate_limit "$(sed -nE 's/.*"off-protocol reports of the agent beyond its rate":([0-9]+).*/\1/p' "$work/flood-status.txt" | tail -1)" reports \
+"$bin/qctl" --domain "$flood_domain" status --json >"$work/flood-status.json" 2>"$work/flood-status.err" ||
+  echo "bench: qctl status failed: $(cat "$work/flood-status.err")" >&2
+row flood.refused_by_rate_limit "$(jq -s -r 'if length == 0 then "none" else last | .rejected."off-protocol reports of the agent beyond its rate" // 0 end' \
+  "$work/flood-status.json")" reports \
   "qctl status after both floods: off-protocol reports refused by qserver's per-agent rate limit (--off-protocol-rate 10/s, burst 20)"
 stop_server
 fi
@@ -418,10 +437,10 @@ printf '%-52s %14s  %-13s %s\n' figure value unit note
 while IFS=$'\t' read -r name value unit note; do
   printf '%-52s %14s  %-13s %s\n' "$name" "$value" "$unit" "$note"
 done <"$rows"
-awk -F'\t' '
-  function str(s) { gsub(/\\/, "\\\\", s); gsub(/"/, "\\\"", s); return "\"" s "\"" }
-  BEGIN { print "[" }
-  { printf "%s  {\"name\": %s, \"value\": %s, \"unit\": %s, \"note\": %s}", (NR > 1 ? ",\n" : ""), str($1), $2 + 0, str($3), str($4) }
-  END { print "\n]" }' "$rows" >build/bench.json
+# A value that is not a number (a figure that could not be measured) is null, and named here.
+jq -R -r 'split("\t") | select((.[1] | tonumber? // null) == null) | "bench: \(.[0]): no figure (value \"\(.[1])\"), null in build/bench.json"' \
+  "$rows" >&2
+jq -R -s 'split("\n") | map(select(length > 0) | split("\t")
+  | {name: .[0], value: (.[1] | tonumber? // null), unit: .[2], note: .[3]})' "$rows" >build/bench.json
 echo
 echo "bench: wrote build/bench.json ($(wc -l <"$rows") figures) in ${SECONDS} s"

@@ -47,8 +47,7 @@ emulator() {
   emulator_pid=$!
   for _ in $(seq 200); do
     if line=$(grep -m1 -o 'camera [^ ]* motors [^ ]*' "$out"); then
-      camera=$(awk '{print $2}' <<<"$line")
-      motors=$(awk '{print $4}' <<<"$line")
+      read -r _ camera _ motors <<<"$line"
       return 0
     fi
     sleep 0.05
@@ -59,8 +58,9 @@ emulator() {
 real_agent() {
   build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --time-scale "$speed" --json "$@"
 }
-json_field() { sed -E "s/.*\"$1\":([-0-9.e+]+).*/\1/" <<<"$2"; }
-percent() { awk -v g="$1" -v n="$2" 'BEGIN{printf "%5.1f%%", n ? 100 * g / n : 0}'; }
+json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
+# percent PART WHOLE: 100 * PART / WHOLE as "%5.1f%%" (0 when WHOLE is 0).
+percent() { printf '%5.1f%%' "$(jq -n --argjson part "$1" --argjson whole "$2" 'if $whole == 0 then 0 else 100 * $part / $whole end')"; }
 
 echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
 emulator "$run/emulator-learn.log" 0.3 30  # a stuck robot learns little after 30 s
