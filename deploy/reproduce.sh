@@ -181,7 +181,7 @@ for tool in "${tools[@]}"; do
   [[ -x $bin/$tool ]] || { echo "reproduce: $bin/$tool missing" >&2; exit 1; }
 done
 built=$EPOCHSECONDS
-log "built in $((built - started)) s"
+if [[ -n $prebuilt_bin ]]; then log "binaries: $bin"; else log "built in $((built - started)) s"; fi
 
 # ---- sections 1 to 13; --render skips to the figures of section 1 and RESULTS.md -------------
 if [[ -z $render_run ]]; then

@@ -77,6 +77,10 @@ set_tests_properties(multi_host PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 # deploy/systemd's units, checked by systemd-analyze verify where it is installed.
 add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(systemd_units PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
+# deploy/reproduce.sh's render step on the recorded quick run tests/data/results: its RESULTS.md
+# and figures land in the run directory or in --out, never in docs/ (issue 34).
+add_test(NAME reproduce_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_render.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(reproduce_render PROPERTIES TIMEOUT 60)
 
 # The .deb built by CPack, installed with apt-get, run from /usr/bin (DDS domain 130), removed;
 # skipped without root. Needs the whole build (cpack installs every target).
