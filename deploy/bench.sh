@@ -413,9 +413,9 @@ for name in quiet restarts episodes; do
   done
 done
 for pattern in restarts episodes; do
-  clients=$(fields_json "$work"/flood-"$pattern"-client-*.txt | jq -c 'select(has("rate_per_s"))')
-  row "flood.${pattern}_reports_per_s" "$(jq '.rate_per_s' <<<"$clients" | median)" reports/s \
-    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu, median over the windows; answers it read: $(jq -s -r 'map(.answers) | join(" ")' <<<"$clients")"
+  flood_clients=$(fields_json "$work"/flood-"$pattern"-client-*.txt | jq -c 'select(has("rate_per_s"))')
+  row "flood.${pattern}_reports_per_s" "$(jq '.rate_per_s' <<<"$flood_clients" | median)" reports/s \
+    "flood_client --pattern $pattern, unthrottled, on CPU $last_cpu, median over the windows; answers it read: $(jq -s -r 'map(.answers) | join(" ")' <<<"$flood_clients")"
   for s in p50 mean p99; do
     target=""
     [[ $s == p50 ]] && target="; target <= 2"

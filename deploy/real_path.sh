@@ -59,8 +59,15 @@ real_agent() {
   build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --time-scale "$speed" --json "$@"
 }
 json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
-# percent PART WHOLE: 100 * PART / WHOLE as "%5.1f%%" (0 when WHOLE is 0).
-percent() { printf '%5.1f%%' "$(jq -n --argjson part "$1" --argjson whole "$2" 'if $whole == 0 then 0 else 100 * $part / $whole end')"; }
+# percent PART WHOLE: 100 * PART / WHOLE as "%5.1f%%" (0 when WHOLE is 0), "n/a" when either is no number.
+percent() {
+  local value
+  if value=$(jq -n --argjson part "$1" --argjson whole "$2" 'if $whole == 0 then 0 else 100 * $part / $whole end' 2>/dev/null); then
+    printf '%5.1f%%' "$value"
+  else
+    printf '%6s' n/a
+  fi
+}
 
 echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
 emulator "$run/emulator-learn.log" 0.3 30  # a stuck robot learns little after 30 s
