@@ -2,7 +2,8 @@
 # tests/reproduce_render.sh BIN_DIR SOURCE_DIR: deploy/reproduce.sh's render step (section 1's
 # figures and RESULTS.md, `--render RUN`) on the recorded quick run tests/data/results, with the
 # binaries of BIN_DIR, leaves docs/ as it was (every file's content and mtime) and writes where
-# it says: by default into the quick run's own directory, with --out into the folder named.
+# it says: by default into the quick run's own directory, with --out into the folder named,
+# and a full run's by default into docs/.
 # Issue 34: a quick reproduction used to replace the committed docs/RESULTS.md and
 # docs/figures/. The script runs from a copy of deploy/ and docs/, so that a failure spoils
 # the copy, not the checkout; the checkout's docs/ is compared too.
@@ -48,5 +49,14 @@ check_rendered "$work/elsewhere"
 
 after=$(docs_state "$checkout")
 [[ $before == "$after" ]] || fail "docs/ changed: $(diff <(echo "$before") <(echo "$after") | head -n 10)"
+
+# A full run's default is docs/ (of the copy): it replaces RESULTS.md and the exp*.png figures.
+cp -r "$source/tests/data/results" "$work/full-run"
+sed -i 's/^mode=quick$/mode=full/' "$work/full-run/manifest.txt"
+VBRL_REPRO_BIN=$bin "$checkout/deploy/reproduce.sh" --render "$work/full-run" >"$work/full.log" 2>&1 ||
+  { cat "$work/full.log" >&2; fail "reproduce.sh --render (full run) failed"; }
+check_rendered "$checkout/docs"
+[[ ! -e $work/full-run/RESULTS.md ]] || fail "a full run wrote RESULTS.md into its run directory too"
+
 [[ $before_source == "$(docs_state "$source")" ]] || fail "the checkout's docs/ changed"
-echo "reproduce_render: docs/ untouched; output in the run directory and in --out"
+echo "reproduce_render: docs/ untouched by a quick run and by --out, replaced by a full run"
