@@ -129,7 +129,7 @@ log() {
 }
 
 # ---- build ---------------------------------------------------------------------------------
-tools=(qserver sim_agent plot_series store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine
+tools=(qserver sim_agent store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine
   results_report progress_step)
 [[ -x build/bin/qserver && -x build/bin/sim_agent ]] || deploy/setup.sh
 cmake -S . -B build >"$run/build.log" 2>&1
@@ -142,6 +142,8 @@ fi
 mkdir -p "$run/bin"
 for tool in "${tools[@]}"; do cp "build/bin/$tool" "$run/bin/"; done
 bin=$run/bin
+mkdir -p "$run/share/vbrl" && cp report/plots.py "$run/share/vbrl/"  # draws the figures; draw_paths finds it beside bin/
+plots=$run/share/vbrl/plots.py  # run by Debian's /usr/bin/python3, which has python3-matplotlib
 built=$EPOCHSECONDS
 log "built in $((built - started)) s"
 
@@ -311,12 +313,13 @@ done
 for gamma in $GAMMAS; do
   for seed in "${seeds[@]}"; do cat "$run/exp2/gamma$gamma-s$seed/goals.csv"; done
 done | { echo "x,series,seed,y"; cat; } >"$run/exp2/goals.csv"
-"$bin/plot_series" --csv "$run/exp2/goals.csv" --out "$figures/exp2_goals_vs_gamma.png" \
+/usr/bin/python3 "$plots" series --csv "$run/exp2/goals.csv" --out "$figures/exp2_goals_vs_gamma.png" \
   --title "Accumulated goals during LEM learning against the discount factor (paper Fig. 4)" \
   --xlabel "learning episodes" --ylabel "accumulated goals" >/dev/null
 
 # ---- 3. behaviours: paths of greedy episodes, gamma 0.999 against 0.6 ---------------------------
-# exp3/gammaG.json, gammaG-trace.csv, gammaG-episodes.csv (draw_paths --list), gammaG-chosen.txt.
+# exp3/gammaG.json, gammaG-trace.csv, gammaG-episodes.csv (draw_paths --list), gammaG-chosen.txt,
+# gammaG-paths.csv (the drawn episodes, from which plots.py drew the figure).
 mkdir -p "$run/exp3"
 for gamma in 0.999 0.6; do
   dir=$run/exp2/gamma$gamma-s${seeds[0]}
@@ -333,6 +336,7 @@ for gamma in 0.999 0.6; do
   pick=(--pick 3)
   [[ -n $common ]] && pick=(--episodes "$common")
   "$bin/draw_paths" --trace "$run/exp3/gamma$gamma-trace.csv" "${pick[@]}" --out "$figures/exp3_paths_gamma$gamma.png" \
+    --csv "$run/exp3/gamma$gamma-paths.csv" \
     --title "Greedy policy after $GAMMA_EPISODES LEM episodes, gamma $gamma, seed ${seeds[0]}: starts at d = $BEHAVIOUR_D (seed $EVAL_SEED)" \
     >"$run/exp3/gamma$gamma-chosen.txt"
 done
@@ -524,11 +528,11 @@ done
 for axis in episodes train_s; do
   "$bin/results_report" exp1-curve "$run" "$axis" >"$run/exp1/curve-$axis.csv"
 done
-"$bin/plot_series" --csv "$run/exp1/curve-episodes.csv" --out "$figures/exp1_success_vs_episodes.png" \
+/usr/bin/python3 "$plots" series --csv "$run/exp1/curve-episodes.csv" --out "$figures/exp1_success_vs_episodes.png" \
   --title "Greedy success against learning episodes (SPEC evaluation; $EVAL_N seeded starts per point, $FINAL_EVAL_N at the last)" \
   --xlabel "learning episodes" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
-"$bin/plot_series" --csv "$run/exp1/curve-train_s.csv" --out "$figures/exp1_success_vs_walltime.png" \
+/usr/bin/python3 "$plots" series --csv "$run/exp1/curve-train_s.csv" --out "$figures/exp1_success_vs_walltime.png" \
   --title "Greedy success against training wall time (evaluation time excluded)" \
   --xlabel "training wall time, s" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null

@@ -14,7 +14,8 @@ packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libei
   libcpp-httplib-dev             # vbrl_dashboard's HTTP server
   chromium nodejs                # the dashboard's browser test (tests/browser: playwright-core drives chromium)
   dpkg-dev curl                  # tests/package.sh: dpkg-shlibdeps for the .deb's Depends, curl for the installed page
-  python3)                       # research/failure_traces: reads learn_in_process traces
+  python3                        # research/failure_traces: reads learn_in_process traces
+  python3-matplotlib)            # report/plots.py draws every figure (learning_curve, draw_paths, reproduce.sh)
 # npm comes with some builds of nodejs (NodeSource's); Debian's own is a package of its own.
 command -v npm >/dev/null || packages+=(npm)
 # Packages only one script needs (deploy/profile.sh: linux-perf), named by that script.

@@ -1,14 +1,24 @@
 # report/: the tools that turn real qserver / sim_agent runs into figures and tables.
-#   plot_series     CSV (x, series, seed, y[, panel]) -> line plot, mean line and min-max band
-#   store_curve     qserver store -> CSV of accumulated goals per learning episode
-#   draw_paths      sim_agent --trace CSV -> top-down picture of chosen episodes
+#   plots.py        every figure, drawn with matplotlib from a CSV (series: mean line and
+#                   min-max band over seeds; learning-curve; paths); the tools below call it
+#   store_curve     qserver store -> CSV of accumulated goals per learning episode (plots.py series)
+#   draw_paths      sim_agent --trace CSV -> CSV and top-down picture (plots.py paths) of chosen episodes
 #   table1_log      sim_agent --trace CSV -> markdown table like Table 1 of the paper
-#   learning_curve  qserver store -> PNG of the moving success rate and curriculum stage
+#   learning_curve  qserver store -> curve.csv and PNG (plots.py learning-curve) of the moving
+#                   success rate and curriculum stage
 #   results_report  deploy/reproduce.sh's run directory -> docs/RESULTS.md (vbrl_results)
 #   progress_step   one progress line (common/progress_line.h) for a shell script's step (reproduce.sh)
-add_library(vbrl_report STATIC trace_csv.cpp plot_canvas.cpp)
+add_library(vbrl_report STATIC trace_csv.cpp plot_script.cpp)
 target_link_libraries(vbrl_report PUBLIC vbrl_common)
-foreach(tool plot_series draw_paths table1_log progress_step)
+# plots.py where the tools look for it, ../share/vbrl/ beside their bin/ (plot_script.h): the
+# build tree has the installation's layout. Copied again whenever the source changes.
+set(VBRL_PLOTS_BUILD_COPY ${CMAKE_BINARY_DIR}/share/vbrl/plots.py)
+add_custom_command(OUTPUT ${VBRL_PLOTS_BUILD_COPY}
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/plots.py ${VBRL_PLOTS_BUILD_COPY}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots.py)
+add_custom_target(vbrl_plots_script ALL DEPENDS ${VBRL_PLOTS_BUILD_COPY})
+add_dependencies(vbrl_report vbrl_plots_script)
+foreach(tool draw_paths table1_log progress_step)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()

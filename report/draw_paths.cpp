@@ -2,6 +2,8 @@
 // episode side by side (the paper's Fig. 5): the field line and goal, the robot centre's path
 // (dark blue while the ball is in view, orange while it is lost: finding), the robot's outline
 // every --outline-every primitives (15 = 0.5 s), the ball's path in red, start and end marked.
+// It writes the chosen episodes' rows to a CSV (--csv) and report/plots.py draws them with
+// matplotlib, in field units on equal axes.
 //
 // `--list` prints one CSV row per episode instead (id, length, outcome, whether the first frame
 // had lost the ball), so a script can choose episodes; `--pick N` chooses N itself: episodes
@@ -9,18 +11,19 @@
 // group in id order. The chosen ids are printed on stdout. Exit 1 with the reason on stderr
 // for a bad trace, an unknown episode id or an unwritable PNG.
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
-#include <cmath>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
-#include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/field.h"
-#include "report/plot_canvas.h"
+#include "report/plot_script.h"
 #include "report/trace_csv.h"
 
 namespace vbrl::report {
@@ -29,6 +32,7 @@ namespace {
 struct PathOptions {
   std::string trace_path;
   std::string out_path;
+  std::string csv_path;        // the drawn episodes' rows; empty: --out with the extension .csv
   std::string title;
   std::vector<long> episodes;  // run_episode ids to draw
   int pick = 0;                // choose this many when no ids are given
@@ -36,88 +40,7 @@ struct PathOptions {
   bool list = false;
 };
 
-constexpr double kScale = 2.4;          // pixels per field unit
-constexpr int kMargin_px = 30;          // around the field, room for the goal
-constexpr int kCaption_px = 64;         // above the field
-constexpr int kLegend_px = 70;          // below the field
-constexpr double kGoalDepth = 8.0;      // drawn depth of the goal box behind the line, field units
-const int kPanelWidth_px = 2 * kMargin_px + static_cast<int>(field::kSide * kScale);
-const int kPanelHeight_px = kCaption_px + kPanelWidth_px + kLegend_px;
-
-const cv::Scalar kGrass(205, 235, 205);
-const cv::Scalar kGoalBlue(200, 80, 20);
-const cv::Scalar kBallRed(40, 40, 220);
-const cv::Scalar kSeenPath(110, 40, 10);     // robot path while the ball is in view
-const cv::Scalar kLostPath(0, 140, 255);     // robot path while the ball is lost
-const cv::Scalar kOutline(150, 150, 150);
-const cv::Scalar kStart(60, 160, 0);
-const cv::Scalar kEnd(140, 0, 160);
-
-// Field frame (x across, y towards the goal) to panel pixels, goal at the top.
-struct FieldMap {
-  int left_px = 0;  // panel's left edge in the image
-  cv::Point2f operator()(double x, double y) const {
-    return {static_cast<float>(left_px + kMargin_px + x * kScale),
-            static_cast<float>(kCaption_px + kMargin_px + (field::kSide - y) * kScale)};
-  }
-  cv::Point px(double x, double y) const {
-    const cv::Point2f p = (*this)(x, y);
-    return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
-  }
-};
-
-void draw_field(cv::Mat& image, const FieldMap& map) {
-  cv::rectangle(image, map.px(0, field::kSide), map.px(field::kSide, 0), kGrass, cv::FILLED);
-  cv::rectangle(image, map.px(0, field::kSide) - cv::Point(2, 2), map.px(field::kSide, 0) + cv::Point(2, 2),
-                cv::Scalar(120, 120, 120), 1);
-  cv::rectangle(image, map.px(0, field::kSide), map.px(field::kSide, 0), kWhite, 2);  // the field line
-  cv::rectangle(image, map.px(field::kGoalLeftPostX, field::kGoalLineY + kGoalDepth),
-                map.px(field::kGoalRightPostX, field::kGoalLineY), cv::Scalar(245, 215, 190), cv::FILLED);
-  cv::rectangle(image, map.px(field::kGoalLeftPostX, field::kGoalLineY + kGoalDepth),
-                map.px(field::kGoalRightPostX, field::kGoalLineY), kGoalBlue, 2);
-  for (double post : {field::kGoalLeftPostX, field::kGoalRightPostX}) {
-    cv::circle(image, map.px(post, field::kGoalLineY), 4, kGoalBlue, cv::FILLED, cv::LINE_AA);
-  }
-}
-
-// The robot body: a 20 x 16 rectangle around its centre, long side along the heading, with a
-// tick from the centre to the front edge so the heading can be read.
-void draw_robot(cv::Mat& image, const FieldMap& map, const TraceRow& row, const cv::Scalar& colour,
-                int thickness) {
-  const double h = row.robot_heading_deg * std::numbers::pi / 180.0;
-  const double fx = std::cos(h), fy = std::sin(h);  // forward
-  const double nx = -fy, ny = fx;                   // left
-  const double half_l = field::kRobotLength / 2, half_w = field::kRobotWidth / 2;
-  std::vector<cv::Point> corners;
-  for (auto [a, b] : {std::pair{1, 1}, {1, -1}, {-1, -1}, {-1, 1}}) {
-    corners.push_back(map.px(row.robot_x + a * half_l * fx + b * half_w * nx,
-                             row.robot_y + a * half_l * fy + b * half_w * ny));
-  }
-  cv::polylines(image, corners, true, colour, thickness, cv::LINE_AA);
-  cv::line(image, map.px(row.robot_x, row.robot_y),
-           map.px(row.robot_x + half_l * fx, row.robot_y + half_l * fy), colour, thickness, cv::LINE_AA);
-}
-
 bool ball_lost(const TraceRow& row) { return split_state_label(row.state).ball.rfind("lost", 0) == 0; }
-
-void draw_paths(cv::Mat& image, const FieldMap& map, const TraceEpisode& episode, int outline_every) {
-  const std::vector<TraceRow>& rows = episode.rows;
-  for (std::size_t k = 0; k < rows.size(); k += outline_every) draw_robot(image, map, rows[k], kOutline, 1);
-  for (std::size_t k = 1; k < rows.size(); ++k) {
-    cv::line(image, map.px(rows[k - 1].robot_x, rows[k - 1].robot_y), map.px(rows[k].robot_x, rows[k].robot_y),
-             ball_lost(rows[k]) ? kLostPath : kSeenPath, 2, cv::LINE_AA);
-  }
-  std::vector<cv::Point> ball;
-  for (const TraceRow& row : rows) ball.push_back(map.px(row.ball_x, row.ball_y));
-  cv::polylines(image, ball, false, kBallRed, 2, cv::LINE_AA);
-
-  const int ball_px = std::max(3, static_cast<int>(std::lround(field::kBallRadius * kScale)));
-  draw_robot(image, map, rows.front(), kStart, 2);
-  cv::circle(image, ball.front(), ball_px, kStart, 2, cv::LINE_AA);
-  draw_robot(image, map, rows.back(), kEnd, 2);
-  cv::circle(image, ball.back(), ball_px, kBallRed, cv::FILLED, cv::LINE_AA);
-  cv::circle(image, ball.back(), ball_px, kEnd, 1, cv::LINE_AA);
-}
 
 std::string outcome(const TraceEpisode& episode) {
   // The trace has no outcome column: it is read from the last frame.
@@ -129,45 +52,46 @@ std::string outcome(const TraceEpisode& episode) {
   return "robot out";
 }
 
-void draw_caption(cv::Mat& image, int left_px, const TraceEpisode& episode) {
-  char line[160];
-  std::snprintf(line, sizeof line, "episode %ld: %.1f s (%zu primitives), %s", episode.id,
-                episode.seconds(), episode.rows.size(), outcome(episode).c_str());
-  put_text(image, line, {left_px + kPanelWidth_px / 2, 14}, 0.5, 0.48);
-  put_text(image, "first frame: " + episode.rows.front().state, {left_px + kPanelWidth_px / 2, 36}, 0.5, 0.42);
+// A CSV field, double-quoted when it holds a comma or a quote (state labels hold commas).
+std::string quoted(const std::string& text) {
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + '"';
 }
 
-void draw_legend(cv::Mat& image, int left_px) {
-  const int top = kCaption_px + kPanelWidth_px + 6;
-  const int x0 = left_px + kMargin_px;
-  struct Entry {
-    cv::Scalar colour;
-    std::string label;
+// The drawn episodes for plots.py's paths figure: one row per primitive, positions in field
+// units, ball_lost 1 while the robot's vision has lost the ball, and each episode's caption
+// (outcome, the state its first frame saw, its simulated length in s) on every row.
+void write_paths_csv(const std::vector<const TraceEpisode*>& episodes, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError("cannot write CSV file " + path);
+  out << std::setprecision(10);
+  out << "episode,primitive,robot_x,robot_y,robot_heading_deg,ball_x,ball_y,ball_lost,outcome,first_state,seconds\n";
+  for (const TraceEpisode* e : episodes) {
+    const std::string caption = quoted(outcome(*e)) + ',' + quoted(e->rows.front().state) + ',';
+    for (const TraceRow& r : e->rows) {
+      out << e->id << ',' << r.primitive << ',' << r.robot_x << ',' << r.robot_y << ',' << r.robot_heading_deg << ','
+          << r.ball_x << ',' << r.ball_y << ',' << ball_lost(r) << ',' << caption << e->seconds() << '\n';
+    }
+  }
+  if (!out.flush()) throw InputError("cannot write CSV file " + path);
+}
+
+// Draws the episodes with plots.py, the field's geometry from common/field.h; 0 or its exit status.
+int plot_paths(const std::vector<const TraceEpisode*>& episodes, const PathOptions& options) {
+  write_paths_csv(episodes, options.csv_path);
+  auto text = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
   };
-  const Entry entries[] = {{kSeenPath, "robot path, ball in view"}, {kLostPath, "robot path, ball lost"},
-                           {kBallRed, "ball path"},                {kOutline, "robot every 0.5 s"},
-                           {kStart, "start"},                      {kEnd, "end"}};
-  for (std::size_t i = 0; i < std::size(entries); ++i) {
-    const int x = x0 + static_cast<int>(i % 2) * 230;
-    const int y = top + 10 + static_cast<int>(i / 2) * 20;
-    cv::line(image, {x, y}, {x + 28, y}, entries[i].colour, 2, cv::LINE_AA);
-    put_text(image, entries[i].label, {x + 36, y}, 0.0, 0.4);
-  }
-}
-
-cv::Mat draw(const std::vector<const TraceEpisode*>& episodes, const PathOptions& options) {
-  const int title_px = options.title.empty() ? 0 : 34;
-  cv::Mat image(kPanelHeight_px + title_px, kPanelWidth_px * static_cast<int>(episodes.size()), CV_8UC3, kWhite);
-  cv::Mat panels = image(cv::Rect(0, title_px, image.cols, kPanelHeight_px));
-  if (!options.title.empty()) put_text(image, options.title, {image.cols / 2, 17}, 0.5, 0.6);
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
-    const FieldMap map{static_cast<int>(i) * kPanelWidth_px};
-    draw_field(panels, map);
-    draw_paths(panels, map, *episodes[i], options.outline_every);
-    draw_caption(panels, map.left_px, *episodes[i]);
-    draw_legend(panels, map.left_px);
-  }
-  return image;
+  return run_plot_script(
+      "paths", {"--csv", options.csv_path, "--out", options.out_path, "--title", options.title, "--outline-every",
+                std::to_string(options.outline_every), "--field-side", text(field::kSide), "--goal-left",
+                text(field::kGoalLeftPostX), "--goal-right", text(field::kGoalRightPostX), "--goal-line",
+                text(field::kGoalLineY), "--robot-length", text(field::kRobotLength), "--robot-width",
+                text(field::kRobotWidth), "--ball-radius", text(field::kBallRadius)});
 }
 
 std::vector<long> pick(const std::map<long, TraceEpisode>& episodes, int count) {
@@ -214,15 +138,13 @@ int run(PathOptions options) {
       }
       chosen.push_back(&found->second);
     }
-    if (!cv::imwrite(options.out_path, draw(chosen, options))) {
-      std::cerr << "draw_paths: cannot write PNG " << options.out_path << "\n";
+    if (options.csv_path.empty()) options.csv_path = std::filesystem::path(options.out_path).replace_extension(".csv").string();
+    if (const int status = plot_paths(chosen, options); status != 0) {
+      std::cerr << "draw_paths: plots.py failed (exit " << status << "), no PNG " << options.out_path << "\n";
       return 1;
     }
   } catch (const InputError& e) {
     std::cerr << "draw_paths: " << e.what() << "\n";
-    return 1;
-  } catch (const cv::Exception& e) {
-    std::cerr << "draw_paths: cannot write PNG " << options.out_path << ": " << e.what() << "\n";
     return 1;
   }
   std::cout << "episodes";
@@ -239,6 +161,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Draw episodes of a sim_agent --trace CSV top-down: field, goal, robot and ball paths."};
   app.add_option("--trace", options.trace_path, "CSV written by sim_agent --trace")->required();
   app.add_option("--out", options.out_path, "PNG file to write");
+  app.add_option("--csv", options.csv_path, "CSV of the drawn episodes' rows to write (default: --out with the extension .csv)");
   app.add_option("--title", options.title, "title above the panels");
   app.add_option("--episodes", options.episodes, "run_episode ids to draw, one panel each")->delimiter(',');
   app.add_option("--pick", options.pick, "without --episodes: choose this many (lost-ball starts ending in a goal first)")

@@ -1,5 +1,5 @@
 // store_curve: prints a qserver store's accumulated goals against learning episodes as CSV rows
-// `x,series,seed,y` for plot_series: x = learning episode number (arrival order at the server,
+// `x,series,seed,y` for report/plots.py series: x = learning episode number (arrival order at the server,
 // over all agents, from 1), y = goals scored in learning episodes 1..x (the paper's Fig. 4).
 // Evaluation episodes are left out. The store is opened read-only, so this can run beside a
 // live qserver. Exit 1, with the reason on stderr, for a missing or foreign store or one with no
@@ -52,7 +52,7 @@ int run(const CurveOptions& options) {
 int main(int argc, char** argv) {
   CurveOptions options;
   CLI::App app{"Print a qserver store's accumulated goals against learning episodes as CSV "
-               "(x,series,seed,y) for plot_series."};
+               "(x,series,seed,y) for report/plots.py series."};
   app.add_option("--store", options.store_path, "SQLite store written by qserver")->required();
   app.add_option("--series", options.series, "series name written in every row")->required();
   app.add_option("--seed", options.seed, "seed label written in every row")->required();

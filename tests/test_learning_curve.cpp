@@ -1,6 +1,7 @@
 // test_learning_curve.cpp: the learning_curve executable (report/learning_curve.cpp), run as a
-// user would: it draws a non-blank PNG of the requested size from a store, and fails with a
-// nonzero exit, writing nothing, for a missing, damaged or learning-free store.
+// user would: it writes the store's curve.csv beside the PNG and has report/plots.py draw a
+// non-blank PNG of 1000 x 600 pixels from it, and fails with a nonzero exit, writing nothing,
+// for a missing, damaged or learning-free store.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
+#include <sstream>
 
 #include "server/store.h"
 
@@ -82,6 +84,27 @@ TEST_F(LearningCurveTest, DrawsANonBlankPng) {
   cv::Mat channels[3];
   cv::split(image, channels);
   EXPECT_GT(cv::countNonZero(channels[0] != channels[2]), 500);
+
+  // The figure's data, beside it: curve.csv's columns, one row per learning episode (360 of
+  // the 400; every tenth is an evaluation), the moving rate over the last 50 of them.
+  std::ifstream csv(file("curve.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line)) << "no curve.csv beside the PNG";
+  EXPECT_EQ(line, "episode,stage,mission_stage,difficulty,goal,goals_total,success_rate,epsilon,wall_s");
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 360u);
+  EXPECT_EQ(rows.front().substr(0, 4), "1,0,");
+  EXPECT_EQ(rows.back().substr(0, 6), "360,3,");
+}
+
+TEST_F(LearningCurveTest, CsvGoesWhereAsked) {
+  const std::string store_path = file("curve.sqlite");
+  Store(store_path).append_episodes(synthetic_episodes(40));
+  ASSERT_EQ(run_learning_curve("--store " + store_path + " --out " + file("a.png") + " --csv " + file("data.csv")), 0);
+  EXPECT_TRUE(fs::exists(file("data.csv")));
+  EXPECT_FALSE(fs::exists(file("a.csv")));
+  EXPECT_FALSE(cv::imread(file("a.png")).empty());
 }
 
 TEST_F(LearningCurveTest, MissingStoreFailsAndCreatesNothing) {
@@ -89,6 +112,7 @@ TEST_F(LearningCurveTest, MissingStoreFailsAndCreatesNothing) {
   EXPECT_NE(run_learning_curve("--store " + store_path + " --out " + file("missing.png")), 0);
   EXPECT_FALSE(fs::exists(store_path));
   EXPECT_FALSE(fs::exists(file("missing.png")));
+  EXPECT_FALSE(fs::exists(file("missing.csv")));
 }
 
 TEST_F(LearningCurveTest, CorruptStoreFails) {
@@ -105,6 +129,7 @@ TEST_F(LearningCurveTest, StoreWithoutLearningEpisodesFails) {
   Store(store_path).append_episodes(eval_only);
   EXPECT_NE(run_learning_curve("--store " + store_path + " --out " + file("eval.png")), 0);
   EXPECT_FALSE(fs::exists(file("eval.png")));
+  EXPECT_FALSE(fs::exists(file("eval.csv")));
 }
 
 }  // namespace
