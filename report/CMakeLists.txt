@@ -27,7 +27,7 @@ foreach(tool store_curve learning_curve)
   target_link_libraries(${tool} PRIVATE vbrl_report vbrl_server CLI11::CLI11)
 endforeach()
 # RESULTS.md from a reproduce.sh run: its statistics, the run directory, each section's figures, the text.
-add_library(vbrl_results STATIC results_stats.cpp results_run.cpp results_figures.cpp results_render.cpp
+add_library(vbrl_results STATIC results_stats.cpp results_manifest.cpp results_run.cpp results_figures.cpp results_render.cpp
   results_render_tracks.cpp)
 target_link_libraries(vbrl_results PUBLIC vbrl_report nlohmann_json::nlohmann_json)
 add_executable(results_report results_report.cpp)

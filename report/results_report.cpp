@@ -5,6 +5,7 @@
 //   nearest KEY TARGET L=FILE..  prints the label L whose JSON line's KEY is nearest TARGET
 //   common-goals A B COUNT       ids both draw_paths --list CSVs score from a lost-ball start
 //   exp1-curve RUN AXIS          section 1's plot CSV, AXIS episodes or train_s
+//   manifest-keys                the keys manifest.txt must hold (results_manifest.h), one a line
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <ctime>
@@ -13,6 +14,7 @@
 #include <limits>
 
 #include "report/results_figures.h"
+#include "report/results_manifest.h"
 #include "report/results_render.h"
 #include "report/trace_csv.h"
 
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
   CLI::App* curve = app.add_subcommand("exp1-curve", "section 1's plot CSV");
   curve->add_option("run", run_dir)->required();
   curve->add_option("axis", axis)->required()->check(CLI::IsMember({"episodes", "train_s"}));
+  CLI::App* keys = app.add_subcommand("manifest-keys", "the keys manifest.txt must hold, one a line, in order");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -84,6 +87,8 @@ int main(int argc, char** argv) {
       std::cout << vbrl::report::common_goal_episodes(list_a, list_b, count) << "\n";
     } else if (*curve) {
       std::cout << vbrl::report::exp1_curve_csv(RunDirectory(run_dir), axis == "train_s");
+    } else if (*keys) {
+      for (const vbrl::report::ManifestKey& k : vbrl::report::manifest_keys()) std::cout << k.name << "\n";
     }
   } catch (const std::exception& e) {  // InputError, or JSON of an unexpected shape
     std::cerr << "results_report: " << e.what() << "\n";

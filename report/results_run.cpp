@@ -1,11 +1,13 @@
 // results_run.cpp: reading a reproduce.sh run directory (manifest, JSON lines, CSVs, times).
 #include "report/results_run.h"
 
+#include <cassert>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "report/results_manifest.h"
 #include "report/trace_csv.h"
 
 namespace vbrl::report {
@@ -23,6 +25,15 @@ std::vector<std::string> read_lines(const std::string& file) {
   return lines;
 }
 
+// Every key of the schema (results_manifest.h) is present, and a Number key holds a number.
+void check_complete(const std::map<std::string, std::string>& manifest, const std::string& file) {
+  for (const ManifestKey& key : manifest_keys()) {
+    const auto it = manifest.find(key.name);
+    if (it == manifest.end()) throw InputError(file + ": no key " + key.name + " (" + key.meaning + ")");
+    if (key.kind == ManifestKey::Kind::Number) parse_csv_number(it->second, file + ": " + key.name + " (" + key.meaning + ")");
+  }
+}
+
 }  // namespace
 
 RunDirectory::RunDirectory(std::string root) : root_(std::move(root)) {
@@ -31,15 +42,22 @@ RunDirectory::RunDirectory(std::string root) : root_(std::move(root)) {
   for (const std::string& line : read_lines(file)) {
     ++number;
     if (line.empty()) continue;
+    const std::string where = file + ":" + std::to_string(number);
     const auto eq = line.find('=');
-    if (eq == std::string::npos) throw InputError(file + ":" + std::to_string(number) + ": no '=' in \"" + line + "\"");
-    manifest_[line.substr(0, eq)] = line.substr(eq + 1);
+    if (eq == std::string::npos) throw InputError(where + ": no '=' in \"" + line + "\"");
+    const std::string key = line.substr(0, eq);
+    if (!find_manifest_key(key)) {
+      throw InputError(where + ": unknown key " + key + " (the keys are listed in report/results_manifest.cpp)");
+    }
+    if (!manifest_.emplace(key, line.substr(eq + 1)).second) throw InputError(where + ": key " + key + " given twice");
   }
+  check_complete(manifest_, file);
 }
 
 bool RunDirectory::exists(const std::string& relative) const { return std::filesystem::exists(path(relative)); }
 
 const std::string& RunDirectory::setting(const std::string& key) const {
+  assert(find_manifest_key(key) && "a manifest key the schema (results_manifest.cpp) does not list");
   const auto it = manifest_.find(key);
   if (it == manifest_.end()) throw InputError(path("manifest.txt") + ": no " + key);
   return it->second;

@@ -14,14 +14,16 @@ namespace vbrl::report {
 
 class RunDirectory {
  public:
-  // Reads root/manifest.txt. Throws InputError if it is missing or has a line without '='.
+  // Reads root/manifest.txt. Throws InputError, naming the file, line and key, if it is
+  // missing, has a line without '=', a key twice, a key the schema (results_manifest.h) does
+  // not list, lacks one it lists, or a Number key's value is not a number.
   explicit RunDirectory(std::string root);
 
   const std::string& root() const { return root_; }
   std::string path(const std::string& relative) const { return root_ + "/" + relative; }
   bool exists(const std::string& relative) const;
 
-  // A manifest value; throws InputError if the key is absent.
+  // A manifest value; key must be one of results_manifest.h's (asserted).
   const std::string& setting(const std::string& key) const;
   // A manifest value split on spaces: "1 2 3" -> {"1", "2", "3"}.
   std::vector<std::string> list(const std::string& key) const;

@@ -3,8 +3,16 @@
 // stores, binaries and long traces left out): RESULTS.md has every section and the targets
 // table, and its figures are the ones the raw files give.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "report/results_figures.h"
+#include "report/results_manifest.h"
 #include "report/results_render.h"
 #include "report/trace_csv.h"
 
@@ -54,4 +62,71 @@ TEST(ResultsReport, AMissingFileIsNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("exp1/none.json"), std::string::npos);
   }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The message of the InputError that a run directory holding only manifest (the fixture's
+// manifest.txt edited by edit) raises, or "" if it is accepted.
+std::string manifest_refusal(const std::function<std::string(std::string)>& edit) {
+  const fs::path dir = fs::temp_directory_path() / ("vbrl_test_manifest_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "manifest.txt") << edit(file_text(kFixture + "/manifest.txt"));
+  std::string message;
+  try {
+    RunDirectory run(dir.string());
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  fs::remove_all(dir);
+  return message;
+}
+
+}  // namespace
+
+TEST(ResultsManifest, TheFixtureHoldsEveryKey) {
+  EXPECT_EQ(manifest_refusal([](std::string text) { return text; }), "");
+}
+
+TEST(ResultsManifest, AMissingKeyIsNamedWithItsMeaning) {
+  const std::string message =
+      manifest_refusal([](std::string text) { return std::regex_replace(text, std::regex("\nSEEDS=[^\n]*"), ""); });
+  EXPECT_NE(message.find("manifest.txt: no key SEEDS (learning seeds of sections 1 to 6)"), std::string::npos) << message;
+}
+
+TEST(ResultsManifest, AnUnknownKeyIsNamedWithItsLine) {
+  const std::string message = manifest_refusal([](std::string text) { return "SEED=1\n" + text; });
+  EXPECT_NE(message.find("manifest.txt:1: unknown key SEED"), std::string::npos) << message;
+}
+
+TEST(ResultsManifest, ANumberKeyMustHoldANumberAndAKeyComesOnce) {
+  std::string message = manifest_refusal([](std::string text) { return std::regex_replace(text, std::regex("\nROBOTS=4"), "\nROBOTS=four"); });
+  EXPECT_NE(message.find("ROBOTS"), std::string::npos) << message;
+  EXPECT_NE(message.find("four"), std::string::npos) << message;
+  message = manifest_refusal([](std::string text) { return text + "ROBOTS=4\n"; });
+  EXPECT_NE(message.find("key ROBOTS given twice"), std::string::npos) << message;
+}
+
+// deploy/reproduce.sh writes the keys of its manifest_keys=(...) array and then cpu and cores:
+// exactly the schema's keys, in its order.
+TEST(ResultsManifest, ReproduceWritesTheSchemasKeys) {
+  const std::string script = file_text(std::string(VBRL_SOURCE_DIR) + "/deploy/reproduce.sh");
+  std::smatch array;
+  ASSERT_TRUE(std::regex_search(script, array, std::regex("manifest_keys=\\(([^)]*)\\)")));
+  std::istringstream words(array[1].str());
+  std::vector<std::string> written;
+  for (std::string word; words >> word;) written.push_back(word);
+  written.insert(written.end(), {"cpu", "cores"});
+  std::vector<std::string> schema;
+  for (const ManifestKey& key : manifest_keys()) schema.push_back(key.name);
+  EXPECT_EQ(written, schema);
 }
