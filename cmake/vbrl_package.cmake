@@ -16,5 +16,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # vbrl_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Beside the libraries shlibdeps finds: learning_curve draws its PNG with /usr/share/vbrl/plots.py.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-matplotlib")
 set(CPACK_STRIP_FILES ON)
 include(CPack)
