@@ -87,7 +87,7 @@ int plot_paths(const std::vector<const TraceEpisode*>& episodes, const PathOptio
     return s.str();
   };
   return run_plot_script(
-      "paths", {"--csv", options.csv_path, "--out", options.out_path, "--title", options.title, "--outline-every",
+      "paths", {"--csv", options.csv_path, "--out", options.out_path, "--title=" + options.title, "--outline-every",
                 std::to_string(options.outline_every), "--field-side", text(field::kSide), "--goal-left",
                 text(field::kGoalLeftPostX), "--goal-right", text(field::kGoalRightPostX), "--goal-line",
                 text(field::kGoalLineY), "--robot-length", text(field::kRobotLength), "--robot-width",

@@ -51,7 +51,7 @@ int run(CurveOptions options) {
     write_curve(learning, options);
     const int status = report::run_plot_script(
         "learning-curve", {"--csv", options.csv_path, "--out", options.out_path, "--window", std::to_string(options.window),
-                           "--eval-episodes", std::to_string(store.episode_count(true)), "--title", options.title});
+                           "--eval-episodes", std::to_string(store.episode_count(true)), "--title=" + options.title});
     if (status != 0) {
       std::cerr << "learning_curve: plots.py failed (exit " << status << "), no PNG " << options.out_path << "\n";
       return 1;
