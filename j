@@ -1,0 +1,1 @@
+{"success_rate":0.85,"episodes":250}
