@@ -4,7 +4,7 @@
 #   common/       vbrl_common   states, actions, camera, vision, DDS wrappers: both sides of the wire
 #   robot_agent/  vbrl_robot    the agent loop, the simulated and the real robot; sim_agent, real_agent
 #   server/       vbrl_server   Q learning, curriculum, store; qserver, qctl
-#   trainer/      vbrl_trainer  in-process learning, SPEC evaluation, the policy search; qrefine
+#   trainer/      vbrl_trainer  in-process learning, evaluation, the policy search; qrefine
 #   research/     vbrl_research probes of what a table can hold (expert copy, orbit table)
 #   report/       vbrl_report   figures and docs/RESULTS.md from the runs' raw output
 #   dashboard/                  vbrl_dashboard, the live web page of a domain

@@ -2,7 +2,7 @@
 // BlobDetector::detect at 160x120, 320x240 and 640x480; beside them, at 320x240 and on the
 // same frames, a straightforward OpenCV pipeline (HSV conversion, inRange, 32-bit
 // connected components with stats, largest component); and geometric_features(), the
-// analytic fast path. Frames come from a fixed, seeded mix of SPEC start poses at
+// analytic fast path. Frames come from a fixed, seeded mix of start poses (docs/EVALUATION.md) at
 // d = 0, 0.3, 0.6 and 1, kept only when both the ball and the goal are in view.
 // Run by deploy/bench.sh (rows: vision.*); Google Benchmark flags work as usual.
 #include <CLI/CLI.hpp>

@@ -1,7 +1,7 @@
 // field.h: the fixed geometry of the paper's experiment (section 5.1 of Asada et al.),
 // shared by the simulator, the camera model, the start sampler and the renderer.
 //
-// Field frame (SPEC.md section 2): origin at one corner, x across the field, y towards the
+// Field frame (docs/EVALUATION.md section 1): origin at one corner, x across the field, y towards the
 // goal, z up; all lengths in field units (the paper's arbitrary unit), angles in degrees
 // unless a name says radians. The goal line is y = 200, the posts stand at x = 75 and x = 125.
 #pragma once

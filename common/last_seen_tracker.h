@@ -1,7 +1,7 @@
 // last_seen_tracker.h: where the ball and the goal are now, in the robot's own frame, after
 // they went out of view: the place each was last seen (from its image position and size),
-// carried along by dead reckoning of the robot's own wheel commands since then. It is SPEC
-// section 2's "memory of where the ball and goal were last seen", kept by the robot itself
+// carried along by dead reckoning of the robot's own wheel commands since then. It is
+// docs/EVALUATION.md section 5's "memory of where the ball and goal were last seen", kept by the robot itself
 // (camera + the commands it sent; no field map, no pose). Layouts with `bearing` (state_layout.h)
 // cut the remembered bearing of a lost object into sectors; the discretiser owns one tracker.
 //

@@ -1,4 +1,4 @@
-// start_sampler.cpp: the SPEC start distribution.
+// start_sampler.cpp: the start distribution of docs/EVALUATION.md.
 #include "common/start_sampler.h"
 
 #include <cassert>
@@ -10,8 +10,8 @@
 namespace vbrl {
 namespace {
 
-constexpr double kLineMargin = 15.0;     // field units from every line (SPEC)
-constexpr double kMinSeparation = 20.0;  // robot-ball centre distance at d = 1 (SPEC)
+constexpr double kLineMargin = 15.0;     // field units from every line (docs/EVALUATION.md)
+constexpr double kMinSeparation = 20.0;  // robot-ball centre distance at d = 1 (docs/EVALUATION.md)
 
 double uniform(std::mt19937_64& rng, double a, double b) {
   return std::uniform_real_distribution<double>(a, b)(rng);

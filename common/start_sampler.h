@@ -1,6 +1,6 @@
-// start_sampler.h: episode start configurations at SPEC difficulty d (SPEC.md section 2),
+// start_sampler.h: episode start configurations at difficulty d (docs/EVALUATION.md section 3),
 // used by the server's curriculum (learning missions) and by sim_agent --eval (seeded
-// evaluation starts). The evaluation protocol depends on this file being exactly the SPEC.
+// evaluation starts). The evaluation protocol depends on this file being exactly that document's rule.
 #pragma once
 
 #include <random>
@@ -15,7 +15,7 @@ struct StartConfig {
   double ball_y = 0;
 };
 
-// SPEC section 2, with u(a, b) uniform and every draw repeated until the robot and ball
+// docs/EVALUATION.md section 3, with u(a, b) uniform and every draw repeated until the robot and ball
 // centres are at least 15 from the field lines:
 //  d < 1: ball at distance u(20, 20 + 150 d) from the goal centre, u(-1,1)(5 + 75 d) degrees
 //         off the goal's normal; robot centre u(20, 25 + 50 d) from the ball on the side away

@@ -10,7 +10,7 @@
 //         G = P * 3 * O + 2
 //   rel:  with `relative`, when both are seen, where the ball's centroid is against the
 //         goal's mouth in the image: left of it, in it, right of it (R = 3, else R = 1)
-//   memory: what a lost object looked like when last seen (SPEC section 2's "memory of
+//   memory: what a lost object looked like when last seen (docs/EVALUATION.md section 5's "memory of
 //         where the ball and goal were last seen"; the discretiser keeps it). memory = 0:
 //         the side only (the paper's lost-L/R); 1: unseen since the episode began, or side x
 //         last size (the ball's lost states become 2 * sizes + 1, the goal's 2 * 3 + 1);

@@ -1,4 +1,4 @@
-// vision_noise.h: the misdetections behind --noise P (SPEC.md section 2, the paper's Table 1
+// vision_noise.h: the misdetections behind --noise P (docs/EVALUATION.md section 4, the paper's Table 1
 // where about 15% of states were misread). Each frame, with probability P, one disturbance
 // corrupts what the vision sees; the caller (sim_robot) compares the resulting state with the
 // noise-free one and reports the error ratio. Randomness comes only from the caller's

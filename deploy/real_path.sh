@@ -98,7 +98,7 @@ for d in 0 0.3; do
   for look in "${looks[@]}"; do
     name=${look%%:*}
     read -r -a options <<<"$(look_options "$look")"
-    emulator "$run/emulator-$name-d$d.log" "$d" 60 --json "${options[@]}"  # the SPEC's 60 s, as sim_agent
+    emulator "$run/emulator-$name-d$d.log" "$d" 60 --json "${options[@]}"  # the 60 s of docs/EVALUATION.md, as sim_agent
     real_agent --referee --episodes "$eval_episodes" --duration 100000 >"$run/real-$name-d$d.log" 2>&1
     real=$(tail -n 1 "$run/real-$name-d$d.log")
     echo "$real" >"$run/real-$name-d$d.json"

@@ -2,7 +2,7 @@
 # deploy/reproduce.sh [--quick]: re-runs the paper's experiments through the real qserver and
 # sim_agent processes over DDS (loopback only), keeps every raw output in a run directory and
 # has build/bin/results_report (report/results_report.cpp) compute the figures and write
-# docs/RESULTS.md whole; the PNG figures go to docs/figures/. Every success rate is the SPEC
+# docs/RESULTS.md whole; the PNG figures go to docs/figures/. Every success rate is docs/EVALUATION.md's
 # evaluation protocol: the greedy policy (sim_agent --eval), seeded starts (--seed 2026) at
 # d = 0, 0.3, 0.6 and 1.
 #   1. LEM against uniform random starts: greedy success against learning episodes and wall time
@@ -48,7 +48,7 @@ esac
 D_LIST="0 0.3 0.6 1"
 ROBOTS=4            # simulated robots per sim_agent process (learning and evaluation)
 BUDGET_ROBOTS=32    # exp. 7: robots of its one learning sim_agent process, as in deploy/train.sh
-EVAL_SEED=2026      # SPEC evaluation starts
+EVAL_SEED=2026      # evaluation starts (docs/EVALUATION.md)
 GAMMAS="0.6 0.8 0.999"
 TABLE1_STARTS=40    # exp. 4: traced starts for the Table-1 log
 if [[ $mode == full ]]; then

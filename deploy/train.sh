@@ -3,7 +3,7 @@
 # robots learn to shoot from scratch with LEM (a progress line with rate and time left), qrefine
 # searches the learned table's greedy policy in the simulator (trainer/policy_search.h) and the
 # server takes the searched table, then the greedy policy is evaluated on 500 seeded starts at
-# each SPEC difficulty d = 0, 0.3, 0.6, 1 and a learning-curve PNG is written. Everything of
+# each difficulty d (docs/EVALUATION.md) = 0, 0.3, 0.6, 1 and a learning-curve PNG is written. Everything of
 # the run lands in runs/train-<time>/.
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),

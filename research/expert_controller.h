@@ -1,6 +1,6 @@
 // expert_controller.h: a hand-coded shooter that sees the true geometry (robot pose and
 // ball position in the field frame), not the camera. It is a yardstick for issue 3's "what
-// limits d = 1": SPEC section 2 reports such a controller scoring about 92% from d = 1 in
+// limits d = 1": docs/EVALUATION.md section 5 reports such a controller scoring about 92% from d = 1 in
 // another replica (this one: 100 / 96.3 / 95.7 / 94.3% at d = 0 / 0.3 / 0.6 / 1 over 1000
 // starts each), and copying its most frequent action in each image state into a table
 // (learn_in_process --clone-expert) measures how much of that skill a state layout can hold.

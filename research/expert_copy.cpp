@@ -2,7 +2,7 @@
 // limits d = 1"). The true-geometry expert (expert_controller.h) drives N episodes (starts at
 // d = 0, 0.3, 0.6, 1 in turn); every primitive counts n(s, a) for the state s it was decided
 // in and the action a it took. The copy is the table Q(s, a) = n(s, a) / n(s): greedy, it
-// takes each state's most frequent expert action. SPEC section 2 reports such copies into
+// takes each state's most frequent expert action. docs/EVALUATION.md section 5 reports such copies into
 // image-state tables scoring 5-9% from d = 1 in another replica.
 //
 // States come from one of two views of the same world:
@@ -20,7 +20,7 @@
 //     when an object is in view and dead-reckoned from its own wheel commands when not
 //     (last_seen_tracker.h), "unknown" until first seen: how much of the perfect memory the
 //     robot could have by itself. Evaluated one primitive at a time.
-// Every evaluation uses the SPEC starts of learn_in_process (--eval-seed, --eval-starts).
+// Every evaluation uses the starts (docs/EVALUATION.md) of learn_in_process (--eval-seed, --eval-starts).
 //
 // Prints one JSON object: the view, its state count, the states the expert visited, the share
 // of primitives on which the expert did its state's most frequent action ("majority_share":

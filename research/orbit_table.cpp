@@ -1,5 +1,5 @@
 // orbit_table: the hand-written orbit policy (orbit_policy.h) as a table of camera states with
-// dead-reckoned bearings, played by SPEC's evaluation, then refined by the policy search
+// dead-reckoned bearings, played by the evaluation of docs/EVALUATION.md, then refined by the policy search
 // (policy_search.h) exactly as qrefine refines a learned table, and played again. It answers
 // "can a table of camera states hold a shooter that scores from anywhere?" apart from "can
 // learning find one?": learn_in_process --states LAYOUT --search-tries N is the same search
@@ -34,7 +34,7 @@ struct Options {
   vbrl::PolicySearchConfig search;
 };
 
-// SPEC success at every d; the d = 1 outcomes under "<key>_outcomes_d1".
+// success (docs/EVALUATION.md) at every d; the d = 1 outcomes under "<key>_outcomes_d1".
 nlohmann::json evaluate_all(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, const Options& o,
                             const std::string& key, nlohmann::json& out) {
   vbrl::EvalTally d1;

@@ -23,7 +23,7 @@ struct FleetOptions {
   long long episodes = 100;      // total episodes over all K robots
   std::uint64_t seed = 1;        // evaluation starts and vision noise
   bool eval = false;             // greedy, no learning, starts from the seed at `difficulty`
-  double difficulty = 1.0;       // SPEC d of evaluation starts
+  double difficulty = 1.0;       // difficulty d of evaluation starts (docs/EVALUATION.md)
   double resend_after_s = 1.0;   // an unanswered report or mission request is sent again
   double connect_timeout_s = 20.0;
   std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>

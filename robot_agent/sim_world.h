@@ -1,6 +1,6 @@
 // sim_world.h: the simulated field of section 5.1: a Power Wheeled Steering robot, a ball
-// that bounces off it and rolls with viscous friction, and the episode end rules of SPEC.md
-// section 2. One SimWorld is one robot's private world; sim_agent runs K of them.
+// that bounces off it and rolls with viscous friction, and the episode end rules of
+// docs/EVALUATION.md section 2. One SimWorld is one robot's private world; sim_agent runs K of them.
 //
 // Frames and units: field frame (common/field.h), lengths in field units, time in seconds,
 // speeds in field units per second, headings in degrees (0 = +x, counter-clockwise).
@@ -14,7 +14,7 @@
 
 namespace vbrl {
 
-// Physical constants SPEC.md leaves open. The defaults are the values every run uses.
+// Physical constants the paper leaves open. The defaults are the values every run uses.
 struct PhysicsConfig {
   // Speed of one wheel at "forward" (field units / s). 30 gives 1 field unit per primitive
   // straight ahead (a field crossing takes about 7 s) and, spinning in place on the 16-wide

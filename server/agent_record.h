@@ -18,7 +18,7 @@ namespace vbrl {
 struct MissionGrant {
   std::uint32_t episode = 0;  // agent episode the mission was granted for
   int stage = 0;              // curriculum stage it was drawn at
-  double difficulty = 0;      // SPEC difficulty d of that stage
+  double difficulty = 0;      // start difficulty d of that stage (docs/EVALUATION.md)
 };
 
 // How often each action was answered in each state during one episode (the loop rule's k),

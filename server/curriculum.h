@@ -1,6 +1,6 @@
 // curriculum.h: "learning from easy missions" (LEM, section 5.1), or uniform random starts.
 //
-// LEM walks a fixed list of stages, each a SPEC start difficulty d, from d = 0 (ball in
+// LEM walks a fixed list of stages, each a start difficulty d (docs/EVALUATION.md), from d = 0 (ball in
 // front of the goal, robot behind it facing it) to d = 1 (anywhere on the field). The
 // server measures the success of the learning episodes whose missions were drawn at the
 // current stage; when the last `window` of them reach `advance_success`, the next mission

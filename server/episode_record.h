@@ -13,7 +13,7 @@ struct EpisodeRecord {
   std::uint32_t episode = 0;     // agent-local episode number
   bool eval = false;             // evaluation (greedy, no learning) or learning
   int stage = 0;                 // curriculum stage of the mission (learning), -1 for eval
-  double difficulty = 0;         // SPEC difficulty d of the start, in [0, 1]
+  double difficulty = 0;         // start difficulty d (docs/EVALUATION.md), in [0, 1]
   bool goal = false;             // ended with the ball in the goal
   bool truncated = false;        // cut at 60 s simulated time
   std::uint32_t actions = 0;     // state changes (Q updates for learning episodes)

@@ -35,7 +35,7 @@ class ExpertCopy : public ::testing::Test {
 TEST_F(ExpertCopy, TheExpertScoresFromAnywhereAndTheCameraCopyIsDeterministic) {
   const nlohmann::json a = copy({"--states", "paper"}, "a.json"), b = copy({"--states", "paper"}, "b.json");
   // The yardstick sees the true geometry: 100% and 97% on these 60 starts when written
-  // (SPEC section 2's replica: about 92% from d = 1).
+  // (docs/EVALUATION.md section 5's replica: about 92% from d = 1).
   EXPECT_EQ(a["expert_success"]["0"].get<double>(), 1.0);
   EXPECT_GE(a["expert_success"]["1"].get<double>(), 0.8);
   EXPECT_EQ(a["view"], "camera");

@@ -1,4 +1,4 @@
-// test_start_sampler.cpp: the SPEC start distribution at d = 0 and d = 1.
+// test_start_sampler.cpp: the start distribution of docs/EVALUATION.md at d = 0 and d = 1.
 #include <gtest/gtest.h>
 
 #include <cmath>

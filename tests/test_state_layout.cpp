@@ -1,5 +1,5 @@
 // test_state_layout.cpp: layouts of the camera's view (state_layout.h): the paper layout is
-// the paper's 319 states with the labels of SPEC.md, richer layouts round-trip, specs and codes are checked.
+// the paper's 319 states with the paper's labels, richer layouts round-trip, specs and codes are checked.
 #include <gtest/gtest.h>
 
 #include <set>

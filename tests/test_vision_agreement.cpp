@@ -1,6 +1,6 @@
 // test_vision_agreement.cpp: the two vision modes (render + detect, geometric) give the same
 // discrete state in >= 99% of frames without noise, and the same features within a small
-// tolerance (SPEC.md section 2).
+// tolerance (docs/EVALUATION.md section 4).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -26,7 +26,7 @@ struct Scene {
   double ball_x, ball_y;
 };
 
-// Like SPEC's d = 1 starts (without the margin to the lines): robot and ball uniform in the
+// Like the d = 1 starts of docs/EVALUATION.md (without the margin to the lines): robot and ball uniform in the
 // field, at least 20 apart, heading uniform.
 Scene uniform_scene(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> pos(0.0, field::kSide), heading(0.0, 360.0);

@@ -1,5 +1,5 @@
 # vbrl_trainer: the layer above the server and the robots. The server's Learner and simulated
-# robots in one process: in-process learning, the SPEC evaluation without DDS, and the policy
+# robots in one process: in-process learning, the evaluation (docs/EVALUATION.md) without DDS, and the policy
 # search, the second stage of learning that the main job runs between qserver's learning and
 # the evaluation.
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials

@@ -1,7 +1,7 @@
 // in_process_agent.h: one simulated robot on the in-process channel: the agent link
 // (robot_agent/agent_link.h) that sim_agent's robots run over DDS, here answered at once by
 // a Learner in the same process (in_process_channel.h). The trainer drives it one action at
-// a time: in-process learning lets its robots take turns, the SPEC evaluation and the policy
+// a time: in-process learning lets its robots take turns, the evaluation (docs/EVALUATION.md) and the policy
 // search play one robot's episode to its end.
 #pragma once
 

@@ -1,7 +1,7 @@
 // learn_in_process: a quick trial of a learning configuration without DDS. The server's
 // Learner and K simulated robots (SimRobot, geometric vision) on the agent link run in one
 // thread (trainer/in_process_learning.h), the robots taking turns action by action, so a run
-// is deterministic for its options and 15000 episodes take seconds. Then the greedy table is evaluated with the SPEC protocol
+// is deterministic for its options and 15000 episodes take seconds. Then the greedy table is evaluated with the protocol of docs/EVALUATION.md
 // (seeded starts at d = 0, 0.3, 0.6, 1). --preset picks the learning as qserver's does
 // (server/preset.h; beyond by default), --states overrides its layout. deploy/reproduce.sh
 // runs it for docs/RESULTS.md sections 10, 12 and 13 (the presets' learning over several
@@ -56,7 +56,7 @@ struct Options {
 };
 
 // The policy search (policy_search.h) from the learned table, seeded like the learning. The
-// learned table's SPEC success goes to "learned_success"; the learner then holds the
+// learned table's success (docs/EVALUATION.md) goes to "learned_success"; the learner then holds the
 // searched table, which every later evaluation measures.
 void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, nlohmann::json& out) {
   out["learned_success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);

@@ -2,7 +2,7 @@
 // greedy policy of a learned Q table, by rollouts in the simulator, that keeps a change only
 // when it scores more goals.
 //
-// Why: the camera state does not decide where the robot is (SPEC.md section 2: "a memoryless
+// Why: the camera state does not decide where the robot is (docs/EVALUATION.md section 5: "a memoryless
 // image state cannot tell still circling behind the ball from ready to push"). Q-learning
 // assumes it does, so in states far from the goal its values are tiny (gamma^k after k
 // actions, about 1e-4) and flat, and their greedy actions are noise: traces showed robots
@@ -13,7 +13,7 @@
 //
 // The search, with N = `starts`:
 //   1. draw training starts: N / 6 at d = 0, N / 3 at d = 0.3, N / 3 at d = 0.6 and N at
-//      d = 1, by SPEC's start rule from a stream of their own (seed xor a constant), so they
+//      d = 1, by the start rule of docs/EVALUATION.md from a stream of their own (seed xor a constant), so they
 //      are not the evaluation's starts (train.sh and learn_in_process evaluate from 2026);
 //   2. play every start greedily, with the Learner's evaluation rules, and note which states
 //      each episode visited, each with where it was first seen (robot and learner record);

@@ -1,4 +1,4 @@
-// spec_evaluation.h: SPEC section 2's evaluation of a table in one process, without DDS: the
+// spec_evaluation.h: docs/EVALUATION.md's evaluation of a table in one process, without DDS: the
 // server's Learner answering one simulated robot greedily from seeded starts at difficulty d.
 // Shared by learn_in_process (learned tables) and expert_copy (tables copied from the
 // true-geometry expert), with the report a simulated robot sends after each action.

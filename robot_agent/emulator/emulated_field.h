@@ -1,5 +1,5 @@
 // emulated_field.h: robot_emulator's field: one SimWorld (sim_world.h) run episode after
-// episode from the SPEC starts at one difficulty (start_sampler.h), with the simulator's own
+// episode from the starts of docs/EVALUATION.md at one difficulty (start_sampler.h), with the simulator's own
 // end rules, and the true discretised state of every frame: the geometric camera through a
 // noise-free discretiser, as sim_body.h computes its ground truth. The emulator's clock,
 // network and camera look are elsewhere (robot_emulator.cpp, mjpeg_server.h, camera_look.h).
@@ -18,7 +18,7 @@
 namespace vbrl {
 
 struct FieldConfig {
-  double difficulty = 0.0;  // SPEC start difficulty d in [0, 1]
+  double difficulty = 0.0;  // start difficulty d in [0, 1] (docs/EVALUATION.md)
   std::uint64_t seed = 1;   // seed of the start draws
   // Wheel speed errors, percent: the left wheel runs (1 + left_wheel_error_pct / 100) times
   // the simulator's speed, the right one likewise, while the agent's odometry still assumes
@@ -26,7 +26,7 @@ struct FieldConfig {
   double left_wheel_error_pct = 0.0;
   double right_wheel_error_pct = 0.0;
   // An episode ends (time up) after this much emulated time, seconds; the simulator's own
-  // limit (SPEC: 60 s) is the longest.
+  // limit (docs/EVALUATION.md: 60 s) is the longest.
   double time_limit_s = 60.0;
   CameraConfig camera;
   DiscretiserConfig discretiser;  // its layout cuts the true state
