@@ -5,7 +5,7 @@
 #                                  units start P/bin's binaries (README "Many hosts" says where to copy them)
 #   P/share/vbrl/dashboard/        the dashboard page's assets, installed by dashboard/CMakeLists.txt
 #                                  (VBRL_INSTALL_DASHBOARDDIR, where vbrl_dashboard looks beside its bin/)
-#   P/share/doc/vbrl/              README.md, PROTOCOL.md, DESIGN.md, RESULTS.md, figures/
+#   P/share/doc/vbrl/              README.md, PROTOCOL.md, EVALUATION.md, DESIGN.md, RESULTS.md, EXPERIMENTS.md, figures/
 # Nothing is compiled with P in it: the binaries need no file of the installation (the default DDS
 # configuration is compiled in), so one build installs to any prefix and into the .deb
 # (cmake/vbrl_package.cmake, prefix /usr).
@@ -32,5 +32,5 @@ foreach(unit ${VBRL_UNITS})
 endforeach()
 install(FILES deploy/systemd/vbrl.env DESTINATION ${VBRL_INSTALL_DATADIR}/systemd)
 
-install(FILES README.md docs/PROTOCOL.md docs/DESIGN.md docs/RESULTS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md docs/PROTOCOL.md docs/EVALUATION.md docs/DESIGN.md docs/RESULTS.md docs/EXPERIMENTS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/figures DESTINATION ${CMAKE_INSTALL_DOCDIR})
