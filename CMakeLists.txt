@@ -6,7 +6,7 @@
 #   robot_agent/  vbrl_robot    the agent's side, in rooms (robot_agent/CMakeLists.txt): link/ sim/ real/
 #                               referee/ calibrate/ emulator/; sim_agent, real_agent, referee, robot_emulator
 #   server/       vbrl_server   Q learning, curriculum, store; qserver, qctl
-#   trainer/      vbrl_trainer  in-process learning, SPEC evaluation, the policy search; qrefine
+#   trainer/      vbrl_trainer  in-process learning, evaluation, the policy search; qrefine
 #   research/     vbrl_research probes of what a table can hold (expert copy, orbit table)
 #   report/       vbrl_report   figures and docs/RESULTS.md from the runs' raw output
 #   dashboard/                  vbrl_dashboard, the live web page of a domain

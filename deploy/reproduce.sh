@@ -7,7 +7,7 @@
 # directory (build/reproduce/<time>/RESULTS.md and figures/) and leaves docs/ alone; --out DIR
 # writes them to DIR/RESULTS.md and DIR/figures/ in either mode. --render RUN runs no experiment:
 # it draws section 1's figures and writes RESULTS.md again from the run directory RUN (its
-# manifest.txt gives the mode, hence where they go). Every success rate is the SPEC
+# manifest.txt gives the mode, hence where they go). Every success rate is docs/EVALUATION.md's
 # evaluation protocol: the greedy policy (sim_agent --eval), seeded starts (--seed 2026) at
 # d = 0, 0.3, 0.6 and 1.
 #   1. LEM against uniform random starts: greedy success against learning episodes and wall time
@@ -70,7 +70,7 @@ cd "$(dirname "$0")/.."
 D_LIST="0 0.3 0.6 1"
 ROBOTS=4            # simulated robots per sim_agent process (learning and evaluation)
 BUDGET_ROBOTS=32    # exp. 7: robots of its one learning sim_agent process, as in deploy/train.sh
-EVAL_SEED=2026      # SPEC evaluation starts
+EVAL_SEED=2026      # evaluation starts (docs/EVALUATION.md)
 GAMMAS="0.6 0.8 0.999"
 TABLE1_STARTS=40    # exp. 4: traced starts for the Table-1 log
 if [[ $mode == full ]]; then
