@@ -11,6 +11,7 @@ add_library(vbrl_common STATIC
   last_seen_tracker.cpp
   polygon2d.cpp
   progress_line.cpp
+  random_draws.cpp
   scene_projection.cpp
   start_sampler.cpp
   state_layout.cpp
