@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench/bench_rows.h"
+#include "common/random_draws.h"
 #include "robot_agent/geometric_camera.h"
 #include "robot_agent/sim_robot.h"
 #include "robot_agent/sim_world.h"
@@ -29,12 +30,11 @@ void BM_SimRobot(benchmark::State& state) {
   config.vision = state.range(0) ? VisionMode::kRender : VisionMode::kGeometric;
   SimRobot robot(config);
   std::mt19937_64 rng(kSeed);
-  std::uniform_int_distribution<int> random_action(0, kNumActions - 1);
   std::uint64_t episode = 0;
   robot.begin_episode(sample_start(1.0, rng), ++episode);
   std::int64_t primitives = 0, episodes = 0;
   for (auto _ : state) {
-    const ActionResult r = robot.execute(random_action(rng));
+    const ActionResult r = robot.execute(index_draw(rng, kNumActions));
     primitives += r.primitives;
     if (r.terminated || r.truncated) {
       robot.begin_episode(sample_start(1.0, rng), ++episode);
@@ -59,13 +59,12 @@ const Recording& recording() {
     constexpr int kPrimitives = 200000, kHold = 3;
     Recording rec;
     std::mt19937_64 rng(kSeed);
-    std::uniform_int_distribution<int> random_action(0, kNumActions - 1);
-    SimWorld world;
+      SimWorld world;
     rec.starts.push_back(sample_start(1.0, rng));
     world.reset(rec.starts.back());
     WheelCommand command = wheel_command(0);
     for (int i = 0; i < kPrimitives; ++i) {
-      if (i % kHold == 0) command = wheel_command(random_action(rng));
+      if (i % kHold == 0) command = wheel_command(index_draw(rng, kNumActions));
       const bool ended = world.step(command) != Outcome::kRunning;
       rec.commands.push_back(command);
       rec.episode_ends.push_back(ended);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "common/random_draws.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
 
@@ -67,14 +68,13 @@ long long flood(const FloodOptions& o) {
   }
   std::vector<vbrl_msg_StateReport> reports = flood_reports(o, partition);
   std::mt19937_64 rng(1);
-  std::uniform_int_distribution<int> state(0, StateLayout::paper().count() - 1);
   const auto start = Clock::now();
   const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds));
   long long sent = 0;
   while (Clock::now() < end && !g_stop) {
     vbrl_msg_StateReport& r = reports[std::size_t(sent % o.ids)];
     ++r.episode;  // seq 0 of a new episode: each report is answered
-    r.state = state(rng);
+    r.state = index_draw(rng, StateLayout::paper().count());
     writer.write(r);
     ++sent;
     if (o.pattern == "episodes") {  // ... and ended at once: the server answered seq 0 before it reads seq 1

@@ -12,6 +12,7 @@
 
 #include "bench/bench_rows.h"
 #include "common/cli_checks.h"
+#include "common/random_draws.h"
 #include "server/learner.h"
 #include "server/preset.h"
 #include "server/store.h"
@@ -60,7 +61,7 @@ void checkpoint_rows(const std::string& preset, const fs::path& dir, const vbrl:
   std::vector<double> copy_ms, write_ms;
   double full_ms = 0;
   for (int i = 0; i <= kCheckpoints; ++i) {
-    for (int k = 0; k < kChanged; ++k) q.data()[rng() % q.size()] = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    for (int k = 0; k < kChanged; ++k) q.data()[vbrl::index_draw(rng, int(q.size()))] = vbrl::unit_draw(rng);
     learner.replace_table(q);
     auto start = Clock::now();
     const vbrl::Checkpoint c = learner.checkpoint();

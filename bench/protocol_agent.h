@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 
+#include "common/random_draws.h"
 #include "common/state_layout.h"
 #include "robot_agent/agent_link.h"
 
@@ -45,7 +46,7 @@ class ProtocolAgent {
 
  private:
   const vbrl_msg_StateReport& open_episode() { return link_.open(++episode_, draw_state()); }
-  int draw_state() { return std::uniform_int_distribution<int>(0, StateLayout::paper().count() - 1)(rng_); }
+  int draw_state() { return index_draw(rng_, StateLayout::paper().count()); }
 
   AgentLink link_;
   int actions_per_episode_;

@@ -28,6 +28,24 @@ double uniform_draw(std::mt19937_64& rng, double lo, double hi) {
   return x < hi ? x : std::nextafter(hi, lo);
 }
 
+namespace {
+
+// x n = high 2^64 + low, the 128-bit product of a 64-bit x and an n below 2^32 (index_draw's n
+// is an int). With x = x1 2^32 + x0 (x1, x0 < 2^32): x n = x1 n 2^32 + x0 n, and with
+// x0 n = p1 2^32 + p0 (p0 < 2^32): x n = (x1 n + p1) 2^32 + p0. q = x1 n + p1 < 2^64 fits in
+// 64 bits, and since p0 < 2^32, high = floor(x n / 2^64) = floor(q / 2^32). The low word is
+// x n mod 2^64, which is unsigned 64-bit multiplication.
+struct WideProduct {
+  std::uint64_t high, low;
+};
+WideProduct wide_product(std::uint64_t x, std::uint64_t n) {
+  assert(n < (std::uint64_t(1) << 32));
+  const std::uint64_t q = (x >> 32) * n + (((x & 0xffffffffu) * n) >> 32);
+  return {q >> 32, x * n};
+}
+
+}  // namespace
+
 // Lemire, "Fast random integer generation in an interval" (ACM TOMACS 2019), derived here.
 // With x uniform on [0, 2^64), write the 128-bit product x n = h 2^64 + l (h the high word, l
 // the low word). Then h = floor(x n / 2^64) lies in [0, n), and it is the answer provided each
@@ -40,20 +58,15 @@ double uniform_draw(std::mt19937_64& rng, double lo, double hi) {
 // Since t < n, l >= n already implies l >= t: the modulo is computed only when l < n, which
 // happens with probability n / 2^64. t = 2^64 mod n is computed in 64 bits as (2^64 - n) mod n,
 // which is what unsigned negation -n gives.
-// unsigned __int128 is a GCC and Clang extension (the compilers this project builds with).
 int index_draw(std::mt19937_64& rng, int n) {
   assert(n >= 1);
   const std::uint64_t range = std::uint64_t(n);
-  unsigned __int128 product = (unsigned __int128)rng() * range;
-  std::uint64_t low = std::uint64_t(product);
-  if (low < range) {
+  WideProduct p = wide_product(rng(), range);
+  if (p.low < range) {
     const std::uint64_t threshold = (0 - range) % range;  // 2^64 mod n
-    while (low < threshold) {
-      product = (unsigned __int128)rng() * range;
-      low = std::uint64_t(product);
-    }
+    while (p.low < threshold) p = wide_product(rng(), range);
   }
-  return int(product >> 64);
+  return int(p.high);
 }
 
 // Box-Muller: for u1 uniform on (0, 1] and u2 uniform on [0, 1), independent, the point

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "common/field.h"
+#include "common/random_draws.h"
 
 namespace vbrl {
 namespace {
@@ -13,9 +14,7 @@ namespace {
 constexpr double kLineMargin = 15.0;     // field units from every line (SPEC)
 constexpr double kMinSeparation = 20.0;  // robot-ball centre distance at d = 1 (SPEC)
 
-double uniform(std::mt19937_64& rng, double a, double b) {
-  return std::uniform_real_distribution<double>(a, b)(rng);
-}
+double uniform(std::mt19937_64& rng, double a, double b) { return uniform_draw(rng, a, b); }
 double deg2rad(double deg) { return deg * std::numbers::pi / 180.0; }
 bool inside_margin(double x, double y) {
   return x >= kLineMargin && x <= field::kSide - kLineMargin && y >= kLineMargin &&

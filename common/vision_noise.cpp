@@ -9,16 +9,15 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/random_draws.h"
 #include "common/scene_palette.h"
 
 namespace vbrl {
 namespace {
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
+double uniform(std::mt19937_64& rng, double lo, double hi) { return uniform_draw(rng, lo, hi); }
 
-int pick(std::mt19937_64& rng, int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); }
+int pick(std::mt19937_64& rng, int n) { return index_draw(rng, n); }
 
 void spurious_red_blob(cv::Mat& img, std::mt19937_64& rng) {
   const cv::Point centre(pick(rng, img.cols), pick(rng, img.rows));
@@ -53,9 +52,8 @@ void dropped_rows(cv::Mat& img, std::mt19937_64& rng) {
 const std::vector<int>& gaussian_table() {
   static const std::vector<int> table = [] {
     std::mt19937_64 g(0x5eed);
-    std::normal_distribution<double> normal(0.0, kPixelNoiseSigma);
     std::vector<int> t(1 << 16);
-    for (int& v : t) v = int(std::lround(normal(g)));
+    for (int& v : t) v = int(std::lround(normal_draw(g, 0.0, kPixelNoiseSigma)));
     return t;
   }();
   return table;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/random_draws.h"
 #include "server/greedy.h"
 
 namespace vbrl {
@@ -23,13 +24,13 @@ int ActionSelection::excluded_after(const AgentRecord& rec, const StateMsg& m) c
 }
 
 ActionSelection::Choice ActionSelection::epsilon_greedy(const QTable& q, int state, int excluded, double epsilon) {
-  if (std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < epsilon) {
-    const int a = std::uniform_int_distribution<int>(0, kNumActions - 1)(rng_);
+  if (unit_draw(rng_) < epsilon) {
+    const int a = index_draw(rng_, kNumActions);
     return {a, q.value(state, a) != q.max_value(state)};
   }
   int ties[kNumActions];
   const int n = best_actions(q.row(state), excluded, ties);
-  const int a = n == 1 ? ties[0] : ties[std::uniform_int_distribution<int>(0, n - 1)(rng_)];
+  const int a = n == 1 ? ties[0] : ties[index_draw(rng_, n)];
   // The deadlock rule's "best other action" is greedy only if it ties with the best.
   return {a, excluded >= 0 && q.value(state, a) != q.max_value(state)};
 }

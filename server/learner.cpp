@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/random_draws.h"
 #include "server/greedy.h"
 #include "server/stored_json.h"
 
@@ -194,8 +195,8 @@ std::optional<MissionAnswer> Learner::on_mission_request(const std::string& agen
 int Learner::mission_stage() {
   const int current = curriculum_.stage();
   if (config_.replay <= 0.0 || current == 0) return current;
-  if (std::uniform_real_distribution<double>(0.0, 1.0)(mission_rng_) >= config_.replay) return current;
-  return std::uniform_int_distribution<int>(0, current - 1)(mission_rng_);
+  if (unit_draw(mission_rng_) >= config_.replay) return current;
+  return index_draw(mission_rng_, current);
 }
 
 void Learner::replace_table(const QValues& q) {

@@ -3,6 +3,23 @@
 // one thread) and a short policy search on one of the tables are hashed and compared with
 // values committed here, so "the same seeds give the same results" is checked on every run.
 // A change that alters what is learned must change these values on purpose, and say why.
+//
+// The values last changed when the random draws moved to the project's own code (issue 28,
+// point 7): exploration, tie-breaks, mission replay, start poses and vision noise used
+// std::uniform_real_distribution, std::uniform_int_distribution and std::normal_distribution,
+// whose algorithms the C++ standard leaves to each library, so the pins held with libstdc++
+// only. They now come from common/random_draws.h on std::mt19937_64, whose output the standard
+// fixes, so the draws are the same with any standard library.
+// What still depends on the platform is the floating-point maths. The C library's libm (glibc
+// 2.36 when pinned) gives std::sin and std::cos (the simulator's wheel arcs and headings, the
+// discretiser, the cameras, Box-Muller), std::tan (the focal length), std::atan2 (the start
+// sampler, the last-seen tracker), std::hypot (ball-robot contact, the rendered camera's view
+// planes), std::exp (friction per substep, the exploration schedule), std::exp2 and std::log
+// (vision noise and its Box-Muller, when on) and std::pow (the loop rule's decay). IEEE 754
+// does not require these to be correctly rounded, so another libm may move a last bit and with
+// it a table. std::sqrt, std::lround, std::floor, std::ceil, std::fmod and std::remainder are
+// exact or correctly rounded and do not depend on libm. The build must also keep plain IEEE
+// double arithmetic (no -ffast-math, no fused multiply-adds: x86-64 without -march has none).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -33,21 +50,21 @@ QValues learned(const LearnerConfig& c, long long episodes, int threads = 1) {
 }
 
 TEST(Determinism, PaperPresetLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("paper"), 2000)).hash(), 7829180984679401747u);
+  EXPECT_EQ(QTable(learned(preset("paper"), 2000)).hash(), 11946492847347793132u);
 }
 
 TEST(Determinism, BeyondPresetLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("beyond"), 2000)).hash(), 7988152185311042692u);
+  EXPECT_EQ(QTable(learned(preset("beyond"), 2000)).hash(), 11007718150895565066u);
 }
 
 TEST(Determinism, RichPresetLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("rich"), 1000)).hash(), 8008307822928847201u);
+  EXPECT_EQ(QTable(learned(preset("rich"), 1000)).hash(), 3148934757083713107u);
 }
 
 // The robots' actions of a turn simulated on two or three threads: the same pinned table.
 TEST(Determinism, LearningOnSeveralThreadsLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("rich"), 1000, 2)).hash(), 8008307822928847201u);
-  EXPECT_EQ(QTable(learned(preset("beyond"), 2000, 3)).hash(), 7988152185311042692u);
+  EXPECT_EQ(QTable(learned(preset("rich"), 1000, 2)).hash(), 3148934757083713107u);
+  EXPECT_EQ(QTable(learned(preset("beyond"), 2000, 3)).hash(), 11007718150895565066u);
 }
 
 TEST(Determinism, ThePolicySearchGivesThePinnedTable) {
@@ -58,9 +75,9 @@ TEST(Determinism, ThePolicySearchGivesThePinnedTable) {
   search.seed = 1;
   search.threads = 2;
   const PolicySearchResult r = search_policy(c, robot_for(c), learned(c, 2000), search);
-  EXPECT_EQ(QTable(r.q).hash(), 10378990844504973978u);
-  EXPECT_EQ(r.accepted, 5);
-  EXPECT_EQ(r.goals_after, 37);
+  EXPECT_EQ(QTable(r.q).hash(), 13073452053939002336u);
+  EXPECT_EQ(r.accepted, 6);
+  EXPECT_EQ(r.goals_after, 46);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@
 
 #include "common/cli_checks.h"
 #include "common/field.h"
+#include "common/random_draws.h"
 #include "robot_agent/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
 #include "robot_agent/emulator/field_markings.h"
@@ -226,11 +227,11 @@ class Emulator {
       ++sum_.stalled;
       return false;
     }
-    if (o_.faults.drop_p > 0 && std::uniform_real_distribution<double>(0, 1)(fault_rng_) < o_.faults.drop_p) {
+    if (o_.faults.drop_p > 0 && vbrl::unit_draw(fault_rng_) < o_.faults.drop_p) {
       ++sum_.dropped;
       return false;
     }
-    const double delay_ms = o_.faults.latency_ms + o_.faults.jitter_ms * std::uniform_real_distribution<double>(0, 1)(fault_rng_);
+    const double delay_ms = o_.faults.latency_ms + o_.faults.jitter_ms * vbrl::unit_draw(fault_rng_);
     server_.publish(jpeg_, Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms)));
     return true;
   }
