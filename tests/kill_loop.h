@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "common/random_draws.h"
 #include "common/topics.h"
 #include "server/store.h"
 #include "tests/process.h"
@@ -119,7 +120,6 @@ inline bool came_up(const std::filesystem::path& log, int life) {
 // Runs the loop; the robots learn throughout and are stopped at the end.
 inline KillLoopResult run_kill_loop(const KillLoopConfig& c) {
   std::mt19937_64 rng(c.seed);
-  std::uniform_real_distribution<double> up_s(c.min_up_s, c.max_up_s);
   StatusClient client(c.domain);
   Process robots({bin("sim_agent"), "--domain", std::to_string(c.domain), "--count", std::to_string(c.robots), "--episodes",
                   "100000000", "--seed", std::to_string(c.seed), "--connect-timeout", "600"},
@@ -129,7 +129,7 @@ inline KillLoopResult run_kill_loop(const KillLoopConfig& c) {
     const std::filesystem::path log = c.dir / ("qserver-" + std::to_string(life % 2) + ".out");
     std::optional<Process> server(std::in_place, kill_loop_server_args(c), log);
     const double started = unix_now_s();
-    const auto kill_at = std::chrono::steady_clock::now() + std::chrono::duration<double>(up_s(rng));
+    const auto kill_at = std::chrono::steady_clock::now() + std::chrono::duration<double>(uniform_draw(rng, c.min_up_s, c.max_up_s));
     std::this_thread::sleep_until(kill_at - std::chrono::milliseconds(30));
     KillSample sample;
     const std::optional<std::int64_t> asked = client.updates(std::chrono::milliseconds(30));

@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 
+#include "common/random_draws.h"
 #include "server/learner.h"
 
 namespace vbrl {
@@ -309,14 +310,14 @@ TEST(Learner, QLambdaValuesStayWithinTheRewardBounds) {
   std::mt19937_64 world(7);
   int next_state[20][kNumActions];
   for (auto& row : next_state)
-    for (int& s : row) s = std::uniform_int_distribution<int>(0, 19)(world);
+    for (int& s : row) s = index_draw(world, 20);
   for (std::uint32_t episode = 1; episode <= 3000; ++episode) {
     ASSERT_TRUE(l.on_mission_request("robot-a", episode, nullptr));
     int state = 1 + int(episode % 19);
     Answer a = l.on_state(report(episode, 0, state));
     for (std::uint32_t seq = 1; a.action; ++seq) {
       StateMsg m = report(episode, seq, state);
-      const bool stuck = std::uniform_real_distribution<double>(0, 1)(world) < 0.3;  // a dead end
+      const bool stuck = unit_draw(world) < 0.3;  // a dead end
       if (stuck) {
         m.capped = true;
       } else {

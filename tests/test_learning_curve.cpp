@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "common/random_draws.h"
 #include "server/store.h"
 
 namespace vbrl {
@@ -43,8 +44,7 @@ class LearningCurveTest : public ::testing::Test {
 // Learning episodes whose goal probability rises with the episode number, over 4 curriculum
 // stages, with a sprinkling of evaluation episodes.
 std::vector<EpisodeRecord> synthetic_episodes(int count) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::mt19937_64 rng(3);
   std::vector<EpisodeRecord> records;
   for (int i = 0; i < count; ++i) {
     EpisodeRecord r;
@@ -53,7 +53,7 @@ std::vector<EpisodeRecord> synthetic_episodes(int count) {
     r.eval = i % 10 == 9;
     r.stage = r.eval ? -1 : i * 4 / count;
     r.difficulty = r.eval ? 1.0 : 0.25 * r.stage;
-    r.goal = unit(rng) < 0.1 + 0.8 * i / count;
+    r.goal = unit_draw(rng) < 0.1 + 0.8 * i / count;
     r.primitives = 300;
     r.actions = 40;
     r.wall_s = i * 0.5;

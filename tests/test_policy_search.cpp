@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "common/random_draws.h"
 #include "common/start_sampler.h"
 #include "server/preset.h"
 #include "server/store.h"
@@ -38,10 +39,9 @@ LearnerConfig beyond_rules() { return preset_config("beyond"); }
 // A table of small seeded values: no ties, so every state has actions to try.
 QValues seeded_table(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1e-3);
   QValues q(StateLayout::paper().count(), kNumActions);
   for (int s = 0; s < StateLayout::paper().count(); ++s)
-    for (int a = 0; a < kNumActions; ++a) q(s, a) = u(rng);
+    for (int a = 0; a < kNumActions; ++a) q(s, a) = uniform_draw(rng, 0.0, 1e-3);
   return q;
 }
 

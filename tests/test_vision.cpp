@@ -17,6 +17,7 @@
 #include "common/discretiser.h"
 #include "common/field.h"
 #include "robot_agent/geometric_camera.h"
+#include "common/random_draws.h"
 #include "common/scene_projection.h"
 #include "common/vision_noise.h"
 
@@ -315,11 +316,12 @@ struct Scene {
 };
 
 Scene random_scene(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> x(40.0, 160.0), y(20.0, 180.0), turn(-25.0, 25.0);
-  const double bx = x(rng), by = y(rng);
-  const double rx = x(rng), ry = by - 20.0 - 0.3 * y(rng);
+  auto x = [&] { return uniform_draw(rng, 40.0, 160.0); };
+  auto y = [&] { return uniform_draw(rng, 20.0, 180.0); };
+  const double bx = x(), by = y();
+  const double rx = x(), ry = by - 20.0 - 0.3 * y();
   const double towards_goal = std::atan2(field::kGoalLineY - ry, field::kGoalCentreX - rx);
-  return {{rx, ry, towards_goal * 180.0 / std::numbers::pi + turn(rng)}, bx, by};
+  return {{rx, ry, towards_goal * 180.0 / std::numbers::pi + uniform_draw(rng, -25.0, 25.0)}, bx, by};
 }
 
 // Fraction of frames whose state with noise p differs from the noise-free one.

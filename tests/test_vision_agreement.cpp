@@ -16,6 +16,7 @@
 #include "robot_agent/camera_renderer.h"
 #include "common/discretiser.h"
 #include "common/field.h"
+#include "common/random_draws.h"
 #include "robot_agent/geometric_camera.h"
 
 namespace vbrl {
@@ -29,9 +30,9 @@ struct Scene {
 // Like SPEC's d = 1 starts (without the margin to the lines): robot and ball uniform in the
 // field, at least 20 apart, heading uniform.
 Scene uniform_scene(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> pos(0.0, field::kSide), heading(0.0, 360.0);
+  auto pos = [&] { return uniform_draw(rng, 0.0, field::kSide); };
   for (;;) {
-    Scene s{{pos(rng), pos(rng), heading(rng)}, pos(rng), pos(rng)};
+    Scene s{{pos(), pos(), uniform_draw(rng, 0.0, 360.0)}, pos(), pos()};
     if (std::hypot(s.robot.x - s.ball_x, s.robot.y - s.ball_y) >= 20.0) return s;
   }
 }
@@ -40,16 +41,16 @@ Scene uniform_scene(std::mt19937_64& rng) {
 // ball (seen from the goal), up to 30 deg off that line, heading at the ball +-20 deg:
 // ball and goal often both in view and overlapping, at every size.
 Scene near_goal_scene(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0), dist(5.0, 120.0), gap(20.0, 60.0);
+  auto u = [&] { return uniform_draw(rng, -1.0, 1.0); };
   const double deg = std::numbers::pi / 180.0;
-  const double ball_dir = (-90.0 + 60.0 * u(rng)) * deg;  // from the goal centre into the field
-  const double d = dist(rng);
+  const double ball_dir = (-90.0 + 60.0 * u()) * deg;  // from the goal centre into the field
+  const double d = uniform_draw(rng, 5.0, 120.0);
   const double bx = field::kGoalCentreX + d * std::cos(ball_dir);
   const double by = field::kGoalLineY + d * std::sin(ball_dir);
-  const double robot_dir = ball_dir + 30.0 * deg * u(rng);  // from the ball, away from the goal
-  const double g = gap(rng);
+  const double robot_dir = ball_dir + 30.0 * deg * u();  // from the ball, away from the goal
+  const double g = uniform_draw(rng, 20.0, 60.0);
   const RobotPose robot{bx + g * std::cos(robot_dir), by + g * std::sin(robot_dir),
-                        robot_dir / deg + 180.0 + 20.0 * u(rng)};
+                        robot_dir / deg + 180.0 + 20.0 * u()};
   return {robot, bx, by};
 }
 
