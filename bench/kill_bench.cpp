@@ -55,9 +55,10 @@ void kill_rows(const vbrl::test::KillLoopConfig& config, const vbrl::bench::RowF
 void checkpoint_rows(const std::string& preset, const fs::path& dir, const vbrl::bench::RowFile& rows) {
   constexpr int kChanged = 500, kCheckpoints = 100;
   vbrl::Learner learner(vbrl::preset_config(preset));
-  vbrl::QValues q = vbrl::QValues::Random(learner.table().states(), vbrl::kNumActions).cwiseAbs();
-  vbrl::Store store((dir / ("checkpoint-" + preset + ".sqlite")).string());
   std::mt19937_64 rng(1);
+  vbrl::QValues q(learner.table().states(), vbrl::kNumActions);
+  for (Eigen::Index i = 0; i < q.size(); ++i) q.data()[i] = vbrl::unit_draw(rng);
+  vbrl::Store store((dir / ("checkpoint-" + preset + ".sqlite")).string());
   std::vector<double> copy_ms, write_ms;
   double full_ms = 0;
   for (int i = 0; i <= kCheckpoints; ++i) {
