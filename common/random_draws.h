@@ -1,6 +1,7 @@
 // random_draws.h: the project's own draws from a std::mt19937_64 (a uniform real, a uniform
-// index, a normal), used by every seeded draw in the product code (start sampler, vision
-// noise, exploration, mission replay, emulator faults, benches).
+// index, a normal), used by the seeded draws of the product code (start sampler, vision
+// noise, exploration, mission replay, emulator faults, benches) and of the tests. (The policy
+// search picks its candidates as an engine output modulo n: also fixed by the standard.)
 //
 // Why not std::uniform_real_distribution and its kin: the C++ standard fixes the output of the
 // engines (std::mt19937_64's 10000th output is 9981545732273789042, [rand.predef]) but leaves the
