@@ -13,6 +13,7 @@ add_library(vbrl_common STATIC
   outcome.cpp
   polygon2d.cpp
   progress_line.cpp
+  random_draws.cpp
   scene_projection.cpp
   start_sampler.cpp
   state_layout.cpp)
