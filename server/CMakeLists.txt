@@ -1,21 +1,29 @@
 # vbrl_server: the Learner (Q table, TD update, action selection, curriculum, agent records),
-# SQLite store, its CSV export; qserver, qctl, qexport.
+# SQLite store, its CSV export, qserver's parts (server_node.h lists them); qserver, qctl, qexport.
 add_library(vbrl_server STATIC
   action_selection.cpp
+  admission.cpp
   agent_owners.cpp
   agent_records.cpp
+  agent_release.cpp
+  answer_path.cpp
+  checkpointer.cpp
   control_files.cpp
   control_request.cpp
+  control_service.cpp
   curriculum.cpp
   curve_series.cpp
   greedy.cpp
   kept_settings.cpp
   learner.cpp
   learner_config.cpp
+  mission_service.cpp
   preset.cpp
   q_table.cpp
+  reply_routes.cpp
   server_node.cpp
   state_report.cpp
+  status_snapshot.cpp
   store.cpp
   store_export.cpp
   td_update.cpp

@@ -5,16 +5,16 @@
 
 namespace vbrl {
 
-std::optional<RejectReason> AgentOwners::admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now) {
+std::optional<AdmissionRefusal> AgentOwners::admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now) {
   if (const auto it = owners_.find(id); it != owners_.end()) {
-    if (it->second.participant != sender) return RejectReason::kNotOwner;
+    if (it->second.participant != sender) return refuse(AdmissionRefusal::kNotOwner);
     it->second.last_seen = now;
     return std::nullopt;
   }
   Peer& peer = peers_[sender];
   if (peer.agents >= config_.max_agents) {
     drop_peer_if_empty(sender);
-    return RejectReason::kAgentLimit;
+    return refuse(AdmissionRefusal::kAgentLimit);
   }
   ++peer.agents;
   owners_.emplace(id, Owner{sender, now, config_.off_protocol_burst, now});
@@ -24,12 +24,12 @@ std::optional<RejectReason> AgentOwners::admit(const std::string& id, const dds:
 // A token bucket: tokens += rate * elapsed, at most the burst; one token per report.
 bool AgentOwners::take_off_protocol_token(const std::string& id, Clock::time_point now) {
   const auto it = owners_.find(id);
-  if (it == owners_.end()) return false;
+  if (it == owners_.end()) return no_token();
   Owner& o = it->second;
   const double elapsed_s = std::chrono::duration<double>(now - o.refilled).count();
   o.tokens = std::min(config_.off_protocol_burst, o.tokens + config_.off_protocol_per_s * elapsed_s);
   o.refilled = now;
-  if (o.tokens < 1.0) return false;
+  if (o.tokens < 1.0) return no_token();
   o.tokens -= 1.0;
   return true;
 }
@@ -77,6 +77,16 @@ std::vector<std::string> AgentOwners::expire(Clock::time_point now) {
     if (now - owner.last_seen > limit) idle.push_back(id);
   for (const std::string& id : idle) release(id);
   return idle;
+}
+
+std::optional<AdmissionRefusal> AgentOwners::refuse(AdmissionRefusal why) {
+  refused_.count(why);
+  return why;
+}
+
+bool AgentOwners::no_token() {
+  refused_.count(AdmissionRefusal::kRateLimited);
+  return false;
 }
 
 void AgentOwners::drop_peer_if_empty(const dds::ParticipantKey& p) {

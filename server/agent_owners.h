@@ -1,11 +1,12 @@
 // agent_owners.h: which DDS participant each agent id belongs to, and what each participant
 // may hold. An id belongs to the participant whose writer first used it (a report or a
 // mission request); a message under that id from any other participant is refused
-// (RejectReason::kNotOwner), so no peer can steer, stall or teach through another's robot. A
+// (AdmissionRefusal::kNotOwner), so no peer can steer, stall or teach through another's robot. A
 // participant holds at most max_agents ids and names at most max_partitions reply partitions,
 // so no peer can exhaust the server's records or its action writers. An id is freed when its
 // writer goes away (its instance has no writers left, or its owner disposed it: agents do on
-// exit) or when it has been idle for idle_s. Used by server_node.cpp; pure bookkeeping, no DDS.
+// exit) or when it has been idle for idle_s. It counts the refusals it makes (admit's and
+// the rate limit's). Used by the answer path and the mission service; pure bookkeeping, no DDS.
 #pragma once
 
 #include <chrono>
@@ -17,7 +18,7 @@
 #include <vector>
 
 #include "common/dds_identity.h"
-#include "server/state_report.h"
+#include "server/admission.h"
 
 namespace vbrl {
 
@@ -28,7 +29,7 @@ struct AgentOwnersConfig {
   // Off-protocol reports (a restart, a resend, a report out of order: anything but the seq 0
   // that opens an episode when none is open, or the seq + 1 that follows the server's answer)
   // each take a token from the id's bucket, which refills at off_protocol_per_s up to
-  // off_protocol_burst; an empty bucket refuses them (RejectReason::kRateLimited). An agent
+  // off_protocol_burst; an empty bucket refuses them (AdmissionRefusal::kRateLimited). An agent
   // that follows the protocol needs none, and its resends come once a second.
   double off_protocol_per_s = 10.0;
   double off_protocol_burst = 20.0;
@@ -39,8 +40,9 @@ class AgentOwners {
   using Clock = std::chrono::steady_clock;
   explicit AgentOwners(const AgentOwnersConfig& config = {}) : config_(config) {}
 
-  // May `sender` send under `id` now? Claims a new id for it; nullopt when it may, else why not.
-  std::optional<RejectReason> admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now);
+  // May `sender` send under `id` now? Claims a new id for it; nullopt when it may, else why
+  // not (counted).
+  std::optional<AdmissionRefusal> admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now);
   // May `sender` name `partition` as a reply partition? Counts it against its share once.
   bool admit_partition(const std::string& partition, const dds::ParticipantKey& sender);
   void partition_closed(const std::string& partition);  // the server dropped its writer
@@ -48,7 +50,8 @@ class AgentOwners {
   // The id's writer went away: freed. False when the id was not held.
   bool release(const std::string& id);
   bool owned_by(const std::string& id, const dds::ParticipantKey& p) const;
-  // Takes one token for an off-protocol report of the (admitted) id; false when it has none.
+  // Takes one token for an off-protocol report of the (admitted) id; false when it has none
+  // (counted as kRateLimited).
   bool take_off_protocol_token(const std::string& id, Clock::time_point now);
   // Frees and returns the ids idle for longer than idle_s.
   std::vector<std::string> expire(Clock::time_point now);
@@ -56,6 +59,7 @@ class AgentOwners {
   std::size_t agents() const { return owners_.size(); }
   std::size_t participants() const { return peers_.size(); }
   const AgentOwnersConfig& config() const { return config_; }
+  const AdmissionCounts& refused() const { return refused_; }
 
  private:
   struct Owner {
@@ -69,11 +73,14 @@ class AgentOwners {
     int partitions = 0;
   };
   void drop_peer_if_empty(const dds::ParticipantKey& p);
+  std::optional<AdmissionRefusal> refuse(AdmissionRefusal why);  // counts it, returns it
+  bool no_token();                                                // counts kRateLimited, returns false
 
   AgentOwnersConfig config_;
   std::unordered_map<std::string, Owner> owners_;
   std::map<dds::ParticipantKey, Peer> peers_;
   std::unordered_map<std::string, dds::ParticipantKey> partitions_;  // reply partition -> who named it first
+  AdmissionCounts refused_;
 };
 
 }  // namespace vbrl

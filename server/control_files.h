@@ -4,7 +4,8 @@
 // directory), regular files only, opened without blocking (a FIFO never freezes the server),
 // saved only into new files (never over the live store or any other file). A refusal says
 // the same for a name that is not allowed, a file that is not there and one that is not a
-// regular file, so a peer learns nothing about which paths exist. Used by ServerNode.
+// regular file, so a peer learns nothing about which paths exist. Used by the control service
+// (control_service.h).
 //
 // Out of reach of a DDS peer, and so not guarded: a local user who can write into the control
 // directory could swap a checked file for a FIFO between the check and SQLite's open.

@@ -1,6 +1,6 @@
 // control_request.h: a control request (vbrl_msg_ControlRequest, idl/vbrl.idl) checked and
 // decoded before the server acts on it: its kind, the state a policy request names, the path a
-// save or load names. Pure (no DDS, no store, no table): server_node.cpp acts on what it
+// save or load names. Pure (no DDS, no store, no table): control_service.cpp acts on what it
 // returns, tests/fuzz/fuzz_control_request.cpp feeds it arbitrary requests.
 #pragma once
 
@@ -12,7 +12,7 @@
 namespace vbrl {
 
 enum class ControlKind {
-  kStatus,  // REQ_STATUS: the Learner's status document
+  kStatus,  // REQ_STATUS: the server's status document (status_snapshot.h)
   kPolicy,  // REQ_POLICY: Q(state, .) and the greedy action
   kTable,   // REQ_TABLE: the whole table
   kSave,    // REQ_SAVE: a checkpoint to the server's store or to path

@@ -1,5 +1,5 @@
 // learner.cpp: the per-agent step protocol in the paper's order, episode bookkeeping,
-// missions, checkpoints and status (learner.h).
+// missions, checkpoints and counters (learner.h).
 #include "server/learner.h"
 
 #include <algorithm>
@@ -274,40 +274,6 @@ std::uint64_t Learner::rejected_total() const {
   std::uint64_t n = 0;
   for (const auto& [why, count] : rejected_) n += count;
   return n;
-}
-
-nlohmann::json Learner::status() const {
-  nlohmann::json rejected = nlohmann::json::object();
-  for (const auto& [why, count] : rejected_) rejected[reject_text(why)] = count;
-  nlohmann::json bodies = nlohmann::json::object();
-  for (int b = 0; b < kBodyKinds; ++b) {
-    const BodyTally& t = by_body_[b];
-    const std::size_t agents = agents_.count(BodyKind(b));
-    if (BodyKind(b) == BodyKind::kOther && agents == 0 && t.learn_episodes + t.eval_episodes == 0) continue;
-    bodies[body_name(BodyKind(b))] = {{"agents", agents},           {"learn_episodes", t.learn_episodes}, {"learn_goals", t.learn_goals},
-                                  {"eval_episodes", t.eval_episodes}, {"eval_goals", t.eval_goals}};
-  }
-  return {{"learn_episodes", learn_episodes_},
-          {"learn_goals", learn_goals_},
-          {"learn_success_rate", learn_episodes_ ? double(learn_goals_) / double(learn_episodes_) : 0.0},
-          {"eval_episodes", eval_episodes_},
-          {"eval_goals", eval_goals_},
-          {"updates", updates_},
-          {"stage", curriculum_.stage()},
-          {"stage_count", curriculum_.stage_count()},
-          {"stage_difficulty", curriculum_.difficulty()},
-          {"stage_success", curriculum_.window_success()},
-          {"episodes_at_stage", curriculum_.episodes_at_stage()},
-          {"epsilon", epsilon()},
-          {"agents", agents_.size()},
-          {"duplicates", duplicates_},
-          {"abandoned_episodes", abandoned_},
-          {"rejected", rejected},
-          {"bodies", bodies},
-          {"rejected_total", rejected_total()},
-          {"table_hash", table_.hash()},
-          {"wall_s", wall_s_},
-          {"config", to_json(config_)}};
 }
 
 }  // namespace vbrl

@@ -16,7 +16,6 @@
 #include <array>
 #include <cstdint>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <string>
@@ -26,12 +25,12 @@
 #include "common/state_layout.h"
 #include "server/action_selection.h"
 #include "server/agent_records.h"
+#include "server/checkpoint.h"
 #include "server/curriculum.h"
 #include "server/episode_record.h"
 #include "server/learner_config.h"
 #include "server/q_table.h"
 #include "server/state_report.h"
-#include "server/store.h"
 #include "server/td_update.h"
 
 namespace vbrl {
@@ -75,17 +74,20 @@ class Learner {
   void restore(const Checkpoint& c);  // throws std::runtime_error on a bad document
 
   std::vector<EpisodeRecord> drain_finished();  // episodes ended since the last drain
-  nlohmann::json status() const;
+  // The counters below are what qserver's status shows (status_snapshot.h).
   void set_wall_clock(double seconds_since_store_created) { wall_s_ = seconds_since_store_created; }
   double wall_offset() const { return wall_offset_s_; }
+  double wall_clock() const { return wall_s_; }  // seconds since the store was created
   std::uint64_t learn_episodes() const { return learn_episodes_; }
   std::uint64_t learn_goals() const { return learn_goals_; }
   std::uint64_t eval_episodes() const { return eval_episodes_; }
   std::uint64_t eval_goals() const { return eval_goals_; }
   std::uint64_t updates() const { return updates_; }
+  std::uint64_t duplicates() const { return duplicates_; }          // resends answered again
+  std::uint64_t abandoned_episodes() const { return abandoned_; }   // episodes left unfinished
+  // The reports and mission requests this Learner refused, by reason, and their sum.
+  const std::map<RejectReason, std::uint64_t>& rejected() const { return rejected_; }
   std::uint64_t rejected_total() const;
-  // Counts a report the server refused before it reached on_state (qctl status: rejected).
-  void note_rejected(RejectReason why) { ++rejected_[why]; }
   std::size_t agent_count() const { return agents_.size(); }
   // Episodes finished since this server started by the robots of one kind (qctl status "bodies").
   struct BodyTally {

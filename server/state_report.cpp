@@ -24,17 +24,11 @@ const char* reject_text(RejectReason why) {
     case RejectReason::kStateOutOfRange: return "state out of range";
     case RejectReason::kNonFiniteReward: return "non-finite reward";
     case RejectReason::kRewardOutOfRange: return "reward out of range";
-    case RejectReason::kUnknownMode: return "unknown mode";
     case RejectReason::kTerminatedAndTruncated: return "both terminated and truncated";
     case RejectReason::kStartWithOutcome: return "episode start with an outcome";
     case RejectReason::kUnknownAgentOrEpisode: return "unknown agent or episode";
     case RejectReason::kOutOfOrderSeq: return "out-of-order seq";
     case RejectReason::kModeChanged: return "mode changed within an episode";
-    case RejectReason::kBadReplyPartition: return "bad reply partition";
-    case RejectReason::kReplyPartitionLimit: return "reply partition limit reached";
-    case RejectReason::kNotOwner: return "agent id owned by another participant";
-    case RejectReason::kAgentLimit: return "agent limit of the participant reached";
-    case RejectReason::kRateLimited: return "off-protocol reports of the agent beyond its rate";
     case RejectReason::kUpdateOutOfBound: return "update out of bound";
   }
   return "unknown reject reason";

@@ -1,6 +1,7 @@
 // state_report.h: one agent's StateReport as the Learner reads it (decoded from the wire,
-// idl/vbrl.idl), what the Learner answers to it, and why it may refuse one. Filled by
-// server_node.cpp from the wire and by the in-process trainers directly.
+// idl/vbrl.idl), what the Learner answers to it, and why the Learner may refuse one. Filled
+// by the answer path (answer_path.h) from the wire and by the in-process trainers directly.
+// What qserver refuses before a report reaches the Learner is admission.h's.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +28,8 @@ enum class BodyKind : std::uint8_t {
 inline constexpr int kBodyKinds = 3;
 const char* body_name(BodyKind b);  // "sim", "real", "other"
 
-// Why a report or a mission request was refused; counted by reason in qctl status.
+// Why the Learner refused a report or a mission request; it counts them by reason (qctl
+// status "rejected", with admission.h's).
 enum class RejectReason {
   kEmptyAgentId,
   kBadAgentId,            // a character outside printable ASCII (no spaces, no controls)
@@ -36,18 +38,12 @@ enum class RejectReason {
   kStateOutOfRange,
   kNonFiniteReward,
   kRewardOutOfRange,      // outside [0, 1]
-  kUnknownMode,
   kTerminatedAndTruncated,
   kStartWithOutcome,      // seq 0 carrying a reward or an episode end
   kUnknownAgentOrEpisode, // mid-episode report the server has no record of (still answered)
   kOutOfOrderSeq,
   kModeChanged,           // learn / eval switched within an episode
-  kBadReplyPartition,     // server_node: the reply partition is not a valid name
-  kReplyPartitionLimit,   // server_node: qserver --max-reply-partitions reached, or the participant's share
-  kNotOwner,              // server_node: the agent id belongs to another DDS participant
-  kAgentLimit,            // server_node: the participant has as many agents as it may (--max-agents-per-participant)
   kUpdateOutOfBound,      // the step's update would leave |Q| <= 1 / (1 - gamma) (td_update.h): not learned
-  kRateLimited,           // server_node: an off-protocol report (restart, resend, out of order) beyond the id's budget
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* reject_text(RejectReason why);

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "server/checkpoint.h"
 #include "server/episode_record.h"
 #include "server/q_table.h"
 #include "common/state_layout.h"
@@ -42,16 +43,6 @@ inline constexpr int kStoreSchemaVersion = 1;
 class StoreError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// Everything the server needs to resume learning. The JSON documents are the server's own;
-// the store keeps them verbatim as meta rows.
-struct Checkpoint {
-  QValues q = QValues::Zero(StateLayout::paper().count(), kNumActions);  // one row per state of `states`
-  StateLayout states = StateLayout::paper();   // meta 'state_layout'; absent = paper (older stores)
-  nlohmann::json curriculum;
-  nlohmann::json counters;
-  nlohmann::json config;
 };
 
 class Store {

@@ -36,6 +36,13 @@ vbrl_add_test(test_referee vbrl_robot robot_emulator qserver sim_agent real_agen
 vbrl_add_test(test_calibrate vbrl_robot robot_emulator vbrl_calibrate real_agent)
 # server/
 vbrl_add_test(test_agent_owners vbrl_server)
+vbrl_add_test(test_agent_release vbrl_server)
+vbrl_add_test(test_answer_path vbrl_server)
+vbrl_add_test(test_checkpointer vbrl_server)
+vbrl_add_test(test_control_service vbrl_server)
+vbrl_add_test(test_mission_service vbrl_server)
+vbrl_add_test(test_reply_routes vbrl_server)
+vbrl_add_test(test_status_snapshot vbrl_server)
 vbrl_add_test(test_control_request vbrl_server)
 vbrl_add_test(test_curriculum vbrl_server)
 vbrl_add_test(test_learner vbrl_server)

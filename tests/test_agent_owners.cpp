@@ -1,5 +1,6 @@
 // test_agent_owners.cpp: server/agent_owners.h: an agent id belongs to the participant that
-// first used it; shares per participant; ids freed when their writer goes or they fall idle.
+// first used it; shares per participant; ids freed when their writer goes or they fall idle;
+// its refusals counted.
 #include <gtest/gtest.h>
 
 #include "server/agent_owners.h"
@@ -20,7 +21,7 @@ TEST(AgentOwners, AnIdBelongsToTheParticipantThatFirstUsedIt) {
   const auto now = Clock::now();
   EXPECT_FALSE(owners.admit("robot-0", key(1), now));
   EXPECT_FALSE(owners.admit("robot-0", key(1), now));
-  EXPECT_EQ(owners.admit("robot-0", key(2), now), RejectReason::kNotOwner);
+  EXPECT_EQ(owners.admit("robot-0", key(2), now), AdmissionRefusal::kNotOwner);
   EXPECT_TRUE(owners.owned_by("robot-0", key(1)));
   EXPECT_FALSE(owners.owned_by("robot-0", key(2)));
 }
@@ -45,6 +46,23 @@ TEST(AgentOwners, OffProtocolReportsDrawOnABucketPerId) {
   EXPECT_FALSE(owners.take_off_protocol_token("unknown", t0));
 }
 
+TEST(AgentOwners, EachRefusalItMakesIsCountedByReason) {
+  AgentOwnersConfig c;
+  c.max_agents = 1;
+  c.off_protocol_burst = 1.0;
+  AgentOwners owners(c);
+  const auto now = Clock::now();
+  ASSERT_FALSE(owners.admit("robot-0", key(1), now));
+  EXPECT_EQ(owners.admit("robot-0", key(2), now), AdmissionRefusal::kNotOwner);
+  EXPECT_EQ(owners.admit("robot-1", key(1), now), AdmissionRefusal::kAgentLimit);
+  EXPECT_TRUE(owners.take_off_protocol_token("robot-0", now));
+  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", now));
+  const std::map<AdmissionRefusal, std::uint64_t> expected = {
+      {AdmissionRefusal::kNotOwner, 1}, {AdmissionRefusal::kAgentLimit, 1}, {AdmissionRefusal::kRateLimited, 1}};
+  EXPECT_EQ(owners.refused().by_reason(), expected);
+  EXPECT_EQ(owners.refused().total(), 3u);
+}
+
 TEST(AgentOwners, AReleasedIdCanBeClaimedAgain) {
   AgentOwners owners;
   const auto now = Clock::now();
@@ -60,7 +78,7 @@ TEST(AgentOwners, AParticipantHoldsAtMostItsShareOfIds) {
   AgentOwners owners({3, 8, 60.0});
   const auto now = Clock::now();
   for (int i = 0; i < 3; ++i) ASSERT_FALSE(owners.admit("a-" + std::to_string(i), key(1), now));
-  EXPECT_EQ(owners.admit("a-3", key(1), now), RejectReason::kAgentLimit);
+  EXPECT_EQ(owners.admit("a-3", key(1), now), AdmissionRefusal::kAgentLimit);
   EXPECT_FALSE(owners.admit("b-0", key(2), now));  // another participant is not affected
   ASSERT_TRUE(owners.release("a-0"));
   EXPECT_FALSE(owners.admit("a-3", key(1), now));

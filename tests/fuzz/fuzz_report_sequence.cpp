@@ -131,12 +131,12 @@ class TableWatch {
   QValues before_;
 };
 
-// One report, as qserver takes it: decoded, refused if its mode is unknown, else learned from.
+// One report, as qserver takes it: decoded, refused if its mode is unknown (by the answer path,
+// before the Learner), else learned from.
 void feed_report(Learner& learner, TableWatch& table, const vbrl_msg_StateReport& wire) {
   const std::uint64_t updates = learner.updates(), rejected = learner.rejected_total();
   const std::optional<StateMsg> m = decode(wire);
   if (!m) {
-    learner.note_rejected(RejectReason::kUnknownMode);
     table.check(false);
     return;
   }

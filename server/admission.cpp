@@ -1,0 +1,18 @@
+// admission.cpp: the admission refusals' texts (admission.h).
+#include "server/admission.h"
+
+namespace vbrl {
+
+const char* refusal_text(AdmissionRefusal why) {
+  switch (why) {
+    case AdmissionRefusal::kNotOwner: return "agent id owned by another participant";
+    case AdmissionRefusal::kAgentLimit: return "agent limit of the participant reached";
+    case AdmissionRefusal::kRateLimited: return "off-protocol reports of the agent beyond its rate";
+    case AdmissionRefusal::kBadReplyPartition: return "bad reply partition";
+    case AdmissionRefusal::kReplyPartitionLimit: return "reply partition limit reached";
+    case AdmissionRefusal::kUnknownMode: return "unknown mode";
+  }
+  return "unknown admission refusal";
+}
+
+}  // namespace vbrl

@@ -1,0 +1,85 @@
+// answer_path.h: qserver's hot path, state reports in and actions out. Each report is
+// admitted first (the agent id must be the sender's, agent_owners.h), routed (its reply
+// partition must have a writer, reply_routes.h: a report whose answer cannot be delivered
+// must not change the table), decoded (wire_codec.h), budgeted when off-protocol (a flood of
+// restarts or resends under one id costs the server an answer each), and only then handed to
+// the Learner, whose action is written batched; at the end of a burst every writer written to
+// is flushed once. A report's instance that ends frees its id (agent_release.h).
+//
+// Reports are answered where the latency is lowest while few agents run, and where the
+// throughput is highest when many do: with at most kInlineAgents agents the reader's listener
+// answers them on Cyclone's receive thread (one thread hop less: loop latency as ddsperf's);
+// with more, the listener only wakes the state thread, which takes the burst (everything that
+// arrived while the last one was answered), answers it and flushes once per reply partition
+// while the receive thread keeps reading the network (bench.sh: about 3 times the exchanges
+// per second at 64 agents). A burst that answered nothing (every report refused: a flood of
+// restarts, say) had nothing to batch, so the next is taken inline too: handing each refused
+// report to the state thread cost the server a futex wake, a sleep and two context switches,
+// a quarter of its CPU per report.
+//
+// Everything it touches is guarded by the learner's mutex, which the mission and control
+// services also take; they call drain_locked first, so a request sees every report that
+// arrived before it.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "common/dds.h"
+#include "common/dds_identity.h"
+#include "server/admission.h"
+#include "server/agent_owners.h"
+#include "server/agent_release.h"
+#include "server/learner.h"
+#include "server/reply_routes.h"
+#include "vbrl.h"
+
+namespace vbrl {
+
+class AnswerPath {
+ public:
+  static constexpr std::size_t kInlineAgents = 4;
+
+  // Starts the state thread and the reader: reports are answered from then on.
+  AnswerPath(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner, AgentOwners& owners,
+             ReplyRoutes& routes, AgentRelease& release);
+  ~AnswerPath();  // stop()
+  AnswerPath(const AnswerPath&) = delete;
+  AnswerPath& operator=(const AnswerPath&) = delete;
+
+  // No listener runs and the state thread has ended once this returns. Idempotent.
+  void stop();
+  // Takes and answers every report waiting, then flushes. The learner's mutex must be held.
+  void drain_locked();
+  // Its own refusals: the sender's writer left before the sample was taken, or the mode byte
+  // is unknown. Guarded by the learner's mutex.
+  const AdmissionCounts& refused() const { return refused_; }
+
+ private:
+  void on_available();  // the reader's listener
+  void state_loop();    // the state thread: wait for a burst, answer it
+  void answer_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, std::chrono::steady_clock::time_point now);
+  void warn_rejected(const vbrl_msg_StateReport& m, const char* why) const;
+
+  std::mutex& learner_mutex_;
+  Learner& learner_;
+  AgentOwners& owners_;
+  ReplyRoutes& routes_;
+  AgentRelease& release_;
+  AdmissionCounts refused_;
+  std::atomic<bool> answer_inline_{true};  // few agents, or the last burst answered nothing; per burst
+  std::mutex burst_mutex_;                 // guards burst_pending_ and stopping_ for burst_cv_
+  std::condition_variable burst_cv_;
+  bool burst_pending_ = false;
+  bool stopping_ = false;
+  std::thread state_thread_;
+  // Last: the listener may fire as soon as the reader exists, and uses everything above.
+  std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> reader_;  // guarded by the learner's mutex
+  std::unique_ptr<dds::WriterIdentities> senders_;             // guarded by the learner's mutex
+};
+
+}  // namespace vbrl

@@ -1,0 +1,122 @@
+// control_service.cpp: control requests checked, answered and refused (control_service.h).
+#include "server/control_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstring>
+
+#include "common/topics.h"
+#include "server/reader_shutdown.h"
+#include "server/wire_codec.h"
+
+namespace vbrl {
+
+ControlService::ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner,
+                               AnswerPath& answers, Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked)
+    : learner_mutex_(learner_mutex),
+      learner_(learner),
+      answers_(answers),
+      checkpointer_(checkpointer),
+      files_(files),
+      status_locked_(std::move(status_locked)),
+      reply_writer_(participant, topics::kControlReply, topics::control_qos()),
+      reader_(std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(participant, topics::kControlRequest, topics::control_qos(),
+                                                                     [this](const auto& m) { on_request(m); })) {}
+
+ControlService::~ControlService() { stop(); }
+
+void ControlService::stop() { close_reader(reader_, learner_mutex_); }
+
+void ControlService::on_request(const vbrl_msg_ControlRequest& m) {
+  if (m.kind == vbrl_msg_REQ_SAVE || m.kind == vbrl_msg_REQ_LOAD) return on_file_request(m);
+  std::lock_guard lock(learner_mutex_);
+  answers_.drain_locked();  // a request sees every report that arrived before it
+  try {
+    answer_locked(m, decode_control_request(m, learner_.config().states));
+  } catch (const std::exception& e) {
+    refuse_locked(m, e.what());
+  }
+}
+
+void ControlService::answer_locked(const vbrl_msg_ControlRequest& m, const ControlCommand& command) {
+  const QValues& q = learner_.table().values();
+  const StateLayout& layout = learner_.config().states;
+  switch (command.kind) {
+    case ControlKind::kStatus:
+      return reply(m, true, {}, {}, status_locked_().dump());
+    case ControlKind::kPolicy: {
+      const int state = command.state;
+      std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
+      const int greedy = learner_.greedy(state);
+      return reply(m, true, {}, row,
+                   nlohmann::json{{"state", state}, {"label", layout.label(state)}, {"greedy", action_label(greedy)}}.dump());
+    }
+    case ControlKind::kTable:
+      return reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()),
+                   nlohmann::json{{"table_hash", learner_.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
+                                  {"state_count", layout.count()}}.dump());
+    case ControlKind::kSave:
+    case ControlKind::kLoad:
+      return;  // on_file_request
+  }
+}
+
+void ControlService::on_file_request(const vbrl_msg_ControlRequest& m) {
+  const std::string name = from_wire(m.path);
+  try {
+    decode_control_request(m, learner_.config().states);  // a path that is not UTF-8, a load without one
+    reply(m, true, {}, {}, (m.kind == vbrl_msg_REQ_SAVE ? save(name) : load(name)).dump());
+  } catch (const std::exception& e) {
+    std::lock_guard lock(learner_mutex_);
+    refuse_locked(m, e.what());
+  }
+}
+
+// An empty name is the server's own store; any other a new file of the control directory.
+nlohmann::json ControlService::save(const std::string& name) {
+  Checkpointer::Taken taken;
+  {
+    std::lock_guard lock(learner_mutex_);
+    answers_.drain_locked();  // a request sees every report that arrived before it
+    taken = checkpointer_.take_locked(learner_);
+  }
+  if (name.empty()) {
+    checkpointer_.write(taken);
+    return {{"saved", checkpointer_.store_path()}};
+  }
+  return {{"saved", files_.save(name, taken.checkpoint).filename().string()}};
+}
+
+// The file is read and checked (checksum, layout, bound) before the table is touched.
+nlohmann::json ControlService::load(const std::string& name) {
+  const Checkpoint loaded = files_.read(name);
+  std::lock_guard lock(learner_mutex_);
+  answers_.drain_locked();
+  learner_.replace_table(loaded);
+  spdlog::info("table replaced from {} (hash {:016x})", name, learner_.table().hash());
+  return {{"loaded", name}, {"table_hash", learner_.table().hash()}};
+}
+
+void ControlService::refuse_locked(const vbrl_msg_ControlRequest& m, const std::string& why) {
+  ++refused_;
+  spdlog::warn("control request {} from '{}' failed: {}", m.request_id, from_wire(m.client_id), why);
+  reply(m, false, why, {}, "{}");
+}
+
+void ControlService::reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q,
+                           const std::string& json) {
+  vbrl_msg_ControlReply r{};
+  std::memcpy(r.client_id, m.client_id, sizeof r.client_id);
+  r.client_id[sizeof r.client_id - 1] = '\0';
+  r.request_id = m.request_id;
+  r.ok = ok;
+  dds::copy_string(r.error, error);
+  r.q._buffer = q.data();
+  r.q._length = r.q._maximum = static_cast<std::uint32_t>(q.size());
+  r.q._release = false;
+  r.json = const_cast<char*>(json.c_str());
+  reply_writer_.write(r);
+  reply_writer_.unregister(r);  // answered: the client's instance is not kept (nor held by its readers)
+}
+
+}  // namespace vbrl

@@ -1,0 +1,65 @@
+// control_service.h: the control plane, control requests in and replies out
+// (ControlRequest / ControlReply, docs/PROTOCOL.md): status, a state's values, the whole
+// table, saving a checkpoint and loading a table. Any DDS peer can send a request, so each is
+// checked first (control_request.h) and files are touched only inside the control directory
+// (control_files.h); a refused request is answered with the reason and counted. The listener
+// runs on Cyclone's receive thread. Status, policy and table are answered under the learner's
+// mutex after the state reports waiting (a request sees every report that arrived before it);
+// saves and loads read and write their files without it held.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/dds.h"
+#include "server/answer_path.h"
+#include "server/checkpointer.h"
+#include "server/control_files.h"
+#include "server/control_request.h"
+#include "server/learner.h"
+#include "vbrl.h"
+
+namespace vbrl {
+
+class ControlService {
+ public:
+  // The status document REQ_STATUS answers, taken with the learner's mutex held.
+  using StatusLocked = std::function<nlohmann::json()>;
+  // Starts the reader: requests are answered from then on.
+  ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner, AnswerPath& answers,
+                 Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked);
+  ~ControlService();  // stop()
+  ControlService(const ControlService&) = delete;
+  ControlService& operator=(const ControlService&) = delete;
+
+  void stop();  // no listener runs once this returns; idempotent
+  // Requests refused (qctl status: control_refused). Guarded by the learner's mutex.
+  std::uint64_t refused() const { return refused_; }
+
+ private:
+  void on_request(const vbrl_msg_ControlRequest& m);
+  void answer_locked(const vbrl_msg_ControlRequest& m, const ControlCommand& command);
+  void on_file_request(const vbrl_msg_ControlRequest& m);  // REQ_SAVE, REQ_LOAD
+  nlohmann::json save(const std::string& name);
+  nlohmann::json load(const std::string& name);
+  void refuse_locked(const vbrl_msg_ControlRequest& m, const std::string& why);
+  void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
+
+  std::mutex& learner_mutex_;
+  Learner& learner_;
+  AnswerPath& answers_;
+  Checkpointer& checkpointer_;
+  const ControlFiles& files_;
+  StatusLocked status_locked_;
+  std::uint64_t refused_ = 0;
+  dds::Writer<vbrl_msg_ControlReply> reply_writer_;
+  // Last: the listener may fire as soon as the reader exists, and uses everything above.
+  std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> reader_;
+};
+
+}  // namespace vbrl

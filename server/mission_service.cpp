@@ -1,0 +1,61 @@
+// mission_service.cpp: mission requests admitted and answered (mission_service.h).
+#include "server/mission_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <optional>
+
+#include "common/topics.h"
+#include "server/reader_shutdown.h"
+#include "server/wire_codec.h"
+
+namespace vbrl {
+
+MissionService::MissionService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner,
+                               AgentOwners& owners, AgentRelease& release, AnswerPath& answers)
+    : learner_mutex_(learner_mutex),
+      learner_(learner),
+      owners_(owners),
+      release_(release),
+      answers_(answers),
+      writer_(participant, topics::kMission, topics::control_loop_qos()) {
+  std::lock_guard lock(learner_mutex_);  // the listener may fire before the identities are set
+  reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
+      participant, topics::kMissionRequest, topics::control_loop_qos(),
+      dds::Reader<vbrl_msg_MissionRequest>::OnAvailable{[this] { on_available(); }});
+  senders_ = std::make_unique<dds::WriterIdentities>(reader_->get());
+}
+
+MissionService::~MissionService() { stop(); }
+
+void MissionService::stop() { close_reader(reader_, learner_mutex_); }
+
+void MissionService::on_available() {
+  std::lock_guard lock(learner_mutex_);
+  if (!reader_ || !senders_) return;  // still being constructed, or stopped
+  answers_.drain_locked();
+  const auto now = std::chrono::steady_clock::now();
+  try {
+    reader_->take_each_with_info([&](const vbrl_msg_MissionRequest* m, const vbrl_msg_MissionRequest& key, const dds_sample_info_t& info) {
+      if (!m) return release_.on_instance_gone(from_wire(key.agent_id), info, *senders_);
+      const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
+      if (!sender) return refused_.count(AdmissionRefusal::kNotOwner);  // its writer left before the sample was taken
+      if (owners_.admit(from_wire(m->agent_id), *sender, now)) return;  // refused, and counted by the owners
+      answer_locked(*m);
+    });
+  } catch (const std::exception& e) {
+    spdlog::error("mission requests: {}", e.what());
+  }
+}
+
+void MissionService::answer_locked(const vbrl_msg_MissionRequest& m) {
+  RejectReason why{};
+  const auto mission = learner_.on_mission_request(from_wire(m.agent_id), m.episode, &why);
+  if (!mission) {
+    spdlog::warn("rejected mission request: {}", reject_text(why));
+    return;
+  }
+  writer_.write(mission_message(m, *mission));
+}
+
+}  // namespace vbrl

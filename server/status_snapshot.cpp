@@ -1,0 +1,139 @@
+// status_snapshot.cpp: the snapshot taken from the Learner, and its three renderings
+// (status_snapshot.h).
+#include "server/status_snapshot.h"
+
+#include <spdlog/fmt/fmt.h>
+
+#include "common/dds.h"
+
+namespace vbrl {
+
+StatusSnapshot learner_status(const Learner& learner, StatusDetail detail) {
+  const Curriculum& c = learner.curriculum();
+  StatusSnapshot s;
+  s.learn_episodes = learner.learn_episodes();
+  s.learn_goals = learner.learn_goals();
+  s.eval_episodes = learner.eval_episodes();
+  s.eval_goals = learner.eval_goals();
+  s.updates = learner.updates();
+  s.stage = c.stage();
+  s.stage_count = c.stage_count();
+  s.stage_difficulty = c.difficulty();
+  s.stage_success = c.window_success();
+  s.episodes_at_stage = c.episodes_at_stage();
+  s.epsilon = learner.epsilon();
+  s.agents = learner.agent_count();
+  s.duplicates = learner.duplicates();
+  s.abandoned_episodes = learner.abandoned_episodes();
+  for (int b = 0; b < kBodyKinds; ++b) s.bodies[b] = {learner.agent_count(BodyKind(b)), learner.tally(BodyKind(b))};
+  s.wall_s = learner.wall_clock();
+  s.state_layout = learner.config().states.code();
+  s.state_count = static_cast<std::uint32_t>(learner.config().states.count());
+  for (const auto& [why, count] : learner.rejected()) s.rejected[reject_text(why)] += count;
+  s.rejected_total = learner.rejected_total();
+  if (detail == StatusDetail::kWithTable) {
+    s.table_hash = learner.table().hash();
+    s.config = to_json(learner.config());
+  }
+  return s;
+}
+
+void add_refusals(StatusSnapshot& snapshot, const AdmissionCounts& refused) {
+  for (const auto& [why, count] : refused.by_reason()) snapshot.rejected[refusal_text(why)] += count;
+  snapshot.rejected_total += refused.total();
+}
+
+namespace {
+
+double success_rate(std::uint64_t goals, std::uint64_t episodes) { return episodes ? double(goals) / double(episodes) : 0.0; }
+
+// Episodes of the bodies that came; "other" only once a body vbrl does not know has.
+nlohmann::json bodies_json(const StatusSnapshot& s) {
+  nlohmann::json bodies = nlohmann::json::object();
+  for (int b = 0; b < kBodyKinds; ++b) {
+    const StatusSnapshot::Body& body = s.bodies[b];
+    const Learner::BodyTally& t = body.tally;
+    if (BodyKind(b) == BodyKind::kOther && body.agents == 0 && t.learn_episodes + t.eval_episodes == 0) continue;
+    bodies[body_name(BodyKind(b))] = {{"agents", body.agents},           {"learn_episodes", t.learn_episodes},
+                                      {"learn_goals", t.learn_goals},    {"eval_episodes", t.eval_episodes},
+                                      {"eval_goals", t.eval_goals}};
+  }
+  return bodies;
+}
+
+const StatusSnapshot::Body& real_robots(const StatusSnapshot& s) { return s.bodies[int(BodyKind::kReal)]; }
+
+}  // namespace
+
+nlohmann::json status_json(const StatusSnapshot& s) {
+  return {{"server_id", s.server_id},
+          {"learn_episodes", s.learn_episodes},
+          {"learn_goals", s.learn_goals},
+          {"learn_success_rate", success_rate(s.learn_goals, s.learn_episodes)},
+          {"eval_episodes", s.eval_episodes},
+          {"eval_goals", s.eval_goals},
+          {"updates", s.updates},
+          {"stage", s.stage},
+          {"stage_count", s.stage_count},
+          {"stage_difficulty", s.stage_difficulty},
+          {"stage_success", s.stage_success},
+          {"episodes_at_stage", s.episodes_at_stage},
+          {"epsilon", s.epsilon},
+          {"agents", s.agents},
+          {"duplicates", s.duplicates},
+          {"abandoned_episodes", s.abandoned_episodes},
+          {"bodies", bodies_json(s)},
+          {"wall_s", s.wall_s},
+          {"table_hash", s.table_hash.value_or(0)},
+          {"config", s.config},
+          {"participants", s.participants},
+          {"owned_agent_ids", s.owned_agent_ids},
+          {"agents_freed", s.agents_freed},
+          {"reply_partitions", s.reply_partitions},
+          {"rejected", s.rejected},
+          {"rejected_total", s.rejected_total},
+          {"control_refused", s.control_refused}};
+}
+
+vbrl_msg_ServerStatus status_message(const StatusSnapshot& s) {
+  vbrl_msg_ServerStatus st{};
+  dds::copy_string(st.server_id, s.server_id);
+  st.uptime_s = s.uptime_s;
+  st.learn_episodes = s.learn_episodes;
+  st.learn_goals = s.learn_goals;
+  st.eval_episodes = s.eval_episodes;
+  st.eval_goals = s.eval_goals;
+  st.updates = s.updates;
+  st.stage = static_cast<std::uint16_t>(s.stage);
+  st.stage_count = static_cast<std::uint16_t>(s.stage_count);
+  st.stage_difficulty = s.stage_difficulty;
+  st.stage_success = s.stage_success;
+  st.epsilon = s.epsilon;
+  st.agents = static_cast<std::uint32_t>(s.agents);
+  st.rejected = s.rejected_total + s.control_refused;
+  st.state_layout = s.state_layout;
+  st.state_count = s.state_count;
+  const StatusSnapshot::Body& real = real_robots(s);
+  st.real_agents = static_cast<std::uint32_t>(real.agents);
+  st.real_episodes = real.tally.learn_episodes + real.tally.eval_episodes;
+  st.real_goals = real.tally.learn_goals + real.tally.eval_goals;
+  return st;
+}
+
+std::string progress_detail(const StatusSnapshot& s) {
+  std::string detail = fmt::format(
+      "goals {} success {:.1f}% | stage {} of 0..{} d={:.2f} stage-success {:.0f}% | epsilon {:.3f} | "
+      "eval episodes {} goals {} | agents {} reply partitions {} updates {} rejected {}",
+      s.learn_goals, s.learn_episodes ? 100.0 * double(s.learn_goals) / double(s.learn_episodes) : 0.0, s.stage, s.stage_count - 1,
+      s.stage_difficulty, 100.0 * s.stage_success, s.epsilon, s.eval_episodes, s.eval_goals, s.agents, s.reply_partitions,
+      s.updates, s.rejected_total + s.control_refused);
+  const StatusSnapshot::Body& real = real_robots(s);  // shown once a real robot has come
+  const std::uint64_t real_episodes = real.tally.learn_episodes + real.tally.eval_episodes;
+  if (real_episodes > 0 || real.agents > 0) {
+    detail += fmt::format(" | real robots {} episodes {} goals {}", real.agents, real_episodes,
+                          real.tally.learn_goals + real.tally.eval_goals);
+  }
+  return detail;
+}
+
+}  // namespace vbrl

@@ -1,0 +1,140 @@
+// test_control_service.cpp: server/control_service.h over real DDS (domain 182), with a real
+// Learner, answer path, store and control directory: status, policy and table are answered,
+// a checkpoint is saved to the store and to a control file and loaded back, and a request
+// that cannot be honoured is answered with the reason and counted.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include "common/topics.h"
+#include "server/control_service.h"
+#include "server/status_snapshot.h"
+#include "tests/process.h"
+#include "tests/wait_until.h"
+
+namespace vbrl {
+namespace {
+
+constexpr int kDomain = 182;
+namespace fs = std::filesystem;
+
+struct Reply {
+  bool ok = false;
+  std::string error;
+  std::size_t q_values = 0;
+  nlohmann::json json;
+};
+
+// qctl, in short: a request writer and a reply reader, replies by request id.
+struct Client {
+  Client() : participant(kDomain) {}
+  Reply ask(std::uint8_t kind, const std::string& path = {}, int state = 0) {
+    vbrl_msg_ControlRequest m{};
+    dds::copy_string(m.client_id, std::string("test-client"));
+    m.request_id = ++last_id;
+    m.kind = kind;
+    m.state = state;
+    dds::copy_string(m.path, path);
+    requests.write(m);
+    const std::uint64_t id = m.request_id;
+    EXPECT_TRUE(test::wait_until([&] {
+      std::lock_guard lock(mutex);
+      return replies.count(id) > 0;
+    })) << "no reply to request " << id;
+    std::lock_guard lock(mutex);
+    return replies[id];
+  }
+  dds::Participant participant;
+  dds::Writer<vbrl_msg_ControlRequest> requests{participant, topics::kControlRequest, topics::control_qos()};
+  std::uint64_t last_id = 0;
+  std::mutex mutex;
+  std::map<std::uint64_t, Reply> replies;
+  dds::Reader<vbrl_msg_ControlReply> reply_reader{participant, topics::kControlReply, topics::control_qos(),
+                                                  [this](const vbrl_msg_ControlReply& r) {
+                                                    std::lock_guard lock(mutex);
+                                                    replies[r.request_id] = {r.ok, r.error, r.q._length,
+                                                                             nlohmann::json::parse(r.json, nullptr, false)};
+                                                  }};
+};
+
+CheckpointerConfig store_in(const fs::path& dir) {
+  CheckpointerConfig c;
+  c.store_path = (dir / "vbrl.sqlite").string();
+  return c;
+}
+
+struct Server : ::testing::Test {
+  void SetUp() override {
+    ASSERT_TRUE(test::wait_until([&] { return client.requests.matched() > 0 && client.reply_reader.matched() > 0; }));
+  }
+  std::uint64_t refused() {
+    std::lock_guard lock(mutex);
+    return control.refused();
+  }
+  fs::path dir = test::temp_dir("control_service");
+  dds::Participant participant{kDomain};
+  std::mutex mutex;
+  Learner learner{LearnerConfig{}};
+  Checkpointer checkpointer{store_in(dir), learner, nullptr};
+  ControlFiles files{dir, dir / "vbrl.sqlite"};
+  AgentOwners owners;
+  ReplyRoutes routes{participant, owners, 4};
+  AgentRelease release{owners, learner};
+  AnswerPath answers{participant, mutex, learner, owners, routes, release};
+  ControlService control{participant, mutex, learner, answers, checkpointer, files,
+                         [this] { return status_json(learner_status(learner, StatusDetail::kWithTable)); }};
+  Client client;
+};
+
+TEST_F(Server, StatusIsTheSnapshotsDocument) {
+  const Reply r = client.ask(vbrl_msg_REQ_STATUS);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.json["table_hash"], learner.table().hash());
+  EXPECT_EQ(r.json["learn_episodes"], 0);
+}
+
+TEST_F(Server, PolicyAndTableAreTheLearnersValues) {
+  const Reply policy = client.ask(vbrl_msg_REQ_POLICY, {}, 5);
+  ASSERT_TRUE(policy.ok) << policy.error;
+  EXPECT_EQ(policy.q_values, std::size_t(kNumActions));
+  EXPECT_EQ(policy.json["state"], 5);
+  EXPECT_EQ(policy.json["label"], StateLayout::paper().label(5));
+  const Reply table = client.ask(vbrl_msg_REQ_TABLE);
+  ASSERT_TRUE(table.ok) << table.error;
+  EXPECT_EQ(table.q_values, std::size_t(319 * kNumActions));
+  EXPECT_EQ(table.json["state_count"], 319);
+  EXPECT_EQ(refused(), 0u);
+}
+
+TEST_F(Server, ARequestThatCannotBeHonouredIsAnsweredWithTheReasonAndCounted) {
+  const Reply unknown_kind = client.ask(99);
+  EXPECT_FALSE(unknown_kind.ok);
+  EXPECT_FALSE(unknown_kind.error.empty());
+  const Reply bad_state = client.ask(vbrl_msg_REQ_POLICY, {}, 319);
+  EXPECT_FALSE(bad_state.ok);
+  const Reply outside = client.ask(vbrl_msg_REQ_LOAD, "../elsewhere.sqlite");
+  EXPECT_FALSE(outside.ok);
+  EXPECT_EQ(refused(), 3u);
+}
+
+TEST_F(Server, ACheckpointIsSavedToTheStoreAndToAControlFileAndLoadedBack) {
+  const Reply to_store = client.ask(vbrl_msg_REQ_SAVE);
+  ASSERT_TRUE(to_store.ok) << to_store.error;
+  EXPECT_EQ(to_store.json["saved"], checkpointer.store_path());
+  EXPECT_TRUE(Store(checkpointer.store_path(), Store::Mode::kReadOnly).load_checkpoint());
+  const Reply to_file = client.ask(vbrl_msg_REQ_SAVE, "copy.sqlite");
+  ASSERT_TRUE(to_file.ok) << to_file.error;
+  EXPECT_EQ(to_file.json["saved"], "copy.sqlite");
+  EXPECT_TRUE(fs::exists(dir / "copy.sqlite"));
+  const Reply again = client.ask(vbrl_msg_REQ_SAVE, "copy.sqlite");  // never over an existing file
+  EXPECT_FALSE(again.ok);
+  const Reply loaded = client.ask(vbrl_msg_REQ_LOAD, "copy.sqlite");
+  ASSERT_TRUE(loaded.ok) << loaded.error;
+  EXPECT_EQ(loaded.json["table_hash"], learner.table().hash());
+  EXPECT_EQ(refused(), 1u);
+}
+
+}  // namespace
+}  // namespace vbrl

@@ -1,0 +1,110 @@
+// test_mission_service.cpp: server/mission_service.h over real DDS (domain 181): a request is
+// answered with a mission of the curriculum, a resend at the same stage, and a request
+// under another participant's id is refused by the owners and answered with nothing.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <vector>
+
+#include "common/topics.h"
+#include "server/mission_service.h"
+#include "tests/wait_until.h"
+
+namespace vbrl {
+namespace {
+
+constexpr int kDomain = 181;
+using namespace std::chrono_literals;
+
+vbrl_msg_MissionRequest request(const char* id, std::uint32_t episode) {
+  vbrl_msg_MissionRequest m{};
+  dds::copy_string(m.agent_id, id);
+  m.episode = episode;
+  return m;
+}
+
+// An agent process: a participant with a request writer and a mission reader.
+struct Agent {
+  Agent() : participant(kDomain) {}
+  std::vector<vbrl_msg_Mission> heard() {
+    std::lock_guard lock(mutex);
+    return missions;
+  }
+  dds::Participant participant;
+  dds::Writer<vbrl_msg_MissionRequest> requests{participant, topics::kMissionRequest, topics::control_loop_qos()};
+  std::mutex mutex;
+  std::vector<vbrl_msg_Mission> missions;
+  dds::Reader<vbrl_msg_Mission> mission_reader{participant, topics::kMission, topics::control_loop_qos(),
+                                               [this](const vbrl_msg_Mission& m) {
+                                                 std::lock_guard lock(mutex);
+                                                 missions.push_back(m);
+                                               }};
+};
+
+struct Server : ::testing::Test {
+  void wait_matched(Agent& agent) {
+    ASSERT_TRUE(test::wait_until([&] { return agent.requests.matched() > 0 && agent.mission_reader.matched() > 0; }));
+  }
+  dds::Participant participant{kDomain};
+  std::mutex mutex;
+  Learner learner{LearnerConfig{}};
+  AgentOwners owners;
+  ReplyRoutes routes{participant, owners, 4};
+  AgentRelease release{owners, learner};
+  AnswerPath answers{participant, mutex, learner, owners, routes, release};
+  MissionService missions{participant, mutex, learner, owners, release, answers};
+};
+
+TEST_F(Server, ARequestIsAnsweredWithAMissionAndAResendAtTheSameStage) {
+  Agent agent;
+  wait_matched(agent);
+  agent.requests.write(request("robot-0", 1));
+  ASSERT_TRUE(test::wait_until([&] { return agent.heard().size() == 1; }));
+  agent.requests.write(request("robot-0", 1));
+  ASSERT_TRUE(test::wait_until([&] { return agent.heard().size() == 2; }));
+  const std::vector<vbrl_msg_Mission> heard = agent.heard();
+  EXPECT_EQ(heard[0].episode, 1u);
+  EXPECT_EQ(heard[0].stage, 0u);
+  EXPECT_EQ(heard[1].episode, 1u);
+  EXPECT_EQ(heard[0].stage, heard[1].stage);  // a resend is granted the same stage
+  EXPECT_EQ(heard[0].difficulty, heard[1].difficulty);
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(owners.agents(), 1u);
+}
+
+TEST_F(Server, ARequestUnderAnotherParticipantsIdIsRefused) {
+  Agent owner, intruder;
+  wait_matched(owner);
+  wait_matched(intruder);
+  owner.requests.write(request("robot-0", 1));
+  ASSERT_TRUE(test::wait_until([&] { return owner.heard().size() == 1; }));
+  intruder.requests.write(request("robot-0", 2));
+  ASSERT_TRUE(test::wait_until([&] {
+    std::lock_guard lock(mutex);
+    return owners.refused().total() == 1;
+  }));
+  std::this_thread::sleep_for(200ms);
+  EXPECT_TRUE(intruder.heard().size() <= 1);  // at most the owner's mission, which any reader of the topic sees
+  for (const vbrl_msg_Mission& m : intruder.heard()) EXPECT_EQ(m.episode, 1u);
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(owners.refused().by_reason().count(AdmissionRefusal::kNotOwner), 1u);
+  EXPECT_EQ(learner.rejected_total(), 0u);
+}
+
+TEST_F(Server, ARequestTheLearnerRefusesIsCountedThere) {
+  Agent agent;
+  wait_matched(agent);
+  agent.requests.write(request("robot-0", 0));  // episodes count from 1
+  ASSERT_TRUE(test::wait_until([&] {
+    std::lock_guard lock(mutex);
+    return learner.rejected_total() == 1;
+  }));
+  std::this_thread::sleep_for(200ms);
+  EXPECT_TRUE(agent.heard().empty());
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(learner.rejected().count(RejectReason::kBadEpisode), 1u);
+}
+
+}  // namespace
+}  // namespace vbrl
