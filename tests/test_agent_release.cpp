@@ -25,7 +25,7 @@ StateMsg opening(const std::string& id) {
 }
 
 // An id claimed by participant 1 with an episode under way.
-struct Claimed : ::testing::Test {
+struct AgentReleaseOfAClaimedId : ::testing::Test {
   void SetUp() override {
     ASSERT_FALSE(owners.admit("robot-0", key(1), t0));
     ASSERT_TRUE(learner.on_state(opening("robot-0")).action);
@@ -41,7 +41,7 @@ struct Claimed : ::testing::Test {
   AgentRelease release{owners, learner};
 };
 
-TEST_F(Claimed, AnIdWhoseWriterLeftIsFreed) {
+TEST_F(AgentReleaseOfAClaimedId, AnIdWhoseWriterLeftIsFreed) {
   release.writer_left("robot-0");
   EXPECT_EQ(owners.agents(), 0u);
   EXPECT_EQ(learner.agent_count(), 0u);
@@ -51,7 +51,7 @@ TEST_F(Claimed, AnIdWhoseWriterLeftIsFreed) {
   EXPECT_EQ(release.freed(), 1u);
 }
 
-TEST_F(Claimed, OnlyItsOwnerCanDisposeAnId) {
+TEST_F(AgentReleaseOfAClaimedId, OnlyItsOwnerCanDisposeAnId) {
   release.disposed("robot-0", key(2));
   release.disposed("robot-0", std::nullopt);  // the disposing writer left before it was taken
   EXPECT_EQ(owners.agents(), 1u);
@@ -63,7 +63,7 @@ TEST_F(Claimed, OnlyItsOwnerCanDisposeAnId) {
   EXPECT_EQ(release.freed(), 1u);
 }
 
-TEST_F(Claimed, AnIdleIdIsFreedAfterIdleSeconds) {
+TEST_F(AgentReleaseOfAClaimedId, AnIdleIdIsFreedAfterIdleSeconds) {
   release.expire_idle(t0 + std::chrono::seconds(59));
   EXPECT_EQ(owners.agents(), 1u);
   release.expire_idle(t0 + std::chrono::seconds(61));
@@ -72,7 +72,7 @@ TEST_F(Claimed, AnIdleIdIsFreedAfterIdleSeconds) {
   EXPECT_EQ(release.freed(), 1u);
 }
 
-TEST_F(Claimed, FreeingAnIdChangesNothingLearned) {
+TEST_F(AgentReleaseOfAClaimedId, FreeingAnIdChangesNothingLearned) {
   const std::uint64_t hash = learner.table().hash(), updates = learner.updates();
   release.writer_left("robot-0");
   EXPECT_EQ(learner.table().hash(), hash);

@@ -47,7 +47,7 @@ struct Agent {
                                                     }};
 };
 
-struct Server : ::testing::Test {
+struct AnswerPathOverDds : ::testing::Test {
   AgentOwnersConfig owner_config() {
     AgentOwnersConfig c;
     c.off_protocol_burst = 1.0;
@@ -72,7 +72,7 @@ struct Server : ::testing::Test {
   AnswerPath answers{participant, mutex, learner, owners, routes, release};
 };
 
-TEST_F(Server, AnOpeningReportIsAnsweredWithAnAction) {
+TEST_F(AnswerPathOverDds, AnOpeningReportIsAnsweredWithAnAction) {
   Agent agent;
   wait_matched(agent);
   agent.send(opening("robot-0"));
@@ -83,7 +83,7 @@ TEST_F(Server, AnOpeningReportIsAnsweredWithAnAction) {
   EXPECT_EQ(locked([&] { return owners.agents(); }), 1u);
 }
 
-TEST_F(Server, AReportOfAnUnknownModeIsRefusedBeforeTheLearner) {
+TEST_F(AnswerPathOverDds, AReportOfAnUnknownModeIsRefusedBeforeTheLearner) {
   Agent agent;
   wait_matched(agent);
   vbrl_msg_StateReport r = opening("robot-0");
@@ -96,7 +96,7 @@ TEST_F(Server, AReportOfAnUnknownModeIsRefusedBeforeTheLearner) {
   EXPECT_EQ(agent.actions, 0);
 }
 
-TEST_F(Server, AnotherParticipantsReportUnderAnOwnedIdIsRefusedByTheOwners) {
+TEST_F(AnswerPathOverDds, AnotherParticipantsReportUnderAnOwnedIdIsRefusedByTheOwners) {
   Agent owner, intruder;
   wait_matched(owner);
   wait_matched(intruder);
@@ -110,7 +110,7 @@ TEST_F(Server, AnotherParticipantsReportUnderAnOwnedIdIsRefusedByTheOwners) {
   EXPECT_EQ(locked([&] { return learner.abandoned_episodes() + learner.rejected_total(); }), 0u);
 }
 
-TEST_F(Server, OffProtocolReportsBeyondTheBudgetAreRefused) {
+TEST_F(AnswerPathOverDds, OffProtocolReportsBeyondTheBudgetAreRefused) {
   Agent agent;
   wait_matched(agent);
   agent.send(opening("robot-0"));
@@ -126,7 +126,7 @@ TEST_F(Server, OffProtocolReportsBeyondTheBudgetAreRefused) {
   EXPECT_EQ(locked([&] { return learner.abandoned_episodes(); }), 1u);  // episode 1, by the restart that was taken
 }
 
-TEST_F(Server, AnAgentWhoseWriterLeavesIsFreed) {
+TEST_F(AnswerPathOverDds, AnAgentWhoseWriterLeavesIsFreed) {
   Agent agent;
   wait_matched(agent);
   agent.send(opening("robot-0"));
@@ -136,7 +136,7 @@ TEST_F(Server, AnAgentWhoseWriterLeavesIsFreed) {
   EXPECT_EQ(locked([&] { return owners.agents() + learner.agent_count(); }), 0u);
 }
 
-TEST_F(Server, OnceStoppedNothingIsAnswered) {
+TEST_F(AnswerPathOverDds, OnceStoppedNothingIsAnswered) {
   Agent agent;
   wait_matched(agent);
   answers.stop();

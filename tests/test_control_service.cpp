@@ -65,7 +65,7 @@ CheckpointerConfig store_in(const fs::path& dir) {
   return c;
 }
 
-struct Server : ::testing::Test {
+struct ControlServiceOverDds : ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(test::wait_until([&] { return client.requests.matched() > 0 && client.reply_reader.matched() > 0; }));
   }
@@ -88,14 +88,14 @@ struct Server : ::testing::Test {
   Client client;
 };
 
-TEST_F(Server, StatusIsTheSnapshotsDocument) {
+TEST_F(ControlServiceOverDds, StatusIsTheSnapshotsDocument) {
   const Reply r = client.ask(vbrl_msg_REQ_STATUS);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.json["table_hash"], learner.table().hash());
   EXPECT_EQ(r.json["learn_episodes"], 0);
 }
 
-TEST_F(Server, PolicyAndTableAreTheLearnersValues) {
+TEST_F(ControlServiceOverDds, PolicyAndTableAreTheLearnersValues) {
   const Reply policy = client.ask(vbrl_msg_REQ_POLICY, {}, 5);
   ASSERT_TRUE(policy.ok) << policy.error;
   EXPECT_EQ(policy.q_values, std::size_t(kNumActions));
@@ -108,7 +108,7 @@ TEST_F(Server, PolicyAndTableAreTheLearnersValues) {
   EXPECT_EQ(refused(), 0u);
 }
 
-TEST_F(Server, ARequestThatCannotBeHonouredIsAnsweredWithTheReasonAndCounted) {
+TEST_F(ControlServiceOverDds, ARequestThatCannotBeHonouredIsAnsweredWithTheReasonAndCounted) {
   const Reply unknown_kind = client.ask(99);
   EXPECT_FALSE(unknown_kind.ok);
   EXPECT_FALSE(unknown_kind.error.empty());
@@ -119,7 +119,7 @@ TEST_F(Server, ARequestThatCannotBeHonouredIsAnsweredWithTheReasonAndCounted) {
   EXPECT_EQ(refused(), 3u);
 }
 
-TEST_F(Server, ACheckpointIsSavedToTheStoreAndToAControlFileAndLoadedBack) {
+TEST_F(ControlServiceOverDds, ACheckpointIsSavedToTheStoreAndToAControlFileAndLoadedBack) {
   const Reply to_store = client.ask(vbrl_msg_REQ_SAVE);
   ASSERT_TRUE(to_store.ok) << to_store.error;
   EXPECT_EQ(to_store.json["saved"], checkpointer.store_path());

@@ -42,7 +42,7 @@ struct Agent {
                                                }};
 };
 
-struct Server : ::testing::Test {
+struct MissionServiceOverDds : ::testing::Test {
   void wait_matched(Agent& agent) {
     ASSERT_TRUE(test::wait_until([&] { return agent.requests.matched() > 0 && agent.mission_reader.matched() > 0; }));
   }
@@ -56,7 +56,7 @@ struct Server : ::testing::Test {
   MissionService missions{participant, mutex, learner, owners, release, answers};
 };
 
-TEST_F(Server, ARequestIsAnsweredWithAMissionAndAResendAtTheSameStage) {
+TEST_F(MissionServiceOverDds, ARequestIsAnsweredWithAMissionAndAResendAtTheSameStage) {
   Agent agent;
   wait_matched(agent);
   agent.requests.write(request("robot-0", 1));
@@ -73,7 +73,7 @@ TEST_F(Server, ARequestIsAnsweredWithAMissionAndAResendAtTheSameStage) {
   EXPECT_EQ(owners.agents(), 1u);
 }
 
-TEST_F(Server, ARequestUnderAnotherParticipantsIdIsRefused) {
+TEST_F(MissionServiceOverDds, ARequestUnderAnotherParticipantsIdIsRefused) {
   Agent owner, intruder;
   wait_matched(owner);
   wait_matched(intruder);
@@ -92,7 +92,7 @@ TEST_F(Server, ARequestUnderAnotherParticipantsIdIsRefused) {
   EXPECT_EQ(learner.rejected_total(), 0u);
 }
 
-TEST_F(Server, ARequestTheLearnerRefusesIsCountedThere) {
+TEST_F(MissionServiceOverDds, ARequestTheLearnerRefusesIsCountedThere) {
   Agent agent;
   wait_matched(agent);
   agent.requests.write(request("robot-0", 0));  // episodes count from 1

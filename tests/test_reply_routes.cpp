@@ -22,14 +22,14 @@ dds::ParticipantKey key(std::uint8_t n) {
   return k;
 }
 
-struct Routes : ::testing::Test {
+struct ReplyRoutesOverDds : ::testing::Test {
   dds::Participant participant{kDomain};
   AgentOwners owners;
   Clock::time_point now = Clock::now();
   AdmissionRefusal why{};
 };
 
-TEST_F(Routes, TheEmptyNameIsTheDefaultWriterAndANamedOneOpensOnce) {
+TEST_F(ReplyRoutesOverDds, TheEmptyNameIsTheDefaultWriterAndANamedOneOpensOnce) {
   ReplyRoutes routes(participant, owners, 4);
   const auto* default_writer = routes.route("", key(1), now, &why);
   ASSERT_NE(default_writer, nullptr);
@@ -42,7 +42,7 @@ TEST_F(Routes, TheEmptyNameIsTheDefaultWriterAndANamedOneOpensOnce) {
   EXPECT_EQ(routes.refused().total(), 0u);
 }
 
-TEST_F(Routes, AnInvalidNameIsRefusedAndCounted) {
+TEST_F(ReplyRoutesOverDds, AnInvalidNameIsRefusedAndCounted) {
   ReplyRoutes routes(participant, owners, 4);
   EXPECT_EQ(routes.route("agents-*", key(1), now, &why), nullptr);
   EXPECT_EQ(why, AdmissionRefusal::kBadReplyPartition);
@@ -51,7 +51,7 @@ TEST_F(Routes, AnInvalidNameIsRefusedAndCounted) {
   EXPECT_EQ(routes.open(), 0u);
 }
 
-TEST_F(Routes, BeyondTheLimitARouteIsRefusedUntilAnUnusedOneIsRetired) {
+TEST_F(ReplyRoutesOverDds, BeyondTheLimitARouteIsRefusedUntilAnUnusedOneIsRetired) {
   ReplyRoutes routes(participant, owners, 2);
   ASSERT_TRUE(routes.route("p-1", key(1), now, &why));
   ASSERT_TRUE(routes.route("p-2", key(2), now, &why));
@@ -66,7 +66,7 @@ TEST_F(Routes, BeyondTheLimitARouteIsRefusedUntilAnUnusedOneIsRetired) {
   EXPECT_TRUE(routes.take_retired().empty());
 }
 
-TEST_F(Routes, AWriterWithALiveReaderIsNotRetired) {
+TEST_F(ReplyRoutesOverDds, AWriterWithALiveReaderIsNotRetired) {
   ReplyRoutes routes(participant, owners, 4);
   ASSERT_TRUE(routes.route("kept", key(1), now, &why));
   ASSERT_TRUE(routes.route("unused", key(1), now, &why));
@@ -79,7 +79,7 @@ TEST_F(Routes, AWriterWithALiveReaderIsNotRetired) {
   EXPECT_EQ(owners.participants(), 1u);  // the retired partition's share is given back, the kept one's held
 }
 
-TEST_F(Routes, AParticipantBeyondItsShareIsRefused) {
+TEST_F(ReplyRoutesOverDds, AParticipantBeyondItsShareIsRefused) {
   AgentOwnersConfig c;
   c.max_partitions = 1;
   AgentOwners limited(c);
@@ -90,7 +90,7 @@ TEST_F(Routes, AParticipantBeyondItsShareIsRefused) {
   EXPECT_TRUE(routes.route("another", key(2), now, &why));  // another participant's share is its own
 }
 
-TEST_F(Routes, AnAnswerReachesOnlyTheReaderOfItsPartitionOnceFlushed) {
+TEST_F(ReplyRoutesOverDds, AnAnswerReachesOnlyTheReaderOfItsPartitionOnceFlushed) {
   ReplyRoutes routes(participant, owners, 4);
   dds::Participant agents(kDomain);
   std::atomic<int> heard_a{0}, heard_b{0};
