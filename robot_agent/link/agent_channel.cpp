@@ -5,10 +5,51 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "common/field.h"
+
 namespace vbrl {
+namespace {
+
+// A status reader of its own depth, taken by its listener as samples arrive, so a flood of
+// statuses from another writer cannot push the bound server's out before they are seen.
+dds::Qos status_history_qos() {
+  dds::Qos q = topics::status_qos();
+  q.keep_last(256);
+  return q;
+}
+
+// docs/EVALUATION.md section 3: every start has the robot's and the ball's centre at least 15
+// field units from every line of the [0, 200] x [0, 200] field; the heading is any finite
+// angle in degrees (within two turns), the difficulty in [0, 1].
+constexpr double kStartMargin = 15.0;  // field units
+bool inside_start_area(double x, double y) {
+  const auto in = [](double v) { return std::isfinite(v) && v >= kStartMargin && v <= field::kSide - kStartMargin; };
+  return in(x) && in(y);
+}
+
+const char* mission_problem(const vbrl_msg_Mission& m) {
+  if (!inside_start_area(m.robot_x, m.robot_y)) return "robot centre not finite or not 15 inside the field";
+  if (!inside_start_area(m.ball_x, m.ball_y)) return "ball centre not finite or not 15 inside the field";
+  if (!std::isfinite(m.robot_heading_deg) || std::fabs(m.robot_heading_deg) > 720.0) return "robot heading not finite or beyond two turns";
+  if (!std::isfinite(m.difficulty) || m.difficulty < 0.0 || m.difficulty > 1.0) return "difficulty not in [0, 1]";
+  return nullptr;
+}
+
+// True while the reader still matches the writer (it has not left, its lease has not run out).
+bool matched(dds_entity_t reader, dds_instance_handle_t writer) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, writer);
+  if (!ep) return false;
+  dds_builtintopic_free_endpoint(ep);
+  return true;
+}
+
+bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
+
+}  // namespace
 
 AgentChannel::AgentChannel(int domain)
     : domain_(domain),
@@ -19,7 +60,11 @@ AgentChannel::AgentChannel(int domain)
       action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
       mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
       waitset_(participant_),
-      status_reader_(participant_, topics::kStatus, topics::status_qos()) {
+      status_reader_(participant_, topics::kStatus, status_history_qos(), dds::Reader<vbrl_msg_ServerStatus>::OnAvailable{[this] { hear_statuses(); }}) {
+  {
+    std::lock_guard lock(status_mutex_);
+    status_senders_.emplace(status_reader_.get());
+  }
   waitset_.attach_reader(action_reader_.get());
   waitset_.attach_reader(mission_reader_.get());
 }
@@ -35,27 +80,82 @@ void AgentChannel::attach(const dds::ParticipantKey& server, const std::string& 
   server_id_ = server_id;
   layout_code_ = layout_code;
   pinned_ = pinned;
-  server_gone_ = false;
+  bound_writer_.reset();
+  bound_last_ = bound_before_ = Clock::time_point{};
   successor_.reset();
+}
+
+void AgentChannel::hear_statuses() {
+  std::lock_guard lock(status_mutex_);
+  if (!status_senders_) return;  // the constructor has not finished: taken on the next call
+  const Clock::time_point now = Clock::now();
+  status_reader_.take_each_with_info([&](const vbrl_msg_ServerStatus* s, const vbrl_msg_ServerStatus&, const dds_sample_info_t& info) {
+    if (!s) return;  // an instance without writers: liveliness is asked of the bound writer itself
+    const std::optional<dds::ParticipantKey> p = status_senders_->participant(info.publication_handle);
+    if (p) heard_.push_back({*p, info.publication_handle, from_wire(s->server_id), s->state_layout, now});
+  });
 }
 
 void AgentChannel::follow_server() {
   if (!server_) return;
-  status_reader_.take_each_with_info([&](const vbrl_msg_ServerStatus* s, const vbrl_msg_ServerStatus& key, const dds_sample_info_t& info) {
-    const std::string id = from_wire(key.server_id);
-    if (!s) {
-      if (id == server_id_ && info.instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS) server_gone_ = true;
-      return;
-    }
-    const std::optional<dds::ParticipantKey> p = status_senders_.participant(info.publication_handle);
-    if (!p || *p == *server_ || s->state_layout != layout_code_ || (pinned_ && id != server_id_)) return;
-    successor_ = std::make_pair(*p, id);
-    if (id == server_id_) server_gone_ = true;  // the same server (its store, its host) restarted
-  });
-  if (!server_gone_ || !successor_) return;
-  spdlog::info("qserver '{}' is gone; attached to '{}'", server_id_, successor_->second);
-  attach(successor_->first, successor_->second, layout_code_, pinned_);
+  hear_statuses();
+  std::vector<StatusHeard> heard;
+  {
+    std::lock_guard lock(status_mutex_);
+    heard.swap(heard_);
+  }
+  for (const StatusHeard& s : heard) on_status(s);
+  if (!successor_ || !bound_gone(successor_->server_id == server_id_, Clock::now())) return;
+  spdlog::info("qserver '{}' is gone; attached to '{}'", server_id_, successor_->server_id);
+  const StatusHeard next = *successor_;
+  attach(next.participant, next.server_id, layout_code_, pinned_);
+  on_status(next);  // bound to the writer it was heard from
   ++reattached_;
+}
+
+// In arrival order: the bound writer's statuses time its period; a same-id status from
+// another writer while the bound one lives is a conflict; anything else in our layout (and of
+// the pinned id) is a successor in waiting, a same-id one before any other.
+void AgentChannel::on_status(const StatusHeard& s) {
+  if (s.participant == *server_ && s.server_id == server_id_ && (!bound_writer_ || *bound_writer_ == s.writer)) {
+    bound_writer_ = s.writer;
+    bound_before_ = bound_last_;
+    bound_last_ = s.at;
+    if (successor_ && successor_->server_id == server_id_) {  // it claimed our server's id, and our server still speaks
+      conflicting_.insert(successor_->writer);
+      ++conflicts_;
+      if (power_of_two(conflicts_)) {
+        spdlog::warn("qserver '{}': another writer (participant {}) publishes status under its id while it lives; not followed ({} so far)",
+                     server_id_, dds::to_string(successor_->participant), conflicts_);
+      }
+      successor_.reset();
+    }
+    return;
+  }
+  if (s.participant == *server_ || conflicting_.count(s.writer) || s.layout_code != layout_code_) return;
+  if (pinned_ && s.server_id != server_id_) return;
+  if (successor_ && successor_->server_id == server_id_ && s.server_id != server_id_) return;  // a restart goes first
+  successor_ = s;
+}
+
+// The bound status writer left (unmatched), or, when a server of its id is waiting to take
+// over, missed two of its own periods since the last status it published (a process killed:
+// its lease runs on, its ticks do not). The period is the gap between its last two statuses,
+// 1 s until two are heard.
+bool AgentChannel::bound_gone(bool restart_waiting, Clock::time_point now) const {
+  if (!bound_writer_) return false;
+  if (!matched(status_reader_.get(), *bound_writer_)) return true;
+  if (!restart_waiting) return false;
+  const Clock::duration period = bound_before_ == Clock::time_point{} ? std::chrono::seconds(1) : bound_last_ - bound_before_;
+  return now - bound_last_ > 2 * period + std::chrono::milliseconds(50);
+}
+
+bool AgentChannel::valid_mission(const vbrl_msg_Mission& m) {
+  const char* problem = mission_problem(m);
+  if (!problem) return true;
+  ++bad_missions_;
+  if (power_of_two(bad_missions_)) spdlog::warn("agent {}: mission for episode {} refused: {} ({} so far)", wire_view(m.agent_id), m.episode, problem, bad_missions_);
+  return false;
 }
 
 bool AgentChannel::from_server(dds::WriterIdentities& senders, const dds_sample_info_t& info) {

@@ -4,11 +4,18 @@
 // waitset on both readers. Every agent link of the process (agent_link.h) sends through it:
 // sim_agent's K robots and real_agent's one. Once attached to a server (server_layout.h) it
 // passes on only the actions and missions that server's participant wrote; others are
-// counted (foreign()) and dropped. Agents dispose their instances when they leave, so the
-// server frees their records at once.
+// counted (foreign()) and dropped, and so are missions whose start is not a start of
+// docs/EVALUATION.md (bad_missions()). It is bound to the server's status writer: a status
+// under the server's id from another writer is a restart only once the bound writer is gone
+// (unmatched, or silent past two of its own status periods); while the bound writer lives it
+// is a conflict, logged, counted (conflicts()) and never followed. Agents dispose their
+// instances when they leave, so the server frees their records at once.
 #pragma once
 
 #include <chrono>
+#include <mutex>
+#include <set>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -20,6 +27,7 @@ namespace vbrl {
 
 class AgentChannel {
  public:
+  using Clock = std::chrono::steady_clock;
   explicit AgentChannel(int domain);
 
   // Waits until qserver's state reader (and, for learning, its mission reader and writer)
@@ -27,13 +35,18 @@ class AgentChannel {
   // no server is found within timeout. The action reader is not waited for: the server
   // opens this process's reply partition on its first report.
   void connect(std::chrono::milliseconds timeout, bool missions);
-  // From now on only this server's actions and missions are taken. A server's id names its host
-  // and store, so when a status of the same id comes from another participant, that is the
-  // server restarted on its store, and the channel attaches to it at once. When the server is
-  // gone (its status instance has no writer left: its process exited, or its lease expired), the
-  // channel attaches to another server in the same state layout once one publishes status;
-  // with a pinned server_id, only to one of that id.
+  // From now on only this server's actions and missions are taken, and the channel is bound to
+  // the first status writer of that participant and id it hears. When the bound writer is gone
+  // (no longer matched: its process exited or its lease ran out; or silent for two of its own
+  // status periods: killed, its lease still running), the channel attaches to the server heard
+  // since in the same state layout, the same id first (the server restarted on its store);
+  // with a pinned server_id, only to one of that id. A writer that claimed the server's id
+  // while the bound one still published is a conflict and is never followed.
   void attach(const dds::ParticipantKey& server, const std::string& server_id, std::uint32_t layout_code, bool pinned);
+
+  // The attached server publishes status (its bound writer is matched and has not missed two
+  // of its periods): an unanswered opening report is then a refusal (agent_id.h), not a gap.
+  bool server_live() const { return bound_writer_ && !bound_gone(true, Clock::now()); }
 
   // Queued, and sent together at flush().
   void send(const vbrl_msg_StateReport& report) { state_writer_.write_batched(report); }
@@ -46,7 +59,7 @@ class AgentChannel {
   void take(OnAction&& on_action, OnMission&& on_mission) {
     follow_server();
     mission_reader_.take_each_with_info([&](const vbrl_msg_Mission* m, const vbrl_msg_Mission&, const dds_sample_info_t& info) {
-      if (m && from_server(mission_senders_, info)) on_mission(*m);
+      if (m && from_server(mission_senders_, info) && valid_mission(*m)) on_mission(*m);
     });
     action_reader_.take_each_with_info([&](const vbrl_msg_ActionCommand* a, const vbrl_msg_ActionCommand&, const dds_sample_info_t& info) {
       if (a && from_server(action_senders_, info)) on_action(*a);
@@ -58,14 +71,28 @@ class AgentChannel {
 
   std::uint64_t foreign() const { return foreign_; }  // samples from a participant other than the server's
   std::uint64_t reattached() const { return reattached_; }  // servers taken over from a gone one
+  std::uint64_t conflicts() const { return conflicts_; }  // statuses under the server's id from a writer other than the bound one, while it lived
+  std::uint64_t bad_missions() const { return bad_missions_; }  // the server's missions whose start is out of range or not finite
 
   const dds::Participant& participant() const { return participant_; }
   const std::string& reply_partition() const { return partition_; }
   int domain() const { return domain_; }
 
  private:
+  // One status sample, stamped when it was taken.
+  struct StatusHeard {
+    dds::ParticipantKey participant{};
+    dds_instance_handle_t writer = 0;
+    std::string server_id;
+    std::uint32_t layout_code = 0;
+    Clock::time_point at;
+  };
   bool from_server(dds::WriterIdentities& senders, const dds_sample_info_t& info);
+  bool valid_mission(const vbrl_msg_Mission& m);
+  void hear_statuses();  // takes every status waiting (the reader's listener, and follow_server)
   void follow_server();  // the status topic: the server gone, another one come
+  void on_status(const StatusHeard& s);
+  bool bound_gone(bool restart_waiting, Clock::time_point now) const;
 
   int domain_;
   std::string partition_;  // this process's reply partition: the server answers our reports there
@@ -81,11 +108,15 @@ class AgentChannel {
   std::string server_id_;
   std::uint32_t layout_code_ = 0;
   bool pinned_ = false;
-  bool server_gone_ = false;
-  std::optional<std::pair<dds::ParticipantKey, std::string>> successor_;  // a server heard since, in our layout
+  std::optional<dds_instance_handle_t> bound_writer_;  // the server's status writer, once heard
+  Clock::time_point bound_last_{}, bound_before_{};     // its last two statuses, when taken
+  std::optional<StatusHeard> successor_;  // a server heard since, in our layout (the same id first)
+  std::set<dds_instance_handle_t> conflicting_;  // claimed the server's id while it lived: never followed
+  std::mutex status_mutex_;  // the status listener's thread fills heard_; the agent's takes it
+  std::vector<StatusHeard> heard_;
+  std::optional<dds::WriterIdentities> status_senders_;  // used under status_mutex_
   dds::Reader<vbrl_msg_ServerStatus> status_reader_;
-  dds::WriterIdentities status_senders_{status_reader_.get()};
-  std::uint64_t foreign_ = 0, reattached_ = 0;
+  std::uint64_t foreign_ = 0, reattached_ = 0, conflicts_ = 0, bad_missions_ = 0;
 };
 
 }  // namespace vbrl
