@@ -2,6 +2,7 @@
 add_library(vbrl_agent_link STATIC
   action_repeater.cpp
   agent_channel.cpp
+  agent_id.cpp
   agent_link.cpp
   server_layout.cpp)
 target_link_libraries(vbrl_agent_link PUBLIC vbrl_common)

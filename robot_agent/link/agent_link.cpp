@@ -9,23 +9,36 @@
 #include "common/action_space.h"
 #include "common/dds.h"
 #include "common/wire_string.h"
+#include "robot_agent/link/agent_id.h"
 
 namespace vbrl {
 
 AgentLink::AgentLink(const AgentLinkConfig& config) : config_(config) {
-  if (config.agent_id.empty() || config.agent_id.size() >= sizeof report_.agent_id) {
-    throw std::invalid_argument("agent id '" + config.agent_id + "' must have 1 to 63 characters");
-  }
-  to_wire(report_.agent_id, config.agent_id);
+  rename(config.agent_id);
   to_wire(report_.reply_partition, config.reply_partition);
   report_.body = std::uint8_t(config.body);
-  to_wire(request_.agent_id, config.agent_id);
   report_.state_layout = config.layout.code();
   report_.mode = static_cast<std::uint8_t>(config.mode);
 }
 
+void AgentLink::rename(const std::string& agent_id) {
+  if (agent_id.empty() || agent_id.size() >= sizeof report_.agent_id) {
+    throw std::invalid_argument("agent id '" + agent_id + "' must have 1 to 63 characters");
+  }
+  config_.agent_id = agent_id;
+  to_wire(report_.agent_id, agent_id);
+  to_wire(request_.agent_id, agent_id);
+  unanswered_resends_ = 0;
+}
+
+bool AgentLink::opening_unanswered() const {
+  const bool opening = waiting_ == Waiting::kMission || (waiting_ == Waiting::kAction && report_.seq == 0);
+  return opening && unanswered_resends_ >= kResendsBeforeFreshId;
+}
+
 const vbrl_msg_MissionRequest& AgentLink::request_mission(std::uint32_t episode, Clock::time_point now) {
   request_.episode = episode;
+  unanswered_resends_ = 0;
   waiting_ = Waiting::kMission;
   sent_at_ = now;
   return request_;
@@ -52,6 +65,7 @@ const vbrl_msg_StateReport& AgentLink::open(std::uint32_t episode, int first_sta
   report_.reward = 0.0;
   report_.terminated = report_.truncated = report_.capped = false;
   report_.primitives = 0;
+  unanswered_resends_ = 0;
   waiting_ = Waiting::kAction;
   sent_at_ = now;
   return report_;
@@ -84,6 +98,7 @@ const vbrl_msg_StateReport& AgentLink::report(const ActionResult& r, Clock::time
   report_.truncated = r.truncated;
   report_.capped = r.capped;
   report_.primitives = r.primitives;
+  unanswered_resends_ = 0;
   const bool ended = r.terminated || r.truncated;
   waiting_ = ended ? Waiting::kNothing : Waiting::kAction;
   sent_at_ = now;

@@ -67,7 +67,16 @@ class AgentLink {
 
   // An unanswered request or report is overdue after resend_after_s; resent() restarts its clock.
   bool overdue(Clock::time_point now) const;
-  void resent(Clock::time_point now) { sent_at_ = now; }
+  void resent(Clock::time_point now) {
+    sent_at_ = now;
+    ++unanswered_resends_;
+  }
+  // The episode's opening report (seq 0) or its mission request went unanswered through
+  // kResendsBeforeFreshId resends (agent_id.h): the server, if live, refuses this id.
+  bool opening_unanswered() const;
+  // Takes `agent_id` instead (a refused one is given up): the request or report in flight is
+  // the same under the new id, and is to be resent.
+  void rename(const std::string& agent_id);
 
   Waiting waiting() const { return waiting_; }
   bool in_episode() const { return waiting_ == Waiting::kAction; }
@@ -86,6 +95,7 @@ class AgentLink {
   Waiting waiting_ = Waiting::kNothing;
   Clock::time_point sent_at_;
   std::uint64_t bad_actions_ = 0;
+  int unanswered_resends_ = 0;  // of the request or report in flight
 };
 
 }  // namespace vbrl

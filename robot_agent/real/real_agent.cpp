@@ -30,6 +30,7 @@
 #include "common/discretiser.h"
 #include "robot_agent/link/action_repeater.h"
 #include "robot_agent/link/agent_channel.h"
+#include "robot_agent/link/agent_id.h"
 #include "robot_agent/link/agent_link.h"
 #include "robot_agent/real/loop_timing.h"
 #include "robot_agent/real/real_body.h"
@@ -67,6 +68,7 @@ struct Options {
 
 struct Summary {
   long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0, reconnects = 0;
+  long long server_conflicts = 0, fresh_ids = 0;  // agent_channel.h, agent_id.h
   // Episodes by how they ended: the referee's four calls, or cut (the episode's or the run's time
   // ran out, a "ready" came mid-episode, the server's answer was unusable).
   long long episodes = 0, goals = 0, ball_out = 0, robot_out = 0, time_up = 0, cut = 0;
@@ -138,6 +140,7 @@ class RealAgent {
     sum_.frames = body_.frames();
     sum_.bad_actions = long(link.bad_actions());
     sum_.foreign = long(channel_.foreign());
+    sum_.server_conflicts = long(channel_.conflicts());
     sum_.watchdog_stops = body_.watchdog().watchdog_stops();
     sum_.stale_frames = body_.stale_frames();
     sum_.reconnects = body_.reconnects();
@@ -282,12 +285,22 @@ class RealAgent {
         throw ServerGone("no answer from qserver for " + std::to_string(o_.server_wait_s) + " s");
       }
       if (link.overdue(now)) {
+        if (link.opening_unanswered() && channel_.server_live()) take_fresh_id(link);
         link.resent(now);
         send(link.last_report());
         ++sum_.resends;
       }
     }
     return std::nullopt;
+  }
+
+  // The server refuses the id (agent_id.h): the run goes on under a fresh one.
+  void take_fresh_id(vbrl::AgentLink& link) {
+    const std::string refused = link.agent_id();
+    link.rename(vbrl::fresh_agent_id(o_.agent_id));
+    ++sum_.fresh_ids;
+    spdlog::warn("real_agent: {} unanswered through {} resends while qserver is live (its id is owned by another participant); now {}",
+                 refused, vbrl::kResendsBeforeFreshId, link.agent_id());
   }
 
   Options o_;
@@ -309,16 +322,13 @@ class RealAgent {
 
 int main(int argc, char** argv) {
   Options o;
-  char host[64] = {0};
-  gethostname(host, sizeof host - 1);
-  o.agent_id = std::string("real-") + host;
   bool json = false;
   CLI::App app{"real_agent: drive a real robot with vbrl's learned policy (camera -> qserver -> motors)"};
   app.option_defaults()->always_capture_default();
   app.add_option("--camera", o.body.camera, "V4L2 device (/dev/video0 or 0), video file, or stream URL (http://.../stream.mjpg)")->required();
   app.add_option("--motors", o.body.motors, "serial device (/dev/ttyUSB0), udp://HOST:PORT or tcp://HOST:PORT; protocol \"M <L> <R>\\n\"")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--agent-id", o.agent_id, "agent id on the wire");
+  app.add_option("--agent-id", o.agent_id, "agent id on the wire (default real-<host>-<random>; the referee calls real-<host>)");
   app.add_option("--duration", o.duration_s, "seconds to drive (wall clock)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--time-scale", o.body.time_scale, "the robot's seconds per wall-clock second: 1 for a real robot, S for robot_emulator --speed S (dead reckoning counts the time between frames so)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.05, 20.0));
@@ -367,14 +377,17 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (vbrl::config::announce(app, "real_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.referee = o.referee || o.learn;
-  if (o.referee_config.robot.empty()) o.referee_config.robot = o.agent_id;
+  const std::string robot_name = o.agent_id.empty() ? "real-" + vbrl::short_host_name() : o.agent_id;
+  if (o.referee_config.robot.empty()) o.referee_config.robot = robot_name;
+  if (o.agent_id.empty()) o.agent_id = vbrl::fresh_agent_id(robot_name);  // real-<host>-<random>: no peer can claim it first
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
     RealAgent agent(o);
     const Summary s = agent.run();
     nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
-                        {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"watchdog_stops", s.watchdog_stops},
+                        {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"server_conflicts", s.server_conflicts},
+                        {"fresh_ids", s.fresh_ids}, {"watchdog_stops", s.watchdog_stops},
                         {"stale_frames", s.stale_frames}, {"reconnects", s.reconnects}, {"end", s.end},
                         {"mode", o.learn ? "learn" : "eval"}, {"episodes", s.episodes}, {"goals", s.goals},
                         {"ball_out", s.ball_out}, {"robot_out", s.robot_out}, {"time_up", s.time_up}, {"cut", s.cut}};

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--trace", o.trace_path, "write every primitive (poses, actions, states) to this CSV file");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
-  app.add_option("--id-prefix", o.id_prefix, "agent id prefix (default sim-<host>-<pid>)");
+  app.add_option("--id-prefix", o.id_prefix, "agent id prefix: ids are <prefix>-<random>-<k> (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print the summary as one JSON object on the last line");
   app.add_option("--progress", progress_period_s,

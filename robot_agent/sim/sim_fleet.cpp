@@ -2,6 +2,7 @@
 #include "robot_agent/sim/sim_fleet.h"
 
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,6 +14,7 @@
 #include "common/wire_string.h"
 #include "robot_agent/link/server_layout.h"
 #include "robot_agent/link/agent_channel.h"
+#include "robot_agent/link/agent_id.h"
 #include "robot_agent/link/agent_link.h"
 #include "robot_agent/sim/sim_view.h"
 #include "robot_agent/sim/trace_csv_writer.h"
@@ -49,11 +51,7 @@ std::uint64_t noise_seed(std::uint64_t seed, long long episode_index) {
   return seed * 0x9e3779b97f4a7c15ull + std::uint64_t(episode_index) * 0xbf58476d1ce4e5b9ull + 1;
 }
 
-std::string default_prefix() {
-  char host[64] = {0};
-  gethostname(host, sizeof host - 1);
-  return fmt::format("sim-{}-{}", host, ::getpid());
-}
+std::string default_prefix() { return fmt::format("sim-{}-{}", short_host_name(), ::getpid()); }
 
 class Fleet {
  public:
@@ -61,11 +59,11 @@ class Fleet {
     const AttachedServer server = attach_to_server(o_.states, o_.server_id, channel_.participant(), connect_timeout());
     channel_.attach(server.participant, server.server_id, server.layout.code(), !o_.server_id.empty());
     o_.robot.discretiser.layout = server.layout;
-    const std::string prefix = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
+    prefix_ = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     AgentLinkConfig link{"", channel_.reply_partition(), layout(), o.eval ? AgentMode::kEval : AgentMode::kLearn, o.resend_after_s};
     slots_.reserve(std::size_t(o.count));
     for (int k = 0; k < o.count; ++k) {
-      link.agent_id = fmt::format("{}-{}", prefix, k);
+      link.agent_id = fresh_agent_id(prefix_, fmt::format("-{}", k));  // <prefix>-<random>-<k>: no peer can claim it first
       slots_.emplace_back(link, o_.robot);
     }
     for (std::size_t i = 0; i < slots_.size(); ++i) by_id_[slots_[i].link.agent_id()] = i;
@@ -93,6 +91,8 @@ class Fleet {
     for (const Slot& s : slots_) channel_.leave(s.link.last_report(), s.link.last_request(), !o_.eval);
     channel_.flush();
     sum_.foreign = long(channel_.foreign());
+    sum_.server_conflicts = long(channel_.conflicts());
+    sum_.bad_missions = long(channel_.bad_missions());
     sum_.states = layout().name();
     for (const Slot& s : slots_) {
       sum_.vision.frames += s.robot.stats().frames;
@@ -211,6 +211,7 @@ class Fleet {
     const auto now = Clock::now();
     for (Slot& s : slots_) {
       if (!s.link.overdue(now)) continue;
+      if (s.link.opening_unanswered() && channel_.server_live()) take_fresh_id(s);
       ++sum_.resends;
       s.link.resent(now);
       if (s.link.waiting() == AgentLink::Waiting::kMission) channel_.send(s.link.last_request());
@@ -218,7 +219,20 @@ class Fleet {
     }
   }
 
+  // The server refuses this slot's id (agent_id.h): the slot goes on under a fresh one.
+  void take_fresh_id(Slot& s) {
+    const std::size_t index = std::size_t(&s - slots_.data());
+    const std::string refused = s.link.agent_id();
+    s.link.rename(fresh_agent_id(prefix_, fmt::format("-{}", index)));
+    by_id_.erase(refused);
+    by_id_[s.link.agent_id()] = index;
+    ++sum_.fresh_ids;
+    spdlog::warn("agent {}: unanswered through {} resends while qserver is live (its id is owned by another participant); now {}",
+                 refused, kResendsBeforeFreshId, s.link.agent_id());
+  }
+
   FleetOptions o_;
+  std::string prefix_;
   std::vector<StartConfig> starts_;
   AgentChannel channel_;
   std::vector<Slot> slots_;
@@ -249,6 +263,9 @@ nlohmann::json FleetSummary::to_json(const FleetOptions& o) const {
           {"resends", resends},
           {"bad_actions", bad_actions},
           {"foreign_messages", foreign},
+          {"server_conflicts", server_conflicts},
+          {"bad_missions", bad_missions},
+          {"fresh_ids", fresh_ids},
           {"frames", vision.frames},
           {"misdetection_ratio", vision.frames ? double(vision.misdetected) / double(vision.frames) : 0.0},
           {"wall_s", wall_s},

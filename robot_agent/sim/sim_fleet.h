@@ -26,7 +26,7 @@ struct FleetOptions {
   double difficulty = 1.0;       // difficulty d of evaluation starts (docs/EVALUATION.md)
   double resend_after_s = 1.0;   // an unanswered report or mission request is sent again
   double connect_timeout_s = 20.0;
-  std::string id_prefix;         // agent ids are "<prefix>-<k>"; default sim-<host>-<pid>
+  std::string id_prefix;         // agent ids are "<prefix>-<random 16 hex>-<k>"; default prefix sim-<host>-<pid>
   std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none
   std::string states = "auto";   // state layout: auto (the server's), paper, rich or a spec
   std::string server_id;         // the qserver to attach to (its status' server_id); empty = the first heard
@@ -43,6 +43,9 @@ struct FleetSummary {
   long long resends = 0;
   long long bad_actions = 0;     // answers out of the action range: each ended its episode
   long long foreign = 0;         // actions and missions from a participant other than the server's, dropped
+  long long server_conflicts = 0;  // statuses under the server's id from another writer while it lived, not followed
+  long long bad_missions = 0;    // the server's missions with a start out of range or not finite, refused
+  long long fresh_ids = 0;       // ids given up as refused (owned by another participant), each replaced
   VisionStats vision;
   double wall_s = 0;
   std::string states;            // the state layout the robots discretised in
