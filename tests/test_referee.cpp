@@ -111,20 +111,35 @@ TEST(RefereeListener, HearsOneRefereeInOrderAndCountsTheRest) {
   EXPECT_EQ(c.foreign, 2u);
   EXPECT_EQ(c.taken, 3u);
 
-  // The bound referee quits: the next one heard takes its place, numbering from 1 again.
+  // The bound referee quits: it was not named, so no other takes its place.
   first.reset();
   RefereeWriter second(kListenerDomain, robo, "field-2");
   matched(second);
+  for (int i = 0; i < 20; ++i) second.call(RefereeSignal::kGoal, 0);
+  EXPECT_TRUE(hear(listener, 1).empty()) << "a referee heard after the unnamed bound one left is followed";
+  EXPECT_EQ(listener.referee(), "field-1");
+  EXPECT_GE(listener.counts().foreign, 20u);
+}
+
+TEST(RefereeListener, ANamedRefereeThatComesBackUnderANewWriterIsHeardAgain) {
+  const std::string robo = "robo-back-" + std::to_string(::getpid());
+  dds::Participant agent(kListenerDomain);
+  RefereeListener listener(agent, {robo, "keys-back"});
+  auto first = std::make_unique<RefereeWriter>(kListenerDomain, robo, "keys-back");
+  matched(*first);
+  first->call(RefereeSignal::kGoal, 0);
+  EXPECT_EQ(hear(listener, 1), std::vector{RefereeSignal::kGoal});
+  first.reset();
+  RefereeWriter again(kListenerDomain, robo, "keys-back");  // the same program restarted: numbering from 1 again
+  matched(again);
   std::vector<RefereeSignal> got;
   for (int i = 0; i < 100 && got.empty(); ++i) {  // until the first's writer is seen gone
-    second.call(RefereeSignal::kReady, 0);
+    again.call(RefereeSignal::kReady, 0);
     got = hear(listener, 1);
   }
-  ASSERT_FALSE(got.empty()) << "the second referee was never heard";
+  ASSERT_FALSE(got.empty()) << "the named referee was not heard again";
   EXPECT_EQ(got.front(), RefereeSignal::kReady);
-  EXPECT_EQ(listener.referee(), "field-2");
-  second.call(RefereeSignal::kRobotOut, 0);
-  EXPECT_EQ(hear(listener, 1), std::vector{RefereeSignal::kRobotOut});
+  EXPECT_EQ(listener.counts().rebound, 1u);
 }
 
 TEST(RefereeListener, APinnedRefereeIdIsTheOnlyOneHeardAndAFloodIsBounded) {
