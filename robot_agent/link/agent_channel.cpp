@@ -14,14 +14,6 @@
 namespace vbrl {
 namespace {
 
-// A status reader of its own depth, taken by its listener as samples arrive, so a flood of
-// statuses from another writer cannot push the bound server's out before they are seen.
-dds::Qos status_history_qos() {
-  dds::Qos q = topics::status_qos();
-  q.keep_last(256);
-  return q;
-}
-
 // docs/EVALUATION.md section 3: every start has the robot's and the ball's centre at least 15
 // field units from every line of the [0, 200] x [0, 200] field; the heading is any finite
 // angle in degrees (within two turns), the difficulty in [0, 1].
@@ -60,7 +52,7 @@ AgentChannel::AgentChannel(int domain)
       action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
       mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
       waitset_(participant_),
-      status_reader_(participant_, topics::kStatus, status_history_qos(), dds::Reader<vbrl_msg_ServerStatus>::OnAvailable{[this] { hear_statuses(); }}) {
+      status_reader_(participant_, topics::kStatus, topics::status_qos(), dds::Reader<vbrl_msg_ServerStatus>::OnAvailable{[this] { hear_statuses(); }}) {
   {
     std::lock_guard lock(status_mutex_);
     status_senders_.emplace(status_reader_.get());

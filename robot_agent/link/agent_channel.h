@@ -115,6 +115,8 @@ class AgentChannel {
   std::mutex status_mutex_;  // the status listener's thread fills heard_; the agent's takes it
   std::vector<StatusHeard> heard_;
   std::optional<dds::WriterIdentities> status_senders_;  // used under status_mutex_
+  // Taken by its listener as samples arrive (a keep-last-1 history per id), so a flood of
+  // statuses under the server's id cannot hide the bound writer's from the channel.
   dds::Reader<vbrl_msg_ServerStatus> status_reader_;
   std::uint64_t foreign_ = 0, reattached_ = 0, conflicts_ = 0, bad_missions_ = 0;
 };

@@ -18,18 +18,11 @@ bool matched(dds_entity_t reader, dds_instance_handle_t writer) {
 
 bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
 
-// The reader's history only bridges the moments between the listener's takes.
-dds::Qos referee_reader_qos() {
-  dds::Qos q = topics::referee_qos();
-  q.keep_last(64);
-  return q;
-}
-
 }  // namespace
 
 RefereeListener::RefereeListener(const dds::Participant& p, RefereeListenerConfig config)
     : config_(std::move(config)),
-      reader_(p, topics::kReferee, referee_reader_qos(), dds::Reader<vbrl_msg_RefereeCall>::OnAvailable{[this] {
+      reader_(p, topics::kReferee, topics::referee_qos(), dds::Reader<vbrl_msg_RefereeCall>::OnAvailable{[this] {
                 std::lock_guard lock(mutex_);
                 take();
               }}) {
