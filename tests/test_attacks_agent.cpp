@@ -61,13 +61,16 @@ nlohmann::json summary(const fs::path& out) {
 
 long count(const nlohmann::json& j, const char* key) { return j.contains(key) ? j[key].get<long>() : -1; }
 
+// True once a process has printed its JSON summary (it is about to exit).
+bool summarised(const fs::path& out) { return !summary(out).empty(); }
+
 // ---- Becoming the server ----
 
 // While sim_agent learns against the real server, another participant publishes status under
 // the real server's id, in its layout, every 20 ms, and answers every report it overhears with
 // an action into the victim's reply partition, as a server that had taken over would.
 TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConflictNeverFollowed) {
-  const int domain = 221;
+  const int domain = 211;
   const fs::path dir = temp_dir("agent_attack_server_id");
   Process server(server_args(domain, dir), dir / "qserver.out");
   const nlohmann::json st0 = status(domain, dir);
@@ -83,7 +86,7 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   to_wire(forged.server_id, real_id);
   forged.state_layout = StateLayout::paper().code();
   long statuses = 0, actions = 0;
-  while (::waitpid(victim.pid(), nullptr, WNOHANG) == 0 && statuses < 3000) {  // at most 60 s
+  while (!summarised(dir / "victim.out") && statuses < 1500) {  // at most 30 s
     fake_status.write(forged);
     ++statuses;
     overheard.take_each([&](const vbrl_msg_StateReport& r) {
@@ -115,7 +118,7 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
 // A server that answers mission requests with unplayable starts (NaN, outside the field,
 // inside the field but nearer a line than any start), then a playable one, then actions.
 TEST(AgentAttacks, AMissionWithANanOrOutOfRangeStartIsRefusedAndCounted) {
-  const int domain = 222;
+  const int domain = 212;
   const fs::path dir = temp_dir("agent_attack_missions");
   const std::string rogue_id = "qserver-rogue-" + std::to_string(::getpid());
   dds::Participant rogue(domain);
@@ -135,7 +138,7 @@ TEST(AgentAttacks, AMissionWithANanOrOutOfRangeStartIsRefusedAndCounted) {
   std::size_t sent = 0;
   std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> into;
   const auto until = std::chrono::steady_clock::now() + 60s;
-  while (::waitpid(victim.pid(), nullptr, WNOHANG) == 0 && std::chrono::steady_clock::now() < until) {
+  while (!summarised(dir / "victim.out") && std::chrono::steady_clock::now() < until) {
     rogue_status.write(st);  // a tick, as a live server's
     requests.take_each([&](const vbrl_msg_MissionRequest& r) {
       if (sent >= starts.size()) return;
@@ -222,7 +225,7 @@ void call_episode(RefereeWriter& w, RefereeSignal ending, std::chrono::milliseco
 // Heard first: a forged referee calls goals before the named one starts, and then under the
 // named id from its own participant while the named one is bound. The robot scores none.
 TEST(AgentAttacks, AForgedRefereeHeardFirstOrUnderTheNamedIdFromAnotherParticipantIsNotFollowed) {
-  RealRig rig(223, "agent_attack_referee_first");
+  RealRig rig(213, "agent_attack_referee_first");
   ASSERT_TRUE(rig.at) << read_file(rig.dir / "emulator.out");
   const std::string robot = "robo-referee-first";
   rig.start_agent({"--agent-id", robot, "--learn", "--referee-id", "keys-real", "--episodes", "4", "--duration", "60"});
@@ -233,26 +236,28 @@ TEST(AgentAttacks, AForgedRefereeHeardFirstOrUnderTheNamedIdFromAnotherParticipa
   RefereeWriter real(rig.domain, robot, "keys-real");
   wait_listening(real);
   RefereeWriter same_name(rig.domain, robot, "keys-real");  // the named id from another participant
-  for (int e = 0; e < 4; ++e) {
+  call_episode(real, RefereeSignal::kBallOut, 700ms);  // the named referee's first call binds its writer
+  for (int e = 1; e < 4; ++e) {
+    std::this_thread::sleep_for(300ms);
     for (int i = 0; i < 4; ++i) same_name.call(i % 2 ? RefereeSignal::kReady : RefereeSignal::kGoal, 0);
-    call_episode(real, RefereeSignal::kBallOut, 700ms);
+    call_episode(real, RefereeSignal::kBallOut, 400ms);
   }
   const nlohmann::json run = rig.finish();
   const nlohmann::json st = status(rig.domain, rig.dir);
-  std::cout << "forged goals called: 12 (10 + 2 per episode under the named id); learned real goals: " << st["bodies"]["real"]["learn_goals"]
+  std::cout << "forged calls: 10 first under another id, 12 under the named id from another participant; learned real goals: " << st["bodies"]["real"]["learn_goals"]
             << "; calls counted foreign: " << run["referee"]["foreign"] << "\n";
   EXPECT_EQ(run["episodes"], 4);
   EXPECT_EQ(run["goals"], 0);
   EXPECT_EQ(run["ball_out"], 4);
   EXPECT_EQ(st["bodies"]["real"]["learn_goals"], 0);
   EXPECT_EQ(run["referee"]["id"], "keys-real");
-  EXPECT_GE(run["referee"]["foreign"].get<long>(), 10 + 4 * 2);
+  EXPECT_GE(run["referee"]["foreign"].get<long>(), 10 + 3 * 4);
 }
 
 // After the bound referee leaves: an unnamed referee is not replaced, so a forged one that
 // appears 2 s after `referee keys` quit calls goals in vain; the run ends by its duration.
 TEST(AgentAttacks, AForgedRefereeAfterTheUnnamedBoundOneLeftIsNotFollowed) {
-  RealRig rig(224, "agent_attack_referee_after");
+  RealRig rig(214, "agent_attack_referee_after");
   ASSERT_TRUE(rig.at) << read_file(rig.dir / "emulator.out");
   const std::string robot = "robo-referee-after";
   rig.start_agent({"--agent-id", robot, "--learn", "--duration", "14"});
@@ -281,7 +286,7 @@ TEST(AgentAttacks, AForgedRefereeAfterTheUnnamedBoundOneLeftIsNotFollowed) {
 // A flood of calls under other referee ids, for this robot, while the bound referee calls
 // five episodes: every one of its calls ends its episode.
 TEST(AgentAttacks, AFloodOfRefereeCallsUnderOtherIdsCannotPushTheBoundRefereesCallsOut) {
-  RealRig rig(225, "agent_attack_referee_flood");
+  RealRig rig(215, "agent_attack_referee_flood");
   ASSERT_TRUE(rig.at) << read_file(rig.dir / "emulator.out");
   const std::string robot = "robo-referee-flood";
   rig.start_agent({"--agent-id", robot, "--learn", "--referee-id", "keys-real", "--episodes", "5", "--duration", "60"});
@@ -335,10 +340,10 @@ std::string host_name() {
 }
 
 // The ids of the next 1000 process ids, 4 robots each, as sim_agent named them before
-// (sim-<host>-<pid>-<k>) and with the host cut as it cuts it now: the next sim_agent's ids
-// carry a random part, so none is taken.
+// (sim-<host>-<pid>-<k>; the host cut to 24 characters as it is now): the next sim_agent's
+// ids carry a random part, so none is taken. (4000 ids: within the 4096 one participant may hold.)
 TEST(AgentAttacks, IdsGuessedForTheNextProcessesDoNotStopTheNextSimAgent) {
-  const int domain = 226;
+  const int domain = 216;
   const fs::path dir = temp_dir("agent_attack_guessed_ids");
   Process server(server_args(domain, dir), dir / "qserver.out");
   status(domain, dir);
@@ -346,10 +351,9 @@ TEST(AgentAttacks, IdsGuessedForTheNextProcessesDoNotStopTheNextSimAgent) {
   dds::Writer<vbrl_msg_StateReport> w(attacker, topics::kState, topics::control_loop_qos());
   std::vector<std::string> ids;
   const pid_t next = ::getpid() + 1;
-  for (const std::string& host : {host_name(), host_name().substr(0, 24)}) {
-    for (int p = 0; p < 500; ++p) {
-      for (int k = 0; k < 4; ++k) ids.push_back("sim-" + host + "-" + std::to_string(next + p) + "-" + std::to_string(k));
-    }
+  const std::string host = host_name().substr(0, 24);  // the whole name when it is short
+  for (int p = 0; p < 1000; ++p) {
+    for (int k = 0; k < 4; ++k) ids.push_back("sim-" + host + "-" + std::to_string(next + p) + "-" + std::to_string(k));
   }
   claim(w, ids);
   std::this_thread::sleep_for(500ms);
@@ -367,7 +371,7 @@ TEST(AgentAttacks, IdsGuessedForTheNextProcessesDoNotStopTheNextSimAgent) {
 // An id given by the operator (--agent-id) can be claimed by a peer that knows it: real_agent,
 // refused, takes a fresh one by itself, logs it and drives on.
 TEST(AgentAttacks, AnAgentWhoseIdIsOwnedByAnotherParticipantTakesAFreshOne) {
-  RealRig rig(227, "agent_attack_claimed_id");
+  RealRig rig(217, "agent_attack_claimed_id");
   ASSERT_TRUE(rig.at) << read_file(rig.dir / "emulator.out");
   dds::Participant attacker(rig.domain);
   dds::Writer<vbrl_msg_StateReport> w(attacker, topics::kState, topics::control_loop_qos());
