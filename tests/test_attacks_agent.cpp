@@ -68,7 +68,8 @@ bool summarised(const fs::path& out) { return !summary(out).empty(); }
 
 // While sim_agent learns against the real server, another participant publishes status under
 // the real server's id, in its layout, every 20 ms, and answers every report it overhears with
-// an action into the victim's reply partition, as a server that had taken over would.
+// an action into the victim's reply partition, as a server that had taken over would (out of
+// the action range, so each one the victim took would show in its bad_actions).
 TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConflictNeverFollowed) {
   const int domain = 211;
   const fs::path dir = temp_dir("agent_attack_server_id");
@@ -96,7 +97,7 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
       std::memcpy(a.agent_id, r.agent_id, sizeof a.agent_id);
       a.episode = r.episode;
       a.seq = r.seq;
-      a.action = 4;
+      a.action = 200;  // out of range: each one the victim takes ends an episode (bad_actions)
       w->write(a);
       ++actions;
     });
@@ -107,8 +108,10 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   const nlohmann::json st = status(domain, dir);
   std::cout << "forged statuses under '" << real_id << "': " << statuses << ", forged actions: " << actions << "; the victim finished "
             << run.value("episodes", 0) << " of 200 episodes, conflicts counted " << count(run, "server_conflicts") << ", foreign messages dropped "
-            << count(run, "foreign_messages") << "; the server learned " << st["learn_episodes"] << " episodes\n";
+            << count(run, "foreign_messages") << ", forged actions taken " << run.value("bad_actions", 0) << "; the server learned "
+            << st["learn_episodes"] << " episodes\n";
   EXPECT_EQ(run["episodes"], 200);
+  EXPECT_EQ(run["bad_actions"], 0);
   EXPECT_GE(count(run, "server_conflicts"), 1);
   EXPECT_GT(count(run, "foreign_messages"), 0);
   EXPECT_GE(st["learn_episodes"].get<long>(), 200);
@@ -317,10 +320,15 @@ TEST(AgentAttacks, AFloodOfRefereeCallsUnderOtherIdsCannotPushTheBoundRefereesCa
 
 // ---- Becoming another robot ----
 
-// Reports that claim each id in `ids` (eval, paper layout, seq 0), from the attacker's writer.
-void claim(dds::Writer<vbrl_msg_StateReport>& w, const std::vector<std::string>& ids) {
+// The attacker's report writer, matched by the server's reader (a volatile reader gets
+// nothing written before).
+void matched_by_server(dds::Writer<vbrl_msg_StateReport>& w) {
   ASSERT_TRUE(dds::wait_for_match(w, 1, 20s));
   std::this_thread::sleep_for(1s);
+}
+
+// Reports that claim each id in `ids` (eval, paper layout, seq 0), from the attacker's writer.
+void claim(dds::Writer<vbrl_msg_StateReport>& w, const std::vector<std::string>& ids) {
   for (std::size_t i = 0; i < ids.size(); ++i) {
     vbrl_msg_StateReport r{};
     to_wire(r.agent_id, ids[i]);
@@ -339,9 +347,11 @@ std::string host_name() {
   return host;
 }
 
-// The ids of the next 1000 process ids, 4 robots each, as sim_agent named them before
-// (sim-<host>-<pid>-<k>; the host cut to 24 characters as it is now): the next sim_agent's
-// ids carry a random part, so none is taken. (4000 ids: within the 4096 one participant may hold.)
+// The ids of 1000 process ids around the next sim_agent's, 4 robots each, as sim_agent named
+// them before (sim-<host>-<pid>-<k>; the host cut to 24 characters as it is now), claimed
+// the moment the process exists, before its first report (it listens 300 ms for servers
+// first): a guess as good as a peer on the host can make. The next sim_agent's ids carry a
+// random part, so none is taken. (4000 ids: within the 4096 one participant may hold.)
 TEST(AgentAttacks, IdsGuessedForTheNextProcessesDoNotStopTheNextSimAgent) {
   const int domain = 216;
   const fs::path dir = temp_dir("agent_attack_guessed_ids");
@@ -349,20 +359,23 @@ TEST(AgentAttacks, IdsGuessedForTheNextProcessesDoNotStopTheNextSimAgent) {
   status(domain, dir);
   dds::Participant attacker(domain);
   dds::Writer<vbrl_msg_StateReport> w(attacker, topics::kState, topics::control_loop_qos());
-  std::vector<std::string> ids;
-  const pid_t next = ::getpid() + 1;
-  const std::string host = host_name().substr(0, 24);  // the whole name when it is short
-  for (int p = 0; p < 1000; ++p) {
-    for (int k = 0; k < 4; ++k) ids.push_back("sim-" + host + "-" + std::to_string(next + p) + "-" + std::to_string(k));
-  }
-  claim(w, ids);
-  std::this_thread::sleep_for(500ms);
-  const long owned = status(domain, dir)["owned_agent_ids"].get<long>();
+  matched_by_server(w);
   const fs::path out = dir / "victim.out";
-  EXPECT_EQ(run(sim_args(domain, {"--eval", "--count", "4", "--episodes", "50", "--difficulty", "0"}), out, 60s), 0) << read_file(out);
+  Process victim(sim_args(domain, {"--eval", "--count", "4", "--episodes", "50", "--difficulty", "0"}), out);
+  std::vector<std::string> ids;
+  const std::string host = host_name().substr(0, 24);  // the whole name when it is short
+  for (int p = victim.pid() - 500; p < victim.pid() + 500; ++p) {
+    for (int k = 0; k < 4; ++k) ids.push_back("sim-" + host + "-" + std::to_string(p) + "-" + std::to_string(k));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  claim(w, ids);
+  const double claim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool finished = victim.wait(60s) == 0;
   const nlohmann::json r = summary(out);
-  std::cout << "ids claimed beforehand: " << ids.size() << " (" << owned << " owned by the attacker); the next sim_agent finished "
-            << r.value("episodes", 0) << " of 50 episodes\n";
+  const long owned = status(domain, dir)["owned_agent_ids"].get<long>();
+  std::cout << "ids claimed around the next sim_agent's pid: " << ids.size() << " in " << claim_s << " s (" << owned
+            << " ids owned on the server after its run); the next sim_agent finished " << r.value("episodes", 0) << " of 50 episodes\n";
+  EXPECT_TRUE(finished) << read_file(out);
   EXPECT_GE(owned, 3900);
   EXPECT_EQ(r["episodes"], 50);
   EXPECT_EQ(server.stop(), 0) << server.output();
@@ -375,6 +388,7 @@ TEST(AgentAttacks, AnAgentWhoseIdIsOwnedByAnotherParticipantTakesAFreshOne) {
   ASSERT_TRUE(rig.at) << read_file(rig.dir / "emulator.out");
   dds::Participant attacker(rig.domain);
   dds::Writer<vbrl_msg_StateReport> w(attacker, topics::kState, topics::control_loop_qos());
+  matched_by_server(w);
   claim(w, {"robo-claimed"});
   rig.start_agent({"--agent-id", "robo-claimed", "--duration", "10"});
   const nlohmann::json run = rig.finish();
