@@ -74,6 +74,7 @@ void AgentChannel::attach(const dds::ParticipantKey& server, const std::string& 
   pinned_ = pinned;
   bound_writer_.reset();
   bound_last_ = bound_before_ = Clock::time_point{};
+  bound_active_ = Clock::now();
   successor_.reset();
 }
 
@@ -113,15 +114,7 @@ void AgentChannel::on_status(const StatusHeard& s) {
     bound_writer_ = s.writer;
     bound_before_ = bound_last_;
     bound_last_ = s.at;
-    if (successor_ && successor_->server_id == server_id_) {  // it claimed our server's id, and our server still speaks
-      conflicting_.insert(successor_->writer);
-      ++conflicts_;
-      if (power_of_two(conflicts_)) {
-        spdlog::warn("qserver '{}': another writer (participant {}) publishes status under its id while it lives; not followed ({} so far)",
-                     server_id_, dds::to_string(successor_->participant), conflicts_);
-      }
-      successor_.reset();
-    }
+    bound_spoke(s.at);
     return;
   }
   if (s.participant == *server_ || conflicting_.count(s.writer) || s.layout_code != layout_code_) return;
@@ -130,16 +123,31 @@ void AgentChannel::on_status(const StatusHeard& s) {
   successor_ = s;
 }
 
+// The bound server sent something (a status, an action, a mission) at `at`. Once a writer of
+// another participant claimed its id, that is a conflict: the claimant is never followed. The
+// margin lets through what the bound server sent before the claim but was taken after it.
+void AgentChannel::bound_spoke(Clock::time_point at) {
+  bound_active_ = at;
+  if (!successor_ || successor_->server_id != server_id_ || at < successor_->at + kTakeMargin) return;
+  conflicting_.insert(successor_->writer);
+  ++conflicts_;
+  if (power_of_two(conflicts_)) {
+    spdlog::warn("qserver '{}': another writer (participant {}) publishes status under its id while it lives; not followed ({} so far)",
+                 server_id_, dds::to_string(successor_->participant), conflicts_);
+  }
+  successor_.reset();
+}
+
 // The bound status writer left (unmatched), or, when a server of its id is waiting to take
-// over, missed two of its own periods since the last status it published (a process killed:
-// its lease runs on, its ticks do not). The period is the gap between its last two statuses,
-// 1 s until two are heard.
+// over, the bound server has sent nothing (no status, action or mission) for two of its status
+// periods (the gap between its last two statuses), and at least kQuiet: a process killed with
+// SIGKILL sends nothing more while its lease runs on, a live server answers in milliseconds.
 bool AgentChannel::bound_gone(bool restart_waiting, Clock::time_point now) const {
   if (!bound_writer_) return false;
   if (!matched(status_reader_.get(), *bound_writer_)) return true;
   if (!restart_waiting) return false;
-  const Clock::duration period = bound_before_ == Clock::time_point{} ? std::chrono::seconds(1) : bound_last_ - bound_before_;
-  return now - bound_last_ > 2 * period + std::chrono::milliseconds(50);
+  const Clock::duration period = bound_before_ == Clock::time_point{} ? Clock::duration{} : bound_last_ - bound_before_;
+  return now - bound_active_ > std::max<Clock::duration>(kQuiet, 2 * period + std::chrono::milliseconds(50));
 }
 
 bool AgentChannel::valid_mission(const vbrl_msg_Mission& m) {
@@ -154,6 +162,7 @@ bool AgentChannel::from_server(dds::WriterIdentities& senders, const dds_sample_
   const std::optional<dds::ParticipantKey> p = senders.participant(info.publication_handle);
   const bool ok = server_ && p && *p == *server_;
   foreign_ += !ok;
+  if (ok) bound_spoke(Clock::now());
   return ok;
 }
 

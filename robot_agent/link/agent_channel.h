@@ -7,8 +7,9 @@
 // counted (foreign()) and dropped, and so are missions whose start is not a start of
 // docs/EVALUATION.md (bad_missions()). It is bound to the server's status writer: a status
 // under the server's id from another writer is a restart only once the bound writer is gone
-// (unmatched, or silent past two of its own status periods); while the bound writer lives it
-// is a conflict, logged, counted (conflicts()) and never followed. Agents dispose their
+// (unmatched, or, with a server of its id waiting, silent past two of its status periods and
+// 100 ms); once the bound server speaks again after the claim it is a conflict, logged,
+// counted (conflicts()) and never followed. Agents dispose their
 // instances when they leave, so the server frees their records at once.
 #pragma once
 
@@ -37,8 +38,9 @@ class AgentChannel {
   void connect(std::chrono::milliseconds timeout, bool missions);
   // From now on only this server's actions and missions are taken, and the channel is bound to
   // the first status writer of that participant and id it hears. When the bound writer is gone
-  // (no longer matched: its process exited or its lease ran out; or silent for two of its own
-  // status periods: killed, its lease still running), the channel attaches to the server heard
+  // (no longer matched: its process exited or its lease ran out; or, with a server of its id
+  // waiting, silent for two of its status periods and at least 100 ms: killed, its lease still
+  // running), the channel attaches to the server heard
   // since in the same state layout, the same id first (the server restarted on its store);
   // with a pinned server_id, only to one of that id. A writer that claimed the server's id
   // while the bound one still published is a conflict and is never followed.
@@ -93,6 +95,9 @@ class AgentChannel {
   void follow_server();  // the status topic: the server gone, another one come
   void on_status(const StatusHeard& s);
   bool bound_gone(bool restart_waiting, Clock::time_point now) const;
+  void bound_spoke(Clock::time_point at);
+  static constexpr Clock::duration kQuiet = std::chrono::milliseconds(100);      // see bound_gone
+  static constexpr Clock::duration kTakeMargin = std::chrono::milliseconds(100);  // see bound_spoke
 
   int domain_;
   std::string partition_;  // this process's reply partition: the server answers our reports there
@@ -110,6 +115,7 @@ class AgentChannel {
   bool pinned_ = false;
   std::optional<dds_instance_handle_t> bound_writer_;  // the server's status writer, once heard
   Clock::time_point bound_last_{}, bound_before_{};     // its last two statuses, when taken
+  Clock::time_point bound_active_{};                    // the last thing the bound server sent, when taken
   std::optional<StatusHeard> successor_;  // a server heard since, in our layout (the same id first)
   std::set<dds_instance_handle_t> conflicting_;  // claimed the server's id while it lived: never followed
   std::mutex status_mutex_;  // the status listener's thread fills heard_; the agent's takes it

@@ -13,34 +13,35 @@ namespace vbrl {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 // Statuses are heard for this long after the first one, so two servers on one domain are
 // noticed rather than one picked at random.
 constexpr auto kSettle = std::chrono::milliseconds(300);
-// When two participants publish status under one id, for this long more: a server publishes
-// again every tick (at most 1 s apart by default), a dead one (killed, its lease still running)
-// does not, so the live one is told from the dead one.
-constexpr auto kDuplicateSettle = std::chrono::milliseconds(2500);
 
 struct Heard {
   AttachedServer server;
   std::uint32_t layout_code;
-  int samples = 1;  // statuses heard from this participant
+  Clock::time_point last, before;  // its last two statuses (before: none yet)
 };
 
-// Of the participants that published status under one id, the one that went on publishing.
-// Throws when several did: another participant claims the server's id (docs/PROTOCOL.md
-// "Attaching to a server").
-std::vector<Heard> one_per_id(const std::vector<Heard>& heard) {
+// Still publishing: its last status is at most two of its periods old (the gap between its
+// last two; 1 s until two are heard). A killed server's lease runs on, its ticks do not.
+bool publishing(const Heard& h, Clock::time_point now) {
+  const Clock::duration period = h.before == Clock::time_point{} ? std::chrono::seconds(1) : h.last - h.before;
+  return now - h.last <= 2 * period + std::chrono::milliseconds(50);
+}
+
+// Of the participants that published status under one id, the one still publishing; nullopt
+// while two are (another participant claims the server's id, or a restart not yet settled).
+std::optional<std::vector<Heard>> one_per_id(const std::vector<Heard>& heard, Clock::time_point now) {
   std::vector<Heard> kept;
   for (const Heard& h : heard) {
-    std::vector<const Heard*> same;
-    for (const Heard& o : heard) if (o.server.server_id == h.server.server_id) same.push_back(&o);
-    if (same.size() > 1 && h.samples < 2) continue;  // silent since its first status: gone
-    bool kept_already = false;
-    for (const Heard& k : kept) kept_already |= k.server.server_id == h.server.server_id;
-    if (kept_already) {
-      throw std::runtime_error("two participants publish status as qserver '" + h.server.server_id +
-                               "' (one is not that server); not attaching");
+    int same = 0;
+    for (const Heard& o : heard) same += o.server.server_id == h.server.server_id;
+    if (same > 1 && !publishing(h, now)) continue;
+    for (const Heard& k : kept) {
+      if (k.server.server_id == h.server.server_id) return std::nullopt;
     }
     kept.push_back(h);
   }
@@ -54,32 +55,39 @@ AttachedServer attach_to_server(const std::string& states_spec, const std::strin
                                 std::chrono::milliseconds timeout) {
   dds::Reader<vbrl_msg_ServerStatus> status(participant, topics::kStatus, topics::status_qos());
   dds::WriterIdentities senders(status.get());
-  const auto started = std::chrono::steady_clock::now();
-  auto deadline = started + timeout;
+  const auto give_up = Clock::now() + timeout;
+  auto deadline = give_up;
   std::vector<Heard> heard;
-  while (std::chrono::steady_clock::now() < deadline) {
+  std::optional<std::vector<Heard>> chosen;
+  for (;;) {
     status.take_each_with_info([&](const vbrl_msg_ServerStatus* s, const vbrl_msg_ServerStatus&, const dds_sample_info_t& info) {
       if (!s) return;
       const std::string id = from_wire(s->server_id);
       if (!server_id.empty() && id != server_id) return;
       const std::optional<dds::ParticipantKey> p = senders.participant(info.publication_handle);
       if (!p) return;
-      const auto now = std::chrono::steady_clock::now();
-      bool duplicate = false;
+      const auto now = Clock::now();
       for (Heard& h : heard) {
-        if (h.server.participant == *p) {
-          ++h.samples;
-          return;
-        }
-        duplicate |= h.server.server_id == id;
+        if (h.server.participant != *p) continue;
+        h.before = h.last;
+        h.last = now;
+        return;
       }
       if (heard.empty()) deadline = std::min(deadline, now + kSettle);
-      if (duplicate) deadline = std::max(deadline, now + kDuplicateSettle);
-      heard.push_back({AttachedServer{StateLayout::paper(), id, *p}, s->state_layout});
+      heard.push_back({AttachedServer{StateLayout::paper(), id, *p}, s->state_layout, now, {}});
     });
+    const auto now = Clock::now();
+    if (now >= deadline) {
+      chosen = one_per_id(heard, now);
+      if (chosen || now >= give_up) break;
+      deadline = std::min(give_up, now + kSettle);  // two publish under one id: listen on
+    }
     dds_sleepfor(DDS_MSECS(10));
   }
-  heard = one_per_id(heard);
+  if (!chosen) {
+    throw std::runtime_error("two participants publish status as one qserver id (one is not that server); not attaching");
+  }
+  heard = *chosen;
   if (heard.empty()) {
     throw std::runtime_error(server_id.empty() ? "no qserver status heard" : "no status of qserver '" + server_id + "' heard");
   }

@@ -6,8 +6,9 @@
 // layout is the server's for "auto", else the named layout or key=value spec as given (the
 // server rejects reports in a layout other than its own). Used by sim_agent's fleet and
 // real_agent. When two participants publish status under one id, the one that goes on
-// publishing is the server (the other a killed one whose lease runs on); when both do, the
-// id is claimed by an impostor and the agent refuses to attach. Without DDS Security a peer
+// publishing is the server (the other a killed one whose lease runs on); while both do, the
+// agent listens on, and when both still do at the timeout, the id is claimed by an impostor
+// and the agent refuses to attach. Without DDS Security a peer
 // can still pose as a server of another id before the real one is heard; --server names the
 // real one.
 #pragma once
