@@ -76,7 +76,7 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   Process server(server_args(domain, dir), dir / "qserver.out");
   const nlohmann::json st0 = status(domain, dir);
   const std::string real_id = st0["server_id"];
-  Process victim(sim_args(domain, {"--count", "2", "--episodes", "200", "--seed", "3", "--id-prefix", "victim"}), dir / "victim.out");
+  Process victim(sim_args(domain, {"--count", "2", "--episodes", "600", "--seed", "3", "--id-prefix", "victim"}), dir / "victim.out");
   for (int i = 0; i < 100 && status(domain, dir)["agents"].get<int>() == 0; ++i) std::this_thread::sleep_for(50ms);
 
   dds::Participant attacker(domain);
@@ -107,14 +107,14 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   const nlohmann::json run = summary(dir / "victim.out");
   const nlohmann::json st = status(domain, dir);
   std::cout << "forged statuses under '" << real_id << "': " << statuses << ", forged actions: " << actions << "; the victim finished "
-            << run.value("episodes", 0) << " of 200 episodes, conflicts counted " << count(run, "server_conflicts") << ", foreign messages dropped "
+            << run.value("episodes", 0) << " of 600 episodes, conflicts counted " << count(run, "server_conflicts") << ", foreign messages dropped "
             << count(run, "foreign_messages") << ", forged actions taken " << run.value("bad_actions", 0) << "; the server learned "
             << st["learn_episodes"] << " episodes\n";
-  EXPECT_EQ(run["episodes"], 200);
+  EXPECT_EQ(run["episodes"], 600);
   EXPECT_EQ(run["bad_actions"], 0);
   EXPECT_GE(count(run, "server_conflicts"), 1);
   EXPECT_GT(count(run, "foreign_messages"), 0);
-  EXPECT_GE(st["learn_episodes"].get<long>(), 200);
+  EXPECT_GE(st["learn_episodes"].get<long>(), 600);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

@@ -8,7 +8,7 @@
 // docs/EVALUATION.md (bad_missions()). It is bound to the server's status writer: a status
 // under the server's id from another writer is a restart only once the bound writer is gone
 // (unmatched, or, with a server of its id waiting, silent past two of its status periods and
-// 100 ms); once the bound server speaks again after the claim it is a conflict, logged,
+// 250 ms); once the bound server speaks again after the claim it is a conflict, logged,
 // counted (conflicts()) and never followed. Agents dispose their
 // instances when they leave, so the server frees their records at once.
 #pragma once
@@ -39,7 +39,7 @@ class AgentChannel {
   // From now on only this server's actions and missions are taken, and the channel is bound to
   // the first status writer of that participant and id it hears. When the bound writer is gone
   // (no longer matched: its process exited or its lease ran out; or, with a server of its id
-  // waiting, silent for two of its status periods and at least 100 ms: killed, its lease still
+  // waiting, silent for two of its status periods and at least 250 ms: killed, its lease still
   // running), the channel attaches to the server heard
   // since in the same state layout, the same id first (the server restarted on its store);
   // with a pinned server_id, only to one of that id. A writer that claimed the server's id
@@ -96,7 +96,7 @@ class AgentChannel {
   void on_status(const StatusHeard& s);
   bool bound_gone(bool restart_waiting, Clock::time_point now) const;
   void bound_spoke(Clock::time_point at);
-  static constexpr Clock::duration kQuiet = std::chrono::milliseconds(100);      // see bound_gone
+  static constexpr Clock::duration kQuiet = std::chrono::milliseconds(250);      // see bound_gone
   static constexpr Clock::duration kTakeMargin = std::chrono::milliseconds(100);  // see bound_spoke
 
   int domain_;
