@@ -170,7 +170,7 @@ double straightforward_agreement() {
 }
 
 void write_rows(const KeepingReporter& runs, const RowFile& rows) {
-  const std::string mix = fmt::format("{} seeded SPEC starts with ball and goal in view, one thread", kSceneCount);
+  const std::string mix = fmt::format("{} seeded evaluation starts with ball and goal in view, one thread", kSceneCount);
   for (const auto& wh : kSizes) {
     const std::string size = fmt::format("{}x{}", wh[0], wh[1]);
     const std::string args = fmt::format("/{}/{}", wh[0], wh[1]);

@@ -557,7 +557,7 @@ for axis in episodes train_s; do
   "$bin/results_report" exp1-curve "$run" "$axis" >"$run/exp1/curve-$axis.csv"
 done
 /usr/bin/python3 "$plots" series --csv "$run/exp1/curve-episodes.csv" --out "$figures/exp1_success_vs_episodes.png" \
-  --title "Greedy success against learning episodes (SPEC evaluation; $EVAL_N seeded starts per point, $FINAL_EVAL_N at the last)" \
+  --title "Greedy success against learning episodes (the evaluation of docs/EVALUATION.md; $EVAL_N seeded starts per point, $FINAL_EVAL_N at the last)" \
   --xlabel "learning episodes" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
 /usr/bin/python3 "$plots" series --csv "$run/exp1/curve-train_s.csv" --out "$figures/exp1_success_vs_walltime.png" \

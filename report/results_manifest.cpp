@@ -17,10 +17,10 @@ constexpr std::array kKeys = {
     ManifestKey{"started", K::Number, "start of the run, s since the epoch (UTC)"},
     ManifestKey{"built", K::Number, "end of the build, s since the epoch (UTC)"},
     // ---- evaluation and sections 1 to 6
-    ManifestKey{"D_LIST", K::List, "start difficulties d every evaluation uses (0 = ball near the goal, 1 = SPEC's farthest)"},
+    ManifestKey{"D_LIST", K::List, "start difficulties d every evaluation uses (0 = ball near the goal, 1 = anywhere on the field, docs/EVALUATION.md)"},
     ManifestKey{"ROBOTS", K::Number, "simulated robots per sim_agent process, learning and evaluation"},
     ManifestKey{"BUDGET_ROBOTS", K::Number, "section 7: robots of its one learning sim_agent process"},
-    ManifestKey{"EVAL_SEED", K::Number, "seed of the SPEC evaluation starts"},
+    ManifestKey{"EVAL_SEED", K::Number, "seed of the evaluation starts (docs/EVALUATION.md)"},
     ManifestKey{"GAMMAS", K::List, "section 2: the discount factors compared"},
     ManifestKey{"TABLE1_STARTS", K::Number, "section 4: traced starts for the Table-1 log"},
     ManifestKey{"SEEDS", K::List, "learning seeds of sections 1 to 6"},

@@ -180,7 +180,7 @@ void method(const RunDirectory& run, const std::vector<Series>& series, std::ost
     << "- Mode: **" << run.setting("mode") << "**. Seeds (qserver `--seed`): " << run.setting("SEEDS") << ". Learning with "
     << run.setting("ROBOTS") << " simulated robots in one\n  `sim_agent` process (experiment 7: " << run.setting("BUDGET_ROBOTS")
     << ", as the main job), geometric vision, one `qserver` at a time\n  on a loopback-only DDS domain (" << run.setting("domain_base") << "..).\n"
-    << "- Success rate: SPEC protocol, greedy (`sim_agent --eval`), starts drawn with `--seed " << run.setting("EVAL_SEED") << "` at\n"
+    << "- Success rate: the protocol of docs/EVALUATION.md, greedy (`sim_agent --eval`), starts drawn with `--seed " << run.setting("EVAL_SEED") << "` at\n"
     << "  `--difficulty` d, goals / episodes. " << run.setting("EVAL_N") << " starts per d at intermediate checkpoints, "
     << run.setting("FINAL_EVAL_N") << " at the last checkpoint\n  of experiment 1 and for the final numbers of experiment 5, unless a table says otherwise.\n"
     << "- Wall time: training only (the learning `sim_agent` runs), evaluation excluded; the server keeps\n"
@@ -352,7 +352,7 @@ void section4(const RunDirectory& run, std::ostream& o) {
     o << "At P = 0 the render pipeline's state differs from the geometric one in "
       << percent2(run.json("exp4/noise0-d0.json").at("misdetection_ratio").get<double>()) << " of the frames at d = 0 and "
       << percent2(run.json("exp4/noise0-d0.3.json").at("misdetection_ratio").get<double>())
-      << " at d = 0.3 (SPEC asks for agreement in at least 99% of frames).\n";
+      << " at d = 0.3 (docs/EVALUATION.md asks for agreement in at least 99% of frames).\n";
     for (const std::string d : {"0", "0.3"}) o << disagreement(run.path("exp4/noise0-d" + std::string(d) + "-trace.csv"), d);
     o << "\n";
   }

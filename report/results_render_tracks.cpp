@@ -100,7 +100,7 @@ void section10(const RunDirectory& run, std::ostream& o) {
   o << "## 10. Seeds: the presets' learning in one process\n\n"
     << "Sections 7 to 9 train one table per configuration. Here the presets' learning runs on seeds\n"
     << "`" << seeds << "` (" << run.setting("EPISODES10") << " learning episodes" << longer_learning(run) << ", 8 simulated robots taking turns, then " << run.setting("STARTS10")
-    << " SPEC starts per d from\nseed " << run.setting("EVAL_SEED") << ") in one process each:\n"
+    << " evaluation starts per d from\nseed " << run.setting("EVAL_SEED") << ") in one process each:\n"
     << "`build/bin/learn_in_process --preset P --states S --seed N --eval-loop-decays " << decay_list << "`\n"
     << "(trainer/learn_in_process.cpp: the server's Learner and sim_agent's SimRobot in one thread, no DDS;\n"
     << "deterministic, so a row reruns exactly). The loop rule acts on evaluation only, so each table is\n"
@@ -148,7 +148,7 @@ void section11(const RunDirectory& run, std::ostream& o) {
     << "robot's own estimate (common/last_seen_tracker.h: from the image when in view, dead-reckoned\n"
     << "from its own wheel commands when not, unknown until first seen): what a camera layout with\n"
     << "that memory would see. Geometry and tracker copies are evaluated one primitive at a time.\n"
-    << run.setting("STARTS10") << " SPEC starts per d from seed " << run.setting("EVAL_SEED") << ", as section 10.\n"
+    << run.setting("STARTS10") << " evaluation starts per d from seed " << run.setting("EVAL_SEED") << ", as section 10.\n"
     << "Command: `build/bin/expert_copy --states S` or `--geometry-sectors K` or `--tracker-sectors K`, `--episodes "
     << run.setting("EXPERT_EPISODES") << " --eval-starts " << run.setting("STARTS10") << "`.\n\n";
   std::vector<std::pair<std::string, std::string>> views;
@@ -177,7 +177,7 @@ void section12(const RunDirectory& run, std::ostream& o) {
     << "greedy policy then scores more goals on the search's own training starts (N / 6, N / 3, N / 3 and\n"
     << "N at d = 0, 0.3, 0.6, 1, N = " << run.setting("SEARCH_STARTS") << ", rich: " << rich.at(1)
     << ", not the evaluation's starts); only the episodes that visited the\nstate are replayed. The same presets, seeds (`" << run.setting("SEEDS10")
-    << "`), learning (" << run.setting("EPISODES10") << " episodes" << longer_learning(run) << ") and SPEC\nevaluation (" << run.setting("STARTS10") << " starts per d from seed "
+    << "`), learning (" << run.setting("EPISODES10") << " episodes" << longer_learning(run) << ") and the\nevaluation (" << run.setting("STARTS10") << " starts per d from seed "
     << run.setting("EVAL_SEED") << ", loop rule at the preset's decay) as section 10;\n"
     << "rich's search stops early once its plays and replays have simulated " << rich.at(2) << " primitives.\n"
     << "`build/bin/learn_in_process --preset P --seed N " << search_options(run, "beyond", "--search-") << " --search-threads 2`\n"
@@ -223,7 +223,7 @@ void section13(const RunDirectory& run, std::ostream& o) {
     << "faces the ball and pushes. The table is written by hand, not learned. It is then searched exactly as\n"
     << "section 12 searches the rich preset's learned tables, with the search seed below; beside it, the same\n"
     << "layout learned by the `beyond` preset's Watkins Q(lambda) (" << run.setting("EPISODES10") << " episodes, that seed) and searched the\n"
-    << "same way. Section 12's rich rows are this layout with `walls=1` learned by SARSA(lambda). SPEC evaluation, " << starts << " starts\n"
+    << "same way. Section 12's rich rows are this layout with `walls=1` learned by SARSA(lambda). The evaluation of docs/EVALUATION.md, " << starts << " starts\n"
     << "per d from seed " << run.setting("EVAL_SEED") << ", the `beyond` preset's rules. Commands:\n"
     << "`build/bin/orbit_table --states " << layout << " --seed N --eval-starts " << starts << " " << search << "`\n"
     << "and `build/bin/learn_in_process --preset beyond --states " << layout << " --seed N --eval-starts " << starts << " " << search << "`.\n\n"

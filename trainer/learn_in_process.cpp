@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   vbrl::ConfigOverrides given;
   std::string states, preset = "beyond";
   using C = vbrl::LearnerConfig;
-  CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then a SPEC evaluation (no DDS)"};
+  CLI::App app{"learn_in_process: Learner + simulated robots in one thread, then the evaluation of docs/EVALUATION.md (no DDS)"};
   app.add_option("--episodes", o.episodes, "learning episodes over all robots")->check(CLI::PositiveNumber);
   app.add_option("--robots", o.robots, "simulated robots taking turns")->check(CLI::Range(1, 1024));
   app.add_option("--learn-threads", o.learn_threads, "threads simulating the robots' actions while learning (the same result for any)")

@@ -257,12 +257,12 @@ class Emulator {
 
 void add_options(CLI::App& app, Options& o) {
   using vbrl::cli::FiniteNumber;
-  app.add_option("--difficulty", o.field.difficulty, "SPEC start difficulty d of the episodes' starts")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--difficulty", o.field.difficulty, "start difficulty d of the episodes' starts (docs/EVALUATION.md)")->check(FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--seed", o.field.seed, "seed of the starts, the camera noise and the faults");
   app.add_option("--episodes", o.episodes, "episodes to run, then exit 0 (0: until SIGINT / SIGTERM)")->check(CLI::NonNegativeNumber);
   app.add_option("--speed", o.speed, "emulated seconds per wall-clock second")->check(FiniteNumber)->check(CLI::Range(0.05, 20.0));
   app.add_option("--fps", o.fps, "camera frames per second of emulated time (a divisor of 30)")->check(CLI::IsMember({1, 2, 3, 5, 6, 10, 15, 30}));
-  app.add_option("--time-limit", o.field.time_limit_s, "an episode ends, time up, after this many emulated seconds (the SPEC's 60 at most)")
+  app.add_option("--time-limit", o.field.time_limit_s, "an episode ends, time up, after this many emulated seconds (docs/EVALUATION.md's 60 at most)")
       ->check(FiniteNumber)->check(CLI::Range(1.0, 60.0));
   app.add_option("--pause", o.pause_s, "emulated seconds of still frames between episodes")->check(FiniteNumber)->check(CLI::Range(0.0, 10.0));
   app.add_option("--http-port", o.http_port, "camera TCP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));

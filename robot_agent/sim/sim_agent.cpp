@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"render", "geometric"}));
   app.add_option("--noise", o.robot.noise, "per-frame probability of a vision disturbance")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_flag("--eval", o.eval, "evaluate the greedy policy: no learning, seeded starts at --difficulty");
-  app.add_option("--difficulty", o.difficulty, "SPEC start difficulty d of evaluation starts")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--difficulty", o.difficulty, "start difficulty d of evaluation starts (docs/EVALUATION.md)")->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--repeat-cap", o.robot.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
   app.add_option("--trace", o.trace_path, "write every primitive (poses, actions, states) to this CSV file");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
