@@ -229,14 +229,16 @@ std::optional<std::string> meta_value(const Connection& db, const std::string& k
   return select.text(0);
 }
 
-void check_schema_version(const Connection& db) {
+// The schema version in meta, checked to be one this build reads.
+int schema_version(const Connection& db) {
   const std::optional<std::string> version = meta_value(db, kSchemaVersionKey);
   if (!version) throw StoreError(store_message(db.path(), "meta has no schema_version"));
-  if (*version != std::to_string(kStoreSchemaVersion)) {
-    throw StoreError(store_message(db.path(), "schema version '" + *version +
-                                                  "', this build reads only version " +
-                                                  std::to_string(kStoreSchemaVersion)));
+  for (int readable = kOldestReadableSchemaVersion; readable <= kStoreSchemaVersion; ++readable) {
+    if (*version == std::to_string(readable)) return readable;
   }
+  throw StoreError(store_message(db.path(), "schema version '" + *version + "', this build reads only versions " +
+                                                std::to_string(kOldestReadableSchemaVersion) + " to " +
+                                                std::to_string(kStoreSchemaVersion)));
 }
 
 // meta first: without it the file is someone else's database, not a damaged store.
@@ -244,7 +246,7 @@ void check_schema(const Connection& db) {
   if (table_columns(db, "meta").empty()) {
     throw StoreError(store_message(db.path(), "not a vbrl store (no 'meta' table)"));
   }
-  check_schema_version(db);
+  schema_version(db);
   for (const TableSchema& table : required_tables()) check_table(db, table);
 }
 
@@ -301,13 +303,18 @@ std::string checkpoint_checksum(const QValues& q, const CheckpointTexts& t) {
   return hex;
 }
 
+// Version 2 stores always write a checksum with their checkpoint, so one without it was edited
+// behind the store's back (the row deleted to slip an edit through): refused. Only a version-1
+// store may be from before checksums; what it learned is kept, unverified, and its next
+// checkpoint adds the checksum (docs/DESIGN.md "What a damaged store cannot do").
 void require_checksum(const Connection& db, const QValues& q, const CheckpointTexts& t) {
   const std::optional<std::string> stored = meta_value(db, kChecksumKey);
   if (!stored) {
-    // A store written before checkpoints carried checksums: what was learned is kept. A flipped
-    // bit does not remove the checksum row, so this is not how damage shows; the next
-    // checkpoint writes one.
-    spdlog::warn("{}", store_message(db.path(), "checkpoint written before checksums: opened unverified, the next checkpoint adds one"));
+    if (const int version = schema_version(db); version >= 2) {
+      throw StoreError(store_message(db.path(), "checkpoint has no checksum, but schema version " + std::to_string(version) +
+                                                    " always writes one: refusing a checkpoint edited behind the store's back"));
+    }
+    spdlog::warn("{}", store_message(db.path(), "schema version 1 checkpoint written before checksums: opened unverified, the next checkpoint adds one"));
     return;
   }
   const std::string computed = checkpoint_checksum(q, t);
@@ -527,6 +534,7 @@ void Store::save_checkpoint(const Checkpoint& checkpoint) {
   write_meta(*db_, "counters", texts.counters);
   write_meta(*db_, "config", texts.config);
   write_meta(*db_, kChecksumKey, checkpoint_checksum(checkpoint.q, texts));
+  write_meta(*db_, kSchemaVersionKey, std::to_string(kStoreSchemaVersion));  // a version-1 store now has its checksum
   tx.commit();
   saved_q_ = std::move(stored);
 }

@@ -13,10 +13,15 @@
 // before, and gets it at its next qserver start, so no migration is needed.
 // The tables are plain so a user can read them with the sqlite3 command-line tool.
 //
-// A file that is not SQLite, not a vbrl store, or of another schema version is never written:
-// opening it throws StoreError. Every checkpoint carries a checksum over its table and documents
-// (meta 'checksum', FNV-1a 64): a checkpoint whose checksum is missing or does not match (a
-// flipped bit) is refused on load, naming the store. Caveat of SQLite's REAL affinity: a Q value of -0.0 is stored as
+// A file that is not SQLite, not a vbrl store, or of a schema version this build does not read
+// is never written: opening it throws StoreError. Every checkpoint carries a checksum over its
+// table and documents (meta 'checksum', FNV-1a 64): one that does not match (a flipped bit) is
+// refused on load, naming the store. Versions: 1 is the schema before and while checksums came
+// in, so a version-1 checkpoint may lack one (a store from before checksums: loaded unverified
+// with a warning, as documented since checksums came); version 2 (kStoreSchemaVersion) means
+// "every checkpoint carries its checksum", so a version-2 checkpoint without one was edited
+// behind the store's back and is refused, the file untouched. The first checkpoint saved into
+// a version-1 store writes its checksum and version 2 in one transaction. Caveat of SQLite's REAL affinity: a Q value of -0.0 is stored as
 // the integer 0 and comes back as +0.0 (equal as a value; every other double is bit-identical).
 #pragma once
 
@@ -35,7 +40,8 @@
 
 namespace vbrl {
 
-inline constexpr int kStoreSchemaVersion = 1;
+inline constexpr int kStoreSchemaVersion = 2;       // written by this build: checksums required
+inline constexpr int kOldestReadableSchemaVersion = 1;  // read, and upgraded by the next checkpoint
 
 // The outside world went wrong: unreadable, foreign, damaged or newer file, or a failed write.
 // The message names the file and what is wrong.
@@ -74,13 +80,14 @@ class Store {
 
   // nullopt for a store that never saw a checkpoint. Throws StoreError when a checkpoint is
   // there but incomplete or damaged (missing rows, non-finite values, unparsable JSON, a
-  // missing or mismatched checksum).
+  // mismatched checksum, or none in a version-2 store).
   std::optional<Checkpoint> load_checkpoint() const;
 
   // Replaces the checkpoint in one transaction: all of it or none. A table with a non-finite
   // value is refused (StoreError) before anything is written. This process is assumed to be
   // the file's only writer: after the first save only changed rows are written (a row
-  // changed behind its back then fails the next load's checksum).
+  // changed behind its back then fails the next load's checksum). A version-1 store becomes
+  // version 2 in the same transaction.
   void save_checkpoint(const Checkpoint& checkpoint);
 
   // Appends in one transaction, in the given order; with keep_latest > 0 the log then holds

@@ -254,7 +254,8 @@ TEST_F(StoreTest, ForeignDatabaseIsRefusedAndLeftUntouched) {
 TEST_F(StoreTest, NewerSchemaVersionIsRefused) {
   const std::string path = file("newer.sqlite");
   { Store store(path); }
-  run_sql(path, "UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+  const std::string newer = std::to_string(kStoreSchemaVersion + 1);
+  run_sql(path, ("UPDATE meta SET value = '" + newer + "' WHERE key = 'schema_version'").c_str());
   EXPECT_THROW(Store store(path), StoreError);
 }
 
@@ -363,15 +364,15 @@ TEST_F(StoreTest, ChangedValueOrDocumentFailsTheLoad) {
   }
 }
 
-// A store written before checkpoints had checksums keeps what it learned: it opens, and its next
-// checkpoint is checksummed.
-TEST_F(StoreTest, AStoreFromBeforeChecksumsOpensAndGainsOne) {
+// A store written before checkpoints had checksums (schema version 1, no checksum row) keeps
+// what it learned: it opens, and its next checkpoint is checksummed and marks it version 2.
+TEST_F(StoreTest, AVersionOneStoreFromBeforeChecksumsOpensAndGainsOne) {
   const std::string path = file("legacy.sqlite");
   {
     Store store(path);
     store.save_checkpoint(distinctive_checkpoint());
   }
-  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'");
+  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'; UPDATE meta SET value = '1' WHERE key = 'schema_version'");
   const Checkpoint legacy = read_checkpoint_file(path);
   EXPECT_EQ(QTable(legacy.q).hash(), QTable(distinctive_checkpoint().q).hash());
   {
@@ -380,6 +381,64 @@ TEST_F(StoreTest, AStoreFromBeforeChecksumsOpensAndGainsOne) {
   }
   run_sql(path, "UPDATE q_values SET value = value * 2 WHERE state = 17 AND action = 2");
   EXPECT_THROW(read_checkpoint_file(path), StoreError);
+}
+
+// Checks that loading `path` fails with a StoreError naming the file and saying there is no
+// checksum, through both ways a store is loaded, and that the file is left as it was.
+void expect_refused_without_checksum(const std::string& path) {
+  const std::string before = file_bytes(path);
+  try {
+    read_checkpoint_file(path);
+    FAIL() << "a version-2 checkpoint without its checksum was loaded";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no checksum"), std::string::npos) << e.what();
+  }
+  {
+    const Store store(path);
+    EXPECT_THROW(store.load_checkpoint(), StoreError);
+  }
+  EXPECT_EQ(file_bytes(path), before);
+}
+
+// The attack of issue 30: the checksum row deleted so that an edit of the table loads
+// unverified. A store of this version always writes its checksum, so the edit is refused.
+TEST_F(StoreTest, ThisVersionsStoreWithItsChecksumDeletedAndAValueEditedIsRefusedUntouched) {
+  const std::string path = file("edited.sqlite");
+  {
+    Store store(path);
+    store.save_checkpoint(distinctive_checkpoint());
+  }
+  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'; UPDATE q_values SET value = 0.9 WHERE state = 17 AND action = 2");
+  expect_refused_without_checksum(path);
+}
+
+// Deleting the row alone (no edit) is refused as well: the load cannot tell it from one.
+TEST_F(StoreTest, ThisVersionsStoreWithOnlyItsChecksumDeletedIsRefusedUntouched) {
+  const std::string path = file("deleted.sqlite");
+  {
+    Store store(path);
+    store.save_checkpoint(distinctive_checkpoint());
+  }
+  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'");
+  expect_refused_without_checksum(path);
+}
+
+// A version-1 store upgraded by its first checksummed checkpoint is a version-2 store from then
+// on: deleting its checksum afterwards is refused too.
+TEST_F(StoreTest, AnUpgradedVersionOneStoreWithItsChecksumDeletedIsRefused) {
+  const std::string path = file("upgraded.sqlite");
+  {
+    Store store(path);
+    store.save_checkpoint(distinctive_checkpoint());
+  }
+  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'; UPDATE meta SET value = '1' WHERE key = 'schema_version'");
+  {
+    Store store(path);
+    store.save_checkpoint(*store.load_checkpoint());
+  }
+  run_sql(path, "DELETE FROM meta WHERE key = 'checksum'");
+  expect_refused_without_checksum(path);
 }
 
 TEST_F(StoreTest, ReadCheckpointFileNeedsAnExistingStoreWithACheckpoint) {
