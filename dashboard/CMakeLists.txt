@@ -7,7 +7,9 @@ add_executable(vbrl_dashboard
   vbrl_dashboard.cpp
   action_feeds.cpp
   dds_feeds.cpp
+  http_guard.cpp
   live_model.cpp
+  server_attachment.cpp
   server_client.cpp
   web_routes.cpp)
 target_link_libraries(vbrl_dashboard PRIVATE vbrl_server CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)

@@ -11,7 +11,11 @@
 
 namespace vbrl::dashboard {
 
-ActionFeeds::ActionFeeds(const dds::Participant& participant, LiveModel& model) : participant_(participant), model_(model) {}
+ActionFeeds::PartitionReader::PartitionReader(const dds::Participant& participant, const std::string& partition)
+    : reader(participant, topics::kAction, topics::control_loop_qos(), {}, partition) {}
+
+ActionFeeds::ActionFeeds(const dds::Participant& participant, LiveModel& model, const ServerAttachment& attachment, Refusals& refusals)
+    : participant_(participant), model_(model), attachment_(attachment), refusals_(refusals) {}
 
 void ActionFeeds::note(std::string_view partition, Clock::time_point now) {
   if (!topics::valid_reply_partition(partition)) return;  // the server refuses it too: nothing to read
@@ -47,6 +51,24 @@ void ActionFeeds::refresh(Clock::time_point now) {
   const std::unordered_map<std::string, Clock::time_point> wanted(recent.begin(), recent.end());
   close_unwanted(wanted);
   open_wanted(wanted);
+  take_actions();
+}
+
+void ActionFeeds::take_actions() {
+  for (auto& [partition, feed] : readers_) {
+    try {
+      feed->reader.take_each_with_info([&](const vbrl_msg_ActionCommand* a, const vbrl_msg_ActionCommand&, const dds_sample_info_t& info) {
+        if (!a) return;
+        if (!attachment_.is_server(feed->senders.of(feed->reader.get(), info))) {
+          ++refusals_.action_foreign;
+          return;
+        }
+        model_.on_action(*a);
+      });
+    } catch (const dds::DdsError& e) {
+      spdlog::warn("dashboard: reading vbrl/action in '{}' failed: {}", partition, e.what());
+    }
+  }
 }
 
 void ActionFeeds::close_unwanted(const std::unordered_map<std::string, Clock::time_point>& wanted) {
@@ -56,7 +78,7 @@ void ActionFeeds::close_unwanted(const std::unordered_map<std::string, Clock::ti
       continue;
     }
     spdlog::debug("dashboard: stops reading vbrl/action in '{}'", it->first);
-    it = readers_.erase(it);  // deletes the reader, once its listener (if running) returns
+    it = readers_.erase(it);
   }
 }
 
@@ -64,9 +86,7 @@ void ActionFeeds::open_wanted(const std::unordered_map<std::string, Clock::time_
   for (const auto& [partition, named_at] : wanted) {
     if (readers_.contains(partition)) continue;
     try {
-      readers_.emplace(partition, std::make_unique<ActionReader>(
-                                      participant_, topics::kAction, topics::control_loop_qos(),
-                                      [this](const vbrl_msg_ActionCommand& a) { model_.on_action(a); }, partition));
+      readers_.emplace(partition, std::make_unique<PartitionReader>(participant_, partition));
       spdlog::debug("dashboard: reads vbrl/action in '{}' ({} partitions)", partition, readers_.size());
     } catch (const dds::DdsError& e) {
       spdlog::warn("dashboard: cannot read vbrl/action in reply partition '{}': {}", partition, e.what());

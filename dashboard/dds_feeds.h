@@ -1,8 +1,11 @@
 // dds_feeds.h: the dashboard's DDS readers and its one writer of its own topics. It reads what
 // the server and the agents publish anyway (vbrl/status, vbrl/state, vbrl/action in the reply
-// partitions the reports name: action_feeds.h) and what sim_agent publishes for a watched robot (vbrl/sim_pose, vbrl/sim_frame),
-// into the live model (live_model.h), on Cyclone's listener threads; and it names the robot it
-// watches (vbrl/view_request). It writes nothing a server or agent learns from.
+// partitions the reports name: action_feeds.h) and what sim_agent publishes for a watched robot
+// (vbrl/sim_pose, vbrl/sim_frame), into the live model (live_model.h), on Cyclone's listener
+// threads; and it names the robot it watches (vbrl/view_request). Status and actions are taken
+// only from the attached server (server_attachment.h), a robot's reports, pose and frames only
+// from the participant that owns its id (live_model.h); the rest is refused and counted
+// (refusals.h). It writes nothing a server or agent learns from.
 #pragma once
 
 #include <string>
@@ -10,12 +13,16 @@
 #include "common/dds.h"
 #include "dashboard/action_feeds.h"
 #include "dashboard/live_model.h"
+#include "dashboard/refusals.h"
+#include "dashboard/sender_lookup.h"
+#include "dashboard/server_attachment.h"
 
 namespace vbrl::dashboard {
 
 class DdsFeeds {
  public:
-  DdsFeeds(const dds::Participant& participant, LiveModel& model, std::string client_id);
+  DdsFeeds(const dds::Participant& participant, LiveModel& model, std::string client_id, ServerAttachment& attachment,
+           Refusals& refusals);
 
   // Asks the simulated robots' processes for agent_id's pose and frames; repeated every second
   // by the caller while it watches (a request lapses after 3 s). Empty: watch nothing.
@@ -25,10 +32,17 @@ class DdsFeeds {
   void refresh_actions(ActionFeeds::Clock::time_point now) { actions_.refresh(now); }
 
  private:
+  void take_status();
   void take_reports();
+  void take_poses();
+  void take_frames();
+  static void count_foreign(LiveModel::Taken taken, std::atomic<std::uint64_t>& counter);
 
   LiveModel& model_;
   std::string client_id_;
+  ServerAttachment& attachment_;
+  Refusals& refusals_;
+  SenderLookup status_senders_, state_senders_, pose_senders_, frame_senders_;
   dds::Writer<vbrl_msg_ViewRequest> view_writer_;
   ActionFeeds actions_;  // before state_reader_, whose listener notes partitions in it
   dds::Reader<vbrl_msg_ServerStatus> status_reader_;

@@ -88,7 +88,7 @@ void LiveModel::add_curve_point(const CurvePoint& p) {
   }
 }
 
-void LiveModel::on_report(const vbrl_msg_StateReport& r, Clock::time_point now) {
+LiveModel::Taken LiveModel::on_report(const vbrl_msg_StateReport& r, const dds::ParticipantKey& writer, Clock::time_point now) {
   std::lock_guard lock(mutex_);
   const std::string id = id_of(r.agent_id, sizeof r.agent_id);
   auto it = agents_.find(id);
@@ -96,12 +96,17 @@ void LiveModel::on_report(const vbrl_msg_StateReport& r, Clock::time_point now) 
     expire_agents(now);
     if (agents_.size() >= kMaxAgents) {
       ++agents_untracked_;
-      return;
+      return Taken::kNotShown;
     }
     it = agents_.emplace(id, Agent{}).first;
     it->second.window_start = now;
+    it->second.owner = writer;
   }
   Agent& a = it->second;
+  if (a.owner != writer) {
+    if (!a.left) return Taken::kForeign;  // the id is another process's while its instance lives
+    a.owner = writer;                     // the agent came back in a new process
+  }
   a.body = r.body;
   a.mode = r.mode;
   a.episode = r.episode;
@@ -112,11 +117,22 @@ void LiveModel::on_report(const vbrl_msg_StateReport& r, Clock::time_point now) 
   a.left = false;
   ++a.reports;
   if (r.terminated || r.truncated) a.action = -1;  // nothing answers a last report
+  return Taken::kTaken;
 }
 
-void LiveModel::on_agent_left(const std::string& agent_id) {
+// writer: the participant that disposed the instance, nullopt when its writers are gone.
+void LiveModel::on_agent_left(const std::string& agent_id, const std::optional<dds::ParticipantKey>& writer) {
   std::lock_guard lock(mutex_);
-  if (const auto it = agents_.find(agent_id); it != agents_.end()) it->second.left = true;
+  const auto it = agents_.find(agent_id);
+  if (it == agents_.end() || (writer && *writer != it->second.owner)) return;
+  it->second.left = true;
+}
+
+LiveModel::Taken LiveModel::shown_robot_sample(const std::string& agent_id, const std::optional<dds::ParticipantKey>& writer) const {
+  if (agent_id != selected_) return Taken::kNotShown;  // another dashboard's robot
+  const auto it = agents_.find(agent_id);
+  if (it == agents_.end()) return Taken::kNotShown;
+  return writer && *writer == it->second.owner ? Taken::kTaken : Taken::kForeign;
 }
 
 void LiveModel::on_action(const vbrl_msg_ActionCommand& a) {
@@ -124,9 +140,9 @@ void LiveModel::on_action(const vbrl_msg_ActionCommand& a) {
   if (const auto it = agents_.find(id_of(a.agent_id, sizeof a.agent_id)); it != agents_.end()) it->second.action = a.action;
 }
 
-void LiveModel::on_pose(const vbrl_msg_SimPose& p) {
+LiveModel::Taken LiveModel::on_pose(const vbrl_msg_SimPose& p, const std::optional<dds::ParticipantKey>& writer) {
   std::lock_guard lock(mutex_);
-  if (id_of(p.agent_id, sizeof p.agent_id) != selected_) return;  // another dashboard's robot
+  if (const Taken t = shown_robot_sample(id_of(p.agent_id, sizeof p.agent_id), writer); t != Taken::kTaken) return t;
   if (p.episode != path_episode_) {
     path_.clear();
     path_episode_ = p.episode;
@@ -135,12 +151,13 @@ void LiveModel::on_pose(const vbrl_msg_SimPose& p) {
   // Each sample starts where the last ended: its first pose is already in the path.
   for (std::uint32_t i = path_.empty() ? 0 : 1; i < p.path._length; ++i) path_.push_back(p.path._buffer[i]);
   if (path_.size() > kMaxPathPoints) halve(path_);
+  return Taken::kTaken;
 }
 
-void LiveModel::on_frame(const vbrl_msg_SimFrame& f) {
+LiveModel::Taken LiveModel::on_frame(const vbrl_msg_SimFrame& f, const std::optional<dds::ParticipantKey>& writer) {
   std::lock_guard lock(mutex_);
   const std::string id = id_of(f.agent_id, sizeof f.agent_id);
-  if (id != selected_) return;
+  if (const Taken t = shown_robot_sample(id, writer); t != Taken::kTaken) return t;
   frame_.agent_id = id;
   frame_.jpeg.assign(reinterpret_cast<const char*>(f.jpeg._buffer), f.jpeg._length);
   frame_.episode = f.episode;
@@ -151,6 +168,7 @@ void LiveModel::on_frame(const vbrl_msg_SimFrame& f) {
   frame_.height = f.height_px;
   frame_.ball = f.ball;
   frame_.goal = f.goal;
+  return Taken::kTaken;
 }
 
 void LiveModel::on_table(std::vector<double> q, const json& j) {

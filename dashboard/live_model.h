@@ -3,7 +3,11 @@
 // listener threads write, the HTTP threads and the snapshot ticker read. Every collection is
 // bounded, so a domain of any size (or a peer inventing agent ids) cannot grow it without end:
 // at most kMaxAgents agents are tracked, kMaxListed of them listed per snapshot, the curve
-// keeps at most kMaxCurvePoints points and the path at most kMaxPathPoints.
+// keeps at most kMaxCurvePoints points and the path at most kMaxPathPoints. An agent id belongs
+// to the participant whose report named it first (as the server binds it, server/agent_owners.h)
+// until its instance ends or it is forgotten: reports of that id from another participant are
+// refused, and the shown robot's pose and frames are taken only from its owner, the sim_agent
+// process that simulates it.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "common/dds_identity.h"
 #include "vbrl.h"
 
 namespace vbrl::dashboard {
@@ -32,14 +37,22 @@ class LiveModel {
   static constexpr auto kForgetAfter = std::chrono::seconds(60);  // and after this, dropped
   static constexpr auto kRateWindow = std::chrono::seconds(2);
 
-  // From vbrl/status, vbrl/state (valid samples, and the instance ending: writer gone or
-  // disposed), vbrl/action, vbrl/sim_pose and vbrl/sim_frame.
+  // What became of a sample about one robot.
+  enum class Taken {
+    kTaken,     // shown
+    kNotShown,  // about a robot the page does not show, or one not heard of
+    kForeign,   // written by a participant other than the robot's owner: refused
+  };
+
+  // From vbrl/status (the attached server's only), vbrl/state (valid samples with the
+  // participant that wrote them, and the instance ending: writer gone or disposed),
+  // vbrl/action, vbrl/sim_pose and vbrl/sim_frame (with their writer's participant).
   void on_status(const vbrl_msg_ServerStatus& s, Clock::time_point now);
-  void on_report(const vbrl_msg_StateReport& r, Clock::time_point now);
-  void on_agent_left(const std::string& agent_id);
+  Taken on_report(const vbrl_msg_StateReport& r, const dds::ParticipantKey& writer, Clock::time_point now);
+  void on_agent_left(const std::string& agent_id, const std::optional<dds::ParticipantKey>& writer);
   void on_action(const vbrl_msg_ActionCommand& a);
-  void on_pose(const vbrl_msg_SimPose& p);
-  void on_frame(const vbrl_msg_SimFrame& f);
+  Taken on_pose(const vbrl_msg_SimPose& p, const std::optional<dds::ParticipantKey>& writer);
+  Taken on_frame(const vbrl_msg_SimFrame& f, const std::optional<dds::ParticipantKey>& writer);
   // From the control poller: REQ_STATUS's JSON (rejected by reason, curriculum), REQ_TABLE's
   // values and JSON (state_layout, table_hash).
   void on_status_json(const nlohmann::json& j, Clock::time_point now);
@@ -71,6 +84,7 @@ class LiveModel {
     Clock::time_point window_start{}, last_report{};
     double rate_per_s = 0.0;  // reports a second over the last kRateWindow
     bool left = false;        // its writer is gone or it disposed its instance
+    dds::ParticipantKey owner{};  // the participant whose reports it takes
   };
   struct CurvePoint {
     std::uint64_t episodes, goals;
@@ -85,6 +99,7 @@ class LiveModel {
   };
 
   bool gone(const Agent& a, Clock::time_point now) const { return a.left || now - a.last_report > kGoneAfter; }
+  Taken shown_robot_sample(const std::string& agent_id, const std::optional<dds::ParticipantKey>& writer) const;
   void add_curve_point(const CurvePoint& p);
   void expire_agents(Clock::time_point now);
   nlohmann::json agents_json(Clock::time_point now);

@@ -1,6 +1,8 @@
 // server_client.cpp: control requests out, replies matched to them by request id.
 #include "dashboard/server_client.h"
 
+#include <spdlog/spdlog.h>
+
 #include <cstring>
 #include <random>
 
@@ -10,11 +12,31 @@ namespace vbrl::dashboard {
 
 using namespace std::chrono_literals;
 
-ServerClient::ServerClient(const dds::Participant& participant, std::string client_id)
+ServerClient::ServerClient(const dds::Participant& participant, std::string client_id, const ServerAttachment& attachment,
+                           Refusals& refusals)
     : client_id_(std::move(client_id)),
+      attachment_(attachment),
+      refusals_(refusals),
       writer_(participant, topics::kControlRequest, topics::control_qos()),
       next_request_id_(std::random_device{}() | 1),
-      reader_(participant, topics::kControlReply, topics::control_qos(), [this](const vbrl_msg_ControlReply& r) { on_reply(r); }) {}
+      reader_(participant, topics::kControlReply, topics::control_qos(),
+              dds::Reader<vbrl_msg_ControlReply>::OnAvailable{[this] { take_replies(); }}) {}
+
+// On the listener thread: only the attached server's replies.
+void ServerClient::take_replies() {
+  try {
+    reader_.take_each_with_info([&](const vbrl_msg_ControlReply* r, const vbrl_msg_ControlReply&, const dds_sample_info_t& info) {
+      if (!r) return;
+      if (!attachment_.is_server(senders_.of(reader_.get(), info))) {
+        ++refusals_.reply_foreign;
+        return;
+      }
+      on_reply(*r);
+    });
+  } catch (const dds::DdsError& e) {  // never thrown into Cyclone
+    spdlog::warn("dashboard: reading vbrl/control_reply failed: {}", e.what());
+  }
+}
 
 void ServerClient::on_reply(const vbrl_msg_ControlReply& r) {
   if (client_id_ != std::string(r.client_id, strnlen(r.client_id, sizeof r.client_id))) return;  // another client's

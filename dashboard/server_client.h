@@ -1,8 +1,9 @@
 // server_client.h: the dashboard's side of the control topics (docs/PROTOCOL.md "Control
 // requests"): it asks the qserver on the domain for its status, its whole table or one state's
 // Q values, under a client id of its own and the control QoS, as qctl does. Any thread may ask;
-// replies are matched to the question by request id. Used by the dashboard's poller and its
-// HTTP handlers.
+// replies are matched to the question by request id, and taken only when the attached server's
+// participant wrote them (server_attachment.h): a peer that reads our requests and answers
+// first is refused and counted. Used by the dashboard's poller and its HTTP handlers.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,9 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "dashboard/refusals.h"
+#include "dashboard/sender_lookup.h"
+#include "dashboard/server_attachment.h"
 
 namespace vbrl::dashboard {
 
@@ -29,7 +33,7 @@ struct ControlAnswer {
 
 class ServerClient {
  public:
-  ServerClient(const dds::Participant& participant, std::string client_id);
+  ServerClient(const dds::Participant& participant, std::string client_id, const ServerAttachment& attachment, Refusals& refusals);
 
   // Sends the request (kind REQ_STATUS, REQ_POLICY with `state`, or REQ_TABLE), repeats it
   // every 300 ms as qctl does (a reply written before the server matched our reader is lost),
@@ -39,9 +43,13 @@ class ServerClient {
   const std::string& client_id() const { return client_id_; }
 
  private:
+  void take_replies();
   void on_reply(const vbrl_msg_ControlReply& r);
 
   std::string client_id_;
+  const ServerAttachment& attachment_;
+  Refusals& refusals_;
+  SenderLookup senders_;
   dds::Writer<vbrl_msg_ControlRequest> writer_;
   std::mutex mutex_;
   std::condition_variable answered_;

@@ -1,8 +1,11 @@
 // vbrl_dashboard: a live web page of a vbrl domain. A plain DDS participant, as rqt is: it reads
 // what qserver and the agents publish, asks the server over the control topics (status every
 // second, the whole table every two), names the simulated robot it shows (vbrl/view_request),
-// and serves the page (dashboard/web/) with server-sent events, on 127.0.0.1 by default.
-//   vbrl_dashboard [--domain ID] [--port N] [--bind ADDR] [--web DIR]
+// and serves the page (dashboard/web/) with server-sent events, on 127.0.0.1 by default. It
+// follows one server (server_attachment.h: the first heard, or --server's) and takes inputs only
+// from it and from the sim_agent processes that own the robots; its HTTP side holds out against
+// slow, large or numerous requests (http_guard.h); GET /api/refused counts what was refused.
+//   vbrl_dashboard [--domain ID] [--port N] [--bind ADDR] [--web DIR] [--server ID]
 // Runs secured with VBRL_SECURITY=DIR:dashboard (deploy/security.sh), as every vbrl binary.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -28,6 +31,7 @@ struct Options {
   int port = 8080;
   std::string bind = "127.0.0.1";
   std::string web_dir;                                   // empty: the installed page, else the source tree's
+  std::string server_id;                                 // empty: follow the first qserver heard
   std::chrono::milliseconds sse_period{250};             // snapshots pushed to the page: 4 a second
   std::chrono::milliseconds status_period{1000};         // REQ_STATUS: rejected by reason, the curve's points
   std::chrono::milliseconds table_period{2000};          // REQ_TABLE: the heat map
@@ -97,6 +101,7 @@ int main(int argc, char** argv) {
   app.add_option("--bind", o.bind, "address to listen on (0.0.0.0: every interface; the page has no login)")->capture_default_str();
   app.add_option("--web", o.web_dir, "directory of the page's files (default: the installed page, or the source tree's)")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--server", o.server_id, "follow only the qserver of this id (as its status names it); default: the first heard");
   CLI11_PARSE(app, argc, argv);
   if (o.web_dir.empty()) o.web_dir = default_web_dir();
   if (!fs::exists(fs::path(o.web_dir) / "index.html")) {
@@ -110,15 +115,16 @@ int main(int argc, char** argv) {
   try {
     vbrl::dds::Participant participant(o.domain);
     LiveModel model;
+    vbrl::dashboard::Refusals refusals;
+    vbrl::dashboard::ServerAttachment attachment(o.server_id);
     const std::string id = client_id();
-    vbrl::dashboard::ServerClient server(participant, id);
-    vbrl::dashboard::DdsFeeds feeds(participant, model, id);
+    vbrl::dashboard::ServerClient server(participant, id, attachment, refusals);
+    vbrl::dashboard::DdsFeeds feeds(participant, model, id, attachment, refusals);
     vbrl::dashboard::EventHub hub;
-    vbrl::dashboard::WebContext context{model, server, hub};
-    httplib::Server http;
-    http.new_task_queue = [] { return new httplib::ThreadPool(vbrl::dashboard::kHttpThreads); };
+    vbrl::dashboard::WebContext context{model, server, hub, refusals, {}};
+    vbrl::dashboard::GuardedServer http(vbrl::dashboard::HttpLimits{}, refusals);
     vbrl::dashboard::add_routes(http, context, o.web_dir);
-    if (!http.bind_to_port(o.bind, o.port)) {
+    if (!http.bind(o.bind, o.port)) {
       spdlog::error("vbrl_dashboard: cannot listen on {}:{} (in use, or not an address of this host)", o.bind, o.port);
       return 1;
     }

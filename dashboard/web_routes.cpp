@@ -23,10 +23,12 @@ void send_error(httplib::Response& res, int status, const std::string& what) { s
 
 // One snapshot per event; a comment line every second when nothing changed, so a browser that
 // went away is noticed (the write fails) within a second.
-void stream_events(WebContext& c, httplib::Response& res) {
-  if (++c.streams > kMaxStreams) {
-    --c.streams;
-    send_error(res, 503, "too many event streams open (at most " + std::to_string(kMaxStreams) + ")");
+void stream_events(WebContext& c, const httplib::Request& req, httplib::Response& res) {
+  if (!c.streams.take(req.remote_addr)) {
+    ++c.refusals.streams;
+    GuardedServer::close_after_response();
+    send_error(res, 503, "too many event streams open (at most " + std::to_string(kMaxStreamsPerAddress) + " per address, " +
+                             std::to_string(kMaxStreams) + " in all)");
     return;
   }
   res.set_header("Cache-Control", "no-store");
@@ -45,7 +47,7 @@ void stream_events(WebContext& c, httplib::Response& res) {
         const std::string event = "data: " + snapshot + "\n\n";
         return sink.write(event.data(), event.size());
       },
-      [&c](bool) { --c.streams; });
+      [&c, address = req.remote_addr](bool) { c.streams.give_back(address); });
 }
 
 void answer_policy(WebContext& c, const httplib::Request& req, httplib::Response& res) {
@@ -88,9 +90,28 @@ void serve_frame(WebContext& c, httplib::Response& res) {
 
 }  // namespace
 
-void add_routes(httplib::Server& http, WebContext& c, const std::string& web_dir) {
+bool StreamSlots::take(const std::string& address) {
+  std::lock_guard lock(mutex_);
+  int& mine = open_[address];
+  if (mine >= kMaxStreamsPerAddress || total_ >= kMaxStreams) {
+    if (mine == 0) open_.erase(address);
+    return false;
+  }
+  ++mine;
+  ++total_;
+  return true;
+}
+
+void StreamSlots::give_back(const std::string& address) {
+  std::lock_guard lock(mutex_);
+  if (const auto it = open_.find(address); it != open_.end() && --it->second == 0) open_.erase(it);
+  --total_;
+}
+
+void add_routes(GuardedServer& http, WebContext& c, const std::string& web_dir) {
   if (!http.set_mount_point("/", web_dir)) throw std::runtime_error("cannot serve the page from " + web_dir + ": not a directory");
-  http.Get("/api/events", [&c](const httplib::Request&, httplib::Response& res) { stream_events(c, res); });
+  http.Get("/api/events", [&c](const httplib::Request& req, httplib::Response& res) { stream_events(c, req, res); });
+  http.Get("/api/refused", [&c](const httplib::Request&, httplib::Response& res) { send_json(res, refusals_json(c.refusals).dump()); });
   http.Get("/api/snapshot", [&c](const httplib::Request&, httplib::Response& res) {
     send_json(res, c.model.snapshot_json(LiveModel::Clock::now()));
   });
