@@ -351,6 +351,31 @@ TEST_F(DashboardAttacks, ForgedFrameAndPoseOfTheShownRobotAreNotShown) {
   for (const json& p : view["path"]) EXPECT_NE(p[0].get<double>(), kForgedX) << view.dump();
 }
 
+// Reports under the shown robot's id from another participant: refused, the robot's row as its
+// own process reports it.
+TEST_F(DashboardAttacks, ForgedReportsOfTheShownRobotAreRefused) {
+  const std::string robot = snapshot()["view"].value("agent", "");
+  ASSERT_FALSE(robot.empty());
+  const std::uint64_t before = refused("dds", "report_foreign");
+  dds::Writer<vbrl_msg_StateReport> reports(attacker(), vbrl::topics::kState, vbrl::topics::control_loop_qos());
+  ASSERT_TRUE(dds::wait_for_match(reports, 2, 10s));  // the server's reader and the dashboard's
+  constexpr std::uint32_t kForgedEpisode = 4000000000u;
+  for (int i = 0; i < 10; ++i) {
+    vbrl_msg_StateReport r{};
+    dds::copy_string(r.agent_id, robot);
+    r.episode = kForgedEpisode;
+    r.body = vbrl_msg_BODY_SIM;
+    reports.write(r);
+    std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_TRUE(eventually([&] { return refused("dds", "report_foreign") - before >= 10; }, 10s))
+      << refused("dds", "report_foreign") - before << " of 10 forged reports refused";
+  for (const json& row : snapshot()["agents"]["rows"]) {
+    if (row[0] == robot) EXPECT_NE(row[3], kForgedEpisode) << row.dump();
+  }
+  EXPECT_EQ(snapshot()["view"].value("agent", ""), robot);
+}
+
 // The attacker reads the dashboard's control requests and answers each at once, before the
 // server can: a status with a made-up curve, a table of made-up values.
 TEST_F(DashboardAttacks, ForgedControlRepliesAreNotShown) {
