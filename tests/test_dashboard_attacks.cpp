@@ -371,7 +371,9 @@ TEST_F(DashboardAttacks, ForgedReportsOfTheShownRobotAreRefused) {
   EXPECT_TRUE(eventually([&] { return refused("dds", "report_foreign") - before >= 10; }, 10s))
       << refused("dds", "report_foreign") - before << " of 10 forged reports refused";
   for (const json& row : snapshot()["agents"]["rows"]) {
-    if (row[0] == robot) EXPECT_NE(row[3], kForgedEpisode) << row.dump();
+    if (row[0] == robot) {
+      EXPECT_NE(row[3], kForgedEpisode) << row.dump();
+    }
   }
   EXPECT_EQ(snapshot()["view"].value("agent", ""), robot);
 }
