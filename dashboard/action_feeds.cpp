@@ -60,7 +60,7 @@ void ActionFeeds::take_actions() {
       feed->reader.take_each_with_info([&](const vbrl_msg_ActionCommand* a, const vbrl_msg_ActionCommand&, const dds_sample_info_t& info) {
         if (!a) return;
         if (!attachment_.is_server(feed->senders.of(feed->reader.get(), info))) {
-          ++refusals_.action_foreign;
+          if (attachment_.attached()) ++refusals_.action_foreign;
           return;
         }
         model_.on_action(*a);

@@ -47,6 +47,11 @@ bool ServerAttachment::is_server(const std::optional<dds::ParticipantKey>& write
   return server_ && writer && *server_ == *writer;
 }
 
+bool ServerAttachment::attached() const {
+  std::lock_guard lock(mutex_);
+  return server_.has_value();
+}
+
 std::string ServerAttachment::server_id() const {
   std::lock_guard lock(mutex_);
   return server_id_;

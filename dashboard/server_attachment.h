@@ -27,6 +27,7 @@ class ServerAttachment {
   // True when `writer` is the attached server's participant.
   bool is_server(const std::optional<dds::ParticipantKey>& writer) const;
   std::string server_id() const;  // "" before a server is attached
+  bool attached() const;
 
  private:
   mutable std::mutex mutex_;

@@ -28,7 +28,7 @@ void ServerClient::take_replies() {
     reader_.take_each_with_info([&](const vbrl_msg_ControlReply* r, const vbrl_msg_ControlReply&, const dds_sample_info_t& info) {
       if (!r) return;
       if (!attachment_.is_server(senders_.of(reader_.get(), info))) {
-        ++refusals_.reply_foreign;
+        if (attachment_.attached()) ++refusals_.reply_foreign;  // before, no reply can be checked: dropped, asked again
         return;
       }
       on_reply(*r);

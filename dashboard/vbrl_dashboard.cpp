@@ -36,6 +36,7 @@ struct Options {
   std::chrono::milliseconds status_period{1000};         // REQ_STATUS: rejected by reason, the curve's points
   std::chrono::milliseconds table_period{2000};          // REQ_TABLE: the heat map
   std::chrono::milliseconds view_request_period{1000};   // the watched robot named again (requests lapse in 3 s)
+  std::chrono::milliseconds refusal_log_period{10000};   // refusals logged, when they changed, at most this often
 };
 
 // The installed page (<prefix>/share/vbrl/dashboard, beside <prefix>/bin) or the source tree's.
@@ -57,13 +58,28 @@ std::string client_id() {
   return "dashboard-" + h + "-" + std::to_string(::getpid());
 }
 
+// The refusals so far, logged when they changed since the last time.
+void log_refusals(const vbrl::dashboard::Refusals& refusals, std::string& logged) {
+  std::string now = vbrl::dashboard::refusals_json(refusals).dump();
+  if (now == logged) return;
+  spdlog::warn("dashboard: refused since start: {}", now);
+  logged = std::move(now);
+}
+
 // Snapshots to the event streams every sse_period; the watched robot kept chosen and named; the
-// action readers kept to the reply partitions the reports name.
-void tick(const Options& o, LiveModel& model, vbrl::dashboard::DdsFeeds& feeds, vbrl::dashboard::EventHub& hub) {
+// action readers kept to the reply partitions the reports name; refusals logged.
+void tick(const Options& o, LiveModel& model, vbrl::dashboard::DdsFeeds& feeds, vbrl::dashboard::EventHub& hub,
+          const vbrl::dashboard::Refusals& refusals) {
   auto next_view_request = std::chrono::steady_clock::now();
+  auto next_refusal_log = next_view_request + o.refusal_log_period;
   std::string requested;
+  std::string refusals_logged = vbrl::dashboard::refusals_json(refusals).dump();
   while (!hub.closed()) {
     const auto now = std::chrono::steady_clock::now();
+    if (now >= next_refusal_log) {
+      log_refusals(refusals, refusals_logged);
+      next_refusal_log = now + o.refusal_log_period;
+    }
     model.ensure_selection(now);
     feeds.refresh_actions(now);
     const std::string chosen = model.selected();
@@ -128,7 +144,7 @@ int main(int argc, char** argv) {
       spdlog::error("vbrl_dashboard: cannot listen on {}:{} (in use, or not an address of this host)", o.bind, o.port);
       return 1;
     }
-    std::thread ticker([&] { tick(o, model, feeds, hub); });
+    std::thread ticker([&] { tick(o, model, feeds, hub, refusals); });
     std::thread poller([&] { poll_server(o, model, server, hub); });
     std::thread stopper([&] {
       int sig = 0;
