@@ -1,7 +1,8 @@
 // test_store.cpp: the SQLite store (server/store.h): checkpoints survive a round trip and a
 // reopen bit for bit, the episode log keeps order and fields, and damaged or foreign files are
 // refused without being touched; a checkpoint whose checksum does not match (a flipped bit) is
-// refused naming the store.
+// refused naming the store, and so is one of this schema version whose checksum row was
+// deleted (only a version-1 store, from before checksums, loads without one).
 #include <gtest/gtest.h>
 
 #include <algorithm>
