@@ -202,8 +202,7 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   CHECKPOINTS EVAL_N FINAL_EVAL_N GAMMA_EPISODES BEHAVIOUR_D BEHAVIOUR_N NOISE_LEVELS NOISE_N NOISE_N_D03 SPEED_CHUNK
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
-  EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS have_presets exp4_track domain_base)
-have_presets=1  # every qserver has --preset now; results_report (report/) still reads the key
+  EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
   >>"$run/manifest.txt"

@@ -57,7 +57,6 @@ constexpr std::array kKeys = {
     ManifestKey{"ORBIT_LAYOUT", K::Text, "section 13: the layout the hand-written orbit policy is written in"},
     ManifestKey{"PRESETS", K::List, "presets of sections 1 to 6 (default when qserver has no --preset)"},
     ManifestKey{"UNIFORM_PRESETS", K::List, "presets also trained from uniform starts (section 1)"},
-    ManifestKey{"have_presets", K::Number, "1 if qserver takes --preset, else 0"},
     ManifestKey{"exp4_track", K::Text, "preset whose noise target section 4 reports beside the first, may be empty"},
     ManifestKey{"domain_base", K::Number, "first DDS domain id of the run's qserver processes"},
     // ---- the machine, appended from /proc/cpuinfo

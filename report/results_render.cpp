@@ -105,8 +105,8 @@ void header(const RunDirectory& run, std::time_t written_at, std::ostream& o) {
     << "Written by `" << command << "` on " << utc(written_at, "%Y-%m-%d %H:%M UTC") << ", commit " << run.setting("commit")
     << ", in " << (long(written_at) - started) << " s (build " << (run.integer("built") - started) << " s) on\n"
     << run.setting("cores") << " cores (" << run.setting("cpu") << "). Every number below was measured by\n"
-    << "that run; regenerate this file and `docs/figures/` with `" << command << "` (`--quick`: fewer seeds,\n"
-    << "episodes and starts). Raw data (stores, traces, JSON lines, CSVs, logs): `" << run.root() << "/`; this file\n"
+    << "that run; `" << command << "` makes it again (a full run replaces `docs/RESULTS.md` and `docs/figures/`;\n"
+    << "`--quick`, fewer seeds, episodes and starts, writes into its run directory). Raw data (stores, traces, JSON lines, CSVs, logs): `" << run.root() << "/`; this file\n"
     << "was computed from them by `build/bin/results_report render` (report/results_report.cpp).\n\n";
 }
 
@@ -157,25 +157,22 @@ void summary(const RunDirectory& run, const std::vector<Series>& series, std::os
                       format_spread(at_d(runs, "success", d), kPct));
     o << "  " << preset_of(ps) << ": " << joined(parts, ", ") << "; training " << format_spread(total_s(runs), kSec) << " s in all.\n";
   }
-  if (run.setting("have_presets") == "1") {
-    o << "  Through qserver (section 7, seed " << seeds.front() << "), d = 1 after " << run.list("BUDGET_CHECKPOINTS").back()
-      << " episodes, learned -> searched:\n  ";
-    std::vector<std::string> parts;
-    const std::vector<Evaluation> rows = exp7_rows(run);
-    for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
-      if (rows[i + 1].label != rows[i].label + " + search") continue;
-      parts.push_back(rows[i].label + " " + pct(rows[i].success.at("1")) + " -> " + pct(rows[i + 1].success.at("1")) + " (" +
-                      fixed(rows[i + 1].train_s, 0) + " s of training)");
-    }
-    o << joined(parts, "; ") << ".\n";
+  o << "  Through qserver (section 7, seed " << seeds.front() << "), d = 1 after " << run.list("BUDGET_CHECKPOINTS").back()
+    << " episodes, learned -> searched:\n  ";
+  std::vector<std::string> parts;
+  const std::vector<Evaluation> rows = exp7_rows(run);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    if (rows[i + 1].label != rows[i].label + " + search") continue;
+    parts.push_back(rows[i].label + " " + pct(rows[i].success.at("1")) + " -> " + pct(rows[i + 1].success.at("1")) + " (" +
+                    fixed(rows[i + 1].train_s, 0) + " s of training)");
   }
+  o << joined(parts, "; ") << ".\n";
   o << "- What a table of camera states can hold (section 13, `" << run.setting("ORBIT_LAYOUT") << "`, seeds `"
     << run.setting("SEEDS13") << "`), before -> after the search:\n  a hand-written orbit table: " << orbit_row(run, "orbit", "hand_success")
     << "; the layout learned by Watkins' Q(lambda) (beyond's learning): " << orbit_row(run, "learned", "learned_success") << ".\n\n";
 }
 
 void method(const RunDirectory& run, const std::vector<Series>& series, std::ostream& o) {
-  const bool presets = run.setting("have_presets") == "1";
   o << "## How it was measured\n\n"
     << "- Mode: **" << run.setting("mode") << "**. Seeds (qserver `--seed`): " << run.setting("SEEDS") << ". Learning with "
     << run.setting("ROBOTS") << " simulated robots in one\n  `sim_agent` process (experiment 7: " << run.setting("BUDGET_ROBOTS")
@@ -185,10 +182,7 @@ void method(const RunDirectory& run, const std::vector<Series>& series, std::ost
     << run.setting("FINAL_EVAL_N") << " at the last checkpoint\n  of experiment 1 and for the final numbers of experiment 5, unless a table says otherwise.\n"
     << "- Wall time: training only (the learning `sim_agent` runs), evaluation excluded; the server keeps\n"
     << "  running (and learning) between chunks. Measured on a machine shared with other jobs, so take\n  times as indicative.\n";
-  if (presets)
-    o << "- Presets compared (`qserver --preset`): " << run.setting("PRESETS") << "; uniform-start curves for: " << run.setting("UNIFORM_PRESETS") << ".\n";
-  else
-    o << "- `qserver --help` lists no `--preset` in this build: only the default configuration was run;\n  its configuration, as logged, is listed below.\n";
+  o << "- Presets compared (`qserver --preset`): " << run.setting("PRESETS") << "; uniform-start curves for: " << run.setting("UNIFORM_PRESETS") << ".\n";
   o << "- Server configuration of each experiment-1 series, as qserver logged it at start-up (seed " << run.list("SEEDS").front() << "):\n\n";
   for (const Series& s : series)
     o << "  - " << s.name << ": `" << run.logged_config("exp1/" + s.preset + "-" + s.curriculum + "-s" + run.list("SEEDS").front() + "/qserver.log") << "`\n";
@@ -208,8 +202,7 @@ void targets(const RunDirectory& run, std::ostream& o) {
   const std::string seeds = run.setting("SEEDS10");
   const std::vector<InProcess> beyond = searched_runs(run, "beyond"), rich = searched_runs(run, "rich");
   std::map<std::string, Evaluation> qserver;
-  if (run.setting("have_presets") == "1")
-    for (const Evaluation& e : exp7_rows(run)) qserver[e.label] = e;
+  for (const Evaluation& e : exp7_rows(run)) qserver[e.label] = e;
   auto row = [&](const std::string& target, const std::string& preset, const std::vector<InProcess>& runs, const std::string& d, double bound) {
     const std::vector<double> v = at_d(runs, "success", d);
     o << "| " << target << " | " << status(v, bound) << " | section 12: " << format_spread(v, kPct) << " over seeds `" << seeds << "`";
@@ -406,7 +399,6 @@ void section5(const RunDirectory& run, std::ostream& o) {
 
 void section6(const RunDirectory& run, const std::vector<Series>& series, std::ostream& o) {
   o << "## 6. Presets side by side\n\n";
-  if (run.setting("have_presets") != "1") o << "No `--preset` in this qserver: only the default configuration is shown.\n\n";
   o << "Final greedy success after " << run.list("CHECKPOINTS").back() << " learning episodes (experiment 1), mean (min-max) over seeds "
     << run.setting("SEEDS") << ":\n\n| series | d = 0 | d = 0.3 | d = 0.6 | d = 1 | training wall time, s |\n|---|---:|---:|---:|---:|---:|\n";
   for (const Series& s : series) {

@@ -243,15 +243,9 @@ void section13(const RunDirectory& run, std::ostream& o) {
 
 std::string render_track_sections(const RunDirectory& run) {
   std::ostringstream o;
-  if (run.setting("have_presets") == "1") {
-    section7(run, o);
-    section8(run, o);
-    section9(run, o);
-  } else {
-    for (const char* title : {"7. Beyond the paper: the two tracks with a longer training budget", "8. State layouts side by side",
-                              "9. The evaluation rules, paired"})
-      o << "## " << title << "\n\nNo `--preset` in this qserver: nothing to compare.\n\n";
-  }
+  section7(run, o);
+  section8(run, o);
+  section9(run, o);
   section10(run, o);
   section11(run, o);
   section12(run, o);

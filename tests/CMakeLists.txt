@@ -64,6 +64,7 @@ vbrl_add_test(test_round_pool vbrl_trainer)
 vbrl_add_test(test_results_stats vbrl_results)
 vbrl_add_test(test_results_report vbrl_results)
 vbrl_add_test(test_plots vbrl_results draw_paths learn_in_process)
+target_link_libraries(test_plots PRIVATE vbrl_vision)  # decodes the PNGs it checks
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)

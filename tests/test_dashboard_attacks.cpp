@@ -296,7 +296,7 @@ TEST_F(DashboardAttacks, ForgedStatusDoesNotResetTheCurve) {
   for (const std::string& id : {server_id, std::string("qserver-forged")}) {
     dds::Writer<vbrl_msg_ServerStatus> forger(attacker(), vbrl::topics::kStatus, vbrl::topics::status_qos());
     vbrl_msg_ServerStatus s{};
-    to_wire(s.server_id, id);
+    vbrl::to_wire(s.server_id, id);
     for (int i = 0; i < 10; ++i) {
       s.uptime_s = 0.1 * i;
       s.learn_episodes = i;
@@ -325,7 +325,7 @@ TEST_F(DashboardAttacks, ForgedFrameAndPoseOfTheShownRobotAreNotShown) {
   constexpr float kForgedX = 12345.0f;
   for (int i = 0; i < 20; ++i) {
     vbrl_msg_SimFrame f{};
-    to_wire(f.agent_id, robot);
+    vbrl::to_wire(f.agent_id, robot);
     f.frame_seq = kForgedSeq + i;
     f.jpeg._buffer = reinterpret_cast<std::uint8_t*>(const_cast<char*>(kForgedJpeg));
     f.jpeg._length = f.jpeg._maximum = sizeof kForgedJpeg - 1;
@@ -333,7 +333,7 @@ TEST_F(DashboardAttacks, ForgedFrameAndPoseOfTheShownRobotAreNotShown) {
     vbrl_msg_FieldPose pose{};
     pose.robot_x = kForgedX;
     vbrl_msg_SimPose p{};
-    to_wire(p.agent_id, robot);
+    vbrl::to_wire(p.agent_id, robot);
     p.path._buffer = &pose;
     p.path._length = p.path._maximum = 1;
     poses.write(p);
@@ -363,7 +363,7 @@ TEST_F(DashboardAttacks, ForgedReportsOfTheShownRobotAreRefused) {
   constexpr std::uint32_t kForgedEpisode = 4000000000u;
   for (int i = 0; i < 10; ++i) {
     vbrl_msg_StateReport r{};
-    to_wire(r.agent_id, robot);
+    vbrl::to_wire(r.agent_id, robot);
     r.episode = kForgedEpisode;
     r.body = vbrl_msg_BODY_SIM;
     reports.write(r);
