@@ -3,5 +3,7 @@ add_library(vbrl_agent_link STATIC
   action_repeater.cpp
   agent_channel.cpp
   agent_link.cpp
+  outcome_tally.cpp
+  resend_timer.cpp
   server_layout.cpp)
-target_link_libraries(vbrl_agent_link PUBLIC vbrl_common)
+target_link_libraries(vbrl_agent_link PUBLIC vbrl_common nlohmann_json::nlohmann_json)

@@ -14,301 +14,24 @@
 // or motor sink, 3 when the camera cannot be opened or stalls, 4 when the server stays away
 // longer than --server-wait.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <iostream>
-#include <memory>
-#include <optional>
 
 #include "common/cli_checks.h"
 #include "common/config_file.h"
-#include "common/discretiser.h"
-#include "robot_agent/link/action_repeater.h"
-#include "robot_agent/link/agent_channel.h"
-#include "robot_agent/link/agent_link.h"
-#include "robot_agent/real/loop_timing.h"
-#include "robot_agent/real/real_body.h"
-#include "robot_agent/referee/referee_listener.h"
-#include "robot_agent/link/server_layout.h"
+#include "robot_agent/real/real_loop.h"
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-using namespace std::chrono_literals;
 std::atomic<bool> g_stop{false};
 void request_stop(int) { g_stop = true; }
-
-struct Options {
-  vbrl::RealBodyConfig body;
-  std::string agent_id;
-  int domain = 0;
-  double duration_s = 60.0;       // the run, wall-clock seconds
-  bool learn = false;             // learning mode (needs the referee)
-  bool referee = false;           // episodes end by the referee's calls
-  vbrl::RefereeListenerConfig referee_config;  // robot name (default: the agent id), referee id
-  int episodes = 0;               // with the referee: stop after this many episodes (0: no limit)
-  double episode_time_s = 60.0;   // with the referee: an episode is cut after this long, seconds
-  int repeat_cap = 30;            // primitives, as in the simulator
-  double resend_after_s = 1.0;    // an unanswered report is sent again after this
-  double server_wait_s = 30.0;    // the server silent this long after a report: give up (status 4)
-  std::string states = "auto";    // state layout: auto (the server's), paper, rich or a spec
-  std::string server_id;          // the qserver to attach to; empty = the first heard
-  // The robot's wheel kinematics in field units, for layouts with bearing (the dead-reckoned
-  // memory of lost objects, common/last_seen_tracker.h); the defaults are the simulator's.
-  vbrl::OdometryConfig odometry;
-  double report_every_s = 5.0;    // the timing line on the console
-  std::string frames_csv;         // per-frame log, empty = none
-};
-
-struct Summary {
-  long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0, reconnects = 0;
-  // Episodes by how they ended: the referee's four calls, or cut (the episode's or the run's time
-  // ran out, a "ready" came mid-episode, the server's answer was unusable).
-  long long episodes = 0, goals = 0, ball_out = 0, robot_out = 0, time_up = 0, cut = 0;
-  long long calls_between = 0;  // ending calls heard between episodes (no episode to end)
-  std::string end = "duration";
-};
-
-struct ServerGone : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// The real body with the referee's word on how the episode stands: an ending call ends the
-// action in progress with that outcome; "ready" in mid-episode (the robot was placed again)
-// cuts the episode, and the next one starts at once.
-class RefereedBody final : public vbrl::Body {
- public:
-  RefereedBody(vbrl::RealBody& body, vbrl::RefereeListener* referee) : body_(body), referee_(referee) {}
-  vbrl::Sight primitive(const vbrl::WheelCommand& command) override {
-    vbrl::Sight sight = body_.primitive(command);
-    if (sight.outcome != vbrl::Outcome::kRunning || !referee_) return sight;
-    if (const std::optional<vbrl::RefereeSignal> call = referee_->next()) {
-      last_ = call;
-      sight.outcome = vbrl::outcome_of(*call).value_or(vbrl::Outcome::kTruncated);
-    }
-    return sight;
-  }
-  void new_episode() { last_.reset(); }
-  const std::optional<vbrl::RefereeSignal>& call() const { return last_; }  // the call that ended the episode
-
- private:
-  vbrl::RealBody& body_;
-  vbrl::RefereeListener* referee_;
-  std::optional<vbrl::RefereeSignal> last_;
-};
-
-// One agent link on DDS in front of the real body: the agent loop sim_agent's robots run,
-// episode after episode as the referee calls them (or one evaluation episode without one).
-class RealAgent {
- public:
-  explicit RealAgent(const Options& o) : o_(o), body_(with_stop(o.body)), channel_(o.domain), timing_(o.report_every_s) {
-    const vbrl::AttachedServer server = vbrl::attach_to_server(o.states, o.server_id, channel_.participant(), 20s);
-    channel_.attach(server.participant, server.server_id, server.layout.code(), !o.server_id.empty());
-    discretiser_.layout = server.layout;
-    discretiser_.odometry = o.odometry;
-    if (o.referee) referee_ = std::make_unique<vbrl::RefereeListener>(channel_.participant(), o.referee_config);
-    refereed_ = std::make_unique<RefereedBody>(body_, referee_.get());
-    if (!o.frames_csv.empty()) frame_log_ = std::make_unique<vbrl::FrameLog>(o.frames_csv, server.layout);
-  }
-
-  Summary run() {
-    channel_.connect(20s, false);
-    vbrl::AgentLink link({o_.agent_id, channel_.reply_partition(), discretiser_.layout,
-                          o_.learn ? vbrl::AgentMode::kLearn : vbrl::AgentMode::kEval, o_.resend_after_s, vbrl::AgentBody::kReal});
-    began_ = Clock::now();
-    vbrl::Sight start = body_.first();
-    repeater_ = std::make_unique<vbrl::ActionRepeater>(discretiser_, body_.camera(), o_.repeat_cap);
-    if (referee_) referee_->clear();  // calls from before this run are not about its episodes
-    for (std::uint32_t episode = 1;; ++episode) {
-      const EpisodeEnd end = run_episode(link, episode, start.features);
-      if (end.run_over || (o_.episodes > 0 && sum_.episodes >= o_.episodes)) break;
-      start = end.next_at_once ? body_.fresh() : wait_ready(episode);
-      if (start.outcome != vbrl::Outcome::kRunning) break;
-    }
-    body_.stop();
-    channel_.flush();
-    channel_.leave(link.last_report(), link.last_request(), false);
-    channel_.flush();
-    sum_.end = g_stop ? "stopped by signal" : body_.ended() ? "end of stream" : over_time() ? "duration" : "episodes";
-    sum_.frames = body_.frames();
-    sum_.bad_actions = long(link.bad_actions());
-    sum_.foreign = long(channel_.foreign());
-    sum_.watchdog_stops = body_.watchdog().watchdog_stops();
-    sum_.stale_frames = body_.stale_frames();
-    sum_.reconnects = body_.reconnects();
-    return sum_;
-  }
-
-  const vbrl::RefereeListener* referee() const { return referee_.get(); }
-
- private:
-  struct EpisodeEnd {
-    bool run_over = false;      // the run ends with this episode
-    bool next_at_once = false;  // the next episode starts without waiting for "ready"
-  };
-
-  static vbrl::RealBodyConfig with_stop(vbrl::RealBodyConfig c) {
-    c.stop = &g_stop;
-    return c;
-  }
-
-  bool over_time() const { return Clock::now() - began_ > std::chrono::duration<double>(o_.duration_s); }
-
-  // One episode from the frame `first`: actions until the referee ends it, the episode's time
-  // runs out (with a referee), the server's answer is unusable, or the run ends.
-  EpisodeEnd run_episode(vbrl::AgentLink& link, std::uint32_t episode, const vbrl::ImageFeatures& first) {
-    const auto opened = Clock::now();
-    refereed_->new_episode();
-    send(link.open(episode, repeater_->begin(first)));
-    vbrl::ActionResult last;
-    last.state = repeater_->state();
-    for (;;) {
-      const std::optional<vbrl::AgentLink::Taken> answer = await_action(link);
-      if (!answer) return close(link, last, true);  // the operator's signal
-      if (answer->kind == vbrl::AgentLink::Answered::kOutOfRange) {  // unusable: stop, end the episode, go on
-        body_.stop();
-        send_final(link.end_episode());
-        ++sum_.cut;
-        return {false, true};
-      }
-      ++sum_.actions;
-      last = repeater_->execute(*refereed_, answer->action, [&](int state) { on_frame(state, answer->action); });
-      const bool run_ended = g_stop || body_.ended();
-      if (last.terminated || last.truncated) return finish(link, last, run_ended);
-      const bool episode_over = referee_ && Clock::now() - opened > std::chrono::duration<double>(o_.episode_time_s);
-      if (over_time() || episode_over) return close(link, last, over_time());
-      send(link.report(last));
-    }
-  }
-
-  // The episode ended by the referee, or by the run's end: its last report, no answer to wait for.
-  EpisodeEnd finish(vbrl::AgentLink& link, const vbrl::ActionResult& last, bool run_ended) {
-    body_.stop();
-    send_final(link.report(last));
-    const std::optional<vbrl::RefereeSignal>& call = refereed_->call();
-    ++sum_.episodes;
-    if (!call) return {true, false};  // the camera's end or the operator's signal
-    spdlog::info("real_agent: episode {} ended by the referee: {}", link.last_report().episode, vbrl::referee_signal_name(*call));
-    switch (*call) {
-      case vbrl::RefereeSignal::kGoal: ++sum_.goals; break;
-      case vbrl::RefereeSignal::kBallOut: ++sum_.ball_out; break;
-      case vbrl::RefereeSignal::kRobotOut: ++sum_.robot_out; break;
-      case vbrl::RefereeSignal::kTimeUp: ++sum_.time_up; break;
-      case vbrl::RefereeSignal::kReady: ++sum_.cut; return {run_ended, true};
-    }
-    return {run_ended || !referee_, false};
-  }
-
-  // Cuts the episode in flight (its time, or the run's, ran out): truncated in the last state seen.
-  EpisodeEnd close(vbrl::AgentLink& link, vbrl::ActionResult last, bool run_over) {
-    body_.stop();
-    last.truncated = true;
-    last.terminated = false;
-    last.reward = 0;
-    last.primitives = 0;
-    send_final(link.report(last));
-    ++sum_.episodes;
-    ++sum_.cut;
-    return {run_over || !referee_, false};
-  }
-
-  // Between two episodes, motors stopped: frames go on being taken (a stalled camera is still
-  // noticed) until the referee says "ready"; the first frame after it starts the next episode.
-  // kTruncated when the run ends first.
-  vbrl::Sight wait_ready(std::uint32_t ended) {
-    spdlog::info("real_agent: episode {} over, motors stopped; waiting for the referee's ready", ended);
-    for (;;) {
-      if (over_time()) return {{}, 0.0, vbrl::Outcome::kTruncated};
-      const vbrl::Sight frame = body_.fresh();
-      if (frame.outcome != vbrl::Outcome::kRunning) return frame;
-      while (const std::optional<vbrl::RefereeSignal> call = referee_->next()) {
-        if (*call == vbrl::RefereeSignal::kReady) return body_.fresh();
-        ++sum_.calls_between;
-      }
-    }
-  }
-
-  // A report that waits for its answer: the watchdog times the server from now.
-  void send(const vbrl_msg_StateReport& r) {
-    channel_.send(r);
-    channel_.flush();
-    body_.watchdog().report_sent();
-    sent_at_ = Clock::now();
-  }
-  // The report that ends an episode: the server answers none.
-  void send_final(const vbrl_msg_StateReport& r) {
-    channel_.send(r);
-    channel_.flush();
-  }
-
-  void on_frame(int state, int action) {
-    if (body_.frames() == logged_frames_) return;  // the run ended on this primitive: no new frame
-    logged_frames_ = body_.frames();
-    timing_.frame(body_.frame_age_ms(), body_.vision_ms());
-    if (frame_log_) {
-      frame_log_->row(std::chrono::duration<double>(Clock::now() - began_).count(), body_.frames(), body_.seen(), state, action,
-                      body_.frame_age_ms(), body_.vision_ms());
-    }
-    if (const std::string line = timing_.line_if_due(); !line.empty()) spdlog::info("{}", line);
-  }
-
-  // Waits for the answer to the report in flight, resending it; the watchdog stops the motors
-  // while the remote brain is late. nullopt: the operator stopped the run. Throws ServerGone
-  // after --server-wait without an answer.
-  std::optional<vbrl::AgentLink::Taken> await_action(vbrl::AgentLink& link) {
-    const auto asked = Clock::now();
-    while (!g_stop) {
-      channel_.wait(20ms);
-      std::optional<vbrl::AgentLink::Taken> got;
-      channel_.take(
-          [&](const vbrl_msg_ActionCommand& a) {
-            if (got) return;
-            const vbrl::AgentLink::Taken t = link.take_action(a);
-            if (t.kind != vbrl::AgentLink::Answered::kNotOurs) got = t;
-          },
-          [](const vbrl_msg_Mission&) {});
-      if (got) {
-        body_.watchdog().answered();
-        timing_.round_trip(std::chrono::duration<double, std::milli>(Clock::now() - sent_at_).count());
-        return got;
-      }
-      const auto now = Clock::now();
-      if (now - asked > std::chrono::duration<double>(o_.server_wait_s)) {
-        throw ServerGone("no answer from qserver for " + std::to_string(o_.server_wait_s) + " s");
-      }
-      if (link.overdue(now)) {
-        link.resent(now);
-        send(link.last_report());
-        ++sum_.resends;
-      }
-    }
-    return std::nullopt;
-  }
-
-  Options o_;
-  vbrl::RealBody body_;
-  vbrl::AgentChannel channel_;
-  vbrl::DiscretiserConfig discretiser_;
-  std::unique_ptr<vbrl::RefereeListener> referee_;  // with --referee / --learn
-  std::unique_ptr<RefereedBody> refereed_;
-  std::unique_ptr<vbrl::ActionRepeater> repeater_;  // made at the first frame, which gives the image size
-  Summary sum_;
-  vbrl::LoopTiming timing_;
-  std::unique_ptr<vbrl::FrameLog> frame_log_;
-  Clock::time_point began_;
-  Clock::time_point sent_at_;  // the report in flight was sent (resends do not restart it)
-  long long logged_frames_ = 1;  // frames seen by on_frame (the first opens the episode)
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
+  vbrl::RealLoopOptions o;
   char host[64] = {0};
   gethostname(host, sizeof host - 1);
   o.agent_id = std::string("real-") + host;
@@ -371,26 +94,18 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    RealAgent agent(o);
-    const Summary s = agent.run();
-    nlohmann::json j = {{"frames", s.frames}, {"actions", s.actions}, {"resends", s.resends},
-                        {"bad_actions", s.bad_actions}, {"foreign_messages", s.foreign}, {"watchdog_stops", s.watchdog_stops},
-                        {"stale_frames", s.stale_frames}, {"reconnects", s.reconnects}, {"end", s.end},
-                        {"mode", o.learn ? "learn" : "eval"}, {"episodes", s.episodes}, {"goals", s.goals},
-                        {"ball_out", s.ball_out}, {"robot_out", s.robot_out}, {"time_up", s.time_up}, {"cut", s.cut}};
-    if (const vbrl::RefereeListener* r = agent.referee()) {
-      const auto& c = r->counts();
-      j["referee"] = {{"id", r->referee()}, {"calls", c.taken}, {"bad", c.bad}, {"foreign", c.foreign},
-                      {"repeated", c.repeated}, {"other_robot", c.other_robot}, {"overflowed", c.overflowed},
-                      {"between_episodes", s.calls_between}};
-    }
-    std::cout << (json ? j.dump() : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) +
-                                        " actions, " + std::to_string(s.episodes) + " episodes, " + std::to_string(s.goals) + " goals, ended: " + s.end) << std::endl;
+    vbrl::RealLoop loop(o, g_stop);
+    const vbrl::RealSummary s = loop.run();
+    std::cout << (json ? s.to_json(o).dump()
+                       : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) + " actions, " +
+                             std::to_string(s.outcomes.episodes) + " episodes, " + std::to_string(s.outcomes.goals) +
+                             " goals, ended: " + s.end)
+              << std::endl;
     return 0;
   } catch (const vbrl::CameraError& e) {
     spdlog::error("real_agent: {} (motors stopped)", e.what());
     return 3;
-  } catch (const ServerGone& e) {
+  } catch (const vbrl::ServerGone& e) {
     spdlog::error("real_agent: {} (motors stopped)", e.what());
     return 4;
   } catch (const std::exception& e) {

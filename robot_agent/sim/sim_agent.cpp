@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, request_stop);
   try {
     std::optional<vbrl::ProgressLine> progress;
-    const auto goals_of = [](const vbrl::FleetSummary& so_far) { return "goals " + std::to_string(so_far.goals); };
+    const auto goals_of = [](const vbrl::FleetSummary& so_far) { return "goals " + std::to_string(so_far.outcomes.goals); };
     if (progress_period_s > 0) {
       vbrl::ProgressOptions p;
       p.what = o.eval ? "evaluation episodes" : "episodes";
@@ -66,15 +66,15 @@ int main(int argc, char** argv) {
       p.total = double(o.episodes);
       p.period_s = progress_period_s;
       progress.emplace(p);
-      o.on_progress = [&](const vbrl::FleetSummary& so_far) { progress->update(double(so_far.episodes), goals_of(so_far)); };
+      o.on_progress = [&](const vbrl::FleetSummary& so_far) { progress->update(double(so_far.outcomes.episodes), goals_of(so_far)); };
     }
     const vbrl::FleetSummary s = vbrl::run_fleet(o, g_stop);
-    if (progress) progress->finish(double(s.episodes), goals_of(s));
+    if (progress) progress->finish(double(s.outcomes.episodes), goals_of(s));
     const nlohmann::json j = s.to_json(o);
     if (json) {
       std::cout << j.dump() << std::endl;
     } else {
-      std::cout << "episodes " << s.episodes << " goals " << s.goals << " success " << j["success_rate"].get<double>() * 100.0
+      std::cout << "episodes " << s.outcomes.episodes << " goals " << s.outcomes.goals << " success " << j["success_rate"].get<double>() * 100.0
                 << "% mean primitives " << j["mean_primitives"].get<double>() << " misdetection "
                 << j["misdetection_ratio"].get<double>() * 100.0 << "% wall " << s.wall_s << " s ("
                 << j["exchanges_per_s"].get<double>() << " exchanges/s)" << std::endl;

@@ -14,6 +14,7 @@
 #include "robot_agent/link/server_layout.h"
 #include "robot_agent/link/agent_channel.h"
 #include "robot_agent/link/agent_link.h"
+#include "robot_agent/link/resend_timer.h"
 #include "robot_agent/sim/sim_view.h"
 #include "robot_agent/sim/trace_csv_writer.h"
 
@@ -183,7 +184,7 @@ class Fleet {
     if (taken.kind == AgentLink::Answered::kNotOurs) return;
     if (taken.kind == AgentLink::Answered::kOutOfRange) {  // the server's answer is unusable: end the episode
       channel_.send(s->link.end_episode());
-      finish_episode(Outcome::kTruncated);
+      sum_.outcomes.add_cut();
       start_next(*s);
       return;
     }
@@ -194,28 +195,15 @@ class Fleet {
     sum_.capped += r.capped;
     channel_.send(s->link.report(r));
     if (r.terminated || r.truncated) {
-      finish_episode(r.outcome);
+      sum_.outcomes.add(r.outcome);
       start_next(*s);
     }
   }
 
-  void finish_episode(Outcome outcome) {
-    ++sum_.episodes;
-    sum_.goals += outcome == Outcome::kGoal;
-    sum_.truncated += outcome == Outcome::kTruncated;
-    sum_.ball_out += outcome == Outcome::kBallOut;
-    sum_.robot_out += outcome == Outcome::kRobotOut;
-  }
-
   void resend_overdue() {
     const auto now = Clock::now();
-    for (Slot& s : slots_) {
-      if (!s.link.overdue(now)) continue;
-      ++sum_.resends;
-      s.link.resent(now);
-      if (s.link.waiting() == AgentLink::Waiting::kMission) channel_.send(s.link.last_request());
-      else channel_.send(s.link.last_report());
-    }
+    for (Slot& s : slots_) resend_.resend_if_overdue(s.link, channel_, now);
+    sum_.resends = resend_.resends();
   }
 
   FleetOptions o_;
@@ -226,6 +214,7 @@ class Fleet {
   std::optional<TraceCsvWriter> trace_;  // --trace: one CSV row per primitive of every robot
   std::optional<SimView> view_;       // made once the layout is known
   std::vector<std::size_t> watched_;  // slots a dashboard watches
+  ResendTimer resend_;
   long long started_ = 0;
   int active_ = 0;
   FleetSummary sum_;
@@ -234,31 +223,29 @@ class Fleet {
 }  // namespace
 
 nlohmann::json FleetSummary::to_json(const FleetOptions& o) const {
-  const double n = episodes ? double(episodes) : 1.0;
-  return {{"episodes", episodes},
-          {"goals", goals},
-          {"success_rate", episodes ? double(goals) / double(episodes) : 0.0},
-          {"mean_primitives", double(primitives) / n},
-          {"mean_actions", double(actions) / n},
-          {"truncated", truncated},
-          {"ball_out", ball_out},
-          {"robot_out", robot_out},
-          {"capped_actions", capped},
-          {"exchanges", exchanges},
-          {"exchanges_per_s", wall_s > 0 ? double(exchanges) / wall_s : 0.0},
-          {"resends", resends},
-          {"bad_actions", bad_actions},
-          {"foreign_messages", foreign},
-          {"frames", vision.frames},
-          {"misdetection_ratio", vision.frames ? double(vision.misdetected) / double(vision.frames) : 0.0},
-          {"wall_s", wall_s},
-          {"mode", o.eval ? "eval" : "learn"},
-          {"difficulty", o.eval ? nlohmann::json(o.difficulty) : nlohmann::json("curriculum")},
-          {"vision", vision_mode_name(o.robot.vision)},
-          {"states", states},
-          {"noise", o.robot.noise},
-          {"agents", o.count},
-          {"seed", o.seed}};
+  const double n = outcomes.episodes ? double(outcomes.episodes) : 1.0;
+  nlohmann::json j = outcomes.to_json();
+  j.update({{"success_rate", outcomes.success_rate()},
+             {"mean_primitives", double(primitives) / n},
+             {"mean_actions", double(actions) / n},
+             {"truncated", outcomes.truncated},
+             {"capped_actions", capped},
+             {"exchanges", exchanges},
+             {"exchanges_per_s", wall_s > 0 ? double(exchanges) / wall_s : 0.0},
+             {"resends", resends},
+             {"bad_actions", bad_actions},
+             {"foreign_messages", foreign},
+             {"frames", vision.frames},
+             {"misdetection_ratio", vision.frames ? double(vision.misdetected) / double(vision.frames) : 0.0},
+             {"wall_s", wall_s},
+             {"mode", o.eval ? "eval" : "learn"},
+             {"difficulty", o.eval ? nlohmann::json(o.difficulty) : nlohmann::json("curriculum")},
+             {"vision", vision_mode_name(o.robot.vision)},
+             {"states", states},
+             {"noise", o.robot.noise},
+             {"agents", o.count},
+             {"seed", o.seed}});
+  return j;
 }
 
 FleetSummary run_fleet(const FleetOptions& options, const std::atomic<bool>& stop) {

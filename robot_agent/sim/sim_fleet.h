@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "robot_agent/link/outcome_tally.h"
 #include "robot_agent/sim/sim_robot.h"
 
 namespace vbrl {
@@ -37,7 +38,7 @@ struct FleetOptions {
 };
 
 struct FleetSummary {
-  long long episodes = 0, goals = 0, truncated = 0, ball_out = 0, robot_out = 0;
+  OutcomeTally outcomes;         // how the episodes ended
   long long primitives = 0, actions = 0, capped = 0;
   long long exchanges = 0;       // state reports answered by an action
   long long resends = 0;
