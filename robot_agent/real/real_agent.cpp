@@ -1,18 +1,18 @@
-// real_agent: drives a real robot with the server's policy. Frames come from a camera (V4L2
-// device, video file or stream URL), go through the same blob detector and discretiser as
-// sim_agent --vision render, and the server's action is sent to the motors (serial port or
-// network socket, protocol in motor_sink.h) one primitive per frame until the state changes:
-// the paper's remote-brain loop of section 5.2. A robot has no goal sensor, so its episodes
-// end by a referee (topic vbrl/referee, referee_listener.h: robot_emulator, referee keys or
-// referee camera): with --referee or --learn the referee's call ends an episode (reward 1 for
-// a goal) and the next starts at its "ready"; --learn asks the server in learning mode, so the
-// real robot learns on the table beside the simulated ones. Without a referee the whole run is
-// one evaluation episode. The motors are driven only through the motor watchdog
-// (motor_watchdog.h), whose own thread stops them within 0.1 s when frames stop, when the
-// server is late, on SIGINT/SIGTERM and on any error. Exit status: 0 when the run ends (its
-// duration or episodes, the camera's end of stream, the operator's signal), 1 on a bad option
-// or motor sink, 3 when the camera cannot be opened or stalls, 4 when the server stays away
-// longer than --server-wait.
+// real_agent: drives a real robot with the server's policy; this file parses the options and runs
+// the loop of robot_agent/real/real_loop.h, whose summary --json prints. Frames come from a camera
+// (V4L2 device, video file or stream URL), go through the same blob detector and discretiser as
+// sim_agent --vision render, and the server's action is sent to the motors (serial port or network
+// socket, protocol in motor_sink.h) one primitive per frame until the state changes: the paper's
+// remote-brain loop of section 5.2. A robot has no goal sensor, so its episodes end by a referee
+// (topic vbrl/referee, referee_listener.h: robot_emulator, referee keys or referee camera): with
+// --referee or --learn the referee's call ends an episode (reward 1 for a goal) and the next starts
+// at its "ready"; --learn asks the server in learning mode, so the real robot learns on the table
+// beside the simulated ones. Without a referee the whole run is one evaluation episode. The motors
+// are driven only through the motor watchdog (motor_watchdog.h), whose own thread stops them within
+// 0.1 s when frames stop, when the server is late, on SIGINT/SIGTERM and on any error. Exit status:
+// 0 when the run ends (its duration or episodes, the camera's end of stream, the operator's
+// signal), 1 on a bad option or motor sink, 3 when the camera cannot be opened or stalls, 4 when
+// the server stays away longer than --server-wait.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
