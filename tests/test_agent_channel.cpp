@@ -1,8 +1,7 @@
 // test_agent_channel.cpp: the agent process's DDS side (agent_channel.h) against real DDS
-// participants on their own domains (224, 225, 227, 228: one per test, as ctest may run
-// them at once): it finds a server or says which domain had
-// none, takes actions and missions only from the server it attached to (others are counted
-// and dropped), and disposes its report when it leaves.
+// participants on their own domains (209 to 212: one per test, as ctest may run them at once): it
+// finds a server or says which domain had none, takes actions and missions only from the server it
+// attached to (others are counted and dropped), and disposes its report when it leaves.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -23,8 +22,8 @@ using namespace std::chrono_literals;
 using test::ServerPeer;
 using test::wait_until;
 
-constexpr int kDomain = 224;
-constexpr int kEmptyDomain = 225;  // no server ever runs here
+constexpr int kDomain = 209;
+constexpr int kEmptyDomain = 210;  // no server ever runs here
 
 struct Taken {
   std::vector<vbrl_msg_ActionCommand> actions;
@@ -50,7 +49,7 @@ TEST(AgentChannel, ConnectNamesTheDomainWithoutAServer) {
     channel.connect(300ms, false);
     FAIL() << "connect found a server on an empty domain";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("domain 225"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("domain 210"), std::string::npos) << e.what();
   }
 }
 
@@ -67,9 +66,14 @@ TEST(AgentChannel, TakesActionsAndMissionsOnlyFromTheAttachedServer) {
   ASSERT_TRUE(wait_until([&] { return server.missions.matched() >= 1 && impostor.missions.matched() >= 1; }));
 
   impostor.act("robot-1", 1, 0, 8);
-  vbrl_msg_Mission fake{};
+  vbrl_msg_Mission fake{};  // a start inside the field, as a server draws them
   to_wire(fake.agent_id, "robot-1");
   fake.episode = 1;
+  fake.robot_x = 100;
+  fake.robot_y = 60;
+  fake.robot_heading_deg = 90;
+  fake.ball_x = 100;
+  fake.ball_y = 100;
   impostor.missions.write(fake);
   ASSERT_TRUE(wait_until([&] {
     Taken ignored;
@@ -81,20 +85,20 @@ TEST(AgentChannel, TakesActionsAndMissionsOnlyFromTheAttachedServer) {
 
   server.act("robot-1", 1, 0, 3);
   vbrl_msg_Mission real = fake;
-  real.ball_x = 100;
+  real.ball_x = 110;
   server.missions.write(real);
   Taken taken;
   ASSERT_TRUE(take_until(channel, taken, [&] { return taken.actions.size() + taken.missions.size() >= 2; }));
   ASSERT_EQ(taken.actions.size(), 1u);
   EXPECT_EQ(taken.actions[0].action, 3);
   ASSERT_EQ(taken.missions.size(), 1u);
-  EXPECT_EQ(taken.missions[0].ball_x, 100);
+  EXPECT_EQ(taken.missions[0].ball_x, 110);
   EXPECT_EQ(channel.foreign(), 2u);
 }
 
 TEST(AgentChannel, TakesNothingBeforeItIsAttached) {
-  AgentChannel channel(227);
-  ServerPeer server(227, channel.reply_partition());
+  AgentChannel channel(211);
+  ServerPeer server(211, channel.reply_partition());
   ASSERT_TRUE(wait_until([&] { return server.actions.matched() >= 1; }));
   server.act("robot-1", 1, 0, 3);
   Taken taken;
@@ -103,8 +107,8 @@ TEST(AgentChannel, TakesNothingBeforeItIsAttached) {
 }
 
 TEST(AgentChannel, ReportsReachTheServerAndLeavingDisposesThem) {
-  AgentChannel channel(228);
-  ServerPeer server(228, channel.reply_partition());
+  AgentChannel channel(212);
+  ServerPeer server(212, channel.reply_partition());
   channel.connect(5s, false);
   AgentLink link({"robot-7", channel.reply_partition(), StateLayout::paper(), AgentMode::kEval, 1.0});
   channel.send(link.open(1, 12));

@@ -1,5 +1,5 @@
 // test_refereed_body.cpp: the referee's word on a body's episode (refereed_body.h), on the
-// simulated body and a real RefereeWriter / RefereeListener pair over DDS (domains 230, 231):
+// simulated body and a real RefereeWriter / RefereeListener pair over DDS (domains 215, 216):
 // an ending call ends the episode with its outcome, "ready" mid-episode cuts it, and without
 // a referee the body's frames pass as they are.
 #include <gtest/gtest.h>
@@ -60,7 +60,7 @@ TEST(RefereedBody, WithoutARefereeTheBodysFramesPassAsTheyAre) {
 }
 
 TEST(RefereedBody, AGoalCallEndsTheEpisodeAsAGoal) {
-  Field field(230);
+  Field field(215);
   SimBody inner{SimRobotConfig{}};
   inner.reset(kStart, 1);
   RefereedBody body(inner, &field.listener);
@@ -75,7 +75,7 @@ TEST(RefereedBody, AGoalCallEndsTheEpisodeAsAGoal) {
 }
 
 TEST(RefereedBody, ReadyMidEpisodeCutsItTruncated) {
-  Field field(231);
+  Field field(216);
   SimBody inner{SimRobotConfig{}};
   inner.reset(kStart, 1);
   RefereedBody body(inner, &field.listener);

@@ -1,5 +1,5 @@
 // test_resend_timer.cpp: docs/PROTOCOL.md's resend rule as resend_timer.h keeps it, over real
-// DDS (domains 226 and 229, one per test: ctest may run them at once): the report or mission
+// DDS (domains 213 and 214, one per test: ctest may run them at once): the report or mission
 // request left unanswered for resend_after_s is published again, the same message, and not
 // again before another period has passed.
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ struct Agent {
 AgentLinkConfig config(AgentMode mode) { return {"robot-3", "", StateLayout::paper(), mode, 1.0}; }
 
 TEST(ResendTimer, TheReportInFlightIsSentAgainOncePerPeriodUntilAnswered) {
-  Agent agent(226);
+  Agent agent(213);
   AgentLink link(config(AgentMode::kEval));
   const Clock::time_point t0 = Clock::now();
   agent.channel.send(link.open(2, 21, t0));
@@ -60,7 +60,7 @@ TEST(ResendTimer, TheReportInFlightIsSentAgainOncePerPeriodUntilAnswered) {
 }
 
 TEST(ResendTimer, AnUnansweredMissionRequestIsSentAgain) {
-  Agent agent(229);
+  Agent agent(214);
   AgentLink link(config(AgentMode::kLearn));
   const Clock::time_point t0 = Clock::now();
   agent.channel.send(link.request_mission(5, t0));
