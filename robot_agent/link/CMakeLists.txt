@@ -1,4 +1,5 @@
-# vbrl_agent_link: a robot's side of the protocol, for simulated and real robots alike.
+# vbrl_agent_link: a robot's side of the protocol, for simulated and real robots alike: the link
+# (numbering, matching), its DDS channel, the resend timer, the action repeater, the outcome tally.
 add_library(vbrl_agent_link STATIC
   action_repeater.cpp
   agent_channel.cpp

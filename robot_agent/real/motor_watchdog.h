@@ -5,7 +5,7 @@
 // operator's signal, an error). The thread checks every period_s and sends "M S S" the
 // moment one of these fails; it repeats the line in force every heartbeat_s, so a robot
 // whose own watchdog stops it when lines stop (docs/PROTOCOL.md, "Motor lines") runs on only
-// while this process is alive and healthy. Used by real_body.cpp and real_agent.cpp.
+// while this process is alive and healthy. Used by real_body.cpp and real_loop.cpp.
 #pragma once
 
 #include <atomic>

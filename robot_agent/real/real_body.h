@@ -4,7 +4,7 @@
 // late or anything fails. A primitive sends the wheel command and takes the next fresh frame;
 // the time between the two frames is the time the command was held, which the bearing
 // layouts dead-reckon with (a file's recorded frame period, whatever pace it is replayed at).
-// Used by real_agent, the same agent loop as sim_agent's robots.
+// Used by real_agent's loop (real_loop.h), the same agent loop as sim_agent's robots.
 #pragma once
 
 #include <atomic>
