@@ -1,5 +1,5 @@
 // server_attachment.h: the one qserver the dashboard follows, as an agent attaches to one
-// (robot_agent/server_layout.h): its status, control replies and actions are taken, the same
+// (robot_agent/link/server_layout.h): its status, control replies and actions are taken, the same
 // topics from any other participant refused and counted (refusals.h). The dashboard attaches to
 // the first server whose status it hears, or with --server to the first of that id. It moves to
 // another server only once the attached participant has no status writer matched any more (its

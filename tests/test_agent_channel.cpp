@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "robot_agent/link/agent_channel.h"
+#include "common/wire_string.h"
 #include "robot_agent/link/agent_link.h"
 #include "robot_agent/link/server_layout.h"
 #include "tests/server_peer.h"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "robot_agent/link/agent_channel.h"
+#include "common/wire_string.h"
 #include "robot_agent/link/agent_link.h"
 #include "robot_agent/link/resend_timer.h"
 #include "tests/server_peer.h"
