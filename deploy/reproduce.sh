@@ -180,8 +180,16 @@ fi
 for tool in "${tools[@]}"; do
   [[ -x $bin/$tool ]] || { echo "reproduce: $bin/$tool missing" >&2; exit 1; }
 done
-mkdir -p "$run/share/vbrl" && cp report/plots.py "$run/share/vbrl/"  # draws the figures; the tools find it in ../share/vbrl beside their bin/
-plots=$run/share/vbrl/plots.py  # run by Debian's /usr/bin/python3, which has python3-matplotlib
+# plots.py draws the figures, run by Debian's /usr/bin/python3 (python3-matplotlib); the tools
+# find it in ../share/vbrl beside their bin/, where the build puts it and where the private copy
+# of the binaries gets its own.
+if [[ -n $prebuilt_bin ]]; then
+  plots=$bin/../share/vbrl/plots.py
+else
+  mkdir -p "$run/share/vbrl" && cp report/plots.py "$run/share/vbrl/"
+  plots=$run/share/vbrl/plots.py
+fi
+[[ -f $plots ]] || { echo "reproduce: $plots missing (a build puts it beside bin/)" >&2; exit 1; }
 built=$EPOCHSECONDS
 if [[ -n $prebuilt_bin ]]; then log "binaries: $bin"; else log "built in $((built - started)) s"; fi
 

@@ -3,8 +3,15 @@
 # built after them, and each use their own DDS domain.
 include(GoogleTest)
 
-# vbrl_add_test(<name> <library> [binaries the test runs...])
+# vbrl_add_test(<name> <library> [binaries the test runs...] [LOCK <resource>])
+# LOCK: the file's cases share one resource (a DDS domain, a port): ctest runs them one at a time.
 function(vbrl_add_test name library)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LOCK" "")
+  set(ARGN ${arg_UNPARSED_ARGUMENTS})
+  set(properties TIMEOUT 600)
+  if(arg_LOCK)
+    list(APPEND properties RESOURCE_LOCK ${arg_LOCK})
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE VBRL_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
@@ -13,7 +20,7 @@ function(vbrl_add_test name library)
   if(ARGN)
     add_dependencies(${name} ${ARGN})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${properties})
 endfunction()
 
 # common/
@@ -84,7 +91,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(test_dashboard PRIVATE PkgConfig::TEST_HTTPLIB)
 # issue 30's attacks on vbrl_dashboard over HTTP and DDS, each refused and counted (domain 161, port 4417)
-vbrl_add_test(test_dashboard_attacks vbrl_common qserver sim_agent vbrl_dashboard)
+vbrl_add_test(test_dashboard_attacks vbrl_common qserver sim_agent vbrl_dashboard LOCK dds_domain_161)
 target_link_libraries(test_dashboard_attacks PRIVATE PkgConfig::TEST_HTTPLIB)
 # the one config file (common/config_file.h) and the settings a resumed store keeps
 vbrl_add_test(test_config_file vbrl_server qserver sim_agent real_agent train_knobs)
