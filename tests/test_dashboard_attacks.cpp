@@ -295,6 +295,8 @@ TEST_F(DashboardAttacks, ForgedStatusDoesNotResetTheCurve) {
   // Under the real server's id and under another, both with the curve back at 0 (a "restart").
   for (const std::string& id : {server_id, std::string("qserver-forged")}) {
     dds::Writer<vbrl_msg_ServerStatus> forger(attacker(), vbrl::topics::kStatus, vbrl::topics::status_qos());
+    // The status readers of sim_agent and the dashboard matched first, so all ten reach both.
+    ASSERT_TRUE(dds::wait_for_match(forger, 2, 10s)) << "the forged status writer matched no dashboard";
     vbrl_msg_ServerStatus s{};
     vbrl::to_wire(s.server_id, id);
     for (int i = 0; i < 10; ++i) {
