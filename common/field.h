@@ -18,6 +18,10 @@ inline constexpr double kGoalCentreX = 100.0;
 inline constexpr double kBallRadius = 3.0;        // diameter 6, field units
 inline constexpr double kRobotWidth = 16.0;       // across the wheels, field units
 inline constexpr double kRobotLength = 20.0;      // along the heading, field units
+// Height of a robot's body as another robot's camera sees it: a box 20 x 16 x 12, field
+// units. Taller than the camera (5) and the crossbar (10), so a robot standing between a
+// camera and the ball or the goal hides every row of them in the columns it covers.
+inline constexpr double kRobotHeight = 12.0;
 inline constexpr double kPrimitiveSeconds = 1.0 / 30.0;  // one action primitive (video rate)
 inline constexpr int kEpisodePrimitiveLimit = 1800;      // 60 s of simulated time
 

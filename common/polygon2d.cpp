@@ -219,3 +219,30 @@ std::optional<VerticalSlice> vertical_slice(const ConvexPolygon& poly, double x)
 }
 
 }  // namespace vbrl
+
+namespace vbrl {
+
+// Sort by x then y; the lower chain keeps left turns walking right, the upper chain left
+// turns walking back; a point making a right turn or going straight (cross <= 0) is popped.
+ConvexPolygon convex_hull(std::array<Eigen::Vector2d, kMaxPolygonVertices> points, int count) {
+  assert(count <= kMaxPolygonVertices);
+  std::sort(points.begin(), points.begin() + count, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::array<Eigen::Vector2d, 2 * kMaxPolygonVertices> chain;
+  int k = 0;
+  auto turns_left = [&](const Eigen::Vector2d& p) { return cross(chain[k - 1] - chain[k - 2], p - chain[k - 2]) > 0.0; };
+  for (int i = 0; i < count; ++i) {
+    while (k >= 2 && !turns_left(points[i])) --k;
+    chain[k++] = points[i];
+  }
+  for (int i = count - 2, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && !turns_left(points[i])) --k;
+    chain[k++] = points[i];
+  }
+  ConvexPolygon hull;
+  for (int i = 0; i + 1 < k && hull.size() < kMaxPolygonVertices; ++i) hull.push(chain[i]);
+  return hull;
+}
+
+}  // namespace vbrl

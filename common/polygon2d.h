@@ -87,6 +87,10 @@ double area_in_strip(const ConvexPolygon& poly, double x_min, double x_max);
 double min_x(const ConvexPolygon& poly);  // poly must not be empty
 double max_x(const ConvexPolygon& poly);
 
+// The convex hull of points (Andrew's monotone chain), counter-clockwise in a right-handed
+// frame; fewer than 3 distinct points give an empty polygon. At most kMaxPolygonVertices points.
+ConvexPolygon convex_hull(std::array<Eigen::Vector2d, kMaxPolygonVertices> points, int count);
+
 // Inside or on the boundary, within tolerance (pixels).
 bool contains(const ConvexPolygon& poly, const Eigen::Vector2d& p, double tolerance = 1e-9);
 

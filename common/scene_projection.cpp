@@ -1,6 +1,7 @@
 // scene_projection.cpp: ball silhouette and goal quad, clipped and projected (see the header).
 #include "common/scene_projection.h"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -167,7 +168,64 @@ ConvexPolygon project_floor_quad(const CameraView& view, const std::array<Eigen:
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot,
                               double ball_x, double ball_y) {
   const CameraView view(config, robot);
-  return {project_ball(view, ball_x, ball_y), project_goal(view)};
+  return {project_ball(view, ball_x, ball_y), project_goal(view), {}};
+}
+
+namespace {
+
+// The box's corners at height z, counter-clockwise seen from above, in the field frame.
+std::array<Eigen::Vector3d, 4> box_ring(const RobotPose& pose, double z) {
+  const double t = pose.heading_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector2d forward(std::cos(t), std::sin(t)), left(-std::sin(t), std::cos(t));
+  const double hx = field::kRobotLength / 2.0, hy = field::kRobotWidth / 2.0;
+  const Eigen::Vector2d centre(pose.x, pose.y);
+  const std::array<Eigen::Vector2d, 4> corners{centre + hx * forward - hy * left, centre + hx * forward + hy * left,
+                                               centre - hx * forward + hy * left, centre - hx * forward - hy * left};
+  std::array<Eigen::Vector3d, 4> ring;
+  for (int i = 0; i < 4; ++i) ring[i] = {corners[i].x(), corners[i].y(), z};
+  return ring;
+}
+
+}  // namespace
+
+// The silhouette is the union of the side faces' images; it is convex, so it is their hull.
+ConvexPolygon project_robot(const CameraView& view, const RobotPose& other) {
+  const auto bottom = box_ring(other, 0.0), top = box_ring(other, field::kRobotHeight);
+  std::array<Eigen::Vector2d, kMaxPolygonVertices> points;
+  int count = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    CameraPolygon face;
+    for (const Eigen::Vector3d& corner : {bottom[i], bottom[j], top[j], top[i]}) face.push(view.to_camera(corner));
+    const ConvexPolygon image = clip_and_project(view, face);
+    for (int k = 0; k < image.size() && count < kMaxPolygonVertices; ++k) points[count++] = image[k];
+  }
+  return convex_hull(points, count);
+}
+
+bool ball_in_front_of_robot(double camera_x, double camera_y, const RobotPose& other, double ball_x, double ball_y) {
+  const double t = other.heading_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(t), s = std::sin(t);
+  auto local = [&](double x, double y) {
+    return Eigen::Vector2d(c * (x - other.x) + s * (y - other.y), -s * (x - other.x) + c * (y - other.y));
+  };
+  const Eigen::Vector2d ball = local(ball_x, ball_y), camera = local(camera_x, camera_y);
+  const Eigen::Vector2d nearest(std::clamp(ball.x(), -field::kRobotLength / 2.0, field::kRobotLength / 2.0),
+                                std::clamp(ball.y(), -field::kRobotWidth / 2.0, field::kRobotWidth / 2.0));
+  return (camera - nearest).dot(ball - nearest) > 0.0;  // a centre inside the box gives 0: behind
+}
+
+SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot, double ball_x, double ball_y,
+                              std::span<const RobotPose> others) {
+  SceneProjection scene = project_scene(config, robot, ball_x, ball_y);
+  const CameraView view(config, robot);
+  for (const RobotPose& other : others) {
+    ConvexPolygon polygon = project_robot(view, other);
+    if (polygon.empty()) continue;
+    const bool in_front = !ball_in_front_of_robot(view.centre().x(), view.centre().y(), other, ball_x, ball_y);
+    scene.robots.push_back({polygon, in_front});
+  }
+  return scene;
 }
 
 }  // namespace vbrl

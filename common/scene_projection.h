@@ -19,9 +19,24 @@
 // Polygons are clipped in 3D to the near plane z = kNearPlaneDepth before projection (so a
 // shape passing beside or behind the camera projects correctly), then clipped in 2D to the
 // image. The ball is always drawn in front of the goal: it is nearer for any ball on the field.
+//
+// Other robots: boxes kRobotLength x kRobotWidth x kRobotHeight (field.h) standing on the
+// floor. A box's silhouette is the convex hull of its four side faces, each clipped to the
+// near plane and projected; the optical axis is horizontal, so its vertical edges stay
+// vertical and the silhouette covers, in every column it spans, every row of anything
+// behind it (it is taller than the ball and the goal, and nearer along that column). So a
+// robot in front of an object hides whole columns of it, and the geometric camera cuts
+// objects by vertical strips. Depth order: every robot is in front of the goal (the robots
+// stay on the field, the goal stands on its edge). A robot and the ball stand on disjoint
+// footprints (a rectangle and a disk), and for disjoint convex footprints every ray meets
+// them in the same order: the line through the rectangle's point p nearest the ball
+// centre b, perpendicular to b - p, separates them, and the one on the camera's side of it
+// is in front.
 #pragma once
 
 #include <array>
+#include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -32,9 +47,16 @@ namespace vbrl {
 
 inline constexpr int kBallSilhouetteVertices = 40;
 
+// Another robot's silhouette and where it stands in depth relative to the ball.
+struct RobotSilhouette {
+  ConvexPolygon polygon;      // clipped to the image; never empty (out-of-view ones are left out)
+  bool in_front_of_ball;      // it hides the ball where they overlap
+};
+
 struct SceneProjection {
   ConvexPolygon ball;  // empty when out of view
   ConvexPolygon goal;  // the whole goal, not yet occluded by the ball; empty when out of view
+  std::vector<RobotSilhouette> robots;  // the other robots in view (empty: none on the field)
 };
 
 ConvexPolygon project_ball(const CameraView& view, double ball_x, double ball_y);
@@ -44,7 +66,16 @@ ConvexPolygon project_goal(const CameraView& view);
 // white lines with it; the learner's own vision never uses it.
 ConvexPolygon project_floor_quad(const CameraView& view, const std::array<Eigen::Vector2d, 4>& corners);
 
+// Another robot's box as it appears in the image (empty when out of view).
+ConvexPolygon project_robot(const CameraView& view, const RobotPose& other);
+// Whether the camera at (camera_x, camera_y) sees the ball in front of the robot other
+// (the separating-line rule above).
+bool ball_in_front_of_robot(double camera_x, double camera_y, const RobotPose& other, double ball_x, double ball_y);
+
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot,
                               double ball_x, double ball_y);
+// The same scene with other robots on the field (poses in the field frame).
+SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot, double ball_x, double ball_y,
+                              std::span<const RobotPose> others);
 
 }  // namespace vbrl

@@ -63,3 +63,25 @@ const cv::Mat& CameraRenderer::render(const RobotPose& robot, double ball_x, dou
 }
 
 }  // namespace vbrl
+
+namespace vbrl {
+
+const cv::Mat& CameraRenderer::render(const RobotPose& robot, double ball_x, double ball_y,
+                                      std::span<const RobotPose> others) {
+  if (others.empty()) return render(robot, ball_x, ball_y);
+  const int horizon_row = config_.image_height_px / 2;
+  image_.rowRange(0, horizon_row).setTo(palette::kSky);
+  image_.rowRange(horizon_row, config_.image_height_px).setTo(palette::kField);
+  const SceneProjection scene = project_scene(config_, robot, ball_x, ball_y, others);
+  fill(scene.goal, palette::kGoal);
+  for (const RobotSilhouette& r : scene.robots) {
+    if (!r.in_front_of_ball) fill(r.polygon, palette::kRobot);
+  }
+  fill(scene.ball, palette::kBall);
+  for (const RobotSilhouette& r : scene.robots) {
+    if (r.in_front_of_ball) fill(r.polygon, palette::kRobot);
+  }
+  return image_;
+}
+
+}  // namespace vbrl

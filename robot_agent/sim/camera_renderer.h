@@ -17,6 +17,8 @@
 // agreement (98.2% against 99.3%). The scanline fill is about as fast (20 us a frame).
 #pragma once
 
+#include <span>
+
 #include <opencv2/core.hpp>
 
 #include "common/camera.h"
@@ -32,6 +34,9 @@ class CameraRenderer {
   // Draws the frame into the renderer's buffer (CV_8UC3, BGR, W x H) and returns it; the
   // reference stays valid, and the content unchanged, until the next call.
   const cv::Mat& render(const RobotPose& robot, double ball_x, double ball_y);
+  // With other robots on the field (field-frame poses), painted yellow (scene_palette.h):
+  // those behind the ball before it, those in front of it after.
+  const cv::Mat& render(const RobotPose& robot, double ball_x, double ball_y, std::span<const RobotPose> others);
 
  private:
   void fill(const ConvexPolygon& poly, const cv::Scalar& colour);

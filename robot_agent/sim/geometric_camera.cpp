@@ -1,6 +1,10 @@
 // geometric_camera.cpp: blob features as integrals over the clipped scene polygons.
 #include "robot_agent/sim/geometric_camera.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "common/polygon2d.h"
 #include "common/scene_projection.h"
 
@@ -81,7 +85,105 @@ BlobFeatures goal_features(const ConvexPolygon& goal, const ConvexPolygon& ball)
   return blob_features(goal, hidden, left, right, true);
 }
 
+// [from, to] column intervals, pixels.
+struct ColumnInterval {
+  double from, to;
+};
+
+// The columns of [0, width] outside every hidden interval, left to right.
+std::vector<ColumnInterval> visible_strips(std::vector<ColumnInterval> hidden, double width) {
+  std::sort(hidden.begin(), hidden.end(), [](const ColumnInterval& a, const ColumnInterval& b) { return a.from < b.from; });
+  std::vector<ColumnInterval> visible;
+  double start = 0.0;
+  for (const ColumnInterval& h : hidden) {
+    if (h.from > start) visible.push_back({start, h.from});
+    start = std::max(start, h.to);
+  }
+  if (start < width) visible.push_back({start, width});
+  return visible;
+}
+
+std::vector<ColumnInterval> robot_columns(const SceneProjection& scene, bool only_in_front_of_ball) {
+  std::vector<ColumnInterval> hidden;
+  for (const RobotSilhouette& r : scene.robots) {
+    if (!only_in_front_of_ball || r.in_front_of_ball) hidden.push_back({min_x(r.polygon), max_x(r.polygon)});
+  }
+  return hidden;
+}
+
+// Whether any pixel column's centre (i + 0.5) lies in [from, to): a piece narrower than
+// that gets no pixel from the renderer's fill rule, whatever its area.
+bool holds_a_pixel_column(double from, double to) { return std::ceil(from - 0.5) < std::ceil(to - 0.5); }
+
+BlobFeatures ball_features_cut(const ConvexPolygon& ball, const std::vector<ColumnInterval>& strips) {
+  ConvexPolygon largest;
+  double largest_area = 0.0;
+  for (const ColumnInterval& s : strips) {
+    const ConvexPolygon piece = clip_to_strip(ball, s.from, s.to);
+    const double a = piece.empty() || !holds_a_pixel_column(min_x(piece), max_x(piece)) ? 0.0 : area(piece);
+    if (a > largest_area) {
+      largest_area = a;
+      largest = piece;
+    }
+  }
+  return ball_features(largest);
+}
+
+// One strip's part of the goal, and the part of that the ball hides.
+struct GoalPiece {
+  ConvexPolygon shape, hidden;
+  double left, right;  // its visible columns, pixels
+};
+
+BlobFeatures goal_features_cut(const ConvexPolygon& goal, const ConvexPolygon& ball, const std::vector<ColumnInterval>& strips) {
+  std::vector<GoalPiece> pieces;
+  AreaMoments m;
+  for (const ColumnInterval& s : strips) {
+    GoalPiece p{clip_to_strip(goal, s.from, s.to), {}, 0.0, 0.0};
+    if (p.shape.empty()) continue;
+    p.hidden = intersect(ball, p.shape);
+    const AreaMoments visible = area_moments(p.shape) - area_moments(p.hidden);
+    p.left = min_x(p.shape);
+    p.right = max_x(p.shape);
+    if (visible.area < kMinBlobAreaPx2 || !holds_a_pixel_column(p.left, p.right)) continue;
+    if (!p.hidden.empty()) {
+      p.left = first_visible_column(p.shape, ball, p.left, p.right);
+      p.right = first_visible_column(p.shape, ball, p.right, p.left);
+    }
+    m = {m.area + visible.area, m.first_x + visible.first_x, m.first_y + visible.first_y};
+    pieces.push_back(p);
+  }
+  BlobFeatures blob;
+  if (pieces.empty() || m.area < kMinBlobAreaPx2) return blob;
+  blob.visible = true;
+  blob.area_px2 = m.area;
+  blob.centroid_x_px = m.centroid().x();
+  blob.centroid_y_px = m.centroid().y();
+  blob.min_x_px = pieces.front().left;
+  blob.max_x_px = pieces.back().right;
+  const double strip = kEndStripFraction * (blob.max_x_px - blob.min_x_px);
+  auto visible_in = [&](double a, double b) {
+    double sum = 0.0;
+    for (const GoalPiece& p : pieces) {
+      sum += area_in_strip(p.shape, a, b) - (p.hidden.empty() ? 0.0 : area_in_strip(p.hidden, a, b));
+    }
+    return sum;
+  };
+  blob.left_height_px = visible_in(blob.min_x_px, blob.min_x_px + strip) / strip;
+  blob.right_height_px = visible_in(blob.max_x_px - strip, blob.max_x_px) / strip;
+  return blob;
+}
+
 }  // namespace
+
+ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot, double ball_x, double ball_y,
+                                 std::span<const RobotPose> others) {
+  if (others.empty()) return geometric_features(config, robot, ball_x, ball_y);
+  const SceneProjection scene = project_scene(config, robot, ball_x, ball_y, others);
+  const double width = config.image_width_px;
+  return {ball_features_cut(scene.ball, visible_strips(robot_columns(scene, true), width)),
+          goal_features_cut(scene.goal, scene.ball, visible_strips(robot_columns(scene, false), width))};
+}
 
 ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
                                  double ball_x, double ball_y) {

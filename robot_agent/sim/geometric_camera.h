@@ -11,7 +11,19 @@
 // bisection). This matches the detector, which takes the goal as the union of all its blue
 // pieces (the ball may cut it in two). The ball's end-strip heights are left 0: no state
 // reads them (the goal's give its orientation). About 2 microseconds per call, no allocation.
+//
+// Other robots (scene_projection.h) hide whole columns of what stands behind them: the
+// ball where they are in front of it, the goal everywhere. The visible columns are the
+// complement of those column intervals, a few vertical strips, and each object is cut into
+// its pieces in them. Ball: the largest piece holding a pixel column's centre (the
+// detector's largest red blob: the strips are separated by yellow columns). Goal: the pieces of at least kMinBlobAreaPx2 (the
+// detector drops smaller blue blobs) and wide enough to hold a pixel column's centre (the
+// renderer paints no pixel of a thinner sliver), each minus the ball as above; areas and moments add
+// over the pieces, the extent runs from the first piece's first visible column to the last
+// piece's last one.
 #pragma once
+
+#include <span>
 
 #include "common/camera.h"
 #include "common/image_features.h"
@@ -21,5 +33,8 @@ namespace vbrl {
 
 ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
                                  double ball_x, double ball_y);
+// With other robots on the field (their poses, field frame); no others gives the above.
+ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot, double ball_x, double ball_y,
+                                 std::span<const RobotPose> others);
 
 }  // namespace vbrl

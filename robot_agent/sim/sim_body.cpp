@@ -42,7 +42,8 @@ Sight SimBody::look() {
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {
-    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y());
+    const cv::Mat& frame = world_.others().empty() ? renderer_->render(pose, world_.ball_x(), world_.ball_y())
+                                                   : renderer_->render(pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
     if (config_.noise > 0) {
       frame.copyTo(noisy_frame_);
       add_image_noise(noisy_frame_, config_.noise, noise_rng_);
@@ -60,9 +61,15 @@ bool SimBody::SceneKey::operator==(const SceneKey& o) const {
          same(ball_y, o.ball_y);
 }
 
-// The features are a function of the (fixed) camera config, the pose and the ball alone.
+// The features are a function of the (fixed) camera config, the pose and the ball alone
+// (and the other robots, when there are any: then nothing is kept).
 const ImageFeatures& SimBody::scene_features() {
   const RobotPose& pose = world_.robot();
+  if (!world_.others().empty()) {
+    scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
+    scene_key_.reset();
+    return scene_features_;
+  }
   const SceneKey key{pose.x, pose.y, pose.heading_deg, world_.ball_x(), world_.ball_y()};
   if (scene_key_ != key) {
     scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());

@@ -56,6 +56,7 @@ class SimBody final : public Body {
   bool sees_differently() const { return truth_.has_value(); }
   int true_state() const { return true_state_; }  // the last frame's, when sees_differently()
   const SimWorld& world() const { return world_; }
+  SimWorld& world() { return world_; }  // to add and drive other robots (sim_world.h)
 
   // Everything the body's future depends on: the world, the ground truth's memory and the
   // noise stream (only with noise: without, it is never drawn, and it is most of the size).

@@ -13,6 +13,103 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 bool on_field(double x, double y) { return x >= 0 && x <= field::kSide && y >= 0 && y <= field::kSide; }
 
+// A box's motion at one instant: centre, heading (cos, sin), velocity in its own frame
+// (forward, left; field units/s) and turn rate (rad/s, counter-clockwise).
+struct BoxMotion {
+  double x, y, cos, sin, v_forward, v_left, omega;
+};
+struct Ball {
+  double &x, &y, &vx, &vy;
+};
+
+// Ball (circle) against robot (rectangle, 20 long, 16 wide). In the robot frame (x forward,
+// y left) the closest point p of the rectangle to the ball centre c gives the contact
+// normal n = (c - p) / |c - p|. The ball is pushed out to touch, and if it is approaching
+// the robot surface, whose velocity at p is v_p = v + omega x (p - centre), its normal
+// relative speed is reversed and scaled by e: (v_b - v_p).n <- -e (v_b - v_p).n.
+void bounce_ball_off_box(const BoxMotion& box, Ball ball, double restitution) {
+  const double c = box.cos, s = box.sin;
+  const double dx = ball.x - box.x, dy = ball.y - box.y;
+  const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // ball in robot frame
+  const double hx = field::kRobotLength / 2.0, hy = field::kRobotWidth / 2.0;
+  double px = std::clamp(bx, -hx, hx), py = std::clamp(by, -hy, hy);
+  double nx = bx - px, ny = by - py;
+  // hypot(nx, ny) >= max(|nx|, |ny|): a ball that far off in either axis does not touch.
+  if (std::abs(nx) >= field::kBallRadius || std::abs(ny) >= field::kBallRadius) return;
+  double dist = std::hypot(nx, ny);
+  if (dist >= field::kBallRadius) return;
+  if (dist < 1e-9) {  // centre inside the body: leave through the nearest face
+    const double to_front = hx - bx, to_back = bx + hx, to_left = hy - by, to_right = by + hy;
+    const double m = std::min({to_front, to_back, to_left, to_right});
+    nx = ny = 0;
+    if (m == to_front) { nx = 1; px = hx; }
+    else if (m == to_back) { nx = -1; px = -hx; }
+    else if (m == to_left) { ny = 1; py = hy; }
+    else { ny = -1; py = -hy; }
+    dist = 0;
+  } else {
+    nx /= dist;
+    ny /= dist;
+  }
+  const double new_bx = px + nx * field::kBallRadius, new_by = py + ny * field::kBallRadius;
+  ball.x = box.x + c * new_bx - s * new_by;
+  ball.y = box.y + s * new_bx + c * new_by;
+  // Surface velocity at p in the robot frame: (v - omega p_y, v_left + omega p_x).
+  const double vpx = box.v_forward - box.omega * py, vpy = box.v_left + box.omega * px;
+  const double vbx = c * ball.vx + s * ball.vy, vby = -s * ball.vx + c * ball.vy;
+  const double rel_n = (vbx - vpx) * nx + (vby - vpy) * ny;
+  if (rel_n >= 0) return;
+  const double impulse = -(1.0 + restitution) * rel_n;
+  const double nvbx = vbx + impulse * nx, nvby = vby + impulse * ny;
+  ball.vx = c * nvbx - s * nvby;
+  ball.vy = s * nvbx + c * nvby;
+}
+
+// PWS kinematics of a robot whose heading has cos c and sin s (see SimWorld::move_robot).
+void drive_pws(RobotPose& pose, double c, double s, double v_left, double v_right, double dt) {
+  const double v = (v_left + v_right) / 2.0;
+  const double omega = (v_right - v_left) / field::kRobotWidth;  // rad / s
+  const double theta = pose.heading_deg / kDegPerRad;
+  if (std::abs(omega) < 1e-9) {
+    pose.x += v * c * dt;
+    pose.y += v * s * dt;
+  } else {
+    const double radius = v / omega;
+    pose.x += radius * (std::sin(theta + omega * dt) - s);
+    pose.y -= radius * (std::cos(theta + omega * dt) - c);
+  }
+  pose.heading_deg = std::fmod(pose.heading_deg + omega * dt * kDegPerRad + 360.0, 360.0);
+}
+
+// Half-extents of the box projected on a unit axis (ax, ay), field units.
+double box_radius_on(double c, double s, double ax, double ay) {
+  return field::kRobotLength / 2.0 * std::abs(c * ax + s * ay) + field::kRobotWidth / 2.0 * std::abs(-s * ax + c * ay);
+}
+
+// Separating-axis test of two boxes; when they overlap, moves each half the least overlap apart.
+void push_apart(RobotPose& a, RobotPose& b) {
+  const double ta = a.heading_deg / kDegPerRad, tb = b.heading_deg / kDegPerRad;
+  const double ca = std::cos(ta), sa = std::sin(ta), cb = std::cos(tb), sb = std::sin(tb);
+  const double axes[4][2] = {{ca, sa}, {-sa, ca}, {cb, sb}, {-sb, cb}};
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  double least = std::numeric_limits<double>::infinity(), push_x = 0, push_y = 0;
+  for (const auto& axis : axes) {
+    const double d = dx * axis[0] + dy * axis[1];
+    const double overlap = box_radius_on(ca, sa, axis[0], axis[1]) + box_radius_on(cb, sb, axis[0], axis[1]) - std::abs(d);
+    if (overlap <= 0) return;  // a separating axis: no contact
+    if (overlap < least) {
+      least = overlap;
+      const double sign = d >= 0 ? 1.0 : -1.0;
+      push_x = sign * axis[0] * overlap / 2.0;
+      push_y = sign * axis[1] * overlap / 2.0;
+    }
+  }
+  a.x -= push_x;
+  a.y -= push_y;
+  b.x += push_x;
+  b.y += push_y;
+}
+
 }  // namespace
 
 // The substep and its friction decay depend on the config only: taken once, not per primitive.
@@ -39,8 +136,13 @@ Outcome SimWorld::step(WheelCommand command) {
   for (int i = 0; i < config_.substeps && outcome_ == Outcome::kRunning; ++i) {
     const double prev_x = ball_x_, prev_y = ball_y_;
     move_robot(v_left, v_right, dt);
+    if (!others_.empty()) {
+      move_others(dt);
+      push_robots_apart();
+    }
     move_ball(decay, dt);
     collide((v_left + v_right) / 2.0, (v_right - v_left) / field::kRobotWidth);
+    if (!others_.empty()) collide_others();
     outcome_ = judge(prev_x, prev_y);
   }
   ++primitives_;
@@ -51,19 +153,8 @@ Outcome SimWorld::step(WheelCommand command) {
 // PWS kinematics: v = (v_l + v_r) / 2 along the heading, omega = (v_r - v_l) / track
 // (counter-clockwise). Integrated exactly along the arc of radius v / omega.
 void SimWorld::move_robot(double v_left, double v_right, double dt) {
-  const double v = (v_left + v_right) / 2.0;
-  const double omega = (v_right - v_left) / field::kRobotWidth;  // rad / s
-  const double theta = robot_.heading_deg / kDegPerRad;
   const HeadingTrig& now = heading_trig();
-  if (std::abs(omega) < 1e-9) {
-    robot_.x += v * now.cos * dt;
-    robot_.y += v * now.sin * dt;
-  } else {
-    const double radius = v / omega;
-    robot_.x += radius * (std::sin(theta + omega * dt) - now.sin);
-    robot_.y -= radius * (std::cos(theta + omega * dt) - now.cos);
-  }
-  robot_.heading_deg = std::fmod(robot_.heading_deg + omega * dt * kDegPerRad + 360.0, 360.0);
+  drive_pws(robot_, now.cos, now.sin, v_left, v_right, dt);
 }
 
 const SimWorld::HeadingTrig& SimWorld::heading_trig() {
@@ -82,48 +173,64 @@ void SimWorld::move_ball(double decay, double dt) {
   ball_y_ += ball_vy_ * dt;
 }
 
-// Ball (circle) against robot (rectangle, 20 long, 16 wide). In the robot frame (x forward,
-// y left) the closest point p of the rectangle to the ball centre c gives the contact
-// normal n = (c - p) / |c - p|. The ball is pushed out to touch, and if it is approaching
-// the robot surface, whose velocity at p is v_p = v + omega x (p - centre), its normal
-// relative speed is reversed and scaled by e: (v_b - v_p).n <- -e (v_b - v_p).n.
+// The ball off the learner (bounce_ball_off_box above).
 void SimWorld::collide(double v_forward, double omega) {
   const HeadingTrig& trig = heading_trig();
-  const double c = trig.cos, s = trig.sin;
-  const double dx = ball_x_ - robot_.x, dy = ball_y_ - robot_.y;
-  const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // ball in robot frame
-  const double hx = field::kRobotLength / 2.0, hy = field::kRobotWidth / 2.0;
-  double px = std::clamp(bx, -hx, hx), py = std::clamp(by, -hy, hy);
-  double nx = bx - px, ny = by - py;
-  // hypot(nx, ny) >= max(|nx|, |ny|): a ball that far off in either axis does not touch.
-  if (std::abs(nx) >= field::kBallRadius || std::abs(ny) >= field::kBallRadius) return;
-  double dist = std::hypot(nx, ny);
-  if (dist >= field::kBallRadius) return;
-  if (dist < 1e-9) {  // centre inside the body: leave through the nearest face
-    const double to_front = hx - bx, to_back = bx + hx, to_left = hy - by, to_right = by + hy;
-    const double m = std::min({to_front, to_back, to_left, to_right});
-    nx = ny = 0;
-    if (m == to_front) { nx = 1; px = hx; }
-    else if (m == to_back) { nx = -1; px = -hx; }
-    else if (m == to_left) { ny = 1; py = hy; }
-    else { ny = -1; py = -hy; }
-    dist = 0;
-  } else {
-    nx /= dist;
-    ny /= dist;
+  bounce_ball_off_box({robot_.x, robot_.y, trig.cos, trig.sin, v_forward, 0.0, omega}, {ball_x_, ball_y_, ball_vx_, ball_vy_},
+                      config_.restitution);
+}
+
+int SimWorld::add_robot(const FieldRobot& robot) {
+  others_.push_back(robot);
+  return int(others_.size());
+}
+
+std::vector<RobotPose> SimWorld::poses_seen_by(int index) const {
+  std::vector<RobotPose> poses;
+  for (int i = 0; i <= int(others_.size()); ++i) {
+    if (i != index) poses.push_back(pose_of(i));
   }
-  const double new_bx = px + nx * field::kBallRadius, new_by = py + ny * field::kBallRadius;
-  ball_x_ = robot_.x + c * new_bx - s * new_by;
-  ball_y_ = robot_.y + s * new_bx + c * new_by;
-  // Surface velocity at p in the robot frame: (v - omega p_y, omega p_x).
-  const double vpx = v_forward - omega * py, vpy = omega * px;
-  const double vbx = c * ball_vx_ + s * ball_vy_, vby = -s * ball_vx_ + c * ball_vy_;
-  const double rel_n = (vbx - vpx) * nx + (vby - vpy) * ny;
-  if (rel_n >= 0) return;
-  const double impulse = -(1.0 + config_.restitution) * rel_n;
-  const double nvbx = vbx + impulse * nx, nvby = vby + impulse * ny;
-  ball_vx_ = c * nvbx - s * nvby;
-  ball_vy_ = s * nvbx + c * nvby;
+  return poses;
+}
+
+// Each other robot's wheel speeds (true to the nominal, no wheel gain) or slide, for dt.
+void SimWorld::move_others(double dt) {
+  for (FieldRobot& r : others_) {
+    const double t = r.pose.heading_deg / kDegPerRad;
+    if (r.slides) {
+      r.pose.x -= std::sin(t) * r.slide_speed * dt;
+      r.pose.y += std::cos(t) * r.slide_speed * dt;
+    } else {
+      drive_pws(r.pose, std::cos(t), std::sin(t), motor_sign(r.wheels.left) * config_.wheel_speed,
+                motor_sign(r.wheels.right) * config_.wheel_speed, dt);
+    }
+  }
+}
+
+void SimWorld::collide_others() {
+  for (const FieldRobot& r : others_) {
+    const double t = r.pose.heading_deg / kDegPerRad;
+    double v_forward = 0.0, v_left = 0.0, omega = 0.0;
+    if (r.slides) {
+      v_left = r.slide_speed;
+    } else {
+      const double vl = motor_sign(r.wheels.left) * config_.wheel_speed, vr = motor_sign(r.wheels.right) * config_.wheel_speed;
+      v_forward = (vl + vr) / 2.0;
+      omega = (vr - vl) / field::kRobotWidth;
+    }
+    bounce_ball_off_box({r.pose.x, r.pose.y, std::cos(t), std::sin(t), v_forward, v_left, omega},
+                        {ball_x_, ball_y_, ball_vx_, ball_vy_}, config_.restitution);
+  }
+}
+
+// Every pair once, the learner (index 0) first; one pass per substep (a substep moves a
+// robot at most 0.5 field units, so overlaps stay small and one pass resolves them).
+void SimWorld::push_robots_apart() {
+  for (int i = 0; i <= int(others_.size()); ++i) {
+    for (int j = i + 1; j <= int(others_.size()); ++j) {
+      push_apart(i == 0 ? robot_ : others_[i - 1].pose, others_[j - 1].pose);
+    }
+  }
 }
 
 Outcome SimWorld::judge(double prev_ball_x, double prev_ball_y) const {

@@ -2,11 +2,22 @@
 // that bounces off it and rolls with viscous friction, and the episode end rules of
 // docs/EVALUATION.md section 2. One SimWorld is one robot's private world; sim_agent runs K of them.
 //
+// Other robots (issue 29) may share the field: each a box of the learner's size (field.h),
+// with its own agent id and drive (PWS wheels, or a sideways slide for the scripted keeper,
+// keeper_script.h), seen by every camera (scene_projection.h). The ball bounces off each as
+// off the learner. Robots push each other: after a substep's moves, two overlapping boxes
+// are moved apart along the axis of least overlap (separating-axis test on the four edge
+// normals), each by half the overlap, field units, without turning: equal masses, no
+// bounce, no velocity kept (the robots are driven, not thrown). A robot driving into a
+// standing one therefore pushes it at half its speed; two driving into each other stall.
+// With no other robot the world steps exactly as before.
+//
 // Frames and units: field frame (common/field.h), lengths in field units, time in seconds,
 // speeds in field units per second, headings in degrees (0 = +x, counter-clockwise).
 #pragma once
 
 #include <limits>
+#include <vector>
 
 #include "common/action_space.h"
 #include "common/outcome.h"
@@ -38,6 +49,18 @@ struct PhysicsConfig {
   int substeps = 4;
 };
 
+// Another robot on the field. Index 0 of SimWorld's robots is the learner (robot()); the
+// others are 1, 2, ... in the order they were added.
+struct FieldRobot {
+  int agent_id = 0;
+  RobotPose pose;
+  WheelCommand wheels{MotorCommand::kStop, MotorCommand::kStop};  // PWS drive, unless slides
+  // The keeper's drive: speed along the robot's left axis (heading + 90 deg), field units/s.
+  // A PWS robot facing the field cannot move along the goal line; a scripted keeper slides.
+  bool slides = false;
+  double slide_speed = 0.0;
+};
+
 class SimWorld {
  public:
   explicit SimWorld(const PhysicsConfig& config = {});
@@ -45,6 +68,14 @@ class SimWorld {
   void reset(const StartConfig& start);
   // One action primitive of 1/30 s: integrate, collide, apply the end rules.
   Outcome step(WheelCommand command);
+
+  // Other robots: added once, placed and driven by the caller (reset() leaves them where they are).
+  int add_robot(const FieldRobot& robot);  // returns its index, from 1
+  FieldRobot& other(int index) { return others_.at(index - 1); }
+  const std::vector<FieldRobot>& others() const { return others_; }
+  // The poses of every robot but robot `index` (0 = the learner): what its camera sees.
+  std::vector<RobotPose> poses_seen_by(int index) const;
+  const RobotPose& pose_of(int index) const { return index == 0 ? robot_ : others_.at(index - 1).pose; }
 
   const RobotPose& robot() const { return robot_; }
   double ball_x() const { return ball_x_; }
@@ -56,6 +87,9 @@ class SimWorld {
   void move_robot(double v_left, double v_right, double dt);
   void move_ball(double decay, double dt);  // decay = exp(-friction dt), the same every substep
   void collide(double v_forward, double omega_rad_s);
+  void move_others(double dt);
+  void collide_others();      // the ball off each other robot
+  void push_robots_apart();   // every overlapping pair, half the overlap each
   Outcome judge(double prev_ball_x, double prev_ball_y) const;
   // cos and sin of the robot's heading (radians of heading_deg). collide() and the next
   // substep's move_robot() see the same heading, so the pair is kept for the heading it
@@ -71,6 +105,7 @@ class SimWorld {
   double substep_decay_;  // exp(-friction dt): the ball speed's factor per substep
   HeadingTrig heading_trig_;
   RobotPose robot_;
+  std::vector<FieldRobot> others_;
   double ball_x_ = 0, ball_y_ = 0;    // field units
   double ball_vx_ = 0, ball_vy_ = 0;  // field units / s
   int primitives_ = 0;
