@@ -20,6 +20,7 @@
 #include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/sim/geometric_camera.h"
 #include "robot_agent/sim/keeper_script.h"
+#include "robot_agent/sim/sim_body.h"
 #include "robot_agent/sim/sim_world.h"
 #include "common/scene_projection.h"
 
@@ -398,6 +399,33 @@ TEST(FieldRobots, EachKeeperLevelIsDeterministicUnderASeed) {
   EXPECT_FALSE(parse_keeper_level("2"));
   EXPECT_FALSE(parse_keeper_level("fast"));
   EXPECT_FALSE(parse_keeper_level("0"));
+}
+
+}  // namespace
+}  // namespace vbrl
+
+namespace vbrl {
+namespace {
+
+// SimRobotConfig::keeper puts the keeper on the field: every camera mode sees it, and a
+// reset puts it back on its line.
+TEST(FieldRobots, ABodyWithAKeeperSeesItInBothModes) {
+  for (VisionMode mode : {VisionMode::kGeometric, VisionMode::kRender}) {
+    SimRobotConfig plain;
+    plain.vision = mode;
+    SimRobotConfig keeper = plain;
+    keeper.keeper = KeeperLevel{1.0};
+    SimBody without(plain), with(keeper);
+    const StartConfig start{{100.0, 100.0, 90.0}, 60.0, 60.0};
+    const double open = without.reset(start, 1).features.goal.area_px2;
+    const double guarded = with.reset(start, 1).features.goal.area_px2;
+    EXPECT_LT(guarded, 0.8 * open) << vision_mode_name(mode);
+    ASSERT_EQ(with.world().others().size(), 1u);
+    for (int i = 0; i < 30; ++i) with.primitive(WheelCommand{MotorCommand::kStop, MotorCommand::kStop});
+    EXPECT_NEAR(with.world().others()[0].pose.x, field::kGoalLeftPostX, 1e-9);  // it followed the ball's x, 60
+    with.reset(start, 1);
+    EXPECT_EQ(with.world().others()[0].pose.x, keeper_start_pose().x);
+  }
 }
 
 }  // namespace

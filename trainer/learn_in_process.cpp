@@ -48,6 +48,7 @@ struct Options {
   // frames): "render" draws and segments each frame, eval_noise disturbs it (sim_agent --noise).
   std::string eval_vision = "geometric";
   double eval_noise = 0.0;
+  std::string eval_keeper;  // the final evaluations against a scripted keeper (keeper_script.h); empty: none
   vbrl::PolicySearchConfig search = [] {  // tries 0: Q-learning alone
     vbrl::PolicySearchConfig none;
     none.tries = 0;
@@ -101,6 +102,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"geometric", "render"}));
   app.add_option("--eval-noise", o.eval_noise, "the final evaluations' vision noise (sim_agent --noise; learning and search: none)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--keeper", o.eval_keeper,
+                 "the final evaluations against a scripted keeper on the goal line: still, or following the ball at this "
+                 "fraction of the top speed (0.25, 0.5, 1; learning and search: no keeper)")
+      ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
   app.add_option("--trace", o.trace_path,
                  "write the final d = 1 evaluation's primitives to this CSV (sim_agent --trace's format: draw_paths, table1_log)");
   CLI11_PARSE(app, argc, argv);
@@ -124,6 +129,10 @@ int main(int argc, char** argv) {
   if (o.search.tries > 0) search(learner, rc, o, out);
   rc.vision = vbrl::vision_mode(o.eval_vision);
   rc.noise = o.eval_noise;
+  if (!o.eval_keeper.empty()) {
+    rc.keeper = vbrl::parse_keeper_level(o.eval_keeper);
+    out["eval_keeper"] = rc.keeper->name();
+  }
   if (rc.vision != vbrl::VisionMode::kGeometric || rc.noise > 0) {
     out["eval_vision"] = o.eval_vision;
     out["eval_noise"] = o.eval_noise;

@@ -31,7 +31,8 @@ struct KeeperLevel {
 // "still", or a fraction in (0, 1] such as "0.25"; nullopt otherwise.
 std::optional<KeeperLevel> parse_keeper_level(std::string_view text);
 
-RobotPose keeper_start_pose();  // on the goal line's centre, facing the field
+RobotPose keeper_start_pose();
+inline constexpr int kKeeperAgentId = -1;  // the scripted keeper's agent id (learning agents count from 0)  // on the goal line's centre, facing the field
 
 class KeeperScript {
  public:

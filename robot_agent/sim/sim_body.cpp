@@ -15,10 +15,15 @@ VisionMode vision_mode(std::string_view name) { return name == "render" ? Vision
 SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.physics) {
   if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);
   if (config_.vision == VisionMode::kRender || config_.noise > 0) truth_.emplace(config_.discretiser, config_.camera);
+  if (config_.keeper) {
+    keeper_.emplace(*config_.keeper, config_.physics);
+    keeper_index_ = keeper_->join(world_, kKeeperAgentId);
+  }
 }
 
 Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
   world_.reset(start);
+  if (keeper_) keeper_->reset(world_, keeper_index_);
   if (truth_) truth_->reset();
   noise_rng_.seed(noise_seed);
   return look();
@@ -26,6 +31,7 @@ Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
 
 Sight SimBody::primitive(const WheelCommand& command) {
   Sight sight;
+  if (keeper_) keeper_->command(world_, keeper_index_);
   const Outcome outcome = world_.step(command);
   if (truth_) truth_->move(command);
   sight = look();

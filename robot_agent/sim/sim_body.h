@@ -18,6 +18,7 @@
 #include "common/start_sampler.h"
 #include "robot_agent/link/body.h"
 #include "robot_agent/sim/camera_renderer.h"
+#include "robot_agent/sim/keeper_script.h"
 #include "robot_agent/sim/sim_world.h"
 
 namespace vbrl {
@@ -41,6 +42,9 @@ struct SimRobotConfig {
   CameraConfig camera;
   DiscretiserConfig discretiser;
   PhysicsConfig physics;
+  // A scripted keeper on the goal line (keeper_script.h), placed at every reset and driven
+  // every primitive from the true ball; none: the paper's empty field.
+  std::optional<KeeperLevel> keeper;
 };
 
 class SimBody final : public Body {
@@ -85,6 +89,8 @@ class SimBody final : public Body {
 
   SimRobotConfig config_;
   SimWorld world_;
+  std::optional<KeeperScript> keeper_;  // config_.keeper's script
+  int keeper_index_ = 0;                // its robot index in world_
   std::optional<Discretiser> truth_;          // noise-free geometric ground truth
   std::unique_ptr<CameraRenderer> renderer_;  // render mode only
   BlobDetector detector_;
