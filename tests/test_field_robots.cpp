@@ -338,6 +338,13 @@ Outcome shoot(double x, std::optional<KeeperLevel> keeper) {
   return outcome;
 }
 
+TEST(FieldRobots, TheKeeperStartsOnTheGoalLineCentreFacingTheField) {
+  const RobotPose k = keeper_start_pose();
+  EXPECT_EQ(k.x, field::kGoalCentreX);
+  EXPECT_EQ(k.y + field::kRobotLength / 2.0, field::kGoalLineY);  // its back on the line
+  EXPECT_EQ(k.heading_deg, 270.0);                                  // towards -y, the field
+}
+
 TEST(FieldRobots, TheStillKeeperBlocksAStraightShot) {
   ASSERT_EQ(shoot(100.0, std::nullopt), Outcome::kGoal);
   EXPECT_NE(shoot(100.0, KeeperLevel{0.0}), Outcome::kGoal);

@@ -48,8 +48,7 @@ Sight SimBody::look() {
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {
-    const cv::Mat& frame = world_.others().empty() ? renderer_->render(pose, world_.ball_x(), world_.ball_y())
-                                                   : renderer_->render(pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
+    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
     if (config_.noise > 0) {
       frame.copyTo(noisy_frame_);
       add_image_noise(noisy_frame_, config_.noise, noise_rng_);

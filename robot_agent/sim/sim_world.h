@@ -1,6 +1,6 @@
 // sim_world.h: the simulated field of section 5.1: a Power Wheeled Steering robot, a ball
 // that bounces off it and rolls with viscous friction, and the episode end rules of
-// docs/EVALUATION.md section 2. One SimWorld is one robot's private world; sim_agent runs K of them.
+// docs/EVALUATION.md section 2. One SimWorld is one learning robot's world; sim_agent runs K of them.
 //
 // Other robots (issue 29) may share the field: each a box of the learner's size (field.h),
 // with its own agent id and drive (PWS wheels, or a sideways slide for the scripted keeper,
