@@ -66,7 +66,8 @@ class SimWorld {
   explicit SimWorld(const PhysicsConfig& config = {});
 
   void reset(const StartConfig& start);
-  // One action primitive of 1/30 s: integrate, collide, apply the end rules.
+  // One action primitive of 1/30 s: per substep move the robots, push overlapping ones
+  // apart, roll the ball, bounce it off each robot, apply the end rules.
   Outcome step(WheelCommand command);
 
   // Other robots: added once, placed and driven by the caller (reset() leaves them where they are).
