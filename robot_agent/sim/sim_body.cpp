@@ -15,10 +15,15 @@ VisionMode vision_mode(std::string_view name) { return name == "render" ? Vision
 SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.physics) {
   if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);
   if (config_.vision == VisionMode::kRender || config_.noise > 0) truth_.emplace(config_.discretiser, config_.camera);
+  if (config_.keeper) {
+    keeper_.emplace(*config_.keeper, config_.physics);
+    keeper_index_ = keeper_->join(world_, kKeeperAgentId);
+  }
 }
 
 Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
   world_.reset(start);
+  if (keeper_) keeper_->reset(world_, keeper_index_);
   if (truth_) truth_->reset();
   noise_rng_.seed(noise_seed);
   return look();
@@ -26,6 +31,7 @@ Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
 
 Sight SimBody::primitive(const WheelCommand& command) {
   Sight sight;
+  if (keeper_) keeper_->command(world_, keeper_index_);
   const Outcome outcome = world_.step(command);
   if (truth_) truth_->move(command);
   sight = look();
@@ -42,7 +48,7 @@ Sight SimBody::look() {
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {
-    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y());
+    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
     if (config_.noise > 0) {
       frame.copyTo(noisy_frame_);
       add_image_noise(noisy_frame_, config_.noise, noise_rng_);
@@ -60,9 +66,15 @@ bool SimBody::SceneKey::operator==(const SceneKey& o) const {
          same(ball_y, o.ball_y);
 }
 
-// The features are a function of the (fixed) camera config, the pose and the ball alone.
+// The features are a function of the (fixed) camera config, the pose and the ball alone
+// (and the other robots, when there are any: then nothing is kept).
 const ImageFeatures& SimBody::scene_features() {
   const RobotPose& pose = world_.robot();
+  if (!world_.others().empty()) {
+    scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
+    scene_key_.reset();
+    return scene_features_;
+  }
   const SceneKey key{pose.x, pose.y, pose.heading_deg, world_.ball_x(), world_.ball_y()};
   if (scene_key_ != key) {
     scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
