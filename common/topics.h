@@ -90,19 +90,25 @@ inline dds::Qos referee_qos() {
 
 // Watching a simulated robot (vbrl_dashboard, robot_agent/sim/sim_view.h); none of these reaches
 // the learner, and none may slow the robots down.
-// View requests: reliable (a dashboard's change of robot should arrive at once, not on its next
-// repeat a second later), volatile (a request lapses within 3 s anyway), keep-last 1 per
-// client: only a client's newest request counts. A reader keeps at most kMaxViewClients
-// clients' instances, so a peer inventing client ids cannot grow sim_agent's memory.
+// View requests: reliable writers (a dashboard's change of robot should arrive at once, not on
+// its next repeat a second later), volatile (a request lapses within 3 s anyway), keep-last 1
+// per client: only a client's newest request counts. sim_agent reads them best-effort, keeping
+// at most 4 * kMaxViewClients clients' instances: a peer inventing client ids can neither grow
+// its memory nor, by having its samples refused and resent again and again as a reliable
+// reader would, occupy the receive thread that also brings the robots' actions (more than 64
+// ids once stopped learning). A lost request is repeated by its dashboard within a second. Of
+// those, at most kMaxViewClients are served, at most kMaxViewClientsPerParticipant from any one
+// DDS participant.
 inline constexpr int kMaxViewClients = 16;
+inline constexpr int kMaxViewClientsPerParticipant = 4;
 inline dds::Qos view_request_qos() {
   dds::Qos q;
   q.reliable().keep_last(1);
   return q;
 }
 inline dds::Qos view_request_reader_qos() {
-  dds::Qos q = view_request_qos();
-  q.max_instances(4 * kMaxViewClients);
+  dds::Qos q;
+  q.best_effort().keep_last(1).max_instances(4 * kMaxViewClients);
   return q;
 }
 // Poses: reliable, because each sample carries the path since the previous one and a lost one

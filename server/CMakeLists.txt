@@ -9,6 +9,8 @@ add_library(vbrl_server STATIC
   answer_path.cpp
   checkpointer.cpp
   control_files.cpp
+  control_budget.cpp
+  control_replies.cpp
   control_request.cpp
   control_service.cpp
   curriculum.cpp
@@ -33,4 +35,5 @@ foreach(main qserver qctl qexport)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE vbrl_server vbrl_config_file CLI11::CLI11)
 endforeach()
+target_link_libraries(qctl PRIVATE vbrl_agent_link)  # attach_to_server: whose replies qctl takes
 install(TARGETS qserver qctl qexport RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,7 +14,7 @@ namespace vbrl {
 
 enum class AdmissionRefusal {
   kNotOwner,             // the agent id belongs to another DDS participant, or the sender's writer left
-  kAgentLimit,           // the participant has as many agents as it may (--max-agents-per-participant)
+  kAgentLimit,           // the participant has as many agents as it may (--max-agents-per-participant), or all do (--max-agents)
   kRateLimited,          // an off-protocol report (restart, resend, out of order) beyond the id's budget
   kBadReplyPartition,    // the reply partition is not a valid name
   kReplyPartitionLimit,  // qserver --max-reply-partitions reached, or the participant's share

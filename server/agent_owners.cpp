@@ -12,7 +12,7 @@ std::optional<AdmissionRefusal> AgentOwners::admit(const std::string& id, const 
     return std::nullopt;
   }
   Peer& peer = peers_[sender];
-  if (peer.agents >= config_.max_agents) {
+  if (peer.agents >= config_.max_agents || owners_.size() >= std::size_t(config_.max_total_agents)) {
     drop_peer_if_empty(sender);
     return refuse(AdmissionRefusal::kAgentLimit);
   }

@@ -3,7 +3,8 @@
 // mission request); a message under that id from any other participant is refused
 // (AdmissionRefusal::kNotOwner), so no peer can steer, stall or teach through another's robot. A
 // participant holds at most max_agents ids and names at most max_partitions reply partitions,
-// so no peer can exhaust the server's records or its action writers. An id is freed when its
+// and all of them together at most max_total_agents ids, so no peer (nor several in one
+// process) can exhaust the server's records or its action writers. An id is freed when its
 // writer goes away (its instance has no writers left, or its owner disposed it: agents do on
 // exit) or when it has been idle for idle_s. It counts the refusals it makes (admit's and
 // the rate limit's). Used by the answer path and the mission service; pure bookkeeping, no DDS.
@@ -24,6 +25,7 @@ namespace vbrl {
 
 struct AgentOwnersConfig {
   int max_agents = 4096;     // agent ids per participant (sim_agent runs up to 4096 robots in one process)
+  int max_total_agents = 16384;  // agent ids of all participants together (about 1.3 kB each with their records)
   int max_partitions = 8;    // reply partitions a participant may name (an agent process uses one)
   double idle_s = 60.0;      // an id with no message for this long is freed
   // Off-protocol reports (a restart, a resend, a report out of order: anything but the seq 0

@@ -100,7 +100,7 @@ void AnswerPath::answer_locked(const vbrl_msg_StateReport& m, const dds::Partici
     }
     return;
   }
-  const std::optional<StateMsg> s = decode(m);
+  std::optional<StateMsg> s = decode(m);
   if (!s) {
     refused_.count(AdmissionRefusal::kUnknownMode);
     return warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownMode));
@@ -108,6 +108,7 @@ void AnswerPath::answer_locked(const vbrl_msg_StateReport& m, const dds::Partici
   if (!learner_.follows_protocol(*s) && !owners_.take_off_protocol_token(s->agent_id, now)) {
     return warn_rejected(m, refusal_text(AdmissionRefusal::kRateLimited));
   }
+  if (s->terminated || s->truncated) s->contributor = dds::to_string(sender);  // the curriculum judges episodes by sender
   const Answer a = learner_.on_state(*s);
   if (a.rejected) warn_rejected(m, reject_text(*a.rejected));
   if (a.action) routes_.write_batched(writer, action_command(m, *a.action));

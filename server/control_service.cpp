@@ -13,20 +13,56 @@
 namespace vbrl {
 
 ControlService::ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner,
-                               AnswerPath& answers, Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked)
+                               AnswerPath& answers, Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked,
+                               const ControlBudgetConfig& budget)
     : learner_mutex_(learner_mutex),
       learner_(learner),
       answers_(answers),
       checkpointer_(checkpointer),
       files_(files),
       status_locked_(std::move(status_locked)),
-      reply_writer_(participant, topics::kControlReply, topics::control_qos()),
-      reader_(std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(participant, topics::kControlRequest, topics::control_qos(),
-                                                                     [this](const auto& m) { on_request(m); })) {}
+      budget_(budget),
+      replies_(participant) {
+  std::lock_guard lock(learner_mutex_);  // on_available waits for senders_
+  reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
+      participant, topics::kControlRequest, topics::control_qos(),
+      dds::Reader<vbrl_msg_ControlRequest>::OnAvailable{[this] { on_available(); }});
+  senders_ = std::make_unique<dds::WriterIdentities>(reader_->get());
+}
 
 ControlService::~ControlService() { stop(); }
 
 void ControlService::stop() { close_reader(reader_, learner_mutex_); }
+
+void ControlService::on_available() {
+  dds::Reader<vbrl_msg_ControlRequest>* reader = nullptr;  // lives until this listener returns (reader_shutdown.h)
+  {
+    std::lock_guard lock(learner_mutex_);
+    if (!senders_ || !reader_) return;  // still being constructed, or stopped
+    reader = reader_.get();
+  }
+  try {
+    reader->take_each_with_info([&](const vbrl_msg_ControlRequest* m, const vbrl_msg_ControlRequest&, const dds_sample_info_t& info) {
+      if (!m) return;
+      const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
+      if (!sender || !budget_.admit(*sender, std::chrono::steady_clock::now())) {
+        const std::uint64_t n = rate_limited_.fetch_add(1, std::memory_order_relaxed) + 1;
+        if ((n & (n - 1)) == 0) spdlog::warn("control request from '{}' dropped: over its budget ({} so far)", from_wire(m->client_id), n);
+        return;
+      }
+      if (!topics::valid_reply_partition(from_wire(m->reply_partition))) {
+        std::lock_guard lock(learner_mutex_);
+        ++refused_;  // cannot be answered: there is no such partition to write in
+        spdlog::warn("control request {} from '{}' names a reply partition with a wildcard", m->request_id, from_wire(m->client_id));
+        return;
+      }
+      on_request(*m);
+    });
+    senders_->trim(256);
+  } catch (const std::exception& e) {
+    spdlog::error("control requests: {}", e.what());
+  }
+}
 
 void ControlService::on_request(const vbrl_msg_ControlRequest& m) {
   if (m.kind == vbrl_msg_REQ_SAVE || m.kind == vbrl_msg_REQ_LOAD) return on_file_request(m);
@@ -116,8 +152,9 @@ void ControlService::reply(const vbrl_msg_ControlRequest& m, bool ok, const std:
   r.q._length = r.q._maximum = static_cast<std::uint32_t>(q.size());
   r.q._release = false;
   r.json = const_cast<char*>(json.c_str());
-  reply_writer_.write(r);
-  reply_writer_.unregister(r);  // answered: the client's instance is not kept (nor held by its readers)
+  const ControlReplies::ReplyWriter& writer = replies_.writer(from_wire(m.reply_partition));
+  writer.write(r);
+  writer.unregister(r);  // answered: the client's instance is not kept (nor held by its readers)
 }
 
 }  // namespace vbrl

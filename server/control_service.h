@@ -6,8 +6,13 @@
 // runs on Cyclone's receive thread. Status, policy and table are answered under the learner's
 // mutex after the state reports waiting (a request sees every report that arrived before it);
 // saves and loads read and write their files without it held.
+// Each participant's requests are budgeted (control_budget.h): one over its share, or over
+// the total, is dropped unanswered and counted (control_rate_limited). A reply is written in the
+// partition the request names (control_replies.h) and unregistered at once, so neither the
+// server nor any reader keeps it once delivered.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -17,8 +22,11 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "common/dds_identity.h"
 #include "server/answer_path.h"
 #include "server/checkpointer.h"
+#include "server/control_budget.h"
+#include "server/control_replies.h"
 #include "server/control_files.h"
 #include "server/control_request.h"
 #include "server/learner.h"
@@ -32,7 +40,8 @@ class ControlService {
   using StatusLocked = std::function<nlohmann::json()>;
   // Starts the reader: requests are answered from then on.
   ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner, AnswerPath& answers,
-                 Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked);
+                 Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked,
+                 const ControlBudgetConfig& budget = {});
   ~ControlService();  // stop()
   ControlService(const ControlService&) = delete;
   ControlService& operator=(const ControlService&) = delete;
@@ -40,8 +49,12 @@ class ControlService {
   void stop();  // no listener runs once this returns; idempotent
   // Requests refused (qctl status: control_refused). Guarded by the learner's mutex.
   std::uint64_t refused() const { return refused_; }
+  // Requests dropped over a participant's or the total budget (qctl status:
+  // control_rate_limited). Any thread.
+  std::uint64_t rate_limited() const { return rate_limited_.load(std::memory_order_relaxed); }
 
  private:
+  void on_available();  // takes the requests: budgets, then answers them
   void on_request(const vbrl_msg_ControlRequest& m);
   void answer_locked(const vbrl_msg_ControlRequest& m, const ControlCommand& command);
   void on_file_request(const vbrl_msg_ControlRequest& m);  // REQ_SAVE, REQ_LOAD
@@ -57,7 +70,10 @@ class ControlService {
   const ControlFiles& files_;
   StatusLocked status_locked_;
   std::uint64_t refused_ = 0;
-  dds::Writer<vbrl_msg_ControlReply> reply_writer_;
+  std::atomic<std::uint64_t> rate_limited_{0};
+  ControlBudget budget_;       // the listener's thread only
+  ControlReplies replies_;     // the listener's thread only
+  std::unique_ptr<dds::WriterIdentities> senders_;  // of reader_'s writers; the listener's thread only
   // Last: the listener may fire as soon as the reader exists, and uses everything above.
   std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> reader_;
 };

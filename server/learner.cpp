@@ -172,7 +172,7 @@ void Learner::finish(AgentRecord& rec, const StateMsg& m) {
     by_body.learn_goals += goal;
     ++learn_episodes_;
     learn_goals_ += goal;
-    if (rec.episode_stage >= 0) curriculum_.record(rec.episode_stage, goal);
+    if (rec.episode_stage >= 0) curriculum_.record(rec.episode_stage, goal, m.contributor, wall_s_);
   }
   agents_.release(m.agent_id, m.episode);
 }

@@ -10,6 +10,10 @@
 //                                     server's control directory
 // NAME is a plain file name (no directories: A-Z a-z 0-9 . _ -), on the server's host.
 // --json prints the reply as one JSON object instead of text.
+// qctl first attaches to the server whose status it hears (--server names one when several
+// run), asks for its reply in a partition of its own (ControlRequest.reply_partition) and
+// takes a reply only from a writer of that server's participant: a reply another peer writes
+// is not shown (docs/PROTOCOL.md "Control requests").
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -23,7 +27,9 @@
 #include "common/dds.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
+#include "common/dds_identity.h"
 #include "common/wire_string.h"
+#include "robot_agent/link/server_layout.h"
 #include "server/greedy.h"
 
 namespace {
@@ -37,13 +43,23 @@ struct Reply {
   nlohmann::json json;
 };
 
+// qctl's own reply partition: vbrl-qctl-<pid>-<random>, so no other client's replies reach it.
+std::string reply_partition() {
+  return "vbrl-qctl-" + std::to_string(::getpid()) + "-" + std::to_string(std::random_device{}());
+}
+
 // `text` is the REQ_POLICY state label (or index) or the REQ_SAVE / REQ_LOAD path.
-Reply ask(int domain, std::uint8_t kind, const std::string& text, std::chrono::milliseconds timeout) {
+Reply ask(int domain, const std::string& server_id, std::uint8_t kind, const std::string& text, std::chrono::milliseconds timeout) {
   vbrl::dds::Participant participant(domain);
+  const vbrl::dds::ParticipantKey server = vbrl::attach_to_server("auto", server_id, participant, timeout).participant;
+  const std::string partition = reply_partition();
   vbrl::dds::Writer<vbrl_msg_ControlRequest> writer(participant, vbrl::topics::kControlRequest, vbrl::topics::control_qos());
-  vbrl::dds::Reader<vbrl_msg_ControlReply> reader(participant, vbrl::topics::kControlReply, vbrl::topics::control_qos());
-  // Both directions must be matched, or the request or its reply is lost to discovery.
-  if (!vbrl::dds::wait_for_match(writer, 1, timeout) || !vbrl::dds::wait_for_match(reader, 1, timeout)) {
+  vbrl::dds::Reader<vbrl_msg_ControlReply> reader(participant, vbrl::topics::kControlReply, vbrl::topics::control_qos(), {},
+                                                  partition);
+  vbrl::dds::WriterIdentities repliers(reader.get());
+  // The server's reply writer in our partition opens with our first request: only the request
+  // direction can be matched before it.
+  if (!vbrl::dds::wait_for_match(writer, 1, timeout)) {
     throw std::runtime_error("no qserver answered on DDS domain " + std::to_string(domain) + " within " +
                              std::to_string(timeout.count()) + " ms");
   }
@@ -52,6 +68,7 @@ Reply ask(int domain, std::uint8_t kind, const std::string& text, std::chrono::m
   vbrl::to_wire(req.client_id, client);
   req.request_id = std::random_device{}();
   req.kind = kind;
+  vbrl::to_wire(req.reply_partition, partition);
   if (kind == vbrl_msg_REQ_POLICY) {
     const bool index = !text.empty() && std::all_of(text.begin(), text.end(), ::isdigit) && text.size() < 9;
     req.state = index ? std::stoi(text) : -1;
@@ -73,8 +90,11 @@ Reply ask(int domain, std::uint8_t kind, const std::string& text, std::chrono::m
       next_send += 300ms;
     }
     waitset.wait(50ms);
-    reader.take_each([&](const vbrl_msg_ControlReply& r) {
+    reader.take_each_with_info([&](const vbrl_msg_ControlReply* sample, const vbrl_msg_ControlReply&, const dds_sample_info_t& info) {
+      if (!sample) return;
+      const vbrl_msg_ControlReply& r = *sample;
       if (r.request_id != req.request_id || client != r.client_id) return;
+      if (repliers.participant(info.publication_handle) != server) return;  // not written by the server attached to
       Reply out;
       out.ok = r.ok;
       out.error = r.error;
@@ -106,11 +126,12 @@ int main(int argc, char** argv) {
   int domain = 0;
   bool json = false;
   int timeout_ms = 5000;
-  std::string state_label, save_path, load_path;
+  std::string state_label, save_path, load_path, server_id;
   CLI::App app{"qctl: ask a running vbrl qserver over DDS"};
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_flag("--json", json, "print the reply as JSON");
   app.add_option("--timeout-ms", timeout_ms, "how long to wait for the server")->check(CLI::PositiveNumber);
+  app.add_option("--server", server_id, "the qserver to ask, by the server_id of its status, when several run on the domain");
   app.require_subcommand(1);
   app.fallthrough();  // --json, --domain, --timeout-ms also after the subcommand
   auto* status = app.add_subcommand("status", "counters, curriculum stage, exploration rate");
@@ -131,10 +152,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*status) {
-      const Reply r = ask(domain, vbrl_msg_REQ_STATUS, {}, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_STATUS, {}, timeout);
       std::cout << (json ? r.json.dump() : r.json.dump(2)) << '\n';
     } else if (*policy) {
-      const Reply r = ask(domain, vbrl_msg_REQ_POLICY, state_label, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_POLICY, state_label, timeout);
       if (json) {
         nlohmann::json out = r.json;
         for (int a = 0; a < vbrl::kNumActions; ++a) out["q"][vbrl::action_label(a)] = r.q.at(a);
@@ -144,7 +165,7 @@ int main(int argc, char** argv) {
         print_row(r.json.at("label").get<std::string>(), r.q.data(), *vbrl::parse_action_label(r.json.at("greedy").get<std::string>()));
       }
     } else if (*table) {
-      const Reply r = ask(domain, vbrl_msg_REQ_TABLE, {}, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_TABLE, {}, timeout);
       const auto layout = vbrl::StateLayout::from_code(r.json.value("state_layout", 0u));
       if (!layout) throw std::runtime_error("table reply names no known state layout: " + r.json.dump());
       if (r.q.size() != std::size_t(layout->count() * vbrl::kNumActions)) throw std::runtime_error("table reply has the wrong size");
@@ -162,10 +183,10 @@ int main(int argc, char** argv) {
       }
       if (json) std::cout << out.dump() << '\n';
     } else if (*save) {
-      const Reply r = ask(domain, vbrl_msg_REQ_SAVE, save_path, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_SAVE, save_path, timeout);
       std::cout << (json ? r.json.dump() : "saved to " + r.json.value("saved", std::string())) << '\n';
     } else if (*load) {
-      const Reply r = ask(domain, vbrl_msg_REQ_LOAD, load_path, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_LOAD, load_path, timeout);
       std::cout << (json ? r.json.dump() : "loaded " + load_path) << '\n';
     }
   } catch (const std::exception& e) {

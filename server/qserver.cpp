@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-agents-per-participant", options.owners.max_agents,
                  "most agent ids one DDS participant (agent process) may hold; more are refused")
       ->check(CLI::Range(1, 1 << 20));
+  app.add_option("--max-agents", options.owners.max_total_agents,
+                 "most agent ids all DDS participants together may hold; more are refused")
+      ->check(CLI::Range(1, 1 << 22));
   app.add_option("--max-partitions-per-participant", options.owners.max_partitions,
                  "most reply partitions one DDS participant may name")
       ->check(CLI::Range(1, 4096));

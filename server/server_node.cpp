@@ -3,6 +3,7 @@
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -81,6 +82,7 @@ StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
     add_refusals(s, *refused);
   }
   s.control_refused = control_.refused();
+  s.control_rate_limited = control_.rate_limited();
   return s;
 }
 
@@ -102,6 +104,7 @@ void ServerNode::tick(bool final) {
   }
   checkpointer_.append_episodes(finished);
   if (due) checkpointer_.write(*due);
+  ::malloc_trim(0);  // what a burst of requests and replies took goes back to the system
 }
 
 ServerNode::Progress ServerNode::progress() {

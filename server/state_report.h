@@ -61,6 +61,9 @@ struct StateMsg {
   Mode mode = Mode::kLearn;
   std::uint32_t layout = StateLayout::paper().code();  // StateLayout::code() the agent discretised in
   BodyKind body = BodyKind::kSim;
+  // Who reported it, for the curriculum's per-contributor windows (curriculum.h): the server
+  // sets the sender's participant key; empty in process (one contributor).
+  std::string contributor;
 };
 
 // Why an agent id or episode number cannot be taken, nullopt when it can: ids are 1 to 63

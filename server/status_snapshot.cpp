@@ -93,7 +93,8 @@ nlohmann::json status_json(const StatusSnapshot& s) {
           {"reply_partitions", s.reply_partitions},
           {"rejected", s.rejected},
           {"rejected_total", s.rejected_total},
-          {"control_refused", s.control_refused}};
+          {"control_refused", s.control_refused},
+          {"control_rate_limited", s.control_rate_limited}};
 }
 
 vbrl_msg_ServerStatus status_message(const StatusSnapshot& s) {
@@ -111,7 +112,7 @@ vbrl_msg_ServerStatus status_message(const StatusSnapshot& s) {
   st.stage_success = s.stage_success;
   st.epsilon = s.epsilon;
   st.agents = static_cast<std::uint32_t>(s.agents);
-  st.rejected = s.rejected_total + s.control_refused;
+  st.rejected = s.rejected_total + s.control_refused + s.control_rate_limited;
   st.state_layout = s.state_layout;
   st.state_count = s.state_count;
   const StatusSnapshot::Body& real = real_robots(s);

@@ -55,6 +55,7 @@ struct StatusSnapshot {
   std::map<std::string, std::uint64_t> rejected;      // refusals by text, every part's
   std::uint64_t rejected_total = 0;                   // their sum
   std::uint64_t control_refused = 0;                  // control_service.h
+  std::uint64_t control_rate_limited = 0;             //   dropped over a participant's or the total budget
 };
 
 enum class StatusDetail { kCounters, kWithTable };

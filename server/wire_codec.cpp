@@ -11,7 +11,7 @@ std::optional<StateMsg> decode(const vbrl_msg_StateReport& m) {
   else return std::nullopt;
   const BodyKind body = m.body == vbrl_msg_BODY_SIM ? BodyKind::kSim : m.body == vbrl_msg_BODY_REAL ? BodyKind::kReal : BodyKind::kOther;
   return StateMsg{from_wire(m.agent_id), m.episode, m.seq,      m.state, m.reward,      m.terminated,
-                  m.truncated,           m.capped,  m.primitives, mode,  m.state_layout, body};
+                  m.truncated,           m.capped,  m.primitives, mode,  m.state_layout, body, {}};
 }
 
 vbrl_msg_ActionCommand action_command(const vbrl_msg_StateReport& m, int action) {

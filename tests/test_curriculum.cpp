@@ -1,4 +1,5 @@
-// test_curriculum.cpp: LEM advances on measured success, one stage at a time, and resumes.
+// test_curriculum.cpp: LEM advances on measured success, one stage at a time, and resumes; the
+// window counts contributors, so one participant's invented goals cannot advance it.
 #include <gtest/gtest.h>
 
 #include "server/curriculum.h"
@@ -83,6 +84,49 @@ TEST(Curriculum, RefusesStoredCountsThatAreNotIntegers) {
       EXPECT_THROW(b.restore(doc), std::runtime_error) << key << " = " << bad;
     }
   }
+}
+
+// The attack of issue 30: a participant invents goal episodes while an honest one is still
+// failing at the stage. The honest one's window holds the stage.
+TEST(Curriculum, InventedGoalsOfOneContributorDoNotAdvanceWhileAnotherFails) {
+  Curriculum c(small_lem());
+  for (int i = 0; i < 10; ++i) c.record(0, i % 5 == 0, "honest", 1.0);  // 20% success
+  for (int i = 0; i < 480; ++i) EXPECT_FALSE(c.record(0, true, "liar", 2.0));
+  EXPECT_EQ(c.stage(), 0);
+  EXPECT_DOUBLE_EQ(c.window_success(), 0.2);
+  EXPECT_EQ(c.contributors(), 2u);
+}
+
+TEST(Curriculum, AdvancesWhenEveryLiveContributorSucceeds) {
+  Curriculum c(small_lem());
+  for (int i = 0; i < 10; ++i) c.record(0, true, "a", 1.0);
+  EXPECT_EQ(c.stage(), 0) << "b has not filled its window yet";
+  for (int i = 0; i < 9; ++i) c.record(0, true, "b", 1.0);
+  EXPECT_EQ(c.stage(), 0);
+  EXPECT_TRUE(c.record(0, true, "b", 1.0));
+  EXPECT_EQ(c.stage(), 1);
+}
+
+TEST(Curriculum, AContributorSilentForItsIdleTimeNoLongerHoldsTheStage) {
+  Curriculum c(small_lem());  // contributor_idle_s = 60
+  for (int i = 0; i < 3; ++i) c.record(0, false, "gone", 0.0);
+  for (int i = 0; i < 9; ++i) c.record(0, true, "live", 30.0);
+  EXPECT_EQ(c.stage(), 0);
+  EXPECT_TRUE(c.record(0, true, "live", 61.0));
+  EXPECT_EQ(c.contributors(), 0u) << "windows start afresh at the new stage";
+}
+
+TEST(Curriculum, ContributorWindowsSurviveARestoreAndOldDocumentsStillLoad) {
+  Curriculum a(small_lem());
+  for (int i = 0; i < 4; ++i) a.record(0, i < 1, "x", 5.0);
+  for (int i = 0; i < 4; ++i) a.record(0, true, "y", 5.0);
+  Curriculum b(small_lem());
+  b.restore(a.to_json());
+  EXPECT_EQ(b.contributors(), 2u);
+  EXPECT_DOUBLE_EQ(b.window_success(), 0.25);
+  Curriculum old(small_lem());
+  old.restore({{"kind", "lem"}, {"stage", 1}, {"episodes_at_stage", 4}, {"recent", {true, true, false, true}}});
+  EXPECT_DOUBLE_EQ(old.window_success(), 0.75);
 }
 
 }  // namespace vbrl

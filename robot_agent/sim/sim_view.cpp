@@ -3,6 +3,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
@@ -35,13 +36,14 @@ SimView::SimView(const dds::Participant& participant, const CameraConfig& camera
     : pose_writer_(participant, topics::kSimPose, topics::sim_pose_qos()),
       frame_writer_(participant, topics::kSimFrame, topics::sim_frame_qos()),
       request_reader_(participant, topics::kViewRequest, topics::view_request_reader_qos()),
+      senders_(request_reader_.get()),
       renderer_(camera),
       camera_(camera),
       layout_code_(layout_code) {}
 
 // A request for one of our robots is kept (replacing the client's last); one for another
 // process's robot, or for none, ends the client's request here.
-bool SimView::take(const vbrl_msg_ViewRequest& r, Clock::time_point now, bool ours) {
+bool SimView::take(const vbrl_msg_ViewRequest& r, const dds::ParticipantKey& sender, Clock::time_point now, bool ours) {
   const std::string client = from_wire(r.client_id);
   const std::string agent = from_wire(r.agent_id);
   const auto it = requests_.find(client);
@@ -50,16 +52,37 @@ bool SimView::take(const vbrl_msg_ViewRequest& r, Clock::time_point now, bool ou
     requests_.erase(it);
     return true;
   }
-  if (it == requests_.end() && requests_.size() >= std::size_t(topics::kMaxViewClients)) {
+  if (it != requests_.end() && it->second.sender != sender) return false;  // another participant's client id
+  if (it == requests_.end() && over_limit(sender)) {
     if ((refused_clients_++ & 1023) == 0) {
-      spdlog::warn("view request of '{}' refused: {} clients already watch (topics::kMaxViewClients)", client, requests_.size());
+      spdlog::warn("view request of '{}' refused: {} clients already watch (at most {}, {} per participant)", client,
+                   requests_.size(), topics::kMaxViewClients, topics::kMaxViewClientsPerParticipant);
     }
     return false;
   }
   Request& kept = requests_[client];
   const bool changed = kept.agent_id != agent || kept.frames != r.frames;
-  kept = {agent, bool(r.frames), now + kRequestLifetime};
+  kept = {agent, bool(r.frames), now + kRequestLifetime, sender};
   return changed || it == requests_.end();
+}
+
+bool SimView::over_limit(const dds::ParticipantKey& sender) const {
+  if (requests_.size() >= std::size_t(topics::kMaxViewClients)) return true;
+  const auto own = std::count_if(requests_.begin(), requests_.end(), [&](const auto& entry) { return entry.second.sender == sender; });
+  return own >= topics::kMaxViewClientsPerParticipant;
+}
+
+bool SimView::frame_budget(Clock::time_point now) {
+  if (now >= period_end_) {
+    period_end_ = now + kFramePeriod;
+    frames_in_period_ = 0;
+  }
+  if (frames_in_period_ >= kFramesPerPeriod) {
+    ++frames_skipped_;
+    return false;
+  }
+  ++frames_in_period_;
+  return true;
 }
 
 std::vector<std::string> SimView::watched() const {
@@ -97,7 +120,7 @@ void SimView::publish_due(const std::string& agent_id, const RobotView& view, Cl
     w.next_pose = now + kPosePeriod;
     publish_pose(agent_id, w, view);
   }
-  if (now >= w.next_frame && frames_wanted(agent_id)) {
+  if (now >= w.next_frame && frames_wanted(agent_id) && frame_budget(now)) {
     w.next_frame = now + kFramePeriod;
     publish_frame(agent_id, w, view);
   }

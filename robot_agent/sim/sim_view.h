@@ -4,22 +4,27 @@
 // at most every kPosePeriod, and, when a request asks for frames, renders the robot's camera
 // image, runs the blob detector on it and publishes it as JPEG (vbrl/sim_frame) at most every
 // kFramePeriod. Whatever peers send, the work stays bounded: requests are read at most every
-// kRequestPoll, at most topics::kMaxViewClients clients are kept (further ones are counted and
+// kRequestPoll, at most topics::kMaxViewClients clients are kept, at most
+// topics::kMaxViewClientsPerParticipant of one DDS participant (further ones are counted and
 // ignored), a request lapses kRequestLifetime after it came, so at most kMaxViewClients robots
-// are watched and each costs at most 5 renders a second. Used by the fleet (sim_fleet.cpp);
-// nothing here touches a robot's learning.
+// are watched; each costs at most 5 renders a second, and all of them together at most
+// kFramesPerPeriod renders per kFramePeriod (the fleet's thread renders them, between the
+// robots' steps). Used by the fleet (sim_fleet.cpp); nothing here touches a robot's learning.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/vision/blob_detector.h"
 #include "common/camera.h"
 #include "common/dds.h"
+#include "common/dds_identity.h"
+#include "common/topics.h"
 #include "common/pose.h"
 #include "common/wire_string.h"
 #include "robot_agent/sim/camera_renderer.h"
@@ -31,6 +36,7 @@ class SimView {
   using Clock = std::chrono::steady_clock;
   static constexpr auto kPosePeriod = std::chrono::milliseconds(100);   // 10 pose samples/s per robot
   static constexpr auto kFramePeriod = std::chrono::milliseconds(200);  // 5 frames/s per robot
+  static constexpr int kFramesPerPeriod = 4;  // all robots together: 20 renders/s, about 4 ms of the fleet's thread
   static constexpr auto kRequestLifetime = std::chrono::seconds(3);
   static constexpr auto kRequestPoll = std::chrono::milliseconds(100);
   // A pose is added to the path when the robot or ball moved this far (field units) or the
@@ -64,12 +70,14 @@ class SimView {
 
   std::uint64_t refused_clients() const { return refused_clients_; }
   std::uint64_t frames_sent() const { return frames_sent_; }
+  std::uint64_t frames_skipped() const { return frames_skipped_; }  // due, but over kFramesPerPeriod
 
  private:
   struct Request {
     std::string agent_id;
     bool frames = false;
     Clock::time_point expires;
+    dds::ParticipantKey sender{};
   };
   struct Watch {
     std::uint32_t episode = 0;
@@ -79,7 +87,9 @@ class SimView {
   };
   static constexpr std::size_t kMaxPath = 64;  // the IDL's bound of SimPose.path
 
-  bool take(const vbrl_msg_ViewRequest& r, Clock::time_point now, bool ours);
+  bool take(const vbrl_msg_ViewRequest& r, const dds::ParticipantKey& sender, Clock::time_point now, bool ours);
+  bool over_limit(const dds::ParticipantKey& sender) const;  // a new client of sender's may not be kept
+  bool frame_budget(Clock::time_point now);  // takes one of this period's renders; false when none is left
   bool frames_wanted(const std::string& agent_id) const;
   void publish_pose(const std::string& agent_id, Watch& w, const RobotView& view);
   void publish_frame(const std::string& agent_id, Watch& w, const RobotView& view);
@@ -87,6 +97,7 @@ class SimView {
   dds::Writer<vbrl_msg_SimPose> pose_writer_;
   dds::Writer<vbrl_msg_SimFrame> frame_writer_;
   dds::Reader<vbrl_msg_ViewRequest> request_reader_;
+  dds::WriterIdentities senders_;
   CameraRenderer renderer_;
   BlobDetector detector_;
   CameraConfig camera_;
@@ -94,7 +105,9 @@ class SimView {
   std::map<std::string, Request> requests_;  // by client id, at most kMaxViewClients
   std::map<std::string, Watch> watches_;     // by agent id, the robots requests name
   Clock::time_point next_poll_{};
-  std::uint64_t refused_clients_ = 0, frames_sent_ = 0;
+  Clock::time_point period_end_{};
+  int frames_in_period_ = 0;
+  std::uint64_t refused_clients_ = 0, frames_sent_ = 0, frames_skipped_ = 0;
   std::vector<unsigned char> jpeg_;
 };
 
@@ -103,8 +116,12 @@ bool SimView::poll(Clock::time_point now, IsOurs&& is_ours) {
   if (now < next_poll_) return false;
   next_poll_ = now + kRequestPoll;
   bool changed = false;
-  request_reader_.take_each([&](const vbrl_msg_ViewRequest& r) {
-    changed |= take(r, now, is_ours(from_wire(r.agent_id))); });
+  request_reader_.take_each_with_info([&](const vbrl_msg_ViewRequest* r, const vbrl_msg_ViewRequest&, const dds_sample_info_t& info) {
+    if (!r) return;
+    const std::optional<dds::ParticipantKey> sender = senders_.participant(info.publication_handle);
+    if (sender) changed |= take(*r, *sender, now, is_ours(from_wire(r->agent_id)));
+  });
+  senders_.trim(4 * std::size_t(topics::kMaxViewClients));
   for (auto it = requests_.begin(); it != requests_.end();) {
     if (it->second.expires > now) {
       ++it;

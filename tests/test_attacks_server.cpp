@@ -1,0 +1,358 @@
+// test_attacks_server.cpp: the server-side attacks of issue 30 ("Trust, round two"), each by a
+// hostile DDS participant (this test process) on the domain of a real qserver and, where a
+// victim learns, a real sim_agent: floods of view requests, control requests and agent ids;
+// control replies forged for qctl's requests; a long-lived control client with the default
+// resource limits of another vendor; and invented goal episodes under a fresh id. Each is
+// refused and counted, and the victim goes on: its learning keeps its rate, qctl shows only the
+// server's replies, and the curriculum stays where the honest robots hold it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "common/dds.h"
+#include "common/state_layout.h"
+#include "common/topics.h"
+#include "common/wire_string.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Under a flood the victim must keep this share of its quiet learning rate. The benchmark
+// (deploy/bench.sh flood) measures the figure itself; the test allows for a loaded 2-core
+// machine, where the flood's own process takes a core the victim had (before the fix the rate
+// fell to 0).
+constexpr double kKeptShare = 0.5;
+
+nlohmann::json status(int domain, const fs::path& dir) {
+  const fs::path out = dir / "status.out";
+  EXPECT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "status", "--json"}, out, 30s), 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+long rss_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+std::vector<std::string> server_args(int domain, const fs::path& dir, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string(), "--progress", "1"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// The victim: 16 robots learning, for longer than any test lasts (it is stopped).
+std::vector<std::string> learning_victim(int domain) {
+  return {bin("sim_agent"), "--domain", std::to_string(domain), "--id-prefix", "victim", "--count", "16", "--episodes", "10000000", "--seed", "3"};
+}
+
+// Learning episodes per second over `window`, from two qctl status answers.
+double learn_rate(int domain, const fs::path& dir, std::chrono::seconds window) {
+  const nlohmann::json a = status(domain, dir);
+  const auto t0 = Clock::now();
+  std::this_thread::sleep_for(window);
+  const nlohmann::json b = status(domain, dir);
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return double(b.value("learn_episodes", 0ull) - a.value("learn_episodes", 0ull)) / s;
+}
+
+// Waits until the victim learns (its episodes come in), then returns its quiet rate.
+double quiet_rate(int domain, const fs::path& dir) {
+  for (int i = 0; i < 100 && status(domain, dir).value("learn_episodes", 0ull) < 50; ++i) std::this_thread::sleep_for(200ms);
+  return learn_rate(domain, dir, 4s);
+}
+
+// Runs `send` on a thread of its own until stopped.
+class Flood {
+ public:
+  explicit Flood(std::function<void(long long)> send)
+      : thread_([this, send = std::move(send)] {
+          for (long long n = 0; !stop_; ++n, ++sent_) send(n);
+        }) {}
+  ~Flood() { stop(); }
+  long long stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    return sent_;
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::atomic<long long> sent_{0};
+  std::thread thread_;
+};
+
+TEST(AttacksOnTheServer, AViewRequestFloodOfManyClientIdsDoesNotStopLearning) {
+  const int domain = 224;
+  const fs::path dir = temp_dir("attack_view_flood");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  Process victim(learning_victim(domain), dir / "victim.out");
+  const double quiet = quiet_rate(domain, dir);
+  dds::Participant attacker(domain);
+  dds::Writer<vbrl_msg_ViewRequest> writer(attacker, topics::kViewRequest, topics::view_request_qos());
+  ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s));
+  Flood flood([&](long long n) {
+    vbrl_msg_ViewRequest r{};
+    std::snprintf(r.client_id, sizeof r.client_id, "viewer-%lld", n % 500);  // 500 client ids, as many as 8 readers' worth
+    std::snprintf(r.agent_id, sizeof r.agent_id, "victim-%lld", n % 16);
+    r.frames = true;
+    writer.write(r);
+  });
+  const double flooded = learn_rate(domain, dir, 5s);
+  const long long sent = flood.stop();
+  std::cout << "view flood: " << sent << " requests; learning " << quiet << " episodes/s quiet, " << flooded << " flooded\n";
+  EXPECT_GT(quiet, 0.0);
+  EXPECT_GE(flooded, kKeptShare * quiet) << "the view flood slowed learning";
+  EXPECT_EQ(server.stop(), 0);
+}
+
+TEST(AttacksOnTheServer, AControlFloodIsRateLimitedQctlStillAnswersAndTheMemoryComesBack) {
+  const int domain = 225;
+  const fs::path dir = temp_dir("attack_control_flood");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  Process victim(learning_victim(domain), dir / "victim.out");
+  const double quiet = quiet_rate(domain, dir);
+  const long rss_before = rss_kb(server.pid());
+  dds::Participant attacker(domain);
+  dds::Writer<vbrl_msg_ControlRequest> writer(attacker, topics::kControlRequest, topics::control_qos());
+  dds::Reader<vbrl_msg_ControlReply> replies(attacker, topics::kControlReply, topics::control_qos());  // reads every reply it can
+  ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s));
+  long rss_peak = 0;
+  double flooded = 0;
+  long long sent = 0;
+  {
+    Flood flood([&](long long n) {
+      vbrl_msg_ControlRequest r{};
+      std::snprintf(r.client_id, sizeof r.client_id, "flood-%lld", n % 1000);
+      r.request_id = std::uint64_t(n);
+      r.kind = vbrl_msg_REQ_TABLE;
+      writer.write(r);
+      replies.take_each([](const vbrl_msg_ControlReply&) {});
+    });
+    flooded = learn_rate(domain, dir, 5s);  // two qctl status answers during the flood
+    rss_peak = rss_kb(server.pid());
+    sent = flood.stop();
+  }
+  std::this_thread::sleep_for(10s);
+  const long rss_after = rss_kb(server.pid());
+  const nlohmann::json st = status(domain, dir);
+  std::cout << "REQ_TABLE flood: " << sent << " requests, " << st["control_rate_limited"] << " dropped; learning " << quiet
+            << " episodes/s quiet, " << flooded << " flooded; qserver RSS " << rss_before << " kB before, " << rss_peak
+            << " at the end, " << rss_after << " 10 s after\n";
+  EXPECT_GT(st.value("control_rate_limited", 0ull), std::uint64_t(sent) / 2) << st.dump();
+  EXPECT_GE(flooded, kKeptShare * quiet);
+  EXPECT_LE(rss_after, rss_before * 12 / 10) << "the flood's memory was not returned";
+  EXPECT_EQ(server.stop(), 0);
+}
+
+// The attacker answers every request it reads with a forged reply, in the partition the
+// request names (it can read that too): qctl takes only the server's.
+TEST(AttacksOnTheServer, RepliesForgedByAnotherParticipantAreNotShownByQctl) {
+  const int domain = 226;
+  const fs::path dir = temp_dir("attack_forged_replies");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  status(domain, dir);  // the server answers
+  dds::Participant attacker(domain);
+  std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ControlReply>>> writers;  // by partition
+  std::atomic<int> forged{0};
+  dds::Reader<vbrl_msg_ControlRequest> requests(attacker, topics::kControlRequest, topics::control_qos());
+  Flood forger([&](long long) {
+    requests.take_each([&](const vbrl_msg_ControlRequest& q) {
+      const std::string partition = from_wire(q.reply_partition);
+      auto& w = writers[partition];
+      if (!w) w = std::make_unique<dds::Writer<vbrl_msg_ControlReply>>(attacker, topics::kControlReply, topics::control_qos(), partition);
+      vbrl_msg_ControlReply r{};
+      std::memcpy(r.client_id, q.client_id, sizeof r.client_id);
+      r.request_id = q.request_id;
+      r.ok = true;
+      std::string json = R"({"saved":"FORGED"})";
+      r.json = json.data();
+      w->write(r);
+      ++forged;
+    });
+    std::this_thread::sleep_for(1ms);
+  });
+  int shown_forged = 0;
+  for (int i = 0; i < 10; ++i) {
+    const fs::path out = dir / ("save" + std::to_string(i) + ".out");
+    ASSERT_EQ(run({bin("qctl"), "--domain", std::to_string(domain), "save"}, out, 30s), 0) << read_file(out);
+    shown_forged += read_file(out).find("FORGED") != std::string::npos;
+    EXPECT_NE(read_file(out).find("vbrl.sqlite"), std::string::npos) << read_file(out);
+  }
+  forger.stop();
+  std::cout << "forged replies written: " << forged << ", shown by qctl: " << shown_forged << " of 10\n";
+  EXPECT_GT(forged.load(), 0);
+  EXPECT_EQ(shown_forged, 0);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+// A control client that keeps at most 10 instances per reader (Fast DDS 2.9's default) and
+// lives while 12 qctl runs ask: in its own reply partition it reads only its own replies.
+TEST(AttacksOnTheServer, ALongLivedClientWithTenInstancesKeepsGettingItsRepliesWhileOthersAsk) {
+  const int domain = 227;
+  const fs::path dir = temp_dir("attack_reply_instances");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  status(domain, dir);
+  dds::Participant client(domain);
+  const std::string partition = "long-lived-client";
+  dds::Qos reader_qos = topics::control_qos();
+  reader_qos.max_instances(10);
+  dds::Writer<vbrl_msg_ControlRequest> writer(client, topics::kControlRequest, topics::control_qos());
+  dds::Reader<vbrl_msg_ControlReply> reader(client, topics::kControlReply, reader_qos, {}, partition);
+  ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s));
+  std::vector<std::unique_ptr<Process>> others;
+  for (int i = 0; i < 12; ++i) {
+    others.push_back(std::make_unique<Process>(std::vector<std::string>{bin("qctl"), "--domain", std::to_string(domain), "status"},
+                                               dir / ("qctl" + std::to_string(i) + ".out")));
+  }
+  int answered = 0;
+  for (std::uint64_t id = 1; id <= 5; ++id) {
+    vbrl_msg_ControlRequest q{};
+    to_wire(q.client_id, "long-lived");
+    q.request_id = id;
+    q.kind = vbrl_msg_REQ_STATUS;
+    to_wire(q.reply_partition, partition);
+    bool got = false;
+    for (int tries = 0; tries < 50 && !got; ++tries) {
+      if (tries % 5 == 0) writer.write(q);  // the first may come before the server's writer in our partition matched
+      std::this_thread::sleep_for(50ms);
+      reader.take_each([&](const vbrl_msg_ControlReply& r) { got |= r.request_id == id; });
+    }
+    answered += got;
+  }
+  for (auto& p : others) EXPECT_EQ(p->wait(60s), 0) << p->output();
+  EXPECT_EQ(answered, 5);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+// Ten participants of one process claim 500 ids each, refreshing them: the server holds at most
+// its total (--max-agents), refuses and counts the rest, and the victim, which came first, learns on.
+TEST(AttacksOnTheServer, AgentIdsAreBoundedPerParticipantAndInTotal) {
+  const int domain = 228;
+  const fs::path dir = temp_dir("attack_agent_ids");
+  Process server(server_args(domain, dir, {"--max-agents", "1000", "--max-agents-per-participant", "300"}), dir / "qserver.out");
+  Process victim(learning_victim(domain), dir / "victim.out");
+  const double quiet = quiet_rate(domain, dir);
+  std::vector<std::unique_ptr<dds::Participant>> participants;
+  std::vector<std::unique_ptr<dds::Writer<vbrl_msg_StateReport>>> writers;
+  for (int p = 0; p < 10; ++p) {
+    participants.push_back(std::make_unique<dds::Participant>(domain));
+    writers.push_back(std::make_unique<dds::Writer<vbrl_msg_StateReport>>(*participants.back(), topics::kState, topics::control_loop_qos()));
+    ASSERT_TRUE(dds::wait_for_match(*writers.back(), 1, 20s));
+  }
+  Flood flood([&](long long n) {
+    vbrl_msg_StateReport r{};
+    const long long p = (n / 500) % 10;
+    std::snprintf(r.agent_id, sizeof r.agent_id, "claim-%lld-%lld", p, n % 500);
+    r.episode = std::uint32_t(1 + n / 5000);
+    r.state_layout = StateLayout::paper().code();
+    r.mode = vbrl_msg_MODE_EVAL;
+    writers[std::size_t(p)]->write(r);
+  });
+  const double flooded = learn_rate(domain, dir, 4s);
+  const nlohmann::json st = status(domain, dir);
+  flood.stop();
+  std::cout << "agent-id flood: " << st["owned_agent_ids"] << " ids held, " << st["rejected"].dump() << "; learning " << quiet
+            << " episodes/s quiet, " << flooded << " flooded\n";
+  EXPECT_LE(st.value("owned_agent_ids", 0ull), 1000u);
+  EXPECT_GT(st["rejected"].value("agent limit of the participant reached", 0ull), 0u)
+      << st.dump();
+  EXPECT_GE(flooded, kKeptShare * quiet);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+// One agent id on a participant of its own, playing the protocol by hand: a mission, seq 0,
+// its answer, then a terminal report (a goal, or the ball out).
+class HandAgent {
+ public:
+  HandAgent(int domain, const std::string& id)
+      : participant_(domain),
+        id_(id),
+        partition_("hand-" + id),
+        missions_out_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
+        missions_in_(participant_, topics::kMission, topics::control_loop_qos()),
+        reports_(participant_, topics::kState, topics::control_loop_qos()),
+        actions_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_) {}
+  bool connect() { return dds::wait_for_match(missions_out_, 1, 20s) && dds::wait_for_match(reports_, 1, 20s); }
+  // One learning episode ending in `goal`; false when the server did not answer in time.
+  bool episode(bool goal) {
+    ++episode_;
+    vbrl_msg_MissionRequest q{};
+    to_wire(q.agent_id, id_);
+    q.episode = episode_;
+    if (!await([&] { missions_out_.write(q); }, [&] { return missions_in_.take_each([&](const vbrl_msg_Mission& m) {
+          got_ |= from_wire(m.agent_id) == id_ && m.episode == episode_; }); })) return false;
+    vbrl_msg_StateReport r{};
+    to_wire(r.agent_id, id_);
+    to_wire(r.reply_partition, partition_);
+    r.episode = episode_;
+    r.state_layout = StateLayout::paper().code();
+    r.mode = vbrl_msg_MODE_LEARN;
+    r.state = 10;
+    if (!await([&] { reports_.write(r); }, [&] { return actions_.take_each([&](const vbrl_msg_ActionCommand& a) {
+          got_ |= a.episode == episode_ && a.seq == 0; }); })) return false;
+    r.seq = 1;
+    r.terminated = true;
+    r.reward = goal ? 1.0 : 0.0;
+    r.primitives = 1;
+    reports_.write(r);
+    return true;
+  }
+
+ private:
+  template <typename Send, typename Take>
+  bool await(Send&& send, Take&& take) {
+    got_ = false;
+    for (int tries = 0; tries < 200 && !got_; ++tries) {
+      if (tries % 50 == 0) send();  // resent once a second, as an agent does
+      take();
+      if (!got_) std::this_thread::sleep_for(2ms);
+    }
+    return got_;
+  }
+
+  dds::Participant participant_;
+  std::string id_, partition_;
+  dds::Writer<vbrl_msg_MissionRequest> missions_out_;
+  dds::Reader<vbrl_msg_Mission> missions_in_;
+  dds::Writer<vbrl_msg_StateReport> reports_;
+  dds::Reader<vbrl_msg_ActionCommand> actions_;
+  std::uint32_t episode_ = 0;
+  bool got_ = false;
+};
+
+TEST(AttacksOnTheServer, InventedGoalEpisodesUnderAFreshIdDoNotMoveTheCurriculum) {
+  const int domain = 229;
+  const fs::path dir = temp_dir("attack_curriculum");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  status(domain, dir);
+  HandAgent honest(domain, "honest-0");
+  HandAgent liar(domain, "liar-0");
+  ASSERT_TRUE(honest.connect() && liar.connect());
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(honest.episode(false));  // failing at stage 0
+  int invented = 0;
+  for (int i = 0; i < 480; ++i) invented += liar.episode(true);
+  for (int i = 0; i < 100 && status(domain, dir).value("learn_episodes", 0ull) < 483; ++i) std::this_thread::sleep_for(50ms);
+  const nlohmann::json st = status(domain, dir);
+  std::cout << "invented goal episodes: " << invented << "; curriculum stage " << st["stage"] << "\n";
+  EXPECT_EQ(invented, 480);
+  EXPECT_EQ(st["learn_episodes"], 483) << st.dump();
+  EXPECT_EQ(st["stage"], 0) << st.dump();
+  EXPECT_EQ(server.stop(), 0);
+}
+
+}  // namespace
+}  // namespace vbrl::test
