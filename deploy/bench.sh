@@ -30,7 +30,11 @@
 #   flood.*     one eval agent's round trip, quiet and while one other participant floods the
 #               server with state reports (flood_client: restarts, or one-step episodes), and
 #               their ratios, quiet and flooded windows alternating (VBRL_BENCH_FLOOD_ROUNDS,
-#               default 3); the flooder pinned to its own core (domain VBRL_BENCH_DOMAIN + 12)
+#               default 3); the flooder pinned to its own core (domain VBRL_BENCH_DOMAIN + 12);
+#               then, against a server a 16-robot sim_agent learns with, floods of REQ_TABLE,
+#               REQ_STATUS, view requests and agent ids (flood_client --kind): the learning rate
+#               kept under each, and qserver's resident memory before, at the end and 10 s after
+#               (domain VBRL_BENCH_DOMAIN + 13)
 # Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security] [kill] [flood]`
 # runs only the named sections (default: all eight); build/bench.json then holds only their rows.
 set -euo pipefail
@@ -429,6 +433,35 @@ row flood.refused_by_rate_limit "$(jq -s -r 'if length == 0 then "none" else las
   "$work/flood-status.json")" reports \
   "qctl status after both floods: off-protocol reports refused by qserver's per-agent rate limit (--off-protocol-rate 10/s, burst 20)"
 stop_server
+
+# The attacks of issue 30: a fresh server and a learning victim for each flood, which lasts 6 s;
+# the learning rate (vbrl/status) over 4 s before it and 4 s during it.
+attack_domain=$((domain0 + 13))
+for attack in control-table control-status view ids; do
+  start_server "$attack_domain" "attack-$attack"
+  "$bin/sim_agent" --domain "$attack_domain" --id-prefix victim --count 16 --episodes 100000000 --seed 3 \
+    >"$work/attack-$attack-victim.txt" 2>&1 &
+  victim_pid=$!
+  case $attack in
+    control-*) args=(--kind control --request "${attack#control-}" --ids 1000) ;;
+    view) args=(--kind view --ids 500 --victim-prefix victim --victim-robots 16) ;;
+    ids) args=(--kind ids --participants 10 --ids 4096) ;;
+  esac
+  sleep 3  # the victim attaches and learns
+  "$bin/flood_client" --domain "$attack_domain" --seconds 6 --measure-s 4 --settle 10 --server-pid "$server_pid" "${args[@]}" \
+    >"$work/attack-$attack.txt" 2>&1 || { cat "$work/attack-$attack.txt" >&2; exit 1; }
+  "$bin/qctl" --domain "$attack_domain" status --json >"$work/attack-$attack-status.json" 2>&1 || true
+  kill -INT "$victim_pid" 2>/dev/null || true
+  wait "$victim_pid" 2>/dev/null || true
+  stop_server
+  fields=$(fields_json "$work/attack-$attack.txt" | jq -s -c 'add')
+  row "flood.attack_${attack}_learn_kept" "$(calc "$(json_field learn_flood_per_s "$fields") / $(json_field learn_quiet_per_s "$fields")")" ratio \
+    "learning episodes/s of a 16-robot sim_agent during a 6 s $attack flood / before it ($(json_field learn_quiet_per_s "$fields") quiet, $(json_field learn_flood_per_s "$fields") flooded; $(json_field messages "$fields") messages, $(json_field rate_per_s "$fields")/s); dropped by the control budget: $(jq -r '.control_rate_limited // "?"' "$work/attack-$attack-status.json" 2>/dev/null)"
+  for when in before end after; do
+    row "flood.attack_${attack}_rss_${when}_kb" "$(json_field "rss_${when}_kb" "$fields")" kB \
+      "qserver resident memory $when the $attack flood (after: 10 s after its end)"
+  done
+done
 fi
 
 # ---- table and build/bench.json ------------------------------------------------------------------

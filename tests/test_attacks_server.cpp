@@ -6,6 +6,8 @@
 // refused and counted, and the victim goes on: its learning keeps its rate, qctl shows only the
 // server's replies, and the curriculum stays where the honest robots hold it.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <fstream>
@@ -32,6 +34,8 @@ using Clock = std::chrono::steady_clock;
 // machine, where the flood's own process takes a core the victim had (before the fix the rate
 // fell to 0).
 constexpr double kKeptShare = 0.5;
+constexpr double kClaimRate = 500;  // agent-id claims/s: holds 5000 ids against a 60 s idle expiry ten times over
+constexpr double kFloodRate = 2000;  // messages/s of the throttled floods: 100 times what a dashboard or qctl sends
 
 nlohmann::json status(int domain, const fs::path& dir) {
   const fs::path out = dir / "status.out";
@@ -69,18 +73,21 @@ double learn_rate(int domain, const fs::path& dir, std::chrono::seconds window) 
   return double(b.value("learn_episodes", 0ull) - a.value("learn_episodes", 0ull)) / s;
 }
 
-// Waits until the victim learns (its episodes come in), then returns its quiet rate.
-double quiet_rate(int domain, const fs::path& dir) {
-  for (int i = 0; i < 100 && status(domain, dir).value("learn_episodes", 0ull) < 50; ++i) std::this_thread::sleep_for(200ms);
-  return learn_rate(domain, dir, 4s);
-}
-
-// Runs `send` on a thread of its own until stopped.
+// Runs `send` on a thread of its own until stopped, at most rate_per_s times a second (0: as
+// fast as it goes), at the lowest CPU priority (nice 19). On this 2-core machine a flooder at
+// normal priority takes a core from the victim; as another host's it would not. So the learning
+// rate is judged under a throttled, niced flood: it measures what the server and sim_agent do
+// with the messages, not the flooder's own CPU.
 class Flood {
  public:
-  explicit Flood(std::function<void(long long)> send)
-      : thread_([this, send = std::move(send)] {
-          for (long long n = 0; !stop_; ++n, ++sent_) send(n);
+  explicit Flood(std::function<void(long long)> send, double rate_per_s = 0.0)
+      : thread_([this, rate_per_s, send = std::move(send)] {
+          ::setpriority(PRIO_PROCESS, ::gettid(), 19);  // this thread only (Linux)
+          const auto start = Clock::now();
+          for (long long n = 0; !stop_; ++n, ++sent_) {
+            send(n);
+            if (rate_per_s > 0) std::this_thread::sleep_until(start + std::chrono::microseconds(std::int64_t(1e6 * double(n + 1) / rate_per_s)));
+          }
         }) {}
   ~Flood() { stop(); }
   long long stop() {
@@ -95,27 +102,44 @@ class Flood {
   std::thread thread_;
 };
 
+// The victim's learning rate under the flood `send` makes, as a share of its rate without it:
+// quiet and flooded windows of 3 s alternate three times (the machine's other load drifts).
+struct Kept {
+  double quiet_per_s = 0, flooded_per_s = 0;
+  long long sent = 0;
+  double share() const { return quiet_per_s > 0 ? flooded_per_s / quiet_per_s : 0.0; }
+};
+Kept learning_kept(int domain, const fs::path& dir, const std::function<void(long long)>& send, double rate_per_s = kFloodRate) {
+  Kept k;
+  for (int i = 0; i < 100 && status(domain, dir).value("learn_episodes", 0ull) < 50; ++i) std::this_thread::sleep_for(200ms);
+  for (int round = 0; round < 3; ++round) {
+    k.quiet_per_s += learn_rate(domain, dir, 3s) / 3;
+    Flood flood(send, rate_per_s);
+    k.flooded_per_s += learn_rate(domain, dir, 3s) / 3;
+    k.sent += flood.stop();
+  }
+  return k;
+}
+
 TEST(AttacksOnTheServer, AViewRequestFloodOfManyClientIdsDoesNotStopLearning) {
   const int domain = 224;
   const fs::path dir = temp_dir("attack_view_flood");
   Process server(server_args(domain, dir), dir / "qserver.out");
   Process victim(learning_victim(domain), dir / "victim.out");
-  const double quiet = quiet_rate(domain, dir);
   dds::Participant attacker(domain);
   dds::Writer<vbrl_msg_ViewRequest> writer(attacker, topics::kViewRequest, topics::view_request_qos());
   ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s));
-  Flood flood([&](long long n) {
+  const Kept kept = learning_kept(domain, dir, [&](long long n) {
     vbrl_msg_ViewRequest r{};
     std::snprintf(r.client_id, sizeof r.client_id, "viewer-%lld", n % 500);  // 500 client ids, as many as 8 readers' worth
     std::snprintf(r.agent_id, sizeof r.agent_id, "victim-%lld", n % 16);
     r.frames = true;
     writer.write(r);
   });
-  const double flooded = learn_rate(domain, dir, 5s);
-  const long long sent = flood.stop();
-  std::cout << "view flood: " << sent << " requests; learning " << quiet << " episodes/s quiet, " << flooded << " flooded\n";
-  EXPECT_GT(quiet, 0.0);
-  EXPECT_GE(flooded, kKeptShare * quiet) << "the view flood slowed learning";
+  std::cout << "view flood: " << kept.sent << " requests; learning " << kept.quiet_per_s << " episodes/s quiet, "
+            << kept.flooded_per_s << " flooded\n";
+  EXPECT_GT(kept.quiet_per_s, 0.0);
+  EXPECT_GE(kept.share(), kKeptShare) << "the view flood slowed learning";
   EXPECT_EQ(server.stop(), 0);
 }
 
@@ -124,36 +148,40 @@ TEST(AttacksOnTheServer, AControlFloodIsRateLimitedQctlStillAnswersAndTheMemoryC
   const fs::path dir = temp_dir("attack_control_flood");
   Process server(server_args(domain, dir), dir / "qserver.out");
   Process victim(learning_victim(domain), dir / "victim.out");
-  const double quiet = quiet_rate(domain, dir);
-  const long rss_before = rss_kb(server.pid());
   dds::Participant attacker(domain);
   dds::Writer<vbrl_msg_ControlRequest> writer(attacker, topics::kControlRequest, topics::control_qos());
   dds::Reader<vbrl_msg_ControlReply> replies(attacker, topics::kControlReply, topics::control_qos());  // reads every reply it can
   ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s));
+  const auto table_request = [&](long long n) {
+    vbrl_msg_ControlRequest r{};
+    std::snprintf(r.client_id, sizeof r.client_id, "flood-%lld", n % 1000);
+    r.request_id = std::uint64_t(n);
+    r.kind = vbrl_msg_REQ_TABLE;
+    writer.write(r);
+    replies.take_each([](const vbrl_msg_ControlReply&) {});
+  };
+  const Kept kept = learning_kept(domain, dir, table_request);
+  std::this_thread::sleep_for(10s);
+  const long rss_before = rss_kb(server.pid());
   long rss_peak = 0;
-  double flooded = 0;
   long long sent = 0;
   {
-    Flood flood([&](long long n) {
-      vbrl_msg_ControlRequest r{};
-      std::snprintf(r.client_id, sizeof r.client_id, "flood-%lld", n % 1000);
-      r.request_id = std::uint64_t(n);
-      r.kind = vbrl_msg_REQ_TABLE;
-      writer.write(r);
-      replies.take_each([](const vbrl_msg_ControlReply&) {});
-    });
-    flooded = learn_rate(domain, dir, 5s);  // two qctl status answers during the flood
+    Flood flood(table_request);  // unthrottled, for the memory
+    std::this_thread::sleep_for(2s);
+    status(domain, dir);  // qctl is answered during it
+    std::this_thread::sleep_for(3s);
     rss_peak = rss_kb(server.pid());
     sent = flood.stop();
   }
   std::this_thread::sleep_for(10s);
   const long rss_after = rss_kb(server.pid());
   const nlohmann::json st = status(domain, dir);
-  std::cout << "REQ_TABLE flood: " << sent << " requests, " << st["control_rate_limited"] << " dropped; learning " << quiet
-            << " episodes/s quiet, " << flooded << " flooded; qserver RSS " << rss_before << " kB before, " << rss_peak
+  std::cout << "REQ_TABLE flood: " << sent << " requests, " << st["control_rate_limited"] << " dropped in all; learning " << kept.quiet_per_s
+            << " episodes/s quiet, " << kept.flooded_per_s << " flooded; qserver RSS " << rss_before << " kB before, " << rss_peak
             << " at the end, " << rss_after << " 10 s after\n";
   EXPECT_GT(st.value("control_rate_limited", 0ull), std::uint64_t(sent) / 2) << st.dump();
-  EXPECT_GE(flooded, kKeptShare * quiet);
+  EXPECT_EQ(st["control_refused"], 0) << "qctl's own requests were answered";
+  EXPECT_GE(kept.share(), kKeptShare);
   EXPECT_LE(rss_after, rss_before * 12 / 10) << "the flood's memory was not returned";
   EXPECT_EQ(server.stop(), 0);
 }
@@ -245,7 +273,6 @@ TEST(AttacksOnTheServer, AgentIdsAreBoundedPerParticipantAndInTotal) {
   const fs::path dir = temp_dir("attack_agent_ids");
   Process server(server_args(domain, dir, {"--max-agents", "1000", "--max-agents-per-participant", "300"}), dir / "qserver.out");
   Process victim(learning_victim(domain), dir / "victim.out");
-  const double quiet = quiet_rate(domain, dir);
   std::vector<std::unique_ptr<dds::Participant>> participants;
   std::vector<std::unique_ptr<dds::Writer<vbrl_msg_StateReport>>> writers;
   for (int p = 0; p < 10; ++p) {
@@ -253,7 +280,7 @@ TEST(AttacksOnTheServer, AgentIdsAreBoundedPerParticipantAndInTotal) {
     writers.push_back(std::make_unique<dds::Writer<vbrl_msg_StateReport>>(*participants.back(), topics::kState, topics::control_loop_qos()));
     ASSERT_TRUE(dds::wait_for_match(*writers.back(), 1, 20s));
   }
-  Flood flood([&](long long n) {
+  const Kept kept = learning_kept(domain, dir, [&](long long n) {
     vbrl_msg_StateReport r{};
     const long long p = (n / 500) % 10;
     std::snprintf(r.agent_id, sizeof r.agent_id, "claim-%lld-%lld", p, n % 500);
@@ -261,16 +288,14 @@ TEST(AttacksOnTheServer, AgentIdsAreBoundedPerParticipantAndInTotal) {
     r.state_layout = StateLayout::paper().code();
     r.mode = vbrl_msg_MODE_EVAL;
     writers[std::size_t(p)]->write(r);
-  });
-  const double flooded = learn_rate(domain, dir, 4s);
+  }, kClaimRate);
   const nlohmann::json st = status(domain, dir);
-  flood.stop();
-  std::cout << "agent-id flood: " << st["owned_agent_ids"] << " ids held, " << st["rejected"].dump() << "; learning " << quiet
-            << " episodes/s quiet, " << flooded << " flooded\n";
+  std::cout << "agent-id flood: " << kept.sent << " claims, " << st["owned_agent_ids"] << " ids held, " << st["rejected"].dump()
+            << "; learning " << kept.quiet_per_s << " episodes/s quiet, " << kept.flooded_per_s << " flooded\n";
   EXPECT_LE(st.value("owned_agent_ids", 0ull), 1000u);
   EXPECT_GT(st["rejected"].value("agent limit of the participant reached", 0ull), 0u)
       << st.dump();
-  EXPECT_GE(flooded, kKeptShare * quiet);
+  EXPECT_GE(kept.share(), kKeptShare);
   EXPECT_EQ(server.stop(), 0);
 }
 

@@ -99,9 +99,10 @@ TEST(Curriculum, InventedGoalsOfOneContributorDoNotAdvanceWhileAnotherFails) {
 
 TEST(Curriculum, AdvancesWhenEveryLiveContributorSucceeds) {
   Curriculum c(small_lem());
+  c.record(0, true, "b", 1.0);
   for (int i = 0; i < 10; ++i) c.record(0, true, "a", 1.0);
   EXPECT_EQ(c.stage(), 0) << "b has not filled its window yet";
-  for (int i = 0; i < 9; ++i) c.record(0, true, "b", 1.0);
+  for (int i = 0; i < 8; ++i) c.record(0, true, "b", 1.0);
   EXPECT_EQ(c.stage(), 0);
   EXPECT_TRUE(c.record(0, true, "b", 1.0));
   EXPECT_EQ(c.stage(), 1);
