@@ -84,6 +84,23 @@ TEST(AgentOwners, AParticipantHoldsAtMostItsShareOfIds) {
   EXPECT_FALSE(owners.admit("a-3", key(1), now));
 }
 
+// Ten participants of one process, 4096 ids each (issue 30): all of them together hold at most
+// the total, and an id already held keeps working.
+TEST(AgentOwners, AllParticipantsTogetherHoldAtMostTheTotal) {
+  AgentOwnersConfig config;
+  config.max_total_agents = 10000;
+  AgentOwners owners(config);
+  const auto now = Clock::now();
+  int refused = 0;
+  for (std::uint8_t p = 1; p <= 10; ++p) {
+    for (int i = 0; i < 4096; ++i) refused += owners.admit(std::to_string(p) + "-" + std::to_string(i), key(p), now).has_value();
+  }
+  EXPECT_EQ(owners.agents(), 10000u);
+  EXPECT_EQ(refused, 40960 - 10000);
+  EXPECT_EQ(owners.refused().total(), std::uint64_t(refused));
+  EXPECT_FALSE(owners.admit("1-0", key(1), now));
+}
+
 TEST(AgentOwners, AParticipantNamesAtMostItsShareOfReplyPartitions) {
   AgentOwners owners({16, 2, 60.0});
   EXPECT_TRUE(owners.admit_partition("p1", key(1)));
