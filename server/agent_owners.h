@@ -25,7 +25,6 @@ namespace vbrl {
 
 struct AgentOwnersConfig {
   int max_agents = 4096;     // agent ids per participant (sim_agent runs up to 4096 robots in one process)
-  int max_total_agents = 16384;  // agent ids of all participants together (about 1.3 kB each with their records)
   int max_partitions = 8;    // reply partitions a participant may name (an agent process uses one)
   double idle_s = 60.0;      // an id with no message for this long is freed
   // Off-protocol reports (a restart, a resend, a report out of order: anything but the seq 0
@@ -35,6 +34,7 @@ struct AgentOwnersConfig {
   // that follows the protocol needs none, and its resends come once a second.
   double off_protocol_per_s = 10.0;
   double off_protocol_burst = 20.0;
+  int max_total_agents = 16384;  // agent ids of all participants together (about 1.3 kB each with their records)
 };
 
 class AgentOwners {

@@ -3,6 +3,7 @@
 #include "server/control_replies.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "common/topics.h"
 
@@ -21,12 +22,22 @@ const ControlReplies::ReplyWriter& ControlReplies::writer(const std::string& par
     return *it->second.writer;
   }
   if (by_partition_.size() >= max_writers_) {
-    by_partition_.erase(recent_.back());
+    const auto oldest = by_partition_.find(recent_.back());
+    {
+      std::lock_guard lock(retired_mutex_);
+      retired_.push_back(std::move(oldest->second.writer));
+    }
+    by_partition_.erase(oldest);
     recent_.pop_back();
   }
   recent_.push_front(partition);
   auto writer = std::make_unique<ReplyWriter>(participant_, topics::kControlReply, topics::control_qos(), partition);
   return *(by_partition_[partition] = Open{std::move(writer), recent_.begin()}).writer;
+}
+
+std::vector<std::unique_ptr<ControlReplies::ReplyWriter>> ControlReplies::take_retired() {
+  std::lock_guard lock(retired_mutex_);
+  return std::exchange(retired_, {});
 }
 
 }  // namespace vbrl

@@ -52,6 +52,8 @@ class ControlService {
   // Requests dropped over a participant's or the total budget (qctl status:
   // control_rate_limited). Any thread.
   std::uint64_t rate_limited() const { return rate_limited_.load(std::memory_order_relaxed); }
+  // Reply writers closed since the last call, for the caller to delete (control_replies.h).
+  std::vector<std::unique_ptr<ControlReplies::ReplyWriter>> take_retired_replies() { return replies_.take_retired(); }
 
  private:
   void on_available();  // takes the requests: budgets, then answers them

@@ -104,6 +104,7 @@ void ServerNode::tick(bool final) {
   }
   checkpointer_.append_episodes(finished);
   if (due) checkpointer_.write(*due);
+  control_.take_retired_replies().clear();  // here, not on the control listener's thread
   ::malloc_trim(0);  // what a burst of requests and replies took goes back to the system
 }
 
