@@ -435,11 +435,16 @@ row flood.refused_by_rate_limit "$(jq -s -r 'if length == 0 then "none" else las
 stop_server
 
 # The attacks of issue 30: a fresh server and a learning victim for each flood, which lasts 6 s;
-# the learning rate (vbrl/status) over 4 s before it and 4 s during it.
+# the learning rate (vbrl/status) over 4 s before it and 4 s during it. As above, the flooder
+# stands for another host: it has the last core, the server and the victim the others.
 attack_domain=$((domain0 + 13))
+victim_cpus=0-$((last_cpu > 0 ? last_cpu - 1 : 0))
 for attack in control-table control-status view ids; do
-  start_server "$attack_domain" "attack-$attack"
-  "$bin/sim_agent" --domain "$attack_domain" --id-prefix victim --count 16 --episodes 100000000 --seed 3 \
+  taskset -c "$victim_cpus" "$bin/qserver" --domain "$attack_domain" --store "$work/attack-$attack.sqlite" --progress 5 \
+    >"$work/attack-$attack.log" 2>&1 &
+  server_pid=$!
+  for _ in $(seq 100); do grep -q "listening on DDS domain" "$work/attack-$attack.log" && break; sleep 0.1; done
+  taskset -c "$victim_cpus" "$bin/sim_agent" --domain "$attack_domain" --id-prefix victim --count 16 --episodes 100000000 --seed 3 \
     >"$work/attack-$attack-victim.txt" 2>&1 &
   victim_pid=$!
   case $attack in
@@ -448,7 +453,8 @@ for attack in control-table control-status view ids; do
     ids) args=(--kind ids --participants 10 --ids 4096) ;;
   esac
   sleep 3  # the victim attaches and learns
-  "$bin/flood_client" --domain "$attack_domain" --seconds 6 --measure-s 4 --settle 10 --server-pid "$server_pid" "${args[@]}" \
+  taskset -c "$last_cpu" "$bin/flood_client" --domain "$attack_domain" --seconds 6 --measure-s 4 --settle 10 \
+    --server-pid "$server_pid" "${args[@]}" \
     >"$work/attack-$attack.txt" 2>&1 || { cat "$work/attack-$attack.txt" >&2; exit 1; }
   "$bin/qctl" --domain "$attack_domain" status --json >"$work/attack-$attack-status.json" 2>&1 || true
   kill -INT "$victim_pid" 2>/dev/null || true
