@@ -180,8 +180,16 @@ fi
 for tool in "${tools[@]}"; do
   [[ -x $bin/$tool ]] || { echo "reproduce: $bin/$tool missing" >&2; exit 1; }
 done
-mkdir -p "$run/share/vbrl" && cp report/plots.py "$run/share/vbrl/"  # draws the figures; the tools find it in ../share/vbrl beside their bin/
-plots=$run/share/vbrl/plots.py  # run by Debian's /usr/bin/python3, which has python3-matplotlib
+# plots.py draws the figures, run by Debian's /usr/bin/python3 (python3-matplotlib); the tools
+# find it in ../share/vbrl beside their bin/, where the build puts it and where the private copy
+# of the binaries gets its own.
+if [[ -n $prebuilt_bin ]]; then
+  plots=$bin/../share/vbrl/plots.py
+else
+  mkdir -p "$run/share/vbrl" && cp report/plots.py "$run/share/vbrl/"
+  plots=$run/share/vbrl/plots.py
+fi
+[[ -f $plots ]] || { echo "reproduce: $plots missing (a build puts it beside bin/)" >&2; exit 1; }
 built=$EPOCHSECONDS
 if [[ -n $prebuilt_bin ]]; then log "binaries: $bin"; else log "built in $((built - started)) s"; fi
 
@@ -202,8 +210,7 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   CHECKPOINTS EVAL_N FINAL_EVAL_N GAMMA_EPISODES BEHAVIOUR_D BEHAVIOUR_N NOISE_LEVELS NOISE_N NOISE_N_D03 SPEED_CHUNK
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
-  EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS have_presets exp4_track domain_base)
-have_presets=1  # every qserver has --preset now; results_report (report/) still reads the key
+  EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
   >>"$run/manifest.txt"
@@ -557,7 +564,7 @@ for axis in episodes train_s; do
   "$bin/results_report" exp1-curve "$run" "$axis" >"$run/exp1/curve-$axis.csv"
 done
 /usr/bin/python3 "$plots" series --csv "$run/exp1/curve-episodes.csv" --out "$figures/exp1_success_vs_episodes.png" \
-  --title "Greedy success against learning episodes (SPEC evaluation; $EVAL_N seeded starts per point, $FINAL_EVAL_N at the last)" \
+  --title "Greedy success against learning episodes (the evaluation of docs/EVALUATION.md; $EVAL_N seeded starts per point, $FINAL_EVAL_N at the last)" \
   --xlabel "learning episodes" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
 /usr/bin/python3 "$plots" series --csv "$run/exp1/curve-train_s.csv" --out "$figures/exp1_success_vs_walltime.png" \

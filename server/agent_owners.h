@@ -3,7 +3,8 @@
 // mission request); a message under that id from any other participant is refused
 // (AdmissionRefusal::kNotOwner), so no peer can steer, stall or teach through another's robot. A
 // participant holds at most max_agents ids and names at most max_partitions reply partitions,
-// so no peer can exhaust the server's records or its action writers. An id is freed when its
+// and all of them together at most max_total_agents ids, so no peer (nor several in one
+// process) can exhaust the server's records or its action writers. An id is freed when its
 // writer goes away (its instance has no writers left, or its owner disposed it: agents do on
 // exit) or when it has been idle for idle_s. It counts the refusals it makes (admit's and
 // the rate limit's). Used by the answer path and the mission service; pure bookkeeping, no DDS.
@@ -33,6 +34,7 @@ struct AgentOwnersConfig {
   // that follows the protocol needs none, and its resends come once a second.
   double off_protocol_per_s = 10.0;
   double off_protocol_burst = 20.0;
+  int max_total_agents = 16384;  // agent ids of all participants together (about 1.3 kB each with their records)
 };
 
 class AgentOwners {
