@@ -3,14 +3,19 @@
 # built after them, and each use their own DDS domain.
 include(GoogleTest)
 
-# vbrl_add_test(<name> <library> [binaries the test runs...] [LOCK <resource>])
+# vbrl_add_test(<name> <library> [binaries the test runs...] [LOCK <resource>] [SERIAL])
 # LOCK: the file's cases share one resource (a DDS domain, a port): ctest runs them one at a time.
+# SERIAL: each case runs alone, beside no other test (attacks that load both cores themselves
+# and measure what their victim still got done).
 function(vbrl_add_test name library)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LOCK" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "SERIAL" "LOCK" "")
   set(ARGN ${arg_UNPARSED_ARGUMENTS})
   set(properties TIMEOUT 600)
   if(arg_LOCK)
     list(APPEND properties RESOURCE_LOCK ${arg_LOCK})
+  endif()
+  if(arg_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
   endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main)
@@ -84,7 +89,7 @@ target_link_libraries(test_plots PRIVATE vbrl_vision)  # decodes the PNGs it che
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 # the agent side: forged statuses, missions, referees and ids (domains 211-217)
-vbrl_add_test(test_attacks_agent vbrl_robot qserver qctl sim_agent real_agent robot_emulator)
+vbrl_add_test(test_attacks_agent vbrl_robot qserver qctl sim_agent real_agent robot_emulator SERIAL)
 vbrl_add_test(test_attacks_server vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_security vbrl_robot qserver qctl sim_agent referee)
 vbrl_add_test(test_control_plane vbrl_server qserver qctl sim_agent)

@@ -80,7 +80,7 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   for (int i = 0; i < 100 && status(domain, dir)["agents"].get<int>() == 0; ++i) std::this_thread::sleep_for(50ms);
 
   dds::Participant attacker(domain);
-  dds::Writer<vbrl_msg_ServerStatus> fake_status(attacker, topics::kStatus, topics::status_qos());
+  auto fake_status = std::make_unique<dds::Writer<vbrl_msg_ServerStatus>>(attacker, topics::kStatus, topics::status_qos());
   dds::Reader<vbrl_msg_StateReport> overheard(attacker, topics::kState, topics::control_loop_qos());
   std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> into;
   vbrl_msg_ServerStatus forged{};
@@ -88,7 +88,7 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   forged.state_layout = StateLayout::paper().code();
   long statuses = 0, actions = 0;
   while (!summarised(dir / "victim.out") && statuses < 1500) {  // at most 30 s
-    fake_status.write(forged);
+    fake_status->write(forged);
     ++statuses;
     overheard.take_each([&](const vbrl_msg_StateReport& r) {
       auto& w = into[r.reply_partition];
@@ -105,6 +105,10 @@ TEST(AgentAttacks, AStatusUnderTheAttachedServersIdFromAnotherParticipantIsAConf
   }
   ASSERT_EQ(victim.wait(120s), 0) << victim.output();
   const nlohmann::json run = summary(dir / "victim.out");
+  // qctl refuses to choose between two participants publishing one server id: the forger's
+  // status writer goes before the server is asked what it learned.
+  fake_status.reset();
+  std::this_thread::sleep_for(500ms);
   const nlohmann::json st = status(domain, dir);
   std::cout << "forged statuses under '" << real_id << "': " << statuses << ", forged actions: " << actions << "; the victim finished "
             << run.value("episodes", 0) << " of 600 episodes, conflicts counted " << count(run, "server_conflicts") << ", foreign messages dropped "

@@ -120,6 +120,7 @@ void AgentChannel::on_status(const StatusHeard& s) {
   if (s.participant == *server_ || conflicting_.count(s.writer) || s.layout_code != layout_code_) return;
   if (pinned_ && s.server_id != server_id_) return;
   if (successor_ && successor_->server_id == server_id_ && s.server_id != server_id_) return;  // a restart goes first
+  if (successor_ && successor_->writer == s.writer) return;  // a claim is timed by its first status, not its latest
   successor_ = s;
 }
 
