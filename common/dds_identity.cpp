@@ -32,4 +32,11 @@ void WriterIdentities::trim(std::size_t keep) {
   cache_.clear();  // looked up again on the next sample of each writer still there
 }
 
+bool writer_matched(dds_entity_t reader, dds_instance_handle_t publication_handle) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication_handle);
+  if (!ep) return false;
+  dds_builtintopic_free_endpoint(ep);
+  return true;
+}
+
 }  // namespace vbrl::dds

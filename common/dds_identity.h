@@ -19,6 +19,10 @@ namespace vbrl::dds {
 using ParticipantKey = std::array<std::uint8_t, 16>;  // dds_guid_t of the participant
 std::string to_string(const ParticipantKey& key);    // hex, for logs
 
+// True while `reader` still matches the writer `publication_handle` (it has not left, its lease
+// has not run out): how an agent knows the server or referee it bound to is still there.
+bool writer_matched(dds_entity_t reader, dds_instance_handle_t publication_handle);
+
 // The participants of the writers matched by one reader, by publication handle, looked up
 // once per writer (dds_get_matched_publication_data) and cached. Not thread-safe: one per
 // reader, used where that reader's samples are taken.

@@ -1,5 +1,6 @@
 // agent_channel.cpp: the agent process's DDS entities, created in the protocol's order.
 #include "common/wire_string.h"
+#include "common/dds_identity.h"
 #include "robot_agent/link/agent_channel.h"
 
 #include <spdlog/fmt/fmt.h>
@@ -29,14 +30,6 @@ const char* mission_problem(const vbrl_msg_Mission& m) {
   if (!std::isfinite(m.robot_heading_deg) || std::fabs(m.robot_heading_deg) > 720.0) return "robot heading not finite or beyond two turns";
   if (!std::isfinite(m.difficulty) || m.difficulty < 0.0 || m.difficulty > 1.0) return "difficulty not in [0, 1]";
   return nullptr;
-}
-
-// True while the reader still matches the writer (it has not left, its lease has not run out).
-bool matched(dds_entity_t reader, dds_instance_handle_t writer) {
-  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, writer);
-  if (!ep) return false;
-  dds_builtintopic_free_endpoint(ep);
-  return true;
 }
 
 bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
@@ -145,7 +138,7 @@ void AgentChannel::bound_spoke(Clock::time_point at) {
 // SIGKILL sends nothing more while its lease runs on, a live server answers in milliseconds.
 bool AgentChannel::bound_gone(bool restart_waiting, Clock::time_point now) const {
   if (!bound_writer_) return false;
-  if (!matched(status_reader_.get(), *bound_writer_)) return true;
+  if (!dds::writer_matched(status_reader_.get(), *bound_writer_)) return true;
   if (!restart_waiting) return false;
   const Clock::duration period = bound_before_ == Clock::time_point{} ? Clock::duration{} : bound_last_ - bound_before_;
   return now - bound_active_ > std::max<Clock::duration>(kQuiet, 2 * period + std::chrono::milliseconds(50));

@@ -1,5 +1,6 @@
 // referee_listener.cpp: checks, binding and the queue of referee_listener.h.
 #include "robot_agent/referee/referee_listener.h"
+#include "common/dds_identity.h"
 
 #include <spdlog/spdlog.h>
 
@@ -7,14 +8,6 @@
 
 namespace vbrl {
 namespace {
-
-// True while the reader still matches the writer (it has not left, its lease has not run out).
-bool matched(dds_entity_t reader, dds_instance_handle_t writer) {
-  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, writer);
-  if (!ep) return false;
-  dds_builtintopic_free_endpoint(ep);
-  return true;
-}
 
 bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
 
@@ -107,7 +100,7 @@ bool RefereeListener::from_bound(const vbrl_msg_RefereeCall& c, dds_instance_han
   const std::optional<dds::ParticipantKey> participant = senders_->participant(writer);
   if (!participant) return false;  // its writer left already
   if (bound_writer_ && *bound_writer_ == writer) return bound_id_ == c.referee_id && *bound_participant_ == *participant;
-  if (bound_writer_ && !bound_left_ && matched(reader_.get(), *bound_writer_)) return false;  // the bound one is still there
+  if (bound_writer_ && !bound_left_ && dds::writer_matched(reader_.get(), *bound_writer_)) return false;  // the bound one is still there
   if (bound_writer_ && !bound_left_) {
     bound_left_ = true;
     spdlog::info("referee: '{}' is gone{}", bound_id_, config_.referee_id.empty() ? "; no other is followed (it was not named)" : "");
