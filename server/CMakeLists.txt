@@ -23,6 +23,7 @@ add_library(vbrl_server STATIC
   preset.cpp
   q_table.cpp
   reply_routes.cpp
+  roles.cpp
   server_node.cpp
   state_report.cpp
   status_snapshot.cpp

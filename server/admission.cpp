@@ -11,6 +11,7 @@ const char* refusal_text(AdmissionRefusal why) {
     case AdmissionRefusal::kBadReplyPartition: return "bad reply partition";
     case AdmissionRefusal::kReplyPartitionLimit: return "reply partition limit reached";
     case AdmissionRefusal::kUnknownMode: return "unknown mode";
+    case AdmissionRefusal::kUnknownRole: return "unknown role";
   }
   return "unknown admission refusal";
 }

@@ -19,6 +19,7 @@ enum class AdmissionRefusal {
   kBadReplyPartition,    // the reply partition is not a valid name
   kReplyPartitionLimit,  // qserver --max-reply-partitions reached, or the participant's share
   kUnknownMode,          // the mode byte names neither MODE_LEARN nor MODE_EVAL
+  kUnknownRole,          // the role named is not one of this server's (roles.h)
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* refusal_text(AdmissionRefusal why);

@@ -28,7 +28,7 @@ void AgentRelease::expire_idle(std::chrono::steady_clock::time_point now) {
 }
 
 void AgentRelease::free(const std::string& agent_id) {
-  learner_.forget_agent(agent_id);
+  roles_.forget_agent(agent_id);
   ++freed_;
 }
 

@@ -15,13 +15,13 @@
 
 #include "common/dds_identity.h"
 #include "server/agent_owners.h"
-#include "server/learner.h"
+#include "server/roles.h"
 
 namespace vbrl {
 
 class AgentRelease {
  public:
-  AgentRelease(AgentOwners& owners, Learner& learner) : owners_(owners), learner_(learner) {}
+  AgentRelease(AgentOwners& owners, Roles& roles) : owners_(owners), roles_(roles) {}
 
   // A sample that is no instance's data but its end (dds_sample_info_t::valid_data false) on a
   // reader whose writers `senders` knows: dispatched to writer_left or disposed.
@@ -39,7 +39,7 @@ class AgentRelease {
   void trim_memory();
 
   AgentOwners& owners_;
-  Learner& learner_;
+  Roles& roles_;
   std::uint64_t freed_ = 0;
   std::uint64_t freed_at_trim_ = 0;  // freed_ when memory was last returned
 };

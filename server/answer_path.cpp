@@ -15,9 +15,9 @@
 
 namespace vbrl {
 
-AnswerPath::AnswerPath(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner, AgentOwners& owners,
+AnswerPath::AnswerPath(const dds::Participant& participant, std::mutex& learner_mutex, Roles& roles, AgentOwners& owners,
                        ReplyRoutes& routes, AgentRelease& release)
-    : learner_mutex_(learner_mutex), learner_(learner), owners_(owners), routes_(routes), release_(release) {
+    : learner_mutex_(learner_mutex), roles_(roles), owners_(owners), routes_(routes), release_(release) {
   state_thread_ = std::thread([this] { state_loop(); });
   std::lock_guard lock(learner_mutex_);  // the listener may fire before the identities are set
   reader_ = std::make_unique<dds::Reader<vbrl_msg_StateReport>>(
@@ -80,7 +80,7 @@ void AnswerPath::drain_locked() {
     spdlog::error("state reports: {}", e.what());
   }
   const bool answered = routes_.flush();
-  answer_inline_ = learner_.agent_count() <= kInlineAgents || !answered;
+  answer_inline_ = roles_.agent_count() <= kInlineAgents || !answered;
 }
 
 void AnswerPath::answer_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender,
@@ -100,23 +100,28 @@ void AnswerPath::answer_locked(const vbrl_msg_StateReport& m, const dds::Partici
     }
     return;
   }
+  Learner* learner = roles_.find(wire_view(m.role));
+  if (!learner) {
+    refused_.count(AdmissionRefusal::kUnknownRole);
+    return warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownRole));
+  }
   std::optional<StateMsg> s = decode(m);
   if (!s) {
     refused_.count(AdmissionRefusal::kUnknownMode);
     return warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownMode));
   }
-  if (!learner_.follows_protocol(*s) && !owners_.take_off_protocol_token(s->agent_id, now)) {
+  if (!learner->follows_protocol(*s) && !owners_.take_off_protocol_token(s->agent_id, now)) {
     return warn_rejected(m, refusal_text(AdmissionRefusal::kRateLimited));
   }
   if (s->terminated || s->truncated) s->contributor = dds::to_string(sender);  // the curriculum judges episodes by sender
-  const Answer a = learner_.on_state(*s);
+  const Answer a = learner->on_state(*s);
   if (a.rejected) warn_rejected(m, reject_text(*a.rejected));
   if (a.action) routes_.write_batched(writer, action_command(m, *a.action));
 }
 
 // Counted over the refusals of the Learner, the owners and this path.
 void AnswerPath::warn_rejected(const vbrl_msg_StateReport& m, const char* why) const {
-  const std::uint64_t n = learner_.rejected_total() + owners_.refused().total() + refused_.total();
+  const std::uint64_t n = roles_.rejected_total() + owners_.refused().total() + refused_.total();
   if (logs_refusal(n)) {
     spdlog::warn("rejected report from '{}' ep {} seq {}: {} ({} rejected so far)", from_wire(m.agent_id), m.episode, m.seq, why, n);
   }

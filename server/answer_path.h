@@ -3,7 +3,8 @@
 // partition must have a writer, reply_routes.h: a report whose answer cannot be delivered
 // must not change the table), decoded (wire_codec.h), budgeted when off-protocol (a flood of
 // restarts or resends under one id costs the server an answer each), and only then handed to
-// the Learner, whose action is written batched; at the end of a burst every writer written to
+// the Learner of the role it names (roles.h; an unknown role is refused), whose action is
+// written batched; at the end of a burst every writer written to
 // is flushed once. A report's instance that ends frees its id (agent_release.h).
 //
 // Reports are answered where the latency is lowest while few agents run, and where the
@@ -34,7 +35,7 @@
 #include "server/admission.h"
 #include "server/agent_owners.h"
 #include "server/agent_release.h"
-#include "server/learner.h"
+#include "server/roles.h"
 #include "server/reply_routes.h"
 #include "vbrl.h"
 
@@ -45,7 +46,7 @@ class AnswerPath {
   static constexpr std::size_t kInlineAgents = 4;
 
   // Starts the state thread and the reader: reports are answered from then on.
-  AnswerPath(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner, AgentOwners& owners,
+  AnswerPath(const dds::Participant& participant, std::mutex& learner_mutex, Roles& roles, AgentOwners& owners,
              ReplyRoutes& routes, AgentRelease& release);
   ~AnswerPath();  // stop()
   AnswerPath(const AnswerPath&) = delete;
@@ -55,8 +56,8 @@ class AnswerPath {
   void stop();
   // Takes and answers every report waiting, then flushes. The learner's mutex must be held.
   void drain_locked();
-  // Its own refusals: the sender's writer left before the sample was taken, or the mode byte
-  // is unknown. Guarded by the learner's mutex.
+  // Its own refusals: the sender's writer left before the sample was taken, the mode byte
+  // is unknown, or the role. Guarded by the learner's mutex.
   const AdmissionCounts& refused() const { return refused_; }
 
  private:
@@ -66,7 +67,7 @@ class AnswerPath {
   void warn_rejected(const vbrl_msg_StateReport& m, const char* why) const;
 
   std::mutex& learner_mutex_;
-  Learner& learner_;
+  Roles& roles_;
   AgentOwners& owners_;
   ReplyRoutes& routes_;
   AgentRelease& release_;

@@ -5,7 +5,9 @@
 // may write theirs in either order, and an older one never replaces a newer one. Each carries
 // the moment it was taken (counters 'checkpoint_unix_s', seconds since 1970): what a crash
 // afterwards loses is the learning since then (tests/test_crash.cpp). The finished episodes
-// are appended to the store's log here too. Used by ServerNode and the control service.
+// are appended to the store's log here too. Each role (roles.h) has its section of the store:
+// a checkpoint holds every role's, each written whole, and each role resumes from its own.
+// Used by ServerNode and the control service.
 #pragma once
 
 #include <atomic>
@@ -19,7 +21,7 @@
 
 #include "server/checkpoint.h"
 #include "server/episode_record.h"
-#include "server/learner.h"
+#include "server/roles.h"
 #include "server/store.h"
 
 namespace vbrl {
@@ -34,24 +36,26 @@ struct CheckpointerConfig {
 class Checkpointer {
  public:
   using Clock = std::chrono::steady_clock;
-  // Opens (or creates) the store and restores its checkpoint, if it holds one, into `learner`;
+  // Opens (or creates) the store and restores each role's checkpoint, if it holds one, into
+  // that role's Learner;
   // then writes `settings` (qserver's effective options, kept_settings.h) as the store's meta
   // 'settings' unless null. StoreError when the store is foreign or damaged, std::runtime_error
   // when its checkpoint does not fit the learner (Learner::restore).
-  Checkpointer(const CheckpointerConfig& config, Learner& learner, const nlohmann::json& settings);
+  Checkpointer(const CheckpointerConfig& config, Roles& roles, const nlohmann::json& settings);
 
   struct Taken {
-    Checkpoint checkpoint;
+    std::vector<Checkpoint> roles;  // one per role, in the roles' order
     std::uint64_t number = 0;  // in the order taken, from 1
   };
-  // The learner's checkpoint now; the learner's mutex must be held.
-  Taken take_locked(const Learner& learner);
+  // Every role's checkpoint now; the learner's mutex must be held.
+  Taken take_locked(const Roles& roles);
   // take_locked when the period has passed since the last one taken so (always when `final`),
   // timing the copy; the learner's mutex must be held.
-  std::optional<Taken> take_if_due_locked(const Learner& learner, Clock::time_point now, bool final);
+  std::optional<Taken> take_if_due_locked(const Roles& roles, Clock::time_point now, bool final);
   // Writes `taken` unless a newer one is in the store already. Takes the store's mutex.
   void write(const Taken& taken);
-  void append_episodes(const std::vector<EpisodeRecord>& finished);  // takes the store's mutex
+  // Role i's finished episodes into its section; takes the store's mutex.
+  void append_episodes(std::size_t role, const std::vector<EpisodeRecord>& finished);
 
   const std::string& store_path() const { return store_.path(); }
   double copy_ms() const { return copy_ms_; }    // the last periodic checkpoint's copy, milliseconds
@@ -59,6 +63,7 @@ class Checkpointer {
 
  private:
   CheckpointerConfig config_;
+  std::vector<std::string> sections_;  // the store section of each role: "" for the first, else its name
   std::mutex store_mutex_;  // guards store_ and written_
   Store store_;
   std::uint64_t written_ = 0;  // number of the checkpoint in store_

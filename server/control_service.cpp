@@ -12,11 +12,11 @@
 
 namespace vbrl {
 
-ControlService::ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner,
+ControlService::ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Roles& roles,
                                AnswerPath& answers, Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked,
                                const ControlBudgetConfig& budget)
     : learner_mutex_(learner_mutex),
-      learner_(learner),
+      roles_(roles),
       answers_(answers),
       checkpointer_(checkpointer),
       files_(files),
@@ -69,28 +69,35 @@ void ControlService::on_request(const vbrl_msg_ControlRequest& m) {
   std::lock_guard lock(learner_mutex_);
   answers_.drain_locked();  // a request sees every report that arrived before it
   try {
-    answer_locked(m, decode_control_request(m, learner_.config().states));
+    const Learner& learner = roles_.learner(role_of(m));
+    answer_locked(m, learner, decode_control_request(m, learner.config().states));
   } catch (const std::exception& e) {
     refuse_locked(m, e.what());
   }
 }
 
-void ControlService::answer_locked(const vbrl_msg_ControlRequest& m, const ControlCommand& command) {
-  const QValues& q = learner_.table().values();
-  const StateLayout& layout = learner_.config().states;
+std::size_t ControlService::role_of(const vbrl_msg_ControlRequest& m) const {
+  const int role = roles_.index_of(wire_view(m.role));
+  if (role < 0) throw std::invalid_argument("no role '" + from_wire(m.role) + "' on this server");
+  return static_cast<std::size_t>(role);
+}
+
+void ControlService::answer_locked(const vbrl_msg_ControlRequest& m, const Learner& learner, const ControlCommand& command) {
+  const QValues& q = learner.table().values();
+  const StateLayout& layout = learner.config().states;
   switch (command.kind) {
     case ControlKind::kStatus:
       return reply(m, true, {}, {}, status_locked_().dump());
     case ControlKind::kPolicy: {
       const int state = command.state;
       std::vector<double> row(q.row(state).data(), q.row(state).data() + kNumActions);
-      const int greedy = learner_.greedy(state);
+      const int greedy = learner.greedy(state);
       return reply(m, true, {}, row,
                    nlohmann::json{{"state", state}, {"label", layout.label(state)}, {"greedy", action_label(greedy)}}.dump());
     }
     case ControlKind::kTable:
       return reply(m, true, {}, std::vector<double>(q.data(), q.data() + q.size()),
-                   nlohmann::json{{"table_hash", learner_.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
+                   nlohmann::json{{"table_hash", learner.table().hash()}, {"state_layout", layout.code()}, {"states", layout.name()},
                                   {"state_count", layout.count()}}.dump());
     case ControlKind::kSave:
     case ControlKind::kLoad:
@@ -101,37 +108,44 @@ void ControlService::answer_locked(const vbrl_msg_ControlRequest& m, const Contr
 void ControlService::on_file_request(const vbrl_msg_ControlRequest& m) {
   const std::string name = from_wire(m.path);
   try {
-    decode_control_request(m, learner_.config().states);  // a path that is not UTF-8, a load without one
-    reply(m, true, {}, {}, (m.kind == vbrl_msg_REQ_SAVE ? save(name) : load(name)).dump());
+    std::size_t role = 0;
+    {
+      std::lock_guard lock(learner_mutex_);
+      role = role_of(m);
+      decode_control_request(m, roles_.learner(role).config().states);  // a path that is not UTF-8, a load without one
+    }
+    reply(m, true, {}, {}, (m.kind == vbrl_msg_REQ_SAVE ? save(name, role) : load(name, role)).dump());
   } catch (const std::exception& e) {
     std::lock_guard lock(learner_mutex_);
     refuse_locked(m, e.what());
   }
 }
 
-// An empty name is the server's own store; any other a new file of the control directory.
-nlohmann::json ControlService::save(const std::string& name) {
+// An empty name is the server's own store, every role's section; any other a new file of the
+// control directory, holding the named role's table as its (first) checkpoint.
+nlohmann::json ControlService::save(const std::string& name, std::size_t role) {
   Checkpointer::Taken taken;
   {
     std::lock_guard lock(learner_mutex_);
     answers_.drain_locked();  // a request sees every report that arrived before it
-    taken = checkpointer_.take_locked(learner_);
+    taken = checkpointer_.take_locked(roles_);
   }
   if (name.empty()) {
     checkpointer_.write(taken);
     return {{"saved", checkpointer_.store_path()}};
   }
-  return {{"saved", files_.save(name, taken.checkpoint).filename().string()}};
+  return {{"saved", files_.save(name, taken.roles.at(role)).filename().string()}};
 }
 
 // The file is read and checked (checksum, layout, bound) before the table is touched.
-nlohmann::json ControlService::load(const std::string& name) {
+nlohmann::json ControlService::load(const std::string& name, std::size_t role) {
   const Checkpoint loaded = files_.read(name);
   std::lock_guard lock(learner_mutex_);
   answers_.drain_locked();
-  learner_.replace_table(loaded);
-  spdlog::info("table replaced from {} (hash {:016x})", name, learner_.table().hash());
-  return {{"loaded", name}, {"table_hash", learner_.table().hash()}};
+  Learner& learner = roles_.learner(role);
+  learner.replace_table(loaded);
+  spdlog::info("role {}: table replaced from {} (hash {:016x})", roles_.name(role), name, learner.table().hash());
+  return {{"loaded", name}, {"role", roles_.name(role)}, {"table_hash", learner.table().hash()}};
 }
 
 void ControlService::refuse_locked(const vbrl_msg_ControlRequest& m, const std::string& why) {

@@ -29,7 +29,7 @@
 #include "server/control_replies.h"
 #include "server/control_files.h"
 #include "server/control_request.h"
-#include "server/learner.h"
+#include "server/roles.h"
 #include "vbrl.h"
 
 namespace vbrl {
@@ -39,7 +39,7 @@ class ControlService {
   // The status document REQ_STATUS answers, taken with the learner's mutex held.
   using StatusLocked = std::function<nlohmann::json()>;
   // Starts the reader: requests are answered from then on.
-  ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner, AnswerPath& answers,
+  ControlService(const dds::Participant& participant, std::mutex& learner_mutex, Roles& roles, AnswerPath& answers,
                  Checkpointer& checkpointer, const ControlFiles& files, StatusLocked status_locked,
                  const ControlBudgetConfig& budget = {});
   ~ControlService();  // stop()
@@ -58,15 +58,17 @@ class ControlService {
  private:
   void on_available();  // takes the requests: budgets, then answers them
   void on_request(const vbrl_msg_ControlRequest& m);
-  void answer_locked(const vbrl_msg_ControlRequest& m, const ControlCommand& command);
+  void answer_locked(const vbrl_msg_ControlRequest& m, const Learner& learner, const ControlCommand& command);
+  // The role the request names; std::invalid_argument naming it when the server has none.
+  std::size_t role_of(const vbrl_msg_ControlRequest& m) const;
   void on_file_request(const vbrl_msg_ControlRequest& m);  // REQ_SAVE, REQ_LOAD
-  nlohmann::json save(const std::string& name);
-  nlohmann::json load(const std::string& name);
+  nlohmann::json save(const std::string& name, std::size_t role);
+  nlohmann::json load(const std::string& name, std::size_t role);
   void refuse_locked(const vbrl_msg_ControlRequest& m, const std::string& why);
   void reply(const vbrl_msg_ControlRequest& m, bool ok, const std::string& error, std::vector<double> q, const std::string& json);
 
   std::mutex& learner_mutex_;
-  Learner& learner_;
+  Roles& roles_;
   AnswerPath& answers_;
   Checkpointer& checkpointer_;
   const ControlFiles& files_;

@@ -12,10 +12,10 @@
 
 namespace vbrl {
 
-MissionService::MissionService(const dds::Participant& participant, std::mutex& learner_mutex, Learner& learner,
+MissionService::MissionService(const dds::Participant& participant, std::mutex& learner_mutex, Roles& roles,
                                AgentOwners& owners, AgentRelease& release, AnswerPath& answers)
     : learner_mutex_(learner_mutex),
-      learner_(learner),
+      roles_(roles),
       owners_(owners),
       release_(release),
       answers_(answers),
@@ -50,8 +50,14 @@ void MissionService::on_available() {
 }
 
 void MissionService::answer_locked(const vbrl_msg_MissionRequest& m) {
+  Learner* learner = roles_.find(wire_view(m.role));
+  if (!learner) {
+    refused_.count(AdmissionRefusal::kUnknownRole);
+    if (logs_refusal(refused_.total())) spdlog::warn("refused mission request from '{}': {}", from_wire(m.agent_id), refusal_text(AdmissionRefusal::kUnknownRole));
+    return;
+  }
   RejectReason why{};
-  const auto mission = learner_.on_mission_request(from_wire(m.agent_id), m.episode, &why);
+  const auto mission = learner->on_mission_request(from_wire(m.agent_id), m.episode, &why);
   if (!mission) {
     spdlog::warn("rejected mission request: {}", reject_text(why));
     return;

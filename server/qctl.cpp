@@ -49,7 +49,9 @@ std::string reply_partition() {
 }
 
 // `text` is the REQ_POLICY state label (or index) or the REQ_SAVE / REQ_LOAD path.
-Reply ask(int domain, const std::string& server_id, std::uint8_t kind, const std::string& text, std::chrono::milliseconds timeout) {
+// `role`: the server's role whose table policy, table, save and load are about ("": its first).
+Reply ask(int domain, const std::string& server_id, std::uint8_t kind, const std::string& text, std::chrono::milliseconds timeout,
+          const std::string& role) {
   vbrl::dds::Participant participant(domain);
   const vbrl::dds::ParticipantKey server = vbrl::attach_to_server("auto", server_id, participant, timeout).participant;
   const std::string partition = reply_partition();
@@ -69,6 +71,7 @@ Reply ask(int domain, const std::string& server_id, std::uint8_t kind, const std
   req.request_id = std::random_device{}();
   req.kind = kind;
   vbrl::to_wire(req.reply_partition, partition);
+  vbrl::to_wire(req.role, role);
   if (kind == vbrl_msg_REQ_POLICY) {
     const bool index = !text.empty() && std::all_of(text.begin(), text.end(), ::isdigit) && text.size() < 9;
     req.state = index ? std::stoi(text) : -1;
@@ -126,12 +129,13 @@ int main(int argc, char** argv) {
   int domain = 0;
   bool json = false;
   int timeout_ms = 5000;
-  std::string state_label, save_path, load_path, server_id;
+  std::string state_label, save_path, load_path, server_id, role;
   CLI::App app{"qctl: ask a running vbrl qserver over DDS"};
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_flag("--json", json, "print the reply as JSON");
   app.add_option("--timeout-ms", timeout_ms, "how long to wait for the server")->check(CLI::PositiveNumber);
   app.add_option("--server", server_id, "the qserver to ask, by the server_id of its status, when several run on the domain");
+  app.add_option("--role", role, "the server's role whose table policy, table, save and load are about (default: its first, the shooter)");
   app.require_subcommand(1);
   app.fallthrough();  // --json, --domain, --timeout-ms also after the subcommand
   auto* status = app.add_subcommand("status", "counters, curriculum stage, exploration rate");
@@ -152,10 +156,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*status) {
-      const Reply r = ask(domain, server_id, vbrl_msg_REQ_STATUS, {}, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_STATUS, {}, timeout, role);
       std::cout << (json ? r.json.dump() : r.json.dump(2)) << '\n';
     } else if (*policy) {
-      const Reply r = ask(domain, server_id, vbrl_msg_REQ_POLICY, state_label, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_POLICY, state_label, timeout, role);
       if (json) {
         nlohmann::json out = r.json;
         for (int a = 0; a < vbrl::kNumActions; ++a) out["q"][vbrl::action_label(a)] = r.q.at(a);
@@ -165,7 +169,7 @@ int main(int argc, char** argv) {
         print_row(r.json.at("label").get<std::string>(), r.q.data(), *vbrl::parse_action_label(r.json.at("greedy").get<std::string>()));
       }
     } else if (*table) {
-      const Reply r = ask(domain, server_id, vbrl_msg_REQ_TABLE, {}, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_TABLE, {}, timeout, role);
       const auto layout = vbrl::StateLayout::from_code(r.json.value("state_layout", 0u));
       if (!layout) throw std::runtime_error("table reply names no known state layout: " + r.json.dump());
       if (r.q.size() != std::size_t(layout->count() * vbrl::kNumActions)) throw std::runtime_error("table reply has the wrong size");
@@ -183,10 +187,10 @@ int main(int argc, char** argv) {
       }
       if (json) std::cout << out.dump() << '\n';
     } else if (*save) {
-      const Reply r = ask(domain, server_id, vbrl_msg_REQ_SAVE, save_path, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_SAVE, save_path, timeout, role);
       std::cout << (json ? r.json.dump() : "saved to " + r.json.value("saved", std::string())) << '\n';
     } else if (*load) {
-      const Reply r = ask(domain, server_id, vbrl_msg_REQ_LOAD, load_path, timeout);
+      const Reply r = ask(domain, server_id, vbrl_msg_REQ_LOAD, load_path, timeout, role);
       std::cout << (json ? r.json.dump() : "loaded " + load_path) << '\n';
     }
   } catch (const std::exception& e) {

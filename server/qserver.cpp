@@ -22,6 +22,7 @@
 #include "common/progress_line.h"
 #include "common/config_file.h"
 #include "server/config_overrides.h"
+#include "server/roles.h"
 #include "server/kept_settings.h"
 #include "server/preset.h"
 #include "server/server_node.h"
@@ -116,6 +117,11 @@ int main(int argc, char** argv) {
                  "terminal: one line rewritten on stderr; lines: logged lines, none repeated unchanged; auto: terminal "
                  "when stderr is one")
       ->check(CLI::IsMember({"auto", "terminal", "lines"}));
+  std::vector<std::string> role_texts;
+  app.add_option("--role", role_texts,
+                 "another role this server learns beside the shooter, NAME:LAYOUT (a preset's or a state layout, e.g. "
+                 "keeper:paper): its own table, curriculum and store section, the other settings the shooter's; repeatable. "
+                 "Agents name their role (sim_agent/real_agent --role); a report for a role not named here is refused");
   std::vector<std::string> overrides;
   bool override_all = false;
   app.add_option("--override", overrides,
@@ -166,12 +172,20 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (vbrl::config::announce(app, "qserver", options.settings)) return 0;
+  std::vector<vbrl::RoleSpec> roles{{std::string(vbrl::kShooterRole), config}};
+  try {
+    for (const std::string& text : role_texts) roles.push_back(vbrl::parse_role_spec(text, config, roles.size()));
+    vbrl::Roles check(roles);  // names valid and distinct, at most Roles::kMaxRoles
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("qserver: --role: {}", e.what());
+    return 2;
+  }
 
   // Block the stop signals before DDS starts its threads, then wait for them here: no
   // handler runs, so nothing async-signal-unsafe can happen.
   const sigset_t stop_signals = vbrl::block_stop_signals();
   try {
-    vbrl::ServerNode node(options, config);
+    vbrl::ServerNode node(options, roles);
     // Ticks come every checkpoint period (or progress period, if shorter); progress lines every progress period.
     const double tick_s = std::min(options.progress_period_s, options.checkpoint_period_s);
     const timespec period{static_cast<time_t>(tick_s), static_cast<long>((tick_s - static_cast<time_t>(tick_s)) * 1e9)};

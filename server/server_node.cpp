@@ -33,9 +33,9 @@ ControlFiles control_files_for(const ServerOptions& o) {
 
 }  // namespace
 
-ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config)
-    : learner_(config),
-      checkpointer_({options.store_path, options.checkpoint_period_s, options.episode_log_rows}, learner_, options.settings),
+ServerNode::ServerNode(const ServerOptions& options, const std::vector<RoleSpec>& roles)
+    : roles_(roles),
+      checkpointer_({options.store_path, options.checkpoint_period_s, options.episode_log_rows}, roles_, options.settings),
       control_files_(control_files_for(options)),
       server_id_(server_id_for(options.store_path)),
       started_(std::chrono::steady_clock::now()),
@@ -43,19 +43,22 @@ ServerNode::ServerNode(const ServerOptions& options, const LearnerConfig& config
       status_writer_(participant_, topics::kStatus, topics::status_qos()),
       owners_(options.owners),
       routes_(participant_, owners_, options.max_reply_partitions),
-      release_(owners_, learner_),
-      answers_(participant_, mutex_, learner_, owners_, routes_, release_),
-      missions_(participant_, mutex_, learner_, owners_, release_, answers_),
-      control_(participant_, mutex_, learner_, answers_, checkpointer_, control_files_,
+      release_(owners_, roles_),
+      answers_(participant_, mutex_, roles_, owners_, routes_, release_),
+      missions_(participant_, mutex_, roles_, owners_, release_, answers_),
+      control_(participant_, mutex_, roles_, answers_, checkpointer_, control_files_,
                [this] { return status_json(status_locked(StatusDetail::kWithTable)); }) {
-  spdlog::info("config {}", to_json(config).dump());
+  for (std::size_t i = 0; i < roles_.size(); ++i) {
+    const LearnerConfig& config = roles_.learner(i).config();
+    spdlog::info("role {}: state layout '{}', {} states, config {}", roles_.name(i), config.states.name(), config.states.count(),
+                 to_json(config).dump());
+  }
   spdlog::info("checkpoint every {} s; control requests save and load only in {}", options.checkpoint_period_s,
                control_files_.dir().string());
   {
     std::lock_guard lock(mutex_);  // the state thread runs already
-    status_writer_.write(status_message(status_locked(StatusDetail::kCounters)));  // agents asking for the layout need not wait for a tick
+    status_writer_.write(StatusMessage(status_locked(StatusDetail::kCounters)).sample);  // agents asking for the layout need not wait for a tick
   }
-  spdlog::info("state layout '{}', {} states", config.states.name(), config.states.count());
   spdlog::info("listening on DDS domain {} ({})", options.domain,
                participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI");
 }
@@ -71,7 +74,7 @@ void ServerNode::stop_listening() {
 }
 
 StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
-  StatusSnapshot s = learner_status(learner_, detail);
+  StatusSnapshot s = roles_status(roles_, detail);
   s.server_id = server_id_;
   s.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   s.participants = owners_.participants();
@@ -89,20 +92,23 @@ StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
 void ServerNode::tick(bool final) {
   // Declared before the lock, so destroyed after the unlock: see reply_routes.h.
   std::vector<std::unique_ptr<ReplyRoutes::ActionWriter>> retired;
-  std::vector<EpisodeRecord> finished;
+  std::vector<std::vector<EpisodeRecord>> finished;  // by role
   std::optional<Checkpointer::Taken> due;
   {
     std::lock_guard lock(mutex_);
     const auto now = std::chrono::steady_clock::now();
-    learner_.set_wall_clock(learner_.wall_offset() + std::chrono::duration<double>(now - started_).count());
+    for (std::size_t i = 0; i < roles_.size(); ++i) {
+      Learner& learner = roles_.learner(i);
+      learner.set_wall_clock(learner.wall_offset() + std::chrono::duration<double>(now - started_).count());
+      finished.push_back(learner.drain_finished());
+    }
     routes_.prune(10.0, now);
     retired = routes_.take_retired();
     release_.expire_idle(now);
-    finished = learner_.drain_finished();
-    status_writer_.write(status_message(status_locked(StatusDetail::kCounters)));
-    due = checkpointer_.take_if_due_locked(learner_, now, final);
+    status_writer_.write(StatusMessage(status_locked(StatusDetail::kCounters)).sample);
+    due = checkpointer_.take_if_due_locked(roles_, now, final);
   }
-  checkpointer_.append_episodes(finished);
+  for (std::size_t i = 0; i < finished.size(); ++i) checkpointer_.append_episodes(i, finished[i]);
   if (due) checkpointer_.write(*due);
   control_.take_retired_replies().clear();  // here, not on the control listener's thread
   ::malloc_trim(0);  // what a burst of requests and replies took goes back to the system

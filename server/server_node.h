@@ -29,6 +29,7 @@
 #include "server/control_files.h"
 #include "server/control_service.h"
 #include "server/learner.h"
+#include "server/roles.h"
 #include "server/mission_service.h"
 #include "server/reply_routes.h"
 #include "server/status_snapshot.h"
@@ -53,7 +54,8 @@ struct ServerOptions {
 
 class ServerNode {
  public:
-  ServerNode(const ServerOptions& options, const LearnerConfig& config);
+  // roles: the first is the shooter's (roles.h); at least one.
+  ServerNode(const ServerOptions& options, const std::vector<RoleSpec>& roles);
   ~ServerNode();  // stop_listening()
 
   // Stops answering: no listener runs and the state thread has ended once this returns, so a
@@ -76,8 +78,8 @@ class ServerNode {
 
   // Declared in the order they are built: each part uses only those above it. The readers,
   // whose listeners may fire as soon as they exist, are in the last three.
-  std::mutex mutex_;  // the learner's mutex: guards learner_ and every part below but the checkpointer's store
-  Learner learner_;
+  std::mutex mutex_;  // the learner's mutex: guards roles_ and every part below but the checkpointer's store
+  Roles roles_;
   Checkpointer checkpointer_;  // restores learner_ from the store before anything answers
   ControlFiles control_files_;
   std::string server_id_;

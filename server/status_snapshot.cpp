@@ -39,6 +39,44 @@ StatusSnapshot learner_status(const Learner& learner, StatusDetail detail) {
   return s;
 }
 
+namespace {
+
+RoleSnapshot role_snapshot(const std::string& name, const Learner& learner, StatusDetail detail) {
+  const Curriculum& c = learner.curriculum();
+  RoleSnapshot r;
+  r.name = name;
+  r.state_layout = learner.config().states.code();
+  r.state_count = static_cast<std::uint32_t>(learner.config().states.count());
+  r.learn_episodes = learner.learn_episodes();
+  r.learn_goals = learner.learn_goals();
+  r.eval_episodes = learner.eval_episodes();
+  r.eval_goals = learner.eval_goals();
+  r.updates = learner.updates();
+  r.stage = c.stage();
+  r.stage_count = c.stage_count();
+  r.stage_difficulty = c.difficulty();
+  r.stage_success = c.window_success();
+  r.epsilon = learner.epsilon();
+  r.agents = learner.agent_count();
+  if (detail == StatusDetail::kWithTable) r.table_hash = learner.table().hash();
+  return r;
+}
+
+}  // namespace
+
+StatusSnapshot roles_status(const Roles& roles, StatusDetail detail) {
+  StatusSnapshot s = learner_status(roles.first(), detail);
+  for (std::size_t i = 0; i < roles.size(); ++i) {
+    const Learner& learner = roles.learner(i);
+    s.roles.push_back(role_snapshot(roles.name(i), learner, detail));
+    if (i == 0) continue;
+    s.agents += learner.agent_count();
+    for (const auto& [why, count] : learner.rejected()) s.rejected[reject_text(why)] += count;
+    s.rejected_total += learner.rejected_total();
+  }
+  return s;
+}
+
 void add_refusals(StatusSnapshot& snapshot, const AdmissionCounts& refused) {
   for (const auto& [why, count] : refused.by_reason()) snapshot.rejected[refusal_text(why)] += count;
   snapshot.rejected_total += refused.total();
@@ -63,6 +101,44 @@ nlohmann::json bodies_json(const StatusSnapshot& s) {
 }
 
 const StatusSnapshot::Body& real_robots(const StatusSnapshot& s) { return s.bodies[int(BodyKind::kReal)]; }
+
+// Every role by name (qctl status "roles").
+nlohmann::json roles_json(const StatusSnapshot& s) {
+  nlohmann::json roles = nlohmann::json::object();
+  for (const RoleSnapshot& r : s.roles) {
+    roles[r.name] = {{"state_layout", r.state_layout},
+                     {"state_count", r.state_count},
+                     {"learn_episodes", r.learn_episodes},
+                     {"learn_goals", r.learn_goals},
+                     {"learn_success_rate", success_rate(r.learn_goals, r.learn_episodes)},
+                     {"eval_episodes", r.eval_episodes},
+                     {"eval_goals", r.eval_goals},
+                     {"updates", r.updates},
+                     {"stage", r.stage},
+                     {"stage_count", r.stage_count},
+                     {"stage_difficulty", r.stage_difficulty},
+                     {"stage_success", r.stage_success},
+                     {"epsilon", r.epsilon},
+                     {"agents", r.agents},
+                     {"table_hash", r.table_hash.value_or(0)}};
+  }
+  return roles;
+}
+
+vbrl_msg_RoleStatus role_message(const RoleSnapshot& r) {
+  vbrl_msg_RoleStatus m{};
+  to_wire(m.name, r.name);
+  m.state_layout = r.state_layout;
+  m.state_count = r.state_count;
+  m.learn_episodes = r.learn_episodes;
+  m.learn_goals = r.learn_goals;
+  m.stage = static_cast<std::uint16_t>(r.stage);
+  m.stage_count = static_cast<std::uint16_t>(r.stage_count);
+  m.stage_success = r.stage_success;
+  m.epsilon = r.epsilon;
+  m.agents = static_cast<std::uint32_t>(r.agents);
+  return m;
+}
 
 }  // namespace
 
@@ -94,11 +170,12 @@ nlohmann::json status_json(const StatusSnapshot& s) {
           {"rejected", s.rejected},
           {"rejected_total", s.rejected_total},
           {"control_refused", s.control_refused},
-          {"control_rate_limited", s.control_rate_limited}};
+          {"control_rate_limited", s.control_rate_limited},
+          {"roles", roles_json(s)}};
 }
 
-vbrl_msg_ServerStatus status_message(const StatusSnapshot& s) {
-  vbrl_msg_ServerStatus st{};
+StatusMessage::StatusMessage(const StatusSnapshot& s) {
+  vbrl_msg_ServerStatus& st = sample;
   to_wire(st.server_id, s.server_id);
   st.uptime_s = s.uptime_s;
   st.learn_episodes = s.learn_episodes;
@@ -119,7 +196,13 @@ vbrl_msg_ServerStatus status_message(const StatusSnapshot& s) {
   st.real_agents = static_cast<std::uint32_t>(real.agents);
   st.real_episodes = real.tally.learn_episodes + real.tally.eval_episodes;
   st.real_goals = real.tally.learn_goals + real.tally.eval_goals;
-  return st;
+  for (const RoleSnapshot& r : s.roles) {
+    if (roles.size() == Roles::kMaxRoles) break;
+    roles.push_back(role_message(r));
+  }
+  st.roles._buffer = roles.data();
+  st.roles._length = st.roles._maximum = static_cast<std::uint32_t>(roles.size());
+  st.roles._release = false;
 }
 
 std::string progress_detail(const StatusSnapshot& s) {

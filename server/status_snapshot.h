@@ -15,13 +15,28 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "server/admission.h"
 #include "server/learner.h"
+#include "server/roles.h"
 #include "vbrl.h"
 
 namespace vbrl {
 
+// One role's part (roles.h): its own table, layout, curriculum and counters.
+struct RoleSnapshot {
+  std::string name;
+  std::uint32_t state_layout = 0, state_count = 0;
+  std::uint64_t learn_episodes = 0, learn_goals = 0, eval_episodes = 0, eval_goals = 0, updates = 0;
+  int stage = 0, stage_count = 1;
+  double stage_difficulty = 0, stage_success = 0, epsilon = 0;
+  std::size_t agents = 0;
+  std::optional<std::uint64_t> table_hash;  // StatusDetail::kWithTable only
+};
+
+// The fields outside `roles` are the first role's (the shooter's: what every client before
+// roles reads), but for agents and rejected, which count every role's.
 struct StatusSnapshot {
   // The server.
   std::string server_id;  // server_node.h's server id
@@ -56,19 +71,30 @@ struct StatusSnapshot {
   std::uint64_t rejected_total = 0;                   // their sum
   std::uint64_t control_refused = 0;                  // control_service.h
   std::uint64_t control_rate_limited = 0;             //   dropped over a participant's or the total budget
+  std::vector<RoleSnapshot> roles;                    // every role, the first first
 };
 
 enum class StatusDetail { kCounters, kWithTable };
 
 // The Learner's part of the snapshot: everything but the server and admission fields.
 StatusSnapshot learner_status(const Learner& learner, StatusDetail detail);
+// The roles' part: the first role's learner_status, every role's RoleSnapshot, and the other
+// roles' agents and refusals added to the totals.
+StatusSnapshot roles_status(const Roles& roles, StatusDetail detail);
 // Adds one part's refusals to snapshot.rejected and rejected_total.
 void add_refusals(StatusSnapshot& snapshot, const AdmissionCounts& refused);
 
 // REQ_STATUS's json, which qctl status prints (docs/PROTOCOL.md); needs StatusDetail::kWithTable.
 nlohmann::json status_json(const StatusSnapshot& s);
-// The ServerStatus sample (its `rejected` counts refused control requests too).
-vbrl_msg_ServerStatus status_message(const StatusSnapshot& s);
+// The ServerStatus sample (its `rejected` counts refused control requests too), owning the
+// buffer of its roles sequence: write `sample` while this lives.
+struct StatusMessage {
+  explicit StatusMessage(const StatusSnapshot& s);
+  StatusMessage(const StatusMessage&) = delete;
+  StatusMessage& operator=(const StatusMessage&) = delete;
+  vbrl_msg_ServerStatus sample{};
+  std::vector<vbrl_msg_RoleStatus> roles;
+};
 // The progress line's detail (common/progress_line.h): what changed since the last line.
 std::string progress_detail(const StatusSnapshot& s);
 

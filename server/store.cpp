@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <cstring>
 #include <set>
+#include <string_view>
 #include <utility>
 
 #include "common/action_space.h"
+#include "common/role_name.h"
 
 namespace vbrl {
 namespace {
@@ -31,6 +33,30 @@ const char* const kCreateSchemaSql = R"sql(
                                       actions INTEGER, primitives INTEGER, epsilon REAL,
                                       wall_s REAL);
 )sql";
+
+// The tables of one role's checkpoint and episode log (roles.h): the first role's are the
+// store's own (meta, q_values, episodes: every store from before roles), any other role's
+// are named role_<name>_meta, _q_values, _episodes and made by its first checkpoint. Role
+// names are [a-z0-9_] (common/role_name.h), so they are safe in an SQL identifier.
+struct Section {
+  std::string meta = "meta", q_values = "q_values", episodes = "episodes";
+  bool first = true;
+};
+
+Section section_of(std::string_view role) {
+  if (role.empty()) return {};
+  if (!valid_role_name(role)) throw StoreError("store: invalid role name '" + std::string(role) + "'");
+  const std::string prefix = "role_" + std::string(role) + "_";
+  return {prefix + "meta", prefix + "q_values", prefix + "episodes", false};
+}
+
+std::string section_schema_sql(const Section& t) {
+  return "CREATE TABLE IF NOT EXISTS " + t.meta + "(key TEXT PRIMARY KEY, value TEXT);"
+         "CREATE TABLE IF NOT EXISTS " + t.q_values + "(state INTEGER, action INTEGER, value REAL, PRIMARY KEY(state, action));"
+         "CREATE TABLE IF NOT EXISTS " + t.episodes + "(id INTEGER PRIMARY KEY AUTOINCREMENT, agent_id TEXT, episode INTEGER,"
+         " eval INTEGER, stage INTEGER, difficulty REAL, goal INTEGER, truncated INTEGER, actions INTEGER,"
+         " primitives INTEGER, epsilon REAL, wall_s REAL);";
+}
 
 struct TableSchema {
   const char* name;
@@ -60,7 +86,7 @@ std::string sqlite_message(sqlite3* db, const std::string& path, const std::stri
 // One prepared statement. Bind by 1-based index, step until it returns false, reset to reuse.
 class Statement {
  public:
-  Statement(sqlite3* db, const std::string& path, const char* sql) : db_(db), path_(path) {
+  Statement(sqlite3* db, const std::string& path, const char* sql) : db_(db), path_(path) {  // sql: copied by SQLite
     if (sqlite3_prepare_v2(db_, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
       sqlite3_finalize(stmt_);
       throw StoreError(sqlite_message(db_, path_, std::string("cannot prepare \"") + sql + "\""));
@@ -136,6 +162,7 @@ class Connection {
 
   const std::string& path() const { return path_; }
   Statement prepare(const char* sql) const { return Statement(db_, path_, sql); }
+  Statement prepare(const std::string& sql) const { return Statement(db_, path_, sql.c_str()); }
   void exec(const char* sql, const std::string& what) const {
     if (sqlite3_exec(db_, sql, nullptr, nullptr, nullptr) != SQLITE_OK) {
       throw StoreError(sqlite_message(db_, path_, what));
@@ -222,8 +249,8 @@ void check_table(const Connection& db, const TableSchema& table) {
   }
 }
 
-std::optional<std::string> meta_value(const Connection& db, const std::string& key) {
-  Statement select = db.prepare("SELECT value FROM meta WHERE key = ?1");
+std::optional<std::string> meta_value(const Connection& db, const std::string& key, const std::string& table = "meta") {
+  Statement select = db.prepare("SELECT value FROM " + table + " WHERE key = ?1");
   select.bind_text(1, key);
   if (!select.step()) return std::nullopt;
   return select.text(0);
@@ -307,8 +334,8 @@ std::string checkpoint_checksum(const QValues& q, const CheckpointTexts& t) {
 // behind the store's back (the row deleted to slip an edit through): refused. Only a version-1
 // store may be from before checksums; what it learned is kept, unverified, and its next
 // checkpoint adds the checksum (docs/DESIGN.md "What a damaged store cannot do").
-void require_checksum(const Connection& db, const QValues& q, const CheckpointTexts& t) {
-  const std::optional<std::string> stored = meta_value(db, kChecksumKey);
+void require_checksum(const Connection& db, const Section& sec, const QValues& q, const CheckpointTexts& t) {
+  const std::optional<std::string> stored = meta_value(db, kChecksumKey, sec.meta);
   if (!stored) {
     if (const int version = schema_version(db); version >= 2) {
       throw StoreError(store_message(db.path(), "checkpoint has no checksum, but schema version " + std::to_string(version) +
@@ -343,15 +370,15 @@ void require_finite(const Checkpoint& c, const std::string& path) {
 
 // One row of q_values, checked: integer state and action in range and a finite number.
 // SQLite stores a NaN as NULL, which fails the number check.
-void read_q_row(const Statement& row, const std::string& path, const StateLayout& layout, QValues& q) {
+void read_q_row(const Statement& row, const std::string& path, const std::string& table, const StateLayout& layout, QValues& q) {
   if (row.type(0) != SQLITE_INTEGER || row.type(1) != SQLITE_INTEGER) {
-    throw StoreError(store_message(path, "q_values has a row whose state or action is not an "
+    throw StoreError(store_message(path, table + " has a row whose state or action is not an "
                                          "integer: '" + row.text(0) + "', '" + row.text(1) + "'"));
   }
   const std::int64_t state64 = row.int64(0);
   const std::int64_t action64 = row.int64(1);
   if (!(state64 >= 0 && state64 < q.rows()) || !valid_action_index(action64)) {
-    throw StoreError(store_message(path, "q_values has a row for state " +
+    throw StoreError(store_message(path, table + " has a row for state " +
                                              std::to_string(state64) + " action " +
                                              std::to_string(action64) + ", out of range"));
   }
@@ -367,28 +394,28 @@ void read_q_row(const Statement& row, const std::string& path, const StateLayout
   }
 }
 
-QValues read_q_values(const Connection& db, const StateLayout& layout) {
+QValues read_q_values(const Connection& db, const Section& sec, const StateLayout& layout) {
   QValues q = QValues::Zero(layout.count(), kNumActions);
   const std::int64_t expected = std::int64_t(layout.count()) * kNumActions;
   std::int64_t rows = 0;
-  Statement select = db.prepare("SELECT state, action, value FROM q_values");
+  Statement select = db.prepare("SELECT state, action, value FROM " + sec.q_values);
   while (select.step()) {
-    read_q_row(select, db.path(), layout, q);
+    read_q_row(select, db.path(), sec.q_values, layout, q);
     ++rows;
   }
   // (state, action) is the primary key, so with every row an in-range integer pair the count
   // alone tells whether every entry of the table is there.
   if (rows != expected) {
-    throw StoreError(store_message(db.path(), "q_values has " + std::to_string(rows) + " of " +
+    throw StoreError(store_message(db.path(), sec.q_values + " has " + std::to_string(rows) + " of " +
                                                   std::to_string(expected) + " rows (layout '" +
                                                   layout.name() + "')"));
   }
   return q;
 }
 
-std::string read_meta_text(const Connection& db, const std::string& key) {
-  std::optional<std::string> text = meta_value(db, key);
-  if (!text) throw StoreError(store_message(db.path(), "checkpoint lacks meta '" + key + "'"));
+std::string read_meta_text(const Connection& db, const Section& sec, const std::string& key) {
+  std::optional<std::string> text = meta_value(db, key, sec.meta);
+  if (!text) throw StoreError(store_message(db.path(), "checkpoint lacks " + sec.meta + " '" + key + "'"));
   return std::move(*text);
 }
 
@@ -400,16 +427,16 @@ nlohmann::json parse_meta(const Connection& db, const std::string& key, const st
   }
 }
 
-void write_meta(const Connection& db, const std::string& key, const std::string& text) {
-  db.prepare("INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)")
+void write_meta(const Connection& db, const std::string& key, const std::string& text, const std::string& table = "meta") {
+  db.prepare("INSERT OR REPLACE INTO " + table + "(key, value) VALUES (?1, ?2)")
       .bind_text(1, key)
       .bind_text(2, text)
       .step();
 }
 
 // The layout the table was saved in (its meta text in *text).
-StateLayout read_layout(const Connection& db, std::string* text) {
-  *text = read_meta_text(db, "state_layout");
+StateLayout read_layout(const Connection& db, const Section& sec, std::string* text) {
+  *text = read_meta_text(db, sec, "state_layout");
   const nlohmann::json doc = parse_meta(db, "state_layout", *text);
   const std::optional<StateLayout> layout =
       doc.contains("code") && doc["code"].is_number_unsigned() ? StateLayout::from_code(doc["code"].get<std::uint32_t>())
@@ -420,17 +447,17 @@ StateLayout read_layout(const Connection& db, std::string* text) {
 
 // A store that never saw save_checkpoint has neither table rows nor checkpoint documents;
 // anything in between is a damaged checkpoint, reported by the readers.
-bool has_checkpoint(const Connection& db) {
-  Statement any = db.prepare(
-      "SELECT EXISTS(SELECT 1 FROM q_values) OR "
-      "EXISTS(SELECT 1 FROM meta WHERE key IN ('curriculum', 'counters', 'config'))");
+bool has_checkpoint(const Connection& db, const Section& sec) {
+  if (!sec.first && table_columns(db, sec.meta.c_str()).empty()) return false;  // the role never saved one
+  Statement any = db.prepare("SELECT EXISTS(SELECT 1 FROM " + sec.q_values + ") OR EXISTS(SELECT 1 FROM " + sec.meta +
+                             " WHERE key IN ('curriculum', 'counters', 'config'))");
   any.step();
   return any.int64(0) != 0;
 }
 
-void write_all_values(const Connection& db, const QValues& q) {
-  db.prepare("DELETE FROM q_values").step();  // a table of another layout leaves no rows behind
-  Statement insert = db.prepare("INSERT INTO q_values(state, action, value) VALUES (?1, ?2, ?3)");
+void write_all_values(const Connection& db, const Section& sec, const QValues& q) {
+  db.prepare("DELETE FROM " + sec.q_values).step();  // a table of another layout leaves no rows behind
+  Statement insert = db.prepare("INSERT INTO " + sec.q_values + "(state, action, value) VALUES (?1, ?2, ?3)");
   for (int s = 0; s < q.rows(); ++s) {
     for (int a = 0; a < kNumActions; ++a) {
       insert.bind_int(1, s).bind_int(2, a).bind_real(3, q(s, a)).step();
@@ -442,8 +469,8 @@ void write_all_values(const Connection& db, const QValues& q) {
 // Only the rows whose value differs (bit for bit) from the table this Store wrote last: a
 // checkpoint a second after the last one changes hundreds of the 2871 (paper) or 23760 (rich)
 // values, so it costs a fraction of a full rewrite.
-void write_changed_values(const Connection& db, const QValues& before, const QValues& q) {
-  Statement update = db.prepare("UPDATE q_values SET value = ?3 WHERE state = ?1 AND action = ?2");
+void write_changed_values(const Connection& db, const Section& sec, const QValues& before, const QValues& q) {
+  Statement update = db.prepare("UPDATE " + sec.q_values + " SET value = ?3 WHERE state = ?1 AND action = ?2");
   for (int s = 0; s < q.rows(); ++s) {
     for (int a = 0; a < kNumActions; ++a) {
       if (std::memcmp(&before(s, a), &q(s, a), sizeof(double)) == 0) continue;
@@ -501,48 +528,54 @@ Store::Store(const std::string& path, Mode mode, std::chrono::milliseconds busy_
 
 Store::~Store() = default;
 
-std::optional<Checkpoint> Store::load_checkpoint() const {
+std::optional<Checkpoint> Store::load_checkpoint(std::string_view role) const {
+  const Section sec = section_of(role);
   Transaction snapshot(*db_, Transaction::Kind::kRead);  // table and documents from one commit
-  if (!has_checkpoint(*db_)) return std::nullopt;
+  if (!has_checkpoint(*db_, sec)) return std::nullopt;
   Checkpoint checkpoint;
   CheckpointTexts texts;
-  checkpoint.states = read_layout(*db_, &texts.layout);
-  checkpoint.q = read_q_values(*db_, checkpoint.states);
-  texts.curriculum = read_meta_text(*db_, "curriculum");
-  texts.counters = read_meta_text(*db_, "counters");
-  texts.config = read_meta_text(*db_, "config");
+  checkpoint.states = read_layout(*db_, sec, &texts.layout);
+  checkpoint.q = read_q_values(*db_, sec, checkpoint.states);
+  texts.curriculum = read_meta_text(*db_, sec, "curriculum");
+  texts.counters = read_meta_text(*db_, sec, "counters");
+  texts.config = read_meta_text(*db_, sec, "config");
   checkpoint.curriculum = parse_meta(*db_, "curriculum", texts.curriculum);
   checkpoint.counters = parse_meta(*db_, "counters", texts.counters);
   checkpoint.config = parse_meta(*db_, "config", texts.config);
-  require_checksum(*db_, checkpoint.q, texts);
+  require_checksum(*db_, sec, checkpoint.q, texts);
   snapshot.commit();
   return checkpoint;
 }
 
-void Store::save_checkpoint(const Checkpoint& checkpoint) {
+void Store::save_checkpoint(const Checkpoint& checkpoint, std::string_view role) {
+  const Section sec = section_of(role);
   require_finite(checkpoint, path_);
   QValues stored = checkpoint.q.array() + 0.0;  // as SQLite keeps it: -0.0 is +0.0
   Transaction tx(*db_, Transaction::Kind::kWrite);
-  if (saved_q_ && saved_q_->rows() == stored.rows()) {
-    write_changed_values(*db_, *saved_q_, stored);
+  if (!sec.first) db_->exec(section_schema_sql(sec).c_str(), "cannot create the tables of role '" + std::string(role) + "'");
+  const auto saved = saved_q_.find(std::string(role));
+  if (saved != saved_q_.end() && saved->second.rows() == stored.rows()) {
+    write_changed_values(*db_, sec, saved->second, stored);
   } else {
-    write_all_values(*db_, stored);
+    write_all_values(*db_, sec, stored);
   }
   const CheckpointTexts texts = texts_of(checkpoint);
-  write_meta(*db_, "state_layout", texts.layout);
-  write_meta(*db_, "curriculum", texts.curriculum);
-  write_meta(*db_, "counters", texts.counters);
-  write_meta(*db_, "config", texts.config);
-  write_meta(*db_, kChecksumKey, checkpoint_checksum(checkpoint.q, texts));
+  write_meta(*db_, "state_layout", texts.layout, sec.meta);
+  write_meta(*db_, "curriculum", texts.curriculum, sec.meta);
+  write_meta(*db_, "counters", texts.counters, sec.meta);
+  write_meta(*db_, "config", texts.config, sec.meta);
+  write_meta(*db_, kChecksumKey, checkpoint_checksum(checkpoint.q, texts), sec.meta);
   write_meta(*db_, kSchemaVersionKey, std::to_string(kStoreSchemaVersion));  // a version-1 store now has its checksum
   tx.commit();
-  saved_q_ = std::move(stored);
+  saved_q_[std::string(role)] = std::move(stored);
 }
 
-void Store::append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest) {
+void Store::append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest, std::string_view role) {
+  const Section sec = section_of(role);
   Transaction tx(*db_, Transaction::Kind::kWrite);
+  if (!sec.first) db_->exec(section_schema_sql(sec).c_str(), "cannot create the tables of role '" + std::string(role) + "'");
   Statement insert = db_->prepare(
-      "INSERT INTO episodes(agent_id, episode, eval, stage, difficulty, goal, truncated, "
+      "INSERT INTO " + sec.episodes + "(agent_id, episode, eval, stage, difficulty, goal, truncated, "
       "actions, primitives, epsilon, wall_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
       "?11)");
   for (const EpisodeRecord& record : records) {
@@ -551,7 +584,7 @@ void Store::append_episodes(const std::vector<EpisodeRecord>& records, std::int6
     insert.reset();
   }
   if (keep_latest > 0) {  // ids only grow (AUTOINCREMENT): the newest keep_latest rows are the top ids
-    Statement drop = db_->prepare("DELETE FROM episodes WHERE id <= (SELECT max(id) FROM episodes) - ?1");
+    Statement drop = db_->prepare("DELETE FROM " + sec.episodes + " WHERE id <= (SELECT max(id) FROM " + sec.episodes + ") - ?1");
     drop.bind_int(1, keep_latest);
     drop.step();
   }
@@ -572,10 +605,12 @@ void Store::save_settings(const nlohmann::json& settings) {
   tx.commit();
 }
 
-std::vector<EpisodeRecord> Store::episodes(bool eval) const {
+std::vector<EpisodeRecord> Store::episodes(bool eval, std::string_view role) const {
+  const Section sec = section_of(role);
+  if (!sec.first && table_columns(*db_, sec.episodes.c_str()).empty()) return {};  // the role never finished one
   Statement select = db_->prepare(
       "SELECT agent_id, episode, eval, stage, difficulty, goal, truncated, actions, "
-      "primitives, epsilon, wall_s FROM episodes WHERE eval = ?1 ORDER BY id");
+      "primitives, epsilon, wall_s FROM " + sec.episodes + " WHERE eval = ?1 ORDER BY id");
   select.bind_int(1, eval);
   std::vector<EpisodeRecord> records;
   while (select.step()) records.push_back(read_episode(select));

@@ -11,6 +11,10 @@
 // meta 'settings' (a JSON object: qserver's effective options of its latest start, by option name
 // without dashes, kept_settings.h) came later in schema version 1: a store without it reads as
 // before, and gets it at its next qserver start, so no migration is needed.
+// Roles (roles.h): the tables above are the server's first role's (the shooter's); every other
+// role's checkpoint and episodes are in a section of its own, tables role_<name>_meta,
+// role_<name>_q_values and role_<name>_episodes of the same columns, made by its first
+// checkpoint; a store without them (every store from before roles) reads as before.
 // The tables are plain so a user can read them with the sqlite3 command-line tool.
 //
 // A file that is not SQLite, not a vbrl store, or of a schema version this build does not read
@@ -29,9 +33,11 @@
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "server/checkpoint.h"
@@ -72,25 +78,26 @@ class Store {
   // nullopt for a store that never saw a checkpoint. Throws StoreError when a checkpoint is
   // there but incomplete or damaged (missing rows, non-finite values, unparsable JSON, a
   // mismatched checksum, or none in a version-2 store).
-  std::optional<Checkpoint> load_checkpoint() const;
+  // role: the section of a role other than the server's first (roles.h); empty: the first's.
+  std::optional<Checkpoint> load_checkpoint(std::string_view role = {}) const;
 
   // Replaces the checkpoint in one transaction: all of it or none. A table with a non-finite
   // value is refused (StoreError) before anything is written. This process is assumed to be
   // the file's only writer: after the first save only changed rows are written (a row
   // changed behind its back then fails the next load's checksum). A version-1 store becomes
   // version 2 in the same transaction.
-  void save_checkpoint(const Checkpoint& checkpoint);
+  void save_checkpoint(const Checkpoint& checkpoint, std::string_view role = {});
 
   // Appends in one transaction, in the given order; with keep_latest > 0 the log then holds
   // at most that many rows, the oldest dropped (so no stream of episodes fills the disk).
-  void append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest = 0);
+  void append_episodes(const std::vector<EpisodeRecord>& records, std::int64_t keep_latest = 0, std::string_view role = {});
 
   // meta 'settings': nullopt when absent (a new store, or one written before settings were
   // kept); StoreError when it is not a JSON object.
   std::optional<nlohmann::json> settings() const;
   void save_settings(const nlohmann::json& settings);  // replaces them, in one transaction
 
-  std::vector<EpisodeRecord> episodes(bool eval) const;  // in arrival order
+  std::vector<EpisodeRecord> episodes(bool eval, std::string_view role = {}) const;  // in arrival order
   std::vector<EpisodeRecord> all_episodes() const;       // learning and evaluation, in arrival order
   std::int64_t episode_count(bool eval) const;
 
@@ -100,7 +107,7 @@ class Store {
   std::unique_ptr<Database> db_;
   // The table as this Store last saved it (-0.0 as +0.0): the next save writes only the rows
   // that changed. Empty until the first save, which rewrites every row.
-  std::optional<QValues> saved_q_;
+  std::map<std::string, QValues, std::less<>> saved_q_;  // by role section ("" the first)
 };
 
 // The checkpoint of another store, opened read-only (qctl load FILE). Throws StoreError when the

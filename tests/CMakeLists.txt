@@ -87,6 +87,7 @@ vbrl_add_test(test_plots vbrl_results draw_paths learn_in_process)
 target_link_libraries(test_plots PRIVATE vbrl_vision)  # decodes the PNGs it checks
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
+vbrl_add_test(test_roles vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 # the agent side: forged statuses, missions, referees and ids (domains 211-217)
 vbrl_add_test(test_attacks_agent vbrl_robot qserver qctl sim_agent real_agent robot_emulator SERIAL)

@@ -3,6 +3,7 @@
 // anyone else frees nothing.
 #include <gtest/gtest.h>
 
+#include "server/roles.h"
 #include "server/agent_release.h"
 
 namespace vbrl {
@@ -36,9 +37,10 @@ struct AgentReleaseOfAClaimedId : ::testing::Test {
     return c;
   }
   Clock::time_point t0 = Clock::now();
-  Learner learner{LearnerConfig{}};
+  Roles roles{{{"shooter", LearnerConfig{}}}};
+  Learner& learner = roles.first();
   AgentOwners owners{config()};
-  AgentRelease release{owners, learner};
+  AgentRelease release{owners, roles};
 };
 
 TEST_F(AgentReleaseOfAClaimedId, AnIdWhoseWriterLeftIsFreed) {

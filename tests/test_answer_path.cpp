@@ -11,6 +11,7 @@
 
 #include "common/topics.h"
 #include "common/wire_string.h"
+#include "server/roles.h"
 #include "server/answer_path.h"
 #include "tests/wait_until.h"
 
@@ -66,11 +67,12 @@ struct AnswerPathOverDds : ::testing::Test {
   }
   dds::Participant participant{kDomain};
   std::mutex mutex;
-  Learner learner{LearnerConfig{}};
+  Roles roles{{{"shooter", LearnerConfig{}}}};
+  Learner& learner = roles.first();
   AgentOwners owners{owner_config()};
   ReplyRoutes routes{participant, owners, 4};
-  AgentRelease release{owners, learner};
-  AnswerPath answers{participant, mutex, learner, owners, routes, release};
+  AgentRelease release{owners, roles};
+  AnswerPath answers{participant, mutex, roles, owners, routes, release};
 };
 
 TEST_F(AnswerPathOverDds, AnOpeningReportIsAnsweredWithAnAction) {

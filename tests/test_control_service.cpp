@@ -10,6 +10,7 @@
 
 #include "common/topics.h"
 #include "common/wire_string.h"
+#include "server/roles.h"
 #include "server/control_service.h"
 #include "server/status_snapshot.h"
 #include "tests/process.h"
@@ -77,15 +78,16 @@ struct ControlServiceOverDds : ::testing::Test {
   fs::path dir = test::temp_dir("control_service");
   dds::Participant participant{kDomain};
   std::mutex mutex;
-  Learner learner{LearnerConfig{}};
-  Checkpointer checkpointer{store_in(dir), learner, nullptr};
+  Roles roles{{{"shooter", LearnerConfig{}}}};
+  Learner& learner = roles.first();
+  Checkpointer checkpointer{store_in(dir), roles, nullptr};
   ControlFiles files{dir, dir / "vbrl.sqlite"};
   AgentOwners owners;
   ReplyRoutes routes{participant, owners, 4};
-  AgentRelease release{owners, learner};
-  AnswerPath answers{participant, mutex, learner, owners, routes, release};
-  ControlService control{participant, mutex, learner, answers, checkpointer, files,
-                         [this] { return status_json(learner_status(learner, StatusDetail::kWithTable)); }};
+  AgentRelease release{owners, roles};
+  AnswerPath answers{participant, mutex, roles, owners, routes, release};
+  ControlService control{participant, mutex, roles, answers, checkpointer, files,
+                         [this] { return status_json(roles_status(roles, StatusDetail::kWithTable)); }};
   Client client;
 };
 

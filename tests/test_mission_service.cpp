@@ -9,6 +9,7 @@
 
 #include "common/topics.h"
 #include "common/wire_string.h"
+#include "server/roles.h"
 #include "server/mission_service.h"
 #include "tests/wait_until.h"
 
@@ -49,12 +50,13 @@ struct MissionServiceOverDds : ::testing::Test {
   }
   dds::Participant participant{kDomain};
   std::mutex mutex;
-  Learner learner{LearnerConfig{}};
+  Roles roles{{{"shooter", LearnerConfig{}}}};
+  Learner& learner = roles.first();
   AgentOwners owners;
   ReplyRoutes routes{participant, owners, 4};
-  AgentRelease release{owners, learner};
-  AnswerPath answers{participant, mutex, learner, owners, routes, release};
-  MissionService missions{participant, mutex, learner, owners, release, answers};
+  AgentRelease release{owners, roles};
+  AnswerPath answers{participant, mutex, roles, owners, routes, release};
+  MissionService missions{participant, mutex, roles, owners, release, answers};
 };
 
 TEST_F(MissionServiceOverDds, ARequestIsAnsweredWithAMissionAndAResendAtTheSameStage) {

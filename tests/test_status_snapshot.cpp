@@ -7,6 +7,7 @@
 
 #include <set>
 
+#include "server/roles.h"
 #include "server/agent_owners.h"
 #include "server/status_snapshot.h"
 
@@ -58,10 +59,11 @@ TEST(StatusSnapshot, RefusalsOfTheLearnerAndOfEachAdmissionPartAddUpByText) {
       {"state out of range", 1}, {"agent id owned by another participant", 2}, {"unknown mode", 1}};
   EXPECT_EQ(s.rejected, expected);
   EXPECT_EQ(s.rejected_total, 4u);
-  EXPECT_EQ(status_message(s).rejected, 6u);  // the sample counts refused control requests too
+  EXPECT_EQ(StatusMessage(s).sample.rejected, 6u);  // the sample counts refused control requests too
   EXPECT_NE(progress_detail(s).find("rejected 6"), std::string::npos) << progress_detail(s);
 }
 
+// Every field it always had, and "roles" (issue 29), which came beside them.
 TEST(StatusSnapshot, QctlStatusHasTheFieldsItAlwaysHad) {
   const Learner learner = learner_with_a_goal_and_a_refusal();
   const nlohmann::json j = status_json(learner_status(learner, StatusDetail::kWithTable));
@@ -71,7 +73,7 @@ TEST(StatusSnapshot, QctlStatusHasTheFieldsItAlwaysHad) {
       "abandoned_episodes", "agents", "agents_freed", "bodies", "config", "control_rate_limited", "control_refused", "duplicates",
       "episodes_at_stage", "epsilon", "eval_episodes", "eval_goals", "learn_episodes", "learn_goals",
       "learn_success_rate", "owned_agent_ids", "participants", "rejected", "rejected_total", "reply_partitions",
-      "server_id", "stage", "stage_count", "stage_difficulty", "stage_success", "table_hash", "updates", "wall_s"};
+      "roles", "server_id", "stage", "stage_count", "stage_difficulty", "stage_success", "table_hash", "updates", "wall_s"};
   EXPECT_EQ(fields, expected);
   EXPECT_EQ(j["table_hash"], learner.table().hash());
   EXPECT_EQ(j["config"], to_json(learner.config()));
@@ -97,7 +99,8 @@ TEST(StatusSnapshot, TheSampleAndTheProgressLineShowTheSameCounters) {
   learner.on_state(real);
   StatusSnapshot s = learner_status(learner, StatusDetail::kCounters);
   s.reply_partitions = 3;
-  const vbrl_msg_ServerStatus st = status_message(s);
+  const StatusMessage message(s);
+  const vbrl_msg_ServerStatus& st = message.sample;
   EXPECT_EQ(st.learn_episodes, 1u);
   EXPECT_EQ(st.learn_goals, 1u);
   EXPECT_EQ(st.stage_count, 8u);  // the default LEM curriculum
@@ -110,6 +113,33 @@ TEST(StatusSnapshot, TheSampleAndTheProgressLineShowTheSameCounters) {
             "goals 1 success 100.0% | stage 0 of 0..7 d=0.00 stage-success 0% | epsilon " +
                 fmt::format("{:.3f}", learner.epsilon()) +
                  " | eval episodes 0 goals 0 | agents 1 reply partitions 3 updates 1 rejected 1 | real robots 1 episodes 0 goals 0");
+}
+
+// Issue 29: every role is in the status, by name, with its own layout and counters; the
+// fields outside `roles` stay the first role's, but agents and refusals count every role's.
+TEST(StatusSnapshot, EveryRoleIsShownWithItsOwnLayoutAndCounters) {
+  LearnerConfig keeper;
+  keeper.states = StateLayout::rich();
+  Roles roles{{{"shooter", LearnerConfig{}}, {"keeper", keeper}}};
+  StateMsg bad;
+  bad.agent_id = "k-0";
+  bad.episode = 1;
+  bad.state = -1;
+  bad.layout = keeper.states.code();
+  roles.learner(1).on_state(bad);  // refused: state out of range
+  const StatusSnapshot s = roles_status(roles, StatusDetail::kWithTable);
+  ASSERT_EQ(s.roles.size(), 2u);
+  EXPECT_EQ(s.roles[1].name, "keeper");
+  EXPECT_EQ(s.roles[1].state_layout, StateLayout::rich().code());
+  EXPECT_EQ(s.state_layout, StateLayout::paper().code());
+  EXPECT_EQ(s.rejected_total, 1u);
+  const nlohmann::json doc = status_json(s);
+  EXPECT_EQ(doc["roles"]["keeper"]["state_count"], StateLayout::rich().count());
+  EXPECT_EQ(doc["roles"]["shooter"]["table_hash"], roles.learner(0).table().hash());
+  const StatusMessage message(s);
+  ASSERT_EQ(message.sample.roles._length, 2u);
+  EXPECT_STREQ(message.sample.roles._buffer[1].name, "keeper");
+  EXPECT_EQ(message.sample.roles._buffer[1].state_layout, StateLayout::rich().code());
 }
 
 }  // namespace

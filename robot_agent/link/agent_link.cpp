@@ -16,6 +16,8 @@ namespace vbrl {
 AgentLink::AgentLink(const AgentLinkConfig& config) : config_(config) {
   rename(config.agent_id);
   to_wire(report_.reply_partition, config.reply_partition);
+  to_wire(report_.role, config.role);
+  to_wire(request_.role, config.role);
   report_.body = std::uint8_t(config.body);
   report_.state_layout = config.layout.code();
   report_.mode = static_cast<std::uint8_t>(config.mode);

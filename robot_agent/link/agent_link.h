@@ -33,6 +33,7 @@ struct AgentLinkConfig {
   AgentMode mode = AgentMode::kLearn;
   double resend_after_s = 1.0;  // an unanswered report or mission request is sent again after this
   AgentBody body = AgentBody::kSim;
+  std::string role;             // the server's role this robot learns in ("": its first, the shooter; roles.h)
 };
 
 class AgentLink {

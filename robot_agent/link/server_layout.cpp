@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/role_name.h"
 #include "common/topics.h"
 #include "common/wire_string.h"
 
@@ -21,9 +22,28 @@ constexpr auto kSettle = std::chrono::milliseconds(300);
 
 struct Heard {
   AttachedServer server;
-  std::uint32_t layout_code;
+  std::uint32_t layout_code;                   // its first role's
+  std::map<std::string, std::uint32_t> roles;  // every role's layout code, by name
   Clock::time_point last, before;  // its last two statuses (before: none yet)
 };
+
+std::map<std::string, std::uint32_t> role_layouts(const vbrl_msg_ServerStatus& s) {
+  std::map<std::string, std::uint32_t> roles;
+  for (std::uint32_t i = 0; i < s.roles._length && s.roles._buffer; ++i) roles[from_wire(s.roles._buffer[i].name)] = s.roles._buffer[i].state_layout;
+  return roles;
+}
+
+// The layout code of the agent's role on the server heard: "" is the first role (a server from
+// before roles names none and has only that one).
+std::uint32_t role_layout_code(const Heard& h, const std::string& role) {
+  if (role.empty() || (h.roles.empty() && role == kShooterRole)) return h.layout_code;
+  const auto it = h.roles.find(role);
+  if (it != h.roles.end()) return it->second;
+  std::string names;
+  for (const auto& [name, code] : h.roles) names += (names.empty() ? "" : ", ") + name;
+  throw std::runtime_error("qserver '" + h.server.server_id + "' has no role '" + role + "' (it has: " +
+                           (names.empty() ? std::string(kShooterRole) : names) + ")");
+}
 
 // Still publishing: its last status is at most two of its periods old (the gap between its
 // last two; 1 s until two are heard). A killed server's lease runs on, its ticks do not.
@@ -52,7 +72,7 @@ std::optional<std::vector<Heard>> one_per_id(const std::vector<Heard>& heard, Cl
 }  // namespace
 
 AttachedServer attach_to_server(const std::string& states_spec, const std::string& server_id, const dds::Participant& participant,
-                                std::chrono::milliseconds timeout) {
+                                std::chrono::milliseconds timeout, const std::string& role) {
   dds::Reader<vbrl_msg_ServerStatus> status(participant, topics::kStatus, topics::status_qos());
   dds::WriterIdentities senders(status.get());
   const auto give_up = Clock::now() + timeout;
@@ -74,7 +94,7 @@ AttachedServer attach_to_server(const std::string& states_spec, const std::strin
         return;
       }
       if (heard.empty()) deadline = std::min(deadline, now + kSettle);
-      heard.push_back({AttachedServer{StateLayout::paper(), id, *p}, s->state_layout, now, {}});
+      heard.push_back({AttachedServer{StateLayout::paper(), s->state_layout, id, *p}, s->state_layout, role_layouts(*s), now, {}});
     });
     const auto now = Clock::now();
     if (now >= deadline) {
@@ -97,12 +117,13 @@ AttachedServer attach_to_server(const std::string& states_spec, const std::strin
     throw std::runtime_error("several qservers publish status on this domain (" + ids + "); name one with --server");
   }
   AttachedServer found = heard.front().server;
+  const std::uint32_t role_code = role_layout_code(heard.front(), role);
   if (states_spec != "auto") {
     found.layout = StateLayout::parse(states_spec);
     return found;
   }
-  const std::optional<StateLayout> layout = StateLayout::from_code(heard.front().layout_code);
-  if (!layout) throw std::runtime_error("qserver announced an unknown state layout code " + std::to_string(heard.front().layout_code));
+  const std::optional<StateLayout> layout = StateLayout::from_code(role_code);
+  if (!layout) throw std::runtime_error("qserver announced an unknown state layout code " + std::to_string(role_code));
   found.layout = *layout;
   return found;
 }

@@ -14,6 +14,8 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
+#include <map>
 #include <string>
 
 #include "common/dds.h"
@@ -23,14 +25,17 @@
 namespace vbrl {
 
 struct AttachedServer {
-  StateLayout layout = StateLayout::paper();
+  StateLayout layout = StateLayout::paper();  // the bins the agent's role discretises in
+  std::uint32_t status_layout_code = 0;       // the layout its status names (its first role's): how a restart of it is known
   std::string server_id;             // as in its status: qserver-<host>-<store hash>
   dds::ParticipantKey participant{};  // whose writers the agent listens to
 };
 
 // Throws std::runtime_error naming the domain when no status (of the named server) is heard
-// within timeout, or the layout code is unknown; std::invalid_argument for a bad spec.
+// within timeout, the layout code is unknown, or the server has no role `role` ("": its
+// first role; with "auto" the layout is that role's, ServerStatus.roles); std::invalid_argument
+// for a bad spec.
 AttachedServer attach_to_server(const std::string& states_spec, const std::string& server_id, const dds::Participant& participant,
-                                std::chrono::milliseconds timeout);
+                                std::chrono::milliseconds timeout, const std::string& role = "");
 
 }  // namespace vbrl

@@ -22,6 +22,7 @@
 #include <iostream>
 
 #include "common/cli_checks.h"
+#include "common/role_name.h"
 #include "common/config_file.h"
 #include "robot_agent/link/agent_id.h"
 #include "robot_agent/real/real_loop.h"
@@ -65,6 +66,8 @@ int main(int argc, char** argv) {
       ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_option("--frames-csv", o.frames_csv, "write one row per frame (what was seen of ball and goal, state, action, timings) to this CSV");
   app.add_option("--resend-after", o.resend_after_s, "seconds before an unanswered report is sent again")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  app.add_option("--role", o.role, "the server's role to learn in (qserver --role), e.g. keeper (default: its first, the shooter)")
+      ->check([](const std::string& r) { return r.empty() || vbrl::valid_role_name(r) ? "" : "1 to 31 of a-z, 0-9, _, starting with a letter"; });
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_option("--width", o.body.camera_mode.width_px, "frame width to ask the camera for, pixels (0: its own; other sources are scaled)")

@@ -21,8 +21,8 @@ RealBodyConfig with_stop(RealBodyConfig c, const std::atomic<bool>& stop) {
 
 RealLoop::RealLoop(const RealLoopOptions& o, const std::atomic<bool>& stop)
     : o_(o), stop_(stop), body_(with_stop(o.body, stop)), channel_(o.domain), timing_(o.report_every_s) {
-  const AttachedServer server = attach_to_server(o.states, o.server_id, channel_.participant(), 20s);
-  channel_.attach(server.participant, server.server_id, server.layout.code(), !o.server_id.empty());
+  const AttachedServer server = attach_to_server(o.states, o.server_id, channel_.participant(), 20s, o.role);
+  channel_.attach(server.participant, server.server_id, server.status_layout_code, !o.server_id.empty());
   discretiser_.layout = server.layout;
   discretiser_.odometry = o.odometry;
   if (o.referee) referee_ = std::make_unique<RefereeListener>(channel_.participant(), o.referee_config);
@@ -33,7 +33,7 @@ RealLoop::RealLoop(const RealLoopOptions& o, const std::atomic<bool>& stop)
 RealSummary RealLoop::run() {
   channel_.connect(20s, false);
   AgentLink link({o_.agent_id, channel_.reply_partition(), discretiser_.layout, o_.learn ? AgentMode::kLearn : AgentMode::kEval,
-                  o_.resend_after_s, AgentBody::kReal});
+                  o_.resend_after_s, AgentBody::kReal, o_.role});
   began_ = Clock::now();
   Sight start = body_.first();
   repeater_ = std::make_unique<ActionRepeater>(discretiser_, body_.camera(), o_.repeat_cap);

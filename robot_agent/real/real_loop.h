@@ -46,6 +46,7 @@ struct RealLoopOptions {
   double server_wait_s = 30.0;    // the server silent this long after a report: ServerGone, seconds
   std::string states = "auto";    // state layout: auto (the server's), paper, rich or a spec
   std::string server_id;          // the qserver to attach to; empty = the first heard
+  std::string role;               // the server's role the robot learns in (server/roles.h); empty = its first, the shooter
   // The robot's wheel kinematics in field units, for layouts with bearing (the dead-reckoned
   // memory of lost objects, common/last_seen_tracker.h); the defaults are the simulator's.
   OdometryConfig odometry;

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "common/cli_checks.h"
+#include "common/role_name.h"
 #include "common/progress_line.h"
 #include "common/config_file.h"
 #include "robot_agent/sim/sim_fleet.h"
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--repeat-cap", o.robot.repeat_cap, "most primitives one action may repeat")->check(CLI::Range(1, 1800));
   app.add_option("--trace", o.trace_path, "write every primitive (poses, actions, states) to this CSV file");
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
+  app.add_option("--role", o.role, "the server's role to learn in (qserver --role), e.g. keeper (default: its first, the shooter)")
+      ->check([](const std::string& r) { return r.empty() || vbrl::valid_role_name(r) ? "" : "1 to 31 of a-z, 0-9, _, starting with a letter"; });
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix: ids are <prefix>-<random>-<k> (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);

@@ -57,11 +57,12 @@ std::string default_prefix() { return fmt::format("sim-{}-{}", short_host_name()
 class Fleet {
  public:
   Fleet(const FleetOptions& o) : o_(o), starts_(evaluation_starts(o)), channel_(o.domain) {
-    const AttachedServer server = attach_to_server(o_.states, o_.server_id, channel_.participant(), connect_timeout());
-    channel_.attach(server.participant, server.server_id, server.layout.code(), !o_.server_id.empty());
+    const AttachedServer server = attach_to_server(o_.states, o_.server_id, channel_.participant(), connect_timeout(), o_.role);
+    channel_.attach(server.participant, server.server_id, server.status_layout_code, !o_.server_id.empty());
     o_.robot.discretiser.layout = server.layout;
     prefix_ = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
     AgentLinkConfig link{"", channel_.reply_partition(), layout(), o.eval ? AgentMode::kEval : AgentMode::kLearn, o.resend_after_s};
+    link.role = o.role;
     slots_.reserve(std::size_t(o.count));
     for (int k = 0; k < o.count; ++k) {
       link.agent_id = fresh_agent_id(prefix_, fmt::format("-{}", k));  // <prefix>-<random>-<k>: no peer can claim it first

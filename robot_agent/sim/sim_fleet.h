@@ -31,6 +31,7 @@ struct FleetOptions {
   std::string trace_path;        // CSV of every primitive (pose, ball, action, states), empty = none
   std::string states = "auto";   // state layout: auto (the server's), paper, rich or a spec
   std::string server_id;         // the qserver to attach to (its status' server_id); empty = the first heard
+  std::string role;              // the server's role the robots learn in (server/roles.h); empty = its first, the shooter
   SimRobotConfig robot;
   // Called on run_fleet's thread after each pass of its loop (about every 50 ms) with the counts
   // so far, e.g. for sim_agent's progress line; it only observes.

@@ -27,13 +27,14 @@ struct StateReport {
   std::uint32_t state_layout = 0;  // StateLayout::code(); the paper's 319 states: 51
   std::string reply_partition;     // string<63>
   std::uint8_t body = 0;           // BODY_SIM 0, BODY_REAL 1
+  std::string role;                // string<31>; "" = the server's first role (the shooter)
   void write(eprosima::fastcdr::Cdr& c) const {
     c << agent_id << episode << seq << state << reward << terminated << truncated << capped << primitives << mode
-      << state_layout << reply_partition << body;
+      << state_layout << reply_partition << body << role;
   }
   void read(eprosima::fastcdr::Cdr& c) {
     c >> agent_id >> episode >> seq >> state >> reward >> terminated >> truncated >> capped >> primitives >> mode >>
-        state_layout >> reply_partition >> body;
+        state_layout >> reply_partition >> body >> role;
   }
 };
 

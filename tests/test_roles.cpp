@@ -1,0 +1,127 @@
+// test_roles.cpp: issue 29's roles on one server, through real qserver, sim_agent and qctl
+// processes over Cyclone DDS (loopback-only default configuration, a domain of its own): two
+// roles learn apart on one server, each in its own layout, table and store section, shown by
+// qctl per role and kept across a restart (also one without the role); a report or mission
+// request for a role the server does not have, or in another role's layout, is refused and
+// counted, and changes no table.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "common/dds.h"
+#include "common/state_layout.h"
+#include "common/topics.h"
+#include "common/wire_string.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+constexpr int kDomain = 41;
+
+std::vector<std::string> server_args(const fs::path& store, bool with_keeper) {
+  std::vector<std::string> args = {bin("qserver"), "--domain", std::to_string(kDomain), "--store", store.string(), "--seed", "1",
+                                   "--progress", "1"};
+  if (with_keeper) args.insert(args.end(), {"--role", "keeper:rich"});
+  return args;
+}
+
+nlohmann::json agent(const fs::path& dir, const std::string& name, std::vector<std::string> extra) {
+  std::vector<std::string> args = {bin("sim_agent"), "--domain", std::to_string(kDomain), "--json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const fs::path out = dir / (name + ".out");
+  EXPECT_EQ(run(args, out, 300s), 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+nlohmann::json qctl(const fs::path& dir, std::vector<std::string> args) {
+  std::vector<std::string> argv = {bin("qctl"), "--domain", std::to_string(kDomain), "--json"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const fs::path out = dir / "qctl.out";
+  EXPECT_EQ(run(argv, out, 30s), 0) << read_file(out);
+  return nlohmann::json::parse(last_line(out), nullptr, false);
+}
+
+// One report from a participant of the test's own, in `role` and `layout`.
+void send_report(const char* role, std::uint32_t layout) {
+  dds::Participant p(kDomain);
+  dds::Writer<vbrl_msg_StateReport> w(p, topics::kState, topics::control_loop_qos());
+  ASSERT_TRUE(dds::wait_for_match(w, 1, 10s));
+  vbrl_msg_StateReport m{};
+  to_wire(m.agent_id, std::string("stray-") + role);
+  m.episode = 1;
+  m.state = 3;
+  m.state_layout = layout;
+  to_wire(m.role, role);
+  w.write(m);
+  vbrl_msg_MissionRequest r{};
+  to_wire(r.agent_id, std::string("stray-") + role);
+  r.episode = 2;
+  to_wire(r.role, role);
+  dds::Writer<vbrl_msg_MissionRequest> missions(p, topics::kMissionRequest, topics::control_loop_qos());
+  ASSERT_TRUE(dds::wait_for_match(missions, 1, 10s));
+  missions.write(r);
+  std::this_thread::sleep_for(500ms);
+}
+
+TEST(Roles, TwoRolesLearnApartOnOneServerAndKeepTheirTablesAcrossRestarts) {
+  const fs::path dir = temp_dir("roles");
+  const fs::path store = dir / "vbrl.sqlite";
+  nlohmann::json before;
+  {
+    Process server(server_args(store, true), dir / "qserver1.out");
+    const nlohmann::json shooter = agent(dir, "shooter", {"--count", "2", "--episodes", "60", "--seed", "1"});
+    const nlohmann::json keeper = agent(dir, "keeper", {"--role", "keeper", "--count", "2", "--episodes", "40", "--seed", "2"});
+    EXPECT_EQ(shooter.value("states", ""), "paper");
+    EXPECT_EQ(keeper.value("states", ""), "rich");  // --states auto: the keeper role's layout
+
+    before = qctl(dir, {"status"});
+    const nlohmann::json& roles = before["roles"];
+    ASSERT_TRUE(roles.contains("shooter") && roles.contains("keeper")) << before.dump();
+    EXPECT_EQ(roles["shooter"]["learn_episodes"], 60);
+    EXPECT_EQ(roles["keeper"]["learn_episodes"], 40);
+    EXPECT_EQ(roles["keeper"]["state_layout"], StateLayout::rich().code());
+    EXPECT_EQ(before["learn_episodes"], 60);  // the top-level fields are the first role's
+    EXPECT_NE(roles["shooter"]["table_hash"], roles["keeper"]["table_hash"]);
+    EXPECT_EQ(qctl(dir, {"--role", "keeper", "table"})["layout"], "rich");
+    EXPECT_EQ(qctl(dir, {"table"})["layout"], "paper");
+
+    // A role the server does not have, and a keeper report in the shooter's layout.
+    send_report("goalie", StateLayout::paper().code());
+    send_report("keeper", StateLayout::paper().code());
+    const nlohmann::json after = qctl(dir, {"status"});
+    EXPECT_EQ(after["rejected"].value("unknown role", 0), 2) << after.dump();  // the report and the mission request
+    EXPECT_GE(after["rejected"].value("state layout mismatch", 0), 1) << after.dump();
+    EXPECT_EQ(after["roles"]["keeper"]["table_hash"], roles["keeper"]["table_hash"]);
+    EXPECT_EQ(after["roles"]["shooter"]["table_hash"], roles["shooter"]["table_hash"]);
+    EXPECT_NE(run({bin("qctl"), "--domain", std::to_string(kDomain), "--role", "goalie", "table"}, dir / "goalie.out", 30s), 0);
+    EXPECT_NE(read_file(dir / "goalie.out").find("no role 'goalie'"), std::string::npos) << read_file(dir / "goalie.out");
+    EXPECT_NE(run({bin("sim_agent"), "--domain", std::to_string(kDomain), "--role", "goalie", "--episodes", "1"}, dir / "goalie_agent.out", 60s), 0);
+    EXPECT_NE(read_file(dir / "goalie_agent.out").find("has no role 'goalie'"), std::string::npos);
+    EXPECT_EQ(server.stop(), 0) << server.output();
+  }
+  {  // Without the keeper role its section stays in the store, untouched.
+    Process server(server_args(store, false), dir / "qserver2.out");
+    const nlohmann::json st = qctl(dir, {"status"});
+    EXPECT_FALSE(st["roles"].contains("keeper")) << st.dump();
+    EXPECT_EQ(st["roles"]["shooter"]["table_hash"], before["roles"]["shooter"]["table_hash"]);
+    EXPECT_EQ(server.stop(), 0) << server.output();
+  }
+  Process server(server_args(store, true), dir / "qserver3.out");
+  const nlohmann::json after = qctl(dir, {"status"});
+  for (const char* role : {"shooter", "keeper"}) {
+    EXPECT_EQ(after["roles"][role]["table_hash"], before["roles"][role]["table_hash"]) << role;
+    EXPECT_EQ(after["roles"][role]["learn_episodes"], before["roles"][role]["learn_episodes"]) << role;
+    EXPECT_EQ(after["roles"][role]["stage"], before["roles"][role]["stage"]) << role;
+  }
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+}  // namespace
+}  // namespace vbrl::test
