@@ -1,11 +1,13 @@
 // live_model.cpp: the dashboard's picture of the domain, and its JSON.
 #include "dashboard/live_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "common/action_space.h"
+#include "common/role_name.h"
 #include "common/state_layout.h"
 #include "common/wire_string.h"
 #include "server/greedy.h"
@@ -56,14 +58,63 @@ void halve(std::vector<T>& v) {
 void LiveModel::on_status(const vbrl_msg_ServerStatus& s, Clock::time_point now) {
   std::lock_guard lock(mutex_);
   // Another server, or one that started again on a new store (its uptime went back): a new curve.
-  if (status_ && (std::strcmp(status_->server_id, s.server_id) != 0 || s.uptime_s < status_->uptime_s) &&
-      s.learn_episodes < status_->learn_episodes) {
+  const bool new_curve = status_ && (std::strcmp(status_->server_id, s.server_id) != 0 || s.uptime_s < status_->uptime_s) &&
+                        s.learn_episodes < status_->learn_episodes;
+  if (new_curve) {
     curve_.clear();
     ++curve_epoch_;
   }
   status_ = s;
+  status_->roles = {};  // the sample's sequence is Cyclone's loan: its roles are copied by on_roles
   status_at_ = now;
   add_curve_point({s.learn_episodes, s.learn_goals, s.stage, s.stage_success});
+  on_roles(s, new_curve);
+}
+
+// Each role's point, by name; a role no longer in the status goes with its curve.
+void LiveModel::on_roles(const vbrl_msg_ServerStatus& s, bool new_curve) {
+  std::vector<std::pair<std::string, Role>> kept;
+  for (std::uint32_t i = 0; i < s.roles._length && s.roles._buffer && kept.size() < kMaxRoles; ++i) {
+    const vbrl_msg_RoleStatus& r = s.roles._buffer[i];
+    const std::string name = from_wire(r.name);
+    if (!valid_role_name(name)) continue;
+    auto old = std::find_if(roles_.begin(), roles_.end(), [&](const auto& e) { return e.first == name; });
+    Role role = old == roles_.end() ? Role{} : std::move(old->second);
+    if (new_curve) {
+      role.curve.clear();
+      ++role.epoch;
+    }
+    role.status = r;
+    if (role.curve.empty() || r.learn_episodes > role.curve.back().episodes) {
+      role.curve.push_back({r.learn_episodes, r.learn_goals, r.stage, r.stage_success});
+      if (role.curve.size() > kMaxCurvePoints) {
+        halve(role.curve);
+        ++role.epoch;
+      }
+    }
+    kept.emplace_back(name, std::move(role));
+  }
+  roles_ = std::move(kept);
+}
+
+json LiveModel::roles_json() const {
+  json roles = json::array();
+  for (const auto& [name, role] : roles_) {
+    const vbrl_msg_RoleStatus& r = role.status;
+    const std::optional<StateLayout> layout = StateLayout::from_code(r.state_layout);
+    roles.push_back({{"name", name},
+                     {"learn_episodes", r.learn_episodes},
+                     {"learn_goals", r.learn_goals},
+                     {"stage", r.stage},
+                     {"stage_count", r.stage_count},
+                     {"stage_success", r.stage_success},
+                     {"epsilon", r.epsilon},
+                     {"agents", r.agents},
+                     {"states", layout ? layout->name() : "?"},
+                     {"curve_epoch", role.epoch},
+                     {"curve_count", role.curve.size()}});
+  }
+  return roles;
 }
 
 void LiveModel::on_status_json(const json& j, Clock::time_point now) {
@@ -295,17 +346,26 @@ std::string LiveModel::snapshot_json(Clock::time_point now) {
   const json j = {{"server", server_json(now)},
                   {"status", status_json_.empty() ? json(nullptr) : status},
                   {"curve", {{"epoch", curve_epoch_}, {"count", curve_.size()}, {"tail", std::move(tail)}}},
+                  {"roles", roles_json()},
                   {"agents", agents_json(now)},
                   {"view", view_json()},
                   {"table", {{"version", table_version_}, {"hash", hex(table_hash_)}}}};
   return j.dump();
 }
 
-std::string LiveModel::curve_json() const {
+std::string LiveModel::curve_json(const std::string& role) const {
   std::lock_guard lock(mutex_);
+  const std::vector<CurvePoint>* curve = &curve_;
+  std::uint32_t epoch = curve_epoch_;
+  if (!role.empty()) {
+    auto it = std::find_if(roles_.begin(), roles_.end(), [&](const auto& e) { return e.first == role; });
+    if (it == roles_.end()) return json{{"error", "no such role"}, {"epoch", 0}, {"points", json::array()}}.dump();
+    curve = &it->second.curve;
+    epoch = it->second.epoch;
+  }
   json points = json::array();
-  for (const CurvePoint& p : curve_) points.push_back({p.episodes, p.goals, p.stage, round_to(p.stage_success, 4)});
-  return json{{"epoch", curve_epoch_}, {"points", std::move(points)}}.dump();
+  for (const CurvePoint& p : *curve) points.push_back({p.episodes, p.goals, p.stage, round_to(p.stage_success, 4)});
+  return json{{"epoch", epoch}, {"points", std::move(points)}}.dump();
 }
 
 // Rows of valid states only: [state index, label, greedy action, Q values x 9].

@@ -3,7 +3,8 @@
 // listener threads write, the HTTP threads and the snapshot ticker read. Every collection is
 // bounded, so a domain of any size (or a peer inventing agent ids) cannot grow it without end:
 // at most kMaxAgents agents are tracked, kMaxListed of them listed per snapshot, the curve
-// keeps at most kMaxCurvePoints points and the path at most kMaxPathPoints. An agent id belongs
+// keeps at most kMaxCurvePoints points (as does each role's, at most kMaxRoles roles: issue 29's
+// roles on one server, one learning curve each) and the path at most kMaxPathPoints. An agent id belongs
 // to the participant whose report named it first (as the server binds it, server/agent_owners.h)
 // until its instance ends or it is forgotten: reports of that id from another participant are
 // refused, and the shown robot's pose and frames are taken only from its owner, the sim_agent
@@ -33,6 +34,7 @@ class LiveModel {
   static constexpr std::size_t kMaxCurvePoints = 4000;  // beyond, every other point is dropped
   static constexpr std::size_t kMaxPathPoints = 1200;   // likewise, within one episode
   static constexpr std::size_t kCurveTail = 40;         // points of the curve in each snapshot
+  static constexpr std::size_t kMaxRoles = 16;          // IDL MAX_ROLES
   static constexpr auto kGoneAfter = std::chrono::seconds(3);     // no report for this long: greyed
   static constexpr auto kForgetAfter = std::chrono::seconds(60);  // and after this, dropped
   static constexpr auto kRateWindow = std::chrono::seconds(2);
@@ -67,7 +69,8 @@ class LiveModel {
 
   // What the page is sent: the snapshot every SSE tick, the whole curve and table on request.
   std::string snapshot_json(Clock::time_point now);
-  std::string curve_json() const;
+  // role: a role of the server other than its first (whose curve is the main one); "" the first.
+  std::string curve_json(const std::string& role = "") const;
   std::string table_json() const;
   // The newest frame of the selected robot, JPEG bytes (empty: none yet), and its frame_seq.
   std::pair<std::string, std::uint32_t> frame_jpeg() const;
@@ -91,6 +94,13 @@ class LiveModel {
     int stage;
     double stage_success;
   };
+  // A role's line of the status (ServerStatus.roles), its curve's points, and the epoch that
+  // changes when they restart or thin out.
+  struct Role {
+    vbrl_msg_RoleStatus status{};
+    std::vector<CurvePoint> curve;
+    std::uint32_t epoch = 0;
+  };
   struct Frame {
     std::string agent_id, jpeg;
     std::uint32_t episode = 0, frame_seq = 0, layout = 0;
@@ -101,6 +111,8 @@ class LiveModel {
   bool gone(const Agent& a, Clock::time_point now) const { return a.left || now - a.last_report > kGoneAfter; }
   Taken shown_robot_sample(const std::string& agent_id, const std::optional<dds::ParticipantKey>& writer) const;
   void add_curve_point(const CurvePoint& p);
+  void on_roles(const vbrl_msg_ServerStatus& s, bool new_curve);
+  nlohmann::json roles_json() const;
   void expire_agents(Clock::time_point now);
   nlohmann::json agents_json(Clock::time_point now);
   nlohmann::json view_json() const;
@@ -115,6 +127,7 @@ class LiveModel {
   Clock::time_point status_json_at_{};
   std::vector<CurvePoint> curve_;
   std::uint32_t curve_epoch_ = 0;  // changes when points were dropped or the curve restarted
+  std::vector<std::pair<std::string, Role>> roles_;  // every role of the status, the first first
   std::vector<double> table_;
   std::uint32_t table_layout_ = 0;
   std::uint64_t table_hash_ = 0;

@@ -115,7 +115,9 @@ void add_routes(GuardedServer& http, WebContext& c, const std::string& web_dir) 
   http.Get("/api/snapshot", [&c](const httplib::Request&, httplib::Response& res) {
     send_json(res, c.model.snapshot_json(LiveModel::Clock::now()));
   });
-  http.Get("/api/curve", [&c](const httplib::Request&, httplib::Response& res) { send_json(res, c.model.curve_json()); });
+  http.Get("/api/curve", [&c](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, c.model.curve_json(req.has_param("role") ? req.get_param_value("role") : ""));
+  });
   http.Get("/api/table", [&c](const httplib::Request&, httplib::Response& res) { send_json(res, c.model.table_json()); });
   http.Get("/api/policy", [&c](const httplib::Request& req, httplib::Response& res) { answer_policy(c, req, res); });
   http.Get("/api/frame.jpg", [&c](const httplib::Request&, httplib::Response& res) { serve_frame(c, res); });

@@ -2,7 +2,7 @@
 // events stream and the JSON and JPEG the page fetches. Routes (all GET but select):
 //   /                  the page (web/index.html, app.js, style.css from the web directory)
 //   /api/events        text/event-stream: one snapshot (LiveModel::snapshot_json) per tick
-//   /api/curve         the whole learning curve; /api/table the whole Q table with labels
+//   /api/curve         the whole learning curve (?role=NAME: that role's); /api/table the whole Q table with labels
 //   /api/policy?state=N  one state's Q values and greedy action, asked of the server (REQ_POLICY)
 //   /api/frame.jpg     the chosen robot's newest camera frame
 //   POST /api/select?agent=ID   choose the simulated robot the page shows

@@ -87,7 +87,6 @@ vbrl_add_test(test_plots vbrl_results draw_paths learn_in_process)
 target_link_libraries(test_plots PRIVATE vbrl_vision)  # decodes the PNGs it checks
 # the processes over DDS
 vbrl_add_test(test_end_to_end vbrl_common qserver qctl sim_agent)
-vbrl_add_test(test_roles vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_attacks vbrl_common qserver qctl sim_agent)
 # the agent side: forged statuses, missions, referees and ids (domains 211-217)
 vbrl_add_test(test_attacks_agent vbrl_robot qserver qctl sim_agent real_agent robot_emulator SERIAL)
@@ -101,6 +100,8 @@ vbrl_add_test(test_dashboard vbrl_common qserver qctl sim_agent vbrl_dashboard)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(test_dashboard PRIVATE PkgConfig::TEST_HTTPLIB)
+vbrl_add_test(test_roles vbrl_common qserver qctl sim_agent vbrl_dashboard)  # roles on one server, shown by qctl and the dashboard
+target_link_libraries(test_roles PRIVATE PkgConfig::TEST_HTTPLIB)
 # issue 30's attacks on vbrl_dashboard over HTTP and DDS, each refused and counted (domain 161, port 4417)
 vbrl_add_test(test_dashboard_attacks vbrl_common qserver sim_agent vbrl_dashboard LOCK dds_domain_161)
 target_link_libraries(test_dashboard_attacks PRIVATE PkgConfig::TEST_HTTPLIB)

@@ -3,8 +3,9 @@
 // roles learn apart on one server, each in its own layout, table and store section, shown by
 // qctl per role and kept across a restart (also one without the role); a report or mission
 // request for a role the server does not have, or in another role's layout, is refused and
-// counted, and changes no table.
+// counted, and changes no table. The dashboard shows each role with a learning curve of its own.
 #include <gtest/gtest.h>
+#include <httplib.h>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,22 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 constexpr int kDomain = 41;
+constexpr int kDashboardPort = 4471;
+
+// The dashboard's JSON at `path`, once `done` holds of it (null after 20 s).
+template <typename F>
+nlohmann::json dashboard_json(const std::string& path, F&& done) {
+  httplib::Client page("127.0.0.1", kDashboardPort);
+  for (int i = 0; i < 100; ++i) {
+    const auto res = page.Get(path);
+    if (res && res->status == 200) {
+      nlohmann::json j = nlohmann::json::parse(res->body, nullptr, false);
+      if (done(j)) return j;
+    }
+    std::this_thread::sleep_for(200ms);
+  }
+  return nullptr;
+}
 
 std::vector<std::string> server_args(const fs::path& store, bool with_keeper) {
   std::vector<std::string> args = {bin("qserver"), "--domain", std::to_string(kDomain), "--store", store.string(), "--seed", "1",
@@ -100,6 +117,19 @@ TEST(Roles, TwoRolesLearnApartOnOneServerAndKeepTheirTablesAcrossRestarts) {
     EXPECT_GE(after["rejected"].value("state layout mismatch", 0), 1) << after.dump();
     EXPECT_EQ(after["roles"]["keeper"]["table_hash"], roles["keeper"]["table_hash"]);
     EXPECT_EQ(after["roles"]["shooter"]["table_hash"], roles["shooter"]["table_hash"]);
+    Process dashboard({bin("vbrl_dashboard"), "--domain", std::to_string(kDomain), "--port", std::to_string(kDashboardPort)},
+                      dir / "dashboard.out");
+    const nlohmann::json snapshot = dashboard_json("/api/snapshot", [](const nlohmann::json& j) { return j.contains("roles") && j["roles"].size() == 2; });
+    ASSERT_FALSE(snapshot.is_null()) << read_file(dir / "dashboard.out");
+    EXPECT_EQ(snapshot["roles"][1]["name"], "keeper");
+    EXPECT_EQ(snapshot["roles"][1]["learn_episodes"], 40);
+    EXPECT_EQ(snapshot["roles"][1]["states"], "rich");
+    const nlohmann::json curve = dashboard_json("/api/curve?role=keeper", [](const nlohmann::json& j) { return !j["points"].empty(); });
+    ASSERT_FALSE(curve.is_null());
+    EXPECT_EQ(curve["points"].back()[0], 40);  // [episodes, successes, stage, stage success]
+    EXPECT_EQ(dashboard_json("/api/curve?role=goalie", [](const nlohmann::json&) { return true; })["error"], "no such role");
+    EXPECT_EQ(dashboard.stop(), 0) << dashboard.output();
+
     EXPECT_NE(run({bin("qctl"), "--domain", std::to_string(kDomain), "--role", "goalie", "table"}, dir / "goalie.out", 30s), 0);
     EXPECT_NE(read_file(dir / "goalie.out").find("no role 'goalie'"), std::string::npos) << read_file(dir / "goalie.out");
     EXPECT_NE(run({bin("sim_agent"), "--domain", std::to_string(kDomain), "--role", "goalie", "--episodes", "1"}, dir / "goalie_agent.out", 60s), 0);

@@ -16,6 +16,7 @@ const page = {
   agents: [], agentPage: 0, chosen: '',
   frameSeq: 0, frameLoading: false,
   policyState: -1,
+  roles: {},                    // every role but the first: name -> {curve, epoch, loading}
 };
 window.vbrlDashboard = page;  // read by tests/browser
 
@@ -35,6 +36,7 @@ function setLink(up) {
 function onSnapshot(s) {
   showServer(s.server, s.status);
   mergeCurve(s.curve);
+  showRoles(s.roles || []);
   page.agents = s.agents.rows;
   page.chosen = s.view.agent;
   showAgents(s.agents);
@@ -69,6 +71,37 @@ function mergeCurve(c) {
   }
 }
 
+// ---- roles (issue 29): one learning curve for each role but the first, whose is the main one --
+function showRoles(roles) {
+  const others = roles.slice(1);
+  const panel = $('roles');
+  panel.hidden = others.length === 0;
+  for (const name of Object.keys(page.roles)) {
+    if (!others.some((r) => r.name === name)) { page.roles[name].box.remove(); delete page.roles[name]; }
+  }
+  for (const r of others) {
+    let role = page.roles[r.name];
+    if (!role) {
+      const box = document.createElement('div');
+      const title = document.createElement('h3');
+      const cv = document.createElement('canvas');
+      cv.width = 960; cv.height = 160; cv.className = 'role-curve';
+      box.append(title, cv);
+      panel.append(box);
+      role = page.roles[r.name] = {box, title, canvas: cv, curve: [], epoch: -1, count: 0, loading: false};
+    }
+    role.title.textContent = `${r.name}: ${r.learn_episodes} learning episodes, ${r.learn_goals} successes, stage ` +
+      `${r.stage + 1} of ${r.stage_count}, epsilon ${Number(r.epsilon).toFixed(3)}, ${r.agents} agents, ${r.states} states`;
+    if ((r.curve_epoch !== role.epoch || r.curve_count !== role.count) && !role.loading) {
+      role.loading = true;
+      fetch('api/curve?role=' + encodeURIComponent(r.name)).then((x) => x.json()).then((full) => {
+        role.curve = full.points; role.epoch = full.epoch; role.count = full.points.length; role.loading = false;
+        drawCurve(role.canvas, role.curve);
+      }).catch(() => { role.loading = false; });
+    }
+  }
+}
+
 // Success between samples, over a window of about 1/40 of the episodes so far (at least 50).
 function successSeries(points) {
   const out = [];
@@ -83,11 +116,11 @@ function successSeries(points) {
   return out;
 }
 
-function drawCurve() {
-  const cv = $('curve'), g = cv.getContext('2d');
+// The main curve, or (cv, pts) a role's.
+function drawCurve(cv = $('curve'), pts = page.curve) {
+  const g = cv.getContext('2d');
   const W = cv.width, H = cv.height, L = 44, R = 60, T = 8, B = 24;
   g.clearRect(0, 0, W, H);
-  const pts = page.curve;
   cv.dataset.points = pts.length;
   if (pts.length < 2) { g.fillText('waiting for the server\'s status samples', L + 10, H / 2); return; }
   const maxE = pts[pts.length - 1][0] || 1, maxG = Math.max(1, pts[pts.length - 1][1]);
