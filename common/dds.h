@@ -194,10 +194,13 @@ class Reader {
   // With OnAvailable, the listener calls fn once per data-available event and fn takes the
   // samples itself (take_each), so it can act once on the whole burst (flush, say).
   struct OnAvailable {
+    explicit OnAvailable(std::function<void()> f) : fn(std::move(f)) {}  // explicit: `{}` stays a Handler
     std::function<void()> fn;
   };
-  Reader(const Participant& p, const char* topic_name, const Qos& qos, OnAvailable on_available)
-      : topic_(make_topic<T>(p, topic_name, qos)), subscriber_(make_subscriber(p, {})), on_available_(std::move(on_available.fn)) {
+  Reader(const Participant& p, const char* topic_name, const Qos& qos, OnAvailable on_available, const std::string& partition = {})
+      : topic_(make_topic<T>(p, topic_name, qos)),
+        subscriber_(make_subscriber(p, partition)),
+        on_available_(std::move(on_available.fn)) {
     create(p, qos, &Reader::on_burst_available);
   }
   Reader(const Reader&) = delete;

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -18,7 +19,8 @@ inline constexpr const char* kAction = "vbrl/action";                     // ser
                                                                           // in the report's reply partition
 inline constexpr const char* kMissionRequest = "vbrl/mission_request";    // agent -> server
 inline constexpr const char* kMission = "vbrl/mission";                   // server -> agent
-inline constexpr const char* kControlRequest = "vbrl/control_request";    // client -> server
+inline constexpr const char* kControlRequest = "vbrl/control_request";    // client -> server: reads
+inline constexpr const char* kControlChange = "vbrl/control_change";      // client -> server: save, load
 inline constexpr const char* kControlReply = "vbrl/control_reply";        // server -> client
 inline constexpr const char* kStatus = "vbrl/status";                     // server -> all
 inline constexpr const char* kReferee = "vbrl/referee";                   // referee -> agents
@@ -58,10 +60,41 @@ inline std::string process_reply_partition() {
   }
   return "vbrl-" + h + "-" + std::to_string(::getpid());
 }
+// On a secured domain each agent identity may read vbrl/action only in partitions of its own
+// (deploy/security.sh grants identity NAME "vbrl-reply-NAME-*"), so an agent process with that
+// identity answers in "vbrl-reply-NAME-<host>-<pid>". NAME is 1 to 20 of A-Z a-z 0-9 _ : with no
+// '-' in it, one identity's pattern never matches another's partitions ("robot7-*" is not a
+// prefix of "robot70-..."). The host is cut to keep the whole within the IDL's string<63>.
+inline constexpr std::size_t kMaxIdentityName = 20;
+inline bool valid_identity_name(std::string_view name) {
+  if (name.empty() || name.size() > kMaxIdentityName) return false;
+  for (const char c : name) {
+    const bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    if (!word) return false;
+  }
+  return true;
+}
+inline std::string identity_reply_prefix(std::string_view identity) { return "vbrl-reply-" + std::string(identity) + "-"; }
+inline std::string identity_reply_partition(std::string_view identity) {
+  const std::string process = process_reply_partition().substr(5);  // "<host>-<pid>"
+  std::string name = identity_reply_prefix(identity) + process;
+  if (name.size() > 62) name.erase(identity_reply_prefix(identity).size(), name.size() - 62);  // the host's start goes
+  return name;
+}
 // True when name can be a reply partition (no wildcard characters).
 inline bool valid_reply_partition(std::string_view name) {
   return name.find_first_of("*?[]\\") == std::string_view::npos;
 }
+
+// Control requests come on two topics of one type (ControlRequest): vbrl/control_request carries
+// the reads (REQ_STATUS, REQ_POLICY, REQ_TABLE), vbrl/control_change the requests that change the
+// server's state (REQ_SAVE, REQ_LOAD). On a secured domain only the control role may publish on
+// vbrl/control_change, so a dashboard's certificate cannot save or load; on either domain the
+// server refuses and counts a kind that comes on the other kind's topic (control_wrong_topic).
+inline bool changes_state(std::uint8_t request_kind) {
+  return request_kind == vbrl_msg_REQ_SAVE || request_kind == vbrl_msg_REQ_LOAD;
+}
+inline const char* control_topic_for(std::uint8_t request_kind) { return changes_state(request_kind) ? kControlChange : kControlRequest; }
 
 // Control requests / replies: reliable (a request must not vanish) and keep-last 16 per
 // client, so a burst of requests from one client is answered in order.

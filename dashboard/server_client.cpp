@@ -6,6 +6,8 @@
 #include <cstring>
 #include <random>
 
+#include <unistd.h>
+
 #include "common/topics.h"
 #include "common/wire_string.h"
 
@@ -16,12 +18,13 @@ using namespace std::chrono_literals;
 ServerClient::ServerClient(const dds::Participant& participant, std::string client_id, const ServerAttachment& attachment,
                            Refusals& refusals)
     : client_id_(std::move(client_id)),
+      reply_partition_("vbrl-dashboard-" + std::to_string(::getpid()) + "-" + std::to_string(std::random_device{}())),
       attachment_(attachment),
       refusals_(refusals),
       writer_(participant, topics::kControlRequest, topics::control_qos()),
       next_request_id_(std::random_device{}() | 1),
       reader_(participant, topics::kControlReply, topics::control_qos(),
-              dds::Reader<vbrl_msg_ControlReply>::OnAvailable{[this] { take_replies(); }}) {}
+              dds::Reader<vbrl_msg_ControlReply>::OnAvailable{[this] { take_replies(); }}, reply_partition_) {}
 
 // On the listener thread: only the attached server's replies.
 void ServerClient::take_replies() {
@@ -59,6 +62,7 @@ std::optional<ControlAnswer> ServerClient::ask(std::uint8_t kind, int state, std
   to_wire(req.client_id, client_id_);
   req.kind = kind;
   req.state = state;
+  to_wire(req.reply_partition, reply_partition_);
   std::unique_lock lock(mutex_);
   req.request_id = next_request_id_++;
   pending_[req.request_id];

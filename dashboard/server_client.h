@@ -1,6 +1,8 @@
 // server_client.h: the dashboard's side of the control topics (docs/PROTOCOL.md "Control
 // requests"): it asks the qserver on the domain for its status, its whole table or one state's
-// Q values, under a client id of its own and the control QoS, as qctl does. Any thread may ask;
+// Q values (reads only: it never saves or loads), under a client id of its own and the control
+// QoS, as qctl does, with its replies in a partition of its own ("vbrl-dashboard-<pid>-<random>",
+// the partitions the dashboard role may read on a secured domain). Any thread may ask;
 // replies are matched to the question by request id, and taken only when the attached server's
 // participant wrote them (server_attachment.h): a peer that reads our requests and answers
 // first is refused and counted. Used by the dashboard's poller and its HTTP handlers.
@@ -41,12 +43,14 @@ class ServerClient {
   std::optional<ControlAnswer> ask(std::uint8_t kind, int state, std::chrono::milliseconds timeout);
 
   const std::string& client_id() const { return client_id_; }
+  const std::string& reply_partition() const { return reply_partition_; }
 
  private:
   void take_replies();
   void on_reply(const vbrl_msg_ControlReply& r);
 
   std::string client_id_;
+  std::string reply_partition_;  // where the server writes our replies, and only ours
   const ServerAttachment& attachment_;
   Refusals& refusals_;
   SenderLookup senders_;

@@ -1,22 +1,35 @@
 #!/usr/bin/env bash
-# deploy/security.sh DIR: creates everything DDS Security needs to run vbrl with Debian's Cyclone
-# DDS plugins (authentication, access control, cryptography; docs/DESIGN.md "DDS Security"):
+# deploy/security.sh DIR [AGENT...]: creates everything DDS Security needs to run vbrl with
+# Debian's Cyclone DDS plugins (authentication, access control, cryptography; docs/DESIGN.md
+# "DDS Security"):
 #   DIR/ca.pem, ca.key        the CA: signs every identity, the governance and the permissions
 #   DIR/governance.p7s        signed governance: no unauthenticated participant joins; discovery,
 #                             liveliness and every topic's submessages (samples, heartbeats,
 #                             acknowledgements) encrypted with AES-GCM, so signed too
 #   DIR/ROLE/cert.pem, key.pem   one identity per role, signed by the CA
 #   DIR/ROLE/permissions.p7s     what that role may publish and subscribe, signed by the CA
-# Roles (docs/PROTOCOL.md "Security"):
+#   DIR/AGENT/...                an agent identity of its own per AGENT name (below)
+# Roles (docs/PROTOCOL.md "Security"; a grant holds in every partition unless one is named):
 #   server    publishes vbrl/action, vbrl/mission, vbrl/status, vbrl/control_reply;
-#             subscribes vbrl/state, vbrl/mission_request, vbrl/control_request
+#             subscribes vbrl/state, vbrl/mission_request, vbrl/control_request, vbrl/control_change
 #   agent     publishes vbrl/state, vbrl/mission_request, vbrl/sim_pose, vbrl/sim_frame;
-#             subscribes vbrl/action, vbrl/mission, vbrl/status, vbrl/view_request
-#   control   publishes vbrl/control_request; subscribes vbrl/control_reply, vbrl/status
+#             subscribes vbrl/action in partitions vbrl-reply-agent-* only, vbrl/mission,
+#             vbrl/status, vbrl/view_request, vbrl/referee
+#   control   publishes vbrl/control_request, vbrl/control_change (save, load: this role only);
+#             subscribes vbrl/control_reply in partitions vbrl-qctl-* only, vbrl/status
 #   observer  subscribes vbrl/status
-#   dashboard publishes vbrl/control_request, vbrl/view_request; subscribes vbrl/status,
-#             vbrl/state, vbrl/action, vbrl/control_reply, vbrl/sim_pose, vbrl/sim_frame
-# Every vbrl binary then runs secured with VBRL_SECURITY=DIR:ROLE in its environment. The XML
+#   dashboard publishes vbrl/control_request (reads only), vbrl/view_request; subscribes
+#             vbrl/status, vbrl/state, vbrl/action, vbrl/control_reply in partitions
+#             vbrl-dashboard-* only, vbrl/sim_pose, vbrl/sim_frame
+#   referee   publishes vbrl/referee
+# An AGENT name (1 to 20 of A-Z a-z 0-9 _, not a role's) is an identity with the agent role's
+# grants, subject "CN=vbrl agent AGENT", reading vbrl/action only in partitions
+# vbrl-reply-AGENT-*: the partition an agent process with that identity answers in
+# (common/topics.h), so one robot's certificate reads no other robot's actions.
+# deploy/security.sh --add-agent DIR AGENT... adds agent identities to an existing DIR, signed
+# by its CA (DIR/ca.key), with the validity and domains of the environment it runs in.
+# Every vbrl binary then runs secured with VBRL_SECURITY=DIR:ROLE (or DIR:AGENT) in its
+# environment. The XML
 # sources (governance.xml, ROLE/permissions.xml) are kept beside their signed copies for
 # reading. DIR must not exist yet or be empty, so an existing CA is never overwritten.
 # Options (environment): VBRL_SECURITY_DAYS (validity of certificates and permissions, default
@@ -29,10 +42,37 @@
 # that no payload goes out in clear (SIGN + ENCRYPT was the default before; docs/DESIGN.md).
 set -euo pipefail
 
-usage() { echo "usage: deploy/security.sh DIR   (DIR must not exist or be empty)" >&2; exit 2; }
-(($# == 1)) || usage
+usage() {
+  echo "usage: deploy/security.sh DIR [AGENT...]   (DIR must not exist or be empty)" >&2
+  echo "       deploy/security.sh --add-agent DIR AGENT...   (DIR made by deploy/security.sh, with its ca.key)" >&2
+  exit 2
+}
+roles=(server agent control observer dashboard referee)
+add_agents=false
+if [[ ${1:-} == --add-agent ]]; then
+  add_agents=true
+  shift
+  (($# >= 2)) || usage
+fi
+(($# >= 1)) || usage
 dir=$1
-if [[ -e $dir && -n $(ls -A "$dir" 2>/dev/null) ]]; then
+shift
+agents=("$@")
+for agent in "${agents[@]}"; do
+  [[ $agent =~ ^[A-Za-z0-9_]{1,20}$ ]] ||
+    { echo "security: agent name '$agent' must be 1 to 20 of A-Z a-z 0-9 _ (it names the partitions vbrl-reply-$agent-*)" >&2; exit 2; }
+  for role in "${roles[@]}"; do
+    [[ $agent != "$role" ]] || { echo "security: agent name '$agent' is a role's; choose another" >&2; exit 2; }
+  done
+done
+if $add_agents; then
+  for f in ca.pem ca.key governance.p7s; do
+    [[ -r $dir/$f ]] || { echo "security: $dir/$f not found; --add-agent needs a DIR made by deploy/security.sh" >&2; exit 1; }
+  done
+  for agent in "${agents[@]}"; do
+    [[ ! -e $dir/$agent ]] || { echo "security: $dir/$agent exists; refusing to overwrite an identity" >&2; exit 1; }
+  done
+elif [[ -e $dir && -n $(ls -A "$dir" 2>/dev/null) ]]; then
   echo "security: $dir is not empty; refusing to overwrite an existing CA" >&2
   exit 1
 fi
@@ -47,17 +87,8 @@ data_protection=${VBRL_SECURITY_DATA:-NONE}
 [[ $metadata_protection == ENCRYPT || $data_protection == ENCRYPT ]] ||
   { echo "security: VBRL_SECURITY_METADATA=SIGN with VBRL_SECURITY_DATA=NONE would send every sample in clear; set one to ENCRYPT" >&2; exit 2; }
 read -r domain_min domain_max <<<"${VBRL_SECURITY_DOMAINS:-0 230}"
-roles=(server agent control observer dashboard referee)
 mkdir -p "$dir"
 umask 077  # private keys readable by their owner only
-
-# ---- the CA ---------------------------------------------------------------------------------
-# ECDSA P-256: one of the two key types Cyclone's authentication plugin accepts (RSA-2048 is
-# the other), and the cheaper handshake.
-openssl ecparam -name prime256v1 -genkey -noout -out "$dir/ca.key"
-openssl req -x509 -new -key "$dir/ca.key" -sha256 -days "$days" -subj "/O=vbrl/CN=vbrl CA" \
-  -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature" \
-  -out "$dir/ca.pem" 2>/dev/null
 
 # sign_xml IN OUT: S/MIME signature by the CA, as the DDS Security specification requires for
 # governance and permissions documents.
@@ -65,15 +96,24 @@ sign_xml() { openssl smime -sign -in "$1" -text -out "$2" -signer "$dir/ca.pem" 
 
 domains_xml="<domains><id_range><min>$domain_min</min><max>$domain_max</max></id_range></domains>"
 
-# ---- governance -------------------------------------------------------------------------------
-# No unauthenticated participant; join access control, so a participant must also hold valid
-# permissions; discovery and liveliness encrypted; on every topic read and write access
-# control and every submessage encrypted with AES-GCM, which authenticates as it encrypts: a
-# sample's header and payload, heartbeats and acknowledgements are neither read, forged nor
-# altered on the wire. The keys are the writer's, given only to the readers its permissions
-# match. RTPS-message protection stays NONE: its key is the participant's, which every
-# authenticated participant gets, so an observer could read the actions it overhears.
-cat >"$dir/governance.xml" <<EOF
+make_ca_and_governance() {
+  # ---- the CA ---------------------------------------------------------------------------------
+  # ECDSA P-256: one of the two key types Cyclone's authentication plugin accepts (RSA-2048 is
+  # the other), and the cheaper handshake.
+  openssl ecparam -name prime256v1 -genkey -noout -out "$dir/ca.key"
+  openssl req -x509 -new -key "$dir/ca.key" -sha256 -days "$days" -subj "/O=vbrl/CN=vbrl CA" \
+    -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature" \
+    -out "$dir/ca.pem" 2>/dev/null
+
+  # ---- governance -------------------------------------------------------------------------------
+  # No unauthenticated participant; join access control, so a participant must also hold valid
+  # permissions; discovery and liveliness encrypted; on every topic read and write access
+  # control and every submessage encrypted with AES-GCM, which authenticates as it encrypts: a
+  # sample's header and payload, heartbeats and acknowledgements are neither read, forged nor
+  # altered on the wire. The keys are the writer's, given only to the readers its permissions
+  # match. RTPS-message protection stays NONE: its key is the participant's, which every
+  # authenticated participant gets, so an observer could read the actions it overhears.
+  cat >"$dir/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
@@ -100,72 +140,94 @@ cat >"$dir/governance.xml" <<EOF
   </domain_access_rules>
 </dds>
 EOF
-sign_xml "$dir/governance.xml" "$dir/governance.p7s"
+  sign_xml "$dir/governance.xml" "$dir/governance.p7s"
+}
 
 # ---- identities and permissions per role ---------------------------------------------------------
+# A grant is TOPIC (in every partition) or TOPIC@PARTITION (in the partitions that pattern names).
 publishes() {
   case $1 in
     server) echo "vbrl/action vbrl/mission vbrl/status vbrl/control_reply" ;;
     agent) echo "vbrl/state vbrl/mission_request vbrl/sim_pose vbrl/sim_frame" ;;
-    control) echo "vbrl/control_request" ;;
+    control) echo "vbrl/control_request vbrl/control_change" ;;
     observer) echo "" ;;
     dashboard) echo "vbrl/control_request vbrl/view_request" ;;
     referee) echo "vbrl/referee" ;;
   esac
 }
+# subscribes ROLE NAME: an agent identity NAME reads actions only in its own reply partitions.
 subscribes() {
   case $1 in
-    server) echo "vbrl/state vbrl/mission_request vbrl/control_request" ;;
-    agent) echo "vbrl/action vbrl/mission vbrl/status vbrl/view_request vbrl/referee" ;;
-    control) echo "vbrl/control_reply vbrl/status" ;;
+    server) echo "vbrl/state vbrl/mission_request vbrl/control_request vbrl/control_change" ;;
+    agent) echo "vbrl/action@vbrl-reply-$2-* vbrl/mission vbrl/status vbrl/view_request vbrl/referee" ;;
+    control) echo "vbrl/control_reply@vbrl-qctl-* vbrl/status" ;;
     observer) echo "vbrl/status" ;;
-    dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/control_reply vbrl/sim_pose vbrl/sim_frame" ;;
+    dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/control_reply@vbrl-dashboard-* vbrl/sim_pose vbrl/sim_frame" ;;
     referee) echo "" ;;
   esac
 }
-# criteria KIND TOPICS...: a <publish> or <subscribe> block in any partition (actions go in
-# per-process reply partitions, docs/PROTOCOL.md), or nothing for no topics.
+# criteria KIND GRANTS...: one <publish> or <subscribe> block per partition pattern named
+# (* for a bare TOPIC), or nothing for no grants.
 criteria() {
-  local kind=$1
+  local kind=$1 grant partition
   shift
-  (($#)) || return 0
-  echo "        <$kind>"
-  echo "          <topics>"
-  for t in "$@"; do echo "            <topic>$t</topic>"; done
-  echo "          </topics>"
-  echo "          <partitions><partition>*</partition></partitions>"
-  echo "        </$kind>"
+  local -A topics_in=()
+  for grant in "$@"; do
+    if [[ $grant == *@* ]]; then partition=${grant#*@}; else partition='*'; fi
+    topics_in[$partition]+="            <topic>${grant%%@*}</topic>"$'\n'
+  done
+  for partition in "${!topics_in[@]}"; do
+    echo "        <$kind>"
+    echo "          <topics>"
+    printf '%s' "${topics_in[$partition]}"
+    echo "          </topics>"
+    echo "          <partitions><partition>$partition</partition></partitions>"
+    echo "        </$kind>"
+  done
 }
 not_before=$(date -u +%Y-%m-%dT%H:%M:%S -d '-1 day')
 not_after=$(date -u +%Y-%m-%dT%H:%M:%S -d "+$days days")
-for role in "${roles[@]}"; do
-  mkdir -p "$dir/$role"
-  subject="/O=vbrl/CN=vbrl $role"
-  openssl ecparam -name prime256v1 -genkey -noout -out "$dir/$role/key.pem"
-  openssl req -new -key "$dir/$role/key.pem" -subj "$subject" -out "$dir/$role/cert.csr"
-  openssl x509 -req -in "$dir/$role/cert.csr" -CA "$dir/ca.pem" -CAkey "$dir/ca.key" -CAcreateserial \
-    -days "$days" -sha256 -out "$dir/$role/cert.pem" 2>/dev/null
-  rm "$dir/$role/cert.csr"
-  cat >"$dir/$role/permissions.xml" <<EOF
+# identity NAME ROLE COMMON_NAME: DIR/NAME/{cert.pem,key.pem,permissions.p7s} for subject
+# "CN=COMMON_NAME,O=vbrl" with ROLE's grants.
+identity() {
+  local name=$1 role=$2 common_name=$3
+  mkdir -p "$dir/$name"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$dir/$name/key.pem"
+  openssl req -new -key "$dir/$name/key.pem" -subj "/O=vbrl/CN=$common_name" -out "$dir/$name/cert.csr"
+  openssl x509 -req -in "$dir/$name/cert.csr" -CA "$dir/ca.pem" -CAkey "$dir/ca.key" -CAcreateserial \
+    -days "$days" -sha256 -out "$dir/$name/cert.pem" 2>/dev/null
+  rm "$dir/$name/cert.csr"
+  cat >"$dir/$name/permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
   <permissions>
-    <grant name="vbrl_$role">
-      <subject_name>CN=vbrl $role,O=vbrl</subject_name>
+    <grant name="vbrl_$name">
+      <subject_name>CN=$common_name,O=vbrl</subject_name>
       <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>
       <allow_rule>
         $domains_xml
 $(criteria publish $(publishes "$role"))
-$(criteria subscribe $(subscribes "$role"))
+$(criteria subscribe $(subscribes "$role" "$name"))
       </allow_rule>
       <default>DENY</default>
     </grant>
   </permissions>
 </dds>
 EOF
-  sign_xml "$dir/$role/permissions.xml" "$dir/$role/permissions.p7s"
-done
+  sign_xml "$dir/$name/permissions.xml" "$dir/$name/permissions.p7s"
+  chmod 644 "$dir/$name/cert.pem" "$dir/$name"/permissions.*
+}
+
+if ! $add_agents; then
+  make_ca_and_governance
+  for role in "${roles[@]}"; do identity "$role" "$role" "vbrl $role"; done
+  chmod 644 "$dir/ca.pem" "$dir"/*.xml "$dir"/*.p7s
+fi
+for agent in "${agents[@]}"; do identity "$agent" agent "vbrl agent $agent"; done
 rm -f "$dir/ca.srl"
-chmod 644 "$dir/ca.pem" "$dir"/*.xml "$dir"/*.p7s "$dir"/*/cert.pem "$dir"/*/permissions.*
-echo "security: CA, governance and ${roles[*]} identities in $dir; run a binary with VBRL_SECURITY=$dir:ROLE"
+if $add_agents; then
+  echo "security: agent identities ${agents[*]} in $dir; run an agent with VBRL_SECURITY=$dir:AGENT"
+else
+  echo "security: CA, governance and ${roles[*]} ${agents[*]} identities in $dir; run a binary with VBRL_SECURITY=$dir:ROLE"
+fi

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "common/topics.h"
 #include "common/wire_string.h"
 #include "server/wire_codec.h"
 
@@ -62,6 +63,19 @@ int policy_state(const vbrl_msg_ControlRequest& m, const StateLayout& layout) {
 }
 
 }  // namespace
+
+std::string wrong_topic_reason(std::uint8_t kind, ControlTopic topic) {
+  const bool change = topics::changes_state(kind);
+  if (change && topic == ControlTopic::kRead) {
+    return std::string(kind == vbrl_msg_REQ_SAVE ? "REQ_SAVE" : "REQ_LOAD") + " changes the server's state and is taken only on " +
+           topics::kControlChange + " (the control role's); " + topics::kControlRequest + " is read-only";
+  }
+  if (!change && topic == ControlTopic::kChange) {
+    return "request kind " + std::to_string(kind) + " is not a save or load: ask it on " + topics::kControlRequest + ", not " +
+           topics::kControlChange;
+  }
+  return {};
+}
 
 ControlCommand decode_control_request(const vbrl_msg_ControlRequest& m, const StateLayout& layout) {
   ControlCommand command;

@@ -1,9 +1,11 @@
 // control_request.h: a control request (vbrl_msg_ControlRequest, idl/vbrl.idl) checked and
-// decoded before the server acts on it: its kind, the state a policy request names, the path a
-// save or load names. Pure (no DDS, no store, no table): control_service.cpp acts on what it
-// returns, tests/fuzz/fuzz_control_request.cpp feeds it arbitrary requests.
+// decoded before the server acts on it: the topic it came on, its kind, the state a policy
+// request names, the path a save or load names. Pure (no DDS, no store, no table):
+// control_service.cpp acts on what it returns, tests/fuzz/fuzz_control_request.cpp feeds it
+// arbitrary requests.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "common/state_layout.h"
@@ -24,6 +26,17 @@ struct ControlCommand {
   int state = 0;     // kPolicy: a valid state of the server's layout
   std::string path;  // kSave (empty: the server's store), kLoad (never empty); valid UTF-8, no NUL
 };
+
+// The two topics a request comes on (common/topics.h): reads on vbrl/control_request, saves and
+// loads on vbrl/control_change, which on a secured domain only the control role may publish.
+enum class ControlTopic {
+  kRead,    // vbrl/control_request: REQ_STATUS, REQ_POLICY, REQ_TABLE
+  kChange,  // vbrl/control_change: REQ_SAVE, REQ_LOAD
+};
+
+// Why a request of `kind` may not come on `topic` (a save on the read topic, say: a dashboard's
+// certificate may publish there), or empty when it may. An unknown kind is decode's to refuse.
+std::string wrong_topic_reason(std::uint8_t kind, ControlTopic topic);
 
 // The command request `m` asks of a server whose table is in `layout`. Throws
 // std::invalid_argument naming what is wrong: an unknown kind, a policy state (label or index)

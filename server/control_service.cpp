@@ -23,49 +23,66 @@ ControlService::ControlService(const dds::Participant& participant, std::mutex& 
       status_locked_(std::move(status_locked)),
       budget_(budget),
       replies_(participant) {
-  std::lock_guard lock(learner_mutex_);  // on_available waits for senders_
-  reader_ = std::make_unique<dds::Reader<vbrl_msg_ControlRequest>>(
-      participant, topics::kControlRequest, topics::control_qos(),
-      dds::Reader<vbrl_msg_ControlRequest>::OnAvailable{[this] { on_available(); }});
+  std::lock_guard lock(learner_mutex_);  // on_available waits for the senders
+  reader_ = std::make_unique<RequestReader>(participant, topics::kControlRequest, topics::control_qos(),
+                                            RequestReader::OnAvailable{[this] { on_available(ControlTopic::kRead); }});
   senders_ = std::make_unique<dds::WriterIdentities>(reader_->get());
+  change_reader_ = std::make_unique<RequestReader>(participant, topics::kControlChange, topics::control_qos(),
+                                                   RequestReader::OnAvailable{[this] { on_available(ControlTopic::kChange); }});
+  change_senders_ = std::make_unique<dds::WriterIdentities>(change_reader_->get());
 }
 
 ControlService::~ControlService() { stop(); }
 
-void ControlService::stop() { close_reader(reader_, learner_mutex_); }
+void ControlService::stop() {
+  close_reader(reader_, learner_mutex_);
+  close_reader(change_reader_, learner_mutex_);
+}
 
-void ControlService::on_available() {
-  dds::Reader<vbrl_msg_ControlRequest>* reader = nullptr;  // lives until this listener returns (reader_shutdown.h)
+void ControlService::on_available(ControlTopic topic) {
+  std::lock_guard listeners(listeners_mutex_);
+  RequestReader* reader = nullptr;  // lives until this listener returns (reader_shutdown.h)
+  dds::WriterIdentities* senders = nullptr;
   {
     std::lock_guard lock(learner_mutex_);
-    if (!senders_ || !reader_) return;  // still being constructed, or stopped
-    reader = reader_.get();
+    reader = (topic == ControlTopic::kRead ? reader_ : change_reader_).get();
+    senders = (topic == ControlTopic::kRead ? senders_ : change_senders_).get();
+    if (!senders || !reader) return;  // still being constructed, or stopped
   }
   try {
-    reader->take_each_with_info([&](const vbrl_msg_ControlRequest* m, const vbrl_msg_ControlRequest&, const dds_sample_info_t& info) {
-      if (!m) return;
-      const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
-      if (!sender || !budget_.admit(*sender, std::chrono::steady_clock::now())) {
-        const std::uint64_t n = rate_limited_.fetch_add(1, std::memory_order_relaxed) + 1;
-        if ((n & (n - 1)) == 0) spdlog::warn("control request from '{}' dropped: over its budget ({} so far)", from_wire(m->client_id), n);
-        return;
-      }
-      if (!topics::valid_reply_partition(from_wire(m->reply_partition))) {
-        std::lock_guard lock(learner_mutex_);
-        ++refused_;  // cannot be answered: there is no such partition to write in
-        spdlog::warn("control request {} from '{}' names a reply partition with a wildcard", m->request_id, from_wire(m->client_id));
-        return;
-      }
-      on_request(*m);
-    });
-    senders_->trim(256);
+    take_requests(*reader, *senders, topic);
   } catch (const std::exception& e) {
     spdlog::error("control requests: {}", e.what());
   }
 }
 
-void ControlService::on_request(const vbrl_msg_ControlRequest& m) {
-  if (m.kind == vbrl_msg_REQ_SAVE || m.kind == vbrl_msg_REQ_LOAD) return on_file_request(m);
+void ControlService::take_requests(RequestReader& reader, dds::WriterIdentities& senders, ControlTopic topic) {
+  reader.take_each_with_info([&](const vbrl_msg_ControlRequest* m, const vbrl_msg_ControlRequest&, const dds_sample_info_t& info) {
+    if (!m) return;
+    const std::optional<dds::ParticipantKey> sender = senders.participant(info.publication_handle);
+    if (!sender || !budget_.admit(*sender, std::chrono::steady_clock::now())) {
+      const std::uint64_t n = rate_limited_.fetch_add(1, std::memory_order_relaxed) + 1;
+      if ((n & (n - 1)) == 0) spdlog::warn("control request from '{}' dropped: over its budget ({} so far)", from_wire(m->client_id), n);
+      return;
+    }
+    if (!topics::valid_reply_partition(from_wire(m->reply_partition))) {
+      std::lock_guard lock(learner_mutex_);
+      ++refused_;  // cannot be answered: there is no such partition to write in
+      spdlog::warn("control request {} from '{}' names a reply partition with a wildcard", m->request_id, from_wire(m->client_id));
+      return;
+    }
+    if (const std::string why = wrong_topic_reason(m->kind, topic); !why.empty()) {
+      std::lock_guard lock(learner_mutex_);
+      ++wrong_topic_;
+      return refuse_locked(*m, why);
+    }
+    on_request(*m, *sender);
+  });
+  senders.trim(256);
+}
+
+void ControlService::on_request(const vbrl_msg_ControlRequest& m, const dds::ParticipantKey& sender) {
+  if (topics::changes_state(m.kind)) return on_file_request(m, sender);
   std::lock_guard lock(learner_mutex_);
   answers_.drain_locked();  // a request sees every report that arrived before it
   try {
@@ -98,15 +115,21 @@ void ControlService::answer_locked(const vbrl_msg_ControlRequest& m, const Contr
   }
 }
 
-void ControlService::on_file_request(const vbrl_msg_ControlRequest& m) {
-  const std::string name = from_wire(m.path);
+void ControlService::on_file_request(const vbrl_msg_ControlRequest& m, const dds::ParticipantKey& sender) {
+  DoneRequests::Key key{sender, from_wire(m.client_id), m.request_id};
+  if (const DoneRequests::Reply* done = done_.find(key)) return reply(m, done->ok, done->error, {}, done->json);  // a repeat
+  DoneRequests::Reply outcome{true, {}, {}};
   try {
     decode_control_request(m, learner_.config().states);  // a path that is not UTF-8, a load without one
-    reply(m, true, {}, {}, (m.kind == vbrl_msg_REQ_SAVE ? save(name) : load(name)).dump());
+    const std::string name = from_wire(m.path);
+    outcome.json = (m.kind == vbrl_msg_REQ_SAVE ? save(name) : load(name)).dump();
   } catch (const std::exception& e) {
-    std::lock_guard lock(learner_mutex_);
-    refuse_locked(m, e.what());
+    outcome = {false, e.what(), "{}"};
   }
+  done_.remember(std::move(key), outcome);
+  if (outcome.ok) return reply(m, true, {}, {}, outcome.json);
+  std::lock_guard lock(learner_mutex_);
+  refuse_locked(m, outcome.error);
 }
 
 // An empty name is the server's own store; any other a new file of the control directory.

@@ -1,11 +1,15 @@
 // control_service.h: the control plane, control requests in and replies out
 // (ControlRequest / ControlReply, docs/PROTOCOL.md): status, a state's values, the whole
-// table, saving a checkpoint and loading a table. Any DDS peer can send a request, so each is
+// table, saving a checkpoint and loading a table. Reads come on vbrl/control_request, saves and
+// loads on vbrl/control_change (common/topics.h), which on a secured domain only the control
+// role may publish; a kind on the other kind's topic is refused with the reason and counted
+// (control_wrong_topic), on any domain. Any DDS peer can send a request, so each is
 // checked first (control_request.h) and files are touched only inside the control directory
 // (control_files.h); a refused request is answered with the reason and counted. The listener
 // runs on Cyclone's receive thread. Status, policy and table are answered under the learner's
 // mutex after the state reports waiting (a request sees every report that arrived before it);
-// saves and loads read and write their files without it held.
+// saves and loads read and write their files without it held, each once however often it is
+// repeated (done_requests.h).
 // Each participant's requests are budgeted (control_budget.h): one over its share, or over
 // the total, is dropped unanswered and counted (control_rate_limited). A reply is written in the
 // partition the request names (control_replies.h) and unregistered at once, so neither the
@@ -29,6 +33,7 @@
 #include "server/control_replies.h"
 #include "server/control_files.h"
 #include "server/control_request.h"
+#include "server/done_requests.h"
 #include "server/learner.h"
 #include "vbrl.h"
 
@@ -49,6 +54,9 @@ class ControlService {
   void stop();  // no listener runs once this returns; idempotent
   // Requests refused (qctl status: control_refused). Guarded by the learner's mutex.
   std::uint64_t refused() const { return refused_; }
+  // Of those, requests on the other kind's topic: a save or load on vbrl/control_request, a read
+  // on vbrl/control_change (qctl status: control_wrong_topic). Guarded by the learner's mutex.
+  std::uint64_t wrong_topic() const { return wrong_topic_; }
   // Requests dropped over a participant's or the total budget (qctl status:
   // control_rate_limited). Any thread.
   std::uint64_t rate_limited() const { return rate_limited_.load(std::memory_order_relaxed); }
@@ -56,10 +64,12 @@ class ControlService {
   std::vector<std::unique_ptr<ControlReplies::ReplyWriter>> take_retired_replies() { return replies_.take_retired(); }
 
  private:
-  void on_available();  // takes the requests: budgets, then answers them
-  void on_request(const vbrl_msg_ControlRequest& m);
+  using RequestReader = dds::Reader<vbrl_msg_ControlRequest>;
+  void on_available(ControlTopic topic);  // takes one topic's requests: budgets, then answers them
+  void take_requests(RequestReader& reader, dds::WriterIdentities& senders, ControlTopic topic);
+  void on_request(const vbrl_msg_ControlRequest& m, const dds::ParticipantKey& sender);
   void answer_locked(const vbrl_msg_ControlRequest& m, const ControlCommand& command);
-  void on_file_request(const vbrl_msg_ControlRequest& m);  // REQ_SAVE, REQ_LOAD
+  void on_file_request(const vbrl_msg_ControlRequest& m, const dds::ParticipantKey& sender);  // REQ_SAVE, REQ_LOAD, once each
   nlohmann::json save(const std::string& name);
   nlohmann::json load(const std::string& name);
   void refuse_locked(const vbrl_msg_ControlRequest& m, const std::string& why);
@@ -72,12 +82,16 @@ class ControlService {
   const ControlFiles& files_;
   StatusLocked status_locked_;
   std::uint64_t refused_ = 0;
+  std::uint64_t wrong_topic_ = 0;
   std::atomic<std::uint64_t> rate_limited_{0};
-  ControlBudget budget_;       // the listener's thread only
-  ControlReplies replies_;     // the listener's thread only
-  std::unique_ptr<dds::WriterIdentities> senders_;  // of reader_'s writers; the listener's thread only
-  // Last: the listener may fire as soon as the reader exists, and uses everything above.
-  std::unique_ptr<dds::Reader<vbrl_msg_ControlRequest>> reader_;
+  std::mutex listeners_mutex_;  // the two readers' listeners run one at a time: they share what follows
+  ControlBudget budget_;        // under listeners_mutex_: one budget per participant over both topics
+  ControlReplies replies_;      // under listeners_mutex_
+  DoneRequests done_;           // under listeners_mutex_
+  std::unique_ptr<dds::WriterIdentities> senders_, change_senders_;  // of each reader's writers; under listeners_mutex_
+  // Last: a listener may fire as soon as its reader exists, and uses everything above.
+  std::unique_ptr<RequestReader> reader_;         // vbrl/control_request
+  std::unique_ptr<RequestReader> change_reader_;  // vbrl/control_change
 };
 
 }  // namespace vbrl

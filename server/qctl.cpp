@@ -1,5 +1,6 @@
-// qctl: asks a running qserver over DDS (topics vbrl/control_request and
-// vbrl/control_reply, correlated by client_id + request_id).
+// qctl: asks a running qserver over DDS (topics vbrl/control_request, vbrl/control_change for
+// save and load, and vbrl/control_reply, correlated by client_id + request_id). On a secured
+// domain it runs as the control role, the only one that may publish saves and loads.
 //   qctl status                       counters, curriculum stage, exploration rate
 //   qctl policy --state "ball(C,F) goal(C,F,Fo)"   Q values and the greedy action
 //   qctl table                        every state's Q values and greedy action (the server's
@@ -53,7 +54,8 @@ Reply ask(int domain, const std::string& server_id, std::uint8_t kind, const std
   vbrl::dds::Participant participant(domain);
   const vbrl::dds::ParticipantKey server = vbrl::attach_to_server("auto", server_id, participant, timeout).participant;
   const std::string partition = reply_partition();
-  vbrl::dds::Writer<vbrl_msg_ControlRequest> writer(participant, vbrl::topics::kControlRequest, vbrl::topics::control_qos());
+  // Reads and state changes go on topics of their own (common/topics.h).
+  vbrl::dds::Writer<vbrl_msg_ControlRequest> writer(participant, vbrl::topics::control_topic_for(kind), vbrl::topics::control_qos());
   vbrl::dds::Reader<vbrl_msg_ControlReply> reader(participant, vbrl::topics::kControlReply, vbrl::topics::control_qos(), {},
                                                   partition);
   vbrl::dds::WriterIdentities repliers(reader.get());

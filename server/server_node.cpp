@@ -83,6 +83,7 @@ StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
   }
   s.control_refused = control_.refused();
   s.control_rate_limited = control_.rate_limited();
+  s.control_wrong_topic = control_.wrong_topic();
   return s;
 }
 

@@ -94,7 +94,8 @@ nlohmann::json status_json(const StatusSnapshot& s) {
           {"rejected", s.rejected},
           {"rejected_total", s.rejected_total},
           {"control_refused", s.control_refused},
-          {"control_rate_limited", s.control_rate_limited}};
+          {"control_rate_limited", s.control_rate_limited},
+          {"control_wrong_topic", s.control_wrong_topic}};
 }
 
 vbrl_msg_ServerStatus status_message(const StatusSnapshot& s) {

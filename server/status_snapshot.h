@@ -56,6 +56,7 @@ struct StatusSnapshot {
   std::uint64_t rejected_total = 0;                   // their sum
   std::uint64_t control_refused = 0;                  // control_service.h
   std::uint64_t control_rate_limited = 0;             //   dropped over a participant's or the total budget
+  std::uint64_t control_wrong_topic = 0;              //   of control_refused: a save or load on the read-only topic, say
 };
 
 enum class StatusDetail { kCounters, kWithTable };

@@ -68,7 +68,8 @@ TEST(StatusSnapshot, QctlStatusHasTheFieldsItAlwaysHad) {
   std::set<std::string> fields;
   for (const auto& [name, value] : j.items()) fields.insert(name);
   const std::set<std::string> expected = {
-      "abandoned_episodes", "agents", "agents_freed", "bodies", "config", "control_rate_limited", "control_refused", "duplicates",
+      "abandoned_episodes", "agents", "agents_freed", "bodies", "config", "control_rate_limited", "control_refused", "control_wrong_topic",
+      "duplicates",
       "episodes_at_stage", "epsilon", "eval_episodes", "eval_goals", "learn_episodes", "learn_goals",
       "learn_success_rate", "owned_agent_ids", "participants", "rejected", "rejected_total", "reply_partitions",
       "server_id", "stage", "stage_count", "stage_difficulty", "stage_success", "table_hash", "updates", "wall_s"};
