@@ -1,5 +1,6 @@
 // test_control_request.cpp: a control request's checks before the server acts on it
-// (server/control_request.h): kinds, policy states by label or index, save and load paths.
+// (server/control_request.h): kinds, the topic each kind comes on, policy states by label or
+// index, save and load paths.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -58,6 +59,20 @@ TEST(ControlRequest, UnterminatedFieldsStayInBounds) {
   vbrl_msg_ControlRequest m = request(vbrl_msg_REQ_SAVE);
   std::memset(m.path, 'a', sizeof m.path);  // no NUL: read up to the field's end only
   EXPECT_EQ(decode_control_request(m, kPaper).path, std::string(sizeof m.path, 'a'));
+}
+
+// Saves and loads only on vbrl/control_change, reads only on vbrl/control_request.
+TEST(ControlRequest, EachKindHasItsTopic) {
+  for (const std::uint8_t read : {vbrl_msg_REQ_STATUS, vbrl_msg_REQ_POLICY, vbrl_msg_REQ_TABLE}) {
+    EXPECT_EQ(wrong_topic_reason(read, ControlTopic::kRead), "") << int(read);
+    EXPECT_NE(wrong_topic_reason(read, ControlTopic::kChange).find("ask it on vbrl/control_request"), std::string::npos) << int(read);
+  }
+  EXPECT_NE(wrong_topic_reason(vbrl_msg_REQ_SAVE, ControlTopic::kRead).find("REQ_SAVE changes the server's state"), std::string::npos);
+  EXPECT_NE(wrong_topic_reason(vbrl_msg_REQ_LOAD, ControlTopic::kRead).find("vbrl/control_request is read-only"), std::string::npos);
+  EXPECT_EQ(wrong_topic_reason(vbrl_msg_REQ_SAVE, ControlTopic::kChange), "");
+  EXPECT_EQ(wrong_topic_reason(vbrl_msg_REQ_LOAD, ControlTopic::kChange), "");
+  EXPECT_EQ(wrong_topic_reason(99, ControlTopic::kRead), "") << "an unknown kind is decode_control_request's to refuse";
+  EXPECT_FALSE(wrong_topic_reason(99, ControlTopic::kChange).empty());
 }
 
 }  // namespace vbrl

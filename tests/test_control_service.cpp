@@ -1,7 +1,8 @@
 // test_control_service.cpp: server/control_service.h over real DDS (domain 182), with a real
 // Learner, answer path, store and control directory: status, policy and table are answered,
-// a checkpoint is saved to the store and to a control file and loaded back, and a request
-// that cannot be honoured is answered with the reason and counted.
+// a checkpoint is saved to the store and to a control file and loaded back, a request that
+// cannot be honoured, or comes on the other kind's topic, is answered with the reason and
+// counted, and a repeated save is answered again, not done again.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -28,18 +29,34 @@ struct Reply {
   nlohmann::json json;
 };
 
-// qctl, in short: a request writer and a reply reader, replies by request id.
+// qctl, in short: request writers on both topics and a reply reader, replies by request id.
 struct Client {
   Client() : participant(kDomain) {}
+  // On the topic the kind belongs on (common/topics.h), as qctl asks.
   Reply ask(std::uint8_t kind, const std::string& path = {}, int state = 0) {
-    vbrl_msg_ControlRequest m{};
-    to_wire(m.client_id, std::string("test-client"));
-    m.request_id = ++last_id;
-    m.kind = kind;
-    m.state = state;
-    to_wire(m.path, path);
-    requests.write(m);
-    const std::uint64_t id = m.request_id;
+    return ask_on(topics::control_topic_for(kind), kind, path, state);
+  }
+  Reply ask_on(const char* topic, std::uint8_t kind, const std::string& path = {}, int state = 0) {
+    last = vbrl_msg_ControlRequest{};
+    to_wire(last.client_id, std::string("test-client"));
+    last.request_id = ++last_id;
+    last.kind = kind;
+    last.state = state;
+    to_wire(last.path, path);
+    last_topic = topic;
+    return send_last();
+  }
+  // The last request again, with its request id: what a client does when no reply came.
+  Reply repeat() {
+    {
+      std::lock_guard lock(mutex);
+      replies.erase(last.request_id);
+    }
+    return send_last();
+  }
+  Reply send_last() {
+    (std::string(last_topic) == topics::kControlChange ? changes : requests).write(last);
+    const std::uint64_t id = last.request_id;
     EXPECT_TRUE(test::wait_until([&] {
       std::lock_guard lock(mutex);
       return replies.count(id) > 0;
@@ -49,6 +66,9 @@ struct Client {
   }
   dds::Participant participant;
   dds::Writer<vbrl_msg_ControlRequest> requests{participant, topics::kControlRequest, topics::control_qos()};
+  dds::Writer<vbrl_msg_ControlRequest> changes{participant, topics::kControlChange, topics::control_qos()};
+  vbrl_msg_ControlRequest last{};
+  const char* last_topic = topics::kControlRequest;
   std::uint64_t last_id = 0;
   std::mutex mutex;
   std::map<std::uint64_t, Reply> replies;
@@ -68,11 +88,16 @@ CheckpointerConfig store_in(const fs::path& dir) {
 
 struct ControlServiceOverDds : ::testing::Test {
   void SetUp() override {
-    ASSERT_TRUE(test::wait_until([&] { return client.requests.matched() > 0 && client.reply_reader.matched() > 0; }));
+    ASSERT_TRUE(test::wait_until(
+        [&] { return client.requests.matched() > 0 && client.changes.matched() > 0 && client.reply_reader.matched() > 0; }));
   }
   std::uint64_t refused() {
     std::lock_guard lock(mutex);
     return control.refused();
+  }
+  std::uint64_t wrong_topic() {
+    std::lock_guard lock(mutex);
+    return control.wrong_topic();
   }
   fs::path dir = test::temp_dir("control_service");
   dds::Participant participant{kDomain};
@@ -134,6 +159,46 @@ TEST_F(ControlServiceOverDds, ACheckpointIsSavedToTheStoreAndToAControlFileAndLo
   const Reply loaded = client.ask(vbrl_msg_REQ_LOAD, "copy.sqlite");
   ASSERT_TRUE(loaded.ok) << loaded.error;
   EXPECT_EQ(loaded.json["table_hash"], learner.table().hash());
+  EXPECT_EQ(refused(), 1u);
+}
+
+// vbrl/control_request is read-only: a save or load there is refused before anything is
+// written or read (on a secured domain a dashboard's certificate may publish there); a read on
+// vbrl/control_change is refused too, so each topic carries its own kinds only.
+TEST_F(ControlServiceOverDds, ARequestOnTheOtherKindsTopicIsRefusedCountedAndNotDone) {
+  const std::uint64_t hash = learner.table().hash();
+  const Reply save = client.ask_on(topics::kControlRequest, vbrl_msg_REQ_SAVE, "copy.sqlite");
+  EXPECT_FALSE(save.ok);
+  EXPECT_NE(save.error.find("vbrl/control_request is read-only"), std::string::npos) << save.error;
+  EXPECT_FALSE(fs::exists(dir / "copy.sqlite"));
+  const Reply to_store = client.ask_on(topics::kControlRequest, vbrl_msg_REQ_SAVE);
+  EXPECT_FALSE(to_store.ok);
+  EXPECT_FALSE(Store(checkpointer.store_path(), Store::Mode::kReadOnly).load_checkpoint()) << "nothing saved to the server's store";
+  ASSERT_TRUE(client.ask(vbrl_msg_REQ_SAVE, "copy.sqlite").ok);  // a file a load could read
+  const Reply load = client.ask_on(topics::kControlRequest, vbrl_msg_REQ_LOAD, "copy.sqlite");
+  EXPECT_FALSE(load.ok);
+  EXPECT_NE(load.error.find("REQ_LOAD changes the server's state"), std::string::npos) << load.error;
+  const Reply status = client.ask_on(topics::kControlChange, vbrl_msg_REQ_STATUS);
+  EXPECT_FALSE(status.ok);
+  EXPECT_NE(status.error.find("ask it on vbrl/control_request"), std::string::npos) << status.error;
+  EXPECT_EQ(learner.table().hash(), hash);
+  EXPECT_EQ(wrong_topic(), 4u);
+  EXPECT_EQ(refused(), 4u);
+}
+
+// qctl repeats a request until its reply comes; a save it repeats is answered with the first
+// reply (the file is not written twice, nor refused as existing), under the same request id only.
+TEST_F(ControlServiceOverDds, ARepeatedSaveIsAnsweredAgainNotDoneAgain) {
+  const Reply first = client.ask(vbrl_msg_REQ_SAVE, "copy.sqlite");
+  ASSERT_TRUE(first.ok) << first.error;
+  const auto written = fs::last_write_time(dir / "copy.sqlite");
+  const Reply repeated = client.repeat();
+  EXPECT_TRUE(repeated.ok) << repeated.error;
+  EXPECT_EQ(repeated.json, first.json);
+  EXPECT_EQ(fs::last_write_time(dir / "copy.sqlite"), written);
+  EXPECT_EQ(refused(), 0u);
+  const Reply another = client.ask(vbrl_msg_REQ_SAVE, "copy.sqlite");  // a new request id: a new save
+  EXPECT_FALSE(another.ok);
   EXPECT_EQ(refused(), 1u);
 }
 
