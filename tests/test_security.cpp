@@ -1,14 +1,17 @@
 // test_security.cpp: DDS Security end to end (docs/DESIGN.md "DDS Security"). Identities
-// come from deploy/security.sh, run twice: vbrl's CA and a foreign one. Real qserver,
-// sim_agent and qctl processes run secured through VBRL_SECURITY; the attacker is a
-// participant of this process, with no identity, with a foreign CA's, or with vbrl's own
-// agent and observer identities. Each test on its own DDS domain (80-99; 207-208 for the wire).
+// come from deploy/security.sh, run twice: vbrl's CA (with agent identities robot7, and robot8
+// added later) and a foreign one. Real qserver, sim_agent and qctl processes run secured
+// through VBRL_SECURITY; the attacker is a participant of this process, with no identity, with
+// a foreign CA's, or with vbrl's own agent, robot7, observer and dashboard identities (one
+// identity per process and domain: Cyclone's access control holds one). Each test on its own
+// DDS domain (80-99; 207-208 for the wire).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -45,7 +48,10 @@ const fs::path& security_dir(const std::string& name) {
   static const bool made = [] {
     for (const char* ca : {"vbrl", "foreign"}) {
       const fs::path out = root / (std::string(ca) + ".out");
-      const int rc = run({std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", (root / ca).string()}, out, 60s);
+      // vbrl's CA also makes the agent identity robot7 (AnAgentIdentityReadsOnlyItsOwnActions).
+      std::vector<std::string> argv = {std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", (root / ca).string()};
+      if (std::string(ca) == "vbrl") argv.push_back("robot7");
+      const int rc = run(argv, out, 60s);
       EXPECT_EQ(rc, 0) << read_file(out);
     }
     return true;
@@ -370,6 +376,155 @@ TEST(Security, OnlyTheRefereeRoleCallsEpisodes) {
   EXPECT_EQ(referee.wait(30s), 0) << referee.output();
   EXPECT_EQ(listener.referee(), "keys-secured");
   EXPECT_EQ(heard, RefereeSignal::kGoal);
+}
+
+// ---- Roles mean what they say (issue 30, point 7) ------------------------------------------------
+
+// A request written, repeated every 300 ms as qctl does, until its reply comes in `partition`:
+// the reply, or nullopt after 20 s.
+std::optional<vbrl_msg_ControlReply> ask_until_answered(dds::Writer<vbrl_msg_ControlRequest>& writer,
+                                                        dds::Reader<vbrl_msg_ControlReply>& replies, vbrl_msg_ControlRequest request) {
+  std::optional<vbrl_msg_ControlReply> got;
+  std::string error;
+  for (int tries = 0; tries < 200 && !got; ++tries) {
+    if (tries % 6 == 0) writer.write(request);
+    std::this_thread::sleep_for(50ms);
+    replies.take_each([&](const vbrl_msg_ControlReply& r) {
+      if (r.request_id != request.request_id) return;
+      got = vbrl_msg_ControlReply{};
+      got->ok = r.ok;
+      std::memcpy(got->error, r.error, sizeof got->error);
+    });
+  }
+  return got;
+}
+
+// A dashboard's certificate may ask for reads only: it cannot publish on vbrl/control_change,
+// and a save or load it sends on vbrl/control_request, which it may publish on, is refused by
+// the server with the reason and counted (control_wrong_topic); nothing is written or loaded.
+// Its replies come in its own partitions (vbrl-dashboard-*), and it cannot read qctl's.
+TEST(Security, DashboardCertificateCannotSaveOrLoad) {
+  const int domain = 90;
+  const fs::path dir = temp_dir("dashboard-role");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  run_json(secured("agent", agent_args(domain, 20)), dir / "learn.out");
+  ASSERT_EQ(run(secured("control", {bin("qctl"), "--domain", std::to_string(domain), "save", "--path", "kept.sqlite"}),
+                dir / "save.out", 60s),
+            0)
+      << read_file(dir / "save.out");
+  const nlohmann::json before = status(domain, dir);
+  dds::Participant p(domain, identity("vbrl", "dashboard"));
+  expect_refused([&] { dds::Writer<vbrl_msg_ControlRequest>(p, topics::kControlChange, topics::control_qos()); },
+                 "control change writer");
+  for (const char* partition : {"vbrl-qctl-*", "*", ""}) {
+    expect_refused([&] { dds::Reader<vbrl_msg_ControlReply>(p, topics::kControlReply, topics::control_qos(), {}, partition); },
+                   "control reply reader outside vbrl-dashboard-*");
+  }
+  const std::string partition = "vbrl-dashboard-test-" + std::to_string(::getpid());
+  dds::Writer<vbrl_msg_ControlRequest> writer(p, topics::kControlRequest, topics::control_qos());
+  dds::Reader<vbrl_msg_ControlReply> replies(p, topics::kControlReply, topics::control_qos(), {}, partition);
+  ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s)) << "the dashboard's read path matches the secured server";
+  std::uint64_t id = 1;
+  for (const auto& [kind, path] : std::vector<std::pair<std::uint8_t, std::string>>{
+           {vbrl_msg_REQ_SAVE, "dashboard.sqlite"}, {vbrl_msg_REQ_SAVE, ""}, {vbrl_msg_REQ_LOAD, "kept.sqlite"}}) {
+    vbrl_msg_ControlRequest r{};
+    to_wire(r.client_id, "dashboard-test");
+    r.request_id = id++;
+    r.kind = kind;
+    to_wire(r.path, path);
+    to_wire(r.reply_partition, partition);
+    const std::optional<vbrl_msg_ControlReply> reply = ask_until_answered(writer, replies, r);
+    ASSERT_TRUE(reply) << "no reply to kind " << int(kind);
+    EXPECT_FALSE(reply->ok);
+    EXPECT_NE(std::string(reply->error).find("is read-only"), std::string::npos) << reply->error;
+  }
+  vbrl_msg_ControlRequest read{};
+  to_wire(read.client_id, "dashboard-test");
+  read.request_id = id++;
+  read.kind = vbrl_msg_REQ_STATUS;
+  to_wire(read.reply_partition, partition);
+  const std::optional<vbrl_msg_ControlReply> status_reply = ask_until_answered(writer, replies, read);
+  ASSERT_TRUE(status_reply);
+  EXPECT_TRUE(status_reply->ok) << "the dashboard reads: " << status_reply->error;
+  EXPECT_FALSE(fs::exists(dir / "dashboard.sqlite"));
+  const nlohmann::json after = status(domain, dir);
+  EXPECT_GE(after["control_wrong_topic"].get<int>(), 3) << after.dump();
+  EXPECT_EQ(after["table_hash"], before["table_hash"]);
+  std::cout << "dashboard certificate: no change writer; " << after["control_wrong_topic"] << " saves and loads refused\n";
+  EXPECT_EQ(server.stop(), 0) << server.output();
+  EXPECT_NE(server.output().find("vbrl/control_request is read-only"), std::string::npos);
+}
+
+// The control role saves and loads through qctl on a secured domain (vbrl/control_change).
+TEST(Security, ControlCertificateSavesAndLoads) {
+  const int domain = 91;
+  const fs::path dir = temp_dir("control-role");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  run_json(secured("agent", agent_args(domain, 20)), dir / "learn.out");
+  const nlohmann::json saved =
+      run_json(secured("control", {bin("qctl"), "--domain", std::to_string(domain), "save", "--path", "control.sqlite", "--json"}),
+               dir / "save.out");
+  EXPECT_EQ(saved["saved"], "control.sqlite") << saved.dump();
+  EXPECT_TRUE(fs::exists(dir / "control.sqlite"));
+  const nlohmann::json loaded =
+      run_json(secured("control", {bin("qctl"), "--domain", std::to_string(domain), "load", "control.sqlite", "--json"}),
+               dir / "load.out");
+  EXPECT_EQ(loaded["loaded"], "control.sqlite") << loaded.dump();
+  const nlohmann::json st = status(domain, dir);
+  EXPECT_EQ(st["control_refused"], 0) << st.dump();
+  EXPECT_EQ(st["control_wrong_topic"], 0) << st.dump();
+  EXPECT_EQ(st["table_hash"], loaded["table_hash"]);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Each agent identity reads vbrl/action only in its own reply partitions (vbrl-reply-NAME-*):
+// robot7's certificate can open no reader in robot8's partitions, nor one in every partition,
+// nor one whose pattern would match both; the reader it may open in its own matches nothing and
+// receives nothing while robot8 learns, then robot7's own agent learns and that reader hears it.
+TEST(Security, AnAgentIdentityReadsOnlyItsOwnActions) {
+  const int domain = 92;
+  const fs::path vbrl = security_dir("vbrl"), dir = temp_dir("agent-partitions");
+  const int added = run({std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", "--add-agent", vbrl.string(), "robot8"},
+                        dir / "add-agent.out", 60s);
+  ASSERT_EQ(added, 0) << read_file(dir / "add-agent.out");
+  const auto as = [&](const std::string& agent, std::vector<std::string> argv) {
+    argv.insert(argv.begin(), {"/usr/bin/env", "VBRL_SECURITY=" + vbrl.string() + ":" + agent});
+    return argv;
+  };
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  dds::Participant robot7(domain, identity("vbrl", "robot7"));
+  for (const char* partition : {"vbrl-reply-robot8-*", "*", "", "vbrl-reply-robot[78]-*", "vbrl-reply-agent-*", "vbrl-*"}) {
+    expect_refused([&] { dds::Reader<vbrl_msg_ActionCommand>(robot7, topics::kAction, topics::control_loop_qos(), {}, partition); },
+                   "robot7's action reader in another's partitions");
+  }
+  std::atomic<int> heard{0};
+  dds::Reader<vbrl_msg_ActionCommand> own(robot7, topics::kAction, topics::control_loop_qos(), [&](const auto&) { ++heard; },
+                                          topics::identity_reply_prefix("robot7") + "*");
+  Process victim(as("robot8", agent_args(domain, 200)), dir / "robot8.out");
+  std::atomic<bool> learning{true};
+  std::atomic<std::uint32_t> most_matched{0};
+  std::thread watch([&] {
+    while (learning) {
+      most_matched = std::max(most_matched.load(), own.matched());
+      std::this_thread::sleep_for(20ms);
+    }
+  });
+  const int victim_rc = victim.wait(120s);
+  learning = false;
+  watch.join();
+  ASSERT_EQ(victim_rc, 0) << victim.output();
+  const nlohmann::json v = nlohmann::json::parse(last_line(dir / "robot8.out"), nullptr, false);
+  EXPECT_EQ(v["episodes"], 200) << v.dump();
+  EXPECT_EQ(v["bad_actions"], 0);
+  EXPECT_GT(v["exchanges"].get<int>(), 500) << "robot8's actions went out while robot7 listened";
+  EXPECT_EQ(most_matched.load(), 0u) << "robot7's reader matched a writer while robot8 learned";
+  EXPECT_EQ(heard.load(), 0) << "robot7's certificate read robot8's actions";
+  const nlohmann::json mine = run_json(as("robot7", agent_args(domain, 50)), dir / "robot7.out");
+  EXPECT_EQ(mine["episodes"], 50) << "robot7's own agent learns in its own partition";
+  EXPECT_GT(heard.load(), 0) << "the reader robot7 may open hears robot7's own actions";
+  std::cout << "robot7's reader: " << heard.load() << " actions heard, all robot7's own; none of robot8's "
+            << v["exchanges"] << " exchanges\n";
+  EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
 // The switch itself: DIR:ROLE or nothing, and a missing file named before Cyclone sees it.
