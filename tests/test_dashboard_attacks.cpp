@@ -19,6 +19,7 @@
 #include <fstream>
 #include <memory>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <thread>
@@ -382,11 +383,18 @@ TEST_F(DashboardAttacks, ForgedReportsOfTheShownRobotAreRefused) {
 }
 
 // The attacker reads the dashboard's control requests and answers each at once, before the
-// server can: a status with a made-up curve, a table of made-up values.
+// server can, in the partition the request names (the dashboard's own): a status with a
+// made-up curve, a table of made-up values.
 TEST_F(DashboardAttacks, ForgedControlRepliesAreNotShown) {
   const std::uint64_t refused_before = refused("dds", "reply_foreign");
   dds::Reader<vbrl_msg_ControlRequest> requests(attacker(), vbrl::topics::kControlRequest, vbrl::topics::control_qos());
-  dds::Writer<vbrl_msg_ControlReply> replies(attacker(), vbrl::topics::kControlReply, vbrl::topics::control_qos());
+  std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ControlReply>>> replies;  // by partition
+  const auto replies_in = [&](const std::string& partition) -> const dds::Writer<vbrl_msg_ControlReply>& {
+    auto& writer = replies[partition];
+    if (!writer) writer = std::make_unique<dds::Writer<vbrl_msg_ControlReply>>(attacker(), vbrl::topics::kControlReply,
+                                                                               vbrl::topics::control_qos(), partition);
+    return *writer;
+  };
   // The server's layout, so that the forged table is one the page could draw.
   dds::Reader<vbrl_msg_ServerStatus> status(attacker(), vbrl::topics::kStatus, vbrl::topics::status_qos());
   std::uint32_t layout = 0, states = 0;
@@ -410,7 +418,8 @@ TEST_F(DashboardAttacks, ForgedControlRepliesAreNotShown) {
         reply.q._buffer = forged_q.data();
         reply.q._length = reply.q._maximum = static_cast<std::uint32_t>(forged_q.size());
       }
-      replies.write(reply);
+      EXPECT_EQ(std::strncmp(r.reply_partition, "vbrl-dashboard-", 15), 0) << "the dashboard asks for its replies in a partition of its own";
+      replies_in(r.reply_partition).write(reply);
       ++answered;
     });
     std::this_thread::sleep_for(5ms);
