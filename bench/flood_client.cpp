@@ -190,7 +190,7 @@ std::vector<vbrl_msg_StateReport> flood_reports(const FloodOptions& o, const std
 }
 
 long long flood_states(const FloodOptions& o) {
-  const std::string partition = topics::process_reply_partition();
+  const std::string partition = topics::agent_reply_partition();
   dds::Participant participant(o.domain);
   dds::Writer<vbrl_msg_StateReport> writer(participant, topics::kState, topics::control_loop_qos());
   std::atomic<long long> answers{0};

@@ -43,7 +43,7 @@ class LatencyClient {
   explicit LatencyClient(const LatencyOptions& o)
       : o_(o),
         agent_id_(fmt::format("bench-latency-{}", ::getpid())),
-        partition_(topics::process_reply_partition()),
+        partition_(topics::agent_reply_partition()),
         agent_(agent_id_, o.actions_per_episode, 1, partition_),
         participant_(o.domain),
         state_writer_(participant_, topics::kState, topics::control_loop_qos()),

@@ -19,7 +19,7 @@ namespace vbrl::bench {
 class ProtocolAgent {
  public:
   // reply_partition: where the server is to publish this agent's actions (the process's
-  // own partition, topics::process_reply_partition(); "" = the default partition).
+  // own partition, topics::agent_reply_partition(); "" = the default partition).
   ProtocolAgent(const std::string& agent_id, int actions_per_episode, std::uint64_t seed, const std::string& reply_partition = {})
       : link_({agent_id, reply_partition, StateLayout::paper(), AgentMode::kEval}), actions_per_episode_(actions_per_episode), rng_(seed) {}
 

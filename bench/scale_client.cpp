@@ -50,7 +50,7 @@ class ScaleClient {
   explicit ScaleClient(const ScaleOptions& o)
       : o_(o),
         prefix_((o.id_prefix.empty() ? fmt::format("bench-scale-{}", ::getpid()) : o.id_prefix) + "-"),
-        partition_(topics::process_reply_partition()),
+        partition_(topics::agent_reply_partition()),
         participant_(o.domain),
         state_writer_(participant_, topics::kState, topics::control_loop_qos()),
         action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -80,6 +82,19 @@ inline std::string identity_reply_partition(std::string_view identity) {
   std::string name = identity_reply_prefix(identity) + process;
   if (name.size() > 62) name.erase(identity_reply_prefix(identity).size(), name.size() - 62);  // the host's start goes
   return name;
+}
+// The reply partition an agent process answers in: with VBRL_SECURITY=DIR:NAME, NAME's
+// (identity_reply_partition), else the process's own (process_reply_partition). Throws
+// std::runtime_error when NAME cannot name partitions (valid_identity_name), and DdsError for a
+// malformed VBRL_SECURITY. sim_agent, real_agent and the benchmark clients use it.
+inline std::string agent_reply_partition() {
+  const std::optional<dds::SecurityIdentity> identity = dds::security_from_env();
+  if (!identity) return process_reply_partition();
+  if (!valid_identity_name(identity->role)) {
+    throw std::runtime_error("VBRL_SECURITY identity '" + identity->role +
+                             "' cannot name an agent's reply partitions (1 to 20 of A-Z a-z 0-9 _; deploy/security.sh makes such names)");
+  }
+  return identity_reply_partition(identity->role);
 }
 // True when name can be a reply partition (no wildcard characters).
 inline bool valid_reply_partition(std::string_view name) {

@@ -34,24 +34,11 @@ const char* mission_problem(const vbrl_msg_Mission& m) {
 
 bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
 
-// This process's reply partition: secured, one its identity may read actions in
-// ("vbrl-reply-NAME-<host>-<pid>" for VBRL_SECURITY=DIR:NAME, deploy/security.sh), else
-// "vbrl-<host>-<pid>".
-std::string agent_reply_partition() {
-  const std::optional<dds::SecurityIdentity> identity = dds::security_from_env();
-  if (!identity) return topics::process_reply_partition();
-  if (!topics::valid_identity_name(identity->role)) {
-    throw std::runtime_error("VBRL_SECURITY identity '" + identity->role +
-                             "' cannot name an agent's reply partitions (1 to 20 of A-Z a-z 0-9 _; deploy/security.sh makes such names)");
-  }
-  return topics::identity_reply_partition(identity->role);
-}
-
 }  // namespace
 
 AgentChannel::AgentChannel(int domain)
     : domain_(domain),
-      partition_(agent_reply_partition()),
+      partition_(topics::agent_reply_partition()),
       participant_(domain),
       state_writer_(participant_, topics::kState, topics::control_loop_qos()),
       mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
