@@ -29,9 +29,9 @@
 # deploy/security.sh --add-agent DIR AGENT... adds agent identities to an existing DIR, signed
 # by its CA (DIR/ca.key), with the validity and domains of the environment it runs in.
 # Every vbrl binary then runs secured with VBRL_SECURITY=DIR:ROLE (or DIR:AGENT) in its
-# environment. The XML
-# sources (governance.xml, ROLE/permissions.xml) are kept beside their signed copies for
-# reading. DIR must not exist yet or be empty, so an existing CA is never overwritten.
+# environment. The XML sources (governance.xml, ROLE/permissions.xml) are kept beside their
+# signed copies for reading. DIR must not exist yet or be empty, so an existing CA is never
+# overwritten (nor, with --add-agent, an existing identity).
 # Options (environment): VBRL_SECURITY_DAYS (validity of certificates and permissions, default
 # 3650), VBRL_SECURITY_DOMAINS ("MIN MAX", the DDS domain ids covered, default "0 230"),
 # VBRL_SECURITY_METADATA (protection of every topic's submessages: ENCRYPT, the default, or SIGN)
