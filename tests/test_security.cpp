@@ -446,11 +446,32 @@ TEST(Security, DashboardCertificateCannotSaveOrLoad) {
   const std::optional<vbrl_msg_ControlReply> status_reply = ask_until_answered(writer, replies, read);
   ASSERT_TRUE(status_reply);
   EXPECT_TRUE(status_reply->ok) << "the dashboard reads: " << status_reply->error;
+  // The figure: 99 saves written in 4 s by a dashboard certificate. Now a save every
+  // 40 ms for 4 s, each under a new name, answered or not: no file.
+  int sent = 0, answered = 0;
+  const auto until = std::chrono::steady_clock::now() + 4s;
+  while (std::chrono::steady_clock::now() < until) {
+    vbrl_msg_ControlRequest r{};
+    to_wire(r.client_id, "dashboard-test");
+    r.request_id = id++;
+    r.kind = vbrl_msg_REQ_SAVE;
+    to_wire(r.path, "flood-" + std::to_string(++sent) + ".sqlite");
+    to_wire(r.reply_partition, partition);
+    writer.write(r);
+    std::this_thread::sleep_for(40ms);
+    replies.take_each([&](const vbrl_msg_ControlReply& reply) { answered += !reply.ok; });
+  }
+  int written = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) written += entry.path().filename().string().rfind("flood-", 0) == 0;
+  EXPECT_EQ(written, 0);
+  EXPECT_GT(answered, 0);
   EXPECT_FALSE(fs::exists(dir / "dashboard.sqlite"));
   const nlohmann::json after = status(domain, dir);
-  EXPECT_GE(after["control_wrong_topic"].get<int>(), 3) << after.dump();
+  EXPECT_GE(after["control_wrong_topic"].get<int>(), 3 + answered) << after.dump();
   EXPECT_EQ(after["table_hash"], before["table_hash"]);
-  std::cout << "dashboard certificate: no change writer; " << after["control_wrong_topic"] << " saves and loads refused\n";
+  std::cout << "dashboard certificate: no change writer; " << sent << " saves sent in 4 s on the read topic, " << answered
+            << " answered refused, " << written << " files written; control_wrong_topic " << after["control_wrong_topic"]
+            << ", control_rate_limited " << after["control_rate_limited"] << "\n";
   EXPECT_EQ(server.stop(), 0) << server.output();
   EXPECT_NE(server.output().find("vbrl/control_request is read-only"), std::string::npos);
 }
