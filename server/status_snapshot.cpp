@@ -171,6 +171,7 @@ nlohmann::json status_json(const StatusSnapshot& s) {
           {"rejected_total", s.rejected_total},
           {"control_refused", s.control_refused},
           {"control_rate_limited", s.control_rate_limited},
+          {"control_wrong_topic", s.control_wrong_topic},
           {"roles", roles_json(s)}};
 }
 

@@ -38,7 +38,7 @@ bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
 
 AgentChannel::AgentChannel(int domain)
     : domain_(domain),
-      partition_(topics::process_reply_partition()),
+      partition_(topics::agent_reply_partition()),
       participant_(domain),
       state_writer_(participant_, topics::kState, topics::control_loop_qos()),
       mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
