@@ -32,6 +32,29 @@ int parse_memory(std::string_view value) {
   throw std::invalid_argument("state layout: memory must be 0, 1 or 2, not '" + std::string(value) + "'");
 }
 
+int parse_keeper_places(std::string_view value) {
+  if (value.size() == 1 && value[0] >= '1' && value[0] <= '0' + kKeeperMaxPlaces) return value[0] - '0';
+  throw std::invalid_argument("state layout: keeper must be a place bin count 1.." + std::to_string(kKeeperMaxPlaces) + ", not '" +
+                              std::string(value) + "'");
+}
+
+// A keeper layout (keeper_layout.h) cuts its own view: only positions applies beside keeper.
+void require_keeper_keys_only(const StateLayout& l) {
+  StateLayout keys_only;
+  keys_only.positions = l.positions;
+  keys_only.keeper = l.keeper;
+  if (!(l == keys_only)) throw std::invalid_argument("state layout: a keeper layout takes no key but positions");
+}
+
+// positions | keeper << 24 and nothing else; nullopt otherwise.
+std::optional<StateLayout> keeper_from_code(std::uint32_t code) {
+  StateLayout l;
+  l.positions = int(code & 0xf);
+  l.keeper = int(code >> 24);
+  if ((code & 0x00fffff0u) != 0 || (l.positions != 3 && l.positions != 5) || l.keeper > kKeeperMaxPlaces) return std::nullopt;
+  return l;
+}
+
 int parse_bearing(std::string_view value) {
   if (value.size() == 1 && value[0] >= '0' && value[0] <= '7') return value[0] - '0';
   throw std::invalid_argument("state layout: bearing must be a sector count 0..7, not '" + std::string(value) + "'");
@@ -51,8 +74,9 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "bearing") l.bearing = parse_bearing(value);
   else if (key == "walls") l.walls = parse_bool(key, value);
   else if (key == "confirm") l.confirm = parse_bool(key, value);
+  else if (key == "keeper") l.keeper = parse_keeper_places(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -68,6 +92,7 @@ void set_bearing_lost(int lost, int sectors, int& side, int& sector) {
 StateLayout StateLayout::parse(std::string_view spec) {
   if (spec == "paper") return paper();
   if (spec == "rich") return rich();
+  if (spec == "keeper") return {.positions = 5, .keeper = kKeeperDefaultPlaces};
   StateLayout l;
   while (!spec.empty()) {
     const std::size_t comma = spec.find(',');
@@ -77,16 +102,19 @@ StateLayout StateLayout::parse(std::string_view spec) {
   if (l.memory && l.bearing) throw std::invalid_argument("state layout: memory and bearing exclude each other");
   if (l.walls && !l.bearing) throw std::invalid_argument("state layout: walls needs bearing (the dead-reckoned memory)");
   if (l.confirm && !l.bearing) throw std::invalid_argument("state layout: confirm needs bearing (the dead-reckoned memory)");
+  if (l.keeper) require_keeper_keys_only(l);
   return l;
 }
 
 std::uint32_t StateLayout::code() const {
+  if (keeper) return std::uint32_t(positions) | std::uint32_t(keeper) << 24;
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
          std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
          std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
+  if (code >> 24 != 0) return keeper_from_code(code);
   StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
                 int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1)};
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
@@ -98,6 +126,7 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
 std::string StateLayout::name() const {
   if (*this == paper()) return "paper";
   if (*this == rich()) return "rich";
+  if (keeper) return *this == parse("keeper") ? "keeper" : "keeper=" + std::to_string(keeper) + ",positions=" + std::to_string(positions);
   std::string spec = "positions=" + std::to_string(positions) + ",orientations=" + std::to_string(orientations) +
                      ",touching=" + std::to_string(int(touching)) + ",relative=" + std::to_string(int(relative));
   if (memory) spec += ",memory=" + std::to_string(memory);  // absent for the layouts before memory existed
@@ -151,6 +180,7 @@ std::string StateLayout::lost_text(int side, int last_size, int last_orient, int
 }
 
 int StateLayout::index(const BinnedState& s) const {
+  assert(!keeper);
   const int sizes = ball_sizes();
   const int ball = s.ball_visible ? s.ball_pos * sizes + s.ball_size : positions * sizes + ball_lost_index(s);
   const int goal = s.goal_visible ? (s.goal_pos * 3 + s.goal_size) * orientations + s.goal_orient
@@ -160,7 +190,7 @@ int StateLayout::index(const BinnedState& s) const {
 }
 
 BinnedState StateLayout::state(int index) const {
-  assert(valid(index));
+  assert(!keeper && valid(index));
   BinnedState s;
   s.wall = index % wall_states();
   index /= wall_states();
@@ -188,6 +218,7 @@ BinnedState StateLayout::state(int index) const {
 
 bool StateLayout::valid(long long index) const {
   if (index < 0 || index >= count()) return false;
+  if (keeper) return true;
   const long long view = index / wall_states();  // every wall bin of a valid view is valid
   if (view % rel_states() == 0) return true;
   const BinnedState s = state(int((view - view % rel_states()) * wall_states()));  // rel 0 is always valid
@@ -195,6 +226,7 @@ bool StateLayout::valid(long long index) const {
 }
 
 std::string StateLayout::label(int index) const {
+  if (keeper) return keeper_layout().label(index);
   const BinnedState s = state(index);
   std::string ball = s.ball_visible ? std::string("ball(") + pos_letter(*this, s.ball_pos) + "," + kSize[s.ball_size] + ")"
                                     : "ball(" + lost_text(s.ball_lost, s.ball_last_size, -1, s.ball_sector) + ")";

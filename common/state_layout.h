@@ -40,6 +40,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/keeper_layout.h"
+
 namespace vbrl {
 
 // The discretised view in bin numbers (see the label table above for their meaning).
@@ -75,6 +77,10 @@ struct StateLayout {
   // frame and the last: a blob a misread frame made up does not move where the object is
   // remembered (nor the posts, and so the pose walls reads). The visible bins are unchanged.
   bool confirm = false;
+  // K > 0: the goalkeeper's layout instead (keeper_layout.h: the ball and the shooter in its
+  // image at `positions` bins, its place along the goal line in K bins); no other key applies.
+  // Its indices are keeper_layout.h's: index() and state() are the shooter's layouts' only.
+  int keeper = 0;
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
@@ -83,7 +89,8 @@ struct StateLayout {
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
-  // | walls << 15 | confirm << 16;
+  // | walls << 15 | confirm << 16; a keeper layout: positions | keeper << 24 ("keeper" is
+  // positions=5, keeper=5; "keeper=K,positions=P" otherwise).
   // 0 is never a layout.
   std::uint32_t code() const;
   static std::optional<StateLayout> from_code(std::uint32_t code);
@@ -99,7 +106,8 @@ struct StateLayout {
   int goal_states() const { return positions * 3 * orientations + goal_lost_states(); }
   int rel_states() const { return relative ? 3 : 1; }
   int wall_states() const { return walls ? 3 : 1; }
-  int count() const { return ball_states() * goal_states() * rel_states() * wall_states(); }  // table rows
+  int count() const { return keeper ? keeper_layout().count() : ball_states() * goal_states() * rel_states() * wall_states(); }  // table rows
+  KeeperLayout keeper_layout() const { return {positions, keeper}; }  // keeper > 0
 
   int index(const BinnedState& s) const;
   bool valid(long long index) const;         // names a state of this layout

@@ -3,17 +3,19 @@
 # search, the second stage of learning that the main job runs between qserver's learning and
 # the evaluation.
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
+#   learn_keeper      a goalkeeper learning against a frozen shooter (keeper_learning.h)
 #   qrefine           the policy search (policy_search.h) on a qserver store's table
 #   train_knobs       the [train] section of a config file as VBRL_* lines for deploy/train.sh
 add_library(vbrl_trainer STATIC
   in_process_agent.cpp
   in_process_channel.cpp
   in_process_learning.cpp
+  keeper_learning.cpp
   round_pool.cpp
   policy_search.cpp
   spec_evaluation.cpp)
 target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)
-foreach(tool learn_in_process qrefine train_knobs)
+foreach(tool learn_in_process learn_keeper qrefine train_knobs)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_trainer vbrl_config_file CLI11::CLI11)
 endforeach()

@@ -3,6 +3,7 @@
 add_library(vbrl_sim STATIC
   camera_renderer.cpp
   geometric_camera.cpp
+  keeper_body.cpp
   keeper_script.cpp
   sim_body.cpp
   sim_fleet.cpp

@@ -31,7 +31,8 @@ Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
 
 Sight SimBody::primitive(const WheelCommand& command) {
   Sight sight;
-  if (keeper_) keeper_->command(world_, keeper_index_);
+  if (keeper_driver_) keeper_driver_(world_, keeper_index_);
+  else if (keeper_) keeper_->command(world_, keeper_index_);
   const Outcome outcome = world_.step(command);
   if (truth_) truth_->move(command);
   sight = look();

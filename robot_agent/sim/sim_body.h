@@ -6,11 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string_view>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include "common/vision/blob_detector.h"
 #include "common/camera.h"
@@ -61,6 +63,10 @@ class SimBody final : public Body {
   int true_state() const { return true_state_; }  // the last frame's, when sees_differently()
   const SimWorld& world() const { return world_; }
   SimWorld& world() { return world_; }  // to add and drive other robots (sim_world.h)
+  // A learning keeper (trainer/keeper_learning.h) drives config.keeper's robot instead of its
+  // script: called before every primitive with the world and the keeper's robot index.
+  using KeeperDriver = std::function<void(SimWorld& world, int keeper_index)>;
+  void drive_keeper(KeeperDriver driver) { keeper_driver_ = std::move(driver); }
 
   // Everything the body's future depends on: the world, the ground truth's memory and the
   // noise stream (only with noise: without, it is never drawn, and it is most of the size).
@@ -91,6 +97,7 @@ class SimBody final : public Body {
   SimWorld world_;
   std::optional<KeeperScript> keeper_;  // config_.keeper's script
   int keeper_index_ = 0;                // its robot index in world_
+  KeeperDriver keeper_driver_;          // empty: the script drives it
   std::optional<Discretiser> truth_;          // noise-free geometric ground truth
   std::unique_ptr<CameraRenderer> renderer_;  // render mode only
   BlobDetector detector_;

@@ -49,6 +49,7 @@ class SimRobot {
   void restore(const Snapshot& s);
 
   const SimWorld& world() const { return body_.world(); }
+  SimBody& body() { return body_; }  // to drive a learning keeper on its field (sim_body.h)
   const VisionStats& stats() const { return stats_; }
   void set_tracer(std::function<void(const PrimitiveTrace&)> tracer) { tracer_ = std::move(tracer); }
 

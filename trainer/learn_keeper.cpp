@@ -1,0 +1,119 @@
+// learn_keeper: the learning goalkeeper of issue 29 against a frozen shooter, in one process
+// without DDS (trainer/keeper_learning.h). First the shooter learns alone as learn_in_process
+// does (--shooter-preset, default rich-far, in_process_learning.h); its table is then frozen
+// and played greedily. The keeper learns against it from empty, then every keeper is
+// evaluated against it from the same seeded starts (docs/EVALUATION.md's d = 0, 0.3, 0.6, 1,
+// --eval-starts each): the scripted levels (keeper_script.h) and the learned keeper, greedy.
+// The learning options (--gamma, --lambda, ...) are the keeper's.
+//
+// Prints one JSON object: both configs, training times (s), the shooter's success with no
+// keeper, "save_rate" {keeper: {d: shots not scored / starts}} and "save_rate_mean" (over
+// the four d), and "outcomes" {keeper: {d: {outcome: episodes}}}.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "server/config_overrides.h"
+#include "server/learner.h"
+#include "server/preset.h"
+#include "trainer/in_process_learning.h"
+#include "trainer/keeper_learning.h"
+#include "trainer/spec_evaluation.h"
+
+namespace {
+
+struct Options {
+  std::string shooter_preset = "rich-far";
+  std::string shooter_states;  // default: the preset's
+  long long shooter_episodes = 45000;
+  std::uint64_t shooter_seed = 1;
+  int shooter_threads = 1;
+  vbrl::KeeperLearningConfig keeper;
+  int eval_starts = 500;
+  std::uint64_t eval_seed = 2026;
+  std::vector<std::string> scripted = {"still", "0.25", "0.5", "1"};
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double mean_over_d(const nlohmann::json& per_d) {
+  double sum = 0;
+  for (const auto& [d, name] : vbrl::kEvalDifficulties) sum += per_d.at(name).get<double>();
+  return sum / std::size(vbrl::kEvalDifficulties);
+}
+
+// A scripted keeper against the shooter: evaluate() per d, saves = 1 - goals.
+void evaluate_scripted(vbrl::Learner& shooter, vbrl::SimRobotConfig rc, const std::string& level, const Options& o,
+                       nlohmann::json& out) {
+  rc.keeper = vbrl::parse_keeper_level(level);
+  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
+    vbrl::EvalTally tally;
+    out["save_rate"][level][name] = 1.0 - vbrl::evaluate(shooter, rc, d, o.eval_starts, o.eval_seed, tally);
+    out["outcomes"][level][name] = tally.outcomes;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  vbrl::ConfigOverrides given;
+  using C = vbrl::LearnerConfig;
+  CLI::App app{"learn_keeper: a goalkeeper learns against a frozen shooter's greedy policy, in one thread (no DDS)"};
+  app.add_option("--shooter-preset", o.shooter_preset, "the shooter's learning preset")->check(CLI::IsMember(vbrl::preset_names()));
+  app.add_option("--shooter-states", o.shooter_states, "the shooter's state layout (default: the preset's)");
+  app.add_option("--shooter-episodes", o.shooter_episodes, "the shooter's learning episodes (alone on the field)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--shooter-seed", o.shooter_seed, "the shooter's learning seed");
+  app.add_option("--shooter-threads", o.shooter_threads, "threads simulating the shooter's robots (the same result for any)")
+      ->check(CLI::Range(1, 64));
+  app.add_option("--episodes", o.keeper.episodes, "the keeper's learning episodes")->check(CLI::PositiveNumber);
+  given.add(app, "--seed", &C::seed, "the keeper's exploration seed; also seeds its learning starts");
+  vbrl::add_learning_options(app, given);
+  given.add(app, "--initial-q", &C::initial_q, "the keeper's initial Q(s, a)")->check(vbrl::cli::FiniteNumber)->check(CLI::NonNegativeNumber);
+  app.add_option("--eval-starts", o.eval_starts, "evaluation starts per d")->check(CLI::PositiveNumber);
+  app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
+  app.add_option("--scripted", o.scripted, "scripted keeper levels evaluated beside the learned one")
+      ->delimiter(',')
+      ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
+  CLI11_PARSE(app, argc, argv);
+
+  vbrl::LearnerConfig shooter_config = vbrl::preset_config(o.shooter_preset);
+  try {
+    if (!o.shooter_states.empty()) shooter_config.states = vbrl::StateLayout::parse(o.shooter_states);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "learn_keeper: --shooter-states: " << e.what() << "\n";
+    return 2;
+  }
+  shooter_config.seed = o.shooter_seed;
+  const vbrl::LearnerConfig keeper_config = given.apply(vbrl::keeper_learner_config());
+  o.keeper.seed = keeper_config.seed;
+
+  vbrl::SimRobotConfig rc;
+  rc.discretiser.layout = shooter_config.states;
+  vbrl::Learner shooter(shooter_config);
+  auto t0 = std::chrono::steady_clock::now();
+  vbrl::learn_in_process(shooter, rc, {o.shooter_episodes, 8, shooter_config.seed, o.shooter_threads});
+  nlohmann::json out{{"shooter", {{"config", vbrl::to_json(shooter_config)}, {"episodes", o.shooter_episodes}, {"train_s", seconds_since(t0)}}},
+                     {"keeper", {{"config", vbrl::to_json(keeper_config)}, {"episodes", o.keeper.episodes}}},
+                     {"eval_starts", o.eval_starts}, {"eval_seed", o.eval_seed}};
+  out["shooter"]["success_no_keeper"] = vbrl::evaluate_every_d(shooter, rc, o.eval_starts, o.eval_seed);
+  for (const std::string& level : o.scripted) evaluate_scripted(shooter, rc, level, o, out);
+
+  vbrl::Learner keeper(keeper_config);
+  t0 = std::chrono::steady_clock::now();
+  vbrl::learn_keeper(shooter, keeper, rc, o.keeper);
+  out["keeper"]["train_s"] = seconds_since(t0);
+  out["keeper"]["learn_saves"] = keeper.learn_goals();
+  nlohmann::json outcomes;
+  out["save_rate"]["learned"] = vbrl::evaluate_keeper_every_d(shooter, keeper, rc, o.keeper.body, o.eval_starts, o.eval_seed, &outcomes);
+  out["outcomes"]["learned"] = outcomes;
+  for (const auto& [name, per_d] : out["save_rate"].items()) out["save_rate_mean"][name] = mean_over_d(per_d);
+  std::cout << out.dump() << "\n";
+  return 0;
+}
