@@ -45,6 +45,7 @@ class KeeperPlayer {
 
   const KeeperBody& body() const { return body_; }
   int action() const { return action_; }  // the action in hand, -1 before the episode opens
+  int state() const { return state_; }    // the state it was answered in
 
  private:
   StateMsg message(int state) const;
