@@ -88,10 +88,14 @@ SimRobotConfig KeeperMatch::with_keeper(SimRobotConfig rc) {
 
 KeeperMatch::KeeperMatch(Learner& shooter, Learner& keeper, SimRobotConfig rc, const KeeperBodyConfig& body, Mode keeper_mode)
     : keeper_(keeper, body, keeper_mode), shooter_(shooter, with_keeper(rc)) {
-  shooter_.agent().robot().body().drive_keeper([this](SimWorld& world, int index) { keeper_.drive(world, index); });
+  shooter_.agent().robot().body().drive_keeper([this](SimWorld& world, int index) {
+    keeper_.drive(world, index);
+    if (observer_) observer_(j_, world, index, keeper_);
+  });
 }
 
 Outcome KeeperMatch::play(const StartConfig& start, int j) {
+  j_ = j;
   keeper_.begin(std::uint32_t(j) + 1);
   const Outcome outcome = shooter_.play(start, j);
   keeper_.finish(shooter_.agent().robot().world(), outcome);
@@ -108,8 +112,9 @@ void learn_keeper(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, c
 }
 
 double evaluate_keeper(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, const KeeperBodyConfig& body, double d,
-                       int starts, std::uint64_t seed, EvalTally& tally) {
+                       int starts, std::uint64_t seed, EvalTally& tally, const KeeperMatch::Observer& observer) {
   KeeperMatch match(shooter, keeper, rc, body, Mode::kEval);
+  match.observe(observer);
   std::mt19937_64 rng(seed);
   int saves = 0;
   for (int j = 0; j < starts; ++j) {
@@ -122,11 +127,12 @@ double evaluate_keeper(Learner& shooter, Learner& keeper, const SimRobotConfig& 
 }
 
 nlohmann::json evaluate_keeper_every_d(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, const KeeperBodyConfig& body,
-                                       int starts, std::uint64_t seed, nlohmann::json* outcomes) {
+                                       int starts, std::uint64_t seed, nlohmann::json* outcomes,
+                                       const KeeperMatch::Observer& d1_tracer) {
   nlohmann::json saves;
   for (const auto& [d, name] : kEvalDifficulties) {
     EvalTally tally;
-    saves[name] = evaluate_keeper(shooter, keeper, rc, body, d, starts, seed, tally);
+    saves[name] = evaluate_keeper(shooter, keeper, rc, body, d, starts, seed, tally, d == 1.0 ? d1_tracer : KeeperMatch::Observer{});
     if (outcomes) (*outcomes)[name] = tally.outcomes;
   }
   return saves;

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -73,6 +74,10 @@ class KeeperMatch {
 
   // Shooter episode j (GreedyPlayer's numbering) from `start`, the keeper's episode j + 1.
   Outcome play(const StartConfig& start, int j);
+  // Sees the world after the keeper's every decision, before the primitive (traces): the
+  // episode's j, the world, the keeper's robot index and the keeper.
+  using Observer = std::function<void(int j, const SimWorld& world, int keeper_index, const KeeperPlayer& keeper)>;
+  void observe(Observer observer) { observer_ = std::move(observer); }
   KeeperPlayer& keeper() { return keeper_; }
   GreedyPlayer& shooter() { return shooter_; }
 
@@ -80,6 +85,8 @@ class KeeperMatch {
   static SimRobotConfig with_keeper(SimRobotConfig rc);
   KeeperPlayer keeper_;
   GreedyPlayer shooter_;
+  Observer observer_;
+  int j_ = 0;  // the episode in play
 };
 
 struct KeeperLearningConfig {
@@ -96,10 +103,12 @@ void learn_keeper(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, c
 // difficulty d drawn from `seed` as evaluate() draws them (spec_evaluation.h: the same starts
 // and shooter episode numbers); returns the save rate, shots not scored / starts.
 double evaluate_keeper(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, const KeeperBodyConfig& body, double d,
-                       int starts, std::uint64_t seed, EvalTally& tally);
+                       int starts, std::uint64_t seed, EvalTally& tally, const KeeperMatch::Observer& observer = {});
+
 // At every d of kEvalDifficulties: {"0": save rate, ...}; outcomes, when given, gets the
-// outcome counts per d ({"0": {"goal": n, ...}, ...}).
+// outcome counts per d ({"0": {"goal": n, ...}, ...}); d1_tracer sees the d = 1 evaluation.
 nlohmann::json evaluate_keeper_every_d(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, const KeeperBodyConfig& body,
-                                       int starts, std::uint64_t seed, nlohmann::json* outcomes = nullptr);
+                                       int starts, std::uint64_t seed, nlohmann::json* outcomes = nullptr,
+                                       const KeeperMatch::Observer& d1_tracer = {});
 
 }  // namespace vbrl

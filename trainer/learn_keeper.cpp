@@ -11,6 +11,7 @@
 // the four d), and "outcomes" {keeper: {d: {outcome: episodes}}}.
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -35,7 +36,18 @@ struct Options {
   int eval_starts = 500;
   std::uint64_t eval_seed = 2026;
   std::vector<std::string> scripted = {"still", "0.25", "0.5", "1"};
+  std::string trace_path;  // the learned keeper's d = 1 evaluation, a line per primitive; empty: none
 };
+
+// One primitive of the learned keeper's d = 1 evaluation: the start, the time, the ball, the
+// shooter's and the keeper's poses, the keeper's dead-reckoned x, its state and action.
+void write_trace_line(std::ofstream& out, int j, const vbrl::SimWorld& w, int index, const vbrl::KeeperPlayer& k,
+                      const vbrl::StateLayout& layout) {
+  const vbrl::RobotPose &s = w.robot(), &kp = w.pose_of(index);
+  out << j << ',' << w.primitives() << ',' << w.ball_x() << ',' << w.ball_y() << ',' << s.x << ',' << s.y << ',' << s.heading_deg
+      << ',' << kp.x << ',' << kp.y << ',' << k.body().believed_x() << ",\"" << layout.label(k.state()) << "\","
+      << vbrl::action_label(k.action()) << '\n';
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -81,6 +93,7 @@ int main(int argc, char** argv) {
   app.add_option("--scripted", o.scripted, "scripted keeper levels evaluated beside the learned one")
       ->delimiter(',')
       ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
+  app.add_option("--trace", o.trace_path, "write the learned keeper's d = 1 evaluation, a CSV line per primitive");
   CLI11_PARSE(app, argc, argv);
 
   vbrl::LearnerConfig shooter_config = vbrl::preset_config(o.shooter_preset);
@@ -110,8 +123,22 @@ int main(int argc, char** argv) {
   vbrl::learn_keeper(shooter, keeper, rc, o.keeper);
   out["keeper"]["train_s"] = seconds_since(t0);
   out["keeper"]["learn_saves"] = keeper.learn_goals();
+  std::ofstream trace;
+  vbrl::KeeperMatch::Observer tracer;
+  if (!o.trace_path.empty()) {
+    trace.open(o.trace_path);
+    if (!trace) {
+      std::cerr << "learn_keeper: --trace: cannot write " << o.trace_path << "\n";
+      return 2;
+    }
+    trace << "start,primitive,ball_x,ball_y,shooter_x,shooter_y,shooter_heading,keeper_x,keeper_y,keeper_believed_x,keeper_state,keeper_action\n";
+    tracer = [&](int j, const vbrl::SimWorld& w, int index, const vbrl::KeeperPlayer& k) {
+      write_trace_line(trace, j, w, index, k, keeper_config.states);
+    };
+  }
   nlohmann::json outcomes;
-  out["save_rate"]["learned"] = vbrl::evaluate_keeper_every_d(shooter, keeper, rc, o.keeper.body, o.eval_starts, o.eval_seed, &outcomes);
+  out["save_rate"]["learned"] =
+      vbrl::evaluate_keeper_every_d(shooter, keeper, rc, o.keeper.body, o.eval_starts, o.eval_seed, &outcomes, tracer);
   out["outcomes"]["learned"] = outcomes;
   for (const auto& [name, per_d] : out["save_rate"].items()) out["save_rate_mean"][name] = mean_over_d(per_d);
   std::cout << out.dump() << "\n";
