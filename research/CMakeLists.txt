@@ -3,6 +3,7 @@
 #   expert_copy  a true-geometry expert's actions copied into a table, and the copy evaluated
 #   orbit_table  a hand-written camera-state policy (orbit_policy.h) as a table, evaluated and searched
 add_library(vbrl_research STATIC
+  expert_against_keeper.cpp
   expert_controller.cpp
   orbit_policy.cpp)
 target_link_libraries(vbrl_research PUBLIC vbrl_trainer)

@@ -76,7 +76,7 @@ vbrl_add_test(test_store_export vbrl_server qexport qserver sim_agent)
 # trainer/ and research/
 vbrl_add_test(test_policy_search vbrl_trainer qrefine)
 vbrl_add_test(test_learn_in_process vbrl_report learn_in_process)
-vbrl_add_test(test_keeper_learning vbrl_trainer)
+vbrl_add_test(test_keeper_learning vbrl_research)
 vbrl_add_test(test_expert_copy vbrl_common expert_copy)
 vbrl_add_test(test_orbit_table vbrl_research orbit_table qrefine)
 vbrl_add_test(test_determinism vbrl_trainer)

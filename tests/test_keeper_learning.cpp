@@ -1,8 +1,8 @@
 // test_keeper_learning.cpp: the learning goalkeeper of issue 29: its state layout
 // (common/keeper_layout.h, StateLayout keeper=K) beside the shooter's unchanged codes, what its
 // camera puts in which bin, the 9 actions as its slide, its reward rule, and its learning
-// against a frozen shooter (trainer/keeper_learning.h): every report taken, deterministic
-// under a seed.
+// against a frozen shooter (trainer/keeper_learning.h) and the expert shooter: every report
+// taken, deterministic under a seed.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -13,6 +13,7 @@
 #include "common/field.h"
 #include "common/state_layout.h"
 #include "robot_agent/sim/keeper_body.h"
+#include "research/expert_against_keeper.h"
 #include "robot_agent/sim/keeper_script.h"
 #include "server/preset.h"
 #include "trainer/in_process_learning.h"
@@ -231,6 +232,28 @@ TEST(KeeperLearning, TheKeeperReportsWhenItsStateChangesOrItsActionIsCapped) {
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(keeper.rejected_total(), 0u);
   EXPECT_EQ(keeper.learn_episodes(), 5u);
+}
+
+// A share of the learning against the expert shooter: those episodes are the keeper's too.
+TEST(KeeperLearning, TheScriptedShooterSharePlaysThatShareAgainstTheExpert) {
+  Learner shooter(small_shooter_config());
+  SimRobotConfig rc;
+  teach(shooter, rc);
+  Learner keeper(keeper_learner_config());
+  KeeperLearningConfig kc;
+  kc.episodes = 40;
+  kc.scripted_share = 0.5;
+  EXPECT_THROW(learn_keeper(shooter, keeper, rc, kc), std::invalid_argument);  // no scripted shooter given
+  int expert_episodes = 0;
+  kc.scripted = [&](const StartConfig& start, std::uint32_t episode, KeeperPlayer& player) {
+    ++expert_episodes;
+    return play_expert_against_keeper({}, start, episode, player);
+  };
+  learn_keeper(shooter, keeper, rc, kc);
+  EXPECT_EQ(keeper.learn_episodes(), 40u);
+  EXPECT_EQ(keeper.rejected_total(), 0u);
+  EXPECT_GT(expert_episodes, 5);
+  EXPECT_LT(expert_episodes, 35);
 }
 
 }  // namespace

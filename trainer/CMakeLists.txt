@@ -15,8 +15,11 @@ add_library(vbrl_trainer STATIC
   policy_search.cpp
   spec_evaluation.cpp)
 target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)
-foreach(tool learn_in_process learn_keeper qrefine train_knobs)
+foreach(tool learn_in_process qrefine train_knobs)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_trainer vbrl_config_file CLI11::CLI11)
 endforeach()
+# learn_keeper also plays the keeper against the expert shooter (research/expert_against_keeper.h)
+add_executable(learn_keeper learn_keeper.cpp)
+target_link_libraries(learn_keeper PRIVATE vbrl_research CLI11::CLI11)
 install(TARGETS qrefine RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,7 +12,15 @@ namespace vbrl {
 LearnerConfig keeper_learner_config() {
   LearnerConfig c;
   c.states = StateLayout::parse("keeper");
-  c.gamma = 0.95;  // a save some 20 keeper actions away keeps a third of its value
+  // A save is rewarded at the episode's end, often many keeper actions after the block (the
+  // ball comes back and the shooter tries again): gamma 0.99 keeps 0.99^50 = 0.6 of a save 50
+  // actions away, and SARSA(lambda)'s traces carry it back to the states before the block in
+  // one episode. Against rich-far's shooter (seed 1, 20000 episodes) the greedy keeper saved
+  // 83.3% (mean over d) with gamma 0.95 and one-step Q-learning, 87.9% with gamma 0.99 and
+  // Watkins' Q(0.8), 98.0% with gamma 0.99 and SARSA(0.8).
+  c.gamma = 0.99;
+  c.lambda = 0.8;
+  c.sarsa = true;
   c.curriculum.kind = CurriculumKind::kUniform;  // one stage: missions only count episodes
   return c;
 }
@@ -105,9 +113,15 @@ Outcome KeeperMatch::play(const StartConfig& start, int j) {
 void learn_keeper(Learner& shooter, Learner& keeper, const SimRobotConfig& rc, const KeeperLearningConfig& config) {
   KeeperMatch match(shooter, keeper, rc, config.body, Mode::kLearn);
   std::mt19937_64 rng(config.seed);
+  if (config.scripted_share > 0 && !config.scripted) throw std::invalid_argument("learn_keeper: a scripted share without a scripted shooter");
   for (long long n = 0; n < config.episodes; ++n) {
     const double d = unit_draw(rng);
-    match.play(sample_start(d, rng), int(n));
+    const StartConfig start = sample_start(d, rng);
+    if (config.scripted_share > 0 && unit_draw(rng) < config.scripted_share) {
+      config.scripted(start, std::uint32_t(n) + 1, match.keeper());
+    } else {
+      match.play(start, int(n));
+    }
   }
 }
 

@@ -89,11 +89,20 @@ class KeeperMatch {
   int j_ = 0;  // the episode in play
 };
 
+// A scripted shooter's episode against the keeper from a start, to its end: it calls
+// keeper.begin(episode), drives the keeper before each primitive and finishes it (for example
+// research/expert_against_keeper.h).
+using ScriptedShooter = std::function<Outcome(const StartConfig& start, std::uint32_t episode, KeeperPlayer& keeper)>;
+
 struct KeeperLearningConfig {
   long long episodes = 20000;  // keeper learning episodes
   std::uint64_t seed = 1;      // the starts: d uniform in [0, 1], then sample_start(d)
   KeeperBodyConfig body;
   int repeat_cap = 30;         // primitives, as the shooter's
+  // The share of learning episodes played against `scripted` instead of the frozen shooter
+  // (drawn per episode from the starts' stream); 0: the frozen shooter only.
+  double scripted_share = 0.0;
+  ScriptedShooter scripted;
 };
 
 // Learns the keeper against the shooter's greedy policy.

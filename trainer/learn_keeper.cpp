@@ -4,7 +4,10 @@
 // and played greedily. The keeper learns against it from empty, then every keeper is
 // evaluated against it from the same seeded starts (docs/EVALUATION.md's d = 0, 0.3, 0.6, 1,
 // --eval-starts each): the scripted levels (keeper_script.h) and the learned keeper, greedy.
-// The learning options (--gamma, --lambda, ...) are the keeper's.
+// The learning options (--gamma, --lambda, ...) are the keeper's. With
+// --scripted-shooter-share P, that share of the keeper's learning episodes is played against
+// the true-geometry expert shooter (research/expert_against_keeper.h) instead; the learned
+// keeper is then also evaluated against the expert ("save_rate_vs_expert").
 //
 // Prints one JSON object: both configs, training times (s), the shooter's success with no
 // keeper, "save_rate" {keeper: {d: shots not scored / starts}} and "save_rate_mean" (over
@@ -14,9 +17,12 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "common/start_sampler.h"
+#include "research/expert_against_keeper.h"
 #include "server/config_overrides.h"
 #include "server/learner.h"
 #include "server/preset.h"
@@ -59,6 +65,21 @@ double mean_over_d(const nlohmann::json& per_d) {
   return sum / std::size(vbrl::kEvalDifficulties);
 }
 
+// The learned keeper greedy against the expert shooter, from the evaluation's starts per d.
+nlohmann::json evaluate_against_expert(vbrl::Learner& keeper, const Options& o) {
+  nlohmann::json saves;
+  vbrl::KeeperPlayer player(keeper, o.keeper.body, vbrl::Mode::kEval, o.keeper.repeat_cap);
+  for (const auto& [d, name] : vbrl::kEvalDifficulties) {
+    std::mt19937_64 rng(o.eval_seed);
+    int saved = 0;
+    for (int j = 0; j < o.eval_starts; ++j) {
+      saved += vbrl::play_expert_against_keeper({}, vbrl::sample_start(d, rng), std::uint32_t(j) + 1, player) != vbrl::Outcome::kGoal;
+    }
+    saves[name] = double(saved) / o.eval_starts;
+  }
+  return saves;
+}
+
 // A scripted keeper against the shooter: evaluate() per d, saves = 1 - goals.
 void evaluate_scripted(vbrl::Learner& shooter, vbrl::SimRobotConfig rc, const std::string& level, const Options& o,
                        nlohmann::json& out) {
@@ -93,6 +114,9 @@ int main(int argc, char** argv) {
   app.add_option("--scripted", o.scripted, "scripted keeper levels evaluated beside the learned one")
       ->delimiter(',')
       ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
+  app.add_option("--scripted-shooter-share", o.keeper.scripted_share,
+                 "share of the keeper's learning episodes against the true-geometry expert shooter instead of the frozen one")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--trace", o.trace_path, "write the learned keeper's d = 1 evaluation, a CSV line per primitive");
   CLI11_PARSE(app, argc, argv);
 
@@ -106,6 +130,9 @@ int main(int argc, char** argv) {
   shooter_config.seed = o.shooter_seed;
   const vbrl::LearnerConfig keeper_config = given.apply(vbrl::keeper_learner_config());
   o.keeper.seed = keeper_config.seed;
+  o.keeper.scripted = [](const vbrl::StartConfig& start, std::uint32_t episode, vbrl::KeeperPlayer& keeper) {
+    return vbrl::play_expert_against_keeper({}, start, episode, keeper);
+  };
 
   vbrl::SimRobotConfig rc;
   rc.discretiser.layout = shooter_config.states;
@@ -140,6 +167,10 @@ int main(int argc, char** argv) {
   out["save_rate"]["learned"] =
       vbrl::evaluate_keeper_every_d(shooter, keeper, rc, o.keeper.body, o.eval_starts, o.eval_seed, &outcomes, tracer);
   out["outcomes"]["learned"] = outcomes;
+  if (o.keeper.scripted_share > 0) {
+    out["keeper"]["scripted_shooter_share"] = o.keeper.scripted_share;
+    out["save_rate_vs_expert"]["learned"] = evaluate_against_expert(keeper, o);
+  }
   for (const auto& [name, per_d] : out["save_rate"].items()) out["save_rate_mean"][name] = mean_over_d(per_d);
   std::cout << out.dump() << "\n";
   return 0;
