@@ -24,7 +24,7 @@ LearnerConfig keeper_learner_config() {
   // Each return is one save or goal at the end of a long episode: with a constant alpha the
   // values follow the last few episodes and the greedy action flips (SARSA(0.8) at alpha 0.25
   // saved 98.0, 75.9, 74.2, 71.9% with seeds 1-4); beyond's visit-count rate settles them to
-  // the mean return (86.1, 90.5, 89.3% with seeds 2-4).
+  // the mean return (92.2, 86.1, 90.5, 89.3% with seeds 1-4).
   c.alpha_visits = 100.0;
   c.alpha_floor = 0.005;
   c.curriculum.kind = CurriculumKind::kUniform;  // one stage: missions only count episodes
