@@ -3,12 +3,14 @@
 # search, the second stage of learning that the main job runs between qserver's learning and
 # the evaluation.
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
+#   learn_keeper      a goalkeeper learning against a frozen shooter (keeper_learning.h)
 #   qrefine           the policy search (policy_search.h) on a qserver store's table
 #   train_knobs       the [train] section of a config file as VBRL_* lines for deploy/train.sh
 add_library(vbrl_trainer STATIC
   in_process_agent.cpp
   in_process_channel.cpp
   in_process_learning.cpp
+  keeper_learning.cpp
   round_pool.cpp
   policy_search.cpp
   spec_evaluation.cpp)
@@ -17,4 +19,7 @@ foreach(tool learn_in_process qrefine train_knobs)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_trainer vbrl_config_file CLI11::CLI11)
 endforeach()
+# learn_keeper also plays the keeper against the expert shooter (research/expert_against_keeper.h)
+add_executable(learn_keeper learn_keeper.cpp)
+target_link_libraries(learn_keeper PRIVATE vbrl_research CLI11::CLI11)
 install(TARGETS qrefine RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
