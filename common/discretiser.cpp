@@ -95,6 +95,18 @@ int Discretiser::relative(const BlobFeatures& ball, const BlobFeatures& goal) co
   return 1;
 }
 
+// The keeper against the ball's line of sight (state_layout.h): 0 when no yellow blob meets the
+// goal's extent (within a pixel: a keeper over a post ends where the goal's blob begins), else
+// 1 left of the ball's centroid, 2 on it, 3 right of it. "On" widens the blob by the ball's
+// radius at the keeper's depth: 3 / 16 of a 16-wide keeper seen face on.
+int Discretiser::keeper(const BlobFeatures& ball, const BlobFeatures& goal, const BlobFeatures& robots) const {
+  if (!robots.visible || robots.max_x_px < goal.min_x_px - 1.0 || robots.min_x_px > goal.max_x_px + 1.0) return 0;
+  const double margin_px = kBallOverKeeperWidth * (robots.max_x_px - robots.min_x_px);
+  if (robots.max_x_px + margin_px < ball.centroid_x_px) return 1;
+  if (robots.min_x_px - margin_px > ball.centroid_x_px) return 3;
+  return 2;
+}
+
 LostSide Discretiser::side_of(const BlobFeatures& blob) const {
   return blob.centroid_x_px < width_px_ / 2.0 ? LostSide::kLeft : LostSide::kRight;
 }
@@ -152,6 +164,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
   }
   if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
   if (layout.walls) s.wall = wall();
+  if (layout.keeper && f.ball.visible && f.goal.visible) s.keeper = keeper(f.ball, f.goal, f.robots);
   ball_in_view_last_ = f.ball.visible;
   goal_in_view_last_ = f.goal.visible;
   return s;

@@ -36,6 +36,11 @@
 //      tau_strong = 0.35 (about 30 deg off the goal's normal from 60 away);
 //   relative: the ball's centroid left of, inside or right of the goal's mouth, the goal
 //      blob's extent less its end fifths (the posts' side of it).
+//   keeper: with the ball and the goal in view and a yellow blob (the other robots) whose
+//      extent meets the goal's, the blob left of the ball's centroid, on it, or right of it.
+//      A pushed ball rolls along the robot's line of sight to it, so "on" is a shot into the
+//      keeper and "left"/"right" a shot past it; the blob's extent is widened on each side by
+//      the ball's radius over the keeper's width (3/16) before the test.
 //
 // Lost sides: when an object is not visible its sub-state is lost-L if it was last seen with
 // centroid_x < W/2, else lost-R. An object never seen since reset() is lost-L (an arbitrary
@@ -59,6 +64,10 @@
 #include "common/state_layout.h"
 
 namespace vbrl {
+
+// The ball's radius over the keeper's width seen face on (field.h: 3 / 16), the margin of "on
+// the ball's line" in the keeper bin.
+inline constexpr double kBallOverKeeperWidth = 3.0 / 16.0;
 
 // The bin numbers of BinnedState's sizes, orientations and lost sides, by name.
 enum class ImageSize { kNear = 0, kMedium = 1, kFar = 2 };    // N (large blob) .. F (small)
@@ -107,6 +116,7 @@ class Discretiser {
   int goal_size(const BlobFeatures& goal) const;
   int goal_orientation(const BlobFeatures& goal, int bins) const;
   int relative(const BlobFeatures& ball, const BlobFeatures& goal) const;
+  int keeper(const BlobFeatures& ball, const BlobFeatures& goal, const BlobFeatures& robots) const;
   LostSide side_of(const BlobFeatures& blob) const;
   static void bearing_sector(double bearing_deg, int sectors, int& side, int& sector);
   int wall() const;

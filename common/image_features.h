@@ -1,5 +1,5 @@
 // image_features.h: what the vision extracts from one camera frame, in pixels: one blob per
-// coloured object (red ball, blue goal). Produced two ways that must agree: by the colour
+// colour (red ball, blue goal, yellow robots: issue 29's other robots, the keeper among them). Produced two ways that must agree: by the colour
 // segmentation of a real or rendered image (blob_detector) and analytically from the camera
 // model (geometric_camera); consumed by the discretiser and perturbed by vision_noise.
 #pragma once
@@ -30,6 +30,11 @@ struct BlobFeatures {
 struct ImageFeatures {
   BlobFeatures ball;
   BlobFeatures goal;
+  // The other robots: the union of every yellow piece of at least kMinBlobAreaPx2 (the ball
+  // in front of a robot, or one robot in front of another, can cut it in pieces). Its extent
+  // is what a state reads (state_layout.h, keeper); no state reads its end heights (the
+  // geometric camera leaves them 0).
+  BlobFeatures robots;
 };
 
 // The fraction of the extent [min_x, max_x] that each end strip of left/right_height covers.

@@ -223,7 +223,8 @@ SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot
     ConvexPolygon polygon = project_robot(view, other);
     if (polygon.empty()) continue;
     const bool in_front = !ball_in_front_of_robot(view.centre().x(), view.centre().y(), other, ball_x, ball_y);
-    scene.robots.push_back({polygon, in_front});
+    const double distance = std::hypot(other.x - view.centre().x(), other.y - view.centre().y());
+    scene.robots.push_back({polygon, in_front, distance});
   }
   return scene;
 }

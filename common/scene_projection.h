@@ -51,6 +51,7 @@ inline constexpr int kBallSilhouetteVertices = 40;
 struct RobotSilhouette {
   ConvexPolygon polygon;      // clipped to the image; never empty (out-of-view ones are left out)
   bool in_front_of_ball;      // it hides the ball where they overlap
+  double distance;            // from the camera's optical centre to the box's centre, field units (depth order among robots)
 };
 
 struct SceneProjection {

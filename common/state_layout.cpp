@@ -12,6 +12,7 @@ constexpr const char* kPos5[] = {"LL", "L", "C", "R", "RR"};
 constexpr const char* kSize[] = {"N", "M", "F", "T"};
 constexpr const char* kOrient[] = {"Fo", "Lo", "Ro", "Lo+", "Ro+"};
 constexpr const char* kRel[] = {"L", "in", "R"};
+constexpr const char* kKeeper[] = {"", "L", "on", "R"};
 
 const char* pos_letter(const StateLayout& l, int pos) { return l.positions == 5 ? kPos5[pos] : kPos3[pos]; }
 
@@ -51,8 +52,9 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "bearing") l.bearing = parse_bearing(value);
   else if (key == "walls") l.walls = parse_bool(key, value);
   else if (key == "confirm") l.confirm = parse_bool(key, value);
+  else if (key == "keeper") l.keeper = parse_bool(key, value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -83,15 +85,15 @@ StateLayout StateLayout::parse(std::string_view spec) {
 std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
          std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
-         std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16;
+         std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16 | std::uint32_t(keeper) << 17;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
-                int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1)};
+                int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1), bool(code >> 17 & 1)};
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
   const bool needs_bearing = (l.walls || l.confirm) && !l.bearing;
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (code >> 17) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (code >> 18) != 0) return std::nullopt;
   return l;
 }
 
@@ -104,6 +106,7 @@ std::string StateLayout::name() const {
   if (bearing) spec += ",bearing=" + std::to_string(bearing);
   if (walls) spec += ",walls=1";
   if (confirm) spec += ",confirm=1";
+  if (keeper) spec += ",keeper=1";
   return spec;
 }
 
@@ -156,12 +159,16 @@ int StateLayout::index(const BinnedState& s) const {
   const int goal = s.goal_visible ? (s.goal_pos * 3 + s.goal_size) * orientations + s.goal_orient
                                   : positions * 3 * orientations + goal_lost_index(s);
   const int rel = relative && s.ball_visible && s.goal_visible ? s.rel : 0;
-  return ((ball * goal_states() + goal) * rel_states() + rel) * wall_states() + (walls ? s.wall : 0);
+  const int seen_keeper = keeper && s.ball_visible && s.goal_visible ? s.keeper : 0;
+  return (((ball * goal_states() + goal) * rel_states() + rel) * wall_states() + (walls ? s.wall : 0)) * keeper_states() +
+         seen_keeper;
 }
 
 BinnedState StateLayout::state(int index) const {
   assert(valid(index));
   BinnedState s;
+  s.keeper = index % keeper_states();
+  index /= keeper_states();
   s.wall = index % wall_states();
   index /= wall_states();
   s.rel = index % rel_states();
@@ -186,11 +193,13 @@ BinnedState StateLayout::state(int index) const {
   return s;
 }
 
+// rel and keeper bins other than 0 need both objects seen; every wall bin of a valid view is valid.
 bool StateLayout::valid(long long index) const {
   if (index < 0 || index >= count()) return false;
-  const long long view = index / wall_states();  // every wall bin of a valid view is valid
-  if (view % rel_states() == 0) return true;
-  const BinnedState s = state(int((view - view % rel_states()) * wall_states()));  // rel 0 is always valid
+  const long long keeper_bin = index % keeper_states();
+  const long long view = index / keeper_states() / wall_states();
+  if (view % rel_states() == 0 && keeper_bin == 0) return true;
+  const BinnedState s = state(int((view - view % rel_states()) * wall_states() * keeper_states()));  // rel, keeper 0: valid
   return s.ball_visible && s.goal_visible;
 }
 
@@ -205,6 +214,7 @@ std::string StateLayout::label(int index) const {
   std::string text = ball + " " + goal;
   if (relative && s.ball_visible && s.goal_visible) text += std::string(" rel(") + kRel[s.rel] + ")";
   if (s.wall) text += s.wall == 1 ? " wall(ahead)" : " wall(behind)";
+  if (s.keeper) text += std::string(" keeper(") + kKeeper[s.keeper] + ")";
   return text;
 }
 

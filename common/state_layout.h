@@ -22,17 +22,25 @@
 //   walls: with bearing, where the field's edge is along the robot's own axis, from the
 //         field pose it infers from the goal's posts (last_seen_tracker.h): none within
 //         reach (or the posts not yet seen), near ahead, near behind (W = 3, else W = 1).
-// Index = ((ball_index * G + goal_index) * R + rel) * W + wall, rel = 0 unless both are seen.
+//   keeper: where the other robots' yellow blob (image_features.h; the keeper, issue 29) stands
+//         against the ball's line of sight, which a pushed ball follows: none (the ball, the
+//         goal or a yellow blob meeting the goal's extent not seen), left of it, on it (the
+//         ball's centroid within the blob's extent widened by the ball's radius at the
+//         keeper's depth, 3/16 of its width), right of it (K = 4, else K = 1). Only with both
+//         the ball and the goal seen (like rel).
+// Index = (((ball_index * G + goal_index) * R + rel) * W + wall) * K + keeper, rel = 0 unless
+// both are seen.
 // For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
-// 11 x 29 = 319, as in the paper. With relative, indices whose
-// rel is not 0 while an object is lost name no state (valid() is false, never reported).
+// 11 x 29 = 319, as in the paper. With relative (keeper), indices whose
+// rel (keeper) is not 0 while an object is lost name no state (valid() is false, never reported).
 //
 // Labels: positions L, C, R (P = 3) or LL, L, C, R, RR (P = 5); sizes N, M, F, T;
 // orientations Fo, Lo, Ro (O = 3) and strongly turned Lo+, Ro+ (O = 5); rel(L), rel(in),
 // rel(R); with memory, lost objects read "unseen", "lost-L,N" (ball, or goal with memory 1)
 // or "lost-R,F,Ro" (goal, memory 2); with bearing, "unseen" or "lost-L1" .. "lost-LK" (sector
 // 1 within 180/K degrees of straight ahead, K behind); with walls, " wall(ahead)" or " wall(behind)"
-// after the rest (nothing for none). For example "ball(C,T) goal(C,F,Fo) rel(in)".
+// after the rest (nothing for none); with keeper, " keeper(L)", " keeper(on)" or " keeper(R)" last
+// (nothing for none). For example "ball(C,T) goal(C,F,Fo) rel(in)".
 #pragma once
 
 #include <cstdint>
@@ -60,6 +68,7 @@ struct BinnedState {
   int goal_sector = -1;
   int rel = 0;          // 0 ball left of the goal's mouth, 1 in it, 2 right of it
   int wall = 0;         // with walls: 0 no edge near (or pose unknown), 1 near ahead, 2 near behind
+  int keeper = 0;       // with keeper: 0 none seen, 1 left of the ball's line, 2 on it, 3 right of it
   bool operator==(const BinnedState&) const = default;
 };
 
@@ -75,15 +84,16 @@ struct StateLayout {
   // frame and the last: a blob a misread frame made up does not move where the object is
   // remembered (nor the posts, and so the pose walls reads). The visible bins are unchanged.
   bool confirm = false;
+  bool keeper = false;   // where the keeper stands against the ball's line of sight (K = 4)
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, and walls=1 and confirm=1 with bearing); throws
+  // starting from paper; also bearing=K, K in 0..7, walls=1 and confirm=1 with bearing, keeper=1); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
-  // | walls << 15 | confirm << 16;
+  // | walls << 15 | confirm << 16 | keeper << 17;
   // 0 is never a layout.
   std::uint32_t code() const;
   static std::optional<StateLayout> from_code(std::uint32_t code);
@@ -99,7 +109,8 @@ struct StateLayout {
   int goal_states() const { return positions * 3 * orientations + goal_lost_states(); }
   int rel_states() const { return relative ? 3 : 1; }
   int wall_states() const { return walls ? 3 : 1; }
-  int count() const { return ball_states() * goal_states() * rel_states() * wall_states(); }  // table rows
+  int keeper_states() const { return keeper ? 4 : 1; }
+  int count() const { return ball_states() * goal_states() * rel_states() * wall_states() * keeper_states(); }  // table rows
 
   int index(const BinnedState& s) const;
   bool valid(long long index) const;         // names a state of this layout

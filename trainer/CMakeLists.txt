@@ -9,6 +9,7 @@ add_library(vbrl_trainer STATIC
   in_process_agent.cpp
   in_process_channel.cpp
   in_process_learning.cpp
+  opponent_curriculum.cpp
   round_pool.cpp
   policy_search.cpp
   spec_evaluation.cpp)

@@ -12,11 +12,28 @@
 #include "trainer/round_pool.h"
 
 namespace vbrl {
+namespace {
+
+// The opponent axis's part of one robot's episodes: the level it meets and whether its start
+// curriculum was at the last stage, from the episode's beginning to its end.
+struct OpponentEpisode {
+  int level = 0;
+  bool last_start_stage = false;
+};
+
+void meet_opponent(OpponentCurriculum& opponents, const Learner& learner, InProcessAgent& agent, OpponentEpisode& episode) {
+  episode.level = opponents.draw();
+  episode.last_start_stage = learner.curriculum().stage() + 1 >= learner.curriculum().stage_count();
+  agent.robot().set_keeper(opponents.level(episode.level));
+}
+
+}  // namespace
 
 void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InProcessLearningConfig& config) {
   InProcessChannel channel(learner);
   std::vector<std::unique_ptr<InProcessAgent>> agents;
   std::vector<std::uint32_t> episode(std::size_t(config.robots), 0);
+  std::vector<OpponentEpisode> opponent(std::size_t(config.robots));
   for (int i = 0; i < config.robots; ++i) {
     const AgentLinkConfig link{"robot-" + std::to_string(i), "", learner.config().states, AgentMode::kLearn};
     agents.push_back(std::make_unique<InProcessAgent>(link, robot, channel));
@@ -37,6 +54,7 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
       if (!agent.has_action()) {  // between episodes: the next one's mission and first report
         if (started >= config.episodes) continue;
         ++started;
+        if (config.opponents) meet_opponent(*config.opponents, learner, agent, opponent[i]);
         if (!agent.begin_mission(++episode[i], std::uint64_t(started) * 7919 + config.seed) || !agent.has_action()) {
           throw std::runtime_error("learn_in_process: the learner did not start robot-" + std::to_string(i) + "'s episode");
         }
@@ -46,6 +64,7 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
       agent.report(r);
       const bool ended = r.terminated || r.truncated;
       if (ended) ++finished;
+      if (ended && config.opponents) config.opponents->record(opponent[i].level, r.outcome == Outcome::kGoal, opponent[i].last_start_stage);
       else if (!agent.has_action()) throw std::runtime_error("learn_in_process: a report of robot-" + std::to_string(i) + " went unanswered");
     }
   }

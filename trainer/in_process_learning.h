@@ -12,6 +12,7 @@
 
 #include "robot_agent/sim/sim_robot.h"
 #include "server/learner.h"
+#include "trainer/opponent_curriculum.h"
 
 namespace vbrl {
 
@@ -20,6 +21,9 @@ struct InProcessLearningConfig {
   int robots = 8;              // simulated robots taking turns
   std::uint64_t seed = 1;      // vision noise: episode n (from 1) has noise seed n * 7919 + seed
   int threads = 1;             // threads simulating the robots' actions of a turn (round_pool.h); no result depends on it
+  // The keeper each episode meets (opponent_curriculum.h), drawn as it begins and told how it
+  // ended; null: robot.keeper's, for every episode.
+  OpponentCurriculum* opponents = nullptr;
 };
 
 // Runs the episodes with the learner answering; throws std::runtime_error if the learner

@@ -13,7 +13,9 @@
 // under each of those loop-rule decays ("success_loop_decay_<L>"). With --search-tries N the
 // learned table is then refined by the policy search (policy_search.h): "learned_success" is
 // the learned table's success, "search" the search's counts, and everything else measures
-// the searched table. --trace FILE writes the final d = 1 evaluation's primitives (start j is
+// the searched table. --keeper-curriculum LEVELS has the learning meet scripted keepers as it
+// succeeds (opponent_curriculum.h; "keeper_curriculum": its stage and where each began), and
+// --eval-keepers LEVELS evaluates the final table again against each ("success_keeper"). --trace FILE writes the final d = 1 evaluation's primitives (start j is
 // run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -49,6 +51,12 @@ struct Options {
   std::string eval_vision = "geometric";
   double eval_noise = 0.0;
   std::string eval_keeper;  // the final evaluations against a scripted keeper (keeper_script.h); empty: none
+  // More evaluations of the same table, one per keeper level as given ("none": the empty field).
+  std::vector<std::string> eval_keepers;
+  // LEM's keeper axis while learning (opponent_curriculum.h): its levels, empty: none; the
+  // rest of its config as given.
+  std::string keeper_curriculum;
+  vbrl::OpponentCurriculumConfig opponents;
   vbrl::PolicySearchConfig search = [] {  // tries 0: Q-learning alone
     vbrl::PolicySearchConfig none;
     none.tries = 0;
@@ -104,8 +112,23 @@ int main(int argc, char** argv) {
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--keeper", o.eval_keeper,
                  "the final evaluations against a scripted keeper on the goal line: still, or following the ball at this "
-                 "fraction of the top speed (0.25, 0.5, 1; learning and search: no keeper)")
+                 "fraction of the top speed (0.25, 0.5, 1; learning: --keeper-curriculum's, search: no keeper)")
       ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
+  app.add_option("--eval-keepers", o.eval_keepers,
+                 "also evaluate the final table against each of these keepers (none, still, or a fraction in (0, 1]): "
+                 "\"success_keeper\" {level: {d: rate}}")
+      ->delimiter(',')
+      ->check([](const std::string& v) { return v == "none" || vbrl::parse_keeper_level(v) ? "" : "none, still or a fraction in (0, 1]"; });
+  app.add_option("--keeper-curriculum", o.keeper_curriculum,
+                 "learn against scripted keepers of growing speed once the start curriculum is at its last stage, e.g. "
+                 "none,still,0.25,0.5,1 (opponent_curriculum.h; default: no keeper while learning)");
+  app.add_option("--keeper-advance-success", o.opponents.advance_success,
+                 "the keeper curriculum's success over its window to move to the next keeper")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--keeper-window", o.opponents.window, "learning episodes the keeper curriculum judges a level on")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--keeper-replay", o.opponents.replay, "probability that a learning episode meets an earlier keeper level")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--trace", o.trace_path,
                  "write the final d = 1 evaluation's primitives to this CSV (sim_agent --trace's format: draw_paths, table1_log)");
   CLI11_PARSE(app, argc, argv);
@@ -119,13 +142,25 @@ int main(int argc, char** argv) {
 
   vbrl::SimRobotConfig rc;
   rc.discretiser.layout = config.states;
+  std::optional<vbrl::OpponentCurriculum> opponents;
+  try {
+    if (!o.keeper_curriculum.empty()) {
+      o.opponents.levels = vbrl::parse_keeper_levels(o.keeper_curriculum);
+      o.opponents.seed = config.seed;
+      opponents.emplace(o.opponents);
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "learn_in_process: --keeper-curriculum: " << e.what() << "\n";
+    return 2;
+  }
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
   const auto t0 = std::chrono::steady_clock::now();
-  vbrl::learn_in_process(learner, rc, {o.episodes, o.robots, config.seed, o.learn_threads});
+  vbrl::learn_in_process(learner, rc, {o.episodes, o.robots, config.seed, o.learn_threads, opponents ? &*opponents : nullptr});
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
+  if (opponents) out["keeper_curriculum"] = opponents->to_json();
   if (o.search.tries > 0) search(learner, rc, o, out);
   rc.vision = vbrl::vision_mode(o.eval_vision);
   rc.noise = o.eval_noise;
@@ -152,6 +187,10 @@ int main(int argc, char** argv) {
   out["success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1, tracer);
   out["outcomes_d1"] = d1.outcomes;
   out["aligned_d1"] = d1.aligned;
+  for (const std::string& level : o.eval_keepers) {
+    rc.keeper = level == "none" ? std::nullopt : vbrl::parse_keeper_level(level);
+    out["success_keeper"][level] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);
+  }
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
     out["success_loop_decay_" + decay] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);

@@ -51,8 +51,10 @@ BlobDetector::BlobDetector(const BlobDetectorConfig& config)
 void BlobDetector::classify_row(const std::uint8_t* bgr, int width) {
   std::fill(red_row_.begin(), red_row_.end(), 0);
   std::fill(blue_row_.begin(), blue_row_.end(), 0);
+  std::fill(yellow_row_.begin(), yellow_row_.end(), 0);
   std::uint64_t* red = red_row_.data();
   std::uint64_t* blue = blue_row_.data();
+  std::uint64_t* yellow = yellow_row_.data();
   int x = 0;
 #if CV_SIMD128
   const cv::v_uint8x16 level = cv::v_setall_u8(min_level_);
@@ -62,14 +64,19 @@ void BlobDetector::classify_row(const std::uint8_t* bgr, int width) {
     cv::v_load_deinterleave(bgr + 3 * x, b, g, r);
     const cv::v_uint8x16 is_red = (r >= level) & ((r - cv::v_max(g, b)) >= margin);
     const cv::v_uint8x16 is_blue = (b >= level) & ((b - cv::v_max(g, r)) >= margin);
+    const cv::v_uint8x16 red_green = cv::v_min(r, g);
+    const cv::v_uint8x16 is_yellow = (red_green >= level) & ((red_green - b) >= margin);
     red[x / 64] |= std::uint64_t(cv::v_signmask(is_red)) << (x % 64);
     blue[x / 64] |= std::uint64_t(cv::v_signmask(is_blue)) << (x % 64);
+    yellow[x / 64] |= std::uint64_t(cv::v_signmask(is_yellow)) << (x % 64);
   }
 #endif
   for (; x < width; ++x) {
     const std::uint8_t b = bgr[3 * x], g = bgr[3 * x + 1], r = bgr[3 * x + 2];
     red[x / 64] |= std::uint64_t(dominant(r, g, b, min_level_, min_margin_) & 1) << (x % 64);
     blue[x / 64] |= std::uint64_t(dominant(b, g, r, min_level_, min_margin_) & 1) << (x % 64);
+    // Yellow: the weaker of red and green dominates blue (max(b, b) = b).
+    yellow[x / 64] |= std::uint64_t(dominant(std::min(r, g), b, b, min_level_, min_margin_) & 1) << (x % 64);
   }
 }
 
@@ -212,18 +219,23 @@ ImageFeatures BlobDetector::detect(const cv::Mat& bgr) {
   const std::size_t words = (std::size_t(bgr.cols) + 63) / 64;
   red_row_.assign(words, 0);  // all 0 unless classify_row runs
   blue_row_.assign(words, 0);
+  yellow_row_.assign(words, 0);
   red_.clear();
   blue_.clear();
+  yellow_.clear();
   for (int y = 0; y < bgr.rows; ++y) {
     if (rule_can_hold_) classify_row(bgr.ptr<std::uint8_t>(y), bgr.cols);
     red_.append_row(red_row_.data(), bgr.cols, y);
     blue_.append_row(blue_row_.data(), bgr.cols, y);
+    yellow_.append_row(yellow_row_.data(), bgr.cols, y);
   }
   red_.label();
   blue_.label();
+  yellow_.label();
   ImageFeatures f;
   f.ball = find_blob(red_, Selection::kLargest, bgr.cols, bgr.rows);
   f.goal = find_blob(blue_, Selection::kAllLargeEnough, bgr.cols, bgr.rows);
+  f.robots = find_blob(yellow_, Selection::kAllLargeEnough, bgr.cols, bgr.rows);
   return f;
 }
 

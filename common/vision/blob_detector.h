@@ -4,7 +4,8 @@
 //
 // Colour rule (integer, per pixel with channels B, G, R in 0..255):
 //   red  when R >= min_level and R - max(G, B) >= min_margin,
-//   blue when B >= min_level and B - max(G, R) >= min_margin.
+//   blue when B >= min_level and B - max(G, R) >= min_margin,
+//   yellow when min(R, G) >= min_level and min(R, G) - B >= min_margin (the other robots).
 // It asks for a bright, clearly dominant channel, so grey (no dominant channel), green,
 // white, black and dim or washed-out colours are neither; the rendered palette
 // (scene_palette.h) passes it with margins 180 and 140. For a real camera, raise min_margin
@@ -14,7 +15,8 @@
 // largest red blob (of equal ones, the one whose first pixel comes last in row-major order).
 // The goal is the union of all blue blobs of at least min_blob_area_px2: the ball in
 // front of the goal can cut it in two, and both pieces are the goal; smaller blue specks
-// are sensor noise. Features (image_features.h) are pixel moments of the chosen pixels,
+// are sensor noise. The robots are likewise the union of all yellow blobs that large (the
+// ball in front of the keeper cuts it in pieces too). Features (image_features.h) are pixel moments of the chosen pixels,
 // each pixel counted at its centre (i + 0.5, j + 0.5) and covering [i, i+1) x [j, j+1).
 //
 // How, in one pass over the frame and one thread: each row is classified into two bit
@@ -70,7 +72,7 @@ class BlobDetector {
     void join(int a, int b);
   };
 
-  // The colour rule on one row of interleaved BGR pixels, into red_row_ and blue_row_.
+  // The colour rule on one row of interleaved BGR pixels, into red_row_, blue_row_ and yellow_row_.
   void classify_row(const std::uint8_t* bgr, int width);
   BlobFeatures find_blob(const ColourRuns& colour, Selection selection, int image_width,
                          int image_height);
@@ -83,7 +85,8 @@ class BlobDetector {
   std::uint8_t min_margin_;
   std::vector<std::uint64_t> red_row_;   // bit x % 64 of word x / 64: pixel x is red
   std::vector<std::uint64_t> blue_row_;  // likewise blue; bits past the row width are 0
-  ColourRuns red_, blue_;
+  std::vector<std::uint64_t> yellow_row_;  // likewise yellow
+  ColourRuns red_, blue_, yellow_;
   std::vector<int> chosen_;             // first runs of the chosen blob(s)
   std::vector<char> is_chosen_;         // per run, for the first run of a chosen blob
   std::vector<int> column_steps_;       // per image column: chosen runs starting - ending

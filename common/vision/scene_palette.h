@@ -4,9 +4,9 @@
 // exceeds both R and G): red and blue have margins of 180 and 140, far above the rule's 60
 // even under vision_noise's pixel noise (sigma 4 levels); sky grey and field green have none.
 // Other robots on the field are yellow: red and green both bright, blue dark, so R - max(G,
-// B) = 10 and B - max(G, R) < 0: neither red nor blue, and the detector sees them only as
-// the holes they cut in the ball and the goal (min(R, G) - B = 210 leaves room for a yellow
-// rule should the robots become a blob of their own).
+// B) = 10 and B - max(G, R) < 0: neither red nor blue; the detector's yellow rule
+// (min(R, G) - B above the margin) sees them with a margin of 210, and no other colour here
+// passes it (field green's R = 60 and the sky's margin 0 fail it).
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -129,19 +129,21 @@ BlobFeatures ball_features_cut(const ConvexPolygon& ball, const std::vector<Colu
   return ball_features(largest);
 }
 
-// One strip's part of the goal, and the part of that the ball hides.
-struct GoalPiece {
+// One strip's part of an object (the goal, or a robot), and the part of that the ball hides.
+struct Piece {
   ConvexPolygon shape, hidden;
   double left, right;  // its visible columns, pixels
 };
 
-BlobFeatures goal_features_cut(const ConvexPolygon& goal, const ConvexPolygon& ball, const std::vector<ColumnInterval>& strips) {
-  std::vector<GoalPiece> pieces;
-  AreaMoments m;
+// The pieces of shape in the strips, each minus the part of it `ball` hides (none when ball is
+// empty), that the detector would see: at least kMinBlobAreaPx2 and holding a pixel column's
+// centre. Their visible moments are added to m.
+void add_pieces(const ConvexPolygon& shape, const ConvexPolygon& ball, const std::vector<ColumnInterval>& strips,
+                std::vector<Piece>& pieces, AreaMoments& m) {
   for (const ColumnInterval& s : strips) {
-    GoalPiece p{clip_to_strip(goal, s.from, s.to), {}, 0.0, 0.0};
+    Piece p{clip_to_strip(shape, s.from, s.to), {}, 0.0, 0.0};
     if (p.shape.empty()) continue;
-    p.hidden = intersect(ball, p.shape);
+    if (!ball.empty()) p.hidden = intersect(ball, p.shape);
     const AreaMoments visible = area_moments(p.shape) - area_moments(p.hidden);
     p.left = min_x(p.shape);
     p.right = max_x(p.shape);
@@ -153,6 +155,10 @@ BlobFeatures goal_features_cut(const ConvexPolygon& goal, const ConvexPolygon& b
     m = {m.area + visible.area, m.first_x + visible.first_x, m.first_y + visible.first_y};
     pieces.push_back(p);
   }
+}
+
+// The union of the pieces as one blob: areas and moments add, the extent spans them all.
+BlobFeatures pieces_features(const std::vector<Piece>& pieces, const AreaMoments& m) {
   BlobFeatures blob;
   if (pieces.empty() || m.area < kMinBlobAreaPx2) return blob;
   blob.visible = true;
@@ -160,11 +166,24 @@ BlobFeatures goal_features_cut(const ConvexPolygon& goal, const ConvexPolygon& b
   blob.centroid_x_px = m.centroid().x();
   blob.centroid_y_px = m.centroid().y();
   blob.min_x_px = pieces.front().left;
-  blob.max_x_px = pieces.back().right;
+  blob.max_x_px = pieces.front().right;
+  for (const Piece& p : pieces) {
+    blob.min_x_px = std::min(blob.min_x_px, p.left);
+    blob.max_x_px = std::max(blob.max_x_px, p.right);
+  }
+  return blob;
+}
+
+BlobFeatures goal_features_cut(const ConvexPolygon& goal, const ConvexPolygon& ball, const std::vector<ColumnInterval>& strips) {
+  std::vector<Piece> pieces;
+  AreaMoments m;
+  add_pieces(goal, ball, strips, pieces, m);
+  BlobFeatures blob = pieces_features(pieces, m);
+  if (!blob.visible) return blob;
   const double strip = kEndStripFraction * (blob.max_x_px - blob.min_x_px);
   auto visible_in = [&](double a, double b) {
     double sum = 0.0;
-    for (const GoalPiece& p : pieces) {
+    for (const Piece& p : pieces) {
       sum += area_in_strip(p.shape, a, b) - (p.hidden.empty() ? 0.0 : area_in_strip(p.hidden, a, b));
     }
     return sum;
@@ -172,6 +191,24 @@ BlobFeatures goal_features_cut(const ConvexPolygon& goal, const ConvexPolygon& b
   blob.left_height_px = visible_in(blob.min_x_px, blob.min_x_px + strip) / strip;
   blob.right_height_px = visible_in(blob.max_x_px - strip, blob.max_x_px) / strip;
   return blob;
+}
+
+// The yellow union of the robots, nearest first: each is cut by the columns of the nearer ones
+// (which hide every row of it there, as they do the goal's) and, standing behind the ball,
+// by the ball.
+BlobFeatures robots_features(const SceneProjection& scene, double width) {
+  std::vector<const RobotSilhouette*> nearest_first;
+  for (const RobotSilhouette& r : scene.robots) nearest_first.push_back(&r);
+  std::sort(nearest_first.begin(), nearest_first.end(),
+            [](const RobotSilhouette* a, const RobotSilhouette* b) { return a->distance < b->distance; });
+  std::vector<ColumnInterval> nearer;
+  std::vector<Piece> pieces;
+  AreaMoments m;
+  for (const RobotSilhouette* r : nearest_first) {
+    add_pieces(r->polygon, r->in_front_of_ball ? ConvexPolygon{} : scene.ball, visible_strips(nearer, width), pieces, m);
+    nearer.push_back({min_x(r->polygon), max_x(r->polygon)});
+  }
+  return pieces_features(pieces, m);
 }
 
 }  // namespace
@@ -182,13 +219,14 @@ ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& ro
   const SceneProjection scene = project_scene(config, robot, ball_x, ball_y, others);
   const double width = config.image_width_px;
   return {ball_features_cut(scene.ball, visible_strips(robot_columns(scene, true), width)),
-          goal_features_cut(scene.goal, scene.ball, visible_strips(robot_columns(scene, false), width))};
+          goal_features_cut(scene.goal, scene.ball, visible_strips(robot_columns(scene, false), width)),
+          robots_features(scene, width)};
 }
 
 ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
                                  double ball_x, double ball_y) {
   const SceneProjection scene = project_scene(config, robot, ball_x, ball_y);
-  return {ball_features(scene.ball), goal_features(scene.goal, scene.ball)};
+  return {ball_features(scene.ball), goal_features(scene.goal, scene.ball), {}};
 }
 
 }  // namespace vbrl

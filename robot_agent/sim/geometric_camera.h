@@ -20,7 +20,12 @@
 // detector drops smaller blue blobs) and wide enough to hold a pixel column's centre (the
 // renderer paints no pixel of a thinner sliver), each minus the ball as above; areas and moments add
 // over the pieces, the extent runs from the first piece's first visible column to the last
-// piece's last one.
+// piece's last one. Robots (the yellow blob): nearest first, each cut by the columns of the
+// nearer ones (a nearer box hides every row of a farther one in its columns, the camera's
+// height 5 lying between the floor and the boxes' tops) and, when it stands behind the ball, by
+// the ball, as the goal's pieces are; the pieces' union is the blob, its extent from the
+// leftmost piece to the rightmost. Exact for one other robot (the keeper); with several,
+// depth is ordered by the distance to each box's centre.
 #pragma once
 
 #include <span>

@@ -21,6 +21,15 @@ SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.
   }
 }
 
+void SimBody::set_keeper(std::optional<KeeperLevel> level) {
+  if (keeper_) world_.remove_robot(keeper_index_);
+  keeper_.reset();
+  config_.keeper = level;
+  if (!level) return;
+  keeper_.emplace(*level, config_.physics);
+  keeper_index_ = keeper_->join(world_, kKeeperAgentId);
+}
+
 Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
   world_.reset(start);
   if (keeper_) keeper_->reset(world_, keeper_index_);

@@ -61,6 +61,9 @@ class SimBody final : public Body {
   int true_state() const { return true_state_; }  // the last frame's, when sees_differently()
   const SimWorld& world() const { return world_; }
   SimWorld& world() { return world_; }  // to add and drive other robots (sim_world.h)
+  // Puts a scripted keeper of this level on the field from the next reset() on, or takes it
+  // off (nullopt): the in-process trainer's keeper curriculum changes it between episodes.
+  void set_keeper(std::optional<KeeperLevel> level);
 
   // Everything the body's future depends on: the world, the ground truth's memory and the
   // noise stream (only with noise: without, it is never drawn, and it is most of the size).

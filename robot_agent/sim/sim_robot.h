@@ -49,6 +49,7 @@ class SimRobot {
   void restore(const Snapshot& s);
 
   const SimWorld& world() const { return body_.world(); }
+  void set_keeper(std::optional<KeeperLevel> level) { body_.set_keeper(level); }  // between episodes (sim_body.h)
   const VisionStats& stats() const { return stats_; }
   void set_tracer(std::function<void(const PrimitiveTrace&)> tracer) { tracer_ = std::move(tracer); }
 

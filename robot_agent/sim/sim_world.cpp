@@ -185,6 +185,8 @@ int SimWorld::add_robot(const FieldRobot& robot) {
   return int(others_.size());
 }
 
+void SimWorld::remove_robot(int index) { others_.erase(others_.begin() + (index - 1)); }
+
 std::vector<RobotPose> SimWorld::poses_seen_by(int index) const {
   std::vector<RobotPose> poses;
   for (int i = 0; i <= int(others_.size()); ++i) {

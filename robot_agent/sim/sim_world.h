@@ -72,6 +72,7 @@ class SimWorld {
 
   // Other robots: added once, placed and driven by the caller (reset() leaves them where they are).
   int add_robot(const FieldRobot& robot);  // returns its index, from 1
+  void remove_robot(int index);            // the robots after it move down one index
   FieldRobot& other(int index) { return others_.at(index - 1); }
   const std::vector<FieldRobot>& others() const { return others_; }
   // The poses of every robot but robot `index` (0 = the learner): what its camera sees.
