@@ -141,7 +141,7 @@ TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
   EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 17));
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 18));  // bit 17 is keeper's
 }
 
 // confirm: the same states (it changes what the memory takes, not the bins), its own code and
@@ -158,6 +158,48 @@ TEST(StateLayout, ConfirmLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   EXPECT_EQ(plain.name().find("confirm"), std::string::npos);  // the older layouts' names stay
   EXPECT_THROW(StateLayout::parse("confirm=1"), std::invalid_argument);  // needs bearing
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 16));
+}
+
+// keeper: four keeper bins after everything else, only with ball and goal both seen; its own
+// code bit; the layouts without it keep their codes, counts and indices.
+TEST(StateLayout, KeeperLayoutsAddTheKeeperAgainstTheBallsLine) {
+  expect_round_trips("keeper=1");
+  expect_round_trips("relative=1,keeper=1");
+  expect_round_trips("bearing=1,walls=1,keeper=1");
+  const StateLayout plain = StateLayout::parse("bearing=6,walls=1");
+  const StateLayout k = StateLayout::parse("bearing=6,walls=1,keeper=1");
+  EXPECT_EQ(plain.code(), 57395u);  // rich-far's layout, as its stores and the pinned hashes know it
+  EXPECT_EQ(k.code(), plain.code() | 1u << 17);
+  EXPECT_EQ(StateLayout::from_code(k.code()), k);
+  EXPECT_EQ(k.count(), 4 * plain.count());
+  EXPECT_EQ(k.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,keeper=1");
+  EXPECT_EQ(plain.name().find("keeper"), std::string::npos);
+  EXPECT_THROW(StateLayout::parse("keeper=2"), std::invalid_argument);
+  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 18));
+  // A view's keeper bins are its plain index times 4 plus the bin.
+  BinnedState s;
+  s.ball_visible = s.goal_visible = true;
+  s.ball_pos = 1;
+  s.goal_pos = 1;
+  s.goal_size = 2;
+  s.wall = 1;
+  const int view = plain.index(s);
+  for (int bin = 0; bin < 4; ++bin) {
+    s.keeper = bin;
+    EXPECT_EQ(k.index(s), 4 * view + bin);
+    EXPECT_EQ(plain.index(s), view);  // a layout without the key ignores the bin
+    EXPECT_EQ(k.state(k.index(s)), s);
+  }
+  EXPECT_EQ(k.label(4 * view + 2), "ball(C,N) goal(C,F,Fo) wall(ahead) keeper(on)");
+  EXPECT_EQ(k.label(4 * view), "ball(C,N) goal(C,F,Fo) wall(ahead)");
+  EXPECT_EQ(k.parse_label("ball(C,N) goal(C,F,Fo) wall(ahead) keeper(L)"), 4 * view + 1);
+  // The ball lost: only bin 0 names a state, and index() drops a bin it cannot have.
+  s.ball_visible = false;
+  s.keeper = 3;
+  const int lost = k.index(s);
+  EXPECT_EQ(lost % 4, 0);
+  EXPECT_TRUE(k.valid(lost));
+  EXPECT_FALSE(k.valid(lost + 3));
 }
 
 TEST(StateLayout, SpecsParseAndCodesRoundTrip) {

@@ -63,8 +63,8 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
       const ActionResult& r = results[i];
       agent.report(r);
       const bool ended = r.terminated || r.truncated;
-      if (ended) ++finished;
       if (ended && config.opponents) config.opponents->record(opponent[i].level, r.outcome == Outcome::kGoal, opponent[i].last_start_stage);
+      if (ended) ++finished;
       else if (!agent.has_action()) throw std::runtime_error("learn_in_process: a report of robot-" + std::to_string(i) + " went unanswered");
     }
   }
