@@ -15,7 +15,8 @@
 // the learned table's success, "search" the search's counts, and everything else measures
 // the searched table. --keeper-curriculum LEVELS has the learning meet scripted keepers as it
 // succeeds (opponent_curriculum.h; "keeper_curriculum": its stage and where each began), and
-// --eval-keepers LEVELS evaluates the final table again against each ("success_keeper"). --trace FILE writes the final d = 1 evaluation's primitives (start j is
+// --eval-keepers LEVELS evaluates the final table again against each ("success_keeper", and
+// the d = 1 outcomes "outcomes_keeper_d1"). --trace FILE writes the final d = 1 evaluation's primitives (start j is
 // run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
       ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
   app.add_option("--eval-keepers", o.eval_keepers,
                  "also evaluate the final table against each of these keepers (none, still, or a fraction in (0, 1]): "
-                 "\"success_keeper\" {level: {d: rate}}")
+                 "\"success_keeper\" {level: {d: rate}}, \"outcomes_keeper_d1\" {level: {outcome: episodes}}")
       ->delimiter(',')
       ->check([](const std::string& v) { return v == "none" || vbrl::parse_keeper_level(v) ? "" : "none, still or a fraction in (0, 1]"; });
   app.add_option("--keeper-curriculum", o.keeper_curriculum,
@@ -189,7 +190,9 @@ int main(int argc, char** argv) {
   out["aligned_d1"] = d1.aligned;
   for (const std::string& level : o.eval_keepers) {
     rc.keeper = level == "none" ? std::nullopt : vbrl::parse_keeper_level(level);
-    out["success_keeper"][level] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);
+    vbrl::EvalTally keeper_d1;
+    out["success_keeper"][level] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &keeper_d1);
+    out["outcomes_keeper_d1"][level] = keeper_d1.outcomes;
   }
   for (const std::string& decay : o.eval_loop_decays) {
     learner.set_loop_decay(std::stod(decay));
