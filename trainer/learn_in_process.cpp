@@ -17,7 +17,8 @@
 // succeeds (opponent_curriculum.h; "keeper_curriculum": its stage and where each began), and
 // --eval-keepers LEVELS evaluates the final table again against each ("success_keeper", and
 // the d = 1 outcomes "outcomes_keeper_d1"). --trace FILE writes the final d = 1 evaluation's primitives (start j is
-// run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log.
+// run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log;
+// --trace-difficulty D traces an evaluation of its own at D instead ("traced").
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -47,6 +48,7 @@ struct Options {
   std::vector<std::string> eval_loop_decays;  // more evaluations of the same table, as given
   std::uint64_t eval_seed = 2026;
   std::string trace_path;  // the final d = 1 evaluation's primitives as a trace CSV; empty: none
+  double trace_difficulty = 1.0;  // other than 1: trace an evaluation of its own at this d instead
   // The final evaluations' vision (learning and the search always see geometric, noise-free
   // frames): "render" draws and segments each frame, eval_noise disturbs it (sim_agent --noise).
   std::string eval_vision = "geometric";
@@ -120,6 +122,9 @@ int main(int argc, char** argv) {
                  "\"success_keeper\" {level: {d: rate}}, \"outcomes_keeper_d1\" {level: {outcome: episodes}}")
       ->delimiter(',')
       ->check([](const std::string& v) { return v == "none" || vbrl::parse_keeper_level(v) ? "" : "none, still or a fraction in (0, 1]"; });
+  app.add_option("--trace-difficulty", o.trace_difficulty,
+                 "with --trace, trace an evaluation of its own at this d instead of the d = 1 one (\"traced\": its success and outcomes)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--keeper-curriculum", o.keeper_curriculum,
                  "learn against scripted keepers of growing speed once the start curriculum is at its last stage, e.g. "
                  "none,still,0.25,0.5,1 (opponent_curriculum.h; default: no keeper while learning)");
@@ -185,7 +190,13 @@ int main(int argc, char** argv) {
     }
     tracer = [&trace](int j, const vbrl::PrimitiveTrace& t) { trace->write(j, "eval", t); };
   }
-  out["success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1, tracer);
+  const bool trace_d1 = o.trace_difficulty == 1.0;
+  out["success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed, &d1, trace_d1 ? tracer : vbrl::EvalTracer{});
+  if (tracer && !trace_d1) {
+    vbrl::EvalTally traced;
+    const double success = vbrl::evaluate(learner, rc, o.trace_difficulty, o.eval_starts, o.eval_seed, traced, tracer);
+    out["traced"] = {{"d", o.trace_difficulty}, {"success", success}, {"outcomes", traced.outcomes}};
+  }
   out["outcomes_d1"] = d1.outcomes;
   out["aligned_d1"] = d1.aligned;
   for (const std::string& level : o.eval_keepers) {
