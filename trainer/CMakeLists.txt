@@ -5,6 +5,7 @@
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
 #   qrefine           the policy search (policy_search.h) on a qserver store's table
 #   train_knobs       the [train] section of a config file as VBRL_* lines for deploy/train.sh
+#   push_reach        what one straight push scores against a scripted keeper (a bound for the keeper-aware shooter)
 add_library(vbrl_trainer STATIC
   in_process_agent.cpp
   in_process_channel.cpp
@@ -14,7 +15,7 @@ add_library(vbrl_trainer STATIC
   policy_search.cpp
   spec_evaluation.cpp)
 target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)
-foreach(tool learn_in_process qrefine train_knobs)
+foreach(tool learn_in_process qrefine train_knobs push_reach)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_trainer vbrl_config_file CLI11::CLI11)
 endforeach()
