@@ -1,7 +1,8 @@
 // image_features.h: what the vision extracts from one camera frame, in pixels: one blob per
 // colour (red ball, blue goal, yellow robots: issue 29's other robots, the keeper among them).
-// Produced two ways that must agree: by the colour segmentation of a real or rendered image (blob_detector) and analytically from the camera
-// model (geometric_camera); consumed by the discretiser and perturbed by vision_noise.
+// Produced two ways that must agree: by the colour segmentation of a real or rendered image
+// (blob_detector) and analytically from the camera model (geometric_camera); consumed by the
+// discretiser and perturbed by vision_noise.
 #pragma once
 
 namespace vbrl {
