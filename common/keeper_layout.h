@@ -1,5 +1,5 @@
 // keeper_layout.h: the goalkeeper's states (issue 29), what its own camera on the goal line
-// shows and where it believes it stands. A StateLayout with keeper = K > 0 (state_layout.h)
+// shows and where it believes it stands. A StateLayout with goalie = K > 0 (state_layout.h)
 // is this layout; the Learner, the store and the wire take it as any other (its own code),
 // and this file says what its indices mean. The keeper's body computes the bins
 // (robot_agent/sim/keeper_body.h).
@@ -13,7 +13,7 @@
 //            equal bins, 0 at the left post (x = 75), from its own slide commands (dead
 //            reckoned, never seen): K
 // Index = (ball * S + shooter) * K + place; every index below B S K names a state. For the
-// default layout "keeper" (P = 5, K = 5) that is 17 x 6 x 5 = 510 rows.
+// default layout "goalie" (P = 5, K = 5) that is 17 x 6 x 5 = 510 rows.
 // Labels: "ball(C,N) shooter(LL) place(3/5)", "ball(lost-R) shooter(none) place(1/5)"
 // (positions as state_layout.h's, place counted from 1 at the left post).
 #pragma once

@@ -1,5 +1,5 @@
 // test_keeper_learning.cpp: the learning goalkeeper of issue 29: its state layout
-// (common/keeper_layout.h, StateLayout keeper=K) beside the shooter's unchanged codes, what its
+// (common/keeper_layout.h, StateLayout goalie=K) beside the shooter's unchanged codes, what its
 // camera puts in which bin, the 9 actions as its slide, its reward rule, and its learning
 // against a frozen shooter (trainer/keeper_learning.h) and the expert shooter: every report
 // taken, deterministic under a seed.
@@ -23,16 +23,16 @@ namespace vbrl {
 namespace {
 
 TEST(KeeperLayout, TheKeeperLayoutIsBallTimesShooterTimesPlace) {
-  const StateLayout k = StateLayout::parse("keeper");
+  const StateLayout k = StateLayout::parse("goalie");
   EXPECT_EQ(k.positions, 5);
-  EXPECT_EQ(k.keeper, 5);
+  EXPECT_EQ(k.goalie, 5);
   EXPECT_EQ(k.count(), (3 * 5 + 2) * (5 + 1) * 5);  // 510
-  EXPECT_EQ(k.name(), "keeper");
-  EXPECT_EQ(StateLayout::parse("keeper=3,positions=3").count(), (3 * 3 + 2) * 4 * 3);
+  EXPECT_EQ(k.name(), "goalie");
+  EXPECT_EQ(StateLayout::parse("goalie=3,positions=3").count(), (3 * 3 + 2) * 4 * 3);
 }
 
 TEST(KeeperLayout, EveryIndexRoundTripsThroughBinsLabelNameAndCode) {
-  for (const char* spec : {"keeper", "keeper=3,positions=3", "keeper=7,positions=5", "keeper=1"}) {
+  for (const char* spec : {"goalie", "goalie=3,positions=3", "goalie=7,positions=5", "goalie=1"}) {
     const StateLayout l = StateLayout::parse(spec);
     EXPECT_EQ(StateLayout::parse(l.name()), l) << spec;
     EXPECT_EQ(StateLayout::from_code(l.code()), l) << spec;
@@ -50,7 +50,7 @@ TEST(KeeperLayout, EveryIndexRoundTripsThroughBinsLabelNameAndCode) {
 }
 
 TEST(KeeperLayout, LabelsNameTheBallTheShooterAndThePlace) {
-  const StateLayout l = StateLayout::parse("keeper");
+  const StateLayout l = StateLayout::parse("goalie");
   KeeperBins b;
   b.ball_visible = true, b.ball_pos = 2, b.ball_size = 0, b.shooter_visible = true, b.shooter_pos = 0, b.place = 2;
   EXPECT_EQ(l.label(l.keeper_layout().index(b)), "ball(C,N) shooter(LL) place(3/5)");
@@ -63,16 +63,16 @@ TEST(KeeperLayout, TheShootersCodesAreUnchangedAndDifferFromTheKeepers) {
   EXPECT_EQ(StateLayout::paper().code(), 3u | 3u << 4);
   EXPECT_EQ(StateLayout::rich().code(), 5u | 5u << 4 | 1u << 8 | 1u << 9);
   EXPECT_EQ(StateLayout::parse("bearing=6,walls=1").code(), 3u | 3u << 4 | 6u << 12 | 1u << 15);
-  const std::uint32_t keeper = StateLayout::parse("keeper").code();
+  const std::uint32_t keeper = StateLayout::parse("goalie").code();
   EXPECT_EQ(keeper, 5u | 5u << 24);
   EXPECT_NE(keeper, StateLayout::rich().code());
 }
 
 TEST(KeeperLayout, BadKeeperSpecsAndCodesAreRefused) {
-  for (const char* spec : {"keeper=0", "keeper=8", "keeper=x", "keeper=5,touching=1", "keeper=5,bearing=6", "keeper=5,orientations=5"}) {
+  for (const char* spec : {"goalie=0", "goalie=8", "goalie=x", "goalie=5,touching=1", "goalie=5,bearing=6", "goalie=5,orientations=5", "goalie=5,keeper=1"}) {
     EXPECT_THROW(StateLayout::parse(spec), std::invalid_argument) << spec;
   }
-  const std::uint32_t keeper = StateLayout::parse("keeper").code();
+  const std::uint32_t keeper = StateLayout::parse("goalie").code();
   EXPECT_FALSE(StateLayout::from_code(keeper | 1u << 8));  // a shooter key on a keeper layout
   EXPECT_FALSE(StateLayout::from_code(4u | 5u << 24));    // 4 positions
   EXPECT_FALSE(StateLayout::from_code(5u | 9u << 24));    // 9 places

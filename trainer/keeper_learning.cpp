@@ -11,7 +11,7 @@ namespace vbrl {
 
 LearnerConfig keeper_learner_config() {
   LearnerConfig c;
-  c.states = StateLayout::parse("keeper");
+  c.states = StateLayout::parse("goalie");
   // A save is rewarded at the episode's end, often many keeper actions after the block (the
   // ball comes back and the shooter tries again): gamma 0.99 keeps 0.99^50 = 0.6 of a save 50
   // actions away, and SARSA(lambda)'s traces carry it back to the states before the block in

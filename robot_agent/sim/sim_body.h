@@ -67,6 +67,9 @@ class SimBody final : public Body {
   // script: called before every primitive with the world and the keeper's robot index.
   using KeeperDriver = std::function<void(SimWorld& world, int keeper_index)>;
   void drive_keeper(KeeperDriver driver) { keeper_driver_ = std::move(driver); }
+  // Puts a scripted keeper of this level on the field from the next reset() on, or takes it
+  // off (nullopt): the in-process trainer's keeper curriculum changes it between episodes.
+  void set_keeper(std::optional<KeeperLevel> level);
 
   // Everything the body's future depends on: the world, the ground truth's memory and the
   // noise stream (only with noise: without, it is never drawn, and it is most of the size).
