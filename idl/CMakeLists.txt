@@ -5,3 +5,5 @@ idlc_generate(TARGET vbrl_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/vbrl.idl DEFAULT
 add_library(vbrl_wire STATIC ${CMAKE_CURRENT_SOURCE_DIR}/wire.c)
 target_link_libraries(vbrl_wire PRIVATE vbrl_idl PUBLIC CycloneDDS::ddsc)
 target_include_directories(vbrl_wire PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+# vbrl_ros2_wire: the ROS 2 message types, generated from their .msg definitions (ros2/CMakeLists.txt).
+add_subdirectory(ros2)
