@@ -12,7 +12,7 @@
 
 #include "common/cli_checks.h"
 #include "robot_agent/calibrate/colour_calibration.h"
-#include "robot_agent/real/frame_source.h"
+#include "robot_agent/real/capture_source.h"
 
 int main(int argc, char** argv) {
   std::string camera, out = "calibration.toml";
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print the result as JSON");
   CLI11_PARSE(app, argc, argv);
   try {
-    vbrl::FrameSource source(camera, mode);
+    vbrl::CaptureSource source(camera, mode);
     std::vector<cv::Mat> taken;
     cv::Mat f;
     for (int i = 0; int(taken.size()) < frames; ++i) {

@@ -90,6 +90,7 @@ FrameGrabber::FrameGrabber(std::unique_ptr<FrameSource> source, double replay_fp
 FrameGrabber::~FrameGrabber() {
   std::unique_lock lock(shared_->mutex);
   shared_->stopping = true;
+  shared_->source->interrupt();  // a read blocked in a source that can be woken returns
   const bool done = shared_->changed.wait_for(lock, std::chrono::milliseconds(300), [this] { return shared_->finished; });
   lock.unlock();
   if (done) thread_.join();
@@ -122,6 +123,8 @@ long long FrameGrabber::reconnects() const {
   std::lock_guard lock(shared_->mutex);
   return shared_->reconnects;
 }
+
+long long FrameGrabber::refused() const { return shared_->source->refused(); }  // the source's own count, thread-safe
 
 long long FrameGrabber::dropped_stale() const {
   std::lock_guard lock(shared_->mutex);

@@ -43,6 +43,7 @@ class FrameGrabber {
   Got next(Frame& out, Clock::duration max_age, Clock::duration stall);
   long long dropped_stale() const;  // frames never handed out: too old, or overtaken by a newer one
   long long reconnects() const;     // times a live source was opened again and delivered
+  long long refused() const;        // samples the source refused as no usable image (frame_source.h)
 
  private:
   struct Shared;  // what the thread and the object share; outlives a detached thread

@@ -1,13 +1,12 @@
-// frame_source.h: where a real robot's camera frames come from: a V4L2 device
-// ("/dev/video0" or "0"), a video file, or a stream URL (for example MJPEG over HTTP,
-// "http://robot.local:8080/stream.mjpg"), all through OpenCV's VideoCapture. Used by
-// real_agent; the simulator's frames come from camera_renderer.h instead. A device is asked for
-// the size and rate the operator sets (V4L2 may give the nearest it has: what it gives is
-// logged); frames of any other source are scaled to the set size.
+// frame_source.h: where a real robot's camera frames come from, behind one interface: a camera
+// OpenCV opens (capture_source.h: a V4L2 device, a video file or a stream URL such as MJPEG over
+// HTTP) or a ROS 2 robot's image topic (ros2_camera.h). The frame grabber (frame_grabber.h) reads
+// one on a thread of its own; real_agent's body (real_body.h) picks which (open_frame_source).
+// The simulator's frames come from camera_renderer.h instead.
 #pragma once
 
+#include <memory>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -25,32 +24,22 @@ struct CameraMode {
 
 class FrameSource {
  public:
-  // Opens the source; throws CameraError naming it when it cannot be opened.
-  explicit FrameSource(const std::string& source, const CameraMode& mode = {});
+  virtual ~FrameSource() = default;
 
-  // Next frame (BGR). Returns false at the end of a file; a live device or stream that
-  // stops delivering is reported as false too after `retries` failed reads.
-  bool next(cv::Mat& bgr, int retries = 30);
+  // Next frame (BGR), blocking until there is one. Returns false at the end of a file; a live
+  // source that stops delivering is reported as false too after `retries` failed reads (what a
+  // failed read is, each source says).
+  virtual bool next(cv::Mat& bgr, int retries = 30) = 0;
+  // Opens a live source that dropped again; false when it cannot be.
+  virtual bool reopen() = 0;
+  // From another thread: a next() blocked in it returns false soon (the grabber stopping).
+  virtual void interrupt() {}
 
-  // Closes and opens the source again (a live stream that dropped); false when it cannot be.
-  bool reopen();
-
-  bool is_file() const { return is_file_; }
-  bool is_device() const { return device_; }
-  double fps() const { return fps_; }  // frames per second the source reports, 0 if unknown
-  const std::string& name() const { return name_; }
-  long long frames() const { return frames_; }
-
- private:
-  bool open();  // by kind, asking a device for mode_
-
-  std::string name_;
-  CameraMode mode_;
-  cv::VideoCapture capture_;
-  bool device_ = false;
-  bool is_file_ = false;
-  double fps_ = 0;
-  long long frames_ = 0;
+  virtual bool is_file() const { return false; }
+  virtual double fps() const { return 0; }  // frames per second the source reports, 0 if unknown
+  virtual const std::string& name() const = 0;
+  virtual long long frames() const = 0;     // frames delivered
+  virtual long long refused() const { return 0; }  // samples that were no usable image (counted, never delivered)
 };
 
 }  // namespace vbrl

@@ -1,8 +1,8 @@
 // real_agent: drives a real robot with the server's policy; this file parses the options and runs
 // the loop of robot_agent/real/real_loop.h, whose summary --json prints. Frames come from a camera
-// (V4L2 device, video file or stream URL), go through the same blob detector and discretiser as
+// (V4L2 device, video file or stream URL, or a ROS 2 robot's image topic), go through the same blob detector and discretiser as
 // sim_agent --vision render, and the server's action is sent to the motors (serial port or network
-// socket, protocol in motor_sink.h) one primitive per frame until the state changes: the paper's
+// socket, protocol in line_motor_sink.h; or a ROS 2 robot's cmd_vel, twist_sink.h) one primitive per frame until the state changes: the paper's
 // remote-brain loop of section 5.2. A robot has no goal sensor, so its episodes end by a referee
 // (topic vbrl/referee, referee_listener.h: robot_emulator, referee keys or referee camera): with
 // --referee or --learn the referee's call ends an episode (reward 1 for a goal) and the next starts
@@ -25,10 +25,41 @@
 #include "common/config_file.h"
 #include "robot_agent/link/agent_id.h"
 #include "robot_agent/real/real_loop.h"
+#include "robot_agent/real/ros2_topics.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
 void request_stop(int) { g_stop = true; }
+
+// A ROS 2 robot's topics in place of --camera and --motors (either or both); one of each pair is needed.
+void add_ros2_options(CLI::App& app, vbrl::RealBodyConfig& body, CLI::Option* camera, CLI::Option* motors) {
+  auto* ros2_camera = app.add_option("--ros2-camera", body.ros2.camera_topic,
+                                     "the camera from a ROS 2 image topic, by its ROS 2 name (/camera/image_raw; sensor_msgs Image or CompressedImage)");
+  app.add_option("--ros2-image-type", body.ros2.image_type, "its type: raw (sensor_msgs/msg/Image), compressed (CompressedImage) or auto (compressed when the name ends in /compressed)")
+      ->check(CLI::IsMember({"auto", "raw", "compressed"}));
+  auto* ros2_cmd_vel = app.add_option("--ros2-cmd-vel", body.ros2.cmd_vel_topic,
+                                      "the wheels through a ROS 2 velocity topic, by its ROS 2 name (/cmd_vel; geometry_msgs/msg/Twist)");
+  app.add_option("--ros2-domain", body.ros2.domain, "the robot's ROS domain id (its ROS_DOMAIN_ID) for --ros2-camera and --ros2-cmd-vel")
+      ->check(CLI::Range(0, vbrl::ros2::kMaxDomain));
+  app.add_option("--ros2-wheel-base", body.ros2.twist.wheel_base_m, "distance between the robot's wheels, metres (Twist: angular.z = (right - left) x top speed / wheel base)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 10.0));
+  app.add_option("--ros2-top-speed", body.ros2.twist.top_speed_m_s, "a wheel's speed under F, metres per second (Twist: linear.x = (left + right) / 2 x top speed)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.001, 10.0));
+  app.add_option_function<double>(
+         "--ros2-cmd-rate", [&body](double hz) { body.watchdog.heartbeat_s = 1.0 / hz; },
+         "Twists a second at least: the one in force is published again at this rate (and at once when it changes); sets the heartbeat for motor lines too")
+      ->default_val(10.0)->check(vbrl::cli::FiniteNumber)->check(CLI::Range(1.0, 100.0));
+  camera->excludes(ros2_camera);
+  motors->excludes(ros2_cmd_vel);
+  ros2_camera->excludes(camera);
+  ros2_cmd_vel->excludes(motors);
+}
+
+// The camera and the motors each named once; throws CLI::ValidationError saying which is missing.
+void require_camera_and_motors(const vbrl::RealBodyConfig& body) {
+  if (body.camera.empty() && body.ros2.camera_topic.empty()) throw CLI::ValidationError("--camera or --ros2-camera", "a camera is required");
+  if (body.motors.empty() && body.ros2.cmd_vel_topic.empty()) throw CLI::ValidationError("--motors or --ros2-cmd-vel", "a motor sink is required");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,8 +67,9 @@ int main(int argc, char** argv) {
   bool json = false;
   CLI::App app{"real_agent: drive a real robot with vbrl's learned policy (camera -> qserver -> motors)"};
   app.option_defaults()->always_capture_default();
-  app.add_option("--camera", o.body.camera, "V4L2 device (/dev/video0 or 0), video file, or stream URL (http://.../stream.mjpg)")->required();
-  app.add_option("--motors", o.body.motors, "serial device (/dev/ttyUSB0), udp://HOST:PORT or tcp://HOST:PORT; protocol \"M <L> <R>\\n\"")->required();
+  auto* camera = app.add_option("--camera", o.body.camera, "V4L2 device (/dev/video0 or 0), video file, or stream URL (http://.../stream.mjpg); or --ros2-camera");
+  auto* motors = app.add_option("--motors", o.body.motors, "serial device (/dev/ttyUSB0), udp://HOST:PORT or tcp://HOST:PORT; protocol \"M <L> <R>\\n\"; or --ros2-cmd-vel");
+  add_ros2_options(app, o.body, camera, motors);
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--agent-id", o.agent_id, "agent id on the wire (default real-<host>-<random>; the referee calls real-<host>)");
   app.add_option("--duration", o.duration_s, "seconds to drive (wall clock)")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
@@ -85,7 +117,12 @@ int main(int argc, char** argv) {
       ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print a JSON summary as the last line");
   vbrl::config::add_config_file(app, "real_agent");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+    require_camera_and_motors(o.body);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
   if (vbrl::config::announce(app, "real_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.referee = o.referee || o.learn;
   const std::string robot_name = o.agent_id.empty() ? "real-" + vbrl::short_host_name() : o.agent_id;

@@ -1,6 +1,11 @@
 // real_body.cpp: motors out through the watchdog, fresh frames in, timed.
 #include "robot_agent/real/real_body.h"
 
+#include "robot_agent/real/capture_source.h"
+#include "robot_agent/real/line_motor_sink.h"
+#include "robot_agent/real/ros2_camera.h"
+#include "robot_agent/real/twist_sink.h"
+
 namespace vbrl {
 namespace {
 
@@ -11,15 +16,37 @@ WatchdogConfig with_signal(WatchdogConfig w, const std::atomic<bool>* stop) {
   return w;
 }
 
+std::unique_ptr<MotorSink> open_motors(const RealBodyConfig& c) {
+  if (c.ros2.cmd_vel_topic.empty()) return std::make_unique<LineMotorSink>(c.motors);
+  return std::make_unique<TwistSink>(TwistSinkConfig{c.ros2.cmd_vel_topic, c.ros2.domain, c.ros2.twist});
+}
+
 }  // namespace
+
+// The camera the config names; a ROS 2 image that is refused stops the wheels (the watchdog
+// holds them stopped until the next drive, which waits for a good frame).
+std::unique_ptr<FrameSource> RealBody::open_camera(const RealBodyConfig& c) {
+  if (c.ros2.camera_topic.empty()) return std::make_unique<CaptureSource>(c.camera, c.camera_mode);
+  Ros2CameraConfig r;
+  r.topic = c.ros2.camera_topic;
+  try {
+    r.kind = image_kind(c.ros2.image_type, r.topic);
+  } catch (const std::invalid_argument& e) {
+    throw CameraError("camera " + r.topic + ": " + e.what());
+  }
+  r.domain = c.ros2.domain;
+  r.mode = c.camera_mode;
+  r.on_refused = [this](const std::string&) { watchdog_.stop(); };
+  return std::make_unique<Ros2Camera>(r);
+}
 
 RealBody::RealBody(const RealBodyConfig& config)
     : config_(config),
-      motors_(config.motors),
-      watchdog_(motors_, with_signal(config.watchdog, config.stop)),
+      motors_(open_motors(config)),
+      watchdog_(*motors_, with_signal(config.watchdog, config.stop)),
       grabber_(
           [&] {
-            auto source = std::make_unique<FrameSource>(config.camera, config.camera_mode);  // throws CameraError: motors_ stops
+            auto source = open_camera(config);  // throws CameraError: motors_ stops
             camera_name_ = source->name();
             file_ = source->is_file();
             recorded_frame_s_ = 1.0 / (source->fps() > 0 ? source->fps() : 30.0);
@@ -64,6 +91,12 @@ void RealBody::detect() {
   vision_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// What a stall may be made of: frames that came but were refused.
+std::string RealBody::refused_note() const {
+  const long long n = grabber_.refused();
+  return n == 0 ? std::string() : " (" + std::to_string(n) + " images refused as unusable)";
+}
+
 // The next fresh frame; false at the source's end. A camera that stalls is an error.
 bool RealBody::grab(std::chrono::duration<double> stall) {
   const Clock::time_point previous = frame_.arrived;
@@ -75,7 +108,7 @@ bool RealBody::grab(std::chrono::duration<double> stall) {
     case FrameGrabber::Got::kStalled:
       watchdog_.trip();
       throw CameraError("camera " + camera_name_ + " stalled: no frame for " + std::to_string(stall.count()) + " s after " +
-                        std::to_string(frames_) + " frames");
+                        std::to_string(frames_) + " frames" + refused_note());
     case FrameGrabber::Got::kFrame:
       break;
   }

@@ -19,14 +19,25 @@
 #include "robot_agent/real/frame_source.h"
 #include "robot_agent/real/motor_sink.h"
 #include "robot_agent/real/motor_watchdog.h"
+#include "robot_agent/real/twist_drive.h"
 
 namespace vbrl {
+
+// A ROS 2 robot's topics, for its camera, its wheels or both (real_agent --ros2-*).
+struct Ros2BodyConfig {
+  int domain = 0;             // the robot's ROS_DOMAIN_ID
+  std::string camera_topic;   // sensor_msgs Image or CompressedImage; empty: the camera is `camera`
+  std::string image_type = "auto";  // raw, compressed, or auto (compressed when the name ends in /compressed)
+  std::string cmd_vel_topic;  // geometry_msgs Twist; empty: the motors are `motors`
+  TwistConfig twist;          // wheel base and top speed
+};
 
 struct RealBodyConfig {
   std::string camera;       // V4L2 device (/dev/video0 or 0), video file, or stream URL
   CameraMode camera_mode;   // size (and, for a device, rate) to ask for
   BlobDetectorConfig detector;  // colour thresholds (vision_config.h: real_agent calibrate writes them)
   std::string motors;       // serial device, udp://HOST:PORT or tcp://HOST:PORT
+  Ros2BodyConfig ros2;      // a ROS 2 robot's camera and wheels, in place of camera and motors
   double fps = 0;           // pacing for files; 0 = the file's own rate (30 if unknown)
   double hfov_deg = 36.0;   // the camera's horizontal visual angle, degrees
   // The world's seconds per wall-clock second of a live source: 1 for a real robot; an
@@ -43,8 +54,9 @@ struct RealBodyConfig {
 
 class RealBody final : public Body {
  public:
-  // Opens motors, then camera; throws MotorError or CameraError naming the one that failed
-  // (the motors, when open, get "M S S").
+  // Opens motors, then camera (motor lines or Twist; a capture device, file or stream, or a ROS
+  // 2 image topic); throws MotorError or CameraError naming the one that failed (the motors,
+  // when open, are stopped). A ROS 2 image refused as no usable image stops the wheels at once.
   explicit RealBody(const RealBodyConfig& config);
 
   // The first frame (its size fixes camera()); throws CameraError when there is none.
@@ -63,6 +75,7 @@ class RealBody final : public Body {
   long long frames() const { return frames_; }
   long long stale_frames() const { return grabber_.dropped_stale(); }
   long long reconnects() const { return grabber_.reconnects(); }
+  long long refused_frames() const { return grabber_.refused(); }
   bool ended() const { return ended_; }  // the source has ended
   // The last frame: what it showed, how old it was when taken and how long detection took.
   const ImageFeatures& seen() const { return seen_; }
@@ -71,11 +84,13 @@ class RealBody final : public Body {
   const std::string& camera_name() const { return camera_name_; }
 
  private:
+  std::unique_ptr<FrameSource> open_camera(const RealBodyConfig& c);
+  std::string refused_note() const;
   bool grab(std::chrono::duration<double> stall);
   void detect();  // seen_ from frame_, timed
 
   RealBodyConfig config_;
-  MotorSink motors_;          // first: open before the camera, so a camera that fails stops them
+  std::unique_ptr<MotorSink> motors_;  // first: open before the camera, so a camera that fails stops them
   MotorWatchdog watchdog_;
   std::string camera_name_;
   bool file_ = false;

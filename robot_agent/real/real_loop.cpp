@@ -62,6 +62,7 @@ void RealLoop::fill_summary(const AgentLink& link) {
   sum_.watchdog_stops = body_.watchdog().watchdog_stops();
   sum_.stale_frames = body_.stale_frames();
   sum_.reconnects = body_.reconnects();
+  sum_.refused_frames = body_.refused_frames();
   if (referee_) {
     sum_.referee_counts = referee_->counts();
     sum_.referee_id = referee_->referee();
@@ -216,7 +217,7 @@ nlohmann::json RealSummary::to_json(const RealLoopOptions& o) const {
   j.update({{"frames", frames}, {"actions", actions}, {"resends", resends}, {"bad_actions", bad_actions},
             {"foreign_messages", foreign}, {"server_conflicts", server_conflicts}, {"fresh_ids", fresh_ids},
             {"watchdog_stops", watchdog_stops}, {"stale_frames", stale_frames},
-            {"reconnects", reconnects}, {"end", end}, {"mode", o.learn ? "learn" : "eval"}, {"time_up", outcomes.time_up()},
+            {"reconnects", reconnects}, {"refused_frames", refused_frames}, {"end", end}, {"mode", o.learn ? "learn" : "eval"}, {"time_up", outcomes.time_up()},
             {"cut", outcomes.cut}});
   if (referee_counts) {
     const RefereeListener::Counts& c = *referee_counts;

@@ -7,5 +7,5 @@ add_library(vbrl_referee STATIC
   referee_writer.cpp)
 target_link_libraries(vbrl_referee PUBLIC vbrl_vision)
 add_executable(referee referee.cpp key_referee.cpp)
-target_link_libraries(referee PRIVATE vbrl_referee vbrl_real CLI11::CLI11)  # an overhead camera is a FrameSource
+target_link_libraries(referee PRIVATE vbrl_referee vbrl_real CLI11::CLI11)  # an overhead camera is a CaptureSource
 install(TARGETS referee RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,7 +17,7 @@
 
 #include "common/vision/blob_detector.h"
 #include "common/cli_checks.h"
-#include "robot_agent/real/frame_source.h"
+#include "robot_agent/real/capture_source.h"
 #include "robot_agent/referee/key_referee.h"
 #include "robot_agent/referee/overhead_referee.h"
 #include "robot_agent/referee/referee_writer.h"
@@ -46,7 +46,7 @@ int run_camera_referee(vbrl::RefereeWriter& writer, const std::string& camera, c
     if (!trace) throw std::runtime_error("cannot write " + trace_csv);
     trace << "t_s,ball_seen,ball_x_px,ball_y_px,robot_seen,robot_x_px,robot_y_px,call\n";
   }
-  vbrl::FrameSource source(camera);
+  vbrl::CaptureSource source(camera);
   vbrl::BlobDetector detector(colours);
   vbrl::OverheadReferee referee(config);
   const auto began = std::chrono::steady_clock::now();

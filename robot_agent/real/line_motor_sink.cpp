@@ -1,5 +1,5 @@
-// motor_sink.cpp: serial port (termios) or UDP/TCP socket carrying the motor protocol.
-#include "robot_agent/real/motor_sink.h"
+// line_motor_sink.cpp: serial port (termios) or UDP/TCP socket carrying the motor protocol.
+#include "robot_agent/real/line_motor_sink.h"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -50,26 +50,26 @@ int open_socket(const std::string& sink, int type) {
 
 }  // namespace
 
-MotorSink::MotorSink(const std::string& sink) : name_(sink) {
+LineMotorSink::LineMotorSink(const std::string& sink) : name_(sink) {
   if (sink.rfind("udp://", 0) == 0) fd_ = open_socket(sink, SOCK_DGRAM);
   else if (sink.rfind("tcp://", 0) == 0) fd_ = open_socket(sink, SOCK_STREAM);
   else if (sink.rfind("/dev/", 0) == 0 || sink.find('/') != std::string::npos) fd_ = open_serial(sink);
   else throw MotorError("motor sink " + sink + ": expected a serial device path, udp://HOST:PORT or tcp://HOST:PORT");
 }
 
-MotorSink::~MotorSink() {
+LineMotorSink::~LineMotorSink() {
   stop();
   if (fd_ >= 0) ::close(fd_);
 }
 
-void MotorSink::send(WheelCommand command) {
+void LineMotorSink::send(WheelCommand command) {
   const std::string line = motor_line(command);
   if (::send(fd_, line.data(), line.size(), MSG_NOSIGNAL) == ssize_t(line.size())) return;
   if (errno == ENOTSOCK && ::write(fd_, line.data(), line.size()) == ssize_t(line.size())) return;
   throw MotorError("motor sink " + name_ + ": " + std::strerror(errno));
 }
 
-void MotorSink::stop() noexcept {
+void LineMotorSink::stop() noexcept {
   if (fd_ < 0) return;
   try {
     send({MotorCommand::kStop, MotorCommand::kStop});

@@ -1,5 +1,5 @@
-// frame_source.cpp: OpenCV VideoCapture behind one small interface.
-#include "robot_agent/real/frame_source.h"
+// capture_source.cpp: OpenCV VideoCapture behind the frame source interface.
+#include "robot_agent/real/capture_source.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 
 namespace vbrl {
 
-FrameSource::FrameSource(const std::string& source, const CameraMode& mode) : name_(source), mode_(mode) {
+CaptureSource::CaptureSource(const std::string& source, const CameraMode& mode) : name_(source), mode_(mode) {
   const bool device_index = !source.empty() && std::all_of(source.begin(), source.end(), ::isdigit);
   device_ = device_index || source.rfind("/dev/video", 0) == 0;
   is_file_ = !device_ && source.find("://") == std::string::npos;
@@ -23,7 +23,7 @@ FrameSource::FrameSource(const std::string& source, const CameraMode& mode) : na
   }
 }
 
-bool FrameSource::open() {
+bool CaptureSource::open() {
   const bool index = std::all_of(name_.begin(), name_.end(), ::isdigit);
   const bool opened = !device_ ? capture_.open(name_) : index ? capture_.open(std::stoi(name_), cv::CAP_V4L2) : capture_.open(name_, cv::CAP_V4L2);
   if (!opened || !capture_.isOpened()) return false;
@@ -35,12 +35,12 @@ bool FrameSource::open() {
   return true;
 }
 
-bool FrameSource::reopen() {
+bool CaptureSource::reopen() {
   capture_.release();
   return open();
 }
 
-bool FrameSource::next(cv::Mat& bgr, int retries) {
+bool CaptureSource::next(cv::Mat& bgr, int retries) {
   for (int attempt = 0; attempt <= (is_file_ ? 0 : retries); ++attempt) {
     if (capture_.read(bgr) && !bgr.empty()) {
       const bool resize = mode_.width_px > 0 && (bgr.cols != mode_.width_px || bgr.rows != mode_.height_px);
