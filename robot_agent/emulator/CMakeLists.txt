@@ -1,5 +1,5 @@
-# vbrl_emulator: the simulated field served as a camera robot (MJPEG over HTTP, motor lines,
-# faults on request); robot_emulator.
+# vbrl_emulator: the simulated field served as a camera robot (MJPEG over HTTP and motor lines,
+# or a ROS 2 robot's topics, ros2_robot.h; faults on request); robot_emulator.
 add_library(vbrl_emulator STATIC
   camera_look.cpp
   emulated_field.cpp
@@ -8,7 +8,9 @@ add_library(vbrl_emulator STATIC
   ground_truth_log.cpp
   mjpeg_server.cpp
   motor_receiver.cpp
-  overhead_view.cpp)
+  overhead_view.cpp
+  ros2_image_encoder.cpp
+  ros2_robot.cpp)
 target_link_libraries(vbrl_emulator PUBLIC vbrl_sim vbrl_real)
 add_executable(robot_emulator robot_emulator.cpp)
 target_link_libraries(robot_emulator PRIVATE vbrl_emulator CLI11::CLI11)

@@ -12,6 +12,9 @@
 // and "ready" when the next start is placed, so real_agent --learn can learn. Faults: dropped frames, a
 // stalled stream, latency and jitter, wrong wheel speeds (both alike, or each its own: drift).
 // Ground truth per frame to --log; the frame-to-motor-line latency (line_latency.h) in --json.
+// With --ros2 it is a ROS 2 robot instead (ros2_robot.h): the camera on an image topic (Image
+// in --ros2-encoding, or CompressedImage), odometry on /odom, the wheels from Twist on /cmd_vel,
+// on ROS domain --ros2-domain; looks, faults and the 0.2 s robot-side watchdog are the same.
 // Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
 // or the log cannot be opened.
 #include <CLI/CLI.hpp>
@@ -41,6 +44,8 @@
 #include "robot_agent/emulator/mjpeg_server.h"
 #include "robot_agent/emulator/motor_receiver.h"
 #include "robot_agent/emulator/overhead_view.h"
+#include "robot_agent/emulator/ros2_image_encoder.h"
+#include "robot_agent/emulator/ros2_robot.h"
 #include "robot_agent/referee/referee_writer.h"
 
 namespace {
@@ -80,6 +85,9 @@ struct Options {
   bool referee = false;        // call the episodes on vbrl/referee
   int domain = 0;              // its DDS domain
   std::string referee_robot;   // the robot name it calls (real_agent's agent id; default real-<host>)
+  bool ros2 = false;           // a ROS 2 robot's topics instead of MJPEG and motor lines
+  std::string ros2_image = "raw";  // raw (Image) or compressed (CompressedImage)
+  vbrl::Ros2RobotConfig ros2_robot;
 };
 
 struct Summary {
@@ -96,13 +104,23 @@ class Emulator {
     if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
     if (o.overhead) overhead_ = std::make_unique<vbrl::MjpegServer>(o.overhead_port);
     if (o.referee) referee_ = std::make_unique<vbrl::RefereeWriter>(o.domain, o.referee_robot, vbrl::default_referee_id("emulator"));
+    if (o.ros2) {
+      ros2_ = std::make_unique<vbrl::Ros2Robot>(o.ros2_robot, [this](Clock::time_point t) { latency_.frame_sent(t); },
+                                                [this](Clock::time_point t) { latency_.line_received(t); });
+    }
   }
 
   void announce() const {
-    std::cout << "robot_emulator: camera http://127.0.0.1:" << server_.port() << "/stream.mjpg motors udp://127.0.0.1:"
-              << motors_.udp_port();
-    if (o_.pty) std::cout << " pty " << motors_.pty_path();
-    std::cout << std::endl;
+    if (ros2_) {
+      std::cout << "robot_emulator: ROS 2 domain " << o_.ros2_robot.domain << " camera " << ros2_->camera_topic() << " ("
+                << (o_.ros2_robot.kind == vbrl::ImageKind::kRaw ? "sensor_msgs/msg/Image " + o_.ros2_robot.encoding : "sensor_msgs/msg/CompressedImage jpeg")
+                << ") cmd_vel " << o_.ros2_robot.cmd_vel_topic << " odom " << o_.ros2_robot.odom_topic << std::endl;
+    } else {
+      std::cout << "robot_emulator: camera http://127.0.0.1:" << server_.port() << "/stream.mjpg motors udp://127.0.0.1:"
+                << motors_.udp_port();
+      if (o_.pty) std::cout << " pty " << motors_.pty_path();
+      std::cout << std::endl;
+    }
     if (overhead_) {
       const auto rect = [](const cv::Rect2d& r) {
         return std::to_string(int(r.x)) + "," + std::to_string(int(r.y)) + "," + std::to_string(int(r.x + r.width)) + "," +
@@ -142,6 +160,7 @@ class Emulator {
         cv::imencode(".jpg", overhead_view_.draw(field_.world()), top, {cv::IMWRITE_JPEG_QUALITY, 90});
         overhead_->publish(std::move(top), Clock::now());
       }
+      if (ros2_) ros2_->odometry(field_.world().robot(), in_force_);
       if (log_) log_->row(sum_.emulated_s, field_, in_force_, sent);
       if (next && !finished) next_episode();
     }
@@ -154,12 +173,14 @@ class Emulator {
     const vbrl::LineLatency::Figures lat = latency_.figures();
     return {{"episodes", completed()}, {"goals", field_.ended(Outcome::kGoal)}, {"ball_out", field_.ended(Outcome::kBallOut)},
             {"robot_out", field_.ended(Outcome::kRobotOut)}, {"truncated", field_.ended(Outcome::kTruncated)},
-            {"frames", s.frames}, {"frames_sent", server_.frames_sent()}, {"frames_dropped", s.dropped},
+            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_.frames_sent()}, {"frames_dropped", s.dropped},
             {"frames_stalled", s.stalled}, {"camera_clients", server_.clients()},
             {"motor_lines_applied", motors_.applied()}, {"bad_lines", motors_.bad()}, {"watchdog_stops", s.watchdog_stops},
             {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0},
             {"frame_to_line_ms", {{"p50", lat.p50_ms}, {"p99", lat.p99_ms}, {"max", lat.max_ms}}},
-            {"frames_answered", lat.answered}, {"frames_unanswered", lat.unanswered}, {"end", s.end}};
+            {"frames_answered", lat.answered}, {"frames_unanswered", lat.unanswered}, {"end", s.end},
+            {"twists_applied", ros2_ ? ros2_->twists() : 0}, {"zero_twists", ros2_ ? ros2_->zero_twists() : 0},
+            {"bad_twists", ros2_ ? ros2_->bad_twists() : 0}};
   }
 
  private:
@@ -171,7 +192,7 @@ class Emulator {
 
   // --wait-client: no frame is made (nor any emulated time spent) until a client connects.
   void wait_for_client() const {
-    while (!g_stop && !server_.has_client()) std::this_thread::sleep_for(10ms);
+    while (!g_stop && !(ros2_ ? ros2_->has_reader() : server_.has_client())) std::this_thread::sleep_for(10ms);
   }
 
   // The wall time the next frame is due; a loop that fell more than 0.5 s behind (a loaded
@@ -181,9 +202,9 @@ class Emulator {
     return Clock::now() - next > 500ms ? Clock::now() : next;
   }
 
-  // The robot-side watchdog: the last good line, unless it is older than 0.2 s.
+  // The robot-side watchdog: the last good line (or Twist), unless it is older than 0.2 s.
   vbrl::WheelCommand command_now() {
-    const vbrl::MotorReceiver::InForce got = motors_.in_force();
+    const vbrl::MotorReceiver::InForce got = ros2_ ? ros2_->in_force() : motors_.in_force();
     const bool fresh = got.received != Clock::time_point{} && Clock::now() - got.received <= std::chrono::duration<double>(kSilenceStopS);
     const vbrl::WheelCommand c = fresh ? got.command : kStop;
     const bool stopping = !fresh && got.received != Clock::time_point{};
@@ -232,7 +253,9 @@ class Emulator {
       return false;
     }
     const double delay_ms = o_.faults.latency_ms + o_.faults.jitter_ms * vbrl::unit_draw(fault_rng_);
-    server_.publish(jpeg_, Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms)));
+    const auto due = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms));
+    if (ros2_) ros2_->publish(jpeg_, due);
+    else server_.publish(jpeg_, due);
     return true;
   }
 
@@ -247,6 +270,7 @@ class Emulator {
   std::unique_ptr<vbrl::GroundTruthLog> log_;
   std::unique_ptr<vbrl::RefereeWriter> referee_;
   std::unique_ptr<vbrl::MjpegServer> overhead_;  // --overhead: the referee camera above the field
+  std::unique_ptr<vbrl::Ros2Robot> ros2_;        // --ros2: camera and wheels on ROS 2 topics instead
   vbrl::OverheadView overhead_view_;
   std::mt19937_64 fault_rng_;
   std::vector<unsigned char> jpeg_;
@@ -254,6 +278,21 @@ class Emulator {
   bool watchdog_stopped_ = false;
   Summary sum_;
 };
+
+void add_ros2_options(CLI::App& app, Options& o) {
+  app.add_flag("--ros2", o.ros2, "be a ROS 2 robot: camera on an image topic, odometry on --ros2-odom, wheels from Twist on --ros2-cmd-vel (no MJPEG, no motor lines)");
+  app.add_option("--ros2-domain", o.ros2_robot.domain, "its ROS domain id")->check(CLI::Range(0, vbrl::ros2::kMaxDomain));
+  app.add_option("--ros2-image", o.ros2_image, "camera type: raw (sensor_msgs/msg/Image) or compressed (CompressedImage, JPEG)")
+      ->check(CLI::IsMember({"raw", "compressed"}));
+  app.add_option("--ros2-encoding", o.ros2_robot.encoding, "a raw image's encoding")->check(CLI::IsMember(vbrl::kEmulatorEncodings));
+  app.add_option("--ros2-camera", o.ros2_robot.camera_topic, "camera topic (default /camera/image_raw, or /camera/image_raw/compressed)");
+  app.add_option("--ros2-cmd-vel", o.ros2_robot.cmd_vel_topic, "velocity command topic");
+  app.add_option("--ros2-odom", o.ros2_robot.odom_topic, "odometry topic");
+  app.add_option("--ros2-wheel-base", o.ros2_robot.twist.wheel_base_m, "wheel base a Twist is read with, metres (as real_agent's)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 10.0));
+  app.add_option("--ros2-top-speed", o.ros2_robot.twist.top_speed_m_s, "a wheel's speed under F a Twist is read with, metres per second (as real_agent's)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.001, 10.0));
+}
 
 void add_options(CLI::App& app, Options& o) {
   using vbrl::cli::FiniteNumber;
@@ -309,6 +348,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--domain", o.domain, "DDS domain id of the referee's calls")->check(CLI::Range(0, 232));
   app.add_option("--referee-robot", o.referee_robot, "the robot name the referee calls (real_agent's --agent-id or --referee-robot)");
   app.add_flag("--json", o.json, "print a JSON summary as the last line");
+  add_ros2_options(app, o);
 }
 
 // The options CLI11 cannot check alone; throws std::invalid_argument saying which.
@@ -321,6 +361,7 @@ void finish_options(Options& o) {
   }
   if (o.look.blur_kernel > 1 && o.look.blur_kernel % 2 == 0) throw std::invalid_argument("--blur " + std::to_string(o.look.blur_kernel) + ": the kernel must be odd");
   o.field.discretiser.layout = vbrl::StateLayout::parse(o.states);  // "paper", "rich" or a key=value spec
+  o.ros2_robot.kind = vbrl::image_kind(o.ros2_image, "");
 }
 
 }  // namespace
