@@ -1,0 +1,265 @@
+// test_ros2_path.cpp: real_agent driving a ROS 2 robot over DDS, no ROS installed. First the
+// closed loop: a table learned by sim_agent through qserver (domain 194), real_agent on
+// robot_emulator --ros2's camera topic, as sensor_msgs Image (bgr8 and yuyv) and as
+// CompressedImage, sending Twist on /cmd_vel, and the emulator counts goals. Then the test plays
+// the ROS 2 robot itself (rendered frames on the camera topic, every Twist heard on /cmd_vel): a
+// malformed image (wrong size, unknown encoding, corrupt JPEG) is refused, counted and stops the
+// wheels (a zero Twist) until good frames come again (domains 195, 196), and a stalled camera
+// gives a zero Twist at once and exit status 3 (domain 197).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <thread>
+
+#include "robot_agent/emulator/ros2_image_encoder.h"
+#include "robot_agent/real/ros2_camera.h"
+#include "robot_agent/real/ros2_topics.h"
+#include "robot_agent/real/twist_drive.h"
+#include "robot_agent/sim/camera_renderer.h"
+#include "tests/process.h"
+
+namespace vbrl::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// The bound the issue sets is 100 ms; as test_real_agent.cpp's watchdog tests, these allow 400 ms
+// for a CI machine running other tests beside them, and print what they saw.
+constexpr double kStopBoundMs = 400.0;
+
+
+TEST(Ros2Path, RealAgentScoresOnTheEmulatorThroughImageAndCompressedImage) {
+  const fs::path dir = temp_dir("ros2-loop");
+  const std::string domain = "194";
+  Process server({bin("qserver"), "--domain", domain, "--store", (dir / "vbrl.sqlite").string()}, dir / "qserver.out");
+  const fs::path learn = dir / "learn.out";
+  ASSERT_EQ(run({bin("sim_agent"), "--domain", domain, "--count", "8", "--episodes", "3000", "--seed", "1", "--json"}, learn, 120s), 0)
+      << read_file(learn);
+  const std::vector<std::vector<std::string>> cameras = {
+      {"--ros2-image", "raw", "--ros2-encoding", "bgr8"}, {"--ros2-image", "raw", "--ros2-encoding", "yuyv"}, {"--ros2-image", "compressed"}};
+  for (const auto& camera : cameras) {
+    const std::string name = camera[1] + (camera.size() > 2 ? "-" + camera[3] : "");
+    std::vector<std::string> emulator_argv = {bin("robot_emulator"), "--difficulty", "0", "--seed", "7", "--episodes", "3", "--wait-client",
+                                              "--ros2", "--ros2-domain", domain, "--json"};
+    emulator_argv.insert(emulator_argv.end(), camera.begin(), camera.end());
+    Process emulator(emulator_argv, dir / ("emulator-" + name + ".out"));
+    const std::string topic = camera[1] == "raw" ? "/camera/image_raw" : "/camera/image_raw/compressed";
+    const fs::path agent_out = dir / ("real_agent-" + name + ".out");
+    Process agent({bin("real_agent"), "--domain", domain, "--ros2-domain", domain, "--ros2-camera", topic, "--ros2-cmd-vel", "/cmd_vel",
+                   "--duration", "30", "--json"},
+                  agent_out);
+    EXPECT_EQ(agent.wait(60s), 0) << agent.output();
+    EXPECT_EQ(emulator.stop(), 0) << emulator.output();  // done after 3 episodes, or stopped now
+    const nlohmann::json e = last_json_line(dir / ("emulator-" + name + ".out")), a = last_json_line(agent_out);
+    std::cout << name << ": real_agent " << a.dump() << "\n  emulator " << e.dump() << "\n";
+    EXPECT_GE(e["goals"].get<int>(), 1) << name << ": real_agent scored no goal on the emulator";
+    EXPECT_GT(e["twists_applied"].get<int>(), 10) << name;
+    EXPECT_EQ(e["bad_twists"], 0) << name;
+    EXPECT_EQ(a["refused_frames"], 0) << name;
+    EXPECT_GT(a["frames"].get<int>(), 30) << name;
+  }
+  EXPECT_EQ(server.stop(), 0);
+}
+
+// A ROS 2 robot played by the test: rendered frames of a robot facing the ball and the goal, 30
+// a second, as Image bgr8 on /camera/image_raw or CompressedImage on /camera/image_raw/compressed,
+// each spoiled as the mode says; every Twist on /cmd_vel is kept with the time it arrived.
+class TestRobot {
+ public:
+  enum class Mode { kGood, kWrongSize, kUnknownEncoding, kCorruptJpeg, kStalled };
+  struct Heard {
+    Clock::time_point at;
+    bool zero;
+  };
+
+  TestRobot(int domain, ImageKind kind)
+      : kind_(kind),
+        participant_(domain, std::nullopt),
+        cmd_vel_(participant_, "rt/cmd_vel", ros2::command_qos(), [this](const ros2::Twist& t) {
+          std::lock_guard lock(mutex_);
+          heard_.push_back({Clock::now(), is_zero(t)});
+        }) {
+    if (kind == ImageKind::kRaw) raw_.emplace(participant_, "rt/camera/image_raw", ros2::sensor_data_qos());
+    else compressed_.emplace(participant_, "rt/camera/image_raw/compressed", ros2::sensor_data_qos());
+    CameraConfig cam;
+    CameraRenderer renderer(cam);
+    for (int i = 0; i < 30; ++i) frames_.push_back(renderer.render(RobotPose{100.0, 120.0 + i, 90.0 + 4.0 * i}, 100.0, 165.0).clone());
+    thread_ = std::thread([this] { publish(); });
+  }
+  ~TestRobot() {
+    done_ = true;
+    thread_.join();
+  }
+
+  // From the next frame on. Returns when the first frame of the mode was written, or, stalled,
+  // when the last frame was (after waiting for one in flight).
+  Clock::time_point set(Mode mode) {
+    mode_ = mode;
+    std::this_thread::sleep_for(50ms);
+    for (int i = 0; i < 100; ++i, std::this_thread::sleep_for(5ms)) {
+      std::lock_guard lock(mutex_);
+      if (mode == Mode::kStalled) return last_written_;
+      if (written_mode_ == mode) return mode_since_;
+    }
+    ADD_FAILURE() << "the test robot wrote no frame in the new mode";
+    return Clock::now();
+  }
+  long long spoiled_written() const { return spoiled_; }  // frames written in a spoiling mode
+  std::vector<Heard> heard() const {
+    std::lock_guard lock(mutex_);
+    return heard_;
+  }
+  // Waits up to `timeout` for `n` non-zero Twists heard after `t`; true when they came.
+  bool driving_after(Clock::time_point t, int n, std::chrono::milliseconds timeout) const {
+    for (auto give_up = Clock::now() + timeout; Clock::now() < give_up; std::this_thread::sleep_for(20ms)) {
+      int moving = 0;
+      for (const Heard& h : heard()) moving += h.at > t && !h.zero;
+      if (moving >= n) return true;
+    }
+    return false;
+  }
+
+ private:
+  void publish() {
+    for (auto due = Clock::now(); !done_; due += 33ms) {
+      std::this_thread::sleep_until(due);
+      const Mode mode = mode_;
+      if (mode == Mode::kStalled) continue;
+      write(frames_[std::size_t(written_ % 30)], mode);
+      std::lock_guard lock(mutex_);
+      if (mode != written_mode_) mode_since_ = Clock::now();
+      written_mode_ = mode;
+      last_written_ = Clock::now();
+      ++written_;
+      if (mode != Mode::kGood) ++spoiled_;
+    }
+  }
+  void write(const cv::Mat& bgr, Mode mode) {
+    EncodedImage e;
+    if (kind_ == ImageKind::kRaw) {
+      encode_raw(bgr, "bgr8", e);
+      std::string unknown = "bayer_rggb8";
+      if (mode == Mode::kWrongSize) e.image.height -= 1;  // 240 rows of data for 239
+      if (mode == Mode::kUnknownEncoding) e.image.encoding = unknown.data();
+      raw_->write(e.image);
+      return;
+    }
+    std::vector<unsigned char> jpeg;
+    cv::imencode(".jpg", bgr, jpeg);
+    if (mode == Mode::kCorruptJpeg) jpeg.resize(jpeg.size() / 2);  // cut off mid-scan: no end marker
+    encode_compressed(jpeg, e);
+    compressed_->write(e.compressed);
+  }
+
+  ImageKind kind_;
+  mutable std::mutex mutex_;  // before the reader whose listener takes it
+  std::vector<Heard> heard_;
+  dds::Participant participant_;
+  std::optional<dds::Writer<ros2::Image>> raw_;
+  std::optional<dds::Writer<ros2::CompressedImage>> compressed_;
+  dds::Reader<ros2::Twist> cmd_vel_;
+  std::vector<cv::Mat> frames_;
+  std::atomic<Mode> mode_{Mode::kGood};
+  std::atomic<bool> done_{false};
+  std::atomic<long long> written_{0}, spoiled_{0};
+  Mode written_mode_ = Mode::kGood;
+  Clock::time_point mode_since_, last_written_;
+  std::thread thread_;
+};
+
+// A real_agent on the test robot's topics (the same domain for vbrl and ROS), started once its
+// server listens; waits until the robot is driven.
+struct RobotRun {
+  RobotRun(int domain, ImageKind kind, const fs::path& dir, std::vector<std::string> extra)
+      : robot(domain, kind),
+        server({bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string()}, dir / "qserver.out"),
+        out(dir / "real_agent.out") {
+    std::vector<std::string> argv = {bin("real_agent"), "--domain", std::to_string(domain), "--ros2-domain", std::to_string(domain),
+                                     "--ros2-camera", kind == ImageKind::kRaw ? "/camera/image_raw" : "/camera/image_raw/compressed",
+                                     "--ros2-cmd-vel", "/cmd_vel", "--json", "--duration", "60"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    agent = std::make_unique<Process>(argv, out);
+  }
+  TestRobot robot;
+  Process server;
+  fs::path out;
+  std::unique_ptr<Process> agent;
+};
+
+// Milliseconds from `t` to the first zero Twist after it; 1e9 when none came within 2 s.
+double ms_to_zero_twist(const TestRobot& robot, Clock::time_point t) {
+  for (int i = 0; i < 200; ++i) {
+    for (const TestRobot::Heard& h : robot.heard()) {
+      if (h.at > t && h.zero) return std::chrono::duration<double, std::milli>(h.at - t).count();
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  return 1e9;
+}
+
+// Non-zero Twists heard between from and to: the wheels driven while they should stand.
+int moving_between(const TestRobot& robot, Clock::time_point from, Clock::time_point to) {
+  int moving = 0;
+  for (const TestRobot::Heard& h : robot.heard()) moving += h.at > from && h.at < to && !h.zero;
+  return moving;
+}
+
+// One spoiled phase: the wheels stop within the bound and stay stopped for 1 s of spoiled
+// frames; then good frames drive them again.
+void expect_refused_and_stopped(RobotRun& r, TestRobot::Mode mode, const char* what) {
+  const Clock::time_point spoiled = r.robot.set(mode);
+  const double ms = ms_to_zero_twist(r.robot, spoiled);
+  std::cout << what << ": zero Twist " << ms << " ms after the first one\n";
+  EXPECT_LE(ms, kStopBoundMs) << what;
+  std::this_thread::sleep_for(1s);
+  const auto stopped_from = spoiled + std::chrono::milliseconds(int(kStopBoundMs));
+  EXPECT_EQ(moving_between(r.robot, stopped_from, Clock::now()), 0) << what << ": the wheels were driven on spoiled frames";
+  const Clock::time_point good = r.robot.set(TestRobot::Mode::kGood);
+  EXPECT_TRUE(r.robot.driving_after(good, 5, 5s)) << what << ": good frames did not drive the wheels again\n" << r.agent->output();
+}
+
+void expect_summary_counts_refusals(RobotRun& r, const std::vector<std::string>& reasons) {
+  EXPECT_EQ(r.agent->stop(), 0) << r.agent->output();
+  const nlohmann::json summary = last_json_line(r.out);
+  std::cout << "real_agent: " << summary.dump() << "\n";
+  EXPECT_GE(summary["refused_frames"].get<long long>(), r.robot.spoiled_written() / 2) << summary.dump();
+  EXPECT_LE(summary["refused_frames"].get<long long>(), r.robot.spoiled_written()) << summary.dump();
+  for (const std::string& why : reasons) EXPECT_NE(r.agent->output().find(why), std::string::npos) << why << "\n" << r.agent->output();
+  EXPECT_EQ(r.server.stop(), 0);
+}
+
+TEST(Ros2Path, AnImageOfTheWrongSizeOrAnUnknownEncodingIsRefusedCountedAndStopsTheWheels) {
+  RobotRun r(195, ImageKind::kRaw, temp_dir("ros2-malformed"), {});
+  ASSERT_TRUE(r.robot.driving_after(Clock::time_point{}, 10, 30s)) << "real_agent never drove the robot\n" << r.agent->output();
+  expect_refused_and_stopped(r, TestRobot::Mode::kWrongSize, "wrong size");
+  expect_refused_and_stopped(r, TestRobot::Mode::kUnknownEncoding, "unknown encoding");
+  expect_summary_counts_refusals(r, {"image refused: image 320x239 bgr8", "image encoding \"bayer_rggb8\" is not one vbrl reads"});
+}
+
+TEST(Ros2Path, ACorruptJpegIsRefusedCountedAndStopsTheWheels) {
+  RobotRun r(196, ImageKind::kCompressed, temp_dir("ros2-corrupt"), {});
+  ASSERT_TRUE(r.robot.driving_after(Clock::time_point{}, 10, 30s)) << "real_agent never drove the robot\n" << r.agent->output();
+  expect_refused_and_stopped(r, TestRobot::Mode::kCorruptJpeg, "corrupt JPEG");
+  expect_summary_counts_refusals(r, {"image refused: compressed image: a JPEG of", "truncated"});
+}
+
+TEST(Ros2Path, AStalledCameraGivesAZeroTwistAtOnceAndEndsWithStatus3) {
+  RobotRun r(197, ImageKind::kRaw, temp_dir("ros2-stall"), {"--stall-timeout", "1.5"});
+  ASSERT_TRUE(r.robot.driving_after(Clock::time_point{}, 10, 30s)) << "real_agent never drove the robot\n" << r.agent->output();
+  const Clock::time_point last = r.robot.set(TestRobot::Mode::kStalled);
+  const double ms = ms_to_zero_twist(r.robot, last);
+  std::cout << "camera stalled: zero Twist " << ms << " ms after the last frame\n";
+  EXPECT_LE(ms, kStopBoundMs);
+  EXPECT_EQ(r.agent->wait(30s), 3) << r.agent->output();
+  EXPECT_NE(r.agent->output().find("stalled"), std::string::npos) << r.agent->output();
+  EXPECT_EQ(r.server.stop(), 0);
+}
+
+}  // namespace
+}  // namespace vbrl::test
