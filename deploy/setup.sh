@@ -15,6 +15,7 @@ packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libei
   chromium nodejs                # the dashboard's browser test (tests/browser: playwright-core drives chromium)
   dpkg-dev curl                  # tests/package.sh: dpkg-shlibdeps for the .deb's Depends, curl for the installed page
   python3                        # research/failure_traces: reads learn_in_process traces
+  python3-rosidl rosidl-tools python3-catkin-pkg python3-empy ros-sensor-msgs ros-geometry-msgs ros-nav-msgs ros-std-msgs  # idl/ros2: ROS 2 types from their .msg (rosidl translate)
   python3-matplotlib)            # report/plots.py draws every figure (learning_curve, draw_paths, reproduce.sh)
 # npm comes with some builds of nodejs (NodeSource's); Debian's own is a package of its own.
 command -v npm >/dev/null || packages+=(npm)
