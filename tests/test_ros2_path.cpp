@@ -1,7 +1,8 @@
 // test_ros2_path.cpp: real_agent driving a ROS 2 robot over DDS, no ROS installed. First the
 // closed loop: a table learned by sim_agent through qserver (domain 194), real_agent on
 // robot_emulator --ros2's camera topic, as sensor_msgs Image (bgr8 and yuyv) and as
-// CompressedImage, sending Twist on /cmd_vel, and the emulator counts goals. Then the test plays
+// CompressedImage, sending Twist on /cmd_vel, and the emulator counts goals; its camera topic
+// closing at the end is the end of real_agent's stream. Then the test plays
 // the ROS 2 robot itself (rendered frames on the camera topic, every Twist heard on /cmd_vel): a
 // malformed image (wrong size, unknown encoding, corrupt JPEG) is refused, counted and stops the
 // wheels (a zero Twist) until good frames come again (domains 195, 196), and a stalled camera
@@ -52,7 +53,7 @@ TEST(Ros2Path, RealAgentScoresOnTheEmulatorThroughImageAndCompressedImage) {
     const std::string topic = camera[1] == "raw" ? "/camera/image_raw" : "/camera/image_raw/compressed";
     const fs::path agent_out = dir / ("real_agent-" + name + ".out");
     Process agent({bin("real_agent"), "--domain", domain, "--ros2-domain", domain, "--ros2-camera", topic, "--ros2-cmd-vel", "/cmd_vel",
-                   "--duration", "30", "--json"},
+                   "--duration", "30", "--reconnect-for", "1", "--json"},
                   agent_out);
     EXPECT_EQ(agent.wait(60s), 0) << agent.output();
     EXPECT_EQ(emulator.stop(), 0) << emulator.output();  // done after 3 episodes, or stopped now
@@ -63,6 +64,7 @@ TEST(Ros2Path, RealAgentScoresOnTheEmulatorThroughImageAndCompressedImage) {
     EXPECT_EQ(e["bad_twists"], 0) << name;
     EXPECT_EQ(a["refused_frames"], 0) << name;
     EXPECT_GT(a["frames"].get<int>(), 30) << name;
+    EXPECT_EQ(a["end"], "end of stream") << name << ": the emulator's camera topic closed after its episodes";
   }
   EXPECT_EQ(server.stop(), 0);
 }

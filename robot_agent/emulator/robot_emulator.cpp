@@ -99,15 +99,18 @@ struct Summary {
 class Emulator {
  public:
   explicit Emulator(const Options& o)
-      : o_(o), field_(o.field), renderer_(o.field.camera), markings_(o.field.camera), look_(o.look, o.field.seed), server_(o.http_port, [this](Clock::time_point t) { latency_.frame_sent(t); }),
-        motors_(o.udp_port, o.pty, [this](Clock::time_point t) { latency_.line_received(t); }), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
+      : o_(o), field_(o.field), renderer_(o.field.camera), markings_(o.field.camera), look_(o.look, o.field.seed), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
+    const auto frame_sent = [this](Clock::time_point t) { latency_.frame_sent(t); };
+    const auto command_received = [this](Clock::time_point t) { latency_.line_received(t); };
+    if (o.ros2) {
+      ros2_ = std::make_unique<vbrl::Ros2Robot>(o.ros2_robot, frame_sent, command_received);
+    } else {
+      server_ = std::make_unique<vbrl::MjpegServer>(o.http_port, frame_sent);
+      motors_ = std::make_unique<vbrl::MotorReceiver>(o.udp_port, o.pty, command_received);
+    }
     if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
     if (o.overhead) overhead_ = std::make_unique<vbrl::MjpegServer>(o.overhead_port);
     if (o.referee) referee_ = std::make_unique<vbrl::RefereeWriter>(o.domain, o.referee_robot, vbrl::default_referee_id("emulator"));
-    if (o.ros2) {
-      ros2_ = std::make_unique<vbrl::Ros2Robot>(o.ros2_robot, [this](Clock::time_point t) { latency_.frame_sent(t); },
-                                                [this](Clock::time_point t) { latency_.line_received(t); });
-    }
   }
 
   void announce() const {
@@ -116,9 +119,9 @@ class Emulator {
                 << (o_.ros2_robot.kind == vbrl::ImageKind::kRaw ? "sensor_msgs/msg/Image " + o_.ros2_robot.encoding : "sensor_msgs/msg/CompressedImage jpeg")
                 << ") cmd_vel " << o_.ros2_robot.cmd_vel_topic << " odom " << o_.ros2_robot.odom_topic << std::endl;
     } else {
-      std::cout << "robot_emulator: camera http://127.0.0.1:" << server_.port() << "/stream.mjpg motors udp://127.0.0.1:"
-                << motors_.udp_port();
-      if (o_.pty) std::cout << " pty " << motors_.pty_path();
+      std::cout << "robot_emulator: camera http://127.0.0.1:" << server_->port() << "/stream.mjpg motors udp://127.0.0.1:"
+                << motors_->udp_port();
+      if (o_.pty) std::cout << " pty " << motors_->pty_path();
       std::cout << std::endl;
     }
     if (overhead_) {
@@ -173,9 +176,9 @@ class Emulator {
     const vbrl::LineLatency::Figures lat = latency_.figures();
     return {{"episodes", completed()}, {"goals", field_.ended(Outcome::kGoal)}, {"ball_out", field_.ended(Outcome::kBallOut)},
             {"robot_out", field_.ended(Outcome::kRobotOut)}, {"truncated", field_.ended(Outcome::kTruncated)},
-            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_.frames_sent()}, {"frames_dropped", s.dropped},
-            {"frames_stalled", s.stalled}, {"camera_clients", server_.clients()},
-            {"motor_lines_applied", motors_.applied()}, {"bad_lines", motors_.bad()}, {"watchdog_stops", s.watchdog_stops},
+            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_->frames_sent()}, {"frames_dropped", s.dropped},
+            {"frames_stalled", s.stalled}, {"camera_clients", server_ ? server_->clients() : 0},
+            {"motor_lines_applied", motors_ ? motors_->applied() : 0}, {"bad_lines", motors_ ? motors_->bad() : 0}, {"watchdog_stops", s.watchdog_stops},
             {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0},
             {"frame_to_line_ms", {{"p50", lat.p50_ms}, {"p99", lat.p99_ms}, {"max", lat.max_ms}}},
             {"frames_answered", lat.answered}, {"frames_unanswered", lat.unanswered}, {"end", s.end},
@@ -192,7 +195,7 @@ class Emulator {
 
   // --wait-client: no frame is made (nor any emulated time spent) until a client connects.
   void wait_for_client() const {
-    while (!g_stop && !(ros2_ ? ros2_->has_reader() : server_.has_client())) std::this_thread::sleep_for(10ms);
+    while (!g_stop && !(ros2_ ? ros2_->has_reader() : server_->has_client())) std::this_thread::sleep_for(10ms);
   }
 
   // The wall time the next frame is due; a loop that fell more than 0.5 s behind (a loaded
@@ -204,7 +207,7 @@ class Emulator {
 
   // The robot-side watchdog: the last good line (or Twist), unless it is older than 0.2 s.
   vbrl::WheelCommand command_now() {
-    const vbrl::MotorReceiver::InForce got = ros2_ ? ros2_->in_force() : motors_.in_force();
+    const vbrl::MotorReceiver::InForce got = ros2_ ? ros2_->in_force() : motors_->in_force();
     const bool fresh = got.received != Clock::time_point{} && Clock::now() - got.received <= std::chrono::duration<double>(kSilenceStopS);
     const vbrl::WheelCommand c = fresh ? got.command : kStop;
     const bool stopping = !fresh && got.received != Clock::time_point{};
@@ -255,7 +258,7 @@ class Emulator {
     const double delay_ms = o_.faults.latency_ms + o_.faults.jitter_ms * vbrl::unit_draw(fault_rng_);
     const auto due = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(delay_ms));
     if (ros2_) ros2_->publish(jpeg_, due);
-    else server_.publish(jpeg_, due);
+    else server_->publish(jpeg_, due);
     return true;
   }
 
@@ -265,12 +268,12 @@ class Emulator {
   vbrl::FieldMarkings markings_;
   vbrl::CameraLook look_;
   vbrl::LineLatency latency_;  // before the server and the receiver, which feed it from their threads
-  vbrl::MjpegServer server_;
-  vbrl::MotorReceiver motors_;
+  std::unique_ptr<vbrl::MjpegServer> server_;    // the camera as MJPEG and the motor lines, or
+  std::unique_ptr<vbrl::MotorReceiver> motors_;  // (--ros2) neither: ros2_ instead
   std::unique_ptr<vbrl::GroundTruthLog> log_;
   std::unique_ptr<vbrl::RefereeWriter> referee_;
   std::unique_ptr<vbrl::MjpegServer> overhead_;  // --overhead: the referee camera above the field
-  std::unique_ptr<vbrl::Ros2Robot> ros2_;        // --ros2: camera and wheels on ROS 2 topics instead
+  std::unique_ptr<vbrl::Ros2Robot> ros2_;        // --ros2: camera, odometry and wheels on ROS 2 topics
   vbrl::OverheadView overhead_view_;
   std::mt19937_64 fault_rng_;
   std::vector<unsigned char> jpeg_;

@@ -75,7 +75,7 @@ int Ros2Camera::take(cv::Mat& bgr) {
 }
 
 bool Ros2Camera::next(cv::Mat& bgr, int retries) {
-  for (int failed = 0; !interrupted_;) {
+  while (!interrupted_) {
     readers_->waitset.wait(std::chrono::milliseconds(100));
     if (take(bgr) > 0) {
       had_publisher_ = true;
@@ -88,8 +88,7 @@ bool Ros2Camera::next(cv::Mat& bgr, int retries) {
     }
     const bool publisher = has_publisher();
     had_publisher_ = had_publisher_ || publisher;
-    if ((had_publisher_ && !publisher) || retries == 0) ++failed;
-    if (failed > retries) return false;
+    if ((had_publisher_ && !publisher) || retries == 0) return false;
   }
   return false;
 }

@@ -38,11 +38,12 @@ class Ros2Camera final : public FrameSource {
   explicit Ros2Camera(const Ros2CameraConfig& config);
   ~Ros2Camera() override;
 
-  // The newest image after the last one. A failed read is 0.1 s without an image while the topic
-  // has lost its publisher, or, with retries 0 (the grabber probing a source that dropped), any
-  // 0.1 s without one. Before the first publisher appears, and while one is matched but silent
-  // (a stalled camera, which the grabber's clock notices), it waits. Refused samples do not count
-  // as frames.
+  // The newest image after the last one. False as soon as the topic has lost its publisher (a
+  // camera node that left: the grabber then waits for it to come back, frame_grabber.h), and with
+  // retries 0 (the grabber probing for it) after 0.1 s without an image; more retries change
+  // nothing, since a DDS reader has nothing to read again. Before the first publisher appears,
+  // and while one is matched but silent (a stalled camera, which the grabber's clock notices), it
+  // waits. Refused samples are not frames.
   bool next(cv::Mat& bgr, int retries = 30) override;
   bool reopen() override { return true; }  // the reader stays: a publisher that returns is matched again
   void interrupt() override;
