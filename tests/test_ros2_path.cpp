@@ -6,11 +6,14 @@
 // the ROS 2 robot itself (rendered frames on the camera topic, every Twist heard on /cmd_vel): a
 // malformed image (wrong size, unknown encoding, corrupt JPEG) is refused, counted and stops the
 // wheels (a zero Twist) until good frames come again (domains 195, 196), and a stalled camera
-// gives a zero Twist at once and exit status 3 (domain 197).
+// gives a zero Twist at once and exit status 3 (domain 197). And robot_emulator --ros2 seen from
+// ROS 2: its odometry, and its wheels turned by Twist and stopped when Twists stop (domain 193).
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <mutex>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -67,6 +70,75 @@ TEST(Ros2Path, RealAgentScoresOnTheEmulatorThroughImageAndCompressedImage) {
     EXPECT_EQ(a["end"], "end of stream") << name << ": the emulator's camera topic closed after its episodes";
   }
   EXPECT_EQ(server.stop(), 0);
+}
+
+// What the test hears of the emulator's odometry: the latest message, and how many came.
+class OdometryListener {
+ public:
+  struct Heard {
+    double x_m = 0, y_m = 0, yaw_rad = 0, linear_m_s = 0, angular_rad_s = 0;
+    std::string frame, child;
+    long long count = 0;
+  };
+  explicit OdometryListener(const dds::Participant& p)
+      : odom_(p, "rt/odom", ros2::command_qos(), [this](const ros2::Odometry& o) {
+          std::lock_guard lock(mutex_);
+          const auto& q = o.pose.pose.orientation;
+          latest_ = {o.pose.pose.position.x, o.pose.pose.position.y, 2 * std::atan2(q.z, q.w), o.twist.twist.linear.x,
+                     o.twist.twist.angular.z, o.header.frame_id, o.child_frame_id, latest_.count + 1};
+        }) {}
+  Heard latest() const {
+    std::lock_guard lock(mutex_);
+    return latest_;
+  }
+
+ private:
+  mutable std::mutex mutex_;  // before the reader whose listener takes it
+  Heard latest_;
+  dds::Reader<ros2::Odometry> odom_;
+};
+
+// Sends `twist` 20 times a second for `how_long`.
+void drive(const dds::Writer<ros2::Twist>& cmd_vel, const ros2::Twist& twist, std::chrono::milliseconds how_long) {
+  for (auto end = Clock::now() + how_long; Clock::now() < end; std::this_thread::sleep_for(50ms)) cmd_vel.write(twist);
+}
+
+TEST(Ros2Emulator, PublishesOdometryAndTurnsByTwistUntilTheTwistsStop) {
+  const fs::path dir = temp_dir("ros2-emulator");
+  Process emulator({bin("robot_emulator"), "--ros2", "--ros2-domain", "193", "--difficulty", "0", "--seed", "5", "--json"}, dir / "emulator.out");
+  dds::Participant participant(193, std::nullopt);
+  OdometryListener odom(participant);
+  dds::Writer<ros2::Twist> cmd_vel(participant, "rt/cmd_vel", ros2::command_qos());
+  for (int i = 0; i < 200 && odom.latest().count < 10; ++i) std::this_thread::sleep_for(50ms);
+  const OdometryListener::Heard still = odom.latest();
+  ASSERT_GE(still.count, 10) << "no odometry on /odom\n" << emulator.output();
+  EXPECT_EQ(still.frame, "odom");
+  EXPECT_EQ(still.child, "base_footprint");
+  EXPECT_EQ(still.angular_rad_s, 0.0);
+  EXPECT_GT(still.y_m, 0.0);  // field units as centimetres: the robot's start, below the goal at y = 2 m
+  EXPECT_LT(still.y_m, 2.0);
+
+  const TwistConfig kinematics;
+  drive(cmd_vel, twist_for(wheel_command(*parse_action_label("FB")), kinematics), 300ms);  // spin right on the spot
+  const OdometryListener::Heard spinning = odom.latest();
+  EXPECT_DOUBLE_EQ(spinning.angular_rad_s, -2.75);
+  EXPECT_NEAR(spinning.x_m, still.x_m, 1e-9);
+  EXPECT_NEAR(spinning.y_m, still.y_m, 1e-9);
+  EXPECT_GT(std::abs(std::remainder(spinning.yaw_rad - still.yaw_rad, 2 * std::numbers::pi)), 0.1) << "the robot did not turn";
+
+  std::this_thread::sleep_for(400ms);  // no Twist for 0.4 s: the emulator's own watchdog has stopped the wheels
+  const OdometryListener::Heard stopped = odom.latest();
+  EXPECT_EQ(stopped.angular_rad_s, 0.0);
+  std::this_thread::sleep_for(300ms);
+  EXPECT_NEAR(odom.latest().yaw_rad, stopped.yaw_rad, 1e-9);
+
+  ros2::Twist nonsense{};
+  nonsense.linear.x = std::nan("");
+  drive(cmd_vel, nonsense, 200ms);
+  EXPECT_EQ(emulator.stop(), 0) << emulator.output();
+  const nlohmann::json summary = last_json_line(dir / "emulator.out");
+  EXPECT_GE(summary["bad_twists"].get<int>(), 1) << summary.dump();
+  EXPECT_GE(summary["twists_applied"].get<int>(), 4) << summary.dump();
 }
 
 // A ROS 2 robot played by the test: rendered frames of a robot facing the ball and the goal, 30
