@@ -28,7 +28,7 @@ MotorWatchdog::~MotorWatchdog() {
 }
 
 bool MotorWatchdog::healthy_locked(Clock::time_point now) const {
-  if (tripped_ || (config_.stop_signal && *config_.stop_signal)) return false;
+  if (tripped_ || refused_ || (config_.stop_signal && *config_.stop_signal)) return false;
   if (now - last_frame_ > seconds(config_.frame_timeout_s)) return false;
   return !(awaiting_ && now - report_at_ > seconds(config_.answer_timeout_s));
 }
@@ -59,6 +59,13 @@ void MotorWatchdog::trip() {
 void MotorWatchdog::frame_arrived() {
   std::lock_guard lock(mutex_);
   last_frame_ = Clock::now();
+  refused_ = false;
+}
+
+void MotorWatchdog::frame_refused() {
+  std::lock_guard lock(mutex_);
+  refused_ = true;
+  write_locked(kStopLine);
 }
 
 void MotorWatchdog::report_sent() {

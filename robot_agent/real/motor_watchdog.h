@@ -1,7 +1,7 @@
 // motor_watchdog.h: the one way a real robot's motors are driven, with a thread of its own
 // that stops them when anything fails, whatever the control loop is doing. A drive command
-// goes out only while the robot is healthy: a camera frame arrived within frame_timeout, the
-// server answered the report in flight within answer_timeout, and nothing tripped it (the
+// goes out only while the robot is healthy: a camera frame arrived within frame_timeout and no
+// unusable image came after it (frame_refused), the server answered the report in flight within answer_timeout, and nothing tripped it (the
 // operator's signal, an error). The thread checks every period_s and sends "M S S" the
 // moment one of these fails; it repeats the line in force every heartbeat_s, so a robot
 // whose own watchdog stops it when lines stop (docs/PROTOCOL.md, "Motor lines") runs on only
@@ -38,6 +38,9 @@ class MotorWatchdog {
   void stop();                       // "M S S" now; held until the next drive()
   void trip();                       // a failure: "M S S" now, and every drive() from now on is a stop
   void frame_arrived();              // from the frame grabber's thread
+  // From the frame grabber's thread: the camera sent an image that is no usable frame (a ROS 2
+  // camera's, ros2_image.h). A stop now, and every drive() is one until the next frame arrives.
+  void frame_refused();
   void report_sent();                // a report now waits for its answer
   void answered();                   // ... and has it
 
@@ -54,6 +57,7 @@ class MotorWatchdog {
   std::condition_variable wake_;
   WheelCommand line_{MotorCommand::kStop, MotorCommand::kStop};  // the line in force
   bool tripped_ = false, awaiting_ = false, quitting_ = false;
+  bool refused_ = false;  // the camera's last image was refused: no drive until a frame arrives
   Clock::time_point last_frame_ = Clock::now(), report_at_, written_at_;
   std::atomic<long long> watchdog_stops_{0};
   std::thread thread_;  // last: it uses everything above

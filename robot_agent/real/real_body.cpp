@@ -23,8 +23,8 @@ std::unique_ptr<MotorSink> open_motors(const RealBodyConfig& c) {
 
 }  // namespace
 
-// The camera the config names; a ROS 2 image that is refused stops the wheels (the watchdog
-// holds them stopped until the next drive, which waits for a good frame).
+// The camera the config names; a ROS 2 image that is refused stops the wheels, and the watchdog
+// holds them stopped until a good frame arrives.
 std::unique_ptr<FrameSource> RealBody::open_camera(const RealBodyConfig& c) {
   if (c.ros2.camera_topic.empty()) return std::make_unique<CaptureSource>(c.camera, c.camera_mode);
   Ros2CameraConfig r;
@@ -36,7 +36,7 @@ std::unique_ptr<FrameSource> RealBody::open_camera(const RealBodyConfig& c) {
   }
   r.domain = c.ros2.domain;
   r.mode = c.camera_mode;
-  r.on_refused = [this](const std::string&) { watchdog_.stop(); };
+  r.on_refused = [this](const std::string&) { watchdog_.frame_refused(); };
   return std::make_unique<Ros2Camera>(r);
 }
 
