@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   std::vector<vbrl::RoleSpec> roles{{std::string(vbrl::kShooterRole), config}};
   try {
     for (const std::string& text : role_texts) roles.push_back(vbrl::parse_role_spec(text, config, roles.size()));
-    vbrl::Roles check(roles);  // names valid and distinct, at most Roles::kMaxRoles
+    vbrl::Roles::check(roles);  // names valid and distinct, at most Roles::kMaxRoles
   } catch (const std::invalid_argument& e) {
     spdlog::error("qserver: --role: {}", e.what());
     return 2;

@@ -40,14 +40,22 @@ RoleSpec parse_role_spec(std::string_view text, const LearnerConfig& base, std::
   return spec;
 }
 
-Roles::Roles(const std::vector<RoleSpec>& specs) {
+void Roles::check(const std::vector<RoleSpec>& specs) {
   if (specs.empty()) throw std::invalid_argument("roles: a server needs at least one role");
   if (specs.size() > kMaxRoles) {
     throw std::invalid_argument("roles: " + std::to_string(specs.size()) + " named, at most " + std::to_string(kMaxRoles));
   }
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (!valid_role_name(specs[i].name)) throw std::invalid_argument("roles: invalid role name '" + specs[i].name + "'");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (specs[j].name == specs[i].name) throw std::invalid_argument("roles: role '" + specs[i].name + "' named twice");
+    }
+  }
+}
+
+Roles::Roles(const std::vector<RoleSpec>& specs) {
+  check(specs);
   for (const RoleSpec& spec : specs) {
-    if (!valid_role_name(spec.name)) throw std::invalid_argument("roles: invalid role name '" + spec.name + "'");
-    if (index_of(spec.name) >= 0) throw std::invalid_argument("roles: role '" + spec.name + "' named twice");
     names_.push_back(spec.name);
     learners_.push_back(std::make_unique<Learner>(spec.config));
   }

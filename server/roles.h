@@ -34,9 +34,10 @@ class Roles {
  public:
   static constexpr std::size_t kMaxRoles = 16;  // IDL MAX_ROLES
 
-  // The first spec is the first role. std::invalid_argument for no spec, more than kMaxRoles,
-  // an invalid or repeated name.
+  // The first spec is the first role. std::invalid_argument (check's) for no spec, more than
+  // kMaxRoles, an invalid or repeated name.
   explicit Roles(const std::vector<RoleSpec>& specs);
+  static void check(const std::vector<RoleSpec>& specs);
 
   std::size_t size() const { return learners_.size(); }
   const std::string& name(std::size_t i) const { return names_.at(i); }

@@ -5,7 +5,6 @@
 // request for a role the server does not have, or in another role's layout, is refused and
 // counted, and changes no table. The dashboard shows each role with a learning curve of its own.
 #include <gtest/gtest.h>
-#include <httplib.h>
 
 #include <nlohmann/json.hpp>
 
@@ -16,7 +15,10 @@
 #include "common/state_layout.h"
 #include "common/topics.h"
 #include "common/wire_string.h"
+#include "server/roles.h"
 #include "tests/process.h"
+
+#include <httplib.h>  // after Eigen (server/roles.h): included before it, Eigen's product kernels do not compile
 
 namespace vbrl::test {
 namespace {
@@ -85,6 +87,25 @@ void send_report(const char* role, std::uint32_t layout) {
   ASSERT_TRUE(dds::wait_for_match(missions, 1, 10s));
   missions.write(r);
   std::this_thread::sleep_for(500ms);
+}
+
+TEST(Roles, NamesAreCheckedAndTheEmptyWireNameIsTheFirstRole) {
+  const LearnerConfig base;
+  const RoleSpec keeper = parse_role_spec("keeper:rich", base, 1);
+  EXPECT_EQ(keeper.config.states.code(), StateLayout::rich().code());
+  EXPECT_EQ(keeper.config.seed, base.seed + 1);
+  EXPECT_EQ(parse_role_spec("far:rich-far", base, 2).config.states.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1");
+  for (const char* bad : {"keeper", "Keeper:paper", "1st:paper", "keeper:nonsense", ":paper", "a-b:paper"}) {
+    EXPECT_THROW(parse_role_spec(bad, base, 1), std::invalid_argument) << bad;
+  }
+  EXPECT_THROW(Roles({}), std::invalid_argument);
+  EXPECT_THROW(Roles({{"shooter", base}, {"shooter", base}}), std::invalid_argument);
+  EXPECT_THROW(Roles(std::vector<RoleSpec>(Roles::kMaxRoles + 1, RoleSpec{"r", base})), std::invalid_argument);
+  Roles roles({{"shooter", base}, keeper});
+  EXPECT_EQ(roles.find(""), &roles.first());
+  EXPECT_EQ(roles.find("keeper"), &roles.learner(1));
+  EXPECT_EQ(roles.find("goalie"), nullptr);
+  EXPECT_EQ(roles.index_of("goalie"), -1);
 }
 
 TEST(Roles, TwoRolesLearnApartOnOneServerAndKeepTheirTablesAcrossRestarts) {
