@@ -24,6 +24,7 @@
 #  11. a true-geometry expert copied into tables (research/expert_copy)
 #  12. the policy search on each preset's learned table over SEEDS10 (learn_in_process)
 #  13. a hand-written table of camera states, searched (research/orbit_table), over SEEDS13
+#  14. several robots: shooters against scripted keepers, and a learning goalkeeper (learn_keeper)
 # --quick (or VBRL_REPRO_QUICK=1): one or two seeds, few episodes and starts; every section
 # runs end to end in a few minutes, for checking the pipeline, not the figures.
 #
@@ -33,14 +34,14 @@
 # default build/reproduce/<time>), VBRL_REPRO_OUT (as --out), VBRL_REPRO_BIN (a directory of
 # already built binaries to use instead of building; the render test's).
 # Layout of the run directory: manifest.txt (the configuration below, one KEY=value a line),
-# bin/ (the binaries used), figures/, one folder per section (exp1/ ... exp13/) holding the
+# bin/ (the binaries used), figures/, one folder per section (exp1/ ... exp14/) holding the
 # stores, logs, JSON lines, traces and CSVs the binaries wrote (results_report reads only these),
 # and a quick run's RESULTS.md. Everything the script writes is there, in DIR of --out, in
 # build/ (the build) or, for a full run without --out, in docs/.
 set -euo pipefail
 started=$EPOCHSECONDS
 
-usage() { sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; }
 mode=full
 [[ ${VBRL_REPRO_QUICK:-0} == 1 ]] && mode=quick
 out_dir=${VBRL_REPRO_OUT:-}
@@ -96,6 +97,8 @@ if [[ $mode == full ]]; then
   SEARCH_STARTS=600                          # ... and its training starts N at d = 1
   RICH_SEARCH="1500 1200 110000000"          # ... for the rich preset: tries, N, work budget (primitives)
   SEEDS13="1 2 3"                            # exp. 13: search seeds (and learning seeds)
+  SEEDS14="1 2 3 4" STARTS14=500             # exp. 14: learning seeds, evaluation starts per d and keeper
+  BLIND_EPISODES=45000 AWARE_EPISODES=90000 GOALIE_EPISODES=20000  # exp. 14: learning episodes
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="100 200"
@@ -119,11 +122,17 @@ else
   SEARCH_STARTS=30
   RICH_SEARCH="10 30 1000000"
   SEEDS13="1"
+  SEEDS14="1" STARTS14=20
+  BLIND_EPISODES=900 AWARE_EPISODES=1800 GOALIE_EPISODES=300
 fi
 BUDGET_PRESETS="beyond rich"
 EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1 rich-319:paper"  # preset:states, as the presets set them (server/preset.cpp)
 EXP10_DECAYS="0.9 0.98 1"  # exp. 10: loop-rule decays each table is evaluated with (beyond 0.9, rich 0.98, off)
 ORBIT_LAYOUT="bearing=6"   # exp. 13: the layout the hand-written orbit policy is written in
+KEEPER_LEVELS="none still 0.25 0.5 1"  # exp. 14: scripted keepers: none, standing, following the ball at v of the top speed
+KEEPER_D="0 0.3 1"                     # exp. 14: the d of the shooters' table
+BLIND_STATES="bearing=6,walls=1"          # exp. 14: rich-far's layout (server/preset.cpp), keeper-blind
+AWARE_STATES="bearing=6,walls=1,keeper=1" # ... and with the keeper against the ball's line (keeper=1)
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
@@ -137,10 +146,10 @@ figures=$run/figures  # copied to $out_dir/figures/ with RESULTS.md at the end, 
 mkdir -p "$run" "$figures"
 unset CYCLONEDDS_URI  # the binaries then use deploy/cyclonedds-loopback.xml: nothing leaves the host
 # log MESSAGE: the progress line (build/bin/progress_step, common/progress_line.h): sections done
-# of the 13 (a message "exp N: ..." starts section N), their rate and the time left at it, and
+# of the 14 (a message "exp N: ..." starts section N), their rate and the time left at it, and
 # the message; rewritten in place on a terminal, a plain line each call elsewhere. Before the
 # build, and if progress_step is missing, a plain line.
-sections=13 section=0
+sections=14 section=0
 log() {
   [[ $* =~ ^exp\ ([0-9]+): ]] && section=${BASH_REMATCH[1]}
   [[ $* == done:* ]] && section=$((sections + 1))
@@ -156,7 +165,7 @@ log() {
 
 # ---- build ---------------------------------------------------------------------------------
 tools=(qserver sim_agent store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine
-  results_report progress_step)
+  learn_keeper results_report progress_step)
 build_log=$run/build.log
 if [[ -n $render_run ]]; then
   tools=(results_report progress_step)
@@ -193,7 +202,7 @@ fi
 built=$EPOCHSECONDS
 if [[ -n $prebuilt_bin ]]; then log "binaries: $bin"; else log "built in $((built - started)) s"; fi
 
-# ---- sections 1 to 13; --render skips to the figures of section 1 and RESULTS.md -------------
+# ---- sections 1 to 14; --render skips to the figures of section 1 and RESULTS.md -------------
 if [[ -z $render_run ]]; then
 read -r -a presets <<<"$PRESETS"
 UNIFORM_PRESETS=${UNIFORM_PRESETS:-${presets[0]}}
@@ -210,7 +219,8 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   CHECKPOINTS EVAL_N FINAL_EVAL_N GAMMA_EPISODES BEHAVIOUR_D BEHAVIOUR_N NOISE_LEVELS NOISE_N NOISE_N_D03 SPEED_CHUNK
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
-  EXP10_DECAYS ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
+  EXP10_DECAYS SEEDS14 STARTS14 KEEPER_LEVELS KEEPER_D BLIND_STATES AWARE_STATES BLIND_EPISODES AWARE_EPISODES
+  GOALIE_EPISODES ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
   >>"$run/manifest.txt"
@@ -557,7 +567,29 @@ for seed in $SEEDS13; do
     --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$run/exp13/learned-s$seed.json"
   log "exp 13: seed $seed"
 done
-fi  # sections 1 to 13
+
+# ---- 14. several robots: shooters against scripted keepers, a learning goalkeeper -------------
+# exp14/blind-sSEED.json and aware-sSEED.json (learn_in_process --eval-keepers: the keeper-blind
+# rich-far shooter and the keeper-aware one, learned with LEM's keeper axis), goalie-sSEED.json
+# (learn_keeper: the goalkeeper against the frozen rich-far shooter of that seed).
+exp14_run() {  # kind seed
+  local levels=${KEEPER_LEVELS// /,}
+  local eval=(--eval-starts "$STARTS14" --eval-seed "$EVAL_SEED")
+  case $1 in
+    blind) "$bin/learn_in_process" --preset rich-far --states "$BLIND_STATES" --seed "$2" --episodes "$BLIND_EPISODES" \
+      "${eval[@]}" --eval-keepers "$levels" ;;
+    aware) "$bin/learn_in_process" --preset rich-far --states "$AWARE_STATES" --keeper-curriculum "$levels" --seed "$2" \
+      --episodes "$AWARE_EPISODES" "${eval[@]}" --eval-keepers "$levels" ;;
+    goalie) "$bin/learn_keeper" --shooter-episodes "$BLIND_EPISODES" --shooter-seed "$2" --episodes "$GOALIE_EPISODES" \
+      --seed "$2" "${eval[@]}" ;;
+  esac >"$run/exp14/$1-s$2.json"
+}
+mkdir -p "$run/exp14"
+jobs=()
+for seed in $SEEDS14; do for kind in aware blind goalie; do jobs+=("$kind $seed"); done; done
+run_pairs exp14_run "${jobs[@]}"
+log "exp 14: ${#jobs[@]} keeper runs"
+fi  # sections 1 to 14
 
 # ---- figures of section 1, then RESULTS.md ----------------------------------------------------
 for axis in episodes train_s; do

@@ -28,7 +28,7 @@ foreach(tool store_curve learning_curve)
 endforeach()
 # RESULTS.md from a reproduce.sh run: its statistics, the run directory, each section's figures, the text.
 add_library(vbrl_results STATIC results_stats.cpp results_manifest.cpp results_run.cpp results_figures.cpp results_render.cpp
-  results_render_tracks.cpp)
+  results_render_tracks.cpp results_render_keepers.cpp)
 target_link_libraries(vbrl_results PUBLIC vbrl_report nlohmann_json::nlohmann_json)
 add_executable(results_report results_report.cpp)
 target_link_libraries(results_report PRIVATE vbrl_results CLI11::CLI11)

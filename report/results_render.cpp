@@ -432,7 +432,7 @@ std::string render_results(const RunDirectory& run, std::time_t written_at) {
   summary(run, series, o);
   method(run, series, o);
   targets(run, o);
-  o << render_paper_sections(run) << render_track_sections(run);
+  o << render_paper_sections(run) << render_track_sections(run) << render_keeper_section(run);
   return o.str();
 }
 

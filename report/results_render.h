@@ -1,6 +1,6 @@
 // results_render.h: docs/RESULTS.md, written whole from a reproduce.sh run directory: the
 // header (command, commit, time, machine), a summary, how it was measured, where issue 3's
-// targets stand, and sections 1 to 13. Every number is computed here from the raw files
+// targets stand, and sections 1 to 14. Every number is computed here from the raw files
 // (results_figures.h); nothing is copied by hand.
 #pragma once
 
@@ -18,6 +18,8 @@ std::string render_results(const RunDirectory& run, std::time_t written_at);
 // Sections 1 to 6 (the paper's experiments and the presets) and 7 to 13 (beyond the paper).
 std::string render_paper_sections(const RunDirectory& run);
 std::string render_track_sections(const RunDirectory& run);
+// Section 14, several robots: shooters against scripted keepers and the learning goalkeeper.
+std::string render_keeper_section(const RunDirectory& run);
 
 // The options of the policy search for a preset's tables with an option prefix ("--" for
 // qrefine, "--search-" for learn_in_process), as reproduce.sh passes them.

@@ -30,10 +30,19 @@ TEST(ResultsReport, RendersEverySectionAndTheTargets) {
   const std::string md = rendered();
   for (const char* heading : {"## Summary", "## How it was measured", "## Where issue 3's targets for the two tracks stand",
                               "## 1. ", "## 2. ", "## 3. ", "## 4. ", "## 5. ", "## 6. ", "## 7. ", "## 8. ", "## 9. ",
-                              "## 10. ", "## 11. ", "## 12. ", "## 13. "})
+                              "## 10. ", "## 11. ", "## 12. ", "## 13. ", "## 14. Several robots: a goalkeeper"})
     EXPECT_NE(md.find(heading), std::string::npos) << heading;
   EXPECT_NE(md.find("| `beyond` (319 states): 95% at d = 0 | "), std::string::npos);
   EXPECT_NE(md.find("| `rich` (richer states): 70% at d = 1 | "), std::string::npos);
+}
+
+// Section 14's rows come from exp14/'s JSON lines: the learned keeper's mean saves
+// (goalie-s1.json's save_rate_mean, 0.775) and the keeper-aware shooter's success at d = 0.3
+// without a keeper (aware-s1.json, 0.8).
+TEST(ResultsReport, KeeperSectionReadsTheKeeperRuns) {
+  const std::string md = rendered();
+  EXPECT_NE(md.find("| **learned** | 60.0% | 75.0% | 75.0% | 100.0% | 77.5% |"), std::string::npos);
+  EXPECT_NE(md.find("| `keeper=1`, keeper curriculum | 1800 | 0.8 | 100.0% / 80.0% / 10.0% |"), std::string::npos);
 }
 
 TEST(ResultsReport, RendersTheSameTextTwice) { EXPECT_EQ(rendered(), rendered()); }
