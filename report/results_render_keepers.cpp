@@ -50,7 +50,7 @@ std::string level_name(const std::string& level) {
 
 std::string quick_note(const RunDirectory& run) {
   if (run.setting("mode") != "quick") return "";
-  return "**Quick run** (`--quick`): " + std::to_string(run.list("SEEDS14").size()) + " seed, " + run.setting("STARTS14") +
+  return "**Quick run** (`--quick`): seeds `" + run.setting("SEEDS14") + "`, " + run.setting("STARTS14") +
          " starts per d and few learning episodes; it checks the pipeline, not the figures.\n\n";
 }
 
