@@ -586,7 +586,8 @@ exp14_run() {  # kind seed
 }
 mkdir -p "$run/exp14"
 jobs=()
-for seed in $SEEDS14; do for kind in aware blind goalie; do jobs+=("$kind $seed"); done; done
+# Two at a time, longest kind first (aware about 6 min a seed, goalie 4.5, blind 1): pairs of one kind end together.
+for kind in aware goalie blind; do for seed in $SEEDS14; do jobs+=("$kind $seed"); done; done
 run_pairs exp14_run "${jobs[@]}"
 log "exp 14: ${#jobs[@]} keeper runs"
 fi  # sections 1 to 14
