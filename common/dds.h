@@ -116,6 +116,9 @@ class Qos {
   Qos& keep_last(int depth) { dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth); return *this; }
   Qos& transient_local() { dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL); return *this; }
   Qos& partition(const std::string& name) { dds_qset_partition1(qos_, name.c_str()); return *this; }
+  // A writer offers (a reader asks) that it is known alive within lease_ms: DDS asserts it by
+  // itself, and a reader hears of a writer whose process died about one lease later.
+  Qos& automatic_liveliness(int lease_ms) { dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(lease_ms)); return *this; }
 
  private:
   dds_qos_t* qos_;

@@ -120,10 +120,14 @@ inline dds::Qos control_qos() {
 }
 
 // Status: reliable, transient-local, keep-last 1: a monitor that joins late gets the latest
-// status at once, and only the latest matters.
+// status at once, and only the latest matters. Its writer's liveliness has a short lease: a
+// real_agent stops its motors when the server it is attached to dies, SIGKILL included, about
+// one lease after (robot_agent/link/status_liveliness.h), long before the 10 s participant lease
+// or the next status (one a tick, 1 s) would tell. Cyclone asserts it by itself, loopback or not.
+constexpr int kStatusLeaseMs = 100;
 inline dds::Qos status_qos() {
   dds::Qos q;
-  q.reliable().keep_last(1).transient_local();
+  q.reliable().keep_last(1).transient_local().automatic_liveliness(kStatusLeaseMs);
   return q;
 }
 

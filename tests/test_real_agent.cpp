@@ -12,10 +12,13 @@
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "common/percentile.h"
+#include "common/topics.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/real/motor_line.h"
 #include "tests/process.h"
@@ -80,6 +83,16 @@ class UdpListener {
     for (std::size_t i = 0; i < lines_.size(); ++i)
       if (times_[i] >= t && lines_[i] == "M S S\n") return times_[i];
     return std::nullopt;
+  }
+  // The first "M S S" after `t` and after every drive line: the stop that held. nullopt: none.
+  std::optional<std::chrono::steady_clock::time_point> held_stop_after(std::chrono::steady_clock::time_point t) {
+    std::lock_guard lock(mutex_);
+    std::optional<std::chrono::steady_clock::time_point> held;
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      if (lines_[i] != "M S S\n") held.reset();
+      else if (times_[i] >= t && !held) held = times_[i];
+    }
+    return held;
   }
   // The last line before `t` (empty: none).
   std::string last_before(std::chrono::steady_clock::time_point t) {
@@ -351,6 +364,36 @@ TEST(RealAgentWatchdog, AKilledServerStopsTheMotorsWithinTheActionTimeout) {
   EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
   EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
   r.server.wait(5s);
+}
+
+// qserver SIGKILLed at a random moment of driving, mid-action or between actions, ten times:
+// the motors stop and stay stopped (the server's status writer loses its DDS liveliness,
+// topics::kStatusLeaseMs), long before the 5 s action timeout could stop them, and the agent
+// goes on to its "server silent" exit. Prints kill-to-stop p50 and max; the 1 s bound is ten
+// leases, for a loaded machine.
+TEST(RealAgentWatchdog, AServerKilledMidActionStopsTheMotorsWithinALease) {
+  constexpr int kKills = 10;
+  std::mt19937 draws(32);
+  std::uniform_int_distribution<int> delay_ms(0, 1000);
+  std::vector<double> stop_ms;
+  for (int kill = 0; kill < kKills; ++kill) {
+    const fs::path dir = temp_dir("real-server-killed-mid-action-" + std::to_string(kill));
+    StreamRun r(222, dir, {"--action-timeout", "5", "--server-wait", "2"});
+    ASSERT_GE(r.camera.frames_sent(), 60) << r.agent->output();
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(draws)));
+    const auto killed = std::chrono::steady_clock::now();
+    ::kill(r.server.pid(), SIGKILL);
+    EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
+    EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
+    r.server.wait(5s);
+    const std::optional<std::chrono::steady_clock::time_point> held = r.motors.held_stop_after(killed);
+    ASSERT_TRUE(held) << "kill " << kill << ": no M S S that held after the kill";
+    stop_ms.push_back(std::chrono::duration<double, std::milli>(*held - killed).count());
+    EXPECT_LE(stop_ms.back(), 1000.0) << "kill " << kill << ": the motors ran on past ten leases";
+  }
+  std::sort(stop_ms.begin(), stop_ms.end());
+  std::cout << "server killed mid-action: M S S held " << percentile(stop_ms, 50) << " ms (p50), " << stop_ms.back()
+            << " ms (max) after the kill, " << kKills << " kills (lease " << topics::kStatusLeaseMs << " ms)\n";
 }
 
 }  // namespace

@@ -7,5 +7,6 @@ add_library(vbrl_agent_link STATIC
   agent_link.cpp
   outcome_tally.cpp
   resend_timer.cpp
-  server_layout.cpp)
+  server_layout.cpp
+  status_liveliness.cpp)
 target_link_libraries(vbrl_agent_link PUBLIC vbrl_common nlohmann_json::nlohmann_json)

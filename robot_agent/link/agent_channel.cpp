@@ -66,6 +66,7 @@ void AgentChannel::attach(const dds::ParticipantKey& server, const std::string& 
   layout_code_ = layout_code;
   pinned_ = pinned;
   bound_writer_.reset();
+  bound_handle_ = 0;
   bound_last_ = bound_before_ = Clock::time_point{};
   bound_active_ = Clock::now();
   successor_.reset();
@@ -105,6 +106,7 @@ void AgentChannel::follow_server() {
 void AgentChannel::on_status(const StatusHeard& s) {
   if (s.participant == *server_ && s.server_id == server_id_ && (!bound_writer_ || *bound_writer_ == s.writer)) {
     bound_writer_ = s.writer;
+    bound_handle_ = s.writer;
     bound_before_ = bound_last_;
     bound_last_ = s.at;
     bound_spoke(s.at);
@@ -142,6 +144,11 @@ bool AgentChannel::bound_gone(bool restart_waiting, Clock::time_point now) const
   if (!restart_waiting) return false;
   const Clock::duration period = bound_before_ == Clock::time_point{} ? Clock::duration{} : bound_last_ - bound_before_;
   return now - bound_active_ > std::max<Clock::duration>(kQuiet, 2 * period + std::chrono::milliseconds(50));
+}
+
+bool AgentChannel::server_lost() const {
+  const dds_instance_handle_t bound = bound_handle_;
+  return bound != 0 && liveliness_.lost(bound);
 }
 
 bool AgentChannel::valid_mission(const vbrl_msg_Mission& m) {

@@ -14,6 +14,7 @@
 // instances when they leave, so the server frees their records at once.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <mutex>
 #include <set>
@@ -24,6 +25,7 @@
 #include "common/dds.h"
 #include "common/dds_identity.h"
 #include "common/topics.h"
+#include "robot_agent/link/status_liveliness.h"
 
 namespace vbrl {
 
@@ -50,6 +52,11 @@ class AgentChannel {
   // The attached server publishes status (its bound writer is matched and has not missed two
   // of its periods): an unanswered opening report is then a refusal (agent_id.h), not a gap.
   bool server_live() const { return bound_writer_ && !bound_gone(true, Clock::now()); }
+
+  // The bound server's status writer lost its DDS liveliness (topics::kStatusLeaseMs): its
+  // process died, SIGKILL included, or hangs. Thread-safe, and independent of take(): false
+  // until a status of the attached server is heard, and again once it regains liveliness.
+  bool server_lost() const;
 
   // Queued, and sent together at flush().
   void send(const vbrl_msg_StateReport& report) { state_writer_.write_batched(report); }
@@ -115,6 +122,7 @@ class AgentChannel {
   std::uint32_t layout_code_ = 0;
   bool pinned_ = false;
   std::optional<dds_instance_handle_t> bound_writer_;  // the server's status writer, once heard
+  std::atomic<dds_instance_handle_t> bound_handle_{0};  // the same, for server_lost(); 0: none
   Clock::time_point bound_last_{}, bound_before_{};     // its last two statuses, when taken
   Clock::time_point bound_active_{};                    // the last thing the bound server sent, when taken
   std::optional<StatusHeard> successor_;  // a server heard since, in our layout (the same id first)
@@ -126,6 +134,7 @@ class AgentChannel {
   // statuses under the server's id cannot hide the bound writer's from the channel.
   dds::Reader<vbrl_msg_ServerStatus> status_reader_;
   std::uint64_t foreign_ = 0, reattached_ = 0, conflicts_ = 0, bad_missions_ = 0;
+  StatusLiveliness liveliness_{participant_};
 };
 
 }  // namespace vbrl

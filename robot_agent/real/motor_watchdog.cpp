@@ -29,6 +29,7 @@ MotorWatchdog::~MotorWatchdog() {
 
 bool MotorWatchdog::healthy_locked(Clock::time_point now) const {
   if (tripped_ || refused_ || (config_.stop_signal && *config_.stop_signal)) return false;
+  if (server_lost_ && server_lost_()) return false;
   if (now - last_frame_ > seconds(config_.frame_timeout_s)) return false;
   return !(awaiting_ && now - report_at_ > seconds(config_.answer_timeout_s));
 }
@@ -77,6 +78,11 @@ void MotorWatchdog::report_sent() {
 void MotorWatchdog::answered() {
   std::lock_guard lock(mutex_);
   awaiting_ = false;
+}
+
+void MotorWatchdog::watch_server(std::function<bool()> server_lost) {
+  std::lock_guard lock(mutex_);
+  server_lost_ = std::move(server_lost);
 }
 
 void MotorWatchdog::watch() {

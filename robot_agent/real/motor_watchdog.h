@@ -1,8 +1,9 @@
 // motor_watchdog.h: the one way a real robot's motors are driven, with a thread of its own
 // that stops them when anything fails, whatever the control loop is doing. A drive command
 // goes out only while the robot is healthy: a camera frame arrived within frame_timeout and no
-// unusable image came after it (frame_refused), the server answered the report in flight within answer_timeout, and nothing tripped it (the
-// operator's signal, an error). The thread checks every period_s and sends "M S S" the
+// unusable image came after it (frame_refused), the server answered the report in flight within answer_timeout, the
+// server is not lost (watch_server: its DDS liveliness, so a killed server stops the motors
+// mid-action, before any answer is due), and nothing tripped it (the operator's signal, an error). The thread checks every period_s and sends "M S S" the
 // moment one of these fails; it repeats the line in force every heartbeat_s, so a robot
 // whose own watchdog stops it when lines stop (docs/PROTOCOL.md, "Motor lines") runs on only
 // while this process is alive and healthy. Used by real_body.cpp and real_loop.cpp.
@@ -11,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -43,6 +45,10 @@ class MotorWatchdog {
   void frame_refused();
   void report_sent();                // a report now waits for its answer
   void answered();                   // ... and has it
+  // From now on the motors stop while server_lost() is true (asked every period_s, from this
+  // thread too; thread-safe, cheap). An empty function stops asking: call it before whatever
+  // server_lost uses is destroyed.
+  void watch_server(std::function<bool()> server_lost);
 
   long long watchdog_stops() const { return watchdog_stops_; }  // stops the thread itself sent
 
@@ -58,6 +64,7 @@ class MotorWatchdog {
   WheelCommand line_{MotorCommand::kStop, MotorCommand::kStop};  // the line in force
   bool tripped_ = false, awaiting_ = false, quitting_ = false;
   bool refused_ = false;  // the camera's last image was refused: no drive until a frame arrives
+  std::function<bool()> server_lost_;  // empty: not asked
   Clock::time_point last_frame_ = Clock::now(), report_at_, written_at_;
   std::atomic<long long> watchdog_stops_{0};
   std::thread thread_;  // last: it uses everything above

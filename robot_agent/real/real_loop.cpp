@@ -28,7 +28,12 @@ RealLoop::RealLoop(const RealLoopOptions& o, const std::atomic<bool>& stop)
   if (o.referee) referee_ = std::make_unique<RefereeListener>(channel_.participant(), o.referee_config);
   refereed_ = std::make_unique<RefereedBody>(body_, referee_.get());
   if (!o.frames_csv.empty()) frame_log_ = std::make_unique<FrameLog>(o.frames_csv, server.layout);
+  // A killed server stops the motors about one status lease later, mid-action or not; the
+  // action loop then finds it silent (ServerGone after server_wait_s) or follows its restart.
+  body_.watchdog().watch_server([this] { return channel_.server_lost(); });
 }
+
+RealLoop::~RealLoop() { body_.watchdog().watch_server({}); }
 
 RealSummary RealLoop::run() {
   channel_.connect(20s, false);

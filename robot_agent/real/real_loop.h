@@ -82,6 +82,9 @@ class RealLoop {
   // none is heard within 20 s). `stop` (the operator's signal) ends the run at the next
   // primitive; it outlives the loop.
   RealLoop(const RealLoopOptions& o, const std::atomic<bool>& stop);
+  ~RealLoop();  // the motor watchdog stops asking the channel, which goes first
+  RealLoop(const RealLoop&) = delete;
+  RealLoop& operator=(const RealLoop&) = delete;
 
   // Drives episodes until the run ends; the motors are stopped and the link has left when it
   // returns. Throws CameraError when the camera stalls, ServerGone when the server is silent.
