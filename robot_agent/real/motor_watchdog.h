@@ -1,9 +1,10 @@
 // motor_watchdog.h: the one way a real robot's motors are driven, with a thread of its own
 // that stops them when anything fails, whatever the control loop is doing. A drive command
 // goes out only while the robot is healthy: a camera frame arrived within frame_timeout and no
-// unusable image came after it (frame_refused), the server answered the report in flight within answer_timeout, the
-// server is not lost (watch_server: its DDS liveliness, so a killed server stops the motors
-// mid-action, before any answer is due), and nothing tripped it (the operator's signal, an error). The thread checks every period_s and sends "M S S" the
+// unusable image came after it (frame_refused), the server answered the report in flight
+// within answer_timeout, the server is not lost (watch_server: its DDS liveliness, so a killed
+// server stops the motors mid-action, before any answer is due), and nothing tripped it (the
+// operator's signal, an error). The thread checks every period_s and sends "M S S" the
 // moment one of these fails; it repeats the line in force every heartbeat_s, so a robot
 // whose own watchdog stops it when lines stop (docs/PROTOCOL.md, "Motor lines") runs on only
 // while this process is alive and healthy. Used by real_body.cpp and real_loop.cpp.
