@@ -9,16 +9,20 @@
 // gives a zero Twist at once and exit status 3 (domain 197). And robot_emulator --ros2 seen from
 // ROS 2: its odometry, and its wheels turned by Twist and stopped when Twists stop (domain 193).
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <random>
 #include <numbers>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <thread>
 
+#include "common/percentile.h"
 #include "robot_agent/emulator/ros2_image_encoder.h"
 #include "robot_agent/real/ros2_camera.h"
 #include "robot_agent/real/ros2_topics.h"
@@ -333,6 +337,45 @@ TEST(Ros2Path, AStalledCameraGivesAZeroTwistAtOnceAndEndsWithStatus3) {
   EXPECT_EQ(r.agent->wait(30s), 3) << r.agent->output();
   EXPECT_NE(r.agent->output().find("stalled"), std::string::npos) << r.agent->output();
   EXPECT_EQ(r.server.stop(), 0);
+}
+
+// Milliseconds from `t` to the zero Twist that held (after `t` and after every Twist that
+// drove); nullopt when the last Twist heard drove.
+std::optional<double> ms_to_held_zero_twist(const TestRobot& robot, Clock::time_point t) {
+  std::optional<Clock::time_point> held;
+  for (const TestRobot::Heard& h : robot.heard()) {
+    if (!h.zero) held.reset();
+    else if (h.at >= t && !held) held = h.at;
+  }
+  if (!held) return std::nullopt;
+  return std::chrono::duration<double, std::milli>(*held - t).count();
+}
+
+// qserver SIGKILLed at a random moment of driving, three times: a zero Twist holds about one
+// status lease later (its writer's DDS liveliness), long before the 5 s action timeout, and
+// the agent goes on to its "server silent" exit. Prints p50 and max; the 1 s bound is ten leases.
+TEST(Ros2Path, AServerKilledMidActionGivesAZeroTwistWithinALease) {
+  constexpr int kKills = 3;
+  std::mt19937 draws(8);
+  std::uniform_int_distribution<int> delay_ms(0, 1000);
+  std::vector<double> stop_ms;
+  for (int kill = 0; kill < kKills; ++kill) {
+    RobotRun r(223, ImageKind::kRaw, temp_dir("ros2-server-killed-" + std::to_string(kill)), {"--action-timeout", "5", "--server-wait", "2"});
+    ASSERT_TRUE(r.robot.driving_after(Clock::time_point{}, 10, 30s)) << "real_agent never drove the robot\n" << r.agent->output();
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(draws)));
+    const Clock::time_point killed = Clock::now();
+    ::kill(r.server.pid(), SIGKILL);
+    EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
+    EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
+    r.server.wait(5s);
+    const std::optional<double> ms = ms_to_held_zero_twist(r.robot, killed);
+    ASSERT_TRUE(ms) << "kill " << kill << ": no zero Twist that held after the kill";
+    stop_ms.push_back(*ms);
+    EXPECT_LE(*ms, 1000.0) << "kill " << kill << ": the wheels ran on past ten leases";
+  }
+  std::sort(stop_ms.begin(), stop_ms.end());
+  std::cout << "server killed mid-action: zero Twist held " << percentile(stop_ms, 50) << " ms (p50), " << stop_ms.back()
+            << " ms (max) after the kill, " << kKills << " kills\n";
 }
 
 }  // namespace
