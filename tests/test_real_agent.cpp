@@ -2,7 +2,8 @@
 // rendered frames (MJPEG in AVI, through OpenCV's VideoCapture) or an MJPEG stream over HTTP
 // served by the test, and its motors a UDP socket on loopback; the failures a user meets
 // first (no camera, bad motor sink); and the motor watchdog: a stalled or closed stream, a
-// signal and a killed server each stop the motors ("M S S") at once.
+// signal and a killed server each stop the motors ("M S S") at once, the server killed ten
+// times at random moments mid-action too (domain 222).
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <signal.h>

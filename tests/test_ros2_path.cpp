@@ -6,7 +6,8 @@
 // the ROS 2 robot itself (rendered frames on the camera topic, every Twist heard on /cmd_vel): a
 // malformed image (wrong size, unknown encoding, corrupt JPEG) is refused, counted and stops the
 // wheels (a zero Twist) until good frames come again (domains 195, 196), and a stalled camera
-// gives a zero Twist at once and exit status 3 (domain 197). And robot_emulator --ros2 seen from
+// gives a zero Twist at once and exit status 3 (domain 197), and so does a qserver killed
+// mid-action, within a status lease, then exit status 4 (domain 223). And robot_emulator --ros2 seen from
 // ROS 2: its odometry, and its wheels turned by Twist and stopped when Twists stop (domain 193).
 #include <gtest/gtest.h>
 #include <signal.h>
