@@ -186,8 +186,8 @@ TEST(AttacksOnTheServer, AControlFloodIsRateLimitedQctlStillAnswersAndTheMemoryC
   EXPECT_EQ(server.stop(), 0);
 }
 
-// The attacker answers every request it reads with a forged reply, in the partition the
-// request names (it can read that too): qctl takes only the server's.
+// The attacker answers every request it reads (on both control topics) with a forged reply, in
+// the partition the request names (it can read that too): qctl takes only the server's.
 TEST(AttacksOnTheServer, RepliesForgedByAnotherParticipantAreNotShownByQctl) {
   const int domain = 226;
   const fs::path dir = temp_dir("attack_forged_replies");
@@ -196,9 +196,11 @@ TEST(AttacksOnTheServer, RepliesForgedByAnotherParticipantAreNotShownByQctl) {
   dds::Participant attacker(domain);
   std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ControlReply>>> writers;  // by partition
   std::atomic<int> forged{0};
-  dds::Reader<vbrl_msg_ControlRequest> requests(attacker, topics::kControlRequest, topics::control_qos());
+  // qctl save asks on vbrl/control_change (saves and loads), the reads on vbrl/control_request: the attacker reads both.
+  dds::Reader<vbrl_msg_ControlRequest> reads(attacker, topics::kControlRequest, topics::control_qos());
+  dds::Reader<vbrl_msg_ControlRequest> changes(attacker, topics::kControlChange, topics::control_qos());
   Flood forger([&](long long) {
-    requests.take_each([&](const vbrl_msg_ControlRequest& q) {
+    const auto forge = [&](const vbrl_msg_ControlRequest& q) {
       const std::string partition = from_wire(q.reply_partition);
       auto& w = writers[partition];
       if (!w) w = std::make_unique<dds::Writer<vbrl_msg_ControlReply>>(attacker, topics::kControlReply, topics::control_qos(), partition);
@@ -210,7 +212,9 @@ TEST(AttacksOnTheServer, RepliesForgedByAnotherParticipantAreNotShownByQctl) {
       r.json = json.data();
       w->write(r);
       ++forged;
-    });
+    };
+    reads.take_each(forge);
+    changes.take_each(forge);
     std::this_thread::sleep_for(1ms);
   });
   int shown_forged = 0;
