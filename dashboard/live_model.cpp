@@ -97,6 +97,16 @@ void LiveModel::on_roles(const vbrl_msg_ServerStatus& s, bool new_curve) {
   roles_ = std::move(kept);
 }
 
+// The page appends the tail to what it has, and fetches the whole of /api/curve only when the
+// epoch changed or points were missed.
+json LiveModel::curve_tail_json(const std::vector<CurvePoint>& curve, std::uint32_t epoch) {
+  json tail = json::array();
+  for (std::size_t i = curve.size() > kCurveTail ? curve.size() - kCurveTail : 0; i < curve.size(); ++i) {
+    tail.push_back({curve[i].episodes, curve[i].goals, curve[i].stage, round_to(curve[i].stage_success, 4)});
+  }
+  return {{"epoch", epoch}, {"count", curve.size()}, {"tail", std::move(tail)}};
+}
+
 json LiveModel::roles_json() const {
   json roles = json::array();
   for (const auto& [name, role] : roles_) {
@@ -111,8 +121,7 @@ json LiveModel::roles_json() const {
                      {"epsilon", r.epsilon},
                      {"agents", r.agents},
                      {"states", layout ? layout->name() : "?"},
-                     {"curve_epoch", role.epoch},
-                     {"curve_count", role.curve.size()}});
+                     {"curve", curve_tail_json(role.curve, role.epoch)}});
   }
   return roles;
 }
@@ -337,15 +346,11 @@ json LiveModel::server_json(Clock::time_point now) const {
 
 std::string LiveModel::snapshot_json(Clock::time_point now) {
   std::lock_guard lock(mutex_);
-  json tail = json::array();
-  for (std::size_t i = curve_.size() > kCurveTail ? curve_.size() - kCurveTail : 0; i < curve_.size(); ++i) {
-    tail.push_back({curve_[i].episodes, curve_[i].goals, curve_[i].stage, round_to(curve_[i].stage_success, 4)});
-  }
   json status = status_json_;
   status["heard_s_ago"] = round_to(std::chrono::duration<double>(now - status_json_at_).count(), 1);
   const json j = {{"server", server_json(now)},
                   {"status", status_json_.empty() ? json(nullptr) : status},
-                  {"curve", {{"epoch", curve_epoch_}, {"count", curve_.size()}, {"tail", std::move(tail)}}},
+                  {"curve", curve_tail_json(curve_, curve_epoch_)},
                   {"roles", roles_json()},
                   {"agents", agents_json(now)},
                   {"view", view_json()},

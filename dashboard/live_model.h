@@ -113,6 +113,8 @@ class LiveModel {
   void add_curve_point(const CurvePoint& p);
   void on_roles(const vbrl_msg_ServerStatus& s, bool new_curve);
   nlohmann::json roles_json() const;
+  // A curve's part of a snapshot: its epoch, length and newest kCurveTail points.
+  static nlohmann::json curve_tail_json(const std::vector<CurvePoint>& curve, std::uint32_t epoch);
   void expire_agents(Clock::time_point now);
   nlohmann::json agents_json(Clock::time_point now);
   nlohmann::json view_json() const;

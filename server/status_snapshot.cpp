@@ -9,36 +9,6 @@
 
 namespace vbrl {
 
-StatusSnapshot learner_status(const Learner& learner, StatusDetail detail) {
-  const Curriculum& c = learner.curriculum();
-  StatusSnapshot s;
-  s.learn_episodes = learner.learn_episodes();
-  s.learn_goals = learner.learn_goals();
-  s.eval_episodes = learner.eval_episodes();
-  s.eval_goals = learner.eval_goals();
-  s.updates = learner.updates();
-  s.stage = c.stage();
-  s.stage_count = c.stage_count();
-  s.stage_difficulty = c.difficulty();
-  s.stage_success = c.window_success();
-  s.episodes_at_stage = c.episodes_at_stage();
-  s.epsilon = learner.epsilon();
-  s.agents = learner.agent_count();
-  s.duplicates = learner.duplicates();
-  s.abandoned_episodes = learner.abandoned_episodes();
-  for (int b = 0; b < kBodyKinds; ++b) s.bodies[b] = {learner.agent_count(BodyKind(b)), learner.tally(BodyKind(b))};
-  s.wall_s = learner.wall_clock();
-  s.state_layout = learner.config().states.code();
-  s.state_count = static_cast<std::uint32_t>(learner.config().states.count());
-  for (const auto& [why, count] : learner.rejected()) s.rejected[reject_text(why)] += count;
-  s.rejected_total = learner.rejected_total();
-  if (detail == StatusDetail::kWithTable) {
-    s.table_hash = learner.table().hash();
-    s.config = to_json(learner.config());
-  }
-  return s;
-}
-
 namespace {
 
 RoleSnapshot role_snapshot(const std::string& name, const Learner& learner, StatusDetail detail) {
@@ -63,6 +33,20 @@ RoleSnapshot role_snapshot(const std::string& name, const Learner& learner, Stat
 }
 
 }  // namespace
+
+StatusSnapshot learner_status(const Learner& learner, StatusDetail detail) {
+  StatusSnapshot s;
+  static_cast<RoleSnapshot&>(s) = role_snapshot("", learner, detail);
+  s.episodes_at_stage = learner.curriculum().episodes_at_stage();
+  s.duplicates = learner.duplicates();
+  s.abandoned_episodes = learner.abandoned_episodes();
+  for (int b = 0; b < kBodyKinds; ++b) s.bodies[b] = {learner.agent_count(BodyKind(b)), learner.tally(BodyKind(b))};
+  s.wall_s = learner.wall_clock();
+  for (const auto& [why, count] : learner.rejected()) s.rejected[reject_text(why)] += count;
+  s.rejected_total = learner.rejected_total();
+  if (detail == StatusDetail::kWithTable) s.config = to_json(learner.config());
+  return s;
+}
 
 StatusSnapshot roles_status(const Roles& roles, StatusDetail detail) {
   StatusSnapshot s = learner_status(roles.first(), detail);
@@ -102,32 +86,36 @@ nlohmann::json bodies_json(const StatusSnapshot& s) {
 
 const StatusSnapshot::Body& real_robots(const StatusSnapshot& s) { return s.bodies[int(BodyKind::kReal)]; }
 
+// One Learner's part as JSON: a role in qctl status "roles", and the top level's first-role fields.
+nlohmann::json role_json(const RoleSnapshot& r) {
+  return {{"state_layout", r.state_layout},
+          {"state_count", r.state_count},
+          {"learn_episodes", r.learn_episodes},
+          {"learn_goals", r.learn_goals},
+          {"learn_success_rate", success_rate(r.learn_goals, r.learn_episodes)},
+          {"eval_episodes", r.eval_episodes},
+          {"eval_goals", r.eval_goals},
+          {"updates", r.updates},
+          {"stage", r.stage},
+          {"stage_count", r.stage_count},
+          {"stage_difficulty", r.stage_difficulty},
+          {"stage_success", r.stage_success},
+          {"epsilon", r.epsilon},
+          {"agents", r.agents},
+          {"table_hash", r.table_hash.value_or(0)}};
+}
+
 // Every role by name (qctl status "roles").
 nlohmann::json roles_json(const StatusSnapshot& s) {
   nlohmann::json roles = nlohmann::json::object();
-  for (const RoleSnapshot& r : s.roles) {
-    roles[r.name] = {{"state_layout", r.state_layout},
-                     {"state_count", r.state_count},
-                     {"learn_episodes", r.learn_episodes},
-                     {"learn_goals", r.learn_goals},
-                     {"learn_success_rate", success_rate(r.learn_goals, r.learn_episodes)},
-                     {"eval_episodes", r.eval_episodes},
-                     {"eval_goals", r.eval_goals},
-                     {"updates", r.updates},
-                     {"stage", r.stage},
-                     {"stage_count", r.stage_count},
-                     {"stage_difficulty", r.stage_difficulty},
-                     {"stage_success", r.stage_success},
-                     {"epsilon", r.epsilon},
-                     {"agents", r.agents},
-                     {"table_hash", r.table_hash.value_or(0)}};
-  }
+  for (const RoleSnapshot& r : s.roles) roles[r.name] = role_json(r);
   return roles;
 }
 
-vbrl_msg_RoleStatus role_message(const RoleSnapshot& r) {
-  vbrl_msg_RoleStatus m{};
-  to_wire(m.name, r.name);
+// One Learner's part on the wire: ServerStatus (the first role's) and RoleStatus carry the same
+// fields under the same names (idl/vbrl.idl).
+template <class Message>
+void put_role_fields(Message& m, const RoleSnapshot& r) {
   m.state_layout = r.state_layout;
   m.state_count = r.state_count;
   m.learn_episodes = r.learn_episodes;
@@ -137,62 +125,49 @@ vbrl_msg_RoleStatus role_message(const RoleSnapshot& r) {
   m.stage_success = r.stage_success;
   m.epsilon = r.epsilon;
   m.agents = static_cast<std::uint32_t>(r.agents);
+}
+
+vbrl_msg_RoleStatus role_message(const RoleSnapshot& r) {
+  vbrl_msg_RoleStatus m{};
+  to_wire(m.name, r.name);
+  put_role_fields(m, r);
   return m;
 }
 
 }  // namespace
 
 nlohmann::json status_json(const StatusSnapshot& s) {
-  return {{"server_id", s.server_id},
-          {"learn_episodes", s.learn_episodes},
-          {"learn_goals", s.learn_goals},
-          {"learn_success_rate", success_rate(s.learn_goals, s.learn_episodes)},
-          {"eval_episodes", s.eval_episodes},
-          {"eval_goals", s.eval_goals},
-          {"updates", s.updates},
-          {"stage", s.stage},
-          {"stage_count", s.stage_count},
-          {"stage_difficulty", s.stage_difficulty},
-          {"stage_success", s.stage_success},
-          {"episodes_at_stage", s.episodes_at_stage},
-          {"epsilon", s.epsilon},
-          {"agents", s.agents},
-          {"duplicates", s.duplicates},
-          {"abandoned_episodes", s.abandoned_episodes},
-          {"bodies", bodies_json(s)},
-          {"wall_s", s.wall_s},
-          {"table_hash", s.table_hash.value_or(0)},
-          {"config", s.config},
-          {"participants", s.participants},
-          {"owned_agent_ids", s.owned_agent_ids},
-          {"agents_freed", s.agents_freed},
-          {"reply_partitions", s.reply_partitions},
-          {"rejected", s.rejected},
-          {"rejected_total", s.rejected_total},
-          {"control_refused", s.control_refused},
-          {"control_rate_limited", s.control_rate_limited},
-          {"control_wrong_topic", s.control_wrong_topic},
-          {"roles", roles_json(s)}};
+  nlohmann::json j = role_json(s);
+  j.update({{"server_id", s.server_id},
+            {"episodes_at_stage", s.episodes_at_stage},
+            {"duplicates", s.duplicates},
+            {"abandoned_episodes", s.abandoned_episodes},
+            {"bodies", bodies_json(s)},
+            {"wall_s", s.wall_s},
+            {"config", s.config},
+            {"participants", s.participants},
+            {"owned_agent_ids", s.owned_agent_ids},
+            {"agents_freed", s.agents_freed},
+            {"reply_partitions", s.reply_partitions},
+            {"rejected", s.rejected},
+            {"rejected_total", s.rejected_total},
+            {"control_refused", s.control_refused},
+            {"control_rate_limited", s.control_rate_limited},
+            {"control_wrong_topic", s.control_wrong_topic},
+            {"roles", roles_json(s)}});
+  return j;
 }
 
 StatusMessage::StatusMessage(const StatusSnapshot& s) {
   vbrl_msg_ServerStatus& st = sample;
   to_wire(st.server_id, s.server_id);
   st.uptime_s = s.uptime_s;
-  st.learn_episodes = s.learn_episodes;
-  st.learn_goals = s.learn_goals;
+  put_role_fields(st, s);
   st.eval_episodes = s.eval_episodes;
   st.eval_goals = s.eval_goals;
   st.updates = s.updates;
-  st.stage = static_cast<std::uint16_t>(s.stage);
-  st.stage_count = static_cast<std::uint16_t>(s.stage_count);
   st.stage_difficulty = s.stage_difficulty;
-  st.stage_success = s.stage_success;
-  st.epsilon = s.epsilon;
-  st.agents = static_cast<std::uint32_t>(s.agents);
   st.rejected = s.rejected_total + s.control_refused + s.control_rate_limited;
-  st.state_layout = s.state_layout;
-  st.state_count = s.state_count;
   const StatusSnapshot::Body& real = real_robots(s);
   st.real_agents = static_cast<std::uint32_t>(real.agents);
   st.real_episodes = real.tally.learn_episodes + real.tally.eval_episodes;

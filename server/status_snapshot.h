@@ -24,33 +24,32 @@
 
 namespace vbrl {
 
-// One role's part (roles.h): its own table, layout, curriculum and counters.
+// One Learner's part (a role's, roles.h): its own table, layout, curriculum and counters. The
+// snapshot's top level is the first role's part; `roles` holds every role's.
 struct RoleSnapshot {
   std::string name;
-  std::uint32_t state_layout = 0, state_count = 0;
-  std::uint64_t learn_episodes = 0, learn_goals = 0, eval_episodes = 0, eval_goals = 0, updates = 0;
-  int stage = 0, stage_count = 1;
-  double stage_difficulty = 0, stage_success = 0, epsilon = 0;
-  std::size_t agents = 0;
-  std::optional<std::uint64_t> table_hash;  // StatusDetail::kWithTable only
-};
-
-// The fields outside `roles` are the first role's (the shooter's: what every client before
-// roles reads), but for agents and rejected, which count every role's.
-struct StatusSnapshot {
-  // The server.
-  std::string server_id;  // server_node.h's server id
-  double uptime_s = 0;    // seconds since this server started
-  // Learning, from the Learner.
+  std::uint32_t state_layout = 0, state_count = 0;    // StateLayout::code() and rows of the table
   std::uint64_t learn_episodes = 0, learn_goals = 0;  // since the store was created
   std::uint64_t eval_episodes = 0, eval_goals = 0;    // since this server started
   std::uint64_t updates = 0;                          // equation (3) applied
   int stage = 0, stage_count = 1;
   double stage_difficulty = 0;   // d of the current stage, 0..1
   double stage_success = 0;      // over the stage's recent window, 0..1
-  long long episodes_at_stage = 0;
   double epsilon = 0;            // the exploration rate now
   std::size_t agents = 0;        // records: an episode under way or a mission granted
+  // Taken only for qctl status (StatusDetail::kWithTable): hashing the table costs the
+  // answer path time under the mutex, and the other renderings do not show it.
+  std::optional<std::uint64_t> table_hash;
+};
+
+// The RoleSnapshot part is the first role's (the shooter's: what every client before roles
+// reads), but for agents and rejected, which count every role's.
+struct StatusSnapshot : RoleSnapshot {
+  // The server.
+  std::string server_id;  // server_node.h's server id
+  double uptime_s = 0;    // seconds since this server started
+  // Learning, from the first role's Learner, beside its RoleSnapshot part.
+  long long episodes_at_stage = 0;
   std::uint64_t duplicates = 0, abandoned_episodes = 0;
   struct Body {
     std::size_t agents = 0;
@@ -58,10 +57,6 @@ struct StatusSnapshot {
   };
   std::array<Body, kBodyKinds> bodies{};  // by BodyKind
   double wall_s = 0;                      // seconds since the store was created
-  std::uint32_t state_layout = 0, state_count = 0;  // StateLayout::code() and rows of the table
-  // Taken only for qctl status (StatusDetail::kWithTable): hashing the table costs the
-  // answer path time under the mutex, and the other renderings do not show it.
-  std::optional<std::uint64_t> table_hash;
   nlohmann::json config;  // the LearnerConfig (to_json); null when table_hash is not taken
   // Admission, from the server's parts.
   std::size_t participants = 0, owned_agent_ids = 0;  // agent_owners.h

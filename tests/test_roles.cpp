@@ -145,6 +145,12 @@ TEST(Roles, TwoRolesLearnApartOnOneServerAndKeepTheirTablesAcrossRestarts) {
     EXPECT_EQ(snapshot["roles"][1]["name"], "keeper");
     EXPECT_EQ(snapshot["roles"][1]["learn_episodes"], 40);
     EXPECT_EQ(snapshot["roles"][1]["states"], "rich");
+    const nlohmann::json grown = dashboard_json("/api/snapshot", [](const nlohmann::json& j) {
+      return j.contains("roles") && j["roles"].size() == 2 && !j["roles"][1]["curve"]["tail"].empty();
+    });
+    ASSERT_FALSE(grown.is_null());
+    EXPECT_EQ(grown["roles"][1]["curve"]["tail"].back()[0], 40);  // each snapshot carries the role curve's newest points
+    EXPECT_GE(grown["roles"][1]["curve"]["count"], grown["roles"][1]["curve"]["tail"].size());
     const nlohmann::json curve = dashboard_json("/api/curve?role=keeper", [](const nlohmann::json& j) { return !j["points"].empty(); });
     ASSERT_FALSE(curve.is_null());
     EXPECT_EQ(curve["points"].back()[0], 40);  // [episodes, successes, stage, stage success]

@@ -74,8 +74,10 @@ TEST(StatusSnapshot, QctlStatusHasTheFieldsItAlwaysHad) {
       "duplicates",
       "episodes_at_stage", "epsilon", "eval_episodes", "eval_goals", "learn_episodes", "learn_goals",
       "learn_success_rate", "owned_agent_ids", "participants", "rejected", "rejected_total", "reply_partitions",
-      "roles", "server_id", "stage", "stage_count", "stage_difficulty", "stage_success", "table_hash", "updates", "wall_s"};
+      "roles", "server_id", "stage", "stage_count", "stage_difficulty", "stage_success", "state_count", "state_layout",
+      "table_hash", "updates", "wall_s"};
   EXPECT_EQ(fields, expected);
+  EXPECT_EQ(j["state_layout"], learner.config().states.code());  // as every role's in "roles"
   EXPECT_EQ(j["table_hash"], learner.table().hash());
   EXPECT_EQ(j["config"], to_json(learner.config()));
   EXPECT_EQ(j["learn_episodes"], 1);

@@ -11,7 +11,7 @@ const GOAL_POSTS = [75, 125];   // x of the posts on the goal line y = 200
 const ROBOT_W = 16, ROBOT_L = 20, BALL_R = 3;
 
 const page = {
-  curve: [], curveEpoch: -1,    // [episodes, goals, stage, stage_success]
+  curve: [], epoch: -1,         // [episodes, goals, stage, stage_success]; epoch of the server's curve
   table: null, tableVersion: -1, tableLoading: false,
   agents: [], agentPage: 0, chosen: '',
   frameSeq: 0, frameLoading: false,
@@ -56,18 +56,23 @@ function showServer(server, status) {
     `${Number(stage.stage_difficulty).toFixed(2)}, recent success ${(100 * stage.stage_success).toFixed(0)}%`;
 }
 
-function mergeCurve(c) {
-  const last = page.curve.length ? page.curve[page.curve.length - 1][0] : -1;
+// Appends a snapshot's curve tail c to holder.curve (the main curve: page; a role's: its entry),
+// or fetches the whole curve from url when the epoch changed or points were missed; then draw().
+function mergeCurve(c, holder = page, url = 'api/curve', draw = () => drawCurve()) {
+  const last = holder.curve.length ? holder.curve[holder.curve.length - 1][0] : -1;
   const fresh = c.tail.filter((p) => p[0] > last);
-  const gap = fresh.length === c.tail.length && c.count > c.tail.length && page.curve.length < c.count - c.tail.length;
-  if (c.epoch !== page.curveEpoch || gap) {
-    page.curveEpoch = c.epoch;
-    fetch('api/curve').then((r) => r.json()).then((full) => { page.curve = full.points; page.curveEpoch = full.epoch; drawCurve(); });
+  const gap = fresh.length === c.tail.length && c.count > c.tail.length && holder.curve.length < c.count - c.tail.length;
+  if (c.epoch !== holder.epoch || gap) {
+    if (holder.loading) return;
+    holder.loading = true;
+    fetch(url).then((r) => r.json()).then((full) => {
+      holder.curve = full.points; holder.epoch = full.epoch; holder.loading = false; draw();
+    }).catch(() => { holder.loading = false; });
     return;
   }
   if (fresh.length) {
-    page.curve.push(...fresh);
-    drawCurve();
+    holder.curve.push(...fresh);
+    draw();
   }
 }
 
@@ -88,17 +93,11 @@ function showRoles(roles) {
       cv.width = 960; cv.height = 160; cv.className = 'role-curve';
       box.append(title, cv);
       panel.append(box);
-      role = page.roles[r.name] = {box, title, canvas: cv, curve: [], epoch: -1, count: 0, loading: false};
+      role = page.roles[r.name] = {box, title, canvas: cv, curve: [], epoch: -1, loading: false};
     }
     role.title.textContent = `${r.name}: ${r.learn_episodes} learning episodes, ${r.learn_goals} successes, stage ` +
       `${r.stage + 1} of ${r.stage_count}, epsilon ${Number(r.epsilon).toFixed(3)}, ${r.agents} agents, ${r.states} states`;
-    if ((r.curve_epoch !== role.epoch || r.curve_count !== role.count) && !role.loading) {
-      role.loading = true;
-      fetch('api/curve?role=' + encodeURIComponent(r.name)).then((x) => x.json()).then((full) => {
-        role.curve = full.points; role.epoch = full.epoch; role.count = full.points.length; role.loading = false;
-        drawCurve(role.canvas, role.curve);
-      }).catch(() => { role.loading = false; });
-    }
+    mergeCurve(r.curve, role, 'api/curve?role=' + encodeURIComponent(r.name), () => drawCurve(role.canvas, role.curve));
   }
 }
 
