@@ -9,6 +9,7 @@ add_library(vbrl_common STATIC
   dds.cpp
   dds_identity.cpp
   discretiser.cpp
+  keeper_eye.cpp
   keeper_layout.cpp
   last_seen_tracker.cpp
   outcome.cpp

@@ -38,7 +38,9 @@ Discretiser::Discretiser(const DiscretiserConfig& config, const CameraConfig& ca
     : config_(config),
       width_px_(camera.image_width_px),
       height_px_(camera.image_height_px),
-      tracker_(camera, config.odometry) {}
+      tracker_(camera, config.odometry) {
+  if (config.layout.goalie) keeper_eye_.emplace(config.keeper_eye, config.layout.keeper_layout(), camera);
+}
 
 void Discretiser::reset() {
   ball_last_side_ = LostSide::kLeft;
@@ -47,6 +49,7 @@ void Discretiser::reset() {
   goal_last_orient_ = 0;
   tracker_.reset();
   ball_in_view_last_ = goal_in_view_last_ = false;
+  if (keeper_eye_) keeper_eye_->reset();
 }
 
 // The bin of the centroid among `bins` equal slices of the width; the centre bin is closed
@@ -128,6 +131,7 @@ int Discretiser::wall() const {
 }
 
 BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) {
+  if (layout.goalie) throw std::invalid_argument("Discretiser::bin: layout " + layout.name() + " is a goalkeeper's, which has no shooter bins");
   // The dead-reckoned memory is kept (move(), see_ball/see_goal) only for config_.layout.
   if (layout.bearing && layout.bearing != config_.layout.bearing)
     throw std::invalid_argument("Discretiser::bin: layout " + layout.name() + " needs bearing memory, but this discretiser keeps it for " +

@@ -42,6 +42,10 @@
 //      keeper and "left"/"right" a shot past it; the blob's extent is widened on each side by
 //      the ball's radius over the keeper's width (3/16) before the test.
 //
+// Goalie layouts (state_layout.h goalie=K, the keeper's own states, keeper_layout.h): the
+// keeper's eye (keeper_eye.h) reads the ball and the other robots' yellow blob (the shooter)
+// and dead-reckons its place from the commands move() is given; index() is its state.
+//
 // Lost sides: when an object is not visible its sub-state is lost-L if it was last seen with
 // centroid_x < W/2, else lost-R. An object never seen since reset() is lost-L (an arbitrary
 // but fixed choice, so the first state of an episode is reproducible). Layouts with bearing
@@ -60,8 +64,11 @@
 
 #include "common/camera.h"
 #include "common/image_features.h"
+#include "common/keeper_eye.h"
 #include "common/last_seen_tracker.h"
 #include "common/state_layout.h"
+
+#include <optional>
 
 namespace vbrl {
 
@@ -86,6 +93,7 @@ struct DiscretiserConfig {
   double wall_near_units = 30.0;          // field units: an edge nearer than this along the axis is near
   StateLayout layout = StateLayout::paper();  // the bins index() cuts the view into
   OdometryConfig odometry;  // the robot's wheel kinematics, for layouts with bearing
+  KeeperEyeConfig keeper_eye;  // depths and slide, for goalie layouts
 };
 
 class Discretiser {
@@ -93,22 +101,26 @@ class Discretiser {
   Discretiser(const DiscretiserConfig& config, const CameraConfig& camera);
 
   // The state index in config.layout; updates the lost-side memory.
-  int index(const ImageFeatures& features) { return config_.layout.index(bin(features, config_.layout)); }
+  int index(const ImageFeatures& features) {
+    if (keeper_eye_) return keeper_eye_->look(features.ball, features.robots);
+    return config_.layout.index(bin(features, config_.layout));
+  }
   // The paper's 319-state view of the same features, as the bins of its state index (the bins
   // that index ignores left at their defaults); updates the lost-side memory.
   BinnedState discretise(const ImageFeatures& features);
   // The features cut into `layout`'s bins; a layout with bearing must be config.layout's (only
-  // that one's dead-reckoned memory is kept), else std::invalid_argument.
+  // that one's dead-reckoned memory is kept), and a goalie layout has no such bins, else
+  // std::invalid_argument.
   BinnedState bin(const ImageFeatures& features, const StateLayout& layout);
   void reset();  // forget where objects were last seen
   // Own motion, one primitive or dt_s seconds of `command`; only layouts with bearing keep the
   // dead-reckoned memory.
-  void move(WheelCommand command) {
-    if (config_.layout.bearing) tracker_.move(command);
-  }
+  void move(WheelCommand command) { move(command, config_.odometry.primitive_s); }
   void move(WheelCommand command, double dt_s) {
     if (config_.layout.bearing) tracker_.move(command, dt_s);
+    if (keeper_eye_) keeper_eye_->slide(command, dt_s);
   }
+  bool goalie() const { return keeper_eye_.has_value(); }  // config.layout is a goalie layout
 
  private:
   int position(const BlobFeatures& blob, int bins) const;
@@ -132,6 +144,7 @@ class Discretiser {
   // Whether each object was in view in the last frame bin() read (layouts with confirm).
   bool ball_in_view_last_ = false, goal_in_view_last_ = false;
   LastSeenTracker tracker_;
+  std::optional<KeeperEye> keeper_eye_;  // goalie layouts only
 };
 
 }  // namespace vbrl

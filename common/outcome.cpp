@@ -1,5 +1,7 @@
-// outcome.cpp: the names of outcome.h's episode ends.
+// outcome.cpp: the names and rewards of outcome.h's episode ends.
 #include "common/outcome.h"
+
+#include <stdexcept>
 
 namespace vbrl {
 
@@ -12,6 +14,22 @@ const char* outcome_name(Outcome o) {
     case Outcome::kTruncated: return "truncated";
   }
   return "unknown";
+}
+
+double shooter_reward(Outcome o) {
+  if (o == Outcome::kRunning) throw std::invalid_argument("shooter_reward: the episode has not ended");
+  return o == Outcome::kGoal ? 1.0 : 0.0;
+}
+
+double keeper_reward(Outcome shooter_outcome) {
+  switch (shooter_outcome) {
+    case Outcome::kBallOut:
+    case Outcome::kTruncated: return 1.0;
+    case Outcome::kGoal:
+    case Outcome::kRobotOut: return 0.0;
+    case Outcome::kRunning: break;
+  }
+  throw std::invalid_argument("keeper_reward: the shooter's episode has not ended");
 }
 
 }  // namespace vbrl

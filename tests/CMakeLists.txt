@@ -55,6 +55,7 @@ vbrl_add_test(test_keeper_view vbrl_robot)
 vbrl_add_test(test_real_agent vbrl_robot qserver qctl real_agent)
 vbrl_add_test(test_robot_emulator vbrl_emulator robot_emulator qserver sim_agent real_agent)
 vbrl_add_test(test_referee vbrl_robot robot_emulator qserver sim_agent real_agent qctl referee)
+vbrl_add_test(test_keeper_robot vbrl_emulator robot_emulator qserver real_agent qctl)
 vbrl_add_test(test_calibrate vbrl_robot robot_emulator vbrl_calibrate real_agent)
 # the ROS 2 path: names, types, Twist and images without a network; then real_agent against
 # robot_emulator --ros2 and against the test playing a ROS 2 robot (domains 193-197)

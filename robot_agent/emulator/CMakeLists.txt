@@ -1,11 +1,13 @@
 # vbrl_emulator: the simulated field served as a camera robot (MJPEG over HTTP and motor lines,
-# or a ROS 2 robot's topics, ros2_robot.h; faults on request); robot_emulator.
+# or a ROS 2 robot's topics, ros2_robot.h; faults on request; a goalkeeper robot beside the
+# shooter, keeper_station.h); robot_emulator.
 add_library(vbrl_emulator STATIC
   camera_look.cpp
   emulated_field.cpp
   field_markings.cpp
   line_latency.cpp
   ground_truth_log.cpp
+  keeper_station.cpp
   mjpeg_server.cpp
   motor_receiver.cpp
   overhead_view.cpp

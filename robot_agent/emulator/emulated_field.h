@@ -4,6 +4,12 @@
 // noise-free discretiser, as sim_body.h computes its ground truth. The emulator's clock,
 // network and camera look are elsewhere (robot_emulator.cpp, mjpeg_server.h, camera_look.h).
 //
+// With a keeper (robot_emulator --keeper, issue 29) a second robot stands on the field: a
+// goalkeeper placed at the goal's centre at each start (keeper_script.h's pose, facing the
+// field), driven by its own wheel command as keeper_eye.h reads one (it slides along the goal
+// line at (l + r) / 2 of the top speed) and held between the posts, as a keeper on a rail.
+// The shooter's episode ends by the simulator's rules as before, the keeper's with it.
+//
 // Units: field units, seconds, degrees (sim_world.h).
 #pragma once
 
@@ -30,6 +36,8 @@ struct FieldConfig {
   double time_limit_s = 60.0;
   CameraConfig camera;
   DiscretiserConfig discretiser;  // its layout cuts the true state
+  bool keeper = false;            // a goalkeeper on the field too
+  double keeper_top_speed = 30.0; // field units/s: the keeper's slide at FF (PhysicsConfig::wheel_speed)
 };
 
 class EmulatedField {
@@ -37,11 +45,14 @@ class EmulatedField {
   explicit EmulatedField(const FieldConfig& config);
 
   void begin_episode();  // the next start: episode() counts up from 1
-  // One primitive (1/30 s) of `command`; the outcome of the episode so far.
-  Outcome step(WheelCommand command);
+  // One primitive (1/30 s) of `command` (and of `keeper_command` for the keeper, when there is
+  // one); the outcome of the episode so far.
+  Outcome step(WheelCommand command, WheelCommand keeper_command = {MotorCommand::kStop, MotorCommand::kStop});
   Outcome outcome() const { return outcome_; }  // of the episode so far
 
   const SimWorld& world() const { return world_; }
+  bool has_keeper() const { return config_.keeper; }
+  static constexpr int kKeeperIndex = 1;  // the keeper's index in world() when there is one
   int episode() const { return episode_; }
   int true_state() const { return true_state_; }
   double episode_seconds() const;  // emulated time since the episode's start
@@ -49,6 +60,7 @@ class EmulatedField {
 
  private:
   void look();
+  void drive_keeper(WheelCommand command);
 
   FieldConfig config_;
   SimWorld world_;

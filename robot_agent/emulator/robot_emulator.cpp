@@ -15,6 +15,9 @@
 // With --ros2 it is a ROS 2 robot instead (ros2_robot.h): the camera on an image topic (Image
 // in --ros2-encoding, or CompressedImage), odometry on /odom, the wheels from Twist on /cmd_vel,
 // on ROS domain --ros2-domain; looks, faults and the 0.2 s robot-side watchdog are the same.
+// With --keeper a goalkeeper shares the field (emulated_field.h), a camera robot of its own
+// (keeper_station.h): its MJPEG camera and motor-line UDP port are printed on a second line,
+// and the referee calls its episodes under --keeper-robot too.
 // Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
 // or the log cannot be opened.
 #include <CLI/CLI.hpp>
@@ -41,6 +44,7 @@
 #include "robot_agent/emulator/line_latency.h"
 #include "robot_agent/emulator/emulated_field.h"
 #include "robot_agent/emulator/ground_truth_log.h"
+#include "robot_agent/emulator/keeper_station.h"
 #include "robot_agent/emulator/mjpeg_server.h"
 #include "robot_agent/emulator/motor_receiver.h"
 #include "robot_agent/emulator/overhead_view.h"
@@ -88,6 +92,7 @@ struct Options {
   bool ros2 = false;           // a ROS 2 robot's topics instead of MJPEG and motor lines
   std::string ros2_image = "raw";  // raw (Image) or compressed (CompressedImage)
   vbrl::Ros2RobotConfig ros2_robot;
+  vbrl::KeeperStationConfig keeper{.camera = vbrl::keeper_camera()};  // --keeper: the goalkeeper's ports and name
 };
 
 struct Summary {
@@ -111,6 +116,7 @@ class Emulator {
     if (!o.log.empty()) log_ = std::make_unique<vbrl::GroundTruthLog>(o.log);
     if (o.overhead) overhead_ = std::make_unique<vbrl::MjpegServer>(o.overhead_port);
     if (o.referee) referee_ = std::make_unique<vbrl::RefereeWriter>(o.domain, o.referee_robot, vbrl::default_referee_id("emulator"));
+    if (o.field.keeper) keeper_ = std::make_unique<vbrl::KeeperStation>(o.keeper);
   }
 
   void announce() const {
@@ -123,6 +129,10 @@ class Emulator {
                 << motors_->udp_port();
       if (o_.pty) std::cout << " pty " << motors_->pty_path();
       std::cout << std::endl;
+    }
+    if (keeper_) {
+      std::cout << "robot_emulator: keeper camera http://127.0.0.1:" << keeper_->http_port() << "/stream.mjpg motors udp://127.0.0.1:"
+                << keeper_->udp_port() << std::endl;
     }
     if (overhead_) {
       const auto rect = [](const cv::Rect2d& r) {
@@ -148,6 +158,7 @@ class Emulator {
       bool next = false;
       if (pause_frames > 0) {  // still frames of the episode's end, the wheels idle
         in_force_ = command_now();
+        if (keeper_) keeper_->command_now(kSilenceStopS);
         next = --pause_frames == 0;
       } else if (advance(per_frame) != vbrl::Outcome::kRunning) {
         end_episode();
@@ -158,6 +169,7 @@ class Emulator {
       ++sum_.frames;
       sum_.emulated_s = double(sum_.frames) * frame_s;  // the time of the world this frame shows
       const bool sent = offer();  // the episode's last frame is sent and logged too
+      if (keeper_) keeper_->show(field_.world(), vbrl::EmulatedField::kKeeperIndex);
       if (overhead_ && overhead_->has_client()) {
         std::vector<unsigned char> top;
         cv::imencode(".jpg", overhead_view_.draw(field_.world()), top, {cv::IMWRITE_JPEG_QUALITY, 90});
@@ -183,7 +195,8 @@ class Emulator {
             {"frame_to_line_ms", {{"p50", lat.p50_ms}, {"p99", lat.p99_ms}, {"max", lat.max_ms}}},
             {"frames_answered", lat.answered}, {"frames_unanswered", lat.unanswered}, {"end", s.end},
             {"twists_applied", ros2_ ? ros2_->twists() : 0}, {"zero_twists", ros2_ ? ros2_->zero_twists() : 0},
-            {"bad_twists", ros2_ ? ros2_->bad_twists() : 0}};
+            {"bad_twists", ros2_ ? ros2_->bad_twists() : 0},
+            {"keeper_frames_sent", keeper_ ? keeper_->frames_sent() : 0}, {"keeper_lines_applied", keeper_ ? keeper_->lines_applied() : 0}};
   }
 
  private:
@@ -220,7 +233,7 @@ class Emulator {
     vbrl::Outcome outcome = vbrl::Outcome::kRunning;
     for (int i = 0; i < primitives && outcome == vbrl::Outcome::kRunning; ++i) {
       in_force_ = command_now();
-      outcome = field_.step(in_force_);
+      outcome = keeper_ ? field_.step(in_force_, keeper_->command_now(kSilenceStopS)) : field_.step(in_force_);
     }
     draw();
     return outcome;
@@ -230,11 +243,13 @@ class Emulator {
     field_.begin_episode();
     draw();
     if (referee_) referee_->call(vbrl::RefereeSignal::kReady, sum_.emulated_s);
+    if (keeper_) keeper_->call(vbrl::RefereeSignal::kReady, sum_.emulated_s);
   }
 
   void draw() {
     const vbrl::SimWorld& w = field_.world();
-    const cv::Mat& rendered = renderer_.render(w.robot(), w.ball_x(), w.ball_y());
+    const cv::Mat& rendered = field_.has_keeper() ? renderer_.render(w.robot(), w.ball_x(), w.ball_y(), w.poses_seen_by(0))
+                                                  : renderer_.render(w.robot(), w.ball_x(), w.ball_y());
     look_.apply(o_.field_lines ? markings_.draw(rendered, w.robot()) : rendered);
     jpeg_ = look_.encode();
   }
@@ -243,6 +258,7 @@ class Emulator {
     spdlog::info("robot_emulator: episode {} {} after {:.2f} s ({} goals in {} episodes)", field_.episode(),
                  vbrl::outcome_name(field_.outcome()), field_.episode_seconds(), field_.ended(vbrl::Outcome::kGoal), completed());
     if (referee_) referee_->call(*vbrl::signal_for(field_.outcome()), sum_.emulated_s);
+    if (keeper_) keeper_->call(*vbrl::signal_for(field_.outcome()), sum_.emulated_s);
   }
 
   // The frame to the camera stream, through the faults; false when it is not sent.
@@ -274,6 +290,7 @@ class Emulator {
   std::unique_ptr<vbrl::RefereeWriter> referee_;
   std::unique_ptr<vbrl::MjpegServer> overhead_;  // --overhead: the referee camera above the field
   std::unique_ptr<vbrl::Ros2Robot> ros2_;        // --ros2: camera, odometry and wheels on ROS 2 topics
+  std::unique_ptr<vbrl::KeeperStation> keeper_;  // --keeper: the goalkeeper's camera, motors and calls
   vbrl::OverheadView overhead_view_;
   std::mt19937_64 fault_rng_;
   std::vector<unsigned char> jpeg_;
@@ -350,6 +367,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--referee", o.referee, "be the field's referee: call each episode's outcome and \"ready\" on vbrl/referee");
   app.add_option("--domain", o.domain, "DDS domain id of the referee's calls")->check(CLI::Range(0, 232));
   app.add_option("--referee-robot", o.referee_robot, "the robot name the referee calls (real_agent's --agent-id or --referee-robot)");
+  app.add_flag("--keeper", o.field.keeper, "a goalkeeper on the field too, a camera robot of its own (its camera and motor ports printed)");
+  app.add_option("--keeper-http-port", o.keeper.http_port, "the keeper's camera TCP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
+  app.add_option("--keeper-udp-port", o.keeper.udp_port, "the keeper's motor-line UDP port on 127.0.0.1 (0: a free one, printed)")->check(CLI::Range(0, 65535));
+  app.add_option("--keeper-robot", o.keeper.robot, "the keeper's robot name the referee calls (default: --referee-robot with -keeper)");
   app.add_flag("--json", o.json, "print a JSON summary as the last line");
   add_ros2_options(app, o);
 }
@@ -365,6 +386,12 @@ void finish_options(Options& o) {
   if (o.look.blur_kernel > 1 && o.look.blur_kernel % 2 == 0) throw std::invalid_argument("--blur " + std::to_string(o.look.blur_kernel) + ": the kernel must be odd");
   o.field.discretiser.layout = vbrl::StateLayout::parse(o.states);  // "paper", "rich" or a key=value spec
   o.ros2_robot.kind = vbrl::image_kind(o.ros2_image, "");
+  if (o.field.keeper && o.ros2) throw std::invalid_argument("--keeper with --ros2: the keeper is served as MJPEG and motor lines only");
+  o.keeper.look = o.look;
+  o.keeper.seed = o.field.seed;
+  o.keeper.referee = o.referee;
+  o.keeper.domain = o.domain;
+  if (o.keeper.robot.empty()) o.keeper.robot = o.referee_robot + "-keeper";
 }
 
 }  // namespace

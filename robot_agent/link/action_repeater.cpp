@@ -22,9 +22,14 @@ void ActionRepeater::see(const WheelCommand& command, const Sight& sight) {
 ActionResult ActionRepeater::result(ActionResult r, Outcome outcome, int before) const {
   r.state = state_;
   r.outcome = outcome;
-  r.reward = outcome == Outcome::kGoal ? 1.0 : 0.0;
-  r.terminated = outcome == Outcome::kGoal || outcome == Outcome::kBallOut || outcome == Outcome::kRobotOut;
-  r.truncated = outcome == Outcome::kTruncated;
+  if (discretiser_.goalie()) {  // a goalkeeper's episode ends with the shooter's, whatever ended it
+    r.reward = outcome == Outcome::kRunning ? 0.0 : keeper_reward(outcome);
+    r.terminated = outcome != Outcome::kRunning;
+  } else {
+    r.reward = outcome == Outcome::kRunning ? 0.0 : shooter_reward(outcome);
+    r.terminated = outcome == Outcome::kGoal || outcome == Outcome::kBallOut || outcome == Outcome::kRobotOut;
+    r.truncated = outcome == Outcome::kTruncated;
+  }
   r.capped = outcome == Outcome::kRunning && state_ == before;
   return r;
 }

@@ -1,8 +1,8 @@
 // action_repeater.h: one action of the paper's section 4.1b, the answer to the state-action
 // deviation problem: the action's primitive (1/30 s of one wheel command) is repeated until
 // the discretised state changes, the episode ends, or the repetition cap is hit. It owns the
-// discretiser, so the robot's memory of lost objects (bearing layouts) follows every
-// primitive's command. The same repeater drives the simulated and the real body (body.h).
+// discretiser, so the robot's memory of lost objects (bearing layouts), or a goalkeeper's
+// place (goalie layouts), follows every primitive's command. The same repeater drives the simulated and the real body (body.h).
 #pragma once
 
 #include <cstdint>
@@ -15,8 +15,8 @@ namespace vbrl {
 
 struct ActionResult {
   int state = 0;              // s' as the (possibly noisy) camera discretised it
-  double reward = 0;          // 1 on a goal, else 0
-  bool terminated = false;    // goal, ball out or robot out
+  double reward = 0;          // the end's reward (common/outcome.h): a shooter's 1 on a goal, a goalie layout's keeper_reward; else 0
+  bool terminated = false;    // goal, ball out or robot out (goalie layouts: any end, the shooter's episode's)
   bool truncated = false;     // the episode's time (or a real run) ran out
   bool capped = false;        // repetition cap hit without a state change
   std::uint32_t primitives = 0;

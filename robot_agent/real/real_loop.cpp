@@ -25,6 +25,7 @@ RealLoop::RealLoop(const RealLoopOptions& o, const std::atomic<bool>& stop)
   channel_.attach(server.participant, server.server_id, server.status_layout_code, !o.server_id.empty());
   discretiser_.layout = server.layout;
   discretiser_.odometry = o.odometry;
+  discretiser_.keeper_eye.top_speed = o.odometry.wheel_speed;  // a goalie layout: the slide at FF is a wheel's speed
   if (o.referee) referee_ = std::make_unique<RefereeListener>(channel_.participant(), o.referee_config);
   refereed_ = std::make_unique<RefereedBody>(body_, referee_.get());
   if (!o.frames_csv.empty()) frame_log_ = std::make_unique<FrameLog>(o.frames_csv, server.layout);

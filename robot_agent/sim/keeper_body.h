@@ -12,14 +12,9 @@
 // centroid and area, not cut by the ball (a ball of 6 in front of a box of 16 x 12 moves the
 // blob's centroid by under a fifth of the box's width). Seen: at least kMinBlobAreaPx2.
 //
-// Bins: positions are the centroid's fifths (thirds) of the image width, left to right.
-// Ball size by the depth its diameter gives: D = 2 sqrt(area / pi) px; a ball of radius r at
-// depth z spans D = 2 f r / z, so z = 2 f r / D = 960 / D for the default lens. Near when
-// z < near_depth (30: the ball reaches the line within a second at the shooter's push, 42
-// field units/s decaying by friction), far when z > far_depth (80), medium between. Lost:
-// the side of the image it was last seen on (lost-L before it was seen this episode).
-// Place: the keeper's x as it dead-reckons it from its own slide commands since the episode
-// began (a push from the shooter moves it without its knowing), in K equal bins of the mouth.
+// Bins and place: common/keeper_eye.h (the ball's depth from its size, N nearer than
+// near_depth, F farther than far_depth; the place dead-reckoned from its own slide commands,
+// so a push from the shooter moves it without its knowing).
 //
 // Actions: action a is (left, right) motor signs (l, r) in {+1, 0, -1} (action_space.h);
 // the keeper slides at (l + r) / 2 times the top speed (PhysicsConfig::wheel_speed, 30 field
@@ -28,15 +23,12 @@
 // and every action the table holds has one meaning. A command that would take its
 // dead-reckoned x beyond a post (x = 75 or 125) is cut to stop there.
 //
-// Reward (keeper_reward): 1 when the shooter's episode ends without a goal for a reason the
-// keeper caused or outlasted: the ball out (a block or a deflection sends it out; so does a
-// miss, which a keeper in the way forces) and the time up (60 s without a goal: the keeper
-// outlasted the shooter); 0 for a goal and for the shooter leaving the field (its own error,
-// which no keeper move on the goal line causes). Steps before the end: 0. Within [0, 1].
+// Reward: keeper_reward (common/outcome.h).
 #pragma once
 
 #include "common/camera.h"
 #include "common/image_features.h"
+#include "common/keeper_eye.h"
 #include "common/keeper_layout.h"
 #include "common/outcome.h"
 #include "common/pose.h"
@@ -58,8 +50,6 @@ struct KeeperBodyConfig {
 
 // The slide an action asks for, as a fraction of the top speed in [-1, 1] (+ = +x).
 double keeper_slide_fraction(int action);
-// The keeper's reward for the shooter's episode ending in `shooter_outcome` (not kRunning).
-double keeper_reward(Outcome shooter_outcome);
 
 // What the keeper's camera shows: the ball (occluded by the other robots) and the shooter's blob.
 struct KeeperView {
@@ -73,24 +63,18 @@ class KeeperBody {
   explicit KeeperBody(const KeeperBodyConfig& config);
 
   // A new episode: the dead-reckoned x at the start pose's, the ball's side forgotten.
-  void reset();
+  void reset() { eye_.reset(); }
   // The keeper's state now (its layout's index); remembers the side the ball is seen on.
   int look(const SimWorld& world, int keeper_index);
   // Sets the keeper's slide for the next primitive from `action` and dead-reckons it.
   void command(SimWorld& world, int keeper_index, int action);
-  KeeperBins bins(const KeeperView& view) const;  // the view's bins with the remembered side and place
-  double believed_x() const { return believed_x_; }  // field units
+  KeeperBins bins(const KeeperView& view) const { return eye_.bins(view.ball, view.shooter); }  // with the remembered side and place
+  double believed_x() const { return eye_.believed_x(); }  // field units
   const KeeperBodyConfig& config() const { return config_; }
 
  private:
-  int position_bin(double centroid_x_px) const;
-  int size_bin(double area_px2) const;
-  int place_bin() const;
-
   KeeperBodyConfig config_;
-  double focal_px_;
-  double believed_x_ = 0;  // field units, dead reckoned
-  int ball_lost_ = 0;      // 0 lost-L, 1 lost-R
+  KeeperEye eye_;
 };
 
 }  // namespace vbrl
