@@ -210,6 +210,11 @@ LiveModel::Taken LiveModel::on_pose(const vbrl_msg_SimPose& p, const std::option
   // Each sample starts where the last ended: its first pose is already in the path.
   for (std::uint32_t i = path_.empty() ? 0 : 1; i < p.path._length; ++i) path_.push_back(p.path._buffer[i]);
   if (path_.size() > kMaxPathPoints) halve(path_);
+  others_.clear();  // the field's other robots as this sample has them
+  for (std::uint32_t i = 0; i < p.others._length && i < std::uint32_t(vbrl_msg_MAX_FIELD_ROBOTS); ++i) {
+    const vbrl_msg_RobotPlace& r = p.others._buffer[i];
+    if (std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.heading_deg)) others_.push_back(r);
+  }
   return Taken::kTaken;
 }
 
@@ -250,6 +255,7 @@ bool LiveModel::select(const std::string& agent_id) {
   if (selected_ != agent_id) {
     selected_ = agent_id;
     path_.clear();
+    others_.clear();
     frame_ = {};
   }
   return true;
@@ -263,6 +269,7 @@ void LiveModel::ensure_selection(Clock::time_point now) {
     if (a.body != vbrl_msg_BODY_SIM || gone(a, now)) continue;
     selected_ = id;
     path_.clear();
+    others_.clear();
     frame_ = {};
     return;
   }
@@ -311,6 +318,8 @@ json LiveModel::view_json() const {
     path.push_back({round_to(p.robot_x, 1), round_to(p.robot_y, 1), round_to(p.robot_heading_deg, 0), round_to(p.ball_x, 1),
                     round_to(p.ball_y, 1)});
   }
+  json others = json::array();
+  for (const vbrl_msg_RobotPlace& r : others_) others.push_back({round_to(r.x, 1), round_to(r.y, 1), round_to(r.heading_deg, 0)});
   json frame = nullptr;
   if (!frame_.jpeg.empty()) {
     frame = {{"seq", frame_.frame_seq}, {"episode", frame_.episode},          {"state", frame_.state},
@@ -318,7 +327,7 @@ json LiveModel::view_json() const {
              {"height", frame_.height}, {"ball", outline_json(frame_.ball)}, {"goal", outline_json(frame_.goal)}};
   }
   return {{"agent", selected_}, {"episode", path_episode_}, {"primitives", path_primitives_}, {"path", std::move(path)},
-          {"frame", std::move(frame)}};
+          {"others", std::move(others)}, {"frame", std::move(frame)}};
 }
 
 json LiveModel::server_json(Clock::time_point now) const {

@@ -137,6 +137,7 @@ class LiveModel {
   std::string selected_;
   std::uint32_t path_episode_ = 0, path_primitives_ = 0;
   std::vector<vbrl_msg_FieldPose> path_;
+  std::vector<vbrl_msg_RobotPlace> others_;  // the watched robot's field's other robots, as its last pose sample had them
   Frame frame_;
 };
 

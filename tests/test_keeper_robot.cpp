@@ -3,7 +3,8 @@
 // geometric view gives (keeper_body.h), the discretiser of a goalie layout dead-reckons the
 // keeper's place from its commands, the repeater pays the keeper's reward, and robot_emulator
 // --keeper serves a second robot on the field that real_agent --role keeper learns with, beside
-// a shooter's real_agent, on one qserver with the keeper role (DDS domain 59).
+// a shooter's real_agent, on one qserver with the keeper role (DDS domain 59); and the
+// dashboard's top-down view draws a watched sim_agent robot's keeper (domain 58, page on 4477).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -22,6 +23,8 @@
 #include "tests/emulator_endpoints.h"
 #include "tests/process.h"
 
+#include <httplib.h>  // after Eigen (robot_agent/sim): included before it, Eigen's product kernels do not compile
+
 namespace vbrl::test {
 namespace {
 
@@ -29,6 +32,8 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 constexpr int kDomain = 59;
+constexpr int kDashboardDomain = 58;
+constexpr int kDashboardPort = 4477;
 
 DiscretiserConfig goalie_discretiser() {
   DiscretiserConfig c;
@@ -154,6 +159,32 @@ TEST(KeeperRobot, TheEmulatorsKeeperLearnsThroughRealAgentInTheKeeperRole) {
   const nlohmann::json e = last_json_line(dir / "emulator.out");
   EXPECT_GT(e["keeper_frames_sent"].get<int>(), 100);
   EXPECT_GT(e["keeper_lines_applied"].get<int>(), 100);  // the keeper's wheels took its own agent's lines
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+TEST(KeeperOnTheField, TheDashboardDrawsTheWatchedRobotsKeeperAndItsCameraSeesIt) {
+  const fs::path dir = temp_dir("keeper-dashboard");
+  const std::string domain = std::to_string(kDashboardDomain);
+  Process server({bin("qserver"), "--domain", domain, "--store", (dir / "store.sqlite").string(), "--seed", "1"}, dir / "qserver.out");
+  Process agents({bin("sim_agent"), "--domain", domain, "--count", "1", "--episodes", "100000000", "--keeper", "still"}, dir / "agents.out");
+  Process dashboard({bin("vbrl_dashboard"), "--domain", domain, "--port", std::to_string(kDashboardPort)}, dir / "dashboard.out");
+  httplib::Client page("127.0.0.1", kDashboardPort);
+  nlohmann::json view;
+  for (int i = 0; i < 150; ++i) {
+    if (const auto res = page.Get("/api/snapshot"); res && res->status == 200) {
+      view = nlohmann::json::parse(res->body, nullptr, false)["view"];
+      if (view.is_object() && !view["others"].empty() && !view["frame"].is_null()) break;
+    }
+    std::this_thread::sleep_for(200ms);
+  }
+  ASSERT_TRUE(view.is_object() && !view["others"].empty()) << view.dump() << read_file(dir / "dashboard.out");
+  const nlohmann::json keeper = view["others"][0];  // [x, y, heading]
+  EXPECT_NEAR(keeper[0].get<double>(), keeper_start_pose().x, field::kGoalWidth / 2);  // in its mouth (a push may move a still keeper)
+  EXPECT_NEAR(keeper[1].get<double>(), keeper_start_pose().y, field::kRobotLength);
+  EXPECT_EQ(view["others"].size(), 1u);
+  EXPECT_FALSE(view["frame"].is_null()) << view.dump();  // the watched robot's camera, drawn with the keeper in it
+  EXPECT_EQ(dashboard.stop(), 0) << dashboard.output();
+  EXPECT_EQ(agents.stop(), 0) << agents.output();
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

@@ -189,7 +189,7 @@ $('page-next').onclick = () => { page.agentPage += 1; };
 // ---- the chosen robot: top-down view and camera --------------------------------------------
 function showView(v) {
   $('view-agent').textContent = v.agent ? `${v.agent}, episode ${v.episode}, ${v.primitives} primitives` : 'no simulated robot heard';
-  drawField(v.path);
+  drawField(v.path, v.others || []);
   const f = v.frame;
   if (f && f.seq !== page.frameSeq && !page.frameLoading) {
     page.frameLoading = true;
@@ -205,7 +205,9 @@ function showView(v) {
   }
 }
 
-function drawField(path) {
+// The watched robot's path and pose (blue), the ball's path and place (red), and the field's
+// other robots where they stand now (yellow, as the cameras see them: a keeper).
+function drawField(path, others = []) {
   const cv = $('field'), g = cv.getContext('2d');
   const M = 10, S = (cv.width - 2 * M) / FIELD_SIDE;
   const px = (x) => M + x * S, py = (y) => M + (FIELD_SIDE - y) * S;  // the goal at the top
@@ -222,12 +224,17 @@ function drawField(path) {
   trail(0, 'rgba(150,200,255,0.9)');
   trail(3, 'rgba(255,160,160,0.9)');
   const [rx, ry, heading, bx, by] = path[path.length - 1];
-  g.save();
-  g.translate(px(rx), py(ry));
-  g.rotate(-heading * Math.PI / 180);  // counter-clockwise in the field is clockwise on screen
-  g.fillStyle = '#1f4fd0'; g.fillRect(-ROBOT_L / 2 * S, -ROBOT_W / 2 * S, ROBOT_L * S, ROBOT_W * S);
-  g.fillStyle = '#fff'; g.fillRect(ROBOT_L / 2 * S - 3, -2, 3, 4);  // the camera, looking ahead
-  g.restore();
+  const robot = (x, y, h, colour) => {
+    g.save();
+    g.translate(px(x), py(y));
+    g.rotate(-h * Math.PI / 180);  // counter-clockwise in the field is clockwise on screen
+    g.fillStyle = colour; g.fillRect(-ROBOT_L / 2 * S, -ROBOT_W / 2 * S, ROBOT_L * S, ROBOT_W * S);
+    g.fillStyle = '#fff'; g.fillRect(ROBOT_L / 2 * S - 3, -2, 3, 4);  // the camera, looking ahead
+    g.restore();
+  };
+  for (const [ox, oy, oh] of others) robot(ox, oy, oh, '#e0c000');
+  robot(rx, ry, heading, '#1f4fd0');
+  cv.dataset.others = others.length;
   g.fillStyle = '#e02020'; g.beginPath(); g.arc(px(bx), py(by), Math.max(3, BALL_R * S), 0, 2 * Math.PI); g.fill();
 }
 

@@ -1,6 +1,7 @@
 // sim_agent: K simulated robots learning (or being evaluated) against a running qserver.
 // Learning starts come from the server's curriculum; with --eval the server answers
 // greedy actions, learns nothing, and starts are drawn from --seed at --difficulty.
+// With --keeper LEVEL every robot plays against a scripted goalkeeper on its goal line.
 // With --json the last line of stdout is one JSON object (episodes, goals, success_rate,
 // mean_primitives, misdetection_ratio, ...). With --progress, a progress line on stderr
 // (common/progress_line.h: episodes done of --episodes, rate, time left, goals): rewritten in
@@ -17,6 +18,7 @@
 #include "common/role_name.h"
 #include "common/progress_line.h"
 #include "common/config_file.h"
+#include "robot_agent/sim/keeper_script.h"
 #include "robot_agent/sim/sim_fleet.h"
 
 namespace {
@@ -44,6 +46,13 @@ int main(int argc, char** argv) {
   app.add_option("--states", o.states, "state layout: auto (ask the server), paper, rich or a key=value spec");
   app.add_option("--role", o.role, "the server's role to learn in (qserver --role), e.g. keeper (default: its first, the shooter)")
       ->check([](const std::string& r) { return r.empty() || vbrl::valid_role_name(r) ? "" : "1 to 31 of a-z, 0-9, _, starting with a letter"; });
+  app.add_option_function<std::string>(
+         "--keeper",
+         [&o](const std::string& level) {
+           o.robot.keeper = vbrl::parse_keeper_level(level);
+           if (!o.robot.keeper) throw CLI::ValidationError("--keeper", "'" + level + "' is no keeper level: still, or a speed fraction in (0, 1] such as 0.25");
+         },
+         "a scripted goalkeeper on every robot's field: still, or following the ball at this fraction of the top speed (0.25, 0.5, 1)");
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix: ids are <prefix>-<random>-<k> (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);

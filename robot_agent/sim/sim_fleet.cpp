@@ -139,7 +139,8 @@ class Fleet {
     for (std::size_t i : watched_) {
       const Slot& s = slots_[i];
       const SimWorld& w = s.robot.world();
-      view_->publish_due(s.link.agent_id(), {s.episode, w.primitives(), w.robot(), w.ball_x(), w.ball_y(), s.link.last_report().state}, now);
+      view_->publish_due(s.link.agent_id(), {s.episode, w.primitives(), w.robot(), w.ball_x(), w.ball_y(), s.link.last_report().state, w.poses_seen_by(0)},
+                         now);
     }
   }
 

@@ -142,6 +142,14 @@ void SimView::publish_pose(const std::string& agent_id, Watch& w, const RobotVie
   m.path._buffer = w.path.data();
   m.path._length = m.path._maximum = std::uint32_t(w.path.size());
   m.path._release = false;
+  w.others.clear();
+  for (const RobotPose& r : view.others) {
+    if (w.others.size() == std::size_t(vbrl_msg_MAX_FIELD_ROBOTS)) break;
+    w.others.push_back({r.x, r.y, r.heading_deg});
+  }
+  m.others._buffer = w.others.data();
+  m.others._length = m.others._maximum = std::uint32_t(w.others.size());
+  m.others._release = false;
   pose_writer_.write(m);
   w.path.clear();
   w.path.push_back(now);  // the next segment starts where this one ended
@@ -149,7 +157,7 @@ void SimView::publish_pose(const std::string& agent_id, Watch& w, const RobotVie
 
 // Rendered and segmented as sim_agent --vision render would see it (without noise), JPEG.
 void SimView::publish_frame(const std::string& agent_id, Watch& w, const RobotView& view) {
-  const cv::Mat& image = renderer_.render(view.robot, view.ball_x, view.ball_y);
+  const cv::Mat& image = renderer_.render(view.robot, view.ball_x, view.ball_y, view.others);
   const ImageFeatures seen = detector_.detect(image);
   if (!cv::imencode(".jpg", image, jpeg_, {cv::IMWRITE_JPEG_QUALITY, 80}) || jpeg_.size() > vbrl_msg_SIM_FRAME_MAX_JPEG) {
     spdlog::warn("frame of '{}' not sent: JPEG encoding failed or exceeds {} bytes", agent_id, vbrl_msg_SIM_FRAME_MAX_JPEG);

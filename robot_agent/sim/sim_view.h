@@ -51,6 +51,7 @@ class SimView {
     RobotPose robot;
     double ball_x, ball_y; // field units
     int state;             // the state the robot last reported
+    std::vector<RobotPose> others;  // the field's other robots (a keeper), field frame
   };
 
   SimView(const dds::Participant& participant, const CameraConfig& camera, std::uint32_t layout_code);
@@ -82,6 +83,7 @@ class SimView {
   struct Watch {
     std::uint32_t episode = 0;
     std::vector<vbrl_msg_FieldPose> path;  // since the last sample, at most kMaxPath
+    std::vector<vbrl_msg_RobotPlace> others;  // the other robots in the last sample, at most MAX_FIELD_ROBOTS
     Clock::time_point next_pose{}, next_frame{};
     std::uint32_t frame_seq = 0;
   };
