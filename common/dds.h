@@ -87,6 +87,8 @@ template <typename T> struct TypeTraits;
   template <> struct TypeTraits<T> { static const dds_topic_descriptor_t* descriptor() { return &T##_desc; } }
 VBRL_DDS_TYPE(vbrl_msg_StateReport);
 VBRL_DDS_TYPE(vbrl_msg_ActionCommand);
+VBRL_DDS_TYPE(vbrl_msg_StateBatch);
+VBRL_DDS_TYPE(vbrl_msg_ActionBatch);
 VBRL_DDS_TYPE(vbrl_msg_MissionRequest);
 VBRL_DDS_TYPE(vbrl_msg_Mission);
 VBRL_DDS_TYPE(vbrl_msg_ControlRequest);

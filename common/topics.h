@@ -29,6 +29,9 @@ inline constexpr const char* kReferee = "vbrl/referee";                   // ref
 inline constexpr const char* kViewRequest = "vbrl/view_request";          // dashboard -> sim_agent
 inline constexpr const char* kSimPose = "vbrl/sim_pose";                  // sim_agent -> dashboards
 inline constexpr const char* kSimFrame = "vbrl/sim_frame";                // sim_agent -> dashboards
+inline constexpr const char* kStateBatch = "vbrl/state_batch";            // agent process -> server
+inline constexpr const char* kActionBatch = "vbrl/action_batch";          // server -> agent process,
+                                                                          // in the batch's reply partition
 
 // Control loop (state, action, mission and their requests): reliable, because a lost
 // report or action stalls that robot until its resend timer fires; volatile, because a
@@ -38,6 +41,15 @@ inline constexpr const char* kSimFrame = "vbrl/sim_frame";                // sim
 inline dds::Qos control_loop_qos() {
   dds::Qos q;
   q.reliable().keep_last(8);
+  return q;
+}
+
+// Batches (vbrl/state_batch, vbrl/action_batch): as the control loop, but one instance per
+// agent process carries all its robots, so the history is deeper: a pipelined fleet has two
+// batches in flight and a resend or the next round may queue behind them.
+inline dds::Qos batch_qos() {
+  dds::Qos q;
+  q.reliable().keep_last(32);
   return q;
 }
 

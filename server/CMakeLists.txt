@@ -7,6 +7,7 @@ add_library(vbrl_server STATIC
   agent_records.cpp
   agent_release.cpp
   answer_path.cpp
+  batch_members.cpp
   checkpointer.cpp
   control_files.cpp
   control_budget.cpp

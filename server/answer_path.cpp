@@ -24,11 +24,16 @@ AnswerPath::AnswerPath(const dds::Participant& participant, std::mutex& learner_
       participant, topics::kState, topics::control_loop_qos(),
       dds::Reader<vbrl_msg_StateReport>::OnAvailable{[this] { on_available(); }});
   senders_ = std::make_unique<dds::WriterIdentities>(reader_->get());
+  batch_reader_ = std::make_unique<dds::Reader<vbrl_msg_StateBatch>>(
+      participant, topics::kStateBatch, topics::batch_qos(),
+      dds::Reader<vbrl_msg_StateBatch>::OnAvailable{[this] { on_available(); }});
+  batch_senders_ = std::make_unique<dds::WriterIdentities>(batch_reader_->get());
 }
 
 AnswerPath::~AnswerPath() { stop(); }
 
 void AnswerPath::stop() {
+  close_reader(batch_reader_, learner_mutex_);
   close_reader(reader_, learner_mutex_);
   {
     std::lock_guard lock(burst_mutex_);
@@ -67,15 +72,10 @@ void AnswerPath::state_loop() {
 }
 
 void AnswerPath::drain_locked() {
-  if (!reader_ || !senders_) return;  // still being constructed, or stopped
   const auto now = std::chrono::steady_clock::now();
   try {
-    reader_->take_each_with_info([&](const vbrl_msg_StateReport* m, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
-      if (!m) return release_.on_instance_gone(from_wire(key.agent_id), info, *senders_);
-      const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
-      if (!sender) return refused_.count(AdmissionRefusal::kNotOwner);  // its writer left before the sample was taken
-      answer_locked(*m, *sender, now);
-    });
+    take_reports_locked(now);
+    take_batches_locked(now);
   } catch (const std::exception& e) {
     spdlog::error("state reports: {}", e.what());
   }
@@ -83,40 +83,122 @@ void AnswerPath::drain_locked() {
   answer_inline_ = roles_.agent_count() <= kInlineAgents || !answered;
 }
 
-void AnswerPath::answer_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender,
-                               std::chrono::steady_clock::time_point now) {
-  // The id must be the sender's (or new to the server), before anything reads the report.
-  if (const std::optional<AdmissionRefusal> refused = owners_.admit(from_wire(m.agent_id), sender, now)) {
-    return warn_rejected(m, refusal_text(*refused));
-  }
+void AnswerPath::take_reports_locked(TimePoint now) {
+  if (!reader_ || !senders_) return;  // still being constructed, or stopped
+  reader_->take_each_with_info([&](const vbrl_msg_StateReport* m, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
+    if (!m) return release_.on_instance_gone(from_wire(key.agent_id), info, *senders_);
+    const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
+    if (!sender) return refused_.count(AdmissionRefusal::kNotOwner);  // its writer left before the sample was taken
+    answer_locked(*m, *sender, now);
+  });
+}
+
+void AnswerPath::take_batches_locked(TimePoint now) {
+  if (!batch_reader_ || !batch_senders_) return;
+  batch_reader_->take_each_with_info([&](const vbrl_msg_StateBatch* b, const vbrl_msg_StateBatch& key, const dds_sample_info_t& info) {
+    if (!b) return batch_gone_locked(from_wire(key.batch_id), info);
+    const std::optional<dds::ParticipantKey> sender = batch_senders_->participant(info.publication_handle);
+    if (!sender) return refused_.count(AdmissionRefusal::kNotOwner);
+    answer_batch_locked(*b, *sender, now);
+  });
+}
+
+void AnswerPath::answer_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, TimePoint now) {
+  if (!admit_locked(m, sender, now)) return;
   AdmissionRefusal why{};
-  const ReplyRoutes::ActionWriter* writer =
-      routes_.route(wire_view(m.reply_partition), sender, now, &why);
-  if (!writer) {
-    const std::uint64_t n = routes_.refused().total();
-    if (logs_refusal(n)) {
-      spdlog::warn("refused report from '{}' ep {} seq {}: {} ({} refused so far)", from_wire(m.agent_id), m.episode, m.seq,
-                   refusal_text(why), n);
+  const ReplyRoutes::ActionWriter* writer = routes_.route(wire_view(m.reply_partition), sender, now, &why);
+  if (!writer) return warn_unrouted(&m, why);
+  if (const std::optional<vbrl_msg_ActionCommand> command = learn_locked(m, sender, now)) routes_.write_batched(writer, *command);
+}
+
+// Routed once for all its entries: a batch whose answer cannot be delivered changes nothing.
+void AnswerPath::answer_batch_locked(const vbrl_msg_StateBatch& b, const dds::ParticipantKey& sender, TimePoint now) {
+  const std::string_view partition = wire_view(b.reply_partition);
+  AdmissionRefusal why{};
+  const ReplyRoutes::BatchWriter* writer = routes_.route_batch(partition, sender, now, &why);
+  if (!writer) return warn_unrouted(nullptr, why);
+  batch_answers_.clear();
+  for (std::uint32_t i = 0; i < b.reports._length; ++i) {
+    const vbrl_msg_StateReport& m = b.reports._buffer[i];
+    if (!admit_locked(m, sender, now)) continue;
+    batch_members_.add(wire_view(b.batch_id), wire_view(m.agent_id));
+    const std::string_view own = wire_view(m.reply_partition);
+    if (!own.empty() && own != partition) {  // the answer goes to the batch's partition: no other may be named
+      refused_.count(AdmissionRefusal::kBadReplyPartition);
+      warn_rejected(m, refusal_text(AdmissionRefusal::kBadReplyPartition));
+      continue;
     }
-    return;
+    if (const std::optional<vbrl_msg_ActionCommand> command = learn_locked(m, sender, now)) batch_answers_.push_back(*command);
   }
+  if (batch_answers_.empty()) return;
+  vbrl_msg_ActionBatch answer{};
+  std::memcpy(answer.batch_id, b.batch_id, sizeof answer.batch_id);
+  answer.batch_id[sizeof answer.batch_id - 1] = '\0';
+  answer.batch_seq = b.batch_seq;
+  answer.actions._length = answer.actions._maximum = std::uint32_t(batch_answers_.size());
+  answer.actions._buffer = batch_answers_.data();
+  answer.actions._release = false;
+  routes_.write_batched(writer, answer);
+}
+
+// Every id the batch carried ends with it: freed as a single report's instance would be
+// (a dispose only by the ids' owner).
+void AnswerPath::batch_gone_locked(const std::string& batch_id, const dds_sample_info_t& info) {
+  const BatchMembers::Ids ids = batch_members_.take(batch_id);
+  const bool disposed = info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED;
+  const std::optional<dds::ParticipantKey> by = disposed ? batch_senders_->participant(info.publication_handle) : std::nullopt;
+  for (const std::string& id : ids) {
+    if (!disposed) {
+      release_.writer_left(id);
+    } else if (by && owners_.owned_by(id, *by)) {
+      release_.disposed(id, by);
+    } else {
+      batch_members_.add(batch_id, id);  // a dispose by anyone else ends nothing
+    }
+  }
+}
+
+bool AnswerPath::admit_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, TimePoint now) {
+  // The id must be the sender's (or new to the server), before anything reads the report.
+  const std::optional<AdmissionRefusal> refused = owners_.admit(from_wire(m.agent_id), sender, now);
+  if (refused) warn_rejected(m, refusal_text(*refused));
+  return !refused;
+}
+
+std::optional<vbrl_msg_ActionCommand> AnswerPath::learn_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender,
+                                                               TimePoint now) {
   Learner* learner = roles_.find(wire_view(m.role));
   if (!learner) {
     refused_.count(AdmissionRefusal::kUnknownRole);
-    return warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownRole));
+    warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownRole));
+    return std::nullopt;
   }
   std::optional<StateMsg> s = decode(m);
   if (!s) {
     refused_.count(AdmissionRefusal::kUnknownMode);
-    return warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownMode));
+    warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownMode));
+    return std::nullopt;
   }
   if (!learner->follows_protocol(*s) && !owners_.take_off_protocol_token(s->agent_id, now)) {
-    return warn_rejected(m, refusal_text(AdmissionRefusal::kRateLimited));
+    warn_rejected(m, refusal_text(AdmissionRefusal::kRateLimited));
+    return std::nullopt;
   }
   if (s->terminated || s->truncated) s->contributor = dds::to_string(sender);  // the curriculum judges episodes by sender
   const Answer a = learner->on_state(*s);
   if (a.rejected) warn_rejected(m, reject_text(*a.rejected));
-  if (a.action) routes_.write_batched(writer, action_command(m, *a.action));
+  if (!a.action) return std::nullopt;
+  return action_command(m, *a.action);
+}
+
+void AnswerPath::warn_unrouted(const vbrl_msg_StateReport* m, AdmissionRefusal why) const {
+  const std::uint64_t n = routes_.refused().total();
+  if (!logs_refusal(n)) return;
+  if (m) {
+    spdlog::warn("refused report from '{}' ep {} seq {}: {} ({} refused so far)", from_wire(m->agent_id), m->episode, m->seq,
+                 refusal_text(why), n);
+  } else {
+    spdlog::warn("refused a batch of reports: {} ({} refused so far)", refusal_text(why), n);
+  }
 }
 
 // Counted over the refusals of the Learner, the owners and this path.

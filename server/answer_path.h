@@ -18,6 +18,15 @@
 // report to the state thread cost the server a futex wake, a sleep and two context switches,
 // a quarter of its CPU per report.
 //
+// Batches (vbrl/state_batch, docs/PROTOCOL.md "Batches") come through the same path: one
+// sample carries many reports of one agent process. The batch is routed once (its reply
+// partition, as a single report's); then every entry passes the single report's admission and
+// learning code in turn (admit_locked, learn_locked): its id must be the sender's, its order,
+// rate and fields are checked and counted as a single report's are, and a refused entry is
+// only left out of the answer. The actions answered go back as one ActionBatch, in entry
+// order. When a batch's instance ends (its writer left, or its owner disposed it) every id it
+// carried is freed (batch_members.h).
+//
 // Everything it touches is guarded by the learner's mutex, which the mission and control
 // services also take; they call drain_locked first, so a request sees every report that
 // arrived before it.
@@ -28,13 +37,17 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "common/dds.h"
 #include "common/dds_identity.h"
 #include "server/admission.h"
 #include "server/agent_owners.h"
 #include "server/agent_release.h"
+#include "server/batch_members.h"
 #include "server/roles.h"
 #include "server/reply_routes.h"
 #include "vbrl.h"
@@ -63,7 +76,17 @@ class AnswerPath {
  private:
   void on_available();  // the reader's listener
   void state_loop();    // the state thread: wait for a burst, answer it
-  void answer_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, std::chrono::steady_clock::time_point now);
+  using TimePoint = std::chrono::steady_clock::time_point;
+  void take_reports_locked(TimePoint now);
+  void take_batches_locked(TimePoint now);
+  void answer_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, TimePoint now);
+  void answer_batch_locked(const vbrl_msg_StateBatch& b, const dds::ParticipantKey& sender, TimePoint now);
+  void batch_gone_locked(const std::string& batch_id, const dds_sample_info_t& info);
+  // The rules every report obeys, whether it came alone or in a batch: the id is the sender's
+  // (admit_locked), then role, mode, rate and the Learner's checks; the action, if answered.
+  bool admit_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, TimePoint now);
+  std::optional<vbrl_msg_ActionCommand> learn_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, TimePoint now);
+  void warn_unrouted(const vbrl_msg_StateReport* m, AdmissionRefusal why) const;
   void warn_rejected(const vbrl_msg_StateReport& m, const char* why) const;
 
   std::mutex& learner_mutex_;
@@ -77,10 +100,14 @@ class AnswerPath {
   std::condition_variable burst_cv_;
   bool burst_pending_ = false;
   bool stopping_ = false;
+  BatchMembers batch_members_;                          // guarded by the learner's mutex
+  std::vector<vbrl_msg_ActionCommand> batch_answers_;  // one batch's answers, reused
   std::thread state_thread_;
   // Last: the listener may fire as soon as the reader exists, and uses everything above.
   std::unique_ptr<dds::Reader<vbrl_msg_StateReport>> reader_;  // guarded by the learner's mutex
   std::unique_ptr<dds::WriterIdentities> senders_;             // guarded by the learner's mutex
+  std::unique_ptr<dds::Reader<vbrl_msg_StateBatch>> batch_reader_;  // the same, for batches
+  std::unique_ptr<dds::WriterIdentities> batch_senders_;
 };
 
 }  // namespace vbrl

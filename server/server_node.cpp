@@ -92,7 +92,7 @@ StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
 
 void ServerNode::tick(bool final) {
   // Declared before the lock, so destroyed after the unlock: see reply_routes.h.
-  std::vector<std::unique_ptr<ReplyRoutes::ActionWriter>> retired;
+  std::vector<ReplyRoutes::Retired> retired;
   std::vector<std::vector<EpisodeRecord>> finished;  // by role
   std::optional<Checkpointer::Taken> due;
   {

@@ -1,0 +1,20 @@
+// batch_members.cpp: which ids each batch instance carried (batch_members.h).
+#include "server/batch_members.h"
+
+namespace vbrl {
+
+void BatchMembers::add(std::string_view batch_id, std::string_view agent_id) {
+  auto it = members_.find(batch_id);
+  if (it == members_.end()) it = members_.emplace(std::string(batch_id), Ids{}).first;
+  if (it->second.find(agent_id) == it->second.end()) it->second.emplace(agent_id);
+}
+
+BatchMembers::Ids BatchMembers::take(std::string_view batch_id) {
+  const auto it = members_.find(batch_id);
+  if (it == members_.end()) return {};
+  Ids ids = std::move(it->second);
+  members_.erase(it);
+  return ids;
+}
+
+}  // namespace vbrl
