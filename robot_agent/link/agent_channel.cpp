@@ -36,7 +36,7 @@ bool power_of_two(std::uint64_t n) { return (n & (n - 1)) == 0; }
 
 }  // namespace
 
-AgentChannel::AgentChannel(int domain)
+AgentChannel::AgentChannel(int domain, ReportPath path)
     : domain_(domain),
       partition_(topics::agent_reply_partition()),
       participant_(domain),
@@ -52,10 +52,17 @@ AgentChannel::AgentChannel(int domain)
   }
   waitset_.attach_reader(action_reader_.get());
   waitset_.attach_reader(mission_reader_.get());
+  if (path == ReportPath::kBatch) {
+    batch_writer_.emplace(participant_, topics::kStateBatch, topics::batch_qos());
+    batch_action_reader_.emplace(participant_, topics::kActionBatch, topics::batch_qos(), dds::Reader<vbrl_msg_ActionBatch>::Handler{}, partition_);
+    batch_action_senders_.emplace(batch_action_reader_->get());
+    waitset_.attach_reader(batch_action_reader_->get());
+    pending_.reserve(vbrl_msg_MAX_BATCH);
+  }
 }
 
 void AgentChannel::connect(std::chrono::milliseconds timeout, bool missions) {
-  const bool ok = dds::wait_for_match(state_writer_, 1, timeout) &&
+  const bool ok = (batch_writer_ ? dds::wait_for_match(*batch_writer_, 1, timeout) : dds::wait_for_match(state_writer_, 1, timeout)) &&
                   (!missions || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
   if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", domain_, timeout.count() / 1000.0));
 }
@@ -168,11 +175,43 @@ bool AgentChannel::from_server(dds::WriterIdentities& senders, const dds_sample_
 }
 
 void AgentChannel::leave(const vbrl_msg_StateReport& last_report, const vbrl_msg_MissionRequest& last_request, bool missions) {
-  state_writer_.dispose(last_report);
   if (missions) mission_writer_.dispose(last_request);
+  if (!batch_writer_) return state_writer_.dispose(last_report);
+  if (batch_left_) return;
+  vbrl_msg_StateBatch key{};
+  to_wire(key.batch_id, partition_);
+  batch_writer_->dispose(key);  // every id the batches carried ends with it (server/batch_members.h)
+  batch_left_ = true;
+}
+
+void AgentChannel::send(const vbrl_msg_StateReport& report) {
+  if (!batch_writer_) return state_writer_.write_batched(report);
+  pending_.push_back(report);
+  if (pending_.size() >= batch_chunk_) send_batch();
+}
+
+void AgentChannel::set_batch_chunk(std::size_t entries) {
+  if (entries < 1 || entries > vbrl_msg_MAX_BATCH) {
+    throw std::invalid_argument(fmt::format("batch chunk {} is not within 1 to {} entries", entries, vbrl_msg_MAX_BATCH));
+  }
+  batch_chunk_ = entries;
+}
+
+void AgentChannel::send_batch() {
+  if (pending_.empty()) return;
+  vbrl_msg_StateBatch batch{};
+  to_wire(batch.batch_id, partition_);
+  to_wire(batch.reply_partition, partition_);
+  batch.batch_seq = ++batch_seq_;
+  batch.reports._length = batch.reports._maximum = std::uint32_t(pending_.size());
+  batch.reports._buffer = pending_.data();
+  batch.reports._release = false;
+  batch_writer_->write(batch);  // on the wire now: the server answers it while the caller goes on
+  pending_.clear();
 }
 
 void AgentChannel::flush() {
+  if (batch_writer_) send_batch();
   state_writer_.flush();
   mission_writer_.flush();
 }

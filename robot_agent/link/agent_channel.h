@@ -12,6 +12,13 @@
 // 250 ms); once the bound server speaks again after the claim it is a conflict, logged,
 // counted (conflicts()) and never followed. Agents dispose their
 // instances when they leave, so the server frees their records at once.
+//
+// Reports go one sample each on vbrl/state (ReportPath::kSingle: real_agent, the minimal
+// client) or gathered on vbrl/state_batch (kBatch: sim_agent): every report sent between two
+// flushes leaves as one StateBatch sample (docs/PROTOCOL.md "Batches"), or several of at most
+// batch_chunk entries each, the first sent as soon as it is full, so the server answers it
+// while the caller steps the rest of its robots. The answers come back as ActionBatch samples
+// and are handed to on_action one by one, as single answers are.
 #pragma once
 
 #include <atomic>
@@ -29,10 +36,12 @@
 
 namespace vbrl {
 
+enum class ReportPath { kSingle, kBatch };
+
 class AgentChannel {
  public:
   using Clock = std::chrono::steady_clock;
-  explicit AgentChannel(int domain);
+  explicit AgentChannel(int domain, ReportPath path = ReportPath::kSingle);
 
   // Waits until qserver's state reader (and, for learning, its mission reader and writer)
   // have matched, so nothing sent is lost; throws std::runtime_error naming the domain when
@@ -58,10 +67,14 @@ class AgentChannel {
   // until a status of the attached server is heard, and again once it regains liveliness.
   bool server_lost() const;
 
-  // Queued, and sent together at flush().
-  void send(const vbrl_msg_StateReport& report) { state_writer_.write_batched(report); }
+  // Queued, and sent together at flush() (a full batch chunk at once).
+  void send(const vbrl_msg_StateReport& report);
   void send(const vbrl_msg_MissionRequest& request) { mission_writer_.write_batched(request); }
   void flush();
+  // kBatch: the most reports one StateBatch sample carries before it is sent (1 to
+  // vbrl_msg_MAX_BATCH); the default is the bound.
+  void set_batch_chunk(std::size_t entries);
+  std::uint64_t batches_sent() const { return batch_seq_; }
 
   // Blocks until an action or a mission arrived, or timeout.
   void wait(std::chrono::milliseconds timeout) { waitset_.wait(timeout); }
@@ -73,6 +86,11 @@ class AgentChannel {
     });
     action_reader_.take_each_with_info([&](const vbrl_msg_ActionCommand* a, const vbrl_msg_ActionCommand&, const dds_sample_info_t& info) {
       if (a && from_server(action_senders_, info)) on_action(*a);
+    });
+    if (!batch_action_reader_) return;
+    batch_action_reader_->take_each_with_info([&](const vbrl_msg_ActionBatch* b, const vbrl_msg_ActionBatch&, const dds_sample_info_t& info) {
+      if (!b || !from_server(*batch_action_senders_, info)) return;
+      for (std::uint32_t i = 0; i < b->actions._length; ++i) on_action(b->actions._buffer[i]);
     });
   }
 
@@ -98,6 +116,7 @@ class AgentChannel {
     Clock::time_point at;
   };
   bool from_server(dds::WriterIdentities& senders, const dds_sample_info_t& info);
+  void send_batch();  // the reports gathered, as one StateBatch sample
   bool valid_mission(const vbrl_msg_Mission& m);
   void hear_statuses();  // takes every status waiting (the reader's listener, and follow_server)
   void follow_server();  // the status topic: the server gone, another one come
@@ -114,6 +133,15 @@ class AgentChannel {
   dds::Writer<vbrl_msg_MissionRequest> mission_writer_;
   dds::Reader<vbrl_msg_ActionCommand> action_reader_;
   dds::Reader<vbrl_msg_Mission> mission_reader_;
+  // kBatch only: the batch writer (instance batch_id_ = the reply partition), its answers'
+  // reader in the reply partition, and the reports gathered since the last batch was sent.
+  std::optional<dds::Writer<vbrl_msg_StateBatch>> batch_writer_;
+  std::optional<dds::Reader<vbrl_msg_ActionBatch>> batch_action_reader_;
+  std::optional<dds::WriterIdentities> batch_action_senders_;
+  std::vector<vbrl_msg_StateReport> pending_;
+  std::size_t batch_chunk_ = vbrl_msg_MAX_BATCH;
+  std::uint64_t batch_seq_ = 0;  // batches sent
+  bool batch_left_ = false;      // the batch instance is disposed
   dds::WaitSet waitset_;
   dds::WriterIdentities action_senders_{action_reader_.get()};
   dds::WriterIdentities mission_senders_{mission_reader_.get()};

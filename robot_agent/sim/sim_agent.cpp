@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
   app.add_option("--server", o.server_id, "the qserver to attach to, by the server_id of its status (default: the first heard)");
   app.add_option("--id-prefix", o.id_prefix, "agent id prefix: ids are <prefix>-<random>-<k> (default sim-<host>-<pid>)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "seconds to wait for qserver")->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber);
+  bool single = false;
+  app.add_flag("--single", single, "send each report as its own sample on vbrl/state, not batched on vbrl/state_batch");
+  app.add_option("--batch-split", o.batch_split,
+                 "batches a round of the fleet is cut into: 2 sends the first half while the second is simulated")
+      ->check(CLI::Range(1, 64));
   app.add_flag("--json", json, "print the summary as one JSON object on the last line");
   app.add_option("--progress", progress_period_s,
                  "show a progress line on stderr; seconds between its lines when stderr is not a terminal (default: none)")
@@ -56,6 +61,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (vbrl::config::announce(app, "sim_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.robot.vision = vbrl::vision_mode(vision);
+  o.batch = !single;
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);

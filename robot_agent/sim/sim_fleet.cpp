@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <optional>
@@ -52,11 +53,19 @@ std::uint64_t noise_seed(std::uint64_t seed, long long episode_index) {
   return seed * 0x9e3779b97f4a7c15ull + std::uint64_t(episode_index) * 0xbf58476d1ce4e5b9ull + 1;
 }
 
+// Entries of one batch sample: the fleet's round cut into batch_split parts, within the bound.
+std::size_t batch_chunk(const FleetOptions& o) {
+  const int split = std::max(1, o.batch_split);
+  return std::size_t(std::clamp((o.count + split - 1) / split, 1, int(vbrl_msg_MAX_BATCH)));
+}
+
 std::string default_prefix() { return fmt::format("sim-{}-{}", short_host_name(), ::getpid()); }
 
 class Fleet {
  public:
-  Fleet(const FleetOptions& o) : o_(o), starts_(evaluation_starts(o)), channel_(o.domain) {
+  Fleet(const FleetOptions& o)
+      : o_(o), starts_(evaluation_starts(o)), channel_(o.domain, o.batch ? ReportPath::kBatch : ReportPath::kSingle) {
+    if (o.batch) channel_.set_batch_chunk(batch_chunk(o));
     const AttachedServer server = attach_to_server(o_.states, o_.server_id, channel_.participant(), connect_timeout(), o_.role);
     channel_.attach(server.participant, server.server_id, server.status_layout_code, !o_.server_id.empty());
     o_.robot.discretiser.layout = server.layout;

@@ -33,6 +33,13 @@ struct FleetOptions {
   std::string server_id;         // the qserver to attach to (its status' server_id); empty = the first heard
   std::string role;              // the server's role the robots learn in (server/roles.h); empty = its first, the shooter
   SimRobotConfig robot;
+  // Reports of one pass of the loop go as StateBatch samples (vbrl/state_batch) rather than one
+  // sample each (vbrl/state; sim_agent --single).
+  bool batch = true;
+  // Batches a full round of the fleet is cut into: 1 sends one pass's reports together; 2 sends
+  // the first half as soon as it is gathered, so the server answers it while the second half
+  // is simulated (pipelining, sim_agent --batch-split).
+  int batch_split = 1;
   // Called on run_fleet's thread after each pass of its loop (about every 50 ms) with the counts
   // so far, e.g. for sim_agent's progress line; it only observes.
   std::function<void(const FleetSummary& so_far)> on_progress;
