@@ -10,20 +10,23 @@
 #   DIR/ROLE/permissions.p7s     what that role may publish and subscribe, signed by the CA
 #   DIR/AGENT/...                an agent identity of its own per AGENT name (below)
 # Roles (docs/PROTOCOL.md "Security"; a grant holds in every partition unless one is named):
-#   server    publishes vbrl/action, vbrl/mission, vbrl/status, vbrl/control_reply;
-#             subscribes vbrl/state, vbrl/mission_request, vbrl/control_request, vbrl/control_change
-#   agent     publishes vbrl/state, vbrl/mission_request, vbrl/sim_pose, vbrl/sim_frame;
-#             subscribes vbrl/action in partitions vbrl-reply-agent-* only, vbrl/mission,
+#   server    publishes vbrl/action, vbrl/action_batch, vbrl/mission, vbrl/status, vbrl/control_reply;
+#             subscribes vbrl/state, vbrl/state_batch, vbrl/mission_request, vbrl/control_request,
+#             vbrl/control_change
+#   agent     publishes vbrl/state, vbrl/state_batch, vbrl/mission_request, vbrl/sim_pose,
+#             vbrl/sim_frame; subscribes vbrl/action and vbrl/action_batch in partitions
+#             vbrl-reply-agent-* only, vbrl/mission,
 #             vbrl/status, vbrl/view_request, vbrl/referee
 #   control   publishes vbrl/control_request, vbrl/control_change (save, load: this role only);
 #             subscribes vbrl/control_reply in partitions vbrl-qctl-* only, vbrl/status
 #   observer  subscribes vbrl/status
 #   dashboard publishes vbrl/control_request (reads only), vbrl/view_request; subscribes
-#             vbrl/status, vbrl/state, vbrl/action, vbrl/control_reply in partitions
+#             vbrl/status, vbrl/state, vbrl/action, vbrl/state_batch, vbrl/action_batch,
+#             vbrl/control_reply in partitions
 #             vbrl-dashboard-* only, vbrl/sim_pose, vbrl/sim_frame
 #   referee   publishes vbrl/referee
 # An AGENT name (1 to 20 of A-Z a-z 0-9 _, not a role's) is an identity with the agent role's
-# grants, subject "CN=vbrl agent AGENT", reading vbrl/action only in partitions
+# grants, subject "CN=vbrl agent AGENT", reading vbrl/action and vbrl/action_batch only in partitions
 # vbrl-reply-AGENT-*: the partition an agent process with that identity answers in
 # (common/topics.h), so one robot's certificate reads no other robot's actions.
 # deploy/security.sh --add-agent DIR AGENT... adds agent identities to an existing DIR, signed
@@ -147,8 +150,8 @@ EOF
 # A grant is TOPIC (in every partition) or TOPIC@PARTITION (in the partitions that pattern names).
 publishes() {
   case $1 in
-    server) echo "vbrl/action vbrl/mission vbrl/status vbrl/control_reply" ;;
-    agent) echo "vbrl/state vbrl/mission_request vbrl/sim_pose vbrl/sim_frame" ;;
+    server) echo "vbrl/action vbrl/action_batch vbrl/mission vbrl/status vbrl/control_reply" ;;
+    agent) echo "vbrl/state vbrl/state_batch vbrl/mission_request vbrl/sim_pose vbrl/sim_frame" ;;
     control) echo "vbrl/control_request vbrl/control_change" ;;
     observer) echo "" ;;
     dashboard) echo "vbrl/control_request vbrl/view_request" ;;
@@ -158,11 +161,11 @@ publishes() {
 # subscribes ROLE NAME: an agent identity NAME reads actions only in its own reply partitions.
 subscribes() {
   case $1 in
-    server) echo "vbrl/state vbrl/mission_request vbrl/control_request vbrl/control_change" ;;
-    agent) echo "vbrl/action@vbrl-reply-$2-* vbrl/mission vbrl/status vbrl/view_request vbrl/referee" ;;
+    server) echo "vbrl/state vbrl/state_batch vbrl/mission_request vbrl/control_request vbrl/control_change" ;;
+    agent) echo "vbrl/action@vbrl-reply-$2-* vbrl/action_batch@vbrl-reply-$2-* vbrl/mission vbrl/status vbrl/view_request vbrl/referee" ;;
     control) echo "vbrl/control_reply@vbrl-qctl-* vbrl/status" ;;
     observer) echo "vbrl/status" ;;
-    dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/control_reply@vbrl-dashboard-* vbrl/sim_pose vbrl/sim_frame" ;;
+    dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/state_batch vbrl/action_batch vbrl/control_reply@vbrl-dashboard-* vbrl/sim_pose vbrl/sim_frame" ;;
     referee) echo "" ;;
   esac
 }
