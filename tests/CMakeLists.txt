@@ -64,6 +64,7 @@ vbrl_add_test(test_ros2_path vbrl_emulator qserver sim_agent real_agent robot_em
 vbrl_add_test(test_agent_owners vbrl_server)
 vbrl_add_test(test_agent_release vbrl_server)
 vbrl_add_test(test_answer_path vbrl_server)
+vbrl_add_test(test_batch vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_checkpointer vbrl_server)
 vbrl_add_test(test_control_service vbrl_server)
 vbrl_add_test(test_mission_service vbrl_server)
