@@ -12,7 +12,8 @@
 namespace vbrl::dashboard {
 
 ActionFeeds::PartitionReader::PartitionReader(const dds::Participant& participant, const std::string& partition)
-    : reader(participant, topics::kAction, topics::control_loop_qos(), {}, partition) {}
+    : reader(participant, topics::kAction, topics::control_loop_qos(), {}, partition),
+      batch_reader(participant, topics::kActionBatch, topics::batch_qos(), {}, partition) {}
 
 ActionFeeds::ActionFeeds(const dds::Participant& participant, LiveModel& model, const ServerAttachment& attachment, Refusals& refusals)
     : participant_(participant), model_(model), attachment_(attachment), refusals_(refusals) {}
@@ -58,17 +59,22 @@ void ActionFeeds::take_actions() {
   for (auto& [partition, feed] : readers_) {
     try {
       feed->reader.take_each_with_info([&](const vbrl_msg_ActionCommand* a, const vbrl_msg_ActionCommand&, const dds_sample_info_t& info) {
-        if (!a) return;
-        if (!attachment_.is_server(feed->senders.of(feed->reader.get(), info))) {
-          if (attachment_.attached()) ++refusals_.action_foreign;
-          return;
-        }
-        model_.on_action(*a);
+        if (a && from_server(feed->senders, feed->reader.get(), info)) model_.on_action(*a);
+      });
+      feed->batch_reader.take_each_with_info([&](const vbrl_msg_ActionBatch* b, const vbrl_msg_ActionBatch&, const dds_sample_info_t& info) {
+        if (!b || !from_server(feed->batch_senders, feed->batch_reader.get(), info)) return;
+        for (std::uint32_t i = 0; i < b->actions._length; ++i) model_.on_action(b->actions._buffer[i]);
       });
     } catch (const dds::DdsError& e) {
       spdlog::warn("dashboard: reading vbrl/action in '{}' failed: {}", partition, e.what());
     }
   }
+}
+
+bool ActionFeeds::from_server(SenderLookup& senders, dds_entity_t reader, const dds_sample_info_t& info) {
+  if (attachment_.is_server(senders.of(reader, info))) return true;
+  if (attachment_.attached()) ++refusals_.action_foreign;
+  return false;
 }
 
 void ActionFeeds::close_unwanted(const std::unordered_map<std::string, Clock::time_point>& wanted) {

@@ -1,5 +1,6 @@
-// action_feeds.h: the dashboard's readers of vbrl/action, one per reply partition that state
-// reports named lately (StateReport.reply_partition), so each agent's last action can be shown.
+// action_feeds.h: the dashboard's readers of vbrl/action and vbrl/action_batch, one pair per
+// reply partition that state reports or batches named lately (StateReport.reply_partition,
+// StateBatch.reply_partition), so each agent's last action can be shown.
 // Not one reader in partition "*": that would match every reply-partition writer of the server
 // for as long as the dashboard runs, and the server retires a partition's writer only once no
 // reader matches it (docs/PROTOCOL.md "Reply partitions"). A partition's reader is closed when
@@ -49,9 +50,11 @@ class ActionFeeds {
   struct PartitionReader {
     PartitionReader(const dds::Participant& participant, const std::string& partition);
     dds::Reader<vbrl_msg_ActionCommand> reader;
-    SenderLookup senders;
+    dds::Reader<vbrl_msg_ActionBatch> batch_reader;
+    SenderLookup senders, batch_senders;
   };
   void take_actions();
+  bool from_server(SenderLookup& senders, dds_entity_t reader, const dds_sample_info_t& info);
   void close_unwanted(const std::unordered_map<std::string, Clock::time_point>& wanted);
   void open_wanted(const std::unordered_map<std::string, Clock::time_point>& wanted);
 

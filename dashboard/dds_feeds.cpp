@@ -28,6 +28,8 @@ DdsFeeds::DdsFeeds(const dds::Participant& participant, LiveModel& model, std::s
                      dds::Reader<vbrl_msg_ServerStatus>::OnAvailable{[this] { take_status(); }}),
       state_reader_(participant, topics::kState, topics::control_loop_qos(),
                     dds::Reader<vbrl_msg_StateReport>::OnAvailable{[this] { take_reports(); }}),
+      batch_reader_(participant, topics::kStateBatch, topics::batch_qos(),
+                    dds::Reader<vbrl_msg_StateBatch>::OnAvailable{[this] { take_batches(); }}),
       pose_reader_(participant, topics::kSimPose, topics::sim_pose_qos(), dds::Reader<vbrl_msg_SimPose>::OnAvailable{[this] { take_poses(); }}),
       frame_reader_(participant, topics::kSimFrame, topics::sim_frame_qos(),
                     dds::Reader<vbrl_msg_SimFrame>::OnAvailable{[this] { take_frames(); }}) {}
@@ -61,12 +63,7 @@ void DdsFeeds::take_reports() {
     state_reader_.take_each_with_info([&](const vbrl_msg_StateReport* r, const vbrl_msg_StateReport& key, const dds_sample_info_t& info) {
       if (r) {
         const std::optional<dds::ParticipantKey> writer = state_senders_.of(state_reader_.get(), info);
-        if (!writer) return;
-        const LiveModel::Taken taken = model_.on_report(*r, *writer, now);
-        count_foreign(taken, refusals_.report_foreign);
-        if (taken == LiveModel::Taken::kTaken) {
-          actions_.note(wire_view(r->reply_partition), now);
-        }
+        if (writer) take_report(*r, *writer, now);
       } else if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {  // disposed: only by the agent's own process
         model_.on_agent_left(from_wire(key.agent_id),
                              state_senders_.of(state_reader_.get(), info));
@@ -76,6 +73,27 @@ void DdsFeeds::take_reports() {
     });
   } catch (const dds::DdsError& e) {
     spdlog::warn("dashboard: reading vbrl/state failed: {}", e.what());
+  }
+}
+
+void DdsFeeds::take_report(const vbrl_msg_StateReport& r, const dds::ParticipantKey& writer, ActionFeeds::Clock::time_point now) {
+  const LiveModel::Taken taken = model_.on_report(r, writer, now);
+  count_foreign(taken, refusals_.report_foreign);
+  if (taken == LiveModel::Taken::kTaken) actions_.note(wire_view(r.reply_partition), now);
+}
+
+void DdsFeeds::take_batches() {
+  try {
+    const auto now = Clock::now();
+    batch_reader_.take_each_with_info([&](const vbrl_msg_StateBatch* b, const vbrl_msg_StateBatch&, const dds_sample_info_t& info) {
+      if (!b) return;
+      const std::optional<dds::ParticipantKey> writer = batch_senders_.of(batch_reader_.get(), info);
+      if (!writer) return;
+      for (std::uint32_t i = 0; i < b->reports._length; ++i) take_report(b->reports._buffer[i], *writer, now);
+      if (b->reports._length > 0) actions_.note(wire_view(b->reply_partition), now);
+    });
+  } catch (const dds::DdsError& e) {
+    spdlog::warn("dashboard: reading vbrl/state_batch failed: {}", e.what());
   }
 }
 

@@ -29,17 +29,20 @@ constexpr int kPort = 4401;
 constexpr int kMaxReplyPartitions = 2;  // qserver --max-reply-partitions: fewer than the processes below
 constexpr int kLaterProcesses = 4;      // short agent processes after the first, one after another
 
-// The reply partitions the agents' state reports name, as the dashboard learns them.
+// The reply partitions the agents' state reports and batches name, as the dashboard learns them.
 class PartitionWatch {
  public:
-  PartitionWatch(const dds::Participant& p) : reader_(p, vbrl::topics::kState, vbrl::topics::control_loop_qos()) {}
+  PartitionWatch(const dds::Participant& p)
+      : reader_(p, vbrl::topics::kState, vbrl::topics::control_loop_qos()), batches_(p, vbrl::topics::kStateBatch, vbrl::topics::batch_qos()) {}
   std::set<std::string> named() {
     reader_.take_each([&](const vbrl_msg_StateReport& r) { named_.insert(r.reply_partition); });
+    batches_.take_each([&](const vbrl_msg_StateBatch& b) { named_.insert(b.reply_partition); });
     return named_;
   }
 
  private:
   dds::Reader<vbrl_msg_StateReport> reader_;
+  dds::Reader<vbrl_msg_StateBatch> batches_;
   std::set<std::string> named_;
 };
 
