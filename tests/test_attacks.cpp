@@ -61,8 +61,10 @@ std::vector<std::string> server_args(int domain, const fs::path& dir, std::vecto
   return a;
 }
 
+// The victims report on vbrl/state (--single), the topic the attacker overhears; test_batch.cpp
+// covers the batch topics' id binding.
 std::vector<std::string> victim_args(int domain, std::vector<std::string> extra) {
-  std::vector<std::string> a = {bin("sim_agent"), "--domain", std::to_string(domain), "--json", "--id-prefix", "victim"};
+  std::vector<std::string> a = {bin("sim_agent"), "--domain", std::to_string(domain), "--json", "--single", "--id-prefix", "victim"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }

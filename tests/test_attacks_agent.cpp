@@ -47,8 +47,10 @@ std::vector<std::string> server_args(int domain, const fs::path& dir) {
   return {bin("qserver"), "--domain", std::to_string(domain), "--store", (dir / "vbrl.sqlite").string(), "--progress", "1"};
 }
 
+// The victims report on vbrl/state (--single), the topic these attackers overhear and answer;
+// test_batch.cpp covers the batch topics' id binding.
 std::vector<std::string> sim_args(int domain, std::vector<std::string> extra) {
-  std::vector<std::string> a = {victim_bin("sim_agent"), "--domain", std::to_string(domain), "--json"};
+  std::vector<std::string> a = {victim_bin("sim_agent"), "--domain", std::to_string(domain), "--json", "--single"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
