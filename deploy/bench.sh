@@ -10,6 +10,11 @@
 #               (loop_latency), and Cyclone's own `ddsperf ping`/`pong` on the same config
 #   scale.*     exchanges per second and the server's memory with 1 .. 256 pipelined agents
 #               in several client processes (scale_client)
+#   batch.*     robot-steps per second through qserver with 64 and 256 agents in 4 client
+#               processes, single reports (vbrl/state) beside batches (vbrl/state_batch, one per
+#               pass, and pipelined halves) in the same run, CPU per step on the server and the
+#               clients apart, and batch samples per second against ddsperf pub/sub of the same
+#               sample size (scale_client --batch; domains VBRL_BENCH_DOMAIN + 14 .. +19, +24)
 #   learning.*  training episodes and wall time until greedy success at d = 0 reaches 80%,
 #               then success at d = 0.3, 0.6 and 1 (qserver + sim_agent)
 #   security.*  the loop round trip (loop_latency), exchanges per second (scale_client) and
@@ -35,8 +40,8 @@
 #               REQ_STATUS, view requests and agent ids (flood_client --kind): the learning rate
 #               kept under each, and qserver's resident memory before, at the end and 10 s after
 #               (domain VBRL_BENCH_DOMAIN + 13)
-# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [learning] [security] [kill] [flood]`
-# runs only the named sections (default: all eight); build/bench.json then holds only their rows.
+# Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [batch] [learning] [security] [kill] [flood]`
+# runs only the named sections (default: all nine); build/bench.json then holds only their rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -46,7 +51,7 @@ scale_s=${VBRL_BENCH_SCALE_S:-5}
 learn_max_s=${VBRL_BENCH_LEARN_MAX_S:-180}
 kills=${VBRL_BENCH_KILLS:-1000}
 kill_period=${VBRL_BENCH_KILL_PERIOD:-0.1}
-all_sections=(vision sim loop scale learning security kill flood)
+all_sections=(vision sim loop scale batch learning security kill flood)
 sections=("$@")
 ((${#sections[@]})) || sections=("${all_sections[@]}")
 for s in "${sections[@]}"; do
@@ -144,6 +149,7 @@ stop_server() {
 status_kb() {  # field pid: VmRSS / VmHWM of a live process, kB
   awk -v f="$1:" '$1 == f { print $2 }' "/proc/$2/status"
 }
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
 
 # ddsperf_rtt URI DOMAIN NAME: Cyclone's own `ddsperf ping`/`pong` for 10 s on the DDS config
 # URI; prints "p50 p99 mean count" of the round trip, us (output in $work/NAME.txt).
@@ -252,6 +258,69 @@ row scale.server_rss_delta_kb_per_agent "$(calc "($rss_last - $rss_first) / ($ag
   "(VmRSS at $agents_last agents - at $agents_first) / $((agents_last - agents_first)), fresh server per point"
 fi
 
+# ---- 4b. batch: single reports beside batches, 64 and 256 agents in 4 processes --------------------
+if want batch; then
+ticks=$(getconf CLK_TCK)
+batch_paths=("single" "batch --batch" "split2 --batch --batch-split 2")
+point=0
+for n in 64 256; do
+  per_proc=$((n / 4))
+  for path in "${batch_paths[@]}"; do
+    read -r name flags <<<"$path"
+    domain=$((domain0 + 14 + point))
+    point=$((point + 1))
+    echo "bench: batch $n agents (4 processes x $per_proc), $name, ${scale_s} s"
+    start_server "$domain" "batch-$n-$name"
+    start_at=$(($(date +%s%3N) + 3000))
+    clients=()
+    for p in 1 2 3 4; do
+      # shellcheck disable=SC2086  # flags: the path's scale_client options, word-split on purpose
+      "$bin/scale_client" --domain "$domain" --agents "$per_proc" --seconds "$scale_s" --start-at "$start_at" \
+        --id-prefix "batch-$n-$p" $flags >"$work/batch-$n-$name-$p.txt" 2>&1 &
+      clients+=($!)
+    done
+    sleep "$(jq -n "[($start_at - $(date +%s%3N)) / 1000, 0] | max")"
+    cpu0=$(cpu_ticks "$server_pid")
+    sleep "$scale_s"
+    cpu1=$(cpu_ticks "$server_pid")
+    for pid in "${clients[@]}"; do
+      wait "$pid" || { cat "$work"/batch-"$n"-"$name"-*.txt >&2; exit 1; }
+    done
+    stop_server
+    read -r rate steps client_cpu samples bytes < <(fields_json "$work"/batch-"$n"-"$name"-*.txt | jq -s -r '
+      map(select(has("agents"))) | (map(.exchanges) | add) as $steps
+      | "\($steps / last.window_s) \($steps) \(map(.window_cpu_s) | add) \(map(.window_samples) | add) \(map(.batch_bytes) | max)"')
+    row "batch.steps_per_s_${n}_agents_$name" "$(calc "$rate")" robot-steps/s \
+      "4 scale_client x $per_proc eval agents ($name), ${scale_s} s window; $samples report samples in it"
+    row "batch.server_cpu_us_per_step_${n}_agents_$name" "$(calc "($cpu1 - $cpu0) * 1e6 / $ticks / $steps")" us \
+      "qserver user + system CPU over the window / steps"
+    row "batch.client_cpu_us_per_step_${n}_agents_$name" "$(calc "$client_cpu * 1e6 / $steps")" us \
+      "the 4 clients' user + system CPU over the window / steps"
+    if [[ $name == batch ]]; then
+      eval "batch_samples_per_s_$n=$(calc "$samples / $scale_s")" "batch_bytes_$n=$bytes"
+    fi
+  done
+  row "batch.batch_over_single_${n}_agents" \
+    "$(calc "$(figure "batch.steps_per_s_${n}_agents_batch") / $(figure "batch.steps_per_s_${n}_agents_single")")" ratio "same run"
+  row "batch.split2_over_single_${n}_agents" \
+    "$(calc "$(figure "batch.steps_per_s_${n}_agents_split2") / $(figure "batch.steps_per_s_${n}_agents_single")")" ratio "same run"
+done
+# ddsperf pub/sub of the 256-agent batches' size: Cyclone's one-way stream of such samples,
+# against the batches vbrl sent (each also answered) in the same config.
+size=$batch_bytes_256
+ddsperf_domain=$((domain0 + 24))
+CYCLONEDDS_URI=$loopback_uri ddsperf -D 12 -i "$ddsperf_domain" sub >"$work/batch-sub.txt" 2>&1 &
+sub_pid=$!
+sleep 0.5
+CYCLONEDDS_URI=$loopback_uri ddsperf -D 10 -i "$ddsperf_domain" pub size "$size" >"$work/batch-pub.txt" 2>&1 || true
+wait "$sub_pid" || true
+dp_rate=$(awk '/ rate [0-9.]+ kS\/s/ { for (i = 1; i < NF; ++i) if ($i == "rate") print $(i + 1) * 1000 }' "$work/batch-sub.txt" |
+  tail -n +2 | median) || { echo "bench: no rate in ddsperf sub output:" >&2; cat "$work/batch-sub.txt" >&2; exit 1; }
+row batch.ddsperf_samples_per_s "$dp_rate" samples/s "ddsperf -D 10 pub size $size / sub (KS, listener), same loopback config; median of per-second rates"
+row batch.samples_per_s_256_agents "$batch_samples_per_s_256" samples/s "StateBatch samples of the 256-agent batch point (each answered by an ActionBatch), $size B each at most"
+row batch.samples_over_ddsperf "$(calc "$batch_samples_per_s_256 / $dp_rate")" ratio "vbrl's request-answer rounds against ddsperf's one-way stream"
+fi
+
 # ---- 5. learning: episodes and wall time to 80% greedy success at d = 0 ---------------------------
 if want learning; then
 echo "bench: learning until greedy success at d = 0 reaches 80% (limit ${learn_max_s} s of training)"
@@ -297,7 +366,6 @@ deploy/security.sh "$work/security" >/dev/null
 # against each. An empty VBRL_SECURITY is unsecured.
 sec_rounds=${VBRL_BENCH_SECURITY_ROUNDS:-7}
 identity() { [[ $1 == secured ]] && echo "$work/security:$2" || true; }
-cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }  # user + system CPU of a live process, clock ticks
 ticks=$(getconf CLK_TCK)
 declare -A sec_pid sec_domain sec_cpu
 for kind in plain secured; do
