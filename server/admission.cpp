@@ -12,6 +12,7 @@ const char* refusal_text(AdmissionRefusal why) {
     case AdmissionRefusal::kReplyPartitionLimit: return "reply partition limit reached";
     case AdmissionRefusal::kUnknownMode: return "unknown mode";
     case AdmissionRefusal::kUnknownRole: return "unknown role";
+    case AdmissionRefusal::kOversizedBatch: return "batch beyond MAX_BATCH entries";
   }
   return "unknown admission refusal";
 }

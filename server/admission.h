@@ -2,7 +2,7 @@
 // those refusals that each part keeping them holds. The Learner judges what a report says
 // (state_report.h's RejectReason); admission judges who sent it and whether it can be
 // answered: the sender's claim on the agent id and its rate (agent_owners.h), the reply
-// partition (reply_routes.h), the wire's mode byte (answer_path.h). Each part counts what it
+// partition (reply_routes.h), the wire's mode byte and a batch's size (answer_path.h). Each part counts what it
 // refuses; the status snapshot (status_snapshot.h) adds them to the Learner's by text, so qctl
 // status shows one "rejected" object as before.
 #pragma once
@@ -20,6 +20,7 @@ enum class AdmissionRefusal {
   kReplyPartitionLimit,  // qserver --max-reply-partitions reached, or the participant's share
   kUnknownMode,          // the mode byte names neither MODE_LEARN nor MODE_EVAL
   kUnknownRole,          // the role named is not one of this server's (roles.h)
+  kOversizedBatch,       // a StateBatch of more than MAX_BATCH entries (idl/vbrl.idl): refused whole
 };
 // The text shown in qctl status ("rejected": {text: count}) and in the logs.
 const char* refusal_text(AdmissionRefusal why);

@@ -117,11 +117,18 @@ void AnswerPath::answer_batch_locked(const vbrl_msg_StateBatch& b, const dds::Pa
   AdmissionRefusal why{};
   const ReplyRoutes::BatchWriter* writer = routes_.route_batch(partition, sender, now, &why);
   if (!writer) return warn_unrouted(nullptr, why);
+  if (b.reports._length > vbrl_msg_MAX_BATCH) {  // its answer could not be written: the whole batch is refused
+    refused_.count(AdmissionRefusal::kOversizedBatch);
+    if (logs_refusal(refused_.by_reason().at(AdmissionRefusal::kOversizedBatch))) {
+      spdlog::warn("refused a batch of {} reports: {}", b.reports._length, refusal_text(AdmissionRefusal::kOversizedBatch));
+    }
+    return;
+  }
   batch_answers_.clear();
   for (std::uint32_t i = 0; i < b.reports._length; ++i) {
     const vbrl_msg_StateReport& m = b.reports._buffer[i];
     if (!admit_locked(m, sender, now)) continue;
-    batch_members_.add(wire_view(b.batch_id), wire_view(m.agent_id));
+    batch_members_.add(wire_view(b.batch_id), wire_view(m.agent_id), sender);
     const std::string_view own = wire_view(m.reply_partition);
     if (!own.empty() && own != partition) {  // the answer goes to the batch's partition: no other may be named
       refused_.count(AdmissionRefusal::kBadReplyPartition);
@@ -141,19 +148,19 @@ void AnswerPath::answer_batch_locked(const vbrl_msg_StateBatch& b, const dds::Pa
   routes_.write_batched(writer, answer);
 }
 
-// Every id the batch carried ends with it: freed as a single report's instance would be
-// (a dispose only by the ids' owner).
+// Every id the batch carried ends with it, while the participant that sent it there still
+// owns it: freed as a single report's instance would be (a dispose only by that owner).
 void AnswerPath::batch_gone_locked(const std::string& batch_id, const dds_sample_info_t& info) {
-  const BatchMembers::Ids ids = batch_members_.take(batch_id);
   const bool disposed = info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED;
   const std::optional<dds::ParticipantKey> by = disposed ? batch_senders_->participant(info.publication_handle) : std::nullopt;
-  for (const std::string& id : ids) {
+  for (const auto& [id, sender] : batch_members_.take(batch_id)) {
+    if (!owners_.owned_by(id, sender)) continue;  // freed since, and perhaps another's now
     if (!disposed) {
       release_.writer_left(id);
-    } else if (by && owners_.owned_by(id, *by)) {
+    } else if (by == sender) {
       release_.disposed(id, by);
     } else {
-      batch_members_.add(batch_id, id);  // a dispose by anyone else ends nothing
+      batch_members_.add(batch_id, id, sender);  // a dispose by anyone else ends nothing
     }
   }
 }

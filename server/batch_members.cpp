@@ -3,10 +3,15 @@
 
 namespace vbrl {
 
-void BatchMembers::add(std::string_view batch_id, std::string_view agent_id) {
+void BatchMembers::add(std::string_view batch_id, std::string_view agent_id, const dds::ParticipantKey& sender) {
   auto it = members_.find(batch_id);
   if (it == members_.end()) it = members_.emplace(std::string(batch_id), Ids{}).first;
-  if (it->second.find(agent_id) == it->second.end()) it->second.emplace(agent_id);
+  const auto member = it->second.find(agent_id);
+  if (member == it->second.end()) {
+    it->second.emplace(std::string(agent_id), sender);
+  } else {
+    member->second = sender;
+  }
 }
 
 BatchMembers::Ids BatchMembers::take(std::string_view batch_id) {

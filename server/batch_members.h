@@ -1,27 +1,30 @@
 // batch_members.h: the agent ids each batch instance (StateBatch.batch_id, idl/vbrl.idl) has
-// carried. A single report's instance is its agent id, so the reader sees that id end when its
-// writer leaves or disposes it; a batch's instance is its agent process, so when it ends every
-// id it carried ends with it (agent_release.h), and this is where they are found. Used by the
-// answer path under the learner's mutex; not thread-safe.
+// carried, each with the participant that sent it there. A single report's instance is its
+// agent id, so the reader sees that id end when its writer leaves or disposes it; a batch's
+// instance is its agent process, so when it ends every id it carried ends with it
+// (agent_release.h), and this is where they are found: the answer path frees each id only while
+// that participant still owns it, so an id freed and claimed by another since is not touched.
+// Used by the answer path under the learner's mutex; not thread-safe.
 #pragma once
 
 #include <string>
 #include <string_view>
 #include <unordered_map>
-#include <unordered_set>
+
+#include "common/dds_identity.h"
 
 namespace vbrl {
 
 class BatchMembers {
  public:
-  // Entry `agent_id` came in batch `batch_id`.
-  void add(std::string_view batch_id, std::string_view agent_id);
-  // The ids batch_id carried, forgotten here.
+  // Entry `agent_id` came in batch `batch_id` from `sender`.
+  void add(std::string_view batch_id, std::string_view agent_id, const dds::ParticipantKey& sender);
+  // The ids batch_id carried and who sent each, forgotten here.
   struct StringHash {
     using is_transparent = void;
     std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
-  using Ids = std::unordered_set<std::string, StringHash, std::equal_to<>>;
+  using Ids = std::unordered_map<std::string, dds::ParticipantKey, StringHash, std::equal_to<>>;
   Ids take(std::string_view batch_id);
   std::size_t batches() const { return members_.size(); }
 

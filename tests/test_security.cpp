@@ -508,8 +508,11 @@ TEST(Security, AnAgentIdentityReadsOnlyItsOwnActions) {
   const int added = run({std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", "--add-agent", vbrl.string(), "robot8"},
                         dir / "add-agent.out", 60s);
   ASSERT_EQ(added, 0) << read_file(dir / "add-agent.out");
+  // The agents report on vbrl/state (--single), so their answers come on vbrl/action, the topic
+  // whose partitions are checked here (test_batch.cpp checks vbrl/action_batch's).
   const auto as = [&](const std::string& agent, std::vector<std::string> argv) {
     argv.insert(argv.begin(), {"/usr/bin/env", "VBRL_SECURITY=" + vbrl.string() + ":" + agent});
+    argv.push_back("--single");
     return argv;
   };
   Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
