@@ -3,8 +3,8 @@
 // by hand and real sim_agent processes (batched by default, --single for one sample a report).
 // Each entry obeys the single report's rules: a bad entry is refused alone and counted with its
 // reason, an id bound to another participant is refused, single and batch agents learn into one
-// table, one robot learns the same table on either path, and on a secured domain the batch
-// topics carry the roles' grants. DDS domains 42-47.
+// table, a killed batch process's ids are freed, one robot learns the same table on either path,
+// and on a secured domain the batch topics carry the roles' grants. DDS domains 42-47.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -199,6 +199,21 @@ TEST(Batch, BatchAndSingleAgentsLearnIntoOneTable) {
   EXPECT_EQ(st["learn_episodes"], 900) << st.dump();
   EXPECT_EQ(st["rejected_total"], 0) << st.dump();
   EXPECT_EQ(st["owned_agent_ids"], 0) << "every batch's ids are freed when its agent process leaves: " << st.dump();
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// A batch process killed (SIGKILL: nothing disposed) loses its writers once its DDS lease runs
+// out (10 s on the loopback config), and every id its batches carried is freed then.
+TEST(Batch, TheIdsOfAKilledBatchProcessAreFreedWhenItsWriterIsGone) {
+  const int domain = 47;
+  const fs::path dir = temp_dir("batch-killed");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  Process agent(agent_args(domain, {"--count", "6", "--episodes", "100000000"}), dir / "agent.out");
+  ASSERT_TRUE(wait_until([&] { return status(domain, dir)["owned_agent_ids"] == 6; }, 30s)) << agent.output();
+  ::kill(agent.pid(), SIGKILL);
+  agent.wait(5s);
+  EXPECT_TRUE(wait_until([&] { return status(domain, dir)["owned_agent_ids"] == 0; }, 30s)) << status(domain, dir).dump();
+  EXPECT_EQ(status(domain, dir)["agents_freed"], 6);
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
