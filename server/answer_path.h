@@ -70,7 +70,8 @@ class AnswerPath {
   // Takes and answers every report waiting, then flushes. The learner's mutex must be held.
   void drain_locked();
   // Its own refusals: the sender's writer left before the sample was taken, the mode byte
-  // is unknown, or the role. Guarded by the learner's mutex.
+  // is unknown, or the role, a batch entry names another reply partition than its batch, or a
+  // batch is beyond MAX_BATCH entries. Guarded by the learner's mutex.
   const AdmissionCounts& refused() const { return refused_; }
 
  private:
