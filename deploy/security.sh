@@ -13,7 +13,7 @@
 #   server    publishes vbrl/action, vbrl/mission, vbrl/status, vbrl/control_reply;
 #             subscribes vbrl/state, vbrl/mission_request, vbrl/control_request, vbrl/control_change
 #   agent     publishes vbrl/state, vbrl/mission_request, vbrl/sim_pose, vbrl/sim_frame;
-#             subscribes vbrl/action in partitions vbrl-reply-agent-* only, vbrl/mission,
+#             subscribes vbrl/action and vbrl/mission in partitions vbrl-reply-agent-* only,
 #             vbrl/status, vbrl/view_request, vbrl/referee
 #   control   publishes vbrl/control_request, vbrl/control_change (save, load: this role only);
 #             subscribes vbrl/control_reply in partitions vbrl-qctl-* only, vbrl/status
@@ -23,9 +23,9 @@
 #             vbrl-dashboard-* only, vbrl/sim_pose, vbrl/sim_frame
 #   referee   publishes vbrl/referee
 # An AGENT name (1 to 20 of A-Z a-z 0-9 _, not a role's) is an identity with the agent role's
-# grants, subject "CN=vbrl agent AGENT", reading vbrl/action only in partitions
+# grants, subject "CN=vbrl agent AGENT", reading vbrl/action and vbrl/mission only in partitions
 # vbrl-reply-AGENT-*: the partition an agent process with that identity answers in
-# (common/topics.h), so one robot's certificate reads no other robot's actions.
+# (common/topics.h), so one robot's certificate reads no other robot's actions or missions.
 # deploy/security.sh --add-agent DIR AGENT... adds agent identities to an existing DIR, signed
 # by its CA (DIR/ca.key), with the validity and domains of the environment it runs in.
 # Every vbrl binary then runs secured with VBRL_SECURITY=DIR:ROLE (or DIR:AGENT) in its
@@ -155,11 +155,11 @@ publishes() {
     referee) echo "vbrl/referee" ;;
   esac
 }
-# subscribes ROLE NAME: an agent identity NAME reads actions only in its own reply partitions.
+# subscribes ROLE NAME: an agent identity NAME reads actions and missions only in its own reply partitions.
 subscribes() {
   case $1 in
     server) echo "vbrl/state vbrl/mission_request vbrl/control_request vbrl/control_change" ;;
-    agent) echo "vbrl/action@vbrl-reply-$2-* vbrl/mission vbrl/status vbrl/view_request vbrl/referee" ;;
+    agent) echo "vbrl/action@vbrl-reply-$2-* vbrl/mission@vbrl-reply-$2-* vbrl/status vbrl/view_request vbrl/referee" ;;
     control) echo "vbrl/control_reply@vbrl-qctl-* vbrl/status" ;;
     observer) echo "vbrl/status" ;;
     dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/control_reply@vbrl-dashboard-* vbrl/sim_pose vbrl/sim_frame" ;;

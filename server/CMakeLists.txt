@@ -19,6 +19,7 @@ add_library(vbrl_server STATIC
   kept_settings.cpp
   learner.cpp
   learner_config.cpp
+  matched_readers.cpp
   mission_service.cpp
   preset.cpp
   q_table.cpp

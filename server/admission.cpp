@@ -10,6 +10,7 @@ const char* refusal_text(AdmissionRefusal why) {
     case AdmissionRefusal::kRateLimited: return "off-protocol reports of the agent beyond its rate";
     case AdmissionRefusal::kBadReplyPartition: return "bad reply partition";
     case AdmissionRefusal::kReplyPartitionLimit: return "reply partition limit reached";
+    case AdmissionRefusal::kReplyPartitionNotSenders: return "reply partition read by other participants, not the sender";
     case AdmissionRefusal::kUnknownMode: return "unknown mode";
     case AdmissionRefusal::kUnknownRole: return "unknown role";
   }

@@ -18,6 +18,7 @@ enum class AdmissionRefusal {
   kRateLimited,          // an off-protocol report (restart, resend, out of order) beyond the id's budget
   kBadReplyPartition,    // the reply partition is not a valid name
   kReplyPartitionLimit,  // qserver --max-reply-partitions reached, or the participant's share
+  kReplyPartitionNotSenders,  // the partition's writer reaches other participants' readers and none of the sender's (matched_readers.h)
   kUnknownMode,          // the mode byte names neither MODE_LEARN nor MODE_EVAL
   kUnknownRole,          // the role named is not one of this server's (roles.h)
 };

@@ -13,13 +13,8 @@
 namespace vbrl {
 
 MissionService::MissionService(const dds::Participant& participant, std::mutex& learner_mutex, Roles& roles,
-                               AgentOwners& owners, AgentRelease& release, AnswerPath& answers)
-    : learner_mutex_(learner_mutex),
-      roles_(roles),
-      owners_(owners),
-      release_(release),
-      answers_(answers),
-      writer_(participant, topics::kMission, topics::control_loop_qos()) {
+                               AgentOwners& owners, ReplyRoutes& routes, AgentRelease& release, AnswerPath& answers)
+    : learner_mutex_(learner_mutex), roles_(roles), owners_(owners), routes_(routes), release_(release), answers_(answers) {
   std::lock_guard lock(learner_mutex_);  // the listener may fire before the identities are set
   reader_ = std::make_unique<dds::Reader<vbrl_msg_MissionRequest>>(
       participant, topics::kMissionRequest, topics::control_loop_qos(),
@@ -42,14 +37,22 @@ void MissionService::on_available() {
       const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
       if (!sender) return refused_.count(AdmissionRefusal::kNotOwner);  // its writer left before the sample was taken
       if (owners_.admit(from_wire(m->agent_id), *sender, now)) return;  // refused, and counted by the owners
-      answer_locked(*m);
+      answer_locked(*m, *sender, now);
     });
   } catch (const std::exception& e) {
     spdlog::error("mission requests: {}", e.what());
   }
 }
 
-void MissionService::answer_locked(const vbrl_msg_MissionRequest& m) {
+void MissionService::answer_locked(const vbrl_msg_MissionRequest& m, const dds::ParticipantKey& sender,
+                                   std::chrono::steady_clock::time_point now) {
+  AdmissionRefusal no_route{};
+  const ReplyRoutes::MissionWriter* writer = routes_.mission_route(wire_view(m.reply_partition), sender, now, &no_route);
+  if (!writer) {
+    const std::uint64_t n = routes_.refused().total();
+    if (logs_refusal(n)) spdlog::warn("refused mission request from '{}': {} ({} refused so far)", from_wire(m.agent_id), refusal_text(no_route), n);
+    return;
+  }
   Learner* learner = roles_.find(wire_view(m.role));
   if (!learner) {
     refused_.count(AdmissionRefusal::kUnknownRole);
@@ -62,7 +65,7 @@ void MissionService::answer_locked(const vbrl_msg_MissionRequest& m) {
     spdlog::warn("rejected mission request: {}", reject_text(why));
     return;
   }
-  writer_.write(mission_message(m, *mission));
+  writer->write(mission_message(m, *mission));
 }
 
 }  // namespace vbrl

@@ -1,5 +1,5 @@
-// reply_routes.cpp: opening, refusing, flushing and retiring the action writers of reply
-// partitions (reply_routes.h).
+// reply_routes.cpp: opening, refusing, flushing and retiring the action and mission writers of
+// reply partitions (reply_routes.h).
 #include "server/reply_routes.h"
 
 #include <spdlog/spdlog.h>
@@ -14,14 +14,37 @@ ReplyRoutes::ReplyRoutes(const dds::Participant& participant, AgentOwners& owner
     : participant_(participant),
       owners_(owners),
       max_partitions_(std::size_t(std::max(max_partitions, 0))),
-      default_writer_(participant, topics::kAction, topics::control_loop_qos()) {}
+      default_writer_(participant, topics::kAction, topics::control_loop_qos()),
+      default_missions_(participant, topics::kMission, topics::control_loop_qos()) {}
 
+// The default partition is no identity's (on a secured domain no agent identity may read
+// actions or missions there): its writers are not checked for whose readers they reach.
 const ReplyRoutes::ActionWriter* ReplyRoutes::route(std::string_view partition, const dds::ParticipantKey& sender,
                                                     Clock::time_point now, AdmissionRefusal* why) {
   if (partition.empty()) return &default_writer_;
+  Route* r = find_or_open(partition, sender, now, why);
+  if (!r || !reaches_sender(r->action_readers, partition, sender, why)) return nullptr;
+  return r->actions.get();
+}
+
+const ReplyRoutes::MissionWriter* ReplyRoutes::mission_route(std::string_view partition, const dds::ParticipantKey& sender,
+                                                             Clock::time_point now, AdmissionRefusal* why) {
+  if (partition.empty()) return &default_missions_;
+  Route* r = find_or_open(partition, sender, now, why);
+  if (!r) return nullptr;
+  if (!r->missions) {
+    r->missions = std::make_unique<MissionWriter>(participant_, topics::kMission, topics::control_loop_qos(), std::string(partition));
+    r->mission_readers = std::make_unique<MatchedReaders>(r->missions->get());
+  }
+  if (!reaches_sender(*r->mission_readers, partition, sender, why)) return nullptr;
+  return r->missions.get();
+}
+
+ReplyRoutes::Route* ReplyRoutes::find_or_open(std::string_view partition, const dds::ParticipantKey& sender,
+                                              Clock::time_point now, AdmissionRefusal* why) {
   if (const auto it = routes_.find(partition); it != routes_.end()) {
     it->second.last_used = now;
-    return it->second.writer.get();
+    return &it->second;
   }
   if (partition.size() >= sizeof(vbrl_msg_StateReport{}.reply_partition) || !topics::valid_reply_partition(partition)) {
     return refuse(AdmissionRefusal::kBadReplyPartition, why);
@@ -40,19 +63,30 @@ const ReplyRoutes::ActionWriter* ReplyRoutes::route(std::string_view partition, 
   return open_route(partition, now);
 }
 
-const ReplyRoutes::ActionWriter* ReplyRoutes::refuse(AdmissionRefusal refusal, AdmissionRefusal* why) {
+bool ReplyRoutes::reaches_sender(MatchedReaders& readers, std::string_view partition, const dds::ParticipantKey& sender,
+                                 AdmissionRefusal* why) {
+  if (readers.admits(sender)) return true;
+  if (logs_refusal(refused_.total() + 1)) {
+    spdlog::warn("reply partition '{}' is read by {} other participant(s) and by none of the sender's ({}): refused",
+                 partition, readers.participants(), dds::to_string(sender));
+  }
+  refuse(AdmissionRefusal::kReplyPartitionNotSenders, why);
+  return false;
+}
+
+std::nullptr_t ReplyRoutes::refuse(AdmissionRefusal refusal, AdmissionRefusal* why) {
   refused_.count(refusal);
   *why = refusal;
   return nullptr;
 }
 
-const ReplyRoutes::ActionWriter* ReplyRoutes::open_route(std::string_view partition, Clock::time_point now) {
+ReplyRoutes::Route* ReplyRoutes::open_route(std::string_view partition, Clock::time_point now) {
   const std::string name(partition);
   auto writer = std::make_unique<ActionWriter>(participant_, topics::kAction, topics::control_loop_qos(), name);
-  const ActionWriter* opened = writer.get();
-  routes_.emplace(name, Route{std::move(writer), now});
+  const dds_entity_t handle = writer->get();
+  const auto [it, inserted] = routes_.emplace(name, Route{std::move(writer), MatchedReaders(handle), nullptr, nullptr, now});
   spdlog::debug("reply partition '{}' opened ({} open)", name, routes_.size());
-  return opened;
+  return &it->second;
 }
 
 void ReplyRoutes::write_batched(const ActionWriter* writer, const vbrl_msg_ActionCommand& command) {
@@ -70,19 +104,19 @@ bool ReplyRoutes::flush() {
 void ReplyRoutes::prune(double idle_s, Clock::time_point now) {
   for (auto it = routes_.begin(); it != routes_.end();) {
     Route& route = it->second;
-    const bool idle = route.writer->matched() == 0 && std::chrono::duration<double>(now - route.last_used).count() >= idle_s;
+    const bool idle = !route.matched() && std::chrono::duration<double>(now - route.last_used).count() >= idle_s;
     if (!idle) {
       ++it;
       continue;
     }
-    retired_.push_back(std::move(route.writer));
+    retired_.push_back(Retired{std::move(route.actions), std::move(route.missions)});
     owners_.partition_closed(it->first);
     it = routes_.erase(it);
   }
 }
 
-std::vector<std::unique_ptr<ReplyRoutes::ActionWriter>> ReplyRoutes::take_retired() {
-  std::vector<std::unique_ptr<ActionWriter>> retired;
+std::vector<ReplyRoutes::Retired> ReplyRoutes::take_retired() {
+  std::vector<Retired> retired;
   retired.swap(retired_);
   return retired;
 }

@@ -1,17 +1,20 @@
-// reply_routes.h: where the answers to state reports go. An agent process names a reply
-// partition in its reports (StateReport.reply_partition, docs/PROTOCOL.md) so it hears only
-// its own robots' actions; each partition gets an action writer of its own, opened on first
-// use, and the empty name the default partition's. A partition name must be valid, each
-// participant may name only its share (agent_owners.h), and the server holds at most
-// max_partitions writers: a report refused a route is counted here and never reaches the
-// Learner, since an answer that cannot be delivered must not change the table. Writers no
-// reader has matched for a while are retired (their process is gone) and handed to the caller
-// to delete outside the learner's mutex: dds_delete waits for listeners in progress, and a
-// listener may be waiting for that mutex.
+// reply_routes.h: where the answers to agents go. An agent process names a reply partition in
+// its reports and mission requests (StateReport.reply_partition, MissionRequest.reply_partition,
+// docs/PROTOCOL.md) so it hears only its own robots' actions and missions; each partition gets
+// an action writer of its own, opened on first use, and a mission writer, opened on the first
+// mission request naming it; the empty name is the default partition's. A partition name must
+// be valid, each participant may name only its share (agent_owners.h), the server holds at most
+// max_partitions partitions, and a partition's writer must not reach only other participants'
+// readers (matched_readers.h: on a secured domain, the partition must be the sender identity's):
+// a message refused a route is counted here and never reaches the Learner, since an answer that
+// cannot be delivered, or would go to another's readers, must not change the table. Partitions
+// no reader has matched for a while are retired (their process is gone) and their writers
+// handed to the caller to delete outside the learner's mutex: dds_delete waits for listeners in
+// progress, and a listener may be waiting for that mutex.
 //
-// Answers are written batched; flush() sends every writer written to since the last flush
+// Actions are written batched; flush() sends every writer written to since the last flush
 // once, so the answers to one agent process leave in as few packets as fit. Used by the
-// answer path under the learner's mutex; not thread-safe.
+// answer path and the mission service under the learner's mutex; not thread-safe.
 #pragma once
 
 #include <chrono>
@@ -26,6 +29,7 @@
 #include "common/dds_identity.h"
 #include "server/admission.h"
 #include "server/agent_owners.h"
+#include "server/matched_readers.h"
 #include "vbrl.h"
 
 namespace vbrl {
@@ -34,42 +38,61 @@ class ReplyRoutes {
  public:
   using Clock = std::chrono::steady_clock;
   using ActionWriter = dds::Writer<vbrl_msg_ActionCommand>;
+  using MissionWriter = dds::Writer<vbrl_msg_Mission>;
+  // The writers of a retired partition (the mission writer may be null).
+  struct Retired {
+    std::unique_ptr<ActionWriter> actions;
+    std::unique_ptr<MissionWriter> missions;
+  };
 
   ReplyRoutes(const dds::Participant& participant, AgentOwners& owners, int max_partitions);
 
-  // The writer of `partition` ("" = the default one), opened on first use; nullptr (and *why
-  // set) when the name is invalid or a limit is reached, counted.
+  // The action writer of `partition` ("" = the default one), opened on first use; nullptr (and
+  // *why set) when the name is invalid, a limit is reached or the partition is not the
+  // sender's, counted.
   const ActionWriter* route(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now,
                             AdmissionRefusal* why);
+  // The same for the mission writer of `partition`.
+  const MissionWriter* mission_route(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now,
+                                     AdmissionRefusal* why);
   void write_batched(const ActionWriter* writer, const vbrl_msg_ActionCommand& command);
   bool flush();  // flushes every writer written since the last flush; false when none was
 
-  // Retires the writers no reader has matched for idle_s (seconds).
+  // Retires the partitions whose writers no reader has matched for idle_s (seconds).
   void prune(double idle_s, Clock::time_point now);
   // The retired writers, for the caller to delete once the learner's mutex is released.
-  std::vector<std::unique_ptr<ActionWriter>> take_retired();
+  std::vector<Retired> take_retired();
 
   std::size_t open() const { return routes_.size(); }  // reply partitions with a writer (the default not counted)
   const AdmissionCounts& refused() const { return refused_; }
 
  private:
-  const ActionWriter* refuse(AdmissionRefusal refusal, AdmissionRefusal* why);
-  const ActionWriter* open_route(std::string_view partition, Clock::time_point now);
+  struct Route {  // the writers of one named reply partition
+    std::unique_ptr<ActionWriter> actions;
+    MatchedReaders action_readers;
+    std::unique_ptr<MissionWriter> missions;   // null until a mission request names the partition
+    std::unique_ptr<MatchedReaders> mission_readers;  // with missions
+    Clock::time_point last_used;
+    bool matched() const { return actions->matched() > 0 || (missions && missions->matched() > 0); }
+  };
+  // The route of a named partition, opened on first use; nullptr (counted, *why set) when refused.
+  Route* find_or_open(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now, AdmissionRefusal* why);
+  Route* open_route(std::string_view partition, Clock::time_point now);
+  // Whether `readers` (of a writer of `partition`) admit the sender; counts and logs a refusal.
+  bool reaches_sender(MatchedReaders& readers, std::string_view partition, const dds::ParticipantKey& sender, AdmissionRefusal* why);
+  std::nullptr_t refuse(AdmissionRefusal refusal, AdmissionRefusal* why);
 
   struct StringHash {
     using is_transparent = void;
     std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
-  struct Route {
-    std::unique_ptr<ActionWriter> writer;
-    Clock::time_point last_used;
-  };
   const dds::Participant& participant_;
   AgentOwners& owners_;
   std::size_t max_partitions_;
   ActionWriter default_writer_;
-  std::unordered_map<std::string, Route, StringHash, std::equal_to<>> routes_;  // reply partition -> writer
-  std::vector<std::unique_ptr<ActionWriter>> retired_;
+  MissionWriter default_missions_;
+  std::unordered_map<std::string, Route, StringHash, std::equal_to<>> routes_;  // reply partition -> writers
+  std::vector<Retired> retired_;
   std::vector<const ActionWriter*> unflushed_;  // written since the last flush
   AdmissionCounts refused_;
 };

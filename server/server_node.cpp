@@ -45,7 +45,7 @@ ServerNode::ServerNode(const ServerOptions& options, const std::vector<RoleSpec>
       routes_(participant_, owners_, options.max_reply_partitions),
       release_(owners_, roles_),
       answers_(participant_, mutex_, roles_, owners_, routes_, release_),
-      missions_(participant_, mutex_, roles_, owners_, release_, answers_),
+      missions_(participant_, mutex_, roles_, owners_, routes_, release_, answers_),
       control_(participant_, mutex_, roles_, answers_, checkpointer_, control_files_,
                [this] { return status_json(status_locked(StatusDetail::kWithTable)); }) {
   for (std::size_t i = 0; i < roles_.size(); ++i) {
@@ -92,7 +92,7 @@ StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
 
 void ServerNode::tick(bool final) {
   // Declared before the lock, so destroyed after the unlock: see reply_routes.h.
-  std::vector<std::unique_ptr<ReplyRoutes::ActionWriter>> retired;
+  std::vector<ReplyRoutes::Retired> retired;
   std::vector<std::vector<EpisodeRecord>> finished;  // by role
   std::optional<Checkpointer::Taken> due;
   {

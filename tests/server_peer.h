@@ -1,6 +1,6 @@
 // server_peer.h: for the tests of the agent's DDS side (test_agent_channel, test_resend_timer):
 // a participant that holds the server's end of docs/PROTOCOL.md's topics with real DDS
-// entities (its status, the state and mission-request readers, the mission writer and an action
+// entities (its status, the state and mission-request readers, a mission writer and an action
 // writer in one reply partition), so each test can play the server's part message by message.
 #pragma once
 
@@ -16,13 +16,13 @@
 namespace vbrl::test {
 
 struct ServerPeer {
-  // reply_partition: where its actions go (the agent process's, AgentChannel::reply_partition()).
+  // reply_partition: where its actions and missions go (the agent process's, AgentChannel::reply_partition()).
   ServerPeer(int domain, const std::string& reply_partition)
       : participant(domain),
         status(participant, topics::kStatus, topics::status_qos()),
         states(participant, topics::kState, topics::control_loop_qos()),
         requests(participant, topics::kMissionRequest, topics::control_loop_qos()),
-        missions(participant, topics::kMission, topics::control_loop_qos()),
+        missions(participant, topics::kMission, topics::control_loop_qos(), reply_partition),
         actions(participant, topics::kAction, topics::control_loop_qos(), reply_partition) {}
 
   // Publishes a status naming this peer server_id, in `layout`.

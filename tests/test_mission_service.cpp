@@ -56,7 +56,7 @@ struct MissionServiceOverDds : ::testing::Test {
   ReplyRoutes routes{participant, owners, 4};
   AgentRelease release{owners, roles};
   AnswerPath answers{participant, mutex, roles, owners, routes, release};
-  MissionService missions{participant, mutex, roles, owners, release, answers};
+  MissionService missions{participant, mutex, roles, owners, routes, release, answers};
 };
 
 TEST_F(MissionServiceOverDds, ARequestIsAnsweredWithAMissionAndAResendAtTheSameStage) {

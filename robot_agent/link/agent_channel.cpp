@@ -43,7 +43,7 @@ AgentChannel::AgentChannel(int domain)
       state_writer_(participant_, topics::kState, topics::control_loop_qos()),
       mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
       action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
-      mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
+      mission_reader_(participant_, topics::kMission, topics::control_loop_qos(), {}, partition_),
       waitset_(participant_),
       status_reader_(participant_, topics::kStatus, topics::status_qos(), dds::Reader<vbrl_msg_ServerStatus>::OnAvailable{[this] { hear_statuses(); }}) {
   {

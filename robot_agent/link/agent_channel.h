@@ -1,7 +1,7 @@
 // agent_channel.h: the DDS side of an agent process (docs/PROTOCOL.md): one participant,
-// writers for state reports and mission requests, readers for actions (in this process's own
-// reply partition, so it reads its own agents' actions and nothing else; on a secured domain one
-// its identity's permissions grant, common/topics.h) and missions, and a
+// writers for state reports and mission requests, readers for actions and missions (both in this
+// process's own reply partition, so it reads its own agents' and nothing else; on a secured domain
+// one its identity's permissions grant, common/topics.h), and a
 // waitset on both readers. Every agent link of the process (agent_link.h) sends through it:
 // sim_agent's K robots and real_agent's one. Once attached to a server (server_layout.h) it
 // passes on only the actions and missions that server's participant wrote; others are

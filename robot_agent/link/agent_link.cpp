@@ -16,6 +16,7 @@ namespace vbrl {
 AgentLink::AgentLink(const AgentLinkConfig& config) : config_(config) {
   rename(config.agent_id);
   to_wire(report_.reply_partition, config.reply_partition);
+  to_wire(request_.reply_partition, config.reply_partition);
   to_wire(report_.role, config.role);
   to_wire(request_.role, config.role);
   report_.body = std::uint8_t(config.body);

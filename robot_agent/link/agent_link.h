@@ -28,7 +28,7 @@ enum class AgentBody : std::uint8_t { kSim = vbrl_msg_BODY_SIM, kReal = vbrl_msg
 
 struct AgentLinkConfig {
   std::string agent_id;         // unique per robot on the domain, at most 63 characters
-  std::string reply_partition;  // where the server is to publish this agent's actions ("": default)
+  std::string reply_partition;  // where the server is to publish this agent's actions and missions ("": default)
   StateLayout layout = StateLayout::paper();  // the bins the robot discretises in
   AgentMode mode = AgentMode::kLearn;
   double resend_after_s = 1.0;  // an unanswered report or mission request is sent again after this
