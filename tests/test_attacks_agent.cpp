@@ -131,7 +131,6 @@ TEST(AgentAttacks, AMissionWithANanOrOutOfRangeStartIsRefusedAndCounted) {
   dds::Participant rogue(domain);
   dds::Writer<vbrl_msg_ServerStatus> rogue_status(rogue, topics::kStatus, topics::status_qos());
   dds::Reader<vbrl_msg_MissionRequest> requests(rogue, topics::kMissionRequest, topics::control_loop_qos());
-  dds::Writer<vbrl_msg_Mission> missions(rogue, topics::kMission, topics::control_loop_qos());
   dds::Reader<vbrl_msg_StateReport> reports(rogue, topics::kState, topics::control_loop_qos());
   vbrl_msg_ServerStatus st{};
   to_wire(st.server_id, rogue_id);
@@ -144,17 +143,23 @@ TEST(AgentAttacks, AMissionWithANanOrOutOfRangeStartIsRefusedAndCounted) {
                                                      {100, 150, 90, 100, 175}};
   std::size_t sent = 0;
   std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_ActionCommand>>> into;
+  std::map<std::string, std::unique_ptr<dds::Writer<vbrl_msg_Mission>>> missions_into;  // by the request's reply partition
   const auto until = std::chrono::steady_clock::now() + 60s;
   while (!summarised(dir / "victim.out") && std::chrono::steady_clock::now() < until) {
     rogue_status.write(st);  // a tick, as a live server's
     requests.take_each([&](const vbrl_msg_MissionRequest& r) {
       if (sent >= starts.size()) return;
+      auto& missions = missions_into[r.reply_partition];
+      if (!missions) {
+        missions = std::make_unique<dds::Writer<vbrl_msg_Mission>>(rogue, topics::kMission, topics::control_loop_qos(), r.reply_partition);
+        ASSERT_TRUE(dds::wait_for_match(*missions, 1, 10s));
+      }
       vbrl_msg_Mission m{};
       std::memcpy(m.agent_id, r.agent_id, sizeof m.agent_id);
       m.episode = r.episode;
       m.robot_x = starts[sent][0], m.robot_y = starts[sent][1], m.robot_heading_deg = starts[sent][2];
       m.ball_x = starts[sent][3], m.ball_y = starts[sent][4];
-      missions.write(m);
+      missions->write(m);
       ++sent;
     });
     reports.take_each([&](const vbrl_msg_StateReport& r) {

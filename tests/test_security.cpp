@@ -4,7 +4,7 @@
 // through VBRL_SECURITY; the attacker is a participant of this process, with no identity, with
 // a foreign CA's, or with vbrl's own agent, robot7, observer and dashboard identities (one
 // identity per process and domain: Cyclone's access control holds one). Each test on its own
-// DDS domain (80-99; 207-208 for the wire).
+// DDS domain (80-99, 153; 207-208 for the wire).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -498,6 +498,20 @@ TEST(Security, ControlCertificateSavesAndLoads) {
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// deploy/security.sh --add-agent: agent identity `name` added to vbrl's CA directory (once per
+// test program); its exit status.
+int add_agent_identity(const std::string& name, const fs::path& dir) {
+  const fs::path vbrl = security_dir("vbrl");
+  if (fs::exists(vbrl / name)) return 0;
+  return run({std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", "--add-agent", vbrl.string(), name}, dir / "add-agent.out", 60s);
+}
+
+// argv run with VBRL_SECURITY naming vbrl's agent identity `agent`.
+std::vector<std::string> as_agent(const std::string& agent, std::vector<std::string> argv) {
+  argv.insert(argv.begin(), {"/usr/bin/env", "VBRL_SECURITY=" + security_dir("vbrl").string() + ":" + agent});
+  return argv;
+}
+
 // Each agent identity reads vbrl/action only in its own reply partitions (vbrl-reply-NAME-*):
 // robot7's certificate can open no reader in robot8's partitions, nor one in every partition,
 // nor one whose pattern would match both; the reader it may open in its own matches nothing and
@@ -505,13 +519,8 @@ TEST(Security, ControlCertificateSavesAndLoads) {
 TEST(Security, AnAgentIdentityReadsOnlyItsOwnActions) {
   const int domain = 92;
   const fs::path vbrl = security_dir("vbrl"), dir = temp_dir("agent-partitions");
-  const int added = run({std::string(VBRL_SOURCE_DIR) + "/deploy/security.sh", "--add-agent", vbrl.string(), "robot8"},
-                        dir / "add-agent.out", 60s);
-  ASSERT_EQ(added, 0) << read_file(dir / "add-agent.out");
-  const auto as = [&](const std::string& agent, std::vector<std::string> argv) {
-    argv.insert(argv.begin(), {"/usr/bin/env", "VBRL_SECURITY=" + vbrl.string() + ":" + agent});
-    return argv;
-  };
+  ASSERT_EQ(add_agent_identity("robot8", dir), 0) << read_file(dir / "add-agent.out");
+  const auto as = [&](const std::string& agent, std::vector<std::string> argv) { return as_agent(agent, std::move(argv)); };
   Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
   dds::Participant robot7(domain, identity("vbrl", "robot7"));
   for (const char* partition : {"vbrl-reply-robot8-*", "*", "", "vbrl-reply-robot[78]-*", "vbrl-reply-agent-*", "vbrl-*"}) {
@@ -545,6 +554,72 @@ TEST(Security, AnAgentIdentityReadsOnlyItsOwnActions) {
   EXPECT_GT(heard.load(), 0) << "the reader robot7 may open hears robot7's own actions";
   std::cout << "robot7's reader: " << heard.load() << " actions heard, all robot7's own; none of robot8's "
             << v["exchanges"] << " exchanges\n";
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Missions go to the requester's reply partition, and agent identity NAME reads vbrl/mission
+// only in vbrl-reply-NAME-*: robot7's certificate can open no mission reader in robot8's
+// partitions, in every partition or in the default one. robot7 then names robot8's reply
+// partition in reports and mission requests of its own ids while robot8 learns: the server
+// refuses each (that partition's writers reach robot8's readers and none of robot7's) and counts
+// it; robot8 learns on, untouched (every episode it played learned, none other), and robot7's
+// own agent learns in its partition.
+TEST(Security, AnAgentIdentityReadsOnlyItsOwnMissionsAndCannotAnswerIntoAnothers) {
+  const int domain = 153;
+  const fs::path dir = temp_dir("agent-missions");
+  ASSERT_EQ(add_agent_identity("robot8", dir), 0) << read_file(dir / "add-agent.out");
+  Process server(secured("server", server_args(domain, dir)), dir / "qserver.out");
+  dds::Participant robot7(domain, identity("vbrl", "robot7"));
+  for (const char* partition : {"vbrl-reply-robot8-*", "*", "", "vbrl-reply-robot[78]-*", "vbrl-reply-agent-*"}) {
+    expect_refused([&] { dds::Reader<vbrl_msg_Mission>(robot7, topics::kMission, topics::control_loop_qos(), {}, partition); },
+                   "robot7's mission reader outside its own partitions");
+  }
+  std::atomic<int> heard{0};
+  dds::Reader<vbrl_msg_Mission> own(robot7, topics::kMission, topics::control_loop_qos(), [&](const auto&) { ++heard; },
+                                    topics::identity_reply_prefix("robot7") + "*");
+  dds::Writer<vbrl_msg_StateReport> reports(robot7, topics::kState, topics::control_loop_qos());
+  dds::Writer<vbrl_msg_MissionRequest> requests(robot7, topics::kMissionRequest, topics::control_loop_qos());
+  ASSERT_TRUE(dds::wait_for_match(reports, 1, 20s) && dds::wait_for_match(requests, 1, 20s));
+  Process victim(as_agent("robot8", agent_args(domain, 100000000)), dir / "robot8.out");  // until stopped
+  // robot8's process answers in vbrl-reply-robot8-<host>-<its pid>.
+  std::string victims = topics::identity_reply_partition("robot8");
+  victims.replace(victims.rfind('-') + 1, std::string::npos, std::to_string(victim.pid()));
+  std::this_thread::sleep_for(3s);  // robot8 learning, its readers matched by the server's writers
+  int sent = 0;
+  for (std::uint32_t round = 1; round <= 40; ++round) {
+    for (int i = 0; i < 10; ++i, sent += 2) {
+      vbrl_msg_StateReport r{};
+      to_wire(r.agent_id, "robot7-forged-" + std::to_string(i));
+      to_wire(r.reply_partition, victims);
+      r.episode = round;
+      r.state = 10;
+      r.state_layout = StateLayout::paper().code();
+      r.mode = vbrl_msg_MODE_LEARN;
+      reports.write(r);
+      vbrl_msg_MissionRequest q{};
+      to_wire(q.agent_id, "robot7-forged-m" + std::to_string(i));
+      to_wire(q.reply_partition, victims);
+      q.episode = round;
+      requests.write(q);
+    }
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(1s);  // robot8 learns on after the attack
+  ASSERT_EQ(victim.stop(), 0) << victim.output();
+  const nlohmann::json v = nlohmann::json::parse(last_line(dir / "robot8.out"), nullptr, false);
+  EXPECT_GT(v["episodes"].get<int>(), 100) << v.dump();
+  EXPECT_EQ(v["bad_actions"], 0);
+  EXPECT_EQ(v["bad_missions"], 0);
+  const nlohmann::json st = status(domain, dir);
+  const auto refused = st["rejected"].value("reply partition read by other participants, not the sender", 0);
+  std::cout << "robot7 naming robot8's partition " << victims << ": " << refused << " of " << sent
+            << " reports and mission requests refused; robot8 played " << v["episodes"] << " episodes\n";
+  EXPECT_EQ(refused, sent) << st.dump();
+  EXPECT_EQ(st["learn_episodes"], v["episodes"]) << "the server learned from other episodes than robot8's: " << st.dump();
+  EXPECT_EQ(heard.load(), 0) << "robot7's mission reader heard another's missions";
+  const nlohmann::json mine = run_json(as_agent("robot7", agent_args(domain, 50)), dir / "robot7.out");
+  EXPECT_EQ(mine["episodes"], 50) << "robot7's own agent gets its missions in its own partition";
+  EXPECT_GT(heard.load(), 0) << "the mission reader robot7 may open hears robot7's own missions";
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

@@ -55,8 +55,7 @@ AgentChannel::AgentChannel(int domain)
 }
 
 void AgentChannel::connect(std::chrono::milliseconds timeout, bool missions) {
-  const bool ok = dds::wait_for_match(state_writer_, 1, timeout) &&
-                  (!missions || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
+  const bool ok = dds::wait_for_match(state_writer_, 1, timeout) && (!missions || dds::wait_for_match(mission_writer_, 1, timeout));
   if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", domain_, timeout.count() / 1000.0));
 }
 

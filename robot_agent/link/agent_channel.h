@@ -34,10 +34,10 @@ class AgentChannel {
   using Clock = std::chrono::steady_clock;
   explicit AgentChannel(int domain);
 
-  // Waits until qserver's state reader (and, for learning, its mission reader and writer)
-  // have matched, so nothing sent is lost; throws std::runtime_error naming the domain when
-  // no server is found within timeout. The action reader is not waited for: the server
-  // opens this process's reply partition on its first report.
+  // Waits until qserver's state reader (and, for learning, its mission request reader) have
+  // matched, so nothing sent is lost; throws std::runtime_error naming the domain when no
+  // server is found within timeout. The action and mission readers are not waited for: the
+  // server opens this process's reply partition on its first report or mission request.
   void connect(std::chrono::milliseconds timeout, bool missions);
   // From now on only this server's actions and missions are taken, and the channel is bound to
   // the first status writer of that participant and id it hears. When the bound writer is gone
