@@ -143,6 +143,67 @@ TEST(AttacksOnTheServer, AViewRequestFloodOfManyClientIdsDoesNotStopLearning) {
   EXPECT_EQ(server.stop(), 0);
 }
 
+// Unthrottled, from one participant: sim_agent closes its view-request reader for a pause
+// (counted, view_flood_pauses), so the flooder's writer matches nothing and sends nothing; a
+// dashboard already watching a robot goes on getting its frames, and learning keeps its share.
+TEST(AttacksOnTheServer, AnUnthrottledViewFloodIsShutOutAndAWatchingDashboardKeepsItsFrames) {
+  const int domain = 154;
+  const fs::path dir = temp_dir("attack_view_flood_unthrottled");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  std::vector<std::string> victim_args = learning_victim(domain);
+  victim_args.push_back("--json");
+  Process victim(victim_args, dir / "victim.out");
+  // The dashboard: learns a robot's id from its reports, asks for its frames once a second.
+  dds::Participant dashboard(domain);
+  dds::Reader<vbrl_msg_StateReport> reports(dashboard, topics::kState, topics::control_loop_qos());
+  std::atomic<int> frames{0};
+  dds::Reader<vbrl_msg_SimFrame> frame_reader(dashboard, topics::kSimFrame, topics::sim_frame_qos(), [&](const auto&) { ++frames; });
+  dds::Writer<vbrl_msg_ViewRequest> view(dashboard, topics::kViewRequest, topics::view_request_qos());
+  std::string watched;
+  for (int i = 0; i < 400 && watched.empty(); ++i) {
+    reports.take_each([&](const vbrl_msg_StateReport& r) { watched = from_wire(r.agent_id); });
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_FALSE(watched.empty()) << "no report of the victim heard";
+  vbrl_msg_ViewRequest asked{};
+  to_wire(asked.client_id, "dashboard-test");
+  to_wire(asked.agent_id, watched);
+  asked.frames = true;
+  std::atomic<bool> watching{true};
+  std::thread asking([&] {
+    while (watching) {
+      view.write(asked);
+      std::this_thread::sleep_for(1s);
+    }
+  });
+  for (int i = 0; i < 100 && frames == 0; ++i) std::this_thread::sleep_for(100ms);
+  ASSERT_GT(frames.load(), 0) << "the dashboard got no frame before the flood";
+  dds::Participant attacker(domain);
+  dds::Writer<vbrl_msg_ViewRequest> writer(attacker, topics::kViewRequest, topics::view_request_qos());
+  ASSERT_TRUE(dds::wait_for_match(writer, 1, 20s));
+  int frames_before = 0, frames_flooded = 0;
+  const Kept kept = learning_kept(domain, dir, [&](long long n) {
+    if (n == 0) frames_before = frames;
+    vbrl_msg_ViewRequest r{};
+    std::snprintf(r.client_id, sizeof r.client_id, "viewer-%lld", n % 500);
+    to_wire(r.agent_id, watched);
+    r.frames = true;
+    writer.write(r);
+    frames_flooded = frames - frames_before;
+  }, 0.0);
+  watching = false;
+  asking.join();
+  ASSERT_EQ(victim.stop(), 0) << victim.output();
+  const nlohmann::json v = nlohmann::json::parse(last_line(dir / "victim.out"), nullptr, false);
+  std::cout << "unthrottled view flood: " << kept.sent << " requests; learning " << kept.quiet_per_s << " episodes/s quiet, "
+            << kept.flooded_per_s << " flooded (" << kept.share() << "); reader closed " << v.value("view_flood_pauses", -1)
+            << " times; the watching dashboard got " << frames_flooded << " frames during the floods\n";
+  EXPECT_GT(v.value("view_flood_pauses", 0), 0) << v.dump();
+  EXPECT_GT(frames_flooded, 0) << "the watching dashboard got no frame under the flood";
+  EXPECT_GE(kept.share(), kKeptShare) << "the view flood slowed learning";
+  EXPECT_EQ(server.stop(), 0);
+}
+
 TEST(AttacksOnTheServer, AControlFloodIsRateLimitedQctlStillAnswersAndTheMemoryComesBack) {
   const int domain = 225;
   const fs::path dir = temp_dir("attack_control_flood");

@@ -95,6 +95,7 @@ class Fleet {
     sum_.foreign = long(channel_.foreign());
     sum_.server_conflicts = long(channel_.conflicts());
     sum_.bad_missions = long(channel_.bad_missions());
+    if (view_) sum_.view_flood_pauses = long(view_->flood_pauses());
     sum_.states = layout().name();
     for (const Slot& s : slots_) {
       sum_.vision.frames += s.robot.stats().frames;
@@ -254,6 +255,7 @@ nlohmann::json FleetSummary::to_json(const FleetOptions& o) const {
              {"foreign_messages", foreign},
              {"server_conflicts", server_conflicts},
              {"bad_missions", bad_missions},
+             {"view_flood_pauses", view_flood_pauses},
              {"fresh_ids", fresh_ids},
              {"frames", vision.frames},
              {"misdetection_ratio", vision.frames ? double(vision.misdetected) / double(vision.frames) : 0.0},

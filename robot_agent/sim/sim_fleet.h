@@ -47,6 +47,7 @@ struct FleetSummary {
   long long foreign = 0;         // actions and missions from a participant other than the server's, dropped
   long long server_conflicts = 0;  // statuses under the server's id from another writer while it lived, not followed
   long long bad_missions = 0;    // the server's missions with a start out of range or not finite, refused
+  long long view_flood_pauses = 0;  // times the view-request reader was closed on a participant's flood (sim_view.h)
   long long fresh_ids = 0;       // ids given up as refused (owned by another participant), each replaced
   VisionStats vision;
   double wall_s = 0;

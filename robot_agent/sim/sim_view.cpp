@@ -35,11 +35,59 @@ bool far_enough(const vbrl_msg_FieldPose& a, const vbrl_msg_FieldPose& b) {
 SimView::SimView(const dds::Participant& participant, const CameraConfig& camera, std::uint32_t layout_code)
     : pose_writer_(participant, topics::kSimPose, topics::sim_pose_qos()),
       frame_writer_(participant, topics::kSimFrame, topics::sim_frame_qos()),
-      request_reader_(participant, topics::kViewRequest, topics::view_request_reader_qos()),
-      senders_(request_reader_.get()),
+      participant_(participant),
       renderer_(camera),
       camera_(camera),
-      layout_code_(layout_code) {}
+      layout_code_(layout_code) {
+  open_reader();
+}
+
+// Keep-all within kRequestsQueued samples, so a poll sees how many requests each participant
+// sent (keep-last 1 per client would hide a flood under one client id).
+void SimView::open_reader() {
+  dds::Qos qos = topics::view_request_reader_qos();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(qos.get(), kRequestsQueued, 4 * topics::kMaxViewClients, kRequestsQueued);
+  request_reader_.emplace(participant_, topics::kViewRequest, qos);
+  senders_.emplace(request_reader_->get());
+}
+
+std::vector<SimView::Taken> SimView::read_requests(Clock::time_point now) {
+  if (!request_reader_) {
+    if (now < reopen_at_) return {};
+    open_reader();
+  }
+  std::vector<Taken> taken;
+  std::map<dds::ParticipantKey, int> sent;  // this poll's requests, by participant
+  request_reader_->take_each_with_info([&](const vbrl_msg_ViewRequest* r, const vbrl_msg_ViewRequest&, const dds_sample_info_t& info) {
+    const std::optional<dds::ParticipantKey> sender = r ? senders_->participant(info.publication_handle) : std::nullopt;
+    if (!sender) return;
+    ++sent[*sender];
+    taken.push_back({*r, *sender});
+  });
+  senders_->trim(4 * std::size_t(topics::kMaxViewClients));
+  for (const auto& [sender, n] : sent) {
+    if (n <= kRequestsPerParticipantPerPoll) continue;
+    pause_for_flood(sender, now);
+    std::erase_if(taken, [&](const Taken& t) { return t.sender == sender; });
+  }
+  return taken;
+}
+
+// The flooder's requests go; the others' are held through the pause. The reader is deleted on
+// this thread, which is the only one that reads it (it has no listener).
+void SimView::pause_for_flood(const dds::ParticipantKey& flooder, Clock::time_point now) {
+  ++flood_pauses_;
+  if ((flood_pauses_ & (flood_pauses_ - 1)) == 0) {
+    spdlog::warn("view requests: participant {} sent more than {} in {} ms; not reading view requests for {} s ({} pause(s) so far)",
+                 dds::to_string(flooder), kRequestsPerParticipantPerPoll, kRequestPoll.count(), kFloodPause.count(), flood_pauses_);
+  }
+  senders_.reset();
+  request_reader_.reset();
+  reopen_at_ = now + kFloodPause;
+  std::erase_if(requests_, [&](const auto& entry) { return entry.second.sender == flooder; });
+  for (auto& [client, request] : requests_) request.expires = std::max(request.expires, reopen_at_ + kRequestLifetime);
+}
 
 // A request for one of our robots is kept (replacing the client's last); one for another
 // process's robot, or for none, ends the client's request here.

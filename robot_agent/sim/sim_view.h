@@ -10,6 +10,17 @@
 // are watched; each costs at most 5 renders a second, and all of them together at most
 // kFramesPerPeriod renders per kFramePeriod (the fleet's thread renders them, between the
 // robots' steps). Used by the fleet (sim_fleet.cpp); nothing here touches a robot's learning.
+//
+// A flood of requests costs Cyclone's receive thread, which also brings the robots' actions,
+// before any of this code sees a sample (profiled: 61% of sim_agent's CPU under 22,000 requests
+// a second, none of it here), and no budget applied after a sample is read can take that back.
+// What does is not matching the flooder: a participant that sends more than
+// kRequestsPerParticipantPerPoll requests in one poll (a dashboard repeats each client's request
+// about once a second) is flooding, and the request reader is closed for kFloodPause (counted,
+// flood_pauses()). With no reader matched, the flooder's writer sends nothing to this process:
+// the flood then costs its sender only. The requests of other participants kept at that moment
+// are held through the pause, so a dashboard already watching goes on getting its frames; a
+// new request waits for the reader to reopen.
 #pragma once
 
 #include <chrono>
@@ -39,6 +50,9 @@ class SimView {
   static constexpr int kFramesPerPeriod = 4;  // all robots together: 20 renders/s, about 4 ms of the fleet's thread
   static constexpr auto kRequestLifetime = std::chrono::seconds(3);
   static constexpr auto kRequestPoll = std::chrono::milliseconds(100);
+  static constexpr int kRequestsPerParticipantPerPoll = 16;  // 160/s: 40 times a dashboard's 4 clients
+  static constexpr auto kFloodPause = std::chrono::seconds(5);
+  static constexpr int kRequestsQueued = 8 * kRequestsPerParticipantPerPoll;  // the reader's bound, samples
   // A pose is added to the path when the robot or ball moved this far (field units) or the
   // robot turned this much (degrees) since the last one: 64 points then span a field crossing.
   static constexpr double kPathStep = 2.0;
@@ -69,6 +83,7 @@ class SimView {
   void publish_due(const std::string& agent_id, const RobotView& view, Clock::time_point now);
 
   std::uint64_t refused_clients() const { return refused_clients_; }
+  std::uint64_t flood_pauses() const { return flood_pauses_; }  // times the reader was closed on a flood
   std::uint64_t frames_sent() const { return frames_sent_; }
   std::uint64_t frames_skipped() const { return frames_skipped_; }  // due, but over kFramesPerPeriod
 
@@ -87,6 +102,15 @@ class SimView {
   };
   static constexpr std::size_t kMaxPath = 64;  // the IDL's bound of SimPose.path
 
+  struct Taken {
+    vbrl_msg_ViewRequest request;
+    dds::ParticipantKey sender;
+  };
+  // The requests that came since the last poll, none of a flooding participant's; closes the
+  // reader when one floods, and reopens it once the pause is over.
+  std::vector<Taken> read_requests(Clock::time_point now);
+  void open_reader();
+  void pause_for_flood(const dds::ParticipantKey& flooder, Clock::time_point now);
   bool take(const vbrl_msg_ViewRequest& r, const dds::ParticipantKey& sender, Clock::time_point now, bool ours);
   bool over_limit(const dds::ParticipantKey& sender) const;  // a new client of sender's may not be kept
   bool frame_budget(Clock::time_point now);  // takes one of this period's renders; false when none is left
@@ -96,8 +120,10 @@ class SimView {
 
   dds::Writer<vbrl_msg_SimPose> pose_writer_;
   dds::Writer<vbrl_msg_SimFrame> frame_writer_;
-  dds::Reader<vbrl_msg_ViewRequest> request_reader_;
-  dds::WriterIdentities senders_;
+  const dds::Participant& participant_;
+  std::optional<dds::Reader<vbrl_msg_ViewRequest>> request_reader_;  // empty during a flood pause
+  std::optional<dds::WriterIdentities> senders_;                     // of request_reader_
+  Clock::time_point reopen_at_{};                                    // when the pause ends
   CameraRenderer renderer_;
   BlobDetector detector_;
   CameraConfig camera_;
@@ -107,7 +133,7 @@ class SimView {
   Clock::time_point next_poll_{};
   Clock::time_point period_end_{};
   int frames_in_period_ = 0;
-  std::uint64_t refused_clients_ = 0, frames_sent_ = 0, frames_skipped_ = 0;
+  std::uint64_t refused_clients_ = 0, frames_sent_ = 0, frames_skipped_ = 0, flood_pauses_ = 0;
   std::vector<unsigned char> jpeg_;
 };
 
@@ -116,12 +142,7 @@ bool SimView::poll(Clock::time_point now, IsOurs&& is_ours) {
   if (now < next_poll_) return false;
   next_poll_ = now + kRequestPoll;
   bool changed = false;
-  request_reader_.take_each_with_info([&](const vbrl_msg_ViewRequest* r, const vbrl_msg_ViewRequest&, const dds_sample_info_t& info) {
-    if (!r) return;
-    const std::optional<dds::ParticipantKey> sender = senders_.participant(info.publication_handle);
-    if (sender) changed |= take(*r, *sender, now, is_ours(from_wire(r->agent_id)));
-  });
-  senders_.trim(4 * std::size_t(topics::kMaxViewClients));
+  for (const Taken& t : read_requests(now)) changed |= take(t.request, t.sender, now, is_ours(from_wire(t.request.agent_id)));
   for (auto it = requests_.begin(); it != requests_.end();) {
     if (it->second.expires > now) {
       ++it;
