@@ -151,8 +151,12 @@ inline dds::Qos referee_qos() {
 // ids once stopped learning). A lost request is repeated by its dashboard within a second. Of
 // those, at most kMaxViewClients are served, at most kMaxViewClientsPerParticipant from any one
 // DDS participant.
+// The reader keeps all samples, at most kViewRequestsQueued between two of sim_agent's polls, so
+// a poll sees how many requests each participant sent (keep-last 1 per client would hide a flood
+// under one client id; sim_view.h closes the reader on one).
 inline constexpr int kMaxViewClients = 16;
 inline constexpr int kMaxViewClientsPerParticipant = 4;
+inline constexpr int kViewRequestsQueued = 128;
 inline dds::Qos view_request_qos() {
   dds::Qos q;
   q.reliable().keep_last(1);
@@ -160,7 +164,9 @@ inline dds::Qos view_request_qos() {
 }
 inline dds::Qos view_request_reader_qos() {
   dds::Qos q;
-  q.best_effort().keep_last(1).max_instances(4 * kMaxViewClients);
+  q.best_effort();
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(q.get(), kViewRequestsQueued, 4 * kMaxViewClients, kViewRequestsQueued);
   return q;
 }
 // Poses: reliable, because each sample carries the path since the previous one and a lost one

@@ -42,13 +42,8 @@ SimView::SimView(const dds::Participant& participant, const CameraConfig& camera
   open_reader();
 }
 
-// Keep-all within kRequestsQueued samples, so a poll sees how many requests each participant
-// sent (keep-last 1 per client would hide a flood under one client id).
 void SimView::open_reader() {
-  dds::Qos qos = topics::view_request_reader_qos();
-  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-  dds_qset_resource_limits(qos.get(), kRequestsQueued, 4 * topics::kMaxViewClients, kRequestsQueued);
-  request_reader_.emplace(participant_, topics::kViewRequest, qos);
+  request_reader_.emplace(participant_, topics::kViewRequest, topics::view_request_reader_qos());
   senders_.emplace(request_reader_->get());
 }
 

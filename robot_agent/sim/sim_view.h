@@ -52,7 +52,6 @@ class SimView {
   static constexpr auto kRequestPoll = std::chrono::milliseconds(100);
   static constexpr int kRequestsPerParticipantPerPoll = 16;  // 160/s: 40 times a dashboard's 4 clients
   static constexpr auto kFloodPause = std::chrono::seconds(5);
-  static constexpr int kRequestsQueued = 8 * kRequestsPerParticipantPerPoll;  // the reader's bound, samples
   // A pose is added to the path when the robot or ball moved this far (field units) or the
   // robot turned this much (degrees) since the last one: 64 points then span a field crossing.
   static constexpr double kPathStep = 2.0;
