@@ -1,5 +1,5 @@
-// reply_routes.cpp: opening, refusing, flushing and retiring the action writers of reply
-// partitions (reply_routes.h).
+// reply_routes.cpp: opening, refusing, flushing and retiring the action, batch and mission
+// writers of reply partitions (reply_routes.h).
 #include "server/reply_routes.h"
 
 #include <spdlog/spdlog.h>
@@ -12,27 +12,44 @@ namespace vbrl {
 
 ReplyRoutes::ReplyRoutes(const dds::Participant& participant, AgentOwners& owners, int max_partitions)
     : participant_(participant), owners_(owners), max_partitions_(std::size_t(std::max(max_partitions, 0))) {
-  default_route_.writer = std::make_unique<ActionWriter>(participant, topics::kAction, topics::control_loop_qos());
+  // The default partition's single-report and mission writers exist from the start, so that
+  // clients of the plain protocol are matched before their first answer.
+  AdmissionRefusal unused{};
+  reach(default_route_, default_route_.actions, topics::kAction, topics::control_loop_qos(), {}, &unused);
+  reach(default_route_, default_route_.missions, topics::kMission, topics::control_loop_qos(), {}, &unused);
 }
 
 const ReplyRoutes::ActionWriter* ReplyRoutes::route(std::string_view partition, const dds::ParticipantKey& sender,
                                                     Clock::time_point now, AdmissionRefusal* why) {
-  Route* r = find_route(partition, sender, now, why);
-  if (!r) return nullptr;
-  if (!r->writer) r->writer = std::make_unique<ActionWriter>(participant_, topics::kAction, topics::control_loop_qos(), r->partition);
-  return r->writer.get();
+  Route* r = find_or_open(partition, sender, now, why);
+  return r ? reach(*r, r->actions, topics::kAction, topics::control_loop_qos(), sender, why) : nullptr;
 }
 
 const ReplyRoutes::BatchWriter* ReplyRoutes::route_batch(std::string_view partition, const dds::ParticipantKey& sender,
                                                          Clock::time_point now, AdmissionRefusal* why) {
-  Route* r = find_route(partition, sender, now, why);
-  if (!r) return nullptr;
-  if (!r->batch) r->batch = std::make_unique<BatchWriter>(participant_, topics::kActionBatch, topics::batch_qos(), r->partition);
-  return r->batch.get();
+  Route* r = find_or_open(partition, sender, now, why);
+  return r ? reach(*r, r->batches, topics::kActionBatch, topics::batch_qos(), sender, why) : nullptr;
 }
 
-ReplyRoutes::Route* ReplyRoutes::find_route(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now,
-                                            AdmissionRefusal* why) {
+const ReplyRoutes::MissionWriter* ReplyRoutes::mission_route(std::string_view partition, const dds::ParticipantKey& sender,
+                                                             Clock::time_point now, AdmissionRefusal* why) {
+  Route* r = find_or_open(partition, sender, now, why);
+  return r ? reach(*r, r->missions, topics::kMission, topics::control_loop_qos(), sender, why) : nullptr;
+}
+
+template <typename Writer>
+const Writer* ReplyRoutes::reach(Route& route, Outlet<Writer>& outlet, const char* topic, const dds::Qos& qos,
+                                 const dds::ParticipantKey& sender, AdmissionRefusal* why) {
+  if (!outlet.writer) {
+    outlet.writer = std::make_unique<Writer>(participant_, topic, qos, route.partition);
+    outlet.readers = std::make_unique<MatchedReaders>(outlet.writer->get());
+  }
+  if (&route != &default_route_ && !reaches_sender(*outlet.readers, route.partition, sender, why)) return nullptr;
+  return outlet.writer.get();
+}
+
+ReplyRoutes::Route* ReplyRoutes::find_or_open(std::string_view partition, const dds::ParticipantKey& sender,
+                                              Clock::time_point now, AdmissionRefusal* why) {
   if (partition.empty()) return &default_route_;
   if (const auto it = routes_.find(partition); it != routes_.end()) {
     it->second.last_used = now;
@@ -55,7 +72,18 @@ ReplyRoutes::Route* ReplyRoutes::find_route(std::string_view partition, const dd
   return open_route(partition, now);
 }
 
-ReplyRoutes::Route* ReplyRoutes::refuse(AdmissionRefusal refusal, AdmissionRefusal* why) {
+bool ReplyRoutes::reaches_sender(MatchedReaders& readers, std::string_view partition, const dds::ParticipantKey& sender,
+                                 AdmissionRefusal* why) {
+  if (readers.admits(sender)) return true;
+  if (logs_refusal(refused_.total() + 1)) {
+    spdlog::warn("reply partition '{}' is read by {} other participant(s) and by none of the sender's ({}): refused",
+                 partition, readers.participants(), dds::to_string(sender));
+  }
+  refuse(AdmissionRefusal::kReplyPartitionNotSenders, why);
+  return false;
+}
+
+std::nullptr_t ReplyRoutes::refuse(AdmissionRefusal refusal, AdmissionRefusal* why) {
   refused_.count(refusal);
   *why = refusal;
   return nullptr;
@@ -63,7 +91,7 @@ ReplyRoutes::Route* ReplyRoutes::refuse(AdmissionRefusal refusal, AdmissionRefus
 
 ReplyRoutes::Route* ReplyRoutes::open_route(std::string_view partition, Clock::time_point now) {
   const std::string name(partition);
-  Route& opened = routes_.emplace(name, Route{name, nullptr, nullptr, now}).first->second;
+  Route& opened = routes_.emplace(name, Route{.partition = name, .last_used = now}).first->second;
   spdlog::debug("reply partition '{}' opened ({} open)", name, routes_.size());
   return &opened;
 }
@@ -85,19 +113,15 @@ bool ReplyRoutes::flush() {
   return written;
 }
 
-bool ReplyRoutes::unread(const Route& route) {
-  return (!route.writer || route.writer->matched() == 0) && (!route.batch || route.batch->matched() == 0);
-}
-
 void ReplyRoutes::prune(double idle_s, Clock::time_point now) {
   for (auto it = routes_.begin(); it != routes_.end();) {
     Route& route = it->second;
-    const bool idle = unread(route) && std::chrono::duration<double>(now - route.last_used).count() >= idle_s;
+    const bool idle = !route.matched() && std::chrono::duration<double>(now - route.last_used).count() >= idle_s;
     if (!idle) {
       ++it;
       continue;
     }
-    retired_.push_back({std::move(route.writer), std::move(route.batch)});
+    retired_.push_back({std::move(route.actions.writer), std::move(route.batches.writer), std::move(route.missions.writer)});
     owners_.partition_closed(it->first);
     it = routes_.erase(it);
   }

@@ -1,21 +1,22 @@
-// reply_routes.h: where the answers to state reports go. An agent process names a reply
-// partition in its reports (StateReport.reply_partition, docs/PROTOCOL.md) so it hears only
-// its own robots' actions; each partition gets an action writer of its own, opened on first
-// use, and the empty name the default partition's. A partition name must be valid, each
-// participant may name only its share (agent_owners.h), and the server holds at most
-// max_partitions writers: a report refused a route is counted here and never reaches the
-// Learner, since an answer that cannot be delivered must not change the table. Writers no
-// reader has matched for a while are retired (their process is gone) and handed to the caller
-// to delete outside the learner's mutex: dds_delete waits for listeners in progress, and a
-// listener may be waiting for that mutex.
-//
-// A partition has up to two writers, each opened on its first use: the ActionCommand writer
-// (vbrl/action) for single reports and the ActionBatch writer (vbrl/action_batch) for batches
-// of them; a partition is retired once neither has a reader.
+// reply_routes.h: where the answers to agents go. An agent process names a reply partition in
+// its reports, batches and mission requests (StateReport.reply_partition, StateBatch's entries,
+// MissionRequest.reply_partition, docs/PROTOCOL.md) so it hears only its own robots' actions
+// and missions. A partition has up to three writers, each opened on its first use: the
+// ActionCommand writer (vbrl/action) for single reports, the ActionBatch writer
+// (vbrl/action_batch) for batches of them, and the Mission writer (vbrl/mission); the empty
+// name is the default partition's. A partition name must be valid, each participant may name
+// only its share (agent_owners.h), the server holds at most max_partitions partitions, and a
+// partition's writer must not reach only other participants' readers (matched_readers.h: on a
+// secured domain, the partition must be the sender identity's): a message refused a route is
+// counted here and never reaches the Learner, since an answer that cannot be delivered, or would
+// go to another's readers, must not change the table. Partitions none of whose writers a reader
+// has matched for a while are retired (their process is gone) and their writers handed to the
+// caller to delete outside the learner's mutex: dds_delete waits for listeners in progress, and
+// a listener may be waiting for that mutex.
 //
 // Answers are written batched; flush() sends every writer written to since the last flush
 // once, so the answers to one agent process leave in as few packets as fit. Used by the
-// answer path under the learner's mutex; not thread-safe.
+// answer path and the mission service under the learner's mutex; not thread-safe.
 #pragma once
 
 #include <chrono>
@@ -30,6 +31,7 @@
 #include "common/dds_identity.h"
 #include "server/admission.h"
 #include "server/agent_owners.h"
+#include "server/matched_readers.h"
 #include "vbrl.h"
 
 namespace vbrl {
@@ -39,26 +41,32 @@ class ReplyRoutes {
   using Clock = std::chrono::steady_clock;
   using ActionWriter = dds::Writer<vbrl_msg_ActionCommand>;
   using BatchWriter = dds::Writer<vbrl_msg_ActionBatch>;
-  // A retired partition's writers (either may be null), deleted by the caller.
+  using MissionWriter = dds::Writer<vbrl_msg_Mission>;
+  // A retired partition's writers (any may be null), deleted by the caller.
   struct Retired {
-    std::unique_ptr<ActionWriter> writer;
-    std::unique_ptr<BatchWriter> batch;
+    std::unique_ptr<ActionWriter> actions;
+    std::unique_ptr<BatchWriter> batches;
+    std::unique_ptr<MissionWriter> missions;
   };
 
   ReplyRoutes(const dds::Participant& participant, AgentOwners& owners, int max_partitions);
 
-  // The writer of `partition` ("" = the default one), opened on first use; nullptr (and *why
-  // set) when the name is invalid or a limit is reached, counted.
+  // The action writer of `partition` ("" = the default one), opened on first use; nullptr (and
+  // *why set) when the name is invalid, a limit is reached or the partition is not the
+  // sender's, counted.
   const ActionWriter* route(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now,
                             AdmissionRefusal* why);
   // The same for an answer to a StateBatch: the partition's ActionBatch writer.
   const BatchWriter* route_batch(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now,
                                  AdmissionRefusal* why);
+  // The same for the mission writer of `partition`.
+  const MissionWriter* mission_route(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now,
+                                     AdmissionRefusal* why);
   void write_batched(const ActionWriter* writer, const vbrl_msg_ActionCommand& command);
   void write_batched(const BatchWriter* writer, const vbrl_msg_ActionBatch& answers);
   bool flush();  // flushes every writer written since the last flush; false when none was
 
-  // Retires the writers no reader has matched for idle_s (seconds).
+  // Retires the partitions whose writers no reader has matched for idle_s (seconds).
   void prune(double idle_s, Clock::time_point now);
   // The retired writers, for the caller to delete once the learner's mutex is released.
   std::vector<Retired> take_retired();
@@ -67,21 +75,37 @@ class ReplyRoutes {
   const AdmissionCounts& refused() const { return refused_; }
 
  private:
-  struct Route;
-  Route* find_route(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now, AdmissionRefusal* why);
-  Route* refuse(AdmissionRefusal refusal, AdmissionRefusal* why);
+  // One writer of a partition and whose readers it reaches; both null until first used.
+  template <typename Writer>
+  struct Outlet {
+    std::unique_ptr<Writer> writer;
+    std::unique_ptr<MatchedReaders> readers;
+    bool matched() const { return writer && writer->matched() > 0; }
+  };
+  struct Route {  // the writers of one reply partition
+    std::string partition;
+    Outlet<ActionWriter> actions;
+    Outlet<BatchWriter> batches;
+    Outlet<MissionWriter> missions;
+    Clock::time_point last_used;
+    bool matched() const { return actions.matched() || batches.matched() || missions.matched(); }
+  };
+  // The route of a partition ("" the default's), opened on first use; nullptr (counted, *why
+  // set) when refused.
+  Route* find_or_open(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now, AdmissionRefusal* why);
   Route* open_route(std::string_view partition, Clock::time_point now);
-  static bool unread(const Route& route);
+  // The outlet's writer on `topic`, opened on first use, if it may carry the sender's answers
+  // (the default partition's always may: no identity may read there on a secured domain).
+  template <typename Writer>
+  const Writer* reach(Route& route, Outlet<Writer>& outlet, const char* topic, const dds::Qos& qos, const dds::ParticipantKey& sender,
+                      AdmissionRefusal* why);
+  // Whether `readers` (of a writer of `partition`) admit the sender; counts and logs a refusal.
+  bool reaches_sender(MatchedReaders& readers, std::string_view partition, const dds::ParticipantKey& sender, AdmissionRefusal* why);
+  std::nullptr_t refuse(AdmissionRefusal refusal, AdmissionRefusal* why);
 
   struct StringHash {
     using is_transparent = void;
     std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-  };
-  struct Route {
-    std::string partition;
-    std::unique_ptr<ActionWriter> writer;  // null until a single report names the partition
-    std::unique_ptr<BatchWriter> batch;    // null until a batch names it
-    Clock::time_point last_used;
   };
   const dds::Participant& participant_;
   AgentOwners& owners_;

@@ -43,7 +43,7 @@ AgentChannel::AgentChannel(int domain, ReportPath path)
       state_writer_(participant_, topics::kState, topics::control_loop_qos()),
       mission_writer_(participant_, topics::kMissionRequest, topics::control_loop_qos()),
       action_reader_(participant_, topics::kAction, topics::control_loop_qos(), {}, partition_),
-      mission_reader_(participant_, topics::kMission, topics::control_loop_qos()),
+      mission_reader_(participant_, topics::kMission, topics::control_loop_qos(), {}, partition_),
       waitset_(participant_),
       status_reader_(participant_, topics::kStatus, topics::status_qos(), dds::Reader<vbrl_msg_ServerStatus>::OnAvailable{[this] { hear_statuses(); }}) {
   {
@@ -63,7 +63,7 @@ AgentChannel::AgentChannel(int domain, ReportPath path)
 
 void AgentChannel::connect(std::chrono::milliseconds timeout, bool missions) {
   const bool ok = (batch_writer_ ? dds::wait_for_match(*batch_writer_, 1, timeout) : dds::wait_for_match(state_writer_, 1, timeout)) &&
-                  (!missions || (dds::wait_for_match(mission_writer_, 1, timeout) && dds::wait_for_match(mission_reader_, 1, timeout)));
+                  (!missions || dds::wait_for_match(mission_writer_, 1, timeout));
   if (!ok) throw std::runtime_error(fmt::format("no qserver found on DDS domain {} within {} s", domain_, timeout.count() / 1000.0));
 }
 

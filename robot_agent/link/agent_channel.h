@@ -1,7 +1,7 @@
 // agent_channel.h: the DDS side of an agent process (docs/PROTOCOL.md): one participant,
-// writers for state reports and mission requests, readers for actions (in this process's own
-// reply partition, so it reads its own agents' actions and nothing else; on a secured domain one
-// its identity's permissions grant, common/topics.h) and missions, and a
+// writers for state reports and mission requests, readers for actions and missions (both in this
+// process's own reply partition, so it reads its own agents' and nothing else; on a secured domain
+// one its identity's permissions grant, common/topics.h), and a
 // waitset on both readers. Every agent link of the process (agent_link.h) sends through it:
 // sim_agent's K robots and real_agent's one. Once attached to a server (server_layout.h) it
 // passes on only the actions and missions that server's participant wrote; others are
@@ -43,10 +43,10 @@ class AgentChannel {
   using Clock = std::chrono::steady_clock;
   explicit AgentChannel(int domain, ReportPath path = ReportPath::kSingle);
 
-  // Waits until qserver's state reader (and, for learning, its mission reader and writer)
-  // have matched, so nothing sent is lost; throws std::runtime_error naming the domain when
-  // no server is found within timeout. The action reader is not waited for: the server
-  // opens this process's reply partition on its first report.
+  // Waits until qserver's state reader (and, for learning, its mission request reader) have
+  // matched, so nothing sent is lost; throws std::runtime_error naming the domain when no
+  // server is found within timeout. The action and mission readers are not waited for: the
+  // server opens this process's reply partition on its first report or mission request.
   void connect(std::chrono::milliseconds timeout, bool missions);
   // From now on only this server's actions and missions are taken, and the channel is bound to
   // the first status writer of that participant and id it hears. When the bound writer is gone
