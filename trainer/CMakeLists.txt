@@ -4,12 +4,14 @@
 # the evaluation.
 #   learn_in_process  Learner + simulated robots in one thread: quick, deterministic trials
 #   learn_keeper      a goalkeeper learning against a frozen shooter (keeper_learning.h)
+#   co_learn          the shooter and the goalkeeper learning against each other (co_learning.h)
 #   qrefine           the policy search (policy_search.h) on a qserver store's table
 #   train_knobs       the [train] section of a config file as VBRL_* lines for deploy/train.sh
 #   push_reach        what one straight push scores against a scripted keeper (a bound for the keeper-aware shooter)
 add_library(vbrl_trainer STATIC
   in_process_agent.cpp
   in_process_channel.cpp
+  co_learning.cpp
   in_process_learning.cpp
   keeper_learning.cpp
   opponent_curriculum.cpp
@@ -17,7 +19,7 @@ add_library(vbrl_trainer STATIC
   policy_search.cpp
   spec_evaluation.cpp)
 target_link_libraries(vbrl_trainer PUBLIC vbrl_server vbrl_robot)
-foreach(tool learn_in_process qrefine train_knobs push_reach)
+foreach(tool learn_in_process co_learn qrefine train_knobs push_reach)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_trainer vbrl_config_file CLI11::CLI11)
 endforeach()

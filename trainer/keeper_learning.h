@@ -43,6 +43,9 @@ class KeeperPlayer {
   void drive(SimWorld& world, int keeper_index);
   // The shooter's episode ended in `outcome`: the keeper's last report.
   void finish(const SimWorld& world, Outcome outcome);
+  // Learning or greedy from the next begin() on (co-learning freezes and thaws it, co_learning.h).
+  void set_mode(Mode mode) { mode_ = mode; }
+  Mode mode() const { return mode_; }
 
   const KeeperBody& body() const { return body_; }
   int action() const { return action_; }  // the action in hand, -1 before the episode opens
