@@ -86,8 +86,9 @@ double box_radius_on(double c, double s, double ax, double ay) {
   return field::kRobotLength / 2.0 * std::abs(c * ax + s * ay) + field::kRobotWidth / 2.0 * std::abs(-s * ax + c * ay);
 }
 
-// Separating-axis test of two boxes; when they overlap, moves each half the least overlap apart.
-void push_apart(RobotPose& a, RobotPose& b) {
+// Separating-axis test of two boxes; when they overlap, moves each half the least overlap
+// apart and returns true.
+bool push_apart(RobotPose& a, RobotPose& b) {
   const double ta = a.heading_deg / kDegPerRad, tb = b.heading_deg / kDegPerRad;
   const double ca = std::cos(ta), sa = std::sin(ta), cb = std::cos(tb), sb = std::sin(tb);
   const double axes[4][2] = {{ca, sa}, {-sa, ca}, {cb, sb}, {-sb, cb}};
@@ -96,7 +97,7 @@ void push_apart(RobotPose& a, RobotPose& b) {
   for (const auto& axis : axes) {
     const double d = dx * axis[0] + dy * axis[1];
     const double overlap = box_radius_on(ca, sa, axis[0], axis[1]) + box_radius_on(cb, sb, axis[0], axis[1]) - std::abs(d);
-    if (overlap <= 0) return;  // a separating axis: no contact
+    if (overlap <= 0) return false;  // a separating axis: no contact
     if (overlap < least) {
       least = overlap;
       const double sign = d >= 0 ? 1.0 : -1.0;
@@ -108,6 +109,7 @@ void push_apart(RobotPose& a, RobotPose& b) {
   a.y -= push_y;
   b.x += push_x;
   b.y += push_y;
+  return true;
 }
 
 }  // namespace
@@ -125,6 +127,12 @@ void SimWorld::reset(const StartConfig& start) {
   ball_vx_ = ball_vy_ = 0;
   primitives_ = 0;
   outcome_ = Outcome::kRunning;
+  contacts_.clear();
+}
+
+long long SimWorld::contact_substeps(int i, int j) const {
+  const auto it = contacts_.find({std::min(i, j), std::max(i, j)});
+  return it == contacts_.end() ? 0 : it->second;
 }
 
 Outcome SimWorld::step(WheelCommand command) {
@@ -230,7 +238,7 @@ void SimWorld::collide_others() {
 void SimWorld::push_robots_apart() {
   for (int i = 0; i <= int(others_.size()); ++i) {
     for (int j = i + 1; j <= int(others_.size()); ++j) {
-      push_apart(i == 0 ? robot_ : others_[i - 1].pose, others_[j - 1].pose);
+      if (push_apart(i == 0 ? robot_ : others_[i - 1].pose, others_[j - 1].pose)) ++contacts_[{i, j}];
     }
   }
 }
@@ -244,6 +252,9 @@ Outcome SimWorld::judge(double prev_ball_x, double prev_ball_y) const {
   }
   if (!on_field(ball_x_, ball_y_)) return Outcome::kBallOut;
   if (!on_field(robot_.x, robot_.y)) return Outcome::kRobotOut;
+  for (const FieldRobot& r : others_) {
+    if (r.out_ends_episode && !on_field(r.pose.x, r.pose.y)) return Outcome::kRobotOut;
+  }
   return Outcome::kRunning;
 }
 

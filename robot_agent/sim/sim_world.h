@@ -17,6 +17,8 @@
 #pragma once
 
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "common/action_space.h"
@@ -59,6 +61,9 @@ struct FieldRobot {
   // A PWS robot facing the field cannot move along the goal line; a scripted keeper slides.
   bool slides = false;
   double slide_speed = 0.0;
+  // A teammate of the learner (trainer/team_play.h): its leaving the field ends the episode
+  // as the learner's would (robot out). A keeper does not: it is pushed, it never drives off.
+  bool out_ends_episode = false;
 };
 
 class SimWorld {
@@ -84,6 +89,9 @@ class SimWorld {
   double ball_y() const { return ball_y_; }
   int primitives() const { return primitives_; }
   Outcome outcome() const { return outcome_; }
+  // Substeps since the last reset() in which robots i and j (i < j) overlapped and were
+  // pushed apart: contacts, for measuring how robots keep out of each other's way.
+  long long contact_substeps(int i, int j) const;
 
  private:
   void move_robot(double v_left, double v_right, double dt);
@@ -112,6 +120,7 @@ class SimWorld {
   double ball_vx_ = 0, ball_vy_ = 0;  // field units / s
   int primitives_ = 0;
   Outcome outcome_ = Outcome::kRunning;
+  std::map<std::pair<int, int>, long long> contacts_;  // (i, j), i < j -> substeps in contact
 };
 
 }  // namespace vbrl
