@@ -112,6 +112,7 @@ pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(test_dashboard PRIVATE PkgConfig::TEST_HTTPLIB)
 vbrl_add_test(test_roles vbrl_server qserver qctl sim_agent vbrl_dashboard)  # roles on one server, shown by qctl and the dashboard
 target_link_libraries(test_roles PRIVATE PkgConfig::TEST_HTTPLIB)
+vbrl_add_test(test_keeper_field vbrl_common qserver qctl sim_agent)  # a shooter and a learning keeper per field through one qserver
 # issue 30's attacks on vbrl_dashboard over HTTP and DDS, each refused and counted (domain 161, port 4417)
 vbrl_add_test(test_dashboard_attacks vbrl_common qserver sim_agent vbrl_dashboard LOCK dds_domain_161)
 target_link_libraries(test_dashboard_attacks PRIVATE PkgConfig::TEST_HTTPLIB)

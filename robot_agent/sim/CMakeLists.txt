@@ -1,9 +1,11 @@
 # vbrl_sim: the simulated field and robot, its camera (projected or drawn), K robots driven by
-# one thread (sim_fleet.h), what a dashboard sees of them; sim_agent.
+# one thread (sim_fleet.h), a shooter and a learning keeper per field (keeper_field.h), what a
+# dashboard sees of them; sim_agent.
 add_library(vbrl_sim STATIC
   camera_renderer.cpp
   geometric_camera.cpp
   keeper_body.cpp
+  keeper_field.cpp
   keeper_script.cpp
   sim_body.cpp
   sim_fleet.cpp

@@ -17,11 +17,45 @@
 #include "common/role_name.h"
 #include "common/progress_line.h"
 #include "common/config_file.h"
+#include "robot_agent/sim/keeper_field.h"
 #include "robot_agent/sim/sim_fleet.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
 void request_stop(int) { g_stop = true; }
+
+// --field keeper: the keeper fields' run and its summary.
+int run_keeper_field(const vbrl::FleetOptions& f, const std::string& keeper_role, bool json) {
+  if (f.robot.vision != vbrl::VisionMode::kGeometric || f.robot.noise > 0 || !f.trace_path.empty() || !f.role.empty() ||
+      f.states != "auto") {
+    spdlog::error("sim_agent: --field keeper takes neither --vision render, --noise, --trace, --role nor --states "
+                  "(the field's robots are geometric and noise-free, in their roles' layouts)");
+    return 2;
+  }
+  vbrl::KeeperFieldOptions o;
+  o.domain = f.domain;
+  o.fields = f.count;
+  o.episodes = f.episodes;
+  o.seed = f.seed;
+  o.eval = f.eval;
+  o.difficulty = f.difficulty;
+  o.connect_timeout_s = f.connect_timeout_s;
+  o.id_prefix = f.id_prefix;
+  o.server_id = f.server_id;
+  o.keeper_role = keeper_role;
+  o.robot = f.robot;
+  try {
+    const vbrl::KeeperFieldSummary s = vbrl::run_keeper_fields(o, g_stop);
+    const nlohmann::json j = s.to_json(o);
+    if (json) std::cout << j.dump() << std::endl;
+    else std::cout << "episodes " << s.outcomes.episodes << " goals " << s.outcomes.goals << " keeper saves " << s.keeper_saves << " wall " << s.wall_s << " s" << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("sim_agent: {}", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,6 +86,11 @@ int main(int argc, char** argv) {
                  "show a progress line on stderr; seconds between its lines when stderr is not a terminal (default: none)")
       ->check(vbrl::cli::FiniteNumber)
       ->check(CLI::PositiveNumber);
+  std::string field = "shooter", keeper_role = "keeper";
+  app.add_option("--field", field, "shooter: robots alone on their fields; keeper: a shooter and a learning keeper per field")
+      ->check(CLI::IsMember({"shooter", "keeper"}));
+  app.add_option("--keeper-role", keeper_role, "with --field keeper: the server's role the keepers learn in")
+      ->check([](const std::string& r) { return vbrl::valid_role_name(r) ? "" : "1 to 31 of a-z, 0-9, _, starting with a letter"; });
   vbrl::config::add_config_file(app, "sim_agent");
   CLI11_PARSE(app, argc, argv);
   if (vbrl::config::announce(app, "sim_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
@@ -59,6 +98,7 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  if (field == "keeper") return run_keeper_field(o, keeper_role, json);
   try {
     std::optional<vbrl::ProgressLine> progress;
     const auto goals_of = [](const vbrl::FleetSummary& so_far) { return "goals " + std::to_string(so_far.outcomes.goals); };
