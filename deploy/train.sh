@@ -25,6 +25,8 @@
 # train_knobs); a knob set in the environment wins over the file. qserver and sim_agent read
 # their own sections of the same file; the knobs above are passed to them as flags, so they win.
 # deploy/vbrl.toml lists every key with its default.
+# VBRL_KEEPER=1: instead of the main job, one server learns a shooter and a goalkeeper from
+# empty tables and prints issue 29's table (deploy/train_keeper.sh says how and its knobs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS=0
@@ -46,6 +48,11 @@ if [[ -n ${VBRL_CONFIG:-} ]]; then
   done <<<"$knobs"
   config=(--config "$VBRL_CONFIG")
 fi
+case ${VBRL_KEEPER:-0} in
+  0) ;;
+  1) exec deploy/train_keeper.sh ;;
+  *) echo "train.sh: VBRL_KEEPER must be 0 or 1 (got '$VBRL_KEEPER')" >&2; exit 2 ;;
+esac
 
 domain=${VBRL_DOMAIN:-42}
 seed=${VBRL_SEED:-1}

@@ -27,9 +27,9 @@ void request_stop(int) { g_stop = true; }
 // --field keeper: the keeper fields' run and its summary.
 int run_keeper_field(const vbrl::FleetOptions& f, const std::string& keeper_role, bool json) {
   if (f.robot.vision != vbrl::VisionMode::kGeometric || f.robot.noise > 0 || !f.trace_path.empty() || !f.role.empty() ||
-      f.states != "auto") {
-    spdlog::error("sim_agent: --field keeper takes neither --vision render, --noise, --trace, --role nor --states "
-                  "(the field's robots are geometric and noise-free, in their roles' layouts)");
+      f.states != "auto" || f.robot.keeper) {
+    spdlog::error("sim_agent: --field keeper takes neither --vision render, --noise, --trace, --role, --states nor --keeper "
+                  "(the field's robots are geometric and noise-free, in their roles' layouts, and its keeper learns)");
     return 2;
   }
   vbrl::KeeperFieldOptions o;
@@ -86,6 +86,11 @@ int main(int argc, char** argv) {
                  "show a progress line on stderr; seconds between its lines when stderr is not a terminal (default: none)")
       ->check(vbrl::cli::FiniteNumber)
       ->check(CLI::PositiveNumber);
+  std::string scripted_keeper;  // empty: none
+  app.add_option("--keeper", scripted_keeper,
+                 "a scripted keeper on every robot's goal line (keeper_script.h): still, or following the ball at this fraction "
+                 "of the top speed (0.25, 0.5, 1)")
+      ->check([](const std::string& v) { return vbrl::parse_keeper_level(v) ? "" : "still or a fraction in (0, 1]"; });
   std::string field = "shooter", keeper_role = "keeper";
   app.add_option("--field", field, "shooter: robots alone on their fields; keeper: a shooter and a learning keeper per field")
       ->check(CLI::IsMember({"shooter", "keeper"}));
@@ -95,6 +100,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (vbrl::config::announce(app, "sim_agent", vbrl::config::effective_options(app), vbrl::config::AnnounceTo::kStderr)) return 0;
   o.robot.vision = vbrl::vision_mode(vision);
+  if (!scripted_keeper.empty()) o.robot.keeper = vbrl::parse_keeper_level(scripted_keeper);
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
