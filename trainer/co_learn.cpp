@@ -39,7 +39,7 @@ struct Options {
   std::uint64_t shooter_seed = 1;
   int shooter_threads = 1;
   std::string keeper_curriculum = "none,still,0.25,0.5,1";  // the shooter's solo learning (empty: none)
-  std::vector<std::string> schemes = {"alternating", "simultaneous", "frozen"};
+  std::vector<std::string> schemes = {"simultaneous", "alternating", "frozen"};  // the preset first (co_learning.h)
   vbrl::CoLearningConfig co;
   int eval_starts = 500;
   std::uint64_t eval_seed = 2026;

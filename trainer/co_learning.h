@@ -44,7 +44,11 @@ const char* scheme_name(CoLearningScheme s);
 std::optional<CoLearningScheme> parse_scheme(const std::string& name);
 
 struct CoLearningConfig {
-  CoLearningScheme scheme = CoLearningScheme::kAlternating;
+  // Simultaneous is the preset: against the same solo shooter it kept the shooter's scores
+  // against no keeper and the scripts and gained most against the learned keeper, while the
+  // keeper saved as much as under the others (docs/DESIGN.md, "Co-learning"); alternating
+  // lost the shooter's d = 1 scoring.
+  CoLearningScheme scheme = CoLearningScheme::kSimultaneous;
   long long episodes = 20000;  // co-learning episodes (shooter episodes, every kind)
   long long block = 2500;      // alternating: episodes per turn
   std::uint64_t seed = 1;      // frozen shooter's starts, replay draws, noise seeds
