@@ -24,6 +24,7 @@ add_library(vbrl_server STATIC
   q_table.cpp
   reply_routes.cpp
   roles.cpp
+  ros2_status.cpp
   server_node.cpp
   state_report.cpp
   status_snapshot.cpp
@@ -31,7 +32,7 @@ add_library(vbrl_server STATIC
   store_export.cpp
   td_update.cpp
   wire_codec.cpp)
-target_link_libraries(vbrl_server PUBLIC vbrl_common SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_link_libraries(vbrl_server PUBLIC vbrl_common vbrl_ros2_wire SQLite::SQLite3 nlohmann_json::nlohmann_json)
 foreach(main qserver qctl qexport)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE vbrl_server vbrl_config_file CLI11::CLI11)

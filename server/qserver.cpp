@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   CLI::App app{"qserver: vbrl's central Q-learning server (Asada et al. shooting task) over Cyclone DDS"};
   app.add_option("--store", options.store_path, "SQLite store: table, curriculum, episode log (created if missing)");
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  int ros2_domain = -1;
+  app.add_option("--ros2-domain", ros2_domain, "DDS domain (the robots' ROS_DOMAIN_ID) of the ROS 2 status topic /vbrl/status (default: --domain)")
+      ->check(CLI::Range(0, 232));
   vbrl::add_learning_options(app, given);
   app.add_option("--curriculum", curriculum, "lem (learning from easy missions) or uniform (all starts at d = 1)")
       ->check(CLI::IsMember({"lem", "uniform"}));
@@ -130,6 +133,7 @@ int main(int argc, char** argv) {
   app.add_flag("--override-all", override_all, "every learning setting may differ from the resumed store's")->configurable(false);
   vbrl::config::add_config_file(app, "qserver");
   CLI11_PARSE(app, argc, argv);
+  if (ros2_domain >= 0) options.ros2_domain = ros2_domain;
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
     if (app.count("--states") > 0) config.states = vbrl::StateLayout::parse(states);

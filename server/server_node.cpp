@@ -41,6 +41,7 @@ ServerNode::ServerNode(const ServerOptions& options, const std::vector<RoleSpec>
       started_(std::chrono::steady_clock::now()),
       participant_(options.domain),
       status_writer_(participant_, topics::kStatus, topics::status_qos()),
+      ros2_status_(participant_, options.domain, options.ros2_domain),
       owners_(options.owners),
       routes_(participant_, owners_, options.max_reply_partitions),
       release_(owners_, roles_),
@@ -57,10 +58,10 @@ ServerNode::ServerNode(const ServerOptions& options, const std::vector<RoleSpec>
                control_files_.dir().string());
   {
     std::lock_guard lock(mutex_);  // the state thread runs already
-    status_writer_.write(StatusMessage(status_locked(StatusDetail::kCounters)).sample);  // agents asking for the layout need not wait for a tick
+    publish_status_locked();  // agents asking for the layout need not wait for a tick
   }
-  spdlog::info("listening on DDS domain {} ({})", options.domain,
-               participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI");
+  spdlog::info("listening on DDS domain {} ({}); status also on ROS 2 topic /vbrl/status, domain {}", options.domain,
+               participant_.uses_default_config() ? "loopback-only default config" : "CYCLONEDDS_URI", ros2_status_.domain());
 }
 
 ServerNode::~ServerNode() { stop_listening(); }
@@ -90,6 +91,12 @@ StatusSnapshot ServerNode::status_locked(StatusDetail detail) const {
   return s;
 }
 
+void ServerNode::publish_status_locked() {
+  const StatusMessage status(status_locked(StatusDetail::kCounters));
+  status_writer_.write(status.sample);
+  ros2_status_.publish(status.sample);
+}
+
 void ServerNode::tick(bool final) {
   // Declared before the lock, so destroyed after the unlock: see reply_routes.h.
   std::vector<std::unique_ptr<ReplyRoutes::ActionWriter>> retired;
@@ -106,7 +113,7 @@ void ServerNode::tick(bool final) {
     routes_.prune(10.0, now);
     retired = routes_.take_retired();
     release_.expire_idle(now);
-    status_writer_.write(StatusMessage(status_locked(StatusDetail::kCounters)).sample);
+    publish_status_locked();
     due = checkpointer_.take_if_due_locked(roles_, now, final);
   }
   for (std::size_t i = 0; i < finished.size(); ++i) checkpointer_.append_episodes(i, finished[i]);

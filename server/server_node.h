@@ -9,6 +9,7 @@
 //   control_service.h  control requests (qctl, the dashboard) in, replies out
 //   status_snapshot.h  the status, taken once and shown as ServerStatus, qctl status and the
 //                      progress line
+//   ros2_status.h      the ServerStatus again as ROS 2's /vbrl/status
 // The main thread calls tick() every checkpoint period (or progress period, if shorter) to
 // free idle ids, retire unused reply writers, publish the status, append finished episodes and
 // checkpoint the table.
@@ -18,6 +19,7 @@
 #include <cstdint>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "common/dds.h"
@@ -32,6 +34,7 @@
 #include "server/roles.h"
 #include "server/mission_service.h"
 #include "server/reply_routes.h"
+#include "server/ros2_status.h"
 #include "server/status_snapshot.h"
 
 namespace vbrl {
@@ -50,6 +53,8 @@ struct ServerOptions {
   // qserver's effective options (kept_settings.h), written to the store's meta 'settings' at
   // start; null: none written.
   nlohmann::json settings;
+  // The DDS domain of the ROS 2 status topic /vbrl/status (ros2_status.h); none: `domain`.
+  std::optional<int> ros2_domain;
 };
 
 class ServerNode {
@@ -75,6 +80,7 @@ class ServerNode {
 
  private:
   StatusSnapshot status_locked(StatusDetail detail) const;
+  void publish_status_locked();  // on vbrl/status and /vbrl/status
 
   // Declared in the order they are built: each part uses only those above it. The readers,
   // whose listeners may fire as soon as they exist, are in the last three.
@@ -86,6 +92,7 @@ class ServerNode {
   std::chrono::steady_clock::time_point started_;
   dds::Participant participant_;
   dds::Writer<vbrl_msg_ServerStatus> status_writer_;
+  Ros2Status ros2_status_;
   AgentOwners owners_;
   ReplyRoutes routes_;
   AgentRelease release_;

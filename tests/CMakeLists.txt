@@ -60,6 +60,8 @@ vbrl_add_test(test_calibrate vbrl_robot robot_emulator vbrl_calibrate real_agent
 # robot_emulator --ros2 and against the test playing a ROS 2 robot (domains 193-197)
 vbrl_add_test(test_ros2_messages vbrl_emulator)
 vbrl_add_test(test_ros2_path vbrl_emulator qserver sim_agent real_agent robot_emulator)
+# qserver's status as ROS 2 reads it, /vbrl/status (domains 140-142)
+vbrl_add_test(test_ros2_status vbrl_server qserver sim_agent)
 # server/
 vbrl_add_test(test_agent_owners vbrl_server)
 vbrl_add_test(test_agent_release vbrl_server)
