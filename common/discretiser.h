@@ -109,6 +109,10 @@ class Discretiser {
   void move(WheelCommand command, double dt_s) {
     if (config_.layout.bearing) tracker_.move(command, dt_s);
   }
+  // Own motion as measured (odometry, field units), in place of a command's.
+  void move(const OwnMotion& measured) {
+    if (config_.layout.bearing) tracker_.move(measured);
+  }
 
  private:
   int position(const BlobFeatures& blob, int bins) const;

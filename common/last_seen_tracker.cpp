@@ -88,15 +88,18 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   const TurnTrig& turn = turn_trig(dtheta);
   Eigen::Vector2d d(v * dt_s, 0.0);
   if (std::abs(omega) > 1e-9) d = (v / omega) * Eigen::Vector2d(turn.sin, 1.0 - turn.cos);
-  const double c = turn.cos, s = turn.sin;
-  const auto carry = [&](Eigen::Vector2d& p) {
-    const Eigen::Vector2d q = p - d;
-    p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
-  };
-  carry(ball_);
-  carry(goal_);
-  carry(left_post_);
-  carry(right_post_);
+  carry(d, turn.cos, turn.sin);
+}
+
+void LastSeenTracker::move(const OwnMotion& measured) {
+  carry({measured.forward, measured.left}, std::cos(measured.turn_rad), std::sin(measured.turn_rad));
+}
+
+void LastSeenTracker::carry(const Eigen::Vector2d& d, double c, double s) {
+  for (Eigen::Vector2d* p : {&ball_, &goal_, &left_post_, &right_post_}) {
+    const Eigen::Vector2d q = *p - d;
+    *p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
+  }
 }
 
 const LastSeenTracker::TurnTrig& LastSeenTracker::turn_trig(double dtheta) {

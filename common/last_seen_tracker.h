@@ -16,6 +16,8 @@
 // dtheta = (v_r - v_l) / track * dt about a point, moving its centre along an arc to
 //   (R sin dtheta, R (1 - cos dtheta)) in the old frame, R = v / omega, v = (v_l + v_r) / 2
 // (straight: (v dt, 0)); a fixed point p of the field then reads p' = Rot(-dtheta)(p - d).
+// Measured: odometry's step (pose.h's OwnMotion: centre moved by d = (a, b), turned by dtheta)
+// carries the points the same way, p' = Rot(-dtheta)(p - d), in place of the commands' arc.
 // A ball that rolls on its own after a push is not followed: the memory is of where it was.
 // Cut: a blob that reaches the left or right image edge, or a goal blob whose extent the
 // ball's overlaps (the ball in front hides part of it), shows only part of its object, so its
@@ -65,6 +67,8 @@ class LastSeenTracker {
   // The robot's own motion: `command` held for dt_s seconds (one primitive by default).
   void move(WheelCommand command) { move(command, odometry_.primitive_s); }
   void move(WheelCommand command, double dt_s);
+  // The robot's own motion as measured (odometry, in field units), in place of a command's.
+  void move(const OwnMotion& measured);
 
   bool ball_known() const { return ball_known_; }
   bool goal_known() const { return goal_known_; }
@@ -85,6 +89,8 @@ class LastSeenTracker {
   Eigen::Vector2d place(const BlobFeatures& blob, bool cut, double depth, bool known, const Eigen::Vector2d& known_at) const;
   static double bearing_deg(const Eigen::Vector2d& p);
   void see_posts(const BlobFeatures& goal);
+  // Every remembered point p becomes Rot(-dtheta)(p - d), with c = cos dtheta, s = sin dtheta.
+  void carry(const Eigen::Vector2d& d, double c, double s);
 
   // sin and cos of a turn dtheta (rad). A robot turns by one of five angles per primitive,
   // so the last turn's pair is kept and reused when the same turn comes again.

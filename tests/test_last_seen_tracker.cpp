@@ -115,6 +115,47 @@ TEST(LastSeenTracker, OwnMotionCarriesTheMemoryAlong) {
   }
 }
 
+// Odometry's measured motion (pose.h's motion_between of the world's true poses) carries the
+// memory as exactly as the commands do on a true robot, and stays right on a robot whose
+// wheels are not what the commands assume (the left one 10% slow, the right 10% fast), where
+// the commands' memory drifts.
+TEST(LastSeenTracker, MeasuredMotionCarriesTheMemoryWhereTheCommandsDrift) {
+  const CameraConfig camera;
+  PhysicsConfig uneven;
+  uneven.left_wheel_gain = 0.9;
+  uneven.right_wheel_gain = 1.1;
+  SimWorld world(uneven);
+  world.reset(start());
+  LastSeenTracker measured(camera, {}), commanded(camera, {});
+  const BlobFeatures ball = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()).ball;
+  measured.see_ball(ball);
+  commanded.see_ball(ball);
+  const Eigen::Vector2d error0 = measured.ball() - robot_frame(world.robot(), world.ball_x(), world.ball_y());
+  for (const char* a : {"BB", "BB", "BB", "FB", "SB", "BS"}) {  // backing away curves: the ball is never touched
+    for (int i = 0; i < 10; ++i) {
+      const RobotPose before = world.robot();
+      world.step(command(a));
+      measured.move(motion_between(before, world.robot()));
+      commanded.move(command(a));
+    }
+    const Eigen::Vector2d truth = robot_frame(world.robot(), world.ball_x(), world.ball_y());
+    EXPECT_NEAR((measured.ball() - truth).norm(), error0.norm(), 1e-6) << "after " << a;
+  }
+  const Eigen::Vector2d truth = robot_frame(world.robot(), world.ball_x(), world.ball_y());
+  EXPECT_GT((commanded.ball() - truth).norm(), error0.norm() + 5.0) << "the commands' memory did not drift: the test shows nothing";
+}
+
+TEST(OwnMotion, IsTheStepInTheRobotsFrameAtTheFirstPose) {
+  const OwnMotion ahead = motion_between({100, 100, 90}, {100, 110, 90});  // facing +y, 10 along it
+  EXPECT_NEAR(ahead.forward, 10.0, 1e-12);
+  EXPECT_NEAR(ahead.left, 0.0, 1e-12);
+  EXPECT_NEAR(ahead.turn_rad, 0.0, 1e-12);
+  const OwnMotion leftwards = motion_between({0, 0, 0}, {0, 5, 0});  // facing +x: +y is its left
+  EXPECT_NEAR(leftwards.left, 5.0, 1e-12);
+  const OwnMotion wrapped = motion_between({0, 0, 170}, {0, 0, -170});  // 20 degrees left, across +-180
+  EXPECT_NEAR(wrapped.turn_rad, 20.0 / kDegPerRad, 1e-12);
+}
+
 // A command held for a measured interval (a real camera's frame time) moves the memory as far
 // as that many primitives of 1/30 s: one move of 5/30 s equals five primitives.
 TEST(LastSeenTracker, AMeasuredIntervalIsThatManyPrimitives) {

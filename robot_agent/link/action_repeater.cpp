@@ -12,9 +12,11 @@ int ActionRepeater::begin(const ImageFeatures& first) {
   return state_;
 }
 
-// The memory of lost objects follows the robot's own motion first, then the frame updates it.
+// The memory of lost objects follows the robot's own motion first (measured, or else the
+// command's), then the frame updates it.
 void ActionRepeater::see(const WheelCommand& command, const Sight& sight) {
-  if (sight.held_s) discretiser_.move(command, *sight.held_s);
+  if (sight.moved) discretiser_.move(*sight.moved);
+  else if (sight.held_s) discretiser_.move(command, *sight.held_s);
   else discretiser_.move(command);
   state_ = discretiser_.index(sight.features);
 }

@@ -11,6 +11,7 @@
 #include "common/action_space.h"
 #include "common/image_features.h"
 #include "common/outcome.h"
+#include "common/pose.h"
 
 namespace vbrl {
 
@@ -24,6 +25,9 @@ struct Sight {
   // 60 s); a real one says kRunning until its run ends (kTruncated: end of video, the
   // operator's signal, the duration).
   Outcome outcome = Outcome::kRunning;
+  // The robot's own motion since the last frame as its odometry measured it (field units, its
+  // frame at the last frame); absent: the dead reckoning follows the command for held_s.
+  std::optional<OwnMotion> moved;
 };
 
 class Body {

@@ -40,7 +40,11 @@ void add_ros2_options(CLI::App& app, vbrl::RealBodyConfig& body, CLI::Option* ca
       ->check(CLI::IsMember({"auto", "raw", "compressed"}));
   auto* ros2_cmd_vel = app.add_option("--ros2-cmd-vel", body.ros2.cmd_vel_topic,
                                       "the wheels through a ROS 2 velocity topic, by its ROS 2 name (/cmd_vel; geometry_msgs/msg/Twist)");
-  app.add_option("--ros2-domain", body.ros2.domain, "the robot's ROS domain id (its ROS_DOMAIN_ID) for --ros2-camera and --ros2-cmd-vel")
+  auto* ros2_odom = app.add_option("--ros2-odom", body.ros2.odom_topic,
+                                   "a ROS 2 nav_msgs/msg/Odometry topic (/odom): the bearing layouts' dead reckoning follows it instead of the commands");
+  app.add_option("--ros2-odom-scale", body.ros2.odometry.units_per_m, "field units per metre of the odometry (100: 1 field unit = 1 cm, as robot_emulator --ros2)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::PositiveNumber)->needs(ros2_odom);
+  app.add_option("--ros2-domain", body.ros2.domain, "the robot's ROS domain id (its ROS_DOMAIN_ID) for --ros2-camera, --ros2-cmd-vel and --ros2-odom")
       ->check(CLI::Range(0, vbrl::ros2::kMaxDomain));
   app.add_option("--ros2-wheel-base", body.ros2.twist.wheel_base_m, "distance between the robot's wheels, metres (Twist: angular.z = (right - left) x top speed / wheel base)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 10.0));

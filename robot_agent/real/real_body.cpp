@@ -21,6 +21,14 @@ std::unique_ptr<MotorSink> open_motors(const RealBodyConfig& c) {
   return std::make_unique<TwistSink>(TwistSinkConfig{c.ros2.cmd_vel_topic, c.ros2.domain, c.ros2.twist});
 }
 
+std::unique_ptr<Ros2Odometry> open_odometry(const Ros2BodyConfig& c) {
+  if (c.odom_topic.empty()) return nullptr;
+  Ros2OdometryConfig o = c.odometry;
+  o.topic = c.odom_topic;
+  o.domain = c.domain;
+  return std::make_unique<Ros2Odometry>(o);
+}
+
 }  // namespace
 
 // The camera the config names; a ROS 2 image that is refused stops the wheels, and the watchdog
@@ -43,6 +51,7 @@ std::unique_ptr<FrameSource> RealBody::open_camera(const RealBodyConfig& c) {
 RealBody::RealBody(const RealBodyConfig& config)
     : config_(config),
       motors_(open_motors(config)),
+      odometry_(open_odometry(config.ros2)),
       watchdog_(*motors_, with_signal(config.watchdog, config.stop)),
       grabber_(
           [&] {
@@ -61,6 +70,7 @@ Sight RealBody::first() {
   camera_config_.image_height_px = frame_.bgr.rows;
   camera_config_.hfov_deg = config_.hfov_deg;
   detect();
+  odometry_pose_ = odometry_ ? odometry_->pose_at(frame_.arrived) : std::nullopt;
   return {seen_, std::nullopt, Outcome::kRunning};
 }
 
@@ -75,13 +85,26 @@ Sight RealBody::primitive(const WheelCommand& command) {
     return {seen_, 0.0, Outcome::kTruncated};
   }
   detect();
-  return {seen_, held_s_, Outcome::kRunning};
+  return {seen_, held_s_, Outcome::kRunning, measured_motion()};
 }
 
 Sight RealBody::fresh() {
   if ((config_.stop && *config_.stop) || !grab(std::chrono::duration<double>(config_.stall_s))) return {seen_, 0.0, Outcome::kTruncated};
   detect();
+  odometry_pose_ = odometry_ ? odometry_->pose_at(frame_.arrived) : std::nullopt;
   return {seen_, std::nullopt, Outcome::kRunning};
+}
+
+std::optional<OwnMotion> RealBody::measured_motion() {
+  if (!odometry_) return std::nullopt;
+  const std::optional<RobotPose> previous = odometry_pose_;
+  odometry_pose_ = odometry_->pose_at(frame_.arrived);
+  if (!previous || !odometry_pose_) {
+    ++odometry_gaps_;
+    return std::nullopt;
+  }
+  ++odometry_frames_;
+  return motion_between(*previous, *odometry_pose_);
 }
 
 void RealBody::detect() {

@@ -3,7 +3,8 @@
 // the motor watchdog (motor_watchdog.h), which stops them whenever frames stop, the server is
 // late or anything fails. A primitive sends the wheel command and takes the next fresh frame;
 // the time between the two frames is the time the command was held, which the bearing
-// layouts dead-reckon with (a file's recorded frame period, whatever pace it is replayed at).
+// layouts dead-reckon with (a file's recorded frame period, whatever pace it is replayed at),
+// unless the robot's odometry (ROS 2, ros2_odometry.h) measured how far it moved between them.
 // Used by real_agent's loop (real_loop.h), the same agent loop as sim_agent's robots.
 #pragma once
 
@@ -19,6 +20,7 @@
 #include "robot_agent/real/frame_source.h"
 #include "robot_agent/real/motor_sink.h"
 #include "robot_agent/real/motor_watchdog.h"
+#include "robot_agent/real/ros2_odometry.h"
 #include "robot_agent/real/twist_drive.h"
 
 namespace vbrl {
@@ -30,6 +32,10 @@ struct Ros2BodyConfig {
   std::string image_type = "auto";  // raw, compressed, or auto (compressed when the name ends in /compressed)
   std::string cmd_vel_topic;  // geometry_msgs Twist; empty: the motors are `motors`
   TwistConfig twist;          // wheel base and top speed
+  // nav_msgs Odometry; empty: none, the dead reckoning follows the commands. Its units_per_m
+  // and max_skew_s apply (its topic and domain are the two above).
+  std::string odom_topic;
+  Ros2OdometryConfig odometry;
 };
 
 struct RealBodyConfig {
@@ -76,6 +82,11 @@ class RealBody final : public Body {
   long long stale_frames() const { return grabber_.dropped_stale(); }
   long long reconnects() const { return grabber_.reconnects(); }
   long long refused_frames() const { return grabber_.refused(); }
+  // With odometry: frames whose motion it measured, frames it did not (none arrived near the
+  // frame, or none for the frame before: the commands counted instead), messages refused.
+  long long odometry_frames() const { return odometry_frames_; }
+  long long odometry_gaps() const { return odometry_gaps_; }
+  long long odometry_refused() const { return odometry_ ? odometry_->refused() : 0; }
   bool ended() const { return ended_; }  // the source has ended
   // The last frame: what it showed, how old it was when taken and how long detection took.
   const ImageFeatures& seen() const { return seen_; }
@@ -88,9 +99,12 @@ class RealBody final : public Body {
   std::string refused_note() const;
   bool grab(std::chrono::duration<double> stall);
   void detect();  // seen_ from frame_, timed
+  // With odometry: the motion between the last frame and this one (frame_), if it measured both.
+  std::optional<OwnMotion> measured_motion();
 
   RealBodyConfig config_;
   std::unique_ptr<MotorSink> motors_;  // first: open before the camera, so a camera that fails stops them
+  std::unique_ptr<Ros2Odometry> odometry_;  // none without --ros2-odom
   MotorWatchdog watchdog_;
   std::string camera_name_;
   bool file_ = false;
@@ -103,6 +117,8 @@ class RealBody final : public Body {
   double held_s_ = 0;       // seconds between the last two frames
   double age_ms_ = 0, vision_ms_ = 0;
   long long frames_ = 0;
+  std::optional<RobotPose> odometry_pose_;  // the odometry's pose at the last frame, if it had one
+  long long odometry_frames_ = 0, odometry_gaps_ = 0;
   bool ended_ = false;
 };
 

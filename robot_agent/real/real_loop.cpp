@@ -68,6 +68,9 @@ void RealLoop::fill_summary(const AgentLink& link) {
   sum_.stale_frames = body_.stale_frames();
   sum_.reconnects = body_.reconnects();
   sum_.refused_frames = body_.refused_frames();
+  sum_.odometry_frames = body_.odometry_frames();
+  sum_.odometry_gaps = body_.odometry_gaps();
+  sum_.odometry_refused = body_.odometry_refused();
   if (referee_) {
     sum_.referee_counts = referee_->counts();
     sum_.referee_id = referee_->referee();
@@ -223,7 +226,8 @@ nlohmann::json RealSummary::to_json(const RealLoopOptions& o) const {
             {"foreign_messages", foreign}, {"server_conflicts", server_conflicts}, {"fresh_ids", fresh_ids},
             {"watchdog_stops", watchdog_stops}, {"stale_frames", stale_frames},
             {"reconnects", reconnects}, {"refused_frames", refused_frames}, {"end", end}, {"mode", o.learn ? "learn" : "eval"}, {"time_up", outcomes.time_up()},
-            {"cut", outcomes.cut}});
+            {"cut", outcomes.cut}, {"odometry_frames", odometry_frames}, {"odometry_gaps", odometry_gaps},
+            {"odometry_refused", odometry_refused}});
   if (referee_counts) {
     const RefereeListener::Counts& c = *referee_counts;
     j["referee"] = {{"id", referee_id}, {"calls", c.taken}, {"bad", c.bad}, {"foreign", c.foreign}, {"repeated", c.repeated},

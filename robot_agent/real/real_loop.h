@@ -57,6 +57,9 @@ struct RealLoopOptions {
 struct RealSummary {
   long long frames = 0, actions = 0, resends = 0, bad_actions = 0, foreign = 0, watchdog_stops = 0, stale_frames = 0, reconnects = 0;
   long long refused_frames = 0;  // camera samples refused as no usable image (a ROS 2 camera's, ros2_image.h)
+  // With --ros2-odom (ros2_odometry.h): frames whose motion odometry measured, frames the
+  // commands had to count for, odometry messages refused.
+  long long odometry_frames = 0, odometry_gaps = 0, odometry_refused = 0;
   long long server_conflicts = 0, fresh_ids = 0;  // agent_channel.h, agent_id.h
   // Episodes by how they ended: the referee's four calls (its "time up" is truncated, not
   // cut), or cut by the agent (the episode's or the run's time ran out, the run ended, a
