@@ -9,12 +9,15 @@
 // gives a zero Twist at once and exit status 3 (domain 197), and so does a qserver killed
 // mid-action, within a status lease, then exit status 4 (domain 223). And robot_emulator --ros2 seen from
 // ROS 2: its odometry, and its wheels turned by Twist and stopped when Twists stop (domain 193).
+// The bearing layouts' path with odometry on and off (domain 143), and odometry that is no pose
+// refused (domain 144).
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <random>
 #include <numbers>
@@ -26,10 +29,12 @@
 #include "common/percentile.h"
 #include "robot_agent/emulator/ros2_image_encoder.h"
 #include "robot_agent/real/ros2_camera.h"
+#include "robot_agent/real/ros2_odometry.h"
 #include "robot_agent/real/ros2_topics.h"
 #include "robot_agent/real/twist_drive.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "tests/process.h"
+#include "tests/wait_until.h"
 
 namespace vbrl::test {
 namespace {
@@ -352,11 +357,13 @@ std::optional<double> ms_to_held_zero_twist(const TestRobot& robot, Clock::time_
   return std::chrono::duration<double, std::milli>(*held - t).count();
 }
 
-// qserver SIGKILLed at a random moment of driving, three times: a zero Twist holds about one
-// status lease later (its writer's DDS liveliness), long before the 5 s action timeout, and
-// the agent goes on to its "server silent" exit. Prints p50 and max; the 1 s bound is ten leases.
+// qserver SIGKILLed at a random moment of driving, three times (VBRL_ROS2_KILLS times when set):
+// a zero Twist holds about one status lease later (its writer's DDS liveliness), long before the
+// 5 s action timeout, and the agent goes on to its "server silent" exit. Prints p50 and max; the
+// 1 s bound is ten leases.
 TEST(Ros2Path, AServerKilledMidActionGivesAZeroTwistWithinALease) {
-  constexpr int kKills = 3;
+  const char* asked = std::getenv("VBRL_ROS2_KILLS");  // a longer measurement: VBRL_ROS2_KILLS=20
+  const int kKills = asked ? std::max(1, std::atoi(asked)) : 3;
   std::mt19937 draws(8);
   std::uniform_int_distribution<int> delay_ms(0, 1000);
   std::vector<double> stop_ms;
@@ -377,6 +384,74 @@ TEST(Ros2Path, AServerKilledMidActionGivesAZeroTwistWithinALease) {
   std::sort(stop_ms.begin(), stop_ms.end());
   std::cout << "server killed mid-action: zero Twist held " << percentile(stop_ms, 50) << " ms (p50), " << stop_ms.back()
             << " ms (max) after the kill, " << kKills << " kills\n";
+}
+
+
+// The bearing layouts' path with odometry on and off (qserver --preset rich, whose layout,
+// bearing=6,walls=1, dead-reckons): a table learned by sim_agent drives robot_emulator --ros2 to
+// goals either way; with --ros2-odom the motion of nearly every frame is odometry's, without it
+// none is (domain 143).
+TEST(Ros2Path, OdometryOnAndOffBothDriveTheBearingLayoutsPath) {
+  const fs::path dir = temp_dir("ros2-odom");
+  const std::string domain = "143";
+  Process server({bin("qserver"), "--domain", domain, "--preset", "rich", "--store", (dir / "vbrl.sqlite").string()}, dir / "qserver.out");
+  const fs::path learn = dir / "learn.out";
+  ASSERT_EQ(run({bin("sim_agent"), "--domain", domain, "--count", "8", "--episodes", "3000", "--seed", "1", "--json"}, learn, 180s), 0)
+      << read_file(learn);
+  for (const bool odometry : {false, true}) {
+    const std::string name = odometry ? "odom-on" : "odom-off";
+    Process emulator({bin("robot_emulator"), "--difficulty", "0", "--seed", "7", "--episodes", "3", "--wait-client", "--ros2", "--ros2-domain",
+                      domain, "--json"},
+                     dir / ("emulator-" + name + ".out"));
+    std::vector<std::string> argv = {bin("real_agent"), "--domain", domain, "--ros2-domain", domain, "--ros2-camera", "/camera/image_raw",
+                                     "--ros2-cmd-vel", "/cmd_vel", "--duration", "40", "--reconnect-for", "1", "--json"};
+    if (odometry) argv.insert(argv.end(), {"--ros2-odom", "/odom"});
+    const fs::path agent_out = dir / ("real_agent-" + name + ".out");
+    Process agent(argv, agent_out);
+    EXPECT_EQ(agent.wait(80s), 0) << agent.output();
+    EXPECT_EQ(emulator.stop(), 0) << emulator.output();
+    const nlohmann::json e = last_json_line(dir / ("emulator-" + name + ".out")), a = last_json_line(agent_out);
+    std::cout << name << ": real_agent " << a.dump() << "\n  emulator " << e.dump() << "\n";
+    EXPECT_GE(e["goals"].get<int>(), 1) << name << ": real_agent scored no goal on the emulator";
+    const long long measured = a["odometry_frames"], gaps = a["odometry_gaps"];
+    if (odometry) {
+      EXPECT_GT(measured, 30) << name;
+      EXPECT_LE(gaps * 10, measured) << name << ": odometry measured fewer than 10 in 11 frames";
+    } else {
+      EXPECT_EQ(measured + gaps, 0) << name;
+    }
+    EXPECT_EQ(a["odometry_refused"], 0) << name;
+  }
+  EXPECT_EQ(server.stop(), 0);
+}
+
+// Odometry that is no pose (not finite, a zero quaternion) is refused and counted, and never
+// measures a frame; a good message gives its pose in field units (1 unit = 1 cm) and heading
+// (domain 144).
+TEST(Ros2Odometry, RefusesWhatIsNoPoseAndReadsTheRest) {
+  Ros2Odometry odometry(Ros2OdometryConfig{"/odom", 144});
+  dds::Participant participant(144, std::nullopt);
+  dds::Writer<ros2::Odometry> writer(participant, "rt/odom", ros2::command_qos());
+  ASSERT_TRUE(wait_until([&] { return writer.matched() > 0; }, 10s));
+  ros2::Odometry not_finite{}, no_rotation{}, good{};
+  not_finite.pose.pose.position.x = std::nan("");
+  not_finite.pose.pose.orientation.w = 1;
+  good.pose.pose.position.x = 1.5;
+  good.pose.pose.position.y = 0.25;
+  good.pose.pose.orientation.z = std::sin(std::numbers::pi / 4);  // 90 degrees about z
+  good.pose.pose.orientation.w = std::cos(std::numbers::pi / 4);
+  for (const ros2::Odometry* o : {&not_finite, &no_rotation, &good}) {
+    writer.write(*o);
+    std::this_thread::sleep_for(20ms);  // keep-last 1: one at a time
+  }
+  ASSERT_TRUE(wait_until([&] { return odometry.received() + odometry.refused() == 3; }, 5s));
+  EXPECT_EQ(odometry.refused(), 2);
+  const std::optional<RobotPose> pose = odometry.pose_at(Clock::now());
+  ASSERT_TRUE(pose);
+  EXPECT_NEAR(pose->x, 150.0, 1e-9);
+  EXPECT_NEAR(pose->y, 25.0, 1e-9);
+  EXPECT_NEAR(pose->heading_deg, 90.0, 1e-9);
+  EXPECT_FALSE(odometry.pose_at(Clock::now() + 1s)) << "a pose 1 s from any odometry";
 }
 
 }  // namespace
