@@ -58,7 +58,7 @@ void stamp_now(std_msgs_msg_dds__Header_& header) {
 }  // namespace
 
 Ros2Status::Ros2Status(const dds::Participant& server, int server_domain, std::optional<int> ros2_domain)
-    : own_(ros2_domain && *ros2_domain != server_domain ? std::optional<dds::Participant>(std::in_place, *ros2_domain) : std::nullopt),
+    : own_(ros2_domain && *ros2_domain != server_domain ? std::optional<dds::Participant>(std::in_place, *ros2_domain, std::nullopt) : std::nullopt),
       domain_(ros2_domain.value_or(server_domain)),
       writer_(participant_for(server, own_), kRos2StatusTopic, status_qos()) {}
 

@@ -6,9 +6,10 @@
 // vbrl/status at the same moment, with the layouts' names added. No ROS is installed or linked.
 // Owned by server_node.h, which publishes through it wherever it publishes ServerStatus.
 //
-// Domain: qserver's own participant (its DDS domain, its security) unless ros2_domain names
-// another: then a participant of its own on that domain (a robot's ROS_DOMAIN_ID that is not
-// vbrl's). docs/PROTOCOL.md "ROS 2 topics".
+// Domain: qserver's own participant (its DDS domain, and its security: a secured qserver's
+// status is for secured readers only) unless ros2_domain names another: then an unsecured
+// participant of its own on that domain (a robot's ROS_DOMAIN_ID, where plain ROS 2 nodes
+// read it). docs/PROTOCOL.md "ROS 2 topics".
 #pragma once
 
 #include <optional>
@@ -36,7 +37,7 @@ class Ros2Status {
   int domain() const { return domain_; }
 
  private:
-  std::optional<dds::Participant> own_;  // only for a ros2_domain other than the server's
+  std::optional<dds::Participant> own_;  // only for a ros2_domain other than the server's; unsecured
   int domain_;
   // Reliable, transient-local, keep last 1: the newest status stands (as vbrl/status), and a
   // `ros2 topic echo` started later gets it at once; a best-effort or volatile subscriber (the

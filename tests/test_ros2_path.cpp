@@ -379,6 +379,7 @@ TEST(Ros2Path, AServerKilledMidActionGivesAZeroTwistWithinALease) {
     const std::optional<double> ms = ms_to_held_zero_twist(r.robot, killed);
     ASSERT_TRUE(ms) << "kill " << kill << ": no zero Twist that held after the kill";
     stop_ms.push_back(*ms);
+    std::cout << "kill " << kill << ": zero Twist held " << *ms << " ms after the kill\n";
     EXPECT_LE(*ms, 1000.0) << "kill " << kill << ": the wheels ran on past ten leases";
   }
   std::sort(stop_ms.begin(), stop_ms.end());

@@ -71,28 +71,28 @@ Sight RealBody::first() {
   camera_config_.hfov_deg = config_.hfov_deg;
   detect();
   odometry_pose_ = odometry_ ? odometry_->pose_at(frame_.arrived) : std::nullopt;
-  return {seen_, std::nullopt, Outcome::kRunning};
+  return {seen_, std::nullopt, Outcome::kRunning, std::nullopt};
 }
 
 Sight RealBody::primitive(const WheelCommand& command) {
   if (config_.stop && *config_.stop) {
     watchdog_.stop();
-    return {seen_, 0.0, Outcome::kTruncated};
+    return {seen_, 0.0, Outcome::kTruncated, std::nullopt};
   }
   watchdog_.drive(command);
   if (!grab(std::chrono::duration<double>(config_.stall_s))) {
     watchdog_.stop();
-    return {seen_, 0.0, Outcome::kTruncated};
+    return {seen_, 0.0, Outcome::kTruncated, std::nullopt};
   }
   detect();
   return {seen_, held_s_, Outcome::kRunning, measured_motion()};
 }
 
 Sight RealBody::fresh() {
-  if ((config_.stop && *config_.stop) || !grab(std::chrono::duration<double>(config_.stall_s))) return {seen_, 0.0, Outcome::kTruncated};
+  if ((config_.stop && *config_.stop) || !grab(std::chrono::duration<double>(config_.stall_s))) return {seen_, 0.0, Outcome::kTruncated, std::nullopt};
   detect();
   odometry_pose_ = odometry_ ? odometry_->pose_at(frame_.arrived) : std::nullopt;
-  return {seen_, std::nullopt, Outcome::kRunning};
+  return {seen_, std::nullopt, Outcome::kRunning, std::nullopt};
 }
 
 std::optional<OwnMotion> RealBody::measured_motion() {

@@ -142,7 +142,7 @@ RealLoop::EpisodeEnd RealLoop::close(AgentLink& link, ActionResult last, bool ru
 Sight RealLoop::wait_ready(std::uint32_t ended) {
   spdlog::info("real_agent: episode {} over, motors stopped; waiting for the referee's ready", ended);
   for (;;) {
-    if (over_time()) return {{}, 0.0, Outcome::kTruncated};
+    if (over_time()) return {{}, 0.0, Outcome::kTruncated, std::nullopt};
     const Sight frame = body_.fresh();
     if (frame.outcome != Outcome::kRunning) return frame;
     while (const std::optional<RefereeSignal> call = referee_->next()) {
