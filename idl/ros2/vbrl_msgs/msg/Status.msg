@@ -1,6 +1,6 @@
 # A vbrl qserver's status as a ROS 2 topic (/vbrl/status): what `ros2 topic echo /vbrl/status`
 # and rqt show on the robot's network. Published with vbrl's own ServerStatus (idl/vbrl.idl),
-# at start and every progress period. The fields before `roles` are the first role's (the
+# at start and at every tick of qserver (its checkpoint or progress period, the shorter). The fields before `roles` are the first role's (the
 # shooter's) and the server's totals. docs/PROTOCOL.md "ROS 2 topics".
 
 std_msgs/Header header  # stamp: wall-clock time of the snapshot; frame_id empty
