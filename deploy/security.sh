@@ -10,7 +10,8 @@
 #   DIR/ROLE/permissions.p7s     what that role may publish and subscribe, signed by the CA
 #   DIR/AGENT/...                an agent identity of its own per AGENT name (below)
 # Roles (docs/PROTOCOL.md "Security"; a grant holds in every partition unless one is named):
-#   server    publishes vbrl/action, vbrl/action_batch, vbrl/mission, vbrl/status, vbrl/control_reply;
+#   server    publishes vbrl/action, vbrl/action_batch, vbrl/mission, vbrl/status, rt/vbrl/status (the
+#             status as ROS 2's /vbrl/status), vbrl/control_reply;
 #             subscribes vbrl/state, vbrl/state_batch, vbrl/mission_request, vbrl/control_request,
 #             vbrl/control_change
 #   agent     publishes vbrl/state, vbrl/state_batch, vbrl/mission_request, vbrl/sim_pose,
@@ -19,7 +20,7 @@
 #             vbrl/status, vbrl/view_request, vbrl/referee
 #   control   publishes vbrl/control_request, vbrl/control_change (save, load: this role only);
 #             subscribes vbrl/control_reply in partitions vbrl-qctl-* only, vbrl/status
-#   observer  subscribes vbrl/status
+#   observer  subscribes vbrl/status, rt/vbrl/status
 #   dashboard publishes vbrl/control_request (reads only), vbrl/view_request; subscribes
 #             vbrl/status, vbrl/state, vbrl/action, vbrl/state_batch, vbrl/action_batch,
 #             vbrl/control_reply in partitions
@@ -150,7 +151,7 @@ EOF
 # A grant is TOPIC (in every partition) or TOPIC@PARTITION (in the partitions that pattern names).
 publishes() {
   case $1 in
-    server) echo "vbrl/action vbrl/action_batch vbrl/mission vbrl/status vbrl/control_reply" ;;
+    server) echo "vbrl/action vbrl/action_batch vbrl/mission vbrl/status rt/vbrl/status vbrl/control_reply" ;;
     agent) echo "vbrl/state vbrl/state_batch vbrl/mission_request vbrl/sim_pose vbrl/sim_frame" ;;
     control) echo "vbrl/control_request vbrl/control_change" ;;
     observer) echo "" ;;
@@ -164,7 +165,7 @@ subscribes() {
     server) echo "vbrl/state vbrl/state_batch vbrl/mission_request vbrl/control_request vbrl/control_change" ;;
     agent) echo "vbrl/action@vbrl-reply-$2-* vbrl/action_batch@vbrl-reply-$2-* vbrl/mission@vbrl-reply-$2-* vbrl/status vbrl/view_request vbrl/referee" ;;
     control) echo "vbrl/control_reply@vbrl-qctl-* vbrl/status" ;;
-    observer) echo "vbrl/status" ;;
+    observer) echo "vbrl/status rt/vbrl/status" ;;
     dashboard) echo "vbrl/status vbrl/state vbrl/action vbrl/state_batch vbrl/action_batch vbrl/control_reply@vbrl-dashboard-* vbrl/sim_pose vbrl/sim_frame" ;;
     referee) echo "" ;;
   esac

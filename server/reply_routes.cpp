@@ -38,12 +38,16 @@ const ReplyRoutes::MissionWriter* ReplyRoutes::mission_route(std::string_view pa
 }
 
 template <typename Writer>
+void ReplyRoutes::open_outlet(const Route& route, Outlet<Writer>& outlet, const char* topic, const dds::Qos& qos) {
+  if (outlet.writer) return;
+  outlet.writer = std::make_unique<Writer>(participant_, topic, qos, route.partition);
+  outlet.readers = std::make_unique<MatchedReaders>(outlet.writer->get());
+}
+
+template <typename Writer>
 const Writer* ReplyRoutes::reach(Route& route, Outlet<Writer>& outlet, const char* topic, const dds::Qos& qos,
                                  const dds::ParticipantKey& sender, AdmissionRefusal* why) {
-  if (!outlet.writer) {
-    outlet.writer = std::make_unique<Writer>(participant_, topic, qos, route.partition);
-    outlet.readers = std::make_unique<MatchedReaders>(outlet.writer->get());
-  }
+  open_outlet(route, outlet, topic, qos);
   if (&route != &default_route_ && !reaches_sender(*outlet.readers, route.partition, sender, why)) return nullptr;
   return outlet.writer.get();
 }
@@ -89,9 +93,14 @@ std::nullptr_t ReplyRoutes::refuse(AdmissionRefusal refusal, AdmissionRefusal* w
   return nullptr;
 }
 
+// All three writers open with the partition, so that each has matched the readers there by the
+// time another participant names it: a writer that has matched nobody yet would admit anyone.
 ReplyRoutes::Route* ReplyRoutes::open_route(std::string_view partition, Clock::time_point now) {
   const std::string name(partition);
   Route& opened = routes_.emplace(name, Route{.partition = name, .last_used = now}).first->second;
+  open_outlet(opened, opened.actions, topics::kAction, topics::control_loop_qos());
+  open_outlet(opened, opened.batches, topics::kActionBatch, topics::batch_qos());
+  open_outlet(opened, opened.missions, topics::kMission, topics::control_loop_qos());
   spdlog::debug("reply partition '{}' opened ({} open)", name, routes_.size());
   return &opened;
 }

@@ -1,10 +1,9 @@
 // reply_routes.h: where the answers to agents go. An agent process names a reply partition in
 // its reports, batches and mission requests (StateReport.reply_partition, StateBatch's entries,
 // MissionRequest.reply_partition, docs/PROTOCOL.md) so it hears only its own robots' actions
-// and missions. A partition has up to three writers, each opened on its first use: the
-// ActionCommand writer (vbrl/action) for single reports, the ActionBatch writer
-// (vbrl/action_batch) for batches of them, and the Mission writer (vbrl/mission); the empty
-// name is the default partition's. A partition name must be valid, each participant may name
+// and missions. A partition has three writers, opened with it: the ActionCommand writer
+// (vbrl/action) for single reports, the ActionBatch writer (vbrl/action_batch) for batches of
+// them, and the Mission writer (vbrl/mission); the empty name is the default partition's. A partition name must be valid, each participant may name
 // only its share (agent_owners.h), the server holds at most max_partitions partitions, and a
 // partition's writer must not reach only other participants' readers (matched_readers.h: on a
 // secured domain, the partition must be the sender identity's): a message refused a route is
@@ -75,7 +74,8 @@ class ReplyRoutes {
   const AdmissionCounts& refused() const { return refused_; }
 
  private:
-  // One writer of a partition and whose readers it reaches; both null until first used.
+  // One writer of a partition and whose readers it reaches (the default partition's batch
+  // writer: null until first used).
   template <typename Writer>
   struct Outlet {
     std::unique_ptr<Writer> writer;
@@ -94,6 +94,8 @@ class ReplyRoutes {
   // set) when refused.
   Route* find_or_open(std::string_view partition, const dds::ParticipantKey& sender, Clock::time_point now, AdmissionRefusal* why);
   Route* open_route(std::string_view partition, Clock::time_point now);
+  template <typename Writer>
+  void open_outlet(const Route& route, Outlet<Writer>& outlet, const char* topic, const dds::Qos& qos);
   // The outlet's writer on `topic`, opened on first use, if it may carry the sender's answers
   // (the default partition's always may: no identity may read there on a secured domain).
   template <typename Writer>

@@ -151,7 +151,7 @@ TEST(AttacksOnTheServer, AnUnthrottledViewFloodIsShutOutAndAWatchingDashboardKee
   const fs::path dir = temp_dir("attack_view_flood_unthrottled");
   Process server(server_args(domain, dir), dir / "qserver.out");
   std::vector<std::string> victim_args = learning_victim(domain);
-  victim_args.push_back("--json");
+  victim_args.insert(victim_args.end(), {"--json", "--single"});  // its reports on vbrl/state, where the dashboard below reads them
   Process victim(victim_args, dir / "victim.out");
   // The dashboard: learns a robot's id from its reports, asks for its frames once a second.
   dds::Participant dashboard(domain);
