@@ -55,7 +55,10 @@ bool Ros2Camera::has_publisher() const {
 
 void Ros2Camera::refuse(const std::string& why) {
   const long long n = ++refused_;
-  if ((n & (n - 1)) == 0) spdlog::error("camera {}: image refused: {} ({} refused so far; the wheels stop)", name_, why, n);
+  const bool new_reason = why != last_refusal_ && reason_logs_ < kMaxReasonLogs;
+  if (new_reason) ++reason_logs_;
+  if ((n & (n - 1)) == 0 || new_reason) spdlog::error("camera {}: image refused: {} ({} refused so far; the wheels stop)", name_, why, n);
+  last_refusal_ = why;
   if (config_.on_refused) config_.on_refused(why);
 }
 

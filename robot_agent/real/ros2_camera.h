@@ -64,6 +64,11 @@ class Ros2Camera final : public FrameSource {
   bool had_publisher_ = false;
   std::atomic<bool> interrupted_{false};
   std::atomic<long long> frames_{0}, refused_{0};
+  // The log of refusals: the 1st, 2nd, 4th, ... and, for at most kMaxReasonLogs, the first of
+  // each new reason (so a second fault is named however many of the first came before).
+  static constexpr int kMaxReasonLogs = 64;
+  std::string last_refusal_;
+  int reason_logs_ = 0;
 };
 
 }  // namespace vbrl
