@@ -296,15 +296,21 @@ TEST_F(DashboardAttacks, ForgedStatusDoesNotResetTheCurve) {
   // Under the real server's id and under another, both with the curve back at 0 (a "restart").
   for (const std::string& id : {server_id, std::string("qserver-forged")}) {
     dds::Writer<vbrl_msg_ServerStatus> forger(attacker(), vbrl::topics::kStatus, vbrl::topics::status_qos());
-    // The status readers of sim_agent and the dashboard matched first, so all ten reach both.
     ASSERT_TRUE(dds::wait_for_match(forger, 2, 10s)) << "the forged status writer matched no dashboard";
     vbrl_msg_ServerStatus s{};
     vbrl::to_wire(s.server_id, id);
+    // The writer may match the dashboard's reader before that reader has matched it; the status
+    // topic keeps the last sample only, so a sample written in that gap can be replaced before it
+    // is delivered. Each forged status is therefore written until the dashboard has seen it (a
+    // refusal counted), at most 5 times: a status that arrives and is not refused fails below.
     for (int i = 0; i < 10; ++i) {
+      const std::uint64_t seen = refused("dds", "status_foreign");
       s.uptime_s = 0.1 * i;
       s.learn_episodes = i;
-      forger.write(s);
-      std::this_thread::sleep_for(100ms);
+      for (int attempt = 0; attempt < 5; ++attempt) {
+        forger.write(s);
+        if (eventually([&] { return refused("dds", "status_foreign") > seen; }, 1s)) break;
+      }
     }
   }
   EXPECT_TRUE(eventually([&] { return refused("dds", "status_foreign") - refused_before >= 20; }, 10s))
