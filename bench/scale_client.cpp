@@ -32,6 +32,7 @@
 
 #include "common/dds.h"
 #include "bench/protocol_agent.h"
+#include "common/state_batch.h"
 #include "common/topics.h"
 #include "common/wire_string.h"
 
@@ -202,13 +203,7 @@ class ScaleClient {
 
   void send_batch() {
     if (pending_.empty()) return;
-    vbrl_msg_StateBatch b{};
-    to_wire(b.batch_id, partition_);
-    to_wire(b.reply_partition, partition_);
-    b.batch_seq = ++samples_;
-    b.reports._length = b.reports._maximum = std::uint32_t(pending_.size());
-    b.reports._buffer = pending_.data();
-    b.reports._release = false;
+    const vbrl_msg_StateBatch b = borrowed_state_batch(partition_, ++samples_, pending_);
     batch_writer_->write(b);
     batch_bytes_ = std::max(batch_bytes_, Xcdr1Size().batch(b));
     pending_.clear();

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/dds.h"
+#include "common/state_batch.h"
 #include "common/state_layout.h"
 #include "common/topics.h"
 #include "common/wire_string.h"
@@ -66,14 +67,7 @@ struct BatchClient {
 
   void send(const std::vector<vbrl_msg_StateReport>& entries) {
     std::vector<vbrl_msg_StateReport> copy = entries;
-    vbrl_msg_StateBatch b{};
-    to_wire(b.batch_id, partition);
-    to_wire(b.reply_partition, partition);
-    b.batch_seq = ++seq;
-    b.reports._length = b.reports._maximum = std::uint32_t(copy.size());
-    b.reports._buffer = copy.data();
-    b.reports._release = false;
-    batches.write(b);
+    batches.write(borrowed_state_batch(partition, ++seq, copy));
   }
   // Sends a batch of one opening report under `agent_id` until it is answered: the server opens
   // the reply partition's writer on the first batch naming it, and what it writes before that

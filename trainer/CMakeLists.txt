@@ -15,6 +15,7 @@ add_library(vbrl_trainer STATIC
   co_learning.cpp
   in_process_learning.cpp
   keeper_learning.cpp
+  player_reports.cpp
   opponent_curriculum.cpp
   round_pool.cpp
   policy_search.cpp

@@ -32,67 +32,25 @@ LearnerConfig keeper_learner_config() {
 }
 
 KeeperPlayer::KeeperPlayer(Learner& learner, const KeeperBodyConfig& body, Mode mode, int repeat_cap)
-    : learner_(learner), body_(body), mode_(mode), repeat_cap_(repeat_cap) {}
+    : body_(body), mode_(mode), reports_(learner, "keeper", repeat_cap) {}
 
-void KeeperPlayer::begin(std::uint32_t episode) {
-  episode_ = episode;
-  seq_ = 0;
-  open_ = false;
-  action_ = -1;
-  if (mode_ == Mode::kLearn && !learner_.on_mission_request("keeper", episode, nullptr)) {
-    throw std::runtime_error("keeper_learning: the keeper's learner refused episode " + std::to_string(episode) + "'s mission");
-  }
-}
-
-StateMsg KeeperPlayer::message(int state) const {
-  StateMsg m;
-  m.agent_id = "keeper";
-  m.episode = episode_;
-  m.seq = seq_;
-  m.state = state;
-  m.primitives = std::uint32_t(held_);
-  m.mode = mode_;
-  m.layout = learner_.config().states.code();
-  return m;
-}
-
-void KeeperPlayer::send(const StateMsg& m) {
-  const Answer a = learner_.on_state(m);
-  if (m.terminated) return;
-  if (!a.action) throw std::runtime_error("keeper_learning: the keeper's learner left report " + std::to_string(m.seq) + " unanswered");
-  action_ = *a.action;
-  state_ = int(m.state);
-  held_ = 0;
-}
+void KeeperPlayer::begin(std::uint32_t episode) { reports_.begin(episode, mode_); }
 
 void KeeperPlayer::drive(SimWorld& world, int keeper_index) {
   keeper_index_ = keeper_index;
-  if (!open_) {
+  if (!reports_.is_open()) {
     body_.reset();
-    held_ = 0;
-    send(message(body_.look(world, keeper_index)));
-    open_ = true;
+    reports_.open(body_.look(world, keeper_index));
   } else {
-    const int now = body_.look(world, keeper_index);
-    if (now != state_ || held_ >= repeat_cap_) {
-      ++seq_;
-      StateMsg m = message(now);
-      m.capped = now == state_;
-      send(m);
-    }
+    reports_.look(body_.look(world, keeper_index));
   }
-  body_.command(world, keeper_index, action_);
-  ++held_;
+  body_.command(world, keeper_index, reports_.action());
+  reports_.hold();
 }
 
 void KeeperPlayer::finish(const SimWorld& world, Outcome outcome) {
-  if (!open_) throw std::logic_error("KeeperPlayer::finish: no episode open");
-  ++seq_;
-  StateMsg m = message(body_.look(world, keeper_index_));
-  m.terminated = true;  // for the keeper the game is over, the clock's end included
-  m.reward = keeper_reward(outcome);
-  send(m);
-  open_ = false;
+  // For the keeper the game is over, the clock's end included.
+  reports_.finish(body_.look(world, keeper_index_), keeper_reward(outcome), /*terminated=*/true, /*truncated=*/false);
 }
 
 SimRobotConfig KeeperMatch::with_keeper(SimRobotConfig rc) {

@@ -10,8 +10,8 @@
 // shooter's repeater runs on its own states, so the two decide at their own moments, both
 // primitive by primitive on one world. Before each primitive the keeper looks (robot 0 is
 // the shooter) and slides; when the shooter's episode ends the keeper's ends with it,
-// terminated, rewarded by keeper_reward (keeper_body.h). Its reports are the StateMsg
-// qserver would decode from a keeper agent's StateReport, sent straight to its Learner.
+// terminated, rewarded by keeper_reward (keeper_body.h). Its reports go straight to its
+// Learner (trainer/player_reports.h).
 // In learning, each episode first asks the keeper's Learner for a mission: its curriculum is
 // uniform (one stage), so the mission only counts the episode for the exploration schedule
 // (epsilon decays with the episodes finished); the start is the trainer's, shared with the
@@ -25,6 +25,7 @@
 
 #include "robot_agent/sim/keeper_body.h"
 #include "server/learner.h"
+#include "trainer/player_reports.h"
 #include "trainer/spec_evaluation.h"
 
 namespace vbrl {
@@ -48,23 +49,14 @@ class KeeperPlayer {
   Mode mode() const { return mode_; }
 
   const KeeperBody& body() const { return body_; }
-  int action() const { return action_; }  // the action in hand, -1 before the episode opens
-  int state() const { return state_; }    // the state it was answered in
+  int action() const { return reports_.action(); }  // the action in hand, -1 before the episode opens
+  int state() const { return reports_.state(); }    // the state it was answered in
 
  private:
-  StateMsg message(int state) const;
-  void send(const StateMsg& m);
-
-  Learner& learner_;
   KeeperBody body_;
   Mode mode_;
-  int repeat_cap_;  // primitives
-  std::uint32_t episode_ = 0, seq_ = 0;
-  bool open_ = false;
+  PlayerReports reports_;
   int keeper_index_ = 1;  // its robot index in the world, from the driver's calls
-  int state_ = 0;         // the state the action in hand was answered in
-  int action_ = -1;
-  int held_ = 0;          // primitives the action in hand has been held
 };
 
 // A shooter played greedily by its Learner and a keeper on one field.

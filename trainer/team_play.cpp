@@ -23,78 +23,33 @@ DiscretiserConfig with_odometry(const SimRobotConfig& rc) {
 }  // namespace
 
 TeammatePlayer::TeammatePlayer(Learner& learner, const SimRobotConfig& rc, std::string agent_id)
-    : learner_(learner),
-      camera_(rc.camera),
-      discretiser_(with_odometry(rc), rc.camera),
-      agent_id_(std::move(agent_id)),
-      repeat_cap_(rc.repeat_cap) {}
+    : camera_(rc.camera), discretiser_(with_odometry(rc), rc.camera), reports_(learner, std::move(agent_id), rc.repeat_cap) {}
 
-void TeammatePlayer::begin(std::uint32_t episode, Mode mode) {
-  episode_ = episode;
-  mode_ = mode;
-  seq_ = 0;
-  open_ = false;
-  if (mode_ == Mode::kLearn && !learner_.on_mission_request(agent_id_, episode, nullptr)) {
-    throw std::runtime_error("team_play: the learner refused the teammate's episode " + std::to_string(episode) + " mission");
-  }
-}
+void TeammatePlayer::begin(std::uint32_t episode, Mode mode) { reports_.begin(episode, mode); }
 
 int TeammatePlayer::look(const SimWorld& world, int index) {
   const std::vector<RobotPose> others = world.poses_seen_by(index);
   return discretiser_.index(geometric_features(camera_, world.pose_of(index), world.ball_x(), world.ball_y(), others));
 }
 
-StateMsg TeammatePlayer::message(int state) const {
-  StateMsg m;
-  m.agent_id = agent_id_;
-  m.episode = episode_;
-  m.seq = seq_;
-  m.state = state;
-  m.primitives = std::uint32_t(held_);
-  m.mode = mode_;
-  m.layout = learner_.config().states.code();
-  return m;
-}
-
-void TeammatePlayer::send(const StateMsg& m) {
-  const Answer a = learner_.on_state(m);
-  if (m.terminated || m.truncated) return;
-  if (!a.action) throw std::runtime_error("team_play: the learner left the teammate's report " + std::to_string(m.seq) + " unanswered");
-  action_ = *a.action;
-  state_ = int(m.state);
-  held_ = 0;
-}
-
 void TeammatePlayer::drive(SimWorld& world, int index) {
-  if (!open_) {
+  if (!reports_.is_open()) {
     discretiser_.reset();
-    held_ = 0;
-    send(message(look(world, index)));
-    open_ = true;
+    reports_.open(look(world, index));
   } else {
-    discretiser_.move(wheel_command(action_));  // the memory follows the last primitive's command, then the frame
-    const int now = look(world, index);
-    if (now != state_ || held_ >= repeat_cap_) {
-      ++seq_;
-      StateMsg m = message(now);
-      m.capped = now == state_;
-      send(m);
-    }
+    discretiser_.move(wheel_command(reports_.action()));  // the memory follows the last primitive's command, then the frame
+    reports_.look(look(world, index));
   }
-  world.other(index).wheels = wheel_command(action_);
-  ++held_;
+  world.other(index).wheels = wheel_command(reports_.action());
+  reports_.hold();
 }
 
 void TeammatePlayer::finish(const SimWorld& world, int index, Outcome outcome) {
-  if (!open_) throw std::logic_error("TeammatePlayer::finish: no episode open");
-  discretiser_.move(wheel_command(action_));
-  ++seq_;
-  StateMsg m = message(look(world, index));
-  m.reward = outcome == Outcome::kGoal ? 1.0 : 0.0;  // the team's goal, whoever pushed
-  m.terminated = outcome == Outcome::kGoal || outcome == Outcome::kBallOut || outcome == Outcome::kRobotOut;
-  m.truncated = outcome == Outcome::kTruncated;
-  send(m);
-  open_ = false;
+  if (!reports_.is_open()) throw std::logic_error("TeammatePlayer::finish: no episode open");
+  discretiser_.move(wheel_command(reports_.action()));
+  const bool ended = outcome == Outcome::kGoal || outcome == Outcome::kBallOut || outcome == Outcome::kRobotOut;
+  // The team's goal, whoever pushed, rewards both.
+  reports_.finish(look(world, index), outcome == Outcome::kGoal ? 1.0 : 0.0, ended, outcome == Outcome::kTruncated);
 }
 
 struct TeamField::Parts {

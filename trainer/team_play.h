@@ -30,6 +30,7 @@
 #include "robot_agent/sim/keeper_script.h"
 #include "robot_agent/sim/sim_body.h"
 #include "server/learner.h"
+#include "trainer/player_reports.h"
 
 namespace vbrl {
 
@@ -47,20 +48,10 @@ class TeammatePlayer {
 
  private:
   int look(const SimWorld& world, int index);
-  StateMsg message(int state) const;
-  void send(const StateMsg& m);
 
-  Learner& learner_;
   CameraConfig camera_;
   Discretiser discretiser_;
-  std::string agent_id_;
-  int repeat_cap_;
-  Mode mode_ = Mode::kLearn;
-  std::uint32_t episode_ = 0, seq_ = 0;
-  bool open_ = false;
-  int state_ = 0;   // the state the action in hand was answered in
-  int action_ = 0;  // the action in hand
-  int held_ = 0;    // primitives it has been held
+  PlayerReports reports_;
 };
 
 struct TeamConfig {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "common/field.h"
+#include "common/state_batch.h"
 
 namespace vbrl {
 namespace {
@@ -199,14 +200,7 @@ void AgentChannel::set_batch_chunk(std::size_t entries) {
 
 void AgentChannel::send_batch() {
   if (pending_.empty()) return;
-  vbrl_msg_StateBatch batch{};
-  to_wire(batch.batch_id, partition_);
-  to_wire(batch.reply_partition, partition_);
-  batch.batch_seq = ++batch_seq_;
-  batch.reports._length = batch.reports._maximum = std::uint32_t(pending_.size());
-  batch.reports._buffer = pending_.data();
-  batch.reports._release = false;
-  batch_writer_->write(batch);  // on the wire now: the server answers it while the caller goes on
+  batch_writer_->write(borrowed_state_batch(partition_, ++batch_seq_, pending_));  // on the wire now: the server answers it while the caller goes on
   pending_.clear();
 }
 
