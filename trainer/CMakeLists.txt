@@ -16,6 +16,7 @@ add_library(vbrl_trainer STATIC
   in_process_learning.cpp
   keeper_learning.cpp
   player_reports.cpp
+  solo_shooter.cpp
   opponent_curriculum.cpp
   round_pool.cpp
   policy_search.cpp

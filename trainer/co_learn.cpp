@@ -28,17 +28,14 @@
 #include "trainer/in_process_learning.h"
 #include "trainer/keeper_learning.h"
 #include "trainer/opponent_curriculum.h"
+#include "trainer/solo_shooter.h"
 #include "trainer/spec_evaluation.h"
 
 namespace {
 
 struct Options {
-  std::string shooter_preset = "rich-far";
-  std::string shooter_states = "bearing=6,walls=1,keeper=1";  // rich-far's layout with the keeper bins
-  long long shooter_episodes = 90000;
-  std::uint64_t shooter_seed = 1;
-  int shooter_threads = 1;
-  std::string keeper_curriculum = "none,still,0.25,0.5,1";  // the shooter's solo learning (empty: none)
+  // rich-far's layout with the keeper bins, learning against scripted keepers of growing speed
+  vbrl::SoloShooterOptions shooter{"rich-far", "bearing=6,walls=1,keeper=1", 90000, 1, 1, "none,still,0.25,0.5,1"};
   std::vector<std::string> schemes = {"simultaneous", "alternating", "frozen"};  // the preset first (co_learning.h)
   vbrl::CoLearningConfig co;
   int eval_starts = 500;
@@ -105,13 +102,7 @@ int main(int argc, char** argv) {
   vbrl::ConfigOverrides given;
   using C = vbrl::LearnerConfig;
   CLI::App app{"co_learn: a shooter and a goalkeeper learn against each other, in one thread (no DDS)"};
-  app.add_option("--shooter-preset", o.shooter_preset, "the shooter's learning preset")->check(CLI::IsMember(vbrl::preset_names()));
-  app.add_option("--shooter-states", o.shooter_states, "the shooter's state layout");
-  app.add_option("--shooter-episodes", o.shooter_episodes, "the shooter's learning episodes before co-learning")->check(CLI::PositiveNumber);
-  app.add_option("--shooter-seed", o.shooter_seed, "the shooter's learning seed");
-  app.add_option("--shooter-threads", o.shooter_threads, "threads simulating the shooter's solo learning (the same result for any)")
-      ->check(CLI::Range(1, 64));
-  app.add_option("--keeper-curriculum", o.keeper_curriculum, "the scripted keepers of the shooter's solo learning (opponent_curriculum.h)");
+  vbrl::add_solo_shooter_options(app, o.shooter);
   app.add_option("--schemes", o.schemes, "co-learning schemes, each from the same solo shooter")
       ->delimiter(',')
       ->check(CLI::IsMember({"simultaneous", "alternating", "frozen"}));
@@ -128,37 +119,27 @@ int main(int argc, char** argv) {
   app.add_option("--curve-starts", o.co.curve_starts, "greedy match starts at d = 1 per curve row (0: none)")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
-  vbrl::LearnerConfig shooter_config = vbrl::preset_config(o.shooter_preset);
-  std::optional<vbrl::OpponentCurriculum> opponents;
+  std::optional<vbrl::SoloShooter> solo;
   try {
-    shooter_config.states = vbrl::StateLayout::parse(o.shooter_states);
-    if (!o.keeper_curriculum.empty()) {
-      vbrl::OpponentCurriculumConfig oc;
-      oc.levels = vbrl::parse_keeper_levels(o.keeper_curriculum);
-      oc.seed = o.shooter_seed;
-      o.co.replay_levels = oc.levels;
-      opponents.emplace(oc);
-    }
+    solo.emplace(o.shooter);
+    if (!o.shooter.keeper_curriculum.empty()) o.co.replay_levels = vbrl::parse_keeper_levels(o.shooter.keeper_curriculum);
   } catch (const std::invalid_argument& e) {
     std::cerr << "co_learn: " << e.what() << "\n";
     return 2;
   }
-  shooter_config.seed = o.shooter_seed;
   const vbrl::LearnerConfig keeper_config = given.apply(vbrl::keeper_learner_config());
   o.co.seed = keeper_config.seed;
   o.co.curve_seed = o.eval_seed;
 
-  vbrl::SimRobotConfig rc;
-  rc.discretiser.layout = shooter_config.states;
-  vbrl::Learner shooter(shooter_config);
-  const auto t0 = std::chrono::steady_clock::now();
-  vbrl::learn_in_process(shooter, rc, {o.shooter_episodes, 8, shooter_config.seed, o.shooter_threads, opponents ? &*opponents : nullptr});
-  nlohmann::json out{{"shooter", {{"config", vbrl::to_json(shooter_config)}, {"episodes", o.shooter_episodes}, {"train_s", seconds_since(t0)},
-                                  {"keeper_curriculum", o.keeper_curriculum}}},
+  const vbrl::SimRobotConfig& rc = solo->robot();
+  vbrl::Learner& shooter = solo->learner();
+  const double shooter_train_s = solo->learn();
+  nlohmann::json out{{"shooter", {{"config", vbrl::to_json(solo->config())}, {"episodes", o.shooter.episodes}, {"train_s", shooter_train_s},
+                                  {"keeper_curriculum", o.shooter.keeper_curriculum}}},
                      {"keeper", {{"config", vbrl::to_json(keeper_config)}}},
                      {"co_learning", {{"episodes", o.co.episodes}, {"block", o.co.block}, {"replay", o.co.replay}}},
                      {"eval_starts", o.eval_starts}, {"eval_seed", o.eval_seed}};
-  if (opponents) out["shooter"]["keeper_curriculum_state"] = opponents->to_json();
+  if (solo->opponents()) out["shooter"]["keeper_curriculum_state"] = solo->opponents()->to_json();
   out["pretrained"]["success"] = against_scripted(shooter, rc, o);
   try {
     for (const std::string& scheme : o.schemes) out["schemes"][scheme] = run_scheme(shooter, keeper_config, rc, o.co, scheme, o);

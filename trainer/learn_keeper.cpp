@@ -28,16 +28,13 @@
 #include "server/preset.h"
 #include "trainer/in_process_learning.h"
 #include "trainer/keeper_learning.h"
+#include "trainer/solo_shooter.h"
 #include "trainer/spec_evaluation.h"
 
 namespace {
 
 struct Options {
-  std::string shooter_preset = "rich-far";
-  std::string shooter_states;  // default: the preset's
-  long long shooter_episodes = 45000;
-  std::uint64_t shooter_seed = 1;
-  int shooter_threads = 1;
+  vbrl::SoloShooterOptions shooter;  // rich-far, its own layout, 45000 episodes, no keeper
   vbrl::KeeperLearningConfig keeper;
   int eval_starts = 500;
   std::uint64_t eval_seed = 2026;
@@ -98,13 +95,7 @@ int main(int argc, char** argv) {
   vbrl::ConfigOverrides given;
   using C = vbrl::LearnerConfig;
   CLI::App app{"learn_keeper: a goalkeeper learns against a frozen shooter's greedy policy, in one thread (no DDS)"};
-  app.add_option("--shooter-preset", o.shooter_preset, "the shooter's learning preset")->check(CLI::IsMember(vbrl::preset_names()));
-  app.add_option("--shooter-states", o.shooter_states, "the shooter's state layout (default: the preset's)");
-  app.add_option("--shooter-episodes", o.shooter_episodes, "the shooter's learning episodes (alone on the field)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--shooter-seed", o.shooter_seed, "the shooter's learning seed");
-  app.add_option("--shooter-threads", o.shooter_threads, "threads simulating the shooter's robots (the same result for any)")
-      ->check(CLI::Range(1, 64));
+  vbrl::add_solo_shooter_options(app, o.shooter);
   app.add_option("--episodes", o.keeper.episodes, "the keeper's learning episodes")->check(CLI::PositiveNumber);
   given.add(app, "--seed", &C::seed, "the keeper's exploration seed; also seeds its learning starts");
   vbrl::add_learning_options(app, given);
@@ -120,33 +111,30 @@ int main(int argc, char** argv) {
   app.add_option("--trace", o.trace_path, "write the learned keeper's d = 1 evaluation, a CSV line per primitive");
   CLI11_PARSE(app, argc, argv);
 
-  vbrl::LearnerConfig shooter_config = vbrl::preset_config(o.shooter_preset);
+  std::optional<vbrl::SoloShooter> solo;
   try {
-    if (!o.shooter_states.empty()) shooter_config.states = vbrl::StateLayout::parse(o.shooter_states);
+    solo.emplace(o.shooter);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "learn_keeper: --shooter-states: " << e.what() << "\n";
+    std::cerr << "learn_keeper: " << e.what() << "\n";
     return 2;
   }
-  shooter_config.seed = o.shooter_seed;
   const vbrl::LearnerConfig keeper_config = given.apply(vbrl::keeper_learner_config());
   o.keeper.seed = keeper_config.seed;
   o.keeper.scripted = [](const vbrl::StartConfig& start, std::uint32_t episode, vbrl::KeeperPlayer& keeper) {
     return vbrl::play_expert_against_keeper({}, start, episode, keeper);
   };
 
-  vbrl::SimRobotConfig rc;
-  rc.discretiser.layout = shooter_config.states;
-  vbrl::Learner shooter(shooter_config);
-  auto t0 = std::chrono::steady_clock::now();
-  vbrl::learn_in_process(shooter, rc, {o.shooter_episodes, 8, shooter_config.seed, o.shooter_threads});
-  nlohmann::json out{{"shooter", {{"config", vbrl::to_json(shooter_config)}, {"episodes", o.shooter_episodes}, {"train_s", seconds_since(t0)}}},
+  vbrl::SimRobotConfig rc = solo->robot();
+  vbrl::Learner& shooter = solo->learner();
+  const double shooter_train_s = solo->learn();
+  nlohmann::json out{{"shooter", {{"config", vbrl::to_json(solo->config())}, {"episodes", o.shooter.episodes}, {"train_s", shooter_train_s}}},
                      {"keeper", {{"config", vbrl::to_json(keeper_config)}, {"episodes", o.keeper.episodes}}},
                      {"eval_starts", o.eval_starts}, {"eval_seed", o.eval_seed}};
   out["shooter"]["success_no_keeper"] = vbrl::evaluate_every_d(shooter, rc, o.eval_starts, o.eval_seed);
   for (const std::string& level : o.scripted) evaluate_scripted(shooter, rc, level, o, out);
 
   vbrl::Learner keeper(keeper_config);
-  t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   vbrl::learn_keeper(shooter, keeper, rc, o.keeper);
   out["keeper"]["train_s"] = seconds_since(t0);
   out["keeper"]["learn_saves"] = keeper.learn_goals();

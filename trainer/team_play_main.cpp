@@ -25,16 +25,15 @@
 #include "server/preset.h"
 #include "trainer/in_process_learning.h"
 #include "trainer/opponent_curriculum.h"
+#include "trainer/solo_shooter.h"
 #include "trainer/team_play.h"
 
 namespace {
 
 struct Options {
-  std::string shooter_preset = "rich-far";
-  std::string shooter_states = "bearing=6,walls=1,keeper=1";
-  long long shooter_episodes = 90000;
-  std::uint64_t seed = 1;
-  std::string keeper_curriculum = "none,still,0.25,0.5,1";
+  // rich-far's layout with the keeper bins, learning against scripted keepers of growing speed;
+  // its seed is also the teammate's start poses'.
+  vbrl::SoloShooterOptions shooter{"rich-far", "bearing=6,walls=1,keeper=1", 90000, 1, 1, "none,still,0.25,0.5,1"};
   std::string keeper = "0.25";  // the team's opponent while learning on, and the first evaluated
   std::vector<std::string> eval_keepers = {"none", "still"};
   long long team_episodes = 20000;
@@ -63,7 +62,7 @@ nlohmann::json evaluate(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, 
   keepers.insert(keepers.end(), o.eval_keepers.begin(), o.eval_keepers.end());
   for (const std::string& k : keepers) {
     for (int shooters : {1, 2}) {
-      const vbrl::TeamConfig tc{shooters, level_of(k), o.seed};
+      const vbrl::TeamConfig tc{shooters, level_of(k), o.shooter.seed};
       out[k][std::to_string(shooters)] = to_json(vbrl::evaluate_team(learner, rc, tc, o.difficulty, o.eval_starts, o.eval_seed), shooters);
     }
   }
@@ -79,7 +78,7 @@ vbrl::Learner copy_of(const vbrl::Learner& learner) {
 // Learning on with `shooters` on the field against o.keeper, in chunks: the chunks' counts.
 nlohmann::json learn_on(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, int shooters, const Options& o) {
   nlohmann::json chunks = nlohmann::json::array();
-  vbrl::TeamField field(learner, rc, {shooters, level_of(o.keeper), o.seed}, vbrl::Mode::kLearn);
+  vbrl::TeamField field(learner, rc, {shooters, level_of(o.keeper), o.shooter.seed}, vbrl::Mode::kLearn);
   for (long long done = 0; done < o.team_episodes;) {
     vbrl::TeamTally t;
     const long long chunk = std::min(o.curve_every, o.team_episodes - done);
@@ -97,11 +96,7 @@ nlohmann::json learn_on(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, 
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"team_play: two shooters of one table against a keeper, in one thread (no DDS)"};
-  app.add_option("--shooter-preset", o.shooter_preset, "the shooter's learning preset")->check(CLI::IsMember(vbrl::preset_names()));
-  app.add_option("--shooter-states", o.shooter_states, "the shooter's state layout");
-  app.add_option("--shooter-episodes", o.shooter_episodes, "the shooter's solo learning episodes")->check(CLI::PositiveNumber);
-  app.add_option("--seed", o.seed, "the learning seed; also the teammate's start poses");
-  app.add_option("--keeper-curriculum", o.keeper_curriculum, "the scripted keepers of the solo learning (empty: none)");
+  vbrl::add_solo_shooter_options(app, o.shooter, "--seed");
   auto keeper_check = [](const std::string& v) { return v == "none" || vbrl::parse_keeper_level(v) ? "" : "none, still or a fraction in (0, 1]"; };
   app.add_option("--keeper", o.keeper, "the keeper the team learns on against")->check(keeper_check);
   app.add_option("--eval-keepers", o.eval_keepers, "more keepers each table is evaluated against")->delimiter(',')->check(keeper_check);
@@ -112,30 +107,21 @@ int main(int argc, char** argv) {
   app.add_option("--eval-seed", o.eval_seed, "seed of the evaluation starts");
   CLI11_PARSE(app, argc, argv);
 
-  vbrl::LearnerConfig config = vbrl::preset_config(o.shooter_preset);
-  std::optional<vbrl::OpponentCurriculum> opponents;
+  std::optional<vbrl::SoloShooter> shooter;
   try {
-    config.states = vbrl::StateLayout::parse(o.shooter_states);
-    if (!o.keeper_curriculum.empty()) {
-      vbrl::OpponentCurriculumConfig oc;
-      oc.levels = vbrl::parse_keeper_levels(o.keeper_curriculum);
-      oc.seed = o.seed;
-      opponents.emplace(oc);
-    }
+    shooter.emplace(o.shooter);
   } catch (const std::invalid_argument& e) {
     std::cerr << "team_play: " << e.what() << "\n";
     return 2;
   }
-  config.seed = o.seed;
-  vbrl::SimRobotConfig rc;
-  rc.discretiser.layout = config.states;
-  vbrl::Learner solo(config);
-  const auto t0 = std::chrono::steady_clock::now();
-  vbrl::learn_in_process(solo, rc, {o.shooter_episodes, 8, config.seed, 1, opponents ? &*opponents : nullptr});
-  nlohmann::json out{{"config", vbrl::to_json(config)}, {"shooter_episodes", o.shooter_episodes}, {"keeper", o.keeper},
+  const vbrl::LearnerConfig& config = shooter->config();
+  const vbrl::SimRobotConfig& rc = shooter->robot();
+  vbrl::Learner& solo = shooter->learner();
+  const double solo_train_s = shooter->learn();
+  nlohmann::json out{{"config", vbrl::to_json(config)}, {"shooter_episodes", o.shooter.episodes}, {"keeper", o.keeper},
                      {"team_episodes", o.team_episodes}, {"difficulty", o.difficulty}, {"eval_starts", o.eval_starts},
                      {"eval_seed", o.eval_seed},
-                     {"solo_train_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+                     {"solo_train_s", solo_train_s}};
   try {
     out["tables"]["solo"] = evaluate(solo, rc, o);
     for (int shooters : {1, 2}) {
