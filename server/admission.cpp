@@ -8,6 +8,7 @@ const char* refusal_text(AdmissionRefusal why) {
     case AdmissionRefusal::kNotOwner: return "agent id owned by another participant";
     case AdmissionRefusal::kAgentLimit: return "agent limit of the participant reached";
     case AdmissionRefusal::kRateLimited: return "off-protocol reports of the agent beyond its rate";
+    case AdmissionRefusal::kParticipantRateLimited: return "off-protocol reports of the participant beyond its rate";
     case AdmissionRefusal::kBadReplyPartition: return "bad reply partition";
     case AdmissionRefusal::kReplyPartitionLimit: return "reply partition limit reached";
     case AdmissionRefusal::kReplyPartitionNotSenders: return "reply partition read by other participants, not the sender";

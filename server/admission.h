@@ -16,6 +16,7 @@ enum class AdmissionRefusal {
   kNotOwner,             // the agent id belongs to another DDS participant, or the sender's writer left
   kAgentLimit,           // the participant has as many agents as it may (--max-agents-per-participant), or all do (--max-agents)
   kRateLimited,          // an off-protocol report (restart, resend, out of order) beyond the id's budget
+  kParticipantRateLimited,  // an off-protocol report beyond its participant's budget, the id's own not spent
   kBadReplyPartition,    // the reply partition is not a valid name
   kReplyPartitionLimit,  // qserver --max-reply-partitions reached, or the participant's share
   kReplyPartitionNotSenders,  // the partition's writer reaches other participants' readers and none of the sender's (matched_readers.h)

@@ -17,21 +17,30 @@ std::optional<AdmissionRefusal> AgentOwners::admit(const std::string& id, const 
     return refuse(AdmissionRefusal::kAgentLimit);
   }
   ++peer.agents;
-  owners_.emplace(id, Owner{sender, now, config_.off_protocol_burst, now});
+  owners_.emplace(id, Owner{sender, now, Bucket{config_.off_protocol_burst, now}});
   return std::nullopt;
 }
 
-// A token bucket: tokens += rate * elapsed, at most the burst; one token per report.
-bool AgentOwners::take_off_protocol_token(const std::string& id, Clock::time_point now) {
+bool AgentOwners::Bucket::has_token(double per_s, double burst, Clock::time_point now) {
+  const double elapsed_s = std::chrono::duration<double>(now - refilled).count();
+  tokens = std::min(burst, tokens + per_s * elapsed_s);
+  refilled = now;
+  return tokens >= 1.0;
+}
+
+std::optional<AdmissionRefusal> AgentOwners::take_off_protocol_token(const std::string& id, Clock::time_point now) {
   const auto it = owners_.find(id);
-  if (it == owners_.end()) return no_token();
-  Owner& o = it->second;
-  const double elapsed_s = std::chrono::duration<double>(now - o.refilled).count();
-  o.tokens = std::min(config_.off_protocol_burst, o.tokens + config_.off_protocol_per_s * elapsed_s);
-  o.refilled = now;
-  if (o.tokens < 1.0) return no_token();
-  o.tokens -= 1.0;
-  return true;
+  if (it == owners_.end()) return refuse(AdmissionRefusal::kRateLimited);
+  Bucket& own = it->second.off_protocol;
+  if (!own.has_token(config_.off_protocol_per_s, config_.off_protocol_burst, now)) return refuse(AdmissionRefusal::kRateLimited);
+  Peer& peer = peers_[it->second.participant];
+  if (!peer.off_protocol) peer.off_protocol = Bucket{config_.off_protocol_per_participant_burst, now};
+  if (!peer.off_protocol->has_token(config_.off_protocol_per_participant_per_s, config_.off_protocol_per_participant_burst, now)) {
+    return refuse(AdmissionRefusal::kParticipantRateLimited);
+  }
+  own.tokens -= 1.0;
+  peer.off_protocol->tokens -= 1.0;
+  return std::nullopt;
 }
 
 bool AgentOwners::admit_partition(const std::string& partition, const dds::ParticipantKey& sender) {
@@ -82,11 +91,6 @@ std::vector<std::string> AgentOwners::expire(Clock::time_point now) {
 std::optional<AdmissionRefusal> AgentOwners::refuse(AdmissionRefusal why) {
   refused_.count(why);
   return why;
-}
-
-bool AgentOwners::no_token() {
-  refused_.count(AdmissionRefusal::kRateLimited);
-  return false;
 }
 
 void AgentOwners::drop_peer_if_empty(const dds::ParticipantKey& p) {

@@ -34,6 +34,12 @@ struct AgentOwnersConfig {
   // that follows the protocol needs none, and its resends come once a second.
   double off_protocol_per_s = 10.0;
   double off_protocol_burst = 20.0;
+  // The same reports also take a token from their participant's bucket, so that ids spread
+  // over cannot multiply the budget: 4096 ids of one participant restarting in turn had 40,960
+  // reports a second admitted and answered (issue 30's id flood). A process whose robots all
+  // resend at once (a lost server) gets the rest in at this rate, one resend a second each.
+  double off_protocol_per_participant_per_s = 256.0;
+  double off_protocol_per_participant_burst = 512.0;
   int max_total_agents = 16384;  // agent ids of all participants together (about 1.3 kB each with their records)
 };
 
@@ -52,9 +58,9 @@ class AgentOwners {
   // The id's writer went away: freed. False when the id was not held.
   bool release(const std::string& id);
   bool owned_by(const std::string& id, const dds::ParticipantKey& p) const;
-  // Takes one token for an off-protocol report of the (admitted) id; false when it has none
-  // (counted as kRateLimited).
-  bool take_off_protocol_token(const std::string& id, Clock::time_point now);
+  // Takes one token from the (admitted) id's bucket and one from its participant's for an
+  // off-protocol report; nullopt when both had one, else why not (counted; nothing taken).
+  std::optional<AdmissionRefusal> take_off_protocol_token(const std::string& id, Clock::time_point now);
   // Frees and returns the ids idle for longer than idle_s.
   std::vector<std::string> expire(Clock::time_point now);
 
@@ -64,19 +70,24 @@ class AgentOwners {
   const AdmissionCounts& refused() const { return refused_; }
 
  private:
+  // A token bucket: tokens += rate * elapsed, at most the burst; one token per report.
+  struct Bucket {
+    double tokens = 0.0;         // off-protocol reports that may still come now
+    Clock::time_point refilled;  // when tokens was last brought up to date
+    bool has_token(double per_s, double burst, Clock::time_point now);
+  };
   struct Owner {
     dds::ParticipantKey participant;
     Clock::time_point last_seen;
-    double tokens = 0.0;          // off-protocol reports it may still send now
-    Clock::time_point refilled;   // when tokens was last brought up to date
+    Bucket off_protocol;
   };
   struct Peer {
     int agents = 0;
     int partitions = 0;
+    std::optional<Bucket> off_protocol;  // filled at its first off-protocol report
   };
   void drop_peer_if_empty(const dds::ParticipantKey& p);
   std::optional<AdmissionRefusal> refuse(AdmissionRefusal why);  // counts it, returns it
-  bool no_token();                                                // counts kRateLimited, returns false
 
   AgentOwnersConfig config_;
   std::unordered_map<std::string, Owner> owners_;

@@ -186,9 +186,11 @@ std::optional<vbrl_msg_ActionCommand> AnswerPath::learn_locked(const vbrl_msg_St
     warn_rejected(m, refusal_text(AdmissionRefusal::kUnknownMode));
     return std::nullopt;
   }
-  if (!learner->follows_protocol(*s) && !owners_.take_off_protocol_token(s->agent_id, now)) {
-    warn_rejected(m, refusal_text(AdmissionRefusal::kRateLimited));
-    return std::nullopt;
+  if (!learner->follows_protocol(*s)) {
+    if (const auto refused = owners_.take_off_protocol_token(s->agent_id, now)) {
+      warn_rejected(m, refusal_text(*refused));
+      return std::nullopt;
+    }
   }
   if (s->terminated || s->truncated) s->contributor = dds::to_string(sender);  // the curriculum judges episodes by sender
   const Answer a = learner->on_state(*s);

@@ -96,6 +96,14 @@ int main(int argc, char** argv) {
                  "off-protocol reports one agent id may send at once before --off-protocol-rate applies")
       ->check(vbrl::cli::FiniteNumber)
       ->check(CLI::Range(1.0, 1e9));
+  app.add_option("--off-protocol-participant-rate", options.owners.off_protocol_per_participant_per_s,
+                 "off-protocol reports all agent ids of one DDS participant together may send per second, sustained")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::Range(0.001, 1e9));
+  app.add_option("--off-protocol-participant-burst", options.owners.off_protocol_per_participant_burst,
+                 "off-protocol reports one DDS participant may send at once before --off-protocol-participant-rate applies")
+      ->check(vbrl::cli::FiniteNumber)
+      ->check(CLI::Range(1.0, 1e9));
   app.add_option("--episode-log-rows", options.episode_log_rows,
                  "episodes the store's log keeps, the newest (about 100 bytes each); the counters count them all")
       ->check(CLI::Range(std::int64_t{1000}, std::int64_t{1} << 40));

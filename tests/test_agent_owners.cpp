@@ -16,6 +16,9 @@ dds::ParticipantKey key(std::uint8_t n) {
   return k;
 }
 
+// Whether an off-protocol report of `id` at `t` was let through (both buckets had a token).
+bool got_token(AgentOwners& owners, const std::string& id, Clock::time_point t) { return !owners.take_off_protocol_token(id, t); }
+
 TEST(AgentOwners, AnIdBelongsToTheParticipantThatFirstUsedIt) {
   AgentOwners owners;
   const auto now = Clock::now();
@@ -34,16 +37,43 @@ TEST(AgentOwners, OffProtocolReportsDrawOnABucketPerId) {
   const auto t0 = Clock::now();
   ASSERT_FALSE(owners.admit("robot-0", key(1), t0));
   ASSERT_FALSE(owners.admit("robot-1", key(1), t0));
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(owners.take_off_protocol_token("robot-0", t0)) << i;  // the burst
-  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", t0));
-  EXPECT_TRUE(owners.take_off_protocol_token("robot-1", t0));  // another id's bucket is its own
-  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", t0 + std::chrono::milliseconds(50)));  // half a token
-  EXPECT_TRUE(owners.take_off_protocol_token("robot-0", t0 + std::chrono::milliseconds(110)));  // 10 per second
-  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", t0 + std::chrono::milliseconds(110)));
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(got_token(owners, "robot-0", t0)) << i;  // the burst
+  EXPECT_FALSE(got_token(owners, "robot-0", t0));
+  EXPECT_TRUE(got_token(owners, "robot-1", t0));  // another id's bucket is its own
+  EXPECT_FALSE(got_token(owners, "robot-0", t0 + std::chrono::milliseconds(50)));  // half a token
+  EXPECT_TRUE(got_token(owners, "robot-0", t0 + std::chrono::milliseconds(110)));  // 10 per second
+  EXPECT_FALSE(got_token(owners, "robot-0", t0 + std::chrono::milliseconds(110)));
   int after_10_s = 0;
-  while (owners.take_off_protocol_token("robot-0", t0 + std::chrono::seconds(10))) ++after_10_s;
+  while (got_token(owners, "robot-0", t0 + std::chrono::seconds(10))) ++after_10_s;
   EXPECT_EQ(after_10_s, 3);  // refilled to the burst, no further
-  EXPECT_FALSE(owners.take_off_protocol_token("unknown", t0));
+  EXPECT_FALSE(got_token(owners, "unknown", t0));
+}
+
+TEST(AgentOwners, IdsSpreadOverDoNotMultiplyTheirParticipantsBudget) {
+  AgentOwnersConfig c;
+  c.off_protocol_per_s = 10.0;
+  c.off_protocol_burst = 20.0;
+  c.off_protocol_per_participant_per_s = 100.0;
+  c.off_protocol_per_participant_burst = 50.0;
+  AgentOwners owners(c);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < 100; ++i) ASSERT_FALSE(owners.admit("flood-" + std::to_string(i), key(1), t0));
+  ASSERT_FALSE(owners.admit("robot-0", key(2), t0));
+  int through = 0;
+  for (int i = 0; i < 100; ++i) through += got_token(owners, "flood-" + std::to_string(i), t0);
+  EXPECT_EQ(through, 50);  // the participant's burst, though each id had 20 of its own
+  EXPECT_EQ(owners.take_off_protocol_token("flood-99", t0), AdmissionRefusal::kParticipantRateLimited);
+  EXPECT_TRUE(got_token(owners, "robot-0", t0)) << "another participant's budget is its own";
+  // A refused report spent nothing: flood-50's own bucket is whole when its participant's refills.
+  int flood_50 = 0;
+  while (got_token(owners, "flood-50", t0 + std::chrono::seconds(1))) ++flood_50;
+  EXPECT_EQ(flood_50, 20);
+  // Sustained, 100 a second for the participant: 1 s on, 100 more of 100 ids.
+  through = 0;
+  for (int i = 0; i < 100; ++i) through += got_token(owners, "flood-" + std::to_string(i), t0 + std::chrono::seconds(2));
+  EXPECT_EQ(through, 50);  // refilled to its burst (50), no further
+  EXPECT_EQ(owners.refused().by_reason().at(AdmissionRefusal::kParticipantRateLimited), 50u + 1u + 50u);
+  EXPECT_EQ(owners.refused().by_reason().at(AdmissionRefusal::kRateLimited), 1u);  // flood-50's 21st, on its own bucket
 }
 
 TEST(AgentOwners, EachRefusalItMakesIsCountedByReason) {
@@ -55,8 +85,8 @@ TEST(AgentOwners, EachRefusalItMakesIsCountedByReason) {
   ASSERT_FALSE(owners.admit("robot-0", key(1), now));
   EXPECT_EQ(owners.admit("robot-0", key(2), now), AdmissionRefusal::kNotOwner);
   EXPECT_EQ(owners.admit("robot-1", key(1), now), AdmissionRefusal::kAgentLimit);
-  EXPECT_TRUE(owners.take_off_protocol_token("robot-0", now));
-  EXPECT_FALSE(owners.take_off_protocol_token("robot-0", now));
+  EXPECT_TRUE(got_token(owners, "robot-0", now));
+  EXPECT_FALSE(got_token(owners, "robot-0", now));
   const std::map<AdmissionRefusal, std::uint64_t> expected = {
       {AdmissionRefusal::kNotOwner, 1}, {AdmissionRefusal::kAgentLimit, 1}, {AdmissionRefusal::kRateLimited, 1}};
   EXPECT_EQ(owners.refused().by_reason(), expected);

@@ -165,6 +165,48 @@ TEST(Attacks, AFloodOfRestartsIsRateLimitedPerIdAndTheVictimFinishes) {
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// The same flood spread over 1024 ids of one participant, each restarting in turn: every id's
+// own bucket stays full, so only the participant's (qserver --off-protocol-participant-rate /
+// -burst, defaults 256/s and 512) bounds what the server takes and answers (issue 30: 4096 ids
+// had 40,960 restarts a second taken before it).
+TEST(Attacks, RestartsSpreadOverManyIdsAreBoundedPerParticipant) {
+  const int domain = 199;
+  const fs::path dir = temp_dir("attack_spread_restarts");
+  Process server(server_args(domain, dir), dir / "qserver.out");
+  const std::uint64_t table_before = status(domain, dir)["table_hash"];
+  Process victim(victim_args(domain, kVictimEvaluation), dir / "victim.out");
+  Attacker attacker(domain);
+  constexpr int kIds = 1024;
+  std::vector<vbrl_msg_StateReport> mine(kIds);
+  for (int i = 0; i < kIds; ++i) {
+    mine[i] = vbrl_msg_StateReport{};
+    std::snprintf(mine[i].agent_id, sizeof mine[i].agent_id, "spread-%d", i);
+    mine[i].state_layout = StateLayout::paper().code();
+    mine[i].mode = vbrl_msg_MODE_EVAL;
+  }
+  long long flooded = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < start + 3s) {
+    vbrl_msg_StateReport& r = mine[std::size_t(flooded % kIds)];
+    ++r.episode;
+    attacker.state_writer.write(r);
+    if (++flooded % 64 == 0) std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_EQ(victim.wait(120s), 0) << victim.output();
+  EXPECT_EQ(nlohmann::json::parse(last_line(dir / "victim.out"))["episodes"], 200);
+  const nlohmann::json st = status(domain, dir);
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::uint64_t limited = rejected(st, "off-protocol reports of the participant beyond its rate");
+  std::cout << "restarts flooded over " << kIds << " ids: " << flooded << ", refused by the participant's limit: " << limited
+            << ", taken: " << st["abandoned_episodes"] << "\n";
+  EXPECT_GT(limited, 0u) << st.dump();
+  EXPECT_EQ(rejected(st, "off-protocol reports of the agent beyond its rate"), 0u) << "no id's own bucket ran dry";
+  // Taken restarts: at most the participant's burst plus its rate over the time since the flood began.
+  EXPECT_LE(st["abandoned_episodes"].get<double>(), 512.0 + 256.0 * elapsed_s) << st.dump();
+  expect_victim_unaffected(st, table_before);
+  EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
 TEST(Attacks, ActionsForgedByAnotherParticipantAreDroppedByTheAgent) {
   const int domain = 201;
   const fs::path dir = temp_dir("attack_forged_actions");
