@@ -20,7 +20,8 @@
 #   security.*  the loop round trip (loop_latency), exchanges per second (scale_client) and
 #               qserver CPU per exchange against an unsecured and a DDS Security qserver in
 #               the same run, the loop alternating between them (VBRL_BENCH_SECURITY_ROUNDS
-#               rounds, default 7), and their ratios (identities from deploy/security.sh); ddsperf
+#               rounds, default 7), 256 batched robots in 4 processes against each, and their
+#               ratios (identities from deploy/security.sh); ddsperf
 #               ping/pong with and without the same governance, Cyclone's own price of it
 # Every process it starts runs on its own DDS domain (VBRL_BENCH_DOMAIN .. +9, and +20 .. +23
 # for security; default 150 .. 159, 170 .. 173) with the loopback-only configuration, and is
@@ -400,7 +401,26 @@ for kind in plain secured; do
     "$(printf '%.0f' "$(fields_json "$work/scale-$kind.txt" | jq -s 'map(select(has("agents"))) | last | .exchanges / .window_s')")" \
     exchanges/s "1 scale_client x 16 eval agents, 1 report in flight each, ${scale_s} s window"
 done
+# Batches (issue 31): 256 robots in 4 batching scale_client processes against each server.
+for kind in plain secured; do
+  start_at=$(($(date +%s%3N) + 3000))
+  clients=()
+  for p in 1 2 3 4; do
+    VBRL_SECURITY=$(identity "$kind" agent) "$bin/scale_client" --domain "${sec_domain[$kind]}" --agents 64 --seconds "$scale_s" \
+      --start-at "$start_at" --id-prefix "bench-secb-$kind-$p" --batch >"$work/scale-batch-$kind-$p.txt" 2>&1 &
+    clients+=($!)
+  done
+  for pid in "${clients[@]}"; do
+    wait "$pid" || { cat "$work"/scale-batch-"$kind"-*.txt >&2; exit 1; }
+  done
+  row "security.${kind}_steps_per_s_256_batched" \
+    "$(printf '%.0f' "$(fields_json "$work"/scale-batch-"$kind"-*.txt | jq -s 'map(select(has("agents"))) | (map(.exchanges) | add) / last.window_s')")" \
+    robot-steps/s "4 scale_client --batch x 64 eval agents, ${scale_s} s window"
+done
 for kind in plain secured; do server_pid=${sec_pid[$kind]} stop_server; done
+row security.secured_over_plain_steps_per_s_256_batched \
+  "$(calc "$(figure security.secured_steps_per_s_256_batched) / $(figure security.plain_steps_per_s_256_batched)")" ratio \
+  "robot-steps per second, 256 batched robots in 4 processes, DDS Security / unsecured, same run; target >= 0.8"
 for p in p50 p99; do
   row "security.secured_over_plain_rtt_$p" "$(calc "$(figure "security.secured_rtt_${p}_us") / $(figure "security.plain_rtt_${p}_us")")" \
     ratio "loop round trip $p, DDS Security (governance of deploy/security.sh) / unsecured, same run; target <= 1.5; load average $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
