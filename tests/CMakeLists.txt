@@ -85,6 +85,7 @@ target_link_libraries(test_learning_curve PRIVATE vbrl_vision)  # decodes the PN
 vbrl_add_test(test_store_export vbrl_server qexport qserver sim_agent)
 # trainer/ and research/
 vbrl_add_test(test_policy_search vbrl_trainer qrefine)
+vbrl_add_test(test_spec_evaluation vbrl_trainer)
 vbrl_add_test(test_learn_in_process vbrl_report learn_in_process)
 vbrl_add_test(test_keeper_learning vbrl_research)
 vbrl_add_test(test_co_learning vbrl_trainer)

@@ -2,10 +2,8 @@
 #include "trainer/policy_search.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <functional>
 #include <memory>
 #include <numeric>
@@ -13,13 +11,13 @@
 #include <random>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/start_sampler.h"
 #include "common/wire_string.h"
 #include "server/wire_codec.h"
 #include "trainer/spec_evaluation.h"
+#include "trainer/worker_threads.h"
 
 namespace vbrl {
 namespace {
@@ -203,28 +201,21 @@ class Replayer {
     return order;
   }
 
-  // job(player, k) for every k of `order`, each k taken by the next free thread. Each
-  // job writes only its own output, so the outputs do not depend on which thread ran it. The
-  // first exception a job throws is rethrown here, after every thread has stopped.
+  // job(player, k) for every k of `order`, each k taken by the next free thread
+  // (worker_threads.h): each job writes only its own output, so the outputs do not depend on
+  // which thread ran it.
   template <class Job>
   void on_threads(const std::vector<std::size_t>& order, Job job) {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> failure(seats_.size());
-    auto work = [&](std::size_t t) {
-      try {
-        for (std::size_t i = next++; i < order.size(); i = next++) job(seats_[t]->player, order[i]);
-      } catch (...) {
-        failure[t] = std::current_exception();
-        next = order.size();  // the other threads stop too
-      }
-      seats_[t]->learner.drain_finished();  // the episode log of replays is not kept
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < std::min(seats_.size(), order.size()); ++t) pool.emplace_back(work, t);
-    work(0);
-    for (std::thread& th : pool) th.join();
-    for (const std::exception_ptr& e : failure)
-      if (e) std::rethrow_exception(e);
+    try {
+      on_workers(int(seats_.size()), int(order.size()), [&](int w, int i) { job(seats_[std::size_t(w)]->player, order[std::size_t(i)]); });
+    } catch (...) {
+      drain_seats();
+      throw;
+    }
+    drain_seats();
+  }
+  void drain_seats() {
+    for (auto& seat : seats_) seat->learner.drain_finished();  // the episode log of replays is not kept
   }
 
   bool resume_;

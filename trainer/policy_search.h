@@ -37,6 +37,7 @@
 
 #include "server/learner.h"
 #include "robot_agent/sim/sim_robot.h"
+#include "trainer/worker_threads.h"
 
 namespace vbrl {
 
@@ -46,7 +47,7 @@ struct PolicySearchConfig {
   int tries = 600;          // candidate changes, each replaying the episodes it can change
   int starts = 600;         // training starts at d = 1 (and N / 6, N / 3, N / 3 at d = 0, 0.3, 0.6)
   std::uint64_t seed = 1;   // training starts and candidate draws
-  int threads = 2;          // replays run on this many threads
+  int threads = every_core();  // replays run on this many threads (worker_threads.h); no result depends on it
   // Work budget: no new try once the plays and replays have simulated this many primitives
   // (0: none). Deterministic, unlike a time limit; about 2 million a second on two threads here.
   std::int64_t max_primitives = 0;

@@ -1,8 +1,11 @@
 // spec_evaluation.cpp: the greedy evaluation loop, one action per state change.
 #include "trainer/spec_evaluation.h"
 
+#include <algorithm>
+#include <memory>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "common/start_sampler.h"
 
@@ -48,31 +51,63 @@ Outcome GreedyPlayer::play_on() {
   return Outcome::kRunning;  // the learner stopped answering (it never does for a valid report)
 }
 
-double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally,
-                const EvalTracer& tracer) {
-  const StateLayout& layout = rc.discretiser.layout;
-  std::mt19937_64 rng(seed);
-  GreedyPlayer player(learner, rc);
+namespace {
+
+// How one evaluation episode ended, and whether it saw an aligned view on the way.
+struct EpisodeEnd {
+  Outcome outcome = Outcome::kRunning;
   bool seen_aligned = false;
-  player.agent().observe([&](const vbrl_msg_StateReport& r) { seen_aligned = seen_aligned || aligned(layout, r.state); });
-  int goals = 0;
-  int j = 0;
-  if (tracer) player.agent().robot().set_tracer([&](const PrimitiveTrace& t) { tracer(j, t); });
-  for (; j < starts; ++j) {
+};
+
+// One thread's copy of the evaluated learner and the greedy player it answers. Held by
+// pointer: the observer refers to the seat.
+struct EvalSeat {
+  EvalSeat(const Learner& evaluated, const SimRobotConfig& rc) : learner(evaluated), player(learner, rc) {
+    const StateLayout* layout = &rc.discretiser.layout;
+    player.agent().observe([this, layout](const vbrl_msg_StateReport& r) { seen_aligned = seen_aligned || aligned(*layout, r.state); });
+  }
+  EpisodeEnd play(const StartConfig& start, int j) {
     seen_aligned = false;
-    const Outcome outcome = player.play(sample_start(d, rng), j);
-    count(tally, outcome, seen_aligned);
-    goals += outcome == Outcome::kGoal;
+    playing = j;
+    const Outcome outcome = player.play(start, j);
+    return {outcome, seen_aligned};
+  }
+
+  Learner learner;
+  GreedyPlayer player;
+  bool seen_aligned = false;  // in the episode being played
+  int playing = -1;           // that episode's start index j
+};
+
+}  // namespace
+
+double evaluate(const Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally,
+                const EvalTracer& tracer, int threads) {
+  std::mt19937_64 rng(seed);
+  std::vector<StartConfig> start_list;
+  for (int j = 0; j < starts; ++j) start_list.push_back(sample_start(d, rng));
+  const int workers = tracer ? 1 : std::max(threads, 1);
+  std::vector<std::unique_ptr<EvalSeat>> seats;
+  for (int w = 0; w < std::min(workers, starts); ++w) seats.push_back(std::make_unique<EvalSeat>(learner, rc));
+  if (tracer && !seats.empty()) seats[0]->player.agent().robot().set_tracer([&, seat = seats[0].get()](const PrimitiveTrace& t) {
+    tracer(seat->playing, t);
+  });
+  std::vector<EpisodeEnd> ends(std::size_t(std::max(starts, 0)));
+  on_workers(workers, starts, [&](int w, int j) { ends[std::size_t(j)] = seats[std::size_t(w)]->play(start_list[std::size_t(j)], j); });
+  int goals = 0;
+  for (const EpisodeEnd& e : ends) {
+    count(tally, e.outcome, e.seen_aligned);
+    goals += e.outcome == Outcome::kGoal;
   }
   return double(goals) / starts;
 }
 
-nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed, EvalTally* d1,
-                                const EvalTracer& d1_tracer) {
+nlohmann::json evaluate_every_d(const Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed, EvalTally* d1,
+                                const EvalTracer& d1_tracer, int threads) {
   nlohmann::json success;
   for (const auto& [d, name] : kEvalDifficulties) {
     EvalTally tally;
-    success[name] = evaluate(learner, rc, d, starts, seed, tally, d == 1.0 ? d1_tracer : EvalTracer{});
+    success[name] = evaluate(learner, rc, d, starts, seed, tally, d == 1.0 ? d1_tracer : EvalTracer{}, threads);
     if (d == 1.0 && d1) *d1 = tally;
   }
   return success;

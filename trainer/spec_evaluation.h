@@ -14,6 +14,7 @@
 #include "robot_agent/sim/sim_robot.h"
 #include "trainer/in_process_agent.h"
 #include "trainer/in_process_channel.h"
+#include "trainer/worker_threads.h"
 
 namespace vbrl {
 
@@ -62,12 +63,17 @@ using EvalTracer = std::function<void(int j, const PrimitiveTrace&)>;
 
 // Greedy evaluation (the learner's evaluation rules apply) from `starts` starts drawn from
 // `seed` at difficulty d; returns goals / starts. tracer, when set, sees every primitive.
-double evaluate(Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally,
-                const EvalTracer& tracer = {});
+// On `threads` threads (worker_threads.h): the starts are drawn first, in order; each thread
+// plays the episodes it takes with its own copy of `learner` (which is only read), and the
+// episodes' ends are counted in start order afterwards. An evaluation episode depends on the
+// table, the rules and its start alone, so the rate and the tally are the same on any
+// number of threads. With a tracer it runs on one thread: the tracer sees the episodes in order.
+double evaluate(const Learner& learner, const SimRobotConfig& rc, double d, int starts, std::uint64_t seed, EvalTally& tally,
+                const EvalTracer& tracer = {}, int threads = every_core());
 
 // evaluate() at every d of kEvalDifficulties: {"0": rate, "0.3": rate, ...}. d1, when given,
 // receives the d = 1 evaluation's tally; d1_tracer sees the d = 1 evaluation's primitives.
-nlohmann::json evaluate_every_d(Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed,
-                                EvalTally* d1 = nullptr, const EvalTracer& d1_tracer = {});
+nlohmann::json evaluate_every_d(const Learner& learner, const SimRobotConfig& rc, int starts, std::uint64_t seed,
+                                EvalTally* d1 = nullptr, const EvalTracer& d1_tracer = {}, int threads = every_core());
 
 }  // namespace vbrl
