@@ -6,7 +6,11 @@
 // The geometric primitive's two halves are also timed apart on one recorded stretch of play
 // (the same random actions, each held 3 primitives): the physics alone (SimWorld::step: four
 // exact-arc substeps, the ball contact, the end rules) and the camera alone
-// (geometric_features() of each recorded pose and ball), each in primitives per second.
+// (geometric_features() of each recorded pose and ball, the camera placed with the heading
+// pair the physics carried, as SimBody places it), each in primitives per second.
+// Every figure comes twice: per second of wall time (the rows the earlier runs printed) and
+// per second of the thread's CPU time (rows *_per_cpu_s), which a shared, loaded machine
+// does not halve: the target of issue 31 (5 M geometric primitives/s on one core) is read there.
 #include <CLI/CLI.hpp>
 #include <benchmark/benchmark.h>
 
@@ -42,6 +46,7 @@ void BM_SimRobot(benchmark::State& state) {
     }
   }
   state.counters["primitives_per_s"] = benchmark::Counter(double(primitives), benchmark::Counter::kIsRate);
+  state.counters["primitives_per_iteration"] = benchmark::Counter(double(primitives), benchmark::Counter::kAvgIterations);
   state.counters["episodes"] = double(episodes);
 }
 
@@ -51,6 +56,7 @@ struct Recording {
   std::vector<WheelCommand> commands;    // per primitive
   std::vector<bool> episode_ends;        // per primitive: the world ended after it
   std::vector<RobotPose> poses;          // per primitive, after it
+  std::vector<HeadingTrig> headings;     // per primitive: the pose's heading pair as the physics carried it
   std::vector<double> ball_x, ball_y;
 };
 
@@ -59,7 +65,7 @@ const Recording& recording() {
     constexpr int kPrimitives = 200000, kHold = 3;
     Recording rec;
     std::mt19937_64 rng(kSeed);
-      SimWorld world;
+    SimWorld world;
     rec.starts.push_back(sample_start(1.0, rng));
     world.reset(rec.starts.back());
     WheelCommand command = wheel_command(0);
@@ -69,6 +75,7 @@ const Recording& recording() {
       rec.commands.push_back(command);
       rec.episode_ends.push_back(ended);
       rec.poses.push_back(world.robot());
+      rec.headings.push_back(world.robot_trig());
       rec.ball_x.push_back(world.ball_x());
       rec.ball_y.push_back(world.ball_y());
       if (ended) {
@@ -105,7 +112,7 @@ void BM_Camera(benchmark::State& state) {
   const SimRobotConfig config;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(geometric_features(config.camera, rec.poses[i], rec.ball_x[i], rec.ball_y[i]));
+    benchmark::DoNotOptimize(geometric_features(CameraView(config.camera, rec.poses[i], rec.headings[i]), rec.ball_x[i], rec.ball_y[i]));
     if (++i == rec.poses.size()) i = 0;
   }
   state.counters["primitives_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
@@ -116,6 +123,13 @@ void register_all() {
   benchmark::RegisterBenchmark("sim_camera_only", BM_Camera)->UseRealTime()->Unit(benchmark::kNanosecond);
   benchmark::RegisterBenchmark("sim_robot_geometric", BM_SimRobot)->Arg(0)->UseRealTime()->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("sim_robot_render", BM_SimRobot)->Arg(1)->UseRealTime()->Unit(benchmark::kMicrosecond);
+}
+
+// Primitives per second of the benchmark thread's CPU time: primitives per iteration over the
+// CPU time per iteration (in the run's time unit, hence the multiplier).
+double primitives_per_cpu_s(const KeepingReporter& runs, const std::string& name, double primitives_per_iteration) {
+  const benchmark::BenchmarkReporter::Run& run = runs.run(name);
+  return primitives_per_iteration / (run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit));
 }
 
 void write_rows(const KeepingReporter& runs, const RowFile& rows) {
@@ -130,6 +144,15 @@ void write_rows(const KeepingReporter& runs, const RowFile& rows) {
   rows.add("sim.render_primitives_per_s", runs.counter("sim_robot_render/1/real_time", "primitives_per_s"), "primitives/s",
            std::string(how) + ", 320x240 render + detect (and the geometric ground truth) per primitive; from d = 1 the "
                               "ball or goal is often out of view, so frames cost less than vision.* ones");
+  const char* per_cpu = ", per second of the thread's CPU time (the one-core figure on a shared machine)";
+  rows.add("sim.geometric_primitives_per_cpu_s",
+           primitives_per_cpu_s(runs, "sim_robot_geometric/0/real_time",
+                                runs.counter("sim_robot_geometric/0/real_time", "primitives_per_iteration")),
+           "primitives/s", std::string(how) + per_cpu);
+  rows.add("sim.physics_primitives_per_cpu_s", primitives_per_cpu_s(runs, "sim_physics_only/real_time", 1.0), "primitives/s",
+           std::string("SimWorld::step alone, as sim.physics_primitives_per_s") + per_cpu);
+  rows.add("sim.camera_primitives_per_cpu_s", primitives_per_cpu_s(runs, "sim_camera_only/real_time", 1.0), "primitives/s",
+           std::string("geometric_features() alone, as sim.camera_primitives_per_s") + per_cpu);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "common/heading_trig.h"
 #include "common/pose.h"
 
 namespace vbrl {
@@ -58,9 +59,18 @@ inline Eigen::Vector2d pinhole(const CameraConfig& config, double f, const Eigen
 class CameraView {
  public:
   CameraView(const CameraConfig& config, const RobotPose& robot);
+  // The same with the heading's cos and sin given (those of robot.heading_deg, within
+  // rounding): the simulator's own pair (SimWorld::robot_trig()), so no sine is taken.
+  CameraView(const CameraConfig& config, const RobotPose& robot, const HeadingTrig& heading);
 
-  // Camera-frame coordinates (field units) of a field-frame point (field units).
-  Eigen::Vector3d to_camera(const Eigen::Vector3d& field_point) const;
+  // Camera-frame coordinates (field units) of a field-frame point (field units): the offset
+  // d from the optical centre on the camera's axes, right . d, down . d, forward . d. The
+  // axes are horizontal but for down = -z (the constructor), so with the heading's cos c and
+  // sin s: X = s d_x - c d_y, Y = -d_z, Z = c d_x + s d_y. Inline: every frame takes several.
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& field_point) const {
+    const Eigen::Vector3d d = field_point - centre_;
+    return {right_.x() * d.x() + right_.y() * d.y(), -d.z(), forward_.x() * d.x() + forward_.y() * d.y()};
+  }
   // Image point (pixels) of a camera-frame point already known to be in front of the near
   // plane (Z > kNearPlaneDepth); the hot path of scene_projection.
   Eigen::Vector2d project_in_front(const Eigen::Vector3d& camera_point) const {
@@ -68,14 +78,19 @@ class CameraView {
   }
   const CameraConfig& config() const { return config_; }
   double focal_px() const { return focal_px_; }
+  // |(f, W/2)| and |(f, H/2)|, pixels: the lengths of the normals (f, -W/2) and (f, -H/2) of
+  // the frustum's side planes (scene_projection.cpp's out-of-view test).
+  double side_normal_w() const { return side_normal_w_; }
+  double side_normal_h() const { return side_normal_h_; }
   const Eigen::Vector3d& centre() const { return centre_; }  // optical centre, field frame
 
  private:
   CameraConfig config_;
   double focal_px_;          // f, pixels
+  double side_normal_w_;     // hypot(f, W/2), pixels
+  double side_normal_h_;     // hypot(f, H/2), pixels
   Eigen::Vector3d centre_;   // optical centre, field frame
   Eigen::Vector3d right_;    // camera x axis in the field frame
-  Eigen::Vector3d down_;     // camera y axis
   Eigen::Vector3d forward_;  // camera z axis (the heading)
 };
 

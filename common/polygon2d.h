@@ -25,7 +25,9 @@ class ConvexPolygon {
  public:
   static ConvexPolygon rectangle(double x_min, double y_min, double x_max, double y_max);
 
-  ConvexPolygon() = default;
+  // User-provided, so that value-initialisation (`return {};`, `ConvexPolygon{}`) does not
+  // zero the whole fixed array first: an empty polygon needs only its size.
+  ConvexPolygon() {}  // NOLINT(modernize-use-equals-default)
   // Copies move only the vertices in use, not the whole fixed array (the geometric camera
   // copies polygons on every frame).
   ConvexPolygon(const ConvexPolygon& o) : size_(o.size_) { copy_vertices(o); }

@@ -122,7 +122,7 @@ bool sphere_out_of_view(const CameraView& view, const Eigen::Vector3d& c, double
   // c lies beyond the plane f t = half Z (t = X or Y; normal (f, -half) / |(f, half)|) by
   // more than the radius.
   auto beyond = [&](double t, double half, double norm) { return f * t - half * c.z() > (r + kMargin) * norm; };
-  const double norm_w = std::hypot(f, half_w), norm_h = std::hypot(f, half_h);
+  const double norm_w = view.side_normal_w(), norm_h = view.side_normal_h();
   return beyond(c.x(), half_w, norm_w) || beyond(-c.x(), half_w, norm_w) || beyond(c.y(), half_h, norm_h) ||
          beyond(-c.y(), half_h, norm_h);
 }
@@ -165,10 +165,18 @@ ConvexPolygon project_floor_quad(const CameraView& view, const std::array<Eigen:
   return clip_and_project(view, quad);
 }
 
+// Filled member by member: a braced return of the whole struct has GCC zero its two fixed
+// polygon arrays (2 kB) first, a tenth of the frame's time.
+SceneProjection project_scene(const CameraView& view, double ball_x, double ball_y) {
+  SceneProjection scene;
+  scene.ball = project_ball(view, ball_x, ball_y);
+  scene.goal = project_goal(view);
+  return scene;
+}
+
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot,
                               double ball_x, double ball_y) {
-  const CameraView view(config, robot);
-  return {project_ball(view, ball_x, ball_y), project_goal(view), {}};
+  return project_scene(CameraView(config, robot), ball_x, ball_y);
 }
 
 namespace {

@@ -75,6 +75,8 @@ bool ball_in_front_of_robot(double camera_x, double camera_y, const RobotPose& o
 
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot,
                               double ball_x, double ball_y);
+// The same seen from a camera already placed (the simulator's, with its heading pair).
+SceneProjection project_scene(const CameraView& view, double ball_x, double ball_y);
 // The same scene with other robots on the field (poses in the field frame).
 SceneProjection project_scene(const CameraConfig& config, const RobotPose& robot, double ball_x, double ball_y,
                               std::span<const RobotPose> others);

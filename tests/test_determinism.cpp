@@ -10,6 +10,14 @@
 // whose algorithms the C++ standard leaves to each library, so the pins held with libstdc++
 // only. They now come from common/random_draws.h on std::mt19937_64, whose output the standard
 // fixes, so the draws are the same with any standard library.
+// They changed again, once, with issue 31 (point 3: the simulator at 5 M geometric primitives
+// a second on one core): the simulator no longer takes the sine and cosine of the learner's
+// heading every substep but carries the pair, turning it by each substep's rotation
+// (sim_world.h, common/heading_trig.h), and the learner's camera is placed with that same pair.
+// The pair differs from cos and sin of the heading in degrees by under 1e-12 over an episode,
+// but in the last bits, and those move which bin an edge case falls in, hence the tables. The
+// paper preset's greedy success at the same seeds stayed within noise (the commit message
+// gives both sets of figures).
 // What still depends on the platform is the floating-point maths. The C library's libm (glibc
 // 2.36 when pinned) gives std::sin and std::cos (the simulator's wheel arcs and headings, the
 // discretiser, the cameras, Box-Muller), std::tan (the focal length), std::atan2 (the start
@@ -50,34 +58,39 @@ QValues learned(const LearnerConfig& c, long long episodes, int threads = 1) {
 }
 
 TEST(Determinism, PaperPresetLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("paper"), 2000)).hash(), 11946492847347793132u);
+  EXPECT_EQ(QTable(learned(preset("paper"), 2000)).hash(), 3040944651376592925u);
 }
 
 TEST(Determinism, BeyondPresetLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("beyond"), 2000)).hash(), 11007718150895565066u);
+  EXPECT_EQ(QTable(learned(preset("beyond"), 2000)).hash(), 10321839052067083047u);
 }
 
 TEST(Determinism, RichPresetLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("rich"), 1000)).hash(), 3148934757083713107u);
+  EXPECT_EQ(QTable(learned(preset("rich"), 1000)).hash(), 12868270269844183022u);
 }
 
 // The robots' actions of a turn simulated on two or three threads: the same pinned table.
 TEST(Determinism, LearningOnSeveralThreadsLearnsThePinnedTable) {
-  EXPECT_EQ(QTable(learned(preset("rich"), 1000, 2)).hash(), 3148934757083713107u);
-  EXPECT_EQ(QTable(learned(preset("beyond"), 2000, 3)).hash(), 11007718150895565066u);
+  EXPECT_EQ(QTable(learned(preset("rich"), 1000, 2)).hash(), 12868270269844183022u);
+  EXPECT_EQ(QTable(learned(preset("beyond"), 2000, 3)).hash(), 10321839052067083047u);
 }
 
+// On one thread, on two and on three: the same pinned table (its replays are spread over
+// threads, worker_threads.h).
 TEST(Determinism, ThePolicySearchGivesThePinnedTable) {
   const LearnerConfig c = preset("beyond");
-  PolicySearchConfig search;
-  search.tries = 40;
-  search.starts = 60;
-  search.seed = 1;
-  search.threads = 2;
-  const PolicySearchResult r = search_policy(c, robot_for(c), learned(c, 2000), search);
-  EXPECT_EQ(QTable(r.q).hash(), 13073452053939002336u);
-  EXPECT_EQ(r.accepted, 6);
-  EXPECT_EQ(r.goals_after, 46);
+  const QValues learned_table = learned(c, 2000);
+  for (const int threads : {1, 2, 3}) {
+    PolicySearchConfig search;
+    search.tries = 40;
+    search.starts = 60;
+    search.seed = 1;
+    search.threads = threads;
+    const PolicySearchResult r = search_policy(c, robot_for(c), learned_table, search);
+    EXPECT_EQ(QTable(r.q).hash(), 15493913336303417393u) << threads << " threads";
+    EXPECT_EQ(r.accepted, 6) << threads << " threads";
+    EXPECT_EQ(r.goals_after, 43) << threads << " threads";
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // test_sim_world.cpp: PWS kinematics, ball contact and friction, end rules.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/field.h"
@@ -79,6 +80,38 @@ TEST(SimWorld, SixtySecondsTruncate) {
   }
   EXPECT_EQ(o, Outcome::kTruncated);
   EXPECT_EQ(n, field::kEpisodePrimitiveLimit);
+}
+
+// Left wheel forward, right stopped: v = 15, omega = -30 / 16 rad/s (clockwise), an arc of
+// radius 8 (half the track) about the stopped right wheel, at (58, 50) for a robot at
+// (50, 50) facing +y. The centre starts at angle pi about it and turns by omega t:
+// x = 58 + 8 cos(pi + omega t) = 58 - 8 cos(omega t), y = 50 - 8 sin(omega t).
+TEST(SimWorld, OneWheelDrivesTheExactArcAboutTheOther) {
+  constexpr WheelCommand kFS{MotorCommand::kForward, MotorCommand::kStop};
+  SimWorld w;
+  w.reset(at(50, 50, 90, 150, 20));
+  for (int i = 0; i < 20; ++i) w.step(kFS);  // 2/3 s: 1.25 rad
+  const double turned = -30.0 / 16.0 * 20.0 / 30.0;
+  EXPECT_NEAR(w.robot().x, 58.0 - 8.0 * std::cos(turned), 1e-9);
+  EXPECT_NEAR(w.robot().y, 50.0 - 8.0 * std::sin(turned), 1e-9);
+  EXPECT_NEAR(w.robot().heading_deg, 90.0 + turned * 180.0 / M_PI, 1e-9);
+}
+
+// The heading's cos and sin are carried by rotation, not taken from the heading: over a
+// whole episode of spinning (7200 substeps, about 143 turns) they stay on the heading, and
+// the heading in [0, 360).
+TEST(SimWorld, TheCarriedHeadingPairStaysOnTheHeading) {
+  SimWorld w;
+  w.reset(at(100, 100, 10, 20, 20));
+  double worst = 0.0;
+  while (w.step(kFB) == Outcome::kRunning) {
+    const HeadingTrig exact = HeadingTrig::of_degrees(w.robot().heading_deg);
+    worst = std::max({worst, std::abs(w.robot_trig().cos - exact.cos), std::abs(w.robot_trig().sin - exact.sin)});
+    ASSERT_GE(w.robot().heading_deg, 0.0);
+    ASSERT_LT(w.robot().heading_deg, 360.0);
+  }
+  EXPECT_EQ(w.primitives(), field::kEpisodePrimitiveLimit);
+  EXPECT_LT(worst, 1e-12);
 }
 
 }  // namespace vbrl

@@ -223,10 +223,14 @@ ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& ro
           robots_features(scene, width)};
 }
 
+ImageFeatures geometric_features(const CameraView& view, double ball_x, double ball_y) {
+  const SceneProjection scene = project_scene(view, ball_x, ball_y);
+  return {ball_features(scene.ball), goal_features(scene.goal, scene.ball), {}};
+}
+
 ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
                                  double ball_x, double ball_y) {
-  const SceneProjection scene = project_scene(config, robot, ball_x, ball_y);
-  return {ball_features(scene.ball), goal_features(scene.goal, scene.ball), {}};
+  return geometric_features(CameraView(config, robot), ball_x, ball_y);
 }
 
 }  // namespace vbrl

@@ -10,7 +10,7 @@
 // in which case the extent starts where G's columns stop being covered (found by
 // bisection). This matches the detector, which takes the goal as the union of all its blue
 // pieces (the ball may cut it in two). The ball's end-strip heights are left 0: no state
-// reads them (the goal's give its orientation). About 2 microseconds per call, no allocation.
+// reads them (the goal's give its orientation). About 0.1 microsecond per call (bench_sim), no allocation.
 //
 // Other robots (scene_projection.h) hide whole columns of what stands behind them: the
 // ball where they are in front of it, the goal everywhere. The visible columns are the
@@ -38,6 +38,9 @@ namespace vbrl {
 
 ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot,
                                  double ball_x, double ball_y);
+// The same seen from a camera already placed: the simulator's, placed with the heading's
+// cos and sin its physics carries (SimWorld::robot_trig()), so the frame takes no sine.
+ImageFeatures geometric_features(const CameraView& view, double ball_x, double ball_y);
 // With other robots on the field (their poses, field frame); no others gives the above.
 ImageFeatures geometric_features(const CameraConfig& config, const RobotPose& robot, double ball_x, double ball_y,
                                  std::span<const RobotPose> others);

@@ -38,13 +38,14 @@ Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
   return look();
 }
 
+// The sight is built once, in place (look()'s), not default-built and then overwritten:
+// it is most of the primitive's copying.
 Sight SimBody::primitive(const WheelCommand& command) {
-  Sight sight;
   if (keeper_driver_) keeper_driver_(world_, keeper_index_);
   else if (keeper_) keeper_->command(world_, keeper_index_);
   const Outcome outcome = world_.step(command);
   if (truth_) truth_->move(command);
-  sight = look();
+  Sight sight = look();
   sight.outcome = outcome;
   return sight;
 }
@@ -53,8 +54,7 @@ Sight SimBody::primitive(const WheelCommand& command) {
 // configured vision path, with noise when asked.
 Sight SimBody::look() {
   const RobotPose& pose = world_.robot();
-  Sight sight;
-  sight.features = scene_features();
+  Sight sight{scene_features()};
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {
@@ -72,8 +72,8 @@ Sight SimBody::look() {
 
 bool SimBody::SceneKey::operator==(const SceneKey& o) const {
   auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
-  return same(robot_x, o.robot_x) && same(robot_y, o.robot_y) && same(heading_deg, o.heading_deg) && same(ball_x, o.ball_x) &&
-         same(ball_y, o.ball_y);
+  return same(robot_x, o.robot_x) && same(robot_y, o.robot_y) && same(heading_cos, o.heading_cos) &&
+         same(heading_sin, o.heading_sin) && same(ball_x, o.ball_x) && same(ball_y, o.ball_y);
 }
 
 // The features are a function of the (fixed) camera config, the pose and the ball alone
@@ -85,9 +85,10 @@ const ImageFeatures& SimBody::scene_features() {
     scene_key_.reset();
     return scene_features_;
   }
-  const SceneKey key{pose.x, pose.y, pose.heading_deg, world_.ball_x(), world_.ball_y()};
+  const HeadingTrig& heading = world_.robot_trig();
+  const SceneKey key{pose.x, pose.y, heading.cos, heading.sin, world_.ball_x(), world_.ball_y()};
   if (scene_key_ != key) {
-    scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y());
+    scene_features_ = geometric_features(CameraView(config_.camera, pose, heading), world_.ball_x(), world_.ball_y());
     scene_key_ = key;
   }
   return scene_features_;

@@ -86,11 +86,12 @@ class SimBody final : public Body {
   Sight look();
   // geometric_features() of the world as it is now. A robot standing still beside a ball at
   // rest sees the same scene frame after frame (a quarter of the d = 1 evaluation's
-  // primitives), so the last frame's features are kept with the exact pose and ball position
-  // (bitwise) they were projected from, and reused when those come again.
+  // primitives), so the last frame's features are kept with the exact position, heading pair
+  // and ball position (bitwise) they were projected from, and reused when those come again.
+  // The camera is placed with the heading pair the physics carries (SimWorld::robot_trig()).
   const ImageFeatures& scene_features();
   struct SceneKey {
-    double robot_x, robot_y, heading_deg, ball_x, ball_y;
+    double robot_x, robot_y, heading_cos, heading_sin, ball_x, ball_y;
     bool operator==(const SceneKey&) const;  // bitwise
   };
   std::optional<SceneKey> scene_key_;

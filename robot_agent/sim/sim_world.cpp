@@ -65,21 +65,39 @@ void bounce_ball_off_box(const BoxMotion& box, Ball ball, double restitution) {
   ball.vy = s * nvbx + c * nvby;
 }
 
-// PWS kinematics of a robot whose heading has cos c and sin s (see SimWorld::move_robot).
-void drive_pws(RobotPose& pose, double c, double s, double v_left, double v_right, double dt) {
-  const double v = (v_left + v_right) / 2.0;
-  const double omega = (v_right - v_left) / field::kRobotWidth;  // rad / s
-  const double theta = pose.heading_deg / kDegPerRad;
-  if (std::abs(omega) < 1e-9) {
-    pose.x += v * c * dt;
-    pose.y += v * s * dt;
-  } else {
-    const double radius = v / omega;
-    pose.x += radius * (std::sin(theta + omega * dt) - s);
-    pose.y -= radius * (std::cos(theta + omega * dt) - c);
-  }
-  pose.heading_deg = std::fmod(pose.heading_deg + omega * dt * kDegPerRad + 360.0, 360.0);
+// A heading in [0, 360) degrees: after a substep's turn of at most a few degrees one
+// subtraction or addition; the remainder only for a start's heading further out, or what
+// rounding leaves outside.
+double wrapped_degrees(double heading_deg) {
+  if (heading_deg >= 360.0) heading_deg -= 360.0;
+  else if (heading_deg < 0.0) heading_deg += 360.0;
+  if (heading_deg >= 0.0 && heading_deg < 360.0) return heading_deg;
+  return std::fmod(std::fmod(heading_deg, 360.0) + 360.0, 360.0);  // -tiny + 360 rounded to 360
 }
+
+// PWS kinematics: v = (v_l + v_r) / 2 along the heading, omega = (v_r - v_l) / track
+// (counter-clockwise), integrated exactly over dt. Turning, the centre runs along the arc of
+// radius R = v / omega through delta = omega dt:
+//   dx =  R (sin(theta + delta) - sin theta) = R (cos theta sin delta - sin theta (1 - cos delta)),
+//   dy = -R (cos(theta + delta) - cos theta) = R (sin theta sin delta + cos theta (1 - cos delta)),
+// and the heading's pair turns by delta's (HeadingTrig::turned_by): no sine is taken here.
+// Straight on (omega = 0): dx = v cos theta dt, dy = v sin theta dt.
+void drive_pws(RobotPose& pose, HeadingTrig& trig, const SubstepTurn& turn, double v_left, double v_right, double dt) {
+  const double v = (v_left + v_right) / 2.0;  // field units / s
+  if (std::abs(turn.omega_rad_s) < 1e-9) {
+    pose.x += v * trig.cos * dt;
+    pose.y += v * trig.sin * dt;
+    pose.heading_deg = wrapped_degrees(pose.heading_deg);  // a start's heading may lie outside [0, 360)
+    return;
+  }
+  const double radius = v / turn.omega_rad_s;  // field units, signed
+  pose.x += radius * (trig.cos * turn.delta.sin - trig.sin * turn.one_minus_cos);
+  pose.y += radius * (trig.sin * turn.delta.sin + trig.cos * turn.one_minus_cos);
+  trig = trig.turned_by(turn.delta);
+  pose.heading_deg = wrapped_degrees(pose.heading_deg + turn.delta_deg);
+}
+
+double turn_rate_rad_s(double v_left, double v_right) { return (v_right - v_left) / field::kRobotWidth; }
 
 // Half-extents of the box projected on a unit axis (ax, ay), field units.
 double box_radius_on(double c, double s, double ax, double ay) {
@@ -89,8 +107,8 @@ double box_radius_on(double c, double s, double ax, double ay) {
 // Separating-axis test of two boxes; when they overlap, moves each half the least overlap
 // apart and returns true.
 bool push_apart(RobotPose& a, RobotPose& b) {
-  const double ta = a.heading_deg / kDegPerRad, tb = b.heading_deg / kDegPerRad;
-  const double ca = std::cos(ta), sa = std::sin(ta), cb = std::cos(tb), sb = std::sin(tb);
+  const auto [ca, sa] = HeadingTrig::of_degrees(a.heading_deg);
+  const auto [cb, sb] = HeadingTrig::of_degrees(b.heading_deg);
   const double axes[4][2] = {{ca, sa}, {-sa, ca}, {cb, sb}, {-sb, cb}};
   const double dx = b.x - a.x, dy = b.y - a.y;
   double least = std::numeric_limits<double>::infinity(), push_x = 0, push_y = 0;
@@ -114,6 +132,12 @@ bool push_apart(RobotPose& a, RobotPose& b) {
 
 }  // namespace
 
+SubstepTurn SubstepTurn::at(double omega_rad_s, double dt_s) {
+  const double delta_rad = omega_rad_s * dt_s;
+  const double half_sin = std::sin(0.5 * delta_rad);
+  return {omega_rad_s, delta_rad, delta_rad * kDegPerRad, {std::cos(delta_rad), std::sin(delta_rad)}, 2.0 * half_sin * half_sin};
+}
+
 // The substep and its friction decay depend on the config only: taken once, not per primitive.
 SimWorld::SimWorld(const PhysicsConfig& config)
     : config_(config),
@@ -122,6 +146,7 @@ SimWorld::SimWorld(const PhysicsConfig& config)
 
 void SimWorld::reset(const StartConfig& start) {
   robot_ = start.robot;
+  robot_trig_ = HeadingTrig::of_degrees(robot_.heading_deg);
   ball_x_ = start.ball_x;
   ball_y_ = start.ball_y;
   ball_vx_ = ball_vy_ = 0;
@@ -141,15 +166,16 @@ Outcome SimWorld::step(WheelCommand command) {
   const double v_right = motor_sign(command.right) * config_.wheel_speed * config_.right_wheel_gain;
   const double dt = substep_s_;
   const double decay = substep_decay_;
+  const SubstepTurn& turn = learner_turn(turn_rate_rad_s(v_left, v_right));
   for (int i = 0; i < config_.substeps && outcome_ == Outcome::kRunning; ++i) {
     const double prev_x = ball_x_, prev_y = ball_y_;
-    move_robot(v_left, v_right, dt);
+    move_robot(v_left, v_right, turn, dt);
     if (!others_.empty()) {
       move_others(dt);
       push_robots_apart();
     }
     move_ball(decay, dt);
-    collide((v_left + v_right) / 2.0, (v_right - v_left) / field::kRobotWidth);
+    collide((v_left + v_right) / 2.0, turn.omega_rad_s);
     if (!others_.empty()) collide_others();
     outcome_ = judge(prev_x, prev_y);
   }
@@ -158,19 +184,14 @@ Outcome SimWorld::step(WheelCommand command) {
   return outcome_;
 }
 
-// PWS kinematics: v = (v_l + v_r) / 2 along the heading, omega = (v_r - v_l) / track
-// (counter-clockwise). Integrated exactly along the arc of radius v / omega.
-void SimWorld::move_robot(double v_left, double v_right, double dt) {
-  const HeadingTrig& now = heading_trig();
-  drive_pws(robot_, now.cos, now.sin, v_left, v_right, dt);
+// The learner's PWS step (drive_pws above), its heading's pair carried along.
+void SimWorld::move_robot(double v_left, double v_right, const SubstepTurn& turn, double dt) {
+  drive_pws(robot_, robot_trig_, turn, v_left, v_right, dt);
 }
 
-const SimWorld::HeadingTrig& SimWorld::heading_trig() {
-  if (heading_trig_.heading_deg != robot_.heading_deg) {
-    const double theta = robot_.heading_deg / kDegPerRad;
-    heading_trig_ = {robot_.heading_deg, std::cos(theta), std::sin(theta)};
-  }
-  return heading_trig_;
+const SubstepTurn& SimWorld::learner_turn(double omega_rad_s) {
+  if (learner_turn_.omega_rad_s != omega_rad_s) learner_turn_ = SubstepTurn::at(omega_rad_s, substep_s_);
+  return learner_turn_;
 }
 
 // Viscous friction dv/dt = -k v, integrated exactly over dt: v <- v exp(-k dt).
@@ -183,8 +204,7 @@ void SimWorld::move_ball(double decay, double dt) {
 
 // The ball off the learner (bounce_ball_off_box above).
 void SimWorld::collide(double v_forward, double omega) {
-  const HeadingTrig& trig = heading_trig();
-  bounce_ball_off_box({robot_.x, robot_.y, trig.cos, trig.sin, v_forward, 0.0, omega}, {ball_x_, ball_y_, ball_vx_, ball_vy_},
+  bounce_ball_off_box({robot_.x, robot_.y, robot_trig_.cos, robot_trig_.sin, v_forward, 0.0, omega}, {ball_x_, ball_y_, ball_vx_, ball_vy_},
                       config_.restitution);
 }
 
@@ -206,29 +226,29 @@ std::vector<RobotPose> SimWorld::poses_seen_by(int index) const {
 // Each other robot's wheel speeds (true to the nominal, no wheel gain) or slide, for dt.
 void SimWorld::move_others(double dt) {
   for (FieldRobot& r : others_) {
-    const double t = r.pose.heading_deg / kDegPerRad;
+    HeadingTrig trig = HeadingTrig::of_degrees(r.pose.heading_deg);
     if (r.slides) {
-      r.pose.x -= std::sin(t) * r.slide_speed * dt;
-      r.pose.y += std::cos(t) * r.slide_speed * dt;
+      r.pose.x -= trig.sin * r.slide_speed * dt;
+      r.pose.y += trig.cos * r.slide_speed * dt;
     } else {
-      drive_pws(r.pose, std::cos(t), std::sin(t), motor_sign(r.wheels.left) * config_.wheel_speed,
-                motor_sign(r.wheels.right) * config_.wheel_speed, dt);
+      const double vl = motor_sign(r.wheels.left) * config_.wheel_speed, vr = motor_sign(r.wheels.right) * config_.wheel_speed;
+      drive_pws(r.pose, trig, SubstepTurn::at(turn_rate_rad_s(vl, vr), dt), vl, vr, dt);
     }
   }
 }
 
 void SimWorld::collide_others() {
   for (const FieldRobot& r : others_) {
-    const double t = r.pose.heading_deg / kDegPerRad;
+    const HeadingTrig trig = HeadingTrig::of_degrees(r.pose.heading_deg);
     double v_forward = 0.0, v_left = 0.0, omega = 0.0;
     if (r.slides) {
       v_left = r.slide_speed;
     } else {
       const double vl = motor_sign(r.wheels.left) * config_.wheel_speed, vr = motor_sign(r.wheels.right) * config_.wheel_speed;
       v_forward = (vl + vr) / 2.0;
-      omega = (vr - vl) / field::kRobotWidth;
+      omega = turn_rate_rad_s(vl, vr);
     }
-    bounce_ball_off_box({r.pose.x, r.pose.y, std::cos(t), std::sin(t), v_forward, v_left, omega},
+    bounce_ball_off_box({r.pose.x, r.pose.y, trig.cos, trig.sin, v_forward, v_left, omega},
                         {ball_x_, ball_y_, ball_vx_, ball_vy_}, config_.restitution);
   }
 }

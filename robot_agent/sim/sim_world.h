@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/action_space.h"
+#include "common/heading_trig.h"
 #include "common/outcome.h"
 #include "common/pose.h"
 #include "common/start_sampler.h"
@@ -66,6 +67,18 @@ struct FieldRobot {
   bool out_ends_episode = false;
 };
 
+// One substep's turn at the rate omega (rad/s): delta = omega dt and its pair, and
+// 1 - cos delta taken as 2 sin^2(delta / 2), which keeps its digits where 1 - cos delta of
+// a small delta would cancel.
+struct SubstepTurn {
+  static SubstepTurn at(double omega_rad_s, double dt_s);
+  double omega_rad_s = std::numeric_limits<double>::quiet_NaN();  // none yet: equal to no rate
+  double delta_rad = 0.0;
+  double delta_deg = 0.0;
+  HeadingTrig delta;
+  double one_minus_cos = 0.0;
+};
+
 class SimWorld {
  public:
   explicit SimWorld(const PhysicsConfig& config = {});
@@ -85,6 +98,10 @@ class SimWorld {
   const RobotPose& pose_of(int index) const { return index == 0 ? robot_ : others_.at(index - 1).pose; }
 
   const RobotPose& robot() const { return robot_; }
+  // cos and sin of robot().heading_deg as the physics carries them (turned substep by
+  // substep, see move_robot): within 1e-12 of HeadingTrig::of_degrees(robot().heading_deg)
+  // over any episode. The camera of the learner places itself with this pair.
+  const HeadingTrig& robot_trig() const { return robot_trig_; }
   double ball_x() const { return ball_x_; }
   double ball_y() const { return ball_y_; }
   int primitives() const { return primitives_; }
@@ -94,27 +111,23 @@ class SimWorld {
   long long contact_substeps(int i, int j) const;
 
  private:
-  void move_robot(double v_left, double v_right, double dt);
+  // The learner's turn for this primitive's rate: an action repeats one wheel command, so the
+  // last rate's turn is kept and its sines are taken again only when the rate changes.
+  const SubstepTurn& learner_turn(double omega_rad_s);
+  void move_robot(double v_left, double v_right, const SubstepTurn& turn, double dt);
   void move_ball(double decay, double dt);  // decay = exp(-friction dt), the same every substep
   void collide(double v_forward, double omega_rad_s);
   void move_others(double dt);
   void collide_others();      // the ball off each other robot
   void push_robots_apart();   // every overlapping pair, half the overlap each
   Outcome judge(double prev_ball_x, double prev_ball_y) const;
-  // cos and sin of the robot's heading (radians of heading_deg). collide() and the next
-  // substep's move_robot() see the same heading, so the pair is kept for the heading it
-  // was taken of.
-  struct HeadingTrig {
-    double heading_deg = std::numeric_limits<double>::quiet_NaN();  // none yet: equal to no heading
-    double cos = 1.0, sin = 0.0;
-  };
-  const HeadingTrig& heading_trig();
 
   PhysicsConfig config_;
   double substep_s_;      // dt of one integration substep, s
   double substep_decay_;  // exp(-friction dt): the ball speed's factor per substep
-  HeadingTrig heading_trig_;
   RobotPose robot_;
+  HeadingTrig robot_trig_;  // cos and sin of robot_.heading_deg, carried (robot_trig())
+  SubstepTurn learner_turn_;
   std::vector<FieldRobot> others_;
   double ball_x_ = 0, ball_y_ = 0;    // field units
   double ball_vx_ = 0, ball_vy_ = 0;  // field units / s
