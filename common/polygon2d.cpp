@@ -111,16 +111,33 @@ ConvexPolygon clip_to_rectangle(const ConvexPolygon& poly, double x_min, double 
 // For an edge a -> b the interior of a polygon with positive signed area lies to its left,
 // cross(b - a, p - a) >= 0, i.e. n . p <= n . a with n = (e_y, -e_x), e = b - a. A clipper
 // with negative signed area has its interior to the right: flip n.
+//
+// An edge whose half-plane holds the subject's whole bounding box is skipped: its clip
+// would copy the polygon unchanged (every vertex inside, none crossing), so skipping gives
+// the same bits. The box holds every vertex of the clipped polygon too (crossing points
+// lie on its edges, off by rounding only), and the box is held when its corners are inside
+// by more than a bound on the rounding of normal . p - offset (1e-12 of the magnitudes
+// summed, thousands of times the few units in the last place the products can lose).
 ConvexPolygon intersect(const ConvexPolygon& subject, const ConvexPolygon& clipper) {
   if (subject.empty() || clipper.empty()) return {};
   if (max_x(subject) < min_x(clipper) || max_x(clipper) < min_x(subject)) return {};  // apart
   const double orientation = twice_signed_area(clipper) >= 0.0 ? 1.0 : -1.0;
+  const Box box = bounding_box(subject);
+  auto holds_box = [&](const Eigen::Vector2d& normal, double offset) {
+    const double x = normal.x() >= 0.0 ? box.high.x() : box.low.x();  // the corner furthest along normal
+    const double y = normal.y() >= 0.0 ? box.high.y() : box.low.y();
+    const double reach_x = std::max(std::abs(box.low.x()), std::abs(box.high.x()));  // the largest |p_x| in the box
+    const double reach_y = std::max(std::abs(box.low.y()), std::abs(box.high.y()));
+    const double slack = 1e-12 * (std::abs(normal.x()) * reach_x + std::abs(normal.y()) * reach_y + std::abs(offset));
+    return normal.x() * x + normal.y() * y - offset < -slack;
+  };
   ConvexPolygon out = subject;
   for (int i = 0, n = clipper.size(); i < n && !out.empty(); ++i) {
     const Eigen::Vector2d& a = clipper[i];
     const Eigen::Vector2d e = clipper[next(i, n)] - a;
     const Eigen::Vector2d normal = orientation * Eigen::Vector2d(e.y(), -e.x());
-    out = clip_half_plane(out, normal, normal.dot(a));
+    const double offset = normal.dot(a);
+    if (!holds_box(normal, offset)) out = clip_half_plane(out, normal, offset);
   }
   return out;
 }
