@@ -4,12 +4,14 @@
 # time, from real_agent --learn driving the emulated robot through its MJPEG camera, its UDP
 # motor port and its referee (vbrl/referee). Then the learned table's greedy policy drives the
 # emulated robot through the real path at d = 0 and d = 0.3, and sim_agent --vision render
-# plays the same table on the simulator's own renderer for comparison. Everything lands in
+# plays the same table on the simulator's own renderer for comparison, on the same starts
+# (paired: deploy/path_eval.sh). Everything lands in
 # runs/real-<time>/. Loopback only, like every vbrl binary without CYCLONEDDS_URI.
 #
 # Knobs (environment): VBRL_DOMAIN (default 43; VBRL_COMPARE also uses the next one),
 # VBRL_PRESET (qserver --preset, default beyond), VBRL_EPISODES (sim_agent's learning episodes,
 # default 3000), VBRL_EVAL_EPISODES (greedy episodes per d and per path, default 30),
+# VBRL_EVAL_SEED (the seed of the evaluation starts, default 2026),
 # VBRL_SPEED (emulated seconds per wall second, default 4), VBRL_LOOKS (the emulated robots the
 # table is evaluated on, ';'-separated, default "default"): default (the emulator's own look),
 # hard (robot_emulator --look hard), wheels (both wheels 10% fast), drift (left wheel 5% slow,
@@ -24,64 +26,31 @@ domain=${VBRL_DOMAIN:-43}
 preset=${VBRL_PRESET:-beyond}
 episodes=${VBRL_EPISODES:-3000}
 eval_episodes=${VBRL_EVAL_EPISODES:-30}
+eval_seed=${VBRL_EVAL_SEED:-2026}
 speed=${VBRL_SPEED:-4}
 IFS=';' read -r -a looks <<<"${VBRL_LOOKS:-default}"
 compare=${VBRL_COMPARE:-0}
 run=runs/real-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$run"
-unset CYCLONEDDS_URI
 robot=real-path-$$
+emulator_options=()
+source deploy/path_eval.sh
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 
 build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --preset "$preset" --progress 5 >"$run/qserver.log" 2>&1 &
 server_pid=$!
 
-# emulator OUT D LIMIT [OPTIONS...]: starts robot_emulator as the referee of $robot at
-# difficulty D, episodes timed up after LIMIT emulated seconds; sets camera and motors from
-# the line it prints once it listens.
-emulator() {
-  local out=$1 d=$2 limit=$3
-  shift 3
-  build/bin/robot_emulator --referee --domain "$domain" --referee-robot "$robot" --difficulty "$d" --speed "$speed" \
-    --time-limit "$limit" --seed 11 "$@" >"$out" 2>&1 &
-  emulator_pid=$!
-  for _ in $(seq 200); do
-    if line=$(grep -m1 -o 'camera [^ ]* motors [^ ]*' "$out"); then
-      read -r _ camera _ motors <<<"$line"
-      return 0
-    fi
-    sleep 0.05
-  done
-  echo "real_path: robot_emulator did not start: $(cat "$out")" >&2
-  exit 1
-}
-real_agent() {
-  build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --time-scale "$speed" --json "$@"
-}
-json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
-# percent PART WHOLE: 100 * PART / WHOLE as "%5.1f%%" (0 when WHOLE is 0), "n/a" when either is no number.
-percent() {
-  local value
-  if value=$(jq -n --argjson part "$1" --argjson whole "$2" 'if $whole == 0 then 0 else 100 * $part / $whole end' 2>/dev/null); then
-    printf '%5.1f%%' "$value"
-  else
-    printf '%6s' n/a
-  fi
-}
-
 echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
-emulator "$run/emulator-learn.log" 0.3 30  # a stuck robot learns little after 30 s
+start_emulator mjpeg 0.3 "$run/emulator-learn.log" --time-limit 30 --seed 11  # a stuck robot learns little after 30 s; starts not the evaluation's
 build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
 sims=$!
-build/bin/real_agent --domain "$domain" --agent-id "$robot" --camera "$camera" --motors "$motors" --time-scale "$speed" --json --learn \
-  --duration 100000 >"$run/real-learn.log" 2>&1 &
+drive mjpeg "$run/real-learn.log" --learn &
 learner=$!
 wait "$sims"
 kill -TERM "$learner"
 wait "$learner" || true
-kill -TERM "$emulator_pid"
-wait "$emulator_pid" || true
-learned=$(tail -n 1 "$run/real-learn.log")
+stop_emulator
+learned=$(last_json "$run/real-learn.log")
 echo "real_path: the real path learned $(json_field episodes "$learned") episodes ($(json_field goals "$learned") goals) beside $episodes simulated ones"
 
 # look_options NAME[:OPTIONS]: the robot_emulator options of one evaluation look.
@@ -97,26 +66,11 @@ look_options() {
 }
 for look in "${looks[@]}"; do look_options "$look" >/dev/null; done
 
-results=()
 for d in 0 0.3; do
-  sim=$(build/bin/sim_agent --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 --seed 2026 \
-    --vision render --json | tail -n 1)
-  echo "$sim" >"$run/sim-render-d$d.json"
+  evaluate_render "$d"
   for look in "${looks[@]}"; do
-    name=${look%%:*}
     read -r -a options <<<"$(look_options "$look")"
-    emulator "$run/emulator-$name-d$d.log" "$d" 60 --json "${options[@]}"  # the 60 s of docs/EVALUATION.md, as sim_agent
-    real_agent --referee --episodes "$eval_episodes" --duration 100000 >"$run/real-$name-d$d.log" 2>&1
-    real=$(tail -n 1 "$run/real-$name-d$d.log")
-    echo "$real" >"$run/real-$name-d$d.json"
-    kill -TERM "$emulator_pid"
-    wait "$emulator_pid" || true
-    emulated=$(tail -n 1 "$run/emulator-$name-d$d.log")
-    n=$(json_field episodes "$real")
-    results+=("$(printf 'd = %-4s %-8s real path %s of %s (%s)   sim_agent --vision render %s   frame to motor line p50 %s ms, p99 %s ms' \
-      "$d" "$name" "$(json_field goals "$real")" "$n" "$(percent "$(json_field goals "$real")" "$n")" \
-      "$(percent "$(json_field success_rate "$sim")" 1)" "$(jq -r '.frame_to_line_ms.p50 | . * 100 | round / 100' <<<"$emulated")" \
-      "$(jq -r '.frame_to_line_ms.p99 | . * 100 | round / 100' <<<"$emulated")")")
+    evaluate_path mjpeg "$d" "${look%%:*}" "${options[@]}"
   done
 done
 # sim_successes DOMAIN: greedy success of that domain's server's table in the simulator

@@ -1,0 +1,142 @@
+# deploy/path_eval.sh: the evaluation loop that deploy/real_path.sh and deploy/ros2_path.sh
+# share (sourced, not run): one learned table's greedy policy driving robot_emulator through
+# one camera path (real_agent on MJPEG and motor lines, or on ROS 2 topics), and the same
+# table played by sim_agent --vision render, on paired starts: the emulator and sim_agent
+# both draw their starts with start_sampler.h from one std::mt19937_64 seeded with
+# $eval_seed, so episode k is the same robot and ball pose on both. The emulator's own
+# summary counts the evaluated episodes (exactly $eval_episodes, starts 1..N of that
+# sequence: it waits for its camera client before the first); real_agent's count is kept
+# beside it as a check. Each cell also checks the pairing: the ball's place at each
+# episode's first frame in the emulator's ground truth (--log) against sim_agent's trace
+# (--trace) of the render cell at the same d. Loopback only (CYCLONEDDS_URI unset).
+#
+# The sourcing script sets: domain (vbrl's DDS domain and the emulated robot's ROS domain),
+# speed (emulated seconds per wall second), robot (the refereed robot's name), run (the run's
+# folder), eval_seed, eval_episodes, and the array emulator_options (added to every
+# robot_emulator). Results are appended to the array `results`, one line a cell.
+
+unset CYCLONEDDS_URI
+results=()
+
+json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
+# percent PART WHOLE: 100 * PART / WHOLE as "%5.1f%%" (0 when WHOLE is 0), "n/a" when either is no number.
+percent() {
+  local value
+  if value=$(jq -n --argjson part "$1" --argjson whole "$2" 'if $whole == 0 then 0 else 100 * $part / $whole end' 2>/dev/null); then
+    printf '%5.1f%%' "$value"
+  else
+    printf '%6s' n/a
+  fi
+}
+
+last_json() { grep '^{' "$1" | tail -n 1 || true; }  # FILE: its last --json line (empty: none)
+
+# The camera paths a cell can take: mjpeg, image (sensor_msgs/Image, bgr8, or image-ENC for
+# rgb8, yuyv, yuv422_yuy2, yuv422, uyvy), compressed (CompressedImage JPEG); image* and
+# compressed with -odom: odometry feeds the dead reckoning (--ros2-odom).
+check_path() {
+  case ${1%-odom} in
+    mjpeg | compressed | image | image-bgr8 | image-rgb8 | image-yuyv | image-yuv422_yuy2 | image-yuv422 | image-uyvy) ;;
+    *) echo "path_eval: unknown path '$1' (mjpeg, image[-ENCODING], compressed, each ROS 2 one with -odom too)" >&2; exit 2 ;;
+  esac
+  [[ $1 == mjpeg-odom ]] && { echo "path_eval: mjpeg has no odometry (mjpeg-odom)" >&2; exit 2; }
+  return 0
+}
+encoding_of() {  # PATH: the Image encoding of an image path
+  local p=${1%-odom}
+  [[ $p == image ]] && echo bgr8 || echo "${p#image-}"
+}
+
+# start_emulator PATH D OUT [robot_emulator options...]: robot_emulator as the referee of
+# $robot at difficulty D, playing the robot through PATH; returns once it listens, having set
+# camera and motors for mjpeg. Sets emulator_pid.
+start_emulator() {
+  local path=$1 d=$2 out=$3 robot_options=()
+  shift 3
+  case $path in
+    image*) robot_options=(--ros2 --ros2-domain "$domain" --ros2-image raw --ros2-encoding "$(encoding_of "$path")") ;;
+    compressed*) robot_options=(--ros2 --ros2-domain "$domain" --ros2-image compressed) ;;
+  esac
+  build/bin/robot_emulator --referee --domain "$domain" --referee-robot "$robot" --difficulty "$d" --speed "$speed" --json \
+    "${robot_options[@]}" "${emulator_options[@]}" "$@" >"$out" 2>&1 &
+  emulator_pid=$!
+  for _ in $(seq 200); do
+    if [[ $path != mjpeg ]] && grep -q 'ROS 2 domain' "$out"; then return 0; fi
+    if line=$(grep -m1 -o 'camera [^ ]* motors [^ ]*' "$out"); then
+      read -r _ camera _ motors <<<"$line"
+      return 0
+    fi
+    sleep 0.05
+  done
+  echo "path_eval: robot_emulator did not start: $(cat "$out")" >&2
+  exit 1
+}
+stop_emulator() {
+  kill -TERM "$emulator_pid" 2>/dev/null || true
+  wait "$emulator_pid" || true
+}
+
+# drive PATH OUT [real_agent options...]: real_agent on the emulated robot through PATH, refereed.
+drive() {
+  local path=$1 out=$2 robot_options=()
+  shift 2
+  case $path in
+    mjpeg) robot_options=(--camera "$camera" --motors "$motors") ;;
+    image*) robot_options=(--ros2-domain "$domain" --ros2-camera /camera/image_raw --ros2-cmd-vel /cmd_vel) ;;
+    compressed*) robot_options=(--ros2-domain "$domain" --ros2-camera /camera/image_raw/compressed --ros2-cmd-vel /cmd_vel) ;;
+  esac
+  [[ $path == *-odom ]] && robot_options+=(--ros2-odom /odom)
+  build/bin/real_agent --domain "$domain" --agent-id "$robot" --time-scale "$speed" --json --referee --duration 100000 \
+    "${robot_options[@]}" "$@" >"$out" 2>&1
+}
+
+# emulator_balls CSV: "episode ball_x ball_y" (to 0.001) at each episode's first frame of a
+# robot_emulator --log file; sim_balls CSV: the same of a sim_agent --trace file, its
+# run_episode (the start's index from 0) counted from 1, and the ball in its last two columns
+# (the state labels before them are quoted and may hold commas). Both sorted as join wants.
+emulator_balls() {
+  awk -F, 'NR > 1 && !seen[$2]++ { printf "%d %.3f %.3f\n", $2, $6, $7 }' "$1" | sort -k1,1
+}
+sim_balls() {
+  awk -F, 'NR > 1 && !seen[$1]++ { printf "%d %.3f %.3f\n", $1 + 1, $(NF - 1), $NF }' "$1" | sort -k1,1
+}
+# paired_starts EMULATOR_CSV SIM_TRACE: "K of N starts paired": of the emulator's N episodes,
+# those whose ball stood where it stood in the render's episode of the same number.
+paired_starts() {
+  local n same
+  n=$(emulator_balls "$1" | wc -l)
+  same=$(join <(emulator_balls "$1") <(sim_balls "$2") | awk '$2 == $4 && $3 == $5' | wc -l)
+  echo "$same of $n starts paired"
+}
+
+# evaluate_render D: sim_agent --vision render on the table at D over the paired starts.
+evaluate_render() {
+  local d=$1 sim
+  sim=$(build/bin/sim_agent --domain "$domain" --eval --difficulty "$d" --episodes "$eval_episodes" --count 8 --seed "$eval_seed" \
+    --vision render --trace "$run/render-d$d.csv" --json | tail -n 1)
+  echo "$sim" >"$run/render-d$d.json"
+  results+=("$(printf 'd = %-4s %-18s %s of %s (%s)' "$d" "sim render" "$(json_field goals "$sim")" "$(json_field episodes "$sim")" \
+    "$(percent "$(json_field success_rate "$sim")" 1)")")
+}
+
+# evaluate_path PATH D NAME [robot_emulator options...]: real_agent through PATH at D on the
+# paired starts, the emulator refereeing; one result line under NAME.
+evaluate_path() {
+  local path=$1 d=$2 name=$3 real emulated n pairing=""
+  shift 3
+  start_emulator "$path" "$d" "$run/emulator-$name-d$d.log" --time-limit 60 --seed "$eval_seed" --episodes "$eval_episodes" --wait-client \
+    --log "$run/emulator-$name-d$d.csv" "$@"  # the 60 s of docs/EVALUATION.md, as sim_agent
+  drive "$path" "$run/real-$name-d$d.log" --episodes "$eval_episodes" || true
+  stop_emulator
+  real=$(last_json "$run/real-$name-d$d.log")  # not tail: FFmpeg may note the stream's end after it
+  emulated=$(last_json "$run/emulator-$name-d$d.log")
+  echo "$real" >"$run/real-$name-d$d.json"
+  n=$(json_field episodes "$emulated")
+  [[ -f $run/render-d$d.csv ]] && pairing="   $(paired_starts "$run/emulator-$name-d$d.csv" "$run/render-d$d.csv")"
+  results+=("$(printf 'd = %-4s %-18s %s of %s (%s)   real_agent counted %s of %s   frames %s of %s sent   frame to command p50 %s ms, p99 %s ms%s' \
+    "$d" "$name" "$(json_field goals "$emulated")" "$n" "$(percent "$(json_field goals "$emulated")" "$n")" \
+    "$(json_field goals "$real")" "$(json_field episodes "$real")" "$(json_field frames "$real")" "$(json_field frames_sent "$emulated")" \
+    "$(jq -r '.frame_to_line_ms.p50 | . * 100 | round / 100' <<<"$emulated")" \
+    "$(jq -r '.frame_to_line_ms.p99 | . * 100 | round / 100' <<<"$emulated")" "$pairing")")
+  echo "path_eval: ${results[-1]}"
+}
