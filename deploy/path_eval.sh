@@ -10,13 +10,14 @@
 # episode's first frame in the emulator's ground truth (--log) against sim_agent's trace
 # (--trace) of the render cell at the same d. Loopback only (CYCLONEDDS_URI unset).
 #
-# The sourcing script sets: domain (vbrl's DDS domain and the emulated robot's ROS domain),
-# speed (emulated seconds per wall second), robot (the refereed robot's name), run (the run's
+# The sourcing script sets: domain (vbrl's DDS domain), ros_domain (the emulated robot's ROS
+# domain; default: domain), speed (emulated seconds per wall second), robot (the refereed robot's name), run (the run's
 # folder), eval_seed, eval_episodes, and the array emulator_options (added to every
 # robot_emulator). Results are appended to the array `results`, one line a cell.
 
 unset CYCLONEDDS_URI
 results=()
+ros_domain=${ros_domain:-$domain}
 
 json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
 # percent PART WHOLE: 100 * PART / WHOLE as "%5.1f%%" (0 when WHOLE is 0), "n/a" when either is no number.
@@ -54,8 +55,8 @@ start_emulator() {
   local path=$1 d=$2 out=$3 robot_options=()
   shift 3
   case $path in
-    image*) robot_options=(--ros2 --ros2-domain "$domain" --ros2-image raw --ros2-encoding "$(encoding_of "$path")") ;;
-    compressed*) robot_options=(--ros2 --ros2-domain "$domain" --ros2-image compressed) ;;
+    image*) robot_options=(--ros2 --ros2-domain "$ros_domain" --ros2-image raw --ros2-encoding "$(encoding_of "$path")") ;;
+    compressed*) robot_options=(--ros2 --ros2-domain "$ros_domain" --ros2-image compressed) ;;
   esac
   build/bin/robot_emulator --referee --domain "$domain" --referee-robot "$robot" --difficulty "$d" --speed "$speed" --json \
     "${robot_options[@]}" "${emulator_options[@]}" "$@" >"$out" 2>&1 &
@@ -82,8 +83,8 @@ drive() {
   shift 2
   case $path in
     mjpeg) robot_options=(--camera "$camera" --motors "$motors") ;;
-    image*) robot_options=(--ros2-domain "$domain" --ros2-camera /camera/image_raw --ros2-cmd-vel /cmd_vel) ;;
-    compressed*) robot_options=(--ros2-domain "$domain" --ros2-camera /camera/image_raw/compressed --ros2-cmd-vel /cmd_vel) ;;
+    image*) robot_options=(--ros2-domain "$ros_domain" --ros2-camera /camera/image_raw --ros2-cmd-vel /cmd_vel) ;;
+    compressed*) robot_options=(--ros2-domain "$ros_domain" --ros2-camera /camera/image_raw/compressed --ros2-cmd-vel /cmd_vel) ;;
   esac
   [[ $path == *-odom ]] && robot_options+=(--ros2-odom /odom)
   build/bin/real_agent --domain "$domain" --agent-id "$robot" --time-scale "$speed" --json --referee --duration 100000 \
@@ -120,7 +121,8 @@ evaluate_render() {
 }
 
 # evaluate_path PATH D NAME [robot_emulator options...]: real_agent through PATH at D on the
-# paired starts, the emulator refereeing; one result line under NAME.
+# paired starts, the emulator refereeing; one result line under NAME, also kept in
+# $run/result-d$D-$NAME.txt (evaluate_paths_together reads it from there).
 evaluate_path() {
   local path=$1 d=$2 name=$3 real emulated n pairing=""
   shift 3
@@ -138,5 +140,22 @@ evaluate_path() {
     "$(json_field goals "$real")" "$(json_field episodes "$real")" "$(json_field frames "$real")" "$(json_field frames_sent "$emulated")" \
     "$(jq -r '.frame_to_line_ms.p50 | . * 100 | round / 100' <<<"$emulated")" \
     "$(jq -r '.frame_to_line_ms.p99 | . * 100 | round / 100' <<<"$emulated")" "$pairing")")
+  echo "${results[-1]}" >"$run/result-d$d-$name.txt"
   echo "path_eval: ${results[-1]}"
+}
+
+# evaluate_paths_together D PATH...: evaluate_path for each PATH at D at the same time (a
+# faster run on a machine with cores to spare; the paths then share its load), each on a
+# robot of its own (name $robot-K) and, for ROS 2, a ROS domain of its own ($ros_domain + K,
+# K from 1), all against the one server.
+evaluate_paths_together() {
+  local d=$1 k=0 pids=() path
+  shift
+  for path in "$@"; do
+    k=$((k + 1))
+    (robot=$robot-$k; ros_domain=$((ros_domain + k)); evaluate_path "$path" "$d" "$path") &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid" || true; done
+  for path in "$@"; do results+=("$(cat "$run/result-d$d-$path.txt")"); done
 }

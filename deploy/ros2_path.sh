@@ -17,7 +17,9 @@
 # default 2026), VBRL_SPEED (emulated seconds per wall second, default 4), VBRL_DIFFICULTIES
 # (default "0 0.3"), VBRL_PATHS (default "render mjpeg image compressed"; also image-ENCODING
 # for rgb8, yuyv, yuv422_yuy2, yuv422 or uyvy, and any ROS 2 path with -odom), VBRL_EMULATOR_OPTIONS
-# (added to every robot_emulator, e.g. "--wheel-error-left -5 --wheel-error-right 5").
+# (added to every robot_emulator, e.g. "--wheel-error-left -5 --wheel-error-right 5"),
+# VBRL_TOGETHER=1 (the paths of one d run at the same time, each its own robot and ROS domain,
+# VBRL_DOMAIN + 1, + 2, ...: faster, but they share the machine's load).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for b in qserver sim_agent real_agent robot_emulator; do
@@ -46,9 +48,13 @@ build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1
 
 for d in "${difficulties[@]}"; do
   [[ " ${paths[*]} " == *" render "* ]] && evaluate_render "$d"  # first: its trace is what the pairing is checked against
-  for path in "${paths[@]}"; do
-    [[ $path == render ]] || evaluate_path "$path" "$d" "$path"
-  done
+  emulated=()
+  for path in "${paths[@]}"; do [[ $path == render ]] || emulated+=("$path"); done
+  if [[ ${VBRL_TOGETHER:-0} == 1 ]]; then
+    evaluate_paths_together "$d" "${emulated[@]}"
+  else
+    for path in "${emulated[@]}"; do evaluate_path "$path" "$d" "$path"; done
+  fi
 done
 
 echo

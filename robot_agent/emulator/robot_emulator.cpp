@@ -188,7 +188,7 @@ class Emulator {
     const vbrl::LineLatency::Figures lat = latency_.figures();
     return {{"episodes", completed()}, {"goals", field_.ended(Outcome::kGoal)}, {"ball_out", field_.ended(Outcome::kBallOut)},
             {"robot_out", field_.ended(Outcome::kRobotOut)}, {"truncated", field_.ended(Outcome::kTruncated)},
-            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_->frames_sent()}, {"frames_dropped", s.dropped},
+            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_->frames_sent()}, {"frames_superseded", ros2_ ? ros2_->frames_superseded() : 0}, {"frames_dropped", s.dropped},
             {"frames_stalled", s.stalled}, {"camera_clients", server_ ? server_->clients() : 0},
             {"motor_lines_applied", motors_ ? motors_->applied() : 0}, {"bad_lines", motors_ ? motors_->bad() : 0}, {"watchdog_stops", s.watchdog_stops},
             {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0},

@@ -76,6 +76,13 @@ void Ros2Robot::write_frames() {
       wake_.wait_until(lock, queue_.front().due);
       continue;
     }
+    // A camera driver that falls behind captures fewer frames; it never sends an old one as
+    // new. So of the frames due by now only the newest is written; the rest are superseded.
+    const auto now = Clock::now();
+    while (queue_.size() > 1 && queue_[1].due <= now) {
+      queue_.pop_front();
+      ++superseded_;
+    }
     Frame frame = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();

@@ -4,7 +4,8 @@
 // ros2_image_encoder.h) with the sensor-data QoS, its odometry on /odom (nav_msgs/msg/Odometry),
 // and its wheels from geometry_msgs/msg/Twist on /cmd_vel (twist_drive.h rounds each Twist to a
 // wheel command). Frames are queued with the time they are due to leave (the emulator's latency
-// and jitter faults) and written by the robot's own thread; the Twists arrive on Cyclone's. The
+// and jitter faults) and written by the robot's own thread, the newest of those due when it
+// falls behind; the Twists arrive on Cyclone's. The
 // field is taken as 1 field unit = 1 cm (its robot, 16 units across the wheels, is a TurtleBot 3
 // Burger's 16 cm): odometry is in metres and radians, REP 103 (x forward, z up).
 #pragma once
@@ -57,6 +58,9 @@ class Ros2Robot {
   bool has_reader() const;                  // a camera reader is matched
   const std::string& camera_topic() const { return config_.camera_topic; }
   long long frames_sent() const { return sent_; }
+  // Frames not written because a newer one was due too when the writer came to them (it fell
+  // behind: raw images on a busy machine), as a camera drops frames rather than send them late.
+  long long frames_superseded() const { return superseded_; }
   long long twists() const { return twists_; }          // good Twists applied
   long long zero_twists() const { return zero_twists_; }  // ... of which the zero Twist
   long long bad_twists() const { return bad_; }         // a value not finite: ignored
@@ -78,7 +82,7 @@ class Ros2Robot {
   std::condition_variable wake_;
   std::deque<Frame> queue_;
   MotorReceiver::InForce in_force_;
-  std::atomic<long long> sent_{0}, twists_{0}, zero_twists_{0}, bad_{0};
+  std::atomic<long long> sent_{0}, superseded_{0}, twists_{0}, zero_twists_{0}, bad_{0};
   bool done_ = false;
   std::thread thread_;  // last: it uses everything above
 };
