@@ -102,11 +102,13 @@ sim_balls() {
   awk -F, 'NR > 1 && !seen[$1]++ { printf "%d %.3f %.3f\n", $1 + 1, $(NF - 1), $NF }' "$1" | sort -k1,1
 }
 # paired_starts EMULATOR_CSV SIM_TRACE: "K of N starts paired": of the emulator's N episodes,
-# those whose ball stood where it stood in the render's episode of the same number.
+# those whose ball stood where it stood in the render's episode of the same number (to 0.01
+# field units; another start's ball is many units away).
 paired_starts() {
   local n same
   n=$(emulator_balls "$1" | wc -l)
-  same=$(join <(emulator_balls "$1") <(sim_balls "$2") | awk '$2 == $4 && $3 == $5' | wc -l)
+  same=$(join <(emulator_balls "$1") <(sim_balls "$2") | awk 'function abs(v) { return v < 0 ? -v : v }
+    abs($2 - $4) <= 0.01 && abs($3 - $5) <= 0.01' | wc -l)  # the two files print 6 significant digits, not always the same last one
   echo "$same of $n starts paired"
 }
 

@@ -60,6 +60,7 @@ vbrl_add_test(test_calibrate vbrl_robot robot_emulator vbrl_calibrate real_agent
 # the ROS 2 path: names, types, Twist and images without a network; then real_agent against
 # robot_emulator --ros2 and against the test playing a ROS 2 robot (domains 143, 144, 193-197, 223)
 vbrl_add_test(test_ros2_messages vbrl_emulator)
+vbrl_add_test(test_ros2_frames vbrl_emulator LOCK dds_domain_118)
 vbrl_add_test(test_ros2_path vbrl_emulator qserver sim_agent real_agent robot_emulator)
 # qserver's status as ROS 2 reads it, /vbrl/status (domains 140-142)
 vbrl_add_test(test_ros2_status vbrl_server qserver sim_agent)
