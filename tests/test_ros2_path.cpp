@@ -10,7 +10,8 @@
 // mid-action, within a status lease, then exit status 4 (domain 223). And robot_emulator --ros2 seen from
 // ROS 2: its odometry, and its wheels turned by Twist and stopped when Twists stop (domain 193).
 // The bearing layouts' path with odometry on and off (domain 143), and odometry that is no pose
-// refused (domain 144).
+// refused (domain 144). TwistStamped on cmd_vel: the loop above drives the emulator so too, and
+// in one process the stamp and frame are checked and a plain Twist is not taken for one (domain 120).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -31,7 +32,9 @@
 #include "robot_agent/real/ros2_camera.h"
 #include "robot_agent/real/ros2_odometry.h"
 #include "robot_agent/real/ros2_topics.h"
+#include "robot_agent/emulator/ros2_robot.h"
 #include "robot_agent/real/twist_drive.h"
+#include "robot_agent/real/twist_sink.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "tests/process.h"
 #include "tests/wait_until.h"
@@ -55,19 +58,27 @@ TEST(Ros2Path, RealAgentScoresOnTheEmulatorThroughImageAndCompressedImage) {
   const fs::path learn = dir / "learn.out";
   ASSERT_EQ(run({bin("sim_agent"), "--domain", domain, "--count", "8", "--episodes", "3000", "--seed", "1", "--json"}, learn, 120s), 0)
       << read_file(learn);
-  const std::vector<std::vector<std::string>> cameras = {
-      {"--ros2-image", "raw", "--ros2-encoding", "bgr8"}, {"--ros2-image", "raw", "--ros2-encoding", "yuyv"}, {"--ros2-image", "compressed"}};
-  for (const auto& camera : cameras) {
-    const std::string name = camera[1] + (camera.size() > 2 ? "-" + camera[3] : "");
+  struct Camera {
+    std::string name;
+    std::vector<std::string> emulator;  // robot_emulator's camera (and cmd_vel) options
+    bool stamped = false;               // TwistStamped on cmd_vel, both sides
+  };
+  const std::vector<Camera> cameras = {{"raw-bgr8", {"--ros2-image", "raw", "--ros2-encoding", "bgr8"}},
+                                       {"raw-yuyv", {"--ros2-image", "raw", "--ros2-encoding", "yuyv"}},
+                                       {"compressed", {"--ros2-image", "compressed"}},
+                                       {"compressed-twist-stamped", {"--ros2-image", "compressed", "--ros2-twist-stamped"}, true}};
+  for (const Camera& camera : cameras) {
+    const std::string& name = camera.name;
     std::vector<std::string> emulator_argv = {bin("robot_emulator"), "--difficulty", "0", "--seed", "7", "--episodes", "3", "--wait-client",
                                               "--ros2", "--ros2-domain", domain, "--json"};
-    emulator_argv.insert(emulator_argv.end(), camera.begin(), camera.end());
+    emulator_argv.insert(emulator_argv.end(), camera.emulator.begin(), camera.emulator.end());
     Process emulator(emulator_argv, dir / ("emulator-" + name + ".out"));
-    const std::string topic = camera[1] == "raw" ? "/camera/image_raw" : "/camera/image_raw/compressed";
+    const std::string topic = camera.emulator[1] == "raw" ? "/camera/image_raw" : "/camera/image_raw/compressed";
     const fs::path agent_out = dir / ("real_agent-" + name + ".out");
-    Process agent({bin("real_agent"), "--domain", domain, "--ros2-domain", domain, "--ros2-camera", topic, "--ros2-cmd-vel", "/cmd_vel",
-                   "--duration", "30", "--reconnect-for", "1", "--json"},
-                  agent_out);
+    std::vector<std::string> agent_argv = {bin("real_agent"), "--domain", domain, "--ros2-domain", domain, "--ros2-camera", topic,
+                                           "--ros2-cmd-vel", "/cmd_vel", "--duration", "30", "--reconnect-for", "1", "--json"};
+    if (camera.stamped) agent_argv.push_back("--ros2-twist-stamped");
+    Process agent(agent_argv, agent_out);
     EXPECT_EQ(agent.wait(60s), 0) << agent.output();
     EXPECT_EQ(emulator.stop(), 0) << emulator.output();  // done after 3 episodes, or stopped now
     const nlohmann::json e = last_json_line(dir / ("emulator-" + name + ".out")), a = last_json_line(agent_out);
@@ -453,6 +464,48 @@ TEST(Ros2Odometry, RefusesWhatIsNoPoseAndReadsTheRest) {
   EXPECT_NEAR(pose->y, 25.0, 1e-9);
   EXPECT_NEAR(pose->heading_deg, 90.0, 1e-9);
   EXPECT_FALSE(odometry.pose_at(Clock::now() + 1s)) << "a pose 1 s from any odometry";
+}
+
+// real_agent's TwistStamped (--ros2-twist-stamped) turns the emulator's wheels, stamped now in
+// base_link; a plain Twist on the same topic is another type, so a robot that takes
+// TwistStamped never hears it (what to check first when the wheels do not turn: domain 120).
+TEST(Ros2TwistStamped, DrivesARobotThatTakesItStampedNowAndAPlainTwistDoesNot) {
+  constexpr int kDomain = 120;
+  Ros2RobotConfig r;
+  r.domain = kDomain;
+  r.kind = ImageKind::kCompressed;
+  r.twist_stamped = true;
+  Ros2Robot robot(r);
+  dds::Participant participant(kDomain, std::nullopt);
+  std::mutex mutex;
+  std::vector<ros2::TwistStamped> heard;
+  std::vector<std::string> frames;
+  dds::Reader<ros2::TwistStamped> listener(participant, "rt/cmd_vel", ros2::command_qos(), [&](const ros2::TwistStamped& t) {
+    std::lock_guard lock(mutex);
+    heard.push_back(t);
+    frames.emplace_back(t.header.frame_id ? t.header.frame_id : "");
+  });
+  {
+    TwistSink plain(TwistSinkConfig{"/cmd_vel", kDomain, {}, false});
+    for (int i = 0; i < 20; ++i, std::this_thread::sleep_for(50ms)) plain.send(wheel_command(*parse_action_label("FF")));
+  }
+  EXPECT_EQ(robot.twists(), 0) << "a plain Twist was taken by a robot that takes TwistStamped";
+  TwistSink stamped(TwistSinkConfig{"/cmd_vel", kDomain, {}, true});
+  EXPECT_NE(stamped.name().find("TwistStamped"), std::string::npos) << stamped.name();
+  const auto sent_at = std::chrono::system_clock::now();
+  ASSERT_TRUE(wait_until([&] {
+    stamped.send(wheel_command(*parse_action_label("FB")));
+    return robot.twists() > 0;
+  }, 10s)) << "the robot heard no TwistStamped";
+  EXPECT_EQ(action_label(action_index(robot.in_force().command)), "FB");
+  std::lock_guard lock(mutex);
+  ASSERT_FALSE(heard.empty());
+  const ros2::TwistStamped& t = heard.back();
+  EXPECT_DOUBLE_EQ(t.twist.angular.z, twist_for(wheel_command(*parse_action_label("FB")), TwistConfig{}).angular.z);
+  EXPECT_EQ(frames.back(), kTwistFrame);
+  const double stamp_s = t.header.stamp.sec + t.header.stamp.nanosec * 1e-9;
+  const double sent_s = std::chrono::duration<double>(sent_at.time_since_epoch()).count();
+  EXPECT_NEAR(stamp_s, sent_s, 5.0) << "the stamp is not the system clock's now";
 }
 
 }  // namespace

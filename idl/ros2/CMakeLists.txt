@@ -1,4 +1,4 @@
-# vbrl_ros2_wire: the ROS 2 message types vbrl reads and writes (camera images, Twist, Odometry,
+# vbrl_ros2_wire: the ROS 2 message types vbrl reads and writes (camera images, Twist or TwistStamped, Odometry,
 # and its own vbrl_msgs/Status, the qserver status it publishes on /vbrl/status), as C types and descriptors under rmw_cyclonedds' DDS names (sensor_msgs::msg::dds_::Image_ ...).
 # At build time ros2_idl.py takes each type's .msg, translates it with ROS 2's own adapter
 # (rosidl translate, Debian's rosidl-tools and python3-rosidl) and renames it as the rmw does; idlc
@@ -12,7 +12,7 @@ set(VBRL_ROS_MSG_DIR /usr/share CACHE PATH "folder with <package>/msg/<Type>.msg
 
 set(vbrl_ros2_messages
   sensor_msgs/Image sensor_msgs/CompressedImage
-  geometry_msgs/Vector3 geometry_msgs/Twist geometry_msgs/Point geometry_msgs/Quaternion geometry_msgs/Pose
+  geometry_msgs/Vector3 geometry_msgs/Twist geometry_msgs/TwistStamped geometry_msgs/Point geometry_msgs/Quaternion geometry_msgs/Pose
   geometry_msgs/PoseWithCovariance geometry_msgs/TwistWithCovariance
   nav_msgs/Odometry)
 set(vbrl_ros2_specs

@@ -123,7 +123,7 @@ class Emulator {
     if (ros2_) {
       std::cout << "robot_emulator: ROS 2 domain " << o_.ros2_robot.domain << " camera " << ros2_->camera_topic() << " ("
                 << (o_.ros2_robot.kind == vbrl::ImageKind::kRaw ? "sensor_msgs/msg/Image " + o_.ros2_robot.encoding : "sensor_msgs/msg/CompressedImage jpeg")
-                << ") cmd_vel " << o_.ros2_robot.cmd_vel_topic << " odom " << o_.ros2_robot.odom_topic << std::endl;
+                << ") cmd_vel " << o_.ros2_robot.cmd_vel_topic << (o_.ros2_robot.twist_stamped ? " (TwistStamped)" : "") << " odom " << o_.ros2_robot.odom_topic << std::endl;
     } else {
       std::cout << "robot_emulator: camera http://127.0.0.1:" << server_->port() << "/stream.mjpg motors udp://127.0.0.1:"
                 << motors_->udp_port();
@@ -308,6 +308,7 @@ void add_ros2_options(CLI::App& app, Options& o) {
   app.add_option("--ros2-camera", o.ros2_robot.camera_topic, "camera topic (default /camera/image_raw, or /camera/image_raw/compressed)");
   app.add_option("--ros2-cmd-vel", o.ros2_robot.cmd_vel_topic, "velocity command topic");
   app.add_option("--ros2-odom", o.ros2_robot.odom_topic, "odometry topic");
+  app.add_flag("--ros2-twist-stamped", o.ros2_robot.twist_stamped, "take geometry_msgs/msg/TwistStamped on the velocity topic instead of Twist");
   app.add_option("--ros2-wheel-base", o.ros2_robot.twist.wheel_base_m, "wheel base a Twist is read with, metres (as real_agent's)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 10.0));
   app.add_option("--ros2-top-speed", o.ros2_robot.twist.top_speed_m_s, "a wheel's speed under F a Twist is read with, metres per second (as real_agent's)")

@@ -20,17 +20,18 @@ std::string default_camera_topic(ImageKind kind) { return kind == ImageKind::kRa
 
 struct Ros2Robot::Endpoints {
   Endpoints(const Ros2RobotConfig& c, Ros2Robot& robot)
-      : participant(c.domain, std::nullopt),
-        cmd_vel(participant, ros2::dds_topic(c.cmd_vel_topic).c_str(), ros2::command_qos(), [&robot](const ros2::Twist& t) { robot.on_twist(t); }),
-        odom(participant, ros2::dds_topic(c.odom_topic).c_str(), ros2::command_qos()) {
-    const std::string camera = ros2::dds_topic(c.camera_topic);
+      : participant(c.domain, std::nullopt), odom(participant, ros2::dds_topic(c.odom_topic).c_str(), ros2::command_qos()) {
+    const std::string camera = ros2::dds_topic(c.camera_topic), cmd = ros2::dds_topic(c.cmd_vel_topic);
     if (c.kind == ImageKind::kRaw) raw.emplace(participant, camera.c_str(), ros2::sensor_data_qos());
     else compressed.emplace(participant, camera.c_str(), ros2::sensor_data_qos());
+    if (c.twist_stamped) stamped.emplace(participant, cmd.c_str(), ros2::command_qos(), [&robot](const ros2::TwistStamped& t) { robot.on_twist(t.twist); });
+    else plain.emplace(participant, cmd.c_str(), ros2::command_qos(), [&robot](const ros2::Twist& t) { robot.on_twist(t); });
   }
   dds::Participant participant;
   std::optional<dds::Writer<ros2::Image>> raw;
   std::optional<dds::Writer<ros2::CompressedImage>> compressed;
-  dds::Reader<ros2::Twist> cmd_vel;
+  std::optional<dds::Reader<ros2::Twist>> plain;  // cmd_vel, as Twist or as TwistStamped
+  std::optional<dds::Reader<ros2::TwistStamped>> stamped;
   dds::Writer<ros2::Odometry> odom;
 };
 

@@ -2,8 +2,8 @@
 // TurtleBot-style driver stack offers them, with no ROS installed (ros2_topics.h): its camera on
 // an image topic (sensor_msgs/msg/Image in a chosen encoding, or CompressedImage JPEG,
 // ros2_image_encoder.h) with the sensor-data QoS, its odometry on /odom (nav_msgs/msg/Odometry),
-// and its wheels from geometry_msgs/msg/Twist on /cmd_vel (twist_drive.h rounds each Twist to a
-// wheel command). Frames are queued with the time they are due to leave (the emulator's latency
+// and its wheels from geometry_msgs/msg/Twist (or TwistStamped) on /cmd_vel (twist_drive.h
+// rounds each Twist to a wheel command). Frames are queued with the time they are due to leave (the emulator's latency
 // and jitter faults) and written by the robot's own thread, the newest of those due when it
 // falls behind; the Twists arrive on Cyclone's. The
 // field is taken as 1 field unit = 1 cm (its robot, 16 units across the wheels, is a TurtleBot 3
@@ -34,6 +34,7 @@ struct Ros2RobotConfig {
   std::string encoding = "bgr8";        // of an Image (ros2_image_encoder.h's kEmulatorEncodings)
   std::string camera_topic;             // empty: /camera/image_raw, or /camera/image_raw/compressed
   std::string cmd_vel_topic = "/cmd_vel";
+  bool twist_stamped = false;           // takes geometry_msgs/msg/TwistStamped on it, not Twist
   std::string odom_topic = "/odom";
   TwistConfig twist;                    // to round Twists to wheel commands
 };

@@ -40,6 +40,9 @@ void add_ros2_options(CLI::App& app, vbrl::RealBodyConfig& body, CLI::Option* ca
       ->check(CLI::IsMember({"auto", "raw", "compressed"}));
   auto* ros2_cmd_vel = app.add_option("--ros2-cmd-vel", body.ros2.cmd_vel_topic,
                                       "the wheels through a ROS 2 velocity topic, by its ROS 2 name (/cmd_vel; geometry_msgs/msg/Twist)");
+  app.add_flag("--ros2-twist-stamped", body.ros2.twist_stamped,
+               "send geometry_msgs/msg/TwistStamped on --ros2-cmd-vel instead of Twist (controllers that take stamped commands)")
+      ->needs(ros2_cmd_vel);
   auto* ros2_odom = app.add_option("--ros2-odom", body.ros2.odom_topic,
                                    "a ROS 2 nav_msgs/msg/Odometry topic (/odom): the bearing layouts' dead reckoning follows it instead of the commands");
   app.add_option("--ros2-odom-scale", body.ros2.odometry.units_per_m, "field units per metre of the odometry (100: 1 field unit = 1 cm, as robot_emulator --ros2)")

@@ -18,7 +18,7 @@ WatchdogConfig with_signal(WatchdogConfig w, const std::atomic<bool>* stop) {
 
 std::unique_ptr<MotorSink> open_motors(const RealBodyConfig& c) {
   if (c.ros2.cmd_vel_topic.empty()) return std::make_unique<LineMotorSink>(c.motors);
-  return std::make_unique<TwistSink>(TwistSinkConfig{c.ros2.cmd_vel_topic, c.ros2.domain, c.ros2.twist});
+  return std::make_unique<TwistSink>(TwistSinkConfig{c.ros2.cmd_vel_topic, c.ros2.domain, c.ros2.twist, c.ros2.twist_stamped});
 }
 
 std::unique_ptr<Ros2Odometry> open_odometry(const Ros2BodyConfig& c) {

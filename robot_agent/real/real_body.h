@@ -31,6 +31,7 @@ struct Ros2BodyConfig {
   std::string camera_topic;   // sensor_msgs Image or CompressedImage; empty: the camera is `camera`
   std::string image_type = "auto";  // raw, compressed, or auto (compressed when the name ends in /compressed)
   std::string cmd_vel_topic;  // geometry_msgs Twist; empty: the motors are `motors`
+  bool twist_stamped = false; // geometry_msgs TwistStamped on it instead
   TwistConfig twist;          // wheel base and top speed
   // nav_msgs Odometry; empty: none, the dead reckoning follows the commands. Its units_per_m
   // and max_skew_s apply (its topic and domain are the two above).

@@ -2,6 +2,8 @@
 #include "robot_agent/real/ros2_topics.h"
 
 #include <cctype>
+#include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 namespace vbrl::ros2 {
@@ -43,6 +45,14 @@ dds::Qos command_qos() {
   dds::Qos q;
   q.reliable().keep_last(1);
   return q;
+}
+
+builtin_interfaces_msg_dds__Time_ stamp_now() {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  builtin_interfaces_msg_dds__Time_ t{};
+  t.sec = std::int32_t(ns / 1000000000LL);
+  t.nanosec = std::uint32_t(ns % 1000000000LL);
+  return t;
 }
 
 }  // namespace vbrl::ros2

@@ -20,6 +20,9 @@ template <> struct TypeTraits<sensor_msgs_msg_dds__CompressedImage_> {
 template <> struct TypeTraits<geometry_msgs_msg_dds__Twist_> {
   static const dds_topic_descriptor_t* descriptor() { return &geometry_msgs_msg_dds__Twist__desc; }
 };
+template <> struct TypeTraits<geometry_msgs_msg_dds__TwistStamped_> {
+  static const dds_topic_descriptor_t* descriptor() { return &geometry_msgs_msg_dds__TwistStamped__desc; }
+};
 template <> struct TypeTraits<nav_msgs_msg_dds__Odometry_> {
   static const dds_topic_descriptor_t* descriptor() { return &nav_msgs_msg_dds__Odometry__desc; }
 };
@@ -30,6 +33,7 @@ namespace vbrl::ros2 {
 using Image = sensor_msgs_msg_dds__Image_;
 using CompressedImage = sensor_msgs_msg_dds__CompressedImage_;
 using Twist = geometry_msgs_msg_dds__Twist_;
+using TwistStamped = geometry_msgs_msg_dds__TwistStamped_;  // Header and Twist (ROS 2 Jazzy's default cmd_vel for some controllers)
 using Odometry = nav_msgs_msg_dds__Odometry_;
 
 // A ROS domain id is a DDS domain id; ROS 2 uses 0..232 (on Linux 0..101 and 215..232 keep
@@ -48,6 +52,9 @@ std::string dds_topic(const std::string& name);
 // keep last 1 on our side, because only the newest frame is ever used. A best-effort reader
 // matches a camera's best-effort and reliable writers alike.
 dds::Qos sensor_data_qos();
+
+// The stamp of a message sent now: the system clock, as ROS 2's default time source.
+builtin_interfaces_msg_dds__Time_ stamp_now();
 
 // Commands (cmd_vel) and odometry: reliable, because ROS 2's default profile, which a
 // robot's base controller subscribes with, is reliable, and a reliable reader matches no
