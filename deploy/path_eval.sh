@@ -11,9 +11,10 @@
 # (--trace) of the render cell at the same d. Loopback only (CYCLONEDDS_URI unset).
 #
 # The sourcing script sets: domain (vbrl's DDS domain), ros_domain (the emulated robot's ROS
-# domain; default: domain), speed (emulated seconds per wall second), robot (the refereed robot's name), run (the run's
-# folder), eval_seed, eval_episodes, and the array emulator_options (added to every
-# robot_emulator). Results are appended to the array `results`, one line a cell.
+# domain; default: domain), speed (emulated seconds per wall second), robot (the refereed
+# robot's name), run (the run's folder), eval_seed, eval_episodes, and the array
+# emulator_options (added to every robot_emulator). Results are appended to the array
+# `results`, one line a cell.
 
 unset CYCLONEDDS_URI
 results=()
