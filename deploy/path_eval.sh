@@ -78,18 +78,26 @@ stop_emulator() {
   wait "$emulator_pid" || true
 }
 
-# drive PATH OUT [real_agent options...]: real_agent on the emulated robot through PATH, refereed.
-drive() {
-  local path=$1 out=$2 robot_options=()
-  shift 2
+# agent_command PATH [real_agent options...]: sets the array `agent` to the command of a
+# real_agent on the emulated robot through PATH, refereed (run it in the background to have
+# its pid for a signal).
+agent_command() {
+  local path=$1 robot_options=()
+  shift
   case $path in
     mjpeg) robot_options=(--camera "$camera" --motors "$motors") ;;
     image*) robot_options=(--ros2-domain "$ros_domain" --ros2-camera /camera/image_raw --ros2-cmd-vel /cmd_vel) ;;
     compressed*) robot_options=(--ros2-domain "$ros_domain" --ros2-camera /camera/image_raw/compressed --ros2-cmd-vel /cmd_vel) ;;
   esac
   [[ $path == *-odom ]] && robot_options+=(--ros2-odom /odom)
-  build/bin/real_agent --domain "$domain" --agent-id "$robot" --time-scale "$speed" --json --referee --duration 100000 \
-    "${robot_options[@]}" "$@" >"$out" 2>&1
+  agent=(build/bin/real_agent --domain "$domain" --agent-id "$robot" --time-scale "$speed" --json --referee --duration 100000
+    "${robot_options[@]}" "$@")
+}
+# drive PATH OUT [real_agent options...]: that real_agent, to its end, its output to OUT.
+drive() {
+  local out=$2
+  agent_command "$1" "${@:3}"
+  "${agent[@]}" >"$out" 2>&1
 }
 
 # emulator_balls CSV: "episode ball_x ball_y" (to 0.001) at each episode's first frame of a

@@ -44,7 +44,8 @@ echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agen
 start_emulator mjpeg 0.3 "$run/emulator-learn.log" --time-limit 30 --seed 11  # a stuck robot learns little after 30 s; starts not the evaluation's
 build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
 sims=$!
-drive mjpeg "$run/real-learn.log" --learn &
+agent_command mjpeg --learn
+"${agent[@]}" >"$run/real-learn.log" 2>&1 &
 learner=$!
 wait "$sims"
 kill -TERM "$learner"
