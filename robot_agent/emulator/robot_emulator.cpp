@@ -18,8 +18,8 @@
 // With --keeper a goalkeeper shares the field (emulated_field.h), a camera robot of its own
 // (keeper_station.h): its MJPEG camera and motor-line UDP port are printed on a second line,
 // and the referee calls its episodes under --keeper-robot too.
-// Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
-// or the log cannot be opened.
+// Exit status: 0 after --episodes episodes (and the last one's --pause) or on SIGINT / SIGTERM,
+// 1 when a socket, the pty or the log cannot be opened.
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <nlohmann/json.hpp>
@@ -151,7 +151,7 @@ class Emulator {
     const double frame_s = per_frame * vbrl::field::kPrimitiveSeconds;
     int pause_frames = 0;
     auto due = Clock::now();
-    bool finished = false;
+    bool last_played = false, finished = false;  // the last of --episodes over; its pause over too
     while (!g_stop && !finished) {
       std::this_thread::sleep_until(due);
       due = pace(due, frame_s);
@@ -160,11 +160,15 @@ class Emulator {
         in_force_ = command_now();
         if (keeper_) keeper_->command_now(kSilenceStopS);
         next = --pause_frames == 0;
+        finished = last_played && next;
       } else if (advance(per_frame) != vbrl::Outcome::kRunning) {
         end_episode();
-        finished = o_.episodes > 0 && completed() >= o_.episodes;
+        // After the last episode its pause is played too, so the camera outlives the referee's
+        // last call by that much: an agent hears the call before the stream's end.
+        last_played = o_.episodes > 0 && completed() >= o_.episodes;
         pause_frames = int(o_.pause_s / frame_s + 0.5);
         next = pause_frames == 0;
+        finished = last_played && next;
       }
       ++sum_.frames;
       sum_.emulated_s = double(sum_.frames) * frame_s;  // the time of the world this frame shows
