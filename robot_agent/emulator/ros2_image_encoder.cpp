@@ -2,7 +2,6 @@
 #include "robot_agent/emulator/ros2_image_encoder.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -15,11 +14,9 @@ std::uint8_t clamp_byte(double v) { return std::uint8_t(std::clamp(std::lround(v
 // The header every frame gets: now (the system clock, as ROS 2's default time source) in the
 // camera's frame.
 std_msgs_msg_dds__Header_ header_now(EncodedImage& out) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   out.frame_id = "camera_optical_frame";
   std_msgs_msg_dds__Header_ h{};
-  h.stamp.sec = std::int32_t(ns / 1000000000LL);
-  h.stamp.nanosec = std::uint32_t(ns % 1000000000LL);
+  h.stamp = ros2::stamp_now();
   h.frame_id = out.frame_id.data();
   return h;
 }

@@ -114,9 +114,7 @@ void Ros2Robot::write_one(const std::vector<unsigned char>& jpeg) {
 // z = sin(h/2)); twist in the robot's frame from the wheel command in force (twist_drive.h).
 void Ros2Robot::odometry(const RobotPose& pose, WheelCommand in_force) {
   ros2::Odometry o{};
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  o.header.stamp.sec = std::int32_t(ns / 1000000000LL);
-  o.header.stamp.nanosec = std::uint32_t(ns % 1000000000LL);
+  o.header.stamp = ros2::stamp_now();
   std::string frame = "odom", child = "base_footprint";
   o.header.frame_id = frame.data();
   o.child_frame_id = child.data();
