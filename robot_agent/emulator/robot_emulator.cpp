@@ -18,8 +18,8 @@
 // With --keeper a goalkeeper shares the field (emulated_field.h), a camera robot of its own
 // (keeper_station.h): its MJPEG camera and motor-line UDP port are printed on a second line,
 // and the referee calls its episodes under --keeper-robot too.
-// Exit status: 0 after --episodes episodes or on SIGINT / SIGTERM, 1 when a socket, the pty
-// or the log cannot be opened.
+// Exit status: 0 after --episodes episodes (and the last one's --pause) or on SIGINT / SIGTERM,
+// 1 when a socket, the pty or the log cannot be opened.
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <nlohmann/json.hpp>
@@ -123,7 +123,7 @@ class Emulator {
     if (ros2_) {
       std::cout << "robot_emulator: ROS 2 domain " << o_.ros2_robot.domain << " camera " << ros2_->camera_topic() << " ("
                 << (o_.ros2_robot.kind == vbrl::ImageKind::kRaw ? "sensor_msgs/msg/Image " + o_.ros2_robot.encoding : "sensor_msgs/msg/CompressedImage jpeg")
-                << ") cmd_vel " << o_.ros2_robot.cmd_vel_topic << " odom " << o_.ros2_robot.odom_topic << std::endl;
+                << ") cmd_vel " << o_.ros2_robot.cmd_vel_topic << (o_.ros2_robot.twist_stamped ? " (TwistStamped)" : "") << " odom " << o_.ros2_robot.odom_topic << std::endl;
     } else {
       std::cout << "robot_emulator: camera http://127.0.0.1:" << server_->port() << "/stream.mjpg motors udp://127.0.0.1:"
                 << motors_->udp_port();
@@ -151,7 +151,7 @@ class Emulator {
     const double frame_s = per_frame * vbrl::field::kPrimitiveSeconds;
     int pause_frames = 0;
     auto due = Clock::now();
-    bool finished = false;
+    bool last_played = false, finished = false;  // the last of --episodes over; its pause over too
     while (!g_stop && !finished) {
       std::this_thread::sleep_until(due);
       due = pace(due, frame_s);
@@ -160,11 +160,15 @@ class Emulator {
         in_force_ = command_now();
         if (keeper_) keeper_->command_now(kSilenceStopS);
         next = --pause_frames == 0;
+        finished = last_played && next;
       } else if (advance(per_frame) != vbrl::Outcome::kRunning) {
         end_episode();
-        finished = o_.episodes > 0 && completed() >= o_.episodes;
+        // After the last episode its pause is played too, so the camera outlives the referee's
+        // last call by that much: an agent hears the call before the stream's end.
+        last_played = o_.episodes > 0 && completed() >= o_.episodes;
         pause_frames = int(o_.pause_s / frame_s + 0.5);
         next = pause_frames == 0;
+        finished = last_played && next;
       }
       ++sum_.frames;
       sum_.emulated_s = double(sum_.frames) * frame_s;  // the time of the world this frame shows
@@ -188,7 +192,7 @@ class Emulator {
     const vbrl::LineLatency::Figures lat = latency_.figures();
     return {{"episodes", completed()}, {"goals", field_.ended(Outcome::kGoal)}, {"ball_out", field_.ended(Outcome::kBallOut)},
             {"robot_out", field_.ended(Outcome::kRobotOut)}, {"truncated", field_.ended(Outcome::kTruncated)},
-            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_->frames_sent()}, {"frames_dropped", s.dropped},
+            {"frames", s.frames}, {"frames_sent", ros2_ ? ros2_->frames_sent() : server_->frames_sent()}, {"frames_superseded", ros2_ ? ros2_->frames_superseded() : 0}, {"frames_dropped", s.dropped},
             {"frames_stalled", s.stalled}, {"camera_clients", server_ ? server_->clients() : 0},
             {"motor_lines_applied", motors_ ? motors_->applied() : 0}, {"bad_lines", motors_ ? motors_->bad() : 0}, {"watchdog_stops", s.watchdog_stops},
             {"emulated_s", s.emulated_s}, {"referee_calls", referee_ ? referee_->calls() : 0},
@@ -308,6 +312,7 @@ void add_ros2_options(CLI::App& app, Options& o) {
   app.add_option("--ros2-camera", o.ros2_robot.camera_topic, "camera topic (default /camera/image_raw, or /camera/image_raw/compressed)");
   app.add_option("--ros2-cmd-vel", o.ros2_robot.cmd_vel_topic, "velocity command topic");
   app.add_option("--ros2-odom", o.ros2_robot.odom_topic, "odometry topic");
+  app.add_flag("--ros2-twist-stamped", o.ros2_robot.twist_stamped, "take geometry_msgs/msg/TwistStamped on the velocity topic instead of Twist");
   app.add_option("--ros2-wheel-base", o.ros2_robot.twist.wheel_base_m, "wheel base a Twist is read with, metres (as real_agent's)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.01, 10.0));
   app.add_option("--ros2-top-speed", o.ros2_robot.twist.top_speed_m_s, "a wheel's speed under F a Twist is read with, metres per second (as real_agent's)")

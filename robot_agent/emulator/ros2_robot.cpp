@@ -20,17 +20,18 @@ std::string default_camera_topic(ImageKind kind) { return kind == ImageKind::kRa
 
 struct Ros2Robot::Endpoints {
   Endpoints(const Ros2RobotConfig& c, Ros2Robot& robot)
-      : participant(c.domain, std::nullopt),
-        cmd_vel(participant, ros2::dds_topic(c.cmd_vel_topic).c_str(), ros2::command_qos(), [&robot](const ros2::Twist& t) { robot.on_twist(t); }),
-        odom(participant, ros2::dds_topic(c.odom_topic).c_str(), ros2::command_qos()) {
-    const std::string camera = ros2::dds_topic(c.camera_topic);
+      : participant(c.domain, std::nullopt), odom(participant, ros2::dds_topic(c.odom_topic).c_str(), ros2::command_qos()) {
+    const std::string camera = ros2::dds_topic(c.camera_topic), cmd = ros2::dds_topic(c.cmd_vel_topic);
     if (c.kind == ImageKind::kRaw) raw.emplace(participant, camera.c_str(), ros2::sensor_data_qos());
     else compressed.emplace(participant, camera.c_str(), ros2::sensor_data_qos());
+    if (c.twist_stamped) stamped.emplace(participant, cmd.c_str(), ros2::command_qos(), [&robot](const ros2::TwistStamped& t) { robot.on_twist(t.twist); });
+    else plain.emplace(participant, cmd.c_str(), ros2::command_qos(), [&robot](const ros2::Twist& t) { robot.on_twist(t); });
   }
   dds::Participant participant;
   std::optional<dds::Writer<ros2::Image>> raw;
   std::optional<dds::Writer<ros2::CompressedImage>> compressed;
-  dds::Reader<ros2::Twist> cmd_vel;
+  std::optional<dds::Reader<ros2::Twist>> plain;  // cmd_vel, as Twist or as TwistStamped
+  std::optional<dds::Reader<ros2::TwistStamped>> stamped;
   dds::Writer<ros2::Odometry> odom;
 };
 
@@ -76,6 +77,13 @@ void Ros2Robot::write_frames() {
       wake_.wait_until(lock, queue_.front().due);
       continue;
     }
+    // A camera driver that falls behind captures fewer frames; it never sends an old one as
+    // new. So of the frames due by now only the newest is written; the rest are superseded.
+    const auto now = Clock::now();
+    while (queue_.size() > 1 && queue_[1].due <= now) {
+      queue_.pop_front();
+      ++superseded_;
+    }
     Frame frame = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();
@@ -106,9 +114,7 @@ void Ros2Robot::write_one(const std::vector<unsigned char>& jpeg) {
 // z = sin(h/2)); twist in the robot's frame from the wheel command in force (twist_drive.h).
 void Ros2Robot::odometry(const RobotPose& pose, WheelCommand in_force) {
   ros2::Odometry o{};
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  o.header.stamp.sec = std::int32_t(ns / 1000000000LL);
-  o.header.stamp.nanosec = std::uint32_t(ns % 1000000000LL);
+  o.header.stamp = ros2::stamp_now();
   std::string frame = "odom", child = "base_footprint";
   o.header.frame_id = frame.data();
   o.child_frame_id = child.data();
