@@ -51,7 +51,9 @@
 // but fixed choice, so the first state of an episode is reproducible). Layouts with bearing
 // instead take the side and sector of the bearing that the LastSeenTracker remembers, carried
 // along by the robot's own motion (move(), called once per primitive with the command sent).
-// The tracker runs only when config.layout has bearing (the layout index() cuts into).
+// The tracker runs only when config.layout has bearing (the layout index() cuts into). With
+// gate it takes only sightings that agree with its prediction or with each other over frames,
+// and follows a ball the robot pushes (last_seen_tracker.h, "Gate"); the bins are the frame's.
 //
 // Walls (layouts with walls): from the field pose the tracker infers from the goal's posts,
 // the distance along the robot's axis to the field's edge, ahead and behind (the centre leaving

@@ -12,12 +12,50 @@
 namespace vbrl {
 namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// The gate's tolerances (header, "Gate"): field units, and fractions of the range from the camera.
+constexpr double kRangeSlack = 6.0, kRangeFraction = 0.375;
+constexpr double kAcrossSlack = 4.5, kAcrossFraction = 0.12;
+}  // namespace
+
+LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated)
+    : camera_(camera), gated_(gated), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
+
+void LastSeenTracker::reset() {
+  ball_known_ = goal_known_ = posts_known_ = false;
+  ball_pending_ = goal_pending_ = posts_pending_ = {};
 }
 
-LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry)
-    : camera_(camera), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
+// Seen from the camera c: ranges within kRangeSlack + kRangeFraction r, and across the line of
+// sight |u x v| / max(|u|, |v|) (the nearer point's offset from the farther's ray) within
+// kAcrossSlack + kAcrossFraction r, r the farther range; never for points on opposite sides.
+bool LastSeenTracker::agree(const Eigen::Vector2d& p, const Eigen::Vector2d& q) const {
+  const Eigen::Vector2d c(camera_.forward_offset, 0.0);
+  const Eigen::Vector2d u = p - c, v = q - c;
+  const double ru = u.norm(), rv = v.norm(), r = std::max(ru, rv);
+  if (r < 1e-9) return true;
+  if (u.dot(v) < 0.0) return false;
+  const double across = std::abs(u.x() * v.y() - u.y() * v.x()) / r;
+  return std::abs(ru - rv) <= kRangeSlack + kRangeFraction * r && across <= kAcrossSlack + kAcrossFraction * r;
+}
 
-void LastSeenTracker::reset() { ball_known_ = goal_known_ = posts_known_ = false; }
+// Taken when it agrees with the memory, or with the sighting waiting, which it then replaces
+// (kGateFrames running agreeing take it); otherwise it waits in its place.
+bool LastSeenTracker::gate_takes(Pending& pending, bool known, const Eigen::Vector2d& p, const Eigen::Vector2d& known_at,
+                                 const Eigen::Vector2d* q, const Eigen::Vector2d* known_other) {
+  const auto both_agree = [&](const Eigen::Vector2d& at, const Eigen::Vector2d* other) {
+    return agree(p, at) && (q == nullptr || agree(*q, *other));
+  };
+  if (known && both_agree(known_at, known_other)) {
+    pending.count = 0;
+    return true;
+  }
+  pending.count = pending.count > 0 && both_agree(pending.at, &pending.other) ? pending.count + 1 : 1;
+  pending.at = p;
+  if (q != nullptr) pending.other = *q;
+  if (pending.count < kGateFrames) return false;
+  pending.count = 0;
+  return true;
+}
 
 // a = forward_offset + z, b = -(u - W/2) z / f.
 Eigen::Vector2d LastSeenTracker::from_image(double centroid_x_px, double depth) const {
@@ -44,7 +82,9 @@ Eigen::Vector2d LastSeenTracker::place(const BlobFeatures& blob, bool cut, doubl
 // Ball: z = f * 6 / D, D = 2 sqrt(area / pi) the equivalent diameter (the discretiser's size cue).
 void LastSeenTracker::see_ball(const BlobFeatures& ball) {
   const double diameter_px = std::max(1.0, 2.0 * std::sqrt(ball.area_px2 / std::numbers::pi));
-  ball_ = place(ball, at_edge(ball), focal_px_ * 2.0 * field::kBallRadius / diameter_px, ball_known_, ball_);
+  const Eigen::Vector2d seen = place(ball, at_edge(ball), focal_px_ * 2.0 * field::kBallRadius / diameter_px, ball_known_, ball_);
+  if (gated_ && !gate_takes(ball_pending_, ball_known_, seen, ball_)) return;
+  ball_ = seen;
   ball_known_ = true;
 }
 
@@ -54,9 +94,11 @@ void LastSeenTracker::see_goal(const BlobFeatures& goal, const BlobFeatures& bal
   const double height_px = std::max(1.0, extent_px > 0.0 ? goal.area_px2 / extent_px : 0.0);
   const bool hidden = ball.visible && ball.max_x_px > goal.min_x_px && ball.min_x_px < goal.max_x_px;
   const bool cut = at_edge(goal) || hidden;
-  goal_ = place(goal, cut, goal_depth(height_px), goal_known_, goal_);
-  goal_known_ = true;
   if (!cut) see_posts(goal);
+  const Eigen::Vector2d seen = place(goal, cut, goal_depth(height_px), goal_known_, goal_);
+  if (gated_ && !gate_takes(goal_pending_, goal_known_, seen, goal_)) return;
+  goal_ = seen;
+  goal_known_ = true;
 }
 
 // h(min_x) = h_l - (h_r - h_l) / 8, h(max_x) = h_r + (h_r - h_l) / 8; z = f 10 / h at each end.
@@ -64,8 +106,11 @@ void LastSeenTracker::see_posts(const BlobFeatures& goal) {
   const double slope = (goal.right_height_px - goal.left_height_px) / 8.0;
   const double h_left = goal.left_height_px - slope, h_right = goal.right_height_px + slope;
   if (goal.max_x_px <= goal.min_x_px || h_left < 1.0 || h_right < 1.0) return;
-  left_post_ = from_image(goal.min_x_px, goal_depth(h_left));
-  right_post_ = from_image(goal.max_x_px, goal_depth(h_right));
+  const Eigen::Vector2d left = from_image(goal.min_x_px, goal_depth(h_left));
+  const Eigen::Vector2d right = from_image(goal.max_x_px, goal_depth(h_right));
+  if (gated_ && !gate_takes(posts_pending_, posts_known_, left, left_post_, &right, &right_post_)) return;
+  left_post_ = left;
+  right_post_ = right;
   posts_known_ = true;
 }
 
@@ -97,6 +142,11 @@ void LastSeenTracker::move(const OwnMotion& measured) {
 
 void LastSeenTracker::carry(const Eigen::Vector2d& d, double c, double s) {
   for (Eigen::Vector2d* p : {&ball_, &goal_, &left_post_, &right_post_}) {
+    const Eigen::Vector2d q = *p - d;
+    *p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
+  }
+  if (!gated_) return;
+  for (Eigen::Vector2d* p : {&ball_pending_.at, &goal_pending_.at, &posts_pending_.at, &posts_pending_.other}) {
     const Eigen::Vector2d q = *p - d;
     *p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
   }

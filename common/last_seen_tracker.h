@@ -35,6 +35,21 @@
 // like the ball and goal, so the robot's field pose follows from them at any time:
 //   heading theta = -atan2(v_b, v_a), v = right post - left post in the robot frame (the
 //   field's +x), and centre = m_field - Rot(theta) m_robot, m the posts' midpoint.
+//
+// Gate (layouts with gate, state_layout.h): a misread frame (a spurious blob, a shifted or
+// rescaled one) would move a remembered object, and dead reckoning would carry the error on.
+// So, as a tracking filter gates its innovation, a sighting is taken only when it agrees with
+// where the memory predicts the object, or, failing that (the object not yet known, or really
+// moved), when kGateFrames sightings running agree with each other: the one not taken waits,
+// carried by dead reckoning like the memory, for the next to agree with it. Two points agree
+// seen from the camera when their ranges differ by at most 6 + 37.5% of the farther and they
+// lie at most 4.5 + 12% of the range apart across the line of sight (about 7 degrees far
+// away): the size cue's depth errs by a few percent and dead reckoning drifts, while a
+// rescaled blob (x0.5 .. x2), a spurious one or a shifted centroid (up to a third of the
+// width, 12 degrees) mostly lands farther off. The posts are gated alike, both at once, so
+// they are placed only from a goal seen consistently. The tolerances are 1.5 times a first
+// choice (4 + 25%, 3 + 8%) that cost clean success from d = 1 (docs/DESIGN.md, "What limits
+// success from d = 1"); 2 times let too many misreads through.
 #pragma once
 
 #include <limits>
@@ -59,7 +74,9 @@ struct OdometryConfig {
 class LastSeenTracker {
  public:
   static constexpr double kMaxDepth = 283.0;  // field units: the field's diagonal
-  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry);
+  static constexpr int kGateFrames = 2;        // sightings running that agree, to move a gated memory
+  // gated: the gate above (layouts with gate).
+  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated = false);
 
   void reset();  // nothing seen yet
   void see_ball(const BlobFeatures& ball);  // visible this frame
@@ -81,6 +98,19 @@ class LastSeenTracker {
   const Eigen::Vector2d& goal() const { return goal_; }
 
  private:
+  // A sighting the gate has not taken yet, carried by dead reckoning; count sightings running
+  // agree with each other (0: none waiting).
+  struct Pending {
+    Eigen::Vector2d at = Eigen::Vector2d::Zero();
+    Eigen::Vector2d other = Eigen::Vector2d::Zero();  // the right post, for the posts' pending pair
+    int count = 0;
+  };
+  bool agree(const Eigen::Vector2d& p, const Eigen::Vector2d& q) const;
+  // Whether a gated memory takes a sighting at p (and, for the posts, q beside it) of an object
+  // known (or not) at known_at (known_other); updates the pending sighting.
+  bool gate_takes(Pending& pending, bool known, const Eigen::Vector2d& p, const Eigen::Vector2d& known_at,
+                  const Eigen::Vector2d* q = nullptr, const Eigen::Vector2d* known_other = nullptr);
+
   Eigen::Vector2d from_image(double centroid_x_px, double depth) const;
   // Depth z = f 10 / h, field units, of a goal column h pixels high (the crossbar is 10 units up).
   double goal_depth(double height_px) const { return focal_px_ * field::kGoalHeight / height_px; }
@@ -101,6 +131,8 @@ class LastSeenTracker {
   const TurnTrig& turn_trig(double dtheta);
 
   CameraConfig camera_;
+  bool gated_;
+  Pending ball_pending_, goal_pending_, posts_pending_;
   TurnTrig turn_trig_;
   OdometryConfig odometry_;
   double focal_px_;

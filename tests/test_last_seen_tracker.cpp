@@ -304,5 +304,73 @@ TEST(LastSeenTracker, ConfirmLayoutsRememberOnlyAnObjectSeenInTwoFramesRunning) 
   EXPECT_TRUE(after("bearing=6,confirm=1", {&nothing, &seen}).ball_visible);
 }
 
+// gate=1: the real geometric camera's features of the robot at (100, 100) facing the goal with
+// the ball 32 ahead of the camera, 5 to the left; a misread frame shows it 52 ahead, 12 to the
+// right (13 degrees the other side, 12 units across the line of sight: outside the gate). One
+// such frame does not move the gated memory, which still holds the ball on the left once it is
+// out of view; the ungated memory takes it and holds it on the right. Two such frames running
+// agree with each other, and the gated memory takes them (a ball that really moved).
+TEST(LastSeenTracker, GateRefusesOneMisreadFrameAndTakesAConsistentOne) {
+  const CameraConfig camera;
+  const RobotPose robot{100.0, 100.0, 90.0};
+  const ImageFeatures truth = geometric_features(camera, robot, 95.0, 140.0);
+  const ImageFeatures misread = geometric_features(camera, robot, 112.0, 160.0);
+  const ImageFeatures out_of_view = geometric_features(camera, robot, 100.0, 60.0);
+  ASSERT_TRUE(truth.ball.visible && misread.ball.visible && !out_of_view.ball.visible);
+  ASSERT_LT(truth.ball.centroid_x_px, camera.image_width_px / 2.0);
+  ASSERT_GT(misread.ball.centroid_x_px, camera.image_width_px / 2.0);
+  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) {
+    DiscretiserConfig config;
+    config.layout = StateLayout::parse(spec);
+    Discretiser d(config, camera);
+    BinnedState s;
+    for (const ImageFeatures* f : frames) s = d.bin(*f, config.layout);
+    return s;
+  };
+  const BinnedState once = after("bearing=6,gate=1", {&truth, &truth, &misread, &out_of_view});
+  EXPECT_FALSE(once.ball_visible);
+  EXPECT_EQ(once.ball_sector, 0);
+  EXPECT_EQ(once.ball_lost, int(LostSide::kLeft));
+  const BinnedState ungated = after("bearing=6", {&truth, &truth, &misread, &out_of_view});
+  EXPECT_EQ(ungated.ball_lost, int(LostSide::kRight));
+  const BinnedState twice = after("bearing=6,gate=1", {&truth, &truth, &misread, &misread, &out_of_view});
+  EXPECT_EQ(twice.ball_lost, int(LostSide::kRight));
+  EXPECT_EQ(twice.ball_sector, ungated.ball_sector);
+  // Never seen before: one frame is not taken, two running are.
+  EXPECT_EQ(after("bearing=6,gate=1", {&truth, &out_of_view}).ball_sector, -1);
+  EXPECT_EQ(after("bearing=6,gate=1", {&truth, &truth, &out_of_view}).ball_lost, int(LostSide::kLeft));
+  // The visible bins are the frame's, gate or not.
+  EXPECT_EQ(after("bearing=6,gate=1", {&truth, &truth, &misread}), after("bearing=6", {&truth, &truth, &misread}));
+}
+
+// gate=1 and the posts: the robot 20 from the back line facing the goal (180 away, whole in
+// view: the edge near behind); a misread goal, twice the size (as a rescaled blob, or the goal
+// seen from 80 nearer), places no posts, so the wall bin the posts give stays the true goal's;
+// two such frames running do place them (and the edge is then 100 behind: none near).
+TEST(LastSeenTracker, GatePlacesPostsOnlyFromAGoalSeenConsistently) {
+  const CameraConfig camera;
+  DiscretiserConfig config;
+  config.layout = StateLayout::parse("bearing=6,walls=1,gate=1");
+  const ImageFeatures truth = geometric_features(camera, {100.0, 20.0, 90.0}, 5.0, 5.0);
+  ASSERT_TRUE(truth.goal.visible && !truth.ball.visible);
+  ASSERT_GT(truth.goal.min_x_px, 0.5);
+  ASSERT_LT(truth.goal.max_x_px, camera.image_width_px - 0.5);
+  const ImageFeatures misread = geometric_features(camera, {100.0, 100.0, 90.0}, 5.0, 5.0);
+  ASSERT_TRUE(misread.goal.visible);
+  Discretiser once(config, camera);
+  DiscretiserConfig plain = config;
+  plain.layout = StateLayout::parse("bearing=6,walls=1");
+  Discretiser ungated(plain, camera);
+  for (const ImageFeatures* f : {&truth, &truth, &misread}) {
+    once.bin(*f, config.layout);
+    ungated.bin(*f, plain.layout);
+  }
+  EXPECT_EQ(once.bin(ImageFeatures{}, config.layout).wall, 2);
+  EXPECT_EQ(ungated.bin(ImageFeatures{}, plain.layout).wall, 0);
+  Discretiser twice(config, camera);
+  for (const ImageFeatures* f : {&truth, &truth, &misread, &misread}) twice.bin(*f, config.layout);
+  EXPECT_EQ(twice.bin(ImageFeatures{}, config.layout).wall, 0);
+}
+
 }  // namespace
 }  // namespace vbrl
