@@ -18,7 +18,9 @@
 // --eval-keepers LEVELS evaluates the final table again against each ("success_keeper", and
 // the d = 1 outcomes "outcomes_keeper_d1"). --trace FILE writes the final d = 1 evaluation's primitives (start j is
 // run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log;
-// --trace-difficulty D traces an evaluation of its own at D instead ("traced").
+// --trace-difficulty D traces an evaluation of its own at D instead ("traced"). --learn-noise P
+// and --search-noise P have the learning and the search see geometric frames disturbed with
+// per-frame probability P (vision_noise.h), where they otherwise see noise-free ones.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -49,10 +51,15 @@ struct Options {
   std::uint64_t eval_seed = 2026;
   std::string trace_path;  // the final d = 1 evaluation's primitives as a trace CSV; empty: none
   double trace_difficulty = 1.0;  // other than 1: trace an evaluation of its own at this d instead
-  // The final evaluations' vision (learning and the search always see geometric, noise-free
-  // frames): "render" draws and segments each frame, eval_noise disturbs it (sim_agent --noise).
+  // The final evaluations' vision (learning and the search see geometric frames, noise-free
+  // unless learn_noise / search_noise): "render" draws and segments each frame, eval_noise disturbs it (sim_agent --noise).
   std::string eval_vision = "geometric";
   double eval_noise = 0.0;
+  // The learning's and the search's own vision noise, geometric frames disturbed as by
+  // sim_agent --vision geometric --noise P (vision_noise.h's perturb_features): 0, the
+  // noise-free frames, by default.
+  double learn_noise = 0.0;
+  double search_noise = 0.0;
   std::string eval_keeper;  // the final evaluations against a scripted keeper (keeper_script.h); empty: none
   // More evaluations of the same table, one per keeper level as given ("none": the empty field).
   std::vector<std::string> eval_keepers;
@@ -70,10 +77,13 @@ struct Options {
 // The policy search (policy_search.h) from the learned table, seeded like the learning. The
 // learned table's success (docs/EVALUATION.md) goes to "learned_success"; the learner then holds the
 // searched table, which every later evaluation measures.
+// rc is the noise-free robot; the search's candidates play with o.search_noise.
 void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, nlohmann::json& out) {
   out["learned_success"] = vbrl::evaluate_every_d(learner, rc, o.eval_starts, o.eval_seed);
   o.search.seed = learner.config().seed;
-  const vbrl::PolicySearchResult r = vbrl::search_policy(learner.config(), rc, learner.table().values(), o.search);
+  vbrl::SimRobotConfig searched = rc;
+  searched.noise = o.search_noise;
+  const vbrl::PolicySearchResult r = vbrl::search_policy(learner.config(), searched, learner.table().values(), o.search);
   learner.replace_table(r.q);
   out["search"] = vbrl::to_json(r, o.search);
 }
@@ -109,9 +119,15 @@ int main(int argc, char** argv) {
   app.add_option("--search-threads", o.search.threads, "the search's replay threads")->check(CLI::Range(1, 64));
   app.add_option("--search-max-primitives", o.search.max_primitives, "the search's work budget in simulated primitives (0: none)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--eval-vision", o.eval_vision, "the final evaluations' vision (learning and search: geometric)")
+  app.add_option("--eval-vision", o.eval_vision, "the final evaluations' vision (learning and search: geometric, --learn-noise, --search-noise)")
       ->check(CLI::IsMember({"geometric", "render"}));
-  app.add_option("--eval-noise", o.eval_noise, "the final evaluations' vision noise (sim_agent --noise; learning and search: none)")
+  app.add_option("--eval-noise", o.eval_noise, "the final evaluations' vision noise (sim_agent --noise; learning and search: --learn-noise, --search-noise)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--learn-noise", o.learn_noise,
+                 "the learning's vision noise: geometric frames disturbed with this per-frame probability (sim_agent --noise; default 0)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--search-noise", o.search_noise,
+                 "the policy search's vision noise: its candidates played through geometric frames disturbed so (default 0)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--keeper", o.eval_keeper,
                  "the final evaluations against a scripted keeper on the goal line: still, or following the ball at this "
@@ -161,11 +177,15 @@ int main(int argc, char** argv) {
   }
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
   const auto t0 = std::chrono::steady_clock::now();
-  vbrl::learn_in_process(learner, rc, {o.episodes, o.robots, config.seed, o.learn_threads, opponents ? &*opponents : nullptr});
+  vbrl::SimRobotConfig learning_robot = rc;
+  learning_robot.noise = o.learn_noise;
+  vbrl::learn_in_process(learner, learning_robot, {o.episodes, o.robots, config.seed, o.learn_threads, opponents ? &*opponents : nullptr});
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},
                      {"train_s", train_s}, {"stage", learner.curriculum().stage()}};
+  if (o.learn_noise > 0) out["learn_noise"] = o.learn_noise;
+  if (o.search_noise > 0) out["search_noise"] = o.search_noise;
   if (opponents) out["keeper_curriculum"] = opponents->to_json();
   if (o.search.tries > 0) search(learner, rc, o, out);
   rc.vision = vbrl::vision_mode(o.eval_vision);
