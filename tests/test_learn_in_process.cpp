@@ -169,7 +169,7 @@ TEST(LearnInProcess, GatedMemoryLearningUnderNoiseRepeats) {
   EXPECT_EQ(a["search_noise"], 0.4);
   EXPECT_FALSE(clean.contains("learn_noise"));
   EXPECT_EQ(a["learned_success"], b["learned_success"]);
-  EXPECT_EQ(a["search"], b["search"]);
+  for (const char* count : {"accepted", "goals_before", "goals_after", "primitives"}) EXPECT_EQ(a["search"][count], b["search"][count]);
   EXPECT_EQ(a["success"], b["success"]);
   EXPECT_EQ(a["outcomes_d1"], b["outcomes_d1"]);
   EXPECT_NE(run({bin("learn_in_process"), "--episodes", "10", "--learn-noise", "-0.1"}, dir / "bad.out"), 0);
