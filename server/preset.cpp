@@ -57,10 +57,20 @@ LearnerConfig rich_319() {
   return c;
 }
 
+// rich-far whose memory trusts one frame less: the layout key gate=1 (state_layout.h) takes a
+// sighting into the dead-reckoned memory only inside a gate around its prediction or once two
+// frames running agree, so a misread frame moves no remembered ball, goal or post
+// (docs/DESIGN.md, "What limits success from d = 1").
+LearnerConfig rich_far_gate() {
+  LearnerConfig c = rich_far();
+  c.states = StateLayout::parse("bearing=6,walls=1,gate=1");
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319"};
+  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319", "rich-far-gate"};
   return names;
 }
 
@@ -71,6 +81,7 @@ LearnerConfig preset_config(std::string_view name) {
   if (name == "rich-optimistic") return rich_optimistic();
   if (name == "rich-far") return rich_far();
   if (name == "rich-319") return rich_319();
+  if (name == "rich-far-gate") return rich_far_gate();
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");

@@ -70,6 +70,14 @@ TEST(Preset, Rich319IsRichOnThePapersStates) {
   EXPECT_EQ(to_json(c), to_json(preset_config("rich")));  // rich otherwise
 }
 
+TEST(Preset, RichFarGateIsRichFarWithTheGatedMemory) {
+  LearnerConfig c = preset_config("rich-far-gate");
+  EXPECT_TRUE(c.states.gate);
+  EXPECT_EQ(c.states.count(), preset_config("rich-far").states.count());
+  c.states = StateLayout::parse("bearing=6,walls=1");
+  EXPECT_EQ(to_json(c), to_json(preset_config("rich-far")));  // rich-far otherwise
+}
+
 TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_THROW(preset_config("richer"), std::invalid_argument);
   try {
