@@ -49,7 +49,19 @@ void Discretiser::reset() {
   goal_last_orient_ = 0;
   tracker_.reset();
   ball_in_view_last_ = goal_in_view_last_ = false;
+  reported_ = waiting_ = -1;
   if (keeper_eye_) keeper_eye_->reset();
+}
+
+// The first frame's state is reported at once; a new one once the next frame agrees.
+int Discretiser::settled(int seen) {
+  if (reported_ < 0 || seen == reported_ || seen == waiting_) {
+    reported_ = seen;
+    waiting_ = -1;
+  } else {
+    waiting_ = seen;
+  }
+  return reported_;
 }
 
 // The bin of the centroid among `bins` equal slices of the width; the centre bin is closed

@@ -52,8 +52,11 @@
 // instead take the side and sector of the bearing that the LastSeenTracker remembers, carried
 // along by the robot's own motion (move(), called once per primitive with the command sent).
 // The tracker runs only when config.layout has bearing (the layout index() cuts into). With
-// gate it takes only sightings that agree with its prediction or with each other over frames,
-// and follows a ball the robot pushes (last_seen_tracker.h, "Gate"); the bins are the frame's.
+// gate it takes only sightings that agree with its prediction or with each other over frames
+// (last_seen_tracker.h, "Gate"); bin() is the frame's. With gate=2, index() also holds the
+// state it last reported until two frames running give the same other state: a misread frame
+// is not acted on, nor does it end the action that runs (the repeater's state change); every
+// true change comes one primitive (1/30 s) late.
 //
 // Walls (layouts with walls): from the field pose the tracker infers from the goal's posts,
 // the distance along the robot's axis to the field's edge, ahead and behind (the centre leaving
@@ -102,10 +105,12 @@ class Discretiser {
  public:
   Discretiser(const DiscretiserConfig& config, const CameraConfig& camera);
 
-  // The state index in config.layout; updates the lost-side memory.
+  // The state index in config.layout; updates the lost-side memory. With gate=2, the state
+  // last reported until two frames running give the same new one.
   int index(const ImageFeatures& features) {
     if (keeper_eye_) return keeper_eye_->look(features.ball, features.robots);
-    return config_.layout.index(bin(features, config_.layout));
+    const int seen = config_.layout.index(bin(features, config_.layout));
+    return config_.layout.gate == 2 ? settled(seen) : seen;
   }
   // The paper's 319-state view of the same features, as the bins of its state index (the bins
   // that index ignores left at their defaults); updates the lost-side memory.
@@ -141,6 +146,7 @@ class Discretiser {
   LostSide side_of(const BlobFeatures& blob) const;
   static void bearing_sector(double bearing_deg, int sectors, int& side, int& sector);
   int wall() const;
+  int settled(int seen);  // gate=2: the reported state after a frame that cut to `seen`
 
   DiscretiserConfig config_;
   double width_px_;
@@ -153,6 +159,9 @@ class Discretiser {
   // Whether each object was in view in the last frame bin() read (layouts with confirm).
   bool ball_in_view_last_ = false, goal_in_view_last_ = false;
   LastSeenTracker tracker_;
+  // gate=2: the state last reported (-1: none since reset()) and the new one the last frame
+  // gave (-1: none waiting).
+  int reported_ = -1, waiting_ = -1;
   std::optional<KeeperEye> keeper_eye_;  // goalie layouts only
 };
 

@@ -56,6 +56,11 @@ std::optional<StateLayout> goalie_from_code(std::uint32_t code) {
   return l;
 }
 
+int parse_gate(std::string_view value) {
+  if (value == "0" || value == "1" || value == "2") return value[0] - '0';
+  throw std::invalid_argument("state layout: gate must be 0, 1 or 2, not '" + std::string(value) + "'");
+}
+
 int parse_bearing(std::string_view value) {
   if (value.size() == 1 && value[0] >= '0' && value[0] <= '7') return value[0] - '0';
   throw std::invalid_argument("state layout: bearing must be a sector count 0..7, not '" + std::string(value) + "'");
@@ -76,7 +81,7 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "walls") l.walls = parse_bool(key, value);
   else if (key == "confirm") l.confirm = parse_bool(key, value);
   else if (key == "keeper") l.keeper = parse_bool(key, value);
-  else if (key == "gate") l.gate = parse_bool(key, value);
+  else if (key == "gate") l.gate = parse_gate(value);
   else if (key == "goalie") l.goalie = parse_goalie_places(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
                                    "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, goalie)");
@@ -122,10 +127,10 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   if (code >> 24 != 0) return goalie_from_code(code);
   StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
                 int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1), bool(code >> 17 & 1)};
-  l.gate = bool(code >> 18 & 1);
+  l.gate = int(code >> 18 & 3);
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
   const bool needs_bearing = (l.walls || l.confirm || l.gate) && !l.bearing;
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || (code >> 19) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || l.gate == 3 || (code >> 20) != 0) return std::nullopt;
   return l;
 }
 
@@ -140,7 +145,7 @@ std::string StateLayout::name() const {
   if (walls) spec += ",walls=1";
   if (confirm) spec += ",confirm=1";
   if (keeper) spec += ",keeper=1";
-  if (gate) spec += ",gate=1";
+  if (gate) spec += ",gate=" + std::to_string(gate);
   return spec;
 }
 

@@ -26,7 +26,9 @@
 //         agrees with where the memory predicts the object (the innovation within a gate, as a
 //         tracking filter's), or when two frames running agree with each other; the posts
 //         likewise (last_seen_tracker.h, "Gate"). A misread frame then moves no remembered
-//         ball, goal or post, and so no wall bin. It replaces confirm.
+//         ball, goal or post, and so no wall bin. It replaces confirm. gate=2 also gates the
+//         state itself: the discretiser reports a new state only once two frames running cut
+//         to it, so one misread frame neither ends the action nor is acted on.
 //   keeper: where the other robots' yellow blob (image_features.h; the keeper, issue 29) stands
 //         against the ball's line of sight, which a pushed ball follows: none (the ball, the
 //         goal or a yellow blob meeting the goal's extent not seen), left of it, on it (the
@@ -96,15 +98,16 @@ struct StateLayout {
   // in its image at `positions` bins, its place along the goal line in K bins); no other key
   // applies. Its indices are keeper_layout.h's: index() and state() are the shooter's layouts' only.
   int goalie = 0;
-  // The dead-reckoned memory (needs bearing; not with confirm, which it replaces) takes a
+  // 1: the dead-reckoned memory (needs bearing; not with confirm, which it replaces) takes a
   // sighting only within the gate around the object's predicted place, or once two frames
   // running agree (last_seen_tracker.h, "Gate"); the posts likewise. The bins are unchanged.
-  bool gate = false;
+  // 2: also the state: a new one is reported only once two frames running give it (discretiser.h).
+  int gate = 0;
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1 and gate=1 with bearing, keeper=1); throws
+  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1 and gate=1|2 with bearing, keeper=1); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12

@@ -3,6 +3,7 @@
 // simulated world says it is (robot frame); and the bearing layouts' sectors follow it.
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -370,6 +371,29 @@ TEST(LastSeenTracker, GatePlacesPostsOnlyFromAGoalSeenConsistently) {
   Discretiser twice(config, camera);
   for (const ImageFeatures* f : {&truth, &truth, &misread, &misread}) twice.bin(*f, config.layout);
   EXPECT_EQ(twice.bin(ImageFeatures{}, config.layout).wall, 0);
+}
+
+// gate=2: the state itself waits for a second frame. The misread frame of the gate test above
+// leaves the reported state the true view's; two such frames running make it the misread
+// view's (the ball really there). gate=1 reports every frame's state as it comes.
+TEST(LastSeenTracker, GateTwoReportsANewStateOnlyWhenTwoFramesRunningGiveIt) {
+  const CameraConfig camera;
+  const RobotPose robot{100.0, 100.0, 90.0};
+  const ImageFeatures truth = geometric_features(camera, robot, 95.0, 140.0);
+  const ImageFeatures misread = geometric_features(camera, robot, 112.0, 160.0);
+  auto states = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) {
+    DiscretiserConfig config;
+    config.layout = StateLayout::parse(spec);
+    Discretiser d(config, camera);
+    std::vector<int> out;
+    for (const ImageFeatures* f : frames) out.push_back(d.index(*f));
+    return out;
+  };
+  const std::vector<int> each = states("bearing=6,gate=1", {&truth, &misread, &truth, &misread, &misread});
+  ASSERT_NE(each[0], each[1]);  // the misread frame is another state
+  EXPECT_EQ(states("bearing=6,gate=2", {&truth, &misread, &truth, &misread, &misread}),
+            (std::vector<int>{each[0], each[0], each[0], each[0], each[1]}));
+  EXPECT_EQ(states("bearing=6,gate=2", {&misread})[0], each[1]);  // an episode's first frame at once
 }
 
 }  // namespace

@@ -141,7 +141,7 @@ TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
   EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 19));  // bit 17 is keeper's, 18 gate's
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 20));  // bit 17 is keeper's, 18-19 gate's
 }
 
 // confirm: the same states (it changes what the memory takes, not the bins), its own code and
@@ -160,8 +160,8 @@ TEST(StateLayout, ConfirmLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 16));
 }
 
-// gate: like confirm, the same states under their own code (bit 18) and name; only with bearing,
-// never with confirm (it replaces it); rich-far's layout keeps its code.
+// gate: like confirm, the same states under their own code (bits 18-19: 1 or 2) and name; only
+// with bearing, never with confirm (it replaces it); rich-far's layout keeps its code.
 TEST(StateLayout, GateLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   const StateLayout plain = StateLayout::parse("bearing=6,walls=1");
   const StateLayout g = StateLayout::parse("bearing=6,walls=1,gate=1");
@@ -176,7 +176,13 @@ TEST(StateLayout, GateLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   for (int i = 0; i < g.count(); i += 97) EXPECT_EQ(g.label(i), plain.label(i));
   EXPECT_THROW(StateLayout::parse("gate=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,confirm=1,gate=1"), std::invalid_argument);
-  EXPECT_THROW(StateLayout::parse("bearing=6,gate=2"), std::invalid_argument);
+  const StateLayout g2 = StateLayout::parse("bearing=6,walls=1,gate=2");
+  EXPECT_EQ(g2.code(), plain.code() | 2u << 18);
+  EXPECT_EQ(StateLayout::from_code(g2.code()), g2);
+  EXPECT_EQ(StateLayout::parse(g2.name()), g2);
+  EXPECT_EQ(g2.count(), plain.count());
+  EXPECT_THROW(StateLayout::parse("bearing=6,gate=3"), std::invalid_argument);
+  EXPECT_FALSE(StateLayout::from_code(plain.code() | 3u << 18));
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 18));
   EXPECT_FALSE(StateLayout::from_code(StateLayout::parse("bearing=6,confirm=1").code() | 1u << 18));
 }
@@ -196,7 +202,7 @@ TEST(StateLayout, KeeperLayoutsAddTheKeeperAgainstTheBallsLine) {
   EXPECT_EQ(k.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,keeper=1");
   EXPECT_EQ(plain.name().find("keeper"), std::string::npos);
   EXPECT_THROW(StateLayout::parse("keeper=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 19));
+  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 20));
   // A view's keeper bins are its plain index times 4 plus the bin.
   BinnedState s;
   s.ball_visible = s.goal_visible = true;
