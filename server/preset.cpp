@@ -57,13 +57,14 @@ LearnerConfig rich_319() {
   return c;
 }
 
-// rich-far whose memory trusts one frame less: the layout key gate=1 (state_layout.h) takes a
-// sighting into the dead-reckoned memory only inside a gate around its prediction or once two
-// frames running agree, so a misread frame moves no remembered ball, goal or post
-// (docs/DESIGN.md, "What limits success from d = 1").
+// rich-far that trusts one frame less: the layout key gate=2 (state_layout.h) takes a sighting
+// into the dead-reckoned memory only inside a gate around its prediction or once two frames
+// running agree, so a misread frame moves no remembered ball, goal or post, and reports a new
+// state only once two frames running give it (docs/DESIGN.md, "What limits success from d = 1":
+// four seeds, d = 1 learned 71.3% -> 84.4% clean, 9.5% -> 19.5% at render noise 0.4).
 LearnerConfig rich_far_gate() {
   LearnerConfig c = rich_far();
-  c.states = StateLayout::parse("bearing=6,walls=1,gate=1");
+  c.states = StateLayout::parse("bearing=6,walls=1,gate=2");
   return c;
 }
 

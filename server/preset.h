@@ -19,9 +19,10 @@
 //   rich-far: rich-optimistic with gamma 0.97 for 0.95: a goal k actions away is worth
 //           0.97^k, so the long approaches of d = 1 starts keep more of their value.
 //   rich-319: rich's learning and rules on the paper's 319 states (the layout "paper").
-//   rich-far-gate: rich-far in "bearing=6,walls=1,gate=1": the same states, with a memory
+//   rich-far-gate: rich-far in "bearing=6,walls=1,gate=2": the same states, with a memory
 //           that takes a sighting only when it agrees with its prediction or with the next
-//           frame's, so a camera that misreads one frame does not move it.
+//           frame's, and a state reported only once two frames running give it, so a camera
+//           that misreads one frame neither moves the memory nor is acted on.
 #pragma once
 
 #include <string>

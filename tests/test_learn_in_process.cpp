@@ -153,18 +153,18 @@ TEST(LearnInProcess, EvaluationThroughNoisyDrawnFramesLearnsTheSameAndRepeats) {
   fs::remove_all(dir);
 }
 
-// gate=1 with --learn-noise and --search-noise: learning and the search see disturbed
+// rich-far-gate (gate=2) with --learn-noise and --search-noise: learning and the search see disturbed
 // geometric frames, seeded like the rest, so twice the same result; the options are written out.
 TEST(LearnInProcess, GatedMemoryLearningUnderNoiseRepeats) {
   const fs::path dir = scratch_dir("gate_noise");
-  const std::vector<std::string> args = {bin("learn_in_process"), "--preset", "rich-far", "--states", "bearing=6,walls=1,gate=1",
+  const std::vector<std::string> args = {bin("learn_in_process"), "--preset", "rich-far-gate",
                                          "--episodes", "300", "--robots", "4", "--eval-starts", "12", "--seed", "3"};
   std::vector<std::string> noisy = args;
   noisy.insert(noisy.end(), {"--learn-noise", "0.4", "--search-tries", "10", "--search-starts", "12", "--search-noise", "0.4"});
   ASSERT_EQ(run(args, dir / "clean.out"), 0);
   const auto [a, b] = run_twice(noisy, dir);
   const nlohmann::json clean = last_json_line(dir / "clean.out");
-  EXPECT_EQ(a["config"]["states"], "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,gate=1");
+  EXPECT_EQ(a["config"]["states"], "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,gate=2");
   EXPECT_EQ(a["learn_noise"], 0.4);
   EXPECT_EQ(a["search_noise"], 0.4);
   EXPECT_FALSE(clean.contains("learn_noise"));

@@ -72,7 +72,7 @@ TEST(Preset, Rich319IsRichOnThePapersStates) {
 
 TEST(Preset, RichFarGateIsRichFarWithTheGatedMemory) {
   LearnerConfig c = preset_config("rich-far-gate");
-  EXPECT_TRUE(c.states.gate);
+  EXPECT_EQ(c.states.gate, 2);
   EXPECT_EQ(c.states.count(), preset_config("rich-far").states.count());
   c.states = StateLayout::parse("bearing=6,walls=1");
   EXPECT_EQ(to_json(c), to_json(preset_config("rich-far")));  // rich-far otherwise
