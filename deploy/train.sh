@@ -13,7 +13,7 @@
 # learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far, the default,
 # rich from optimistic values with gamma 0.97; beyond, on the paper's 319 states; rich,
 # SARSA(lambda) on the bearing=6,walls=1 states; rich-optimistic; rich-319, rich's learning on
-# the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
+# the paper's 319 states; rich-far-gate, rich-far with the gated memory and state; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
 # default 600, rich-* 1500; 0 skips the search), VBRL_SEARCH_STARTS (its training starts at
 # d = 1, default 600, rich-* 1200), VBRL_SEARCH_PRIMITIVES (its work budget, default none,
 # rich-* 110 million primitives; see trainer/policy_search.h).
@@ -64,14 +64,14 @@ if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
 fi
 preset=${VBRL_PRESET:-rich-far}
 default_episodes=15000
-[[ $preset == rich-far ]] && default_episodes=45000  # the preset's figures are for three times the learning
+[[ $preset == rich-far || $preset == rich-far-gate ]] && default_episodes=45000  # the preset's figures are for three times the learning
 episodes=$(( ${VBRL_EPISODES:-$default_episodes} / procs ))  # per process
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 case $preset in
   paper | beyond) search_defaults=(600 600 0) ;;
-  rich | rich-optimistic | rich-far | rich-319) search_defaults=(1500 1200 110000000) ;;
-  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far or rich-319 (got '$preset')" >&2; exit 2 ;;
+  rich | rich-optimistic | rich-far | rich-319 | rich-far-gate) search_defaults=(1500 1200 110000000) ;;
+  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far, rich-319 or rich-far-gate (got '$preset')" >&2; exit 2 ;;
 esac
 search_tries=${VBRL_SEARCH_TRIES:-${search_defaults[0]}}
 search_starts=${VBRL_SEARCH_STARTS:-${search_defaults[1]}}

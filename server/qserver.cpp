@@ -70,11 +70,13 @@ int main(int argc, char** argv) {
                  "alpha, easy missions replayed, Q(lambda 0.8), the chatter and loop rules (loop decay 0.9; the default); rich: beyond's rules with "
                  "SARSA(lambda 0.95, gamma 0.95) and loop decay 0.98 in states with the dead-reckoned bearing of lost objects and the field's edge "
                  "near ahead or behind (bearing=6,walls=1); rich-optimistic: rich with every Q value starting at 0.3; rich-far: "
-                 "rich-optimistic with gamma 0.97; rich-319: rich's learning on the paper's 319 states. "
+                 "rich-optimistic with gamma 0.97; rich-319: rich's learning on the paper's 319 states; rich-far-gate: rich-far with the "
+                 "gated memory and state (bearing=6,walls=1,gate=2). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states,
-                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1,confirm=0|1,keeper=0|1 (walls and confirm need bearing)");
+                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1,confirm=0|1,gate=0|1|2,keeper=0|1 (walls, confirm and gate need bearing; "
+                 "gate replaces confirm)");
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")
       ->check(CLI::Range(1, 4096));
