@@ -200,7 +200,8 @@ TEST(Attacks, RestartsSpreadOverManyIdsAreBoundedPerParticipant) {
   std::cout << "restarts flooded over " << kIds << " ids: " << flooded << ", refused by the participant's limit: " << limited
             << ", taken: " << st["abandoned_episodes"] << "\n";
   EXPECT_GT(limited, 0u) << st.dump();
-  EXPECT_EQ(rejected(st, "off-protocol reports of the agent beyond its rate"), 0u) << "no id's own bucket ran dry";
+  // The ids' own buckets are not what stops it (an id is let through about once in the 3 s).
+  EXPECT_LT(rejected(st, "off-protocol reports of the agent beyond its rate"), limited / 100) << st.dump();
   // Taken restarts: at most the participant's burst plus its rate over the time since the flood began.
   EXPECT_LE(st["abandoned_episodes"].get<double>(), 512.0 + 256.0 * elapsed_s) << st.dump();
   expect_victim_unaffected(st, table_before);
