@@ -124,6 +124,29 @@ TEST(Attacks, ReportsForgedUnderALiveAgentsIdAreRefusedAndTheAgentIsUnaffected) 
   EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// Restarts under `ids` ids of the attacker's own ("<prefix>-<i>"), each a seq 0 of a new episode,
+// the ids in turn, for 3 s at about 50 k reports a second (a pause each 64 keeps the victim's CPU).
+// Returns the reports written.
+long long flood_restarts(Attacker& attacker, const char* prefix, int ids) {
+  std::vector<vbrl_msg_StateReport> mine(static_cast<std::size_t>(ids));
+  for (int i = 0; i < ids; ++i) {
+    mine[std::size_t(i)] = vbrl_msg_StateReport{};
+    std::snprintf(mine[std::size_t(i)].agent_id, sizeof mine[std::size_t(i)].agent_id, "%s-%d", prefix, i);
+    mine[std::size_t(i)].state_layout = StateLayout::paper().code();
+    mine[std::size_t(i)].mode = vbrl_msg_MODE_EVAL;
+  }
+  long long flooded = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < start + 3s) {
+    vbrl_msg_StateReport& r = mine[std::size_t(flooded % ids)];
+    ++r.episode;
+    r.state = int(flooded % 319);
+    attacker.state_writer.write(r);
+    if (++flooded % 64 == 0) std::this_thread::sleep_for(1ms);
+  }
+  return flooded;
+}
+
 // A flood of restarts (seq 0 again and again, each a new episode) under the attacker's own
 // ids: each would cost the server an answer, but restarts are off-protocol and draw on the
 // id's bucket (qserver --off-protocol-rate / --off-protocol-burst, defaults 10/s and 20).
@@ -136,22 +159,8 @@ TEST(Attacks, AFloodOfRestartsIsRateLimitedPerIdAndTheVictimFinishes) {
                  dir / "victim.out");
   Attacker attacker(domain);
   constexpr int kIds = 8;
-  std::vector<vbrl_msg_StateReport> mine(kIds);
-  for (int i = 0; i < kIds; ++i) {
-    mine[i] = vbrl_msg_StateReport{};
-    std::snprintf(mine[i].agent_id, sizeof mine[i].agent_id, "flooder-%d", i);
-    mine[i].state_layout = StateLayout::paper().code();
-    mine[i].mode = vbrl_msg_MODE_EVAL;
-  }
-  long long flooded = 0;
   const auto start = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() < start + 3s) {
-    vbrl_msg_StateReport& r = mine[std::size_t(flooded % kIds)];
-    ++r.episode;
-    r.state = int(flooded % 319);
-    attacker.state_writer.write(r);
-    if (++flooded % 64 == 0) std::this_thread::sleep_for(1ms);  // ~50k reports/s: keep the victim's CPU
-  }
+  const long long flooded = flood_restarts(attacker, "flooder", kIds);
   ASSERT_EQ(victim.wait(120s), 0) << victim.output();
   EXPECT_EQ(nlohmann::json::parse(last_line(dir / "victim.out"))["episodes"], 200);
   const nlohmann::json st = status(domain, dir);
@@ -177,21 +186,8 @@ TEST(Attacks, RestartsSpreadOverManyIdsAreBoundedPerParticipant) {
   Process victim(victim_args(domain, kVictimEvaluation), dir / "victim.out");
   Attacker attacker(domain);
   constexpr int kIds = 1024;
-  std::vector<vbrl_msg_StateReport> mine(kIds);
-  for (int i = 0; i < kIds; ++i) {
-    mine[i] = vbrl_msg_StateReport{};
-    std::snprintf(mine[i].agent_id, sizeof mine[i].agent_id, "spread-%d", i);
-    mine[i].state_layout = StateLayout::paper().code();
-    mine[i].mode = vbrl_msg_MODE_EVAL;
-  }
-  long long flooded = 0;
   const auto start = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() < start + 3s) {
-    vbrl_msg_StateReport& r = mine[std::size_t(flooded % kIds)];
-    ++r.episode;
-    attacker.state_writer.write(r);
-    if (++flooded % 64 == 0) std::this_thread::sleep_for(1ms);
-  }
+  const long long flooded = flood_restarts(attacker, "spread", kIds);
   ASSERT_EQ(victim.wait(120s), 0) << victim.output();
   EXPECT_EQ(nlohmann::json::parse(last_line(dir / "victim.out"))["episodes"], 200);
   const nlohmann::json st = status(domain, dir);
