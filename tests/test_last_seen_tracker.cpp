@@ -29,6 +29,16 @@ Eigen::Vector2d tracker_start(const CameraConfig& camera, const BlobFeatures& ba
   return t.ball();
 }
 
+// The bins a fresh Discretiser in layout `spec` gives after seeing `frames` in turn (no motion).
+BinnedState binned_after(const CameraConfig& camera, const char* spec, std::initializer_list<const ImageFeatures*> frames) {
+  DiscretiserConfig config;
+  config.layout = StateLayout::parse(spec);
+  Discretiser d(config, camera);
+  BinnedState s;
+  for (const ImageFeatures* f : frames) s = d.bin(*f, config.layout);
+  return s;
+}
+
 WheelCommand command(const char* label) { return wheel_command(*parse_action_label(label)); }
 
 // Robot at (100, 100) facing the goal (+y), 100 away; the ball 40 ahead and 5 to the left,
@@ -288,14 +298,7 @@ TEST(LastSeenTracker, ConfirmLayoutsRememberOnlyAnObjectSeenInTwoFramesRunning) 
   ball.min_x_px = 49.0;
   ball.max_x_px = 71.0;
   const ImageFeatures seen{ball, {}}, nothing{};
-  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) {
-    DiscretiserConfig config;
-    config.layout = StateLayout::parse(spec);
-    Discretiser d(config, camera);
-    BinnedState s;
-    for (const ImageFeatures* f : frames) s = d.bin(*f, config.layout);
-    return s;
-  };
+  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) { return binned_after(camera, spec, frames); };
   const BinnedState once = after("bearing=6,confirm=1", {&nothing, &seen, &nothing});
   EXPECT_FALSE(once.ball_visible);
   EXPECT_EQ(once.ball_sector, -1);  // never taken into memory: unseen
@@ -320,14 +323,7 @@ TEST(LastSeenTracker, GateRefusesOneMisreadFrameAndTakesAConsistentOne) {
   ASSERT_TRUE(truth.ball.visible && misread.ball.visible && !out_of_view.ball.visible);
   ASSERT_LT(truth.ball.centroid_x_px, camera.image_width_px / 2.0);
   ASSERT_GT(misread.ball.centroid_x_px, camera.image_width_px / 2.0);
-  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) {
-    DiscretiserConfig config;
-    config.layout = StateLayout::parse(spec);
-    Discretiser d(config, camera);
-    BinnedState s;
-    for (const ImageFeatures* f : frames) s = d.bin(*f, config.layout);
-    return s;
-  };
+  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) { return binned_after(camera, spec, frames); };
   const BinnedState once = after("bearing=6,gate=1", {&truth, &truth, &misread, &out_of_view});
   EXPECT_FALSE(once.ball_visible);
   EXPECT_EQ(once.ball_sector, 0);
