@@ -30,7 +30,7 @@
 #
 # Knobs (environment): PRESETS (default "paper beyond rich"), UNIFORM_PRESETS (presets that also
 # get a uniform-start curve, default: the first), SEEDS, LAYOUTS, VBRL_DOMAIN_BASE (first DDS
-# domain id, default 160; one id per server, 160..199), VBRL_REPRO_RUN (the run directory,
+# domain id, default 160; one id per server, 40 ids from it in turn: 160..199), VBRL_REPRO_RUN (the run directory,
 # default build/reproduce/<time>), VBRL_REPRO_OUT (as --out), VBRL_REPRO_BIN (a directory of
 # already built binaries to use instead of building; the render test's).
 # Layout of the run directory: manifest.txt (the configuration below, one KEY=value a line),
@@ -88,7 +88,7 @@ if [[ $mode == full ]]; then
   LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
   LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
   SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
-  EPISODES10_OF="rich-far:45000"             # exp. 10 and 12: presets that learn longer than EPISODES10
+  EPISODES10_OF="rich-far:45000 rich-far-gate:45000"  # exp. 10 and 12: presets that learn longer than EPISODES10
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
   EXPERT_LAYOUTS="paper relative=1 memory=2 bearing=3 rich"
   EXPERT_SECTORS="12 24 36"
@@ -99,6 +99,9 @@ if [[ $mode == full ]]; then
   SEEDS13="1 2 3"                            # exp. 13: search seeds (and learning seeds)
   SEEDS14="1 2 3 4" STARTS14=500             # exp. 14: learning seeds, evaluation starts per d and keeper
   BLIND_EPISODES=45000 AWARE_EPISODES=90000 GOALIE_EPISODES=20000  # exp. 14: learning episodes
+  SEEDS14X="1 2"                             # exp. 14: seeds of the co-learning and the two-shooter runs
+  COLEARN_EPISODES=20000 COLEARN_STARTS=200 COLEARN_CURVE="1000 100"  # ... co-learning episodes, starts per cell, curve every / starts
+  TEAM_EPISODES=10000                        # ... learning episodes of one and of two shooters against v = 0.25
 else
   SEEDS=${SEEDS:-"1 2"}
   CHECKPOINTS="100 200"
@@ -113,7 +116,7 @@ else
   LAYOUT_EPISODES=200
   LAYOUTS=${LAYOUTS:-"paper bearing=3"}
   SEEDS10="1 2" EPISODES10=300 STARTS10=20
-  EPISODES10_OF="rich-far:900"
+  EPISODES10_OF="rich-far:900 rich-far-gate:900"
   EXPERT_EPISODES=200
   EXPERT_LAYOUTS="paper bearing=3"
   EXPERT_SECTORS="12"
@@ -124,15 +127,20 @@ else
   SEEDS13="1"
   SEEDS14="1" STARTS14=20
   BLIND_EPISODES=900 AWARE_EPISODES=1800 GOALIE_EPISODES=300
+  SEEDS14X="1"
+  COLEARN_EPISODES=300 COLEARN_STARTS=20 COLEARN_CURVE="100 10"
+  TEAM_EPISODES=300
 fi
 BUDGET_PRESETS="beyond rich"
-EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1 rich-319:paper"  # preset:states, as the presets set them (server/preset.cpp)
+EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1 rich-far-gate:bearing=6,walls=1,gate=2 rich-319:paper"  # preset:states, as the presets set them (server/preset.cpp)
 EXP10_DECAYS="0.9 0.98 1"  # exp. 10: loop-rule decays each table is evaluated with (beyond 0.9, rich 0.98, off)
 ORBIT_LAYOUT="bearing=6"   # exp. 13: the layout the hand-written orbit policy is written in
 KEEPER_LEVELS="none still 0.25 0.5 1"  # exp. 14: scripted keepers: none, standing, following the ball at v of the top speed
 KEEPER_D="0 0.3 1"                     # exp. 14: the d of the shooters' table
 BLIND_STATES="bearing=6,walls=1"          # exp. 14: rich-far's layout (server/preset.cpp), keeper-blind
 AWARE_STATES="bearing=6,walls=1,keeper=1" # ... and with the keeper against the ball's line (keeper=1)
+COLEARN_SCHEMES="simultaneous alternating"  # exp. 14: co-learning schemes, each from the same solo shooter (co_learn)
+TEAM_KEEPER=0.25                           # exp. 14: the keeper one and two shooters learn and score against (team_play)
 PRESETS=${PRESETS:-"paper beyond rich"}
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
@@ -220,7 +228,8 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
   EXP10_DECAYS SEEDS14 STARTS14 KEEPER_LEVELS KEEPER_D BLIND_STATES AWARE_STATES BLIND_EPISODES AWARE_EPISODES
-  GOALIE_EPISODES ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
+  GOALIE_EPISODES SEEDS14X COLEARN_SCHEMES COLEARN_EPISODES COLEARN_STARTS COLEARN_CURVE TEAM_KEEPER TEAM_EPISODES
+  ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
   >>"$run/manifest.txt"
@@ -242,7 +251,7 @@ start_server() {
   local store=$1 server_log=$2
   shift 2
   domain=$next_domain
-  next_domain=$((next_domain >= 199 ? 160 : next_domain + 1))
+  next_domain=$((next_domain >= domain_base + 39 ? domain_base : next_domain + 1))
   "$bin/qserver" --store "$store" --domain "$domain" --progress 30 "$@" >"$server_log" 2>&1 &
   server_pid=$!
 }
@@ -571,7 +580,10 @@ done
 # ---- 14. several robots: shooters against scripted keepers, a learning goalkeeper -------------
 # exp14/blind-sSEED.json and aware-sSEED.json (learn_in_process --eval-keepers: the keeper-blind
 # rich-far shooter and the keeper-aware one, learned with LEM's keeper axis), goalie-sSEED.json
-# (learn_keeper: the goalkeeper against the frozen rich-far shooter of that seed).
+# (learn_keeper: the goalkeeper against the frozen rich-far shooter of that seed), over SEEDS14;
+# over SEEDS14X: colearn-sSEED.json with its curves colearn-sSEED-SCHEME.csv (co_learn: shooter
+# and keeper learning against each other, each scheme of COLEARN_SCHEMES) and team-sSEED.json
+# (team_play: goals per minute of one and of two shooters sharing one table against TEAM_KEEPER).
 exp14_run() {  # kind seed
   local levels=${KEEPER_LEVELS// /,}
   local eval=(--eval-starts "$STARTS14" --eval-seed "$EVAL_SEED")
@@ -582,12 +594,20 @@ exp14_run() {  # kind seed
       --episodes "$AWARE_EPISODES" "${eval[@]}" --eval-keepers "$levels" ;;
     goalie) "$bin/learn_keeper" --shooter-episodes "$BLIND_EPISODES" --shooter-seed "$2" --episodes "$GOALIE_EPISODES" \
       --seed "$2" "${eval[@]}" ;;
+    colearn) read -r every starts <<<"$COLEARN_CURVE"
+      "$bin/co_learn" --shooter-seed "$2" --seed "$2" --shooter-episodes "$AWARE_EPISODES" --episodes "$COLEARN_EPISODES" \
+        --schemes "${COLEARN_SCHEMES// /,}" --eval-starts "$COLEARN_STARTS" --eval-seed "$EVAL_SEED" \
+        --curve-prefix "$run/exp14/colearn-s$2-" --curve-every "$every" --curve-starts "$starts" ;;
+    team) "$bin/team_play" --seed "$2" --shooter-episodes "$BLIND_EPISODES" --team-episodes "$TEAM_EPISODES" \
+      --keeper "$TEAM_KEEPER" --eval-keepers none,still "${eval[@]}" ;;
   esac >"$run/exp14/$1-s$2.json"
 }
 mkdir -p "$run/exp14"
 jobs=()
-# Two at a time, longest kind first (aware about 6 min a seed, goalie 4.5, blind 1): pairs of one kind end together.
+# Two at a time, longest kind first (aware about 6 min a seed, goalie 4.5, blind 1): pairs of one kind end together;
+# then co-learning (a keeper-aware solo shooter, then the schemes) and the two-shooter runs.
 for kind in aware goalie blind; do for seed in $SEEDS14; do jobs+=("$kind $seed"); done; done
+for kind in colearn team; do for seed in $SEEDS14X; do jobs+=("$kind $seed"); done; done
 run_pairs exp14_run "${jobs[@]}"
 log "exp 14: ${#jobs[@]} keeper runs"
 fi  # sections 1 to 14
