@@ -173,7 +173,7 @@ log() {
 
 # ---- build ---------------------------------------------------------------------------------
 tools=(qserver sim_agent store_curve draw_paths table1_log learn_in_process expert_copy orbit_table qrefine
-  learn_keeper results_report progress_step)
+  learn_keeper co_learn team_play results_report progress_step)
 build_log=$run/build.log
 if [[ -n $render_run ]]; then
   tools=(results_report progress_step)
