@@ -625,6 +625,14 @@ done
   --xlabel "training wall time, s" --ylabel "greedy success" --panel-prefix "d = " --ymin 0 --ymax 1 \
   --hline 0.5,0.8 --width 1400 --height 900 >/dev/null
 
+# Section 14's co-learning curve, where the run has one (the manifest's SEEDS14X: a run rendered
+# again may predate it).
+if [[ -n $(sed -n 's/^SEEDS14X=//p' "$run/manifest.txt") ]]; then
+  "$bin/results_report" exp14-colearn-curve "$run" >"$run/exp14/colearning.csv"
+  /usr/bin/python3 "$plots" series --csv "$run/exp14/colearning.csv" --out "$figures/exp14_colearning.png" \
+    --title "Shooter and goalkeeper learning against each other (co_learn), per scheme" \
+    --xlabel "co-learning episodes" --ylabel "share" --ymin 0 --ymax 1 --width 1400 --height 600 >/dev/null
+fi
 if [[ $(realpath -m "$out_dir/figures") != $(realpath -m "$figures") ]]; then  # else they are already there
   mkdir -p "$out_dir/figures"
   rm -f "$out_dir"/figures/exp*.png  # its own figures only: docs/figures/dashboard.png is the browser test's

@@ -20,6 +20,10 @@ std::string render_paper_sections(const RunDirectory& run);
 std::string render_track_sections(const RunDirectory& run);
 // Section 14, several robots: shooters against scripted keepers and the learning goalkeeper.
 std::string render_keeper_section(const RunDirectory& run);
+// Section 14's co-learning figure as the plot CSV (x,series,seed,y,panel): per co-learning
+// curve row of exp14/colearn-sSEED-SCHEME.csv, the learning episodes' goals and saves and the
+// greedy goals at d = 1; one panel per scheme.
+std::string colearn_curve_csv(const RunDirectory& run);
 
 // The options of the policy search for a preset's tables with an option prefix ("--" for
 // qrefine, "--search-" for learn_in_process), as reproduce.sh passes them.

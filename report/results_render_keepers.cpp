@@ -2,7 +2,9 @@
 // figures from reproduce.sh's exp14/: the keeper-blind rich-far shooter and the keeper-aware
 // shooter (layout key keeper=1, LEM's keeper axis) against no keeper and the scripted keepers
 // (learn_in_process --eval-keepers), and the learned goalkeeper's saves beside the scripted
-// keepers' against the frozen rich-far shooter (learn_keeper).
+// keepers' against the frozen rich-far shooter (learn_keeper); the shooter and the keeper
+// learning against each other (co_learn, with its curve as a figure), and one against two
+// shooters on one table (team_play, goals per minute of field time).
 #include <sstream>
 
 #include "report/results_figures.h"
@@ -96,7 +98,121 @@ void goalie_table(const RunDirectory& run, std::ostream& o) {
     << format_spread(field(runs, "train_s", "keeper"), kSec) << " s.\n\n";
 }
 
+// The co-learning runs' JSON, one per seed of SEEDS14X (exp14/colearn-sSEED.json).
+std::vector<InProcess> colearn_runs(const RunDirectory& run) { return runs_of(run, "exp14", "colearn", run.list("SEEDS14X")); }
+
+// A scheme's object of each co-learning run; InputError naming the seed where it is missing.
+std::vector<nlohmann::json> scheme_of(const std::vector<InProcess>& runs, const std::string& scheme) {
+  std::vector<nlohmann::json> out;
+  for (const InProcess& r : runs) {
+    const nlohmann::json& schemes = r.json.value("schemes", nlohmann::json::object());
+    if (!schemes.contains(scheme)) throw InputError("section 14, co-learning seed " + r.seed + ": no scheme \"" + scheme + "\"");
+    out.push_back(schemes[scheme]);
+  }
+  return out;
+}
+
+// objects[i][key][opponent][d] (opponent "" : objects[i][key][d]) over the seeds.
+std::vector<double> cell(const std::vector<nlohmann::json>& objects, const std::string& key, const std::string& opponent,
+                         const std::string& d) {
+  std::vector<double> values;
+  for (const nlohmann::json& o : objects) {
+    const nlohmann::json* at = &o.at(key);
+    if (!opponent.empty()) at = &at->at(opponent);
+    values.push_back(number_at(*at, d, "section 14, " + key + " " + opponent));
+  }
+  return values;
+}
+
+void colearn_table(const RunDirectory& run, std::ostream& o) {
+  const std::vector<InProcess> runs = colearn_runs(run);
+  const std::vector<std::string> ds = run.list("KEEPER_D"), levels = run.list("KEEPER_LEVELS");
+  std::vector<nlohmann::json> before;
+  for (const InProcess& r : runs) before.push_back(r.json.at("pretrained"));
+  o << "| shooter | keeper saves against the solo shooter, d = " << joined_words(ds, " / ") << " |";
+  for (const std::string& level : levels) o << " " << level_name(level) << " |";
+  o << " learned keeper |\n|---|---|" << repeated("---|", levels.size() + 1) << "\n";
+  auto row = [&](const std::string& label, const std::vector<nlohmann::json>& objects, bool with_keeper) {
+    o << "| " << label << " | ";
+    std::vector<std::string> saves;
+    if (with_keeper)
+      for (const std::string& d : ds) saves.push_back(format_spread(cell(objects, "keeper_saves_vs_pretrained", "", d), kPct));
+    o << (with_keeper ? joined_words(saves, " / ") : "-") << " |";
+    for (const std::string& level : levels) {
+      std::vector<std::string> cells;
+      for (const std::string& d : ds) cells.push_back(format_spread(cell(objects, "success", level, d), kPct));
+      o << " " << joined_words(cells, " / ") << " |";
+    }
+    std::vector<std::string> learned;
+    if (with_keeper)
+      for (const std::string& d : ds) learned.push_back(format_spread(cell(objects, "success", "learned", d), kPct));
+    o << " " << (with_keeper ? joined_words(learned, " / ") : "-") << " |\n";
+  };
+  row("solo (before co-learning)", before, false);
+  for (const std::string& scheme : run.list("COLEARN_SCHEMES")) row(scheme, scheme_of(runs, scheme), true);
+  o << "\nShooter cells: greedy success at d = " << joined_words(ds, " / ") << " against each keeper. Wall time of the solo shooter "
+    << format_spread(field(runs, "train_s", "shooter"), kSec) << " s; of the co-learning, per scheme:";
+  for (const std::string& scheme : run.list("COLEARN_SCHEMES")) {
+    std::vector<double> seconds;
+    for (const nlohmann::json& s : scheme_of(runs, scheme)) seconds.push_back(s.at("train_s").get<double>());
+    o << " " << scheme << " " << format_spread(seconds, kSec) << " s";
+  }
+  o << ".\n\n";
+}
+
+// team_play's figures of a table with n shooters on the field against a keeper, over the seeds.
+std::vector<double> team_cell(const std::vector<InProcess>& runs, const std::string& table, const std::string& keeper,
+                              const std::string& n, const std::string& key) {
+  std::vector<double> values;
+  for (const InProcess& r : runs) {
+    const nlohmann::json& at = r.json.at("tables").at(table).at(keeper).at(n);
+    if (!at.contains(key)) throw InputError("section 14, team seed " + r.seed + ": no " + key + " of table " + table);
+    values.push_back(at[key].get<double>());
+  }
+  return values;
+}
+
+void team_table(const RunDirectory& run, std::ostream& o) {
+  const std::vector<InProcess> runs = runs_of(run, "exp14", "team", run.list("SEEDS14X"));
+  const std::string keeper = run.setting("TEAM_KEEPER");
+  std::vector<std::string> keepers = {"none", "still"};
+  if (keeper != "none" && keeper != "still") keepers.push_back(keeper);
+  o << "| table | shooters on the field |";
+  for (const std::string& k : keepers) o << " " << level_name(k) << ": goals per minute |";
+  o << " contact, s per minute (" << level_name(keeper) << ") |\n|---|---:|" << repeated("---:|", keepers.size() + 1) << "\n";
+  for (const auto& [table, label] : {std::pair{"solo", "learned alone"}, std::pair{"one", "then one shooter against the keeper"},
+                                     std::pair{"two", "then two shooters against the keeper"}}) {
+    for (const std::string n : {"1", "2"}) {
+      o << "| " << label << " | " << n << " |";
+      for (const std::string& k : keepers) o << " " << format_spread(team_cell(runs, table, k, n, "goals_per_minute"), Figure::Rate) << " |";
+      o << " " << (n == "2" ? format_spread(team_cell(runs, table, keeper, n, "contact_s_per_minute"), kSec) : std::string("-")) << " |\n";
+    }
+  }
+  o << "\n";
+}
+
 }  // namespace
+
+std::string colearn_curve_csv(const RunDirectory& run) {
+  std::ostringstream out;
+  out << "x,series,seed,y,panel\n";
+  for (const std::string& seed : run.list("SEEDS14X")) {
+    for (const std::string& scheme : run.list("COLEARN_SCHEMES")) {
+      const std::string file = "exp14/colearn-s" + seed + "-" + scheme + ".csv";
+      const auto rows = run.csv(file);
+      if (rows.size() < 2 || rows[0].size() < 7 || rows[0][4] != "shooter_success" || rows[0][6] != "greedy_goals_d1")
+        throw InputError(run.path(file) + ": not a co_learn curve (episodes,...,shooter_success,keeper_saves,greedy_goals_d1)");
+      for (std::size_t i = 1; i < rows.size(); ++i) {
+        if (rows[i].size() < 7) throw InputError(run.path(file) + ":" + std::to_string(i + 1) + ": fewer than 7 fields");
+        out << rows[i][0] << ",shooter's goals in its learning episodes," << seed << ',' << rows[i][4] << ',' << scheme << '\n';
+        out << rows[i][0] << ",keeper's saves in the learning episodes," << seed << ',' << rows[i][5] << ',' << scheme << '\n';
+        out << rows[i][0] << ",greedy shooter's goals at d = 1 against the greedy keeper," << seed << ',' << rows[i][6] << ',' << scheme
+            << '\n';
+      }
+    }
+  }
+  return out.str();
+}
 
 std::string render_keeper_section(const RunDirectory& run) {
   const std::string seeds = run.setting("SEEDS14"), starts = run.setting("STARTS14"), eval_seed = run.setting("EVAL_SEED");
@@ -120,6 +236,30 @@ std::string render_keeper_section(const RunDirectory& run) {
     << "own camera (layout `goalie`) against its greedy policy. Saves: the share of starts the shooter does not score from, for the\n"
     << "scripted keepers and the learned one against the same shooter.\n\n";
   goalie_table(run, o);
+  if (run.list("SEEDS14X").empty()) {
+    o << "Co-learning and two shooters were not run (SEEDS14X is empty).\n\n";
+    return o.str();
+  }
+  const std::string seeds_x = run.setting("SEEDS14X");
+  const std::vector<std::string> curve = run.list("COLEARN_CURVE");
+  o << "**Learning against each other.** `build/bin/co_learn --shooter-seed N --seed N --shooter-episodes " << run.setting("AWARE_EPISODES")
+    << " --episodes " << run.setting("COLEARN_EPISODES") << " --schemes " << joined_words(run.list("COLEARN_SCHEMES"), ",")
+    << " --eval-starts " << run.setting("COLEARN_STARTS") << " --eval-seed " << eval_seed << "`, seeds `" << seeds_x
+    << "`: the keeper-aware shooter learns\nalone as above, then a copy of it and an empty keeper learn together, per scheme "
+    << "(docs/DESIGN.md, \"Co-learning and two shooters\"):\nsimultaneous, both every episode; alternating, turns of 2500 episodes, the "
+    << "other role frozen. Greedy, " << run.setting("COLEARN_STARTS") << " starts per d.\n\n";
+  colearn_table(run, o);
+  o << "![co-learning](figures/exp14_colearning.png)\n\nThe co-learning curve: per "
+    << (curve.empty() ? std::string("?") : curve[0]) << " co-learning episodes, the share of the learning episodes that met the keeper "
+    << "and scored, and the greedy shooter's goals against the greedy keeper from "
+    << (curve.size() > 1 ? curve[1] : std::string("?")) << " starts at d = 1 (mean line, min-max band over the seeds).\n\n";
+  o << "**Two shooters, one table.** `build/bin/team_play --seed N --shooter-episodes " << run.setting("BLIND_EPISODES")
+    << " --team-episodes " << run.setting("TEAM_EPISODES") << " --keeper " << run.setting("TEAM_KEEPER")
+    << " --eval-keepers none,still --eval-starts " << starts << " --eval-seed " << eval_seed << "`, seeds `" << seeds_x
+    << "`: a keeper-aware shooter\nlearned alone, then two copies of its table learn on against the keeper, one with one shooter on the field "
+    << "and one with two sharing it.\nEach table is evaluated greedily at d = 1 with one and with two shooters; goals per minute of field "
+    << "time, and for two the seconds per minute the robots touch.\n\n";
+  team_table(run, o);
   return o.str();
 }
 

@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
   CLI::App* curve = app.add_subcommand("exp1-curve", "section 1's plot CSV");
   curve->add_option("run", run_dir)->required();
   curve->add_option("axis", axis)->required()->check(CLI::IsMember({"episodes", "train_s"}));
+  CLI::App* colearn = app.add_subcommand("exp14-colearn-curve", "section 14's co-learning plot CSV");
+  colearn->add_option("run", run_dir)->required();
   CLI::App* keys = app.add_subcommand("manifest-keys", "the keys manifest.txt must hold, one a line, in order");
   CLI11_PARSE(app, argc, argv);
 
@@ -87,6 +89,8 @@ int main(int argc, char** argv) {
       std::cout << vbrl::report::common_goal_episodes(list_a, list_b, count) << "\n";
     } else if (*curve) {
       std::cout << vbrl::report::exp1_curve_csv(RunDirectory(run_dir), axis == "train_s");
+    } else if (*colearn) {
+      std::cout << vbrl::report::colearn_curve_csv(RunDirectory(run_dir));
     } else if (*keys) {
       for (const vbrl::report::ManifestKey& k : vbrl::report::manifest_keys()) std::cout << k.name << "\n";
     }

@@ -23,7 +23,10 @@ std::string fixed(double value, int decimals) {
 namespace {
 
 double scale(Figure figure) { return figure == Figure::Percent ? 100.0 : 1.0; }
-int decimals(Figure figure) { return figure == Figure::Count ? 0 : 1; }
+int decimals(Figure figure) {
+  if (figure == Figure::Count) return 0;
+  return figure == Figure::Rate ? 2 : 1;
+}
 
 }  // namespace
 

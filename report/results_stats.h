@@ -23,9 +23,9 @@ struct Spread {
 std::optional<Spread> spread_of(const std::vector<double>& values);
 
 // How a figure is written: Percent multiplies a ratio by 100 and appends "%".
-enum class Figure { Percent, Seconds, Count };
+enum class Figure { Percent, Seconds, Count, Rate };
 
-// One value as RESULTS.md writes it: Percent "91.2%", Seconds "12.1", Count "1115".
+// One value as RESULTS.md writes it: Percent "91.2%", Seconds "12.1", Count "1115", Rate "1.87".
 std::string format_value(double value, Figure figure);
 
 // "mean (min-max)" of values, e.g. "91.2% (73.5-100.0)"; one value alone "91.2%"; none "n/a".

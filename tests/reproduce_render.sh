@@ -17,12 +17,14 @@ fail() { echo "reproduce_render: FAIL: $*" >&2; exit 1; }
 docs_state() {
   (cd "$1/docs" && find . -type f -printf '%p %T@\n' | sort && find . -type f -print0 | sort -z | xargs -0 sha256sum)
 }
-# check_rendered DIR: DIR/RESULTS.md and DIR/figures/exp1_*.png written by this run.
+# check_rendered DIR: DIR/RESULTS.md (with section 14's co-learning) and DIR/figures/exp1_*.png and
+# exp14_colearning.png written by this run.
 check_rendered() {
   local dir=$1 figure
   [[ -s $dir/RESULTS.md && $dir/RESULTS.md -nt $work/stamp ]] || fail "no fresh $dir/RESULTS.md"
   grep -q '^# ' "$dir/RESULTS.md" || fail "$dir/RESULTS.md has no title"
-  for figure in exp1_success_vs_episodes exp1_success_vs_walltime; do
+  grep -qF "**Learning against each other.**" "$dir/RESULTS.md" || fail "$dir/RESULTS.md has no co-learning in section 14"
+  for figure in exp1_success_vs_episodes exp1_success_vs_walltime exp14_colearning; do
     [[ -s $dir/figures/$figure.png && $dir/figures/$figure.png -nt $work/stamp ]] || fail "no fresh $dir/figures/$figure.png"
   done
 }
