@@ -39,8 +39,9 @@
 #               default 3); the flooder pinned to its own core (domain VBRL_BENCH_DOMAIN + 12);
 #               then, against a server a 16-robot sim_agent learns with, floods of REQ_TABLE,
 #               REQ_STATUS, view requests and agent ids (flood_client --kind): the learning rate
-#               kept under each, and qserver's resident memory before, at the end and 10 s after
-#               (domain VBRL_BENCH_DOMAIN + 13)
+#               kept under each, and qserver's resident memory before, at the end and 10 s after,
+#               also against a control run with no flood (attack "none": the memory the server
+#               takes by itself meanwhile) (domain VBRL_BENCH_DOMAIN + 13)
 # Sections: `deploy/bench.sh [vision] [sim] [loop] [scale] [batch] [learning] [security] [kill] [flood]`
 # runs only the named sections (default: all nine); build/bench.json then holds only their rows.
 set -euo pipefail
@@ -527,7 +528,11 @@ stop_server
 # stands for another host: it has the last core, the server and the victim the others.
 attack_domain=$((domain0 + 13))
 victim_cpus=0-$((last_cpu > 0 ? last_cpu - 1 : 0))
-for attack in control-table control-status view ids; do
+# "none" is the control: the same server, victim and schedule with one status request a second
+# (within every budget), so the memory a server takes by itself meanwhile (SQLite's page cache
+# filling, the store's growth) is not charged to a flood: each flood's RSS 10 s after is also
+# given against the control's at the same moment.
+for attack in none control-table control-status view ids; do
   taskset -c "$victim_cpus" "$bin/qserver" --domain "$attack_domain" --store "$work/attack-$attack.sqlite" --progress 5 \
     >"$work/attack-$attack.log" 2>&1 &
   server_pid=$!
@@ -536,6 +541,7 @@ for attack in control-table control-status view ids; do
     >"$work/attack-$attack-victim.txt" 2>&1 &
   victim_pid=$!
   case $attack in
+    none) args=(--kind control --request status --ids 1 --rate 1) ;;
     control-*) args=(--kind control --request "${attack#control-}" --ids 1000) ;;
     view) args=(--kind view --ids 500 --victim-prefix victim --victim-robots 16) ;;
     ids) args=(--kind ids --participants 10 --ids 4096) ;;
@@ -555,6 +561,14 @@ for attack in control-table control-status view ids; do
     row "flood.attack_${attack}_rss_${when}_kb" "$(json_field "rss_${when}_kb" "$fields")" kB \
       "qserver resident memory $when the $attack flood (after: 10 s after its end)"
   done
+  if [[ $attack == none ]]; then
+    none_after=$(json_field rss_after_kb "$fields") none_kept=$(figure flood.attack_none_learn_kept)
+  else
+    row "flood.attack_${attack}_learn_kept_over_none" "$(calc "$(figure "flood.attack_${attack}_learn_kept") / $none_kept")" ratio \
+      "the $attack flood's learn_kept / the control's (attack none: the same windows with no flood, what the machine's own noise gives); target >= 0.8"
+    row "flood.attack_${attack}_rss_after_over_none" "$(calc "$(json_field rss_after_kb "$fields") / $none_after")" ratio \
+      "qserver resident memory 10 s after the $attack flood / the control's (attack none, one status request a second) at the same moment of its run; target <= 1.2"
+  fi
 done
 fi
 

@@ -45,7 +45,7 @@ int ActionSelection::loop_ranked(const QTable& q, AgentRecord& rec, int state, i
   double score[kNumActions];
   for (int a = 0; a < kNumActions; ++a) {
     const double v = q.value(state, a);
-    const double shrink = std::pow(loop_decay_, double(answered[a]));
+    const double shrink = answered[a] == 0 ? 1.0 : std::pow(loop_decay_, double(answered[a]));  // pow(x, 0) is 1 exactly
     score[a] = a == excluded || !std::isfinite(v) ? -kInf : v >= 0.0 ? v * shrink : v / shrink;
   }
   const int a = greedy_action(score, state, excluded);

@@ -5,7 +5,7 @@
 
 namespace vbrl {
 
-std::optional<AdmissionRefusal> AgentOwners::admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now) {
+std::optional<AdmissionRefusal> AgentOwners::admit(std::string_view id, const dds::ParticipantKey& sender, Clock::time_point now) {
   if (const auto it = owners_.find(id); it != owners_.end()) {
     if (it->second.participant != sender) return refuse(AdmissionRefusal::kNotOwner);
     it->second.last_seen = now;
@@ -17,7 +17,7 @@ std::optional<AdmissionRefusal> AgentOwners::admit(const std::string& id, const 
     return refuse(AdmissionRefusal::kAgentLimit);
   }
   ++peer.agents;
-  owners_.emplace(id, Owner{sender, now, Bucket{config_.off_protocol_burst, now}});
+  owners_.emplace(std::string(id), Owner{sender, now, Bucket{config_.off_protocol_burst, now}});
   return std::nullopt;
 }
 

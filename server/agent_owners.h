@@ -15,10 +15,12 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "common/dds_identity.h"
+#include "common/string_map.h"
 #include "server/admission.h"
 
 namespace vbrl {
@@ -50,7 +52,7 @@ class AgentOwners {
 
   // May `sender` send under `id` now? Claims a new id for it; nullopt when it may, else why
   // not (counted).
-  std::optional<AdmissionRefusal> admit(const std::string& id, const dds::ParticipantKey& sender, Clock::time_point now);
+  std::optional<AdmissionRefusal> admit(std::string_view id, const dds::ParticipantKey& sender, Clock::time_point now);
   // May `sender` name `partition` as a reply partition? Counts it against its share once.
   bool admit_partition(const std::string& partition, const dds::ParticipantKey& sender);
   void partition_closed(const std::string& partition);  // the server dropped its writer
@@ -90,7 +92,7 @@ class AgentOwners {
   std::optional<AdmissionRefusal> refuse(AdmissionRefusal why);  // counts it, returns it
 
   AgentOwnersConfig config_;
-  std::unordered_map<std::string, Owner> owners_;
+  StringMap<Owner> owners_;
   std::map<dds::ParticipantKey, Peer> peers_;
   std::unordered_map<std::string, dds::ParticipantKey> partitions_;  // reply partition -> who named it first
   AdmissionCounts refused_;

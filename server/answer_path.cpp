@@ -125,10 +125,12 @@ void AnswerPath::answer_batch_locked(const vbrl_msg_StateBatch& b, const dds::Pa
     return;
   }
   batch_answers_.clear();
+  BatchMembers::Ids* members = nullptr;  // the batch's, looked up at its first admitted entry
   for (std::uint32_t i = 0; i < b.reports._length; ++i) {
     const vbrl_msg_StateReport& m = b.reports._buffer[i];
     if (!admit_locked(m, sender, now)) continue;
-    batch_members_.add(wire_view(b.batch_id), wire_view(m.agent_id), sender);
+    if (!members) members = &batch_members_.of(wire_view(b.batch_id));
+    BatchMembers::note(*members, wire_view(m.agent_id), sender);
     const std::string_view own = wire_view(m.reply_partition);
     if (!own.empty() && own != partition) {  // the answer goes to the batch's partition: no other may be named
       refused_.count(AdmissionRefusal::kBadReplyPartition);
@@ -167,7 +169,7 @@ void AnswerPath::batch_gone_locked(const std::string& batch_id, const dds_sample
 
 bool AnswerPath::admit_locked(const vbrl_msg_StateReport& m, const dds::ParticipantKey& sender, TimePoint now) {
   // The id must be the sender's (or new to the server), before anything reads the report.
-  const std::optional<AdmissionRefusal> refused = owners_.admit(from_wire(m.agent_id), sender, now);
+  const std::optional<AdmissionRefusal> refused = owners_.admit(wire_view(m.agent_id), sender, now);
   if (refused) warn_rejected(m, refusal_text(*refused));
   return !refused;
 }

@@ -3,12 +3,16 @@
 
 namespace vbrl {
 
-void BatchMembers::add(std::string_view batch_id, std::string_view agent_id, const dds::ParticipantKey& sender) {
+BatchMembers::Ids& BatchMembers::of(std::string_view batch_id) {
   auto it = members_.find(batch_id);
   if (it == members_.end()) it = members_.emplace(std::string(batch_id), Ids{}).first;
-  const auto member = it->second.find(agent_id);
-  if (member == it->second.end()) {
-    it->second.emplace(std::string(agent_id), sender);
+  return it->second;
+}
+
+void BatchMembers::note(Ids& ids, std::string_view agent_id, const dds::ParticipantKey& sender) {
+  const auto member = ids.find(agent_id);
+  if (member == ids.end()) {
+    ids.emplace(std::string(agent_id), sender);
   } else {
     member->second = sender;
   }

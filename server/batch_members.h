@@ -9,27 +9,28 @@
 
 #include <string>
 #include <string_view>
-#include <unordered_map>
-
 #include "common/dds_identity.h"
+#include "common/string_map.h"
 
 namespace vbrl {
 
 class BatchMembers {
  public:
+  using Ids = StringMap<dds::ParticipantKey>;
   // Entry `agent_id` came in batch `batch_id` from `sender`.
-  void add(std::string_view batch_id, std::string_view agent_id, const dds::ParticipantKey& sender);
+  void add(std::string_view batch_id, std::string_view agent_id, const dds::ParticipantKey& sender) {
+    note(of(batch_id), agent_id, sender);
+  }
+  // The ids batch `batch_id` has carried (created empty): a batch's entries are noted in it
+  // with note(), the batch looked up once.
+  Ids& of(std::string_view batch_id);
+  static void note(Ids& ids, std::string_view agent_id, const dds::ParticipantKey& sender);
   // The ids batch_id carried and who sent each, forgotten here.
-  struct StringHash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-  };
-  using Ids = std::unordered_map<std::string, dds::ParticipantKey, StringHash, std::equal_to<>>;
   Ids take(std::string_view batch_id);
   std::size_t batches() const { return members_.size(); }
 
  private:
-  std::unordered_map<std::string, Ids, StringHash, std::equal_to<>> members_;
+  StringMap<Ids> members_;
 };
 
 }  // namespace vbrl

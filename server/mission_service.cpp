@@ -36,7 +36,7 @@ void MissionService::on_available() {
       if (!m) return release_.on_instance_gone(from_wire(key.agent_id), info, *senders_);
       const std::optional<dds::ParticipantKey> sender = senders_->participant(info.publication_handle);
       if (!sender) return refused_.count(AdmissionRefusal::kNotOwner);  // its writer left before the sample was taken
-      if (owners_.admit(from_wire(m->agent_id), *sender, now)) return;  // refused, and counted by the owners
+      if (owners_.admit(wire_view(m->agent_id), *sender, now)) return;  // refused, and counted by the owners
       answer_locked(*m, *sender, now);
     });
   } catch (const std::exception& e) {

@@ -28,6 +28,7 @@
 
 #include "common/dds.h"
 #include "common/dds_identity.h"
+#include "common/string_map.h"
 #include "server/admission.h"
 #include "server/agent_owners.h"
 #include "server/matched_readers.h"
@@ -105,15 +106,11 @@ class ReplyRoutes {
   bool reaches_sender(MatchedReaders& readers, std::string_view partition, const dds::ParticipantKey& sender, AdmissionRefusal* why);
   std::nullptr_t refuse(AdmissionRefusal refusal, AdmissionRefusal* why);
 
-  struct StringHash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-  };
   const dds::Participant& participant_;
   AgentOwners& owners_;
   std::size_t max_partitions_;
   Route default_route_;  // the default partition's, never retired
-  std::unordered_map<std::string, Route, StringHash, std::equal_to<>> routes_;  // reply partition -> writers
+  StringMap<Route> routes_;  // reply partition -> writers
   std::vector<Retired> retired_;
   std::vector<dds_entity_t> unflushed_;  // writers written since the last flush
   AdmissionCounts refused_;
