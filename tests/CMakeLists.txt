@@ -72,6 +72,8 @@ vbrl_add_test(test_batch vbrl_common qserver qctl sim_agent)
 vbrl_add_test(test_checkpointer vbrl_server)
 vbrl_add_test(test_control_service vbrl_server)
 vbrl_add_test(test_mission_service vbrl_server)
+add_subdirectory(old_wire)  # old_mission_client: a client of the protocol before MissionRequest.reply_partition
+vbrl_add_test(test_old_clients vbrl_common qserver old_mission_client)
 vbrl_add_test(test_reply_routes vbrl_server)
 vbrl_add_test(test_status_snapshot vbrl_server)
 vbrl_add_test(test_control_budget vbrl_server)
