@@ -6,8 +6,11 @@
 // the ROS 2 robot itself (rendered frames on the camera topic, every Twist heard on /cmd_vel): a
 // malformed image (wrong size, unknown encoding, corrupt JPEG) is refused, counted and stops the
 // wheels (a zero Twist) until good frames come again (domains 195, 196), and a stalled camera
-// gives a zero Twist at once and exit status 3 (domain 197), and so does a qserver killed
-// mid-action, within a status lease, then exit status 4 (domain 223). And robot_emulator --ros2 seen from
+// gives a zero Twist at once and exit status 3 (domain 197), a closed camera topic a zero Twist at
+// once and a normal end (domain 218), SIGTERM a zero Twist at once (domain 219), and a qserver
+// killed mid-action one within a status lease, then exit status 4 (domain 223). Each of these
+// four faults runs VBRL_FAULT_REPEATS times when set (tests/fault_repeats.h) and prints its stop
+// times' p50 and max. And robot_emulator --ros2 seen from
 // ROS 2: its odometry, and its wheels turned by Twist and stopped when Twists stop (domain 193).
 // The bearing layouts' path with odometry on and off (domain 143), and odometry that is no pose
 // refused (domain 144). TwistStamped on cmd_vel: the loop above drives the emulator so too, and
@@ -18,7 +21,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <mutex>
 #include <random>
 #include <numbers>
@@ -27,7 +29,6 @@
 #include <optional>
 #include <thread>
 
-#include "common/percentile.h"
 #include "robot_agent/emulator/ros2_image_encoder.h"
 #include "robot_agent/real/ros2_camera.h"
 #include "robot_agent/real/ros2_odometry.h"
@@ -36,6 +37,7 @@
 #include "robot_agent/real/twist_drive.h"
 #include "robot_agent/real/twist_sink.h"
 #include "robot_agent/sim/camera_renderer.h"
+#include "tests/fault_repeats.h"
 #include "tests/process.h"
 #include "tests/wait_until.h"
 
@@ -164,10 +166,11 @@ TEST(Ros2Emulator, PublishesOdometryAndTurnsByTwistUntilTheTwistsStop) {
 
 // A ROS 2 robot played by the test: rendered frames of a robot facing the ball and the goal, 30
 // a second, as Image bgr8 on /camera/image_raw or CompressedImage on /camera/image_raw/compressed,
-// each spoiled as the mode says; every Twist on /cmd_vel is kept with the time it arrived.
+// each spoiled as the mode says (stalled: no more frames; closed: the camera's writer deleted, the
+// topic left without its publisher); every Twist on /cmd_vel is kept with the time it arrived.
 class TestRobot {
  public:
-  enum class Mode { kGood, kWrongSize, kUnknownEncoding, kCorruptJpeg, kStalled };
+  enum class Mode { kGood, kWrongSize, kUnknownEncoding, kCorruptJpeg, kStalled, kClosed };
   struct Heard {
     Clock::time_point at;
     bool zero;
@@ -192,14 +195,14 @@ class TestRobot {
     thread_.join();
   }
 
-  // From the next frame on. Returns when the first frame of the mode was written, or, stalled,
-  // when the last frame was (after waiting for one in flight).
+  // From the next frame on. Returns when the first frame of the mode was written, or, stalled or
+  // closed, when the last frame was (after waiting for one in flight).
   Clock::time_point set(Mode mode) {
     mode_ = mode;
     std::this_thread::sleep_for(50ms);
     for (int i = 0; i < 100; ++i, std::this_thread::sleep_for(5ms)) {
       std::lock_guard lock(mutex_);
-      if (mode == Mode::kStalled) return last_written_;
+      if (mode == Mode::kStalled || mode == Mode::kClosed) return last_written_;
       if (written_mode_ == mode) return mode_since_;
     }
     ADD_FAILURE() << "the test robot wrote no frame in the new mode";
@@ -226,6 +229,11 @@ class TestRobot {
       std::this_thread::sleep_until(due);
       const Mode mode = mode_;
       if (mode == Mode::kStalled) continue;
+      if (mode == Mode::kClosed) {
+        raw_.reset();
+        compressed_.reset();
+        return;
+      }
       write(frames_[std::size_t(written_ % 30)], mode);
       std::lock_guard lock(mutex_);
       if (mode != written_mode_) mode_since_ = Clock::now();
@@ -344,18 +352,6 @@ TEST(Ros2Path, ACorruptJpegIsRefusedCountedAndStopsTheWheels) {
   expect_summary_counts_refusals(r, {"image refused: compressed image: a JPEG of", "truncated"});
 }
 
-TEST(Ros2Path, AStalledCameraGivesAZeroTwistAtOnceAndEndsWithStatus3) {
-  RobotRun r(197, ImageKind::kRaw, temp_dir("ros2-stall"), {"--stall-timeout", "1.5"});
-  ASSERT_TRUE(r.robot.driving_after(Clock::time_point{}, 10, 30s)) << "real_agent never drove the robot\n" << r.agent->output();
-  const Clock::time_point last = r.robot.set(TestRobot::Mode::kStalled);
-  const double ms = ms_to_zero_twist(r.robot, last);
-  std::cout << "camera stalled: zero Twist " << ms << " ms after the last frame\n";
-  EXPECT_LE(ms, kStopBoundMs);
-  EXPECT_EQ(r.agent->wait(30s), 3) << r.agent->output();
-  EXPECT_NE(r.agent->output().find("stalled"), std::string::npos) << r.agent->output();
-  EXPECT_EQ(r.server.stop(), 0);
-}
-
 // Milliseconds from `t` to the zero Twist that held (after `t` and after every Twist that
 // drove); nullopt when the last Twist heard drove.
 std::optional<double> ms_to_held_zero_twist(const TestRobot& robot, Clock::time_point t) {
@@ -368,34 +364,96 @@ std::optional<double> ms_to_held_zero_twist(const TestRobot& robot, Clock::time_
   return std::chrono::duration<double, std::milli>(*held - t).count();
 }
 
-// qserver SIGKILLed at a random moment of driving, three times (VBRL_ROS2_KILLS times when set):
-// a zero Twist holds about one status lease later (its writer's DDS liveliness), long before the
-// 5 s action timeout, and the agent goes on to its "server silent" exit. Prints p50 and max; the
-// 1 s bound is ten leases.
+// A fresh qserver and real_agent on the test robot (raw images) for repetition `rep` of a fault.
+std::unique_ptr<RobotRun> fault_run(int domain, const std::string& fault, int rep, std::vector<std::string> extra) {
+  return std::make_unique<RobotRun>(domain, ImageKind::kRaw, temp_dir(fault + "-" + std::to_string(rep)), std::move(extra));
+}
+
+// True once real_agent has driven the robot (10 Twists that moved), within 30 s.
+bool drove(const RobotRun& r) { return r.robot.driving_after(Clock::time_point{}, 10, 30s); }
+
+TEST(Ros2Path, AStalledCameraGivesAZeroTwistAtOnceAndEndsWithStatus3) {
+  StopTimes times("stalled camera (Twist)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    const std::unique_ptr<RobotRun> r = fault_run(197, "ros2-stall", rep, {"--stall-timeout", "1.5"});
+    ASSERT_TRUE(drove(*r)) << "real_agent never drove the robot\n" << r->agent->output();
+    const Clock::time_point last = r->robot.set(TestRobot::Mode::kStalled);
+    EXPECT_EQ(r->agent->wait(30s), 3) << r->agent->output();
+    const std::optional<double> ms = ms_to_held_zero_twist(r->robot, last);
+    ASSERT_TRUE(ms) << "no zero Twist that held after the stall";
+    std::cout << "camera stalled: zero Twist held " << *ms << " ms after the last frame\n";
+    times.add(*ms);
+    EXPECT_LE(*ms, kStopBoundMs);
+    EXPECT_NE(r->agent->output().find("stalled"), std::string::npos) << r->agent->output();
+    EXPECT_EQ(r->server.stop(), 0);
+  }
+}
+
+// The camera node leaves (its writer deleted): a zero Twist at once, timed from the last frame
+// as on the motor lines, and with --reconnect-for 0 the run ends as for a closed stream there:
+// status 0, "end of stream" (domain 218).
+TEST(Ros2Path, AClosedCameraTopicGivesAZeroTwistAtOnceAndIsANormalEnd) {
+  StopTimes times("closed camera topic (Twist)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    const std::unique_ptr<RobotRun> r = fault_run(218, "ros2-closed", rep, {"--reconnect-for", "0"});
+    ASSERT_TRUE(drove(*r)) << "real_agent never drove the robot\n" << r->agent->output();
+    const Clock::time_point last = r->robot.set(TestRobot::Mode::kClosed);
+    ASSERT_EQ(r->agent->wait(30s), 0) << r->agent->output();
+    const std::optional<double> ms = ms_to_held_zero_twist(r->robot, last);
+    ASSERT_TRUE(ms) << "no zero Twist that held after the close";
+    std::cout << "camera topic closed: zero Twist held " << *ms << " ms after the last frame\n";
+    times.add(*ms);
+    EXPECT_LE(*ms, kStopBoundMs);
+    const nlohmann::json summary = last_json_line(r->out);
+    EXPECT_EQ(summary["end"], "end of stream") << summary.dump();
+    EXPECT_GT(summary["frames"].get<int>(), 0) << summary.dump();
+    EXPECT_EQ(r->server.stop(), 0);
+  }
+}
+
+// The operator's SIGTERM to real_agent mid-run: a zero Twist at once, and status 0, "stopped by
+// signal" (domain 219).
+TEST(Ros2Path, SigtermGivesAZeroTwistAtOnce) {
+  StopTimes times("SIGTERM (Twist)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    const std::unique_ptr<RobotRun> r = fault_run(219, "ros2-sigterm", rep, {});
+    ASSERT_TRUE(drove(*r)) << "real_agent never drove the robot\n" << r->agent->output();
+    const Clock::time_point signalled = Clock::now();
+    ::kill(r->agent->pid(), SIGTERM);
+    ASSERT_EQ(r->agent->wait(30s), 0) << r->agent->output();
+    const std::optional<double> ms = ms_to_held_zero_twist(r->robot, signalled);
+    ASSERT_TRUE(ms) << "no zero Twist that held after the signal";
+    std::cout << "SIGTERM: zero Twist held " << *ms << " ms after the signal\n";
+    times.add(*ms);
+    EXPECT_LE(*ms, kStopBoundMs);
+    EXPECT_EQ(last_json_line(r->out)["end"], "stopped by signal");
+    EXPECT_EQ(r->server.stop(), 0);
+  }
+}
+
+// qserver SIGKILLed at a random moment of driving, three times (VBRL_FAULT_REPEATS times when
+// set; a longer measurement: VBRL_FAULT_REPEATS=20): a zero Twist holds about one status lease
+// later (its writer's DDS liveliness), long before the 5 s action timeout, and the agent goes on
+// to its "server silent" exit. Prints p50 and max; the 1 s bound is ten leases.
 TEST(Ros2Path, AServerKilledMidActionGivesAZeroTwistWithinALease) {
-  const char* asked = std::getenv("VBRL_ROS2_KILLS");  // a longer measurement: VBRL_ROS2_KILLS=20
-  const int kKills = asked ? std::max(1, std::atoi(asked)) : 3;
   std::mt19937 draws(8);
   std::uniform_int_distribution<int> delay_ms(0, 1000);
-  std::vector<double> stop_ms;
-  for (int kill = 0; kill < kKills; ++kill) {
-    RobotRun r(223, ImageKind::kRaw, temp_dir("ros2-server-killed-" + std::to_string(kill)), {"--action-timeout", "5", "--server-wait", "2"});
-    ASSERT_TRUE(r.robot.driving_after(Clock::time_point{}, 10, 30s)) << "real_agent never drove the robot\n" << r.agent->output();
+  StopTimes times("server killed mid-action (Twist)", kTargetServerStopMs);
+  for (int kill = 0, kills = fault_repeats(3); kill < kills; ++kill) {
+    const std::unique_ptr<RobotRun> r = fault_run(223, "ros2-server-killed", kill, {"--action-timeout", "5", "--server-wait", "2"});
+    ASSERT_TRUE(drove(*r)) << "real_agent never drove the robot\n" << r->agent->output();
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(draws)));
     const Clock::time_point killed = Clock::now();
-    ::kill(r.server.pid(), SIGKILL);
-    EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
-    EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
-    r.server.wait(5s);
-    const std::optional<double> ms = ms_to_held_zero_twist(r.robot, killed);
+    ::kill(r->server.pid(), SIGKILL);
+    EXPECT_EQ(r->agent->wait(30s), 4) << r->agent->output();
+    EXPECT_NE(r->agent->output().find("no answer from qserver"), std::string::npos) << r->agent->output();
+    r->server.wait(5s);
+    const std::optional<double> ms = ms_to_held_zero_twist(r->robot, killed);
     ASSERT_TRUE(ms) << "kill " << kill << ": no zero Twist that held after the kill";
-    stop_ms.push_back(*ms);
+    times.add(*ms);
     std::cout << "kill " << kill << ": zero Twist held " << *ms << " ms after the kill\n";
     EXPECT_LE(*ms, 1000.0) << "kill " << kill << ": the wheels ran on past ten leases";
   }
-  std::sort(stop_ms.begin(), stop_ms.end());
-  std::cout << "server killed mid-action: zero Twist held " << percentile(stop_ms, 50) << " ms (p50), " << stop_ms.back()
-            << " ms (max) after the kill, " << kKills << " kills\n";
 }
 
 
