@@ -3,7 +3,9 @@
 // served by the test, and its motors a UDP socket on loopback; the failures a user meets
 // first (no camera, bad motor sink); and the motor watchdog: a stalled or closed stream, a
 // signal and a killed server each stop the motors ("M S S") at once, the server killed ten
-// times at random moments mid-action too (domain 222).
+// times at random moments mid-action too (domain 222). Each watchdog fault runs
+// VBRL_FAULT_REPEATS times when set (tests/fault_repeats.h) and prints its stop times' p50 and
+// max.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -18,10 +20,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "common/percentile.h"
 #include "common/topics.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/real/motor_line.h"
+#include "tests/fault_repeats.h"
 #include "tests/process.h"
 
 namespace vbrl::test {
@@ -232,6 +234,20 @@ double ms_to_stop(UdpListener& motors, std::chrono::steady_clock::time_point t) 
   return 1e9;
 }
 
+// Milliseconds from `t` to the "M S S" that held (after `t` and after every drive line); fails
+// when none came. Asked once the agent has exited, so nothing drives after it.
+double ms_to_held_stop(UdpListener& motors, std::chrono::steady_clock::time_point t) {
+  const std::optional<std::chrono::steady_clock::time_point> held = motors.held_stop_after(t);
+  if (!held) {
+    ADD_FAILURE() << "no M S S that held";
+    return 1e9;
+  }
+  return std::chrono::duration<double, std::milli>(*held - t).count();
+}
+
+// The directory of repetition `rep` of a fault.
+fs::path fault_dir(const std::string& fault, int rep) { return temp_dir(fault + "-" + std::to_string(rep)); }
+
 TEST(RealAgent, DrivesMotorsFromAVideoCameraThroughTheServer) {
   const int domain = 107;
   const fs::path dir = temp_dir("real");
@@ -283,103 +299,129 @@ TEST(RealAgent, MissingCameraAndBadMotorSinkAreClearErrors) {
 constexpr double kStopBoundMs = 400.0;
 
 TEST(RealAgentWatchdog, AStalledStreamStopsTheMotorsAtOnceAndEndsWithStatus3) {
-  const fs::path dir = temp_dir("real-stall");
-  StreamRun r(113, dir, {"--stall-timeout", "1.5"});
-  ASSERT_GE(r.camera.frames_sent(), 60) << "the stream was not read";
-  r.camera.stall();
-  std::this_thread::sleep_for(50ms);  // the frame in flight lands
-  const auto last = r.camera.last_frame_at();
-  const double ms = ms_to_stop(r.motors, last);
-  std::cout << "stream stalled: M S S " << ms << " ms after the last frame\n";
-  EXPECT_LE(ms, kStopBoundMs);
-  EXPECT_EQ(r.agent->wait(30s), 3) << r.agent->output();
-  EXPECT_NE(r.agent->output().find("stalled"), std::string::npos) << r.agent->output();
-  EXPECT_EQ(r.server.stop(), 0);
+  StopTimes times("stalled stream (motor lines)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    StreamRun r(113, fault_dir("real-stall", rep), {"--stall-timeout", "1.5"});
+    ASSERT_GE(r.camera.frames_sent(), 60) << "the stream was not read";
+    r.camera.stall();
+    std::this_thread::sleep_for(50ms);  // the frame in flight lands
+    const auto last = r.camera.last_frame_at();
+    EXPECT_EQ(r.agent->wait(30s), 3) << r.agent->output();
+    const double ms = ms_to_held_stop(r.motors, last);
+    std::cout << "stream stalled: M S S held " << ms << " ms after the last frame\n";
+    times.add(ms);
+    EXPECT_LE(ms, kStopBoundMs);
+    EXPECT_NE(r.agent->output().find("stalled"), std::string::npos) << r.agent->output();
+    EXPECT_EQ(r.server.stop(), 0);
+  }
 }
 
-TEST(RealAgentWatchdog, AClosedStreamIsANormalEndWithASummary) {
-  const fs::path dir = temp_dir("real-close");
-  StreamRun r(114, dir, {"--report-every", "0.5", "--frames-csv", (dir / "frames.csv").string(), "--reconnect-for", "0"});
-  ASSERT_GE(r.camera.frames_sent(), 60);
-  r.camera.close();
-  const auto closed = std::chrono::steady_clock::now();
-  const double ms = ms_to_stop(r.motors, closed - 40ms);
-  std::cout << "stream closed: M S S " << ms << " ms after the last frame\n";
-  EXPECT_LE(ms, kStopBoundMs);
-  ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+// What real_agent left after its closed stream: a summary saying so, the console's timing lines
+// and one CSV row per frame after the first.
+void expect_closed_stream_summary(const fs::path& dir, const std::string& console) {
   const auto summary = nlohmann::json::parse(last_line(dir / "real_agent.out"));
   EXPECT_EQ(summary["end"], "end of stream");
   EXPECT_GT(summary["frames"].get<int>(), 30);
-  // The console's timing lines, and one CSV row per frame after the first.
-  EXPECT_NE(r.agent->output().find("frames/s "), std::string::npos) << r.agent->output();
+  EXPECT_NE(console.find("frames/s "), std::string::npos) << console;
   const std::string csv = read_file(dir / "frames.csv");
   EXPECT_EQ(csv.rfind("t_s,frame,ball_visible", 0), 0u) << csv.substr(0, 200);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), summary["frames"].get<long>()) << "header + frames - 1 rows";
-  EXPECT_EQ(r.server.stop(), 0);
 }
 
+TEST(RealAgentWatchdog, AClosedStreamIsANormalEndWithASummary) {
+  StopTimes times("closed stream (motor lines)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    const fs::path dir = fault_dir("real-close", rep);
+    StreamRun r(114, dir, {"--report-every", "0.5", "--frames-csv", (dir / "frames.csv").string(), "--reconnect-for", "0"});
+    ASSERT_GE(r.camera.frames_sent(), 60);
+    r.camera.close();
+    std::this_thread::sleep_for(50ms);  // the frame in flight lands
+    const auto last = r.camera.last_frame_at();
+    ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+    const double ms = ms_to_held_stop(r.motors, last);
+    std::cout << "stream closed: M S S held " << ms << " ms after the last frame\n";
+    times.add(ms);
+    EXPECT_LE(ms, kStopBoundMs);
+    expect_closed_stream_summary(dir, r.agent->output());
+    EXPECT_EQ(r.server.stop(), 0);
+  }
+}
+
+// The stream dropped mid-run (a camera restarted): a stop at once, timed from the drop (the first
+// "M S S" after it: the wheels drive again once the stream is back), and the stream reopened.
 TEST(RealAgentWatchdog, ACameraThatRestartsIsReconnectedByItself) {
-  const fs::path dir = temp_dir("real-reconnect");
-  StreamRun r(118, dir, {"--reconnect-for", "10"});
-  ASSERT_GE(r.camera.frames_sent(), 60);
-  r.camera.drop();
-  const auto dropped = std::chrono::steady_clock::now();
-  const double ms = ms_to_stop(r.motors, dropped);
-  std::cout << "camera dropped: M S S " << ms << " ms later\n";
-  EXPECT_LE(ms, kStopBoundMs);
-  for (int i = 0; i < 200 && r.camera.connections() < 2; ++i) std::this_thread::sleep_for(50ms);
-  EXPECT_EQ(r.camera.connections(), 2) << "real_agent did not open the stream again";
-  std::this_thread::sleep_for(1500ms);  // driving again
-  ::kill(r.agent->pid(), SIGTERM);
-  ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
-  const auto summary = nlohmann::json::parse(last_line(dir / "real_agent.out"));
-  EXPECT_EQ(summary["reconnects"], 1) << summary.dump();
-  EXPECT_EQ(summary["end"], "stopped by signal");
-  EXPECT_EQ(r.server.stop(), 0);
+  StopTimes times("camera dropped (motor lines)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    const fs::path dir = fault_dir("real-reconnect", rep);
+    StreamRun r(118, dir, {"--reconnect-for", "10"});
+    ASSERT_GE(r.camera.frames_sent(), 60);
+    r.camera.drop();
+    const auto dropped = std::chrono::steady_clock::now();
+    const double ms = ms_to_stop(r.motors, dropped);
+    std::cout << "camera dropped: M S S " << ms << " ms later\n";
+    times.add(ms);
+    EXPECT_LE(ms, kStopBoundMs);
+    for (int i = 0; i < 200 && r.camera.connections() < 2; ++i) std::this_thread::sleep_for(50ms);
+    EXPECT_EQ(r.camera.connections(), 2) << "real_agent did not open the stream again";
+    std::this_thread::sleep_for(1500ms);  // driving again
+    ::kill(r.agent->pid(), SIGTERM);
+    ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+    const auto summary = nlohmann::json::parse(last_line(dir / "real_agent.out"));
+    EXPECT_EQ(summary["reconnects"], 1) << summary.dump();
+    EXPECT_EQ(summary["end"], "stopped by signal");
+    EXPECT_EQ(r.server.stop(), 0);
+  }
 }
 
 TEST(RealAgentWatchdog, SigtermStopsTheMotorsAtOnce) {
-  const fs::path dir = temp_dir("real-sigterm");
-  StreamRun r(115, dir, {});
-  ASSERT_GE(r.camera.frames_sent(), 60);
-  const auto signalled = std::chrono::steady_clock::now();
-  ::kill(r.agent->pid(), SIGTERM);
-  const double ms = ms_to_stop(r.motors, signalled);
-  std::cout << "SIGTERM: M S S " << ms << " ms after the signal\n";
-  EXPECT_LE(ms, kStopBoundMs);
-  ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
-  EXPECT_EQ(nlohmann::json::parse(last_line(dir / "real_agent.out"))["end"], "stopped by signal");
-  EXPECT_EQ(r.server.stop(), 0);
+  StopTimes times("SIGTERM (motor lines)", kTargetStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    const fs::path dir = fault_dir("real-sigterm", rep);
+    StreamRun r(115, dir, {});
+    ASSERT_GE(r.camera.frames_sent(), 60);
+    const auto signalled = std::chrono::steady_clock::now();
+    ::kill(r.agent->pid(), SIGTERM);
+    ASSERT_EQ(r.agent->wait(30s), 0) << r.agent->output();
+    const double ms = ms_to_held_stop(r.motors, signalled);
+    std::cout << "SIGTERM: M S S held " << ms << " ms after the signal\n";
+    times.add(ms);
+    EXPECT_LE(ms, kStopBoundMs);
+    EXPECT_EQ(nlohmann::json::parse(last_line(dir / "real_agent.out"))["end"], "stopped by signal");
+    EXPECT_EQ(r.server.stop(), 0);
+  }
 }
 
+// The report in flight (or the next one) goes unanswered: stopped 0.2 s after it was sent at the
+// latest, and sooner when the server's lost liveliness stops the motors first.
 TEST(RealAgentWatchdog, AKilledServerStopsTheMotorsWithinTheActionTimeout) {
-  const fs::path dir = temp_dir("real-server-killed");
-  StreamRun r(116, dir, {"--action-timeout", "0.2", "--server-wait", "2"});
-  ASSERT_GE(r.camera.frames_sent(), 60);
-  const auto killed = std::chrono::steady_clock::now();
-  ::kill(r.server.pid(), SIGKILL);
-  // The report in flight (or the next one) goes unanswered: stopped 0.2 s after it was sent.
-  const double ms = ms_to_stop(r.motors, killed);
-  std::cout << "server killed: M S S " << ms << " ms after the kill (action timeout 200 ms)\n";
-  EXPECT_LE(ms, 200.0 + kStopBoundMs);
-  EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
-  EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
-  r.server.wait(5s);
+  StopTimes times("server killed, action timeout 0.2 s (motor lines)", kTargetServerStopMs);
+  for (int rep = 0, repeats = fault_repeats(1); rep < repeats; ++rep) {
+    StreamRun r(116, fault_dir("real-server-killed", rep), {"--action-timeout", "0.2", "--server-wait", "2"});
+    ASSERT_GE(r.camera.frames_sent(), 60);
+    const auto killed = std::chrono::steady_clock::now();
+    ::kill(r.server.pid(), SIGKILL);
+    EXPECT_EQ(r.agent->wait(30s), 4) << r.agent->output();
+    const double ms = ms_to_held_stop(r.motors, killed);
+    std::cout << "server killed: M S S held " << ms << " ms after the kill (action timeout 200 ms)\n";
+    times.add(ms);
+    EXPECT_LE(ms, 200.0 + kStopBoundMs);
+    EXPECT_NE(r.agent->output().find("no answer from qserver"), std::string::npos) << r.agent->output();
+    r.server.wait(5s);
+  }
 }
 
-// qserver SIGKILLed at a random moment of driving, mid-action or between actions, ten times:
+// qserver SIGKILLed at a random moment of driving, mid-action or between actions, ten times
+// (VBRL_FAULT_REPEATS times when set):
 // the motors stop and stay stopped (the server's status writer loses its DDS liveliness,
 // topics::kStatusLeaseMs), long before the 5 s action timeout could stop them, and the agent
 // goes on to its "server silent" exit. Prints kill-to-stop p50 and max; the 1 s bound is ten
 // leases, for a loaded machine.
 TEST(RealAgentWatchdog, AServerKilledMidActionStopsTheMotorsWithinALease) {
-  constexpr int kKills = 10;
   std::mt19937 draws(32);
   std::uniform_int_distribution<int> delay_ms(0, 1000);
-  std::vector<double> stop_ms;
-  for (int kill = 0; kill < kKills; ++kill) {
-    const fs::path dir = temp_dir("real-server-killed-mid-action-" + std::to_string(kill));
-    StreamRun r(222, dir, {"--action-timeout", "5", "--server-wait", "2"});
+  StopTimes times("server killed mid-action (motor lines)", kTargetServerStopMs);
+  for (int kill = 0, kills = fault_repeats(10); kill < kills; ++kill) {
+    StreamRun r(222, fault_dir("real-server-killed-mid-action", kill), {"--action-timeout", "5", "--server-wait", "2"});
     ASSERT_GE(r.camera.frames_sent(), 60) << r.agent->output();
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(draws)));
     const auto killed = std::chrono::steady_clock::now();
@@ -389,12 +431,11 @@ TEST(RealAgentWatchdog, AServerKilledMidActionStopsTheMotorsWithinALease) {
     r.server.wait(5s);
     const std::optional<std::chrono::steady_clock::time_point> held = r.motors.held_stop_after(killed);
     ASSERT_TRUE(held) << "kill " << kill << ": no M S S that held after the kill";
-    stop_ms.push_back(std::chrono::duration<double, std::milli>(*held - killed).count());
-    EXPECT_LE(stop_ms.back(), 1000.0) << "kill " << kill << ": the motors ran on past ten leases";
+    const double ms = std::chrono::duration<double, std::milli>(*held - killed).count();
+    std::cout << "kill " << kill << ": M S S held " << ms << " ms after the kill (lease " << topics::kStatusLeaseMs << " ms)\n";
+    times.add(ms);
+    EXPECT_LE(ms, 1000.0) << "kill " << kill << ": the motors ran on past ten leases";
   }
-  std::sort(stop_ms.begin(), stop_ms.end());
-  std::cout << "server killed mid-action: M S S held " << percentile(stop_ms, 50) << " ms (p50), " << stop_ms.back()
-            << " ms (max) after the kill, " << kKills << " kills (lease " << topics::kStatusLeaseMs << " ms)\n";
 }
 
 }  // namespace
