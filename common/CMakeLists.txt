@@ -5,6 +5,7 @@
 # every consumer includes "common/camera.h", "server/learner.h", ...
 add_library(vbrl_common STATIC
   action_space.cpp
+  ball_contact.cpp
   camera.cpp
   dds.cpp
   dds_identity.cpp

@@ -53,7 +53,8 @@
 // along by the robot's own motion (move(), called once per primitive with the command sent).
 // The tracker runs only when config.layout has bearing (the layout index() cuts into). With
 // gate it takes only sightings that agree with its prediction or with each other over frames
-// (last_seen_tracker.h, "Gate"); bin() is the frame's. With gate=2, index() also holds the
+// (last_seen_tracker.h, "Gate"); bin() is the frame's. With push it moves a remembered ball the
+// robot's body drives into (last_seen_tracker.h, "Push"). With gate=2, index() also holds the
 // state it last reported until two frames running give the same other state: a misread frame
 // is not acted on, nor does it end the action that runs (the repeater's state change); every
 // true change comes one primitive (1/30 s) late.

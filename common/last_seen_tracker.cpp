@@ -17,12 +17,13 @@ constexpr double kRangeSlack = 6.0, kRangeFraction = 0.375;
 constexpr double kAcrossSlack = 4.5, kAcrossFraction = 0.12;
 }  // namespace
 
-LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated)
-    : camera_(camera), gated_(gated), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
+LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated, const PushConfig& push)
+    : camera_(camera), gated_(gated), push_(push), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
 
 void LastSeenTracker::reset() {
   ball_known_ = goal_known_ = posts_known_ = false;
   ball_pending_ = goal_pending_ = posts_pending_ = {};
+  ball_velocity_ = Eigen::Vector2d::Zero();
 }
 
 // Seen from the camera c: ranges within kRangeSlack + kRangeFraction r, and across the line of
@@ -85,6 +86,7 @@ void LastSeenTracker::see_ball(const BlobFeatures& ball) {
   const Eigen::Vector2d seen = place(ball, at_edge(ball), focal_px_ * 2.0 * field::kBallRadius / diameter_px, ball_known_, ball_);
   if (gated_ && !gate_takes(ball_pending_, ball_known_, seen, ball_)) return;
   ball_ = seen;
+  ball_velocity_ = Eigen::Vector2d::Zero();
   ball_known_ = true;
 }
 
@@ -129,6 +131,7 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   const double v_l = motor_sign(command.left) * odometry_.wheel_speed;
   const double v_r = motor_sign(command.right) * odometry_.wheel_speed;
   const double v = (v_l + v_r) / 2.0, omega = (v_r - v_l) / odometry_.track;  // units/s, rad/s
+  if (push_.enabled) return move_pushing(v, omega, dt_s);
   const double dtheta = omega * dt_s;
   const TurnTrig& turn = turn_trig(dtheta);
   Eigen::Vector2d d(v * dt_s, 0.0);
@@ -138,6 +141,29 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
 
 void LastSeenTracker::move(const OwnMotion& measured) {
   carry({measured.forward, measured.left}, std::cos(measured.turn_rad), std::sin(measured.turn_rad));
+  const double dt_s = odometry_.primitive_s;
+  if (push_.enabled) roll_and_bounce(measured.forward / dt_s, measured.turn_rad / dt_s, dt_s);
+}
+
+// Per substep h = dt / n: the arc of v, omega over h, then the ball's roll and bounce over h.
+void LastSeenTracker::move_pushing(double v_forward, double omega, double dt_s) {
+  const double h = dt_s / push_.substeps;
+  for (int i = 0; i < push_.substeps; ++i) {
+    const TurnTrig& turn = turn_trig(omega * h);
+    Eigen::Vector2d d(v_forward * h, 0.0);
+    if (std::abs(omega) > 1e-9) d = (v_forward / omega) * Eigen::Vector2d(turn.sin, 1.0 - turn.cos);
+    carry(d, turn.cos, turn.sin);
+    roll_and_bounce(v_forward, omega, h);
+  }
+}
+
+// v <- v exp(-k dt), p <- p + v dt, then ball_contact.h with the box at the origin, heading (1, 0).
+void LastSeenTracker::roll_and_bounce(double v_forward, double omega, double dt_s) {
+  if (!ball_known_) return;
+  ball_velocity_ *= std::exp(-push_.friction_per_s * dt_s);
+  ball_ += ball_velocity_ * dt_s;
+  bounce_ball_off_box({0.0, 0.0, 1.0, 0.0, v_forward, 0.0, omega},
+                      {ball_.x(), ball_.y(), ball_velocity_.x(), ball_velocity_.y()}, push_.restitution);
 }
 
 void LastSeenTracker::carry(const Eigen::Vector2d& d, double c, double s) {
@@ -145,6 +171,7 @@ void LastSeenTracker::carry(const Eigen::Vector2d& d, double c, double s) {
     const Eigen::Vector2d q = *p - d;
     *p = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};
   }
+  if (push_.enabled) ball_velocity_ = {c * ball_velocity_.x() + s * ball_velocity_.y(), -s * ball_velocity_.x() + c * ball_velocity_.y()};
   if (!gated_) return;
   for (Eigen::Vector2d* p : {&ball_pending_.at, &goal_pending_.at, &posts_pending_.at, &posts_pending_.other}) {
     const Eigen::Vector2d q = *p - d;

@@ -18,7 +18,8 @@
 // (straight: (v dt, 0)); a fixed point p of the field then reads p' = Rot(-dtheta)(p - d).
 // Measured: odometry's step (pose.h's OwnMotion: centre moved by d = (a, b), turned by dtheta)
 // carries the points the same way, p' = Rot(-dtheta)(p - d), in place of the commands' arc.
-// A ball that rolls on its own after a push is not followed: the memory is of where it was.
+// A ball that rolls on its own after a push is not followed: the memory is of where it was;
+// unless the layout has push (state_layout.h), below.
 // Cut: a blob that reaches the left or right image edge, or a goal blob whose extent the
 // ball's overlaps (the ball in front hides part of it), shows only part of its object, so its
 // size cue reads too far (a sliver of ball at the edge, or a goal mostly hidden by a near
@@ -50,6 +51,16 @@
 // they are placed only from a goal seen consistently. The tolerances are 1.5 times a first
 // choice (4 + 25%, 3 + 8%) that cost clean success from d = 1 (docs/DESIGN.md, "What limits
 // success from d = 1"); 2 times let too many misreads through.
+//
+// Push (layouts with push): the robot's own body pushes the remembered ball as the simulator's
+// pushes the true one (sim_world.h). The memory then keeps the ball's velocity too (robot
+// axes, field units / s; 0 when it is seen, so a ball seen moving is remembered at rest where
+// it was seen) and, per primitive, in PushConfig::substeps substeps as the simulator's: the
+// points are carried by the substep's arc, the ball rolls with viscous friction
+// (v <- v exp(-k dt), p <- p + v dt) and bounces off the robot's box at the origin, moving at
+// (v, 0) and turning at omega (ball_contact.h, restitution e). A robot driving into where the
+// ball was left therefore moves it along the push, and one passing beside it leaves it. The
+// robot knows its own speed from its command (or its odometry's step over one primitive).
 #pragma once
 
 #include <limits>
@@ -57,6 +68,7 @@
 #include <Eigen/Core>
 
 #include "common/action_space.h"
+#include "common/ball_contact.h"
 #include "common/camera.h"
 #include "common/field.h"
 #include "common/image_features.h"
@@ -71,12 +83,21 @@ struct OdometryConfig {
   double primitive_s = 1.0 / 30.0;  // one action primitive, seconds
 };
 
+// The ball's dynamics as the robot assumes them, for layouts with push: the simulator's
+// (sim_world.h, PhysicsConfig), whose defaults these are.
+struct PushConfig {
+  bool enabled = false;         // the layout has push
+  double restitution = 0.4;     // ball off the robot's box
+  double friction_per_s = 1.2;  // viscous friction k, 1 / s
+  int substeps = 4;             // per primitive, as the simulator integrates
+};
+
 class LastSeenTracker {
  public:
   static constexpr double kMaxDepth = 283.0;  // field units: the field's diagonal
   static constexpr int kGateFrames = 2;        // sightings running that agree, to move a gated memory
-  // gated: the gate above (layouts with gate).
-  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated = false);
+  // gated: the gate above (layouts with gate); push: the push above (layouts with push).
+  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated = false, const PushConfig& push = {});
 
   void reset();  // nothing seen yet
   void see_ball(const BlobFeatures& ball);  // visible this frame
@@ -96,6 +117,8 @@ class LastSeenTracker {
   double goal_bearing_deg() const { return bearing_deg(goal_); }
   const Eigen::Vector2d& ball() const { return ball_; }  // robot frame (a, b), field units
   const Eigen::Vector2d& goal() const { return goal_; }
+  // With push: the remembered ball's velocity, robot axes, field units / s (0 without push).
+  const Eigen::Vector2d& ball_velocity() const { return ball_velocity_; }
 
  private:
   // A sighting the gate has not taken yet, carried by dead reckoning; count sightings running
@@ -119,8 +142,14 @@ class LastSeenTracker {
   Eigen::Vector2d place(const BlobFeatures& blob, bool cut, double depth, bool known, const Eigen::Vector2d& known_at) const;
   static double bearing_deg(const Eigen::Vector2d& p);
   void see_posts(const BlobFeatures& goal);
-  // Every remembered point p becomes Rot(-dtheta)(p - d), with c = cos dtheta, s = sin dtheta.
+  // Every remembered point p becomes Rot(-dtheta)(p - d), with c = cos dtheta, s = sin dtheta;
+  // with push, the ball's velocity Rot(-dtheta) v.
   void carry(const Eigen::Vector2d& d, double c, double s);
+  // One primitive of `command`, with push: push_.substeps of carry, roll and bounce.
+  void move_pushing(double v_forward, double omega, double dt_s);
+  // With push, after a carry of dt_s: the ball rolls and bounces off the robot moving at
+  // v_forward (field units / s) and turning at omega (rad / s).
+  void roll_and_bounce(double v_forward, double omega, double dt_s);
 
   // sin and cos of a turn dtheta (rad). A robot turns by one of five angles per primitive,
   // so the last turn's pair is kept and reused when the same turn comes again.
@@ -132,12 +161,14 @@ class LastSeenTracker {
 
   CameraConfig camera_;
   bool gated_;
+  PushConfig push_;
   Pending ball_pending_, goal_pending_, posts_pending_;
   TurnTrig turn_trig_;
   OdometryConfig odometry_;
   double focal_px_;
   bool ball_known_ = false, goal_known_ = false, posts_known_ = false;
   Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d ball_velocity_ = Eigen::Vector2d::Zero();  // with push: robot axes, field units / s
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d left_post_ = Eigen::Vector2d::Zero();  // x = 75 (the image's left end, facing the goal)
   Eigen::Vector2d right_post_ = Eigen::Vector2d::Zero();

@@ -82,9 +82,10 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "confirm") l.confirm = parse_bool(key, value);
   else if (key == "keeper") l.keeper = parse_bool(key, value);
   else if (key == "gate") l.gate = parse_gate(value);
+  else if (key == "push") l.push = parse_bool(key, value);
   else if (key == "goalie") l.goalie = parse_goalie_places(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, goalie)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, push, goalie)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -111,6 +112,7 @@ StateLayout StateLayout::parse(std::string_view spec) {
   if (l.walls && !l.bearing) throw std::invalid_argument("state layout: walls needs bearing (the dead-reckoned memory)");
   if (l.confirm && !l.bearing) throw std::invalid_argument("state layout: confirm needs bearing (the dead-reckoned memory)");
   if (l.gate && !l.bearing) throw std::invalid_argument("state layout: gate needs bearing (the dead-reckoned memory)");
+  if (l.push && !l.bearing) throw std::invalid_argument("state layout: push needs bearing (the dead-reckoned memory)");
   if (l.gate && l.confirm) throw std::invalid_argument("state layout: gate replaces confirm; give one of them");
   if (l.goalie) require_goalie_keys_only(l);
   return l;
@@ -120,7 +122,8 @@ std::uint32_t StateLayout::code() const {
   if (goalie) return std::uint32_t(positions) | std::uint32_t(goalie) << 24;
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
          std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
-         std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16 | std::uint32_t(keeper) << 17 | std::uint32_t(gate) << 18;
+         std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16 | std::uint32_t(keeper) << 17 | std::uint32_t(gate) << 18 |
+         std::uint32_t(push) << 20;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
@@ -128,9 +131,10 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   StateLayout l{int(code & 0xf), int(code >> 4 & 0xf), bool(code >> 8 & 1), bool(code >> 9 & 1), int(code >> 10 & 3),
                 int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1), bool(code >> 17 & 1)};
   l.gate = int(code >> 18 & 3);
+  l.push = bool(code >> 20 & 1);
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
-  const bool needs_bearing = (l.walls || l.confirm || l.gate) && !l.bearing;
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || l.gate == 3 || (code >> 20) != 0) return std::nullopt;
+  const bool needs_bearing = (l.walls || l.confirm || l.gate || l.push) && !l.bearing;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || l.gate == 3 || (code >> 21) != 0) return std::nullopt;
   return l;
 }
 
@@ -146,6 +150,7 @@ std::string StateLayout::name() const {
   if (confirm) spec += ",confirm=1";
   if (keeper) spec += ",keeper=1";
   if (gate) spec += ",gate=" + std::to_string(gate);
+  if (push) spec += ",push=1";
   return spec;
 }
 

@@ -29,6 +29,10 @@
 //         ball, goal or post, and so no wall bin. It replaces confirm. gate=2 also gates the
 //         state itself: the discretiser reports a new state only once two frames running cut
 //         to it, so one misread frame neither ends the action nor is acted on.
+//   push: with bearing, the same states; the dead-reckoned memory moves a remembered ball the
+//         robot's own body drives into, as the simulator's ball is pushed and rolls
+//         (last_seen_tracker.h, "Push"), instead of leaving it where it was last seen. Off in
+//         every preset.
 //   keeper: where the other robots' yellow blob (image_features.h; the keeper, issue 29) stands
 //         against the ball's line of sight, which a pushed ball follows: none (the ball, the
 //         goal or a yellow blob meeting the goal's extent not seen), left of it, on it (the
@@ -103,15 +107,18 @@ struct StateLayout {
   // running agree (last_seen_tracker.h, "Gate"); the posts likewise. The bins are unchanged.
   // 2: also the state: a new one is reported only once two frames running give it (discretiser.h).
   int gate = 0;
+  // The dead-reckoned memory (needs bearing) moves the remembered ball when the robot's body
+  // drives into it (last_seen_tracker.h, "Push"). The bins are unchanged.
+  bool push = false;
 
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1 and gate=1|2 with bearing, keeper=1); throws
+  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2 and push=1 with bearing, keeper=1); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
-  // | walls << 15 | confirm << 16 | keeper << 17 | gate << 18; a goalie layout: positions | goalie << 24
+  // | walls << 15 | confirm << 16 | keeper << 17 | gate << 18 | push << 20; a goalie layout: positions | goalie << 24
   // ("goalie" is positions=5, goalie=5; "goalie=K,positions=P" otherwise).
   // 0 is never a layout.
   std::uint32_t code() const;

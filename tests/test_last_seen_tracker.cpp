@@ -1,6 +1,7 @@
 // test_last_seen_tracker.cpp: the dead-reckoned memory of lost objects against the simulator:
 // an object seen once, then carried by the robot's own wheel commands, must stay where the
-// simulated world says it is (robot frame); and the bearing layouts' sectors follow it.
+// simulated world says it is (robot frame); and the bearing layouts' sectors follow it. With
+// push, a ball the robot drives into moves in the memory as in the world.
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -390,6 +391,105 @@ TEST(LastSeenTracker, GateTwoReportsANewStateOnlyWhenTwoFramesRunningGiveIt) {
   EXPECT_EQ(states("bearing=6,gate=2", {&truth, &misread, &truth, &misread, &misread}),
             (std::vector<int>{each[0], each[0], each[0], each[0], each[1]}));
   EXPECT_EQ(states("bearing=6,gate=2", {&misread})[0], each[1]);  // an episode's first frame at once
+}
+
+// Push scenes: the robot at (100, 30) facing the goal (+y) drives straight on (FF) for
+// `primitives`; the ball `ahead` in front of its centre and `lateral` to its left (-x), in view
+// at first, out of view once its bearing from the camera passes the image's 18 degrees. Each
+// primitive the memory sees what the camera sees (geometric), then moves with the command, as
+// an agent's loop does.
+struct PushScene {
+  Eigen::Vector2d remembered;  // the memory's ball at the end, robot frame, field units
+  Eigen::Vector2d truth;       // the world's ball at the end, robot frame
+  Eigen::Vector2d start_ball;  // where the ball stood at the start, in the end's robot frame
+  int last_seen = -1;          // the last primitive the ball was in view
+  BinnedState pushing_bins, plain_bins;  // the end's bins in bearing=6,walls=1,gate=2 with and without push=1
+};
+
+PushScene drive_at_ball(double lateral, double ahead, int primitives) {
+  const CameraConfig camera;
+  SimWorld world(PhysicsConfig{});
+  const StartConfig start_config{{100.0, 30.0, 90.0}, 100.0 - lateral, 30.0 + ahead};
+  world.reset(start_config);
+  LastSeenTracker tracker(camera, {}, false, PushConfig{.enabled = true});
+  DiscretiserConfig pushing, plain;
+  pushing.layout = StateLayout::parse("bearing=6,walls=1,gate=2,push=1");
+  plain.layout = StateLayout::parse("bearing=6,walls=1,gate=2");
+  Discretiser pushing_discretiser(pushing, camera), plain_discretiser(plain, camera);
+  PushScene scene;
+  const WheelCommand forward = command("FF");
+  for (int i = 0; i <= primitives; ++i) {
+    const ImageFeatures f = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y());
+    if (f.ball.visible) {
+      tracker.see_ball(f.ball);
+      scene.last_seen = i;
+    }
+    scene.pushing_bins = pushing_discretiser.bin(f, pushing.layout);
+    scene.plain_bins = plain_discretiser.bin(f, plain.layout);
+    if (i == primitives) break;
+    EXPECT_EQ(world.step(forward), Outcome::kRunning);
+    tracker.move(forward);
+    pushing_discretiser.move(forward);
+    plain_discretiser.move(forward);
+  }
+  scene.remembered = tracker.ball();
+  scene.truth = robot_frame(world.robot(), world.ball_x(), world.ball_y());
+  scene.start_ball = robot_frame(world.robot(), start_config.ball_x, start_config.ball_y);
+  return scene;
+}
+
+// A robot driving into a ball it no longer sees (40 ahead, 7.5 left of its axis: on its front
+// face, 8 wide each side, beyond the camera's 18 degrees from 23 ahead on) dribbles it ahead: the
+// world's ball bounces off the bumper at 42 units/s and friction brings it back within about
+// 1.6 of it (42 / 1.2 (1 - exp(-1.2 t)) - 30 t at its most, t = 0.28 s). The memory does the
+// same to its estimate, so after 60 units of pushing it is where the world's ball is within 3
+// along the axis (the sighting's depth error, about a unit, shifts the dribble's phase by up to
+// the 1.6 the ball leads by) and 3 across: the push is along the axis, so the error across is the
+// last sightings', of a ball cut by the image's edge, whose visible part's centroid lies within
+// the ball's radius (3) of its centre. Without push the memory keeps the ball where it was last
+// seen, now 50 behind the robot's centre.
+TEST(LastSeenTracker, PushMovesARememberedBallTheRobotDrivesInto) {
+  const PushScene scene = drive_at_ball(7.5, 40.0, 90);
+  ASSERT_GT(scene.last_seen, 0);
+  ASSERT_LT(scene.last_seen, 30) << "the ball must go out of view before the robot reaches it";
+  ASSERT_GT(scene.truth.x(), 60.0 + scene.start_ball.x()) << "the world's ball must have been pushed";
+  EXPECT_NEAR(scene.remembered.x(), scene.truth.x(), 3.0);
+  EXPECT_NEAR(scene.remembered.y(), scene.truth.y(), 3.0);
+  // In the layouts: lost within 30 degrees on the left with push, behind on the left without.
+  EXPECT_FALSE(scene.pushing_bins.ball_visible);
+  EXPECT_EQ(scene.pushing_bins.ball_lost, int(LostSide::kLeft));
+  EXPECT_EQ(scene.pushing_bins.ball_sector, 0);
+  EXPECT_EQ(scene.plain_bins.ball_lost, int(LostSide::kLeft));
+  EXPECT_EQ(scene.plain_bins.ball_sector, 5);
+}
+
+// Without push, the same memory keeps the ball where the robot last saw it, though the world's
+// ball was pushed on: within the last (cut) sightings' error, the ball's radius 3 across and the
+// size cue's unit along, sqrt(3^2 + 1^2) < 3.2.
+TEST(LastSeenTracker, WithoutPushARememberedBallStaysWhereLastSeen) {
+  const CameraConfig camera;
+  SimWorld world(PhysicsConfig{});
+  world.reset({{100.0, 60.0, 90.0}, 92.5, 100.0});
+  LastSeenTracker tracker(camera, {});
+  for (int i = 0; i < 90; ++i) {
+    const ImageFeatures f = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y());
+    if (f.ball.visible) tracker.see_ball(f.ball);
+    world.step(command("FF"));
+    tracker.move(command("FF"));
+  }
+  EXPECT_GT(world.ball_y(), 160.0);  // pushed on
+  EXPECT_NEAR((tracker.ball() - robot_frame(world.robot(), 92.5, 100.0)).norm(), 0.0, 3.2);
+}
+
+// Driving past a ball 80 ahead (seen at first) and 16 to the side (the body's half width 8 and the ball's radius 3 leave a
+// gap of 5, more than the 3 by which the last, cut, sightings put it nearer the axis) touches
+// neither the world's ball nor the remembered one: both stay where it stood (within 3.2, as above).
+TEST(LastSeenTracker, PushLeavesABallTheRobotDrivesPast) {
+  const PushScene scene = drive_at_ball(16.0, 80.0, 120);
+  ASSERT_GE(scene.last_seen, 0);
+  EXPECT_NEAR((scene.truth - scene.start_ball).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((scene.remembered - scene.start_ball).norm(), 0.0, 3.2);
+  EXPECT_EQ(scene.pushing_bins, scene.plain_bins);
 }
 
 }  // namespace

@@ -141,7 +141,7 @@ TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
   EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 20));  // bit 17 is keeper's, 18-19 gate's
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 21));  // bit 17 is keeper's, 18-19 gate's, 20 push's
 }
 
 // confirm: the same states (it changes what the memory takes, not the bins), its own code and
@@ -187,6 +187,28 @@ TEST(StateLayout, GateLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   EXPECT_FALSE(StateLayout::from_code(StateLayout::parse("bearing=6,confirm=1").code() | 1u << 18));
 }
 
+// push: the same states under their own code (bit 20) and name, only with bearing; with gate
+// too; the layouts without it (rich-far's, rich-far-gate's) keep their codes.
+TEST(StateLayout, PushLayoutsHaveTheSameStatesUnderTheirOwnCode) {
+  const StateLayout gated = StateLayout::parse("bearing=6,walls=1,gate=2");
+  const StateLayout p = StateLayout::parse("bearing=6,walls=1,gate=2,push=1");
+  EXPECT_TRUE(p.push);
+  EXPECT_FALSE(gated.push);
+  EXPECT_EQ(p.count(), gated.count());
+  EXPECT_EQ(gated.code(), 57395u | 2u << 18);
+  EXPECT_EQ(p.code(), gated.code() | 1u << 20);
+  EXPECT_EQ(StateLayout::from_code(p.code()), p);
+  EXPECT_EQ(p.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,gate=2,push=1");
+  EXPECT_EQ(StateLayout::parse(p.name()), p);
+  EXPECT_EQ(gated.name().find("push"), std::string::npos);
+  for (int i = 0; i < p.count(); i += 97) EXPECT_EQ(p.label(i), gated.label(i));
+  EXPECT_EQ(StateLayout::parse("bearing=6,push=1").code(), StateLayout::parse("bearing=6").code() | 1u << 20);
+  EXPECT_THROW(StateLayout::parse("push=1"), std::invalid_argument);  // needs bearing
+  EXPECT_THROW(StateLayout::parse("bearing=6,push=2"), std::invalid_argument);
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 20));
+  EXPECT_FALSE(StateLayout::from_code(p.code() | 1u << 21));
+}
+
 // keeper: four keeper bins after everything else, only with ball and goal both seen; its own
 // code bit; the layouts without it keep their codes, counts and indices.
 TEST(StateLayout, KeeperLayoutsAddTheKeeperAgainstTheBallsLine) {
@@ -202,7 +224,7 @@ TEST(StateLayout, KeeperLayoutsAddTheKeeperAgainstTheBallsLine) {
   EXPECT_EQ(k.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,keeper=1");
   EXPECT_EQ(plain.name().find("keeper"), std::string::npos);
   EXPECT_THROW(StateLayout::parse("keeper=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 20));
+  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 21));
   // A view's keeper bins are its plain index times 4 plus the bin.
   BinnedState s;
   s.ball_visible = s.goal_visible = true;

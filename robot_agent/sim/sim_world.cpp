@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/ball_contact.h"
 #include "common/field.h"
 
 namespace vbrl {
@@ -12,58 +13,6 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 bool on_field(double x, double y) { return x >= 0 && x <= field::kSide && y >= 0 && y <= field::kSide; }
-
-// A box's motion at one instant: centre, heading (cos, sin), velocity in its own frame
-// (forward, left; field units/s) and turn rate (rad/s, counter-clockwise).
-struct BoxMotion {
-  double x, y, cos, sin, v_forward, v_left, omega;
-};
-struct Ball {
-  double &x, &y, &vx, &vy;
-};
-
-// Ball (circle) against robot (rectangle, 20 long, 16 wide). In the robot frame (x forward,
-// y left) the closest point p of the rectangle to the ball centre c gives the contact
-// normal n = (c - p) / |c - p|. The ball is pushed out to touch, and if it is approaching
-// the robot surface, whose velocity at p is v_p = v + omega x (p - centre), its normal
-// relative speed is reversed and scaled by e: (v_b - v_p).n <- -e (v_b - v_p).n.
-void bounce_ball_off_box(const BoxMotion& box, Ball ball, double restitution) {
-  const double c = box.cos, s = box.sin;
-  const double dx = ball.x - box.x, dy = ball.y - box.y;
-  const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // ball in robot frame
-  const double hx = field::kRobotLength / 2.0, hy = field::kRobotWidth / 2.0;
-  double px = std::clamp(bx, -hx, hx), py = std::clamp(by, -hy, hy);
-  double nx = bx - px, ny = by - py;
-  // hypot(nx, ny) >= max(|nx|, |ny|): a ball that far off in either axis does not touch.
-  if (std::abs(nx) >= field::kBallRadius || std::abs(ny) >= field::kBallRadius) return;
-  double dist = std::hypot(nx, ny);
-  if (dist >= field::kBallRadius) return;
-  if (dist < 1e-9) {  // centre inside the body: leave through the nearest face
-    const double to_front = hx - bx, to_back = bx + hx, to_left = hy - by, to_right = by + hy;
-    const double m = std::min({to_front, to_back, to_left, to_right});
-    nx = ny = 0;
-    if (m == to_front) { nx = 1; px = hx; }
-    else if (m == to_back) { nx = -1; px = -hx; }
-    else if (m == to_left) { ny = 1; py = hy; }
-    else { ny = -1; py = -hy; }
-    dist = 0;
-  } else {
-    nx /= dist;
-    ny /= dist;
-  }
-  const double new_bx = px + nx * field::kBallRadius, new_by = py + ny * field::kBallRadius;
-  ball.x = box.x + c * new_bx - s * new_by;
-  ball.y = box.y + s * new_bx + c * new_by;
-  // Surface velocity at p in the robot frame: (v - omega p_y, v_left + omega p_x).
-  const double vpx = box.v_forward - box.omega * py, vpy = box.v_left + box.omega * px;
-  const double vbx = c * ball.vx + s * ball.vy, vby = -s * ball.vx + c * ball.vy;
-  const double rel_n = (vbx - vpx) * nx + (vby - vpy) * ny;
-  if (rel_n >= 0) return;
-  const double impulse = -(1.0 + restitution) * rel_n;
-  const double nvbx = vbx + impulse * nx, nvby = vby + impulse * ny;
-  ball.vx = c * nvbx - s * nvby;
-  ball.vy = s * nvbx + c * nvby;
-}
 
 // A heading in [0, 360) degrees: after a substep's turn of at most a few degrees one
 // subtraction or addition; the remainder only for a start's heading further out, or what
@@ -202,7 +151,7 @@ void SimWorld::move_ball(double decay, double dt) {
   ball_y_ += ball_vy_ * dt;
 }
 
-// The ball off the learner (bounce_ball_off_box above).
+// The ball off the learner (ball_contact.h).
 void SimWorld::collide(double v_forward, double omega) {
   bounce_ball_off_box({robot_.x, robot_.y, robot_trig_.cos, robot_trig_.sin, v_forward, 0.0, omega}, {ball_x_, ball_y_, ball_vx_, ball_vy_},
                       config_.restitution);
