@@ -1,6 +1,8 @@
 // test_vision_agreement.cpp: the two vision modes (render + detect, geometric) give the same
 // discrete state in >= 99% of frames without noise, and the same features within a small
-// tolerance (docs/EVALUATION.md section 4).
+// tolerance (docs/EVALUATION.md section 4); and, for the layouts with the dead-reckoned memory
+// (rich-far's, rich-far-gate's, and that with push), the same state along whole simulated episodes, each mode's
+// discretiser keeping its own memory of the same trajectory and the same commands.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -12,12 +14,15 @@
 #include <gtest/gtest.h>
 
 #include "common/vision/blob_detector.h"
+#include "common/action_space.h"
+#include "common/start_sampler.h"
 #include "common/camera.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "common/discretiser.h"
 #include "common/field.h"
 #include "common/random_draws.h"
 #include "robot_agent/sim/geometric_camera.h"
+#include "robot_agent/sim/sim_world.h"
 
 namespace vbrl {
 namespace {
@@ -149,6 +154,113 @@ TEST(VisionAgreement, RenderAndGeometricGiveTheSameState) {
   EXPECT_LE(goal_error.worst_area_over_bound, 1.0);
   EXPECT_LE(ball_error.worst_centroid_px, 1.0);
   EXPECT_LE(goal_error.worst_centroid_px, 2.0);
+}
+
+// The trajectory test's tallies: frames whose full state index agrees, and the runs of
+// consecutive frames that disagree, by what differs in a run's first frame: an object in view
+// in one mode and not the other, or both in view in different bins ("view": the frame's own
+// vision), both lost in different memory bins ("memory"), or only the wall bin ("wall").
+struct TrajectoryAgreement {
+  int frames = 0, agree = 0;
+  std::map<std::string, int> runs, run_frames;
+  int longest_run = 0;
+  std::string longest_cause, longest_start;  // the longest run's cause, and its first frame's pose and states
+
+  static std::string cause(const StateLayout& layout, int a, int b) {
+    const BinnedState x = layout.state(a), y = layout.state(b);
+    const bool ball_view = x.ball_visible != y.ball_visible || (x.ball_visible && !(x.ball_pos == y.ball_pos && x.ball_size == y.ball_size));
+    const bool goal_view = x.goal_visible != y.goal_visible ||
+                           (x.goal_visible && !(x.goal_pos == y.goal_pos && x.goal_size == y.goal_size && x.goal_orient == y.goal_orient));
+    if (ball_view || goal_view) return ball_view ? "view (ball)" : "view (goal)";
+    if (!x.ball_visible && (x.ball_lost != y.ball_lost || x.ball_sector != y.ball_sector)) return "memory (ball)";
+    if (!x.goal_visible && (x.goal_lost != y.goal_lost || x.goal_sector != y.goal_sector)) return "memory (goal)";
+    return "wall";
+  }
+  void print(const std::string& name) const {
+    std::printf("%s: agreement %d / %d = %.4f\n", name.c_str(), agree, frames, double(agree) / frames);
+    for (const auto& [c, n] : runs) {
+      std::printf("  %-14s %4d disagreeing runs, %5d frames (mean %.1f)\n", c.c_str(), n, run_frames.at(c), double(run_frames.at(c)) / n);
+    }
+    std::printf("  longest run %d frames (%s) from %s\n", longest_run, longest_cause.c_str(), longest_start.c_str());
+  }
+};
+
+// One episode from `start`: a seeded random action held, as the agent's repeater holds it, until
+// the geometric mode's state changes or 30 primitives pass; at most kPrimitives. Every frame goes
+// to both modes and both discretisers are moved by the same command.
+void drive_episode(const StateLayout& layout, const StartConfig& start, std::mt19937_64& rng, CameraRenderer& renderer,
+                   BlobDetector& detector, TrajectoryAgreement& tally) {
+  constexpr int kPrimitives = 300, kRepeatCap = 30;
+  const CameraConfig camera;
+  DiscretiserConfig config;
+  config.layout = layout;
+  Discretiser rendered(config, camera), geometric(config, camera);
+  SimWorld world(PhysicsConfig{});
+  world.reset(start);
+  std::uniform_int_distribution<int> action(0, kNumActions - 1);
+  WheelCommand command = wheel_command(action(rng));
+  int held = 0, last_state = -1, run = 0;
+  std::string run_cause, run_start;
+  for (int i = 0; i < kPrimitives && world.outcome() == Outcome::kRunning; ++i) {
+    const int a = rendered.index(detector.detect(renderer.render(world.robot(), world.ball_x(), world.ball_y())));
+    const int b = geometric.index(geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()));
+    ++tally.frames;
+    if (a == b) {
+      ++tally.agree;
+      run = 0;
+    } else {
+      if (run++ == 0) {
+        run_cause = TrajectoryAgreement::cause(layout, a, b);
+        char pose[96];
+        std::snprintf(pose, sizeof pose, "robot (%.1f, %.1f, %.1f) ball (%.1f, %.1f)", world.robot().x, world.robot().y,
+                      world.robot().heading_deg, world.ball_x(), world.ball_y());
+        run_start = std::string(pose) + ": render " + layout.label(a) + ", geometric " + layout.label(b);
+        ++tally.runs[run_cause];
+      }
+      ++tally.run_frames[run_cause];
+      if (run > tally.longest_run) {
+        tally.longest_run = run;
+        tally.longest_cause = run_cause;
+        tally.longest_start = run_start;
+      }
+    }
+    if (b != last_state || ++held >= kRepeatCap) {
+      command = wheel_command(action(rng));
+      held = 0;
+    }
+    last_state = b;
+    world.step(command);
+    rendered.move(command);
+    geometric.move(command);
+  }
+}
+
+// The memory layouts carry state from frame to frame (the dead-reckoned ball, goal and posts),
+// so one misread frame can be remembered on; agreement is measured along episodes. Starts at the
+// evaluation's difficulties 0, 0.3, 0.6 and 1 (docs/EVALUATION.md section 3), 300 primitives at
+// most, about 42000 frames per layout. Measured (these seeds): rich-far's layout agrees in 98.2%
+// of frames, rich-far-gate's in 98.9%, rich-far-gate's with push in 98.7%. Most disagreeing frames are the frame's own vision (the
+// goal's size or orientation at a bin boundary, as in the frame test above, but held for many
+// frames while the robot stops or turns slowly there) or the wall bin where the posts' pose puts
+// an edge at the 30-unit boundary, or, once the goal is out of view, posts placed apart by the
+// two modes' last sightings and carried on (up to 73 frames); a disagreement in the remembered
+// bearings of the ball or goal lasts 1-2.4 frames on average. The bound 97% is 1.2 points below the lower of the two (a block of 40 of these
+// episodes scored 97.3%); a real break falls far below it: the rendered mode's odometry 5% fast
+// (wheel speed 31.5 for 30) gives 91.3% and 89.5% (rich-far's, rich-far-gate's).
+TEST(VisionAgreement, MemoryLayoutsAgreeAlongEpisodes) {
+  const CameraConfig camera;
+  CameraRenderer renderer(camera);
+  BlobDetector detector;
+  constexpr int kEpisodes = 160;
+  const double kDifficulties[] = {0.0, 0.3, 0.6, 1.0};
+  for (const char* spec : {"bearing=6,walls=1", "bearing=6,walls=1,gate=2", "bearing=6,walls=1,gate=2,push=1"}) {
+    const StateLayout layout = StateLayout::parse(spec);
+    std::mt19937_64 starts(20260612), actions(7);
+    TrajectoryAgreement tally;
+    for (int e = 0; e < kEpisodes; ++e) drive_episode(layout, sample_start(kDifficulties[e % 4], starts), actions, renderer, detector, tally);
+    tally.print(spec);
+    EXPECT_GE(double(tally.agree) / tally.frames, 0.97) << spec;
+  }
 }
 
 }  // namespace
