@@ -239,12 +239,13 @@ void drive_episode(const StateLayout& layout, const StartConfig& start, std::mt1
 // so one misread frame can be remembered on; agreement is measured along episodes. Starts at the
 // evaluation's difficulties 0, 0.3, 0.6 and 1 (docs/EVALUATION.md section 3), 300 primitives at
 // most, about 42000 frames per layout. Measured (these seeds): rich-far's layout agrees in 98.2%
-// of frames, rich-far-gate's in 98.9%, rich-far-gate's with push in 98.7%. Most disagreeing frames are the frame's own vision (the
-// goal's size or orientation at a bin boundary, as in the frame test above, but held for many
-// frames while the robot stops or turns slowly there) or the wall bin where the posts' pose puts
-// an edge at the 30-unit boundary, or, once the goal is out of view, posts placed apart by the
-// two modes' last sightings and carried on (up to 73 frames); a disagreement in the remembered
-// bearings of the ball or goal lasts 1-2.4 frames on average. The bound 97% is 1.2 points below the lower of the two (a block of 40 of these
+// of frames, rich-far-gate's in 98.9%, rich-far-gate's with push in 98.7%. Most disagreeing
+// frames are the frame's own vision (the goal's size or orientation at a bin boundary, as in the
+// frame test above, but held for many frames while the robot stops or turns slowly there) or
+// the wall bin: the posts' pose puts an edge at the 30-unit boundary, or, once the goal is out
+// of view, the two modes' last sightings placed the posts apart and the memory carries that on
+// (up to 73 frames). A disagreement in the remembered bearing of the ball or goal lasts 1-2.4
+// frames on average. The bound 97% is 1.2 points below the lowest (a block of 40 of these
 // episodes scored 97.3%); a real break falls far below it: the rendered mode's odometry 5% fast
 // (wheel speed 31.5 for 30) gives 91.3% and 89.5% (rich-far's, rich-far-gate's).
 TEST(VisionAgreement, MemoryLayoutsAgreeAlongEpisodes) {
