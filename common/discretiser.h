@@ -132,7 +132,7 @@ class Discretiser {
   // place still follows `command`, held dt_s seconds (absent: one primitive), as its eye
   // reckons the slide the command asked for.
   void move(const OwnMotion& measured, WheelCommand command, std::optional<double> dt_s) {
-    if (config_.layout.bearing) tracker_.move(measured);
+    if (config_.layout.bearing) tracker_.move(measured, dt_s.value_or(config_.odometry.primitive_s));
     if (keeper_eye_) keeper_eye_->slide(command, dt_s.value_or(config_.odometry.primitive_s));
   }
   bool goalie() const { return keeper_eye_.has_value(); }  // config.layout is a goalie layout

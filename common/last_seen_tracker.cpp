@@ -139,16 +139,18 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   carry(d, turn.cos, turn.sin);
 }
 
-void LastSeenTracker::move(const OwnMotion& measured) {
+void LastSeenTracker::move(const OwnMotion& measured, double dt_s) {
   carry({measured.forward, measured.left}, std::cos(measured.turn_rad), std::sin(measured.turn_rad));
-  const double dt_s = odometry_.primitive_s;
   if (push_.enabled) roll_and_bounce(measured.forward / dt_s, measured.turn_rad / dt_s, dt_s);
 }
 
-// Per substep h = dt / n: the arc of v, omega over h, then the ball's roll and bounce over h.
+// Per substep h = dt / n, n = substeps per primitive: the arc of v, omega over h, then the
+// ball's roll and bounce over h.
 void LastSeenTracker::move_pushing(double v_forward, double omega, double dt_s) {
-  const double h = dt_s / push_.substeps;
-  for (int i = 0; i < push_.substeps; ++i) {
+  const long primitives = std::max(1L, std::lround(dt_s / odometry_.primitive_s));
+  const long n = primitives * push_.substeps;
+  const double h = dt_s / double(n);
+  for (long i = 0; i < n; ++i) {
     const TurnTrig& turn = turn_trig(omega * h);
     Eigen::Vector2d d(v_forward * h, 0.0);
     if (std::abs(omega) > 1e-9) d = (v_forward / omega) * Eigen::Vector2d(turn.sin, 1.0 - turn.cos);

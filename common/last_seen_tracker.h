@@ -60,7 +60,8 @@
 // (v <- v exp(-k dt), p <- p + v dt) and bounces off the robot's box at the origin, moving at
 // (v, 0) and turning at omega (ball_contact.h, restitution e). A robot driving into where the
 // ball was left therefore moves it along the push, and one passing beside it leaves it. The
-// robot knows its own speed from its command (or its odometry's step over one primitive).
+// robot knows its own speed from its command; measured by odometry, from its step over the
+// interval measured, and then the whole step is carried at once before the ball rolls and bounces.
 #pragma once
 
 #include <limits>
@@ -105,8 +106,10 @@ class LastSeenTracker {
   // The robot's own motion: `command` held for dt_s seconds (one primitive by default).
   void move(WheelCommand command) { move(command, odometry_.primitive_s); }
   void move(WheelCommand command, double dt_s);
-  // The robot's own motion as measured (odometry, in field units), in place of a command's.
-  void move(const OwnMotion& measured);
+  // The robot's own motion as measured (odometry, in field units), in place of a command's,
+  // over dt_s seconds (one primitive by default; push needs the interval for the speed).
+  void move(const OwnMotion& measured) { move(measured, odometry_.primitive_s); }
+  void move(const OwnMotion& measured, double dt_s);
 
   bool ball_known() const { return ball_known_; }
   bool goal_known() const { return goal_known_; }
@@ -117,8 +120,6 @@ class LastSeenTracker {
   double goal_bearing_deg() const { return bearing_deg(goal_); }
   const Eigen::Vector2d& ball() const { return ball_; }  // robot frame (a, b), field units
   const Eigen::Vector2d& goal() const { return goal_; }
-  // With push: the remembered ball's velocity, robot axes, field units / s (0 without push).
-  const Eigen::Vector2d& ball_velocity() const { return ball_velocity_; }
 
  private:
   // A sighting the gate has not taken yet, carried by dead reckoning; count sightings running
@@ -145,7 +146,8 @@ class LastSeenTracker {
   // Every remembered point p becomes Rot(-dtheta)(p - d), with c = cos dtheta, s = sin dtheta;
   // with push, the ball's velocity Rot(-dtheta) v.
   void carry(const Eigen::Vector2d& d, double c, double s);
-  // One primitive of `command`, with push: push_.substeps of carry, roll and bounce.
+  // dt_s of a command's v_forward and omega, with push: push_.substeps per primitive of carry,
+  // roll and bounce.
   void move_pushing(double v_forward, double omega, double dt_s);
   // With push, after a carry of dt_s: the ball rolls and bounces off the robot moving at
   // v_forward (field units / s) and turning at omega (rad / s).

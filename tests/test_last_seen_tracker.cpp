@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "common/discretiser.h"
+#include "common/field.h"
 #include "robot_agent/sim/geometric_camera.h"
 #include "robot_agent/sim/sim_world.h"
 
@@ -490,6 +491,22 @@ TEST(LastSeenTracker, PushLeavesABallTheRobotDrivesPast) {
   EXPECT_NEAR((scene.truth - scene.start_ball).norm(), 0.0, 1e-9);
   EXPECT_NEAR((scene.remembered - scene.start_ball).norm(), 0.0, 3.2);
   EXPECT_EQ(scene.pushing_bins, scene.plain_bins);
+}
+
+// With push, an interval held is cut into the same substeps as that many primitives (4 each),
+// so it pushes the remembered ball exactly as they do: the ball 25 ahead, the robot driving 15.
+// The pushed ball ends at the bumper (10 ahead of the centre) plus its radius, or ahead of it.
+TEST(LastSeenTracker, PushOverAHeldIntervalIsThatManyPrimitives) {
+  const CameraConfig camera;
+  const BlobFeatures ball = geometric_features(camera, {100.0, 100.0, 90.0}, 100.0, 125.0).ball;
+  ASSERT_TRUE(ball.visible);
+  LastSeenTracker stepped(camera, {}, false, PushConfig{.enabled = true}), held = stepped;
+  stepped.see_ball(ball);
+  held.see_ball(ball);
+  for (int i = 0; i < 15; ++i) stepped.move(command("FF"));
+  held.move(command("FF"), 15.0 / 30.0);
+  EXPECT_NEAR((held.ball() - stepped.ball()).norm(), 0.0, 1e-9);
+  EXPECT_GE(stepped.ball().x(), field::kRobotLength / 2.0 + field::kBallRadius - 1e-9);
 }
 
 }  // namespace
