@@ -53,7 +53,8 @@
 // along by the robot's own motion (move(), called once per primitive with the command sent).
 // The tracker runs only when config.layout has bearing (the layout index() cuts into). With
 // gate it takes only sightings that agree with its prediction or with each other over frames
-// (last_seen_tracker.h, "Gate"); bin() is the frame's. With gate=2, index() also holds the
+// (last_seen_tracker.h, "Gate"); bin() is the frame's. With push it moves a remembered ball the
+// robot's body drives into (last_seen_tracker.h, "Push"). With gate=2, index() also holds the
 // state it last reported until two frames running give the same other state: a misread frame
 // is not acted on, nor does it end the action that runs (the repeater's state change); every
 // true change comes one primitive (1/30 s) late.
@@ -131,7 +132,7 @@ class Discretiser {
   // place still follows `command`, held dt_s seconds (absent: one primitive), as its eye
   // reckons the slide the command asked for.
   void move(const OwnMotion& measured, WheelCommand command, std::optional<double> dt_s) {
-    if (config_.layout.bearing) tracker_.move(measured);
+    if (config_.layout.bearing) tracker_.move(measured, dt_s.value_or(config_.odometry.primitive_s));
     if (keeper_eye_) keeper_eye_->slide(command, dt_s.value_or(config_.odometry.primitive_s));
   }
   bool goalie() const { return keeper_eye_.has_value(); }  // config.layout is a goalie layout
