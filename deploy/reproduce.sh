@@ -32,7 +32,10 @@
 # get a uniform-start curve, default: the first), SEEDS, LAYOUTS, VBRL_DOMAIN_BASE (first DDS
 # domain id, default 160; one id per server, 40 ids from it in turn: 160..199), VBRL_REPRO_RUN (the run directory,
 # default build/reproduce/<time>), VBRL_REPRO_OUT (as --out), VBRL_REPRO_BIN (a directory of
-# already built binaries to use instead of building; the render test's).
+# already built binaries to use instead of building; the render test's), VBRL_REPRO_REUSE (an
+# earlier run directory whose sections 10 to 14, the in-process ones, are copied instead of
+# run: only where their code has not changed since, which tests/test_determinism.cpp's pins
+# show; RESULTS.md says so).
 # Layout of the run directory: manifest.txt (the configuration below, one KEY=value a line),
 # bin/ (the binaries used), figures/, one folder per section (exp1/ ... exp14/) holding the
 # stores, logs, JSON lines, traces and CSVs the binaries wrote (results_report reads only these),
@@ -142,6 +145,7 @@ AWARE_STATES="bearing=6,walls=1,keeper=1" # ... and with the keeper against the 
 COLEARN_SCHEMES="simultaneous alternating"  # exp. 14: co-learning schemes, each from the same solo shooter (co_learn)
 TEAM_KEEPER=0.25                           # exp. 14: the keeper one and two shooters learn and score against (team_play)
 PRESETS=${PRESETS:-"paper beyond rich"}
+REUSED=""  # VBRL_REPRO_REUSE's run and commit, once sections 10 to 14 are copied from it
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
 run=${render_run:-${VBRL_REPRO_RUN:-build/reproduce/$(date +%Y%m%d-%H%M%S)}}
@@ -228,7 +232,7 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
   EXP10_DECAYS SEEDS14 STARTS14 KEEPER_LEVELS KEEPER_D BLIND_STATES AWARE_STATES BLIND_EPISODES AWARE_EPISODES
-  GOALIE_EPISODES SEEDS14X COLEARN_SCHEMES COLEARN_EPISODES COLEARN_STARTS COLEARN_CURVE TEAM_KEEPER TEAM_EPISODES
+  REUSED GOALIE_EPISODES SEEDS14X COLEARN_SCHEMES COLEARN_EPISODES COLEARN_STARTS COLEARN_CURVE TEAM_KEEPER TEAM_EPISODES
   ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
@@ -521,6 +525,13 @@ for preset in $BUDGET_PRESETS; do
   done
 done
 
+if [[ -n ${VBRL_REPRO_REUSE:-} ]]; then  # sections 10 to 14 from an earlier run
+  reuse=$(realpath "$VBRL_REPRO_REUSE")
+  REUSED="$reuse (commit $(sed -n 's/^commit=//p' "$reuse/manifest.txt"))"
+  sed -i "s|^REUSED=.*|REUSED=$REUSED|" "$run/manifest.txt"
+  for section in exp10 exp11 exp12 exp13 exp14; do cp -r "$reuse/$section" "$run/"; done
+  log "exp 14: sections 10 to 14 copied from $REUSED"
+else
 # ---- 10. seeds: the presets' learning in one process, with and without the loop rule -----------
 # exp10/PRESET-sSEED.json: learn_in_process, each table evaluated at every decay of EXP10_DECAYS.
 exp10_run() {  # preset:states seed
@@ -610,6 +621,7 @@ for kind in aware goalie blind; do for seed in $SEEDS14; do jobs+=("$kind $seed"
 for kind in colearn team; do for seed in $SEEDS14X; do jobs+=("$kind $seed"); done; done
 run_pairs exp14_run "${jobs[@]}"
 log "exp 14: ${#jobs[@]} keeper runs"
+fi  # sections 10 to 14 run here
 fi  # sections 1 to 14
 
 # ---- figures of section 1, then RESULTS.md ----------------------------------------------------

@@ -108,6 +108,11 @@ void header(const RunDirectory& run, std::time_t written_at, std::ostream& o) {
     << "that run; `" << command << "` makes it again (a full run replaces `docs/RESULTS.md` and `docs/figures/`;\n"
     << "`--quick`, fewer seeds, episodes and starts, writes into its run directory). Raw data (stores, traces, JSON lines, CSVs, logs): `" << run.root() << "/`; this file\n"
     << "was computed from them by `build/bin/results_report render` (report/results_report.cpp).\n\n";
+  if (const std::string reused = run.setting("REUSED"); !reused.empty()) {
+    o << "Sections 10 to 14 (in one process, no DDS) are copied from the earlier run `" << reused << "` (`VBRL_REPRO_REUSE`):\n"
+      << "the code they run has not changed since, bit for bit (tests/test_determinism.cpp's pinned tables are the same);\n"
+      << "their wall times are that run's.\n\n";
+  }
 }
 
 void summary(const RunDirectory& run, const std::vector<Series>& series, std::ostream& o) {

@@ -70,14 +70,16 @@ std::vector<std::string> RunDirectory::list(const std::string& key) const {
   return items;
 }
 
+// The learner's config as qserver logs it: "] role NAME: state layout ..., config {...}" for its
+// first role (since roles, issue 29), "] config {...}" before.
 std::string RunDirectory::logged_config(const std::string& log) const {
-  const std::string tag = "] config {";
   std::istringstream in(text(log));
   for (std::string line; std::getline(in, line);) {
-    const auto at = line.find(tag);
-    if (at != std::string::npos) return line.substr(at + tag.size() - 1);
+    if (const auto at = line.find("] config {"); at != std::string::npos) return line.substr(line.find('{', at));
+    if (line.find("] role ") == std::string::npos) continue;
+    if (const auto at = line.find(", config {"); at != std::string::npos) return line.substr(line.find('{', at));
   }
-  throw InputError(path(log) + ": no \"config {...}\" line");
+  throw InputError(path(log) + ": no \"config {...}\" line (qserver's \"role NAME: ..., config {...}\")");
 }
 
 long RunDirectory::integer(const std::string& key) const {

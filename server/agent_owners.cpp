@@ -69,7 +69,7 @@ bool AgentOwners::release(const std::string& id) {
   if (it == owners_.end()) return false;
   const dds::ParticipantKey p = it->second.participant;
   owners_.erase(it);
-  if (const auto peer = peers_.find(p); peer != peers_.end()) --peer->second.agents;
+  if (const auto peer = peers_.find(p); peer != peers_.end() && --peer->second.agents <= 0) departed_.push_back(p);
   drop_peer_if_empty(p);
   return true;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "common/dds_identity.h"
@@ -65,6 +66,8 @@ class AgentOwners {
   std::optional<AdmissionRefusal> take_off_protocol_token(const std::string& id, Clock::time_point now);
   // Frees and returns the ids idle for longer than idle_s.
   std::vector<std::string> expire(Clock::time_point now);
+  // The participants whose last agent id was released since the last call, forgotten here.
+  std::vector<dds::ParticipantKey> take_departed() { return std::exchange(departed_, {}); }
 
   std::size_t agents() const { return owners_.size(); }
   std::size_t participants() const { return peers_.size(); }
@@ -96,6 +99,7 @@ class AgentOwners {
   std::map<dds::ParticipantKey, Peer> peers_;
   std::unordered_map<std::string, dds::ParticipantKey> partitions_;  // reply partition -> who named it first
   AdmissionCounts refused_;
+  std::vector<dds::ParticipantKey> departed_;  // last id released, not yet taken
 };
 
 }  // namespace vbrl

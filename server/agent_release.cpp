@@ -29,6 +29,7 @@ void AgentRelease::expire_idle(std::chrono::steady_clock::time_point now) {
 
 void AgentRelease::free(const std::string& agent_id) {
   roles_.forget_agent(agent_id);
+  for (const dds::ParticipantKey& gone : owners_.take_departed()) roles_.forget_contributor(dds::to_string(gone));
   ++freed_;
 }
 

@@ -3,6 +3,7 @@
 // any other participant is ignored, since any peer can dispose any instance), or when it has
 // sent nothing for AgentOwnersConfig::idle_s. Freeing drops both its claim (agent_owners.h)
 // and its record in the Learner (an episode in flight is abandoned; nothing learned changes),
+// and when it was its participant's last id, that participant's curriculum windows,
 // and once many ids have gone the freed memory is returned to the system (a peer that came
 // with 10,000 ids and left). Used by the answer path and the mission service (instances that
 // end) and by the node's tick (idle ids), under the learner's mutex.

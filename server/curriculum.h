@@ -13,7 +13,8 @@
 // participant that invents goals cannot move anyone's starts while an honest one is still
 // failing at the stage; with a single contributor this is the one-window rule. A contributor
 // with no result for contributor_idle_s (the learner's wall clock) no longer counts, and its
-// window is dropped; at most kMaxContributors windows are kept (the oldest dropped first).
+// window is dropped, as it is at once when the contributor leaves (forget()); at most
+// kMaxContributors windows are kept (the oldest dropped first).
 #pragma once
 
 #include <deque>
@@ -53,6 +54,10 @@ class Curriculum {
   // `contributor` at wall-clock time now_s (s). Results from an earlier stage (missions handed
   // out before an advance) are ignored. Returns true when this result advanced the curriculum.
   bool record(int mission_stage, bool goal, const std::string& contributor = {}, double now_s = 0.0);
+  // The contributor is gone (its DDS participant has no agent left on the server): its window
+  // no longer holds the stage back. An agent process that exits mid-stage with a part-filled
+  // window used to hold every other one back for contributor_idle_s.
+  void forget(const std::string& contributor) { windows_.erase(contributor); }
 
   nlohmann::json to_json() const;
   void restore(const nlohmann::json& saved);  // throws std::runtime_error on a bad document

@@ -102,6 +102,8 @@ class Learner {
   // Drops an agent's record (its writer went away, or it fell idle): an episode in flight is
   // abandoned, a mission granted for a later one forgotten. Nothing learned changes.
   void forget_agent(const std::string& id) { abandoned_ += agents_.erase(id); }
+  // A contributor (a DDS participant's name, StateMsg::contributor) left: curriculum.h's forget.
+  void forget_contributor(const std::string& contributor) { curriculum_.forget(contributor); }
 
  private:
   Answer reject(RejectReason why);

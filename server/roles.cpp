@@ -91,6 +91,10 @@ std::uint64_t Roles::rejected_total() const {
   return n;
 }
 
+void Roles::forget_contributor(const std::string& contributor) {
+  for (const auto& l : learners_) l->forget_contributor(contributor);
+}
+
 void Roles::forget_agent(const std::string& id) {
   for (const auto& l : learners_) l->forget_agent(id);
 }

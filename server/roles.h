@@ -56,6 +56,8 @@ class Roles {
   std::uint64_t rejected_total() const;
   // An id's records go in every role (its writer left, or it fell idle).
   void forget_agent(const std::string& id);
+  // A participant that reported episodes has no agent left: its curriculum windows go in every role.
+  void forget_contributor(const std::string& contributor);
 
  private:
   std::vector<std::string> names_;

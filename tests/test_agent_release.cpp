@@ -53,6 +53,36 @@ TEST_F(AgentReleaseOfAClaimedId, AnIdWhoseWriterLeftIsFreed) {
   EXPECT_EQ(release.freed(), 1u);
 }
 
+// A learning episode of `id` (mission stage 0) reported by participant `p`, start to goal.
+void learn_one_episode(Learner& learner, const std::string& id, std::uint32_t episode, const dds::ParticipantKey& p) {
+  ASSERT_TRUE(learner.on_mission_request(id, episode, nullptr));
+  StateMsg m = opening(id);
+  m.episode = episode;
+  m.mode = Mode::kLearn;
+  ASSERT_TRUE(learner.on_state(m).action);
+  m.seq = 1;
+  m.terminated = true;
+  m.reward = 1.0;
+  m.contributor = dds::to_string(p);
+  learner.on_state(m);
+}
+
+// The curriculum's window of a participant goes with its last id, so an agent process that
+// exited mid-stage does not hold the stage back for the others.
+TEST_F(AgentReleaseOfAClaimedId, AParticipantsLastIdTakesItsCurriculumWindowWithIt) {
+  ASSERT_FALSE(owners.admit("robot-1", key(1), t0));
+  ASSERT_FALSE(owners.admit("other-0", key(2), t0));
+  learn_one_episode(learner, "robot-1", 1, key(1));
+  learn_one_episode(learner, "other-0", 1, key(2));
+  ASSERT_EQ(learner.curriculum().contributors(), 2u);
+  release.writer_left("robot-0");
+  EXPECT_EQ(learner.curriculum().contributors(), 2u) << "participant 1 still has robot-1";
+  release.writer_left("robot-1");
+  EXPECT_EQ(learner.curriculum().contributors(), 1u) << "participant 1's window stayed after its last id";
+  release.expire_idle(t0 + std::chrono::seconds(61));  // other-0 falls idle: its participant's goes too
+  EXPECT_EQ(learner.curriculum().contributors(), 0u);
+}
+
 TEST_F(AgentReleaseOfAClaimedId, OnlyItsOwnerCanDisposeAnId) {
   release.disposed("robot-0", key(2));
   release.disposed("robot-0", std::nullopt);  // the disposing writer left before it was taken

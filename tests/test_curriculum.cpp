@@ -117,6 +117,20 @@ TEST(Curriculum, AContributorSilentForItsIdleTimeNoLongerHoldsTheStage) {
   EXPECT_EQ(c.contributors(), 0u) << "windows start afresh at the new stage";
 }
 
+// An agent process that exits mid-stage (deploy/reproduce.sh's learning runs a new sim_agent per
+// checkpoint): its part-filled window must not hold the next process back for the idle time.
+TEST(Curriculum, AContributorThatLeftNoLongerHoldsTheStage) {
+  Curriculum c(small_lem());
+  for (int i = 0; i < 3; ++i) c.record(0, false, "exited", 1.0);
+  for (int i = 0; i < 10; ++i) c.record(0, true, "next", 2.0);
+  EXPECT_EQ(c.stage(), 0) << "the exited process's window holds it, as a live one's would";
+  c.forget("exited");
+  c.forget("never seen");  // nothing to forget: nothing changes
+  EXPECT_EQ(c.contributors(), 1u);
+  EXPECT_TRUE(c.record(0, true, "next", 3.0));
+  EXPECT_EQ(c.stage(), 1);
+}
+
 TEST(Curriculum, ContributorWindowsSurviveARestoreAndOldDocumentsStillLoad) {
   Curriculum a(small_lem());
   for (int i = 0; i < 4; ++i) a.record(0, i < 1, "x", 5.0);
