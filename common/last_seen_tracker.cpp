@@ -132,8 +132,12 @@ void LastSeenTracker::move(WheelCommand command, double dt_s) {
   const double v_r = motor_sign(command.right) * odometry_.wheel_speed;
   const double v = (v_l + v_r) / 2.0, omega = (v_r - v_l) / odometry_.track;  // units/s, rad/s
   if (push_.enabled) return move_pushing(v, omega, dt_s);
-  const double dtheta = omega * dt_s;
-  const TurnTrig& turn = turn_trig(dtheta);
+  carry_arc(v, omega, dt_s);
+}
+
+// The arc of forward speed v (units/s) and turn rate omega (rad/s) over dt_s, carried.
+void LastSeenTracker::carry_arc(double v, double omega, double dt_s) {
+  const TurnTrig& turn = turn_trig(omega * dt_s);
   Eigen::Vector2d d(v * dt_s, 0.0);
   if (std::abs(omega) > 1e-9) d = (v / omega) * Eigen::Vector2d(turn.sin, 1.0 - turn.cos);
   carry(d, turn.cos, turn.sin);
@@ -151,10 +155,7 @@ void LastSeenTracker::move_pushing(double v_forward, double omega, double dt_s) 
   const long n = primitives * push_.substeps;
   const double h = dt_s / double(n);
   for (long i = 0; i < n; ++i) {
-    const TurnTrig& turn = turn_trig(omega * h);
-    Eigen::Vector2d d(v_forward * h, 0.0);
-    if (std::abs(omega) > 1e-9) d = (v_forward / omega) * Eigen::Vector2d(turn.sin, 1.0 - turn.cos);
-    carry(d, turn.cos, turn.sin);
+    carry_arc(v_forward, omega, h);
     roll_and_bounce(v_forward, omega, h);
   }
 }

@@ -146,6 +146,7 @@ class LastSeenTracker {
   // Every remembered point p becomes Rot(-dtheta)(p - d), with c = cos dtheta, s = sin dtheta;
   // with push, the ball's velocity Rot(-dtheta) v.
   void carry(const Eigen::Vector2d& d, double c, double s);
+  void carry_arc(double v, double omega, double dt_s);
   // dt_s of a command's v_forward and omega, with push: push_.substeps per primitive of carry,
   // roll and bounce.
   void move_pushing(double v_forward, double omega, double dt_s);
