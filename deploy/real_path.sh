@@ -17,7 +17,10 @@
 # hard (robot_emulator --look hard), wheels (both wheels 10% fast), drift (left wheel 5% slow,
 # right 5% fast), or NAME:OPTIONS for any robot_emulator options; VBRL_COMPARE=1 also learns
 # on simulated robots alone, as many episodes, and evaluates both tables in the simulator
-# (500 greedy episodes at d = 0, 0.3 and 1).
+# (500 greedy episodes at d = 0, 0.3 and 1); VBRL_TABLE=FILE evaluates that store's table
+# (copied into the run's folder; VBRL_PRESET must be the preset it learned with) instead of
+# learning one, e.g. the main job's runs/train-*/vbrl.sqlite; VBRL_DIFFICULTIES (the evaluated
+# d, default "0 0.3").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 deploy/setup.sh qserver sim_agent real_agent robot_emulator qctl >/dev/null
@@ -30,6 +33,8 @@ eval_seed=${VBRL_EVAL_SEED:-2026}
 speed=${VBRL_SPEED:-4}
 IFS=';' read -r -a looks <<<"${VBRL_LOOKS:-default}"
 compare=${VBRL_COMPARE:-0}
+table=${VBRL_TABLE:-}
+read -r -a difficulties <<<"${VBRL_DIFFICULTIES:-0 0.3}"
 run=runs/real-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$run"
 robot=real-path-$$
@@ -37,22 +42,30 @@ emulator_options=()
 source deploy/path_eval.sh
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 
+if [[ -n $table ]]; then  # with its write-ahead log, if the store has one: its newest pages may be there
+  cp "$table" "$run/vbrl.sqlite" || exit 2
+  [[ ! -f $table-wal ]] || cp "$table-wal" "$run/vbrl.sqlite-wal" || exit 2
+fi
 build/bin/qserver --store "$run/vbrl.sqlite" --domain "$domain" --preset "$preset" --progress 5 >"$run/qserver.log" 2>&1 &
 server_pid=$!
 
-echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
-start_emulator mjpeg 0.3 "$run/emulator-learn.log" --time-limit 30 --seed 11  # a stuck robot learns little after 30 s; starts not the evaluation's
-build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
-sims=$!
-agent_command mjpeg --learn
-"${agent[@]}" >"$run/real-learn.log" 2>&1 &
-learner=$!
-wait "$sims"
-kill -TERM "$learner"
-wait "$learner" || true
-stop_emulator
-learned=$(last_json "$run/real-learn.log")
-echo "real_path: the real path learned $(json_field episodes "$learned") episodes ($(json_field goals "$learned") goals) beside $episodes simulated ones"
+if [[ -n $table ]]; then
+  echo "real_path: evaluating $table (preset $preset), DDS domain $domain"
+else
+  echo "real_path: learning: 8 simulated robots ($episodes episodes) and real_agent --learn through robot_emulator at d = 0.3, preset $preset, DDS domain $domain"
+  start_emulator mjpeg 0.3 "$run/emulator-learn.log" --time-limit 30 --seed 11  # a stuck robot learns little after 30 s; starts not the evaluation's
+  build/bin/sim_agent --domain "$domain" --count 8 --episodes "$episodes" --seed 1 --json >"$run/sim-learn.json" &
+  sims=$!
+  agent_command mjpeg --learn
+  "${agent[@]}" >"$run/real-learn.log" 2>&1 &
+  learner=$!
+  wait "$sims"
+  kill -TERM "$learner"
+  wait "$learner" || true
+  stop_emulator
+  learned=$(last_json "$run/real-learn.log")
+  echo "real_path: the real path learned $(json_field episodes "$learned") episodes ($(json_field goals "$learned") goals) beside $episodes simulated ones"
+fi
 
 # look_options NAME[:OPTIONS]: the robot_emulator options of one evaluation look.
 look_options() {
@@ -67,7 +80,7 @@ look_options() {
 }
 for look in "${looks[@]}"; do look_options "$look" >/dev/null; done
 
-for d in 0 0.3; do
+for d in "${difficulties[@]}"; do
   evaluate_render "$d"
   for look in "${looks[@]}"; do
     read -r -a options <<<"$(look_options "$look")"
@@ -84,7 +97,7 @@ sim_successes() {
   done
   echo "$out"
 }
-if [[ $compare == 1 ]]; then
+if [[ $compare == 1 && -z $table ]]; then
   mixed=$(sim_successes "$domain")
   echo "real_path: learning again on simulated robots alone, $episodes episodes, DDS domain $((domain + 1))"
   build/bin/qserver --store "$run/sim-only.sqlite" --domain "$((domain + 1))" --preset "$preset" --progress 5 >"$run/qserver-sim-only.log" 2>&1 &
@@ -103,6 +116,6 @@ trap - EXIT
 echo
 echo "real_path results ($run), greedy, $eval_episodes episodes per d, look and path"
 for r in "${results[@]}"; do echo "  $r"; done
-[[ $compare == 1 ]] && echo "$comparison"
+[[ -n ${comparison:-} ]] && echo "$comparison"
 echo "  frame-to-command timing: the 'frames/s | frame age | vision | server round trip' lines in $run/real-*-d*.log"
 echo "  server by robot kind: $(grep -o '| real robots .*' "$run/qserver.log" | tail -n 1)"

@@ -87,7 +87,6 @@ TEST(Checkpointer, ACheckpointIsDueOncePerPeriodAndAlwaysWhenFinal) {
   CheckpointerConfig c = config_in(dir);
   c.period_s = 0.05;
   Roles roles{{{"shooter", LearnerConfig{}}}};
-  Learner& learner = roles.first();
   Checkpointer checkpointer(c, roles, nullptr);
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(checkpointer.take_if_due_locked(roles, start, false));

@@ -97,7 +97,7 @@ TEST(KeeperEye, AGoalieLayoutDeadReckonsThePlaceFromTheCommandsAndStopsAtThePost
 struct EndingBody final : Body {
   Outcome end;
   explicit EndingBody(Outcome o) : end(o) {}
-  Sight primitive(const WheelCommand&) override { return {ImageFeatures{}, std::nullopt, end}; }
+  Sight primitive(const WheelCommand&) override { return {ImageFeatures{}, std::nullopt, end, std::nullopt}; }
 };
 
 TEST(KeeperEye, TheRepeaterPaysAGoalieLayoutTheKeepersReward) {
@@ -154,7 +154,9 @@ TEST(KeeperRobot, TheEmulatorsKeeperLearnsThroughRealAgentInTheKeeperRole) {
   // The keeper's successes are the ends it is paid for: time up or ball out, never a goal.
   const int keeper_paid = k["time_up"].get<int>() + k["ball_out"].get<int>();
   EXPECT_LE(roles["keeper"]["learn_goals"].get<int>(), roles["keeper"]["learn_episodes"].get<int>());
-  if (keeper_paid > 0) EXPECT_GE(roles["keeper"]["learn_goals"].get<int>(), 1);
+  if (keeper_paid > 0) {
+    EXPECT_GE(roles["keeper"]["learn_goals"].get<int>(), 1);
+  }
   EXPECT_EQ(emulator.stop(), 0) << emulator.output();
   const nlohmann::json e = last_json_line(dir / "emulator.out");
   EXPECT_GT(e["keeper_frames_sent"].get<int>(), 100);

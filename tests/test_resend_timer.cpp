@@ -28,7 +28,7 @@ struct Agent {
   ResendTimer resend;
 };
 
-AgentLinkConfig config(AgentMode mode) { return {"robot-3", "", StateLayout::paper(), mode, 1.0}; }
+AgentLinkConfig config(AgentMode mode) { return {"robot-3", "", StateLayout::paper(), mode, 1.0, AgentBody::kSim, ""}; }
 
 TEST(ResendTimer, TheReportInFlightIsSentAgainOncePerPeriodUntilAnswered) {
   Agent agent(213);

@@ -35,7 +35,9 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
   std::vector<std::uint32_t> episode(std::size_t(config.robots), 0);
   std::vector<OpponentEpisode> opponent(std::size_t(config.robots));
   for (int i = 0; i < config.robots; ++i) {
-    const AgentLinkConfig link{"robot-" + std::to_string(i), "", learner.config().states, AgentMode::kLearn};
+    AgentLinkConfig link;  // learning, in the default reply partition, in the first role
+    link.agent_id = "robot-" + std::to_string(i);
+    link.layout = learner.config().states;
     agents.push_back(std::make_unique<InProcessAgent>(link, robot, channel));
   }
   RoundPool pool(config.threads);

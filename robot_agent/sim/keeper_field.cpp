@@ -89,9 +89,10 @@ class KeeperFields {
     const AgentMode mode = o.eval ? AgentMode::kEval : AgentMode::kLearn;
     fields_.reserve(std::size_t(o.fields));
     for (int k = 0; k < o.fields; ++k) {
-      AgentLinkConfig s{fresh_agent_id(prefix, fmt::format("-s{}", k)), channel_.reply_partition(), shooter.layout, mode, o.resend_after_s};
-      AgentLinkConfig kl{fresh_agent_id(prefix, fmt::format("-k{}", k)), channel_.reply_partition(), keeper.layout, mode, o.resend_after_s};
-      kl.role = o.keeper_role;
+      const AgentLinkConfig s{fresh_agent_id(prefix, fmt::format("-s{}", k)), channel_.reply_partition(), shooter.layout, mode,
+                              o.resend_after_s, AgentBody::kSim, ""};  // "": the server's first role, the shooter
+      const AgentLinkConfig kl{fresh_agent_id(prefix, fmt::format("-k{}", k)), channel_.reply_partition(), keeper.layout, mode,
+                               o.resend_after_s, AgentBody::kSim, o.keeper_role};
       fields_.emplace_back(s, kl, o_);
     }
     for (std::size_t i = 0; i < fields_.size(); ++i) {

@@ -54,7 +54,8 @@ Sight SimBody::primitive(const WheelCommand& command) {
 // configured vision path, with noise when asked.
 Sight SimBody::look() {
   const RobotPose& pose = world_.robot();
-  Sight sight{scene_features()};
+  Sight sight;
+  sight.features = scene_features();
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {

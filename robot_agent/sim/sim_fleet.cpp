@@ -70,8 +70,8 @@ class Fleet {
     channel_.attach(server.participant, server.server_id, server.status_layout_code, !o_.server_id.empty());
     o_.robot.discretiser.layout = server.layout;
     prefix_ = o.id_prefix.empty() ? default_prefix() : o.id_prefix;
-    AgentLinkConfig link{"", channel_.reply_partition(), layout(), o.eval ? AgentMode::kEval : AgentMode::kLearn, o.resend_after_s};
-    link.role = o.role;
+    AgentLinkConfig link{"", channel_.reply_partition(), layout(), o.eval ? AgentMode::kEval : AgentMode::kLearn, o.resend_after_s,
+                         AgentBody::kSim, o.role};
     slots_.reserve(std::size_t(o.count));
     for (int k = 0; k < o.count; ++k) {
       link.agent_id = fresh_agent_id(prefix_, fmt::format("-{}", k));  // <prefix>-<random>-<k>: no peer can claim it first
