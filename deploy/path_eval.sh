@@ -8,7 +8,10 @@
 # sequence: it waits for its camera client before the first); real_agent's count is kept
 # beside it as a check. Each cell also checks the pairing: the ball's place at each
 # episode's first frame in the emulator's ground truth (--log) against sim_agent's trace
-# (--trace) of the render cell at the same d. Loopback only (CYCLONEDDS_URI unset).
+# (--trace) of the render cell at the same d, and compares the two start by start: the starts
+# only one of them scored and McNemar's exact p (report/path_pairs; at 200 starts two paths
+# whose timing alone differs part by several points, so a p well above 0.05 says a gap is
+# that). Loopback only (CYCLONEDDS_URI unset).
 #
 # The sourcing script sets: domain (vbrl's DDS domain), ros_domain (the emulated robot's ROS
 # domain; default: domain), speed (emulated seconds per wall second), robot (the refereed
@@ -120,6 +123,13 @@ paired_starts() {
     abs($2 - $4) <= 0.01 && abs($3 - $5) <= 0.01' | wc -l)  # the two files print 6 significant digits, not always the same last one
   echo "$same of $n starts paired"
 }
+# outcome_pairs EMULATOR_CSV SIM_TRACE: "only this path scored A, only the render B (McNemar p P)".
+outcome_pairs() {
+  local pairs
+  pairs=$(build/bin/path_pairs --emulator "$1" --trace "$2" --json) || { echo "no outcome pairs"; return 0; }
+  printf 'only this path scored %s, only the render %s (McNemar p %.3f)' "$(json_field only_emulator "$pairs")" \
+    "$(json_field only_simulator "$pairs")" "$(json_field mcnemar_p "$pairs")"
+}
 
 # evaluate_render D: sim_agent --vision render on the table at D over the paired starts.
 evaluate_render() {
@@ -145,7 +155,8 @@ evaluate_path() {
   emulated=$(last_json "$run/emulator-$name-d$d.log")
   echo "$real" >"$run/real-$name-d$d.json"
   n=$(json_field episodes "$emulated")
-  [[ -f $run/render-d$d.csv ]] && pairing="   $(paired_starts "$run/emulator-$name-d$d.csv" "$run/render-d$d.csv")"
+  [[ -f $run/render-d$d.csv ]] &&
+    pairing="   $(paired_starts "$run/emulator-$name-d$d.csv" "$run/render-d$d.csv"): $(outcome_pairs "$run/emulator-$name-d$d.csv" "$run/render-d$d.csv")"
   results+=("$(printf 'd = %-4s %-18s %s of %s (%s)   real_agent counted %s of %s   frames %s of %s sent   frame to command p50 %s ms, p99 %s ms%s' \
     "$d" "$name" "$(json_field goals "$emulated")" "$n" "$(percent "$(json_field goals "$emulated")" "$n")" \
     "$(json_field goals "$real")" "$(json_field episodes "$real")" "$(json_field frames "$real")" "$(json_field frames_sent "$emulated")" \

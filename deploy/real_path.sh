@@ -23,7 +23,7 @@
 # d, default "0 0.3").
 set -euo pipefail
 cd "$(dirname "$0")/.."
-deploy/setup.sh qserver sim_agent real_agent robot_emulator qctl >/dev/null
+deploy/setup.sh qserver sim_agent real_agent robot_emulator qctl path_pairs >/dev/null
 
 domain=${VBRL_DOMAIN:-43}
 preset=${VBRL_PRESET:-beyond}

@@ -8,7 +8,7 @@
 # table at each d on the same starts as the render (paired: deploy/path_eval.sh), refereed by
 # the emulator (vbrl/referee). Everything lands in runs/ros2-<time>/; the last lines are the
 # table of results. Loopback only, like every vbrl binary without CYCLONEDDS_URI.
-# The binaries must be built (cmake --build build --target qserver sim_agent real_agent robot_emulator).
+# The binaries must be built (cmake --build build --target qserver sim_agent real_agent robot_emulator path_pairs).
 #
 # Knobs (environment): VBRL_DOMAIN (default 146: vbrl's and the emulated robot's ROS domain),
 # VBRL_PRESET (qserver --preset, default beyond; rich for a layout that dead-reckons),
@@ -22,7 +22,7 @@
 # VBRL_DOMAIN + 1, + 2, ...: faster, but they share the machine's load).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-for b in qserver sim_agent real_agent robot_emulator; do
+for b in qserver sim_agent real_agent robot_emulator path_pairs; do
   [[ -x build/bin/$b ]] || { echo "ros2_path: build/bin/$b is missing: cmake --build build --target $b" >&2; exit 2; }
 done
 

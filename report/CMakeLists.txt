@@ -7,8 +7,10 @@
 #   learning_curve  qserver store -> curve.csv and PNG (plots.py learning-curve) of the moving
 #                   success rate and curriculum stage
 #   results_report  deploy/reproduce.sh's run directory -> docs/RESULTS.md (vbrl_results)
+#   path_pairs      robot_emulator --log CSV + sim_agent --trace CSV of the same starts -> the
+#                   starts each path scored and McNemar's exact p (deploy/path_eval.sh)
 #   progress_step   one progress line (common/progress_line.h) for a shell script's step (reproduce.sh)
-add_library(vbrl_report STATIC trace_csv.cpp plot_script.cpp)
+add_library(vbrl_report STATIC trace_csv.cpp plot_script.cpp paired_outcomes.cpp)
 target_link_libraries(vbrl_report PUBLIC vbrl_common)
 # plots.py where the tools look for it, ../share/vbrl/ beside their bin/ (plot_script.h): the
 # build tree has the installation's layout. Copied again whenever the source changes.
@@ -22,6 +24,8 @@ foreach(tool draw_paths table1_log progress_step)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report CLI11::CLI11)
 endforeach()
+add_executable(path_pairs path_pairs.cpp)
+target_link_libraries(path_pairs PRIVATE vbrl_report CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(tool store_curve learning_curve)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE vbrl_report vbrl_server CLI11::CLI11)

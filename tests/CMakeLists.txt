@@ -101,6 +101,8 @@ vbrl_add_test(test_opponent_curriculum vbrl_trainer)
 # report/ (RESULTS.md from a reproduce.sh run directory; the figures report/plots.py draws)
 vbrl_add_test(test_results_stats vbrl_results)
 vbrl_add_test(test_results_report vbrl_results)
+vbrl_add_test(test_path_pairs vbrl_report path_pairs)
+target_link_libraries(test_path_pairs PRIVATE vbrl_emulator)  # writes a log with robot_emulator's own writer
 vbrl_add_test(test_plots vbrl_results draw_paths learn_in_process)
 target_link_libraries(test_plots PRIVATE vbrl_vision)  # decodes the PNGs it checks
 # the processes over DDS
