@@ -21,7 +21,7 @@ class ProtocolAgent {
   // reply_partition: where the server is to publish this agent's actions (the process's
   // own partition, topics::agent_reply_partition(); "" = the default partition).
   ProtocolAgent(const std::string& agent_id, int actions_per_episode, std::uint64_t seed, const std::string& reply_partition = {})
-      : link_({agent_id, reply_partition, StateLayout::paper(), AgentMode::kEval}), actions_per_episode_(actions_per_episode), rng_(seed) {}
+      : link_(agent_link_config(agent_id, StateLayout::paper(), AgentMode::kEval, reply_partition)), actions_per_episode_(actions_per_episode), rng_(seed) {}
 
   // The report that opens the first episode.
   const vbrl_msg_StateReport& first() { return open_episode(); }

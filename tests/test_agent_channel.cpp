@@ -111,7 +111,7 @@ TEST(AgentChannel, ReportsReachTheServerAndLeavingDisposesThem) {
   AgentChannel channel(212);
   ServerPeer server(212, channel.reply_partition());
   channel.connect(5s, false);
-  AgentLink link({"robot-7", channel.reply_partition(), StateLayout::paper(), AgentMode::kEval, 1.0});
+  AgentLink link(agent_link_config("robot-7", StateLayout::paper(), AgentMode::kEval, channel.reply_partition()));
   channel.send(link.open(1, 12));
   channel.flush();
   std::vector<vbrl_msg_StateReport> reports;

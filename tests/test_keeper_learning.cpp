@@ -227,7 +227,7 @@ TEST(KeeperLearning, TheKeeperReportsWhenItsStateChangesOrItsActionIsCapped) {
     }
     ++since;
   });
-  for (int j = 0; j < 5; ++j) match.play({{100, 60, 90}, 100 + 5 * j, 100}, j);
+  for (int j = 0; j < 5; ++j) match.play({{100, 60, 90}, 100.0 + 5 * j, 100}, j);
   EXPECT_GT(reports, 5);
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(keeper.rejected_total(), 0u);

@@ -299,7 +299,7 @@ TEST(LastSeenTracker, ConfirmLayoutsRememberOnlyAnObjectSeenInTwoFramesRunning) 
   ball.centroid_y_px = 150.0;
   ball.min_x_px = 49.0;
   ball.max_x_px = 71.0;
-  const ImageFeatures seen{ball, {}}, nothing{};
+  const ImageFeatures seen{ball, {}, {}}, nothing{};
   auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) { return binned_after(camera, spec, frames); };
   const BinnedState once = after("bearing=6,confirm=1", {&nothing, &seen, &nothing});
   EXPECT_FALSE(once.ball_visible);

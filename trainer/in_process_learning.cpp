@@ -35,9 +35,7 @@ void learn_in_process(Learner& learner, const SimRobotConfig& robot, const InPro
   std::vector<std::uint32_t> episode(std::size_t(config.robots), 0);
   std::vector<OpponentEpisode> opponent(std::size_t(config.robots));
   for (int i = 0; i < config.robots; ++i) {
-    AgentLinkConfig link;  // learning, in the default reply partition, in the first role
-    link.agent_id = "robot-" + std::to_string(i);
-    link.layout = learner.config().states;
+    const AgentLinkConfig link = agent_link_config("robot-" + std::to_string(i), learner.config().states, AgentMode::kLearn);
     agents.push_back(std::make_unique<InProcessAgent>(link, robot, channel));
   }
   RoundPool pool(config.threads);

@@ -29,7 +29,7 @@ void count(EvalTally& tally, Outcome outcome, bool seen_aligned) {
 GreedyPlayer::GreedyPlayer(Learner& learner, const SimRobotConfig& robot)
     : learner_(learner),
       channel_(learner),
-      agent_({"eval", "", learner.config().states, AgentMode::kEval}, robot, channel_) {}
+      agent_(agent_link_config("eval", learner.config().states, AgentMode::kEval), robot, channel_) {}
 
 Outcome GreedyPlayer::play(const StartConfig& start, int j) {
   agent_.begin(std::uint32_t(1000000 + j), start, std::uint64_t(j) + 1);

@@ -25,18 +25,18 @@
 
 namespace vbrl {
 
+// The keeper's camera by default: keeper_body.h's lens.
+CameraConfig keeper_camera();
+
 struct KeeperStationConfig {
   int http_port = 0, udp_port = 0;  // 0: free ones, printed
-  CameraConfig camera;              // the keeper's camera (the wide lens by default)
+  CameraConfig camera = keeper_camera();  // the keeper's camera
   LookConfig look;
   std::uint64_t seed = 1;           // of its camera's noise
   bool referee = false;             // call its episodes on vbrl/referee too
   int domain = 0;                   // the referee's DDS domain
   std::string robot;                // the keeper's robot name (its real_agent's --agent-id or --referee-robot)
 };
-
-// The keeper's camera by default: keeper_body.h's lens.
-CameraConfig keeper_camera();
 
 class KeeperStation {
  public:

@@ -92,7 +92,7 @@ struct Options {
   bool ros2 = false;           // a ROS 2 robot's topics instead of MJPEG and motor lines
   std::string ros2_image = "raw";  // raw (Image) or compressed (CompressedImage)
   vbrl::Ros2RobotConfig ros2_robot;
-  vbrl::KeeperStationConfig keeper{.camera = vbrl::keeper_camera()};  // --keeper: the goalkeeper's ports and name
+  vbrl::KeeperStationConfig keeper;  // --keeper: the goalkeeper's ports and name
 };
 
 struct Summary {

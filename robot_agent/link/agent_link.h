@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "common/start_sampler.h"
 #include "common/state_layout.h"
@@ -35,6 +36,16 @@ struct AgentLinkConfig {
   AgentBody body = AgentBody::kSim;
   std::string role;             // the server's role this robot learns in ("": its first, the shooter; roles.h)
 };
+
+// Agent `agent_id` in `mode` on `layout`, answered in `reply_partition`; the rest the defaults.
+inline AgentLinkConfig agent_link_config(std::string agent_id, StateLayout layout, AgentMode mode, std::string reply_partition = "") {
+  AgentLinkConfig c;
+  c.agent_id = std::move(agent_id);
+  c.reply_partition = std::move(reply_partition);
+  c.layout = layout;
+  c.mode = mode;
+  return c;
+}
 
 class AgentLink {
  public:
