@@ -54,7 +54,9 @@
 // The tracker runs only when config.layout has bearing (the layout index() cuts into). With
 // gate it takes only sightings that agree with its prediction or with each other over frames
 // (last_seen_tracker.h, "Gate"); bin() is the frame's. With push it moves a remembered ball the
-// robot's body drives into (last_seen_tracker.h, "Push"). With gate=2, index() also holds the
+// robot's body drives into (last_seen_tracker.h, "Push"). With gate=3 a known object's memory
+// moves only once four sightings running agree (last_seen_tracker.h, "Hold"). With gate=2 or
+// 3, index() also holds the
 // state it last reported until two frames running give the same other state: a misread frame
 // is not acted on, nor does it end the action that runs (the repeater's state change); every
 // true change comes one primitive (1/30 s) late.
@@ -111,7 +113,7 @@ class Discretiser {
   int index(const ImageFeatures& features) {
     if (keeper_eye_) return keeper_eye_->look(features.ball, features.robots);
     const int seen = config_.layout.index(bin(features, config_.layout));
-    return config_.layout.gate == 2 ? settled(seen) : seen;
+    return config_.layout.gate >= 2 ? settled(seen) : seen;
   }
   // The paper's 319-state view of the same features, as the bins of its state index (the bins
   // that index ignores left at their defaults); updates the lost-side memory.
@@ -147,7 +149,7 @@ class Discretiser {
   LostSide side_of(const BlobFeatures& blob) const;
   static void bearing_sector(double bearing_deg, int sectors, int& side, int& sector);
   int wall() const;
-  int settled(int seen);  // gate=2: the reported state after a frame that cut to `seen`
+  int settled(int seen);  // gate >= 2: the reported state after a frame that cut to `seen`
 
   DiscretiserConfig config_;
   double width_px_;

@@ -51,6 +51,13 @@
 // they are placed only from a goal seen consistently. The tolerances are 1.5 times a first
 // choice (4 + 25%, 3 + 8%) that cost clean success from d = 1 (docs/DESIGN.md, "What limits
 // success from d = 1"); 2 times let too many misreads through.
+// Hold (gate=3): a remembered object is trusted over the camera for longer. A sighting that
+// disagrees with what the memory holds is taken only once kHoldFrames sightings running agree
+// with each other; one not yet known still takes kGateFrames. Far away the gate is wide (at 150
+// units a sighting agrees within 62 in range and 22 across), so under 0.4 misread frames two
+// spurious blobs running can agree, and the traces of noisy d = 1 episodes show a remembered
+// goal carried so to the wrong side (docs/DESIGN.md); four running rarely do, while a real
+// change (the ball pushed away, the memory's drift) is taken four frames, 0.13 s, after it is seen.
 //
 // Push (layouts with push): the robot's own body pushes the remembered ball as the simulator's
 // pushes the true one (sim_world.h). The memory then keeps the ball's velocity too (robot
@@ -97,8 +104,10 @@ class LastSeenTracker {
  public:
   static constexpr double kMaxDepth = 283.0;  // field units: the field's diagonal
   static constexpr int kGateFrames = 2;        // sightings running that agree, to move a gated memory
-  // gated: the gate above (layouts with gate); push: the push above (layouts with push).
-  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, bool gated = false, const PushConfig& push = {});
+  static constexpr int kHoldFrames = 4;        // the same, against what the memory holds (gate=3)
+  // gate: the layout's (state_layout.h): 0 none, 1 or 2 the gate above, 3 the gate with the
+  // hold above; push: the push above (layouts with push).
+  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, int gate = 0, const PushConfig& push = {});
 
   void reset();  // nothing seen yet
   void see_ball(const BlobFeatures& ball);  // visible this frame
@@ -164,6 +173,7 @@ class LastSeenTracker {
 
   CameraConfig camera_;
   bool gated_;
+  int known_frames_;  // sightings running that move a memory of an object already known
   PushConfig push_;
   Pending ball_pending_, goal_pending_, posts_pending_;
   TurnTrig turn_trig_;

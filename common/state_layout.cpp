@@ -57,8 +57,8 @@ std::optional<StateLayout> goalie_from_code(std::uint32_t code) {
 }
 
 int parse_gate(std::string_view value) {
-  if (value == "0" || value == "1" || value == "2") return value[0] - '0';
-  throw std::invalid_argument("state layout: gate must be 0, 1 or 2, not '" + std::string(value) + "'");
+  if (value == "0" || value == "1" || value == "2" || value == "3") return value[0] - '0';
+  throw std::invalid_argument("state layout: gate must be 0, 1, 2 or 3, not '" + std::string(value) + "'");
 }
 
 int parse_bearing(std::string_view value) {
@@ -134,7 +134,7 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   l.push = bool(code >> 20 & 1);
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
   const bool needs_bearing = (l.walls || l.confirm || l.gate || l.push) && !l.bearing;
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || l.gate == 3 || (code >> 21) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || (code >> 21) != 0) return std::nullopt;
   return l;
 }
 

@@ -28,7 +28,10 @@
 //         likewise (last_seen_tracker.h, "Gate"). A misread frame then moves no remembered
 //         ball, goal or post, and so no wall bin. It replaces confirm. gate=2 also gates the
 //         state itself: the discretiser reports a new state only once two frames running cut
-//         to it, so one misread frame neither ends the action nor is acted on.
+//         to it, so one misread frame neither ends the action nor is acted on. gate=3 is gate=2
+//         whose memory also holds what it knows: a sighting that disagrees with a known
+//         object's (or the posts') remembered place is taken only once four sightings running
+//         agree (last_seen_tracker.h, "Hold").
 //   push: with bearing, the same states; the dead-reckoned memory moves a remembered ball the
 //         robot's own body drives into, as the simulator's ball is pushed and rolls
 //         (last_seen_tracker.h, "Push"), instead of leaving it where it was last seen. Off in
@@ -106,6 +109,7 @@ struct StateLayout {
   // sighting only within the gate around the object's predicted place, or once two frames
   // running agree (last_seen_tracker.h, "Gate"); the posts likewise. The bins are unchanged.
   // 2: also the state: a new one is reported only once two frames running give it (discretiser.h).
+  // 3: as 2, and a known object's memory moves only once four sightings running agree.
   int gate = 0;
   // The dead-reckoned memory (needs bearing) moves the remembered ball when the robot's body
   // drives into it (last_seen_tracker.h, "Push"). The bins are unchanged.
@@ -114,7 +118,7 @@ struct StateLayout {
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2 and push=1 with bearing, keeper=1); throws
+  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2|3 and push=1 with bearing, keeper=1); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12

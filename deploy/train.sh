@@ -64,14 +64,14 @@ if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
 fi
 preset=${VBRL_PRESET:-rich-far-gate}
 default_episodes=15000
-[[ $preset == rich-far || $preset == rich-far-gate ]] && default_episodes=45000  # the preset's figures are for three times the learning
+[[ $preset == rich-far || $preset == rich-far-gate || $preset == rich-far-hold ]] && default_episodes=45000  # the preset's figures are for three times the learning
 episodes=$(( ${VBRL_EPISODES:-$default_episodes} / procs ))  # per process
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 case $preset in
   paper | beyond) search_defaults=(600 600 0) ;;
-  rich | rich-optimistic | rich-far | rich-319 | rich-far-gate) search_defaults=(1500 1200 110000000) ;;
-  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far, rich-319 or rich-far-gate (got '$preset')" >&2; exit 2 ;;
+  rich | rich-optimistic | rich-far | rich-319 | rich-far-gate | rich-far-hold) search_defaults=(1500 1200 110000000) ;;
+  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far, rich-319, rich-far-gate or rich-far-hold (got '$preset')" >&2; exit 2 ;;
 esac
 search_tries=${VBRL_SEARCH_TRIES:-${search_defaults[0]}}
 search_starts=${VBRL_SEARCH_STARTS:-${search_defaults[1]}}

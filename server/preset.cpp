@@ -68,10 +68,20 @@ LearnerConfig rich_far_gate() {
   return c;
 }
 
+// rich-far-gate whose memory holds what it knows: gate=3 (state_layout.h) moves a known
+// object's remembered place only once four sightings running agree, so spurious far blobs that
+// happen to agree two frames running no longer carry the goal away (docs/DESIGN.md, "What
+// limits success from d = 1").
+LearnerConfig rich_far_hold() {
+  LearnerConfig c = rich_far();
+  c.states = StateLayout::parse("bearing=6,walls=1,gate=3");
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319", "rich-far-gate"};
+  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319", "rich-far-gate", "rich-far-hold"};
   return names;
 }
 
@@ -83,6 +93,7 @@ LearnerConfig preset_config(std::string_view name) {
   if (name == "rich-far") return rich_far();
   if (name == "rich-319") return rich_319();
   if (name == "rich-far-gate") return rich_far_gate();
+  if (name == "rich-far-hold") return rich_far_hold();
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");

@@ -23,6 +23,8 @@
 //           that takes a sighting only when it agrees with its prediction or with the next
 //           frame's, and a state reported only once two frames running give it, so a camera
 //           that misreads one frame neither moves the memory nor is acted on.
+//   rich-far-hold: rich-far in "bearing=6,walls=1,gate=3": rich-far-gate whose memory moves a
+//           known object only once four sightings running agree.
 #pragma once
 
 #include <string>

@@ -71,11 +71,12 @@ int main(int argc, char** argv) {
                  "SARSA(lambda 0.95, gamma 0.95) and loop decay 0.98 in states with the dead-reckoned bearing of lost objects and the field's edge "
                  "near ahead or behind (bearing=6,walls=1); rich-optimistic: rich with every Q value starting at 0.3; rich-far: "
                  "rich-optimistic with gamma 0.97; rich-319: rich's learning on the paper's 319 states; rich-far-gate: rich-far with the "
-                 "gated memory and state (bearing=6,walls=1,gate=2). "
+                 "gated memory and state (bearing=6,walls=1,gate=2); rich-far-hold: rich-far-gate whose memory moves a known object only "
+                 "once four sightings running agree (bearing=6,walls=1,gate=3). "
                  "Explicit options override the preset.")
       ->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states,
-                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1,confirm=0|1,gate=0|1|2,push=0|1,keeper=0|1, or goalie=K "
+                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1,confirm=0|1,gate=0|1|2|3,push=0|1,keeper=0|1, or goalie=K "
                  "(walls, confirm, gate and push need bearing; gate replaces confirm)");
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")

@@ -371,6 +371,45 @@ TEST(LastSeenTracker, GatePlacesPostsOnlyFromAGoalSeenConsistently) {
   EXPECT_EQ(twice.bin(ImageFeatures{}, config.layout).wall, 0);
 }
 
+// gate=3 (hold): a known object's memory moves only once four sightings running agree with
+// each other; what is not yet known is taken after two, as with gate=1. The scenes of the two
+// gate tests above: a ball remembered on the left, then seen on the right; posts placed from the
+// true goal, then a goal twice the size.
+TEST(LastSeenTracker, HoldMovesAKnownMemoryOnlyAfterFourSightingsRunningAgree) {
+  const CameraConfig camera;
+  const RobotPose robot{100.0, 100.0, 90.0};
+  const ImageFeatures truth = geometric_features(camera, robot, 95.0, 140.0);
+  const ImageFeatures misread = geometric_features(camera, robot, 112.0, 160.0);
+  const ImageFeatures out_of_view = geometric_features(camera, robot, 100.0, 60.0);
+  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) { return binned_after(camera, spec, frames); };
+  EXPECT_EQ(after("bearing=6,gate=2", {&truth, &truth, &misread, &misread, &out_of_view}).ball_lost, int(LostSide::kRight));
+  EXPECT_EQ(after("bearing=6,gate=3", {&truth, &truth, &misread, &misread, &out_of_view}).ball_lost, int(LostSide::kLeft));
+  EXPECT_EQ(after("bearing=6,gate=3", {&truth, &truth, &misread, &misread, &misread, &out_of_view}).ball_lost, int(LostSide::kLeft));
+  EXPECT_EQ(after("bearing=6,gate=3", {&truth, &truth, &misread, &misread, &misread, &misread, &out_of_view}).ball_lost,
+            int(LostSide::kRight));
+  // a run broken by the true sighting starts again
+  EXPECT_EQ(after("bearing=6,gate=3", {&truth, &truth, &misread, &misread, &truth, &misread, &misread, &out_of_view}).ball_lost,
+            int(LostSide::kLeft));
+  // never seen before: two running are taken
+  EXPECT_EQ(after("bearing=6,gate=3", {&truth, &truth, &out_of_view}).ball_lost, int(LostSide::kLeft));
+  EXPECT_EQ(after("bearing=6,gate=3", {&truth, &out_of_view}).ball_sector, -1);
+
+  const ImageFeatures goal = geometric_features(camera, {100.0, 20.0, 90.0}, 5.0, 5.0);
+  const ImageFeatures bigger = geometric_features(camera, {100.0, 100.0, 90.0}, 5.0, 5.0);
+  const auto wall_after = [&](int misreads) {
+    DiscretiserConfig config;
+    config.layout = StateLayout::parse("bearing=6,walls=1,gate=3");
+    Discretiser d(config, camera);
+    d.bin(goal, config.layout);
+    d.bin(goal, config.layout);
+    for (int k = 0; k < misreads; ++k) d.bin(bigger, config.layout);
+    return d.bin(ImageFeatures{}, config.layout).wall;
+  };
+  EXPECT_EQ(wall_after(0), 2);  // the back line near behind
+  EXPECT_EQ(wall_after(3), 2);
+  EXPECT_EQ(wall_after(4), 0);  // the posts moved: 100 behind
+}
+
 // gate=2: the state itself waits for a second frame. The misread frame of the gate test above
 // leaves the reported state the true view's; two such frames running make it the misread
 // view's (the ball really there). gate=1 reports every frame's state as it comes.

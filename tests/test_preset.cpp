@@ -78,6 +78,14 @@ TEST(Preset, RichFarGateIsRichFarWithTheGatedMemory) {
   EXPECT_EQ(to_json(c), to_json(preset_config("rich-far")));  // rich-far otherwise
 }
 
+TEST(Preset, RichFarHoldIsRichFarGateWithTheHoldingMemory) {
+  LearnerConfig c = preset_config("rich-far-hold");
+  EXPECT_EQ(c.states.gate, 3);
+  EXPECT_EQ(c.states.count(), preset_config("rich-far").states.count());
+  c.states.gate = 2;
+  EXPECT_EQ(to_json(c), to_json(preset_config("rich-far-gate")));  // rich-far-gate otherwise
+}
+
 TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_THROW(preset_config("richer"), std::invalid_argument);
   try {

@@ -181,8 +181,13 @@ TEST(StateLayout, GateLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   EXPECT_EQ(StateLayout::from_code(g2.code()), g2);
   EXPECT_EQ(StateLayout::parse(g2.name()), g2);
   EXPECT_EQ(g2.count(), plain.count());
-  EXPECT_THROW(StateLayout::parse("bearing=6,gate=3"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(plain.code() | 3u << 18));
+  const StateLayout g3 = StateLayout::parse("bearing=6,walls=1,gate=3");  // rich-far-hold's
+  EXPECT_EQ(g3.code(), plain.code() | 3u << 18);
+  EXPECT_EQ(StateLayout::from_code(g3.code()), g3);
+  EXPECT_EQ(StateLayout::parse(g3.name()), g3);
+  EXPECT_EQ(g3.count(), plain.count());
+  EXPECT_THROW(StateLayout::parse("bearing=6,gate=4"), std::invalid_argument);
+  EXPECT_THROW(StateLayout::parse("gate=3"), std::invalid_argument);  // needs bearing
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 18));
   EXPECT_FALSE(StateLayout::from_code(StateLayout::parse("bearing=6,confirm=1").code() | 1u << 18));
 }

@@ -254,7 +254,7 @@ TEST(VisionAgreement, MemoryLayoutsAgreeAlongEpisodes) {
   BlobDetector detector;
   constexpr int kEpisodes = 160;
   const double kDifficulties[] = {0.0, 0.3, 0.6, 1.0};
-  for (const char* spec : {"bearing=6,walls=1", "bearing=6,walls=1,gate=2", "bearing=6,walls=1,gate=2,push=1"}) {
+  for (const char* spec : {"bearing=6,walls=1", "bearing=6,walls=1,gate=2", "bearing=6,walls=1,gate=2,push=1", "bearing=6,walls=1,gate=3"}) {
     const StateLayout layout = StateLayout::parse(spec);
     std::mt19937_64 starts(20260612), actions(7);
     TrajectoryAgreement tally;
