@@ -8,9 +8,10 @@
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
-# episodes in all, shared between the processes, default 45000 for rich-far(-gate), else 15000),
+# episodes in all, shared between the processes, default 45000 for rich-far, rich-far-gate and rich-far-hold, else 15000),
 # VBRL_EVAL_EPISODES (default 500), VBRL_VISION (geometric or render, default geometric for
-# learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far-gate, the default,
+# learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far-hold, the default,
+# rich-far-gate whose memory holds a known object against four misread frames; rich-far-gate,
 # rich-far with the gated memory and state; rich-far, rich from optimistic values with gamma 0.97; beyond, on the paper's 319 states; rich,
 # SARSA(lambda) on the bearing=6,walls=1 states; rich-optimistic; rich-319, rich's learning on
 # the paper's 319 states; paper), VBRL_SEARCH_TRIES (the policy search's candidate changes,
@@ -62,7 +63,7 @@ if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
   echo "train.sh: VBRL_PROCS and VBRL_ROBOTS must be positive integers (got '$procs', '$robots')" >&2
   exit 2
 fi
-preset=${VBRL_PRESET:-rich-far-gate}
+preset=${VBRL_PRESET:-rich-far-hold}
 default_episodes=15000
 [[ $preset == rich-far || $preset == rich-far-gate || $preset == rich-far-hold ]] && default_episodes=45000  # the preset's figures are for three times the learning
 episodes=$(( ${VBRL_EPISODES:-$default_episodes} / procs ))  # per process

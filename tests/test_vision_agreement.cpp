@@ -1,7 +1,7 @@
 // test_vision_agreement.cpp: the two vision modes (render + detect, geometric) give the same
 // discrete state in >= 99% of frames without noise, and the same features within a small
 // tolerance (docs/EVALUATION.md section 4); and, for the layouts with the dead-reckoned memory
-// (rich-far's, rich-far-gate's, and that with push), the same state along whole simulated episodes, each mode's
+// (rich-far's, rich-far-gate's, that with push, and rich-far-hold's), the same state along whole simulated episodes, each mode's
 // discretiser keeping its own memory of the same trajectory and the same commands.
 #include <cmath>
 #include <cstdio>
@@ -239,7 +239,7 @@ void drive_episode(const StateLayout& layout, const StartConfig& start, std::mt1
 // so one misread frame can be remembered on; agreement is measured along episodes. Starts at the
 // evaluation's difficulties 0, 0.3, 0.6 and 1 (docs/EVALUATION.md section 3), 300 primitives at
 // most, about 42000 frames per layout. Measured (these seeds): rich-far's layout agrees in 98.2%
-// of frames, rich-far-gate's in 98.9%, rich-far-gate's with push in 98.7%. Most disagreeing
+// of frames, rich-far-gate's in 98.9%, rich-far-gate's with push in 98.7%, rich-far-hold's in 99.0%. Most disagreeing
 // frames are the frame's own vision (the goal's size or orientation at a bin boundary, as in the
 // frame test above, but held for many frames while the robot stops or turns slowly there) or
 // the wall bin: the posts' pose puts an edge at the 30-unit boundary, or, once the goal is out
