@@ -55,11 +55,10 @@
 // gate it takes only sightings that agree with its prediction or with each other over frames
 // (last_seen_tracker.h, "Gate"); bin() is the frame's. With push it moves a remembered ball the
 // robot's body drives into (last_seen_tracker.h, "Push"). With gate=3 a known object's memory
-// moves only once four sightings running agree (last_seen_tracker.h, "Hold"). With gate=2 or
-// 3, index() also holds the
-// state it last reported until two frames running give the same other state: a misread frame
-// is not acted on, nor does it end the action that runs (the repeater's state change); every
-// true change comes one primitive (1/30 s) late.
+// moves only once four sightings running agree (last_seen_tracker.h, "Hold"). With gate=2 or 3,
+// index() also holds the state it last reported until two frames running give the same other
+// state: a misread frame is not acted on, nor does it end the action that runs (the repeater's
+// state change); every true change comes one primitive (1/30 s) late.
 //
 // Walls (layouts with walls): from the field pose the tracker infers from the goal's posts,
 // the distance along the robot's axis to the field's edge, ahead and behind (the centre leaving

@@ -18,7 +18,12 @@ constexpr double kAcrossSlack = 4.5, kAcrossFraction = 0.12;
 }  // namespace
 
 LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, int gate, const PushConfig& push)
-    : camera_(camera), gated_(gate > 0), known_frames_(gate == 3 ? kHoldFrames : kGateFrames), push_(push), odometry_(odometry), focal_px_(focal_length_px(camera)) {}
+    : camera_(camera),
+      gated_(gate > 0),
+      known_frames_(gate == 3 ? kHoldFrames : kGateFrames),
+      push_(push),
+      odometry_(odometry),
+      focal_px_(focal_length_px(camera)) {}
 
 void LastSeenTracker::reset() {
   ball_known_ = goal_known_ = posts_known_ = false;

@@ -9,8 +9,8 @@
 # beside it as a check. Each cell also checks the pairing: the ball's place at each
 # episode's first frame in the emulator's ground truth (--log) against sim_agent's trace
 # (--trace) of the render cell at the same d, and compares the two start by start: the starts
-# only one of them scored and McNemar's exact p (report/path_pairs; at 200 starts two paths
-# whose timing alone differs part by several points, so a p well above 0.05 says a gap is
+# only one of them scored and McNemar's exact p (report/path_pairs: at 200 starts, two paths
+# that differ only in timing can part by several points; a p well above 0.05 says a gap is
 # that). Loopback only (CYCLONEDDS_URI unset).
 #
 # The sourcing script sets: domain (vbrl's DDS domain), ros_domain (the emulated robot's ROS
