@@ -32,6 +32,18 @@ Eigen::Vector2d tracker_start(const CameraConfig& camera, const BlobFeatures& ba
 }
 
 // The bins a fresh Discretiser in layout `spec` gives after seeing `frames` in turn (no motion).
+// The gate tests' scene: the robot at (100, 100) facing the goal, the ball 32 ahead of the
+// camera and 5 to the left (truth), a misread frame showing it 52 ahead and 12 to the right, and
+// a frame with the ball behind the robot, out of view.
+struct MisreadBallScene {
+  ImageFeatures truth, misread, out_of_view;
+};
+MisreadBallScene misread_ball_scene(const CameraConfig& camera) {
+  const RobotPose robot{100.0, 100.0, 90.0};
+  return {geometric_features(camera, robot, 95.0, 140.0), geometric_features(camera, robot, 112.0, 160.0),
+          geometric_features(camera, robot, 100.0, 60.0)};
+}
+
 BinnedState binned_after(const CameraConfig& camera, const char* spec, std::initializer_list<const ImageFeatures*> frames) {
   DiscretiserConfig config;
   config.layout = StateLayout::parse(spec);
@@ -318,10 +330,7 @@ TEST(LastSeenTracker, ConfirmLayoutsRememberOnlyAnObjectSeenInTwoFramesRunning) 
 // agree with each other, and the gated memory takes them (a ball that really moved).
 TEST(LastSeenTracker, GateRefusesOneMisreadFrameAndTakesAConsistentOne) {
   const CameraConfig camera;
-  const RobotPose robot{100.0, 100.0, 90.0};
-  const ImageFeatures truth = geometric_features(camera, robot, 95.0, 140.0);
-  const ImageFeatures misread = geometric_features(camera, robot, 112.0, 160.0);
-  const ImageFeatures out_of_view = geometric_features(camera, robot, 100.0, 60.0);
+  const auto [truth, misread, out_of_view] = misread_ball_scene(camera);
   ASSERT_TRUE(truth.ball.visible && misread.ball.visible && !out_of_view.ball.visible);
   ASSERT_LT(truth.ball.centroid_x_px, camera.image_width_px / 2.0);
   ASSERT_GT(misread.ball.centroid_x_px, camera.image_width_px / 2.0);
@@ -377,10 +386,7 @@ TEST(LastSeenTracker, GatePlacesPostsOnlyFromAGoalSeenConsistently) {
 // true goal, then a goal twice the size.
 TEST(LastSeenTracker, HoldMovesAKnownMemoryOnlyAfterFourSightingsRunningAgree) {
   const CameraConfig camera;
-  const RobotPose robot{100.0, 100.0, 90.0};
-  const ImageFeatures truth = geometric_features(camera, robot, 95.0, 140.0);
-  const ImageFeatures misread = geometric_features(camera, robot, 112.0, 160.0);
-  const ImageFeatures out_of_view = geometric_features(camera, robot, 100.0, 60.0);
+  const auto [truth, misread, out_of_view] = misread_ball_scene(camera);
   auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) { return binned_after(camera, spec, frames); };
   EXPECT_EQ(after("bearing=6,gate=2", {&truth, &truth, &misread, &misread, &out_of_view}).ball_lost, int(LostSide::kRight));
   EXPECT_EQ(after("bearing=6,gate=3", {&truth, &truth, &misread, &misread, &out_of_view}).ball_lost, int(LostSide::kLeft));
@@ -415,9 +421,7 @@ TEST(LastSeenTracker, HoldMovesAKnownMemoryOnlyAfterFourSightingsRunningAgree) {
 // view's (the ball really there). gate=1 reports every frame's state as it comes.
 TEST(LastSeenTracker, GateTwoReportsANewStateOnlyWhenTwoFramesRunningGiveIt) {
   const CameraConfig camera;
-  const RobotPose robot{100.0, 100.0, 90.0};
-  const ImageFeatures truth = geometric_features(camera, robot, 95.0, 140.0);
-  const ImageFeatures misread = geometric_features(camera, robot, 112.0, 160.0);
+  const auto [truth, misread, out_of_view] = misread_ball_scene(camera);
   auto states = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) {
     DiscretiserConfig config;
     config.layout = StateLayout::parse(spec);
