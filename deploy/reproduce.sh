@@ -34,8 +34,8 @@
 # default build/reproduce/<time>), VBRL_REPRO_OUT (as --out), VBRL_REPRO_BIN (a directory of
 # already built binaries to use instead of building; the render test's), VBRL_REPRO_REUSE (an
 # earlier run directory whose sections 10 to 14, the in-process ones, are copied instead of
-# run: only where their code has not changed since, which tests/test_determinism.cpp's pins
-# show; RESULTS.md says so).
+# run, but for the outputs it lacks (a preset added since), which run here: only where their
+# code has not changed since, which tests/test_determinism.cpp's pins show; RESULTS.md says so).
 # Layout of the run directory: manifest.txt (the configuration below, one KEY=value a line),
 # bin/ (the binaries used), figures/, one folder per section (exp1/ ... exp14/) holding the
 # stores, logs, JSON lines, traces and CSVs the binaries wrote (results_report reads only these),
@@ -146,6 +146,7 @@ COLEARN_SCHEMES="simultaneous alternating"  # exp. 14: co-learning schemes, each
 TEAM_KEEPER=0.25                           # exp. 14: the keeper one and two shooters learn and score against (team_play)
 PRESETS=${PRESETS:-"paper beyond rich"}
 REUSED=""  # VBRL_REPRO_REUSE's run and commit, once sections 10 to 14 are copied from it
+REUSE_RAN=""  # with VBRL_REPRO_REUSE: the in-process outputs run here, the reused run lacking them
 domain_base=${VBRL_DOMAIN_BASE:-160}
 
 run=${render_run:-${VBRL_REPRO_RUN:-build/reproduce/$(date +%Y%m%d-%H%M%S)}}
@@ -232,7 +233,7 @@ manifest_keys=(mode command commit started built D_LIST ROBOTS BUDGET_ROBOTS EVA
   SPEED_MAX BUDGET_CHECKPOINTS LAYOUT_EPISODES LAYOUTS SEEDS10 EPISODES10 EPISODES10_OF STARTS10 EXPERT_EPISODES EXPERT_LAYOUTS
   EXPERT_SECTORS EXPERT_TRACKER_SECTORS SEARCH_TRIES SEARCH_STARTS RICH_SEARCH SEEDS13 BUDGET_PRESETS EXP10_PRESETS
   EXP10_DECAYS SEEDS14 STARTS14 KEEPER_LEVELS KEEPER_D BLIND_STATES AWARE_STATES BLIND_EPISODES AWARE_EPISODES
-  REUSED GOALIE_EPISODES SEEDS14X COLEARN_SCHEMES COLEARN_EPISODES COLEARN_STARTS COLEARN_CURVE TEAM_KEEPER TEAM_EPISODES
+  REUSED REUSE_RAN GOALIE_EPISODES SEEDS14X COLEARN_SCHEMES COLEARN_EPISODES COLEARN_STARTS COLEARN_CURVE TEAM_KEEPER TEAM_EPISODES
   ORBIT_LAYOUT PRESETS UNIFORM_PRESETS exp4_track domain_base)
 for key in "${manifest_keys[@]}"; do printf '%s=%s\n' "$key" "${!key}"; done >"$run/manifest.txt"
 grep -m 1 '^model name' /proc/cpuinfo | cut -d: -f2- | { read -r cpu; printf 'cpu=%s\ncores=%s\n' "$cpu" "$(nproc)"; } \
@@ -525,17 +526,21 @@ for preset in $BUDGET_PRESETS; do
   done
 done
 
-if [[ -n ${VBRL_REPRO_REUSE:-} ]]; then  # sections 10 to 14 from an earlier run
+# needed OUT: whether the in-process run writing OUT is to run: always, unless VBRL_REPRO_REUSE
+# copied OUT in already.
+needed() { [[ -z $REUSED || ! -s $1 ]]; }
+if [[ -n ${VBRL_REPRO_REUSE:-} ]]; then  # sections 10 to 14 from an earlier run, but for what it lacks
   reuse=$(realpath "$VBRL_REPRO_REUSE")
   REUSED="$reuse (commit $(sed -n 's/^commit=//p' "$reuse/manifest.txt"))"
   sed -i "s|^REUSED=.*|REUSED=$REUSED|" "$run/manifest.txt"
   for section in exp10 exp11 exp12 exp13 exp14; do cp -r "$reuse/$section" "$run/"; done
-  log "exp 14: sections 10 to 14 copied from $REUSED"
-else
+  log "exp 10: sections 10 to 14 copied from $REUSED; what it lacks runs here"
+fi
 # ---- 10. seeds: the presets' learning in one process, with and without the loop rule -----------
 # exp10/PRESET-sSEED.json: learn_in_process, each table evaluated at every decay of EXP10_DECAYS.
 exp10_run() {  # preset:states seed
   local name=${1%%:*} states=${1#*:}
+  needed "$run/exp10/$name-s$2.json" || return 0
   "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$2" --episodes "$(episodes10 "$name")" \
     --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" --eval-loop-decays "${EXP10_DECAYS// /,}" >"$run/exp10/$name-s$2.json"
 }
@@ -550,6 +555,7 @@ log "exp 10: ${#jobs[@]} in-process runs"
 exp11_run() {  # kind:arg
   local kind=${1%%:*} arg=${1#*:} option=--states
   [[ $kind == camera ]] || option=--$kind-sectors
+  needed "$run/exp11/$kind-$arg.json" || return 0
   "$bin/expert_copy" "$option" "$arg" --episodes "$EXPERT_EPISODES" --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" \
     >"$run/exp11/$kind-$arg.json"
 }
@@ -569,6 +575,7 @@ for preset in $EXP10_PRESETS; do
   name=${preset%%:*} states=${preset#*:}
   read -r -a search <<<"$(search_args "$name" --search-)"
   for seed in $SEEDS10; do
+    needed "$run/exp12/$name-s$seed.json" || continue
     "$bin/learn_in_process" --preset "$name" --states "$states" --seed "$seed" --episodes "$(episodes10 "$name")" --learn-threads 2 \
       --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" "${search[@]}" --search-threads 2 >"$run/exp12/$name-s$seed.json"
     log "exp 12: $name seed $seed"
@@ -581,6 +588,7 @@ done
 mkdir -p "$run/exp13"
 read -r -a search <<<"$(search_args rich --search-)"
 for seed in $SEEDS13; do
+  needed "$run/exp13/orbit-s$seed.json" || continue
   "$bin/orbit_table" --states "$ORBIT_LAYOUT" --seed "$seed" --eval-starts "$STARTS10" --eval-seed "$EVAL_SEED" \
     "${search[@]}" --search-threads 2 >"$run/exp13/orbit-s$seed.json"
   "$bin/learn_in_process" --preset beyond --states "$ORBIT_LAYOUT" --seed "$seed" --episodes "$EPISODES10" \
@@ -597,6 +605,7 @@ done
 # (team_play: goals per minute of one and of two shooters sharing one table against TEAM_KEEPER).
 exp14_run() {  # kind seed
   local levels=${KEEPER_LEVELS// /,}
+  needed "$run/exp14/$1-s$2.json" || return 0
   local eval=(--eval-starts "$STARTS14" --eval-seed "$EVAL_SEED")
   case $1 in
     blind) "$bin/learn_in_process" --preset rich-far --states "$BLIND_STATES" --seed "$2" --episodes "$BLIND_EPISODES" \
@@ -621,7 +630,10 @@ for kind in aware goalie blind; do for seed in $SEEDS14; do jobs+=("$kind $seed"
 for kind in colearn team; do for seed in $SEEDS14X; do jobs+=("$kind $seed"); done; done
 run_pairs exp14_run "${jobs[@]}"
 log "exp 14: ${#jobs[@]} keeper runs"
-fi  # sections 10 to 14 run here
+if [[ -n $REUSED ]]; then  # the manifest names the outputs made here beside the copied ones
+  REUSE_RAN=$(cd "$run" && for f in exp1[0-4]/*.json; do [[ -e $reuse/$f ]] || printf '%s ' "$f"; done)
+  sed -i "s|^REUSE_RAN=.*|REUSE_RAN=${REUSE_RAN% }|" "$run/manifest.txt"
+fi
 fi  # sections 1 to 14
 
 # ---- figures of section 1, then RESULTS.md ----------------------------------------------------

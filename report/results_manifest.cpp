@@ -63,6 +63,7 @@ constexpr std::array kKeys = {
     ManifestKey{"BLIND_EPISODES", K::Number, "section 14: learning episodes of the keeper-blind shooter, also the goalkeeper's frozen shooter"},
     ManifestKey{"AWARE_EPISODES", K::Number, "section 14: learning episodes of the keeper-aware shooter with the keeper curriculum"},
     ManifestKey{"REUSED", K::Text, "the earlier run sections 10 to 14 were copied from (VBRL_REPRO_REUSE) and its commit; empty: run here"},
+    ManifestKey{"REUSE_RAN", K::Text, "with REUSED: the in-process outputs that run lacked, run here (a preset added since); space-separated"},
     ManifestKey{"GOALIE_EPISODES", K::Number, "section 14: the goalkeeper's learning episodes"},
     ManifestKey{"SEEDS14X", K::List, "section 14: seeds of the co-learning and the two-shooter runs"},
     ManifestKey{"COLEARN_SCHEMES", K::List, "section 14: co-learning schemes, each from the same solo shooter"},

@@ -111,7 +111,10 @@ void header(const RunDirectory& run, std::time_t written_at, std::ostream& o) {
   if (const std::string reused = run.setting("REUSED"); !reused.empty()) {
     o << "Sections 10 to 14 (in one process, no DDS) are copied from the earlier run `" << reused << "` (`VBRL_REPRO_REUSE`):\n"
       << "the code they run has not changed since, bit for bit (tests/test_determinism.cpp's pinned tables are the same);\n"
-      << "their wall times are that run's.\n\n";
+      << "their wall times are that run's.\n";
+    const std::string ran = run.setting("REUSE_RAN");
+    if (!ran.empty()) o << "What that run lacked was run here, at this commit: `" << ran << "`.\n";
+    o << "\n";
   }
 }
 
