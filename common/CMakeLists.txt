@@ -10,6 +10,7 @@ add_library(vbrl_common STATIC
   dds.cpp
   dds_identity.cpp
   discretiser.cpp
+  field_lines.cpp
   keeper_eye.cpp
   keeper_layout.cpp
   last_seen_tracker.cpp

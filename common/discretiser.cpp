@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/field.h"
+#include "common/field_lines.h"
 
 namespace vbrl {
 namespace {
@@ -180,6 +181,7 @@ BinnedState Discretiser::bin(const ImageFeatures& f, const StateLayout& layout) 
   }
   if (layout.relative && f.ball.visible && f.goal.visible) s.rel = relative(f.ball, f.goal);
   if (layout.walls) s.wall = wall();
+  if (layout.lines) s.line = f.line_band_px2 >= kLineNearMinPx2 ? 1 : 0;
   if (layout.keeper && f.ball.visible && f.goal.visible) s.keeper = keeper(f.ball, f.goal, f.robots);
   ball_in_view_last_ = f.ball.visible;
   goal_in_view_last_ = f.goal.visible;

@@ -36,6 +36,10 @@ struct ImageFeatures {
   // is what a state reads (state_layout.h, keeper); no state reads its end heights (the
   // geometric camera leaves them 0).
   BlobFeatures robots;
+  // The field's white lines in the image's bottom band (field_lines.h), pixels^2: counted by a
+  // detector asked to (BlobDetectorConfig::count_lines), integrated by the geometric camera
+  // for layouts with lines; 0 otherwise.
+  double line_band_px2 = 0.0;
 };
 
 // The fraction of the extent [min_x, max_x] that each end strip of left/right_height covers.

@@ -83,9 +83,10 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "keeper") l.keeper = parse_bool(key, value);
   else if (key == "gate") l.gate = parse_gate(value);
   else if (key == "push") l.push = parse_bool(key, value);
+  else if (key == "lines") l.lines = parse_bool(key, value);
   else if (key == "goalie") l.goalie = parse_goalie_places(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, push, goalie)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, push, lines, goalie)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -113,6 +114,7 @@ StateLayout StateLayout::parse(std::string_view spec) {
   if (l.confirm && !l.bearing) throw std::invalid_argument("state layout: confirm needs bearing (the dead-reckoned memory)");
   if (l.gate && !l.bearing) throw std::invalid_argument("state layout: gate needs bearing (the dead-reckoned memory)");
   if (l.push && !l.bearing) throw std::invalid_argument("state layout: push needs bearing (the dead-reckoned memory)");
+  if (l.lines && l.keeper) throw std::invalid_argument("state layout: lines is for a field without other robots; not with keeper");
   if (l.gate && l.confirm) throw std::invalid_argument("state layout: gate replaces confirm; give one of them");
   if (l.goalie) require_goalie_keys_only(l);
   return l;
@@ -123,7 +125,7 @@ std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
          std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
          std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16 | std::uint32_t(keeper) << 17 | std::uint32_t(gate) << 18 |
-         std::uint32_t(push) << 20;
+         std::uint32_t(push) << 20 | std::uint32_t(lines) << 21;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
@@ -132,9 +134,12 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
                 int(code >> 12 & 7), bool(code >> 15 & 1), bool(code >> 16 & 1), bool(code >> 17 & 1)};
   l.gate = int(code >> 18 & 3);
   l.push = bool(code >> 20 & 1);
+  l.lines = bool(code >> 21 & 1);
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
   const bool needs_bearing = (l.walls || l.confirm || l.gate || l.push) && !l.bearing;
-  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || (code >> 21) != 0) return std::nullopt;
+  if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || (l.lines && l.keeper) ||
+      (code >> 22) != 0)
+    return std::nullopt;
   return l;
 }
 
@@ -151,6 +156,7 @@ std::string StateLayout::name() const {
   if (keeper) spec += ",keeper=1";
   if (gate) spec += ",gate=" + std::to_string(gate);
   if (push) spec += ",push=1";
+  if (lines) spec += ",lines=1";
   return spec;
 }
 
@@ -205,7 +211,8 @@ int StateLayout::index(const BinnedState& s) const {
                                   : positions * 3 * orientations + goal_lost_index(s);
   const int rel = relative && s.ball_visible && s.goal_visible ? s.rel : 0;
   const int seen_keeper = keeper && s.ball_visible && s.goal_visible ? s.keeper : 0;
-  return (((ball * goal_states() + goal) * rel_states() + rel) * wall_states() + (walls ? s.wall : 0)) * keeper_states() +
+  const int wall_line = (walls ? s.wall : 0) * line_states() + (lines ? s.line : 0);
+  return (((ball * goal_states() + goal) * rel_states() + rel) * wall_states() * line_states() + wall_line) * keeper_states() +
          seen_keeper;
 }
 
@@ -214,6 +221,8 @@ BinnedState StateLayout::state(int index) const {
   BinnedState s;
   s.keeper = index % keeper_states();
   index /= keeper_states();
+  s.line = index % line_states();
+  index /= line_states();
   s.wall = index % wall_states();
   index /= wall_states();
   s.rel = index % rel_states();
@@ -238,14 +247,14 @@ BinnedState StateLayout::state(int index) const {
   return s;
 }
 
-// rel and keeper bins other than 0 need both objects seen; every wall bin of a valid view is valid.
+// rel and keeper bins other than 0 need both objects seen; every wall and line bin of a valid view is valid.
 bool StateLayout::valid(long long index) const {
   if (index < 0 || index >= count()) return false;
   if (goalie) return true;
   const long long keeper_bin = index % keeper_states();
-  const long long view = index / keeper_states() / wall_states();
+  const long long view = index / keeper_states() / line_states() / wall_states();
   if (view % rel_states() == 0 && keeper_bin == 0) return true;
-  const BinnedState s = state(int((view - view % rel_states()) * wall_states() * keeper_states()));  // rel, keeper 0: valid
+  const BinnedState s = state(int((view - view % rel_states()) * wall_states() * line_states() * keeper_states()));  // rel, keeper 0: valid
   return s.ball_visible && s.goal_visible;
 }
 
@@ -261,6 +270,7 @@ std::string StateLayout::label(int index) const {
   std::string text = ball + " " + goal;
   if (relative && s.ball_visible && s.goal_visible) text += std::string(" rel(") + kRel[s.rel] + ")";
   if (s.wall) text += s.wall == 1 ? " wall(ahead)" : " wall(behind)";
+  if (s.line) text += " line(near)";
   if (s.keeper) text += std::string(" keeper(") + kKeeper[s.keeper] + ")";
   return text;
 }

@@ -42,8 +42,13 @@
 //         ball's centroid within the blob's extent widened by the ball's radius at the
 //         keeper's depth, 3/16 of its width), right of it (K = 4, else K = 1). Only with both
 //         the ball and the goal seen (like rel).
-// Index = (((ball_index * G + goal_index) * R + rel) * W + wall) * K + keeper, rel = 0 unless
-// both are seen.
+//   lines: the field's white lines (field_lines.h) drawn in the simulator's camera: whether one
+//         is in view near ahead, in the image's bottom quarter (the floor 20 to 41 ahead of the
+//         camera): none, near (L = 2, else L = 1). The field's edge is a line, so a robot sees
+//         the edge coming without the goal in view; so are the half-way line, the centre
+//         circle and the goal area's, which the other keys tell apart.
+// Index = ((((ball_index * G + goal_index) * R + rel) * W + wall) * L + line) * K + keeper, rel = 0
+// unless both are seen.
 // For the paper layout (P = 3, O = 3, no touching, no relative) that is ball * 29 + goal,
 // 11 x 29 = 319, as in the paper. With relative (keeper), indices whose
 // rel (keeper) is not 0 while an object is lost name no state (valid() is false, never reported).
@@ -53,7 +58,7 @@
 // rel(R); with memory, lost objects read "unseen", "lost-L,N" (ball, or goal with memory 1)
 // or "lost-R,F,Ro" (goal, memory 2); with bearing, "unseen" or "lost-L1" .. "lost-LK" (sector
 // 1 within 180/K degrees of straight ahead, K behind); with walls, " wall(ahead)" or " wall(behind)"
-// after the rest (nothing for none); with keeper, " keeper(L)", " keeper(on)" or " keeper(R)" last
+// after the rest (nothing for none); with lines, " line(near)" (nothing for none); with keeper, " keeper(L)", " keeper(on)" or " keeper(R)" last
 // (nothing for none). For example "ball(C,T) goal(C,F,Fo) rel(in)".
 #pragma once
 
@@ -84,6 +89,7 @@ struct BinnedState {
   int goal_sector = -1;
   int rel = 0;          // 0 ball left of the goal's mouth, 1 in it, 2 right of it
   int wall = 0;         // with walls: 0 no edge near (or pose unknown), 1 near ahead, 2 near behind
+  int line = 0;         // with lines: 0 no white line near, 1 a line near ahead (field_lines.h)
   int keeper = 0;       // with keeper: 0 none seen, 1 left of the ball's line, 2 on it, 3 right of it
   bool operator==(const BinnedState&) const = default;
 };
@@ -101,6 +107,10 @@ struct StateLayout {
   // remembered (nor the posts, and so the pose walls reads). The visible bins are unchanged.
   bool confirm = false;
   bool keeper = false;   // where the keeper stands against the ball's line of sight (K = 4)
+  // The field's white lines in view near ahead (L = 2; field_lines.h): a line within the image's
+  // bottom quarter, the floor 20 to 41 ahead of the camera. Not with keeper (the other robots
+  // would hide lines the geometric camera does not hide).
+  bool lines = false;
   // goalie=K > 0: the goalkeeper's own layout instead (keeper_layout.h: the ball and the shooter
   // in its image at `positions` bins, its place along the goal line in K bins); no other key
   // applies. Its indices are keeper_layout.h's: index() and state() are the shooter's layouts' only.
@@ -118,11 +128,11 @@ struct StateLayout {
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2|3 and push=1 with bearing, keeper=1); throws
+  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2|3 and push=1 with bearing, keeper=1, lines=1); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
-  // | walls << 15 | confirm << 16 | keeper << 17 | gate << 18 | push << 20; a goalie layout: positions | goalie << 24
+  // | walls << 15 | confirm << 16 | keeper << 17 | gate << 18 | push << 20 | lines << 21; a goalie layout: positions | goalie << 24
   // ("goalie" is positions=5, goalie=5; "goalie=K,positions=P" otherwise).
   // 0 is never a layout.
   std::uint32_t code() const;
@@ -139,9 +149,10 @@ struct StateLayout {
   int goal_states() const { return positions * 3 * orientations + goal_lost_states(); }
   int rel_states() const { return relative ? 3 : 1; }
   int wall_states() const { return walls ? 3 : 1; }
+  int line_states() const { return lines ? 2 : 1; }
   int keeper_states() const { return keeper ? 4 : 1; }
   int count() const {  // table rows
-    return goalie ? keeper_layout().count() : ball_states() * goal_states() * rel_states() * wall_states() * keeper_states();
+    return goalie ? keeper_layout().count() : ball_states() * goal_states() * rel_states() * wall_states() * line_states() * keeper_states();
   }
   KeeperLayout keeper_layout() const { return {positions, goalie}; }  // goalie > 0
 

@@ -141,7 +141,8 @@ TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
   EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 21));  // bit 17 is keeper's, 18-19 gate's, 20 push's
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 22));  // bit 17 is keeper's, 18-19 gate's, 20 push's, 21 lines'
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::parse("bearing=6,walls=1,keeper=1").code() | 1u << 21));  // lines, keeper: no
 }
 
 // confirm: the same states (it changes what the memory takes, not the bins), its own code and
@@ -211,7 +212,44 @@ TEST(StateLayout, PushLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   EXPECT_THROW(StateLayout::parse("push=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,push=2"), std::invalid_argument);
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 20));
-  EXPECT_FALSE(StateLayout::from_code(p.code() | 1u << 21));
+  EXPECT_FALSE(StateLayout::from_code(p.code() | 1u << 22));
+}
+
+// lines: every view twice, with no line near and a line near ahead, the line bin after the wall
+// bin and before the keeper's; its own code bit (21); not with keeper; the layouts without it
+// keep their codes and indices.
+TEST(StateLayout, LinesLayoutsAddALineNearAhead) {
+  expect_round_trips("lines=1");
+  expect_round_trips("bearing=2,walls=1,lines=1");
+  const StateLayout plain = StateLayout::parse("bearing=6,walls=1,gate=3");
+  const StateLayout l = StateLayout::parse("bearing=6,walls=1,gate=3,lines=1");
+  EXPECT_TRUE(l.lines);
+  EXPECT_EQ(l.count(), 2 * plain.count());
+  EXPECT_EQ(l.code(), plain.code() | 1u << 21);
+  EXPECT_EQ(StateLayout::from_code(l.code()), l);
+  EXPECT_EQ(l.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,gate=3,lines=1");
+  EXPECT_EQ(StateLayout::parse(l.name()), l);
+  EXPECT_EQ(plain.name().find("lines"), std::string::npos);
+  BinnedState s;
+  s.ball_visible = true;
+  s.ball_pos = 2;
+  s.goal_visible = false;
+  s.goal_lost = 1;
+  s.goal_sector = 3;
+  s.wall = 2;
+  const int view = plain.index(s);
+  for (int bin = 0; bin < 2; ++bin) {
+    s.line = bin;
+    EXPECT_EQ(l.index(s), 2 * view + bin);
+    EXPECT_EQ(plain.index(s), view);  // a layout without the key ignores the bin
+    EXPECT_EQ(l.state(l.index(s)), s);
+    EXPECT_TRUE(l.valid(l.index(s)));
+  }
+  EXPECT_EQ(l.label(2 * view + 1), "ball(R,N) goal(lost-R4) wall(behind) line(near)");
+  EXPECT_EQ(l.label(2 * view), plain.label(view));
+  EXPECT_EQ(l.parse_label("ball(R,N) goal(lost-R4) wall(behind) line(near)"), 2 * view + 1);
+  EXPECT_THROW(StateLayout::parse("bearing=6,lines=2"), std::invalid_argument);
+  EXPECT_THROW(StateLayout::parse("bearing=6,keeper=1,lines=1"), std::invalid_argument);
 }
 
 // keeper: four keeper bins after everything else, only with ball and goal both seen; its own
@@ -229,7 +267,7 @@ TEST(StateLayout, KeeperLayoutsAddTheKeeperAgainstTheBallsLine) {
   EXPECT_EQ(k.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,keeper=1");
   EXPECT_EQ(plain.name().find("keeper"), std::string::npos);
   EXPECT_THROW(StateLayout::parse("keeper=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 21));
+  EXPECT_FALSE(StateLayout::from_code(k.code() | 1u << 21));  // lines: not with keeper
   // A view's keeper bins are its plain index times 4 plus the bin.
   BinnedState s;
   s.ball_visible = s.goal_visible = true;

@@ -1,7 +1,7 @@
 // test_vision_agreement.cpp: the two vision modes (render + detect, geometric) give the same
 // discrete state in >= 99% of frames without noise, and the same features within a small
 // tolerance (docs/EVALUATION.md section 4); and, for the layouts with the dead-reckoned memory
-// (rich-far's, rich-far-gate's, that with push, and rich-far-hold's), the same state along whole simulated episodes, each mode's
+// (rich-far's, rich-far-gate's, that with push, rich-far-hold's and that with lines), the same state along whole simulated episodes, each mode's
 // discretiser keeping its own memory of the same trajectory and the same commands.
 #include <cmath>
 #include <cstdio>
@@ -20,6 +20,7 @@
 #include "robot_agent/sim/camera_renderer.h"
 #include "common/discretiser.h"
 #include "common/field.h"
+#include "common/field_lines.h"
 #include "common/random_draws.h"
 #include "robot_agent/sim/geometric_camera.h"
 #include "robot_agent/sim/sim_world.h"
@@ -159,7 +160,7 @@ TEST(VisionAgreement, RenderAndGeometricGiveTheSameState) {
 // The trajectory test's tallies: frames whose full state index agrees, and the runs of
 // consecutive frames that disagree, by what differs in a run's first frame: an object in view
 // in one mode and not the other, or both in view in different bins ("view": the frame's own
-// vision), both lost in different memory bins ("memory"), or only the wall bin ("wall").
+// vision), both lost in different memory bins ("memory"), the wall bin ("wall") or only the line bin ("line").
 struct TrajectoryAgreement {
   int frames = 0, agree = 0;
   std::map<std::string, int> runs, run_frames;
@@ -174,7 +175,7 @@ struct TrajectoryAgreement {
     if (ball_view || goal_view) return ball_view ? "view (ball)" : "view (goal)";
     if (!x.ball_visible && (x.ball_lost != y.ball_lost || x.ball_sector != y.ball_sector)) return "memory (ball)";
     if (!x.goal_visible && (x.goal_lost != y.goal_lost || x.goal_sector != y.goal_sector)) return "memory (goal)";
-    return "wall";
+    return x.wall != y.wall ? "wall" : "line";
   }
   void print(const std::string& name) const {
     std::printf("%s: agreement %d / %d = %.4f\n", name.c_str(), agree, frames, double(agree) / frames);
@@ -203,7 +204,9 @@ void drive_episode(const StateLayout& layout, const StartConfig& start, std::mt1
   std::string run_cause, run_start;
   for (int i = 0; i < kPrimitives && world.outcome() == Outcome::kRunning; ++i) {
     const int a = rendered.index(detector.detect(renderer.render(world.robot(), world.ball_x(), world.ball_y())));
-    const int b = geometric.index(geometric_features(camera, world.robot(), world.ball_x(), world.ball_y()));
+    ImageFeatures seen = geometric_features(camera, world.robot(), world.ball_x(), world.ball_y());
+    if (layout.lines) seen.line_band_px2 = line_band_area_px2(CameraView(camera, world.robot()), world.ball_x(), world.ball_y());
+    const int b = geometric.index(seen);
     ++tally.frames;
     if (a == b) {
       ++tally.agree;
@@ -250,12 +253,13 @@ void drive_episode(const StateLayout& layout, const StartConfig& start, std::mt1
 // (wheel speed 31.5 for 30) gives 91.3% and 89.5% (rich-far's, rich-far-gate's).
 TEST(VisionAgreement, MemoryLayoutsAgreeAlongEpisodes) {
   const CameraConfig camera;
-  CameraRenderer renderer(camera);
-  BlobDetector detector;
   constexpr int kEpisodes = 160;
   const double kDifficulties[] = {0.0, 0.3, 0.6, 1.0};
-  for (const char* spec : {"bearing=6,walls=1", "bearing=6,walls=1,gate=2", "bearing=6,walls=1,gate=2,push=1", "bearing=6,walls=1,gate=3"}) {
+  for (const char* spec : {"bearing=6,walls=1", "bearing=6,walls=1,gate=2", "bearing=6,walls=1,gate=2,push=1", "bearing=6,walls=1,gate=3",
+                           "bearing=6,walls=1,gate=3,lines=1"}) {
     const StateLayout layout = StateLayout::parse(spec);
+    CameraRenderer renderer(camera, layout.lines);  // the lines drawn only for the layout that reads them
+    BlobDetector detector(BlobDetectorConfig{.count_lines = layout.lines});
     std::mt19937_64 starts(20260612), actions(7);
     TrajectoryAgreement tally;
     for (int e = 0; e < kEpisodes; ++e) drive_episode(layout, sample_start(kDifficulties[e % 4], starts), actions, renderer, detector, tally);

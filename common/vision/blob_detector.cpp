@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
+#include <cmath>
 
 #include <opencv2/core/hal/intrin.hpp>
 
@@ -236,7 +237,21 @@ ImageFeatures BlobDetector::detect(const cv::Mat& bgr) {
   f.ball = find_blob(red_, Selection::kLargest, bgr.cols, bgr.rows);
   f.goal = find_blob(blue_, Selection::kAllLargeEnough, bgr.cols, bgr.rows);
   f.robots = find_blob(yellow_, Selection::kAllLargeEnough, bgr.cols, bgr.rows);
+  if (config_.count_lines) f.line_band_px2 = line_band_pixels(bgr);
   return f;
+}
+
+// The white rule (every channel at least line_min_level) over the rows of field_lines.h's band:
+// row j is in it when its centre j + 0.5 lies below the band's top.
+double BlobDetector::line_band_pixels(const cv::Mat& bgr) const {
+  const double top = bgr.rows * (1.0 - kLineBandFraction);
+  const int level = config_.line_min_level;
+  long long white = 0;
+  for (int j = std::max(0, int(std::ceil(top - 0.5))); j < bgr.rows; ++j) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(j);
+    for (int i = 0; i < bgr.cols; ++i, p += 3) white += std::min({p[0], p[1], p[2]}) >= level;
+  }
+  return double(white);
 }
 
 }  // namespace vbrl

@@ -11,6 +11,9 @@
 // (scene_palette.h) passes it with margins 180 and 140. For a real camera, raise min_margin
 // under coloured light, lower min_level in a dim room.
 //
+// Lines (with count_lines): the pixels of the image's bottom band (field_lines.h) whose every
+// channel is at least line_min_level, the field's white lines, counted one by one.
+//
 // Blobs: the 8-connected components of each colour mask; holes stay holes. The ball is the
 // largest red blob (of equal ones, the one whose first pixel comes last in row-major order).
 // The goal is the union of all blue blobs of at least min_blob_area_px2: the ball in
@@ -31,6 +34,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "common/field_lines.h"
 #include "common/image_features.h"
 
 namespace vbrl {
@@ -39,6 +43,10 @@ struct BlobDetectorConfig {
   int min_level = 100;   // dominant channel at least this bright, 0..255
   int min_margin = 60;   // dominant channel above both others by at least this, 0..255
   double min_blob_area_px2 = kMinBlobAreaPx2;  // smaller blobs are ignored, pixels^2
+  // Count the field's white lines in the image's bottom band (ImageFeatures::line_band_px2;
+  // field_lines.h): for layouts with lines. White: every channel at least line_min_level.
+  bool count_lines = false;
+  int line_min_level = kLineMinLevel;
 };
 
 class BlobDetector {
@@ -74,6 +82,7 @@ class BlobDetector {
 
   // The colour rule on one row of interleaved BGR pixels, into red_row_, blue_row_ and yellow_row_.
   void classify_row(const std::uint8_t* bgr, int width);
+  double line_band_pixels(const cv::Mat& bgr) const;  // pixels passing the white rule in the band
   BlobFeatures find_blob(const ColourRuns& colour, Selection selection, int image_width,
                          int image_height);
   // Features of the pixels of the blobs chosen_.

@@ -18,5 +18,8 @@ inline const cv::Scalar kField{50, 150, 60};    // green carpet below the horizo
 inline const cv::Scalar kGoal{200, 60, 20};     // blue: B - max(G, R) = 140
 inline const cv::Scalar kBall{30, 30, 210};     // red:  R - max(G, B) = 180
 inline const cv::Scalar kRobot{10, 220, 230};   // yellow: min(R, G) - B = 210
+// The field's white lines (field_lines.h): no dominant channel, so neither red, blue nor
+// yellow; every channel above the detector's white level (kLineMinLevel, 200) by 35.
+inline const cv::Scalar kLine{235, 235, 235};
 
 }  // namespace vbrl::palette

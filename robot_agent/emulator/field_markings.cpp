@@ -1,52 +1,17 @@
-// field_markings.cpp: the field's white lines as floor strips, projected and painted (see the header).
+// field_markings.cpp: the field's white lines (field_lines.h) projected and painted (see the header).
 #include "robot_agent/emulator/field_markings.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
-#include <numbers>
 
-#include "common/field.h"
+#include "common/field_lines.h"
 #include "common/vision/scene_palette.h"
 #include "common/scene_projection.h"
 
 namespace vbrl {
-namespace {
 
-using Strip = std::array<Eigen::Vector2d, 4>;
-
-// The strip of width w along the segment a -> b, on its left (counter-clockwise corners).
-Strip strip(Eigen::Vector2d a, Eigen::Vector2d b, double w) {
-  const Eigen::Vector2d along = (b - a).normalized();
-  const Eigen::Vector2d left(-along.y(), along.x());
-  return {a, b, b + w * left, a + w * left};
-}
-
-std::vector<Strip> field_lines() {
-  const double s = field::kSide, w = FieldMarkings::kLineWidth;
-  std::vector<Strip> lines = {
-      strip({0, 0}, {s, 0}, w), strip({s, 0}, {s, s}, w), strip({s, s}, {0, s}, w), strip({0, s}, {0, 0}, w),  // sides, inside
-      strip({0, s / 2 - w / 2}, {s, s / 2 - w / 2}, w),                                                          // half-way line
-  };
-  // The goal area: 30 deep and 30 wider than the mouth on each side.
-  const double x0 = field::kGoalLeftPostX - 30, x1 = field::kGoalRightPostX + 30, y0 = s - 30;
-  lines.push_back(strip({x0, s}, {x0, y0}, w));
-  lines.push_back(strip({x0, y0}, {x1, y0}, w));
-  lines.push_back(strip({x1, y0}, {x1, s}, w));
-  // The centre circle, radius 25, as 36 short strips.
-  constexpr int kArcs = 36;
-  const Eigen::Vector2d centre(s / 2, s / 2);
-  for (int k = 0; k < kArcs; ++k) {
-    const double a0 = 2 * std::numbers::pi * k / kArcs, a1 = 2 * std::numbers::pi * (k + 1) / kArcs;
-    lines.push_back(strip(centre + 25.0 * Eigen::Vector2d(std::cos(a0), std::sin(a0)),
-                          centre + 25.0 * Eigen::Vector2d(std::cos(a1), std::sin(a1)), w));
-  }
-  return lines;
-}
-
-}  // namespace
-
-FieldMarkings::FieldMarkings(const CameraConfig& camera) : camera_(camera), strips_(field_lines()) {}
+FieldMarkings::FieldMarkings(const CameraConfig& camera) : camera_(camera) {}
 
 const cv::Mat& FieldMarkings::draw(const cv::Mat& frame, const RobotPose& robot) {
   constexpr int kShift = 4;  // sub-pixel bits of the vertices given to fillConvexPoly
@@ -54,7 +19,7 @@ const cv::Mat& FieldMarkings::draw(const cv::Mat& frame, const RobotPose& robot)
   lines_.create(frame.size(), CV_8UC1);
   lines_.setTo(0);
   std::vector<cv::Point> pts;
-  for (const Strip& s : strips_) {
+  for (const FloorStrip& s : field_line_strips()) {
     const ConvexPolygon poly = project_floor_quad(view, s);
     if (poly.empty()) continue;
     pts.clear();
@@ -64,7 +29,7 @@ const cv::Mat& FieldMarkings::draw(const cv::Mat& frame, const RobotPose& robot)
   cv::inRange(frame, palette::kField, palette::kField, floor_);  // only the floor is painted: ball and goal stay in front
   cv::bitwise_and(lines_, floor_, lines_);
   frame.copyTo(out_);
-  out_.setTo(cv::Scalar(235, 235, 235), lines_);
+  out_.setTo(palette::kLine, lines_);
   return out_;
 }
 

@@ -62,7 +62,11 @@ RealBody::RealBody(const RealBodyConfig& config)
             return source;
           }(),
           config.fps, config.reconnect_s, [this] { watchdog_.frame_arrived(); }),
-      detector_(config.detector) {}
+      detector_([&] {
+        BlobDetectorConfig d = config.detector;
+        d.count_lines = true;  // whatever the layout: a layout with lines reads them, the others never do
+        return d;
+      }()) {}
 
 Sight RealBody::first() {
   if (!grab(std::chrono::duration<double>(config_.first_frame_s))) throw CameraError("camera " + camera_name_ + " gave no first frame");

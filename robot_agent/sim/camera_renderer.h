@@ -3,9 +3,8 @@
 // real camera frame.
 //
 // The scene is flat colours (scene_palette.h): grey above the horizon (row H/2, the optical
-// axis is horizontal), green field below, the blue goal, then the red ball over it. The
-// field's white lines are not drawn: they are neither red nor blue, the detector ignores
-// them.
+// axis is horizontal), green field below, with field_lines: the field's white lines on it
+// (field_lines.h, for layouts with lines), the blue goal, then the red ball over it.
 //
 // Shapes are the polygons of scene_projection.h, filled by point sampling: a pixel takes the
 // shape's colour when its centre lies inside (camera.h: pixel (i, j) covers [i, i+1) x
@@ -29,7 +28,7 @@ namespace vbrl {
 
 class CameraRenderer {
  public:
-  explicit CameraRenderer(const CameraConfig& config);
+  explicit CameraRenderer(const CameraConfig& config, bool field_lines = false);
 
   // Draws the frame into the renderer's buffer (CV_8UC3, BGR, W x H) and returns it; the
   // reference stays valid, and the content unchanged, until the next call.
@@ -41,7 +40,10 @@ class CameraRenderer {
  private:
   void fill(const ConvexPolygon& poly, const cv::Scalar& colour);
 
+  void floor_and_sky(const CameraView& view);
+
   CameraConfig config_;
+  bool field_lines_;
   cv::Mat image_;
 };
 

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdint>
 
+#include "common/field_lines.h"
 #include "common/vision/vision_noise.h"
 #include "robot_agent/sim/geometric_camera.h"
 
@@ -12,8 +13,10 @@ namespace vbrl {
 const char* vision_mode_name(VisionMode m) { return m == VisionMode::kRender ? "render" : "geometric"; }
 VisionMode vision_mode(std::string_view name) { return name == "render" ? VisionMode::kRender : VisionMode::kGeometric; }
 
-SimBody::SimBody(const SimRobotConfig& config) : config_(config), world_(config.physics) {
-  if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera);
+SimBody::SimBody(const SimRobotConfig& config)
+    : config_(config), world_(config.physics), detector_(BlobDetectorConfig{.count_lines = config.discretiser.layout.lines}) {
+  const bool lines = config_.discretiser.layout.lines;
+  if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera, lines);
   if (config_.vision == VisionMode::kRender || config_.noise > 0) truth_.emplace(config_.discretiser, config_.camera);
   if (config_.keeper) {
     keeper_.emplace(*config_.keeper, config_.physics);
@@ -83,13 +86,18 @@ const ImageFeatures& SimBody::scene_features() {
   const RobotPose& pose = world_.robot();
   if (!world_.others().empty()) {
     scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
+    if (config_.discretiser.layout.lines) {
+      scene_features_.line_band_px2 = line_band_area_px2(CameraView(config_.camera, pose), world_.ball_x(), world_.ball_y());
+    }
     scene_key_.reset();
     return scene_features_;
   }
   const HeadingTrig& heading = world_.robot_trig();
   const SceneKey key{pose.x, pose.y, heading.cos, heading.sin, world_.ball_x(), world_.ball_y()};
   if (scene_key_ != key) {
-    scene_features_ = geometric_features(CameraView(config_.camera, pose, heading), world_.ball_x(), world_.ball_y());
+    const CameraView view(config_.camera, pose, heading);
+    scene_features_ = geometric_features(view, world_.ball_x(), world_.ball_y());
+    if (config_.discretiser.layout.lines) scene_features_.line_band_px2 = line_band_area_px2(view, world_.ball_x(), world_.ball_y());
     scene_key_ = key;
   }
   return scene_features_;
