@@ -17,6 +17,7 @@
 #include "bench/bench_rows.h"
 #include "common/vision/blob_detector.h"
 #include "robot_agent/sim/camera_renderer.h"
+#include "common/field_lines.h"
 #include "robot_agent/sim/geometric_camera.h"
 #include "common/start_sampler.h"
 
@@ -143,6 +144,40 @@ void BM_GeometricFeatures(benchmark::State& state) {
   }
 }
 
+// The lines key's share (common/field_lines.h): the band's area from the geometric camera, and
+// the renderer and detector with the lines drawn and counted, at 320 x 240.
+void BM_LineBandArea(benchmark::State& state) {
+  const CameraConfig camera;
+  const auto& all = scenes();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Scene& s = all[i++ % all.size()];
+    benchmark::DoNotOptimize(line_band_area_px2(CameraView(camera, s.robot), s.ball_x, s.ball_y));
+  }
+}
+
+void BM_RenderLines(benchmark::State& state) {
+  CameraRenderer renderer(CameraConfig{}, true);
+  const auto& all = scenes();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Scene& s = all[i++ % all.size()];
+    benchmark::DoNotOptimize(renderer.render(s.robot, s.ball_x, s.ball_y).data);
+  }
+}
+
+void BM_DetectLines(benchmark::State& state) {
+  CameraRenderer renderer(CameraConfig{}, true);
+  std::vector<cv::Mat> frames;
+  for (const Scene& s : scenes()) frames.push_back(renderer.render(s.robot, s.ball_x, s.ball_y).clone());
+  BlobDetector detector(BlobDetectorConfig{.count_lines = true});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    ImageFeatures f = detector.detect(frames[i++ % frames.size()]);
+    benchmark::DoNotOptimize(f);
+  }
+}
+
 const int kSizes[][2] = {{160, 120}, {320, 240}, {640, 480}};
 
 void register_all() {
@@ -152,6 +187,9 @@ void register_all() {
   }
   benchmark::RegisterBenchmark("straightforward_detect", BM_StraightforwardDetect)->Args({320, 240})->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("geometric_features", BM_GeometricFeatures)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("line_band_area", BM_LineBandArea)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("render_lines", BM_RenderLines)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("detect_lines", BM_DetectLines)->Unit(benchmark::kMicrosecond);
 }
 
 // Fraction of the benchmark frames at 320x240 where the straightforward pipeline finds both
@@ -185,6 +223,11 @@ void write_rows(const KeepingReporter& runs, const RowFile& rows) {
                        100.0 * straightforward_agreement()));
   rows.add("vision.detect_ratio_ours_over_straightforward_320x240", ours / plain, "ratio", "below 1: vbrl's detector is faster");
   rows.add("vision.geometric_features_us", runs.real_time("geometric_features"), "us/call", "analytic projection at 320x240, " + mix);
+  rows.add("vision.line_band_area_us", runs.real_time("line_band_area"), "us/call",
+           "line_band_area_px2 (layouts with lines: the white lines in the image's bottom quarter), " + mix);
+  rows.add("vision.render_lines_us_320x240", runs.real_time("render_lines"), "us/frame", "CameraRenderer::render with the field's lines, " + mix);
+  rows.add("vision.detect_lines_us_320x240", runs.real_time("detect_lines"), "us/frame",
+           "BlobDetector::detect counting the lines' band, on frames with the lines, " + mix);
 }
 
 }  // namespace

@@ -69,9 +69,11 @@ double line_band_area_px2(const CameraView& view, double ball_x, double ball_y) 
   const std::span<const FloorStrip> strips = field_line_strips();
   const std::size_t straight = strips.size() - kCircleArcs;
   const bool circle_near = (foot - kCentre).norm() <= kCircleRadius + reach;
+  // The ball hides band pixels only when some of it stands within the band's reach.
+  const bool ball_near = (Eigen::Vector2d(ball_x, ball_y) - foot).norm() <= reach + field::kBallRadius;
   double total = 0.0;
   ConvexPolygon ball;
-  bool ball_projected = false;
+  bool ball_projected = !ball_near;
   for (std::size_t i = 0; i < strips.size(); ++i) {
     if (i >= straight && !circle_near) break;
     const FloorStrip& s = strips[i];
