@@ -118,6 +118,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 255));
   app.add_option("--min-margin", o.body.detector.min_margin, "colour rule: the dominant channel above both others by this, 0..255 (vbrl_calibrate)")
       ->check(CLI::Range(0, 255));
+  app.add_option("--line-level", o.body.detector.line_min_level,
+                 "the field's white lines (layouts with lines): every channel at least this bright, 0..255")
+      ->check(CLI::Range(0, 255));
   app.add_flag("--learn", o.learn, "learn on the server's table (learning mode); episodes end by the referee (implies --referee)");
   app.add_flag("--referee", o.referee, "episodes end by the referee's calls on vbrl/referee and start at its \"ready\"");
   app.add_option("--referee-robot", o.referee_config.robot, "the robot name the referee calls (default: the agent id)");
