@@ -7,6 +7,7 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/state_layout.h"
 #include "common/topics.h"
 #include "common/wire_string.h"
 
@@ -30,13 +31,19 @@ bool far_enough(const vbrl_msg_FieldPose& a, const vbrl_msg_FieldPose& b) {
          std::hypot(a.ball_x - b.ball_x, a.ball_y - b.ball_y) >= SimView::kPathStep || turn >= SimView::kPathTurnDeg;
 }
 
+// The frames a dashboard sees are the robot's own: with the field's lines for a layout that reads them.
+bool draws_lines(std::uint32_t layout_code) {
+  const std::optional<StateLayout> layout = StateLayout::from_code(layout_code);
+  return layout && layout->lines;
+}
+
 }  // namespace
 
 SimView::SimView(const dds::Participant& participant, const CameraConfig& camera, std::uint32_t layout_code)
     : pose_writer_(participant, topics::kSimPose, topics::sim_pose_qos()),
       frame_writer_(participant, topics::kSimFrame, topics::sim_frame_qos()),
       participant_(participant),
-      renderer_(camera),
+      renderer_(camera, draws_lines(layout_code)),
       camera_(camera),
       layout_code_(layout_code) {
   open_reader();
