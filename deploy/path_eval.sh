@@ -17,10 +17,13 @@
 # domain; default: domain), speed (emulated seconds per wall second), robot (the refereed
 # robot's name), run (the run's folder), eval_seed, eval_episodes, and the array
 # emulator_options (added to every robot_emulator). Results are appended to the array
-# `results`, one line a cell.
+# `results`, one line a cell. VBRL_AGENT_OPTIONS (environment): real_agent options added to
+# every evaluating real_agent, for what the robot's owner knows of its camera, e.g.
+# "--lens-k1 -0.12" for robot_emulator --look hard's lens, or --min-level and --min-margin.
 
 unset CYCLONEDDS_URI
 results=()
+read -r -a agent_options <<<"${VBRL_AGENT_OPTIONS:-}"
 ros_domain=${ros_domain:-$domain}
 
 json_field() { jq -r --arg field "$1" '.[$field]' <<<"$2"; }  # field json-line: one field of a --json line
@@ -149,7 +152,7 @@ evaluate_path() {
   shift 3
   start_emulator "$path" "$d" "$run/emulator-$name-d$d.log" --time-limit 60 --seed "$eval_seed" --episodes "$eval_episodes" --wait-client \
     --log "$run/emulator-$name-d$d.csv" "$@"  # the 60 s of docs/EVALUATION.md, as sim_agent
-  drive "$path" "$run/real-$name-d$d.log" --episodes "$eval_episodes" || true
+  drive "$path" "$run/real-$name-d$d.log" --episodes "$eval_episodes" "${agent_options[@]}" || true
   stop_emulator
   real=$(last_json "$run/real-$name-d$d.log")  # not tail: FFmpeg may note the stream's end after it
   emulated=$(last_json "$run/emulator-$name-d$d.log")

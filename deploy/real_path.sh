@@ -20,7 +20,7 @@
 # (500 greedy episodes at d = 0, 0.3 and 1); VBRL_TABLE=FILE evaluates that store's table
 # (copied into the run's folder; VBRL_PRESET must be the preset it learned with) instead of
 # learning one, e.g. the main job's runs/train-*/vbrl.sqlite; VBRL_DIFFICULTIES (the evaluated
-# d, default "0 0.3").
+# d, default "0 0.3"); VBRL_AGENT_OPTIONS (real_agent options of the evaluation, deploy/path_eval.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 deploy/setup.sh qserver sim_agent real_agent robot_emulator qctl path_pairs >/dev/null

@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
@@ -17,6 +18,7 @@
 #include <sstream>
 
 #include "common/vision/blob_detector.h"
+#include "common/vision/lens_undistort.h"
 #include "common/vision/scene_palette.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
@@ -289,6 +291,45 @@ TEST(CameraLook, ABarrelLensBowsAStraightEdgeAwayFromTheCentre) {
   const cv::Mat& out = bent.apply(frame);
   std::cout << "barrel lens: edge at row " << edge_row(out, 160) << " in the middle, " << edge_row(out, 2) << " at the side\n";
   EXPECT_GT(edge_row(out, 2), edge_row(out, 160) + 2);  // the ends come towards the centre row (120)
+}
+
+// real_agent --lens-k1 (lens_undistort.h) takes the emulator's barrel lens out: the edge the
+// lens bowed is straight again, and a goal near the image's side is found where the plain
+// frame has it (JPEG at quality 100, nothing else of the look).
+TEST(LensUndistort, TakesTheEmulatorsBarrelLensOut) {
+  cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
+  frame.rowRange(0, 60).setTo(cv::Scalar(255, 255, 255));
+  LookConfig barrel = plain_look();
+  barrel.lens_k1 = -0.12;
+  barrel.jpeg_quality = 100;
+  CameraLook bent(barrel, 1);
+  LensUndistort straighten(-0.12);
+  const cv::Mat& edge = straighten.apply(bent.apply(frame));
+  std::cout << "undistorted: edge at row " << edge_row(edge, 160) << " in the middle, " << edge_row(edge, 2) << " at the side\n";
+  EXPECT_NEAR(edge_row(edge, 160), 60, 1);
+  EXPECT_NEAR(edge_row(edge, 2), 60, 1);
+  // Newton's inverse of s = r (1 - k1 r^2).
+  for (double s : {0.1, 0.5, 1.0}) EXPECT_NEAR(straighten.distorted_radius(s) * (1 + 0.12 * std::pow(straighten.distorted_radius(s), 2)), s, 1e-12);
+  // A goal seen whole near the image's right side, 180 away: its ends and end heights come back.
+  CameraRenderer renderer(CameraConfig{});
+  const RobotPose robot{100, 20, 99};
+  const cv::Mat plain = renderer.render(robot, -100, -100).clone();
+  BlobDetector detector;
+  const BlobFeatures truth = detector.detect(plain).goal;
+  ASSERT_TRUE(truth.visible);
+  const cv::Mat distorted = bent.apply(plain).clone();
+  const BlobFeatures lensed = detector.detect(distorted).goal, mended = detector.detect(straighten.apply(distorted)).goal;
+  std::cout << "goal min_x / max_x / left / right height: plain " << truth.min_x_px << " / " << truth.max_x_px << " / "
+            << truth.left_height_px << " / " << truth.right_height_px << ", lensed " << lensed.min_x_px << " / " << lensed.max_x_px
+            << " / " << lensed.left_height_px << " / " << lensed.right_height_px << ", undistorted " << mended.min_x_px << " / "
+            << mended.max_x_px << " / " << mended.left_height_px << " / " << mended.right_height_px << "\n";
+  const double lensed_error = std::abs(lensed.min_x_px - truth.min_x_px) + std::abs(lensed.max_x_px - truth.max_x_px);
+  const double mended_error = std::abs(mended.min_x_px - truth.min_x_px) + std::abs(mended.max_x_px - truth.max_x_px);
+  EXPECT_GT(lensed_error, 3.0);  // the lens does move the goal's ends
+  EXPECT_LE(mended_error, 2.0);
+  EXPECT_NEAR(mended.left_height_px, truth.left_height_px, 1.5);
+  EXPECT_NEAR(mended.right_height_px, truth.right_height_px, 1.5);
+  EXPECT_THROW(LensUndistort(0.5), std::invalid_argument);
 }
 
 TEST(CameraLook, DimLightAndAVignetteDarkenTheCornersMost) {

@@ -23,6 +23,7 @@
 
 #include "common/cli_checks.h"
 #include "common/role_name.h"
+#include "common/vision/lens_undistort.h"
 #include "common/config_file.h"
 #include "robot_agent/link/agent_id.h"
 #include "robot_agent/real/real_loop.h"
@@ -118,6 +119,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 255));
   app.add_option("--min-margin", o.body.detector.min_margin, "colour rule: the dominant channel above both others by this, 0..255 (vbrl_calibrate)")
       ->check(CLI::Range(0, 255));
+  app.add_option("--lens-k1", o.body.lens_k1,
+                 "take the lens's radial distortion out of each frame before detection: the pixel at normalised radius r "
+                 "shows the pinhole's r (1 - k1 r^2), as robot_emulator's lens (--look hard: -0.12); 0 = none")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(-vbrl::kMaxLensK1, vbrl::kMaxLensK1));
   app.add_option("--line-level", o.body.detector.line_min_level,
                  "the field's white lines (layouts with lines): every channel at least this bright, 0..255")
       ->check(CLI::Range(0, 255));

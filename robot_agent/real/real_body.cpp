@@ -66,7 +66,9 @@ RealBody::RealBody(const RealBodyConfig& config)
         BlobDetectorConfig d = config.detector;
         d.count_lines = true;  // whatever the layout: a layout with lines reads them, the others never do
         return d;
-      }()) {}
+      }()) {
+  if (config.lens_k1 != 0.0) undistort_.emplace(config.lens_k1);
+}
 
 Sight RealBody::first() {
   if (!grab(std::chrono::duration<double>(config_.first_frame_s))) throw CameraError("camera " + camera_name_ + " gave no first frame");
@@ -114,7 +116,7 @@ std::optional<OwnMotion> RealBody::measured_motion() {
 void RealBody::detect() {
   const auto t0 = Clock::now();
   age_ms_ = std::chrono::duration<double, std::milli>(t0 - frame_.arrived).count();
-  seen_ = detector_.detect(frame_.bgr);
+  seen_ = detector_.detect(undistort_ ? undistort_->apply(frame_.bgr) : frame_.bgr);
   vision_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 

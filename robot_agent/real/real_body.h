@@ -10,10 +10,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <string>
 
 #include "common/vision/blob_detector.h"
+#include "common/vision/lens_undistort.h"
 #include "common/camera.h"
 #include "robot_agent/link/body.h"
 #include "robot_agent/real/frame_grabber.h"
@@ -43,6 +45,7 @@ struct RealBodyConfig {
   std::string camera;       // V4L2 device (/dev/video0 or 0), video file, or stream URL
   CameraMode camera_mode;   // size (and, for a device, rate) to ask for
   BlobDetectorConfig detector;  // colour thresholds (vision_config.h: real_agent calibrate writes them)
+  double lens_k1 = 0.0;     // the lens's radial distortion taken out before detection (lens_undistort.h); 0 = none
   std::string motors;       // serial device, udp://HOST:PORT or tcp://HOST:PORT
   Ros2BodyConfig ros2;      // a ROS 2 robot's camera and wheels, in place of camera and motors
   double fps = 0;           // pacing for files; 0 = the file's own rate (30 if unknown)
@@ -112,6 +115,7 @@ class RealBody final : public Body {
   double recorded_frame_s_ = 1.0 / 30.0;  // a file's own frame period, s
   FrameGrabber grabber_;
   BlobDetector detector_;
+  std::optional<LensUndistort> undistort_;  // with lens_k1
   CameraConfig camera_config_;
   FrameGrabber::Frame frame_;
   ImageFeatures seen_;      // the last frame's detections
