@@ -28,8 +28,8 @@ inline constexpr double kLineWidth = 2.0;          // field units, every line
 inline constexpr double kLineBandFraction = 0.25;  // the band: the image's bottom quarter
 // A line counts as near when at least this much of it is in the band, pixels^2: a line
 // crossing the view at the band's top (41 ahead) covers about 3 rows x 320 columns, a line
-// along the heading 20 to the side a strip 25 to 48 px wide: 40 px^2 is far below both and
-// far above the band's share of sensor noise (the detector's white rule passes no other colour).
+// along the heading (in view within 7 to 13 of the camera's axis) a strip 24 to 48 px wide down
+// the band's 60 rows: 40 px^2 is far below both, and no other colour passes the white rule.
 inline constexpr double kLineNearMinPx2 = 40.0;
 // The detector's white: every channel at least this bright, 0..255 (the lines are painted
 // 235 on each channel; the field's green, the sky's grey, ball, goal and robots fail it).
