@@ -39,7 +39,7 @@ Discretiser::Discretiser(const DiscretiserConfig& config, const CameraConfig& ca
     : config_(config),
       width_px_(camera.image_width_px),
       height_px_(camera.image_height_px),
-      tracker_(camera, config.odometry, config.layout.gate, PushConfig{.enabled = config.layout.push}) {
+      tracker_(camera, config.odometry, config.layout.gate, PushConfig{.enabled = config.layout.push}, config.layout.wary) {
   if (config.layout.goalie) keeper_eye_.emplace(config.keeper_eye, config.layout.keeper_layout(), camera);
 }
 

@@ -17,10 +17,12 @@ constexpr double kRangeSlack = 6.0, kRangeFraction = 0.375;
 constexpr double kAcrossSlack = 4.5, kAcrossFraction = 0.12;
 }  // namespace
 
-LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, int gate, const PushConfig& push)
+LastSeenTracker::LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, int gate, const PushConfig& push,
+                                 bool wary)
     : camera_(camera),
       gated_(gate > 0),
       known_frames_(gate == 3 ? kHoldFrames : kGateFrames),
+      new_frames_(gate == 3 && wary ? kWaryFrames : kGateFrames),
       push_(push),
       odometry_(odometry),
       focal_px_(focal_length_px(camera)) {}
@@ -45,7 +47,7 @@ bool LastSeenTracker::agree(const Eigen::Vector2d& p, const Eigen::Vector2d& q) 
 }
 
 // Taken when it agrees with the memory, or with the sighting waiting, which it then replaces
-// (kGateFrames running agreeing take it, known_frames_ against a known object's memory);
+// (new_frames_ running agreeing take it, known_frames_ against a known object's memory);
 // otherwise it waits in its place.
 bool LastSeenTracker::gate_takes(Pending& pending, bool known, const Eigen::Vector2d& p, const Eigen::Vector2d& known_at,
                                  const Eigen::Vector2d* q, const Eigen::Vector2d* known_other) {
@@ -59,7 +61,7 @@ bool LastSeenTracker::gate_takes(Pending& pending, bool known, const Eigen::Vect
   pending.count = pending.count > 0 && both_agree(pending.at, &pending.other) ? pending.count + 1 : 1;
   pending.at = p;
   if (q != nullptr) pending.other = *q;
-  if (pending.count < (known ? known_frames_ : kGateFrames)) return false;
+  if (pending.count < (known ? known_frames_ : new_frames_)) return false;
   pending.count = 0;
   return true;
 }

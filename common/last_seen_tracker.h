@@ -58,6 +58,11 @@
 // spurious blobs running can agree, and the traces of noisy d = 1 episodes show a remembered
 // goal carried so to the wrong side (docs/DESIGN.md); four running rarely do, while a real
 // change (the ball pushed away, the memory's drift) is taken four frames, 0.13 s, after it is seen.
+// Wary (with gate=3, layouts with wary): an object not yet known, too, is taken only once
+// kWaryFrames sightings running agree. Under 0.4 misread frames a spurious red blob agreeing
+// with the next frame's made up a ball the noise-free memory never saw ("unseen") in 11 of 49
+// noisy d = 1 robot-outs traced (docs/DESIGN.md); the hold then kept the phantom against the
+// real ball for four frames more.
 //
 // Push (layouts with push): the robot's own body pushes the remembered ball as the simulator's
 // pushes the true one (sim_world.h). The memory then keeps the ball's velocity too (robot
@@ -105,9 +110,11 @@ class LastSeenTracker {
   static constexpr double kMaxDepth = 283.0;  // field units: the field's diagonal
   static constexpr int kGateFrames = 2;        // sightings running that agree, to move a gated memory
   static constexpr int kHoldFrames = 4;        // the same, against what the memory holds (gate=3)
+  static constexpr int kWaryFrames = 3;        // the same, to take an object not yet known (wary)
   // gate: the layout's (state_layout.h): 0 none, 1 or 2 the gate above, 3 the gate with the
-  // hold above; push: the push above (layouts with push).
-  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, int gate = 0, const PushConfig& push = {});
+  // hold above; push: the push above (layouts with push); wary: the wariness above (gate=3 only).
+  LastSeenTracker(const CameraConfig& camera, const OdometryConfig& odometry, int gate = 0, const PushConfig& push = {},
+                  bool wary = false);
 
   void reset();  // nothing seen yet
   void see_ball(const BlobFeatures& ball);  // visible this frame
@@ -174,6 +181,7 @@ class LastSeenTracker {
   CameraConfig camera_;
   bool gated_;
   int known_frames_;  // sightings running that move a memory of an object already known
+  int new_frames_;    // sightings running that take an object not yet known
   PushConfig push_;
   Pending ball_pending_, goal_pending_, posts_pending_;
   TurnTrig turn_trig_;

@@ -84,9 +84,10 @@ void set_key(StateLayout& l, std::string_view item) {
   else if (key == "gate") l.gate = parse_gate(value);
   else if (key == "push") l.push = parse_bool(key, value);
   else if (key == "lines") l.lines = parse_bool(key, value);
+  else if (key == "wary") l.wary = parse_bool(key, value);
   else if (key == "goalie") l.goalie = parse_goalie_places(value);
   else throw std::invalid_argument("state layout: unknown key '" + std::string(key) +
-                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, push, lines, goalie)");
+                                   "' (positions, orientations, touching, relative, memory, bearing, walls, confirm, keeper, gate, push, lines, wary, goalie)");
 }
 
 // With bearing, a lost object's index: 0 unseen, else 1 + side x sectors + sector; and back.
@@ -114,6 +115,7 @@ StateLayout StateLayout::parse(std::string_view spec) {
   if (l.confirm && !l.bearing) throw std::invalid_argument("state layout: confirm needs bearing (the dead-reckoned memory)");
   if (l.gate && !l.bearing) throw std::invalid_argument("state layout: gate needs bearing (the dead-reckoned memory)");
   if (l.push && !l.bearing) throw std::invalid_argument("state layout: push needs bearing (the dead-reckoned memory)");
+  if (l.wary && l.gate != 3) throw std::invalid_argument("state layout: wary needs gate=3 (the memory that holds)");
   if (l.lines && l.keeper) throw std::invalid_argument("state layout: lines is for a field without other robots; not with keeper");
   if (l.gate && l.confirm) throw std::invalid_argument("state layout: gate replaces confirm; give one of them");
   if (l.goalie) require_goalie_keys_only(l);
@@ -125,7 +127,8 @@ std::uint32_t StateLayout::code() const {
   return std::uint32_t(positions) | std::uint32_t(orientations) << 4 | std::uint32_t(touching) << 8 |
          std::uint32_t(relative) << 9 | std::uint32_t(memory) << 10 | std::uint32_t(bearing) << 12 |
          std::uint32_t(walls) << 15 | std::uint32_t(confirm) << 16 | std::uint32_t(keeper) << 17 | std::uint32_t(gate) << 18 |
-         std::uint32_t(push) << 20 | std::uint32_t(lines) << 21;
+         std::uint32_t(push) << 20 | std::uint32_t(lines) << 21 |
+         std::uint32_t(wary) << 22;
 }
 
 std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
@@ -135,10 +138,11 @@ std::optional<StateLayout> StateLayout::from_code(std::uint32_t code) {
   l.gate = int(code >> 18 & 3);
   l.push = bool(code >> 20 & 1);
   l.lines = bool(code >> 21 & 1);
+  l.wary = bool(code >> 22 & 1);
   const bool bins_ok = (l.positions == 3 || l.positions == 5) && (l.orientations == 3 || l.orientations == 5);
   const bool needs_bearing = (l.walls || l.confirm || l.gate || l.push) && !l.bearing;
   if (!bins_ok || l.memory == 3 || (l.memory && l.bearing) || needs_bearing || (l.gate && l.confirm) || (l.lines && l.keeper) ||
-      (code >> 22) != 0)
+      (l.wary && l.gate != 3) || (code >> 23) != 0)
     return std::nullopt;
   return l;
 }
@@ -157,6 +161,7 @@ std::string StateLayout::name() const {
   if (gate) spec += ",gate=" + std::to_string(gate);
   if (push) spec += ",push=1";
   if (lines) spec += ",lines=1";
+  if (wary) spec += ",wary=1";
   return spec;
 }
 

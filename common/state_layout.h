@@ -31,7 +31,9 @@
 //         to it, so one misread frame neither ends the action nor is acted on. gate=3 is gate=2
 //         whose memory also holds what it knows: a sighting that disagrees with a known
 //         object's (or the posts') remembered place is taken only once four sightings running
-//         agree (last_seen_tracker.h, "Hold").
+//         agree (last_seen_tracker.h, "Hold"). wary: with gate=3, an object not yet known is
+//         taken only once three sightings running agree (last_seen_tracker.h, "Wary"); the same
+//         states.
 //   push: with bearing, the same states; the dead-reckoned memory moves a remembered ball the
 //         robot's own body drives into, as the simulator's ball is pushed and rolls
 //         (last_seen_tracker.h, "Push"), instead of leaving it where it was last seen. Off in
@@ -111,6 +113,9 @@ struct StateLayout {
   // bottom quarter, the floor 20 to 41 ahead of the camera. Not with keeper (the other robots
   // would hide lines the geometric camera does not hide).
   bool lines = false;
+  // With gate=3: an object not yet known is also taken only once three sightings running agree
+  // (last_seen_tracker.h, "Wary"). The bins are unchanged.
+  bool wary = false;
   // goalie=K > 0: the goalkeeper's own layout instead (keeper_layout.h: the ball and the shooter
   // in its image at `positions` bins, its place along the goal line in K bins); no other key
   // applies. Its indices are keeper_layout.h's: index() and state() are the shooter's layouts' only.
@@ -128,11 +133,11 @@ struct StateLayout {
   static constexpr StateLayout paper() { return {}; }
   static constexpr StateLayout rich() { return {5, 5, true, true}; }
   // "paper", "rich" or "positions=5,orientations=3,touching=1,relative=0,memory=2" (keys optional,
-  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2|3 and push=1 with bearing, keeper=1, lines=1); throws
+  // starting from paper; also bearing=K, K in 0..7, walls=1, confirm=1, gate=1|2|3 and push=1 with bearing, wary=1 with gate=3, keeper=1, lines=1); throws
   // std::invalid_argument naming the bad part.
   static StateLayout parse(std::string_view spec);
   // positions | orientations << 4 | touching << 8 | relative << 9 | memory << 10 | bearing << 12
-  // | walls << 15 | confirm << 16 | keeper << 17 | gate << 18 | push << 20 | lines << 21; a goalie layout: positions | goalie << 24
+  // | walls << 15 | confirm << 16 | keeper << 17 | gate << 18 | push << 20 | lines << 21 | wary << 22; a goalie layout: positions | goalie << 24
   // ("goalie" is positions=5, goalie=5; "goalie=K,positions=P" otherwise).
   // 0 is never a layout.
   std::uint32_t code() const;

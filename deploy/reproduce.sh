@@ -91,7 +91,7 @@ if [[ $mode == full ]]; then
   LAYOUT_EPISODES=15000                      # exp. 8: learning episodes per state layout
   LAYOUTS=${LAYOUTS:-"paper relative=1 memory=2 relative=1,memory=2 bearing=3 rich"}
   SEEDS10="1 2 3 4 5 6" EPISODES10=15000 STARTS10=300  # exp. 10: seeds, episodes, starts per d
-  EPISODES10_OF="rich-far:45000 rich-far-gate:45000 rich-far-hold:45000"  # exp. 10 and 12: presets that learn longer than EPISODES10
+  EPISODES10_OF="rich-far:45000 rich-far-gate:45000 rich-far-hold:45000 rich-far-wary:45000"  # exp. 10 and 12: presets that learn longer than EPISODES10
   EXPERT_EPISODES=20000                      # exp. 11: expert episodes copied into each table
   EXPERT_LAYOUTS="paper relative=1 memory=2 bearing=3 rich"
   EXPERT_SECTORS="12 24 36"
@@ -119,7 +119,7 @@ else
   LAYOUT_EPISODES=200
   LAYOUTS=${LAYOUTS:-"paper bearing=3"}
   SEEDS10="1 2" EPISODES10=300 STARTS10=20
-  EPISODES10_OF="rich-far:900 rich-far-gate:900 rich-far-hold:900"
+  EPISODES10_OF="rich-far:900 rich-far-gate:900 rich-far-hold:900 rich-far-wary:900"
   EXPERT_EPISODES=200
   EXPERT_LAYOUTS="paper bearing=3"
   EXPERT_SECTORS="12"
@@ -135,7 +135,7 @@ else
   TEAM_EPISODES=300
 fi
 BUDGET_PRESETS="beyond rich"
-EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1 rich-far-gate:bearing=6,walls=1,gate=2 rich-far-hold:bearing=6,walls=1,gate=3 rich-319:paper"  # preset:states, as the presets set them (server/preset.cpp)
+EXP10_PRESETS="beyond:paper rich:bearing=6,walls=1 rich-optimistic:bearing=6,walls=1 rich-far:bearing=6,walls=1 rich-far-gate:bearing=6,walls=1,gate=2 rich-far-hold:bearing=6,walls=1,gate=3 rich-far-wary:bearing=6,walls=1,gate=3,wary=1 rich-319:paper"  # preset:states, as the presets set them (server/preset.cpp)
 EXP10_DECAYS="0.9 0.98 1"  # exp. 10: loop-rule decays each table is evaluated with (beyond 0.9, rich 0.98, off)
 ORBIT_LAYOUT="bearing=6"   # exp. 13: the layout the hand-written orbit policy is written in
 KEEPER_LEVELS="none still 0.25 0.5 1"  # exp. 14: scripted keepers: none, standing, following the ball at v of the top speed

@@ -8,7 +8,7 @@
 #
 # Knobs (environment): VBRL_DOMAIN (DDS domain, default 42), VBRL_SEED (default 1),
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
-# episodes in all, shared between the processes, default 45000 for rich-far, rich-far-gate and rich-far-hold, else 15000),
+# episodes in all, shared between the processes, default 45000 for the four rich-far presets, else 15000),
 # VBRL_EVAL_EPISODES (default 500), VBRL_VISION (geometric or render, default geometric for
 # learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far-hold, the default,
 # rich-far-gate whose memory holds a known object against four misread frames; rich-far-gate,
@@ -65,14 +65,14 @@ if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
 fi
 preset=${VBRL_PRESET:-rich-far-hold}
 default_episodes=15000
-[[ $preset == rich-far || $preset == rich-far-gate || $preset == rich-far-hold ]] && default_episodes=45000  # the preset's figures are for three times the learning
+[[ $preset == rich-far* ]] && default_episodes=45000  # the preset's figures are for three times the learning
 episodes=$(( ${VBRL_EPISODES:-$default_episodes} / procs ))  # per process
 eval_episodes=${VBRL_EVAL_EPISODES:-500}
 vision=${VBRL_VISION:-geometric}
 case $preset in
   paper | beyond) search_defaults=(600 600 0) ;;
-  rich | rich-optimistic | rich-far | rich-319 | rich-far-gate | rich-far-hold) search_defaults=(1500 1200 110000000) ;;
-  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far, rich-319, rich-far-gate or rich-far-hold (got '$preset')" >&2; exit 2 ;;
+  rich | rich-optimistic | rich-far | rich-319 | rich-far-gate | rich-far-hold | rich-far-wary) search_defaults=(1500 1200 110000000) ;;
+  *) echo "train.sh: VBRL_PRESET must be paper, beyond, rich, rich-optimistic, rich-far, rich-319, rich-far-gate, rich-far-hold or rich-far-wary (got '$preset')" >&2; exit 2 ;;
 esac
 search_tries=${VBRL_SEARCH_TRIES:-${search_defaults[0]}}
 search_starts=${VBRL_SEARCH_STARTS:-${search_defaults[1]}}

@@ -78,10 +78,19 @@ LearnerConfig rich_far_hold() {
   return c;
 }
 
+// rich-far-hold that is wary of what it has not seen yet: wary=1 (state_layout.h) takes an
+// object not yet known only once three sightings running agree, so a spurious red blob in two
+// frames running no longer makes up a ball (docs/DESIGN.md, "What limits success from d = 1").
+LearnerConfig rich_far_wary() {
+  LearnerConfig c = rich_far();
+  c.states = StateLayout::parse("bearing=6,walls=1,gate=3,wary=1");
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319", "rich-far-gate", "rich-far-hold"};
+  static const std::vector<std::string> names = {"paper", "beyond", "rich", "rich-optimistic", "rich-far", "rich-319", "rich-far-gate", "rich-far-hold", "rich-far-wary"};
   return names;
 }
 
@@ -94,6 +103,7 @@ LearnerConfig preset_config(std::string_view name) {
   if (name == "rich-319") return rich_319();
   if (name == "rich-far-gate") return rich_far_gate();
   if (name == "rich-far-hold") return rich_far_hold();
+  if (name == "rich-far-wary") return rich_far_wary();
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");

@@ -416,6 +416,23 @@ TEST(LastSeenTracker, HoldMovesAKnownMemoryOnlyAfterFourSightingsRunningAgree) {
   EXPECT_EQ(wall_after(4), 0);  // the posts moved: 100 behind
 }
 
+// wary: an object never seen before is taken only once three sightings running agree (the
+// phantom ball two spurious red blobs made up under noise); what is known holds as gate=3's.
+TEST(LastSeenTracker, WaryTakesAnObjectNotYetKnownOnlyAfterThreeSightingsRunningAgree) {
+  const CameraConfig camera;
+  const auto [truth, misread, out_of_view] = misread_ball_scene(camera);
+  auto after = [&](const char* spec, std::initializer_list<const ImageFeatures*> frames) { return binned_after(camera, spec, frames); };
+  EXPECT_EQ(after("bearing=6,gate=3", {&misread, &misread, &out_of_view}).ball_lost, int(LostSide::kRight));  // two: taken
+  EXPECT_EQ(after("bearing=6,gate=3,wary=1", {&misread, &misread, &out_of_view}).ball_sector, -1);             // still unseen
+  EXPECT_EQ(after("bearing=6,gate=3,wary=1", {&misread, &misread, &misread, &out_of_view}).ball_lost, int(LostSide::kRight));
+  EXPECT_EQ(after("bearing=6,gate=3,wary=1", {&misread, &truth, &misread, &out_of_view}).ball_sector, -1);  // no three agree
+  // Known, it holds as gate=3 does: four against it.
+  EXPECT_EQ(after("bearing=6,gate=3,wary=1", {&truth, &truth, &truth, &misread, &misread, &misread, &out_of_view}).ball_lost,
+            int(LostSide::kLeft));
+  EXPECT_EQ(after("bearing=6,gate=3,wary=1", {&truth, &truth, &truth, &misread, &misread, &misread, &misread, &out_of_view}).ball_lost,
+            int(LostSide::kRight));
+}
+
 // gate=2: the state itself waits for a second frame. The misread frame of the gate test above
 // leaves the reported state the true view's; two such frames running make it the misread
 // view's (the ball really there). gate=1 reports every frame's state as it comes.

@@ -86,6 +86,15 @@ TEST(Preset, RichFarHoldIsRichFarGateWithTheHoldingMemory) {
   EXPECT_EQ(to_json(c), to_json(preset_config("rich-far-gate")));  // rich-far-gate otherwise
 }
 
+TEST(Preset, RichFarWaryIsRichFarHoldWaryOfWhatItHasNotSeen) {
+  LearnerConfig c = preset_config("rich-far-wary");
+  EXPECT_TRUE(c.states.wary);
+  EXPECT_EQ(c.states.gate, 3);
+  EXPECT_EQ(c.states.count(), preset_config("rich-far").states.count());
+  c.states.wary = false;
+  EXPECT_EQ(to_json(c), to_json(preset_config("rich-far-hold")));  // rich-far-hold otherwise
+}
+
 TEST(Preset, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_THROW(preset_config("richer"), std::invalid_argument);
   try {

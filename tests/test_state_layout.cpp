@@ -141,7 +141,7 @@ TEST(StateLayout, WallsLayoutsRoundTripEveryStateAndLabel) {
   EXPECT_EQ(w.parse_label("ball(C,F) goal(unseen)"), *s - 2);
   EXPECT_THROW(StateLayout::parse("walls=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,walls=2"), std::invalid_argument);
-  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 22));  // bit 17 is keeper's, 18-19 gate's, 20 push's, 21 lines'
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 23));  // bit 17 is keeper's, 18-19 gate's, 20 push's, 21 lines', 22 wary's
   EXPECT_FALSE(StateLayout::from_code(StateLayout::parse("bearing=6,walls=1,keeper=1").code() | 1u << 21));  // lines, keeper: no
 }
 
@@ -212,7 +212,25 @@ TEST(StateLayout, PushLayoutsHaveTheSameStatesUnderTheirOwnCode) {
   EXPECT_THROW(StateLayout::parse("push=1"), std::invalid_argument);  // needs bearing
   EXPECT_THROW(StateLayout::parse("bearing=6,push=2"), std::invalid_argument);
   EXPECT_FALSE(StateLayout::from_code(StateLayout::paper().code() | 1u << 20));
-  EXPECT_FALSE(StateLayout::from_code(p.code() | 1u << 22));
+  EXPECT_FALSE(StateLayout::from_code(p.code() | 1u << 23));
+}
+
+// wary: the same states under their own code (bit 22), only with gate=3.
+TEST(StateLayout, WaryLayoutsHaveTheSameStatesUnderTheirOwnCode) {
+  const StateLayout hold = StateLayout::parse("bearing=6,walls=1,gate=3");
+  const StateLayout w = StateLayout::parse("bearing=6,walls=1,gate=3,wary=1");
+  EXPECT_TRUE(w.wary);
+  EXPECT_EQ(w.count(), hold.count());
+  EXPECT_EQ(w.code(), hold.code() | 1u << 22);
+  EXPECT_EQ(StateLayout::from_code(w.code()), w);
+  EXPECT_EQ(w.name(), "positions=3,orientations=3,touching=0,relative=0,bearing=6,walls=1,gate=3,wary=1");
+  EXPECT_EQ(StateLayout::parse(w.name()), w);
+  EXPECT_EQ(hold.name().find("wary"), std::string::npos);
+  for (int i = 0; i < w.count(); i += 97) EXPECT_EQ(w.label(i), hold.label(i));
+  EXPECT_THROW(StateLayout::parse("bearing=6,gate=2,wary=1"), std::invalid_argument);  // needs gate=3
+  EXPECT_THROW(StateLayout::parse("bearing=6,wary=1"), std::invalid_argument);
+  EXPECT_FALSE(StateLayout::from_code(StateLayout::parse("bearing=6,gate=2").code() | 1u << 22));
+  EXPECT_FALSE(StateLayout::from_code(w.code() | 1u << 23));
 }
 
 // lines: every view twice, with no line near and a line near ahead, the line bin after the wall

@@ -1,7 +1,7 @@
 // test_vision_agreement.cpp: the two vision modes (render + detect, geometric) give the same
 // discrete state in >= 99% of frames without noise, and the same features within a small
 // tolerance (docs/EVALUATION.md section 4); and, for the layouts with the dead-reckoned memory
-// (rich-far's, rich-far-gate's, that with push, rich-far-hold's and that with lines), the same state along whole simulated episodes, each mode's
+// (rich-far's, rich-far-gate's, that with push, rich-far-hold's, that with lines and rich-far-wary's), the same state along whole simulated episodes, each mode's
 // discretiser keeping its own memory of the same trajectory and the same commands.
 #include <cmath>
 #include <cstdio>
@@ -256,7 +256,7 @@ TEST(VisionAgreement, MemoryLayoutsAgreeAlongEpisodes) {
   constexpr int kEpisodes = 160;
   const double kDifficulties[] = {0.0, 0.3, 0.6, 1.0};
   for (const char* spec : {"bearing=6,walls=1", "bearing=6,walls=1,gate=2", "bearing=6,walls=1,gate=2,push=1", "bearing=6,walls=1,gate=3",
-                           "bearing=6,walls=1,gate=3,lines=1"}) {
+                           "bearing=6,walls=1,gate=3,lines=1", "bearing=6,walls=1,gate=3,wary=1"}) {
     const StateLayout layout = StateLayout::parse(spec);
     CameraRenderer renderer(camera, layout.lines);  // the lines drawn only for the layout that reads them
     BlobDetector detector(BlobDetectorConfig{.count_lines = layout.lines});
