@@ -10,7 +10,8 @@
 # VBRL_PROCS x VBRL_ROBOTS simulated robots (default 1 x 32), VBRL_EPISODES (learning
 # episodes in all, shared between the processes, default 45000 for the four rich-far presets, else 15000),
 # VBRL_EVAL_EPISODES (default 500), VBRL_VISION (geometric or render, default geometric for
-# learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far-hold, the default,
+# learning; evaluation uses the same), VBRL_PRESET (qserver --preset: rich-far-wary, the default,
+# rich-far-hold wary of what it has not seen yet (three sightings running to take it); rich-far-hold,
 # rich-far-gate whose memory holds a known object against four misread frames; rich-far-gate,
 # rich-far with the gated memory and state; rich-far, rich from optimistic values with gamma 0.97; beyond, on the paper's 319 states; rich,
 # SARSA(lambda) on the bearing=6,walls=1 states; rich-optimistic; rich-319, rich's learning on
@@ -63,7 +64,7 @@ if ! [[ $procs =~ ^[1-9][0-9]*$ && $robots =~ ^[1-9][0-9]*$ ]]; then
   echo "train.sh: VBRL_PROCS and VBRL_ROBOTS must be positive integers (got '$procs', '$robots')" >&2
   exit 2
 fi
-preset=${VBRL_PRESET:-rich-far-hold}
+preset=${VBRL_PRESET:-rich-far-wary}
 default_episodes=15000
 [[ $preset == rich-far* ]] && default_episodes=45000  # the preset's figures are for three times the learning
 episodes=$(( ${VBRL_EPISODES:-$default_episodes} / procs ))  # per process

@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
                  "Explicit options override the preset.")
       ->check(CLI::IsMember(vbrl::preset_names()));
   app.add_option("--states", states,
-                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1,confirm=0|1,gate=0|1|2|3,push=0|1,keeper=0|1,lines=0|1, or goalie=K "
-                 "(walls, confirm, gate and push need bearing; gate replaces confirm; lines not with keeper)");
+                 "state layout (default: the preset's): paper (319), rich, or positions=3|5,orientations=3|5,touching=0|1,relative=0|1,memory=0|1|2,bearing=0..7,walls=0|1,confirm=0|1,gate=0|1|2|3,push=0|1,wary=0|1,keeper=0|1,lines=0|1, or goalie=K "
+                 "(walls, confirm, gate and push need bearing; gate replaces confirm; wary needs gate=3; lines not with keeper)");
   app.add_option("--max-reply-partitions", options.max_reply_partitions,
                  "most reply partitions (agent processes) answered at once; one action writer each")
       ->check(CLI::Range(1, 4096));

@@ -190,7 +190,7 @@ TEST(ConfigFile, TheShippedConfigParsesForEverySection) {
   }
   ASSERT_EQ(run({bin("train_knobs"), "--config", shipped}, dir / "t.out"), 0) << read_file(dir / "t.out");
   const std::string knobs = read_file(dir / "t.out");
-  for (const char* line : {"VBRL_EVAL_EPISODES=500\n", "VBRL_PRESET=rich-far-hold\n", "VBRL_DOMAIN=42\n"}) {
+  for (const char* line : {"VBRL_EVAL_EPISODES=500\n", "VBRL_PRESET=rich-far-wary\n", "VBRL_DOMAIN=42\n"}) {
     EXPECT_NE(knobs.find(line), std::string::npos) << knobs;
   }
   EXPECT_EQ(knobs.find("VBRL_EPISODES="), std::string::npos) << knobs;  // commented out: train.sh's per-preset default
