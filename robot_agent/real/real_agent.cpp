@@ -149,8 +149,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    vbrl::RealLoop loop(o, g_stop);
-    const vbrl::RealSummary s = loop.run();
+    // The loop, and with it every DDS entity, is gone before the summary is printed: a listener
+    // that logs as its reader is deleted (a flood still arriving) cannot follow the last line.
+    const vbrl::RealSummary s = vbrl::RealLoop(o, g_stop).run();
     std::cout << (json ? s.to_json(o).dump()
                        : "real_agent: " + std::to_string(s.frames) + " frames, " + std::to_string(s.actions) + " actions, " +
                              std::to_string(s.outcomes.episodes) + " episodes, " + std::to_string(s.outcomes.goals) +
