@@ -47,8 +47,8 @@ inline double line_band_top_px(const CameraConfig& camera) { return camera.image
 // The area of the lines in the band as the camera at `view` sees them, the part the ball at
 // (ball_x, ball_y) hides taken away, pixels^2: what the detector counts in the rendered frame.
 // Strips that overlap (at the field's corners, where the goal area meets its side line) count
-// twice, a few px^2. Strips beyond the band's reach are skipped before projecting: about
-// 0.1 us a frame away from every line.
+// twice, a few px^2. Strips beyond the band's reach are skipped before projecting
+// (bench_vision's vision.line_band_area_us times it).
 double line_band_area_px2(const CameraView& view, double ball_x, double ball_y);
 
 }  // namespace vbrl
