@@ -58,8 +58,8 @@ CameraConfig camera_at(int width_px, int height_px) {
 }
 
 // Every scene rendered once at one resolution (copies: the renderer reuses its buffer).
-std::vector<cv::Mat> frames_at(int width_px, int height_px) {
-  CameraRenderer renderer(camera_at(width_px, height_px));
+std::vector<cv::Mat> frames_at(int width_px, int height_px, bool field_lines = false) {
+  CameraRenderer renderer(camera_at(width_px, height_px), field_lines);
   std::vector<cv::Mat> frames;
   for (const Scene& s : scenes()) frames.push_back(renderer.render(s.robot, s.ball_x, s.ball_y).clone());
   return frames;
@@ -167,9 +167,7 @@ void BM_RenderLines(benchmark::State& state) {
 }
 
 void BM_DetectLines(benchmark::State& state) {
-  CameraRenderer renderer(CameraConfig{}, true);
-  std::vector<cv::Mat> frames;
-  for (const Scene& s : scenes()) frames.push_back(renderer.render(s.robot, s.ball_x, s.ball_y).clone());
+  const std::vector<cv::Mat> frames = frames_at(320, 240, true);
   BlobDetector detector(BlobDetectorConfig{.count_lines = true});
   std::size_t i = 0;
   for (auto _ : state) {

@@ -86,9 +86,7 @@ const ImageFeatures& SimBody::scene_features() {
   const RobotPose& pose = world_.robot();
   if (!world_.others().empty()) {
     scene_features_ = geometric_features(config_.camera, pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
-    if (config_.discretiser.layout.lines) {
-      scene_features_.line_band_px2 = line_band_area_px2(CameraView(config_.camera, pose), world_.ball_x(), world_.ball_y());
-    }
+    add_lines(CameraView(config_.camera, pose));
     scene_key_.reset();
     return scene_features_;
   }
@@ -97,10 +95,15 @@ const ImageFeatures& SimBody::scene_features() {
   if (scene_key_ != key) {
     const CameraView view(config_.camera, pose, heading);
     scene_features_ = geometric_features(view, world_.ball_x(), world_.ball_y());
-    if (config_.discretiser.layout.lines) scene_features_.line_band_px2 = line_band_area_px2(view, world_.ball_x(), world_.ball_y());
+    add_lines(view);
     scene_key_ = key;
   }
   return scene_features_;
+}
+
+// For a layout with lines, the lines' share of the band (field_lines.h) seen from `view`.
+void SimBody::add_lines(const CameraView& view) {
+  if (config_.discretiser.layout.lines) scene_features_.line_band_px2 = line_band_area_px2(view, world_.ball_x(), world_.ball_y());
 }
 
 SimBody::Snapshot SimBody::snapshot() const {

@@ -90,6 +90,7 @@ class SimBody final : public Body {
   // and ball position (bitwise) they were projected from, and reused when those come again.
   // The camera is placed with the heading pair the physics carries (SimWorld::robot_trig()).
   const ImageFeatures& scene_features();
+  void add_lines(const CameraView& view);  // scene_features_.line_band_px2, for layouts with lines
   struct SceneKey {
     double robot_x, robot_y, heading_cos, heading_sin, ball_x, ball_y;
     bool operator==(const SceneKey&) const;  // bitwise
