@@ -13,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <regex>
 #include <sstream>
@@ -22,8 +23,10 @@
 #include "common/vision/scene_palette.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
+#include "robot_agent/emulator/emulated_camera.h"
 #include "robot_agent/emulator/field_markings.h"
 #include "robot_agent/emulator/line_latency.h"
+#include "robot_agent/sim/sim_body.h"
 #include "robot_agent/sim/sim_world.h"
 #include "tests/emulator_endpoints.h"
 #include "tests/process.h"
@@ -342,6 +345,38 @@ TEST(CameraLook, DimLightAndAVignetteDarkenTheCornersMost) {
   const int centre = out.at<cv::Vec3b>(120, 160)[1], corner = out.at<cv::Vec3b>(0, 0)[1];
   EXPECT_NEAR(centre, 200 * 0.7, 2);
   EXPECT_NEAR(corner, 200 * 0.7 * (1 - 0.35), 3);
+}
+
+// The simulator's robot seen through the emulator's camera (SimRobotConfig::look, what
+// learn_in_process --eval-look uses): the same episode seed gives the same frames; the hard
+// look's frames differ from the drawn ones but still show the ball and goal; the robot
+// emulator's stream is the same camera (EmulatedCamera::jpeg decodes to what the look gives).
+TEST(EmulatedCameraLook, ASimulatedRobotSeesThroughTheEmulatorsCameraReproducibly) {
+  SimRobotConfig drawn;
+  drawn.vision = VisionMode::kRender;
+  SimRobotConfig hard = drawn;
+  hard.look = emulated_camera_look(drawn.camera, hard_camera(), 0.0);
+  const StartConfig start{RobotPose{100.0, 100.0, 90.0}, 100.0, 130.0};  // ball and goal ahead
+  SimBody plain(drawn), one(hard), two(hard), other(hard);
+  const Sight p = plain.reset(start, 5), a = one.reset(start, 5), b = two.reset(start, 5), c = other.reset(start, 6);
+  ASSERT_TRUE(p.features.ball.visible && p.features.goal.visible);
+  ASSERT_TRUE(a.features.ball.visible && a.features.goal.visible);
+  EXPECT_EQ(a.features.ball.area_px2, b.features.ball.area_px2);
+  EXPECT_EQ(a.features.goal.left_height_px, b.features.goal.left_height_px);
+  EXPECT_NE(a.features.goal.area_px2, p.features.goal.area_px2);  // the look changed the pixels
+  EXPECT_NE(a.features.goal.area_px2, c.features.goal.area_px2);  // another seed, other noise
+  for (int i = 0; i < 20; ++i) {
+    const WheelCommand turn = wheel_command(3);  // any action, the same for both
+    const Sight x = one.primitive(turn), y = two.primitive(turn);
+    EXPECT_EQ(x.features.ball.area_px2, y.features.ball.area_px2) << "primitive " << i;
+    EXPECT_EQ(x.features.goal.area_px2, y.features.goal.area_px2) << "primitive " << i;
+  }
+  CameraRenderer renderer(drawn.camera);
+  const cv::Mat& frame = renderer.render(start.robot, start.ball_x, start.ball_y);
+  EmulatedCamera stream(drawn.camera, hard_camera(), 9);
+  EmulatedCameraLook look(drawn.camera, hard_camera(), 9, 0.0);
+  const cv::Mat decoded = cv::imdecode(stream.jpeg(frame, start.robot), cv::IMREAD_COLOR);
+  EXPECT_EQ(cv::norm(decoded, look.apply(frame, start.robot), cv::NORM_INF), 0.0);
 }
 
 TEST(FieldMarkings, LinesArePaintedOnTheFloorOnlyNeverOverTheBall) {

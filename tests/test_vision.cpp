@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -91,6 +92,52 @@ TEST(Vision, DetectorMeasuresAKnownBlob) {
   // 30 px high piece.
   EXPECT_DOUBLE_EQ(f.goal.left_height_px, 10.0);
   EXPECT_DOUBLE_EQ(f.goal.right_height_px, 30.0);
+}
+
+// A planar face's column heights are affine in the column: the fitted line gives each end
+// strip's own mean; columns the ball hides part of are left out; a misread end strip moves
+// the fit far less than it moves the strip's mean; too few columns give none.
+TEST(Vision, FittedHeightsAreTheEndStripsOfAPlanarFaceAndIgnoreWhatTheBallHides) {
+  constexpr int kColumns = 40, kX0 = 100;  // extent [100, 140): strips of 8 columns
+  std::vector<double> counts(kColumns);
+  for (int i = 0; i < kColumns; ++i) counts[i] = 10.0 + 0.25 * i;
+  const double left_mean = 10.0 + 0.25 * 3.5, right_mean = 10.0 + 0.25 * 35.5;
+  auto fitted = fit_column_heights(counts, kX0, kX0, kX0 + kColumns);
+  ASSERT_TRUE(fitted);
+  EXPECT_NEAR(fitted->first, left_mean, 1e-9);
+  EXPECT_NEAR(fitted->second, right_mean, 1e-9);
+  std::vector<double> hidden = counts;
+  for (int i = 15; i < 22; ++i) hidden[i] -= 6.0;  // the ball in front of the middle
+  fitted = fit_column_heights(hidden, kX0, kX0, kX0 + kColumns);
+  ASSERT_TRUE(fitted);
+  EXPECT_NEAR(fitted->first, left_mean, 1e-9);
+  EXPECT_NEAR(fitted->second, right_mean, 1e-9);
+  std::vector<double> misread = counts;
+  for (int i = 0; i < 8; ++i) misread[i] += 1.0;  // the left strip a pixel taller
+  fitted = fit_column_heights(misread, kX0, kX0, kX0 + kColumns);
+  ASSERT_TRUE(fitted);
+  EXPECT_GT(fitted->first, left_mean);
+  EXPECT_LT(fitted->first - left_mean, 0.65);  // 0.58 of the strip's own 1: a line's ends weigh most
+  EXPECT_FALSE(fit_column_heights({8.0, 9.0, 10.0}, kX0, kX0, kX0 + 3));
+}
+
+// On a clean drawn frame the fitted end heights are the strips' within a pixel, so a detector
+// with fit_heights reads the goal's orientation as the geometric camera does.
+TEST(Vision, FittedHeightsOnADrawnGoalKeepItsOrientation) {
+  CameraRenderer renderer(kCamera);
+  BlobDetector strips, fitted(BlobDetectorConfig{.fit_heights = true});
+  for (const RobotPose robot : {RobotPose{30.0, 120.0, 50.0}, RobotPose{170.0, 120.0, 130.0}, RobotPose{100.0, 60.0, 90.0}}) {
+    const cv::Mat& frame = renderer.render(robot, 150.0, 20.0);
+    const BlobFeatures a = strips.detect(frame).goal, b = fitted.detect(frame).goal;
+    ASSERT_TRUE(a.visible && b.visible);
+    EXPECT_NEAR(a.left_height_px, b.left_height_px, 1.0);
+    EXPECT_NEAR(a.right_height_px, b.right_height_px, 1.0);
+    Discretiser one({}, kCamera), other({}, kCamera);
+    ImageFeatures fa, fb;
+    fa.goal = a;
+    fb.goal = b;
+    EXPECT_EQ(label(one.discretise(fa)), label(other.discretise(fb)));
+  }
 }
 
 TEST(Vision, DetectorKeepsHoles) {

@@ -18,7 +18,10 @@
 // --eval-keepers LEVELS evaluates the final table again against each ("success_keeper", and
 // the d = 1 outcomes "outcomes_keeper_d1"). --trace FILE writes the final d = 1 evaluation's primitives (start j is
 // run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log;
-// --trace-difficulty D traces an evaluation of its own at D instead ("traced"). --learn-noise P
+// --trace-difficulty D traces an evaluation of its own at D instead ("traced"). --eval-look
+// default|hard evaluates through robot_emulator's camera (emulated_camera.h), with what
+// real_agent would do to its frames (--eval-lens-k1, --eval-min-level, --eval-min-margin), so
+// what a camera costs a table is measured on the simulator's starts and rules. --learn-noise P
 // and --search-noise P have the learning and the search see geometric frames disturbed with
 // per-frame probability P (vision_noise.h), where they otherwise see noise-free ones.
 #include <CLI/CLI.hpp>
@@ -35,6 +38,7 @@
 #include "server/learner.h"
 #include "trainer/policy_search.h"
 #include "server/preset.h"
+#include "robot_agent/emulator/emulated_camera.h"
 #include "robot_agent/sim/sim_robot.h"
 #include "robot_agent/sim/trace_csv_writer.h"
 #include "trainer/in_process_learning.h"
@@ -55,6 +59,13 @@ struct Options {
   // unless learn_noise / search_noise): "render" draws and segments each frame, eval_noise disturbs it (sim_agent --noise).
   std::string eval_vision = "geometric";
   double eval_noise = 0.0;
+  // The final evaluations through robot_emulator's camera (emulated_camera.h: its lines, look
+  // and JPEG on each drawn frame; implies render): "default" or "hard" (its --look), empty:
+  // none. What real_agent would do with those frames: take the lens out (--lens-k1) and its
+  // detector thresholds (--min-level, --min-margin).
+  std::string eval_look;
+  double eval_lens_k1 = 0.0;
+  vbrl::BlobDetectorConfig eval_detector;
   // The learning's and the search's own vision noise, geometric frames disturbed as by
   // sim_agent --vision geometric --noise P (vision_noise.h's perturb_features): 0, the
   // noise-free frames, by default.
@@ -121,6 +132,14 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--eval-vision", o.eval_vision, "the final evaluations' vision (learning and search: geometric, --learn-noise, --search-noise)")
       ->check(CLI::IsMember({"geometric", "render"}));
+  app.add_option("--eval-look", o.eval_look,
+                 "the final evaluations through robot_emulator's camera, its --look default or hard (lines, look, JPEG; implies --eval-vision render)")
+      ->check(CLI::IsMember({"default", "hard"}));
+  app.add_option("--eval-lens-k1", o.eval_lens_k1, "with --eval-look, take the lens out of each frame as real_agent --lens-k1 (hard: -0.12)")
+      ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(-vbrl::kMaxLensK1, vbrl::kMaxLensK1));
+  app.add_option("--eval-min-level", o.eval_detector.min_level, "the final evaluations' detector: real_agent --min-level")->check(CLI::Range(0, 255));
+  app.add_option("--eval-min-margin", o.eval_detector.min_margin, "the final evaluations' detector: real_agent --min-margin")->check(CLI::Range(0, 255));
+  app.add_option("--eval-fit-heights", o.eval_detector.fit_heights, "the final evaluations' detector: real_agent --fit-heights (true|false)");
   app.add_option("--eval-noise", o.eval_noise, "the final evaluations' vision noise (sim_agent --noise; learning and search: --learn-noise, --search-noise)")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(0.0, 1.0));
   app.add_option("--learn-noise", o.learn_noise,
@@ -188,14 +207,24 @@ int main(int argc, char** argv) {
   if (o.search_noise > 0) out["search_noise"] = o.search_noise;
   if (opponents) out["keeper_curriculum"] = opponents->to_json();
   if (o.search.tries > 0) search(learner, rc, o, out);
-  rc.vision = vbrl::vision_mode(o.eval_vision);
+  rc.vision = vbrl::vision_mode(o.eval_look.empty() ? o.eval_vision : "render");
   rc.noise = o.eval_noise;
+  rc.detector = o.eval_detector;
+  if (!o.eval_look.empty()) {
+    const vbrl::EmulatedCameraConfig camera = o.eval_look == "hard" ? vbrl::hard_camera() : vbrl::EmulatedCameraConfig{};
+    rc.look = vbrl::emulated_camera_look(rc.camera, camera, o.eval_lens_k1);
+    out["eval_look"] = {{"look", o.eval_look}, {"lens_k1", o.eval_lens_k1}};
+  }
+  if (rc.vision != vbrl::VisionMode::kGeometric) {
+    out["eval_detector"] = {{"min_level", rc.detector.min_level}, {"min_margin", rc.detector.min_margin},
+                             {"fit_heights", rc.detector.fit_heights}};
+  }
   if (!o.eval_keeper.empty()) {
     rc.keeper = vbrl::parse_keeper_level(o.eval_keeper);
     out["eval_keeper"] = rc.keeper->name();
   }
   if (rc.vision != vbrl::VisionMode::kGeometric || rc.noise > 0) {
-    out["eval_vision"] = o.eval_vision;
+    out["eval_vision"] = vbrl::vision_mode_name(rc.vision);
     out["eval_noise"] = o.eval_noise;
   }
   vbrl::EvalTally d1;

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <tuple>
 
 #include <opencv2/core/hal/intrin.hpp>
 
@@ -38,6 +39,44 @@ double strip_area(const std::vector<double>& sums, int x0, double a, double b) {
 }
 
 }  // namespace
+
+namespace {
+
+// Least squares h = a + b u over the columns with keep(i); false when fewer than 4 or all in one column.
+template <typename Keep>
+bool fit_line(const std::vector<double>& counts, int x0, Keep keep, double& a, double& b) {
+  double n = 0, su = 0, sh = 0, suu = 0, suh = 0;
+  for (int i = 0; i < int(counts.size()); ++i) {
+    if (!keep(i)) continue;
+    const double u = x0 + i + 0.5, h = counts[i];
+    n += 1;
+    su += u;
+    sh += h;
+    suu += u * u;
+    suh += u * h;
+  }
+  const double det = n * suu - su * su;
+  if (n < 4 || det <= 0) return false;
+  b = (n * suh - su * sh) / det;
+  a = (sh - b * su) / n;
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> fit_column_heights(const std::vector<double>& counts, int x0, double min_x,
+                                                            double max_x) {
+  double a = 0, b = 0;
+  if (!fit_line(counts, x0, [&](int i) { return counts[i] > 0; }, a, b)) return std::nullopt;
+  const auto unhidden = [&](int i) {
+    const double line = a + b * (x0 + i + 0.5);
+    return counts[i] > 0 && counts[i] >= line - std::max(1.5, 0.2 * line);
+  };
+  double a2 = 0, b2 = 0;
+  if (fit_line(counts, x0, unhidden, a2, b2)) a = a2, b = b2;
+  const double half_strip = 0.5 * kEndStripFraction * (max_x - min_x);
+  return std::pair{a + b * (min_x + half_strip), a + b * (max_x - half_strip)};
+}
 
 BlobDetector::BlobDetector(const BlobDetectorConfig& config)
     : config_(config),
@@ -212,6 +251,11 @@ BlobFeatures BlobDetector::measure(const ColourRuns& colour, int image_width,
   const double strip = kEndStripFraction * (f.max_x_px - f.min_x_px);
   f.left_height_px = strip_area(column_counts_, x0, f.min_x_px, f.min_x_px + strip) / strip;
   f.right_height_px = strip_area(column_counts_, x0, f.max_x_px - strip, f.max_x_px) / strip;
+  if (config_.fit_heights) {
+    if (const auto fitted = fit_column_heights(column_counts_, x0, f.min_x_px, f.max_x_px)) {
+      std::tie(f.left_height_px, f.right_height_px) = *fitted;
+    }
+  }
   return f;
 }
 

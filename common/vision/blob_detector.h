@@ -30,6 +30,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -47,7 +49,22 @@ struct BlobDetectorConfig {
   // field_lines.h): for layouts with lines. White: every channel at least line_min_level.
   bool count_lines = false;
   int line_min_level = kLineMinLevel;
+  // The end heights (left/right_height_px) from a straight line fitted to every column's
+  // height instead of each end strip's own mean (fit_column_heights, below): for a camera
+  // whose blur and compression make a far goal's few-pixel columns flicker (real_agent
+  // --fit-heights). Off, the detector is the geometric camera's twin (the agreement test).
+  bool fit_heights = false;
 };
+
+// The mean heights of a blob's end strips (kEndStripFraction of the extent each) read off a
+// straight line h(u) = a + b u fitted by least squares to the column heights `counts` (column
+// x0 + i has counts[i] pixels, its centre at u = x0 + i + 0.5), evaluated at each strip's
+// middle. A planar face's image height is affine in the column, so on a clean frame this is the
+// strips' own mean; under noise every column speaks, not a fifth at each end. Columns the ball
+// hides part of would pull the line down, so a second fit leaves out those more than
+// max(1.5 px, 20%) below the first. Fewer than 4 columns: nullopt (the strips' means stand).
+std::optional<std::pair<double, double>> fit_column_heights(const std::vector<double>& counts, int x0, double min_x,
+                                                            double max_x);
 
 class BlobDetector {
  public:

@@ -3,6 +3,7 @@
 # shooter, keeper_station.h); robot_emulator.
 add_library(vbrl_emulator STATIC
   camera_look.cpp
+  emulated_camera.cpp
   emulated_field.cpp
   field_markings.cpp
   line_latency.cpp

@@ -40,7 +40,7 @@
 #include "common/random_draws.h"
 #include "robot_agent/sim/camera_renderer.h"
 #include "robot_agent/emulator/camera_look.h"
-#include "robot_agent/emulator/field_markings.h"
+#include "robot_agent/emulator/emulated_camera.h"
 #include "robot_agent/emulator/line_latency.h"
 #include "robot_agent/emulator/emulated_field.h"
 #include "robot_agent/emulator/ground_truth_log.h"
@@ -104,7 +104,7 @@ struct Summary {
 class Emulator {
  public:
   explicit Emulator(const Options& o)
-      : o_(o), field_(o.field), renderer_(o.field.camera), markings_(o.field.camera), look_(o.look, o.field.seed), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
+      : o_(o), field_(o.field), renderer_(o.field.camera), camera_(o.field.camera, {o.look, o.field_lines}, o.field.seed), fault_rng_(o.field.seed ^ 0x5eedfa17ULL) {
     const auto frame_sent = [this](Clock::time_point t) { latency_.frame_sent(t); };
     const auto command_received = [this](Clock::time_point t) { latency_.line_received(t); };
     if (o.ros2) {
@@ -254,8 +254,7 @@ class Emulator {
     const vbrl::SimWorld& w = field_.world();
     const cv::Mat& rendered = field_.has_keeper() ? renderer_.render(w.robot(), w.ball_x(), w.ball_y(), w.poses_seen_by(0))
                                                   : renderer_.render(w.robot(), w.ball_x(), w.ball_y());
-    look_.apply(o_.field_lines ? markings_.draw(rendered, w.robot()) : rendered);
-    jpeg_ = look_.encode();
+    jpeg_ = camera_.jpeg(rendered, w.robot());
   }
 
   void end_episode() {
@@ -285,8 +284,7 @@ class Emulator {
   Options o_;
   vbrl::EmulatedField field_;
   vbrl::CameraRenderer renderer_;
-  vbrl::FieldMarkings markings_;
-  vbrl::CameraLook look_;
+  vbrl::EmulatedCamera camera_;  // lines, look and JPEG
   vbrl::LineLatency latency_;  // before the server and the receiver, which feed it from their threads
   std::unique_ptr<vbrl::MjpegServer> server_;    // the camera as MJPEG and the motor lines, or
   std::unique_ptr<vbrl::MotorReceiver> motors_;  // (--ros2) neither: ros2_ instead

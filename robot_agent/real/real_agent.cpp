@@ -123,6 +123,9 @@ int main(int argc, char** argv) {
                  "take the lens's radial distortion out of each frame before detection: the pixel at normalised radius r "
                  "shows the pinhole's r (1 - k1 r^2), as robot_emulator's lens (--look hard: -0.12); 0 = none")
       ->check(vbrl::cli::FiniteNumber)->check(CLI::Range(-vbrl::kMaxLensK1, vbrl::kMaxLensK1));
+  app.add_flag("--fit-heights", o.body.detector.fit_heights,
+               "the goal's end heights (its orientation, its posts' depths) from a line fitted to every column's height, not its end fifths "
+               "alone: for a camera whose blur and JPEG make a far goal's columns flicker (blob_detector.h)");
   app.add_option("--line-level", o.body.detector.line_min_level,
                  "the field's white lines (layouts with lines): every channel at least this bright, 0..255")
       ->check(CLI::Range(0, 255));

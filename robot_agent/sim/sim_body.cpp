@@ -13,8 +13,15 @@ namespace vbrl {
 const char* vision_mode_name(VisionMode m) { return m == VisionMode::kRender ? "render" : "geometric"; }
 VisionMode vision_mode(std::string_view name) { return name == "render" ? VisionMode::kRender : VisionMode::kGeometric; }
 
+// The configured thresholds, counting the lines for a layout that reads them.
+static BlobDetectorConfig detector_config(const SimRobotConfig& config) {
+  BlobDetectorConfig detector = config.detector;
+  detector.count_lines = config.discretiser.layout.lines;
+  return detector;
+}
+
 SimBody::SimBody(const SimRobotConfig& config)
-    : config_(config), world_(config.physics), detector_(BlobDetectorConfig{.count_lines = config.discretiser.layout.lines}) {
+    : config_(config), world_(config.physics), detector_(detector_config(config)) {
   const bool lines = config_.discretiser.layout.lines;
   if (config_.vision == VisionMode::kRender) renderer_ = std::make_unique<CameraRenderer>(config_.camera, lines);
   if (config_.vision == VisionMode::kRender || config_.noise > 0) truth_.emplace(config_.discretiser, config_.camera);
@@ -38,6 +45,7 @@ Sight SimBody::reset(const StartConfig& start, std::uint64_t noise_seed) {
   if (keeper_) keeper_->reset(world_, keeper_index_);
   if (truth_) truth_->reset();
   noise_rng_.seed(noise_seed);
+  if (renderer_ && config_.look) camera_look_ = config_.look(noise_seed);
   return look();
 }
 
@@ -62,7 +70,8 @@ Sight SimBody::look() {
   if (!truth_) return sight;
   true_state_ = truth_->index(sight.features);
   if (config_.vision == VisionMode::kRender) {
-    const cv::Mat& frame = renderer_->render(pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
+    const cv::Mat& drawn = renderer_->render(pose, world_.ball_x(), world_.ball_y(), world_.poses_seen_by(0));
+    const cv::Mat& frame = camera_look_ ? camera_look_->apply(drawn, pose) : drawn;
     if (config_.noise > 0) {
       frame.copyTo(noisy_frame_);
       add_image_noise(noisy_frame_, config_.noise, noise_rng_);

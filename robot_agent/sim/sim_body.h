@@ -20,6 +20,7 @@
 #include "common/start_sampler.h"
 #include "robot_agent/link/body.h"
 #include "robot_agent/sim/camera_renderer.h"
+#include "robot_agent/sim/frame_look.h"
 #include "robot_agent/sim/keeper_script.h"
 #include "robot_agent/sim/sim_world.h"
 
@@ -47,6 +48,13 @@ struct SimRobotConfig {
   // A scripted keeper on the goal line (keeper_script.h), placed at every reset and driven
   // every primitive from the true ball; none: the paper's empty field.
   std::optional<KeeperLevel> keeper;
+  // Render mode: a camera's look on each drawn frame before detection (frame_look.h), remade
+  // at every reset from the episode's noise seed; empty: the drawn frame as it is. Not part
+  // of a Snapshot, so for evaluations only (the policy search replays without it).
+  FrameLookMaker look;
+  // Render mode: the detector's colour thresholds (a camera's, as real_agent --min-level and
+  // --min-margin give them); count_lines follows the layout.
+  BlobDetectorConfig detector;
 };
 
 class SimBody final : public Body {
@@ -105,6 +113,7 @@ class SimBody final : public Body {
   KeeperDriver keeper_driver_;          // empty: the script drives it
   std::optional<Discretiser> truth_;          // noise-free geometric ground truth
   std::unique_ptr<CameraRenderer> renderer_;  // render mode only
+  std::unique_ptr<FrameLook> camera_look_;    // render mode with config.look: this episode's
   BlobDetector detector_;
   cv::Mat noisy_frame_;                       // render mode with noise: the frame the detector sees
   std::mt19937_64 noise_rng_;
