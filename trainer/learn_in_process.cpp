@@ -20,7 +20,8 @@
 // run_episode j, agent "eval") in sim_agent --trace's CSV format, for draw_paths and table1_log;
 // --trace-difficulty D traces an evaluation of its own at D instead ("traced"). --eval-look
 // default|hard evaluates through robot_emulator's camera (emulated_camera.h), with what
-// real_agent would do to its frames (--eval-lens-k1, --eval-min-level, --eval-min-margin), so
+// real_agent would do to its frames (--eval-lens-k1, --eval-min-level, --eval-min-margin,
+// --eval-fit-heights; the thresholds and the fit also apply to --eval-vision render), so
 // what a camera costs a table is measured on the simulator's starts and rules. --learn-noise P
 // and --search-noise P have the learning and the search see geometric frames disturbed with
 // per-frame probability P (vision_noise.h), where they otherwise see noise-free ones.
@@ -36,6 +37,7 @@
 #include "common/cli_checks.h"
 #include "server/config_overrides.h"
 #include "server/learner.h"
+#include "server/store.h"
 #include "trainer/policy_search.h"
 #include "server/preset.h"
 #include "robot_agent/emulator/emulated_camera.h"
@@ -61,9 +63,10 @@ struct Options {
   double eval_noise = 0.0;
   // The final evaluations through robot_emulator's camera (emulated_camera.h: its lines, look
   // and JPEG on each drawn frame; implies render): "default" or "hard" (its --look), empty:
-  // none. What real_agent would do with those frames: take the lens out (--lens-k1) and its
-  // detector thresholds (--min-level, --min-margin).
+  // none. What real_agent would do with those frames: take the lens out (--lens-k1), and its
+  // detector's thresholds and fit (--min-level, --min-margin, --fit-heights; these also for render).
   std::string eval_look;
+  std::string table;  // a store whose table is evaluated instead of learning one (qserver --store, qctl save)
   double eval_lens_k1 = 0.0;
   vbrl::BlobDetectorConfig eval_detector;
   // The learning's and the search's own vision noise, geometric frames disturbed as by
@@ -99,6 +102,24 @@ void search(vbrl::Learner& learner, const vbrl::SimRobotConfig& rc, Options o, n
   out["search"] = vbrl::to_json(r, o.search);
 }
 
+// --table: the store's checkpoint into the learner, whose layout must be the store's; false
+// (and why on stderr) when the store cannot be read or is of another layout.
+bool load_table(vbrl::Learner& learner, const std::string& path) {
+  try {
+    const vbrl::Checkpoint c = vbrl::read_checkpoint_file(path);
+    if (!(c.states == learner.config().states)) {
+      std::cerr << "learn_in_process: --table " << path << ": its layout is " << c.states.name() << ", the preset's "
+                << learner.config().states.name() << " (give the --preset or --states it learned with)\n";
+      return false;
+    }
+    learner.replace_table(c.q);
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "learn_in_process: --table: " << e.what() << "\n";
+    return false;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -132,6 +153,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--eval-vision", o.eval_vision, "the final evaluations' vision (learning and search: geometric, --learn-noise, --search-noise)")
       ->check(CLI::IsMember({"geometric", "render"}));
+  app.add_option("--table", o.table,
+                 "evaluate (and search) this store's table instead of learning one, e.g. a main job's runs/train-*/vbrl.sqlite "
+                 "(--preset: the one it learned with, for its layout and evaluation rules)");
   app.add_option("--eval-look", o.eval_look,
                  "the final evaluations through robot_emulator's camera, its --look default or hard (lines, look, JPEG; implies --eval-vision render)")
       ->check(CLI::IsMember({"default", "hard"}));
@@ -173,6 +197,10 @@ int main(int argc, char** argv) {
   app.add_option("--trace", o.trace_path,
                  "write the final d = 1 evaluation's primitives to this CSV (sim_agent --trace's format: draw_paths, table1_log)");
   CLI11_PARSE(app, argc, argv);
+  if (o.eval_lens_k1 != 0.0 && o.eval_look.empty()) {
+    std::cerr << "learn_in_process: --eval-lens-k1 takes a lens out of the emulator's camera: give --eval-look too\n";
+    return 2;
+  }
   vbrl::LearnerConfig config = given.apply(vbrl::preset_config(preset));
   try {
     if (!states.empty()) config.states = vbrl::StateLayout::parse(states);
@@ -196,9 +224,13 @@ int main(int argc, char** argv) {
   }
   vbrl::Learner learner(config);  // the chatter rule acts on evaluation episodes only
   const auto t0 = std::chrono::steady_clock::now();
-  vbrl::SimRobotConfig learning_robot = rc;
-  learning_robot.noise = o.learn_noise;
-  vbrl::learn_in_process(learner, learning_robot, {o.episodes, o.robots, config.seed, o.learn_threads, opponents ? &*opponents : nullptr});
+  if (!o.table.empty()) {
+    if (!load_table(learner, o.table)) return 2;
+  } else {
+    vbrl::SimRobotConfig learning_robot = rc;
+    learning_robot.noise = o.learn_noise;
+    vbrl::learn_in_process(learner, learning_robot, {o.episodes, o.robots, config.seed, o.learn_threads, opponents ? &*opponents : nullptr});
+  }
   const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json out{{"config", vbrl::to_json(config)}, {"episodes", o.episodes}, {"robots", o.robots},

@@ -338,9 +338,10 @@ void add_options(CLI::App& app, Options& o) {
          "--look",
          [&o](const std::string& name) {
            if (name != "hard") return;
-           o.look = vbrl::hard_look();
-           o.colour_shift = "12,-10,8";
-           o.field_lines = true;
+           const vbrl::EmulatedCameraConfig hard = vbrl::hard_camera();
+           o.look = hard.look;
+           o.colour_shift = "12,-10,8";  // hard.look's, as the text --colour-shift gives
+           o.field_lines = hard.field_lines;
          },
          "the camera's look: default, or hard (a dim, unevenly lit room, a barrel lens, field lines, more noise; each option below overrides)")
       ->check(CLI::IsMember({"default", "hard"}));
