@@ -91,6 +91,7 @@ vbrl_add_test(test_store_export vbrl_server qexport qserver sim_agent)
 vbrl_add_test(test_policy_search vbrl_trainer qrefine)
 vbrl_add_test(test_spec_evaluation vbrl_trainer)
 vbrl_add_test(test_learn_in_process vbrl_report learn_in_process)
+target_link_libraries(test_learn_in_process PRIVATE vbrl_server)  # writes the store --table reads
 vbrl_add_test(test_keeper_learning vbrl_research)
 vbrl_add_test(test_co_learning vbrl_trainer)
 vbrl_add_test(test_team_play vbrl_trainer)

@@ -5,12 +5,15 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "report/trace_csv.h"
+#include "server/preset.h"
+#include "server/store.h"
 #include "tests/process.h"
 
 namespace vbrl {
@@ -19,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::bin;
 using test::last_json_line;
+using test::read_file;
 using test::run;
 
 fs::path scratch_dir(const std::string& name) {
@@ -150,6 +154,40 @@ TEST(LearnInProcess, EvaluationThroughNoisyDrawnFramesLearnsTheSameAndRepeats) {
   EXPECT_EQ(a["outcomes_d1"], b["outcomes_d1"]);
   EXPECT_NE(run({bin("learn_in_process"), "--episodes", "10", "--eval-vision", "fisheye"}, dir / "bad.out"), 0);
   EXPECT_NE(run({bin("learn_in_process"), "--episodes", "10", "--eval-noise", "1.5"}, dir / "bad2.out"), 0);
+  fs::remove_all(dir);
+}
+
+// --table evaluates a stored table instead of learning one, here through robot_emulator's hard
+// camera with real_agent's options: twice the same, the options written out. A store of another layout, a lens without a look and an unknown look are refused.
+TEST(LearnInProcess, AStoredTableEvaluatedThroughTheEmulatorsCameraRepeats) {
+  const fs::path dir = scratch_dir("table_look");
+  const std::string store = (dir / "table.sqlite").string();
+  {
+    Checkpoint c;  // the paper's layout, beyond's
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> value(0.0, 0.5);
+    for (int s = 0; s < c.q.rows(); ++s)
+      for (int a = 0; a < c.q.cols(); ++a) c.q(s, a) = value(rng);
+    c.config = to_json(preset_config("beyond"));
+    Store(store).save_checkpoint(c);
+  }
+  const std::vector<std::string> args = {bin("learn_in_process"), "--table", store, "--eval-starts", "3", "--eval-look", "hard",
+                                         "--eval-min-level", "60", "--eval-min-margin", "45", "--eval-fit-heights", "true"};
+  const auto [a, b] = run_twice(args, dir);
+  EXPECT_EQ(a["success"], b["success"]);
+  EXPECT_EQ(a["outcomes_d1"], b["outcomes_d1"]);
+  EXPECT_EQ(a["eval_vision"], "render");
+  EXPECT_EQ(a["eval_look"]["look"], "hard");
+  EXPECT_EQ(a["eval_detector"]["min_level"], 60);
+  EXPECT_EQ(a["eval_detector"]["fit_heights"], true);
+  int ended = 0;
+  for (const auto& [outcome, count] : a["outcomes_d1"].items()) ended += count.get<int>();
+  EXPECT_EQ(ended, 3);
+  EXPECT_EQ(run({bin("learn_in_process"), "--table", store, "--preset", "rich", "--eval-starts", "4"}, dir / "layout.out"), 2);
+  EXPECT_NE(read_file(dir / "layout.out").find("its layout is paper"), std::string::npos) << read_file(dir / "layout.out");
+  EXPECT_EQ(run({bin("learn_in_process"), "--table", store, "--eval-lens-k1", "-0.12"}, dir / "lens.out"), 2);
+  EXPECT_NE(run({bin("learn_in_process"), "--table", store, "--eval-look", "fisheye"}, dir / "look.out"), 0);
+  EXPECT_NE(run({bin("learn_in_process"), "--table", (dir / "missing.sqlite").string()}, dir / "missing.out"), 0);
   fs::remove_all(dir);
 }
 
