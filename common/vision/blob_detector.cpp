@@ -38,11 +38,9 @@ double strip_area(const std::vector<double>& sums, int x0, double a, double b) {
   return area;
 }
 
-}  // namespace
-
-namespace {
-
-// Least squares h = a + b u over the columns with keep(i); false when fewer than 4 or all in one column.
+// Least squares h = a + b u over the columns with keep(i), by the normal equations
+//   b = (n S_uh - S_u S_h) / (n S_uu - S_u^2),  a = (S_h - b S_u) / n;
+// false when fewer than 4 columns are kept.
 template <typename Keep>
 bool fit_line(const std::vector<double>& counts, int x0, Keep keep, double& a, double& b) {
   double n = 0, su = 0, sh = 0, suu = 0, suh = 0;
@@ -73,7 +71,10 @@ std::optional<std::pair<double, double>> fit_column_heights(const std::vector<do
     return counts[i] > 0 && counts[i] >= line - std::max(1.5, 0.2 * line);
   };
   double a2 = 0, b2 = 0;
-  if (fit_line(counts, x0, unhidden, a2, b2)) a = a2, b = b2;
+  if (fit_line(counts, x0, unhidden, a2, b2)) {
+    a = a2;
+    b = b2;
+  }
   const double half_strip = 0.5 * kEndStripFraction * (max_x - min_x);
   return std::pair{a + b * (min_x + half_strip), a + b * (max_x - half_strip)};
 }
